@@ -1,0 +1,38 @@
+//! One file per subcommand; this module holds what they share: the error that decides the exit
+//! code.
+
+pub mod fit;
+pub mod paper;
+pub mod predict;
+pub mod sequences;
+pub mod sim;
+
+use std::fmt;
+
+/// Why a command failed, and so which exit code it ends with.
+#[derive(Debug)]
+pub enum CliError {
+    /// The user gave something unusable: a file, a flag, a parameter. Exit code 2.
+    BadInput(String),
+    /// Anything else went wrong (numerical trouble, an I/O failure while writing). Exit code 1.
+    Failure(String),
+}
+
+impl CliError {
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::BadInput(_) => 2,
+            CliError::Failure(_) => 1,
+        }
+    }
+}
+
+impl fmt::Display for CliError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CliError::BadInput(m) | CliError::Failure(m) => f.write_str(m),
+        }
+    }
+}
+
+impl std::error::Error for CliError {}

@@ -1,0 +1,59 @@
+//! `tth`: temporal transition hierarchies for continual robot learning.
+//!
+//! The command line only parses flags, calls the libraries and writes what they return; every
+//! piece of substance lives in `tth-core`, `tth-rl` or `tth-adapters`.
+
+mod cmd;
+mod fsio;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Temporal transition hierarchies: Ring's constructive networks, reinforcement, imitation and
+/// continual learning, and the simulated Khepera robot of Grossmann and Poli.
+#[derive(Debug, Parser)]
+#[command(name = "tth", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// The whole paper in the simulator: imitation, bootstrapping, continual adaptation.
+    Paper(cmd::paper::PaperArgs),
+    /// The teacher drives the optimal path; print the events the learner perceived.
+    Sim(cmd::sim::SimArgs),
+    /// Train a TTH on sequences from a JSON file.
+    Fit(cmd::fit::FitArgs),
+    /// Run a saved network over sequences and print its outputs.
+    Predict(cmd::predict::PredictArgs),
+    /// Ring's benchmark sequences: the Reber grammars and the variable-gap tasks.
+    Sequences(cmd::sequences::SequencesArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(err) => {
+            // clap prints help and version to stdout with success; real mistakes are bad input.
+            let code = if err.use_stderr() { 2 } else { 0 };
+            let _ = err.print();
+            return ExitCode::from(code);
+        }
+    };
+    let result = match cli.command {
+        Command::Paper(args) => cmd::paper::run(args),
+        Command::Sim(args) => cmd::sim::run(args),
+        Command::Fit(args) => cmd::fit::run(args),
+        Command::Predict(args) => cmd::predict::run(args),
+        Command::Sequences(args) => cmd::sequences::run(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("tth: {err}");
+            ExitCode::from(err.exit_code())
+        }
+    }
+}
