@@ -1,0 +1,289 @@
+//! The validated configuration that builds a network. Configuration, learned state and the
+//! learning loop are separate types: a [`TthConfig`] is checked once, then [`TthConfig::build`]
+//! makes a [`Tth`] that is always valid.
+
+use crate::error::{Result, TthError};
+use crate::growth::{GrowthConfig, GrowthRule, StatisticsMode};
+use crate::network::Tth;
+use serde::{Deserialize, Serialize};
+
+/// How the initial weights are set.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum InitialWeights {
+    /// All zero: fully deterministic, the paper's choice.
+    Zero,
+    /// Uniform in `[-range, range]`, drawn from a ChaCha8 stream seeded with `seed`.
+    Uniform { range: f64, seed: u64 },
+}
+
+/// Which matrix-vector kernel the forward pass uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum KernelChoice {
+    /// A plain loop for small networks (faer's fixed cost per call dominates there), faer's
+    /// product from [`Tth::FAER_THRESHOLD`] weights up.
+    Auto,
+    /// Always the plain loop (skips inactive inputs: fast on one-hot data).
+    Loop,
+    /// Always faer's product.
+    Faer,
+}
+
+/// Every parameter of the engine.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TthConfig {
+    /// Number of input units (observations, one-hot sensations in the paper).
+    pub inputs: usize,
+    /// Number of output units (actions or predictions).
+    pub outputs: usize,
+    /// A constant extra input with this value, or none (Ring found the net better without).
+    pub bias: Option<f64>,
+    /// The learning rate `eta`.
+    pub learning_rate: f64,
+    /// When and how units are added.
+    pub growth: GrowthConfig,
+    /// The largest delay, in steps, of a delayed learn (1 suffices for Q-learning).
+    pub max_lag: usize,
+    /// The initial weights.
+    pub initial_weights: InitialWeights,
+    /// The forward kernel.
+    pub kernel: KernelChoice,
+}
+
+impl Default for TthConfig {
+    /// The paper's imitation network (Fig. 2): four sensations, four actions, `eta = 0.5`,
+    /// `sigma = 0.3`, the difference test with `Theta = 0.05`, zero initial weights.
+    fn default() -> Self {
+        TthConfig {
+            inputs: 4,
+            outputs: 4,
+            bias: None,
+            learning_rate: 0.5,
+            growth: GrowthConfig::default(),
+            max_lag: 1,
+            initial_weights: InitialWeights::Zero,
+            kernel: KernelChoice::Auto,
+        }
+    }
+}
+
+/// Named parameter sets known to work (see `spec/tth.md`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Preset {
+    /// The paper's imitation phase (Fig. 2).
+    PaperImitation,
+    /// The paper's utility phase (Figs. 3 and 6): the difference test with `Theta = 0.01`.
+    PaperUtilities,
+    /// Ring's Reber-grammar parameters.
+    Reber,
+    /// Ring's variable-gap parameters.
+    Gap,
+}
+
+impl Preset {
+    pub const ALL: [Preset; 4] = [
+        Preset::PaperImitation,
+        Preset::PaperUtilities,
+        Preset::Reber,
+        Preset::Gap,
+    ];
+
+    /// The preset's name on the command line and in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::PaperImitation => "paper-imitation",
+            Preset::PaperUtilities => "paper-utilities",
+            Preset::Reber => "reber",
+            Preset::Gap => "gap",
+        }
+    }
+
+    /// The preset called `name`.
+    pub fn from_name(name: &str) -> Option<Preset> {
+        Self::ALL.into_iter().find(|p| p.name() == name)
+    }
+
+    /// The preset's configuration for a network of `inputs` and `outputs` units.
+    pub fn config(self, inputs: usize, outputs: usize) -> TthConfig {
+        let base = TthConfig {
+            inputs,
+            outputs,
+            ..TthConfig::default()
+        };
+        match self {
+            Preset::PaperImitation => base,
+            Preset::PaperUtilities => TthConfig {
+                growth: GrowthConfig {
+                    rule: GrowthRule::Difference { theta: 0.01 },
+                    ..GrowthConfig::default()
+                },
+                ..base
+            },
+            Preset::Reber => TthConfig {
+                learning_rate: 0.04,
+                growth: GrowthConfig {
+                    rule: GrowthRule::Ratio {
+                        theta: 1.0,
+                        epsilon: 0.1,
+                    },
+                    sigma: 0.08,
+                    statistics: StatisticsMode::EveryStep,
+                    max_units: Some(40),
+                    ..GrowthConfig::default()
+                },
+                ..base
+            },
+            Preset::Gap => TthConfig {
+                learning_rate: 1.5,
+                growth: GrowthConfig {
+                    rule: GrowthRule::Ratio {
+                        theta: 1.0,
+                        epsilon: 0.1,
+                    },
+                    sigma: 0.2,
+                    statistics: StatisticsMode::ActiveOnly,
+                    ..GrowthConfig::default()
+                },
+                ..base
+            },
+        }
+    }
+}
+
+fn invalid(field: &str, reason: impl Into<String>) -> TthError {
+    TthError::InvalidConfig {
+        field: field.to_string(),
+        reason: reason.into(),
+    }
+}
+
+fn positive_finite(field: &str, value: f64) -> Result<()> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(
+            field,
+            format!("must be a positive number, got {value}"),
+        ))
+    }
+}
+
+impl TthConfig {
+    /// The paper's imitation configuration (the same as `default()`).
+    pub fn paper_imitation() -> Self {
+        Preset::PaperImitation.config(4, 4)
+    }
+
+    /// Parses a TOML configuration; missing keys take their defaults, unknown keys are errors.
+    pub fn from_toml_str(text: &str) -> Result<Self> {
+        let config: TthConfig =
+            toml::from_str(text).map_err(|e| TthError::ConfigParse(e.to_string()))?;
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// Checks every parameter's range.
+    pub fn validate(&self) -> Result<()> {
+        if self.inputs == 0 {
+            return Err(invalid("inputs", "must be at least 1"));
+        }
+        if self.outputs == 0 {
+            return Err(invalid("outputs", "must be at least 1"));
+        }
+        if let Some(b) = self.bias
+            && !b.is_finite()
+        {
+            return Err(invalid("bias", format!("must be finite, got {b}")));
+        }
+        positive_finite("learning_rate", self.learning_rate)?;
+        let g = &self.growth;
+        if !(g.sigma.is_finite() && g.sigma > 0.0 && g.sigma <= 1.0) {
+            return Err(invalid(
+                "growth.sigma",
+                format!("must be in (0, 1], got {}", g.sigma),
+            ));
+        }
+        match g.rule {
+            GrowthRule::Never => {}
+            GrowthRule::Ratio { theta, epsilon } => {
+                positive_finite("growth.rule.theta", theta)?;
+                positive_finite("growth.rule.epsilon", epsilon)?;
+            }
+            GrowthRule::Difference { theta } => {
+                if !(theta.is_finite() && theta >= 0.0) {
+                    return Err(invalid(
+                        "growth.rule.theta",
+                        format!("must be a non-negative number, got {theta}"),
+                    ));
+                }
+            }
+        }
+        if g.max_height == Some(0) {
+            return Err(invalid(
+                "growth.max_height",
+                "must be at least 1 (use rule = never for a fixed network)",
+            ));
+        }
+        if self.max_lag > 1024 {
+            return Err(invalid("max_lag", "must be at most 1024"));
+        }
+        if let InitialWeights::Uniform { range, .. } = self.initial_weights
+            && !(range.is_finite() && range >= 0.0)
+        {
+            return Err(invalid(
+                "initial_weights.range",
+                format!("must be a non-negative number, got {range}"),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Validates and builds the network.
+    pub fn build(&self) -> Result<Tth> {
+        self.validate()?;
+        Ok(Tth::from_valid_config(self.clone()))
+    }
+
+    /// The width of the input vector the weights see (inputs plus the bias, if any).
+    pub fn input_width(&self) -> usize {
+        self.inputs + usize::from(self.bias.is_some())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn toml_defaults_and_errors() {
+        let c = TthConfig::from_toml_str("learning_rate = 0.25\n[growth]\nsigma = 0.5\n").unwrap();
+        assert_eq!(c.learning_rate, 0.25);
+        assert_eq!(c.growth.sigma, 0.5);
+        assert_eq!(c.inputs, 4);
+        let c = TthConfig::from_toml_str(
+            "[growth]\nrule = { kind = \"ratio\", theta = 1.0, epsilon = 0.1 }\n",
+        )
+        .unwrap();
+        assert!(matches!(c.growth.rule, GrowthRule::Ratio { .. }));
+        assert!(matches!(
+            TthConfig::from_toml_str("learning_rat = 0.5"),
+            Err(TthError::ConfigParse(_))
+        ));
+        let e = TthConfig::from_toml_str("learning_rate = -1.0").unwrap_err();
+        assert!(e.to_string().contains("learning_rate"), "{e}");
+        let e = TthConfig::from_toml_str("[growth]\nsigma = 2.0").unwrap_err();
+        assert!(e.to_string().contains("growth.sigma"), "{e}");
+    }
+
+    #[test]
+    fn presets_are_valid_and_named() {
+        for p in Preset::ALL {
+            p.config(7, 7).validate().unwrap();
+            assert_eq!(Preset::from_name(p.name()), Some(p));
+        }
+        assert_eq!(Preset::Reber.config(7, 7).growth.max_units, Some(40));
+    }
+}

@@ -1,0 +1,255 @@
+//! Ring's learning rule and growth.
+//!
+//! For a unit `i` of height `tau_i`, `dw_ij(t) = I_j(t - tau_i) delta_i(t)`, where `delta` is the
+//! output error for outputs and, for a high-level unit `L_xy`, the raw change `dw_xy(t)` of the
+//! weight it modifies. Computed bottom-up from the pre-update weights this is the exact gradient
+//! of `E(t) = 1/2 sum (T - O)^2`, with no back-propagation through time: a unit's activation
+//! reaches an output along one path, after exactly `tau` steps.
+
+use crate::error::{Result, TthError, check_finite, check_len};
+use crate::growth::{GrowthEvent, GrowthPolicy, GrowthRule, StatisticsMode};
+use crate::matrix::Matrix;
+use crate::network::{NO_UNIT, Tth};
+use crate::unit::{InputId, Link, NodeId};
+
+/// What one learn step did to the structure.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct LearnOutcome {
+    /// High-level units created in this step.
+    pub created: usize,
+    /// Creations a cap refused in this step.
+    pub refused: usize,
+}
+
+impl Tth {
+    /// Learns the last step's outputs towards `targets` (one per output).
+    pub fn learn_targets(&mut self, targets: &[f64]) -> Result<LearnOutcome> {
+        check_len("targets", targets, self.outputs())?;
+        check_finite("targets", targets)?;
+        self.delta.fill(0.0);
+        for ((&row, &t), &o) in self.output_rows.iter().zip(targets).zip(&self.out) {
+            self.delta[row as usize] = t - o;
+        }
+        self.learn_from_output_deltas(0, None)
+    }
+
+    /// Learns the last step's outputs towards `targets`, where `None` means no target (no error)
+    /// for that output.
+    pub fn learn_partial_targets(&mut self, targets: &[Option<f64>]) -> Result<LearnOutcome> {
+        if targets.len() != self.outputs() {
+            return Err(TthError::Length {
+                what: "targets",
+                expected: self.outputs(),
+                got: targets.len(),
+            });
+        }
+        self.delta.fill(0.0);
+        for (k, (&row, t)) in self.output_rows.iter().zip(targets).enumerate() {
+            if let Some(t) = *t {
+                if !t.is_finite() {
+                    return Err(TthError::NonFinite {
+                        what: "targets",
+                        index: k,
+                        value: t,
+                    });
+                }
+                self.delta[row as usize] = t - self.out[k];
+            }
+        }
+        self.learn_from_output_deltas(0, None)
+    }
+
+    /// Learns from output errors `T - O` of the step `lag` steps ago (0 = the last step).
+    ///
+    /// Reinforcement learning knows the target of step `t` only at `t+1`: call this with
+    /// `lag = 1` after the next step. The weights must not have changed in between (they do
+    /// not unless you learned in between). `lag` is at most the configured `max_lag`.
+    pub fn learn_errors(&mut self, errors: &[f64], lag: usize) -> Result<LearnOutcome> {
+        self.learn_errors_inner(errors, lag, None)
+    }
+
+    /// As [`learn_errors`](Tth::learn_errors), with a growth test of your own instead of the
+    /// configured one.
+    pub fn learn_errors_with(
+        &mut self,
+        errors: &[f64],
+        lag: usize,
+        policy: &dyn GrowthPolicy,
+    ) -> Result<LearnOutcome> {
+        self.learn_errors_inner(errors, lag, Some(policy))
+    }
+
+    fn learn_errors_inner(
+        &mut self,
+        errors: &[f64],
+        lag: usize,
+        policy: Option<&dyn GrowthPolicy>,
+    ) -> Result<LearnOutcome> {
+        check_len("errors", errors, self.outputs())?;
+        check_finite("errors", errors)?;
+        self.delta.fill(0.0);
+        for (&row, &e) in self.output_rows.iter().zip(errors) {
+            self.delta[row as usize] = e;
+        }
+        self.learn_from_output_deltas(lag, policy)
+    }
+
+    /// The rule itself, once `delta` holds the output errors (zero elsewhere).
+    fn learn_from_output_deltas(
+        &mut self,
+        lag: usize,
+        policy: Option<&dyn GrowthPolicy>,
+    ) -> Result<LearnOutcome> {
+        if lag > self.config.max_lag {
+            return Err(TthError::LagTooLarge {
+                lag,
+                max: self.config.max_lag,
+            });
+        }
+        // Bottom-up: a high-level unit's error is the raw change of the weight it modifies,
+        // and that weight's unit was created (so handled) before it.
+        for md in &self.modifiers {
+            let to = md.to as usize;
+            let age = lag + self.nodes[to].height as usize;
+            let x = self.history.at(self.history.slot(age), md.from as usize);
+            self.delta[md.row as usize] = x * self.delta[to];
+        }
+        for (slot, node) in self.source_slot.iter_mut().zip(&self.nodes) {
+            *slot = self.history.slot(lag + node.height as usize);
+        }
+        let eta = self.config.learning_rate;
+        let sigma = self.config.growth.sigma;
+        let keep = 1.0 - sigma;
+        let every_step = self.config.growth.statistics == StatisticsMode::EveryStep;
+        let mut finite = true;
+        for j in 0..self.weights.ncols() {
+            let mean = self.mean.col_mut(j);
+            let mabs = self.mabs.col_mut(j);
+            let target = match &mut self.pending {
+                Some(p) => p.col_mut(j),
+                None => self.weights.col_mut(j),
+            };
+            for r in 0..self.nodes.len() {
+                let x = self.history.at(self.source_slot[r], j);
+                let dw = x * self.delta[r];
+                if every_step || x != 0.0 {
+                    mean[r] = sigma * dw + keep * mean[r];
+                    mabs[r] = sigma * dw.abs() + keep * mabs[r];
+                }
+                target[r] += eta * dw;
+                finite &= target[r].is_finite();
+            }
+        }
+        self.learn_steps += 1;
+        if !finite {
+            return Err(TthError::Diverged {
+                step: self.learn_steps,
+            });
+        }
+        let rule = self.config.growth.rule;
+        match policy {
+            Some(p) => Ok(self.grow(p)),
+            None if rule == GrowthRule::Never => Ok(LearnOutcome::default()),
+            None => Ok(self.grow(&rule)),
+        }
+    }
+
+    /// Adds a unit on the weight of each unit that wants one most, if caps allow.
+    fn grow(&mut self, policy: &dyn GrowthPolicy) -> LearnOutcome {
+        let mut outcome = LearnOutcome::default();
+        let width = self.input_width();
+        let rows = self.nodes.len();
+        for r in 0..rows {
+            let mut best: Option<(usize, f64)> = None;
+            for j in 0..width {
+                if self.modifier_of[r * width + j] != NO_UNIT {
+                    continue;
+                }
+                if let Some(s) = policy.score(self.mean.get(r, j), self.mabs.get(r, j))
+                    && best.is_none_or(|(_, b)| s > b)
+                {
+                    best = Some((j, s));
+                }
+            }
+            let Some((j, _)) = best else { continue };
+            let height = self.nodes[r].height + 1;
+            let over_units = self
+                .config
+                .growth
+                .max_units
+                .is_some_and(|cap| self.modifiers.len() >= cap);
+            let over_height = self
+                .config
+                .growth
+                .max_height
+                .is_some_and(|cap| height as usize > cap);
+            if over_units || over_height {
+                outcome.refused += 1;
+                self.refused_growth += 1;
+                continue;
+            }
+            let link = Link {
+                to: NodeId(r as u32),
+                from: InputId(j as u32),
+            };
+            let node = self.insert_unit(link, height);
+            self.growth_log.push(GrowthEvent {
+                learn_step: self.learn_steps,
+                node: node.0,
+                link,
+                height,
+            });
+            if self.config.growth.reset_on_creation {
+                for c in 0..width {
+                    *self.mean.get_mut(r, c) = 1.0;
+                    *self.mabs.get_mut(r, c) = 0.0;
+                }
+            }
+            outcome.created += 1;
+        }
+        outcome
+    }
+
+    /// From now on, collect weight changes instead of applying them (Ring's per-sequence
+    /// updates: the weights stay frozen while a sequence is presented).
+    pub fn defer_updates(&mut self) {
+        if self.pending.is_none() {
+            self.pending = Some(Matrix::zeros(self.nodes.len(), self.input_width()));
+        }
+    }
+
+    /// Applies the collected changes, scaled by `scale` (1 for the sum, `1/steps` for the
+    /// average), and keeps deferring. Errors if a weight becomes non-finite.
+    pub fn apply_deferred(&mut self, scale: f64) -> Result<()> {
+        let Some(p) = &mut self.pending else {
+            return Ok(());
+        };
+        let mut finite = true;
+        for j in 0..p.ncols() {
+            for (w, d) in self.weights.col_mut(j).iter_mut().zip(p.col_mut(j)) {
+                *w += scale * *d;
+                *d = 0.0;
+                finite &= w.is_finite();
+            }
+        }
+        if finite {
+            Ok(())
+        } else {
+            Err(TthError::Diverged {
+                step: self.learn_steps,
+            })
+        }
+    }
+
+    /// Applies what was collected and goes back to changing weights at every learn step.
+    pub fn learn_online(&mut self) -> Result<()> {
+        let result = self.apply_deferred(1.0);
+        self.pending = None;
+        result
+    }
+
+    /// Whether weight changes are being collected rather than applied.
+    pub fn is_deferring(&self) -> bool {
+        self.pending.is_some()
+    }
+}

@@ -1,0 +1,368 @@
+//! The network: units, weights, activations, and the forward pass.
+//!
+//! All activations at `t` depend on the input at `t` and on high-level activations at `t-1`
+//! only, so one pass computes the whole network: `N = W I(t)` plus, for every high-level unit
+//! `L_xy`, the correction `N_x += I_y(t) L_xy(t-1)`.
+
+use crate::config::{InitialWeights, KernelChoice, TthConfig};
+use crate::error::{Result, TthError, check_finite, check_len};
+use crate::growth::GrowthEvent;
+use crate::history::InputHistory;
+use crate::matrix::Matrix;
+use crate::unit::{InputId, Link, Node, NodeId, NodeKind};
+use faer::{Accum, MatMut, MatRef, Par};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+/// Marks a weight without a high-level unit in the modifier table.
+pub(crate) const NO_UNIT: u32 = u32::MAX;
+
+/// A high-level unit's wiring, kept in a flat list for the forward correction.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub(crate) struct Modifier {
+    /// The high-level unit's row.
+    pub row: u32,
+    /// The row of the unit whose weight it modifies.
+    pub to: u32,
+    /// The input column of that weight.
+    pub from: u32,
+}
+
+/// A temporal transition hierarchy: Ring's constructive high-order network.
+///
+/// Build one from a [`TthConfig`]; feed it with [`step`](Tth::step); teach it with
+/// [`learn_targets`](Tth::learn_targets) or [`learn_errors`](Tth::learn_errors).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Tth {
+    pub(crate) config: TthConfig,
+    /// Weights: one row per non-input unit, one column per input (bias last).
+    pub(crate) weights: Matrix,
+    pub(crate) nodes: Vec<Node>,
+    /// The row of each output, in output order.
+    pub(crate) output_rows: Vec<u32>,
+    /// For each weight, row-major (`row * width + col`), the high-level unit on it or `NO_UNIT`.
+    pub(crate) modifier_of: Vec<u32>,
+    /// High-level units in creation order.
+    pub(crate) modifiers: Vec<Modifier>,
+    /// Activations at `t` and `t-1`.
+    pub(crate) act: Vec<f64>,
+    pub(crate) prev: Vec<f64>,
+    /// Outputs at `t`, gathered from `act`.
+    pub(crate) out: Vec<f64>,
+    pub(crate) history: InputHistory,
+    /// Running average of each weight's raw change, and of its magnitude.
+    pub(crate) mean: Matrix,
+    pub(crate) mabs: Matrix,
+    /// Weight changes waiting to be applied (deferred updates), or `None` when learning online.
+    pub(crate) pending: Option<Matrix>,
+    /// Scratch for learning, sized with the network so that a step allocates nothing.
+    pub(crate) delta: Vec<f64>,
+    pub(crate) source_slot: Vec<usize>,
+    pub(crate) growth_log: Vec<GrowthEvent>,
+    /// Creations refused because a cap was reached.
+    pub(crate) refused_growth: u64,
+    pub(crate) steps: u64,
+    pub(crate) learn_steps: u64,
+    pub(crate) max_height: u32,
+}
+
+impl Tth {
+    /// From this many weights up, [`KernelChoice::Auto`] uses faer's product.
+    pub const FAER_THRESHOLD: usize = 1024;
+
+    pub(crate) fn from_valid_config(config: TthConfig) -> Self {
+        let width = config.input_width();
+        let m = config.outputs;
+        let mut weights = Matrix::zeros(m, width);
+        if let InitialWeights::Uniform { range, seed } = config.initial_weights {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            for j in 0..width {
+                for w in weights.col_mut(j) {
+                    *w = rng.random_range(-range..=range);
+                }
+            }
+        }
+        let nodes = (0..m as u32)
+            .map(|index| Node {
+                kind: NodeKind::Output { index },
+                height: 0,
+            })
+            .collect();
+        let depth = 1 + config.max_lag;
+        Tth {
+            weights,
+            nodes,
+            output_rows: (0..m as u32).collect(),
+            modifier_of: vec![NO_UNIT; m * width],
+            modifiers: Vec::new(),
+            act: vec![0.0; m],
+            prev: vec![0.0; m],
+            out: vec![0.0; m],
+            history: InputHistory::new(width, depth),
+            mean: Matrix::zeros(m, width),
+            mabs: Matrix::zeros(m, width),
+            pending: None,
+            delta: vec![0.0; m],
+            source_slot: vec![0; m],
+            growth_log: Vec::new(),
+            refused_growth: 0,
+            steps: 0,
+            learn_steps: 0,
+            max_height: 0,
+            config,
+        }
+    }
+
+    /// The configuration the network was built with (structure changes update the unit counts).
+    pub fn config(&self) -> &TthConfig {
+        &self.config
+    }
+
+    /// Number of input units, not counting the bias.
+    pub fn inputs(&self) -> usize {
+        self.config.inputs
+    }
+
+    /// Number of output units.
+    pub fn outputs(&self) -> usize {
+        self.output_rows.len()
+    }
+
+    /// Width of the input vector the weights see (inputs plus the bias).
+    pub fn input_width(&self) -> usize {
+        self.weights.ncols()
+    }
+
+    /// Number of non-input units (outputs and high-level units).
+    pub fn node_count(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Number of high-level units.
+    pub fn high_level_units(&self) -> usize {
+        self.modifiers.len()
+    }
+
+    /// The greatest height of any unit (0 without high-level units).
+    pub fn max_height(&self) -> usize {
+        self.max_height as usize
+    }
+
+    /// The non-input units in row order.
+    pub fn nodes(&self) -> &[Node] {
+        &self.nodes
+    }
+
+    /// The row of output `index`.
+    pub fn output_node(&self, index: usize) -> NodeId {
+        NodeId(self.output_rows[index])
+    }
+
+    /// The weight from `link.from` into `link.to`.
+    pub fn weight(&self, link: Link) -> f64 {
+        self.weights.get(link.to.0 as usize, link.from.0 as usize)
+    }
+
+    /// Sets a weight (for tests, imports and hand-built networks).
+    pub fn set_weight(&mut self, link: Link, value: f64) -> Result<()> {
+        self.check_link(link)?;
+        *self
+            .weights
+            .get_mut(link.to.0 as usize, link.from.0 as usize) = value;
+        Ok(())
+    }
+
+    /// The weight matrix: rows are non-input units, columns inputs (bias last).
+    pub fn weights(&self) -> MatRef<'_, f64> {
+        self.weights.0.as_ref()
+    }
+
+    /// The high-level unit on weight `link`, if any.
+    pub fn modifier(&self, link: Link) -> Option<NodeId> {
+        let row = self.modifier_of[link.to.0 as usize * self.input_width() + link.from.0 as usize];
+        (row != NO_UNIT).then_some(NodeId(row))
+    }
+
+    /// The growth statistics `(mean, mabs)` of weight `link`.
+    pub fn growth_statistics(&self, link: Link) -> (f64, f64) {
+        let (i, j) = (link.to.0 as usize, link.from.0 as usize);
+        (self.mean.get(i, j), self.mabs.get(i, j))
+    }
+
+    /// Every unit the network created by itself, in order.
+    pub fn growth_log(&self) -> &[GrowthEvent] {
+        &self.growth_log
+    }
+
+    /// How many unit creations a cap refused.
+    pub fn refused_growth(&self) -> u64 {
+        self.refused_growth
+    }
+
+    /// Forward steps taken since the network was built.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Learn steps taken since the network was built.
+    pub fn learn_steps(&self) -> u64 {
+        self.learn_steps
+    }
+
+    /// The outputs of the last step.
+    pub fn output_values(&self) -> &[f64] {
+        &self.out
+    }
+
+    /// The activation of every non-input unit at the last step, in row order.
+    pub fn activations(&self) -> &[f64] {
+        &self.act
+    }
+
+    /// Forgets the past: activations and input history to zero, as at the start of a sequence.
+    /// Weights and growth statistics are kept.
+    pub fn reset(&mut self) {
+        self.act.fill(0.0);
+        self.prev.fill(0.0);
+        self.out.fill(0.0);
+        self.history.clear();
+    }
+
+    /// One time step: takes the input at `t` and returns the outputs at `t`.
+    ///
+    /// Allocates nothing. Errors (and changes nothing) if the input has the wrong length or a
+    /// non-finite value.
+    pub fn step(&mut self, input: &[f64]) -> Result<&[f64]> {
+        check_len("input", input, self.config.inputs)?;
+        check_finite("input", input)?;
+        let slot = self.history.advance();
+        slot[..input.len()].copy_from_slice(input);
+        if let Some(b) = self.config.bias {
+            slot[input.len()] = b;
+        }
+        std::mem::swap(&mut self.act, &mut self.prev);
+        self.forward_current();
+        self.steps += 1;
+        Ok(&self.out)
+    }
+
+    /// Computes `act` from the newest input in the history and `prev`.
+    fn forward_current(&mut self) {
+        let current = self.history.get(0);
+        let (m, n) = (self.nodes.len(), current.len());
+        if self.use_faer() {
+            faer::linalg::matmul::matmul(
+                MatMut::from_column_major_slice_mut(&mut self.act, m, 1),
+                Accum::Replace,
+                self.weights.0.as_ref(),
+                MatRef::from_column_major_slice(current, n, 1),
+                1.0,
+                Par::Seq,
+            );
+        } else {
+            self.act.fill(0.0);
+            for (j, &x) in current.iter().enumerate() {
+                if x != 0.0 {
+                    for (a, &w) in self.act.iter_mut().zip(self.weights.col(j)) {
+                        *a += x * w;
+                    }
+                }
+            }
+        }
+        for md in &self.modifiers {
+            self.act[md.to as usize] += current[md.from as usize] * self.prev[md.row as usize];
+        }
+        for (o, &row) in self.out.iter_mut().zip(&self.output_rows) {
+            *o = self.act[row as usize];
+        }
+    }
+
+    pub(crate) fn use_faer(&self) -> bool {
+        match self.config.kernel {
+            KernelChoice::Loop => false,
+            KernelChoice::Faer => true,
+            KernelChoice::Auto => self.nodes.len() * self.input_width() >= Self::FAER_THRESHOLD,
+        }
+    }
+
+    pub(crate) fn check_link(&self, link: Link) -> Result<()> {
+        if link.to.0 as usize >= self.nodes.len() {
+            return Err(TthError::UnknownUnit(link.to.to_string()));
+        }
+        if link.from.0 as usize >= self.input_width() {
+            return Err(TthError::UnknownUnit(link.from.to_string()));
+        }
+        Ok(())
+    }
+
+    /// Adds a high-level unit on weight `link` by hand, with zero incoming weights, so that no
+    /// output changes. Growth normally does this by itself; this is the same operation.
+    ///
+    /// Errors if the weight already has a unit, or if a cap forbids it.
+    pub fn add_unit(&mut self, link: Link) -> Result<NodeId> {
+        self.check_link(link)?;
+        if self.modifier(link).is_some() {
+            return Err(TthError::WeightTaken(link.to_string()));
+        }
+        let height = self.nodes[link.to.0 as usize].height + 1;
+        if let Some(cap) = self.config.growth.max_units
+            && self.modifiers.len() >= cap
+        {
+            return Err(TthError::CapReached(format!("{cap} high-level units")));
+        }
+        if let Some(cap) = self.config.growth.max_height
+            && height as usize > cap
+        {
+            return Err(TthError::CapReached(format!("height {cap}")));
+        }
+        Ok(self.insert_unit(link, height))
+    }
+
+    /// Appends the row of a new high-level unit; checks were done by the caller.
+    pub(crate) fn insert_unit(&mut self, link: Link, height: u32) -> NodeId {
+        let row = self.nodes.len();
+        let width = self.input_width();
+        self.nodes.push(Node {
+            kind: NodeKind::HighLevel { link },
+            height,
+        });
+        self.weights.resize(row + 1, width, 0.0);
+        self.mean.resize(row + 1, width, 0.0);
+        self.mabs.resize(row + 1, width, 0.0);
+        if let Some(p) = &mut self.pending {
+            p.resize(row + 1, width, 0.0);
+        }
+        self.modifier_of.extend(std::iter::repeat_n(NO_UNIT, width));
+        self.modifier_of[link.to.0 as usize * width + link.from.0 as usize] = row as u32;
+        self.modifiers.push(Modifier {
+            row: row as u32,
+            to: link.to.0,
+            from: link.from.0,
+        });
+        self.act.push(0.0);
+        self.prev.push(0.0);
+        self.delta.push(0.0);
+        self.source_slot.push(0);
+        if height > self.max_height {
+            self.max_height = height;
+            self.history
+                .set_depth(self.max_height as usize + self.config.max_lag + 1);
+        }
+        NodeId(row as u32)
+    }
+
+    /// The paper's unit numbering: inputs first (`0..width`), then non-input units in row order.
+    pub fn paper_number_of_node(&self, node: NodeId) -> usize {
+        self.input_width() + node.0 as usize
+    }
+
+    /// Input `index` (the bias, if any, is the last input).
+    pub fn input_id(&self, index: usize) -> Result<InputId> {
+        if index < self.input_width() {
+            Ok(InputId(index as u32))
+        } else {
+            Err(TthError::UnknownUnit(format!("input {index}")))
+        }
+    }
+}
