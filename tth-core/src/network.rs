@@ -119,6 +119,30 @@ impl Tth {
         &self.config
     }
 
+    /// Changes the growth parameters of a living network (the paper switches from the
+    /// imitation test, `Theta = 0.05`, to the utility test, `Theta = 0.01`). Validated as in
+    /// [`TthConfig::validate`].
+    pub fn set_growth(&mut self, growth: crate::growth::GrowthConfig) -> Result<()> {
+        let config = TthConfig {
+            growth,
+            ..self.config.clone()
+        };
+        config.validate()?;
+        self.config = config;
+        Ok(())
+    }
+
+    /// Changes the learning rate of a living network.
+    pub fn set_learning_rate(&mut self, learning_rate: f64) -> Result<()> {
+        let config = TthConfig {
+            learning_rate,
+            ..self.config.clone()
+        };
+        config.validate()?;
+        self.config = config;
+        Ok(())
+    }
+
     /// Number of input units, not counting the bias.
     pub fn inputs(&self) -> usize {
         self.config.inputs
