@@ -4,7 +4,9 @@
 //! piece of substance lives in `tth-core`, `tth-rl` or `tth-adapters`.
 
 mod cmd;
+mod datafile;
 mod fsio;
+mod jsonpos;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

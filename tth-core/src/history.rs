@@ -23,10 +23,6 @@ impl InputHistory {
         }
     }
 
-    pub fn depth(&self) -> usize {
-        self.depth
-    }
-
     /// The slot for the next input, made newest; the caller fills it.
     #[inline]
     pub fn advance(&mut self) -> &mut [f64] {
@@ -83,6 +79,7 @@ impl InputHistory {
     }
 
     /// Adds a column of zeros (a new input unit) at the end of every slot.
+    #[allow(dead_code)] // for structure changes (new inputs)
     pub fn add_column(&mut self) {
         let mut data = Vec::with_capacity((self.width + 1) * self.depth);
         for s in 0..self.depth {
@@ -94,6 +91,7 @@ impl InputHistory {
     }
 
     /// Inserts a column of zeros at `col` in every slot.
+    #[allow(dead_code)] // for structure changes (new inputs before the bias)
     pub fn insert_column(&mut self, col: usize) {
         let mut data = Vec::with_capacity((self.width + 1) * self.depth);
         for s in 0..self.depth {
