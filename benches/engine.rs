@@ -1,1 +1,90 @@
-fn main() {}
+//! The engine's step: the paper's network, a large network, and a batch of streams against
+//! faer's bare matrix product for the same shapes.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use faer::{Accum, Mat, Par};
+use std::hint::black_box;
+use tth_benches::{large_network, paper_network};
+use tth_core::KernelChoice;
+
+fn paper_step(c: &mut Criterion) {
+    let mut net = paper_network();
+    let inputs = [[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]];
+    let target = [0.0, 0.0, 1.0, 0.0];
+    let mut t = 0;
+    c.bench_function("paper network: forward", |b| {
+        b.iter(|| {
+            t ^= 1;
+            black_box(net.step(black_box(&inputs[t])).unwrap()[0])
+        })
+    });
+    c.bench_function("paper network: forward + learn", |b| {
+        b.iter(|| {
+            t ^= 1;
+            net.step(black_box(&inputs[t])).unwrap();
+            black_box(net.learn_targets(black_box(&target)).unwrap())
+        })
+    });
+}
+
+fn large_step(c: &mut Criterion) {
+    for (name, kernel) in [("loop", KernelChoice::Loop), ("faer", KernelChoice::Faer)] {
+        large_step_with(c, name, kernel);
+    }
+}
+
+fn large_step_with(c: &mut Criterion, kernel_name: &str, kernel: KernelChoice) {
+    let mut net = large_network(16, 200, kernel);
+    let input: Vec<f64> = (0..16)
+        .map(|i| if i % 4 == 0 { 1.0 } else { 0.0 })
+        .collect();
+    let dense: Vec<f64> = (0..16).map(|i| 0.1 * i as f64).collect();
+    let target: Vec<f64> = (0..16).map(|i| (i % 2) as f64).collect();
+    c.bench_function(
+        &format!("16 inputs, 200 units, {kernel_name}: forward (sparse input)"),
+        |b| b.iter(|| black_box(net.step(black_box(&input)).unwrap()[0])),
+    );
+    c.bench_function(
+        &format!("16 inputs, 200 units, {kernel_name}: forward (dense input)"),
+        |b| b.iter(|| black_box(net.step(black_box(&dense)).unwrap()[0])),
+    );
+    c.bench_function(
+        &format!("16 inputs, 200 units, {kernel_name}: forward + learn"),
+        |b| {
+            b.iter(|| {
+                net.step(black_box(&input)).unwrap();
+                black_box(net.learn_targets(black_box(&target)).unwrap())
+            })
+        },
+    );
+}
+
+fn batch_step(c: &mut Criterion) {
+    let net = large_network(16, 200, KernelChoice::Faer);
+    let streams = 256;
+    let inputs = Mat::from_fn(16, streams, |i, k| ((i + k) % 5) as f64 * 0.25);
+    let mut state = net.batch_state(streams);
+    c.bench_function("batch of 256 streams, 16 inputs, 200 units: forward", |b| {
+        b.iter(|| black_box(net.step_batch(&mut state, inputs.as_ref()).unwrap()[(0, 0)]))
+    });
+    // The bare product of the same shapes: what the batch path is measured against.
+    let weights = net.weights().to_owned();
+    let input_width = Mat::from_fn(net.input_width(), streams, |i, k| inputs[(i, k)]);
+    let mut out = Mat::<f64>::zeros(net.node_count(), streams);
+    c.bench_function("faer matmul 216x16 by 16x256", |b| {
+        b.iter(|| {
+            faer::linalg::matmul::matmul(
+                out.as_mut(),
+                Accum::Replace,
+                weights.as_ref(),
+                input_width.as_ref(),
+                1.0,
+                Par::Seq,
+            );
+            black_box(out[(0, 0)])
+        })
+    });
+}
+
+criterion_group!(benches, paper_step, large_step, batch_step);
+criterion_main!(benches);

@@ -12,6 +12,17 @@ use crate::matrix::Matrix;
 use crate::network::{NO_UNIT, Tth};
 use crate::unit::{InputId, Link, NodeId};
 
+/// Magnitudes below this are flushed to zero in errors and growth statistics. A converging
+/// network's errors, and the running averages of weights no longer used, shrink geometrically;
+/// left alone they reach subnormal numbers, whose arithmetic is a hundred times slower, and a
+/// long-lived learner would slow to a crawl for nothing: nothing this small affects learning.
+const FLUSH: f64 = 1e-150;
+
+#[inline]
+fn flushed(x: f64) -> f64 {
+    if x.abs() < FLUSH { 0.0 } else { x }
+}
+
 /// What one learn step did to the structure.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct LearnOutcome {
@@ -108,11 +119,14 @@ impl Tth {
         }
         // Bottom-up: a high-level unit's error is the raw change of the weight it modifies,
         // and that weight's unit was created (so handled) before it.
+        for d in &mut self.delta {
+            *d = flushed(*d);
+        }
         for md in &self.modifiers {
             let to = md.to as usize;
             let age = lag + self.nodes[to].height as usize;
             let x = self.history.at(self.history.slot(age), md.from as usize);
-            self.delta[md.row as usize] = x * self.delta[to];
+            self.delta[md.row as usize] = flushed(x * self.delta[to]);
         }
         for (slot, node) in self.source_slot.iter_mut().zip(&self.nodes) {
             *slot = self.history.slot(lag + node.height as usize);
@@ -133,8 +147,8 @@ impl Tth {
                 let x = self.history.at(self.source_slot[r], j);
                 let dw = x * self.delta[r];
                 if every_step || x != 0.0 {
-                    mean[r] = sigma * dw + keep * mean[r];
-                    mabs[r] = sigma * dw.abs() + keep * mabs[r];
+                    mean[r] = flushed(sigma * dw + keep * mean[r]);
+                    mabs[r] = flushed(sigma * dw.abs() + keep * mabs[r]);
                 }
                 target[r] += eta * dw;
                 finite &= target[r].is_finite();

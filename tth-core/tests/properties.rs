@@ -1,0 +1,145 @@
+//! Properties every network must keep, whatever its structure and weights:
+//! - creating a unit (zero incoming weights) changes no output, now or later;
+//! - a batch of independent streams gives exactly the per-stream results;
+//! - `reset` gives the same outputs as a freshly built network with the same weights.
+
+use faer::Mat;
+use proptest::prelude::*;
+use tth_core::prelude::*;
+use tth_core::{GrowthConfig, KernelChoice};
+
+/// A network grown by learning a random task, so its structure and weights are arbitrary.
+fn grown_network(
+    inputs: usize,
+    outputs: usize,
+    data: &[(Vec<f64>, Vec<f64>)],
+    kernel: KernelChoice,
+) -> Tth {
+    let config = TthConfig {
+        inputs,
+        outputs,
+        learning_rate: 0.3,
+        growth: GrowthConfig {
+            rule: GrowthRule::Difference { theta: 0.02 },
+            max_units: Some(12),
+            ..GrowthConfig::default()
+        },
+        kernel,
+        ..TthConfig::default()
+    };
+    let mut net = config.build().unwrap();
+    for _ in 0..3 {
+        net.reset();
+        for (input, target) in data {
+            net.step(input).unwrap();
+            net.learn_targets(target).unwrap();
+        }
+    }
+    net
+}
+
+fn task(inputs: usize, outputs: usize) -> impl Strategy<Value = Vec<(Vec<f64>, Vec<f64>)>> {
+    prop::collection::vec(
+        (
+            prop::collection::vec(prop_oneof![Just(0.0), Just(1.0), -1.0..1.0f64], inputs),
+            prop::collection::vec(-1.0..1.0f64, outputs),
+        ),
+        4..16,
+    )
+}
+
+fn run(net: &mut Tth, inputs: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    inputs
+        .iter()
+        .map(|i| net.step(i).unwrap().to_vec())
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    #[test]
+    fn creating_a_unit_changes_no_output(
+        data in task(3, 2),
+        probe in prop::collection::vec(prop::collection::vec(-1.0..1.0f64, 3), 1..12),
+        split in 0usize..12,
+        to_pick in 0usize..100,
+        from in 0u32..3,
+    ) {
+        let mut net = grown_network(3, 2, &data, KernelChoice::Auto);
+        net.reset();
+        let split = split.min(probe.len());
+        let before = run(&mut net, &probe[..split]);
+        let mut grown = net.clone();
+        let to = NodeId((to_pick % grown.node_count()) as u32);
+        let link = Link { to, from: InputId(from) };
+        if grown.modifier(link).is_none() && grown.add_unit(link).is_ok() {
+            prop_assert_eq!(grown.high_level_units(), net.high_level_units() + 1);
+        }
+        let after_plain = run(&mut net, &probe[split..]);
+        let after_grown = run(&mut grown, &probe[split..]);
+        prop_assert_eq!(after_plain, after_grown);
+        prop_assert_eq!(before.len(), split);
+    }
+
+    #[test]
+    fn a_batch_gives_exactly_the_per_stream_results(
+        data in task(4, 3),
+        streams in prop::collection::vec(prop::collection::vec(prop::collection::vec(-1.0..1.0f64, 4), 6), 1..9),
+        faer_kernel in any::<bool>(),
+    ) {
+        let kernel = if faer_kernel { KernelChoice::Faer } else { KernelChoice::Loop };
+        let net = grown_network(4, 3, &data, kernel);
+        let b = streams.len();
+        let mut state = net.batch_state(b);
+        let per_stream: Vec<Vec<Vec<f64>>> = streams
+            .iter()
+            .map(|s| {
+                let mut n = net.clone();
+                n.reset();
+                run(&mut n, s)
+            })
+            .collect();
+        for t in 0..6 {
+            let inputs = Mat::from_fn(4, b, |i, k| streams[k][t][i]);
+            let out = net.step_batch(&mut state, inputs.as_ref()).unwrap();
+            for (k, expected) in per_stream.iter().enumerate() {
+                for (o, &e) in expected[t].iter().enumerate() {
+                    let got = out[(o, k)];
+                    if faer_kernel {
+                        // faer's product may sum in another order than its vector product.
+                        prop_assert!((got - e).abs() <= 1e-12 * (1.0 + e.abs()), "{got} vs {e}");
+                    } else {
+                        prop_assert_eq!(got.to_bits(), e.to_bits(), "{} vs {}", got, e);
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn reset_gives_the_outputs_of_a_fresh_network(
+        data in task(3, 3),
+        junk in prop::collection::vec(prop::collection::vec(-1.0..1.0f64, 3), 1..10),
+        probe in prop::collection::vec(prop::collection::vec(-1.0..1.0f64, 3), 1..10),
+    ) {
+        let net = grown_network(3, 3, &data, KernelChoice::Auto);
+        // A fresh network with these weights: rebuild from the config and copy every weight.
+        let mut fresh = net.config().build().unwrap();
+        for node in net.nodes() {
+            if let tth_core::NodeKind::HighLevel { link } = node.kind {
+                fresh.add_unit(link).unwrap();
+            }
+        }
+        for to in 0..net.node_count() as u32 {
+            for from in 0..net.input_width() as u32 {
+                let link = Link { to: NodeId(to), from: InputId(from) };
+                fresh.set_weight(link, net.weight(link)).unwrap();
+            }
+        }
+        let mut used = net.clone();
+        run(&mut used, &junk);
+        used.reset();
+        prop_assert_eq!(run(&mut used, &probe), run(&mut fresh, &probe));
+    }
+}
