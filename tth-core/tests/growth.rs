@@ -1,0 +1,174 @@
+//! Growth: the statistics, their reset on creation, the two modes, and the caps.
+
+use tth_core::prelude::*;
+use tth_core::{GrowthConfig, StatisticsMode};
+
+/// A weight pulled both ways: input 0 must give +1 on even steps and -1 on odd ones.
+fn conflicting(net: &mut Tth, steps: usize) -> usize {
+    let mut created = 0;
+    for t in 0..steps {
+        net.step(&[1.0, 0.0]).unwrap();
+        let target = if t % 2 == 0 { 1.0 } else { -1.0 };
+        created += net.learn_targets(&[target]).unwrap().created;
+    }
+    created
+}
+
+fn config(growth: GrowthConfig) -> TthConfig {
+    TthConfig {
+        inputs: 2,
+        outputs: 1,
+        growth,
+        ..TthConfig::default()
+    }
+}
+
+#[test]
+fn a_weight_pulled_both_ways_grows_a_unit_and_the_statistics_reset() {
+    let mut net = config(GrowthConfig::default()).build().unwrap();
+    let link = Link {
+        to: NodeId(0),
+        from: InputId(0),
+    };
+    let mut steps = 0;
+    while net.high_level_units() == 0 {
+        assert!(steps < 50, "no unit after 50 conflicting steps");
+        net.step(&[1.0, 0.0]).unwrap();
+        net.learn_targets(&[if steps % 2 == 0 { 1.0 } else { -1.0 }])
+            .unwrap();
+        steps += 1;
+    }
+    let unit = net
+        .modifier(link)
+        .expect("the unit sits on the conflicting weight");
+    assert_eq!(net.nodes()[unit.0 as usize].height, 1);
+    // Ring's reset of every weight into the destination: mabs 0, mean 1.
+    assert_eq!(net.growth_statistics(link), (1.0, 0.0));
+    assert_eq!(
+        net.growth_statistics(Link {
+            to: NodeId(0),
+            from: InputId(1)
+        }),
+        (1.0, 0.0)
+    );
+    let event = &net.growth_log()[0];
+    assert_eq!(
+        (event.link, event.height, event.learn_step),
+        (link, 1, steps as u64)
+    );
+}
+
+#[test]
+fn ratio_test_grows_where_the_difference_test_would_not_and_vice_versa() {
+    // mean 0.02, mabs 0.05: ratio 0.05 / 0.12 < 1; difference 0.05 > 0.01 + 0.02.
+    let ratio = GrowthRule::Ratio {
+        theta: 1.0,
+        epsilon: 0.1,
+    };
+    let diff = GrowthRule::Difference { theta: 0.01 };
+    assert!(ratio.score(0.02, 0.05).is_none());
+    assert!(diff.score(0.02, 0.05).is_some());
+    // mean 0.001, mabs 0.2: both grow; a tiny epsilon makes the ratio huge.
+    assert!(ratio.score(0.001, 0.2).unwrap() > 1.0);
+}
+
+#[test]
+fn active_only_statistics_ignore_steps_where_the_input_was_silent() {
+    let growth = GrowthConfig {
+        rule: GrowthRule::Never,
+        statistics: StatisticsMode::ActiveOnly,
+        ..GrowthConfig::default()
+    };
+    let mut net = config(growth).build().unwrap();
+    net.step(&[1.0, 0.0]).unwrap();
+    net.learn_targets(&[1.0]).unwrap();
+    let silent = Link {
+        to: NodeId(0),
+        from: InputId(1),
+    };
+    let active = Link {
+        to: NodeId(0),
+        from: InputId(0),
+    };
+    assert_eq!(net.growth_statistics(silent), (0.0, 0.0));
+    let (mean, mabs) = net.growth_statistics(active);
+    assert!((mean - 0.3).abs() < 1e-12 && (mabs - 0.3).abs() < 1e-12);
+    // A step where input 0 is silent leaves its statistics alone; every-step would decay them.
+    net.step(&[0.0, 1.0]).unwrap();
+    net.learn_targets(&[0.0]).unwrap();
+    assert_eq!(net.growth_statistics(active), (mean, mabs));
+    let mut every = config(GrowthConfig {
+        rule: GrowthRule::Never,
+        ..GrowthConfig::default()
+    })
+    .build()
+    .unwrap();
+    every.step(&[1.0, 0.0]).unwrap();
+    every.learn_targets(&[1.0]).unwrap();
+    every.step(&[0.0, 1.0]).unwrap();
+    every.learn_targets(&[0.0]).unwrap();
+    assert!((every.growth_statistics(active).0 - 0.7 * 0.3).abs() < 1e-12);
+}
+
+#[test]
+fn caps_refuse_creations_and_say_so() {
+    let growth = GrowthConfig {
+        max_units: Some(1),
+        ..GrowthConfig::default()
+    };
+    let mut net = config(growth).build().unwrap();
+    conflicting(&mut net, 400);
+    assert_eq!(net.high_level_units(), 1);
+    assert!(net.refused_growth() > 0, "the cap was never reported");
+    let err = net
+        .add_unit(Link {
+            to: NodeId(0),
+            from: InputId(1),
+        })
+        .unwrap_err();
+    assert!(matches!(err, TthError::CapReached(_)), "{err}");
+
+    let growth = GrowthConfig {
+        max_height: Some(2),
+        ..GrowthConfig::default()
+    };
+    let mut net = config(growth).build().unwrap();
+    conflicting(&mut net, 400);
+    assert_eq!(
+        net.max_height(),
+        2,
+        "the alternation stacks units up to the cap"
+    );
+    let top = net.nodes().iter().position(|n| n.height == 2).unwrap();
+    let err = net
+        .add_unit(Link {
+            to: NodeId(top as u32),
+            from: InputId(1),
+        })
+        .unwrap_err();
+    assert!(matches!(err, TthError::CapReached(_)), "{err}");
+}
+
+#[test]
+fn a_diverging_learning_rate_is_reported() {
+    let mut net = TthConfig {
+        inputs: 1,
+        outputs: 1,
+        learning_rate: 50.0,
+        ..TthConfig::default()
+    }
+    .build()
+    .unwrap();
+    let mut result = Ok(Default::default());
+    for _ in 0..2000 {
+        net.step(&[10.0]).unwrap();
+        result = net.learn_targets(&[1.0]);
+        if result.is_err() {
+            break;
+        }
+    }
+    assert!(
+        matches!(result, Err(TthError::Diverged { .. })),
+        "{result:?}"
+    );
+}
