@@ -1,0 +1,226 @@
+//! Line charts as SVG text: learning curves (reward and units against trials) for the paper's
+//! phases. Written directly, with no plotting crate, so that no system font library is needed.
+
+use std::fmt::Write;
+
+/// One line of a chart.
+#[derive(Debug, Clone)]
+pub struct Series {
+    pub label: String,
+    pub colour: &'static str,
+    /// Points `(x, y)` in data coordinates, in x order.
+    pub points: Vec<(f64, f64)>,
+}
+
+/// A chart with one x axis and one y axis.
+#[derive(Debug, Clone)]
+pub struct Chart {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    pub series: Vec<Series>,
+}
+
+const WIDTH: f64 = 640.0;
+const HEIGHT: f64 = 360.0;
+const LEFT: f64 = 64.0;
+const RIGHT: f64 = 150.0;
+const TOP: f64 = 40.0;
+const BOTTOM: f64 = 52.0;
+
+/// Round tick spacing for a range: 1, 2 or 5 times a power of ten, about five ticks.
+fn tick_step(span: f64) -> f64 {
+    if span <= 0.0 || !span.is_finite() {
+        return 1.0;
+    }
+    let raw = span / 5.0;
+    let magnitude = 10f64.powf(raw.log10().floor());
+    let unit = raw / magnitude;
+    let nice = if unit < 1.5 {
+        1.0
+    } else if unit < 3.5 {
+        2.0
+    } else if unit < 7.5 {
+        5.0
+    } else {
+        10.0
+    };
+    nice * magnitude
+}
+
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+impl Chart {
+    /// The chart as a complete SVG document.
+    pub fn to_svg(&self) -> String {
+        let points = || self.series.iter().flat_map(|s| s.points.iter());
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, 0.0f64, f64::MIN);
+        for &(x, y) in points() {
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+        if x0 > x1 {
+            (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
+        }
+        if x1 - x0 < 1e-9 {
+            x1 = x0 + 1.0;
+        }
+        if y1 - y0 < 1e-9 {
+            y1 = y0 + 1.0;
+        }
+        let (xs, ys) = (tick_step(x1 - x0), tick_step(y1 - y0));
+        let y1 = (y1 / ys).ceil() * ys;
+        let plot_w = WIDTH - LEFT - RIGHT;
+        let plot_h = HEIGHT - TOP - BOTTOM;
+        let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * plot_w;
+        let py = |y: f64| TOP + plot_h - (y - y0) / (y1 - y0) * plot_h;
+
+        let mut svg = String::new();
+        let _ = writeln!(
+            svg,
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{HEIGHT}" viewBox="0 0 {WIDTH} {HEIGHT}" font-family="sans-serif" font-size="12">"#
+        );
+        let _ = writeln!(svg, r#"<rect width="100%" height="100%" fill="white"/>"#);
+        let _ = writeln!(
+            svg,
+            r#"<text x="{}" y="22" text-anchor="middle" font-size="15">{}</text>"#,
+            LEFT + plot_w / 2.0,
+            escape(&self.title)
+        );
+        // Grid and ticks.
+        let mut y = (y0 / ys).ceil() * ys;
+        while y <= y1 + 1e-9 {
+            let _ = writeln!(
+                svg,
+                r##"<line x1="{LEFT}" y1="{0:.1}" x2="{1:.1}" y2="{0:.1}" stroke="#ddd"/><text x="{2}" y="{3:.1}" text-anchor="end">{4}</text>"##,
+                py(y),
+                LEFT + plot_w,
+                LEFT - 6.0,
+                py(y) + 4.0,
+                trim(y)
+            );
+            y += ys;
+        }
+        let mut x = (x0 / xs).ceil() * xs;
+        while x <= x1 + 1e-9 {
+            let _ = writeln!(
+                svg,
+                r##"<line x1="{0:.1}" y1="{TOP}" x2="{0:.1}" y2="{1:.1}" stroke="#eee"/><text x="{0:.1}" y="{2:.1}" text-anchor="middle">{3}</text>"##,
+                px(x),
+                TOP + plot_h,
+                TOP + plot_h + 16.0,
+                trim(x)
+            );
+            x += xs;
+        }
+        let _ = writeln!(
+            svg,
+            r##"<rect x="{LEFT}" y="{TOP}" width="{plot_w}" height="{plot_h}" fill="none" stroke="#333"/>"##
+        );
+        let _ = writeln!(
+            svg,
+            r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
+            LEFT + plot_w / 2.0,
+            HEIGHT - 12.0,
+            escape(&self.x_label)
+        );
+        let _ = writeln!(
+            svg,
+            r#"<text x="16" y="{0}" text-anchor="middle" transform="rotate(-90 16 {0})">{1}</text>"#,
+            TOP + plot_h / 2.0,
+            escape(&self.y_label)
+        );
+        // Lines, markers and the legend.
+        for (k, s) in self.series.iter().enumerate() {
+            let path: Vec<String> = s
+                .points
+                .iter()
+                .map(|&(x, y)| format!("{:.1},{:.1}", px(x), py(y)))
+                .collect();
+            let _ = writeln!(
+                svg,
+                r#"<polyline points="{}" fill="none" stroke="{}" stroke-width="2"/>"#,
+                path.join(" "),
+                s.colour
+            );
+            for &(x, y) in &s.points {
+                let _ = writeln!(
+                    svg,
+                    r#"<circle cx="{:.1}" cy="{:.1}" r="2.5" fill="{}"/>"#,
+                    px(x),
+                    py(y),
+                    s.colour
+                );
+            }
+            let ly = TOP + 14.0 + 20.0 * k as f64;
+            let lx = WIDTH - RIGHT + 14.0;
+            let _ = writeln!(
+                svg,
+                r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{}" stroke-width="3"/><text x="{}" y="{}">{}</text>"#,
+                lx + 20.0,
+                s.colour,
+                lx + 26.0,
+                ly + 4.0,
+                escape(&s.label)
+            );
+        }
+        svg.push_str("</svg>\n");
+        svg
+    }
+}
+
+/// A tick label without a trailing ".0" or float noise.
+fn trim(v: f64) -> String {
+    let r = (v * 1e6).round() / 1e6;
+    if r.fract() == 0.0 {
+        format!("{}", r as i64)
+    } else {
+        format!("{r}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_are_round() {
+        assert_eq!(tick_step(10.0), 2.0);
+        assert_eq!(tick_step(1.0), 0.2);
+        assert_eq!(tick_step(37.0), 5.0);
+        assert_eq!(tick_step(40.0), 10.0);
+        assert_eq!(trim(0.30000000000000004), "0.3");
+    }
+
+    #[test]
+    fn a_chart_draws_every_series_and_point() {
+        let chart = Chart {
+            title: "reward <per> trial".into(),
+            x_label: "trial".into(),
+            y_label: "reward".into(),
+            series: vec![
+                Series {
+                    label: "reward".into(),
+                    colour: "#1f77b4",
+                    points: vec![(1.0, 0.0), (2.0, 0.0), (3.0, 1.0)],
+                },
+                Series {
+                    label: "units".into(),
+                    colour: "#d62728",
+                    points: vec![(1.0, 3.0), (3.0, 5.0)],
+                },
+            ],
+        };
+        let svg = chart.to_svg();
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+        assert_eq!(svg.matches("<polyline").count(), 2);
+        assert_eq!(svg.matches("<circle").count(), 5);
+        assert!(svg.contains("reward &lt;per&gt; trial"));
+    }
+}
