@@ -71,3 +71,8 @@ pub mod prelude {
         SupervisedTrainer, TrainState, TrainerConfig, Tth, TthConfig, TthError, UpdateMode,
     };
 }
+
+/// The README's code examples, compiled and run as doctests so that they stay true.
+#[doc = include_str!("../../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
