@@ -5,3 +5,5 @@
 pub mod vocab;
 
 pub use vocab::{Action, Sensation};
+pub mod maze;
+pub mod khepera;

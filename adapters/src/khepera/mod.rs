@@ -1,0 +1,10 @@
+//! The simulated Khepera robot in a maze (khepera.md): world, sensors, behaviours, teacher
+//! and follower, the decision-level environment and pictures.
+
+pub mod preset;
+pub mod sensors;
+pub mod world;
+
+pub use preset::{MotorNoise, Preset, ProximityCurve};
+pub use sensors::Readings;
+pub use world::{Lamp, Robot, SimConfig, World};

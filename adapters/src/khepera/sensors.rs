@@ -1,0 +1,143 @@
+//! The eight infrared sensors: proximity by rays against the walls and the other robots,
+//! ambient light by the KSim law with a wall-occlusion ray.
+
+use super::world::World;
+use parry2d::math::{Isometry, Point, Real, Vector};
+use parry2d::query::{Ray, RayCast};
+use parry2d::shape::Ball;
+use rand::RngExt;
+
+/// One reading of all eight sensors: proximity 0..=1023 and ambient light, integer-valued.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Readings {
+    pub proximity: [f64; 8],
+    pub ambient: [f64; 8],
+}
+
+impl World {
+    /// The distance (mm) along a ray from `(x, y)` at world angle `a` to the first wall or
+    /// robot other than `own`, or `None` within `max`.
+    pub fn ray_distance(&self, own: usize, x: f64, y: f64, a: f64, max: f64) -> Option<f64> {
+        let ray = Ray::new(
+            Point::new(x as Real, y as Real),
+            Vector::new(a.cos() as Real, a.sin() as Real),
+        );
+        let mut best = self
+            .walls
+            .cast_local_ray(&ray, max as Real, true)
+            .map(|t| t as f64);
+        let ball = Ball::new(self.config.preset.radius_mm as Real);
+        for (j, r) in self.robots.iter().enumerate() {
+            // Never against the robot's own body: its sensors sit inside it.
+            if j == own {
+                continue;
+            }
+            let (dx, dy) = (r.x - x, r.y - y);
+            let reach = best.unwrap_or(max) + self.config.preset.radius_mm;
+            if dx * dx + dy * dy > reach * reach {
+                continue;
+            }
+            let iso = Isometry::translation(r.x as Real, r.y as Real);
+            if let Some(t) = ball.cast_ray(&iso, &ray, max as Real, true) {
+                let t = t as f64;
+                if best.is_none_or(|b| t < b) {
+                    best = Some(t);
+                }
+            }
+        }
+        best
+    }
+
+    /// Whether a wall stands between `(x, y)` and the lamp at `(lx, ly)`.
+    pub fn occluded(&self, x: f64, y: f64, lx: f64, ly: f64) -> bool {
+        let (dx, dy) = (lx - x, ly - y);
+        let d = (dx * dx + dy * dy).sqrt();
+        if d < 1e-6 {
+            return false;
+        }
+        let ray = Ray::new(
+            Point::new(x as Real, y as Real),
+            Vector::new((dx / d) as Real, (dy / d) as Real),
+        );
+        self.walls.intersects_local_ray(&ray, (d - 0.25) as Real)
+    }
+
+    /// Sensor `k` of robot `i`: world position and axis angle.
+    pub fn sensor_pose(&self, i: usize, k: usize) -> (f64, f64, f64) {
+        let p = &self.config.preset;
+        let r = &self.robots[i];
+        let (s, c) = r.theta.sin_cos();
+        let [sx, sy] = p.sensor_pos[k];
+        (
+            r.x + c * sx - s * sy,
+            r.y + s * sx + c * sy,
+            r.theta + p.sensor_dir_deg[k].to_radians(),
+        )
+    }
+
+    /// The noise-free proximity value of sensor `k` of robot `i`: the strongest of its rays.
+    pub fn proximity_clean(&self, i: usize, k: usize) -> f64 {
+        let p = &self.config.preset;
+        let (x, y, a) = self.sensor_pose(i, k);
+        let n = p.rays_per_sensor.max(1);
+        let spread = p.ray_spread_deg.to_radians();
+        let mut best: f64 = 0.0;
+        for j in 0..n {
+            let off = (j as f64 - (n - 1) as f64 / 2.0) * spread;
+            if let Some(d) = self.ray_distance(i, x, y, a + off, p.proximity.range_mm) {
+                best = best.max(p.proximity.response(d));
+            }
+        }
+        best
+    }
+
+    /// The noise-free ambient value of sensor `k` of robot `i` (KSim's law, walls occlude).
+    pub fn ambient_clean(&self, i: usize, k: usize) -> f64 {
+        let p = &self.config.preset;
+        let (x, y, a) = self.sensor_pose(i, k);
+        let half = p.light_half_angle_deg.to_radians();
+        let mut value = p.light_dark;
+        for lamp in &self.lamps {
+            let (dx, dy) = (lamp.x - x, lamp.y - y);
+            let r2 = dx * dx + dy * dy;
+            if r2 >= p.light_range_mm * p.light_range_mm {
+                continue;
+            }
+            let bearing = super::world::wrap(dy.atan2(dx) - a);
+            if bearing.abs() > half || self.occluded(x, y, lamp.x, lamp.y) {
+                continue;
+            }
+            let r = r2.sqrt();
+            value -= p.light_drop * (1.0 - r / p.light_range_mm) * (1.5 * bearing).cos();
+        }
+        value.max(p.light_floor)
+    }
+
+    /// All sixteen readings of robot `i`, with the sensor noise of the configuration drawn
+    /// from the robot's own sensor stream.
+    pub fn read(&mut self, i: usize) -> Readings {
+        let mut out = Readings::default();
+        for k in 0..8 {
+            out.proximity[k] = self.proximity_clean(i, k);
+            out.ambient[k] = self.ambient_clean(i, k);
+        }
+        let noise = self.config.sensor_noise;
+        let light_noise = self.config.preset.light_noise;
+        let rng = &mut self.robots[i].sensor_rng;
+        for k in 0..8 {
+            let prox = &mut out.proximity[k];
+            if noise {
+                // KSim: small values are replaced by uniform 0..6, others scaled by +-10 %.
+                if *prox < 7.0 {
+                    *prox = rng.random_range(0..7) as f64;
+                } else {
+                    *prox *= rng.random_range(0.9..=1.1);
+                }
+                out.ambient[k] *= rng.random_range(1.0 - light_noise..=1.0 + light_noise);
+            }
+            *prox = prox.round().clamp(0.0, 1023.0);
+            out.ambient[k] = out.ambient[k].round();
+        }
+        out
+    }
+}

@@ -1,0 +1,208 @@
+//! The maze file format of interfaces.md, with errors that name the line and column.
+
+use super::grid::{Cell, Heading, Maze, Pos};
+
+/// What is wrong with a maze file, and where (1-based line and column).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{line}:{col}: {message}")]
+pub struct MazeError {
+    pub line: usize,
+    pub col: usize,
+    pub message: String,
+}
+
+fn err(line: usize, col: usize, message: impl Into<String>) -> MazeError {
+    MazeError {
+        line,
+        col,
+        message: message.into(),
+    }
+}
+
+/// Parses a maze file's text.
+pub fn parse_maze(text: &str) -> Result<Maze, MazeError> {
+    let mut name = String::from("maze");
+    let mut cell_mm = 150.0;
+    let mut heading = Heading::North;
+    let lines: Vec<&str> = text.lines().collect();
+    let mut grid_start = None;
+    for (i, raw) in lines.iter().enumerate() {
+        let line_no = i + 1;
+        let line = raw.trim_end_matches('\r');
+        let trimmed = line.trim();
+        if trimmed.is_empty() || trimmed.starts_with(';') {
+            continue;
+        }
+        if trimmed == "---" {
+            grid_start = Some(i + 1);
+            break;
+        }
+        let key_col = line.len() - line.trim_start().len() + 1;
+        let Some(eq) = line.find('=') else {
+            return Err(err(line_no, key_col, "expected `key = value` or `---`"));
+        };
+        let key = line[..eq].trim();
+        let value_raw = &line[eq + 1..];
+        let value = value_raw.trim();
+        let value_col = eq + 2 + (value_raw.len() - value_raw.trim_start().len());
+        match key {
+            "name" => name = value.to_string(),
+            "cell_mm" => {
+                cell_mm = value
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite() && (100.0..=1000.0).contains(v))
+                    .ok_or_else(|| {
+                        err(
+                            line_no,
+                            value_col,
+                            format!("cell_mm must be a number from 100 to 1000, not `{value}`"),
+                        )
+                    })?
+            }
+            "heading" => {
+                heading = Heading::from_name(value).ok_or_else(|| {
+                    err(
+                        line_no,
+                        value_col,
+                        format!("heading must be north, east, south or west, not `{value}`"),
+                    )
+                })?
+            }
+            _ => {
+                return Err(err(
+                    line_no,
+                    key_col,
+                    format!("unknown header key `{key}` (expected name, cell_mm or heading)"),
+                ));
+            }
+        }
+    }
+    let Some(first) = grid_start else {
+        return Err(err(lines.len().max(1), 1, "no `---` line before the grid"));
+    };
+    // The grid: every line after `---` up to trailing blank lines.
+    let mut rows: Vec<&str> = lines[first..]
+        .iter()
+        .map(|l| l.trim_end_matches('\r'))
+        .collect();
+    while rows.last().is_some_and(|l| l.trim().is_empty()) {
+        rows.pop();
+    }
+    if rows.is_empty() {
+        return Err(err(first + 1, 1, "the grid is empty"));
+    }
+    let n_rows = rows.len();
+    let n_cols = rows.iter().map(|r| r.chars().count()).max().unwrap_or(0);
+    if n_rows * n_cols > 1_000_000 {
+        return Err(err(first + 1, 1, "the grid is too large (over a million cells)"));
+    }
+    let mut cells = vec![Cell::Wall; n_rows * n_cols];
+    let mut start: Option<Pos> = None;
+    let mut goals = Vec::new();
+    for (r, row) in rows.iter().enumerate() {
+        for (c, ch) in row.chars().enumerate() {
+            let (line_no, col) = (first + r + 1, c + 1);
+            let cell = match ch {
+                '#' => Cell::Wall,
+                'L' => Cell::Lamp,
+                '.' => Cell::Free,
+                'S' => {
+                    if start.is_some() {
+                        return Err(err(line_no, col, "more than one start `S`"));
+                    }
+                    start = Some((r, c));
+                    Cell::Free
+                }
+                'G' => {
+                    goals.push((r, c));
+                    Cell::Free
+                }
+                other => {
+                    return Err(err(
+                        line_no,
+                        col,
+                        format!("unknown symbol `{other}` (expected # . S G L)"),
+                    ));
+                }
+            };
+            cells[r * n_cols + c] = cell;
+        }
+    }
+    // Closed: no free cell on the grid's edge or beside a cell missing from a short line.
+    for (r, row) in rows.iter().enumerate() {
+        let len = row.chars().count();
+        for c in 0..len {
+            if !cells[r * n_cols + c].is_free() {
+                continue;
+            }
+            let above = r > 0 && c < rows[r - 1].chars().count();
+            let below = r + 1 < n_rows && c < rows[r + 1].chars().count();
+            if !above || !below || c == 0 || c + 1 >= len {
+                return Err(err(
+                    first + r + 1,
+                    c + 1,
+                    "open border: a free cell must be enclosed by walls",
+                ));
+            }
+        }
+    }
+    let Some(start) = start else {
+        return Err(err(first + 1, 1, "no start `S` in the grid"));
+    };
+    if goals.is_empty() {
+        return Err(err(first + 1, 1, "no goal `G` in the grid"));
+    }
+    Ok(Maze {
+        name,
+        cell_mm,
+        heading,
+        rows: n_rows,
+        cols: n_cols,
+        cells,
+        start,
+        goals,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(text: &str) -> (usize, usize, String) {
+        let e = parse_maze(text).unwrap_err();
+        (e.line, e.col, e.message)
+    }
+
+    #[test]
+    fn parses_a_small_maze() {
+        let m = parse_maze("name = t\nheading = east\n---\n#####\n#S.G#\n#####\n").unwrap();
+        assert_eq!((m.rows, m.cols, m.start, m.heading), (3, 5, (1, 1), Heading::East));
+        assert_eq!(m.goals, vec![(1, 3)]);
+        assert_eq!(parse_maze(&m.to_text()).unwrap(), m);
+    }
+
+    #[test]
+    fn errors_name_line_and_column() {
+        assert_eq!(at("---\n#####\n#..G#\n#####\n").0, 2);
+        assert!(at("---\n#####\n#..G#\n#####\n").2.contains("no start"));
+        let (l, c, m) = at("---\n#####\n#S.G.\n#####\n");
+        assert_eq!((l, c), (3, 5));
+        assert!(m.contains("open border"));
+        let (l, c, m) = at("---\n#####\n#SxG#\n#####\n");
+        assert_eq!((l, c), (3, 3));
+        assert!(m.contains("unknown symbol"));
+        let (l, c, m) = at("name = a\n  colour = red\n---\n#####\n#S.G#\n#####\n");
+        assert_eq!((l, c), (2, 3));
+        assert!(m.contains("unknown header key"));
+        let (l, c, m) = at("---\n#####\n#SSG#\n#####\n");
+        assert_eq!((l, c), (3, 3));
+        assert!(m.contains("more than one"));
+        assert!(at("---\n#####\n#S..#\n#####\n").2.contains("no goal"));
+        let (l, c, _) = at("heading = up\n---\n#####\n#S.G#\n#####\n");
+        assert_eq!((l, c), (1, 11));
+        // A free cell under a short line is open.
+        let (l, c, _) = at("---\n###\n#S.G#\n#####\n");
+        assert_eq!((l, c), (3, 4));
+    }
+}
