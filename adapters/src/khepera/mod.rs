@@ -1,7 +1,9 @@
 //! The simulated Khepera robot in a maze (khepera.md): world, sensors, behaviours, teacher
 //! and follower, the decision-level environment and pictures.
 
+pub mod behaviour;
 pub mod preset;
+pub mod run;
 pub mod sensors;
 pub mod world;
 
