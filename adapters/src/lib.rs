@@ -7,3 +7,4 @@ pub mod vocab;
 pub use vocab::{Action, Sensation};
 pub mod maze;
 pub mod khepera;
+pub mod perception;

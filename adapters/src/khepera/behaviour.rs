@@ -35,7 +35,8 @@ impl Tuning {
     pub fn new(p: &Preset, cell_mm: f64) -> Tuning {
         let front_gap = cell_mm / 2.0 - p.sensor_pos[2][0];
         let side_gap = cell_mm / 2.0 - p.sensor_pos[0][1].abs();
-        let side_open = 10.0;
+        // Below 7 is the noise floor: nothing within range of any ray.
+        let side_open = 7.0;
         // The rearmost ray of a side sensor that still reads above `side_open` at a wall
         // decides when the wall is lost.
         let n = p.rays_per_sensor.max(1);
@@ -82,6 +83,10 @@ pub struct Driver {
     e_prev: f64,
     /// Control steps since the behaviour started.
     pub steps: usize,
+    /// A follower's speed limit (units) from its distance control, when following.
+    pub speed_cap: Option<f64>,
+    /// A follower with the teacher ahead ignores the front: the body it sees is the teacher.
+    pub ignore_front: bool,
 }
 
 impl Driver {
@@ -93,6 +98,8 @@ impl Driver {
             arrive_at: None,
             e_prev: 0.0,
             steps: 0,
+            speed_cap: None,
+            ignore_front: false,
         }
     }
 
@@ -112,6 +119,11 @@ impl Driver {
             },
             Action::Stop => Phase::Stopped,
         };
+    }
+
+    /// Whether the robot is turning in place (the first part of a turn behaviour).
+    pub fn turning(&self) -> bool {
+        matches!(self.phase, Phase::Turning { .. })
     }
 
     /// Whether the behaviour has finished (the robot is at a decision point or stopped).
@@ -155,7 +167,7 @@ impl Driver {
                 self.arrive_at = Some(self.arrive_at.map_or(at, |a: f64| a.min(at)));
             }
         }
-        let arrived = front >= t.front_blocked
+        let arrived = (front >= t.front_blocked && !self.ignore_front)
             || self.arrive_at.is_some_and(|a| robot.odo_dist >= a - 1e-9);
         if arrived {
             self.phase = Phase::Stopped;
@@ -174,10 +186,16 @@ impl Driver {
         self.e_prev = e;
         let mut v = if front >= t.front_near { t.slow } else { t.cruise };
         if let Some(a) = self.arrive_at {
-            // Slow down to land on the middle of the opening.
+            // Slow down to land on the middle of the opening (a unit moves 0.8 mm a step).
             let rest = a - robot.odo_dist;
-            v = v.min((rest / 0.1 / 8.0).max(0.5));
+            v = v.min((rest / 0.8).max(0.5));
         }
+        if let Some(cap) = self.speed_cap {
+            v = v.min(cap.max(0.0));
+        }
+        // Steering in proportion to speed: a robot held back by its distance control must not
+        // spin on the spot.
+        let u = u * (v / t.slow).clamp(0.0, 1.0);
         (v + u, v - u)
     }
 }

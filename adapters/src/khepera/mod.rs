@@ -2,6 +2,7 @@
 //! and follower, the decision-level environment and pictures.
 
 pub mod behaviour;
+pub mod light;
 pub mod preset;
 pub mod run;
 pub mod sensors;
