@@ -1,13 +1,115 @@
-//! `tth sim`: not wired yet; see the issue that builds it.
+//! `tth sim`: the teacher drives the optimal path of a maze; the learner follows with its own
+//! trained senses and the command prints the significant events it perceived.
 
 use super::CliError;
-use clap::Args;
+use crate::fsio::{read_text, write_atomic};
+use clap::{Args, ValueEnum};
+use std::path::PathBuf;
+use tth_adapters::khepera::SimConfig;
+use tth_adapters::khepera::imitation::{Event, ImitationConfig, Sensing, run_imitation};
+use tth_adapters::khepera::senses::train_senses;
+use tth_adapters::khepera::svg::{Track, maze_svg};
+use tth_adapters::maze::parse_maze;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Switch {
+    On,
+    Off,
+}
 
 #[derive(Debug, Args)]
-pub struct SimArgs {}
+pub struct SimArgs {
+    /// The maze file (format in the documentation: header, `---`, grid of # . S G L).
+    #[arg(long)]
+    pub maze: PathBuf,
+    /// Seeds the perception training and every random choice of the simulator.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Writes the events and measurements as JSON.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Writes a picture of the maze and both robots' trajectories.
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
+    /// Motor and sensor noise.
+    #[arg(long, value_enum, default_value_t = Switch::On)]
+    pub noise: Switch,
+}
 
-pub fn run(_args: SimArgs) -> Result<(), CliError> {
-    Err(CliError::Failure(
-        "tth sim is not available in this build yet".into(),
-    ))
+fn event_json(events: &[Event]) -> serde_json::Value {
+    serde_json::Value::Array(
+        events
+            .iter()
+            .map(|e| serde_json::json!({"sensation": e.sensation.name(), "action": e.action.name()}))
+            .collect(),
+    )
+}
+
+pub fn run(args: SimArgs) -> Result<(), CliError> {
+    let shown = args.maze.display().to_string();
+    let text = read_text(&args.maze)?;
+    let maze = parse_maze(&text).map_err(|e| CliError::BadInput(format!("{shown}:{e}")))?;
+    if tth_adapters::maze::plan(&maze).is_none() {
+        return Err(CliError::BadInput(format!(
+            "{shown}: no way from the start to a goal"
+        )));
+    }
+    let sim = SimConfig::with_noise(args.noise == Switch::On);
+    let (senses, report) = train_senses(args.seed, &sim);
+    let cfg = ImitationConfig::default();
+    let run = run_imitation(&maze, &sim, &cfg, Sensing::Trained(&senses), args.seed, false)
+        .ok_or_else(|| CliError::Failure("the imitation run could not start".into()))?;
+    println!("maze {} (seed {}, noise {:?})", maze.name, args.seed, args.noise);
+    println!("{:>3}  {:<12} {}", "t", "sensation", "action");
+    for (t, e) in run.events.iter().enumerate() {
+        println!("{:>3}  {:<12} {}", t + 1, e.sensation.name(), e.action.name());
+    }
+    println!(
+        "reached goal: {}",
+        if run.reached_goal { "yes" } else { "no" }
+    );
+    println!(
+        "perceived events match the grid's: {}",
+        if run.events == run.truth { "yes" } else { "no" }
+    );
+    let fe = &run.follow_errors;
+    let follow_mean = fe.iter().sum::<f64>() / fe.len().max(1) as f64;
+    let follow_max = fe.iter().cloned().fold(0.0, f64::max);
+    println!(
+        "perception: light {:.1} %, distance error mean {:.1} mm, turn recall {:.1} % ({} false); following error mean {:.1} mm, max {:.1} mm",
+        100.0 * report.light_accuracy,
+        report.distance_mean_error_mm,
+        100.0 * report.turn_recall,
+        report.false_detections,
+        follow_mean,
+        follow_max
+    );
+    if let Some(path) = &args.json {
+        let value = serde_json::json!({
+            "maze": maze.name,
+            "seed": args.seed,
+            "noise": args.noise == Switch::On,
+            "events": event_json(&run.events),
+            "reached_goal": run.reached_goal,
+            "ground_truth_events": event_json(&run.truth),
+            "events_match_ground_truth": run.events == run.truth,
+            "control_steps": run.steps,
+            "follow_error_mm": {"mean": follow_mean, "max": follow_max},
+            "perception": report,
+        });
+        let text = serde_json::to_string_pretty(&value)
+            .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;
+        write_atomic(path, text.as_bytes())?;
+    }
+    if let Some(path) = &args.svg {
+        let svg = maze_svg(
+            &maze,
+            &[
+                Track { label: "teacher", colour: "#1f5fbf", points: &run.teacher_trail },
+                Track { label: "learner", colour: "#d62728", points: &run.learner_trail },
+            ],
+        );
+        write_atomic(path, svg.as_bytes())?;
+    }
+    Ok(())
 }

@@ -2,9 +2,13 @@
 //! and follower, the decision-level environment and pictures.
 
 pub mod behaviour;
+pub mod env;
+pub mod imitation;
 pub mod light;
 pub mod preset;
 pub mod run;
+pub mod senses;
+pub mod svg;
 pub mod sensors;
 pub mod world;
 

@@ -7,6 +7,9 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+/// Steps per truncated-BPTT chunk.
+const CHUNK: usize = 20;
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Elman {
     pub inputs: usize,
@@ -78,8 +81,9 @@ impl Elman {
         softmax(&self.output(&state.h))
     }
 
-    /// Trains on sequences of `(input, class)` steps by full backpropagation through time.
-    pub fn train(&mut self, data: &[Vec<(Vec<f64>, usize)>], cfg: TrainConfig) {
+    /// Trains on sequences of `(input, class)` steps by full backpropagation through time;
+    /// steps of class `c` weigh `weights[c]` (rare events need more than their share).
+    pub fn train(&mut self, data: &[Vec<(Vec<f64>, usize)>], weights: &[f64], cfg: TrainConfig) {
         let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
         let mut order: Vec<usize> = (0..data.len()).collect();
         let (ni, nh) = (self.inputs, self.hidden);
@@ -88,48 +92,55 @@ impl Elman {
             shuffle(&mut order, &mut rng);
             let lr = cfg.lr / (1.0 + epoch as f64 * 0.05);
             for &s in &order {
-                let seq = &data[s];
-                let mut hs = vec![vec![0.0; nh]];
-                for (x, _) in seq {
-                    let h = self.hidden_step(x, hs.last().map(|v| v.as_slice()).unwrap_or(&[]));
-                    hs.push(h);
-                }
-                let mut g_wh = vec![0.0; self.w_h.len()];
-                let mut g_wo = vec![0.0; self.w_o.len()];
-                let mut carry = vec![0.0; nh];
-                for t in (0..seq.len()).rev() {
-                    let (x, c) = &seq[t];
-                    let h = &hs[t + 1];
-                    let mut gy = softmax(&self.output(h));
-                    gy[*c] -= 1.0;
-                    let mut gh = carry.clone();
-                    for o in 0..self.outputs {
-                        let row = o * (nh + 1);
+                // Truncated BPTT: chunks of `CHUNK` steps, the hidden state carried over from
+                // one chunk to the next without gradient, one update per chunk.
+                let mut h0 = vec![0.0; nh];
+                for seq in data[s].chunks(CHUNK) {
+                    let mut hs = vec![h0.clone()];
+                    for (x, _) in seq {
+                        let h = self.hidden_step(x, hs.last().map(|v| v.as_slice()).unwrap_or(&[]));
+                        hs.push(h);
+                    }
+                    h0 = hs.last().cloned().unwrap_or_default();
+                    let mut g_wh = vec![0.0; self.w_h.len()];
+                    let mut g_wo = vec![0.0; self.w_o.len()];
+                    let mut carry = vec![0.0; nh];
+                    for t in (0..seq.len()).rev() {
+                        let (x, c) = &seq[t];
+                        let h = &hs[t + 1];
+                        let mut gy = softmax(&self.output(h));
+                        gy[*c] -= 1.0;
+                        let wt = weights.get(*c).copied().unwrap_or(1.0);
+                        gy.iter_mut().for_each(|g| *g *= wt);
+                        let mut gh = carry.clone();
+                        for o in 0..self.outputs {
+                            let row = o * (nh + 1);
+                            for j in 0..nh {
+                                gh[j] += self.w_o[row + j] * gy[o];
+                                g_wo[row + j] += gy[o] * h[j];
+                            }
+                            g_wo[row + nh] += gy[o];
+                        }
+                        let prev = &hs[t];
+                        carry = vec![0.0; nh];
                         for j in 0..nh {
-                            gh[j] += self.w_o[row + j] * gy[o];
-                            g_wo[row + j] += gy[o] * h[j];
-                        }
-                        g_wo[row + nh] += gy[o];
-                    }
-                    let prev = &hs[t];
-                    carry = vec![0.0; nh];
-                    for j in 0..nh {
-                        let gz = gh[j] * (1.0 - h[j] * h[j]);
-                        let row = j * n;
-                        for (i, v) in x.iter().chain(prev.iter()).enumerate() {
-                            g_wh[row + i] += gz * v;
-                        }
-                        g_wh[row + n - 1] += gz;
-                        for k in 0..nh {
-                            carry[k] += self.w_h[row + ni + k] * gz;
+                            let gz = gh[j] * (1.0 - h[j] * h[j]);
+                            let row = j * n;
+                            for (i, v) in x.iter().chain(prev.iter()).enumerate() {
+                                g_wh[row + i] += gz * v;
+                            }
+                            g_wh[row + n - 1] += gz;
+                            for k in 0..nh {
+                                carry[k] += self.w_h[row + ni + k] * gz;
+                            }
                         }
                     }
+                    // Gradients clipped so that bursts of rare classes stay stable.
+                    let norm = g_wh.iter().chain(&g_wo).map(|g| g * g).sum::<f64>().sqrt();
+                    let k = lr * if norm > 5.0 { 5.0 / norm } else { 1.0 };
+                    self.w_h.iter_mut().zip(&g_wh).for_each(|(w, g)| *w -= k * g);
+                    self.w_o.iter_mut().zip(&g_wo).for_each(|(w, g)| *w -= k * g);
                 }
-                // Per-sequence update, gradients clipped so long sequences stay stable.
-                let norm = g_wh.iter().chain(&g_wo).map(|g| g * g).sum::<f64>().sqrt();
-                let k = lr * if norm > 5.0 { 5.0 / norm } else { 1.0 };
-                self.w_h.iter_mut().zip(&g_wh).for_each(|(w, g)| *w -= k * g);
-                self.w_o.iter_mut().zip(&g_wo).for_each(|(w, g)| *w -= k * g);
             }
         }
     }

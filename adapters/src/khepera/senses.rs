@@ -1,0 +1,130 @@
+//! The learner's trained senses: light classifier, distance-to-teacher estimator (a pattern
+//! associator on the proximity readings) and teacher-turn detector (an Elman network on the
+//! sequence of readings). All trained off-line on simulated readings; the distance and turn
+//! data come from imitation runs on generated mazes, where an oracle learner follows using
+//! the ground truth and records what its own sensors read.
+
+use super::imitation::{ImitationConfig, Sensing, run_imitation};
+use super::light::{LightClassifier, train_light};
+use super::sensors::Readings;
+use super::world::SimConfig;
+use crate::maze::generate_maze;
+use crate::perception::{Elman, Mlp, TrainConfig};
+use crate::vocab::Action;
+use serde::{Deserialize, Serialize};
+
+/// The three trained networks.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Senses {
+    pub light: LightClassifier,
+    pub distance: Mlp,
+    pub turns: Elman,
+}
+
+/// How well each network did on held-out data (never seen in training).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct SensesReport {
+    pub light_accuracy: f64,
+    /// Mean and max |estimate - truth| of the distance, mm, teacher within 110 mm in sight.
+    pub distance_mean_error_mm: f64,
+    pub distance_max_error_mm: f64,
+    /// Share of the teacher's departures detected with the right action, within 30 steps.
+    pub turn_recall: f64,
+    /// Detections with no matching departure.
+    pub false_detections: usize,
+    pub departures: usize,
+}
+
+/// The turn detector's inputs: the eight proximity readings and the learner's own wheels.
+pub fn turn_features(r: &Readings, left: f64, right: f64) -> Vec<f64> {
+    let mut f: Vec<f64> = r.proximity.iter().map(|p| p / 1023.0).collect();
+    f.push(left / 10.0);
+    f.push(right / 10.0);
+    f
+}
+
+impl Senses {
+    /// The estimated centre distance to the teacher, mm (`far` when out of sight).
+    pub fn distance_mm(&self, r: &Readings) -> f64 {
+        let x: Vec<f64> = r.proximity.iter().map(|p| p / 1023.0).collect();
+        self.distance.forward(&x)[0] * 100.0
+    }
+
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).unwrap_or_default()
+    }
+
+    pub fn from_json(text: &str) -> Result<Senses, serde_json::Error> {
+        serde_json::from_str(text)
+    }
+}
+
+/// Mazes the perception data come from: generated, so never the shipped ones.
+fn data_mazes(seed: u64, n: usize) -> Vec<crate::maze::Maze> {
+    (0..n as u64)
+        .map(|k| generate_maze(4, 3, 0.5, seed.wrapping_mul(1000).wrapping_add(k)))
+        .collect()
+}
+
+/// Trains all three networks from `seed` and measures them on held-out data.
+pub fn train_senses(seed: u64, sim: &SimConfig) -> (Senses, SensesReport) {
+    let cfg = ImitationConfig::default();
+    let (light, light_accuracy) = train_light(seed, sim);
+    let mut dist_data = Vec::new();
+    let mut seqs = Vec::new();
+    for (k, m) in data_mazes(seed.wrapping_add(1), 6).iter().enumerate() {
+        if let Some(run) = run_imitation(m, sim, &cfg, Sensing::Oracle, seed ^ (k as u64 + 77), true) {
+            dist_data.extend(run.distance_samples.into_iter().map(|(x, d)| (x, vec![d / 100.0])));
+            seqs.extend(run.turn_sequences);
+        }
+    }
+    let mut distance = Mlp::new(&[8, 10, 1], seed.wrapping_add(21));
+    distance.train_regressor(&dist_data, TrainConfig { epochs: 20, lr: 0.02, seed: seed + 22 });
+    let mut turns = Elman::new(10, 12, 4, seed.wrapping_add(23));
+    turns.train(&seqs, &[1.0, 4.0, 4.0, 4.0], TrainConfig { epochs: 30, lr: 0.05, seed: seed + 24 });
+    let senses = Senses { light, distance, turns };
+    let mut report = SensesReport { light_accuracy, ..SensesReport::default() };
+    // Held-out: other generated mazes, the trained learner following.
+    let (mut errs, mut hits, mut falses, mut deps) = (Vec::new(), 0usize, 0usize, 0usize);
+    for (k, m) in data_mazes(seed.wrapping_add(2), 3).iter().enumerate() {
+        let Some(run) = run_imitation(m, sim, &cfg, Sensing::Trained(&senses), seed ^ (k as u64 + 99), false) else {
+            continue;
+        };
+        errs.extend(run.distance_pairs.iter().filter(|(_, t)| *t < 110.0).map(|(e, t)| (e - t).abs()));
+        let (h, f) = match_detections(&run.departures, &run.detections);
+        hits += h;
+        falses += f;
+        deps += run.departures.len();
+    }
+    report.distance_mean_error_mm = errs.iter().sum::<f64>() / errs.len().max(1) as f64;
+    report.distance_max_error_mm = errs.iter().cloned().fold(0.0, f64::max);
+    report.turn_recall = hits as f64 / deps.max(1) as f64;
+    report.false_detections = falses;
+    report.departures = deps;
+    (senses, report)
+}
+
+/// (departures detected with the right action within 30 steps of moving off, detections
+/// matching no departure). `stop` detections are not departures and are not counted.
+pub fn match_detections(
+    departures: &[super::imitation::Departure],
+    detections: &[(usize, Action)],
+) -> (usize, usize) {
+    let mut used = vec![false; detections.len()];
+    let mut hits = 0;
+    for d in departures {
+        let Some(v) = d.visible else { continue };
+        if let Some(j) = detections.iter().enumerate().position(|(j, (s, a))| {
+            !used[j] && *a == d.action && *s >= v && *s <= v + 30
+        }) {
+            used[j] = true;
+            hits += 1;
+        }
+    }
+    let falses = detections
+        .iter()
+        .zip(&used)
+        .filter(|((_, a), u)| !**u && *a != Action::Stop)
+        .count();
+    (hits, falses)
+}
