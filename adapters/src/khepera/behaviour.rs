@@ -27,6 +27,10 @@ pub struct Tuning {
     pub side_centred: f64,
     /// Odometry distance from losing a side wall to the middle of the opening, mm.
     pub opening_to_centre: f64,
+    /// Side "walls" seen within this distance of where the forward motion began do not
+    /// count: at a decision point the body beside the robot may be the other robot, which
+    /// would look like an opening once passed.
+    pub ignore_side_mm: f64,
     pub kp: f64,
     pub kd: f64,
 }
@@ -58,6 +62,7 @@ impl Tuning {
             side_wall: 15.0,
             side_centred: p.proximity.response(side_gap),
             opening_to_centre: cell_mm / 2.0 - back + p.sensor_pos[0][0],
+            ignore_side_mm: p.radius_mm + 17.5,
             kp: 0.04,
             kd: 0.25,
         }
@@ -80,6 +85,7 @@ pub struct Driver {
     phase: Phase,
     seen_wall: [bool; 2],
     arrive_at: Option<f64>,
+    forward_from: Option<f64>,
     e_prev: f64,
     /// Control steps since the behaviour started.
     pub steps: usize,
@@ -96,6 +102,7 @@ impl Driver {
             phase: Phase::Stopped,
             seen_wall: [false; 2],
             arrive_at: None,
+            forward_from: None,
             e_prev: 0.0,
             steps: 0,
             speed_cap: None,
@@ -108,6 +115,7 @@ impl Driver {
         self.steps = 0;
         self.seen_wall = [false; 2];
         self.arrive_at = None;
+        self.forward_from = None;
         self.e_prev = 0.0;
         self.phase = match action {
             Action::MoveForward => Phase::Forward,
@@ -158,8 +166,10 @@ impl Driver {
         let p = &s.proximity;
         let front = p[2].max(p[3]);
         let sides = [p[0], p[5]];
+        let from = *self.forward_from.get_or_insert(robot.odo_dist);
+        let settled = robot.odo_dist - from >= t.ignore_side_mm;
         for k in 0..2 {
-            if sides[k] >= t.side_wall {
+            if sides[k] >= t.side_wall && settled {
                 self.seen_wall[k] = true;
             } else if sides[k] < t.side_open && self.seen_wall[k] {
                 self.seen_wall[k] = false;

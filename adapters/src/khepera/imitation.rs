@@ -50,11 +50,12 @@ impl Default for ImitationConfig {
 }
 
 /// What the learner uses to perceive: trained networks, or the ground truth (to collect
-/// training data only).
+/// training data only). The oracle may still keep its distance with a trained estimator, so
+/// that the turn detector's data look like what it will see when deployed.
 #[derive(Debug, Clone, Copy)]
 pub enum Sensing<'a> {
     Trained(&'a Senses),
-    Oracle,
+    Oracle { distance: Option<&'a crate::perception::Mlp> },
 }
 
 /// One significant event as the learner recorded it.
@@ -173,10 +174,11 @@ pub fn run_imitation(
     let (mut last_cls, mut run_len, mut refractory) = (0usize, 0usize, 0usize);
     let mut elman_state = match sensing {
         Sensing::Trained(s) => Some(s.turns.start()),
-        Sensing::Oracle => None,
+        Sensing::Oracle { .. } => None,
     };
     let mut segment: Vec<(Vec<f64>, usize)> = Vec::new();
     let dt = sim.control_dt;
+    let mut prev_readings = world.read(l);
     for step in 0..cfg.max_steps {
         out.steps = step;
         let (dx, dy) = (
@@ -227,7 +229,8 @@ pub fn run_imitation(
         // The learner.
         let readings = world.read(l);
         let lr = &world.robots[l];
-        let feats = turn_features(&readings, lr.left, lr.right);
+        let feats = turn_features(&readings, &prev_readings, lr.left, lr.right);
+        prev_readings = readings;
         let heading_to = (dy.atan2(dx) - lr.theta + std::f64::consts::PI)
             .rem_euclid(2.0 * std::f64::consts::PI)
             - std::f64::consts::PI;
@@ -252,16 +255,13 @@ pub fn run_imitation(
         let (d_est, detected) = match (sensing, elman_state.as_mut()) {
             (Sensing::Trained(s), Some(st)) => {
                 let p = s.turns.step(st, &feats);
-                // Some departure when its classes together outweigh "nothing"; which one by
-                // the largest of them.
-                let cls = if p[0] < 0.5 {
-                    1 + crate::perception::mlp::argmax(&p[1..])
-                } else {
-                    0
-                };
+                // A departure is detected when one class stays confident for three steps:
+                // single noisy readings make short spikes, a teacher moving off does not.
+                let best = crate::perception::mlp::argmax(&p);
+                let cls = if best != 0 && p[best] >= 0.8 { best } else { 0 };
                 run_len = if cls == last_cls { run_len + 1 } else { 1 };
                 last_cls = cls;
-                let det = (cls != 0 && run_len == 2 && step >= refractory)
+                let det = (cls != 0 && run_len == 3 && step >= refractory)
                     .then(|| class_action(cls))
                     .flatten();
                 (s.distance_mm(&readings), det)
@@ -272,7 +272,13 @@ pub fn run_imitation(
                     .iter()
                     .find(|d| d.visible == Some(step.wrapping_sub(6)))
                     .map(|d| d.action);
-                (truth_d, det)
+                let d = match sensing {
+                    Sensing::Oracle { distance: Some(net) } => {
+                        super::senses::estimate_distance(net, &readings)
+                    }
+                    _ => truth_d,
+                };
+                (d, det)
             }
         };
         if in_sight {
@@ -289,7 +295,7 @@ pub fn run_imitation(
         }
         let classify = |r: &super::sensors::Readings| match sensing {
             Sensing::Trained(s) => s.light.classify(r),
-            Sensing::Oracle => Sensation::NoLight,
+            Sensing::Oracle { .. } => Sensation::NoLight,
         };
         let mut new_segment = false;
         match lstate {

@@ -35,19 +35,35 @@ pub struct SensesReport {
     pub departures: usize,
 }
 
-/// The turn detector's inputs: the eight proximity readings and the learner's own wheels.
-pub fn turn_features(r: &Readings, left: f64, right: f64) -> Vec<f64> {
-    let mut f: Vec<f64> = r.proximity.iter().map(|p| p / 1023.0).collect();
+/// Inputs of the turn detector.
+pub const TURN_INPUTS: usize = 15;
+
+/// The turn detector's inputs: the eight proximity readings, how much the left and right
+/// halves of the front see and how that changed since the previous step (a body leaving to
+/// one side), and the learner's own wheels.
+pub fn turn_features(r: &Readings, prev: &Readings, left: f64, right: f64) -> Vec<f64> {
+    let p = &r.proximity;
+    let q = &prev.proximity;
+    let halves = |p: &[f64; 8]| ((p[0] + p[1] + p[2]) / 1023.0, (p[3] + p[4] + p[5]) / 1023.0);
+    let (l, rr) = halves(p);
+    let (l0, r0) = halves(q);
+    let mut f: Vec<f64> = p.iter().map(|v| v / 1023.0).collect();
+    f.extend([l, rr, 4.0 * (l - l0), 4.0 * (rr - r0), l - rr]);
     f.push(left / 10.0);
     f.push(right / 10.0);
     f
 }
 
+/// The distance estimator's answer, mm.
+pub fn estimate_distance(net: &Mlp, r: &Readings) -> f64 {
+    let x: Vec<f64> = r.proximity.iter().map(|p| p / 1023.0).collect();
+    net.forward(&x)[0] * 100.0
+}
+
 impl Senses {
     /// The estimated centre distance to the teacher, mm (`far` when out of sight).
     pub fn distance_mm(&self, r: &Readings) -> f64 {
-        let x: Vec<f64> = r.proximity.iter().map(|p| p / 1023.0).collect();
-        self.distance.forward(&x)[0] * 100.0
+        estimate_distance(&self.distance, r)
     }
 
     pub fn to_json(&self) -> String {
@@ -66,22 +82,43 @@ fn data_mazes(seed: u64, n: usize) -> Vec<crate::maze::Maze> {
         .collect()
 }
 
-/// Trains all three networks from `seed` and measures them on held-out data.
-pub fn train_senses(seed: u64, sim: &SimConfig) -> (Senses, SensesReport) {
-    let cfg = ImitationConfig::default();
-    let (light, light_accuracy) = train_light(seed, sim);
+/// The follower's training data from generated mazes: the trained distance estimator and the
+/// turn detector's labelled sequences.
+pub fn collect_follow_data(
+    seed: u64,
+    sim: &SimConfig,
+    cfg: &ImitationConfig,
+) -> (Mlp, Vec<Vec<(Vec<f64>, usize)>>) {
+    // Stage 1: an oracle follower (true distance, true actions) collects distance data.
+    let mazes = data_mazes(seed.wrapping_add(1), 12);
     let mut dist_data = Vec::new();
-    let mut seqs = Vec::new();
-    for (k, m) in data_mazes(seed.wrapping_add(1), 6).iter().enumerate() {
-        if let Some(run) = run_imitation(m, sim, &cfg, Sensing::Oracle, seed ^ (k as u64 + 77), true) {
+    for (k, m) in mazes.iter().enumerate() {
+        let oracle = Sensing::Oracle { distance: None };
+        if let Some(run) = run_imitation(m, sim, cfg, oracle, seed ^ (k as u64 + 77), true) {
             dist_data.extend(run.distance_samples.into_iter().map(|(x, d)| (x, vec![d / 100.0])));
-            seqs.extend(run.turn_sequences);
         }
     }
     let mut distance = Mlp::new(&[8, 10, 1], seed.wrapping_add(21));
     distance.train_regressor(&dist_data, TrainConfig { epochs: 20, lr: 0.02, seed: seed + 22 });
-    let mut turns = Elman::new(10, 12, 4, seed.wrapping_add(23));
-    turns.train(&seqs, &[1.0, 4.0, 4.0, 4.0], TrainConfig { epochs: 30, lr: 0.05, seed: seed + 24 });
+    // Stage 2: the follower keeps its distance with the trained estimator (true actions
+    // still), and its readings with the teacher's true departures train the turn detector.
+    let mut seqs = Vec::new();
+    for (k, m) in mazes.iter().enumerate() {
+        let oracle = Sensing::Oracle { distance: Some(&distance) };
+        if let Some(run) = run_imitation(m, sim, cfg, oracle, seed ^ (k as u64 + 177), true) {
+            seqs.extend(run.turn_sequences);
+        }
+    }
+    (distance, seqs)
+}
+
+/// Trains all three networks from `seed` and measures them on held-out data.
+pub fn train_senses(seed: u64, sim: &SimConfig) -> (Senses, SensesReport) {
+    let cfg = ImitationConfig::default();
+    let (light, light_accuracy) = train_light(seed, sim);
+    let (distance, seqs) = collect_follow_data(seed, sim, &cfg);
+    let mut turns = Elman::new(TURN_INPUTS, 12, 4, seed.wrapping_add(23));
+    turns.train(&seqs, &[1.0, 4.0, 4.0, 4.0], TrainConfig { epochs: 40, lr: 0.02, seed: seed + 24 });
     let senses = Senses { light, distance, turns };
     let mut report = SensesReport { light_accuracy, ..SensesReport::default() };
     // Held-out: other generated mazes, the trained learner following.
