@@ -1,32 +1,75 @@
-//! Imitation on the shipped mazes: the learner's perceived events against the grid's.
+//! Imitation on the shipped mazes: the learner's perceived events against the grid's, the
+//! turn detector and the follower against ground truth.
 
 use tth_adapters::khepera::SimConfig;
-use tth_adapters::khepera::imitation::{ImitationConfig, Sensing, run_imitation};
-use tth_adapters::khepera::senses::train_senses;
+use tth_adapters::khepera::imitation::{Event, ImitationConfig, Sensing, run_imitation};
+use tth_adapters::khepera::senses::{match_detections, train_senses};
 use tth_adapters::maze::parse_maze;
+use tth_adapters::vocab::{Action, Sensation};
+
+const MAZES: [&str; 5] = ["fig1", "fig5", "fig1-start", "fig1-walls", "fig1-goal"];
 
 fn maze(name: &str) -> tth_adapters::maze::Maze {
     let path = format!("{}/../mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"));
     parse_maze(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
+fn ev(s: Sensation, a: Action) -> Event {
+    Event { sensation: s, action: a }
+}
+
 #[test]
-fn learner_perceives_the_grid_events_on_every_shipped_maze() {
+fn the_learner_perceives_the_grid_events_on_every_shipped_maze() {
+    use Action::*;
+    use Sensation::*;
     let sim = SimConfig::with_noise(true);
     let (senses, report) = train_senses(1, &sim);
-    println!("{report:?}");
-    for name in ["fig1", "fig5", "fig1-start", "fig1-walls", "fig1-goal"] {
+    println!("held-out: {report:?}");
+    assert!(report.light_accuracy >= 0.99, "{report:?}");
+    // The paper's table (khepera.md) for Fig. 1; Fig. 5 has no_light/turn_left as 7th event.
+    let fig1 = vec![
+        ev(NoLight, MoveForward),
+        ev(LightLeft, TurnRight),
+        ev(NoLight, TurnRight),
+        ev(LightLeft, TurnRight),
+        ev(LightRight, TurnLeft),
+        ev(NoLight, TurnLeft),
+        ev(LightAhead, Stop),
+    ];
+    let mut fig5 = fig1.clone();
+    fig5.insert(6, ev(NoLight, TurnLeft));
+    let (mut hits, mut falses, mut departures) = (0, 0, 0);
+    let mut follow = Vec::new();
+    let mut failures = Vec::new();
+    for name in MAZES {
         let m = maze(name);
-        for seed in 0..3 {
+        for seed in 0..10 {
             let run = run_imitation(&m, &sim, &ImitationConfig::default(), Sensing::Trained(&senses), seed, false).unwrap();
-            let fe = &run.follow_errors;
-            println!("{name} {seed}: steps {} goal {} follow mean {:.1} max {:.1}", run.steps, run.reached_goal,
-                fe.iter().sum::<f64>() / fe.len().max(1) as f64, fe.iter().cloned().fold(0.0, f64::max));
-            println!("  got   {:?}", run.events.iter().map(|e| (e.sensation.name(), e.action.name())).collect::<Vec<_>>());
-            if run.events != run.truth {
-                println!("  truth {:?}", run.truth.iter().map(|e| (e.sensation.name(), e.action.name())).collect::<Vec<_>>());
-                println!("  deps {:?}\n  dets {:?}", run.departures, run.detections);
+            let (h, f) = match_detections(&run.departures, &run.detections);
+            hits += h;
+            falses += f;
+            departures += run.departures.len();
+            follow.extend(run.follow_errors.iter().copied());
+            let expected = match name {
+                "fig1" => &fig1,
+                "fig5" => &fig5,
+                _ => &run.truth,
+            };
+            if run.truth != *expected {
+                failures.push(format!("{name}: the grid plan is not the paper's"));
+            }
+            if run.events != *expected || !run.reached_goal {
+                failures.push(format!("{name} seed {seed}: {:?}, goal {}", run.events, run.reached_goal));
             }
         }
     }
+    let recall = hits as f64 / departures as f64;
+    let mean = follow.iter().sum::<f64>() / follow.len() as f64;
+    let max = follow.iter().cloned().fold(0.0, f64::max);
+    println!("turn recall {recall} ({hits}/{departures}), false {falses}; follow error mean {mean:.2} mm, max {max:.2} mm");
+    assert!(failures.is_empty(), "{failures:#?}");
+    assert!(recall >= 0.98, "turn recall {recall}");
+    assert_eq!(falses, 0);
+    assert!(!follow.is_empty());
+    assert!(mean < 10.0 && max < 20.0, "follow error mean {mean}, max {max}");
 }

@@ -52,14 +52,14 @@ fn fig1_trained() {
     let (senses, _) = tth_adapters::khepera::senses::train_senses(1, &sim);
     let path = format!("{}/../mazes/fig1.maze", env!("CARGO_MANIFEST_DIR"));
     let m = parse_maze(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let run = run_imitation(&m, &sim, &ImitationConfig::default(), Sensing::Trained(&senses), 0, true).unwrap();
+    let run = run_imitation(&m, &sim, &ImitationConfig::default(), Sensing::Trained(&senses), 2, true).unwrap();
     let mut t = 0;
     for s in &run.turn_sequences {
         let xs: Vec<Vec<f64>> = s.iter().map(|(x, _)| x.clone()).collect();
         let mut st = senses.turns.start();
         for (x, (_, c)) in xs.iter().zip(s) {
             let p = senses.turns.step(&mut st, x);
-            if (130..175).contains(&t) {
+            if (780..900).contains(&t) {
                 println!("{t} lab {c} p {:?} x {:?}", p.iter().map(|v| (v * 100.0).round() as i64).collect::<Vec<_>>(), x.iter().map(|v| (v * 100.0).round() as i64).collect::<Vec<_>>());
             }
             t += 1;

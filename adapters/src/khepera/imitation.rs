@@ -38,7 +38,7 @@ impl Default for ImitationConfig {
     fn default() -> Self {
         ImitationConfig {
             set_distance: 80.0,
-            far: 130.0,
+            far: super::senses::FAR_MM,
             gain: 0.15,
             pause_steps: 10,
             wait_radius: 100.0,
@@ -169,6 +169,7 @@ pub fn run_imitation(
         light: Sensation::NoLight,
     };
     let mut first = true;
+    let mut near_since: Option<usize> = None;
     let mut queue: VecDeque<Action> = VecDeque::new();
     let (mut teacher_ahead, mut hold_until, mut still) = (true, 0usize, 0usize);
     let (mut last_cls, mut run_len, mut refractory) = (0usize, 0usize, 0usize);
@@ -190,8 +191,13 @@ pub fn run_imitation(
         match tstate {
             Teacher::Waiting { since } => {
                 world.set_wheels(t, 0.0, 0.0);
-                let ready = step - since >= cfg.pause_steps
-                    && (true_d < cfg.wait_radius || step - since > 600);
+                // It waits for the learner to come up behind it, then pauses so that the
+                // learner has settled when it moves off.
+                if true_d < cfg.wait_radius && near_since.is_none() {
+                    near_since = Some(step);
+                }
+                let ready = near_since.is_some_and(|n| step - n >= cfg.pause_steps)
+                    || step - since > 600;
                 if ready {
                     let a = events[idx].action;
                     if a == Action::Stop {
@@ -205,6 +211,7 @@ pub fn run_imitation(
                         });
                         tstate = Teacher::Driving;
                     }
+                    near_since = None;
                 }
             }
             Teacher::Driving => {
@@ -218,6 +225,7 @@ pub fn run_imitation(
                 }
                 if td.done() {
                     idx += 1;
+                    near_since = None;
                     world.set_wheels(t, 0.0, 0.0);
                     tstate = Teacher::Waiting { since: step };
                 } else {

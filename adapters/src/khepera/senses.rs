@@ -54,8 +54,15 @@ pub fn turn_features(r: &Readings, prev: &Readings, left: f64, right: f64) -> Ve
     f
 }
 
-/// The distance estimator's answer, mm.
+/// The distance the estimator is trained to answer when the teacher is out of sight, mm.
+pub const FAR_MM: f64 = 130.0;
+
+/// The distance estimator's answer, mm. When no front sensor reads above its noise floor
+/// nothing is in range ahead, so the answer is "far" without asking the network.
 pub fn estimate_distance(net: &Mlp, r: &Readings) -> f64 {
+    if r.proximity[1..5].iter().all(|p| *p < 7.0) {
+        return FAR_MM;
+    }
     let x: Vec<f64> = r.proximity.iter().map(|p| p / 1023.0).collect();
     net.forward(&x)[0] * 100.0
 }
