@@ -26,6 +26,11 @@ fn the_learner_perceives_the_grid_events_on_every_shipped_maze() {
     let (senses, report) = train_senses(1, &sim);
     println!("held-out: {report:?}");
     assert!(report.light_accuracy >= 0.99, "{report:?}");
+    // Held-out generated mazes, too.
+    assert!(report.turn_recall >= 0.98 && report.false_detections == 0, "{report:?}");
+    // Saved and loaded, the senses are the same networks.
+    let back = tth_adapters::khepera::senses::Senses::from_json(&senses.to_json()).unwrap();
+    assert_eq!(back, senses);
     // The paper's table (khepera.md) for Fig. 1; Fig. 5 has no_light/turn_left as 7th event.
     let fig1 = vec![
         ev(NoLight, MoveForward),

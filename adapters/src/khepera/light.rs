@@ -99,9 +99,9 @@ pub fn light_samples(n: usize, seed: u64, config: &SimConfig) -> Vec<(Vec<f64>, 
         let m = training_maze(label, &mut rng);
         let (x, y) = m.centre(m.start);
         // The follower perceives at the start from behind the teacher, and at the goal it
-        // stops behind the teacher: lamps ahead (and none) are seen from up to 90 mm back.
+        // stops behind the teacher: lamps ahead (and none) are seen from up to 105 mm back.
         let back = match label {
-            Sensation::LightAhead | Sensation::NoLight => -90.0,
+            Sensation::LightAhead | Sensation::NoLight => -105.0,
             _ => -45.0,
         };
         let along = rng.random_range(back..12.0);

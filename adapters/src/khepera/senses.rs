@@ -18,7 +18,31 @@ use serde::{Deserialize, Serialize};
 pub struct Senses {
     pub light: LightClassifier,
     pub distance: Mlp,
-    pub turns: Elman,
+    pub turns: TurnDetector,
+}
+
+/// The teacher-turn detector: a few Elman networks trained from different initial weights,
+/// their class probabilities averaged (one network alone varies a lot with its seed).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TurnDetector {
+    pub nets: Vec<Elman>,
+}
+
+impl TurnDetector {
+    pub fn start(&self) -> Vec<crate::perception::elman::ElmanState> {
+        self.nets.iter().map(|n| n.start()).collect()
+    }
+
+    /// The averaged class probabilities after input `x`.
+    pub fn step(&self, states: &mut [crate::perception::elman::ElmanState], x: &[f64]) -> Vec<f64> {
+        let mut p = vec![0.0; 4];
+        for (n, st) in self.nets.iter().zip(states.iter_mut()) {
+            for (a, b) in p.iter_mut().zip(n.step(st, x)) {
+                *a += b / self.nets.len() as f64;
+            }
+        }
+        p
+    }
 }
 
 /// How well each network did on held-out data (never seen in training).
@@ -124,8 +148,15 @@ pub fn train_senses(seed: u64, sim: &SimConfig) -> (Senses, SensesReport) {
     let cfg = ImitationConfig::default();
     let (light, light_accuracy) = train_light(seed, sim);
     let (distance, seqs) = collect_follow_data(seed, sim, &cfg);
-    let mut turns = Elman::new(TURN_INPUTS, 12, 4, seed.wrapping_add(23));
-    turns.train(&seqs, &[1.0, 4.0, 4.0, 4.0], TrainConfig { epochs: 40, lr: 0.02, seed: seed + 24 });
+    let nets = (0..3u64)
+        .map(|k| {
+            let mut net = Elman::new(TURN_INPUTS, 12, 4, seed.wrapping_add(23 + 10 * k));
+            let cfg = TrainConfig { epochs: 40, lr: 0.02, seed: seed + 24 + 10 * k };
+            net.train(&seqs, &[1.0, 4.0, 4.0, 4.0], cfg);
+            net
+        })
+        .collect();
+    let turns = TurnDetector { nets };
     let senses = Senses { light, distance, turns };
     let mut report = SensesReport { light_accuracy, ..SensesReport::default() };
     // Held-out: other generated mazes, the trained learner following.
