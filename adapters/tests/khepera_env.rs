@@ -1,0 +1,61 @@
+//! The decision-level environment on the simulator: the optimal plan earns the reward, the
+//! observations are the trained classifier's, errors are reported.
+
+use tth_adapters::khepera::env::{EnvConfig, KheperaEnv};
+use tth_adapters::khepera::light::train_light;
+use tth_adapters::khepera::SimConfig;
+use tth_adapters::maze::{parse_maze, plan};
+use tth_rl::env::{EnvError, Environment};
+
+fn maze(name: &str) -> tth_adapters::maze::Maze {
+    let path = format!("{}/../mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"));
+    parse_maze(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+#[test]
+fn the_optimal_plan_is_rewarded_and_observed_as_on_the_grid() {
+    let sim = SimConfig::with_noise(true);
+    let (light, _) = train_light(3, &sim);
+    for name in ["fig1", "fig5"] {
+        let m = maze(name);
+        let events = plan(&m).unwrap();
+        let mut env = KheperaEnv::new(m, sim.clone(), light.clone(), EnvConfig::default());
+        assert_eq!(env.action_space().size(), 4);
+        assert_eq!(env.observation_space().size(), 4);
+        for seed in 0..3 {
+            let mut obs = env.reset(seed);
+            for (k, e) in events.iter().enumerate() {
+                assert_eq!(obs, e.sensation.one_hot().to_vec(), "{name} seed {seed} event {k}");
+                let t = env.step(e.action.index()).unwrap();
+                obs = t.observation.clone();
+                let last = k + 1 == events.len();
+                assert_eq!(t.terminated, last);
+                assert!(!t.truncated);
+                assert_eq!(t.reward, if last { 1.0 } else { 0.0 });
+            }
+            assert_eq!(env.step(0), Err(EnvError::EpisodeOver));
+        }
+    }
+}
+
+#[test]
+fn stopping_outside_the_goal_earns_nothing_and_limits_truncate() {
+    let sim = SimConfig::with_noise(false);
+    let (light, _) = train_light(3, &sim);
+    let mut env = KheperaEnv::new(maze("fig1"), sim, light, EnvConfig { max_decisions: 3, ..EnvConfig::default() });
+    env.reset(1);
+    assert_eq!(env.step(9), Err(EnvError::InvalidAction { action: 9, actions: 4 }));
+    let t = env.step(3).unwrap();
+    assert!(t.terminated && t.reward == 0.0);
+    env.reset(1);
+    // Turning on the spot at the start again and again: the third decision truncates.
+    let a = env.step(1).unwrap();
+    let b = env.step(1).unwrap();
+    let c = env.step(1).unwrap();
+    assert!(!a.truncated && !b.truncated && c.truncated && !c.terminated);
+    // The same seed and actions give the same observations.
+    env.reset(7);
+    let x = env.step(0).unwrap();
+    env.reset(7);
+    assert_eq!(env.step(0).unwrap(), x);
+}
