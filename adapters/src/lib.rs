@@ -5,3 +5,6 @@
 pub mod vocab;
 
 pub use vocab::{Action, Sensation};
+pub mod maze;
+pub mod khepera;
+pub mod perception;

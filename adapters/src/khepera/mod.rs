@@ -1,0 +1,17 @@
+//! The simulated Khepera robot in a maze (khepera.md): world, sensors, behaviours, teacher
+//! and follower, the decision-level environment and pictures.
+
+pub mod behaviour;
+pub mod env;
+pub mod imitation;
+pub mod light;
+pub mod preset;
+pub mod run;
+pub mod senses;
+pub mod svg;
+pub mod sensors;
+pub mod world;
+
+pub use preset::{MotorNoise, Preset, ProximityCurve};
+pub use sensors::Readings;
+pub use world::{Lamp, Robot, SimConfig, World};

@@ -1,0 +1,86 @@
+//! Imitation on the shipped mazes: the learner's perceived events against the grid's, the
+//! turn detector and the follower against ground truth.
+
+use tth_adapters::khepera::SimConfig;
+use tth_adapters::khepera::imitation::{Event, ImitationConfig, Sensing, run_imitation};
+use tth_adapters::khepera::senses::{match_detections, train_senses};
+use tth_adapters::maze::parse_maze;
+use tth_adapters::vocab::{Action, Sensation};
+
+const MAZES: [&str; 5] = ["fig1", "fig5", "fig1-start", "fig1-walls", "fig1-goal"];
+
+fn maze(name: &str) -> tth_adapters::maze::Maze {
+    let path = format!("{}/../mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"));
+    parse_maze(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn ev(s: Sensation, a: Action) -> Event {
+    Event { sensation: s, action: a }
+}
+
+#[test]
+fn the_learner_perceives_the_grid_events_on_every_shipped_maze() {
+    use Action::*;
+    use Sensation::*;
+    let sim = SimConfig::with_noise(true);
+    let (senses, report) = train_senses(1, &sim);
+    println!("held-out: {report:?}");
+    assert!(report.light_accuracy >= 0.99, "{report:?}");
+    // Held-out generated mazes, too.
+    assert!(report.turn_recall >= 0.98 && report.false_detections == 0, "{report:?}");
+    // Saved and loaded, the senses are the same networks.
+    let back = tth_adapters::khepera::senses::Senses::from_json(&senses.to_json()).unwrap();
+    let close = |a: &[f64], b: &[f64]| a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-12 * x.abs().max(1.0));
+    for (a, b) in back.light.net.layers.iter().zip(&senses.light.net.layers).chain(back.distance.layers.iter().zip(&senses.distance.layers)) {
+        assert!(close(&a.w, &b.w));
+    }
+    for (a, b) in back.turns.nets.iter().zip(&senses.turns.nets) {
+        assert!(close(&a.w_h, &b.w_h) && close(&a.w_o, &b.w_o));
+    }
+    // The paper's table (khepera.md) for Fig. 1; Fig. 5 has no_light/turn_left as 7th event.
+    let fig1 = vec![
+        ev(NoLight, MoveForward),
+        ev(LightLeft, TurnRight),
+        ev(NoLight, TurnRight),
+        ev(LightLeft, TurnRight),
+        ev(LightRight, TurnLeft),
+        ev(NoLight, TurnLeft),
+        ev(LightAhead, Stop),
+    ];
+    let mut fig5 = fig1.clone();
+    fig5.insert(6, ev(NoLight, TurnLeft));
+    let (mut hits, mut falses, mut departures) = (0, 0, 0);
+    let mut follow = Vec::new();
+    let mut failures = Vec::new();
+    for name in MAZES {
+        let m = maze(name);
+        for seed in 0..10 {
+            let run = run_imitation(&m, &sim, &ImitationConfig::default(), Sensing::Trained(&senses), seed, false).unwrap();
+            let (h, f) = match_detections(&run.departures, &run.detections);
+            hits += h;
+            falses += f;
+            departures += run.departures.len();
+            follow.extend(run.follow_errors.iter().copied());
+            let expected = match name {
+                "fig1" => &fig1,
+                "fig5" => &fig5,
+                _ => &run.truth,
+            };
+            if run.truth != *expected {
+                failures.push(format!("{name}: the grid plan is not the paper's"));
+            }
+            if run.events != *expected || !run.reached_goal {
+                failures.push(format!("{name} seed {seed}: {:?}, goal {}", run.events, run.reached_goal));
+            }
+        }
+    }
+    let recall = hits as f64 / departures as f64;
+    let mean = follow.iter().sum::<f64>() / follow.len() as f64;
+    let max = follow.iter().cloned().fold(0.0, f64::max);
+    println!("turn recall {recall} ({hits}/{departures}), false {falses}; follow error mean {mean:.2} mm, max {max:.2} mm");
+    assert!(failures.is_empty(), "{failures:#?}");
+    assert!(recall >= 0.98, "turn recall {recall}");
+    assert_eq!(falses, 0);
+    assert!(!follow.is_empty());
+    assert!(mean < 10.0 && max < 20.0, "follow error mean {mean}, max {max}");
+}
