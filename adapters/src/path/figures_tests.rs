@@ -1,0 +1,155 @@
+//! The paper's figures on the decision-level tasks: Fig. 2 (imitation), Fig. 3 (bootstrapping),
+//! Fig. 6 (adaptation), and what the high-level units are needed for.
+
+use super::*;
+use tth_rl::explore::ExplorationConfig;
+use tth_rl::phases::{adaptation_phase, bootstrap_phase, imitation_phase, stream};
+use tth_rl::record::median_trials;
+use tth_rl::tabular::TabularQ;
+use tth_rl::{Environment, QConfig};
+
+const FIG3: [f64; 7] = [0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.00];
+const FIG6: [f64; 8] = [0.52, 0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.00];
+
+fn assert_close(measured: &[f64], published: &[f64], what: &str) {
+    assert_eq!(measured.len(), published.len(), "{what}: {measured:?}");
+    for (t, (m, p)) in measured.iter().zip(published).enumerate() {
+        assert!(
+            (m - p).abs() <= 0.02,
+            "{what}, t={}: {m:.3} vs {p}: {measured:?}",
+            t + 1
+        );
+    }
+}
+
+#[test]
+fn imitation_reproduces_fig2_in_13_epochs_with_3_units() {
+    let config = PhasesConfig::default();
+    let mut env = PathEnv::new(PathTask::fig1());
+    let (net, imitation) =
+        imitation_phase(&mut env, &PathTask::fig1().demonstration(), &config).unwrap();
+    assert!(imitation.train.converged);
+    assert_eq!(imitation.train.epochs, 13);
+    assert_eq!(net.high_level_units(), 3);
+    assert!(
+        imitation.rollout.solved,
+        "the imitated net follows the teacher's path"
+    );
+}
+
+#[test]
+fn bootstrapping_reproduces_fig3() {
+    let (outcome, report) = run_paper(
+        &PathTask::fig1(),
+        &PathTask::fig5(),
+        &PhasesConfig::default(),
+        1,
+    )
+    .unwrap();
+    let boot = &outcome.bootstrap;
+    let trials = boot.converged_at.expect("Q-learning converged");
+    assert!(trials <= 15, "{trials} trials");
+    assert_eq!(
+        boot.log.units().first(),
+        Some(&3),
+        "3 units after imitation"
+    );
+    assert_eq!(
+        report.bootstrap.high_level_units, 5,
+        "exactly 2 units added"
+    );
+    assert!(boot.rollout.solved);
+    assert_close(&boot.rollout.chosen_utilities(), &FIG3, "Fig. 3");
+    // Lin's rule leaves the actions not taken alone: move_forward at steps 3 and 6 is negative,
+    // as in the paper (-0.43 there).
+    assert!(boot.rollout.rows[2].outputs[0] < -0.2 && boot.rollout.rows[5].outputs[0] < -0.2);
+}
+
+#[test]
+fn continual_learner_reproduces_fig6_over_20_seeds() {
+    let mut counts = Vec::new();
+    for seed in 1..=20 {
+        let (outcome, report) = run_paper(
+            &PathTask::fig1(),
+            &PathTask::fig5(),
+            &PhasesConfig::default(),
+            seed,
+        )
+        .unwrap();
+        let adapt = &outcome.adaptation;
+        counts.push(adapt.solved_at);
+        assert!(adapt.solved_at.is_some(), "seed {seed} never adapted");
+        assert_close(
+            &adapt.rollout.chosen_utilities(),
+            &FIG6,
+            &format!("seed {seed}"),
+        );
+        assert!(
+            report.adaptation.solves_original,
+            "seed {seed} forgot Fig. 1"
+        );
+        assert!(adapt.learner.replays().iter().all(|r| r.converged));
+    }
+    let median = median_trials(&counts).unwrap();
+    assert!(median <= 20, "median {median} trials: {counts:?}");
+}
+
+/// The baseline without context: one utility per sensation cannot solve Fig. 1, because
+/// no_light needs move_forward at step 1, turn_right at step 3 and turn_left at step 6.
+#[test]
+fn memoryless_tabular_q_fails_fig1() {
+    let mut env = PathEnv::new(PathTask::fig1());
+    // No memoryless deterministic policy solves it: try all 4^4 of them.
+    for code in 0..256usize {
+        let policy = |s: usize| (code >> (2 * s)) & 3;
+        let mut obs = env.reset(0);
+        let mut reward = 0.0;
+        loop {
+            let t = env.step(policy(tth_rl::explore::argmax(&obs))).unwrap();
+            reward += t.reward;
+            if t.terminated {
+                break;
+            }
+            obs = t.observation;
+        }
+        assert_eq!(reward, 0.0, "policy {code:08b} solved Fig. 1");
+    }
+    // And the learner, given many trials, never gets a greedy policy that solves it.
+    let mut q = TabularQ::new(4, 0.5);
+    let explore = ExplorationConfig::UtilityProportional {
+        min_probability: 0.05,
+    };
+    let mut rng = stream(1, 9);
+    let mut lucky = 0;
+    for trial in 1..=3000 {
+        let r = q
+            .trial(&mut env, &explore, &mut rng, 0, &QConfig::default(), trial)
+            .unwrap();
+        lucky += usize::from(r.solved);
+        assert!(!q.greedy_solves(&mut env, 0, 20).unwrap(), "trial {trial}");
+    }
+    eprintln!("tabular Q: {lucky} lucky successes in 3000 trials, greedy never solves");
+    assert!(
+        lucky > 0,
+        "exploration did reach the goal, so the table had rewards to learn from"
+    );
+}
+
+#[test]
+fn the_phases_run_on_any_learner_state() {
+    // The generic pieces compose by hand the same way the runner does.
+    let config = PhasesConfig::default();
+    let mut fig1 = PathEnv::new(PathTask::fig1());
+    let mut fig5 = PathEnv::new(PathTask::fig5());
+    let (mut net, _) =
+        imitation_phase(&mut fig1, &PathTask::fig1().demonstration(), &config).unwrap();
+    net.set_growth(config.utilities_growth.clone()).unwrap();
+    let boot = bootstrap_phase(&mut net, &mut fig1, &config.bootstrap, 3).unwrap();
+    assert!(boot.converged_at.is_some());
+    let adapt = adaptation_phase(net.clone(), &mut fig5, &mut [&mut fig1], &config, 3).unwrap();
+    assert_eq!(adapt.solves_earlier, vec![true]);
+    // Same seed, same result.
+    let again = adaptation_phase(net, &mut fig5, &mut [&mut fig1], &config, 3).unwrap();
+    assert_eq!(adapt.log, again.log);
+    assert_eq!(adapt.learner, again.learner);
+}

@@ -1,0 +1,334 @@
+//! The continual learner of the paper's Fig. 4: a long-term memory (LTM) that learns from
+//! successful trials only, and a short-term memory (STM), a copy of LTM, that takes the
+//! trial-and-error updates of the search. When a trial earns reward, the stored trial is
+//! replayed into LTM until its outputs converge, and STM becomes a fresh copy of the new LTM.
+//!
+//! Details the paper leaves open, decided here (all in [`ContinualConfig`]):
+//! - which network's utilities decide is drawn once per trial, LTM with `ltm_probability`
+//!   (0.5: the search follows the old rules and the revised ones equally often). Drawing at
+//!   every decision ([`NetworkChoice::PerDecision`]) mixes the two memories within a trial and
+//!   needed about three times as many trials on the Fig. 5 task (median over 20 seeds ~30
+//!   against ~10);
+//! - the choice is utility-proportional with `min_probability` 0.02 for every action. The
+//!   floor is the only way to try an action no memory favours, and every floor also spoils
+//!   the steps that are right already: 0.015-0.02 worked best on Fig. 5 (0.01 and 0.03 needed
+//!   about twice as many trials);
+//! - "the chosen action's utility must not be smaller than the others'": when the trial goes on
+//!   after the action (it did not end in failure), every other action whose utility exceeds
+//!   the chosen action's new target gets an error pulling it down to that target. After a
+//!   failure the rule is not applied: it would push the right action down with the wrong one;
+//! - replay is online Q-learning over the stored trial, sweep after sweep, until the largest
+//!   error of a sweep is below `replay_tolerance` (at most `max_replay_sweeps` sweeps; not
+//!   converging is reported in the [`ReplayReport`]).
+
+use crate::env::Environment;
+use crate::error::{Result, RlError};
+use crate::explore::{Exploration, UtilityProportional};
+use crate::qlearn::{QConfig, check_fit, finite_outputs, q_target};
+use crate::record::{StepRecord, TrialRecord};
+use rand::RngExt;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use tth_core::Tth;
+
+/// The parameters of the continual learner.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ContinualConfig {
+    pub q: QConfig,
+    /// The probability that a decision uses LTM's utilities rather than STM's.
+    pub ltm_probability: f64,
+    /// Whether that draw is made at every decision or once per trial.
+    pub choice: NetworkChoice,
+    /// The least probability of every action.
+    pub min_probability: f64,
+    /// When the chosen action's utility is kept at least the others' (the paper's exception).
+    pub dominance: Dominance,
+    /// STM's learning rate during the search (`None`: LTM's). A short-term memory may learn
+    /// faster than the long-term one: one failure then takes the failed action's utility to
+    /// about zero, and the proportional choice spreads over the other actions.
+    pub stm_learning_rate: Option<f64>,
+    /// Replay stops when a sweep's largest error is below this.
+    pub replay_tolerance: f64,
+    pub max_replay_sweeps: usize,
+}
+
+impl Default for ContinualConfig {
+    fn default() -> Self {
+        ContinualConfig {
+            q: QConfig::default(),
+            ltm_probability: 0.5,
+            choice: NetworkChoice::PerTrial,
+            min_probability: 0.02,
+            dominance: Dominance::WhenTrialGoesOn,
+            stm_learning_rate: None,
+            replay_tolerance: 1e-3,
+            max_replay_sweeps: 1000,
+        }
+    }
+}
+
+impl ContinualConfig {
+    pub fn validate(&self, actions: usize) -> Result<()> {
+        self.q.validate()?;
+        let bad = |field, reason: String| Err(RlError::InvalidConfig { field, reason });
+        if !(0.0..=1.0).contains(&self.ltm_probability) {
+            return bad(
+                "ltm_probability",
+                format!("{} not in [0, 1]", self.ltm_probability),
+            );
+        }
+        if !(self.min_probability >= 0.0 && self.min_probability * actions as f64 <= 1.0) {
+            return bad(
+                "min_probability",
+                format!("{} not in [0, 1/{actions}]", self.min_probability),
+            );
+        }
+        if !(self.replay_tolerance.is_finite() && self.replay_tolerance > 0.0) {
+            return bad("replay_tolerance", "must be positive".into());
+        }
+        Ok(())
+    }
+}
+
+/// How often the network whose utilities decide is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NetworkChoice {
+    /// At every decision (the paper's Fig. 4 draws inside the decision loop).
+    PerDecision,
+    /// Once per trial: a trial follows one memory throughout.
+    PerTrial,
+}
+
+/// When STM applies the paper's rule "the utility of the selected action must not be smaller
+/// than the utilities of the other actions" (replay into LTM always applies it: every step of
+/// a successful trial went on).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Dominance {
+    /// Never: plain Q-learning in STM.
+    Never,
+    /// Only on steps after which the trial went on (or earned reward).
+    WhenTrialGoesOn,
+    /// On every step, failures included: after a failed action every other action is pulled
+    /// down to its target too, so STM forgets the context's preference and explores it evenly.
+    Always,
+}
+
+/// One replay of a successful trial into LTM.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ReplayReport {
+    /// The trial replayed.
+    pub trial: usize,
+    pub sweeps: usize,
+    pub converged: bool,
+    /// The largest error of the last sweep.
+    pub largest_error: f64,
+    /// LTM's high-level units after the replay.
+    pub high_level_units: usize,
+}
+
+/// A stored experience `(s, a, r)`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Experience {
+    observation: Vec<f64>,
+    action: usize,
+    reward: f64,
+    terminal: bool,
+}
+
+/// The Fig. 4 learner: its two networks and its replays so far.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ContinualLearner {
+    pub config: ContinualConfig,
+    ltm: Tth,
+    stm: Tth,
+    replays: Vec<ReplayReport>,
+}
+
+/// The errors of one step: the Q error of the chosen action and, if asked, errors pulling the
+/// others down to its target.
+fn step_errors(outputs: &[f64], action: usize, target: f64, dominate: bool) -> Vec<f64> {
+    let mut errors = vec![0.0; outputs.len()];
+    errors[action] = target - outputs[action];
+    if dominate {
+        for (b, (&o, e)) in outputs.iter().zip(errors.iter_mut()).enumerate() {
+            if b != action && o > target {
+                *e = target - o;
+            }
+        }
+    }
+    errors
+}
+
+fn largest(errors: &[f64]) -> f64 {
+    errors.iter().fold(0.0, |m, e| m.max(e.abs()))
+}
+
+impl ContinualLearner {
+    /// Starts from a trained network: LTM is it, STM a copy (the paper's step 1).
+    pub fn new(ltm: Tth, config: ContinualConfig) -> Result<Self> {
+        config.validate(ltm.outputs())?;
+        let mut learner = ContinualLearner {
+            config,
+            stm: ltm.clone(),
+            ltm,
+            replays: Vec::new(),
+        };
+        learner.copy_ltm_to_stm()?;
+        Ok(learner)
+    }
+
+    /// STM = a fresh copy of LTM, with STM's learning rate.
+    fn copy_ltm_to_stm(&mut self) -> Result<()> {
+        self.stm = self.ltm.clone();
+        if let Some(eta) = self.config.stm_learning_rate {
+            self.stm.set_learning_rate(eta)?;
+        }
+        Ok(())
+    }
+
+    pub fn ltm(&self) -> &Tth {
+        &self.ltm
+    }
+
+    pub fn stm(&self) -> &Tth {
+        &self.stm
+    }
+
+    pub fn into_ltm(self) -> Tth {
+        self.ltm
+    }
+
+    pub fn replays(&self) -> &[ReplayReport] {
+        &self.replays
+    }
+
+    /// One trial (the paper's steps 2 to 8). The record's units are LTM's.
+    pub fn trial(
+        &mut self,
+        env: &mut dyn Environment,
+        rng: &mut ChaCha8Rng,
+        env_seed: u64,
+        trial: usize,
+    ) -> Result<TrialRecord> {
+        check_fit(&self.ltm, env)?;
+        let cfg = self.config;
+        let choose = UtilityProportional {
+            min_probability: cfg.min_probability,
+        };
+        self.ltm.reset();
+        self.stm.reset();
+        let mut memory: Vec<Experience> = Vec::new();
+        let mut observation = env.reset(env_seed);
+        let mut ltm_out = finite_outputs(self.ltm.step(&observation)?, "LTM")?;
+        let mut stm_out = finite_outputs(self.stm.step(&observation)?, "STM")?;
+        let mut record = TrialRecord {
+            trial,
+            steps: Vec::new(),
+            reward: 0.0,
+            terminated: false,
+            solved: false,
+            largest_error: 0.0,
+            high_level_units: 0,
+        };
+        let mut from_ltm = rng.random_bool(cfg.ltm_probability);
+        for step in 0..cfg.q.max_steps {
+            if step > 0 && cfg.choice == NetworkChoice::PerDecision {
+                from_ltm = rng.random_bool(cfg.ltm_probability);
+            }
+            let utilities = if from_ltm { &ltm_out } else { &stm_out };
+            let action = choose.choose(utilities, rng);
+            let t = env.step(action)?;
+            record.reward += t.reward;
+            memory.push(Experience {
+                observation: observation.clone(),
+                action,
+                reward: t.reward,
+                terminal: t.terminated,
+            });
+            let next = if t.terminated {
+                None
+            } else {
+                let l = finite_outputs(self.ltm.step(&t.observation)?, "LTM")?;
+                let s = finite_outputs(self.stm.step(&t.observation)?, "STM")?;
+                Some((l, s))
+            };
+            let target = q_target(t.reward, cfg.q.gamma, next.as_ref().map(|n| n.1.as_slice()));
+            let survived = next.is_some() || t.reward > 0.0;
+            let dominate = match cfg.dominance {
+                Dominance::Never => false,
+                Dominance::WhenTrialGoesOn => survived,
+                Dominance::Always => true,
+            };
+            let errors = step_errors(&stm_out, action, target, dominate);
+            record.largest_error = record.largest_error.max(errors[action].abs());
+            self.stm
+                .learn_errors(&errors, usize::from(next.is_some()))?;
+            record.steps.push(StepRecord {
+                observation: std::mem::take(&mut observation),
+                outputs: utilities.clone(),
+                action,
+                reward: t.reward,
+            });
+            record.terminated = t.terminated;
+            if t.reward > 0.0 {
+                self.replay(&memory, trial)?;
+                self.copy_ltm_to_stm()?;
+                break;
+            }
+            match next {
+                Some((l, s)) if !t.truncated => {
+                    observation = t.observation;
+                    ltm_out = l;
+                    stm_out = s;
+                }
+                _ => break,
+            }
+        }
+        record.solved = record.reward > 0.0;
+        record.high_level_units = self.ltm.high_level_units();
+        Ok(record)
+    }
+
+    /// Replays a successful trial into LTM until its outputs converge (the paper's step 6).
+    fn replay(&mut self, memory: &[Experience], trial: usize) -> Result<()> {
+        let cfg = self.config;
+        let mut report = ReplayReport {
+            trial,
+            sweeps: 0,
+            converged: false,
+            largest_error: f64::INFINITY,
+            high_level_units: 0,
+        };
+        while report.sweeps < cfg.max_replay_sweeps && !report.converged {
+            self.ltm.reset();
+            let mut sweep_error: f64 = 0.0;
+            let mut outputs = finite_outputs(self.ltm.step(&memory[0].observation)?, "LTM")?;
+            for (i, exp) in memory.iter().enumerate() {
+                let next = match memory.get(i + 1) {
+                    Some(n) if !exp.terminal => {
+                        Some(finite_outputs(self.ltm.step(&n.observation)?, "LTM")?)
+                    }
+                    _ => None,
+                };
+                let target = q_target(exp.reward, cfg.q.gamma, next.as_deref());
+                let errors = step_errors(&outputs, exp.action, target, true);
+                sweep_error = sweep_error.max(largest(&errors));
+                self.ltm
+                    .learn_errors(&errors, usize::from(next.is_some()))?;
+                match next {
+                    Some(n) => outputs = n,
+                    None => break,
+                }
+            }
+            report.sweeps += 1;
+            report.largest_error = sweep_error;
+            report.converged = sweep_error < cfg.replay_tolerance;
+        }
+        report.high_level_units = self.ltm.high_level_units();
+        self.replays.push(report);
+        Ok(())
+    }
+}

@@ -1,0 +1,242 @@
+//! The paper's three phases as a runner over any [`Environment`] and any demonstration:
+//! imitation (Fig. 2), bootstrapping Q-learning (Fig. 3), then continual adaptation to a changed
+//! task (Fig. 6) with a check that every earlier task is still solved (backward transfer).
+//!
+//! Bootstrapping explores greedily by default: after imitation the net already follows the
+//! teacher's path, and the paper's Fig. 3 shows the utilities of that path only; any
+//! [`ExplorationConfig`] can be chosen instead. It stops at the first solved trial whose
+//! largest chosen-action error is below `tolerance`.
+
+use crate::continual::{ContinualConfig, ContinualLearner};
+use crate::env::Environment;
+use crate::error::{Result, RlError};
+use crate::explore::ExplorationConfig;
+use crate::imitation::{Demonstration, imitate};
+use crate::qlearn::{QConfig, q_learning_trial};
+use crate::record::TrialLog;
+use crate::rollout::{Rollout, greedy_rollout};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use tth_core::{GrowthConfig, Preset, TrainReport, TrainerConfig, Tth, TthConfig};
+
+/// Everything the three phases need.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PhasesConfig {
+    /// The network before imitation (the paper's: eta 0.5, sigma 0.3, Theta 0.05).
+    pub network: TthConfig,
+    pub imitation: TrainerConfig,
+    /// Growth while utilities form (the paper's: the difference test, Theta 0.01).
+    pub utilities_growth: GrowthConfig,
+    pub bootstrap: BootstrapConfig,
+    pub continual: ContinualConfig,
+    /// The most trials of the adaptation phase.
+    pub adaptation_max_trials: usize,
+}
+
+impl Default for PhasesConfig {
+    fn default() -> Self {
+        PhasesConfig {
+            network: TthConfig::default(),
+            imitation: TrainerConfig {
+                max_epochs: 30,
+                ..TrainerConfig::default()
+            },
+            utilities_growth: Preset::PaperUtilities.config(4, 4).growth,
+            bootstrap: BootstrapConfig::default(),
+            continual: ContinualConfig::default(),
+            adaptation_max_trials: 500,
+        }
+    }
+}
+
+/// Bootstrapping by Q-learning.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BootstrapConfig {
+    pub q: QConfig,
+    pub exploration: ExplorationConfig,
+    pub max_trials: usize,
+    /// Converged: a solved trial whose chosen actions' errors are all below this.
+    pub tolerance: f64,
+}
+
+impl Default for BootstrapConfig {
+    fn default() -> Self {
+        BootstrapConfig {
+            q: QConfig::default(),
+            exploration: ExplorationConfig::Greedy,
+            max_trials: 100,
+            tolerance: 0.01,
+        }
+    }
+}
+
+/// What imitation did.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ImitationOutcome {
+    pub train: TrainReport,
+    pub rollout: Rollout,
+}
+
+/// What bootstrapping did.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BootstrapOutcome {
+    pub log: TrialLog,
+    /// The trial after which the utilities had converged.
+    pub converged_at: Option<usize>,
+    pub rollout: Rollout,
+}
+
+/// What adaptation did.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AdaptationOutcome {
+    pub log: TrialLog,
+    /// The first trial after which LTM's greedy path solves the changed task.
+    pub solved_at: Option<usize>,
+    /// LTM's greedy path on the changed task.
+    pub rollout: Rollout,
+    /// Whether LTM still solves each earlier task, in the order given.
+    pub solves_earlier: Vec<bool>,
+    pub learner: ContinualLearner,
+}
+
+/// All three phases.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PhasesOutcome {
+    pub seed: u64,
+    pub imitation: ImitationOutcome,
+    pub bootstrap: BootstrapOutcome,
+    pub adaptation: AdaptationOutcome,
+}
+
+/// Random streams: one per component, all from the run's seed.
+pub mod streams {
+    pub const BOOTSTRAP: u64 = 1;
+    pub const ADAPTATION: u64 = 2;
+    pub const ENVIRONMENT: u64 = 3;
+}
+
+/// The ChaCha8 stream `stream` of `seed`.
+pub fn stream(seed: u64, stream: u64) -> ChaCha8Rng {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(stream);
+    rng
+}
+
+/// Phase 1: a fresh network imitates the demonstration.
+pub fn imitation_phase(
+    env: &mut dyn Environment,
+    demo: &Demonstration,
+    config: &PhasesConfig,
+) -> Result<(Tth, ImitationOutcome)> {
+    let mut net = config.network.build()?;
+    let train = imitate(&mut net, std::slice::from_ref(demo), &config.imitation)?;
+    let rollout = greedy_rollout(&net, env, 0, demo.steps.len() + 1)?;
+    Ok((net, ImitationOutcome { train, rollout }))
+}
+
+/// Phase 2: Q-learning on `net` in `env` until its utilities converge.
+pub fn bootstrap_phase(
+    net: &mut Tth,
+    env: &mut dyn Environment,
+    config: &BootstrapConfig,
+    seed: u64,
+) -> Result<BootstrapOutcome> {
+    config.q.validate()?;
+    config.exploration.validate(net.outputs())?;
+    let mut rng = stream(seed, streams::BOOTSTRAP);
+    let mut env_seeds = stream(seed, streams::ENVIRONMENT);
+    let mut log = TrialLog::default();
+    let mut converged_at = None;
+    for trial in 1..=config.max_trials {
+        let env_seed = env_seeds.random();
+        let record = q_learning_trial(
+            net,
+            env,
+            &config.exploration,
+            &mut rng,
+            env_seed,
+            &config.q,
+            trial,
+        )?;
+        let done = record.solved && record.largest_error < config.tolerance;
+        log.push(record);
+        if done {
+            converged_at = Some(trial);
+            break;
+        }
+    }
+    let rollout = greedy_rollout(net, env, 0, config.q.max_steps)?;
+    Ok(BootstrapOutcome {
+        log,
+        converged_at,
+        rollout,
+    })
+}
+
+/// Phase 3: the continual learner on the changed task, then a greedy check of every earlier
+/// task.
+pub fn adaptation_phase(
+    net: Tth,
+    changed: &mut dyn Environment,
+    earlier: &mut [&mut dyn Environment],
+    config: &PhasesConfig,
+    seed: u64,
+) -> Result<AdaptationOutcome> {
+    let mut learner = ContinualLearner::new(net, config.continual)?;
+    let mut rng = stream(seed, streams::ADAPTATION);
+    let mut env_seeds = stream(seed, streams::ENVIRONMENT);
+    let max_steps = config.continual.q.max_steps;
+    let mut log = TrialLog::default();
+    let mut solved_at = None;
+    for trial in 1..=config.adaptation_max_trials {
+        let record = learner.trial(changed, &mut rng, env_seeds.random(), trial)?;
+        let solved = record.solved;
+        log.push(record);
+        if solved && greedy_rollout(learner.ltm(), changed, 0, max_steps)?.solved {
+            solved_at = Some(trial);
+            break;
+        }
+    }
+    let rollout = greedy_rollout(learner.ltm(), changed, 0, max_steps)?;
+    let mut solves_earlier = Vec::with_capacity(earlier.len());
+    for env in earlier.iter_mut() {
+        solves_earlier.push(greedy_rollout(learner.ltm(), &mut **env, 0, max_steps)?.solved);
+    }
+    Ok(AdaptationOutcome {
+        log,
+        solved_at,
+        rollout,
+        solves_earlier,
+        learner,
+    })
+}
+
+/// The whole paper: imitate `demo` in `original`, bootstrap there, adapt to `changed`, and
+/// check that `original` is still solved.
+pub fn run_phases(
+    original: &mut dyn Environment,
+    demo: &Demonstration,
+    changed: &mut dyn Environment,
+    config: &PhasesConfig,
+    seed: u64,
+) -> Result<PhasesOutcome> {
+    let (mut net, imitation) = imitation_phase(original, demo, config)?;
+    if !imitation.train.converged {
+        return Err(RlError::NonFinite(format!(
+            "imitation did not converge in {} epochs",
+            imitation.train.epochs
+        )));
+    }
+    net.set_growth(config.utilities_growth.clone())?;
+    let bootstrap = bootstrap_phase(&mut net, original, &config.bootstrap, seed)?;
+    let adaptation = adaptation_phase(net, changed, &mut [original], config, seed)?;
+    Ok(PhasesOutcome {
+        seed,
+        imitation,
+        bootstrap,
+        adaptation,
+    })
+}

@@ -1,0 +1,187 @@
+//! The `tth paper --json` report (interfaces.md) and the text the command prints: the three
+//! tables in the paper's layout and a summary of trials and units. Names of sensations and
+//! actions come from the caller, so any environment's vocabulary fits.
+
+use crate::continual::ReplayReport;
+use crate::imitation::Demonstration;
+use crate::phases::PhasesOutcome;
+use crate::rollout::Rollout;
+use serde::{Deserialize, Serialize};
+
+/// A significant event by name.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct NamedEvent {
+    pub sensation: String,
+    pub action: String,
+}
+
+/// Phase 1 in the report.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ImitationReport {
+    pub epochs: u64,
+    pub converged: bool,
+    pub high_level_units: usize,
+    /// The demonstration trained on.
+    pub events: Vec<NamedEvent>,
+    /// Outputs at each decision of the greedy path after imitation.
+    pub outputs: Vec<Vec<f64>>,
+}
+
+/// Phase 2 in the report.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BootstrapReport {
+    /// Trials until the utilities converged (all trials run if they did not).
+    pub trials: usize,
+    pub converged: bool,
+    pub high_level_units: usize,
+    pub outputs: Vec<Vec<f64>>,
+    /// The utility of the action taken at each decision of the greedy path.
+    pub chosen_utilities: Vec<f64>,
+    pub solved: bool,
+    /// Reward and high-level units after every trial.
+    pub rewards: Vec<f64>,
+    pub units: Vec<usize>,
+}
+
+/// Phase 3 in the report.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AdaptationReport {
+    /// Trials until LTM's greedy path solved the changed task (all trials run if it did not).
+    pub trials: usize,
+    pub solved: bool,
+    pub high_level_units: usize,
+    /// LTM's greedy path on the changed task.
+    pub events: Vec<NamedEvent>,
+    pub outputs: Vec<Vec<f64>>,
+    pub chosen_utilities: Vec<f64>,
+    /// LTM still solves the original task.
+    pub solves_original: bool,
+    pub replays: Vec<ReplayReport>,
+    pub rewards: Vec<f64>,
+    pub units: Vec<usize>,
+}
+
+/// The whole report.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PaperReport {
+    pub seed: u64,
+    pub env: String,
+    pub imitation: ImitationReport,
+    pub bootstrap: BootstrapReport,
+    pub adaptation: AdaptationReport,
+}
+
+/// How to name observations and actions.
+pub struct Vocabulary<'a> {
+    pub observation: &'a dyn Fn(&[f64]) -> String,
+    pub action: &'a dyn Fn(usize) -> String,
+}
+
+impl std::fmt::Debug for Vocabulary<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Vocabulary")
+    }
+}
+
+fn rollout_events(rollout: &Rollout, names: &Vocabulary) -> Vec<NamedEvent> {
+    rollout
+        .rows
+        .iter()
+        .map(|r| NamedEvent {
+            sensation: (names.observation)(&r.input),
+            action: (names.action)(r.action),
+        })
+        .collect()
+}
+
+impl PaperReport {
+    pub fn new(
+        outcome: &PhasesOutcome,
+        demo: &Demonstration,
+        env: &str,
+        names: &Vocabulary,
+    ) -> Self {
+        let (imit, boot, adapt) = (&outcome.imitation, &outcome.bootstrap, &outcome.adaptation);
+        PaperReport {
+            seed: outcome.seed,
+            env: env.to_string(),
+            imitation: ImitationReport {
+                epochs: imit.train.epochs,
+                converged: imit.train.converged,
+                high_level_units: imit.train.high_level_units,
+                events: demo
+                    .steps
+                    .iter()
+                    .map(|s| NamedEvent {
+                        sensation: (names.observation)(&s.observation),
+                        action: (names.action)(s.action),
+                    })
+                    .collect(),
+                outputs: imit.rollout.outputs(),
+            },
+            bootstrap: BootstrapReport {
+                trials: boot.converged_at.unwrap_or(boot.log.len()),
+                converged: boot.converged_at.is_some(),
+                high_level_units: boot.log.units().last().copied().unwrap_or(0),
+                outputs: boot.rollout.outputs(),
+                chosen_utilities: boot.rollout.chosen_utilities(),
+                solved: boot.rollout.solved,
+                rewards: boot.log.rewards(),
+                units: boot.log.units(),
+            },
+            adaptation: AdaptationReport {
+                trials: adapt.solved_at.unwrap_or(adapt.log.len()),
+                solved: adapt.solved_at.is_some(),
+                high_level_units: adapt.learner.ltm().high_level_units(),
+                events: rollout_events(&adapt.rollout, names),
+                outputs: adapt.rollout.outputs(),
+                chosen_utilities: adapt.rollout.chosen_utilities(),
+                solves_original: adapt.solves_earlier.iter().all(|&s| s),
+                replays: adapt.learner.replays().to_vec(),
+                rewards: adapt.log.rewards(),
+                units: adapt.log.units(),
+            },
+        }
+    }
+
+    /// The tables and summary `tth paper` prints.
+    pub fn text(outcome: &PhasesOutcome, report: &PaperReport) -> String {
+        let (imit, boot, adapt) = (&report.imitation, &report.bootstrap, &report.adaptation);
+        let mut s = String::new();
+        s.push_str(&format!(
+            "Imitation (Fig. 2): {} epochs, converged {}, {} high-level units\n",
+            imit.epochs, imit.converged, imit.high_level_units
+        ));
+        s.push_str(&outcome.imitation.rollout.paper_table());
+        s.push_str(&format!(
+            "\nBootstrapping by Q-learning (Fig. 3): {} trials, converged {}, {} high-level units\n",
+            boot.trials, boot.converged, boot.high_level_units
+        ));
+        s.push_str(&outcome.bootstrap.rollout.paper_table());
+        s.push_str(&format!(
+            "\nAdaptation, continual learner (Fig. 6): {} trials, solved {}, {} high-level units, \
+             original task still solved: {}\n",
+            adapt.trials, adapt.solved, adapt.high_level_units, adapt.solves_original
+        ));
+        s.push_str(&outcome.adaptation.rollout.paper_table());
+        let fmt = |v: &[f64]| {
+            v.iter()
+                .map(|x| format!("{x:.2}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
+        s.push_str(&format!(
+            "\nSummary\nphase       trials  units  chosen utilities\n\
+             imitation   {:>6}  {:>5}  -\nbootstrap   {:>6}  {:>5}  {}\nadaptation  {:>6}  {:>5}  {}\n",
+            imit.epochs,
+            imit.high_level_units,
+            boot.trials,
+            boot.high_level_units,
+            fmt(&boot.chosen_utilities),
+            adapt.trials,
+            adapt.high_level_units,
+            fmt(&adapt.chosen_utilities),
+        ));
+        s
+    }
+}
