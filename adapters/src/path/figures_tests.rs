@@ -2,7 +2,6 @@
 //! Fig. 6 (adaptation), and what the high-level units are needed for.
 
 use super::*;
-use tth_rl::explore::ExplorationConfig;
 use tth_rl::phases::{adaptation_phase, bootstrap_phase, imitation_phase, stream};
 use tth_rl::record::median_trials;
 use tth_rl::tabular::TabularQ;
@@ -114,24 +113,40 @@ fn memoryless_tabular_q_fails_fig1() {
         }
         assert_eq!(reward, 0.0, "policy {code:08b} solved Fig. 1");
     }
-    // And the learner, given many trials, never gets a greedy policy that solves it.
-    let mut q = TabularQ::new(4, 0.5);
-    let explore = ExplorationConfig::UtilityProportional {
-        min_probability: 0.05,
-    };
-    let mut rng = stream(1, 9);
-    let mut lucky = 0;
-    for trial in 1..=3000 {
-        let r = q
-            .trial(&mut env, &explore, &mut rng, 0, &QConfig::default(), trial)
-            .unwrap();
-        lucky += usize::from(r.solved);
-        assert!(!q.greedy_solves(&mut env, 0, 20).unwrap(), "trial {trial}");
+    // And the learner, even when every trial follows the teacher's successful path (the
+    // best experience it could get), learns a greedy policy that fails.
+    struct Teacher(std::cell::Cell<usize>, Vec<usize>);
+    impl tth_rl::Exploration for Teacher {
+        fn choose(&self, _: &[f64], _: &mut rand_chacha::ChaCha8Rng) -> usize {
+            let k = self.0.get();
+            self.0.set((k + 1) % self.1.len());
+            self.1[k]
+        }
     }
-    eprintln!("tabular Q: {lucky} lucky successes in 3000 trials, greedy never solves");
-    assert!(
-        lucky > 0,
-        "exploration did reach the goal, so the table had rewards to learn from"
+    let teacher = Teacher(
+        std::cell::Cell::new(0),
+        PathTask::fig1()
+            .events
+            .iter()
+            .map(|e| e.action.index())
+            .collect(),
+    );
+    let mut q = TabularQ::new(4, 0.5);
+    let mut rng = stream(1, 9);
+    for trial in 1..=200 {
+        let r = q
+            .trial(&mut env, &teacher, &mut rng, 0, &QConfig::default(), trial)
+            .unwrap();
+        assert!(r.solved);
+    }
+    assert!(!q.greedy_solves(&mut env, 0, 20).unwrap());
+    // It fails where the context matters: no_light gets one action for all three steps.
+    let no_light = Sensation::NoLight.one_hot();
+    assert_eq!(
+        q.greedy(&no_light),
+        Action::TurnLeft.index(),
+        "{:?}",
+        q.utilities(&no_light)
     );
 }
 
