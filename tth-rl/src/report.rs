@@ -171,7 +171,7 @@ impl PaperReport {
                 .join(" ")
         };
         s.push_str(&format!(
-            "\nSummary\nphase       trials  units  chosen utilities\n\
+            "\nSummary (imitation counts epochs, the others trials)\nphase       trials  units  chosen utilities\n\
              imitation   {:>6}  {:>5}  -\nbootstrap   {:>6}  {:>5}  {}\nadaptation  {:>6}  {:>5}  {}\n",
             imit.epochs,
             imit.high_level_units,
