@@ -7,6 +7,6 @@ pub mod path;
 pub mod vocab;
 
 pub use vocab::{Action, Sensation};
-pub mod maze;
 pub mod khepera;
+pub mod maze;
 pub mod perception;

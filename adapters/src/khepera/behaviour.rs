@@ -152,8 +152,8 @@ impl Driver {
                     return self.tick(robot, s, preset, dt);
                 }
                 // The speed that covers exactly what is left in one step, capped.
-                let units = (rest.abs() * preset.wheel_base_mm / (2.0 * preset.unit_mm_s * dt))
-                    .min(t.turn);
+                let units =
+                    (rest.abs() * preset.wheel_base_mm / (2.0 * preset.unit_mm_s * dt)).min(t.turn);
                 let u = units * rest.signum();
                 (-u, u)
             }
@@ -194,7 +194,11 @@ impl Driver {
         e += p[1] - p[4];
         let u = (t.kp * e + t.kd * (e - self.e_prev)).clamp(-2.0, 2.0);
         self.e_prev = e;
-        let mut v = if front >= t.front_near { t.slow } else { t.cruise };
+        let mut v = if front >= t.front_near {
+            t.slow
+        } else {
+            t.cruise
+        };
         if let Some(a) = self.arrive_at {
             // Slow down to land on the middle of the opening (a unit moves 0.8 mm a step).
             let rest = a - robot.odo_dist;

@@ -5,11 +5,12 @@ pub mod behaviour;
 pub mod env;
 pub mod imitation;
 pub mod light;
+pub mod paper;
 pub mod preset;
 pub mod run;
 pub mod senses;
-pub mod svg;
 pub mod sensors;
+pub mod svg;
 pub mod world;
 
 pub use preset::{MotorNoise, Preset, ProximityCurve};

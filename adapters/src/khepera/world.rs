@@ -226,7 +226,8 @@ impl World {
                         translation,
                         rotation,
                     } => (
-                        r.motor_rng.random_range(1.0 - translation..=1.0 + translation),
+                        r.motor_rng
+                            .random_range(1.0 - translation..=1.0 + translation),
                         r.motor_rng.random_range(1.0 - rotation..=1.0 + rotation),
                     ),
                     MotorNoise::PerWheel { share } => (

@@ -106,11 +106,9 @@ pub fn generate_maze(width: usize, height: usize, lamp_share: f64, seed: u64) ->
             .filter_map(|h| maze.neighbour(w, h))
             .filter(|q| maze.cell(*q).is_free())
             .collect();
-        let crowded = lit_rooms.iter().any(|&q| {
-            Heading::ALL
-                .into_iter()
-                .any(|h| maze.lamp(q, h))
-        });
+        let crowded = lit_rooms
+            .iter()
+            .any(|&q| Heading::ALL.into_iter().any(|h| maze.lamp(q, h)));
         if !crowded {
             maze.cells[idx(w)] = Cell::Lamp;
         }

@@ -124,11 +124,15 @@ impl Mlp {
             let lr = cfg.lr / (1.0 + epoch as f64 * 0.1);
             for &i in &order {
                 let (x, c) = &data[i];
-                self.learn(x, |y| {
-                    let mut p = softmax(y);
-                    p[*c] -= 1.0;
-                    p
-                }, lr);
+                self.learn(
+                    x,
+                    |y| {
+                        let mut p = softmax(y);
+                        p[*c] -= 1.0;
+                        p
+                    },
+                    lr,
+                );
             }
         }
     }
