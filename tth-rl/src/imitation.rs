@@ -98,7 +98,7 @@ mod tests {
         let data = demonstrations_to_dataset(std::slice::from_ref(&demo), 2, 2).unwrap();
         assert_eq!(data.sequences[0][0].target, Some(vec![0.0, 1.0]));
         assert_eq!(data.sequences[0][1].input, vec![0.0, 1.0]);
-        let e = demonstrations_to_dataset(&[demo.clone()], 3, 2).unwrap_err();
+        let e = demonstrations_to_dataset(std::slice::from_ref(&demo), 3, 2).unwrap_err();
         assert!(e.to_string().starts_with("demonstration 0, event 0"), "{e}");
         let e = demonstrations_to_dataset(&[demo], 2, 1).unwrap_err();
         assert!(e.to_string().contains("action 1 of only 1"), "{e}");
