@@ -30,6 +30,9 @@ pub enum RlError {
     /// A parameter out of its valid range.
     #[error("invalid parameter `{field}`: {reason}")]
     InvalidConfig { field: &'static str, reason: String },
+    /// A phase that must converge before the next can start did not.
+    #[error("{0}")]
+    NotConverged(String),
     /// Utilities became non-finite: learning diverged.
     #[error("utilities became non-finite ({0}): learning diverged")]
     NonFinite(String),

@@ -14,6 +14,41 @@
 //! - [`phases`]: the three phases (imitation, bootstrapping, adaptation) as one runner.
 //! - [`report`]: the `tth paper --json` report.
 //! - [`error`]: the crate's error type.
+//!
+//! Q-learning on a two-step task (action 0 twice earns 1; anything else ends the trial):
+//!
+//! ```
+//! use tth_rl::{Environment, EnvError, Space, Transition, Greedy, QConfig, q_learning_trial};
+//! use tth_rl::{greedy_rollout, phases::stream};
+//!
+//! #[derive(Debug)]
+//! struct TwoSteps(Option<usize>);
+//! impl Environment for TwoSteps {
+//!     fn observation_space(&self) -> Space { Space::Box { dim: 2, low: 0.0, high: 1.0 } }
+//!     fn action_space(&self) -> Space { Space::Discrete { names: vec!["go".into(), "no".into()] } }
+//!     fn reset(&mut self, _seed: u64) -> Vec<f64> { self.0 = Some(0); vec![1.0, 0.0] }
+//!     fn step(&mut self, action: usize) -> Result<Transition, EnvError> {
+//!         if action > 1 { return Err(EnvError::InvalidAction { action, actions: 2 }); }
+//!         let k = self.0.take().ok_or(EnvError::EpisodeOver)?;
+//!         let on = action == 0 && k == 0;
+//!         if on { self.0 = Some(1); }
+//!         let reward = if action == 0 && k == 1 { 1.0 } else { 0.0 };
+//!         Ok(Transition { observation: vec![0.0, 1.0], reward, terminated: !on, truncated: false })
+//!     }
+//! }
+//!
+//! let mut env = TwoSteps(None);
+//! let mut net = tth_core::Preset::PaperUtilities.config(2, 2).build()?;
+//! let mut rng = stream(1, 1);
+//! for trial in 1..=50 {
+//!     q_learning_trial(&mut net, &mut env, &Greedy, &mut rng, 0, &QConfig::default(), trial)?;
+//! }
+//! let path = greedy_rollout(&net, &mut env, 0, 10)?;
+//! assert!(path.solved);
+//! let u = path.chosen_utilities(); // gamma^(T-t): 0.91, then 1
+//! assert!((u[0] - 0.91).abs() < 1e-3 && (u[1] - 1.0).abs() < 1e-3);
+//! # Ok::<(), tth_rl::RlError>(())
+//! ```
 
 pub mod continual;
 pub mod env;

@@ -225,7 +225,7 @@ pub fn run_phases(
 ) -> Result<PhasesOutcome> {
     let (mut net, imitation) = imitation_phase(original, demo, config)?;
     if !imitation.train.converged {
-        return Err(RlError::NonFinite(format!(
+        return Err(RlError::NotConverged(format!(
             "imitation did not converge in {} epochs",
             imitation.train.epochs
         )));

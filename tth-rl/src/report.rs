@@ -57,6 +57,8 @@ pub struct AdaptationReport {
     /// LTM still solves the original task.
     pub solves_original: bool,
     pub replays: Vec<ReplayReport>,
+    /// Unit creations LTM's caps refused (none without caps).
+    pub refused_growth: u64,
     pub rewards: Vec<f64>,
     pub units: Vec<usize>,
 }
@@ -138,6 +140,7 @@ impl PaperReport {
                 chosen_utilities: adapt.rollout.chosen_utilities(),
                 solves_original: adapt.solves_earlier.iter().all(|&s| s),
                 replays: adapt.learner.replays().to_vec(),
+                refused_growth: adapt.learner.ltm().refused_growth(),
                 rewards: adapt.log.rewards(),
                 units: adapt.log.units(),
             },

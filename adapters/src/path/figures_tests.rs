@@ -168,3 +168,42 @@ fn the_phases_run_on_any_learner_state() {
     assert_eq!(adapt.log, again.log);
     assert_eq!(adapt.learner, again.learner);
 }
+
+/// Golden: seed 1's whole run, as `tth paper --env abstract --seed 1` prints it. If a change
+/// of the learners moves these on purpose, regenerate with that command and update the numbers
+/// (the published figures above must still hold).
+#[test]
+fn golden_seed_1() {
+    let (_, report) = run_paper(
+        &PathTask::fig1(),
+        &PathTask::fig5(),
+        &PhasesConfig::default(),
+        1,
+    )
+    .unwrap();
+    assert_eq!(report.imitation.epochs, 13);
+    assert_eq!(report.bootstrap.trials, 15);
+    assert_eq!(
+        report.bootstrap.units,
+        [3, 3, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5]
+    );
+    assert_eq!(report.adaptation.trials, 9);
+    assert_eq!(
+        report.adaptation.high_level_units, 5,
+        "no new unit, as in the paper"
+    );
+    assert_eq!(report.adaptation.replays.len(), 1);
+    let round = |v: &[f64]| {
+        v.iter()
+            .map(|x| (x * 100.0).round() / 100.0)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(
+        round(&report.bootstrap.chosen_utilities),
+        [0.57, 0.63, 0.68, 0.76, 0.83, 0.91, 1.0]
+    );
+    assert_eq!(
+        round(&report.adaptation.chosen_utilities),
+        [0.52, 0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.0]
+    );
+}
