@@ -2,6 +2,9 @@
 //! imitation (Fig. 2), bootstrapping Q-learning (Fig. 3), then continual adaptation to a changed
 //! task (Fig. 6) with a check that every earlier task is still solved (backward transfer).
 //!
+//! Greedy paths (the tables, "solved" checks) reset the environment with seed 0; trials draw
+//! their environment seeds from their own streams.
+//!
 //! Bootstrapping explores greedily by default: after imitation the net already follows the
 //! teacher's path, and the paper's Fig. 3 shows the utilities of that path only; any
 //! [`ExplorationConfig`] can be chosen instead. It stops at the first solved trial whose
@@ -113,9 +116,14 @@ pub struct PhasesOutcome {
 
 /// Random streams: one per component, all from the run's seed.
 pub mod streams {
+    /// Exploration while bootstrapping.
     pub const BOOTSTRAP: u64 = 1;
+    /// The continual learner's draws.
     pub const ADAPTATION: u64 = 2;
-    pub const ENVIRONMENT: u64 = 3;
+    /// The environment seeds of the bootstrapping trials.
+    pub const BOOTSTRAP_ENV: u64 = 3;
+    /// The environment seeds of the adaptation trials.
+    pub const ADAPTATION_ENV: u64 = 4;
 }
 
 /// The ChaCha8 stream `stream` of `seed`.
@@ -133,7 +141,7 @@ pub fn imitation_phase(
 ) -> Result<(Tth, ImitationOutcome)> {
     let mut net = config.network.build()?;
     let train = imitate(&mut net, std::slice::from_ref(demo), &config.imitation)?;
-    let rollout = greedy_rollout(&net, env, 0, demo.steps.len() + 1)?;
+    let rollout = greedy_rollout(&net, env, 0, config.bootstrap.q.max_steps)?;
     Ok((net, ImitationOutcome { train, rollout }))
 }
 
@@ -147,7 +155,7 @@ pub fn bootstrap_phase(
     config.q.validate()?;
     config.exploration.validate(net.outputs())?;
     let mut rng = stream(seed, streams::BOOTSTRAP);
-    let mut env_seeds = stream(seed, streams::ENVIRONMENT);
+    let mut env_seeds = stream(seed, streams::BOOTSTRAP_ENV);
     let mut log = TrialLog::default();
     let mut converged_at = None;
     for trial in 1..=config.max_trials {
@@ -187,7 +195,7 @@ pub fn adaptation_phase(
 ) -> Result<AdaptationOutcome> {
     let mut learner = ContinualLearner::new(net, config.continual)?;
     let mut rng = stream(seed, streams::ADAPTATION);
-    let mut env_seeds = stream(seed, streams::ENVIRONMENT);
+    let mut env_seeds = stream(seed, streams::ADAPTATION_ENV);
     let max_steps = config.continual.q.max_steps;
     let mut log = TrialLog::default();
     let mut solved_at = None;

@@ -49,6 +49,8 @@ pub struct AdaptationReport {
     /// Trials until LTM's greedy path solved the changed task (all trials run if it did not).
     pub trials: usize,
     pub solved: bool,
+    /// The first trial that earned reward.
+    pub first_success: Option<usize>,
     pub high_level_units: usize,
     /// LTM's greedy path on the changed task.
     pub events: Vec<NamedEvent>,
@@ -134,6 +136,7 @@ impl PaperReport {
             adaptation: AdaptationReport {
                 trials: adapt.solved_at.unwrap_or(adapt.log.len()),
                 solved: adapt.solved_at.is_some(),
+                first_success: adapt.log.first_solution(),
                 high_level_units: adapt.learner.ltm().high_level_units(),
                 events: rollout_events(&adapt.rollout, names),
                 outputs: adapt.rollout.outputs(),
