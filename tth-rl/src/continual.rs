@@ -3,20 +3,26 @@
 //! trial-and-error updates of the search. When a trial earns reward, the stored trial is
 //! replayed into LTM until its outputs converge, and STM becomes a fresh copy of the new LTM.
 //!
-//! Details the paper leaves open, decided here (all in [`ContinualConfig`]):
+//! Details the paper leaves open, decided here (all in [`ContinualConfig`]; the medians are
+//! trials to adapt to the paper's Fig. 5 task over seeds 1-20, measured with the path task):
 //! - which network's utilities decide is drawn once per trial, LTM with `ltm_probability`
-//!   (0.5: the search follows the old rules and the revised ones equally often). Drawing at
-//!   every decision ([`NetworkChoice::PerDecision`]) mixes the two memories within a trial and
-//!   needed about three times as many trials on the Fig. 5 task (median over 20 seeds ~30
-//!   against ~10);
-//! - the choice is utility-proportional with `min_probability` 0.02 for every action. The
-//!   floor is the only way to try an action no memory favours, and every floor also spoils
-//!   the steps that are right already: 0.015-0.02 worked best on Fig. 5 (0.01 and 0.03 needed
-//!   about twice as many trials);
-//! - "the chosen action's utility must not be smaller than the others'": when the trial goes on
-//!   after the action (it did not end in failure), every other action whose utility exceeds
-//!   the chosen action's new target gets an error pulling it down to that target. After a
-//!   failure the rule is not applied: it would push the right action down with the wrong one;
+//!   0.5, so a trial follows one memory throughout (median 10). Drawing at every decision
+//!   ([`NetworkChoice::PerDecision`], the literal reading of Fig. 4's loop) mixes the two
+//!   memories within a trial: median 24;
+//! - the choice is utility-proportional (negative utilities count as zero) with
+//!   `min_probability` 0.02 for every action. The floor is the only way to try an action no
+//!   memory favours, and every floor also spoils steps that are right already: 0.015-0.02
+//!   gave medians 8-10, 0.01 gave 17, 0.025-0.03 gave 19-21;
+//! - "the chosen action's utility must not be smaller than the others'" ([`Dominance`]): when
+//!   the trial goes on after the action, every other action whose utility exceeds the chosen
+//!   action's new target gets an error pulling it down to that target. After a failure it is
+//!   not applied by default: it would push the right action down with the wrong one
+//!   ([`Dominance::Always`] gave 20). On the path task only right actions survive and their
+//!   targets are mostly the largest utilities already, so the rule rarely fires there; it
+//!   matters where wrong actions do not end the trial;
+//! - STM learns at LTM's rate (`stm_learning_rate` None); a faster STM (1.0) forgot the old
+//!   path within a few failures: median 29;
+//! - the trial ends at the first reward (the paper's "suspend learning process");
 //! - replay is online Q-learning over the stored trial, sweep after sweep, until the largest
 //!   error of a sweep is below `replay_tolerance` (at most `max_replay_sweeps` sweeps; not
 //!   converging is reported in the [`ReplayReport`]).
