@@ -4,7 +4,8 @@
 //! replayed into LTM until its outputs converge, and STM becomes a fresh copy of the new LTM.
 //!
 //! Details the paper leaves open, decided here (all in [`ContinualConfig`]; the medians are
-//! trials to adapt to the paper's Fig. 5 task over seeds 1-20, measured with the path task):
+//! trials to adapt to the paper's Fig. 5 task over seeds 1-20, measured with the path task by
+//! `cargo run --release --example continual_ablation`):
 //! - which network's utilities decide is drawn once per trial, LTM with `ltm_probability`
 //!   0.5, so a trial follows one memory throughout (median 10). Drawing at every decision
 //!   ([`NetworkChoice::PerDecision`], the literal reading of Fig. 4's loop) mixes the two
@@ -17,7 +18,8 @@
 //!   the trial goes on after the action, every other action whose utility exceeds the chosen
 //!   action's new target gets an error pulling it down to that target. After a failure it is
 //!   not applied by default: it would push the right action down with the wrong one
-//!   ([`Dominance::Always`] gave 20). On the path task only right actions survive and their
+//!   ([`Dominance::Always`] gave 20, and one seed in 20 did not adapt within 500 trials;
+//!   [`Dominance::Never`] gave 10 as the default). On the path task only right actions survive and their
 //!   targets are mostly the largest utilities already, so the rule rarely fires there; it
 //!   matters where wrong actions do not end the trial;
 //! - STM learns at LTM's rate (`stm_learning_rate` None); a faster STM (1.0) forgot the old

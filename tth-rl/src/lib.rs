@@ -63,7 +63,7 @@ pub mod report;
 pub mod rollout;
 pub mod tabular;
 
-pub use continual::{ContinualConfig, ContinualLearner, Dominance, ReplayReport};
+pub use continual::{ContinualConfig, ContinualLearner, Dominance, NetworkChoice, ReplayReport};
 pub use env::{EnvError, Environment, Space, Transition};
 pub use error::{Result, RlError};
 pub use explore::{
