@@ -111,3 +111,27 @@ fn khepera_is_not_available_yet() {
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("not available yet"));
 }
+
+#[test]
+fn out_dir_gets_the_report_and_the_tables() {
+    let dir = scratch("out");
+    let out = tth(&["paper", "--env", "abstract", "--out", dir.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let tables = std::fs::read_to_string(dir.join("tables.txt")).unwrap();
+    assert_eq!(tables, String::from_utf8(out.stdout).unwrap());
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("report.json")).unwrap()).unwrap();
+    assert_eq!(report["seed"], 1);
+    let resume = tth(&[
+        "paper",
+        "--env",
+        "abstract",
+        "--resume",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(resume.status.code(), Some(2));
+}
