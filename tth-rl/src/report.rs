@@ -49,6 +49,8 @@ pub struct AdaptationReport {
     /// Trials until LTM's greedy path solved the changed task (all trials run if it did not).
     pub trials: usize,
     pub solved: bool,
+    /// The first trial that earned reward.
+    pub first_success: Option<usize>,
     pub high_level_units: usize,
     /// LTM's greedy path on the changed task.
     pub events: Vec<NamedEvent>,
@@ -57,6 +59,8 @@ pub struct AdaptationReport {
     /// LTM still solves the original task.
     pub solves_original: bool,
     pub replays: Vec<ReplayReport>,
+    /// Unit creations LTM's caps refused (none without caps).
+    pub refused_growth: u64,
     pub rewards: Vec<f64>,
     pub units: Vec<usize>,
 }
@@ -132,12 +136,14 @@ impl PaperReport {
             adaptation: AdaptationReport {
                 trials: adapt.solved_at.unwrap_or(adapt.log.len()),
                 solved: adapt.solved_at.is_some(),
+                first_success: adapt.log.first_solution(),
                 high_level_units: adapt.learner.ltm().high_level_units(),
                 events: rollout_events(&adapt.rollout, names),
                 outputs: adapt.rollout.outputs(),
                 chosen_utilities: adapt.rollout.chosen_utilities(),
                 solves_original: adapt.solves_earlier.iter().all(|&s| s),
                 replays: adapt.learner.replays().to_vec(),
+                refused_growth: adapt.learner.ltm().refused_growth(),
                 rewards: adapt.log.rewards(),
                 units: adapt.log.units(),
             },
