@@ -12,6 +12,7 @@
 //! - [`record`]: trial records and the measures over them.
 //! - [`rollout`]: the greedy path and the paper's table layout.
 //! - [`phases`]: the three phases (imitation, bootstrapping, adaptation) as one runner.
+//! - [`progress`]: the same phases one at a time, resumable after any of them.
 //! - [`report`]: the `tth paper --json` report.
 //! - [`error`]: the crate's error type.
 //!
@@ -57,6 +58,7 @@ pub mod error;
 pub mod explore;
 pub mod imitation;
 pub mod phases;
+pub mod progress;
 pub mod qlearn;
 pub mod record;
 pub mod report;
@@ -74,6 +76,7 @@ pub use phases::{
     AdaptationOutcome, BootstrapConfig, BootstrapOutcome, ImitationOutcome, PhasesConfig,
     PhasesOutcome, run_phases,
 };
+pub use progress::{Phase, PhasedRun};
 pub use qlearn::{QConfig, q_learning_trial};
 pub use record::{StepRecord, TrialLog, TrialRecord};
 pub use rollout::{Rollout, TableRow, greedy_rollout};
