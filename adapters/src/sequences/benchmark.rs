@@ -1,0 +1,221 @@
+//! The published experiments, one seeded run at a time: which network, which protocol, which
+//! random streams. A run's record is the row of the `tth sequences --json` report.
+
+use super::elman::{ElmanConfig, ElmanNet};
+use super::epochs::EpochProtocol;
+use super::error::SequenceError;
+use super::gap::{GapTask, TRIGGER_X, TRIGGER_Y};
+use super::labelled::LabelledSequence;
+use super::learner::{SequenceLearner, TthLearner};
+use super::reber::{self, SYMBOLS};
+use super::stream::StreamProtocol;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::time::Instant;
+use tth_core::{Preset, TthConfig, UpdateMode};
+
+/// The random streams of one seed: each component draws from its own.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(u64)]
+enum Stream {
+    Training = 1,
+    Test = 2,
+    Order = 3,
+    Weights = 4,
+}
+
+fn rng(seed: u64, stream: Stream) -> ChaCha8Rng {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(stream as u64);
+    rng
+}
+
+/// One run, as reported.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunRecord {
+    pub seed: u64,
+    pub solved: bool,
+    /// Strings (Reber grammars) or epochs (gap tasks) to the criterion, or all presented.
+    pub presentations: u64,
+    /// High-level units (TTH) or hidden units (Elman).
+    pub high_level_units: usize,
+    pub max_height: usize,
+    /// Fraction of held-out strings predicted entirely correctly.
+    pub test_accuracy: f64,
+    pub seconds: f64,
+}
+
+/// A TTH and how it learns.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TthSetup {
+    pub config: TthConfig,
+    pub update: UpdateMode,
+}
+
+impl TthSetup {
+    /// Ring's Reber parameters, online, as published: [`Preset::Reber`] over 7 symbols.
+    pub fn reber() -> TthSetup {
+        TthSetup {
+            config: Preset::Reber.config(SYMBOLS.len(), SYMBOLS.len()),
+            update: UpdateMode::Online,
+        }
+    }
+
+    /// The gap tasks: [`Preset::Gap`], with updates summed over each sequence and applied at its
+    /// end. Online updates at eta 1.5 diverge: along a chain of units the output moves by about
+    /// `eta * (depth + 1) * delta` in one step.
+    pub fn gap(task: GapTask) -> TthSetup {
+        TthSetup {
+            config: Preset::Gap.config(task.alphabet(), task.alphabet()),
+            update: UpdateMode::PerSequence,
+        }
+    }
+
+    /// The embedded Reber grammar (nothing published): Ring's Reber parameters without the
+    /// unit cap, reset after each string.
+    pub fn embedded_reber() -> TthSetup {
+        let mut config = Preset::Reber.config(SYMBOLS.len(), SYMBOLS.len());
+        config.growth.max_units = None;
+        TthSetup {
+            config,
+            update: UpdateMode::Online,
+        }
+    }
+
+    fn learner(&self) -> Result<TthLearner, SequenceError> {
+        Ok(TthLearner::new(self.config.build()?, self.update))
+    }
+}
+
+/// Ring's Reber protocol for any learner.
+pub fn reber_run<L: SequenceLearner + ?Sized>(
+    learner: &mut L,
+    seed: u64,
+    protocol: &StreamProtocol,
+    progress: &mut dyn FnMut(u64),
+) -> Result<RunRecord, SequenceError> {
+    let start = Instant::now();
+    let outcome = protocol.run(
+        learner,
+        &reber::stream_string,
+        &mut rng(seed, Stream::Training),
+        &mut rng(seed, Stream::Test),
+        progress,
+    )?;
+    Ok(RunRecord {
+        seed,
+        solved: outcome.solved,
+        presentations: outcome.strings,
+        high_level_units: learner.units(),
+        max_height: learner.height(),
+        test_accuracy: outcome.test_accuracy(),
+        seconds: start.elapsed().as_secs_f64(),
+    })
+}
+
+/// The epoch protocol for any learner, on given sets.
+fn epoch_run<L: SequenceLearner + ?Sized>(
+    learner: &mut L,
+    seed: u64,
+    protocol: &EpochProtocol,
+    train: &[LabelledSequence],
+    test: &[LabelledSequence],
+    progress: &mut dyn FnMut(u64),
+) -> Result<RunRecord, SequenceError> {
+    let start = Instant::now();
+    let outcome = protocol.run(learner, train, test, &mut rng(seed, Stream::Order), progress)?;
+    Ok(RunRecord {
+        seed,
+        solved: outcome.solved,
+        presentations: outcome.presentations,
+        high_level_units: learner.units(),
+        max_height: learner.height(),
+        test_accuracy: outcome.test_accuracy,
+        seconds: start.elapsed().as_secs_f64(),
+    })
+}
+
+/// Ring's Reber experiment with a TTH.
+pub fn reber_tth(
+    setup: &TthSetup,
+    seed: u64,
+    protocol: &StreamProtocol,
+    progress: &mut dyn FnMut(u64),
+) -> Result<RunRecord, SequenceError> {
+    reber_run(&mut setup.learner()?, seed, protocol, progress)
+}
+
+/// Ring's Reber experiment with an Elman network.
+pub fn reber_elman(
+    config: &ElmanConfig,
+    seed: u64,
+    protocol: &StreamProtocol,
+    progress: &mut dyn FnMut(u64),
+) -> Result<RunRecord, SequenceError> {
+    let mut net = ElmanNet::new(config, &mut rng(seed, Stream::Weights))?;
+    reber_run(&mut net, seed, protocol, progress)
+}
+
+/// A gap task with a TTH: the two sequences are both the training and the test set (the task
+/// is deterministic, nothing is held out).
+pub fn gap_tth(
+    setup: &TthSetup,
+    task: GapTask,
+    seed: u64,
+    protocol: &EpochProtocol,
+    progress: &mut dyn FnMut(u64),
+) -> Result<RunRecord, SequenceError> {
+    let epoch = task.epoch();
+    epoch_run(&mut setup.learner()?, seed, protocol, &epoch, &epoch, progress)
+}
+
+/// The random-interval gap task with a TTH: `samples` random sequences of each trigger to train
+/// on, as many fresh ones to test.
+pub fn random_gap_tth(
+    setup: &TthSetup,
+    task: GapTask,
+    samples: usize,
+    seed: u64,
+    protocol: &EpochProtocol,
+    progress: &mut dyn FnMut(u64),
+) -> Result<RunRecord, SequenceError> {
+    let draw = |rng: &mut ChaCha8Rng| -> Vec<LabelledSequence> {
+        (0..samples)
+            .flat_map(|_| [TRIGGER_X, TRIGGER_Y])
+            .map(|t| task.random_sequence(t, rng))
+            .collect()
+    };
+    let train = draw(&mut rng(seed, Stream::Training));
+    let test = draw(&mut rng(seed, Stream::Test));
+    epoch_run(&mut setup.learner()?, seed, protocol, &train, &test, progress)
+}
+
+/// The embedded Reber sets of a seed: 256 training and 256 test strings.
+pub fn embedded_reber_sets(seed: u64) -> (Vec<LabelledSequence>, Vec<LabelledSequence>) {
+    let draw = |mut rng: ChaCha8Rng| (0..256).map(|_| reber::embedded_string(&mut rng)).collect();
+    (draw(rng(seed, Stream::Training)), draw(rng(seed, Stream::Test)))
+}
+
+/// Hochreiter and Schmidhuber's embedded Reber experiment with a TTH.
+pub fn embedded_reber_tth(
+    setup: &TthSetup,
+    seed: u64,
+    protocol: &EpochProtocol,
+    progress: &mut dyn FnMut(u64),
+) -> Result<RunRecord, SequenceError> {
+    let (train, test) = embedded_reber_sets(seed);
+    epoch_run(&mut setup.learner()?, seed, protocol, &train, &test, progress)
+}
+
+/// Hochreiter and Schmidhuber's embedded Reber experiment with an Elman network.
+pub fn embedded_reber_elman(
+    config: &ElmanConfig,
+    seed: u64,
+    protocol: &EpochProtocol,
+    progress: &mut dyn FnMut(u64),
+) -> Result<RunRecord, SequenceError> {
+    let (train, test) = embedded_reber_sets(seed);
+    let mut net = ElmanNet::new(config, &mut rng(seed, Stream::Weights))?;
+    epoch_run(&mut net, seed, protocol, &train, &test, progress)
+}

@@ -1,0 +1,322 @@
+//! The recurrent baseline: an Elman network (Elman 1990), one tanh hidden layer fed back to
+//! itself, softmax outputs read as the probabilities of the next symbol, trained on the cross
+//! entropy by back-propagation through time.
+//!
+//! The gradient runs back over the steps since the last [`end_sequence`]: a whole string in a
+//! reset protocol, the current string in Ring's continuous stream (there the hidden state flows
+//! on from string to string, the gradient stops at the string's start). One update per string,
+//! plain gradient descent. This is a stronger learner than the copy-back Elman net of the
+//! published Reber figures (Cleeremans et al. 1989), which propagated errors one step only.
+//!
+//! [`end_sequence`]: SequenceLearner::end_sequence
+
+use super::error::SequenceError;
+use super::learner::SequenceLearner;
+use rand::RngExt;
+use rand_chacha::ChaCha8Rng;
+
+/// The Elman network's parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ElmanConfig {
+    /// Input and output units: one per symbol.
+    pub symbols: usize,
+    /// Hidden (and context) units: 15 in the published Reber and embedded Reber figures.
+    pub hidden: usize,
+    pub learning_rate: f64,
+    /// Initial weights uniform in `[-range, range]`.
+    pub init_range: f64,
+}
+
+impl ElmanConfig {
+    /// 15 hidden units as in the published baselines; a learning rate that learns the Reber
+    /// grammar within a few thousand strings with this gradient.
+    pub fn reber(symbols: usize) -> ElmanConfig {
+        ElmanConfig {
+            symbols,
+            hidden: 15,
+            learning_rate: 0.1,
+            init_range: 0.3,
+        }
+    }
+
+    fn validate(&self) -> Result<(), SequenceError> {
+        let bad = |name, reason: &str| {
+            Err(SequenceError::InvalidParameter {
+                name,
+                reason: reason.into(),
+            })
+        };
+        if self.symbols == 0 || self.hidden == 0 {
+            return bad("elman.symbols/hidden", "must be at least 1");
+        }
+        if !(self.learning_rate.is_finite() && self.learning_rate > 0.0) {
+            return bad("elman.learning_rate", "must be a positive number");
+        }
+        if !(self.init_range.is_finite() && self.init_range >= 0.0) {
+            return bad("elman.init_range", "must be a non-negative number");
+        }
+        Ok(())
+    }
+}
+
+/// Where each parameter block lives in the flat parameter vector (row-major matrices).
+#[derive(Debug, Clone, Copy)]
+struct Layout {
+    n: usize,
+    h: usize,
+}
+
+impl Layout {
+    fn w_xh(&self, i: usize, j: usize) -> usize {
+        i * self.n + j
+    }
+    fn w_hh(&self, i: usize, k: usize) -> usize {
+        self.h * self.n + i * self.h + k
+    }
+    fn b_h(&self, i: usize) -> usize {
+        self.h * (self.n + self.h) + i
+    }
+    fn w_hy(&self, o: usize, i: usize) -> usize {
+        self.h * (self.n + self.h + 1) + o * self.h + i
+    }
+    fn b_y(&self, o: usize) -> usize {
+        self.h * (self.n + self.h + 1) + self.n * self.h + o
+    }
+    fn len(&self) -> usize {
+        self.b_y(self.n)
+    }
+}
+
+/// One learned step, kept for the backward pass.
+#[derive(Debug, Clone)]
+struct Record {
+    symbol: usize,
+    target: usize,
+    /// The step before was recorded too (no reset, no unlearned step in between): the gradient
+    /// flows back into it.
+    continues: bool,
+}
+
+/// An Elman network with its recent trajectory.
+#[derive(Debug, Clone)]
+pub struct ElmanNet {
+    config: ElmanConfig,
+    layout: Layout,
+    params: Vec<f64>,
+    /// Hidden state before the current step and after it; output probabilities.
+    h_prev: Vec<f64>,
+    h: Vec<f64>,
+    y: Vec<f64>,
+    last_symbol: usize,
+    /// The last observed step was learned (so the next one continues the recorded chain).
+    last_recorded: bool,
+    /// The current step continues the recorded chain, once learned.
+    step_continues: bool,
+    records: Vec<Record>,
+    /// Per record: hidden state before, hidden state after, output probabilities.
+    trace_prev: Vec<f64>,
+    trace_h: Vec<f64>,
+    trace_y: Vec<f64>,
+    grad: Vec<f64>,
+    updates: u64,
+}
+
+impl ElmanNet {
+    /// A network with weights drawn from `rng`.
+    pub fn new(config: &ElmanConfig, rng: &mut ChaCha8Rng) -> Result<ElmanNet, SequenceError> {
+        config.validate()?;
+        let layout = Layout {
+            n: config.symbols,
+            h: config.hidden,
+        };
+        let r = config.init_range;
+        let params = (0..layout.len())
+            .map(|_| if r > 0.0 { rng.random_range(-r..=r) } else { 0.0 })
+            .collect();
+        Ok(ElmanNet {
+            config: *config,
+            layout,
+            params,
+            h_prev: vec![0.0; config.hidden],
+            h: vec![0.0; config.hidden],
+            y: vec![0.0; config.symbols],
+            last_symbol: 0,
+            last_recorded: false,
+            step_continues: false,
+            records: Vec::new(),
+            trace_prev: Vec::new(),
+            trace_h: Vec::new(),
+            trace_y: Vec::new(),
+            grad: vec![0.0; layout.len()],
+            updates: 0,
+        })
+    }
+
+    /// One forward step from `h_prev` on `symbol`, into `h` and `y`.
+    fn forward(
+        params: &[f64],
+        l: Layout,
+        symbol: usize,
+        h_prev: &[f64],
+        h: &mut [f64],
+        y: &mut [f64],
+    ) {
+        for (i, hi) in h.iter_mut().enumerate() {
+            let mut z = params[l.b_h(i)] + params[l.w_xh(i, symbol)];
+            for (k, &hk) in h_prev.iter().enumerate() {
+                z += params[l.w_hh(i, k)] * hk;
+            }
+            *hi = z.tanh();
+        }
+        let mut max = f64::NEG_INFINITY;
+        for (o, yo) in y.iter_mut().enumerate() {
+            let mut z = params[l.b_y(o)];
+            for (i, &hi) in h.iter().enumerate() {
+                z += params[l.w_hy(o, i)] * hi;
+            }
+            *yo = z;
+            max = max.max(z);
+        }
+        let mut sum = 0.0;
+        for yo in y.iter_mut() {
+            *yo = (*yo - max).exp();
+            sum += *yo;
+        }
+        for yo in y.iter_mut() {
+            *yo /= sum;
+        }
+    }
+
+    /// The cross entropy of the recorded steps' gradient, summed, into `self.grad`.
+    fn backward(&mut self) {
+        let l = self.layout;
+        let (n, h) = (l.n, l.h);
+        self.grad.fill(0.0);
+        let mut dh_next = vec![0.0; h];
+        let mut dz = vec![0.0; h];
+        for t in (0..self.records.len()).rev() {
+            let rec = &self.records[t];
+            let ht = &self.trace_h[t * h..(t + 1) * h];
+            let hp = &self.trace_prev[t * h..(t + 1) * h];
+            let yt = &self.trace_y[t * n..(t + 1) * n];
+            let mut dh = dh_next.clone();
+            for o in 0..n {
+                let dy = yt[o] - f64::from(u8::from(o == rec.target));
+                self.grad[l.b_y(o)] += dy;
+                for i in 0..h {
+                    self.grad[l.w_hy(o, i)] += dy * ht[i];
+                    dh[i] += self.params[l.w_hy(o, i)] * dy;
+                }
+            }
+            for i in 0..h {
+                dz[i] = dh[i] * (1.0 - ht[i] * ht[i]);
+                self.grad[l.b_h(i)] += dz[i];
+                self.grad[l.w_xh(i, rec.symbol)] += dz[i];
+                for k in 0..h {
+                    self.grad[l.w_hh(i, k)] += dz[i] * hp[k];
+                }
+            }
+            dh_next.fill(0.0);
+            if rec.continues {
+                for i in 0..h {
+                    for k in 0..h {
+                        dh_next[k] += self.params[l.w_hh(i, k)] * dz[i];
+                    }
+                }
+            }
+        }
+    }
+
+    fn clear_trace(&mut self) {
+        self.records.clear();
+        self.trace_prev.clear();
+        self.trace_h.clear();
+        self.trace_y.clear();
+    }
+
+    /// Weight updates applied so far (one per learned sequence).
+    pub fn updates(&self) -> u64 {
+        self.updates
+    }
+}
+
+impl SequenceLearner for ElmanNet {
+    fn reset(&mut self) {
+        self.h.fill(0.0);
+        self.last_recorded = false;
+    }
+
+    fn observe(&mut self, symbol: usize) -> Result<&[f64], SequenceError> {
+        if symbol >= self.config.symbols {
+            return Err(SequenceError::InvalidParameter {
+                name: "symbol",
+                reason: format!("{symbol} is beyond the {} symbols", self.config.symbols),
+            });
+        }
+        std::mem::swap(&mut self.h_prev, &mut self.h);
+        Self::forward(
+            &self.params,
+            self.layout,
+            symbol,
+            &self.h_prev,
+            &mut self.h,
+            &mut self.y,
+        );
+        self.last_symbol = symbol;
+        // Until this step is learned, the chain of recorded steps is broken here.
+        self.step_continues = self.last_recorded;
+        self.last_recorded = false;
+        Ok(&self.y)
+    }
+
+    fn learn(&mut self, next: usize) -> Result<(), SequenceError> {
+        if next >= self.config.symbols {
+            return Err(SequenceError::InvalidParameter {
+                name: "next",
+                reason: format!("{next} is beyond the {} symbols", self.config.symbols),
+            });
+        }
+        self.records.push(Record {
+            symbol: self.last_symbol,
+            target: next,
+            continues: self.step_continues,
+        });
+        self.trace_prev.extend_from_slice(&self.h_prev);
+        self.trace_h.extend_from_slice(&self.h);
+        self.trace_y.extend_from_slice(&self.y);
+        self.last_recorded = true;
+        Ok(())
+    }
+
+    fn end_sequence(&mut self) -> Result<(), SequenceError> {
+        if self.records.is_empty() {
+            return Ok(());
+        }
+        self.backward();
+        let eta = self.config.learning_rate;
+        let mut finite = true;
+        for (p, g) in self.params.iter_mut().zip(&self.grad) {
+            *p -= eta * g;
+            finite &= p.is_finite();
+        }
+        self.clear_trace();
+        self.last_recorded = false;
+        self.updates += 1;
+        if finite {
+            Ok(())
+        } else {
+            Err(SequenceError::Diverged {
+                model: "elman",
+                presentations: self.updates,
+            })
+        }
+    }
+
+    fn units(&self) -> usize {
+        self.config.hidden
+    }
+
+    fn height(&self) -> usize {
+        1
+    }
+}

@@ -1,0 +1,91 @@
+//! The one interface the protocols need from a model: see a symbol, predict the next, learn
+//! from the symbol that came. The TTH and the Elman baseline both implement it, so both are
+//! judged by the same code.
+
+use super::error::SequenceError;
+use super::labelled::one_hot_into;
+use tth_core::{Tth, UpdateMode};
+
+/// A next-symbol predictor over one-hot symbols.
+pub trait SequenceLearner {
+    /// Forgets the past (the start of a sequence in the reset protocols).
+    fn reset(&mut self);
+    /// Takes the symbol at `t`; returns one score per symbol for `t + 1`.
+    fn observe(&mut self, symbol: usize) -> Result<&[f64], SequenceError>;
+    /// Learns that `next` followed the last observed symbol.
+    fn learn(&mut self, next: usize) -> Result<(), SequenceError>;
+    /// A sequence (a string, in a continuous stream) is over: learners with per-sequence
+    /// updates apply them here.
+    fn end_sequence(&mut self) -> Result<(), SequenceError> {
+        Ok(())
+    }
+    /// Units the model has: high-level units for a TTH, hidden units for a recurrent net.
+    fn units(&self) -> usize;
+    /// The TTH's greatest unit height; 1 for a one-layer recurrent net.
+    fn height(&self) -> usize;
+}
+
+/// A TTH predicting the next symbol: one input and one output per symbol, learning towards the
+/// one-hot next symbol, either online (Ring's Reber protocol) or per sequence.
+#[derive(Debug, Clone)]
+pub struct TthLearner {
+    pub net: Tth,
+    update: UpdateMode,
+    target: Vec<f64>,
+    input: Vec<f64>,
+    learned: usize,
+}
+
+impl TthLearner {
+    /// Wraps `net` (its inputs and outputs must both be the alphabet's size).
+    pub fn new(net: Tth, update: UpdateMode) -> TthLearner {
+        let n = net.outputs();
+        let mut net = net;
+        if update != UpdateMode::Online {
+            net.defer_updates();
+        }
+        TthLearner {
+            target: vec![0.0; n],
+            input: vec![0.0; net.inputs()],
+            net,
+            update,
+            learned: 0,
+        }
+    }
+}
+
+impl SequenceLearner for TthLearner {
+    fn reset(&mut self) {
+        self.net.reset();
+    }
+
+    fn observe(&mut self, symbol: usize) -> Result<&[f64], SequenceError> {
+        one_hot_into(symbol, &mut self.input);
+        Ok(self.net.step(&self.input)?)
+    }
+
+    fn learn(&mut self, next: usize) -> Result<(), SequenceError> {
+        one_hot_into(next, &mut self.target);
+        self.net.learn_targets(&self.target)?;
+        self.learned += 1;
+        Ok(())
+    }
+
+    fn end_sequence(&mut self) -> Result<(), SequenceError> {
+        let scale = match self.update {
+            UpdateMode::Online => return Ok(()),
+            UpdateMode::PerSequence => 1.0,
+            UpdateMode::PerSequenceMean => 1.0 / self.learned.max(1) as f64,
+        };
+        self.learned = 0;
+        Ok(self.net.apply_deferred(scale)?)
+    }
+
+    fn units(&self) -> usize {
+        self.net.high_level_units()
+    }
+
+    fn height(&self) -> usize {
+        self.net.max_height()
+    }
+}
