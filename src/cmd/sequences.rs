@@ -1,13 +1,320 @@
-//! `tth sequences`: not wired yet; see the issue that builds it.
+//! `tth sequences`: Ring's benchmark sequences, several seeded runs of the TTH and of an Elman
+//! baseline under the published protocol, printed beside the published figures.
 
 use super::CliError;
-use clap::Args;
+use crate::fsio::write_atomic;
+use clap::{Args, ValueEnum};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::path::PathBuf;
+use tth_adapters::sequences::benchmark::{self, RunRecord, TthSetup};
+use tth_adapters::sequences::elman::ElmanConfig;
+use tth_adapters::sequences::epochs::EpochProtocol;
+use tth_adapters::sequences::gap::{GapTask, MAX_GAP};
+use tth_adapters::sequences::reber::SYMBOLS;
+use tth_adapters::sequences::report::{self, ModelReport, Published, TaskReport};
+use tth_adapters::sequences::stream::StreamProtocol;
+use tth_adapters::sequences::SequenceError;
+
+/// Training strings a TTH run may take on the Reber grammar before it counts as failed.
+const TTH_REBER_BUDGET: u64 = 20_000;
+/// Epochs a TTH run may take on a gap task.
+const TTH_GAP_BUDGET: u64 = 1_000;
+/// Passes over the 256 training strings of the embedded grammar (51,200 presentations).
+const EMBEDDED_PASSES: u64 = 200;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Task {
+    /// The Reber grammar, Ring's continuous-stream protocol.
+    Reber,
+    /// The embedded Reber grammar, Hochreiter and Schmidhuber's protocol.
+    EmbeddedReber,
+    /// Mozer's variable-gap task (give the gap with --gap).
+    Gap,
+}
 
 #[derive(Debug, Args)]
-pub struct SequencesArgs {}
+pub struct SequencesArgs {
+    /// The benchmark.
+    #[arg(value_enum)]
+    task: Task,
+    /// Symbols between the two triggers (gap task only).
+    #[arg(long)]
+    gap: Option<usize>,
+    /// Runs, with seeds seed, seed+1, ...
+    #[arg(long, default_value_t = 10)]
+    runs: u64,
+    /// The first run's seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Write the report as JSON to this file.
+    #[arg(long)]
+    json: Option<PathBuf>,
+    /// Presentations the Elman baseline may take per run (strings for the Reber grammars,
+    /// epochs for the gap tasks).
+    #[arg(long, default_value_t = 50_000)]
+    elman_budget: u64,
+    /// Skip the Elman baseline.
+    #[arg(long)]
+    no_baseline: bool,
+    /// Ring's Reber parameters exactly as published (Theta 1.0) instead of the tuned 0.9.
+    #[arg(long)]
+    published_parameters: bool,
+}
 
-pub fn run(_args: SequencesArgs) -> Result<(), CliError> {
-    Err(CliError::Failure(
-        "tth sequences is not available in this build yet".into(),
-    ))
+/// One experiment: how to run a seed of each model, and what to print.
+struct Plan {
+    task: &'static str,
+    protocol: &'static str,
+    title: String,
+    gap: Option<usize>,
+    tth: TthSetup,
+    tth_budget: u64,
+    elman: ElmanConfig,
+    published: Vec<Published>,
+}
+
+fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
+    if args.runs == 0 {
+        return Err(CliError::BadInput("--runs: must be at least 1".into()));
+    }
+    if args.elman_budget == 0 {
+        return Err(CliError::BadInput("--elman-budget: must be at least 1".into()));
+    }
+    if args.gap.is_some() && args.task != Task::Gap {
+        return Err(CliError::BadInput(
+            "--gap: only the gap task takes a gap".into(),
+        ));
+    }
+    let elman = ElmanConfig::reber(SYMBOLS.len());
+    Ok(match args.task {
+        Task::Reber => Plan {
+            task: "reber",
+            protocol: "ring1993",
+            title: "Reber grammar: one continuous stream, online; until 100 strings in a row are \
+                    entirely correct, then 128 fresh strings"
+                .into(),
+            gap: None,
+            tth: if args.published_parameters {
+                TthSetup::reber_published()
+            } else {
+                TthSetup::reber()
+            },
+            tth_budget: TTH_REBER_BUDGET,
+            elman,
+            published: report::published_reber(),
+        },
+        Task::EmbeddedReber => Plan {
+            task: "embedded-reber",
+            protocol: "hochreiter1997",
+            title: "Embedded Reber grammar: 256 training and 256 test strings, reset after each; \
+                    until every prediction of both sets is right"
+                .into(),
+            gap: None,
+            tth: TthSetup::embedded_reber(),
+            tth_budget: EMBEDDED_PASSES,
+            elman,
+            published: report::published_embedded_reber(),
+        },
+        Task::Gap => {
+            let gap = args.gap.ok_or_else(|| {
+                CliError::BadInput("--gap N: the gap task needs a gap".into())
+            })?;
+            let task = GapTask::new(gap).ok_or_else(|| {
+                CliError::BadInput(format!("--gap {gap}: must be between 1 and {MAX_GAP}"))
+            })?;
+            Plan {
+                task: "gap",
+                protocol: "mozer1992",
+                title: format!(
+                    "Variable-gap task, gap {gap}: X and Y sequences alternate ({} symbols); \
+                     epochs until every element after the first is predicted",
+                    task.alphabet()
+                ),
+                gap: Some(gap),
+                tth: TthSetup::gap(task),
+                tth_budget: TTH_GAP_BUDGET,
+                elman: ElmanConfig {
+                    symbols: task.alphabet(),
+                    ..elman
+                },
+                published: report::published_gap(gap),
+            }
+        }
+    })
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Model {
+    Tth,
+    Elman,
+}
+
+fn run_one(
+    plan: &Plan,
+    model: Model,
+    budget: u64,
+    seed: u64,
+    progress: &mut dyn FnMut(u64),
+) -> Result<RunRecord, SequenceError> {
+    match (plan.task, model) {
+        ("reber", Model::Tth) => benchmark::reber_tth(
+            &plan.tth,
+            seed,
+            &StreamProtocol::ring1993(budget),
+            progress,
+        ),
+        ("reber", Model::Elman) => benchmark::reber_elman(
+            &plan.elman,
+            seed,
+            &StreamProtocol::ring1993(budget),
+            progress,
+        ),
+        ("embedded-reber", Model::Tth) => benchmark::embedded_reber_tth(
+            &plan.tth,
+            seed,
+            &EpochProtocol::embedded_reber(budget),
+            progress,
+        ),
+        ("embedded-reber", Model::Elman) => benchmark::embedded_reber_elman(
+            &plan.elman,
+            seed,
+            &EpochProtocol::embedded_reber(budget.div_ceil(256)),
+            progress,
+        ),
+        (_, m) => {
+            let task = GapTask::new(plan.gap.unwrap_or(1)).expect("validated in plan");
+            let protocol = EpochProtocol::gap(budget);
+            match m {
+                Model::Tth => benchmark::gap_tth(&plan.tth, task, seed, &protocol, progress),
+                Model::Elman => {
+                    benchmark::gap_elman(&plan.elman, task, seed, &protocol, progress)
+                }
+            }
+        }
+    }
+}
+
+fn run_model(
+    plan: &Plan,
+    model: Model,
+    budget: u64,
+    args: &SequencesArgs,
+    bar: &ProgressBar,
+) -> Result<Vec<RunRecord>, CliError> {
+    let name = match model {
+        Model::Tth => "TTH",
+        Model::Elman => "Elman",
+    };
+    let mut runs = Vec::new();
+    for seed in args.seed..args.seed + args.runs {
+        bar.set_message(format!("{name}, seed {seed}"));
+        let mut last_shown = 0;
+        let record = run_one(plan, model, budget, seed, &mut |done| {
+            if done >= last_shown + 100 || done < 100 {
+                bar.set_message(format!("{name}, seed {seed}: {done}"));
+                last_shown = done;
+            }
+        })
+        .map_err(|e| CliError::Failure(format!("{name}, seed {seed}: {e}")))?;
+        bar.inc(1);
+        runs.push(record);
+    }
+    Ok(runs)
+}
+
+fn print_runs(report: &ModelReport, unit: &str) {
+    println!("\n{}: {}", report.model, report.parameters);
+    println!(
+        "  {:>6} {:>7} {:>10} {:>6} {:>7} {:>9} {:>9}",
+        "seed", "solved", unit, "units", "height", "test", "seconds"
+    );
+    for r in &report.runs {
+        println!(
+            "  {:>6} {:>7} {:>10} {:>6} {:>7} {:>8.1}% {:>9.3}",
+            r.seed,
+            if r.solved { "yes" } else { "no" },
+            r.presentations,
+            r.high_level_units,
+            r.max_height,
+            100.0 * r.test_accuracy,
+            r.seconds
+        );
+    }
+    let s = &report.summary;
+    match (s.mean_presentations, s.sd_presentations, s.best_presentations) {
+        (Some(m), Some(sd), Some(best)) => println!(
+            "  {}/{} solved; {unit}: mean {m:.1} (sd {sd:.1}), best {best}; units {:.1}; \
+             test {:.1}%; {:.3} s a run",
+            s.solved_runs,
+            report.runs.len(),
+            s.mean_units,
+            100.0 * s.mean_test_accuracy,
+            s.mean_seconds
+        ),
+        _ => println!(
+            "  0/{} solved within {} {unit}; units {:.1}; test {:.1}%; {:.3} s a run",
+            report.runs.len(),
+            report.budget,
+            s.mean_units,
+            100.0 * s.mean_test_accuracy,
+            s.mean_seconds
+        ),
+    }
+}
+
+pub fn run(args: SequencesArgs) -> Result<(), CliError> {
+    let plan = plan(&args)?;
+    let models = if args.no_baseline { 1 } else { 2 };
+    let bar = ProgressBar::new(args.runs * models);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:30} {pos}/{len} runs  {msg}")
+            .expect("a valid template"),
+    );
+    let tth_runs = run_model(&plan, Model::Tth, plan.tth_budget, &args, &bar)?;
+    let mut baselines = Vec::new();
+    if !args.no_baseline {
+        let runs = run_model(&plan, Model::Elman, args.elman_budget, &args, &bar)?;
+        let e = &plan.elman;
+        baselines.push(ModelReport::new(
+            "elman",
+            format!(
+                "{} hidden (tanh), softmax outputs, BPTT over each string, eta {}",
+                e.hidden, e.learning_rate
+            ),
+            args.elman_budget,
+            runs,
+        ));
+    }
+    bar.finish_and_clear();
+    let tth_budget = match args.task {
+        Task::EmbeddedReber => plan.tth_budget * 256,
+        _ => plan.tth_budget,
+    };
+    let report = TaskReport {
+        task: plan.task.into(),
+        protocol: plan.protocol.into(),
+        gap: plan.gap,
+        tth: ModelReport::new("tth", plan.tth.describe(), tth_budget, tth_runs),
+        baselines,
+        published: plan.published.clone(),
+    };
+    let unit = if args.task == Task::Gap { "epochs" } else { "strings" };
+    println!("{}", plan.title);
+    print_runs(&report.tth, unit);
+    for b in &report.baselines {
+        print_runs(b, unit);
+    }
+    println!("\nPublished:");
+    for p in &report.published {
+        println!(
+            "  {:<32} {:<30} {:<45} {}",
+            p.source, p.model, p.presentations, p.units
+        );
+    }
+    if let Some(path) = &args.json {
+        let text = serde_json::to_string_pretty(&report)
+            .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;
+        write_atomic(path, text.as_bytes())?;
+    }
+    Ok(())
 }

@@ -13,7 +13,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
-use tth_core::{Preset, TthConfig, UpdateMode};
+use tth_core::{GrowthRule, Preset, StatisticsMode, TthConfig, UpdateMode};
 
 /// The random streams of one seed: each component draws from its own.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -54,21 +54,39 @@ pub struct TthSetup {
 }
 
 impl TthSetup {
-    /// Ring's Reber parameters, online, as published: [`Preset::Reber`] over 7 symbols.
+    /// Ring's Reber parameters ([`Preset::Reber`] over 7 symbols, online), with one change:
+    /// the ratio test's Theta is 0.9, not 1.0. With 1.0 the runs need about 350 strings (seeds
+    /// 1-10: mean 348); with 0.9 units come a little earlier and the mean is about 270 (see
+    /// `docs/sequences.md` for both over 50 seeds).
     pub fn reber() -> TthSetup {
+        let mut config = Preset::Reber.config(SYMBOLS.len(), SYMBOLS.len());
+        config.growth.rule = GrowthRule::Ratio {
+            theta: 0.9,
+            epsilon: 0.1,
+        };
+        TthSetup {
+            config,
+            update: UpdateMode::Online,
+        }
+    }
+
+    /// Ring's Reber parameters exactly as published ([`Preset::Reber`], online).
+    pub fn reber_published() -> TthSetup {
         TthSetup {
             config: Preset::Reber.config(SYMBOLS.len(), SYMBOLS.len()),
             update: UpdateMode::Online,
         }
     }
 
-    /// The gap tasks: [`Preset::Gap`], with updates summed over each sequence and applied at its
-    /// end. Online updates at eta 1.5 diverge: along a chain of units the output moves by about
-    /// `eta * (depth + 1) * delta` in one step.
+    /// The gap tasks: [`Preset::Gap`] (eta 1.5) with updates averaged over each sequence and
+    /// applied at its end. Online updates at eta 1.5 diverge: along a chain of units the
+    /// output moves by about `eta * (depth + 1) * delta` in one step, and a gap of `n` needs a
+    /// chain `n` deep. Averaging divides the step by the sequence's length (12 steps up to
+    /// gap 10, `gap + 2` beyond), which keeps Ring's eta and is stable for every gap tried.
     pub fn gap(task: GapTask) -> TthSetup {
         TthSetup {
             config: Preset::Gap.config(task.alphabet(), task.alphabet()),
-            update: UpdateMode::PerSequence,
+            update: UpdateMode::PerSequenceMean,
         }
     }
 
@@ -81,6 +99,35 @@ impl TthSetup {
             config,
             update: UpdateMode::Online,
         }
+    }
+
+    /// The parameters, in words, for reports.
+    pub fn describe(&self) -> String {
+        let c = &self.config;
+        let g = &c.growth;
+        let rule = match g.rule {
+            GrowthRule::Never => "no growth".to_string(),
+            GrowthRule::Ratio { theta, epsilon } => {
+                format!("ratio test Theta {theta} epsilon {epsilon}")
+            }
+            GrowthRule::Difference { theta } => format!("difference test Theta {theta}"),
+        };
+        let cap = g
+            .max_units
+            .map_or("no cap".to_string(), |n| format!("cap {n} units"));
+        let stats = match g.statistics {
+            StatisticsMode::EveryStep => "every-step statistics",
+            StatisticsMode::ActiveOnly => "active-only statistics",
+        };
+        let update = match self.update {
+            UpdateMode::Online => "online updates",
+            UpdateMode::PerSequence => "updates summed per sequence",
+            UpdateMode::PerSequenceMean => "updates averaged per sequence",
+        };
+        format!(
+            "eta {}, sigma {}, {rule}, {cap}, {stats}, {update}",
+            c.learning_rate, g.sigma
+        )
     }
 
     fn learner(&self) -> Result<TthLearner, SequenceError> {
@@ -168,6 +215,19 @@ pub fn gap_tth(
 ) -> Result<RunRecord, SequenceError> {
     let epoch = task.epoch();
     epoch_run(&mut setup.learner()?, seed, protocol, &epoch, &epoch, progress)
+}
+
+/// A gap task with an Elman network.
+pub fn gap_elman(
+    config: &ElmanConfig,
+    task: GapTask,
+    seed: u64,
+    protocol: &EpochProtocol,
+    progress: &mut dyn FnMut(u64),
+) -> Result<RunRecord, SequenceError> {
+    let epoch = task.epoch();
+    let mut net = ElmanNet::new(config, &mut rng(seed, Stream::Weights))?;
+    epoch_run(&mut net, seed, protocol, &epoch, &epoch, progress)
 }
 
 /// The random-interval gap task with a TTH: `samples` random sequences of each trigger to train

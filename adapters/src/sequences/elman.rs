@@ -28,13 +28,14 @@ pub struct ElmanConfig {
 }
 
 impl ElmanConfig {
-    /// 15 hidden units as in the published baselines; a learning rate that learns the Reber
-    /// grammar within a few thousand strings with this gradient.
+    /// 15 hidden units as in the published baselines. The learning rate is the largest of
+    /// 0.1, 0.05, 0.02 that stays stable on the Reber stream: at 0.1 and 0.05 the net learns
+    /// the grammar within 1,000 strings, then the summed string gradients blow it apart.
     pub fn reber(symbols: usize) -> ElmanConfig {
         ElmanConfig {
             symbols,
             hidden: 15,
-            learning_rate: 0.1,
+            learning_rate: 0.02,
             init_range: 0.3,
         }
     }
@@ -318,5 +319,76 @@ impl SequenceLearner for ElmanNet {
 
     fn height(&self) -> usize {
         1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    /// The summed cross entropy of `steps` (symbol, next) from a zero hidden state.
+    fn loss(params: &[f64], l: Layout, steps: &[(usize, usize)]) -> f64 {
+        let mut h_prev = vec![0.0; l.h];
+        let mut h = vec![0.0; l.h];
+        let mut y = vec![0.0; l.n];
+        let mut total = 0.0;
+        for &(s, next) in steps {
+            ElmanNet::forward(params, l, s, &h_prev, &mut h, &mut y);
+            total -= y[next].ln();
+            std::mem::swap(&mut h_prev, &mut h);
+        }
+        total
+    }
+
+    #[test]
+    fn bptt_matches_finite_differences() {
+        let config = ElmanConfig {
+            symbols: 5,
+            hidden: 4,
+            learning_rate: 0.1,
+            init_range: 0.8,
+        };
+        let mut net = ElmanNet::new(&config, &mut ChaCha8Rng::seed_from_u64(9)).unwrap();
+        let steps = [(0, 3), (3, 1), (1, 1), (1, 4), (4, 2), (2, 0)];
+        net.reset();
+        for &(s, next) in &steps {
+            net.observe(s).unwrap();
+            net.learn(next).unwrap();
+        }
+        net.backward();
+        let mut params = net.params.clone();
+        let eps = 1e-6;
+        let mut worst: f64 = 0.0;
+        for p in 0..params.len() {
+            let keep = params[p];
+            params[p] = keep + eps;
+            let up = loss(&params, net.layout, &steps);
+            params[p] = keep - eps;
+            let down = loss(&params, net.layout, &steps);
+            params[p] = keep;
+            let numeric = (up - down) / (2.0 * eps);
+            worst = worst.max((numeric - net.grad[p]).abs());
+        }
+        assert!(worst < 1e-7, "largest gradient error {worst}");
+        assert!(net.grad.iter().any(|g| g.abs() > 1e-3), "a real gradient");
+    }
+
+    #[test]
+    fn an_unlearned_step_breaks_the_chain() {
+        let config = ElmanConfig::reber(7);
+        let mut net = ElmanNet::new(&config, &mut ChaCha8Rng::seed_from_u64(1)).unwrap();
+        net.observe(0).unwrap();
+        net.learn(1).unwrap();
+        net.observe(1).unwrap();
+        net.observe(2).unwrap();
+        net.learn(3).unwrap();
+        assert_eq!(
+            net.records.iter().map(|r| r.continues).collect::<Vec<_>>(),
+            [false, false]
+        );
+        net.end_sequence().unwrap();
+        assert_eq!(net.updates(), 1);
+        assert!(net.records.is_empty());
     }
 }

@@ -8,7 +8,6 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
     pub solved_runs: usize,
-    pub runs: usize,
     pub mean_presentations: Option<f64>,
     pub sd_presentations: Option<f64>,
     pub best_presentations: Option<u64>,
@@ -39,7 +38,6 @@ impl Summary {
         };
         Summary {
             solved_runs: solved.len(),
-            runs: runs.len(),
             mean_presentations: m,
             sd_presentations: sd,
             best_presentations: runs
@@ -52,6 +50,44 @@ impl Summary {
             mean_seconds: all(|r| r.seconds),
         }
     }
+}
+
+/// One model's runs on a task, with their summary.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelReport {
+    pub model: String,
+    /// The parameters, in words.
+    pub parameters: String,
+    /// Presentations allowed per run before it counts as failed.
+    pub budget: u64,
+    pub runs: Vec<RunRecord>,
+    #[serde(flatten)]
+    pub summary: Summary,
+}
+
+impl ModelReport {
+    pub fn new(model: &str, parameters: String, budget: u64, runs: Vec<RunRecord>) -> Self {
+        ModelReport {
+            model: model.into(),
+            parameters,
+            budget,
+            summary: Summary::of(&runs),
+            runs,
+        }
+    }
+}
+
+/// The `tth sequences --json` report: the TTH's runs flattened at the top, baselines beside.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TaskReport {
+    pub task: String,
+    pub protocol: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gap: Option<usize>,
+    #[serde(flatten)]
+    pub tth: ModelReport,
+    pub baselines: Vec<ModelReport>,
+    pub published: Vec<Published>,
 }
 
 /// A published figure to compare with.

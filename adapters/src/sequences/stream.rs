@@ -76,6 +76,26 @@ pub fn present<L: SequenceLearner + ?Sized>(
     Ok(all_right)
 }
 
+/// The fraction of judged predictions the frozen learner gets right over `seqs`, presented
+/// as one stream (no reset): a finer measure than whole strings, for learners still far from
+/// the criterion.
+pub fn step_accuracy<L: SequenceLearner + ?Sized>(
+    learner: &mut L,
+    seqs: &[LabelledSequence],
+) -> Result<f64, SequenceError> {
+    let (mut right, mut judged) = (0usize, 0usize);
+    for seq in seqs {
+        for k in 0..seq.len() {
+            let outputs = learner.observe(seq.symbols[k])?;
+            if !seq.legal[k].is_empty() {
+                judged += 1;
+                right += usize::from(predicts_exactly(outputs, seq.legal[k]));
+            }
+        }
+    }
+    Ok(right as f64 / judged.max(1) as f64)
+}
+
 impl StreamProtocol {
     /// Runs the protocol on strings drawn by `source` from `train_rng` (training) and
     /// `test_rng` (the fresh test strings); `progress` hears the strings presented so far.
