@@ -6,6 +6,7 @@ use crate::fsio::write_atomic;
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
+use tth_adapters::sequences::SequenceError;
 use tth_adapters::sequences::benchmark::{self, RunRecord, TthSetup};
 use tth_adapters::sequences::elman::ElmanConfig;
 use tth_adapters::sequences::epochs::EpochProtocol;
@@ -13,7 +14,6 @@ use tth_adapters::sequences::gap::{GapTask, MAX_GAP};
 use tth_adapters::sequences::reber::SYMBOLS;
 use tth_adapters::sequences::report::{self, ModelReport, Published, TaskReport};
 use tth_adapters::sequences::stream::StreamProtocol;
-use tth_adapters::sequences::SequenceError;
 
 /// Training strings a TTH run may take on the Reber grammar before it counts as failed.
 const TTH_REBER_BUDGET: u64 = 20_000;
@@ -78,7 +78,9 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
         return Err(CliError::BadInput("--runs: must be at least 1".into()));
     }
     if args.elman_budget == 0 {
-        return Err(CliError::BadInput("--elman-budget: must be at least 1".into()));
+        return Err(CliError::BadInput(
+            "--elman-budget: must be at least 1".into(),
+        ));
     }
     if args.gap.is_some() && args.task != Task::Gap {
         return Err(CliError::BadInput(
@@ -116,9 +118,9 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
             published: report::published_embedded_reber(),
         },
         Task::Gap => {
-            let gap = args.gap.ok_or_else(|| {
-                CliError::BadInput("--gap N: the gap task needs a gap".into())
-            })?;
+            let gap = args
+                .gap
+                .ok_or_else(|| CliError::BadInput("--gap N: the gap task needs a gap".into()))?;
             let task = GapTask::new(gap).ok_or_else(|| {
                 CliError::BadInput(format!("--gap {gap}: must be between 1 and {MAX_GAP}"))
             })?;
@@ -157,12 +159,9 @@ fn run_one(
     progress: &mut dyn FnMut(u64),
 ) -> Result<RunRecord, SequenceError> {
     match (plan.task, model) {
-        ("reber", Model::Tth) => benchmark::reber_tth(
-            &plan.tth,
-            seed,
-            &StreamProtocol::ring1993(budget),
-            progress,
-        ),
+        ("reber", Model::Tth) => {
+            benchmark::reber_tth(&plan.tth, seed, &StreamProtocol::ring1993(budget), progress)
+        }
         ("reber", Model::Elman) => benchmark::reber_elman(
             &plan.elman,
             seed,
@@ -186,9 +185,7 @@ fn run_one(
             let protocol = EpochProtocol::gap(budget);
             match m {
                 Model::Tth => benchmark::gap_tth(&plan.tth, task, seed, &protocol, progress),
-                Model::Elman => {
-                    benchmark::gap_elman(&plan.elman, task, seed, &protocol, progress)
-                }
+                Model::Elman => benchmark::gap_elman(&plan.elman, task, seed, &protocol, progress),
             }
         }
     }
@@ -241,7 +238,11 @@ fn print_runs(report: &ModelReport, unit: &str) {
         );
     }
     let s = &report.summary;
-    match (s.mean_presentations, s.sd_presentations, s.best_presentations) {
+    match (
+        s.mean_presentations,
+        s.sd_presentations,
+        s.best_presentations,
+    ) {
         (Some(m), Some(sd), Some(best)) => println!(
             "  {}/{} solved; {unit}: mean {m:.1} (sd {sd:.1}), best {best}; units {:.1}; \
              test {:.1}%; {:.3} s a run",
@@ -267,8 +268,7 @@ pub fn run(args: SequencesArgs) -> Result<(), CliError> {
     let models = if args.no_baseline { 1 } else { 2 };
     let bar = ProgressBar::new(args.runs * models);
     bar.set_style(
-        ProgressStyle::with_template("{bar:30} {pos}/{len} runs  {msg}")
-            .expect("a valid template"),
+        ProgressStyle::with_template("{bar:30} {pos}/{len} runs  {msg}").expect("a valid template"),
     );
     let tth_runs = run_model(&plan, Model::Tth, plan.tth_budget, &args, &bar)?;
     let mut baselines = Vec::new();
@@ -298,7 +298,11 @@ pub fn run(args: SequencesArgs) -> Result<(), CliError> {
         baselines,
         published: plan.published.clone(),
     };
-    let unit = if args.task == Task::Gap { "epochs" } else { "strings" };
+    let unit = if args.task == Task::Gap {
+        "epochs"
+    } else {
+        "strings"
+    };
     println!("{}", plan.title);
     print_runs(&report.tth, unit);
     for b in &report.baselines {

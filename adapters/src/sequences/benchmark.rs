@@ -171,7 +171,13 @@ fn epoch_run<L: SequenceLearner + ?Sized>(
     progress: &mut dyn FnMut(u64),
 ) -> Result<RunRecord, SequenceError> {
     let start = Instant::now();
-    let outcome = protocol.run(learner, train, test, &mut rng(seed, Stream::Order), progress)?;
+    let outcome = protocol.run(
+        learner,
+        train,
+        test,
+        &mut rng(seed, Stream::Order),
+        progress,
+    )?;
     Ok(RunRecord {
         seed,
         solved: outcome.solved,
@@ -214,7 +220,14 @@ pub fn gap_tth(
     progress: &mut dyn FnMut(u64),
 ) -> Result<RunRecord, SequenceError> {
     let epoch = task.epoch();
-    epoch_run(&mut setup.learner()?, seed, protocol, &epoch, &epoch, progress)
+    epoch_run(
+        &mut setup.learner()?,
+        seed,
+        protocol,
+        &epoch,
+        &epoch,
+        progress,
+    )
 }
 
 /// A gap task with an Elman network.
@@ -248,13 +261,23 @@ pub fn random_gap_tth(
     };
     let train = draw(&mut rng(seed, Stream::Training));
     let test = draw(&mut rng(seed, Stream::Test));
-    epoch_run(&mut setup.learner()?, seed, protocol, &train, &test, progress)
+    epoch_run(
+        &mut setup.learner()?,
+        seed,
+        protocol,
+        &train,
+        &test,
+        progress,
+    )
 }
 
 /// The embedded Reber sets of a seed: 256 training and 256 test strings.
 pub fn embedded_reber_sets(seed: u64) -> (Vec<LabelledSequence>, Vec<LabelledSequence>) {
     let draw = |mut rng: ChaCha8Rng| (0..256).map(|_| reber::embedded_string(&mut rng)).collect();
-    (draw(rng(seed, Stream::Training)), draw(rng(seed, Stream::Test)))
+    (
+        draw(rng(seed, Stream::Training)),
+        draw(rng(seed, Stream::Test)),
+    )
 }
 
 /// Hochreiter and Schmidhuber's embedded Reber experiment with a TTH.
@@ -265,7 +288,14 @@ pub fn embedded_reber_tth(
     progress: &mut dyn FnMut(u64),
 ) -> Result<RunRecord, SequenceError> {
     let (train, test) = embedded_reber_sets(seed);
-    epoch_run(&mut setup.learner()?, seed, protocol, &train, &test, progress)
+    epoch_run(
+        &mut setup.learner()?,
+        seed,
+        protocol,
+        &train,
+        &test,
+        progress,
+    )
 }
 
 /// Hochreiter and Schmidhuber's embedded Reber experiment with an Elman network.

@@ -132,7 +132,13 @@ impl ElmanNet {
         };
         let r = config.init_range;
         let params = (0..layout.len())
-            .map(|_| if r > 0.0 { rng.random_range(-r..=r) } else { 0.0 })
+            .map(|_| {
+                if r > 0.0 {
+                    rng.random_range(-r..=r)
+                } else {
+                    0.0
+                }
+            })
             .collect();
         Ok(ElmanNet {
             config: *config,

@@ -103,7 +103,10 @@ mod tests {
         let legal: SymbolSet = [1, 3].into_iter().collect();
         assert!(predicts_exactly(&[0.1, 0.5, 0.2, 0.4], legal));
         assert!(!predicts_exactly(&[0.1, 0.5, 0.45, 0.4], legal));
-        assert!(!predicts_exactly(&[0.4, 0.5, 0.2, 0.4], legal), "a tie is wrong");
+        assert!(
+            !predicts_exactly(&[0.4, 0.5, 0.2, 0.4], legal),
+            "a tie is wrong"
+        );
         assert!(predicts_exactly(&[0.0, 1.0, 0.0], SymbolSet::single(1)));
         assert!(!predicts_exactly(&[0.0, 1.0, 0.0], SymbolSet::single(2)));
         assert!(predicts_exactly(&[0.3, 0.1], SymbolSet::EMPTY));

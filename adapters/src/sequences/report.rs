@@ -33,9 +33,8 @@ impl Summary {
                 (solved.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt()
             }
         });
-        let all = |f: fn(&RunRecord) -> f64| {
-            mean(&runs.iter().map(f).collect::<Vec<_>>()).unwrap_or(0.0)
-        };
+        let all =
+            |f: fn(&RunRecord) -> f64| mean(&runs.iter().map(f).collect::<Vec<_>>()).unwrap_or(0.0);
         Summary {
             solved_runs: solved.len(),
             mean_presentations: m,
@@ -181,7 +180,12 @@ pub fn published_gap(gap: usize) -> Vec<Published> {
 pub fn published_embedded_reber() -> Vec<Published> {
     let hs = "Hochreiter and Schmidhuber 1997";
     vec![
-        published(hs, "LSTM (best)", "8,440 (3,800-24,100), 100 % success", "-"),
+        published(
+            hs,
+            "LSTM (best)",
+            "8,440 (3,800-24,100), 100 % success",
+            "-",
+        ),
         published(hs, "RTRL", "25,000, some fraction", "12 hidden"),
         published(hs, "Elman", "> 200,000, 0 % success", "15 hidden"),
         published(

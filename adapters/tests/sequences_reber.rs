@@ -1,0 +1,101 @@
+//! Ring's Reber experiment (NIPS 5, 1993): the TTH against his table, and the Elman baseline
+//! under the same protocol.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use tth_adapters::sequences::benchmark::{self, TthSetup};
+use tth_adapters::sequences::elman::{ElmanConfig, ElmanNet};
+use tth_adapters::sequences::reber::{self, SYMBOLS};
+use tth_adapters::sequences::report::Summary;
+use tth_adapters::sequences::stream::{self, StreamProtocol};
+
+/// Ten runs, seeds 1-10, Ring's protocol and cap of 40 units: every run reaches 100 correct
+/// strings in a row and predicts all 128 fresh strings; the mean is at most 300 strings
+/// (Ring: 206.3, best 176).
+#[test]
+#[cfg_attr(debug_assertions, ignore = "ten full runs: release only")]
+fn ten_runs_reach_ring_criterion_and_generalise() {
+    let setup = TthSetup::reber();
+    let protocol = StreamProtocol::ring1993(20_000);
+    let runs: Vec<_> = (1..=10)
+        .map(|seed| benchmark::reber_tth(&setup, seed, &protocol, &mut |_| {}).unwrap())
+        .collect();
+    for r in &runs {
+        assert!(r.solved, "seed {} did not reach the criterion", r.seed);
+        assert_eq!(
+            r.test_accuracy, 1.0,
+            "seed {}: 128 of 128 fresh strings",
+            r.seed
+        );
+        assert!(r.high_level_units <= 40, "the cap holds");
+        assert!(r.presentations >= 100, "the streak itself is 100 strings");
+    }
+    let s = Summary::of(&runs);
+    let mean = s.mean_presentations.unwrap();
+    assert!(mean <= 300.0, "mean strings {mean} (Ring: 206.3)");
+    // The cap is what limits the net: it is (nearly) always reached.
+    assert!(s.mean_units >= 35.0, "mean units {}", s.mean_units);
+}
+
+/// The same seed gives the same run, string for string and unit for unit.
+#[test]
+fn a_seed_decides_the_run() {
+    let setup = TthSetup::reber();
+    let protocol = StreamProtocol::ring1993(20_000);
+    let a = benchmark::reber_tth(&setup, 4, &protocol, &mut |_| {}).unwrap();
+    let b = benchmark::reber_tth(&setup, 4, &protocol, &mut |_| {}).unwrap();
+    assert_eq!(
+        (a.presentations, a.high_level_units, a.max_height),
+        (b.presentations, b.high_level_units, b.max_height)
+    );
+    assert!(a.solved);
+}
+
+/// A TTH without high-level units cannot predict the grammar: the successors of `T`, `S`, `X`,
+/// `V` and `P` depend on the state, not on the symbol. The criterion must not be reachable.
+#[test]
+fn without_growth_the_criterion_is_out_of_reach() {
+    let mut setup = TthSetup::reber();
+    setup.config.growth.rule = tth_core::GrowthRule::Never;
+    let r = benchmark::reber_tth(&setup, 1, &StreamProtocol::ring1993(2_000), &mut |_| {}).unwrap();
+    assert!(!r.solved);
+    assert_eq!(r.high_level_units, 0);
+    assert!(r.test_accuracy < 0.5, "test accuracy {}", r.test_accuracy);
+}
+
+/// The Elman baseline with a small budget learns something measurable: the share of right
+/// predictions on fresh strings rises from near chance to most of them.
+#[test]
+fn elman_learns_the_grammar_measurably() {
+    let config = ElmanConfig::reber(SYMBOLS.len());
+    let mut net = ElmanNet::new(&config, &mut ChaCha8Rng::seed_from_u64(1)).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(2);
+    let fresh: Vec<_> = (0..100).map(|_| reber::stream_string(&mut rng)).collect();
+    let before = stream::step_accuracy(&mut net, &fresh).unwrap();
+    for _ in 0..300 {
+        stream::present(&mut net, &reber::stream_string(&mut rng), true).unwrap();
+    }
+    let after = stream::step_accuracy(&mut net, &fresh).unwrap();
+    // Chance for a guessed top-k set is 1/7 at a single successor, 1/21 at a branch.
+    assert!(before < 0.3, "before training {before}");
+    assert!(after > 0.8, "after 300 strings {after}");
+}
+
+/// Ten Elman runs under Ring's protocol with a 50,000-string budget. With back-propagation
+/// through each string and softmax outputs, every run reaches the criterion, in hundreds of
+/// strings, not the published copy-back Elman net's 20,000.
+#[test]
+#[cfg_attr(debug_assertions, ignore = "ten full runs: release only")]
+fn elman_baseline_under_ring_protocol() {
+    let config = ElmanConfig::reber(SYMBOLS.len());
+    let protocol = StreamProtocol::ring1993(50_000);
+    let runs: Vec<_> = (1..=10)
+        .map(|seed| benchmark::reber_elman(&config, seed, &protocol, &mut |_| {}).unwrap())
+        .collect();
+    for r in &runs {
+        assert!(r.solved, "seed {}", r.seed);
+        assert_eq!(r.test_accuracy, 1.0, "seed {}", r.seed);
+    }
+    let mean = Summary::of(&runs).mean_presentations.unwrap();
+    assert!(mean < 2_000.0, "mean strings {mean}");
+}
