@@ -53,6 +53,10 @@ pub struct SequencesArgs {
     /// epochs for the gap tasks).
     #[arg(long, default_value_t = 50_000)]
     elman_budget: u64,
+    /// Train the Elman baseline the original way, errors stopping at the context units,
+    /// instead of back-propagating through each string.
+    #[arg(long)]
+    elman_copy_back: bool,
     /// Skip the Elman baseline.
     #[arg(long)]
     no_baseline: bool,
@@ -87,7 +91,11 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
             "--gap: only the gap task takes a gap".into(),
         ));
     }
-    let elman = ElmanConfig::reber(SYMBOLS.len());
+    let elman = if args.elman_copy_back {
+        ElmanConfig::copy_back(SYMBOLS.len())
+    } else {
+        ElmanConfig::reber(SYMBOLS.len())
+    };
     Ok(match args.task {
         Task::Reber => Plan {
             task: "reber",
@@ -278,8 +286,14 @@ pub fn run(args: SequencesArgs) -> Result<(), CliError> {
         baselines.push(ModelReport::new(
             "elman",
             format!(
-                "{} hidden (tanh), softmax outputs, BPTT over each string, eta {}",
-                e.hidden, e.learning_rate
+                "{} hidden (tanh), softmax outputs, {}, eta {}",
+                e.hidden,
+                if e.through_time {
+                    "BPTT over each string"
+                } else {
+                    "copy-back (no gradient through time)"
+                },
+                e.learning_rate
             ),
             args.elman_budget,
             runs,

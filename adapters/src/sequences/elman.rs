@@ -25,6 +25,10 @@ pub struct ElmanConfig {
     pub learning_rate: f64,
     /// Initial weights uniform in `[-range, range]`.
     pub init_range: f64,
+    /// Back-propagate through the recurrent weights to earlier steps of the string. Off, each
+    /// step's error stops at the context units, which hold a constant copy of the previous
+    /// hidden state: Elman's (1990) original copy-back training.
+    pub through_time: bool,
 }
 
 impl ElmanConfig {
@@ -37,6 +41,16 @@ impl ElmanConfig {
             hidden: 15,
             learning_rate: 0.02,
             init_range: 0.3,
+            through_time: true,
+        }
+    }
+
+    /// Elman's original training: errors stop at the context units (no gradient through time),
+    /// as in the copy-back networks of the published Reber figures.
+    pub fn copy_back(symbols: usize) -> ElmanConfig {
+        ElmanConfig {
+            through_time: false,
+            ..ElmanConfig::reber(symbols)
         }
     }
 
@@ -224,7 +238,7 @@ impl ElmanNet {
                 }
             }
             dh_next.fill(0.0);
-            if rec.continues {
+            if rec.continues && self.config.through_time {
                 for i in 0..h {
                     for k in 0..h {
                         dh_next[k] += self.params[l.w_hh(i, k)] * dz[i];
@@ -354,6 +368,7 @@ mod tests {
             hidden: 4,
             learning_rate: 0.1,
             init_range: 0.8,
+            through_time: true,
         };
         let mut net = ElmanNet::new(&config, &mut ChaCha8Rng::seed_from_u64(9)).unwrap();
         let steps = [(0, 3), (3, 1), (1, 1), (1, 4), (4, 2), (2, 0)];

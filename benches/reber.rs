@@ -1,0 +1,61 @@
+//! The Reber stream through a TTH grown under Ring's protocol (40 units): engine steps per
+//! second, learning online (step + learn, what training costs) and predicting only.
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use std::hint::black_box;
+use tth_adapters::sequences::benchmark::TthSetup;
+use tth_adapters::sequences::reber;
+use tth_adapters::sequences::stream::present;
+use tth_adapters::sequences::{SequenceLearner, TthLearner};
+
+/// Symbols of the stream each benchmark iteration feeds.
+const STREAM: usize = 10_000;
+
+fn grown_learner() -> TthLearner {
+    let setup = TthSetup::reber();
+    let mut learner = TthLearner::new(setup.config.build().expect("valid preset"), setup.update);
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    for _ in 0..400 {
+        present(&mut learner, &reber::stream_string(&mut rng), true).expect("stable");
+    }
+    learner
+}
+
+fn stream_symbols() -> Vec<usize> {
+    let mut rng = ChaCha8Rng::seed_from_u64(2);
+    let mut symbols = Vec::with_capacity(STREAM + 1);
+    while symbols.len() <= STREAM {
+        symbols.extend(reber::stream_string(&mut rng).symbols);
+    }
+    symbols
+}
+
+fn reber_stream(c: &mut Criterion) {
+    let learner = grown_learner();
+    let symbols = stream_symbols();
+    let mut group = c.benchmark_group("reber_stream");
+    group.throughput(Throughput::Elements(STREAM as u64));
+    group.bench_function(format!("learn_online_{}_units", learner.units()), |b| {
+        let mut net = learner.clone();
+        b.iter(|| {
+            for k in 0..STREAM {
+                black_box(net.observe(symbols[k]).expect("valid symbol"));
+                net.learn(symbols[k + 1]).expect("stable");
+            }
+        })
+    });
+    group.bench_function(format!("predict_{}_units", learner.units()), |b| {
+        let mut net = learner.clone();
+        b.iter(|| {
+            for &s in &symbols[..STREAM] {
+                black_box(net.observe(s).expect("valid symbol"));
+            }
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, reber_stream);
+criterion_main!(benches);
