@@ -209,6 +209,8 @@ impl ElmanNet {
     }
 
     /// The cross entropy of the recorded steps' gradient, summed, into `self.grad`.
+    // Index loops: the same index runs over several blocks of the flat parameter vector.
+    #[allow(clippy::needless_range_loop)]
     fn backward(&mut self) {
         let l = self.layout;
         let (n, h) = (l.n, l.h);
