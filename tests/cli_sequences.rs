@@ -54,6 +54,10 @@ fn reber_report_has_the_published_shape() {
         assert!(r["presentations"].as_u64().unwrap() >= 100);
         assert!(r["max_height"].as_u64().unwrap() >= 1);
         assert!(r["seconds"].as_f64().unwrap() >= 0.0);
+        assert!(
+            r["refused_units"].as_u64().is_some(),
+            "cap refusals are reported"
+        );
     }
     let p: Vec<f64> = runs
         .iter()

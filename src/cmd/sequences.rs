@@ -233,6 +233,7 @@ fn print_runs(report: &ModelReport, unit: &str) {
         "  {:>6} {:>7} {:>10} {:>6} {:>7} {:>9} {:>9}",
         "seed", "solved", unit, "units", "height", "test", "seconds"
     );
+    let capped = report.runs.iter().filter(|r| r.refused_units > 0).count();
     for r in &report.runs {
         println!(
             "  {:>6} {:>7} {:>10} {:>6} {:>7} {:>8.1}% {:>9.3}",
@@ -268,6 +269,12 @@ fn print_runs(report: &ModelReport, unit: &str) {
             100.0 * s.mean_test_accuracy,
             s.mean_seconds
         ),
+    }
+    if capped > 0 {
+        println!(
+            "  the unit cap refused new units in {capped} of {} runs",
+            report.runs.len()
+        );
     }
 }
 

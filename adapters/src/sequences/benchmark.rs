@@ -41,6 +41,8 @@ pub struct RunRecord {
     /// High-level units (TTH) or hidden units (Elman).
     pub high_level_units: usize,
     pub max_height: usize,
+    /// Unit creations the cap refused: the net wanted more units than it was allowed.
+    pub refused_units: u64,
     /// Fraction of held-out strings predicted entirely correctly.
     pub test_accuracy: f64,
     pub seconds: f64,
@@ -156,6 +158,7 @@ pub fn reber_run<L: SequenceLearner + ?Sized>(
         presentations: outcome.strings,
         high_level_units: learner.units(),
         max_height: learner.height(),
+        refused_units: learner.refused_units(),
         test_accuracy: outcome.test_accuracy(),
         seconds: start.elapsed().as_secs_f64(),
     })
@@ -184,6 +187,7 @@ fn epoch_run<L: SequenceLearner + ?Sized>(
         presentations: outcome.presentations,
         high_level_units: learner.units(),
         max_height: learner.height(),
+        refused_units: learner.refused_units(),
         test_accuracy: outcome.test_accuracy,
         seconds: start.elapsed().as_secs_f64(),
     })

@@ -23,6 +23,10 @@ pub trait SequenceLearner {
     fn units(&self) -> usize;
     /// The TTH's greatest unit height; 1 for a one-layer recurrent net.
     fn height(&self) -> usize;
+    /// Units the model wanted but a cap refused (0 for fixed-size models).
+    fn refused_units(&self) -> u64 {
+        0
+    }
 }
 
 /// A TTH predicting the next symbol: one input and one output per symbol, learning towards the
@@ -87,5 +91,9 @@ impl SequenceLearner for TthLearner {
 
     fn height(&self) -> usize {
         self.net.max_height()
+    }
+
+    fn refused_units(&self) -> u64 {
+        self.net.refused_growth()
     }
 }

@@ -208,6 +208,7 @@ mod tests {
             presentations,
             high_level_units: 4,
             max_height: 2,
+            refused_units: 0,
             test_accuracy: 1.0,
             seconds: 0.5,
         }
