@@ -113,6 +113,13 @@ fn bad_flags_exit_2_and_write_nothing() {
         vec!["sequences", "reber", "--gap", "3", "--json", json],
         vec!["sequences", "reber", "--seed", "minus", "--json", json],
         vec!["sequences", "grammar", "--json", json],
+        vec![
+            "sequences",
+            "embedded-reber",
+            "--published-parameters",
+            "--json",
+            json,
+        ],
     ] {
         let out = tth(&args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");

@@ -91,6 +91,11 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
             "--gap: only the gap task takes a gap".into(),
         ));
     }
+    if args.published_parameters && args.task != Task::Reber {
+        return Err(CliError::BadInput(
+            "--published-parameters: only the Reber grammar has a tuned alternative".into(),
+        ));
+    }
     let elman = if args.elman_copy_back {
         ElmanConfig::copy_back(SYMBOLS.len())
     } else {
