@@ -23,6 +23,16 @@ impl InputHistory {
         }
     }
 
+    /// Values per input vector.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    /// Input vectors kept.
+    pub fn depth(&self) -> usize {
+        self.depth
+    }
+
     /// The slot for the next input, made newest; the caller fills it.
     #[inline]
     pub fn advance(&mut self) -> &mut [f64] {
@@ -91,7 +101,6 @@ impl InputHistory {
     }
 
     /// Inserts a column of zeros at `col` in every slot.
-    #[allow(dead_code)] // for structure changes (new inputs before the bias)
     pub fn insert_column(&mut self, col: usize) {
         let mut data = Vec::with_capacity((self.width + 1) * self.depth);
         for s in 0..self.depth {

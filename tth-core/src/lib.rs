@@ -39,21 +39,28 @@
 //! ```
 
 pub mod batch;
+pub mod checkpoint;
+mod codec;
 pub mod config;
 pub mod data;
 pub mod error;
+pub mod export;
 pub mod growth;
 mod history;
 pub mod learn;
 pub mod matrix;
 pub mod network;
+mod snapshot;
+mod structure;
 pub mod trainer;
 pub mod unit;
 
 pub use batch::BatchState;
+pub use checkpoint::{Checkpoint, CheckpointError, RngStream};
 pub use config::{InitialWeights, KernelChoice, Preset, TthConfig};
 pub use data::{Dataset, Step};
 pub use error::{Result, TthError};
+pub use export::{InputRecord, LinkRecord, NetworkRecord, UnitRecord};
 pub use growth::{GrowthConfig, GrowthEvent, GrowthPolicy, GrowthRule, StatisticsMode};
 pub use learn::LearnOutcome;
 pub use matrix::Matrix;
