@@ -14,7 +14,6 @@ pub fn read_text(path: &Path) -> Result<String, CliError> {
 }
 
 /// Reads a whole binary file, or says which file could not be read.
-#[allow(dead_code)]
 pub fn read_bytes(path: &Path) -> Result<Vec<u8>, CliError> {
     fs::read(path).map_err(|e| CliError::BadInput(format!("{}: cannot read: {e}", path.display())))
 }

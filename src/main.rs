@@ -3,10 +3,12 @@
 //! The command line only parses flags, calls the libraries and writes what they return; every
 //! piece of substance lives in `tth-core`, `tth-rl` or `tth-adapters`.
 
+mod ckptfile;
 mod cmd;
 mod datafile;
 mod fsio;
 mod jsonpos;
+mod render;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

@@ -1,14 +1,21 @@
 //! `tth fit --data FILE`: trains a TTH on the user's sequences and reports what happened.
+//! `--save`/`--resume` checkpoint the whole run, so that training k epochs, saving, resuming
+//! and training N-k more gives the same network and report as N epochs straight; `--prune`
+//! removes negligible units after training; `--export-json` and `--svg` describe the network.
 
 use super::CliError;
+use crate::ckptfile::{load_checkpoint, save_checkpoint};
 use crate::datafile::{load_config, load_dataset};
 use crate::fsio::write_atomic;
+use crate::render::network_svg::network_svg;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+use tth_adapters::{Action, Sensation};
+use tth_core::prune::replay_of;
 use tth_core::{
-    CreatedUnit, EpochRecord, StreamMode, SupervisedTrainer, TrainReport, TrainState,
-    TrainerConfig, TthError, UpdateMode,
+    Checkpoint, CreatedUnit, Dataset, EpochRecord, PruneReport, PruneRule, StreamMode,
+    SupervisedTrainer, TrainReport, TrainState, TrainerConfig, Tth, TthError, UpdateMode,
 };
 
 #[derive(Debug, Args)]
@@ -16,24 +23,49 @@ pub struct FitArgs {
     /// The sequences to learn (JSON: {"inputs", "outputs", "sequences": [[{"input", "target"}]]}).
     #[arg(long)]
     pub data: PathBuf,
-    /// The most epochs to run; training stops early once converged.
+    /// The most epochs to run (on a resumed run: the most epochs to add); training stops
+    /// early once converged.
     #[arg(long, default_value_t = 100)]
     pub epochs: u64,
-    /// Engine parameters (TOML); without it, the paper's imitation parameters.
-    #[arg(long)]
+    /// Engine parameters (TOML); without it, the paper's imitation parameters. Not with
+    /// `--resume`: the checkpoint holds the network's parameters.
+    #[arg(long, conflicts_with = "resume")]
     pub config: Option<PathBuf>,
-    /// Converged when every targeted output is within this distance of its target.
-    #[arg(long, default_value_t = 0.1)]
-    pub tolerance: f64,
-    /// Reset activations per sequence, or run each epoch as one stream.
-    #[arg(long, value_enum, default_value_t = Stream::Reset)]
-    pub stream: Stream,
-    /// Apply weight changes after every step, or once per sequence.
-    #[arg(long, value_enum, default_value_t = Update::Online)]
-    pub update: Update,
+    /// Converged when every targeted output is within this distance of its target
+    /// [default: 0.1, or the checkpoint's].
+    #[arg(long)]
+    pub tolerance: Option<f64>,
+    /// Reset activations per sequence, or run each epoch as one stream [default: reset, or
+    /// the checkpoint's].
+    #[arg(long, value_enum)]
+    pub stream: Option<Stream>,
+    /// Apply weight changes after every step, or once per sequence [default: online, or the
+    /// checkpoint's].
+    #[arg(long, value_enum)]
+    pub update: Option<Update>,
     /// Write the report as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
+    /// Save the whole run (network, growth statistics, trainer state) to this checkpoint.
+    #[arg(long)]
+    pub save: Option<PathBuf>,
+    /// Continue the run saved in this checkpoint; `--epochs` counts the epochs to add.
+    #[arg(long)]
+    pub resume: Option<PathBuf>,
+    /// After training, remove high-level units whose removal moves no output over the data's
+    /// inputs by more than this (and the units above them); the report lists them.
+    #[arg(long)]
+    pub prune: Option<f64>,
+    /// Write the trained network as JSON: units, heights, the weight each modifies, weights.
+    #[arg(long)]
+    pub export_json: Option<PathBuf>,
+    /// Draw the trained network as an SVG diagram in the style of the paper's Fig. 2.
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
+    /// Label the diagram's inputs and outputs with the paper's sensations and actions (for
+    /// networks of four inputs and four outputs).
+    #[arg(long)]
+    pub paper_names: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -62,42 +94,93 @@ struct FitReport<'a> {
     refused_growth: u64,
     created: &'a [CreatedUnit],
     history: &'a [EpochRecord],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pruned: Option<&'a PruneReport>,
 }
 
 pub fn run(args: FitArgs) -> Result<(), CliError> {
-    if !(args.tolerance.is_finite() && args.tolerance > 0.0) {
+    if let Some(t) = args.tolerance
+        && !(t.is_finite() && t > 0.0)
+    {
         return Err(CliError::BadInput(format!(
-            "--tolerance must be a positive number, got {}",
-            args.tolerance
+            "--tolerance must be a positive number, got {t}"
+        )));
+    }
+    if let Some(t) = args.prune
+        && !(t.is_finite() && t >= 0.0)
+    {
+        return Err(CliError::BadInput(format!(
+            "--prune must be a non-negative number, got {t}"
         )));
     }
     let data = load_dataset(&args.data)?;
-    let config = load_config(args.config.as_deref(), &data)?;
-    let mut net = config
-        .build()
-        .map_err(|e| CliError::BadInput(e.to_string()))?;
+    let Checkpoint {
+        network: mut net,
+        trainer: saved_trainer,
+        train_state: mut state,
+        rngs,
+    } = match &args.resume {
+        Some(path) => resumed(path, &args.data, &data)?,
+        None => {
+            let config = load_config(args.config.as_deref(), &data)?;
+            let network = config
+                .build()
+                .map_err(|e| CliError::BadInput(e.to_string()))?;
+            Checkpoint {
+                network,
+                trainer: TrainerConfig::default(),
+                train_state: TrainState::default(),
+                rngs: Vec::new(),
+            }
+        }
+    };
+    if args.paper_names && (net.inputs() != 4 || net.outputs() != 4) {
+        return Err(CliError::BadInput(format!(
+            "--paper-names needs 4 inputs and 4 outputs; the network has {} and {}",
+            net.inputs(),
+            net.outputs()
+        )));
+    }
     let trainer = SupervisedTrainer::new(TrainerConfig {
         max_epochs: args.epochs,
-        tolerance: args.tolerance,
+        tolerance: args.tolerance.unwrap_or(saved_trainer.tolerance),
         stream: match args.stream {
-            Stream::Reset => StreamMode::ResetPerSequence,
-            Stream::Continuous => StreamMode::Continuous,
+            Some(Stream::Reset) => StreamMode::ResetPerSequence,
+            Some(Stream::Continuous) => StreamMode::Continuous,
+            None => saved_trainer.stream,
         },
         update: match args.update {
-            Update::Online => UpdateMode::Online,
-            Update::PerSequence => UpdateMode::PerSequence,
-            Update::PerSequenceMean => UpdateMode::PerSequenceMean,
+            Some(Update::Online) => UpdateMode::Online,
+            Some(Update::PerSequence) => UpdateMode::PerSequence,
+            Some(Update::PerSequenceMean) => UpdateMode::PerSequenceMean,
+            None => saved_trainer.update,
         },
         stop_when_converged: true,
     });
-    let mut state = TrainState::default();
-    let report = trainer
+    let mut report = trainer
         .train(&mut net, &data, &mut state, |_| {})
         .map_err(|e| match e {
             TthError::Diverged { .. } => CliError::Failure(e.to_string()),
             other => CliError::BadInput(format!("{}: {other}", args.data.display())),
         })?;
+    let pruned = match args.prune {
+        Some(tolerance) => Some(prune(&mut net, &trainer, &data, tolerance, &mut report)?),
+        None => None,
+    };
     print_report(&report, &data);
+    if let Some(p) = &pruned {
+        print_pruning(p);
+    }
+    if let Some(path) = &args.save {
+        let checkpoint = Checkpoint {
+            network: net.clone(),
+            trainer: trainer.config.clone(),
+            train_state: state.clone(),
+            rngs,
+        };
+        save_checkpoint(path, &checkpoint)?;
+    }
+    export(&net, &args)?;
     if let Some(path) = &args.json {
         let json = FitReport {
             epochs: report.epochs,
@@ -110,12 +193,96 @@ pub fn run(args: FitArgs) -> Result<(), CliError> {
             refused_growth: report.refused_growth,
             created: &report.created,
             history: &state.history,
+            pruned: pruned.as_ref(),
         };
-        let text = serde_json::to_string_pretty(&json)
-            .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;
-        write_atomic(path, text.as_bytes())?;
+        write_json(path, &json)?;
     }
     Ok(())
+}
+
+/// The run saved in `path`, checked against the data it is to continue on.
+fn resumed(path: &Path, data_path: &Path, data: &Dataset) -> Result<Checkpoint, CliError> {
+    let checkpoint = load_checkpoint(path)?;
+    let net = &checkpoint.network;
+    if (data.inputs, data.outputs) != (net.inputs(), net.outputs()) {
+        return Err(CliError::BadInput(format!(
+            "{}: the data has {} inputs and {} outputs, but the network in {} has {} and {}",
+            data_path.display(),
+            data.inputs,
+            data.outputs,
+            path.display(),
+            net.inputs(),
+            net.outputs()
+        )));
+    }
+    Ok(checkpoint)
+}
+
+/// Prunes on the data's inputs and re-judges the pruned network, so that the report's
+/// outputs and verdict are those of the network that is saved and exported.
+fn prune(
+    net: &mut Tth,
+    trainer: &SupervisedTrainer,
+    data: &Dataset,
+    tolerance: f64,
+    report: &mut TrainReport,
+) -> Result<PruneReport, CliError> {
+    let rule = PruneRule::OutputEffect { tolerance };
+    let pruned = net
+        .prune(&rule, &replay_of(data))
+        .map_err(|e| CliError::Failure(format!("pruning failed: {e}")))?;
+    report.final_evaluation = trainer
+        .evaluate(net, data)
+        .map_err(|e| CliError::Failure(e.to_string()))?;
+    report.converged = report.final_evaluation.converged;
+    report.high_level_units = net.high_level_units();
+    report.max_height = net.max_height();
+    Ok(pruned)
+}
+
+fn print_pruning(p: &PruneReport) {
+    println!(
+        "pruned: high-level units {} -> {}",
+        p.units_before, p.units_after
+    );
+    for unit in &p.removed {
+        let above = if unit.with_units_above.is_empty() {
+            String::new()
+        } else {
+            format!(" with the units above it {:?}", unit.with_units_above)
+        };
+        println!(
+            "  removed unit {} on weight {} <- input {}{above}: {:?}",
+            unit.number, unit.modified.0, unit.modified.1, unit.reason
+        );
+    }
+}
+
+/// The network for people: JSON and the SVG diagram.
+fn export(net: &Tth, args: &FitArgs) -> Result<(), CliError> {
+    let record = net.export();
+    if let Some(path) = &args.export_json {
+        write_json(path, &record)?;
+    }
+    if let Some(path) = &args.svg {
+        let (inputs, outputs): (Vec<String>, Vec<String>) = if args.paper_names {
+            (
+                Sensation::ALL.iter().map(|s| s.name().to_string()).collect(),
+                Action::ALL.iter().map(|a| a.name().to_string()).collect(),
+            )
+        } else {
+            (Vec::new(), Vec::new())
+        };
+        write_atomic(path, network_svg(&record, &inputs, &outputs).as_bytes())?;
+    }
+    Ok(())
+}
+
+fn write_json(path: &Path, value: &impl Serialize) -> Result<(), CliError> {
+    let mut text = serde_json::to_string_pretty(value)
+        .map_err(|e| CliError::Failure(format!("cannot encode {}: {e}", path.display())))?;
+    text.push('\n');
+    write_atomic(path, text.as_bytes())
 }
 
 fn print_report(report: &TrainReport, data: &tth_core::Dataset) {

@@ -1,13 +1,109 @@
-//! `tth predict`: not wired yet; see the issue that builds it.
+//! `tth predict --model FILE --data FILE`: runs a saved network over sequences (each from reset
+//! activations, or as one stream if the model was trained so) and prints its outputs per step.
+//! Targets in the data are optional; where present the outputs are judged as `tth fit` does.
 
 use super::CliError;
+use crate::ckptfile::load_checkpoint;
+use crate::datafile::load_dataset;
+use crate::fsio::write_atomic;
 use clap::Args;
+use serde::Serialize;
+use std::path::PathBuf;
+use tth_core::{SupervisedTrainer, TrainerConfig};
 
 #[derive(Debug, Args)]
-pub struct PredictArgs {}
+pub struct PredictArgs {
+    /// A checkpoint written by `tth fit --save`.
+    #[arg(long)]
+    pub model: PathBuf,
+    /// The sequences to run (the `tth fit` format; targets may be null).
+    #[arg(long)]
+    pub data: PathBuf,
+    /// Judge outputs against targets with this tolerance [default: the model's].
+    #[arg(long)]
+    pub tolerance: Option<f64>,
+    /// Write the outputs as JSON to this file.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+}
 
-pub fn run(_args: PredictArgs) -> Result<(), CliError> {
-    Err(CliError::Failure(
-        "tth predict is not available in this build yet".into(),
-    ))
+/// The `--json` report: the outputs of every step of every sequence, and the verdict on the
+/// steps that have targets.
+#[derive(Debug, Serialize)]
+struct PredictReport<'a> {
+    outputs: &'a [Vec<Vec<f64>>],
+    targeted_steps: usize,
+    wrong_steps: usize,
+    sse: f64,
+    high_level_units: usize,
+}
+
+pub fn run(args: PredictArgs) -> Result<(), CliError> {
+    if let Some(t) = args.tolerance
+        && !(t.is_finite() && t > 0.0)
+    {
+        return Err(CliError::BadInput(format!(
+            "--tolerance must be a positive number, got {t}"
+        )));
+    }
+    let checkpoint = load_checkpoint(&args.model)?;
+    let data = load_dataset(&args.data)?;
+    let net = &checkpoint.network;
+    if (data.inputs, data.outputs) != (net.inputs(), net.outputs()) {
+        return Err(CliError::BadInput(format!(
+            "{}: the data has {} inputs and {} outputs, but the network in {} has {} and {}",
+            args.data.display(),
+            data.inputs,
+            data.outputs,
+            args.model.display(),
+            net.inputs(),
+            net.outputs()
+        )));
+    }
+    let judge = SupervisedTrainer::new(TrainerConfig {
+        tolerance: args.tolerance.unwrap_or(checkpoint.trainer.tolerance),
+        ..checkpoint.trainer.clone()
+    });
+    let eval = judge
+        .evaluate(net, &data)
+        .map_err(|e| CliError::BadInput(format!("{}: {e}", args.data.display())))?;
+    let targeted_steps = data
+        .sequences
+        .iter()
+        .flatten()
+        .filter(|s| s.target.is_some())
+        .count();
+    let fmt = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x:7.4}"))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    for (s, (seq, outs)) in data.sequences.iter().zip(&eval.outputs).enumerate() {
+        println!("sequence {}", s + 1);
+        for (t, (step, out)) in seq.iter().zip(outs).enumerate() {
+            println!("  t={:<3} In  {}", t + 1, fmt(&step.input));
+            println!("        Out {}", fmt(out));
+        }
+    }
+    if targeted_steps > 0 {
+        println!(
+            "wrong steps {} of {} targeted (tolerance {})",
+            eval.wrong_steps, targeted_steps, judge.config.tolerance
+        );
+    }
+    if let Some(path) = &args.json {
+        let report = PredictReport {
+            outputs: &eval.outputs,
+            targeted_steps,
+            wrong_steps: eval.wrong_steps,
+            sse: eval.sse,
+            high_level_units: net.high_level_units(),
+        };
+        let mut text = serde_json::to_string_pretty(&report)
+            .map_err(|e| CliError::Failure(format!("cannot encode {}: {e}", path.display())))?;
+        text.push('\n');
+        write_atomic(path, text.as_bytes())?;
+    }
+    Ok(())
 }

@@ -33,6 +33,11 @@ impl InputHistory {
         self.depth
     }
 
+    /// Whether the buffer's layout is coherent (checked on data decoded from outside).
+    pub fn is_coherent(&self) -> bool {
+        self.depth >= 1 && self.head < self.depth && self.data.len() == self.width * self.depth
+    }
+
     /// The slot for the next input, made newest; the caller fills it.
     #[inline]
     pub fn advance(&mut self) -> &mut [f64] {

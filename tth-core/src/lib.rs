@@ -50,6 +50,7 @@ mod history;
 pub mod learn;
 pub mod matrix;
 pub mod network;
+pub mod prune;
 mod snapshot;
 mod structure;
 pub mod trainer;
@@ -65,6 +66,7 @@ pub use growth::{GrowthConfig, GrowthEvent, GrowthPolicy, GrowthRule, Statistics
 pub use learn::LearnOutcome;
 pub use matrix::Matrix;
 pub use network::Tth;
+pub use prune::{PruneCandidate, PrunePolicy, PruneReason, PruneReport, PruneRule, PrunedUnit};
 pub use trainer::{
     CreatedUnit, EpochRecord, Evaluation, StreamMode, SupervisedTrainer, TrainReport, TrainState,
     TrainerConfig, UpdateMode, step_correct,

@@ -226,6 +226,9 @@ impl Tth {
         ] {
             same(what, len, rows)?;
         }
+        if !self.history.is_coherent() {
+            return Err("the input history is incoherent".into());
+        }
         same("input history width", self.history.width(), width)?;
         let depth = self.max_height as usize + self.config.max_lag + 1;
         if self.history.depth() < depth {
@@ -244,6 +247,9 @@ impl Tth {
         for (row, node) in self.nodes.iter().enumerate() {
             if node.height > self.max_height {
                 return Err(format!("row {row} is higher than the recorded maximum"));
+            }
+            if matches!(node.kind, NodeKind::Output { .. }) && node.height != 0 {
+                return Err(format!("output row {row} has a height"));
             }
             if let NodeKind::HighLevel { link } = node.kind {
                 let (to, from) = (link.to.0 as usize, link.from.0 as usize);
@@ -268,6 +274,7 @@ impl Tth {
             }
         }
         same("modifiers", self.modifiers.len(), seen)?;
+        same("output units", rows - seen, self.config.outputs)?;
         let marked = self.modifier_of.iter().filter(|&&m| m != NO_UNIT).count();
         same("marked weights", marked, seen)
     }

@@ -1,0 +1,22 @@
+//! Checkpoint files: the engine turns a run's state into bytes and back; this writes them
+//! atomically (a crash mid-write keeps the previous checkpoint) and reads them with errors that
+//! name the file. A refused file is never touched.
+
+use crate::cmd::CliError;
+use crate::fsio::{read_bytes, write_atomic};
+use std::path::Path;
+use tth_core::Checkpoint;
+
+/// Reads and checks a checkpoint, or says which file is wrong and how.
+pub fn load_checkpoint(path: &Path) -> Result<Checkpoint, CliError> {
+    let bytes = read_bytes(path)?;
+    Checkpoint::decode(&bytes).map_err(|e| CliError::BadInput(format!("{}: {e}", path.display())))
+}
+
+/// Writes a checkpoint through a temporary file renamed over `path`.
+pub fn save_checkpoint(path: &Path, checkpoint: &Checkpoint) -> Result<(), CliError> {
+    let bytes = checkpoint
+        .encode()
+        .map_err(|e| CliError::Failure(format!("{}: {e}", path.display())))?;
+    write_atomic(path, &bytes)
+}

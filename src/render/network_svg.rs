@@ -1,0 +1,146 @@
+//! The network as an SVG diagram in the style of the paper's Fig. 2: inputs along the bottom,
+//! outputs along the top, each high-level unit drawn beside the connection it modifies with an
+//! arrow onto it. Units carry the paper's numbers (inputs 0.., outputs next, then high-level
+//! units); connections are labelled with their weights, negative ones dashed.
+
+use std::collections::HashMap;
+use std::fmt::Write;
+use tth_core::{LinkRecord, NetworkRecord};
+
+/// Weights smaller than this are not drawn (unless a unit sits on them): they do nothing
+/// visible and would hide the structure.
+const DRAW_THRESHOLD: f64 = 0.05;
+const SPACING: f64 = 150.0;
+const MARGIN: f64 = 90.0;
+const RADIUS: f64 = 20.0;
+
+/// Draws `net`; `input_names` and `output_names` label the units when given (may be empty).
+pub fn network_svg(net: &NetworkRecord, input_names: &[String], output_names: &[String]) -> String {
+    let outputs: Vec<_> = net.units.iter().filter(|u| u.output.is_some()).collect();
+    let columns = net.inputs.len().max(outputs.len()).max(1) as f64;
+    let width = 2.0 * MARGIN + (columns - 1.0) * SPACING;
+    let height = 380.0 + 90.0 * net.max_height.saturating_sub(1) as f64;
+    let row_x = |i: usize, n: usize| width / 2.0 + (i as f64 - (n as f64 - 1.0) / 2.0) * SPACING;
+    let (top, bottom) = (70.0, height - 70.0);
+    let mut at: HashMap<usize, (f64, f64)> = HashMap::new();
+    for (j, input) in net.inputs.iter().enumerate() {
+        at.insert(input.number, (row_x(j, net.inputs.len()), bottom));
+    }
+    for (k, unit) in outputs.iter().enumerate() {
+        at.insert(unit.number, (row_x(k, outputs.len()), top));
+    }
+    // High-level units in creation order: the unit whose weight a unit modifies is placed
+    // before it.
+    let mut hooks: Vec<((f64, f64), usize)> = Vec::new();
+    for unit in net.units.iter().filter(|u| u.output.is_none()) {
+        let Some(LinkRecord { to, from }) = unit.modifies else {
+            continue;
+        };
+        let (Some(&(x1, y1)), Some(&(x2, y2))) = (at.get(&from), at.get(&to)) else {
+            continue;
+        };
+        let mid = ((x1 + x2) / 2.0, (y1 + y2) / 2.0);
+        // Beside the middle of the connection, to its right, where the arrow stays short.
+        let pos = (mid.0 + 50.0, mid.1);
+        at.insert(unit.number, pos);
+        hooks.push((mid, unit.number));
+    }
+    let mut svg = String::new();
+    let _ = writeln!(
+        svg,
+        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}" font-family="Helvetica, Arial, sans-serif" font-size="13">"##
+    );
+    svg.push_str(concat!(
+        r##"<defs><marker id="arrow" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="7" markerHeight="7" orient="auto-start-reverse">"##,
+        r##"<path d="M0,0 L10,5 L0,10 z" fill="#b7791f"/></marker></defs>"##,
+        "\n",
+        r##"<rect width="100%" height="100%" fill="white"/>"##,
+        "\n"
+    ));
+    // Connections: input -> unit, drawn first so that units sit on top of them.
+    let modified: Vec<(usize, usize)> = net
+        .units
+        .iter()
+        .filter_map(|u| u.modifies.map(|l| (l.to, l.from)))
+        .collect();
+    for unit in &net.units {
+        let Some(&(x2, y2)) = at.get(&unit.number) else {
+            continue;
+        };
+        for (j, &w) in unit.weights.iter().enumerate() {
+            let carries_unit = modified.contains(&(unit.number, j));
+            if w.abs() < DRAW_THRESHOLD && !carries_unit {
+                continue;
+            }
+            let (x1, y1) = at[&net.inputs[j].number];
+            let stroke_width = 1.0 + 1.2 * w.abs().min(2.0);
+            let (colour, dash) = if w < 0.0 {
+                ("#c0392b", r#" stroke-dasharray="6 4""#)
+            } else {
+                ("#333333", "")
+            };
+            let _ = writeln!(
+                svg,
+                r#"<line x1="{x1:.1}" y1="{y1:.1}" x2="{x2:.1}" y2="{y2:.1}" stroke="{colour}" stroke-width="{stroke_width:.2}"{dash}/>"#
+            );
+            // The weight's label sits near the receiving end, where lines fan apart.
+            let (lx, ly) = (x1 + 0.78 * (x2 - x1), y1 + 0.78 * (y2 - y1));
+            let _ = writeln!(
+                svg,
+                r#"<text x="{:.1}" y="{:.1}" font-size="11" fill="{colour}" text-anchor="middle">{w:.2}</text>"#,
+                lx + 4.0,
+                ly - 4.0
+            );
+        }
+    }
+    for &((mx, my), number) in &hooks {
+        let (ux, uy) = at[&number];
+        let (dx, dy) = (mx - ux, my - uy);
+        let len = (dx * dx + dy * dy).sqrt().max(1.0);
+        let (sx, sy) = (ux + dx / len * RADIUS, uy + dy / len * RADIUS);
+        let _ = writeln!(
+            svg,
+            r##"<line x1="{sx:.1}" y1="{sy:.1}" x2="{mx:.1}" y2="{my:.1}" stroke="#b7791f" stroke-width="2" marker-end="url(#arrow)"/>"##
+        );
+    }
+    let mut node = |number: usize, fill: &str, name: Option<&String>, below: bool| {
+        let (x, y) = at[&number];
+        let _ = writeln!(
+            svg,
+            r##"<circle cx="{x:.1}" cy="{y:.1}" r="{RADIUS}" fill="{fill}" stroke="#222" stroke-width="1.5"/><text x="{x:.1}" y="{:.1}" text-anchor="middle" font-weight="bold">{number}</text>"##,
+            y + 4.5
+        );
+        if let Some(name) = name.filter(|n| !n.is_empty()) {
+            let ny = if below { y + RADIUS + 17.0 } else { y - RADIUS - 9.0 };
+            let _ = writeln!(
+                svg,
+                r#"<text x="{x:.1}" y="{ny:.1}" text-anchor="middle">{}</text>"#,
+                escape(name)
+            );
+        }
+    };
+    for (j, input) in net.inputs.iter().enumerate() {
+        let bias = input.bias.map(|b| format!("bias {b}"));
+        node(input.number, "#e3ecfb", bias.as_ref().or(input_names.get(j)), true);
+    }
+    for unit in &net.units {
+        match unit.output {
+            Some(k) => node(unit.number, "#fbe3e3", output_names.get(k), false),
+            None => node(unit.number, "#fdf1c7", None, false),
+        }
+    }
+    let _ = writeln!(
+        svg,
+        r##"<text x="10" y="{:.1}" font-size="11" fill="#555">inputs below, outputs above; high-level units (yellow) point at the weight they modify; negative weights dashed; |w| &lt; {DRAW_THRESHOLD} not drawn</text>"##,
+        height - 10.0
+    );
+    svg.push_str("</svg>\n");
+    svg
+}
+
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}

@@ -1,0 +1,183 @@
+//! A network's life, checkpoints: a run saved and restored continues exactly as if it never
+//! stopped, and anything but an intact checkpoint of this format version is refused.
+
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use tth_core::prelude::*;
+use tth_core::{Checkpoint, CheckpointError, RngStream, checkpoint::fnv1a64};
+
+const EVENTS: [(usize, usize); 7] = [(0, 0), (2, 2), (0, 2), (2, 2), (1, 1), (0, 1), (3, 3)];
+
+fn one_hot(i: usize) -> Vec<f64> {
+    let mut v = vec![0.0; 4];
+    v[i] = 1.0;
+    v
+}
+
+fn fig2_data() -> Dataset {
+    Dataset {
+        inputs: 4,
+        outputs: 4,
+        sequences: vec![
+            EVENTS
+                .iter()
+                .map(|&(s, a)| Step {
+                    input: one_hot(s),
+                    target: Some(one_hot(a)),
+                })
+                .collect(),
+        ],
+    }
+}
+
+fn trainer(epochs: u64) -> SupervisedTrainer {
+    SupervisedTrainer::new(TrainerConfig {
+        max_epochs: epochs,
+        ..TrainerConfig::default()
+    })
+}
+
+/// A run 6 epochs in (Fig. 2 converges after 13): units grown, statistics mid-flight, and a
+/// random stream with draws taken.
+fn checkpoint_mid_run() -> Checkpoint {
+    let mut net = TthConfig::default().build().unwrap();
+    let mut state = TrainState::default();
+    trainer(6).train(&mut net, &fig2_data(), &mut state, |_| {}).unwrap();
+    assert!(state.converged_at.is_none());
+    assert!(net.high_level_units() >= 1);
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    for _ in 0..5 {
+        let _: f64 = rng.random();
+    }
+    Checkpoint {
+        network: net,
+        trainer: trainer(6).config,
+        train_state: state,
+        rngs: vec![RngStream {
+            name: "exploration".into(),
+            rng,
+        }],
+    }
+}
+
+#[test]
+fn decode_gives_back_exactly_what_was_encoded() {
+    let ckpt = checkpoint_mid_run();
+    let bytes = ckpt.encode().unwrap();
+    let back = Checkpoint::decode(&bytes).unwrap();
+    assert_eq!(back, ckpt);
+    assert_eq!(back.encode().unwrap(), bytes, "re-encoding changes nothing");
+    // The random stream continues where it stopped.
+    let (mut a, mut b) = (ckpt.rngs[0].rng.clone(), back.rngs[0].rng.clone());
+    for _ in 0..10 {
+        assert_eq!(a.random::<u64>(), b.random::<u64>());
+    }
+}
+
+#[test]
+fn resumed_training_equals_uninterrupted_training() {
+    let data = fig2_data();
+    let mut straight = TthConfig::default().build().unwrap();
+    let mut straight_state = TrainState::default();
+    let straight_report = trainer(20)
+        .train(&mut straight, &data, &mut straight_state, |_| {})
+        .unwrap();
+    assert_eq!(straight_report.converged_at, Some(13));
+
+    let ckpt = Checkpoint::decode(&checkpoint_mid_run().encode().unwrap()).unwrap();
+    let (mut net, mut state) = (ckpt.network, ckpt.train_state);
+    let report = trainer(14).train(&mut net, &data, &mut state, |_| {}).unwrap();
+    assert_eq!(report.epochs, straight_report.epochs);
+    assert_eq!(report.created, straight_report.created);
+    assert_eq!(report.final_evaluation, straight_report.final_evaluation);
+    assert_eq!(state, straight_state);
+    let bytes = |n: &Tth| {
+        Checkpoint {
+            network: n.clone(),
+            trainer: TrainerConfig::default(),
+            train_state: TrainState::default(),
+            rngs: Vec::new(),
+        }
+        .encode()
+        .unwrap()
+    };
+    assert_eq!(bytes(&net), bytes(&straight), "networks differ in some bit");
+}
+
+fn reseal(bytes: &mut [u8]) {
+    let end = bytes.len() - 8;
+    let sum = fnv1a64(&bytes[..end]);
+    bytes[end..].copy_from_slice(&sum.to_le_bytes());
+}
+
+#[test]
+fn damaged_and_foreign_files_are_refused() {
+    let good = checkpoint_mid_run().encode().unwrap();
+    let mut flipped = good.clone();
+    flipped[good.len() / 2] ^= 0x10;
+    assert!(matches!(
+        Checkpoint::decode(&flipped),
+        Err(CheckpointError::Checksum { .. })
+    ));
+    let truncated = &good[..good.len() - 100];
+    assert!(matches!(
+        Checkpoint::decode(truncated),
+        Err(CheckpointError::Truncated { .. })
+    ));
+    let mut future = good.clone();
+    future[8..12].copy_from_slice(&(Checkpoint::FORMAT_VERSION + 1).to_le_bytes());
+    reseal(&mut future);
+    let e = Checkpoint::decode(&future).unwrap_err();
+    assert_eq!(
+        e,
+        CheckpointError::FutureVersion {
+            found: Checkpoint::FORMAT_VERSION + 1,
+            supported: Checkpoint::FORMAT_VERSION
+        }
+    );
+    assert!(e.to_string().contains("newer"), "{e}");
+    let text = br#"{"inputs": 4, "outputs": 4, "sequences": []}"#;
+    assert_eq!(
+        Checkpoint::decode(text),
+        Err(CheckpointError::NotACheckpoint)
+    );
+    assert_eq!(Checkpoint::decode(b""), Err(CheckpointError::NotACheckpoint));
+    let mut longer = good.clone();
+    longer.push(0);
+    assert!(matches!(
+        Checkpoint::decode(&longer),
+        Err(CheckpointError::TrailingBytes { extra: 1 })
+    ));
+}
+
+#[test]
+fn no_single_flipped_byte_is_accepted() {
+    let good = checkpoint_mid_run().encode().unwrap();
+    for at in 0..good.len() {
+        for bit in [0x01u8, 0x80] {
+            let mut bad = good.clone();
+            bad[at] ^= bit;
+            assert!(
+                Checkpoint::decode(&bad).is_err(),
+                "byte {at} flipped by {bit:#x} accepted"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_resealed_payload_that_does_not_decode_is_refused_not_a_panic() {
+    let good = checkpoint_mid_run().encode().unwrap();
+    // Damage the payload behind the checksum's back: the decoder and the shape check must
+    // still refuse it cleanly.
+    for at in (20..good.len() - 8).step_by(7) {
+        let mut bad = good.clone();
+        bad[at] = bad[at].wrapping_add(0x41);
+        reseal(&mut bad);
+        if let Ok(ckpt) = Checkpoint::decode(&bad) {
+            // A value changed but the structure is intact: the network must still run.
+            let mut net = ckpt.network;
+            let _ = net.step(&[1.0, 0.0, 0.0, 0.0]);
+        }
+    }
+}

@@ -1,0 +1,131 @@
+//! A network's life, structure: new input and output units on the trained Fig. 2 network leave
+//! every existing output unchanged to the last bit, and the grown network learns a task that
+//! needs them.
+
+use tth_core::prelude::*;
+
+/// Input order: no_light, light_right, light_left, light_ahead.
+/// Output order: move_forward, turn_left, turn_right, stop.
+const EVENTS: [(usize, usize); 7] = [(0, 0), (2, 2), (0, 2), (2, 2), (1, 1), (0, 1), (3, 3)];
+
+fn one_hot(i: usize, n: usize) -> Vec<f64> {
+    let mut v = vec![0.0; n];
+    v[i] = 1.0;
+    v
+}
+
+fn fig2_sequence(inputs: usize, outputs: usize) -> Vec<Step> {
+    EVENTS
+        .iter()
+        .map(|&(s, a)| Step {
+            input: one_hot(s, inputs),
+            target: Some(one_hot(a, outputs)),
+        })
+        .collect()
+}
+
+fn trained_fig2() -> Tth {
+    let data = Dataset {
+        inputs: 4,
+        outputs: 4,
+        sequences: vec![fig2_sequence(4, 4)],
+    };
+    let mut net = TthConfig::default().build().unwrap();
+    let report = SupervisedTrainer::new(TrainerConfig::default())
+        .train(&mut net, &data, &mut TrainState::default(), |_| {})
+        .unwrap();
+    assert!(report.converged);
+    assert_eq!(net.high_level_units(), 3);
+    net
+}
+
+fn run(net: &Tth, inputs: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    let mut net = net.clone();
+    net.reset();
+    inputs.iter().map(|x| net.step(x).unwrap().to_vec()).collect()
+}
+
+fn link(to: u32, from: u32) -> Link {
+    Link {
+        to: NodeId(to),
+        from: InputId(from),
+    }
+}
+
+#[test]
+fn new_inputs_and_output_leave_the_fig2_outputs_unchanged_to_the_bit() {
+    let net = trained_fig2();
+    let before = run(&net, &fig2_sequence(4, 4).iter().map(|s| s.input.clone()).collect::<Vec<_>>());
+    let mut grown = net.clone();
+    assert_eq!(grown.add_input(), InputId(4));
+    assert_eq!(grown.add_input(), InputId(5));
+    assert_eq!(grown.add_output(), NodeId(4));
+    assert_eq!((grown.config().inputs, grown.config().outputs), (6, 5));
+    assert_eq!((grown.inputs(), grown.outputs(), grown.input_width()), (6, 5, 6));
+    let after = run(&grown, &fig2_sequence(6, 5).iter().map(|s| s.input.clone()).collect::<Vec<_>>());
+    for (t, (b, a)) in before.iter().zip(&after).enumerate() {
+        for k in 0..4 {
+            assert_eq!(b[k].to_bits(), a[k].to_bits(), "step {} output {k}", t + 1);
+        }
+        assert_eq!(a[4].to_bits(), 0.0f64.to_bits(), "the new output starts silent");
+    }
+    // The high-level units moved one row up (the new output took row 4) and still modify the
+    // same weights, with the same weights and growth statistics.
+    for (old_row, (to, from)) in [(4u32, (0u32, 0u32)), (5, (2, 0)), (6, (1, 0))] {
+        let new_row = old_row + 1;
+        assert_eq!(grown.modifier(link(to, from)), Some(NodeId(new_row)));
+        assert_eq!(grown.paper_number_of_node(NodeId(new_row)), 6 + new_row as usize);
+        for j in 0..4 {
+            assert_eq!(net.weight(link(old_row, j)), grown.weight(link(new_row, j)));
+            assert_eq!(
+                net.growth_statistics(link(old_row, j)),
+                grown.growth_statistics(link(new_row, j))
+            );
+        }
+    }
+    for row in 0..grown.node_count() as u32 {
+        for j in 4..6 {
+            assert_eq!(grown.weight(link(row, j)), 0.0);
+            assert_eq!(grown.growth_statistics(link(row, j)), (0.0, 0.0));
+        }
+    }
+    for j in 0..6 {
+        assert_eq!(grown.weight(link(4, j)), 0.0);
+    }
+}
+
+#[test]
+fn the_grown_network_learns_a_task_that_uses_the_new_units() {
+    // New sensor 4 ("beacon") and new action 4 ("dock"): after the beacon, no_light means dock,
+    // which needs context from the new input; the old task must stay solved.
+    let mut net = trained_fig2();
+    net.add_input();
+    net.add_input();
+    net.add_output();
+    let step = |s: usize, a: usize| Step {
+        input: one_hot(s, 6),
+        target: Some(one_hot(a, 5)),
+    };
+    let data = Dataset {
+        inputs: 6,
+        outputs: 5,
+        sequences: vec![
+            fig2_sequence(6, 5),
+            vec![step(4, 4), step(0, 4), step(5, 3)],
+        ],
+    };
+    let units_before = net.high_level_units();
+    let report = SupervisedTrainer::new(TrainerConfig {
+        max_epochs: 100,
+        ..TrainerConfig::default()
+    })
+    .train(&mut net, &data, &mut TrainState::default(), |_| {})
+    .unwrap();
+    eprintln!("{} epochs, units {:?}", report.epochs, report.created);
+    assert!(report.converged, "not converged: {report:#?}");
+    // Telling no_light-after-beacon from the other no_lights needs a new high-level unit, and
+    // the new weights carry the new rules.
+    assert!(net.high_level_units() > units_before);
+    assert!(net.weight(link(4, 4)) > 0.5, "dock <- beacon");
+    assert!(net.weight(link(3, 5)) > 0.5, "stop <- input 5");
+}
