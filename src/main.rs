@@ -5,10 +5,12 @@
 
 #[allow(dead_code)] // drawn by `tth paper`, wired in with the simulator
 mod charts;
+mod ckptfile;
 mod cmd;
 mod datafile;
 mod fsio;
 mod jsonpos;
+mod render;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
