@@ -3,13 +3,12 @@
 //! The command line only parses flags, calls the libraries and writes what they return; every
 //! piece of substance lives in `tth-core`, `tth-rl` or `tth-adapters`.
 
-#[allow(dead_code)] // drawn by `tth paper`, wired in with the simulator
-mod charts;
 mod ckptfile;
 mod cmd;
 mod datafile;
 mod fsio;
 mod jsonpos;
+mod khepera_run;
 mod render;
 
 use clap::{Parser, Subcommand};

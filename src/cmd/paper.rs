@@ -7,11 +7,22 @@
 use super::CliError;
 use crate::fsio::{read_text, write_atomic};
 use clap::{Args, ValueEnum};
+use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, MazeSource, PaperState, load_latest};
+use crate::render::paper_pictures::paper_pictures;
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
 use std::path::{Path, PathBuf};
+use std::time::Instant;
+use tth_adapters::khepera::paper::KheperaSetup;
+use tth_adapters::path::paper::vocabulary;
+use tth_rl::Phase;
+use tth_rl::report::NamedEvent;
 use tth_adapters::path::PathTask;
 use tth_adapters::path::paper::run_paper;
 use tth_rl::phases::PhasesConfig;
 use tth_rl::report::PaperReport;
+
+const DEFAULT_SEED: u64 = 1;
 
 /// Where the learner lives.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -34,7 +45,7 @@ pub struct PaperArgs {
     #[arg(long, value_enum, default_value = "khepera")]
     env: EnvKind,
     /// Seeds every random choice.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = DEFAULT_SEED)]
     seed: u64,
     /// Writes report.json and tables.txt into this directory.
     #[arg(long, value_name = "DIR")]
@@ -63,13 +74,13 @@ fn read_task(path: &Path) -> Result<PathTask, CliError> {
 }
 
 pub fn run(args: PaperArgs) -> Result<(), CliError> {
-    if args.env == EnvKind::Khepera {
-        return Err(CliError::Failure(
-            "tth paper --env khepera is not available yet (the simulator is not in this \
-             build); use --env abstract"
-                .into(),
-        ));
+    match args.env {
+        EnvKind::Khepera => run_khepera(&args),
+        EnvKind::Abstract => run_abstract(&args),
     }
+}
+
+fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
     if args.resume.is_some() {
         return Err(CliError::BadInput(
             "--resume is not supported with --env abstract (a run takes well under a second)"
@@ -90,19 +101,169 @@ pub fn run(args: PaperArgs) -> Result<(), CliError> {
     let text = PaperReport::text(&outcome, &report);
     let json = serde_json::to_string_pretty(&report)
         .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;
-    if let Some(path) = &args.json {
-        write_atomic(path, json.as_bytes())?;
-    }
     if let Some(dir) = &args.out {
-        std::fs::create_dir_all(dir).map_err(|e| {
-            CliError::Failure(format!(
-                "{}: cannot create the directory: {e}",
-                dir.display()
-            ))
-        })?;
+        create_dir(dir)?;
         write_atomic(&dir.join("report.json"), json.as_bytes())?;
         write_atomic(&dir.join("tables.txt"), text.as_bytes())?;
     }
+    if let Some(path) = &args.json {
+        write_atomic(path, json.as_bytes())?;
+    }
     print!("{text}");
     Ok(())
+}
+
+fn create_dir(dir: &Path) -> Result<(), CliError> {
+    std::fs::create_dir_all(dir).map_err(|e| {
+        CliError::Failure(format!(
+            "{}: cannot create the directory: {e}",
+            dir.display()
+        ))
+    })
+}
+
+/// The simulated report: the abstract report's fields, and what perception and following did.
+#[derive(Debug, Serialize)]
+struct KheperaReport<'a> {
+    #[serde(flatten)]
+    paper: &'a PaperReport,
+    maze: &'a str,
+    changed: &'a str,
+    perception: &'a tth_adapters::khepera::senses::SensesReport,
+    follow_error_mm: FollowError,
+    /// The events the learner perceived equal the teacher's true actions.
+    events_match_teacher: bool,
+    teacher_events: Vec<NamedEvent>,
+}
+
+#[derive(Debug, Serialize)]
+struct FollowError {
+    mean: f64,
+    max: f64,
+}
+
+fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
+    let started = Instant::now();
+    let setup = KheperaSetup::default();
+    let (mut state, dir) = match &args.resume {
+        Some(dir) => {
+            if args.maze.is_some() || args.changed.is_some() {
+                return Err(CliError::BadInput(
+                    "--resume continues a run with its own mazes: leave out --maze and --changed"
+                        .into(),
+                ));
+            }
+            let state = load_latest(dir)?;
+            if state.run.seed != args.seed && args.seed != DEFAULT_SEED {
+                return Err(CliError::BadInput(format!(
+                    "{}: the run there has seed {}, not {}",
+                    dir.display(),
+                    state.run.seed,
+                    args.seed
+                )));
+            }
+            (state, Some(dir.clone()))
+        }
+        None => {
+            let maze = match &args.maze {
+                Some(p) => MazeSource::file(p)?,
+                None => MazeSource::builtin("mazes/fig1.maze", FIG1_MAZE),
+            };
+            let changed = match &args.changed {
+                Some(p) => MazeSource::file(p)?,
+                None => MazeSource::builtin("mazes/fig5.maze", FIG5_MAZE),
+            };
+            // Check both mazes before the long work starts.
+            maze.parse()?;
+            changed.parse()?;
+            if let Some(dir) = &args.out {
+                create_dir(dir)?;
+            }
+            let bar = progress_bar();
+            bar.set_message("training perception, following the teacher");
+            let state = PaperState::start(maze, changed, &setup, PhasesConfig::default(), args.seed)?;
+            bar.finish_and_clear();
+            (state, args.out.clone())
+        }
+    };
+    let mut worlds = state.worlds(&setup)?;
+    let bar = progress_bar();
+    bar.set_position(state.run.last_done().map_or(0, |p| p.number() as u64));
+    state.finish(&mut worlds, dir.as_deref(), |phase| {
+        bar.set_position(phase.number() as u64 - 1);
+        bar.set_message(match phase {
+            Phase::Imitation => "imitation: training the TTH on the recorded events",
+            Phase::Bootstrap => "bootstrapping: Q-learning trials in the maze",
+            Phase::Adaptation => "adaptation: continual learning in the changed maze",
+        });
+    })?;
+    bar.finish_and_clear();
+    let outcome = state
+        .run
+        .outcome()
+        .ok_or_else(|| CliError::Failure("the run ended before its last phase".into()))?;
+    let report = PaperReport::new(&outcome, &state.run.demo, "khepera", &vocabulary());
+    let a = &state.apprenticeship;
+    let names = |events: &[tth_adapters::khepera::imitation::Event]| -> Vec<NamedEvent> {
+        events
+            .iter()
+            .map(|e| NamedEvent {
+                sensation: e.sensation.name().to_string(),
+                action: e.action.name().to_string(),
+            })
+            .collect()
+    };
+    let full = KheperaReport {
+        paper: &report,
+        maze: &state.maze.name,
+        changed: &state.changed.name,
+        perception: &a.senses_report,
+        follow_error_mm: FollowError {
+            mean: a.follow_error_mm.0,
+            max: a.follow_error_mm.1,
+        },
+        events_match_teacher: a.events_match_truth(),
+        teacher_events: names(&a.truth),
+    };
+    let mut text = format!(
+        "The learner followed the teacher through {} and recorded {} events ({} the teacher's \
+         true actions)\nperception on held-out readings: light {:.1} %, turn recall {:.1} % \
+         ({} false); following error mean {:.1} mm\n\n",
+        state.maze.name,
+        a.events.len(),
+        if a.events_match_truth() { "equal to" } else { "NOT equal to" },
+        100.0 * a.senses_report.light_accuracy,
+        100.0 * a.senses_report.turn_recall,
+        a.senses_report.false_detections,
+        a.follow_error_mm.0
+    );
+    text.push_str(&PaperReport::text(&outcome, &report));
+    let json = serde_json::to_string_pretty(&full)
+        .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;
+    if let Some(dir) = &dir {
+        write_atomic(&dir.join("report.json"), json.as_bytes())?;
+        write_atomic(&dir.join("tables.txt"), text.as_bytes())?;
+        let (original, changed) = (state.maze.parse()?, state.changed.parse()?);
+        for (name, svg) in paper_pictures(&state, &original, &changed) {
+            write_atomic(&dir.join(name), svg.as_bytes())?;
+        }
+    }
+    if let Some(path) = &args.json {
+        write_atomic(path, json.as_bytes())?;
+    }
+    print!("{text}");
+    println!("\n(took {:.1} s)", started.elapsed().as_secs_f64());
+    Ok(())
+}
+
+/// A bar over the three phases; indicatif hides it when stderr is not a terminal.
+fn progress_bar() -> ProgressBar {
+    let bar = ProgressBar::new(3);
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} phase {pos}/{len} [{bar:20}] {msg} ({elapsed})")
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    bar.enable_steady_tick(std::time::Duration::from_millis(120));
+    bar
 }

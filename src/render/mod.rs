@@ -1,3 +1,5 @@
 //! Pictures written directly as SVG text (no plotting crate: its defaults need system fonts).
 
+pub mod charts;
 pub mod network_svg;
+pub mod paper_pictures;

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 /// How the initial weights are set.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum InitialWeights {
     /// All zero: fully deterministic, the paper's choice.
     Zero,
@@ -264,7 +264,7 @@ mod tests {
         assert_eq!(c.growth.sigma, 0.5);
         assert_eq!(c.inputs, 4);
         let c = TthConfig::from_toml_str(
-            "[growth]\nrule = { kind = \"ratio\", theta = 1.0, epsilon = 0.1 }\n",
+            "[growth]\nrule = { ratio = { theta = 1.0, epsilon = 0.1 } }\n",
         )
         .unwrap();
         assert!(matches!(c.growth.rule, GrowthRule::Ratio { .. }));

@@ -19,7 +19,7 @@ pub trait GrowthPolicy {
 /// checkpoints). Custom tests implement [`GrowthPolicy`] and go through
 /// [`Tth::learn_errors_with`](crate::Tth::learn_errors_with).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum GrowthRule {
     /// Never add units: a fixed network.
     Never,

@@ -43,6 +43,7 @@ pub mod checkpoint;
 mod codec;
 pub mod config;
 pub mod data;
+pub mod envelope;
 pub mod error;
 pub mod export;
 pub mod growth;

@@ -49,7 +49,7 @@ pub enum PruneReason {
 
 /// The prune policies shipped with the engine.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum PruneRule {
     /// Keep every unit.
     #[default]

@@ -76,7 +76,6 @@ pub struct EpochRecord {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CreatedUnit {
     pub epoch: u64,
-    #[serde(flatten)]
     pub event: GrowthEvent,
 }
 

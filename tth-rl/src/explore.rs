@@ -119,7 +119,7 @@ impl Exploration for Greedy {
 
 /// A serialisable choice of strategy, for configurations and reports.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum ExplorationConfig {
     UtilityProportional { min_probability: f64 },
     EpsilonGreedy { epsilon: f64 },

@@ -69,6 +69,9 @@ impl Tuning {
     }
 }
 
+/// Travel over which a lost side wall must stay lost to count as an opening, mm.
+const CONFIRM_MM: f64 = 8.0;
+
 /// What a behaviour is doing.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Phase {
@@ -84,6 +87,8 @@ pub struct Driver {
     pub tuning: Tuning,
     phase: Phase,
     seen_wall: [bool; 2],
+    /// Where each side's wall was first lost, while the loss is not yet confirmed.
+    lost_at: [Option<f64>; 2],
     arrive_at: Option<f64>,
     forward_from: Option<f64>,
     e_prev: f64,
@@ -101,6 +106,7 @@ impl Driver {
             tuning,
             phase: Phase::Stopped,
             seen_wall: [false; 2],
+            lost_at: [None; 2],
             arrive_at: None,
             forward_from: None,
             e_prev: 0.0,
@@ -114,6 +120,7 @@ impl Driver {
     pub fn start(&mut self, action: Action, robot: &Robot) {
         self.steps = 0;
         self.seen_wall = [false; 2];
+        self.lost_at = [None; 2];
         self.arrive_at = None;
         self.forward_from = None;
         self.e_prev = 0.0;
@@ -169,12 +176,21 @@ impl Driver {
         let from = *self.forward_from.get_or_insert(robot.odo_dist);
         let settled = robot.odo_dist - from >= t.ignore_side_mm;
         for k in 0..2 {
+            if sides[k] >= t.side_open {
+                self.lost_at[k] = None;
+            }
             if sides[k] >= t.side_wall && settled {
                 self.seen_wall[k] = true;
             } else if sides[k] < t.side_open && self.seen_wall[k] {
-                self.seen_wall[k] = false;
-                let at = robot.odo_dist + t.opening_to_centre;
-                self.arrive_at = Some(self.arrive_at.map_or(at, |a: f64| a.min(at)));
+                // A wall is lost only when it stays lost over `CONFIRM_MM` of travel: a
+                // corner's edge or a noisy reading can drop below the threshold for a step.
+                let first = *self.lost_at[k].get_or_insert(robot.odo_dist);
+                if robot.odo_dist - first >= CONFIRM_MM {
+                    self.seen_wall[k] = false;
+                    self.lost_at[k] = None;
+                    let at = first + t.opening_to_centre;
+                    self.arrive_at = Some(self.arrive_at.map_or(at, |a: f64| a.min(at)));
+                }
             }
         }
         let arrived = (front >= t.front_blocked && !self.ignore_front)

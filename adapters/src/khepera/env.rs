@@ -19,6 +19,12 @@ pub struct EnvConfig {
     pub max_behaviour_steps: usize,
     /// End the trial (terminated, no reward) when the robot touches a wall.
     pub end_on_collision: bool,
+    /// End the trial (terminated, no reward) when a behaviour leaves the robot in the cell it
+    /// started from: it turned to face a wall, or drove into a blocked way. On the real robot
+    /// that is a collision; here it keeps the task what the paper makes of it, a sequential
+    /// decision task where the wrong reaction at a corner fails, rather than letting the robot
+    /// spin on the spot until a detour happens to reach the goal.
+    pub end_on_no_progress: bool,
 }
 
 impl Default for EnvConfig {
@@ -27,6 +33,7 @@ impl Default for EnvConfig {
             max_decisions: 20,
             max_behaviour_steps: 600,
             end_on_collision: false,
+            end_on_no_progress: true,
         }
     }
 }
@@ -141,6 +148,8 @@ impl Environment for KheperaEnv {
                 truncated: false,
             });
         }
+        let cell = |w: &World| w.maze.cell_at(w.robots[0].x, w.robots[0].y);
+        let from = cell(world);
         let out = run_action(
             world,
             0,
@@ -148,8 +157,10 @@ impl Environment for KheperaEnv {
             a,
             self.config.max_behaviour_steps,
         );
+        let stuck = cell(world) == from;
         let observation = self.observe(&out.readings);
-        let terminated = out.collided && self.config.end_on_collision;
+        let terminated = (out.collided && self.config.end_on_collision)
+            || (stuck && self.config.end_on_no_progress);
         let truncated =
             !terminated && (out.timed_out || self.decisions >= self.config.max_decisions);
         self.over = terminated || truncated;

@@ -1,0 +1,98 @@
+//! The pictures of a simulated paper run: each phase's maze with the robots' trajectories,
+//! each phase's network diagram, and the learning curves of reward and units against trials.
+
+use super::charts::{Chart, Series};
+use super::network_svg::network_svg;
+use crate::khepera_run::PaperState;
+use tth_adapters::khepera::svg::{Track, maze_svg};
+use tth_adapters::maze::Maze;
+use tth_adapters::{Action, Sensation};
+use tth_core::Tth;
+
+const TEACHER: &str = "#1f5fbf";
+const LEARNER: &str = "#d62728";
+
+/// Every picture of the run as (file name, SVG text); phases not yet run are left out.
+pub fn paper_pictures(state: &PaperState, original: &Maze, changed: &Maze) -> Vec<(String, String)> {
+    let mut pictures = Vec::new();
+    let a = &state.apprenticeship;
+    pictures.push((
+        "maze-1-imitation.svg".to_string(),
+        maze_svg(
+            original,
+            &[
+                Track { label: "teacher", colour: TEACHER, points: &a.teacher_trail },
+                Track { label: "learner following", colour: LEARNER, points: &a.learner_trail },
+            ],
+        ),
+    ));
+    let run = &state.run;
+    let t = &state.trails;
+    if let Some((net, _)) = &run.imitation {
+        pictures.push(("network-1-imitation.svg".into(), diagram(net)));
+    }
+    if let Some((net, _)) = &run.bootstrap {
+        pictures.push((
+            "maze-2-bootstrap.svg".into(),
+            maze_svg(
+                original,
+                &[Track { label: "learner alone, greedy", colour: LEARNER, points: &t.after_bootstrap }],
+            ),
+        ));
+        pictures.push(("network-2-bootstrap.svg".into(), diagram(net)));
+    }
+    if let Some(adaptation) = &run.adaptation {
+        pictures.push((
+            "maze-3-adaptation.svg".into(),
+            maze_svg(
+                changed,
+                &[Track { label: "learner, long-term memory", colour: LEARNER, points: &t.after_adaptation }],
+            ),
+        ));
+        pictures.push((
+            "maze-3-original-check.svg".into(),
+            maze_svg(
+                original,
+                &[Track { label: "learner back in the original maze", colour: LEARNER, points: &t.original_check }],
+            ),
+        ));
+        pictures.push(("network-3-adaptation.svg".into(), diagram(adaptation.learner.ltm())));
+    }
+    if let Some(chart) = learning_curves(state) {
+        pictures.push(("learning-curves.svg".into(), chart.to_svg()));
+    }
+    pictures
+}
+
+/// The network in the paper's style, with the paper's unit names.
+fn diagram(net: &Tth) -> String {
+    let inputs: Vec<String> = Sensation::ALL.iter().map(|s| s.name().to_string()).collect();
+    let outputs: Vec<String> = Action::ALL.iter().map(|a| a.name().to_string()).collect();
+    network_svg(&net.export(), &inputs, &outputs)
+}
+
+/// Reward and high-level units after every trial, bootstrapping then adaptation on one axis.
+fn learning_curves(state: &PaperState) -> Option<Chart> {
+    let (_, boot) = state.run.bootstrap.as_ref()?;
+    let mut reward = Vec::new();
+    let mut units = Vec::new();
+    let mut trial = 0.0;
+    let logs = std::iter::once(&boot.log).chain(state.run.adaptation.as_ref().map(|a| &a.log));
+    for log in logs {
+        for (r, u) in log.rewards().into_iter().zip(log.units()) {
+            trial += 1.0;
+            reward.push((trial, r));
+            units.push((trial, u as f64));
+        }
+    }
+    let switch = boot.log.len() as f64 + 0.5;
+    Some(Chart {
+        title: format!("Learning curves (trials 1-{} bootstrapping, then the changed maze)", switch.floor()),
+        x_label: "trial".into(),
+        y_label: "reward / high-level units".into(),
+        series: vec![
+            Series { label: "reward".into(), colour: "#2ca02c", points: reward },
+            Series { label: "high-level units".into(), colour: LEARNER, points: units },
+        ],
+    })
+}
