@@ -106,8 +106,24 @@ fn resume_in_a_new_process_equals_training_straight_through() {
 
     // Continuing both to convergence still agrees, and ends as the uninterrupted run does.
     let (x, y) = (dir.join("x.json"), dir.join("y.json"));
-    ok(&["fit", "--data", FIG2, "--resume", s(&straight), "--json", s(&x)]);
-    ok(&["fit", "--data", FIG2, "--resume", s(&second), "--json", s(&y)]);
+    ok(&[
+        "fit",
+        "--data",
+        FIG2,
+        "--resume",
+        s(&straight),
+        "--json",
+        s(&x),
+    ]);
+    ok(&[
+        "fit",
+        "--data",
+        FIG2,
+        "--resume",
+        s(&second),
+        "--json",
+        s(&y),
+    ]);
     let x_text = std::fs::read_to_string(&x).unwrap();
     assert_eq!(x_text, std::fs::read_to_string(&y).unwrap());
     let x_json: serde_json::Value = serde_json::from_str(&x_text).unwrap();
@@ -125,7 +141,15 @@ fn predict_reproduces_the_outputs_fit_reported() {
         dir.join("fit.json"),
         dir.join("predict.json"),
     );
-    ok(&["fit", "--data", FIG2, "--save", s(&model), "--json", s(&fit_json)]);
+    ok(&[
+        "fit",
+        "--data",
+        FIG2,
+        "--save",
+        s(&model),
+        "--json",
+        s(&fit_json),
+    ]);
     let out = ok(&[
         "predict",
         "--model",
@@ -186,7 +210,15 @@ fn damaged_future_and_foreign_checkpoints_are_refused_and_untouched() {
                 s(&saved),
             ],
             // Saving over the refused checkpoint itself must not happen either.
-            vec!["fit", "--data", FIG2, "--resume", s(&path), "--save", s(&path)],
+            vec![
+                "fit",
+                "--data",
+                FIG2,
+                "--resume",
+                s(&path),
+                "--save",
+                s(&path),
+            ],
         ] {
             let out = tth(&args);
             let stderr = String::from_utf8_lossy(&out.stderr);

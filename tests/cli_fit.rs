@@ -48,7 +48,11 @@ fn fig2_report_and_exports() {
         s(&svg),
         "--paper-names",
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let r = read_json(&report);
     assert_eq!(r["epochs"], 13);
     assert_eq!(r["converged"], true);
@@ -77,9 +81,18 @@ fn fig2_report_and_exports() {
     // 4 inputs + 4 outputs + 3 high-level units, each a numbered circle.
     assert_eq!(picture.matches("<circle").count(), 11);
     for number in 0..=10 {
-        assert!(picture.contains(&format!(">{number}</text>")), "unit {number}");
+        assert!(
+            picture.contains(&format!(">{number}</text>")),
+            "unit {number}"
+        );
     }
-    for name in ["no_light", "light_ahead", "move_forward", "turn_right", "stop"] {
+    for name in [
+        "no_light",
+        "light_ahead",
+        "move_forward",
+        "turn_right",
+        "stop",
+    ] {
         assert!(picture.contains(name), "{name}");
     }
     // One arrow per high-level unit onto the connection it modifies.
@@ -91,15 +104,30 @@ fn fig2_report_and_exports() {
 fn bad_input_is_refused_with_exit_code_2() {
     let dir = scratch("bad");
     let data = dir.join("bad.json");
-    std::fs::write(&data, "{\"inputs\": 4, \"outputs\": 4,\n \"sequences\": [[{\"input\": [1, 0]}]]}").unwrap();
+    std::fs::write(
+        &data,
+        "{\"inputs\": 4, \"outputs\": 4,\n \"sequences\": [[{\"input\": [1, 0]}]]}",
+    )
+    .unwrap();
     let out = tth(&["fit", "--data", s(&data), "--save", s(&dir.join("x.ckpt"))]);
     assert_eq!(out.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains(&format!("{}:2:", s(&data))), "{stderr}");
     assert!(!dir.join("x.ckpt").exists());
     // --paper-names on a network that is not 4x4.
-    std::fs::write(&data, "{\"inputs\": 2, \"outputs\": 1, \"sequences\": [[{\"input\": [1, 0], \"target\": [1]}]]}").unwrap();
-    let out = tth(&["fit", "--data", s(&data), "--svg", s(&dir.join("x.svg")), "--paper-names"]);
+    std::fs::write(
+        &data,
+        "{\"inputs\": 2, \"outputs\": 1, \"sequences\": [[{\"input\": [1, 0], \"target\": [1]}]]}",
+    )
+    .unwrap();
+    let out = tth(&[
+        "fit",
+        "--data",
+        s(&data),
+        "--svg",
+        s(&dir.join("x.svg")),
+        "--paper-names",
+    ]);
     assert_eq!(out.status.code(), Some(2));
     assert!(!dir.join("x.svg").exists());
     // --config with --resume: the checkpoint holds the configuration.

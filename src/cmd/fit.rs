@@ -267,7 +267,10 @@ fn export(net: &Tth, args: &FitArgs) -> Result<(), CliError> {
     if let Some(path) = &args.svg {
         let (inputs, outputs): (Vec<String>, Vec<String>) = if args.paper_names {
             (
-                Sensation::ALL.iter().map(|s| s.name().to_string()).collect(),
+                Sensation::ALL
+                    .iter()
+                    .map(|s| s.name().to_string())
+                    .collect(),
                 Action::ALL.iter().map(|a| a.name().to_string()).collect(),
             )
         } else {

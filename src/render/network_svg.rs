@@ -13,6 +13,8 @@ const DRAW_THRESHOLD: f64 = 0.05;
 const SPACING: f64 = 150.0;
 const MARGIN: f64 = 90.0;
 const RADIUS: f64 = 20.0;
+/// Where along a modified connection (from the input) its unit's arrow lands.
+const HOOK: f64 = 0.62;
 
 /// Draws `net`; `input_names` and `output_names` label the units when given (may be empty).
 pub fn network_svg(net: &NetworkRecord, input_names: &[String], output_names: &[String]) -> String {
@@ -32,6 +34,7 @@ pub fn network_svg(net: &NetworkRecord, input_names: &[String], output_names: &[
     // High-level units in creation order: the unit whose weight a unit modifies is placed
     // before it.
     let mut hooks: Vec<((f64, f64), usize)> = Vec::new();
+    let mut placed: Vec<(f64, f64)> = Vec::new();
     for unit in net.units.iter().filter(|u| u.output.is_none()) {
         let Some(LinkRecord { to, from }) = unit.modifies else {
             continue;
@@ -39,10 +42,38 @@ pub fn network_svg(net: &NetworkRecord, input_names: &[String], output_names: &[
         let (Some(&(x1, y1)), Some(&(x2, y2))) = (at.get(&from), at.get(&to)) else {
             continue;
         };
-        let mid = ((x1 + x2) / 2.0, (y1 + y2) / 2.0);
-        // Beside the middle of the connection, to its right, where the arrow stays short.
-        let pos = (mid.0 + 50.0, mid.1);
-        at.insert(unit.number, pos);
+        // The hook sits on the connection nearer its receiving end, where connections from
+        // one input fan apart; the unit hangs below it, to the right, clear of earlier units
+        // at about the same height.
+        let hook = (x1 + HOOK * (x2 - x1), y1 + HOOK * (y2 - y1));
+        let clear_of_units = |(x, y): (f64, f64), placed: &[(f64, f64)]| {
+            placed
+                .iter()
+                .all(|&(px, py)| (px - x).abs() >= 2.0 * RADIUS + 8.0 || (py - y).abs() >= 44.0)
+        };
+        let clear_of_lines = |p: (f64, f64), at: &HashMap<usize, (f64, f64)>| {
+            drawn_links(net, at).all(|(a, b)| distance_to_segment(p, a, b) >= RADIUS + 4.0)
+        };
+        // The nearest spot beside the hook (below or above it, right or left) clear of units
+        // and of connections; failing that, the nearest clear of units.
+        let spots: Vec<(f64, f64)> = (0..10)
+            .flat_map(|k| {
+                let dx = 30.0 + 10.0 * k as f64;
+                [48.0, -48.0]
+                    .into_iter()
+                    .flat_map(move |dy| [(hook.0 + dx, hook.1 + dy), (hook.0 - dx, hook.1 + dy)])
+            })
+            .collect();
+        let (x, y) = spots
+            .iter()
+            .take(16)
+            .copied()
+            .find(|&p| clear_of_units(p, &placed) && clear_of_lines(p, &at))
+            .or_else(|| spots.iter().copied().find(|&p| clear_of_units(p, &placed)))
+            .unwrap_or((hook.0 + 30.0, hook.1 + 48.0));
+        placed.push((x, y));
+        at.insert(unit.number, (x, y));
+        let mid = hook;
         hooks.push((mid, unit.number));
     }
     let mut svg = String::new();
@@ -111,7 +142,11 @@ pub fn network_svg(net: &NetworkRecord, input_names: &[String], output_names: &[
             y + 4.5
         );
         if let Some(name) = name.filter(|n| !n.is_empty()) {
-            let ny = if below { y + RADIUS + 17.0 } else { y - RADIUS - 9.0 };
+            let ny = if below {
+                y + RADIUS + 17.0
+            } else {
+                y - RADIUS - 9.0
+            };
             let _ = writeln!(
                 svg,
                 r#"<text x="{x:.1}" y="{ny:.1}" text-anchor="middle">{}</text>"#,
@@ -121,7 +156,12 @@ pub fn network_svg(net: &NetworkRecord, input_names: &[String], output_names: &[
     };
     for (j, input) in net.inputs.iter().enumerate() {
         let bias = input.bias.map(|b| format!("bias {b}"));
-        node(input.number, "#e3ecfb", bias.as_ref().or(input_names.get(j)), true);
+        node(
+            input.number,
+            "#e3ecfb",
+            bias.as_ref().or(input_names.get(j)),
+            true,
+        );
     }
     for unit in &net.units {
         match unit.output {
@@ -136,6 +176,35 @@ pub fn network_svg(net: &NetworkRecord, input_names: &[String], output_names: &[
     );
     svg.push_str("</svg>\n");
     svg
+}
+
+/// The connections drawn between already placed units: `(from, to)` positions.
+fn drawn_links<'a>(
+    net: &'a NetworkRecord,
+    at: &'a HashMap<usize, (f64, f64)>,
+) -> impl Iterator<Item = ((f64, f64), (f64, f64))> + 'a {
+    net.units.iter().flat_map(move |unit| {
+        let to = at.get(&unit.number).copied();
+        unit.weights.iter().enumerate().filter_map(move |(j, &w)| {
+            let carried = net.units.iter().any(|u| {
+                u.modifies
+                    .is_some_and(|l| l.to == unit.number && l.from == j)
+            });
+            let from = at.get(&net.inputs[j].number).copied();
+            match (from, to) {
+                (Some(a), Some(b)) if w.abs() >= DRAW_THRESHOLD || carried => Some((a, b)),
+                _ => None,
+            }
+        })
+    })
+}
+
+fn distance_to_segment(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let len2 = (dx * dx + dy * dy).max(1e-9);
+    let t = (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / len2).clamp(0.0, 1.0);
+    let (cx, cy) = (a.0 + t * dx, a.1 + t * dy);
+    ((p.0 - cx).powi(2) + (p.1 - cy).powi(2)).sqrt()
 }
 
 fn escape(text: &str) -> String {

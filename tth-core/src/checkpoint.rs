@@ -143,7 +143,10 @@ impl Checkpoint {
         }
         let expected = u64_at(bytes, 12)
             .checked_add((HEADER + TRAILER) as u64)
-            .ok_or(CheckpointError::Truncated { expected: u64::MAX, got })?;
+            .ok_or(CheckpointError::Truncated {
+                expected: u64::MAX,
+                got,
+            })?;
         if got < expected {
             return Err(CheckpointError::Truncated { expected, got });
         }

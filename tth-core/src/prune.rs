@@ -68,7 +68,8 @@ impl PrunePolicy for PruneRule {
             PruneRule::OutputEffect { tolerance } => {
                 let outputs = replay_outputs(c.without, c.replay)?;
                 let max_change = largest_difference(&outputs, c.reference);
-                Ok((max_change <= tolerance).then_some(PruneReason::NegligibleEffect { max_change }))
+                Ok((max_change <= tolerance)
+                    .then_some(PruneReason::NegligibleEffect { max_change }))
             }
             PruneRule::SmallWeights { threshold } => {
                 let net = c.network;
@@ -76,7 +77,9 @@ impl PrunePolicy for PruneRule {
                 rows.extend(net.units_above(c.unit));
                 let max_weight = rows
                     .iter()
-                    .flat_map(|r| (0..net.input_width()).map(move |j| net.weights.get(r.0 as usize, j)))
+                    .flat_map(|r| {
+                        (0..net.input_width()).map(move |j| net.weights.get(r.0 as usize, j))
+                    })
                     .fold(0.0f64, |m, w| m.max(w.abs()));
                 Ok((max_weight <= threshold).then_some(PruneReason::SmallWeights { max_weight }))
             }

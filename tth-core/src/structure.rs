@@ -180,7 +180,11 @@ impl Tth {
                 }
             }
         }
-        self.out = self.output_rows.iter().map(|&r| self.act[r as usize]).collect();
+        self.out = self
+            .output_rows
+            .iter()
+            .map(|&r| self.act[r as usize])
+            .collect();
         self.delta = vec![0.0; self.nodes.len()];
         self.source_slot = vec![0; self.nodes.len()];
         if let Some(c) = new_col {

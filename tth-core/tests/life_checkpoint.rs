@@ -42,7 +42,9 @@ fn trainer(epochs: u64) -> SupervisedTrainer {
 fn checkpoint_mid_run() -> Checkpoint {
     let mut net = TthConfig::default().build().unwrap();
     let mut state = TrainState::default();
-    trainer(6).train(&mut net, &fig2_data(), &mut state, |_| {}).unwrap();
+    trainer(6)
+        .train(&mut net, &fig2_data(), &mut state, |_| {})
+        .unwrap();
     assert!(state.converged_at.is_none());
     assert!(net.high_level_units() >= 1);
     let mut rng = ChaCha8Rng::seed_from_u64(7);
@@ -86,7 +88,9 @@ fn resumed_training_equals_uninterrupted_training() {
 
     let ckpt = Checkpoint::decode(&checkpoint_mid_run().encode().unwrap()).unwrap();
     let (mut net, mut state) = (ckpt.network, ckpt.train_state);
-    let report = trainer(14).train(&mut net, &data, &mut state, |_| {}).unwrap();
+    let report = trainer(14)
+        .train(&mut net, &data, &mut state, |_| {})
+        .unwrap();
     assert_eq!(report.epochs, straight_report.epochs);
     assert_eq!(report.created, straight_report.created);
     assert_eq!(report.final_evaluation, straight_report.final_evaluation);
@@ -141,7 +145,10 @@ fn damaged_and_foreign_files_are_refused() {
         Checkpoint::decode(text),
         Err(CheckpointError::NotACheckpoint)
     );
-    assert_eq!(Checkpoint::decode(b""), Err(CheckpointError::NotACheckpoint));
+    assert_eq!(
+        Checkpoint::decode(b""),
+        Err(CheckpointError::NotACheckpoint)
+    );
     let mut longer = good.clone();
     longer.push(0);
     assert!(matches!(

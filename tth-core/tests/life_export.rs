@@ -48,7 +48,13 @@ fn fig2_network_exports_with_the_papers_numbers() {
     for unit in &record.units {
         let row = NodeId((unit.number - 4) as u32);
         for (j, &w) in unit.weights.iter().enumerate() {
-            assert_eq!(w, net.weight(Link { to: row, from: InputId(j as u32) }));
+            assert_eq!(
+                w,
+                net.weight(Link {
+                    to: row,
+                    from: InputId(j as u32)
+                })
+            );
         }
     }
     assert_eq!(record.unit(4).unwrap().output, Some(0));

@@ -64,7 +64,9 @@ fn noisy(seed: u64, copies: usize, amplitude: f64) -> Dataset {
 
 /// How many of the seven clean decisions the network gets right (largest output).
 fn decisions_right(net: &Tth) -> usize {
-    let eval = SupervisedTrainer::default().evaluate(net, &clean()).unwrap();
+    let eval = SupervisedTrainer::default()
+        .evaluate(net, &clean())
+        .unwrap();
     eval.outputs[0]
         .iter()
         .zip(EVENTS)
@@ -80,7 +82,12 @@ fn pruning_a_network_grown_on_noise_keeps_every_decision() {
         stop_when_converged: false,
         ..TrainerConfig::default()
     })
-    .train(&mut net, &noisy(3, 6, 0.1), &mut TrainState::default(), |_| {})
+    .train(
+        &mut net,
+        &noisy(3, 6, 0.1),
+        &mut TrainState::default(),
+        |_| {},
+    )
     .unwrap();
     let units_before = net.high_level_units();
     let right_before = decisions_right(&net);
@@ -120,7 +127,9 @@ fn pruning_a_network_grown_on_noise_keeps_every_decision() {
         .fold(0.0, f64::max);
     assert!(change <= tolerance, "outputs moved by {change}");
     for r in &report.removed {
-        assert!(matches!(r.reason, PruneReason::NegligibleEffect { max_change } if max_change <= tolerance));
+        assert!(
+            matches!(r.reason, PruneReason::NegligibleEffect { max_change } if max_change <= tolerance)
+        );
     }
     // A policy that keeps everything changes nothing.
     let mut kept = net.clone();
@@ -141,7 +150,10 @@ fn small_weights_policy_removes_an_idle_unit_and_what_sits_on_it() {
     let idle = net.add_unit(link(1, 0)).unwrap();
     let on_idle = net.add_unit(link(idle.0, 3)).unwrap();
     let report = net
-        .prune(&PruneRule::SmallWeights { threshold: 0.01 }, &replay_of(&clean()))
+        .prune(
+            &PruneRule::SmallWeights { threshold: 0.01 },
+            &replay_of(&clean()),
+        )
         .unwrap();
     assert_eq!(report.units_before, 3);
     assert_eq!(report.units_after, 1);

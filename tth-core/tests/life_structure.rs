@@ -42,7 +42,10 @@ fn trained_fig2() -> Tth {
 fn run(net: &Tth, inputs: &[Vec<f64>]) -> Vec<Vec<f64>> {
     let mut net = net.clone();
     net.reset();
-    inputs.iter().map(|x| net.step(x).unwrap().to_vec()).collect()
+    inputs
+        .iter()
+        .map(|x| net.step(x).unwrap().to_vec())
+        .collect()
 }
 
 fn link(to: u32, from: u32) -> Link {
@@ -55,26 +58,48 @@ fn link(to: u32, from: u32) -> Link {
 #[test]
 fn new_inputs_and_output_leave_the_fig2_outputs_unchanged_to_the_bit() {
     let net = trained_fig2();
-    let before = run(&net, &fig2_sequence(4, 4).iter().map(|s| s.input.clone()).collect::<Vec<_>>());
+    let before = run(
+        &net,
+        &fig2_sequence(4, 4)
+            .iter()
+            .map(|s| s.input.clone())
+            .collect::<Vec<_>>(),
+    );
     let mut grown = net.clone();
     assert_eq!(grown.add_input(), InputId(4));
     assert_eq!(grown.add_input(), InputId(5));
     assert_eq!(grown.add_output(), NodeId(4));
     assert_eq!((grown.config().inputs, grown.config().outputs), (6, 5));
-    assert_eq!((grown.inputs(), grown.outputs(), grown.input_width()), (6, 5, 6));
-    let after = run(&grown, &fig2_sequence(6, 5).iter().map(|s| s.input.clone()).collect::<Vec<_>>());
+    assert_eq!(
+        (grown.inputs(), grown.outputs(), grown.input_width()),
+        (6, 5, 6)
+    );
+    let after = run(
+        &grown,
+        &fig2_sequence(6, 5)
+            .iter()
+            .map(|s| s.input.clone())
+            .collect::<Vec<_>>(),
+    );
     for (t, (b, a)) in before.iter().zip(&after).enumerate() {
         for k in 0..4 {
             assert_eq!(b[k].to_bits(), a[k].to_bits(), "step {} output {k}", t + 1);
         }
-        assert_eq!(a[4].to_bits(), 0.0f64.to_bits(), "the new output starts silent");
+        assert_eq!(
+            a[4].to_bits(),
+            0.0f64.to_bits(),
+            "the new output starts silent"
+        );
     }
     // The high-level units moved one row up (the new output took row 4) and still modify the
     // same weights, with the same weights and growth statistics.
     for (old_row, (to, from)) in [(4u32, (0u32, 0u32)), (5, (2, 0)), (6, (1, 0))] {
         let new_row = old_row + 1;
         assert_eq!(grown.modifier(link(to, from)), Some(NodeId(new_row)));
-        assert_eq!(grown.paper_number_of_node(NodeId(new_row)), 6 + new_row as usize);
+        assert_eq!(
+            grown.paper_number_of_node(NodeId(new_row)),
+            6 + new_row as usize
+        );
         for j in 0..4 {
             assert_eq!(net.weight(link(old_row, j)), grown.weight(link(new_row, j)));
             assert_eq!(
