@@ -135,3 +135,71 @@ fn bad_input_is_refused_with_exit_code_2() {
     assert_eq!(out.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Golden: the shipped noisy Fig. 2 data (six copies of the seven events, every input and
+/// target value shifted uniformly within +-0.1 by Python's `random.Random(3)`, rounded to three
+/// decimals) grows 9 units in 30 epochs; pruning at 0.2 keeps 5 and gets no step more wrong.
+/// If the engine's learning changes, rerun the command below and update the counts.
+#[test]
+fn pruning_after_training_on_noisy_data() {
+    let dir = scratch("prune");
+    let noisy = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/data/fig2-noisy.json");
+    let (report, model) = (dir.join("report.json"), dir.join("pruned.ckpt"));
+    let out = tth(&[
+        "fit",
+        "--data",
+        noisy,
+        "--epochs",
+        "30",
+        "--tolerance",
+        "0.3",
+        "--prune",
+        "0.2",
+        "--json",
+        s(&report),
+        "--save",
+        s(&model),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r = read_json(&report);
+    let p = &r["pruned"];
+    let (before, after) = (
+        p["units_before"].as_u64().unwrap(),
+        p["units_after"].as_u64().unwrap(),
+    );
+    assert_eq!((before, after), (9, 5), "golden counts changed: {p:#}");
+    assert_eq!(r["high_level_units"], after);
+    assert!(p["wrong_steps_after"].as_u64() <= p["wrong_steps_before"].as_u64());
+    let removed = p["removed"].as_array().unwrap();
+    let gone: u64 = removed
+        .iter()
+        .map(|u| 1 + u["with_units_above"].as_array().unwrap().len() as u64)
+        .sum();
+    assert_eq!(gone, before - after);
+    for u in removed {
+        let change = u["reason"]["negligible_effect"]["max_change"]
+            .as_f64()
+            .unwrap();
+        assert!(change <= 0.2, "{u:#}");
+    }
+    // The saved network is the pruned one.
+    let out = tth(&[
+        "predict",
+        "--model",
+        s(&model),
+        "--data",
+        noisy,
+        "--json",
+        s(&dir.join("p.json")),
+    ]);
+    assert!(out.status.success());
+    let predicted = read_json(&dir.join("p.json"));
+    assert_eq!(predicted["high_level_units"], after);
+    assert_eq!(predicted["outputs"], r["outputs"]);
+    assert_eq!(predicted["wrong_steps"], p["wrong_steps_after"]);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -95,7 +95,18 @@ struct FitReport<'a> {
     created: &'a [CreatedUnit],
     history: &'a [EpochRecord],
     #[serde(skip_serializing_if = "Option::is_none")]
-    pruned: Option<&'a PruneReport>,
+    pruned: Option<&'a Pruning>,
+}
+
+/// What `--prune` did, and the network's behaviour on the data before and after.
+#[derive(Debug, Serialize)]
+struct Pruning {
+    #[serde(flatten)]
+    report: PruneReport,
+    wrong_steps_before: usize,
+    wrong_steps_after: usize,
+    sse_before: f64,
+    sse_after: f64,
 }
 
 pub fn run(args: FitArgs) -> Result<(), CliError> {
@@ -226,26 +237,40 @@ fn prune(
     data: &Dataset,
     tolerance: f64,
     report: &mut TrainReport,
-) -> Result<PruneReport, CliError> {
+) -> Result<Pruning, CliError> {
     let rule = PruneRule::OutputEffect { tolerance };
     let pruned = net
         .prune(&rule, &replay_of(data))
         .map_err(|e| CliError::Failure(format!("pruning failed: {e}")))?;
-    report.final_evaluation = trainer
-        .evaluate(net, data)
-        .map_err(|e| CliError::Failure(e.to_string()))?;
+    let before = std::mem::replace(
+        &mut report.final_evaluation,
+        trainer
+            .evaluate(net, data)
+            .map_err(|e| CliError::Failure(e.to_string()))?,
+    );
     report.converged = report.final_evaluation.converged;
     report.high_level_units = net.high_level_units();
     report.max_height = net.max_height();
-    Ok(pruned)
+    Ok(Pruning {
+        report: pruned,
+        wrong_steps_before: before.wrong_steps,
+        wrong_steps_after: report.final_evaluation.wrong_steps,
+        sse_before: before.sse,
+        sse_after: report.final_evaluation.sse,
+    })
 }
 
-fn print_pruning(p: &PruneReport) {
+fn print_pruning(p: &Pruning) {
     println!(
-        "pruned: high-level units {} -> {}",
-        p.units_before, p.units_after
+        "pruned: high-level units {} -> {}, wrong steps {} -> {}, sse {:.4} -> {:.4}",
+        p.report.units_before,
+        p.report.units_after,
+        p.wrong_steps_before,
+        p.wrong_steps_after,
+        p.sse_before,
+        p.sse_after
     );
-    for unit in &p.removed {
+    for unit in &p.report.removed {
         let above = if unit.with_units_above.is_empty() {
             String::new()
         } else {
