@@ -3,8 +3,8 @@
 //! events removes some without losing any of the seven decisions.
 //!
 //! The noise is seeded (ChaCha8, seed 3): six noisy copies of the Fig. 2 sequence, every input
-//! and target value shifted uniformly within +-0.1. With this seed the network grows 7 units
-//! and pruning keeps 5; if the engine's learning changes, rerun with `--nocapture` to see the
+//! and target value shifted uniformly within +-0.1. With this seed the network grows 5 units
+//! in 30 epochs (the clean task needs 3) and pruning keeps 4; if the engine's learning changes, rerun with `--nocapture` to see the
 //! new counts, and keep the assertions on what matters (fewer units, no decision lost).
 
 use rand::{RngExt, SeedableRng};
