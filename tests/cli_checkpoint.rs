@@ -244,3 +244,29 @@ fn damaged_future_and_foreign_checkpoints_are_refused_and_untouched() {
     assert_eq!(out.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn resuming_or_predicting_on_data_of_another_shape_is_bad_input() {
+    let dir = scratch("shape");
+    let (model, data) = (dir.join("fig2.ckpt"), dir.join("three.json"));
+    ok(&["fit", "--data", FIG2, "--epochs", "2", "--save", s(&model)]);
+    std::fs::write(
+        &data,
+        r#"{"inputs": 3, "outputs": 4, "sequences": [[{"input": [1, 0, 0], "target": null}]]}"#,
+    )
+    .unwrap();
+    for args in [
+        vec!["fit", "--data", s(&data), "--resume", s(&model)],
+        vec!["predict", "--model", s(&model), "--data", s(&data)],
+    ] {
+        let out = tth(&args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(stderr.contains("3 inputs"), "{stderr}");
+        assert!(
+            stderr.contains(s(&data)) && stderr.contains(s(&model)),
+            "{stderr}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -154,3 +154,86 @@ fn the_grown_network_learns_a_task_that_uses_the_new_units() {
     assert!(net.weight(link(4, 4)) > 0.5, "dock <- beacon");
     assert!(net.weight(link(3, 5)) > 0.5, "stop <- input 5");
 }
+
+#[derive(Debug, Clone)]
+enum Op {
+    AddInput,
+    AddOutput,
+    Remove(usize),
+    Learn(Vec<(usize, usize)>),
+}
+
+fn op() -> impl proptest::strategy::Strategy<Value = Op> {
+    use proptest::prelude::*;
+    prop_oneof![
+        Just(Op::AddInput),
+        Just(Op::AddOutput),
+        (0..16usize).prop_map(Op::Remove),
+        proptest::collection::vec((0..16usize, 0..16usize), 1..8).prop_map(Op::Learn),
+    ]
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+
+    /// Any sequence of structure changes and learning leaves a network that a checkpoint
+    /// accepts (its tables are checked on decoding), and additions never move an old output.
+    #[test]
+    fn structure_changes_keep_the_network_valid(ops in proptest::collection::vec(op(), 1..10)) {
+        let mut net = trained_fig2();
+        for op in ops {
+            let probe: Vec<Vec<f64>> = (0..5).map(|t| one_hot(t % net.inputs(), net.inputs())).collect();
+            let before = run(&net, &probe);
+            match &op {
+                Op::AddInput => {
+                    net.add_input();
+                }
+                Op::AddOutput => {
+                    net.add_output();
+                }
+                Op::Remove(k) => {
+                    let units: Vec<NodeId> = (net.outputs()..net.node_count())
+                        .map(|r| NodeId(r as u32))
+                        .collect();
+                    if !units.is_empty() {
+                        let unit = units[k % units.len()];
+                        let above = net.units_above(unit);
+                        let removed = net.remove_unit(unit).unwrap();
+                        proptest::prop_assert_eq!(removed.len(), 1 + above.len());
+                    }
+                }
+                Op::Learn(steps) => {
+                    for &(s, a) in steps {
+                        net.step(&one_hot(s % net.inputs(), net.inputs())).unwrap();
+                        net.learn_targets(&one_hot(a % net.outputs(), net.outputs())).unwrap();
+                    }
+                }
+            }
+            if matches!(op, Op::AddInput | Op::AddOutput) {
+                let padded: Vec<Vec<f64>> = probe
+                    .iter()
+                    .map(|x| {
+                        let mut x = x.clone();
+                        x.resize(net.inputs(), 0.0);
+                        x
+                    })
+                    .collect();
+                let after = run(&net, &padded);
+                for (b, a) in before.iter().zip(&after) {
+                    for (x, y) in b.iter().zip(a) {
+                        proptest::prop_assert_eq!(x.to_bits(), y.to_bits());
+                    }
+                }
+            }
+            let ckpt = tth_core::Checkpoint {
+                network: net.clone(),
+                trainer: TrainerConfig::default(),
+                train_state: TrainState::default(),
+                rngs: Vec::new(),
+            };
+            let back = tth_core::Checkpoint::decode(&ckpt.encode().unwrap());
+            proptest::prop_assert!(back.is_ok(), "{:?} after {:?}", back, op);
+            proptest::prop_assert_eq!(back.unwrap().network, net.clone());
+        }
+    }
+}
