@@ -178,7 +178,7 @@ pub fn run(args: FitArgs) -> Result<(), CliError> {
         Some(tolerance) => Some(prune(&mut net, &trainer, &data, tolerance, &mut report)?),
         None => None,
     };
-    print_report(&report, &data);
+    print_report(&report, &data, net.input_width());
     if let Some(p) = &pruned {
         print_pruning(p);
     }
@@ -313,7 +313,8 @@ fn write_json(path: &Path, value: &impl Serialize) -> Result<(), CliError> {
     write_atomic(path, text.as_bytes())
 }
 
-fn print_report(report: &TrainReport, data: &tth_core::Dataset) {
+/// `width` is the network's input width (inputs and bias): the paper numbers units after it.
+fn print_report(report: &TrainReport, data: &tth_core::Dataset, width: usize) {
     println!(
         "epochs {}  converged {}  high-level units {}  max height {}",
         report.epochs,
@@ -325,8 +326,8 @@ fn print_report(report: &TrainReport, data: &tth_core::Dataset) {
         println!(
             "  epoch {:>3}: unit {} on weight {} <- input {} (height {})",
             unit.epoch,
-            data.inputs + unit.event.node as usize,
-            data.inputs + unit.event.link.to.0 as usize,
+            width + unit.event.node as usize,
+            width + unit.event.link.to.0 as usize,
             unit.event.link.from.0,
             unit.event.height
         );
