@@ -332,4 +332,37 @@ mod tests {
         assert_eq!(net.weight(link(0, 4)), 0.0);
         net.check_shape().unwrap();
     }
+
+    #[test]
+    fn deferred_changes_follow_their_weights() {
+        let mut plain = TthConfig::default().build().unwrap();
+        plain.add_unit(link(1, 0)).unwrap();
+        plain.defer_updates();
+        for (x, t) in [(0, 1), (2, 2), (0, 3)] {
+            let mut input = [0.0; 4];
+            input[x] = 1.0;
+            plain.step(&input).unwrap();
+            let mut target = [0.0; 4];
+            target[t] = 1.0;
+            plain.learn_targets(&target).unwrap();
+        }
+        let mut grown = plain.clone();
+        grown.add_output();
+        grown.add_input();
+        grown.check_shape().unwrap();
+        plain.learn_online().unwrap();
+        grown.learn_online().unwrap();
+        // Rows: outputs 0..4 stay, the new output is row 4, the unit moves from row 4 to 5.
+        for (old, new) in [(0, 0), (1, 1), (2, 2), (3, 3), (4, 5)] {
+            for j in 0..4 {
+                assert_eq!(plain.weight(link(old, j)), grown.weight(link(new, j)));
+            }
+            assert_eq!(grown.weight(link(new, 4)), 0.0);
+        }
+        assert!(
+            plain.weight(link(3, 0)) != 0.0,
+            "the deferred change was applied"
+        );
+        assert_eq!((0..5).map(|j| grown.weight(link(4, j))).sum::<f64>(), 0.0);
+    }
 }
