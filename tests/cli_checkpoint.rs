@@ -106,8 +106,24 @@ fn resume_in_a_new_process_equals_training_straight_through() {
 
     // Continuing both to convergence still agrees, and ends as the uninterrupted run does.
     let (x, y) = (dir.join("x.json"), dir.join("y.json"));
-    ok(&["fit", "--data", FIG2, "--resume", s(&straight), "--json", s(&x)]);
-    ok(&["fit", "--data", FIG2, "--resume", s(&second), "--json", s(&y)]);
+    ok(&[
+        "fit",
+        "--data",
+        FIG2,
+        "--resume",
+        s(&straight),
+        "--json",
+        s(&x),
+    ]);
+    ok(&[
+        "fit",
+        "--data",
+        FIG2,
+        "--resume",
+        s(&second),
+        "--json",
+        s(&y),
+    ]);
     let x_text = std::fs::read_to_string(&x).unwrap();
     assert_eq!(x_text, std::fs::read_to_string(&y).unwrap());
     let x_json: serde_json::Value = serde_json::from_str(&x_text).unwrap();
@@ -125,7 +141,15 @@ fn predict_reproduces_the_outputs_fit_reported() {
         dir.join("fit.json"),
         dir.join("predict.json"),
     );
-    ok(&["fit", "--data", FIG2, "--save", s(&model), "--json", s(&fit_json)]);
+    ok(&[
+        "fit",
+        "--data",
+        FIG2,
+        "--save",
+        s(&model),
+        "--json",
+        s(&fit_json),
+    ]);
     let out = ok(&[
         "predict",
         "--model",
@@ -186,7 +210,15 @@ fn damaged_future_and_foreign_checkpoints_are_refused_and_untouched() {
                 s(&saved),
             ],
             // Saving over the refused checkpoint itself must not happen either.
-            vec!["fit", "--data", FIG2, "--resume", s(&path), "--save", s(&path)],
+            vec![
+                "fit",
+                "--data",
+                FIG2,
+                "--resume",
+                s(&path),
+                "--save",
+                s(&path),
+            ],
         ] {
             let out = tth(&args);
             let stderr = String::from_utf8_lossy(&out.stderr);
@@ -210,5 +242,31 @@ fn damaged_future_and_foreign_checkpoints_are_refused_and_untouched() {
         FIG2,
     ]);
     assert_eq!(out.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn resuming_or_predicting_on_data_of_another_shape_is_bad_input() {
+    let dir = scratch("shape");
+    let (model, data) = (dir.join("fig2.ckpt"), dir.join("three.json"));
+    ok(&["fit", "--data", FIG2, "--epochs", "2", "--save", s(&model)]);
+    std::fs::write(
+        &data,
+        r#"{"inputs": 3, "outputs": 4, "sequences": [[{"input": [1, 0, 0], "target": null}]]}"#,
+    )
+    .unwrap();
+    for args in [
+        vec!["fit", "--data", s(&data), "--resume", s(&model)],
+        vec!["predict", "--model", s(&model), "--data", s(&data)],
+    ] {
+        let out = tth(&args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(stderr.contains("3 inputs"), "{stderr}");
+        assert!(
+            stderr.contains(s(&data)) && stderr.contains(s(&model)),
+            "{stderr}"
+        );
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
