@@ -7,13 +7,13 @@
 use super::CliError;
 use crate::fsio::{read_text, write_atomic};
 use clap::{Args, ValueEnum};
-use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, MazeSource, PaperState, load_latest};
+use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_latest, save};
 use crate::render::paper_pictures::paper_pictures;
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use tth_adapters::khepera::paper::KheperaSetup;
+use tth_adapters::khepera::paper::{KheperaSetup, MazeText, PaperRun};
 use tth_adapters::path::paper::vocabulary;
 use tth_rl::Phase;
 use tth_rl::report::NamedEvent;
@@ -165,38 +165,38 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
             (state, Some(dir.clone()))
         }
         None => {
-            let maze = match &args.maze {
-                Some(p) => MazeSource::file(p)?,
-                None => MazeSource::builtin("mazes/fig1.maze", FIG1_MAZE),
-            };
-            let changed = match &args.changed {
-                Some(p) => MazeSource::file(p)?,
-                None => MazeSource::builtin("mazes/fig5.maze", FIG5_MAZE),
-            };
+            let maze = maze_text(args.maze.as_deref(), "mazes/fig1.maze", FIG1_MAZE)?;
+            let changed = maze_text(args.changed.as_deref(), "mazes/fig5.maze", FIG5_MAZE)?;
             // Check both mazes before the long work starts.
-            maze.parse()?;
-            changed.parse()?;
+            maze.parse().map_err(cli_error)?;
+            changed.parse().map_err(cli_error)?;
             if let Some(dir) = &args.out {
                 create_dir(dir)?;
             }
             let bar = progress_bar();
             bar.set_message("training perception, following the teacher");
-            let state = PaperState::start(maze, changed, &setup, PhasesConfig::default(), args.seed)?;
+            let state =
+                PaperRun::start(maze, changed, &setup, PhasesConfig::default(), args.seed)
+                    .map_err(cli_error)?;
             bar.finish_and_clear();
             (state, args.out.clone())
         }
     };
-    let mut worlds = state.worlds(&setup)?;
+    let mut worlds = state.worlds(&setup).map_err(cli_error)?;
     let bar = progress_bar();
     bar.set_position(state.run.last_done().map_or(0, |p| p.number() as u64));
-    state.finish(&mut worlds, dir.as_deref(), |phase| {
-        bar.set_position(phase.number() as u64 - 1);
+    while let Some(phase) = state.run.next_phase() {
         bar.set_message(match phase {
             Phase::Imitation => "imitation: training the TTH on the recorded events",
             Phase::Bootstrap => "bootstrapping: Q-learning trials in the maze",
             Phase::Adaptation => "adaptation: continual learning in the changed maze",
         });
-    })?;
+        state.advance(&mut worlds).map_err(cli_error)?;
+        if let Some(dir) = &dir {
+            save(dir, phase, &state)?;
+        }
+        bar.set_position(phase.number() as u64);
+    }
     bar.finish_and_clear();
     let outcome = state
         .run
@@ -243,7 +243,8 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
     if let Some(dir) = &dir {
         write_atomic(&dir.join("report.json"), json.as_bytes())?;
         write_atomic(&dir.join("tables.txt"), text.as_bytes())?;
-        let (original, changed) = (state.maze.parse()?, state.changed.parse()?);
+        let original = state.maze.parse().map_err(cli_error)?;
+        let changed = state.changed.parse().map_err(cli_error)?;
         for (name, svg) in paper_pictures(&state, &original, &changed) {
             write_atomic(&dir.join(name), svg.as_bytes())?;
         }
@@ -254,6 +255,14 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
     print!("{text}");
     println!("\n(took {:.1} s)", started.elapsed().as_secs_f64());
     Ok(())
+}
+
+/// The maze file the user named, or the built-in one.
+fn maze_text(path: Option<&Path>, name: &str, builtin: &str) -> Result<MazeText, CliError> {
+    Ok(match path {
+        Some(p) => MazeText::new(p.display().to_string(), read_text(p)?),
+        None => MazeText::new(name, builtin),
+    })
 }
 
 /// A bar over the three phases; indicatif hides it when stderr is not a terminal.

@@ -3,7 +3,7 @@
 
 use super::charts::{Chart, Series};
 use super::network_svg::network_svg;
-use crate::khepera_run::PaperState;
+use tth_adapters::khepera::paper::PaperRun;
 use tth_adapters::khepera::svg::{Track, maze_svg};
 use tth_adapters::maze::Maze;
 use tth_adapters::{Action, Sensation};
@@ -13,7 +13,7 @@ const TEACHER: &str = "#1f5fbf";
 const LEARNER: &str = "#d62728";
 
 /// Every picture of the run as (file name, SVG text); phases not yet run are left out.
-pub fn paper_pictures(state: &PaperState, original: &Maze, changed: &Maze) -> Vec<(String, String)> {
+pub fn paper_pictures(state: &PaperRun, original: &Maze, changed: &Maze) -> Vec<(String, String)> {
     let mut pictures = Vec::new();
     let a = &state.apprenticeship;
     pictures.push((
@@ -72,7 +72,7 @@ fn diagram(net: &Tth) -> String {
 }
 
 /// Reward and high-level units after every trial, bootstrapping then adaptation on one axis.
-fn learning_curves(state: &PaperState) -> Option<Chart> {
+fn learning_curves(state: &PaperRun) -> Option<Chart> {
     let (_, boot) = state.run.bootstrap.as_ref()?;
     let mut reward = Vec::new();
     let mut units = Vec::new();

@@ -137,3 +137,168 @@ pub fn environment(maze: &Maze, setup: &KheperaSetup, senses: &Senses) -> Kheper
         setup.env,
     )
 }
+
+/// Where the learner went, drawn in the pictures: recorded after each phase.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Trails {
+    /// The learner's greedy path in the original maze after imitation and after bootstrapping.
+    pub after_imitation: Vec<(f64, f64)>,
+    pub after_bootstrap: Vec<(f64, f64)>,
+    /// LTM's greedy path in the changed maze, and the check back in the original one.
+    pub after_adaptation: Vec<(f64, f64)>,
+    pub original_check: Vec<(f64, f64)>,
+}
+
+/// A maze as the user gave it: a name for messages and the file's text (kept, so that a
+/// resumed run uses exactly the mazes it started with).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MazeText {
+    pub name: String,
+    pub text: String,
+}
+
+impl MazeText {
+    pub fn new(name: impl Into<String>, text: impl Into<String>) -> Self {
+        MazeText {
+            name: name.into(),
+            text: text.into(),
+        }
+    }
+
+    /// The parsed maze, which must have a way from the start to a goal. Errors read
+    /// `NAME:LINE:COL: what is wrong`.
+    pub fn parse(&self) -> Result<Maze, PaperError> {
+        let maze = crate::maze::parse_maze(&self.text)
+            .map_err(|e| PaperError::Maze(format!("{}:{e}", self.name)))?;
+        if crate::maze::plan(&maze).is_none() {
+            return Err(PaperError::Maze(format!(
+                "{}: no way from the start to a goal",
+                self.name
+            )));
+        }
+        Ok(maze)
+    }
+}
+
+/// Why a simulated paper run stopped.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PaperError {
+    /// A maze that cannot be used (bad input).
+    #[error("{0}")]
+    Maze(String),
+    /// Imitation in the simulator did not produce a demonstration.
+    #[error("imitation in the simulator failed: {0}")]
+    Setup(#[from] SetupError),
+    /// A phase failed (divergence, no convergence).
+    #[error("the {phase} phase failed: {reason}")]
+    Phase { phase: &'static str, reason: String },
+    /// Saved bytes that are not a run of this program.
+    #[error("{0}")]
+    Checkpoint(#[from] tth_core::envelope::EnvelopeError),
+}
+
+/// Everything a simulated run holds; saved after each phase.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct PaperRun {
+    pub maze: MazeText,
+    pub changed: MazeText,
+    pub apprenticeship: Apprenticeship,
+    pub run: tth_rl::PhasedRun,
+    pub trails: Trails,
+}
+
+/// The two simulated worlds of a run.
+#[derive(Debug)]
+pub struct Worlds {
+    pub original: KheperaEnv,
+    pub changed: KheperaEnv,
+}
+
+/// The magic number of a saved paper run (a network checkpoint has another).
+const RUN_MAGIC: [u8; 8] = *b"TTH-PAPR";
+
+impl PaperRun {
+    /// A new run: the learner's senses are trained and it follows the teacher through `maze`.
+    pub fn start(
+        maze: MazeText,
+        changed: MazeText,
+        setup: &KheperaSetup,
+        config: tth_rl::PhasesConfig,
+        seed: u64,
+    ) -> Result<Self, PaperError> {
+        let grid = maze.parse()?;
+        changed.parse()?;
+        let apprenticeship = apprentice(&grid, setup, seed)?;
+        let run = tth_rl::PhasedRun::new(apprenticeship.demonstration(), config, seed);
+        Ok(PaperRun {
+            maze,
+            changed,
+            apprenticeship,
+            run,
+            trails: Trails::default(),
+        })
+    }
+
+    /// The simulated worlds the phases run in, perceiving with the trained senses and
+    /// recording the robot's path for the pictures.
+    pub fn worlds(&self, setup: &KheperaSetup) -> Result<Worlds, PaperError> {
+        let senses = &self.apprenticeship.senses;
+        let mut original = environment(&self.maze.parse()?, setup, senses);
+        let mut changed = environment(&self.changed.parse()?, setup, senses);
+        original.record = true;
+        changed.record = true;
+        Ok(Worlds { original, changed })
+    }
+
+    /// Runs the next phase and records where the robot went; `None` when all are done.
+    pub fn advance(&mut self, worlds: &mut Worlds) -> Result<Option<tth_rl::Phase>, PaperError> {
+        use tth_rl::Phase;
+        let Some(phase) = self.run.next_phase() else {
+            return Ok(None);
+        };
+        self.run
+            .advance(&mut worlds.original, &mut worlds.changed)
+            .map_err(|e| PaperError::Phase {
+                phase: phase.name(),
+                reason: e.to_string(),
+            })?;
+        let trail = |env: &KheperaEnv| {
+            env.world()
+                .map(|w| w.robots[0].trail.clone())
+                .unwrap_or_default()
+        };
+        match phase {
+            Phase::Imitation => self.trails.after_imitation = trail(&worlds.original),
+            Phase::Bootstrap => self.trails.after_bootstrap = trail(&worlds.original),
+            Phase::Adaptation => {
+                self.trails.after_adaptation = trail(&worlds.changed);
+                self.trails.original_check = trail(&worlds.original);
+            }
+        }
+        Ok(Some(phase))
+    }
+
+    /// The run as bytes: the project's checkpoint frame (magic, version, checksum) around it.
+    pub fn to_bytes(&self) -> Result<Vec<u8>, PaperError> {
+        Ok(tth_core::envelope::seal(&RUN_MAGIC, self)?)
+    }
+
+    /// A run saved by [`to_bytes`](PaperRun::to_bytes).
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self, PaperError> {
+        Ok(tth_core::envelope::open(&RUN_MAGIC, bytes)?)
+    }
+}
+
+/// The whole paper in the simulator for `seed` on the given mazes, without files: what the
+/// tests and the seed tables run.
+pub fn run_paper(
+    maze: MazeText,
+    changed: MazeText,
+    setup: &KheperaSetup,
+    seed: u64,
+) -> Result<PaperRun, PaperError> {
+    let mut run = PaperRun::start(maze, changed, setup, tth_rl::PhasesConfig::default(), seed)?;
+    let mut worlds = run.worlds(setup)?;
+    while run.advance(&mut worlds)?.is_some() {}
+    Ok(run)
+}
