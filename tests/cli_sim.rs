@@ -112,17 +112,50 @@ fn bad(name: &str, text: &str) -> (i32, String) {
 #[test]
 fn bad_maze_files_exit_2_with_line_and_column() {
     for (name, text, place, what) in [
-        ("nostart.maze", "---\n#####\n#..G#\n#####\n", ":2:1:", "no start"),
-        ("open.maze", "name = x\n---\n#####\n#S.G.\n#####\n", ":4:5:", "open border"),
-        ("symbol.maze", "---\n#####\n#S?G#\n#####\n", ":3:3:", "unknown symbol"),
-        ("key.maze", "colour = red\n---\n#####\n#S.G#\n#####\n", ":1:1:", "unknown header key"),
-        ("twostarts.maze", "---\n#####\n#SSG#\n#####\n", ":3:3:", "more than one"),
-        ("nogoal.maze", "---\n#####\n#S..#\n#####\n", ":2:1:", "no goal"),
+        (
+            "nostart.maze",
+            "---\n#####\n#..G#\n#####\n",
+            ":2:1:",
+            "no start",
+        ),
+        (
+            "open.maze",
+            "name = x\n---\n#####\n#S.G.\n#####\n",
+            ":4:5:",
+            "open border",
+        ),
+        (
+            "symbol.maze",
+            "---\n#####\n#S?G#\n#####\n",
+            ":3:3:",
+            "unknown symbol",
+        ),
+        (
+            "key.maze",
+            "colour = red\n---\n#####\n#S.G#\n#####\n",
+            ":1:1:",
+            "unknown header key",
+        ),
+        (
+            "twostarts.maze",
+            "---\n#####\n#SSG#\n#####\n",
+            ":3:3:",
+            "more than one",
+        ),
+        (
+            "nogoal.maze",
+            "---\n#####\n#S..#\n#####\n",
+            ":2:1:",
+            "no goal",
+        ),
     ] {
         let (code, stderr) = bad(name, text);
         assert_eq!(code, 2, "{name}: {stderr}");
         assert_eq!(stderr.lines().count(), 1, "{name}: one message: {stderr}");
-        assert!(stderr.contains(&format!("{name}{place}")), "{name}: {stderr}");
+        assert!(
+            stderr.contains(&format!("{name}{place}")),
+            "{name}: {stderr}"
+        );
         assert!(stderr.contains(what), "{name}: {stderr}");
     }
     // A goal walled off from the start, and a file that does not exist.

@@ -26,7 +26,11 @@ fn behaviours_reach_every_planned_decision_point() {
                 let (cx, cy) = m.centre(cell);
                 let err = ((r.x - cx).powi(2) + (r.y - cy).powi(2)).sqrt();
                 assert!(!out.timed_out, "{name} seed {seed}: timed out");
-                assert_eq!(cell, pair[1].pos, "{name} seed {seed}: {:?} ended in the wrong cell", pair[0]);
+                assert_eq!(
+                    cell, pair[1].pos,
+                    "{name} seed {seed}: {:?} ended in the wrong cell",
+                    pair[0]
+                );
                 assert!(err < 20.0, "{name} seed {seed}: {err} mm from the centre");
                 assert!(!out.collided, "{name} seed {seed}: collided");
             }

@@ -1,9 +1,9 @@
 //! The decision-level environment on the simulator: the optimal plan earns the reward, the
 //! observations are the trained classifier's, errors are reported.
 
+use tth_adapters::khepera::SimConfig;
 use tth_adapters::khepera::env::{EnvConfig, KheperaEnv};
 use tth_adapters::khepera::light::train_light;
-use tth_adapters::khepera::SimConfig;
 use tth_adapters::maze::{parse_maze, plan};
 use tth_rl::env::{EnvError, Environment};
 
@@ -25,7 +25,11 @@ fn the_optimal_plan_is_rewarded_and_observed_as_on_the_grid() {
         for seed in 0..3 {
             let mut obs = env.reset(seed);
             for (k, e) in events.iter().enumerate() {
-                assert_eq!(obs, e.sensation.one_hot().to_vec(), "{name} seed {seed} event {k}");
+                assert_eq!(
+                    obs,
+                    e.sensation.one_hot().to_vec(),
+                    "{name} seed {seed} event {k}"
+                );
                 let t = env.step(e.action.index()).unwrap();
                 obs = t.observation.clone();
                 let last = k + 1 == events.len();
@@ -42,9 +46,23 @@ fn the_optimal_plan_is_rewarded_and_observed_as_on_the_grid() {
 fn stopping_outside_the_goal_earns_nothing_and_limits_truncate() {
     let sim = SimConfig::with_noise(false);
     let (light, _) = train_light(3, &sim);
-    let mut env = KheperaEnv::new(maze("fig1"), sim, light, EnvConfig { max_decisions: 3, ..EnvConfig::default() });
+    let mut env = KheperaEnv::new(
+        maze("fig1"),
+        sim,
+        light,
+        EnvConfig {
+            max_decisions: 3,
+            ..EnvConfig::default()
+        },
+    );
     env.reset(1);
-    assert_eq!(env.step(9), Err(EnvError::InvalidAction { action: 9, actions: 4 }));
+    assert_eq!(
+        env.step(9),
+        Err(EnvError::InvalidAction {
+            action: 9,
+            actions: 4
+        })
+    );
     let t = env.step(3).unwrap();
     assert!(t.terminated && t.reward == 0.0);
     env.reset(1);

@@ -15,7 +15,10 @@ fn maze(name: &str) -> tth_adapters::maze::Maze {
 }
 
 fn ev(s: Sensation, a: Action) -> Event {
-    Event { sensation: s, action: a }
+    Event {
+        sensation: s,
+        action: a,
+    }
 }
 
 #[test]
@@ -27,11 +30,26 @@ fn the_learner_perceives_the_grid_events_on_every_shipped_maze() {
     println!("held-out: {report:?}");
     assert!(report.light_accuracy >= 0.99, "{report:?}");
     // Held-out generated mazes, too.
-    assert!(report.turn_recall >= 0.98 && report.false_detections == 0, "{report:?}");
+    assert!(
+        report.turn_recall >= 0.98 && report.false_detections == 0,
+        "{report:?}"
+    );
     // Saved and loaded, the senses are the same networks.
     let back = tth_adapters::khepera::senses::Senses::from_json(&senses.to_json()).unwrap();
-    let close = |a: &[f64], b: &[f64]| a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-12 * x.abs().max(1.0));
-    for (a, b) in back.light.net.layers.iter().zip(&senses.light.net.layers).chain(back.distance.layers.iter().zip(&senses.distance.layers)) {
+    let close = |a: &[f64], b: &[f64]| {
+        a.len() == b.len()
+            && a.iter()
+                .zip(b)
+                .all(|(x, y)| (x - y).abs() <= 1e-12 * x.abs().max(1.0))
+    };
+    for (a, b) in back
+        .light
+        .net
+        .layers
+        .iter()
+        .zip(&senses.light.net.layers)
+        .chain(back.distance.layers.iter().zip(&senses.distance.layers))
+    {
         assert!(close(&a.w, &b.w));
     }
     for (a, b) in back.turns.nets.iter().zip(&senses.turns.nets) {
@@ -55,7 +73,15 @@ fn the_learner_perceives_the_grid_events_on_every_shipped_maze() {
     for name in MAZES {
         let m = maze(name);
         for seed in 0..10 {
-            let run = run_imitation(&m, &sim, &ImitationConfig::default(), Sensing::Trained(&senses), seed, false).unwrap();
+            let run = run_imitation(
+                &m,
+                &sim,
+                &ImitationConfig::default(),
+                Sensing::Trained(&senses),
+                seed,
+                false,
+            )
+            .unwrap();
             let (h, f) = match_detections(&run.departures, &run.detections);
             hits += h;
             falses += f;
@@ -70,17 +96,25 @@ fn the_learner_perceives_the_grid_events_on_every_shipped_maze() {
                 failures.push(format!("{name}: the grid plan is not the paper's"));
             }
             if run.events != *expected || !run.reached_goal {
-                failures.push(format!("{name} seed {seed}: {:?}, goal {}", run.events, run.reached_goal));
+                failures.push(format!(
+                    "{name} seed {seed}: {:?}, goal {}",
+                    run.events, run.reached_goal
+                ));
             }
         }
     }
     let recall = hits as f64 / departures as f64;
     let mean = follow.iter().sum::<f64>() / follow.len() as f64;
     let max = follow.iter().cloned().fold(0.0, f64::max);
-    println!("turn recall {recall} ({hits}/{departures}), false {falses}; follow error mean {mean:.2} mm, max {max:.2} mm");
+    println!(
+        "turn recall {recall} ({hits}/{departures}), false {falses}; follow error mean {mean:.2} mm, max {max:.2} mm"
+    );
     assert!(failures.is_empty(), "{failures:#?}");
     assert!(recall >= 0.98, "turn recall {recall}");
     assert_eq!(falses, 0);
     assert!(!follow.is_empty());
-    assert!(mean < 10.0 && max < 20.0, "follow error mean {mean}, max {max}");
+    assert!(
+        mean < 10.0 && max < 20.0,
+        "follow error mean {mean}, max {max}"
+    );
 }

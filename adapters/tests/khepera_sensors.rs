@@ -7,7 +7,8 @@ fn room(text: &str) -> World {
     World::new(parse_maze(text).unwrap(), SimConfig::with_noise(false))
 }
 
-const ROOM: &str = "---\n#########\n#.......#\n#.......#\n#...S..G#\n#.......#\n#.......#\n#########\n";
+const ROOM: &str =
+    "---\n#########\n#.......#\n#.......#\n#...S..G#\n#.......#\n#.......#\n#########\n";
 
 #[test]
 fn proximity_follows_the_response_curve() {
@@ -59,18 +60,31 @@ fn ambient_light_follows_the_ksim_law() {
     // A lamp in the east wall of row 3; its light point is 0.5 mm in front of the wall.
     let text = ROOM.replace("#...S..G#\n", "#...S..GL\n");
     let lamp_x = 1200.0 - 0.5;
-    for (dist, yaw_deg) in [(60.0, 0.0), (120.0, 0.0), (120.0, 30.0), (200.0, 20.0), (120.0, 70.0)] {
+    for (dist, yaw_deg) in [
+        (60.0, 0.0),
+        (120.0, 0.0),
+        (120.0, 30.0),
+        (200.0, 20.0),
+        (120.0, 70.0),
+    ] {
         let mut w = room(&text);
         let (_, y) = w.maze.centre((3, 4));
-        let yaw = (yaw_deg as f64).to_radians();
+        let yaw = f64::to_radians(yaw_deg);
         // Put sensor 2 (25, 6) at `dist` from the lamp on the lamp's row, rotated by `yaw`.
         let (sx, sy) = (lamp_x - dist, y);
         let (c, s) = (yaw.cos(), yaw.sin());
         let (rx, ry) = (sx - (c * 25.0 - s * 6.0), sy - (s * 25.0 + c * 6.0));
         let i = w.add_robot(rx, ry, yaw, 1);
         let r = w.read(i);
-        let expected = if yaw_deg > 60.0 { 500.0 } else { ksim(dist, -yaw_deg).round() };
-        assert_eq!(r.ambient[2], expected, "lamp at {dist} mm, {yaw_deg} degrees off axis");
+        let expected = if yaw_deg > 60.0 {
+            500.0
+        } else {
+            ksim(dist, -yaw_deg).round()
+        };
+        assert_eq!(
+            r.ambient[2], expected,
+            "lamp at {dist} mm, {yaw_deg} degrees off axis"
+        );
         // The back sensors face away from the lamp: dark.
         assert_eq!(r.ambient[6], 500.0);
     }

@@ -40,7 +40,9 @@ fn event_json(events: &[Event]) -> serde_json::Value {
     serde_json::Value::Array(
         events
             .iter()
-            .map(|e| serde_json::json!({"sensation": e.sensation.name(), "action": e.action.name()}))
+            .map(
+                |e| serde_json::json!({"sensation": e.sensation.name(), "action": e.action.name()}),
+            )
             .collect(),
     )
 }
@@ -57,12 +59,27 @@ pub fn run(args: SimArgs) -> Result<(), CliError> {
     let sim = SimConfig::with_noise(args.noise == Switch::On);
     let (senses, report) = train_senses(args.seed, &sim);
     let cfg = ImitationConfig::default();
-    let run = run_imitation(&maze, &sim, &cfg, Sensing::Trained(&senses), args.seed, false)
-        .ok_or_else(|| CliError::Failure("the imitation run could not start".into()))?;
-    println!("maze {} (seed {}, noise {:?})", maze.name, args.seed, args.noise);
+    let run = run_imitation(
+        &maze,
+        &sim,
+        &cfg,
+        Sensing::Trained(&senses),
+        args.seed,
+        false,
+    )
+    .ok_or_else(|| CliError::Failure("the imitation run could not start".into()))?;
+    println!(
+        "maze {} (seed {}, noise {:?})",
+        maze.name, args.seed, args.noise
+    );
     println!("{:>3}  {:<12} {}", "t", "sensation", "action");
     for (t, e) in run.events.iter().enumerate() {
-        println!("{:>3}  {:<12} {}", t + 1, e.sensation.name(), e.action.name());
+        println!(
+            "{:>3}  {:<12} {}",
+            t + 1,
+            e.sensation.name(),
+            e.action.name()
+        );
     }
     println!(
         "reached goal: {}",
@@ -105,8 +122,16 @@ pub fn run(args: SimArgs) -> Result<(), CliError> {
         let svg = maze_svg(
             &maze,
             &[
-                Track { label: "teacher", colour: "#1f5fbf", points: &run.teacher_trail },
-                Track { label: "learner", colour: "#d62728", points: &run.learner_trail },
+                Track {
+                    label: "teacher",
+                    colour: "#1f5fbf",
+                    points: &run.teacher_trail,
+                },
+                Track {
+                    label: "learner",
+                    colour: "#d62728",
+                    points: &run.learner_trail,
+                },
             ],
         );
         write_atomic(path, svg.as_bytes())?;

@@ -152,8 +152,8 @@ impl Driver {
                     return self.tick(robot, s, preset, dt);
                 }
                 // The speed that covers exactly what is left in one step, capped.
-                let units = (rest.abs() * preset.wheel_base_mm / (2.0 * preset.unit_mm_s * dt))
-                    .min(t.turn);
+                let units =
+                    (rest.abs() * preset.wheel_base_mm / (2.0 * preset.unit_mm_s * dt)).min(t.turn);
                 let u = units * rest.signum();
                 (-u, u)
             }
@@ -168,11 +168,11 @@ impl Driver {
         let sides = [p[0], p[5]];
         let from = *self.forward_from.get_or_insert(robot.odo_dist);
         let settled = robot.odo_dist - from >= t.ignore_side_mm;
-        for k in 0..2 {
-            if sides[k] >= t.side_wall && settled {
-                self.seen_wall[k] = true;
-            } else if sides[k] < t.side_open && self.seen_wall[k] {
-                self.seen_wall[k] = false;
+        for (seen, &side) in self.seen_wall.iter_mut().zip(&sides) {
+            if side >= t.side_wall && settled {
+                *seen = true;
+            } else if side < t.side_open && *seen {
+                *seen = false;
                 let at = robot.odo_dist + t.opening_to_centre;
                 self.arrive_at = Some(self.arrive_at.map_or(at, |a: f64| a.min(at)));
             }
@@ -194,7 +194,11 @@ impl Driver {
         e += p[1] - p[4];
         let u = (t.kp * e + t.kd * (e - self.e_prev)).clamp(-2.0, 2.0);
         self.e_prev = e;
-        let mut v = if front >= t.front_near { t.slow } else { t.cruise };
+        let mut v = if front >= t.front_near {
+            t.slow
+        } else {
+            t.cruise
+        };
         if let Some(a) = self.arrive_at {
             // Slow down to land on the middle of the opening (a unit moves 0.8 mm a step).
             let rest = a - robot.odo_dist;

@@ -141,7 +141,13 @@ impl Environment for KheperaEnv {
                 truncated: false,
             });
         }
-        let out = run_action(world, 0, &mut self.driver, a, self.config.max_behaviour_steps);
+        let out = run_action(
+            world,
+            0,
+            &mut self.driver,
+            a,
+            self.config.max_behaviour_steps,
+        );
         let observation = self.observe(&out.readings);
         let terminated = out.collided && self.config.end_on_collision;
         let truncated =

@@ -55,7 +55,9 @@ impl Default for ImitationConfig {
 #[derive(Debug, Clone, Copy)]
 pub enum Sensing<'a> {
     Trained(&'a Senses),
-    Oracle { distance: Option<&'a crate::perception::Mlp> },
+    Oracle {
+        distance: Option<&'a crate::perception::Mlp>,
+    },
 }
 
 /// One significant event as the learner recorded it.
@@ -157,8 +159,18 @@ pub fn run_imitation(
     let (cx, cy) = maze.centre(maze.start);
     let th = maze.heading.angle();
     let half = cfg.set_distance / 2.0;
-    let t = world.add_robot(cx + half * th.cos(), cy + half * th.sin(), th, seed.wrapping_mul(4));
-    let l = world.add_robot(cx - half * th.cos(), cy - half * th.sin(), th, seed.wrapping_mul(4) + 1);
+    let t = world.add_robot(
+        cx + half * th.cos(),
+        cy + half * th.sin(),
+        th,
+        seed.wrapping_mul(4),
+    );
+    let l = world.add_robot(
+        cx - half * th.cos(),
+        cy - half * th.sin(),
+        th,
+        seed.wrapping_mul(4) + 1,
+    );
     world.robots[t].record = true;
     world.robots[l].record = true;
     let mut td = driver_for(&world);
@@ -196,8 +208,8 @@ pub fn run_imitation(
                 if true_d < cfg.wait_radius && near_since.is_none() {
                     near_since = Some(step);
                 }
-                let ready = near_since.is_some_and(|n| step - n >= cfg.pause_steps)
-                    || step - since > 600;
+                let ready =
+                    near_since.is_some_and(|n| step - n >= cfg.pause_steps) || step - since > 600;
                 if ready {
                     let a = events[idx].action;
                     if a == Action::Stop {
@@ -257,7 +269,10 @@ pub fn run_imitation(
         if record {
             segment.push((feats.clone(), label));
             if teacher_ahead {
-                out.distance_samples.push((readings.proximity.iter().map(|p| p / 1023.0).collect(), truth_d));
+                out.distance_samples.push((
+                    readings.proximity.iter().map(|p| p / 1023.0).collect(),
+                    truth_d,
+                ));
             }
         }
         let (d_est, detected) = match (sensing, elman_state.as_mut()) {
@@ -281,9 +296,9 @@ pub fn run_imitation(
                     .find(|d| d.visible == Some(step.wrapping_sub(6)))
                     .map(|d| d.action);
                 let d = match sensing {
-                    Sensing::Oracle { distance: Some(net) } => {
-                        super::senses::estimate_distance(net, &readings)
-                    }
+                    Sensing::Oracle {
+                        distance: Some(net),
+                    } => super::senses::estimate_distance(net, &readings),
                     _ => truth_d,
                 };
                 (d, det)
@@ -314,7 +329,10 @@ pub fn run_imitation(
                 lstate = Learner::AtDecision { since, light };
                 world.set_wheels(l, 0.0, 0.0);
                 if let Some(a) = queue.pop_front() {
-                    out.events.push(Event { sensation: light, action: a });
+                    out.events.push(Event {
+                        sensation: light,
+                        action: a,
+                    });
                     ld.start(a, &world.robots[l]);
                     teacher_ahead = true;
                     still = 0;
@@ -322,7 +340,10 @@ pub fn run_imitation(
                     new_segment = true;
                 } else if step - since > cfg.stop_steps {
                     if d_est < cfg.far - 10.0 {
-                        out.events.push(Event { sensation: light, action: Action::Stop });
+                        out.events.push(Event {
+                            sensation: light,
+                            action: Action::Stop,
+                        });
                         out.detections.push((step, Action::Stop));
                     }
                     lstate = Learner::Done;

@@ -108,12 +108,16 @@ pub fn light_samples(n: usize, seed: u64, config: &SimConfig) -> Vec<(Vec<f64>, 
         let across = rng.random_range(-8.0..8.0);
         let turn: f64 = rng.random_range(-6.0f64..6.0).to_radians();
         let mut w = World::new(m, config.clone());
-        let id = w.add_robot(x + across, y + along, Heading::North.angle() + turn, rng.random());
+        let id = w.add_robot(
+            x + across,
+            y + along,
+            Heading::North.angle() + turn,
+            rng.random(),
+        );
         out.push((light_features(&w.read(id)), label.index()));
     }
     out
 }
-
 
 /// Trains the classifier; returns it with its accuracy on held-out noisy readings.
 pub fn train_light(seed: u64, config: &SimConfig) -> (LightClassifier, f64) {

@@ -8,8 +8,8 @@ pub mod light;
 pub mod preset;
 pub mod run;
 pub mod senses;
-pub mod svg;
 pub mod sensors;
+pub mod svg;
 pub mod world;
 
 pub use preset::{MotorNoise, Preset, ProximityCurve};

@@ -13,6 +13,9 @@ use crate::perception::{Elman, Mlp, TrainConfig};
 use crate::vocab::Action;
 use serde::{Deserialize, Serialize};
 
+/// A sequence of (turn-detector inputs, the teacher's true departure class) steps.
+pub type LabelledSequence = Vec<(Vec<f64>, usize)>;
+
 /// The three trained networks.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Senses {
@@ -119,23 +122,36 @@ pub fn collect_follow_data(
     seed: u64,
     sim: &SimConfig,
     cfg: &ImitationConfig,
-) -> (Mlp, Vec<Vec<(Vec<f64>, usize)>>) {
+) -> (Mlp, Vec<LabelledSequence>) {
     // Stage 1: an oracle follower (true distance, true actions) collects distance data.
     let mazes = data_mazes(seed.wrapping_add(1), 12);
     let mut dist_data = Vec::new();
     for (k, m) in mazes.iter().enumerate() {
         let oracle = Sensing::Oracle { distance: None };
         if let Some(run) = run_imitation(m, sim, cfg, oracle, seed ^ (k as u64 + 77), true) {
-            dist_data.extend(run.distance_samples.into_iter().map(|(x, d)| (x, vec![d / 100.0])));
+            dist_data.extend(
+                run.distance_samples
+                    .into_iter()
+                    .map(|(x, d)| (x, vec![d / 100.0])),
+            );
         }
     }
     let mut distance = Mlp::new(&[8, 10, 1], seed.wrapping_add(21));
-    distance.train_regressor(&dist_data, TrainConfig { epochs: 20, lr: 0.02, seed: seed + 22 });
+    distance.train_regressor(
+        &dist_data,
+        TrainConfig {
+            epochs: 20,
+            lr: 0.02,
+            seed: seed + 22,
+        },
+    );
     // Stage 2: the follower keeps its distance with the trained estimator (true actions
     // still), and its readings with the teacher's true departures train the turn detector.
     let mut seqs = Vec::new();
     for (k, m) in mazes.iter().enumerate() {
-        let oracle = Sensing::Oracle { distance: Some(&distance) };
+        let oracle = Sensing::Oracle {
+            distance: Some(&distance),
+        };
         if let Some(run) = run_imitation(m, sim, cfg, oracle, seed ^ (k as u64 + 177), true) {
             seqs.extend(run.turn_sequences);
         }
@@ -151,21 +167,44 @@ pub fn train_senses(seed: u64, sim: &SimConfig) -> (Senses, SensesReport) {
     let nets = (0..3u64)
         .map(|k| {
             let mut net = Elman::new(TURN_INPUTS, 12, 4, seed.wrapping_add(23 + 10 * k));
-            let cfg = TrainConfig { epochs: 40, lr: 0.02, seed: seed + 24 + 10 * k };
+            let cfg = TrainConfig {
+                epochs: 40,
+                lr: 0.02,
+                seed: seed + 24 + 10 * k,
+            };
             net.train(&seqs, &[1.0, 4.0, 4.0, 4.0], cfg);
             net
         })
         .collect();
     let turns = TurnDetector { nets };
-    let senses = Senses { light, distance, turns };
-    let mut report = SensesReport { light_accuracy, ..SensesReport::default() };
+    let senses = Senses {
+        light,
+        distance,
+        turns,
+    };
+    let mut report = SensesReport {
+        light_accuracy,
+        ..SensesReport::default()
+    };
     // Held-out: other generated mazes, the trained learner following.
     let (mut errs, mut hits, mut falses, mut deps) = (Vec::new(), 0usize, 0usize, 0usize);
     for (k, m) in data_mazes(seed.wrapping_add(2), 3).iter().enumerate() {
-        let Some(run) = run_imitation(m, sim, &cfg, Sensing::Trained(&senses), seed ^ (k as u64 + 99), false) else {
+        let Some(run) = run_imitation(
+            m,
+            sim,
+            &cfg,
+            Sensing::Trained(&senses),
+            seed ^ (k as u64 + 99),
+            false,
+        ) else {
             continue;
         };
-        errs.extend(run.distance_pairs.iter().filter(|(_, t)| *t < 110.0).map(|(e, t)| (e - t).abs()));
+        errs.extend(
+            run.distance_pairs
+                .iter()
+                .filter(|(_, t)| *t < 110.0)
+                .map(|(e, t)| (e - t).abs()),
+        );
         let (h, f) = match_detections(&run.departures, &run.detections);
         hits += h;
         falses += f;
@@ -189,9 +228,11 @@ pub fn match_detections(
     let mut hits = 0;
     for d in departures {
         let Some(v) = d.visible else { continue };
-        if let Some(j) = detections.iter().enumerate().position(|(j, (s, a))| {
-            !used[j] && *a == d.action && *s >= v && *s <= v + 30
-        }) {
+        if let Some(j) = detections
+            .iter()
+            .enumerate()
+            .position(|(j, (s, a))| !used[j] && *a == d.action && *s >= v && *s <= v + 30)
+        {
             used[j] = true;
             hits += 1;
         }

@@ -2,9 +2,10 @@
 //! ambient light by the KSim law with a wall-occlusion ray.
 
 use super::world::World;
+use parry2d::bounding_volume::Aabb;
 use parry2d::math::{Isometry, Point, Real, Vector};
 use parry2d::query::{Ray, RayCast};
-use parry2d::shape::Ball;
+use parry2d::shape::{Ball, Segment};
 use rand::RngExt;
 
 /// One reading of all eight sensors: proximity 0..=1023 and ambient light, integer-valued.
@@ -18,14 +19,55 @@ impl World {
     /// The distance (mm) along a ray from `(x, y)` at world angle `a` to the first wall or
     /// robot other than `own`, or `None` within `max`.
     pub fn ray_distance(&self, own: usize, x: f64, y: f64, a: f64, max: f64) -> Option<f64> {
+        self.ray_distance_near(own, x, y, a, max, None)
+    }
+
+    /// As [`World::ray_distance`]; with `near`, only those wall segments are tried (they
+    /// must hold every segment within `max` of the ray's origin).
+    fn ray_distance_near(
+        &self,
+        own: usize,
+        x: f64,
+        y: f64,
+        a: f64,
+        max: f64,
+        near: Option<&[Segment]>,
+    ) -> Option<f64> {
+        let (dx, dy) = (a.cos(), a.sin());
         let ray = Ray::new(
             Point::new(x as Real, y as Real),
-            Vector::new(a.cos() as Real, a.sin() as Real),
+            Vector::new(dx as Real, dy as Real),
         );
-        let mut best = self
-            .walls
-            .cast_local_ray(&ray, max as Real, true)
-            .map(|t| t as f64);
+        let mut best = match near {
+            None => self
+                .walls
+                .cast_local_ray(&ray, max as Real, true)
+                .map(|t| t as f64),
+            Some(segs) => {
+                // The ray's bounding box rejects most segments before the exact test.
+                let (ex, ey) = (x + dx * max, y + dy * max);
+                let (lx, hx) = (x.min(ex) as Real, x.max(ex) as Real);
+                let (ly, hy) = (y.min(ey) as Real, y.max(ey) as Real);
+                let mut best: Option<f64> = None;
+                for s in segs {
+                    let (a, b) = (s.a, s.b);
+                    if a.x.max(b.x) < lx
+                        || a.x.min(b.x) > hx
+                        || a.y.max(b.y) < ly
+                        || a.y.min(b.y) > hy
+                    {
+                        continue;
+                    }
+                    if let Some(t) = s.cast_local_ray(&ray, max as Real, true) {
+                        let t = t as f64;
+                        if best.is_none_or(|b| t < b) {
+                            best = Some(t);
+                        }
+                    }
+                }
+                best
+            }
+        };
         let ball = Ball::new(self.config.preset.radius_mm as Real);
         for (j, r) in self.robots.iter().enumerate() {
             // Never against the robot's own body: its sensors sit inside it.
@@ -77,6 +119,26 @@ impl World {
 
     /// The noise-free proximity value of sensor `k` of robot `i`: the strongest of its rays.
     pub fn proximity_clean(&self, i: usize, k: usize) -> f64 {
+        self.proximity_near(i, k, None)
+    }
+
+    /// The wall segments within the proximity range of robot `i`'s sensors, into `out`.
+    fn gather_near(&self, i: usize, out: &mut Vec<Segment>) {
+        out.clear();
+        let r = &self.robots[i];
+        let reach =
+            (self.config.preset.radius_mm + self.config.preset.proximity.range_mm + 2.0) as Real;
+        let c = Point::new(r.x as Real, r.y as Real);
+        let aabb = Aabb::from_half_extents(c, Vector::new(reach, reach));
+        out.extend(
+            self.walls
+                .bvh()
+                .intersect_aabb(&aabb)
+                .map(|id| self.walls.segment(id)),
+        );
+    }
+
+    fn proximity_near(&self, i: usize, k: usize, near: Option<&[Segment]>) -> f64 {
         let p = &self.config.preset;
         let (x, y, a) = self.sensor_pose(i, k);
         let n = p.rays_per_sensor.max(1);
@@ -84,7 +146,7 @@ impl World {
         let mut best: f64 = 0.0;
         for j in 0..n {
             let off = (j as f64 - (n - 1) as f64 / 2.0) * spread;
-            if let Some(d) = self.ray_distance(i, x, y, a + off, p.proximity.range_mm) {
+            if let Some(d) = self.ray_distance_near(i, x, y, a + off, p.proximity.range_mm, near) {
                 best = best.max(p.proximity.response(d));
             }
         }
@@ -117,10 +179,13 @@ impl World {
     /// from the robot's own sensor stream.
     pub fn read(&mut self, i: usize) -> Readings {
         let mut out = Readings::default();
+        let mut near = std::mem::take(&mut self.near);
+        self.gather_near(i, &mut near);
         for k in 0..8 {
-            out.proximity[k] = self.proximity_clean(i, k);
+            out.proximity[k] = self.proximity_near(i, k, Some(&near));
             out.ambient[k] = self.ambient_clean(i, k);
         }
+        self.near = near;
         let noise = self.config.sensor_noise;
         let light_noise = self.config.preset.light_noise;
         let rng = &mut self.robots[i].sensor_rng;

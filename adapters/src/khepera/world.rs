@@ -65,6 +65,9 @@ pub struct Robot {
     pub(crate) motor_rng: ChaCha8Rng,
     pub(crate) sensor_rng: ChaCha8Rng,
     factors: (f64, f64),
+    /// How far the robot can still move before it could touch a wall (from the last wall
+    /// query, less the motion since), so that most substeps need no wall query at all.
+    clear: f64,
 }
 
 /// A lamp: a point on the face of an `L` cell toward a free cell beside it.
@@ -83,6 +86,9 @@ pub struct World {
     pub lamps: Vec<Lamp>,
     pub robots: Vec<Robot>,
     pub time: f64,
+    /// Reused buffer of the wall segments near the robot being sensed (no allocation per
+    /// reading once warm).
+    pub(crate) near: Vec<parry2d::shape::Segment>,
 }
 
 /// The wall segments between wall cells and free cells, collinear runs merged, as a polyline
@@ -180,6 +186,7 @@ impl World {
             config,
             robots: Vec::new(),
             time: 0.0,
+            near: Vec::new(),
         }
     }
 
@@ -200,6 +207,7 @@ impl World {
             motor_rng: ChaCha8Rng::seed_from_u64(seed.wrapping_mul(2).wrapping_add(1)),
             sensor_rng: ChaCha8Rng::seed_from_u64(seed.wrapping_mul(2).wrapping_add(2)),
             factors: (1.0, 1.0),
+            clear: 0.0,
         });
         self.robots.len() - 1
     }
@@ -226,7 +234,8 @@ impl World {
                         translation,
                         rotation,
                     } => (
-                        r.motor_rng.random_range(1.0 - translation..=1.0 + translation),
+                        r.motor_rng
+                            .random_range(1.0 - translation..=1.0 + translation),
                         r.motor_rng.random_range(1.0 - rotation..=1.0 + rotation),
                     ),
                     MotorNoise::PerWheel { share } => (
@@ -266,6 +275,7 @@ impl World {
                 w *= r.factors.1;
             }
             // Exact integration of a circular arc at constant v and w.
+            let (x0, y0) = (r.x, r.y);
             let th = r.theta;
             if w.abs() < 1e-9 {
                 r.x += v * dt * th.cos();
@@ -276,6 +286,7 @@ impl World {
                 r.y -= v / w * (th2.cos() - th.cos());
                 r.theta = wrap(th2);
             }
+            r.clear -= ((r.x - x0).powi(2) + (r.y - y0).powi(2)).sqrt();
         }
         self.resolve_collisions();
     }
@@ -297,14 +308,19 @@ impl World {
                     a.x -= ux * push;
                     a.y -= uy * push;
                     a.bumped = true;
+                    a.clear -= push;
                     let b = &mut self.robots[j];
                     b.x += ux * push;
                     b.y += uy * push;
                     b.bumped = true;
+                    b.clear -= push;
                 }
             }
         }
         for r in &mut self.robots {
+            if r.clear > 0.0 {
+                continue;
+            }
             // A few passes settle corners, where two walls push at once.
             for _ in 0..4 {
                 let pt = Point::new(r.x as Real, r.y as Real);
@@ -312,6 +328,8 @@ impl World {
                 let (dx, dy) = (r.x - proj.point.x as f64, r.y - proj.point.y as f64);
                 let d = (dx * dx + dy * dy).sqrt();
                 if d >= radius || d < 1e-9 {
+                    // Half a millimetre of margin for f32 rounding in the query.
+                    r.clear = d - radius - 0.5;
                     break;
                 }
                 // A hair beyond the radius so f32 rounding never leaves the body inside.

@@ -1,8 +1,7 @@
 //! A seeded maze generator: a perfect maze carved by depth-first search, the start in a dead
 //! end facing its only way out, the goal in the farthest dead end with a lamp ahead, and lamps
 //! beside some other decision cells. Corridors are one cell wide, so every junction is a
-//! single cell and each lamp is beside at most one lamp-free decision... which keeps the four
-//! sensations unambiguous.
+//! single cell; no cell gets two lamps beside it, which keeps the four sensations unambiguous.
 
 use super::grid::{Cell, Heading, Maze, Pos};
 use rand::{RngExt, SeedableRng};
@@ -106,11 +105,9 @@ pub fn generate_maze(width: usize, height: usize, lamp_share: f64, seed: u64) ->
             .filter_map(|h| maze.neighbour(w, h))
             .filter(|q| maze.cell(*q).is_free())
             .collect();
-        let crowded = lit_rooms.iter().any(|&q| {
-            Heading::ALL
-                .into_iter()
-                .any(|h| maze.lamp(q, h))
-        });
+        let crowded = lit_rooms
+            .iter()
+            .any(|&q| Heading::ALL.into_iter().any(|h| maze.lamp(q, h)));
         if !crowded {
             maze.cells[idx(w)] = Cell::Lamp;
         }

@@ -110,8 +110,7 @@ impl Maze {
 
     /// Whether the cell beside `p` in heading `h` is free floor.
     pub fn open(&self, p: Pos, h: Heading) -> bool {
-        self.neighbour(p, h)
-            .is_some_and(|q| self.cell(q).is_free())
+        self.neighbour(p, h).is_some_and(|q| self.cell(q).is_free())
     }
 
     /// Whether the cell beside `p` in heading `h` holds a lamp.

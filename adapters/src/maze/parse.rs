@@ -95,7 +95,11 @@ pub fn parse_maze(text: &str) -> Result<Maze, MazeError> {
     let n_rows = rows.len();
     let n_cols = rows.iter().map(|r| r.chars().count()).max().unwrap_or(0);
     if n_rows * n_cols > 1_000_000 {
-        return Err(err(first + 1, 1, "the grid is too large (over a million cells)"));
+        return Err(err(
+            first + 1,
+            1,
+            "the grid is too large (over a million cells)",
+        ));
     }
     let mut cells = vec![Cell::Wall; n_rows * n_cols];
     let mut start: Option<Pos> = None;
@@ -177,7 +181,10 @@ mod tests {
     #[test]
     fn parses_a_small_maze() {
         let m = parse_maze("name = t\nheading = east\n---\n#####\n#S.G#\n#####\n").unwrap();
-        assert_eq!((m.rows, m.cols, m.start, m.heading), (3, 5, (1, 1), Heading::East));
+        assert_eq!(
+            (m.rows, m.cols, m.start, m.heading),
+            (3, 5, (1, 1), Heading::East)
+        );
         assert_eq!(m.goals, vec![(1, 3)]);
         assert_eq!(parse_maze(&m.to_text()).unwrap(), m);
     }

@@ -2,7 +2,7 @@
 //! as context inputs. Trained by backpropagation through time over whole sequences, as a
 //! per-step softmax classifier.
 
-use super::mlp::{argmax, shuffle, softmax, TrainConfig};
+use super::mlp::{TrainConfig, argmax, shuffle, softmax};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -70,7 +70,12 @@ impl Elman {
         (0..self.outputs)
             .map(|o| {
                 let row = &self.w_o[o * n..(o + 1) * n];
-                row[..self.hidden].iter().zip(h).map(|(w, v)| w * v).sum::<f64>() + row[n - 1]
+                row[..self.hidden]
+                    .iter()
+                    .zip(h)
+                    .map(|(w, v)| w * v)
+                    .sum::<f64>()
+                    + row[n - 1]
             })
             .collect()
     }
@@ -81,6 +86,8 @@ impl Elman {
         softmax(&self.output(&state.h))
     }
 
+    // Index loops read best in this gradient arithmetic.
+    #[allow(clippy::needless_range_loop)]
     /// Trains on sequences of `(input, class)` steps by full backpropagation through time;
     /// steps of class `c` weigh `weights[c]` (rare events need more than their share).
     pub fn train(&mut self, data: &[Vec<(Vec<f64>, usize)>], weights: &[f64], cfg: TrainConfig) {
@@ -138,8 +145,14 @@ impl Elman {
                     // Gradients clipped so that bursts of rare classes stay stable.
                     let norm = g_wh.iter().chain(&g_wo).map(|g| g * g).sum::<f64>().sqrt();
                     let k = lr * if norm > 5.0 { 5.0 / norm } else { 1.0 };
-                    self.w_h.iter_mut().zip(&g_wh).for_each(|(w, g)| *w -= k * g);
-                    self.w_o.iter_mut().zip(&g_wo).for_each(|(w, g)| *w -= k * g);
+                    self.w_h
+                        .iter_mut()
+                        .zip(&g_wh)
+                        .for_each(|(w, g)| *w -= k * g);
+                    self.w_o
+                        .iter_mut()
+                        .zip(&g_wo)
+                        .for_each(|(w, g)| *w -= k * g);
                 }
             }
         }

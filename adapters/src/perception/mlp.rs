@@ -34,6 +34,8 @@ impl Layer {
         }
     }
 
+    // Index loops read best in this gradient arithmetic.
+    #[allow(clippy::needless_range_loop)]
     /// Adds `-lr * grad` for output gradient `g` and input `x`; returns the input gradient.
     pub fn backward(&mut self, x: &[f64], g: &[f64], lr: f64) -> Vec<f64> {
         let mut gx = vec![0.0; self.inp];
@@ -124,11 +126,15 @@ impl Mlp {
             let lr = cfg.lr / (1.0 + epoch as f64 * 0.1);
             for &i in &order {
                 let (x, c) = &data[i];
-                self.learn(x, |y| {
-                    let mut p = softmax(y);
-                    p[*c] -= 1.0;
-                    p
-                }, lr);
+                self.learn(
+                    x,
+                    |y| {
+                        let mut p = softmax(y);
+                        p[*c] -= 1.0;
+                        p
+                    },
+                    lr,
+                );
             }
         }
     }
