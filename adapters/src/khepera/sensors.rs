@@ -19,21 +19,23 @@ impl World {
     /// The distance (mm) along a ray from `(x, y)` at world angle `a` to the first wall or
     /// robot other than `own`, or `None` within `max`.
     pub fn ray_distance(&self, own: usize, x: f64, y: f64, a: f64, max: f64) -> Option<f64> {
-        self.ray_distance_near(own, x, y, a, max, None)
+        self.ray_distance_near(own, x, y, a.cos(), a.sin(), max, None)
     }
 
-    /// As [`World::ray_distance`]; with `near`, only those wall segments are tried (they
-    /// must hold every segment within `max` of the ray's origin).
+    /// As [`World::ray_distance`] along the unit direction `(dx, dy)`; with `near`, only
+    /// those wall segments are tried (they must hold every segment within `max` of the
+    /// ray's origin).
+    #[allow(clippy::too_many_arguments)]
     fn ray_distance_near(
         &self,
         own: usize,
         x: f64,
         y: f64,
-        a: f64,
+        dx: f64,
+        dy: f64,
         max: f64,
         near: Option<&[Segment]>,
     ) -> Option<f64> {
-        let (dx, dy) = (a.cos(), a.sin());
         let ray = Ray::new(
             Point::new(x as Real, y as Real),
             Vector::new(dx as Real, dy as Real),
@@ -74,9 +76,13 @@ impl World {
             if j == own {
                 continue;
             }
-            let (dx, dy) = (r.x - x, r.y - y);
-            let reach = best.unwrap_or(max) + self.config.preset.radius_mm;
-            if dx * dx + dy * dy > reach * reach {
+            // Cheap rejection: the ray's line must pass within a radius of the centre, in
+            // front of the sensor and not beyond the nearest hit so far.
+            let (cx, cy) = (r.x - x, r.y - y);
+            let rad = self.config.preset.radius_mm;
+            let along = cx * dx + cy * dy;
+            let perp2 = cx * cx + cy * cy - along * along;
+            if along < -rad || along > best.unwrap_or(max) + rad || perp2 > rad * rad {
                 continue;
             }
             let iso = Isometry::translation(r.x as Real, r.y as Real);
@@ -143,10 +149,23 @@ impl World {
         let (x, y, a) = self.sensor_pose(i, k);
         let n = p.rays_per_sensor.max(1);
         let spread = p.ray_spread_deg.to_radians();
+        let (sa, ca) = a.sin_cos();
+        // The rays fan out symmetrically; rotating the axis by +-spread needs one sin_cos.
+        let (ss, cs) = spread.sin_cos();
         let mut best: f64 = 0.0;
         for j in 0..n {
-            let off = (j as f64 - (n - 1) as f64 / 2.0) * spread;
-            if let Some(d) = self.ray_distance_near(i, x, y, a + off, p.proximity.range_mm, near) {
+            let m = j as f64 - (n - 1) as f64 / 2.0;
+            let (dx, dy) = if m == 0.0 {
+                (ca, sa)
+            } else if m.abs() == 1.0 {
+                let s = ss * m;
+                (ca * cs - sa * s, sa * cs + ca * s)
+            } else {
+                let (so, co) = (m * spread).sin_cos();
+                (ca * co - sa * so, sa * co + ca * so)
+            };
+            let hit = self.ray_distance_near(i, x, y, dx, dy, p.proximity.range_mm, near);
+            if let Some(d) = hit {
                 best = best.max(p.proximity.response(d));
             }
         }
