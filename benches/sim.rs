@@ -17,11 +17,12 @@ fn control_step(c: &mut Criterion) {
     let mut k = 0u64;
     c.bench_function("control step, 2 robots, 16 readings each", |bench| {
         bench.iter(|| {
-            // Slow wheels that swing the robots back and forth in their corridor.
+            // Both robots shuttle 32 cm up and down their corridor, 8 cm apart: sensors see
+            // walls and each other, nobody touches a wall (contacts are the rare case).
             k += 1;
             let s = if (k / 200) % 2 == 0 { 2.0 } else { -2.0 };
-            world.set_wheels(a, s, s + 0.3);
-            world.set_wheels(b, s + 0.3, s);
+            world.set_wheels(a, s, s);
+            world.set_wheels(b, s, s);
             let ra = world.read(a);
             let rb = world.read(b);
             world.step();

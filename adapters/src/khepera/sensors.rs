@@ -2,7 +2,6 @@
 //! ambient light by the KSim law with a wall-occlusion ray.
 
 use super::world::World;
-use parry2d::bounding_volume::Aabb;
 use parry2d::math::{Isometry, Point, Real, Vector};
 use parry2d::query::{Ray, RayCast};
 use parry2d::shape::{Ball, Segment};
@@ -128,20 +127,13 @@ impl World {
         self.proximity_near(i, k, None)
     }
 
-    /// The wall segments within the proximity range of robot `i`'s sensors, into `out`.
-    fn gather_near(&self, i: usize, out: &mut Vec<Segment>) {
-        out.clear();
+    /// The wall segments within reach of robot `i`'s rays: those of its cell.
+    fn near_segments(&self, i: usize) -> Option<&[Segment]> {
         let r = &self.robots[i];
-        let reach =
-            (self.config.preset.radius_mm + self.config.preset.proximity.range_mm + 2.0) as Real;
-        let c = Point::new(r.x as Real, r.y as Real);
-        let aabb = Aabb::from_half_extents(c, Vector::new(reach, reach));
-        out.extend(
-            self.walls
-                .bvh()
-                .intersect_aabb(&aabb)
-                .map(|id| self.walls.segment(id)),
-        );
+        let (row, col) = self.maze.cell_at(r.x, r.y)?;
+        self.cell_segments
+            .get(row * self.maze.cols + col)
+            .map(|v| v.as_slice())
     }
 
     fn proximity_near(&self, i: usize, k: usize, near: Option<&[Segment]>) -> f64 {
@@ -198,13 +190,11 @@ impl World {
     /// from the robot's own sensor stream.
     pub fn read(&mut self, i: usize) -> Readings {
         let mut out = Readings::default();
-        let mut near = std::mem::take(&mut self.near);
-        self.gather_near(i, &mut near);
+        let near = self.near_segments(i);
         for k in 0..8 {
-            out.proximity[k] = self.proximity_near(i, k, Some(&near));
+            out.proximity[k] = self.proximity_near(i, k, near);
             out.ambient[k] = self.ambient_clean(i, k);
         }
-        self.near = near;
         let noise = self.config.sensor_noise;
         let light_noise = self.config.preset.light_noise;
         let rng = &mut self.robots[i].sensor_rng;

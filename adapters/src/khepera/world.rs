@@ -86,9 +86,10 @@ pub struct World {
     pub lamps: Vec<Lamp>,
     pub robots: Vec<Robot>,
     pub time: f64,
-    /// Reused buffer of the wall segments near the robot being sensed (no allocation per
-    /// reading once warm).
-    pub(crate) near: Vec<parry2d::shape::Segment>,
+    /// For each grid cell, the wall segments a robot centred in it can reach with its rays
+    /// (found once with the polyline's BVH, from the preset given at construction), so a
+    /// reading needs neither a tree query nor an allocation.
+    pub(crate) cell_segments: Vec<Vec<parry2d::shape::Segment>>,
 }
 
 /// The wall segments between wall cells and free cells, collinear runs merged, as a polyline
@@ -179,14 +180,34 @@ pub fn lamps(maze: &Maze) -> Vec<Lamp> {
 impl World {
     /// A world with the walls and lamps of `maze` and no robots yet.
     pub fn new(maze: Maze, config: SimConfig) -> World {
+        let walls = wall_polyline(&maze);
+        let reach = config.preset.radius_mm + config.preset.proximity.range_mm + 2.0;
+        let mut cell_segments = Vec::with_capacity(maze.rows * maze.cols);
+        for r in 0..maze.rows {
+            for c in 0..maze.cols {
+                let (x, y) = maze.centre((r, c));
+                let half = (maze.cell_mm / 2.0 + reach) as Real;
+                let aabb = parry2d::bounding_volume::Aabb::from_half_extents(
+                    Point::new(x as Real, y as Real),
+                    parry2d::math::Vector::new(half, half),
+                );
+                cell_segments.push(
+                    walls
+                        .bvh()
+                        .intersect_aabb(&aabb)
+                        .map(|id| walls.segment(id))
+                        .collect(),
+                );
+            }
+        }
         World {
-            walls: wall_polyline(&maze),
+            walls,
             lamps: lamps(&maze),
             maze,
             config,
             robots: Vec::new(),
             time: 0.0,
-            near: Vec::new(),
+            cell_segments,
         }
     }
 
@@ -359,6 +380,17 @@ pub fn wheel_motion(p: &Preset, left: f64, right: f64) -> (f64, f64) {
 /// An angle in (-pi, pi].
 pub fn wrap(a: f64) -> f64 {
     use std::f64::consts::PI;
+    // Headings change little per substep: one correction is the common case, cheaper than
+    // the remainder.
+    if a > PI && a <= 3.0 * PI {
+        return a - 2.0 * PI;
+    }
+    if a <= -PI && a > -3.0 * PI {
+        return a + 2.0 * PI;
+    }
+    if a.abs() <= PI {
+        return a;
+    }
     let mut a = a % (2.0 * PI);
     if a > PI {
         a -= 2.0 * PI
