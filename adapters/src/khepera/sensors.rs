@@ -144,7 +144,8 @@ impl World {
         let (sa, ca) = a.sin_cos();
         // The rays fan out symmetrically; rotating the axis by +-spread needs one sin_cos.
         let (ss, cs) = spread.sin_cos();
-        let mut best: f64 = 0.0;
+        // The response falls with distance, so the strongest ray is the nearest hit.
+        let mut nearest: Option<f64> = None;
         for j in 0..n {
             let m = j as f64 - (n - 1) as f64 / 2.0;
             let (dx, dy) = if m == 0.0 {
@@ -156,12 +157,12 @@ impl World {
                 let (so, co) = (m * spread).sin_cos();
                 (ca * co - sa * so, sa * co + ca * so)
             };
-            let hit = self.ray_distance_near(i, x, y, dx, dy, p.proximity.range_mm, near);
-            if let Some(d) = hit {
-                best = best.max(p.proximity.response(d));
+            let max = nearest.unwrap_or(p.proximity.range_mm);
+            if let Some(d) = self.ray_distance_near(i, x, y, dx, dy, max, near) {
+                nearest = Some(nearest.map_or(d, |b: f64| b.min(d)));
             }
         }
-        best
+        nearest.map_or(0.0, |d| p.proximity.response(d))
     }
 
     /// The noise-free ambient value of sensor `k` of robot `i` (KSim's law, walls occlude).
