@@ -20,7 +20,11 @@ fn control_step(c: &mut Criterion) {
             // Both robots shuttle 32 cm up and down their corridor, 8 cm apart: sensors see
             // walls and each other, nobody touches a wall (contacts are the rare case).
             k += 1;
-            let s = if (k / 200) % 2 == 0 { 2.0 } else { -2.0 };
+            let s = if (k / 200).is_multiple_of(2) {
+                2.0
+            } else {
+                -2.0
+            };
             world.set_wheels(a, s, s);
             world.set_wheels(b, s, s);
             let ra = world.read(a);

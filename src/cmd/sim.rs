@@ -72,7 +72,7 @@ pub fn run(args: SimArgs) -> Result<(), CliError> {
         "maze {} (seed {}, noise {:?})",
         maze.name, args.seed, args.noise
     );
-    println!("{:>3}  {:<12} {}", "t", "sensation", "action");
+    println!("  t  sensation    action");
     for (t, e) in run.events.iter().enumerate() {
         println!(
             "{:>3}  {:<12} {}",
