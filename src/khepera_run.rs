@@ -22,7 +22,11 @@ pub fn cli_error(e: PaperError) -> CliError {
 
 /// The checkpoint file of `phase` in `dir`.
 pub fn checkpoint_path(dir: &Path, phase: Phase) -> PathBuf {
-    dir.join(format!("checkpoint-{}-{}.bin", phase.number(), phase.name()))
+    dir.join(format!(
+        "checkpoint-{}-{}.bin",
+        phase.number(),
+        phase.name()
+    ))
 }
 
 /// Reads the checkpoint of the latest phase finished in `dir`.

@@ -1,10 +1,13 @@
 //! Tasks for temporal transition hierarchies, each a module on top of `tth-core` and `tth-rl`:
 //!
 //! - [`vocab`]: the paper's sensations and actions, in the order of the network's units.
-//! - [`maze`]: maze files, the grid planner (optimal path and significant events), a generator.
-//! - [`khepera`]: the simulated Khepera robot: world, sensors, behaviours, teacher and
-//!   follower, the decision-level environment on the simulator, pictures.
-//! - [`perception`]: the small feed-forward and Elman networks the robot perceives with.
+//! - [`maze`]: maze files (parser with line and column errors), the grid planner that gives
+//!   the optimal path's significant events, and a seeded maze generator.
+//! - [`khepera`]: the simulated Khepera robot: world (parry2d walls, lamps, robots),
+//!   kinematics and collisions, IR sensors, behaviours, the teacher and the follower
+//!   (imitation), the decision-level [`tth_rl::env::Environment`], SVG pictures, and the
+//!   paper's three phases in the simulator.
+//! - [`perception`]: small feed-forward and Elman networks trained on simulated readings.
 //! - [`path`]: the decision-level path task (the paper's mazes as decision points).
 //! - [`sequences`]: Ring's benchmark sequences (Reber grammars, variable-gap tasks) and an
 //!   Elman baseline.

@@ -69,7 +69,7 @@ fn ambient_light_follows_the_ksim_law() {
     ] {
         let mut w = room(&text);
         let (_, y) = w.maze.centre((3, 4));
-        let yaw = (yaw_deg as f64).to_radians();
+        let yaw = f64::to_radians(yaw_deg);
         // Put sensor 2 (25, 6) at `dist` from the lamp on the lamp's row, rotated by `yaw`.
         let (sx, sy) = (lamp_x - dist, y);
         let (c, s) = (yaw.cos(), yaw.sin());

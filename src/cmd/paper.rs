@@ -6,20 +6,20 @@
 
 use super::CliError;
 use crate::fsio::{read_text, write_atomic};
-use clap::{Args, ValueEnum};
 use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_latest, save};
 use crate::render::paper_pictures::paper_pictures;
+use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 use tth_adapters::khepera::paper::{KheperaSetup, MazeText, PaperRun};
-use tth_adapters::path::paper::vocabulary;
-use tth_rl::Phase;
-use tth_rl::report::NamedEvent;
 use tth_adapters::path::PathTask;
 use tth_adapters::path::paper::run_paper;
+use tth_adapters::path::paper::vocabulary;
+use tth_rl::Phase;
 use tth_rl::phases::PhasesConfig;
+use tth_rl::report::NamedEvent;
 use tth_rl::report::PaperReport;
 
 const DEFAULT_SEED: u64 = 1;
@@ -175,9 +175,8 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
             }
             let bar = progress_bar();
             bar.set_message("training perception, following the teacher");
-            let state =
-                PaperRun::start(maze, changed, &setup, PhasesConfig::default(), args.seed)
-                    .map_err(cli_error)?;
+            let state = PaperRun::start(maze, changed, &setup, PhasesConfig::default(), args.seed)
+                .map_err(cli_error)?;
             bar.finish_and_clear();
             (state, args.out.clone())
         }
@@ -231,7 +230,11 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
          ({} false); following error mean {:.1} mm\n\n",
         state.maze.name,
         a.events.len(),
-        if a.events_match_truth() { "equal to" } else { "NOT equal to" },
+        if a.events_match_truth() {
+            "equal to"
+        } else {
+            "NOT equal to"
+        },
         100.0 * a.senses_report.light_accuracy,
         100.0 * a.senses_report.turn_recall,
         a.senses_report.false_detections,

@@ -21,8 +21,16 @@ pub fn paper_pictures(state: &PaperRun, original: &Maze, changed: &Maze) -> Vec<
         maze_svg(
             original,
             &[
-                Track { label: "teacher", colour: TEACHER, points: &a.teacher_trail },
-                Track { label: "learner following", colour: LEARNER, points: &a.learner_trail },
+                Track {
+                    label: "teacher",
+                    colour: TEACHER,
+                    points: &a.teacher_trail,
+                },
+                Track {
+                    label: "learner following",
+                    colour: LEARNER,
+                    points: &a.learner_trail,
+                },
             ],
         ),
     ));
@@ -36,7 +44,11 @@ pub fn paper_pictures(state: &PaperRun, original: &Maze, changed: &Maze) -> Vec<
             "maze-2-bootstrap.svg".into(),
             maze_svg(
                 original,
-                &[Track { label: "learner alone, greedy", colour: LEARNER, points: &t.after_bootstrap }],
+                &[Track {
+                    label: "learner alone, greedy",
+                    colour: LEARNER,
+                    points: &t.after_bootstrap,
+                }],
             ),
         ));
         pictures.push(("network-2-bootstrap.svg".into(), diagram(net)));
@@ -46,17 +58,28 @@ pub fn paper_pictures(state: &PaperRun, original: &Maze, changed: &Maze) -> Vec<
             "maze-3-adaptation.svg".into(),
             maze_svg(
                 changed,
-                &[Track { label: "learner, long-term memory", colour: LEARNER, points: &t.after_adaptation }],
+                &[Track {
+                    label: "learner, long-term memory",
+                    colour: LEARNER,
+                    points: &t.after_adaptation,
+                }],
             ),
         ));
         pictures.push((
             "maze-3-original-check.svg".into(),
             maze_svg(
                 original,
-                &[Track { label: "learner back in the original maze", colour: LEARNER, points: &t.original_check }],
+                &[Track {
+                    label: "learner back in the original maze",
+                    colour: LEARNER,
+                    points: &t.original_check,
+                }],
             ),
         ));
-        pictures.push(("network-3-adaptation.svg".into(), diagram(adaptation.learner.ltm())));
+        pictures.push((
+            "network-3-adaptation.svg".into(),
+            diagram(adaptation.learner.ltm()),
+        ));
     }
     if let Some(chart) = learning_curves(state) {
         pictures.push(("learning-curves.svg".into(), chart.to_svg()));
@@ -66,7 +89,10 @@ pub fn paper_pictures(state: &PaperRun, original: &Maze, changed: &Maze) -> Vec<
 
 /// The network in the paper's style, with the paper's unit names.
 fn diagram(net: &Tth) -> String {
-    let inputs: Vec<String> = Sensation::ALL.iter().map(|s| s.name().to_string()).collect();
+    let inputs: Vec<String> = Sensation::ALL
+        .iter()
+        .map(|s| s.name().to_string())
+        .collect();
     let outputs: Vec<String> = Action::ALL.iter().map(|a| a.name().to_string()).collect();
     network_svg(&net.export(), &inputs, &outputs)
 }
@@ -87,12 +113,23 @@ fn learning_curves(state: &PaperRun) -> Option<Chart> {
     }
     let switch = boot.log.len() as f64 + 0.5;
     Some(Chart {
-        title: format!("Learning curves (trials 1-{} bootstrapping, then the changed maze)", switch.floor()),
+        title: format!(
+            "Learning curves (trials 1-{} bootstrapping, then the changed maze)",
+            switch.floor()
+        ),
         x_label: "trial".into(),
         y_label: "reward / high-level units".into(),
         series: vec![
-            Series { label: "reward".into(), colour: "#2ca02c", points: reward },
-            Series { label: "high-level units".into(), colour: LEARNER, points: units },
+            Series {
+                label: "reward".into(),
+                colour: "#2ca02c",
+                points: reward,
+            },
+            Series {
+                label: "high-level units".into(),
+                colour: LEARNER,
+                points: units,
+            },
         ],
     })
 }

@@ -92,7 +92,9 @@ pub fn open<T: DeserializeOwned>(magic: &[u8; 8], bytes: &[u8]) -> Result<T, Env
         });
     }
     let len = u64::from_le_bytes(bytes[12..20].try_into().expect("8 bytes"));
-    let expected = (HEADER as u64).saturating_add(len).saturating_add(TRAILER as u64);
+    let expected = (HEADER as u64)
+        .saturating_add(len)
+        .saturating_add(TRAILER as u64);
     if got < expected {
         return Err(EnvelopeError::Truncated { expected, got });
     }
@@ -138,7 +140,10 @@ mod tests {
         let mut longer = bytes.clone();
         longer.push(0);
         let e = open::<(Vec<f64>, String)>(&MAGIC, &longer).unwrap_err();
-        assert!(matches!(e, EnvelopeError::TrailingBytes { extra: 1 }), "{e}");
+        assert!(
+            matches!(e, EnvelopeError::TrailingBytes { extra: 1 }),
+            "{e}"
+        );
         let e = open::<(Vec<f64>, String)>(&MAGIC, b"hello").unwrap_err();
         assert!(matches!(e, EnvelopeError::WrongKind { .. }), "{e}");
     }

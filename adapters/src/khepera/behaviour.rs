@@ -175,19 +175,19 @@ impl Driver {
         let sides = [p[0], p[5]];
         let from = *self.forward_from.get_or_insert(robot.odo_dist);
         let settled = robot.odo_dist - from >= t.ignore_side_mm;
-        for k in 0..2 {
-            if sides[k] >= t.side_open {
-                self.lost_at[k] = None;
+        for ((seen, lost), &side) in self.seen_wall.iter_mut().zip(&mut self.lost_at).zip(&sides) {
+            if side >= t.side_open {
+                *lost = None;
             }
-            if sides[k] >= t.side_wall && settled {
-                self.seen_wall[k] = true;
-            } else if sides[k] < t.side_open && self.seen_wall[k] {
+            if side >= t.side_wall && settled {
+                *seen = true;
+            } else if side < t.side_open && *seen {
                 // A wall is lost only when it stays lost over `CONFIRM_MM` of travel: a
                 // corner's edge or a noisy reading can drop below the threshold for a step.
-                let first = *self.lost_at[k].get_or_insert(robot.odo_dist);
+                let first = *lost.get_or_insert(robot.odo_dist);
                 if robot.odo_dist - first >= CONFIRM_MM {
-                    self.seen_wall[k] = false;
-                    self.lost_at[k] = None;
+                    *seen = false;
+                    *lost = None;
                     let at = first + t.opening_to_centre;
                     self.arrive_at = Some(self.arrive_at.map_or(at, |a: f64| a.min(at)));
                 }

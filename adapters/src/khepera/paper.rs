@@ -12,22 +12,13 @@ use serde::{Deserialize, Serialize};
 use tth_rl::imitation::{DemoStep, Demonstration};
 
 /// Everything about the simulated set-up of the paper's experiments.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct KheperaSetup {
     pub sim: SimConfig,
     pub imitation: ImitationConfig,
     pub env: EnvConfig,
 }
 
-impl Default for KheperaSetup {
-    fn default() -> Self {
-        KheperaSetup {
-            sim: SimConfig::default(),
-            imitation: ImitationConfig::default(),
-            env: EnvConfig::default(),
-        }
-    }
-}
 
 /// What imitation in the simulator produced, before any TTH learning: the trained senses, how
 /// well they did on held-out readings, and the tour the learner recorded behind the teacher.

@@ -13,6 +13,9 @@ use crate::perception::{Elman, Mlp, TrainConfig};
 use crate::vocab::Action;
 use serde::{Deserialize, Serialize};
 
+/// A sequence of (turn-detector inputs, the teacher's true departure class) steps.
+pub type LabelledSequence = Vec<(Vec<f64>, usize)>;
+
 /// The three trained networks.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Senses {
@@ -119,7 +122,7 @@ pub fn collect_follow_data(
     seed: u64,
     sim: &SimConfig,
     cfg: &ImitationConfig,
-) -> (Mlp, Vec<Vec<(Vec<f64>, usize)>>) {
+) -> (Mlp, Vec<LabelledSequence>) {
     // Stage 1: an oracle follower (true distance, true actions) collects distance data.
     let mazes = data_mazes(seed.wrapping_add(1), 12);
     let mut dist_data = Vec::new();

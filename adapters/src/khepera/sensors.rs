@@ -4,7 +4,7 @@
 use super::world::World;
 use parry2d::math::{Isometry, Point, Real, Vector};
 use parry2d::query::{Ray, RayCast};
-use parry2d::shape::Ball;
+use parry2d::shape::{Ball, Segment};
 use rand::RngExt;
 
 /// One reading of all eight sensors: proximity 0..=1023 and ambient light, integer-valued.
@@ -18,23 +18,70 @@ impl World {
     /// The distance (mm) along a ray from `(x, y)` at world angle `a` to the first wall or
     /// robot other than `own`, or `None` within `max`.
     pub fn ray_distance(&self, own: usize, x: f64, y: f64, a: f64, max: f64) -> Option<f64> {
+        self.ray_distance_near(own, x, y, a.cos(), a.sin(), max, None)
+    }
+
+    /// As [`World::ray_distance`] along the unit direction `(dx, dy)`; with `near`, only
+    /// those wall segments are tried (they must hold every segment within `max` of the
+    /// ray's origin).
+    #[allow(clippy::too_many_arguments)]
+    fn ray_distance_near(
+        &self,
+        own: usize,
+        x: f64,
+        y: f64,
+        dx: f64,
+        dy: f64,
+        max: f64,
+        near: Option<&[Segment]>,
+    ) -> Option<f64> {
         let ray = Ray::new(
             Point::new(x as Real, y as Real),
-            Vector::new(a.cos() as Real, a.sin() as Real),
+            Vector::new(dx as Real, dy as Real),
         );
-        let mut best = self
-            .walls
-            .cast_local_ray(&ray, max as Real, true)
-            .map(|t| t as f64);
+        let mut best = match near {
+            None => self
+                .walls
+                .cast_local_ray(&ray, max as Real, true)
+                .map(|t| t as f64),
+            Some(segs) => {
+                // The ray's bounding box rejects most segments before the exact test.
+                let (ex, ey) = (x + dx * max, y + dy * max);
+                let (lx, hx) = (x.min(ex) as Real, x.max(ex) as Real);
+                let (ly, hy) = (y.min(ey) as Real, y.max(ey) as Real);
+                let mut best: Option<f64> = None;
+                for s in segs {
+                    let (a, b) = (s.a, s.b);
+                    if a.x.max(b.x) < lx
+                        || a.x.min(b.x) > hx
+                        || a.y.max(b.y) < ly
+                        || a.y.min(b.y) > hy
+                    {
+                        continue;
+                    }
+                    if let Some(t) = s.cast_local_ray(&ray, max as Real, true) {
+                        let t = t as f64;
+                        if best.is_none_or(|b| t < b) {
+                            best = Some(t);
+                        }
+                    }
+                }
+                best
+            }
+        };
         let ball = Ball::new(self.config.preset.radius_mm as Real);
         for (j, r) in self.robots.iter().enumerate() {
             // Never against the robot's own body: its sensors sit inside it.
             if j == own {
                 continue;
             }
-            let (dx, dy) = (r.x - x, r.y - y);
-            let reach = best.unwrap_or(max) + self.config.preset.radius_mm;
-            if dx * dx + dy * dy > reach * reach {
+            // Cheap rejection: the ray's line must pass within a radius of the centre, in
+            // front of the sensor and not beyond the nearest hit so far.
+            let (cx, cy) = (r.x - x, r.y - y);
+            let rad = self.config.preset.radius_mm;
+            let along = cx * dx + cy * dy;
+            let perp2 = cx * cx + cy * cy - along * along;
+            if along < -rad || along > best.unwrap_or(max) + rad || perp2 > rad * rad {
                 continue;
             }
             let iso = Isometry::translation(r.x as Real, r.y as Real);
@@ -77,18 +124,45 @@ impl World {
 
     /// The noise-free proximity value of sensor `k` of robot `i`: the strongest of its rays.
     pub fn proximity_clean(&self, i: usize, k: usize) -> f64 {
+        self.proximity_near(i, k, None)
+    }
+
+    /// The wall segments within reach of robot `i`'s rays: those of its cell.
+    fn near_segments(&self, i: usize) -> Option<&[Segment]> {
+        let r = &self.robots[i];
+        let (row, col) = self.maze.cell_at(r.x, r.y)?;
+        self.cell_segments
+            .get(row * self.maze.cols + col)
+            .map(|v| v.as_slice())
+    }
+
+    fn proximity_near(&self, i: usize, k: usize, near: Option<&[Segment]>) -> f64 {
         let p = &self.config.preset;
         let (x, y, a) = self.sensor_pose(i, k);
         let n = p.rays_per_sensor.max(1);
         let spread = p.ray_spread_deg.to_radians();
-        let mut best: f64 = 0.0;
+        let (sa, ca) = a.sin_cos();
+        // The rays fan out symmetrically; rotating the axis by +-spread needs one sin_cos.
+        let (ss, cs) = spread.sin_cos();
+        // The response falls with distance, so the strongest ray is the nearest hit.
+        let mut nearest: Option<f64> = None;
         for j in 0..n {
-            let off = (j as f64 - (n - 1) as f64 / 2.0) * spread;
-            if let Some(d) = self.ray_distance(i, x, y, a + off, p.proximity.range_mm) {
-                best = best.max(p.proximity.response(d));
+            let m = j as f64 - (n - 1) as f64 / 2.0;
+            let (dx, dy) = if m == 0.0 {
+                (ca, sa)
+            } else if m.abs() == 1.0 {
+                let s = ss * m;
+                (ca * cs - sa * s, sa * cs + ca * s)
+            } else {
+                let (so, co) = (m * spread).sin_cos();
+                (ca * co - sa * so, sa * co + ca * so)
+            };
+            let max = nearest.unwrap_or(p.proximity.range_mm);
+            if let Some(d) = self.ray_distance_near(i, x, y, dx, dy, max, near) {
+                nearest = Some(nearest.map_or(d, |b: f64| b.min(d)));
             }
         }
-        best
+        nearest.map_or(0.0, |d| p.proximity.response(d))
     }
 
     /// The noise-free ambient value of sensor `k` of robot `i` (KSim's law, walls occlude).
@@ -117,8 +191,9 @@ impl World {
     /// from the robot's own sensor stream.
     pub fn read(&mut self, i: usize) -> Readings {
         let mut out = Readings::default();
+        let near = self.near_segments(i);
         for k in 0..8 {
-            out.proximity[k] = self.proximity_clean(i, k);
+            out.proximity[k] = self.proximity_near(i, k, near);
             out.ambient[k] = self.ambient_clean(i, k);
         }
         let noise = self.config.sensor_noise;

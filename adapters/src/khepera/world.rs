@@ -65,6 +65,9 @@ pub struct Robot {
     pub(crate) motor_rng: ChaCha8Rng,
     pub(crate) sensor_rng: ChaCha8Rng,
     factors: (f64, f64),
+    /// How far the robot can still move before it could touch a wall (from the last wall
+    /// query, less the motion since), so that most substeps need no wall query at all.
+    clear: f64,
 }
 
 /// A lamp: a point on the face of an `L` cell toward a free cell beside it.
@@ -83,6 +86,10 @@ pub struct World {
     pub lamps: Vec<Lamp>,
     pub robots: Vec<Robot>,
     pub time: f64,
+    /// For each grid cell, the wall segments a robot centred in it can reach with its rays
+    /// (found once with the polyline's BVH, from the preset given at construction), so a
+    /// reading needs neither a tree query nor an allocation.
+    pub(crate) cell_segments: Vec<Vec<parry2d::shape::Segment>>,
 }
 
 /// The wall segments between wall cells and free cells, collinear runs merged, as a polyline
@@ -173,13 +180,34 @@ pub fn lamps(maze: &Maze) -> Vec<Lamp> {
 impl World {
     /// A world with the walls and lamps of `maze` and no robots yet.
     pub fn new(maze: Maze, config: SimConfig) -> World {
+        let walls = wall_polyline(&maze);
+        let reach = config.preset.radius_mm + config.preset.proximity.range_mm + 2.0;
+        let mut cell_segments = Vec::with_capacity(maze.rows * maze.cols);
+        for r in 0..maze.rows {
+            for c in 0..maze.cols {
+                let (x, y) = maze.centre((r, c));
+                let half = (maze.cell_mm / 2.0 + reach) as Real;
+                let aabb = parry2d::bounding_volume::Aabb::from_half_extents(
+                    Point::new(x as Real, y as Real),
+                    parry2d::math::Vector::new(half, half),
+                );
+                cell_segments.push(
+                    walls
+                        .bvh()
+                        .intersect_aabb(&aabb)
+                        .map(|id| walls.segment(id))
+                        .collect(),
+                );
+            }
+        }
         World {
-            walls: wall_polyline(&maze),
+            walls,
             lamps: lamps(&maze),
             maze,
             config,
             robots: Vec::new(),
             time: 0.0,
+            cell_segments,
         }
     }
 
@@ -200,6 +228,7 @@ impl World {
             motor_rng: ChaCha8Rng::seed_from_u64(seed.wrapping_mul(2).wrapping_add(1)),
             sensor_rng: ChaCha8Rng::seed_from_u64(seed.wrapping_mul(2).wrapping_add(2)),
             factors: (1.0, 1.0),
+            clear: 0.0,
         });
         self.robots.len() - 1
     }
@@ -267,6 +296,7 @@ impl World {
                 w *= r.factors.1;
             }
             // Exact integration of a circular arc at constant v and w.
+            let (x0, y0) = (r.x, r.y);
             let th = r.theta;
             if w.abs() < 1e-9 {
                 r.x += v * dt * th.cos();
@@ -277,6 +307,7 @@ impl World {
                 r.y -= v / w * (th2.cos() - th.cos());
                 r.theta = wrap(th2);
             }
+            r.clear -= ((r.x - x0).powi(2) + (r.y - y0).powi(2)).sqrt();
         }
         self.resolve_collisions();
     }
@@ -298,14 +329,19 @@ impl World {
                     a.x -= ux * push;
                     a.y -= uy * push;
                     a.bumped = true;
+                    a.clear -= push;
                     let b = &mut self.robots[j];
                     b.x += ux * push;
                     b.y += uy * push;
                     b.bumped = true;
+                    b.clear -= push;
                 }
             }
         }
         for r in &mut self.robots {
+            if r.clear > 0.0 {
+                continue;
+            }
             // A few passes settle corners, where two walls push at once.
             for _ in 0..4 {
                 let pt = Point::new(r.x as Real, r.y as Real);
@@ -313,6 +349,8 @@ impl World {
                 let (dx, dy) = (r.x - proj.point.x as f64, r.y - proj.point.y as f64);
                 let d = (dx * dx + dy * dy).sqrt();
                 if d >= radius || d < 1e-9 {
+                    // Half a millimetre of margin for f32 rounding in the query.
+                    r.clear = d - radius - 0.5;
                     break;
                 }
                 // A hair beyond the radius so f32 rounding never leaves the body inside.
@@ -342,6 +380,17 @@ pub fn wheel_motion(p: &Preset, left: f64, right: f64) -> (f64, f64) {
 /// An angle in (-pi, pi].
 pub fn wrap(a: f64) -> f64 {
     use std::f64::consts::PI;
+    // Headings change little per substep: one correction is the common case, cheaper than
+    // the remainder.
+    if a > PI && a <= 3.0 * PI {
+        return a - 2.0 * PI;
+    }
+    if a <= -PI && a > -3.0 * PI {
+        return a + 2.0 * PI;
+    }
+    if a.abs() <= PI {
+        return a;
+    }
     let mut a = a % (2.0 * PI);
     if a > PI {
         a -= 2.0 * PI

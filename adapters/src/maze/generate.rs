@@ -1,8 +1,7 @@
 //! A seeded maze generator: a perfect maze carved by depth-first search, the start in a dead
 //! end facing its only way out, the goal in the farthest dead end with a lamp ahead, and lamps
 //! beside some other decision cells. Corridors are one cell wide, so every junction is a
-//! single cell and each lamp is beside at most one lamp-free decision... which keeps the four
-//! sensations unambiguous.
+//! single cell; no cell gets two lamps beside it, which keeps the four sensations unambiguous.
 
 use super::grid::{Cell, Heading, Maze, Pos};
 use rand::{RngExt, SeedableRng};

@@ -86,6 +86,8 @@ impl Elman {
         softmax(&self.output(&state.h))
     }
 
+    // Index loops read best in this gradient arithmetic.
+    #[allow(clippy::needless_range_loop)]
     /// Trains on sequences of `(input, class)` steps by full backpropagation through time;
     /// steps of class `c` weigh `weights[c]` (rare events need more than their share).
     pub fn train(&mut self, data: &[Vec<(Vec<f64>, usize)>], weights: &[f64], cfg: TrainConfig) {
