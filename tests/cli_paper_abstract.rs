@@ -106,13 +106,6 @@ fn a_bad_task_file_is_bad_input_naming_file_and_place() {
 }
 
 #[test]
-fn khepera_is_not_available_yet() {
-    let out = tth(&["paper", "--env", "khepera"]);
-    assert_eq!(out.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("not available yet"));
-}
-
-#[test]
 fn out_dir_gets_the_report_and_the_tables() {
     let dir = scratch("out");
     let out = tth(&["paper", "--env", "abstract", "--out", dir.to_str().unwrap()]);

@@ -19,7 +19,6 @@ pub struct KheperaSetup {
     pub env: EnvConfig,
 }
 
-
 /// What imitation in the simulator produced, before any TTH learning: the trained senses, how
 /// well they did on held-out readings, and the tour the learner recorded behind the teacher.
 #[derive(Debug, Clone, Serialize, Deserialize)]

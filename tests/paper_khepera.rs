@@ -1,0 +1,300 @@
+//! The paper end to end in the simulator (issue: `tth paper`): the default run through the
+//! binary, ten seeds, the variant mazes, and a run killed after its first phase and resumed.
+//!
+//! Heavy: each run trains the perception networks and drives the robot through every trial, so
+//! these run in release builds only (CI runs `cargo test --workspace --release`).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+use tth_adapters::khepera::paper::{KheperaSetup, MazeText, PaperRun, run_paper};
+use tth_rl::report::PaperReport;
+
+const FIG3: [f64; 7] = [0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.00];
+const FIG6: [f64; 8] = [0.52, 0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.00];
+/// The paper's seven events (khepera.md): sensation, teacher's action.
+const FIG2_EVENTS: [(&str, &str); 7] = [
+    ("no_light", "move_forward"),
+    ("light_left", "turn_right"),
+    ("no_light", "turn_right"),
+    ("light_left", "turn_right"),
+    ("light_right", "turn_left"),
+    ("no_light", "turn_left"),
+    ("light_ahead", "stop"),
+];
+
+fn repo(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
+}
+
+fn maze(name: &str) -> MazeText {
+    let path = repo(&format!("mazes/{name}.maze"));
+    MazeText::new(name, std::fs::read_to_string(path).unwrap())
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("tth-paper-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn within(got: &[f64], want: &[f64], tolerance: f64) -> bool {
+    got.len() == want.len()
+        && got
+            .iter()
+            .zip(want)
+            .all(|(g, w)| (g - w).abs() <= tolerance)
+}
+
+/// Everything the issue asks of one run, as a list of what failed (empty: all held).
+fn failures(run: &PaperRun) -> Vec<String> {
+    let mut bad = Vec::new();
+    let outcome = run.run.outcome().expect("all phases ran");
+    let a = &run.apprenticeship;
+    if !a.events_match_truth() {
+        bad.push(format!(
+            "perceived events {:?} differ from the teacher's",
+            a.events
+        ));
+    }
+    let imit = &outcome.imitation.train;
+    if !(imit.converged && imit.epochs < 30 && imit.high_level_units == 3) {
+        bad.push(format!(
+            "imitation: {} epochs, {} units",
+            imit.epochs, imit.high_level_units
+        ));
+    }
+    let (boot_net, _) = run.run.bootstrap.as_ref().unwrap();
+    let boot = outcome.bootstrap.rollout.chosen_utilities();
+    if !(within(&boot, &FIG3, 0.03) && boot_net.high_level_units() == 5) {
+        bad.push(format!(
+            "bootstrap: {boot:.2?} with {} units",
+            boot_net.high_level_units()
+        ));
+    }
+    let adapt = outcome.adaptation.rollout.chosen_utilities();
+    if !within(&adapt, &FIG6, 0.03) {
+        bad.push(format!("adaptation: {adapt:.2?}"));
+    }
+    if outcome.adaptation.solves_earlier != [true] {
+        bad.push("the original maze is no longer solved".into());
+    }
+    bad
+}
+
+#[test]
+#[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
+fn the_default_run_reproduces_the_papers_tables_through_the_binary() {
+    let dir = scratch("default");
+    let json = dir.join("report.json");
+    let out = Command::new(env!("CARGO_BIN_EXE_tth"))
+        .args(["paper", "--json"])
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("Imitation (Fig. 2)") && text.contains("t=7:"),
+        "{text}"
+    );
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let numbers = |v: &serde_json::Value| -> Vec<f64> {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    assert_eq!(r["env"], "khepera");
+    assert_eq!(r["seed"], 1);
+    assert_eq!(r["events_match_teacher"], true);
+    let events: Vec<(String, String)> = r["imitation"]["events"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| {
+            (
+                e["sensation"].as_str().unwrap().into(),
+                e["action"].as_str().unwrap().into(),
+            )
+        })
+        .collect();
+    let want: Vec<(String, String)> = FIG2_EVENTS
+        .iter()
+        .map(|(s, a)| (s.to_string(), a.to_string()))
+        .collect();
+    assert_eq!(events, want);
+    assert!(r["imitation"]["epochs"].as_u64().unwrap() < 30);
+    assert_eq!(r["imitation"]["high_level_units"], 3);
+    assert_eq!(r["bootstrap"]["high_level_units"], 5);
+    let boot = numbers(&r["bootstrap"]["chosen_utilities"]);
+    assert!(within(&boot, &FIG3, 0.03), "bootstrap utilities {boot:?}");
+    let adapt = numbers(&r["adaptation"]["chosen_utilities"]);
+    assert!(
+        within(&adapt, &FIG6, 0.03),
+        "adaptation utilities {adapt:?}"
+    );
+    assert_eq!(r["adaptation"]["solves_original"], true);
+    assert_eq!(r["adaptation"]["events"].as_array().unwrap().len(), 8);
+    assert_eq!(r["adaptation"]["events"][6]["sensation"], "no_light");
+    assert_eq!(r["adaptation"]["events"][6]["action"], "turn_left");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+#[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
+fn at_least_nine_of_ten_seeds_reproduce_the_tables() {
+    let setup = KheperaSetup::default();
+    let mut failed = Vec::new();
+    for seed in 1..=10 {
+        match run_paper(maze("fig1"), maze("fig5"), &setup, seed) {
+            Ok(run) => {
+                let bad = failures(&run);
+                if !bad.is_empty() {
+                    failed.push(format!("seed {seed}: {}", bad.join("; ")));
+                }
+            }
+            Err(e) => failed.push(format!("seed {seed}: {e}")),
+        }
+    }
+    eprintln!("{failed:#?}");
+    assert!(
+        failed.len() <= 1,
+        "{} of 10 seeds failed: {failed:#?}",
+        failed.len()
+    );
+}
+
+#[test]
+#[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
+fn the_pipeline_learns_and_adapts_on_the_variant_mazes() {
+    let setup = KheperaSetup::default();
+    for variant in ["fig1-walls", "fig1-start", "fig1-goal"] {
+        for (original, changed) in [("fig1", variant), (variant, "fig1")] {
+            let run = run_paper(maze(original), maze(changed), &setup, 1)
+                .unwrap_or_else(|e| panic!("{original} -> {changed}: {e}"));
+            let outcome = run.run.outcome().unwrap();
+            let report = PaperReport::new(
+                &outcome,
+                &run.run.demo,
+                "khepera",
+                &tth_adapters::path::paper::vocabulary(),
+            );
+            assert!(
+                run.apprenticeship.events_match_truth(),
+                "{original}: events"
+            );
+            assert!(
+                report.imitation.converged,
+                "{original} -> {changed}: imitation"
+            );
+            assert!(
+                report.bootstrap.converged && report.bootstrap.solved,
+                "{original} -> {changed}: bootstrap {:?}",
+                report.bootstrap
+            );
+            assert!(
+                report.adaptation.solved && report.adaptation.solves_original,
+                "{original} -> {changed}: adaptation {:?}",
+                report.adaptation
+            );
+        }
+    }
+}
+
+/// Runs `tth paper` with `args`, returning the exit status.
+fn paper(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_tth"))
+        .arg("paper")
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+#[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
+fn a_run_killed_after_its_first_phase_resumes_to_the_same_report() {
+    let whole = scratch("whole");
+    let out = paper(&["--out", whole.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let expected = std::fs::read_to_string(whole.join("report.json")).unwrap();
+
+    let cut = scratch("cut");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_tth"))
+        .args(["paper", "--out", cut.to_str().unwrap()])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let first = cut.join("checkpoint-1-imitation.bin");
+    let started = Instant::now();
+    while !first.exists() {
+        assert!(
+            started.elapsed() < Duration::from_secs(120),
+            "no checkpoint appeared"
+        );
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    let _ = child.kill();
+    let _ = child.wait();
+    // If the process outran the kill, put the directory back as a kill after the first
+    // phase would have left it: the later checkpoints and the report go.
+    for late in [
+        "checkpoint-2-bootstrap.bin",
+        "checkpoint-3-adaptation.bin",
+        "report.json",
+    ] {
+        let _ = std::fs::remove_file(cut.join(late));
+    }
+    let out = paper(&["--resume", cut.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let resumed = std::fs::read_to_string(cut.join("report.json")).unwrap();
+    assert_eq!(resumed, expected);
+    for name in [
+        "maze-3-adaptation.svg",
+        "network-3-adaptation.svg",
+        "learning-curves.svg",
+    ] {
+        assert!(cut.join(name).exists(), "{name} missing after resume");
+    }
+    let _ = std::fs::remove_dir_all(&whole);
+    let _ = std::fs::remove_dir_all(&cut);
+}
+
+#[test]
+fn bad_mazes_and_resume_dirs_are_refused_with_exit_code_2() {
+    let dir = scratch("bad");
+    let bad = dir.join("open.maze");
+    std::fs::write(&bad, "name = open\n---\n#####\n#S.G.\n#####\n").unwrap();
+    let out = paper(&["--maze", bad.to_str().unwrap()]);
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("open.maze:"));
+    let out = paper(&["--resume", dir.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no checkpoint"));
+    std::fs::write(dir.join("checkpoint-1-imitation.bin"), b"not a checkpoint").unwrap();
+    let out = paper(&["--resume", dir.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("checkpoint-1-imitation.bin"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
