@@ -164,19 +164,54 @@ pub fn train_senses(seed: u64, sim: &SimConfig) -> (Senses, SensesReport) {
     let cfg = ImitationConfig::default();
     let (light, light_accuracy) = train_light(seed, sim);
     let (distance, seqs) = collect_follow_data(seed, sim, &cfg);
-    let nets = (0..3u64)
-        .map(|k| {
-            let mut net = Elman::new(TURN_INPUTS, 12, 4, seed.wrapping_add(23 + 10 * k));
-            let cfg = TrainConfig {
-                epochs: 40,
-                lr: 0.02,
-                seed: seed + 24 + 10 * k,
-            };
-            net.train(&seqs, &[1.0, 4.0, 4.0, 4.0], cfg);
-            net
+    // A few candidate detectors from different initial weights (one training run varies a
+    // lot with its seed); the one that does best on validation mazes (generated, neither
+    // training nor test) is kept.
+    let light_ref = &light;
+    let candidates: Vec<TurnDetector> = (0..4u64)
+        .map(|c| TurnDetector {
+            nets: (0..3u64)
+                .map(|k| {
+                    let off = 10 * k + 100 * c;
+                    let mut net = Elman::new(TURN_INPUTS, 12, 4, seed.wrapping_add(23 + off));
+                    let cfg = TrainConfig {
+                        epochs: 40,
+                        lr: 0.02,
+                        seed: seed + 24 + off,
+                    };
+                    net.train(&seqs, &[1.0, 4.0, 4.0, 4.0], cfg);
+                    net
+                })
+                .collect(),
         })
         .collect();
-    let turns = TurnDetector { nets };
+    let validation = data_mazes(seed.wrapping_add(5), 3);
+    let score = |turns: &TurnDetector| {
+        let trial = Senses {
+            light: light_ref.clone(),
+            distance: distance.clone(),
+            turns: turns.clone(),
+        };
+        let (mut solved, mut hits, mut falses) = (0i64, 0i64, 0i64);
+        for (k, m) in validation.iter().enumerate() {
+            let sensing = Sensing::Trained(&trial);
+            if let Some(run) = run_imitation(m, sim, &cfg, sensing, seed ^ (k as u64 + 55), false) {
+                let (h, f) = match_detections(&run.departures, &run.detections);
+                solved += i64::from(run.reached_goal && run.events.len() == run.truth.len());
+                hits += h as i64;
+                falses += f as i64;
+            }
+        }
+        (solved, hits - 2 * falses)
+    };
+    let scores: Vec<(i64, i64)> = candidates.iter().map(score).collect();
+    let best = (0..candidates.len())
+        .max_by_key(|&i| (scores[i], std::cmp::Reverse(i)))
+        .unwrap_or(0);
+    let turns = candidates
+        .into_iter()
+        .nth(best)
+        .unwrap_or(TurnDetector { nets: vec![] });
     let senses = Senses {
         light,
         distance,
