@@ -1,6 +1,7 @@
 //! Many independent streams through one network at once. The weights are shared; each stream
-//! has its own activations. The dense part of the pass becomes one matrix product
-//! `N = W I` over all streams (where faer shines), the high-level corrections a sparse update.
+//! has its own activations. The state is kept with the streams contiguous (a matrix of streams
+//! by units), so the dense part of the pass is one faer product `N^T = I^T W^T` and each
+//! high-level unit's correction `N_x += I_y L(t-1)` is one vectorisable loop over the streams.
 
 use crate::error::{Result, TthError};
 use crate::matrix::Matrix;
@@ -11,10 +12,13 @@ use faer::{Accum, MatRef, Par};
 #[derive(Debug, Clone, PartialEq)]
 pub struct BatchState {
     streams: usize,
+    /// Streams by inputs (bias last), streams by units, streams by outputs.
     input: Matrix,
     act: Matrix,
     prev: Matrix,
     out: Matrix,
+    /// One stream's vectors, for the small-network path that must agree with `step` bit for bit.
+    scratch_act: Vec<f64>,
 }
 
 impl BatchState {
@@ -25,7 +29,7 @@ impl BatchState {
 
     /// The outputs of the last step: one column per stream.
     pub fn outputs(&self) -> MatRef<'_, f64> {
-        self.out.0.as_ref()
+        self.out.0.as_ref().transpose()
     }
 
     /// Starts every stream afresh.
@@ -42,93 +46,105 @@ impl Tth {
         let m = self.node_count();
         BatchState {
             streams,
-            input: Matrix::zeros(self.input_width(), streams),
-            act: Matrix::zeros(m, streams),
-            prev: Matrix::zeros(m, streams),
-            out: Matrix::zeros(self.outputs(), streams),
+            input: Matrix::zeros(streams, self.input_width()),
+            act: Matrix::zeros(streams, m),
+            prev: Matrix::zeros(streams, m),
+            out: Matrix::zeros(streams, self.outputs()),
+            scratch_act: vec![0.0; m],
         }
     }
 
     /// One step of every stream: `inputs` holds one column per stream (`inputs` rows). Returns
     /// the outputs, one column per stream. Forward only: learning is per stream.
     ///
-    /// Errors if the state was made for a network of another shape (the network grew since).
+    /// Errors if the state was made for a network of another shape (the network grew since),
+    /// or an input is not finite (then no stream has moved).
     pub fn step_batch<'s>(
         &self,
         state: &'s mut BatchState,
         inputs: MatRef<'_, f64>,
     ) -> Result<MatRef<'s, f64>> {
-        let (m, n) = (self.node_count(), self.input_width());
-        if state.act.nrows() != m || state.input.nrows() != n || state.out.nrows() != self.outputs()
+        let (m, n, b) = (self.node_count(), self.input_width(), state.streams);
+        if state.act.ncols() != m || state.input.ncols() != n || state.out.ncols() != self.outputs()
         {
             return Err(TthError::BatchShape(format!(
                 "state for {} units and {} inputs, network has {m} and {n}",
-                state.act.nrows(),
-                state.input.nrows()
+                state.act.ncols(),
+                state.input.ncols()
             )));
         }
-        if inputs.nrows() != self.inputs() || inputs.ncols() != state.streams {
+        if inputs.nrows() != self.inputs() || inputs.ncols() != b {
             return Err(TthError::BatchShape(format!(
-                "inputs are {}x{}, expected {}x{}",
+                "inputs are {}x{}, expected {}x{b}",
                 inputs.nrows(),
                 inputs.ncols(),
                 self.inputs(),
-                state.streams
             )));
         }
-        for b in 0..state.streams {
-            let col = state.input.col_mut(b);
-            for (i, c) in col.iter_mut().take(self.inputs()).enumerate() {
-                let v = inputs[(i, b)];
-                if !v.is_finite() {
-                    return Err(TthError::NonFinite {
-                        what: "batch input",
-                        index: i,
-                        value: v,
-                    });
-                }
-                *c = v;
+        state
+            .input
+            .0
+            .as_mut()
+            .subcols_mut(0, self.inputs())
+            .copy_from(inputs.transpose());
+        // Checked after the copy, on contiguous columns; the activations are not touched yet.
+        for j in 0..self.inputs() {
+            if let Some(k) = state.input.col(j).iter().position(|v| !v.is_finite()) {
+                return Err(TthError::NonFinite {
+                    what: "batch input",
+                    index: j,
+                    value: state.input.get(k, j),
+                });
             }
-            if let Some(bias) = self.config.bias {
-                col[n - 1] = bias;
-            }
+        }
+        if let Some(bias) = self.config.bias {
+            state.input.col_mut(n - 1).fill(bias);
         }
         std::mem::swap(&mut state.act, &mut state.prev);
         if self.use_faer() {
             faer::linalg::matmul::matmul(
                 state.act.0.as_mut(),
                 Accum::Replace,
-                self.weights.0.as_ref(),
                 state.input.0.as_ref(),
+                self.weights.0.as_ref().transpose(),
                 1.0,
                 Par::Seq,
             );
+            for md in &self.modifiers {
+                let (to, from, row) = (md.to as usize, md.from as usize, md.row as usize);
+                let x = state.input.col(from);
+                let l = state.prev.col(row);
+                for ((a, &x), &l) in state.act.col_mut(to).iter_mut().zip(x).zip(l) {
+                    *a += x * l;
+                }
+            }
         } else {
-            // The same loop as the single-stream pass, so small networks agree to the bit.
-            for b in 0..state.streams {
-                let act = state.act.col_mut(b);
+            // Small networks: stream by stream, in exactly the order of `step`, so that the
+            // results agree to the bit.
+            for k in 0..b {
+                let act = &mut state.scratch_act;
                 act.fill(0.0);
-                for (j, &x) in state.input.col(b).iter().enumerate() {
+                for j in 0..n {
+                    let x = state.input.get(k, j);
                     if x != 0.0 {
                         for (a, &w) in act.iter_mut().zip(self.weights.col(j)) {
                             *a += x * w;
                         }
                     }
                 }
+                for md in &self.modifiers {
+                    act[md.to as usize] +=
+                        state.input.get(k, md.from as usize) * state.prev.get(k, md.row as usize);
+                }
+                for (i, &a) in act.iter().enumerate() {
+                    *state.act.get_mut(k, i) = a;
+                }
             }
         }
-        for b in 0..state.streams {
-            let input = state.input.col(b);
-            let prev = state.prev.col(b);
-            let act = state.act.0.col_as_slice_mut(b);
-            for md in &self.modifiers {
-                act[md.to as usize] += input[md.from as usize] * prev[md.row as usize];
-            }
-            let out = state.out.0.col_as_slice_mut(b);
-            for (o, &row) in out.iter_mut().zip(&self.output_rows) {
-                *o = act[row as usize];
-            }
+        for (o, &row) in self.output_rows.iter().enumerate() {
+            let (act, out) = (&state.act, &mut state.out);
+            out.col_mut(o).copy_from_slice(act.col(row as usize));
         }
-        Ok(state.out.0.as_ref())
+        Ok(state.out.0.as_ref().transpose())
     }
 }

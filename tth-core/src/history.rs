@@ -54,7 +54,16 @@ impl InputHistory {
     #[inline]
     pub fn slot(&self, age: usize) -> usize {
         debug_assert!(age < self.depth);
-        (self.head + self.depth - age) % self.depth
+        // `head + depth - age` lies in `head + 1 ..= head + depth`: one subtraction wraps it
+        // (an integer division here cost more than the rest of a small network's learn step).
+        let s = self.head + self.depth - age;
+        if s >= self.depth { s - self.depth } else { s }
+    }
+
+    /// Every slot, `width` values each: slot `s` starts at `s * width`.
+    #[inline]
+    pub fn data(&self) -> &[f64] {
+        &self.data
     }
 
     /// The input `age` steps ago.

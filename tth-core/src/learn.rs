@@ -18,6 +18,11 @@ use crate::unit::{InputId, Link, NodeId};
 /// long-lived learner would slow to a crawl for nothing: nothing this small affects learning.
 const FLUSH: f64 = 1e-150;
 
+/// The statistics are swept for tiny values once every this many learn steps rather than at
+/// every update (which cost a fifth of a small network's step). Between sweeps a value shrinks
+/// by at most `(1 - sigma)^256` (about 1e-40 at sigma 0.3), so it stays far from subnormal.
+const FLUSH_EVERY: u64 = 256;
+
 #[inline]
 fn flushed(x: f64) -> f64 {
     if x.abs() < FLUSH { 0.0 } else { x }
@@ -128,13 +133,15 @@ impl Tth {
             let x = self.history.at(self.history.slot(age), md.from as usize);
             self.delta[md.row as usize] = flushed(x * self.delta[to]);
         }
-        for (slot, node) in self.source_slot.iter_mut().zip(&self.nodes) {
-            *slot = self.history.slot(lag + node.height as usize);
+        let width = self.history.width();
+        for (offset, node) in self.source_slot.iter_mut().zip(&self.nodes) {
+            *offset = self.history.slot(lag + node.height as usize) * width;
         }
         let eta = self.config.learning_rate;
         let sigma = self.config.growth.sigma;
         let keep = 1.0 - sigma;
         let every_step = self.config.growth.statistics == StatisticsMode::EveryStep;
+        let inputs = self.history.data();
         let mut finite = true;
         for j in 0..self.weights.ncols() {
             let mean = self.mean.col_mut(j);
@@ -143,18 +150,33 @@ impl Tth {
                 Some(p) => p.col_mut(j),
                 None => self.weights.col_mut(j),
             };
-            for r in 0..self.nodes.len() {
-                let x = self.history.at(self.source_slot[r], j);
-                let dw = x * self.delta[r];
+            let rows = mean
+                .iter_mut()
+                .zip(mabs.iter_mut())
+                .zip(target.iter_mut())
+                .zip(self.source_slot.iter().zip(&self.delta));
+            for (((m, a), w), (&offset, &d)) in rows {
+                let x = inputs[offset + j];
+                let dw = x * d;
+                // Straight-line code in the every-step case, so the loop stays branch-free.
                 if every_step || x != 0.0 {
-                    mean[r] = flushed(sigma * dw + keep * mean[r]);
-                    mabs[r] = flushed(sigma * dw.abs() + keep * mabs[r]);
+                    *m = sigma * dw + keep * *m;
+                    *a = sigma * dw.abs() + keep * *a;
                 }
-                target[r] += eta * dw;
-                finite &= target[r].is_finite();
+                *w += eta * dw;
+                finite &= w.is_finite();
             }
         }
         self.learn_steps += 1;
+        if self.learn_steps.is_multiple_of(FLUSH_EVERY) {
+            for stats in [&mut self.mean, &mut self.mabs] {
+                for j in 0..stats.ncols() {
+                    for v in stats.col_mut(j) {
+                        *v = flushed(*v);
+                    }
+                }
+            }
+        }
         if !finite {
             return Err(TthError::Diverged {
                 step: self.learn_steps,
@@ -169,7 +191,7 @@ impl Tth {
     }
 
     /// Adds a unit on the weight of each unit that wants one most, if caps allow.
-    fn grow(&mut self, policy: &dyn GrowthPolicy) -> LearnOutcome {
+    fn grow<P: GrowthPolicy + ?Sized>(&mut self, policy: &P) -> LearnOutcome {
         let mut outcome = LearnOutcome::default();
         let width = self.input_width();
         let rows = self.nodes.len();
