@@ -52,6 +52,7 @@ fn stopping_outside_the_goal_earns_nothing_and_limits_truncate() {
         light,
         EnvConfig {
             max_decisions: 3,
+            end_on_no_progress: false,
             ..EnvConfig::default()
         },
     );
@@ -71,6 +72,15 @@ fn stopping_outside_the_goal_earns_nothing_and_limits_truncate() {
     let b = env.step(1).unwrap();
     let c = env.step(1).unwrap();
     assert!(!a.truncated && !b.truncated && c.truncated && !c.terminated);
+    // By default a behaviour that leaves the robot where it was (turning to face the wall
+    // beside the start) ends the trial at once, without reward.
+    env.config.end_on_no_progress = true;
+    env.reset(1);
+    let t = env.step(1).unwrap();
+    assert!(t.terminated && !t.truncated && t.reward == 0.0);
+    env.reset(1);
+    let t = env.step(0).unwrap();
+    assert!(!t.terminated && !t.truncated, "moving forward from the start makes progress");
     // The same seed and actions give the same observations.
     env.reset(7);
     let x = env.step(0).unwrap();
