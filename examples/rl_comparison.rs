@@ -5,7 +5,7 @@
 //!    with the one bootstrapped network.
 //!
 //! Run: `cargo run --release --example rl_comparison` (prints a markdown table; the copy in
-//! `docs/rl-comparison.md` came from this command).
+//! the README's comparison table came from this command).
 
 use tth_adapters::path::{PathEnv, PathTask};
 use tth_core::{Preset, Tth};

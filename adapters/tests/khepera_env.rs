@@ -80,7 +80,10 @@ fn stopping_outside_the_goal_earns_nothing_and_limits_truncate() {
     assert!(t.terminated && !t.truncated && t.reward == 0.0);
     env.reset(1);
     let t = env.step(0).unwrap();
-    assert!(!t.terminated && !t.truncated, "moving forward from the start makes progress");
+    assert!(
+        !t.terminated && !t.truncated,
+        "moving forward from the start makes progress"
+    );
     // The same seed and actions give the same observations.
     env.reset(7);
     let x = env.step(0).unwrap();

@@ -59,7 +59,7 @@ impl TthSetup {
     /// Ring's Reber parameters ([`Preset::Reber`] over 7 symbols, online), with one change:
     /// the ratio test's Theta is 0.9, not 1.0. With 1.0 the runs need about 350 strings (seeds
     /// 1-10: mean 348); with 0.9 units come a little earlier and the mean is about 270 (see
-    /// `docs/sequences.md` for both over 50 seeds).
+    /// the README's Reber section for both over 50 seeds).
     pub fn reber() -> TthSetup {
         let mut config = Preset::Reber.config(SYMBOLS.len(), SYMBOLS.len());
         config.growth.rule = GrowthRule::Ratio {
