@@ -185,7 +185,7 @@ fn damaged_future_and_foreign_checkpoints_are_refused_and_untouched() {
     let mut future = bytes.clone();
     future[8..12].copy_from_slice(&(Checkpoint::FORMAT_VERSION + 1).to_le_bytes());
     let end = future.len() - 8;
-    let sum = tth_core::checkpoint::fnv1a64(&future[..end]);
+    let sum = tth_core::envelope::fnv1a64(&future[..end]);
     future[end..].copy_from_slice(&sum.to_le_bytes());
     let foreign = std::fs::read(FIG2).unwrap();
 

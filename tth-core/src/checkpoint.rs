@@ -23,30 +23,8 @@ use crate::trainer::{TrainState, TrainerConfig};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-/// Why bytes were refused as a checkpoint.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-pub enum CheckpointError {
-    #[error("not a tth checkpoint (it does not start with the magic number `TTH-CKPT`)")]
-    NotACheckpoint,
-    #[error(
-        "checkpoint format version {found} is newer than this program reads (version {supported}): use a newer tth"
-    )]
-    FutureVersion { found: u32, supported: u32 },
-    #[error("checkpoint format version {found} is not supported (this program reads {supported})")]
-    UnsupportedVersion { found: u32, supported: u32 },
-    #[error("checkpoint is truncated: {got} bytes, the header promises {expected}")]
-    Truncated { expected: u64, got: u64 },
-    #[error("checkpoint has {extra} unexpected bytes after its end")]
-    TrailingBytes { extra: u64 },
-    #[error(
-        "checkpoint is damaged: checksum {computed:016x} does not match the stored {stored:016x}"
-    )]
-    Checksum { stored: u64, computed: u64 },
-    #[error("checkpoint is damaged: {0}")]
-    Payload(String),
-    #[error("cannot encode the checkpoint: {0}")]
-    Encode(String),
-}
+/// Why bytes were refused as a checkpoint: the frame's errors (see [`crate::envelope`]).
+pub use crate::envelope::EnvelopeError as CheckpointError;
 
 /// A named random stream of a run (one per component that draws), saved mid-stream.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -76,27 +54,8 @@ struct Payload {
     rngs: Vec<RngStream>,
 }
 
-const MAGIC: &[u8; 8] = b"TTH-CKPT";
-const HEADER: usize = 8 + 4 + 8;
-const TRAILER: usize = 8;
-
-/// FNV-1a, 64 bits: enough to catch accidental damage (it is no defence against forgery).
-pub fn fnv1a64(bytes: &[u8]) -> u64 {
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for &b in bytes {
-        hash ^= u64::from(b);
-        hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    hash
-}
-
-fn u32_at(bytes: &[u8], at: usize) -> u32 {
-    u32::from_le_bytes(bytes[at..at + 4].try_into().expect("4 bytes"))
-}
-
-fn u64_at(bytes: &[u8], at: usize) -> u64 {
-    u64::from_le_bytes(bytes[at..at + 8].try_into().expect("8 bytes"))
-}
+/// The magic number of a training-run checkpoint.
+const MAGIC: [u8; 8] = *b"TTH-CKPT";
 
 impl Checkpoint {
     /// The format version this build writes; it reads this version only.
@@ -104,65 +63,20 @@ impl Checkpoint {
 
     /// The checkpoint as bytes: header, payload, checksum.
     pub fn encode(&self) -> Result<Vec<u8>, CheckpointError> {
-        let payload = codec::encode(&Payload {
-            network: (&self.network).into(),
-            trainer: self.trainer.clone(),
-            train_state: (&self.train_state).into(),
-            rngs: self.rngs.clone(),
-        })
-        .map_err(CheckpointError::Encode)?;
-        let mut bytes = Vec::with_capacity(HEADER + payload.len() + TRAILER);
-        bytes.extend_from_slice(MAGIC);
-        bytes.extend_from_slice(&Self::FORMAT_VERSION.to_le_bytes());
-        bytes.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-        bytes.extend_from_slice(&payload);
-        let sum = fnv1a64(&bytes);
-        bytes.extend_from_slice(&sum.to_le_bytes());
-        Ok(bytes)
+        crate::envelope::seal(
+            &MAGIC,
+            &Payload {
+                network: (&self.network).into(),
+                trainer: self.trainer.clone(),
+                train_state: (&self.train_state).into(),
+                rngs: self.rngs.clone(),
+            },
+        )
     }
 
     /// Reads a checkpoint, refusing anything that is not exactly one this build wrote.
     pub fn decode(bytes: &[u8]) -> Result<Checkpoint, CheckpointError> {
-        if bytes.len() < MAGIC.len() || &bytes[..MAGIC.len()] != MAGIC {
-            return Err(CheckpointError::NotACheckpoint);
-        }
-        let got = bytes.len() as u64;
-        if bytes.len() < HEADER {
-            return Err(CheckpointError::Truncated {
-                expected: (HEADER + TRAILER) as u64,
-                got,
-            });
-        }
-        let found = u32_at(bytes, 8);
-        let supported = Self::FORMAT_VERSION;
-        if found > supported {
-            return Err(CheckpointError::FutureVersion { found, supported });
-        }
-        if found != supported {
-            return Err(CheckpointError::UnsupportedVersion { found, supported });
-        }
-        let expected = u64_at(bytes, 12)
-            .checked_add((HEADER + TRAILER) as u64)
-            .ok_or(CheckpointError::Truncated {
-                expected: u64::MAX,
-                got,
-            })?;
-        if got < expected {
-            return Err(CheckpointError::Truncated { expected, got });
-        }
-        if got > expected {
-            return Err(CheckpointError::TrailingBytes {
-                extra: got - expected,
-            });
-        }
-        let end = bytes.len() - TRAILER;
-        let stored = u64_at(bytes, end);
-        let computed = fnv1a64(&bytes[..end]);
-        if stored != computed {
-            return Err(CheckpointError::Checksum { stored, computed });
-        }
-        let payload: Payload =
-            codec::decode(&bytes[HEADER..end]).map_err(CheckpointError::Payload)?;
+        let payload: Payload = crate::envelope::open(&MAGIC, bytes)?;
         Ok(Checkpoint {
             network: payload
                 .network
@@ -177,7 +91,7 @@ impl Checkpoint {
 
 #[cfg(test)]
 mod tests {
-    use super::*;
+    use crate::envelope::fnv1a64;
 
     #[test]
     fn fnv1a64_known_values() {

@@ -20,7 +20,9 @@ const TRAILER: usize = 8;
 /// Why bytes were refused.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum EnvelopeError {
-    #[error("not a {expected} file (it does not start with the magic number `{expected}`)")]
+    #[error(
+        "not a tth checkpoint of this kind (it does not start with the magic number `{expected}`)"
+    )]
     WrongKind { expected: String },
     #[error(
         "format version {found} is newer than this program reads (version {supported}): use a newer tth"

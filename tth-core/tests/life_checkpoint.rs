@@ -4,7 +4,7 @@
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use tth_core::prelude::*;
-use tth_core::{Checkpoint, CheckpointError, RngStream, checkpoint::fnv1a64};
+use tth_core::{Checkpoint, CheckpointError, RngStream, envelope::fnv1a64};
 
 const EVENTS: [(usize, usize); 7] = [(0, 0), (2, 2), (0, 2), (2, 2), (1, 1), (0, 1), (3, 3)];
 
@@ -141,14 +141,14 @@ fn damaged_and_foreign_files_are_refused() {
     );
     assert!(e.to_string().contains("newer"), "{e}");
     let text = br#"{"inputs": 4, "outputs": 4, "sequences": []}"#;
-    assert_eq!(
+    assert!(matches!(
         Checkpoint::decode(text),
-        Err(CheckpointError::NotACheckpoint)
-    );
-    assert_eq!(
+        Err(CheckpointError::WrongKind { .. })
+    ));
+    assert!(matches!(
         Checkpoint::decode(b""),
-        Err(CheckpointError::NotACheckpoint)
-    );
+        Err(CheckpointError::WrongKind { .. })
+    ));
     let mut longer = good.clone();
     longer.push(0);
     assert!(matches!(
