@@ -1,34 +1,13 @@
 //! A network's life, checkpoints: a run saved and restored continues exactly as if it never
 //! stopped, and anything but an intact checkpoint of this format version is refused.
 
+mod common;
+
+use common::fig2_data;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use tth_core::prelude::*;
 use tth_core::{Checkpoint, CheckpointError, RngStream, envelope::fnv1a64};
-
-const EVENTS: [(usize, usize); 7] = [(0, 0), (2, 2), (0, 2), (2, 2), (1, 1), (0, 1), (3, 3)];
-
-fn one_hot(i: usize) -> Vec<f64> {
-    let mut v = vec![0.0; 4];
-    v[i] = 1.0;
-    v
-}
-
-fn fig2_data() -> Dataset {
-    Dataset {
-        inputs: 4,
-        outputs: 4,
-        sequences: vec![
-            EVENTS
-                .iter()
-                .map(|&(s, a)| Step {
-                    input: one_hot(s),
-                    target: Some(one_hot(a)),
-                })
-                .collect(),
-        ],
-    }
-}
 
 fn trainer(epochs: u64) -> SupervisedTrainer {
     SupervisedTrainer::new(TrainerConfig {

@@ -1,31 +1,14 @@
 //! A network's life, export: the trained Fig. 2 network described with the paper's numbers
 //! (inputs 0-3, outputs 4-7, high-level units 8, 9, 10 on the weights 4<-0, 6<-0, 5<-0).
 
+mod common;
+
+use common::fig2_data;
 use tth_core::prelude::*;
-
-const EVENTS: [(usize, usize); 7] = [(0, 0), (2, 2), (0, 2), (2, 2), (1, 1), (0, 1), (3, 3)];
-
-fn one_hot(i: usize) -> Vec<f64> {
-    let mut v = vec![0.0; 4];
-    v[i] = 1.0;
-    v
-}
 
 #[test]
 fn fig2_network_exports_with_the_papers_numbers() {
-    let data = Dataset {
-        inputs: 4,
-        outputs: 4,
-        sequences: vec![
-            EVENTS
-                .iter()
-                .map(|&(s, a)| Step {
-                    input: one_hot(s),
-                    target: Some(one_hot(a)),
-                })
-                .collect(),
-        ],
-    };
+    let data = fig2_data();
     let mut net = TthConfig::default().build().unwrap();
     SupervisedTrainer::new(TrainerConfig::default())
         .train(&mut net, &data, &mut TrainState::default(), |_| {})

@@ -7,35 +7,14 @@
 //! in 30 epochs (the clean task needs 3) and pruning keeps 4; if the engine's learning changes, rerun with `--nocapture` to see the
 //! new counts, and keep the assertions on what matters (fewer units, no decision lost).
 
+mod common;
+
+use common::{EVENTS, fig2_data, one_hot};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use tth_core::prelude::*;
 use tth_core::prune::{replay_of, replay_outputs};
 use tth_core::{PruneReason, PruneRule};
-
-const EVENTS: [(usize, usize); 7] = [(0, 0), (2, 2), (0, 2), (2, 2), (1, 1), (0, 1), (3, 3)];
-
-fn one_hot(i: usize) -> Vec<f64> {
-    let mut v = vec![0.0; 4];
-    v[i] = 1.0;
-    v
-}
-
-fn clean() -> Dataset {
-    Dataset {
-        inputs: 4,
-        outputs: 4,
-        sequences: vec![
-            EVENTS
-                .iter()
-                .map(|&(s, a)| Step {
-                    input: one_hot(s),
-                    target: Some(one_hot(a)),
-                })
-                .collect(),
-        ],
-    }
-}
 
 fn noisy(seed: u64, copies: usize, amplitude: f64) -> Dataset {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -65,7 +44,7 @@ fn noisy(seed: u64, copies: usize, amplitude: f64) -> Dataset {
 /// How many of the seven clean decisions the network gets right (largest output).
 fn decisions_right(net: &Tth) -> usize {
     let eval = SupervisedTrainer::default()
-        .evaluate(net, &clean())
+        .evaluate(net, &fig2_data())
         .unwrap();
     eval.outputs[0]
         .iter()
@@ -91,7 +70,7 @@ fn pruning_a_network_grown_on_noise_keeps_every_decision() {
     .unwrap();
     let units_before = net.high_level_units();
     let right_before = decisions_right(&net);
-    let replay = replay_of(&clean());
+    let replay = replay_of(&fig2_data());
     let reference = replay_outputs(&net, &replay).unwrap();
 
     let mut pruned = net.clone();
@@ -152,7 +131,7 @@ fn small_weights_policy_removes_an_idle_unit_and_what_sits_on_it() {
     let report = net
         .prune(
             &PruneRule::SmallWeights { threshold: 0.01 },
-            &replay_of(&clean()),
+            &replay_of(&fig2_data()),
         )
         .unwrap();
     assert_eq!(report.units_before, 3);

@@ -2,11 +2,10 @@
 //! every existing output unchanged to the last bit, and the grown network learns a task that
 //! needs them.
 
-use tth_core::prelude::*;
+mod common;
 
-/// Input order: no_light, light_right, light_left, light_ahead.
-/// Output order: move_forward, turn_left, turn_right, stop.
-const EVENTS: [(usize, usize); 7] = [(0, 0), (2, 2), (0, 2), (2, 2), (1, 1), (0, 1), (3, 3)];
+use common::EVENTS;
+use tth_core::prelude::*;
 
 fn one_hot(i: usize, n: usize) -> Vec<f64> {
     let mut v = vec![0.0; n];

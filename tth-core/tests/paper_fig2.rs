@@ -1,33 +1,10 @@
 //! The paper's Fig. 2: imitation of the teacher's seven sensation-action pairs in the Fig. 1
 //! maze, with the paper's parameters (the default configuration).
 
+mod common;
+
+use common::{EVENTS, fig2_data};
 use tth_core::prelude::*;
-
-/// Input order: no_light, light_right, light_left, light_ahead.
-/// Output order: move_forward, turn_left, turn_right, stop.
-const EVENTS: [(usize, usize); 7] = [(0, 0), (2, 2), (0, 2), (2, 2), (1, 1), (0, 1), (3, 3)];
-
-fn one_hot(i: usize) -> Vec<f64> {
-    let mut v = vec![0.0; 4];
-    v[i] = 1.0;
-    v
-}
-
-fn fig2_data() -> Dataset {
-    Dataset {
-        inputs: 4,
-        outputs: 4,
-        sequences: vec![
-            EVENTS
-                .iter()
-                .map(|&(s, a)| Step {
-                    input: one_hot(s),
-                    target: Some(one_hot(a)),
-                })
-                .collect(),
-        ],
-    }
-}
 
 #[test]
 fn fig2_learned_in_under_30_epochs_with_three_units() {
