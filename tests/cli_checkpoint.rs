@@ -3,18 +3,14 @@
 //! networks and identical reports; damaged or foreign checkpoints are refused with exit code 2
 //! and left untouched.
 
+mod common;
+
+use common::tth;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 use tth_core::{Checkpoint, TrainState, TrainerConfig, Tth};
 
 const FIG2: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/data/fig2.json");
-
-fn tth(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tth"))
-        .args(args)
-        .output()
-        .expect("the tth binary runs")
-}
 
 fn ok(args: &[&str]) -> Output {
     let out = tth(args);

@@ -1,17 +1,12 @@
 //! `tth fit` end to end: the documented report fields on the shipped Fig. 2 data, the network
 //! exported as JSON and SVG, and bad input refused with exit code 2.
 
+mod common;
+
+use common::tth;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 const FIG2: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/data/fig2.json");
-
-fn tth(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tth"))
-        .args(args)
-        .output()
-        .expect("the tth binary runs")
-}
 
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("tth-cli-fit-{}-{name}", std::process::id()));

@@ -1,15 +1,10 @@
 //! `tth paper --env abstract` end to end: the tables, the JSON report of interfaces.md, the
-//! errors for bad task files and for the simulator that is not there yet.
+//! errors for bad task files, and `--out`.
 
+mod common;
+
+use common::tth;
 use std::path::PathBuf;
-use std::process::Command;
-
-fn tth(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_tth"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
 
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("tth-cli-paper-{}", std::process::id()));

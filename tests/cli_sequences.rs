@@ -1,15 +1,10 @@
 //! `tth sequences` end to end: the report's fields, the published figures beside the measured
 //! ones, and bad flags (exit code 2, nothing written).
 
-use std::path::PathBuf;
-use std::process::Command;
+mod common;
 
-fn tth(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_tth"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use common::tth;
+use std::path::PathBuf;
 
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("tth-cli-seq-{}", std::process::id()));

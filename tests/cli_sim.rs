@@ -1,15 +1,10 @@
 //! `tth sim` through the binary: the paper's events on the shipped mazes, the JSON and SVG
 //! outputs, and bad maze files rejected with exit code 2 and a line and column.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
 
-fn tth(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_tth"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use common::tth;
+use std::path::{Path, PathBuf};
 
 fn shipped(name: &str) -> String {
     format!("{}/mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"))

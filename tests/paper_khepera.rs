@@ -4,6 +4,8 @@
 //! Heavy: each run trains the perception networks and drives the robot through every trial, so
 //! these run in release builds only (CI runs `cargo test --workspace --release`).
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -209,13 +211,11 @@ fn the_pipeline_learns_and_adapts_on_the_variant_mazes() {
     }
 }
 
-/// Runs `tth paper` with `args`, returning the exit status.
+/// Runs `tth paper` with `args`.
 fn paper(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_tth"))
-        .arg("paper")
-        .args(args)
-        .output()
-        .unwrap()
+    let mut all = vec!["paper"];
+    all.extend_from_slice(args);
+    common::tth(&all)
 }
 
 #[test]

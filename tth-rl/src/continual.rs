@@ -232,15 +232,7 @@ impl ContinualLearner {
         let mut observation = env.reset(env_seed);
         let mut ltm_out = finite_outputs(self.ltm.step(&observation)?, "LTM")?;
         let mut stm_out = finite_outputs(self.stm.step(&observation)?, "STM")?;
-        let mut record = TrialRecord {
-            trial,
-            steps: Vec::new(),
-            reward: 0.0,
-            terminated: false,
-            solved: false,
-            largest_error: 0.0,
-            high_level_units: 0,
-        };
+        let mut record = TrialRecord::new(trial);
         let mut from_ltm = rng.random_bool(cfg.ltm_probability);
         for step in 0..cfg.q.max_steps {
             if step > 0 && cfg.choice == NetworkChoice::PerDecision {

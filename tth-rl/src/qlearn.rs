@@ -104,15 +104,7 @@ pub fn q_learning_trial(
     net.reset();
     let mut observation = env.reset(env_seed);
     let mut outputs = finite_outputs(net.step(&observation)?, "Q-learning")?;
-    let mut record = TrialRecord {
-        trial,
-        steps: Vec::new(),
-        reward: 0.0,
-        terminated: false,
-        solved: false,
-        largest_error: 0.0,
-        high_level_units: 0,
-    };
+    let mut record = TrialRecord::new(trial);
     let mut errors = vec![0.0; net.outputs()];
     for _ in 0..config.max_steps {
         let action = exploration.choose(&outputs, rng);

@@ -33,6 +33,19 @@ pub struct TrialRecord {
 }
 
 impl TrialRecord {
+    /// Trial number `trial` before its first step: no steps, no reward.
+    pub fn new(trial: usize) -> Self {
+        TrialRecord {
+            trial,
+            steps: Vec::new(),
+            reward: 0.0,
+            terminated: false,
+            solved: false,
+            largest_error: 0.0,
+            high_level_units: 0,
+        }
+    }
+
     /// The actions taken, in order.
     pub fn actions(&self) -> Vec<usize> {
         self.steps.iter().map(|s| s.action).collect()

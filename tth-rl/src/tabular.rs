@@ -56,15 +56,7 @@ impl TabularQ {
         trial: usize,
     ) -> Result<TrialRecord> {
         let mut observation = env.reset(env_seed);
-        let mut record = TrialRecord {
-            trial,
-            steps: Vec::new(),
-            reward: 0.0,
-            terminated: false,
-            solved: false,
-            largest_error: 0.0,
-            high_level_units: 0,
-        };
+        let mut record = TrialRecord::new(trial);
         for _ in 0..config.max_steps {
             let outputs = self.utilities(&observation);
             let action = exploration.choose(&outputs, rng);
