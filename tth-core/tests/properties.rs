@@ -71,11 +71,18 @@ proptest! {
         let split = split.min(probe.len());
         let before = run(&mut net, &probe[..split]);
         let mut grown = net.clone();
-        let to = NodeId((to_pick % grown.node_count()) as u32);
-        let link = Link { to, from: InputId(from) };
-        if grown.modifier(link).is_none() && grown.add_unit(link).is_ok() {
-            prop_assert_eq!(grown.high_level_units(), net.high_level_units() + 1);
-        }
+        // Lift the cap, so that a unit is always added (otherwise the test would compare a
+        // network with itself whenever the cap was reached).
+        grown.set_growth(GrowthConfig { max_units: None, ..grown.config().growth.clone() }).unwrap();
+        let free = (0..grown.node_count() * 3)
+            .map(|k| {
+                let row = (to_pick + k / 3) % grown.node_count();
+                Link { to: NodeId(row as u32), from: InputId((from + k as u32) % 3) }
+            })
+            .find(|&link| grown.modifier(link).is_none())
+            .expect("a network of this size always has a free weight");
+        grown.add_unit(free).unwrap();
+        prop_assert_eq!(grown.high_level_units(), net.high_level_units() + 1);
         let after_plain = run(&mut net, &probe[split..]);
         let after_grown = run(&mut grown, &probe[split..]);
         prop_assert_eq!(after_plain, after_grown);
