@@ -7,15 +7,16 @@
 //!   kinematics and collisions, IR sensors, behaviours, the teacher and the follower
 //!   (imitation), the decision-level [`tth_rl::env::Environment`], SVG pictures, and the
 //!   paper's three phases in the simulator.
-//! - [`perception`]: small feed-forward and Elman networks trained on simulated readings.
+//! - [`nets`]: small feed-forward and Elman networks: the robot's perception, the sequence
+//!   baseline.
 //! - [`path`]: the decision-level path task (the paper's mazes as decision points).
 //! - [`sequences`]: Ring's benchmark sequences (Reber grammars, variable-gap tasks) and an
 //!   Elman baseline.
 
 pub mod khepera;
 pub mod maze;
+pub mod nets;
 pub mod path;
-pub mod perception;
 pub mod sequences;
 pub mod vocab;
 

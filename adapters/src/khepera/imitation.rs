@@ -56,7 +56,7 @@ impl Default for ImitationConfig {
 pub enum Sensing<'a> {
     Trained(&'a Senses),
     Oracle {
-        distance: Option<&'a crate::perception::Mlp>,
+        distance: Option<&'a crate::nets::Mlp>,
     },
 }
 
@@ -280,7 +280,7 @@ pub fn run_imitation(
                 let p = s.turns.step(st, &feats);
                 // A departure is detected when one class stays confident for three steps:
                 // single noisy readings make short spikes, a teacher moving off does not.
-                let best = crate::perception::mlp::argmax(&p);
+                let best = crate::nets::mlp::argmax(&p);
                 let cls = if best != 0 && p[best] >= 0.8 { best } else { 0 };
                 run_len = if cls == last_cls { run_len + 1 } else { 1 };
                 last_cls = cls;

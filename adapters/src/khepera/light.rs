@@ -5,7 +5,7 @@
 use super::sensors::Readings;
 use super::world::{SimConfig, World};
 use crate::maze::{Cell, Heading, Maze};
-use crate::perception::mlp::{Mlp, TrainConfig};
+use crate::nets::mlp::{Mlp, TrainConfig};
 use crate::vocab::Sensation;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;

@@ -9,7 +9,7 @@ use super::light::{LightClassifier, train_light};
 use super::sensors::Readings;
 use super::world::SimConfig;
 use crate::maze::generate_maze;
-use crate::perception::{Elman, Mlp, TrainConfig};
+use crate::nets::{Elman, Mlp, TrainConfig};
 use crate::vocab::Action;
 use serde::{Deserialize, Serialize};
 
@@ -32,15 +32,18 @@ pub struct TurnDetector {
 }
 
 impl TurnDetector {
-    pub fn start(&self) -> Vec<crate::perception::elman::ElmanState> {
+    pub fn start(&self) -> Vec<crate::nets::elman::ElmanState> {
         self.nets.iter().map(|n| n.start()).collect()
     }
 
     /// The averaged class probabilities after input `x`.
-    pub fn step(&self, states: &mut [crate::perception::elman::ElmanState], x: &[f64]) -> Vec<f64> {
+    pub fn step(&self, states: &mut [crate::nets::elman::ElmanState], x: &[f64]) -> Vec<f64> {
         let mut p = vec![0.0; 4];
         for (n, st) in self.nets.iter().zip(states.iter_mut()) {
-            for (a, b) in p.iter_mut().zip(n.step(st, x)) {
+            for (a, b) in p
+                .iter_mut()
+                .zip(n.step(st, crate::nets::elman::Input::Dense(x)))
+            {
                 *a += b / self.nets.len() as f64;
             }
         }
@@ -173,13 +176,21 @@ pub fn train_senses(seed: u64, sim: &SimConfig) -> (Senses, SensesReport) {
             nets: (0..3u64)
                 .map(|k| {
                     let off = 10 * k + 100 * c;
-                    let mut net = Elman::new(TURN_INPUTS, 12, 4, seed.wrapping_add(23 + off));
+                    let shape = crate::nets::elman::Shape {
+                        inputs: TURN_INPUTS,
+                        hidden: 12,
+                        outputs: 4,
+                    };
+                    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(
+                        seed.wrapping_add(23 + off),
+                    );
+                    let mut net = Elman::new(shape, 0.2, &mut rng);
                     let cfg = TrainConfig {
                         epochs: 40,
                         lr: 0.02,
                         seed: seed + 24 + off,
                     };
-                    net.train(&seqs, &[1.0, 4.0, 4.0, 4.0], cfg);
+                    net.train_classifier(&seqs, &[1.0, 4.0, 4.0, 4.0], cfg);
                     net
                 })
                 .collect(),
