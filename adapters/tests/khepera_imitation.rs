@@ -2,8 +2,9 @@
 //! turn detector and the follower against ground truth.
 
 use tth_adapters::khepera::SimConfig;
-use tth_adapters::khepera::imitation::{Event, ImitationConfig, Sensing, run_imitation};
-use tth_adapters::khepera::senses::{match_detections, train_senses};
+use tth_adapters::khepera::follower::Event;
+use tth_adapters::khepera::imitation::{ImitationConfig, Sensing, run_imitation};
+use tth_adapters::khepera::training::{match_detections, train_senses};
 use tth_adapters::maze::parse_maze;
 use tth_adapters::vocab::{Action, Sensation};
 
@@ -34,27 +35,9 @@ fn the_learner_perceives_the_grid_events_on_every_shipped_maze() {
         report.turn_recall >= 0.98 && report.false_detections == 0,
         "{report:?}"
     );
-    // Saved and loaded, the senses are the same networks.
+    // Saved and loaded, the senses are the same networks, to the bit.
     let back = tth_adapters::khepera::senses::Senses::from_json(&senses.to_json()).unwrap();
-    let close = |a: &[f64], b: &[f64]| {
-        a.len() == b.len()
-            && a.iter()
-                .zip(b)
-                .all(|(x, y)| (x - y).abs() <= 1e-12 * x.abs().max(1.0))
-    };
-    for (a, b) in back
-        .light
-        .net
-        .layers
-        .iter()
-        .zip(&senses.light.net.layers)
-        .chain(back.distance.layers.iter().zip(&senses.distance.layers))
-    {
-        assert!(close(&a.w, &b.w));
-    }
-    for (a, b) in back.turns.nets.iter().zip(&senses.turns.nets) {
-        assert!(close(&a.w_h, &b.w_h) && close(&a.w_o, &b.w_o));
-    }
+    assert_eq!(back, senses);
     // The paper's table (khepera.md) for Fig. 1; Fig. 5 has no_light/turn_left as 7th event.
     let fig1 = vec![
         ev(NoLight, MoveForward),

@@ -203,7 +203,7 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
         .ok_or_else(|| CliError::Failure("the run ended before its last phase".into()))?;
     let report = PaperReport::new(&outcome, &state.run.demo, "khepera", &vocabulary());
     let a = &state.apprenticeship;
-    let names = |events: &[tth_adapters::khepera::imitation::Event]| -> Vec<NamedEvent> {
+    let names = |events: &[tth_adapters::khepera::follower::Event]| -> Vec<NamedEvent> {
         events
             .iter()
             .map(|e| NamedEvent {

@@ -6,9 +6,10 @@ use crate::fsio::{read_text, write_atomic};
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 use tth_adapters::khepera::SimConfig;
-use tth_adapters::khepera::imitation::{Event, ImitationConfig, Sensing, run_imitation};
-use tth_adapters::khepera::senses::train_senses;
+use tth_adapters::khepera::follower::Event;
+use tth_adapters::khepera::imitation::{ImitationConfig, Sensing, run_imitation};
 use tth_adapters::khepera::svg::{Track, maze_svg};
+use tth_adapters::khepera::training::train_senses;
 use tth_adapters::maze::parse_maze;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -2,7 +2,9 @@
 //! and follower, the decision-level environment and pictures.
 
 pub mod behaviour;
+pub mod detector;
 pub mod env;
+pub mod follower;
 pub mod imitation;
 pub mod light;
 pub mod paper;
@@ -11,6 +13,8 @@ pub mod run;
 pub mod senses;
 pub mod sensors;
 pub mod svg;
+pub mod teacher;
+pub mod training;
 pub mod world;
 
 pub use preset::{MotorNoise, Preset, ProximityCurve};

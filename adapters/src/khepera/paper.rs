@@ -4,8 +4,10 @@
 //! only the world differs.
 
 use super::env::{EnvConfig, KheperaEnv};
-use super::imitation::{Event, ImitationConfig, ImitationRun, Sensing, run_imitation};
-use super::senses::{Senses, SensesReport, train_senses};
+use super::follower::Event;
+use super::imitation::{ImitationConfig, ImitationRun, Sensing, run_imitation};
+use super::senses::{Senses, SensesReport};
+use super::training::train_senses;
 use super::world::SimConfig;
 use crate::maze::Maze;
 use serde::{Deserialize, Serialize};
