@@ -337,6 +337,8 @@ mod tests {
     /// The backward pass against central finite differences, every weight, for one-hot and
     /// real-valued inputs.
     #[test]
+    // The weight index runs over the parameters and the gradient alike.
+    #[allow(clippy::needless_range_loop)]
     fn bptt_matches_finite_differences() {
         let shape = Shape {
             inputs: 5,
