@@ -90,3 +90,43 @@ fn stopping_outside_the_goal_earns_nothing_and_limits_truncate() {
     env.reset(7);
     assert_eq!(env.step(0).unwrap(), x);
 }
+
+#[test]
+fn a_physical_trial_goes_on_after_a_wrong_turn_and_ends_on_a_collision() {
+    let sim = SimConfig::with_noise(true);
+    let (light, _) = train_light(3, &sim);
+    let m = maze("fig1");
+    let events = plan(&m).unwrap();
+    let mut env = KheperaEnv::new(m, sim.clone(), light.clone(), EnvConfig::physical());
+    for seed in 0..3 {
+        env.reset(seed);
+        // Turning left at the start faces a wall: a new decision, not the end of the trial.
+        let t = env.step(1).unwrap();
+        assert!(!t.terminated && !t.truncated, "seed {seed}: {t:?}");
+        // Turning right goes back to the way out and on to the plan's second decision point,
+        // and the rest of the plan reaches the goal.
+        let t = env.step(2).unwrap();
+        assert!(!t.terminated && !t.truncated);
+        assert_eq!(
+            t.observation,
+            events[1].sensation.one_hot().to_vec(),
+            "seed {seed}"
+        );
+        for (k, e) in events.iter().enumerate().skip(1) {
+            let t = env.step(e.action.index()).unwrap();
+            let last = k + 1 == events.len();
+            assert_eq!(
+                (t.terminated, t.reward),
+                (last, if last { 1.0 } else { 0.0 })
+            );
+        }
+    }
+    // A corridor narrower than the robot (no maze file may have one): it touches a wall at
+    // once, and the trial ends.
+    let mut narrow = parse_maze("heading = east\n---\n#####\n#S.G#\n#####\n").unwrap();
+    narrow.cell_mm = 50.0;
+    let mut env = KheperaEnv::new(narrow, sim, light, EnvConfig::physical());
+    env.reset(1);
+    let t = env.step(0).unwrap();
+    assert!(t.terminated && !t.truncated && t.reward == 0.0, "{t:?}");
+}

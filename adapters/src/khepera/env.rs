@@ -10,30 +10,55 @@ use crate::maze::Maze;
 use crate::vocab::{Action, Sensation};
 use tth_rl::env::{EnvError, Environment, Space, Transition};
 
-/// Limits of one trial.
+/// How a trial ends. Two rules:
+///
+/// - [`EnvConfig::physical`], as on a physical robot and as the paper's Fig. 4 has it (a
+///   trial ends when the robot chooses `stop`): a wrong turn that leaves the robot facing a
+///   wall is simply its next decision point; the trial ends with `stop` (rewarded inside the
+///   goal area), on a collision, or when its decisions or its time run out.
+/// - the default, [`EnvConfig::no_progress_ends`]: as above, but a behaviour that leaves the
+///   robot where it started ends the trial without reward, as in the decision-level task.
+///   The continual learner needs it today: with the physical rule its long-term network
+///   diverges in the replay of long successful trials (README, "trial rules").
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EnvConfig {
     /// Decisions after which the trial is truncated.
     pub max_decisions: usize,
-    /// Control steps one behaviour may take before the trial is truncated.
-    pub max_behaviour_steps: usize,
-    /// End the trial (terminated, no reward) when the robot touches a wall.
+    /// Control steps (100 ms each) after which the trial is truncated: the robot's time.
+    pub max_steps: usize,
+    /// End the trial (terminated, no reward) when the robot touches a wall (the bump flag).
     pub end_on_collision: bool,
-    /// End the trial (terminated, no reward) when a behaviour leaves the robot in the cell it
-    /// started from: it turned to face a wall, or drove into a blocked way. On the real robot
-    /// that is a collision; here it keeps the task what the paper makes of it, a sequential
-    /// decision task where the wrong reaction at a corner fails, rather than letting the robot
-    /// spin on the spot until a detour happens to reach the goal.
+    /// End the trial (terminated, no reward) when a behaviour leaves the robot where it
+    /// started, by its own odometry (less than half a cell travelled): it turned to face a
+    /// wall, or drove into a blocked way.
     pub end_on_no_progress: bool,
 }
 
 impl Default for EnvConfig {
     fn default() -> Self {
+        EnvConfig::no_progress_ends()
+    }
+}
+
+impl EnvConfig {
+    /// Trials as a physical robot has them.
+    pub fn physical() -> Self {
+        EnvConfig {
+            max_decisions: 100,
+            max_steps: 6_000,
+            end_on_collision: true,
+            end_on_no_progress: false,
+        }
+    }
+
+    /// A behaviour that makes no progress ends the trial (at most 20 decisions; collisions
+    /// do not end it).
+    pub fn no_progress_ends() -> Self {
         EnvConfig {
             max_decisions: 20,
-            max_behaviour_steps: 600,
             end_on_collision: false,
             end_on_no_progress: true,
+            ..EnvConfig::physical()
         }
     }
 }
@@ -47,6 +72,7 @@ pub struct KheperaEnv {
     pub config: EnvConfig,
     driver: Driver,
     decisions: usize,
+    steps: usize,
     over: bool,
     last: Sensation,
     /// Record the robot's path (for pictures); off by default for speed.
@@ -65,6 +91,7 @@ impl KheperaEnv {
             light,
             config,
             decisions: 0,
+            steps: 0,
             over: true,
             last: Sensation::NoLight,
             record: false,
@@ -120,6 +147,7 @@ impl Environment for KheperaEnv {
         let r = w.read(i);
         self.world = Some(w);
         self.decisions = 0;
+        self.steps = 0;
         self.over = false;
         self.observe(&r)
     }
@@ -148,16 +176,12 @@ impl Environment for KheperaEnv {
                 truncated: false,
             });
         }
-        let cell = |w: &World| w.maze.cell_at(w.robots[0].x, w.robots[0].y);
-        let from = cell(world);
-        let out = run_action(
-            world,
-            0,
-            &mut self.driver,
-            a,
-            self.config.max_behaviour_steps,
-        );
-        let stuck = cell(world) == from;
+        let from = world.robots[0].odo_dist;
+        let budget = self.config.max_steps.saturating_sub(self.steps);
+        let out = run_action(world, 0, &mut self.driver, a, budget);
+        self.steps += out.steps;
+        // By odometry: less than half a cell travelled is no way forward.
+        let stuck = world.robots[0].odo_dist - from < world.maze.cell_mm / 2.0;
         let observation = self.observe(&out.readings);
         let terminated = (out.collided && self.config.end_on_collision)
             || (stuck && self.config.end_on_no_progress);

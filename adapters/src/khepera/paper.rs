@@ -218,9 +218,25 @@ impl PaperRun {
         config: tth_rl::PhasesConfig,
         seed: u64,
     ) -> Result<Self, PaperError> {
+        maze.parse()?;
+        let (senses, report) = train_senses(seed, &setup.sim);
+        Self::with_senses(maze, changed, setup, config, senses, report, seed)
+    }
+
+    /// A new run with senses trained before (or loaded): the learner follows the teacher
+    /// through `maze`.
+    pub fn with_senses(
+        maze: MazeText,
+        changed: MazeText,
+        setup: &KheperaSetup,
+        config: tth_rl::PhasesConfig,
+        senses: Senses,
+        report: SensesReport,
+        seed: u64,
+    ) -> Result<Self, PaperError> {
         let grid = maze.parse()?;
         changed.parse()?;
-        let apprenticeship = apprentice(&grid, setup, seed)?;
+        let apprenticeship = follow_teacher(&grid, setup, senses, report, seed)?;
         let run = tth_rl::PhasedRun::new(apprenticeship.demonstration(), config, seed);
         Ok(PaperRun {
             maze,
