@@ -1,16 +1,31 @@
-//! The files of a simulated paper run: the built-in default mazes, and a checkpoint after each
+//! The files of a simulated paper run: the built-in default mazes and senses, and a checkpoint after each
 //! phase so that `--resume DIR` continues from the last one finished and ends exactly as an
 //! uninterrupted run would. The run itself is `tth_adapters::khepera::paper::PaperRun`.
 
 use crate::cmd::CliError;
-use crate::fsio::{read_bytes, write_atomic};
+use crate::fsio::{read_bytes, read_text, write_atomic};
 use std::path::{Path, PathBuf};
 use tth_adapters::khepera::paper::{PaperError, PaperRun};
+use tth_adapters::khepera::senses::SavedSenses;
 use tth_rl::Phase;
 
 /// The shipped mazes, built in so that `tth paper` runs from any directory.
 pub const FIG1_MAZE: &str = include_str!("../mazes/fig1.maze");
 pub const FIG5_MAZE: &str = include_str!("../mazes/fig5.maze");
+
+/// The learner's senses trained with seed 1, built in so that no run waits for training:
+/// `tth perception --seed 1 --out data/perception/ksim-seed1.json` makes this file again.
+pub const SHIPPED_SENSES: &str = include_str!("../data/perception/ksim-seed1.json");
+
+/// The senses in the file the user named, or the built-in ones.
+pub fn load_senses(path: Option<&Path>) -> Result<SavedSenses, CliError> {
+    match path {
+        Some(p) => SavedSenses::from_json(&read_text(p)?)
+            .map_err(|e| CliError::BadInput(format!("{}:{e}", p.display()))),
+        None => SavedSenses::from_json(SHIPPED_SENSES)
+            .map_err(|e| CliError::Failure(format!("the built-in senses are damaged: {e}"))),
+    }
+}
 
 /// A run's error as the command reports it: mazes and saved runs are the user's input.
 pub fn cli_error(e: PaperError) -> CliError {

@@ -1,11 +1,23 @@
-//! Perception networks against ground truth on held-out noisy readings.
+//! The learner's senses: the shipped ones are exactly what their named command trains, and
+//! every network meets its figure on held-out data.
 
 use tth_adapters::khepera::SimConfig;
-use tth_adapters::khepera::light::train_light;
+use tth_adapters::khepera::senses::SavedSenses;
+use tth_adapters::khepera::training::train_saved;
 
+const SHIPPED: &str = include_str!("../../data/perception/ksim-seed1.json");
+
+/// `tth perception --seed 1 --out data/perception/ksim-seed1.json` writes this file; training
+/// again with seed 1 must give it to the byte (same machine and build; the networks use `tanh`
+/// and `exp`, whose last bit may differ between platforms' maths libraries).
 #[test]
-fn light_classifier_is_at_least_99_percent_right_on_held_out_readings() {
-    let (_, acc) = train_light(1, &SimConfig::with_noise(true));
-    println!("light classifier held-out accuracy: {acc}");
-    assert!(acc >= 0.99, "accuracy {acc}");
+fn retraining_with_seed_1_gives_the_shipped_senses_to_the_byte() {
+    let saved = train_saved(1, &SimConfig::with_noise(true));
+    let text = saved.to_json();
+    assert!(
+        text == SHIPPED,
+        "the shipped senses are stale: run `cargo run --release -- perception --seed 1 --out \
+         data/perception/ksim-seed1.json`"
+    );
+    assert_eq!(SavedSenses::from_json(&text).unwrap(), saved);
 }

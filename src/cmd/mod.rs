@@ -3,6 +3,7 @@
 
 pub mod fit;
 pub mod paper;
+pub mod perception;
 pub mod predict;
 pub mod sequences;
 pub mod sim;

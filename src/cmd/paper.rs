@@ -6,7 +6,7 @@
 
 use super::CliError;
 use crate::fsio::{read_text, write_atomic};
-use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_latest, save};
+use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_latest, load_senses, save};
 use crate::render::paper_pictures::paper_pictures;
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -56,6 +56,10 @@ pub struct PaperArgs {
     /// Resumes a run from its checkpoints.
     #[arg(long, value_name = "DIR")]
     resume: Option<PathBuf>,
+    /// The learner's trained senses (written by `tth perception`; default: the built-in ones,
+    /// trained with seed 1).
+    #[arg(long, value_name = "FILE")]
+    perception: Option<PathBuf>,
 }
 
 /// Reads a task file; grid mazes need the simulator's reader, which this command does not
@@ -147,9 +151,10 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
     let setup = KheperaSetup::default();
     let (mut state, dir) = match &args.resume {
         Some(dir) => {
-            if args.maze.is_some() || args.changed.is_some() {
+            if args.maze.is_some() || args.changed.is_some() || args.perception.is_some() {
                 return Err(CliError::BadInput(
-                    "--resume continues a run with its own mazes: leave out --maze and --changed"
+                    "--resume continues a run with its own mazes and senses: leave out --maze, \
+                     --changed and --perception"
                         .into(),
                 ));
             }
@@ -167,16 +172,25 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
         None => {
             let maze = maze_text(args.maze.as_deref(), "mazes/fig1.maze", FIG1_MAZE)?;
             let changed = maze_text(args.changed.as_deref(), "mazes/fig5.maze", FIG5_MAZE)?;
-            // Check both mazes before the long work starts.
+            // Check the inputs before the long work starts.
             maze.parse().map_err(cli_error)?;
             changed.parse().map_err(cli_error)?;
+            let saved = load_senses(args.perception.as_deref())?;
             if let Some(dir) = &args.out {
                 create_dir(dir)?;
             }
             let bar = progress_bar();
-            bar.set_message("training perception, following the teacher");
-            let state = PaperRun::start(maze, changed, &setup, PhasesConfig::default(), args.seed)
-                .map_err(cli_error)?;
+            bar.set_message("following the teacher");
+            let state = PaperRun::with_senses(
+                maze,
+                changed,
+                &setup,
+                PhasesConfig::default(),
+                saved.senses,
+                saved.report,
+                args.seed,
+            )
+            .map_err(cli_error)?;
             bar.finish_and_clear();
             (state, args.out.clone())
         }

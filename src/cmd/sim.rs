@@ -3,13 +3,13 @@
 
 use super::CliError;
 use crate::fsio::{read_text, write_atomic};
+use crate::khepera_run::load_senses;
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 use tth_adapters::khepera::SimConfig;
 use tth_adapters::khepera::follower::Event;
 use tth_adapters::khepera::imitation::{ImitationConfig, Sensing, run_imitation};
 use tth_adapters::khepera::svg::{Track, maze_svg};
-use tth_adapters::khepera::training::train_senses;
 use tth_adapters::maze::parse_maze;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -23,9 +23,13 @@ pub struct SimArgs {
     /// The maze file (format in the documentation: header, `---`, grid of # . S G L).
     #[arg(long)]
     pub maze: PathBuf,
-    /// Seeds the perception training and every random choice of the simulator.
+    /// Seeds every random choice of the simulator.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// The learner's trained senses (written by `tth perception`; default: the built-in ones,
+    /// trained with seed 1).
+    #[arg(long, value_name = "FILE")]
+    pub perception: Option<PathBuf>,
     /// Writes the events and measurements as JSON.
     #[arg(long)]
     pub json: Option<PathBuf>,
@@ -58,7 +62,8 @@ pub fn run(args: SimArgs) -> Result<(), CliError> {
         )));
     }
     let sim = SimConfig::with_noise(args.noise == Switch::On);
-    let (senses, report) = train_senses(args.seed, &sim);
+    let saved = load_senses(args.perception.as_deref())?;
+    let (senses, report) = (saved.senses, saved.report);
     let cfg = ImitationConfig::default();
     let run = run_imitation(
         &maze,
@@ -70,8 +75,8 @@ pub fn run(args: SimArgs) -> Result<(), CliError> {
     )
     .ok_or_else(|| CliError::Failure("the imitation run could not start".into()))?;
     println!(
-        "maze {} (seed {}, noise {:?})",
-        maze.name, args.seed, args.noise
+        "maze {} (seed {}, noise {:?}, senses trained with seed {})",
+        maze.name, args.seed, args.noise, saved.seed
     );
     println!("  t  sensation    action");
     for (t, e) in run.events.iter().enumerate() {
@@ -106,6 +111,7 @@ pub fn run(args: SimArgs) -> Result<(), CliError> {
         let value = serde_json::json!({
             "maze": maze.name,
             "seed": args.seed,
+            "senses_seed": saved.seed,
             "noise": args.noise == Switch::On,
             "events": event_json(&run.events),
             "reached_goal": run.reached_goal,

@@ -72,17 +72,6 @@ pub fn demonstration(events: &[Event]) -> Demonstration {
     }
 }
 
-/// Trains the learner's senses on simulated readings (generated mazes, never `maze`), then lets
-/// it follow the teacher through `maze` and record the significant events.
-pub fn apprentice(
-    maze: &Maze,
-    setup: &KheperaSetup,
-    seed: u64,
-) -> Result<Apprenticeship, SetupError> {
-    let (senses, senses_report) = train_senses(seed, &setup.sim);
-    follow_teacher(maze, setup, senses, senses_report, seed)
-}
-
 /// The learner, with senses already trained, follows the teacher through `maze`.
 pub fn follow_teacher(
     maze: &Maze,

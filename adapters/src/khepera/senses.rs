@@ -48,12 +48,79 @@ impl Senses {
     pub fn distance_mm(&self, r: &Readings) -> f64 {
         estimate_distance(&self.distance, r)
     }
+}
 
-    pub fn to_json(&self) -> String {
-        serde_json::to_string(self).unwrap_or_default()
+/// Trained senses as saved (`tth perception --out FILE`): what trained them, and how well
+/// they did on held-out data.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SavedSenses {
+    /// Always [`SavedSenses::FORMAT`], so that any other JSON file is refused by name.
+    pub format: String,
+    pub version: u32,
+    /// The sensor preset whose readings trained them.
+    pub preset: String,
+    /// The training seed.
+    pub seed: u64,
+    pub report: SensesReport,
+    pub senses: Senses,
+}
+
+/// Why a saved file is not trained senses: where, and what is wrong.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{line}:{column}: {message}")]
+pub struct SensesFileError {
+    pub line: usize,
+    pub column: usize,
+    pub message: String,
+}
+
+impl SavedSenses {
+    pub const FORMAT: &'static str = "tth-senses";
+    pub const VERSION: u32 = 1;
+
+    pub fn new(preset: &str, seed: u64, senses: Senses, report: SensesReport) -> Self {
+        SavedSenses {
+            format: Self::FORMAT.into(),
+            version: Self::VERSION,
+            preset: preset.into(),
+            seed,
+            report,
+            senses,
+        }
     }
 
-    pub fn from_json(text: &str) -> Result<Senses, serde_json::Error> {
-        serde_json::from_str(text)
+    /// Pretty JSON; every number prints so that it reads back to the same bits.
+    pub fn to_json(&self) -> String {
+        let mut text = serde_json::to_string_pretty(self).unwrap_or_default();
+        text.push('\n');
+        text
+    }
+
+    pub fn from_json(text: &str) -> Result<Self, SensesFileError> {
+        let saved: SavedSenses = serde_json::from_str(text).map_err(|e| {
+            let full = e.to_string();
+            let at = format!(" at line {} column {}", e.line(), e.column());
+            SensesFileError {
+                line: e.line(),
+                column: e.column(),
+                message: full.strip_suffix(&at).unwrap_or(&full).to_string(),
+            }
+        })?;
+        if saved.format != Self::FORMAT || saved.version != Self::VERSION {
+            return Err(SensesFileError {
+                line: 1,
+                column: 1,
+                message: format!(
+                    "not trained senses of this program (format `{}` version {}, expected `{}` \
+                     version {})",
+                    saved.format,
+                    saved.version,
+                    Self::FORMAT,
+                    Self::VERSION
+                ),
+            });
+        }
+        Ok(saved)
     }
 }

@@ -6,7 +6,7 @@
 use super::detector::{TURN_CLASSES, TURN_INPUTS, TurnDetector};
 use super::imitation::{ImitationConfig, LabelledSequence, Sensing, run_imitation};
 use super::light::train_light;
-use super::senses::{Senses, SensesReport};
+use super::senses::{SavedSenses, Senses, SensesReport};
 use super::teacher::Departure;
 use super::world::SimConfig;
 use crate::maze::generate_maze;
@@ -64,6 +64,12 @@ pub fn collect_follow_data(
         }
     }
     (distance, seqs)
+}
+
+/// Trains the senses from `seed` on readings of `sim`'s preset, ready to save.
+pub fn train_saved(seed: u64, sim: &SimConfig) -> SavedSenses {
+    let (senses, report) = train_senses(seed, sim);
+    SavedSenses::new(&sim.preset.name, seed, senses, report)
 }
 
 /// Trains all three networks from `seed` and measures them on held-out data.
