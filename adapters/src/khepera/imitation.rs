@@ -10,7 +10,7 @@
 use super::detector::{departure_class, turn_features};
 use super::follower::{Event, FollowConfig, Follower, FollowerState, Percept};
 use super::run::driver_for;
-use super::senses::{FAR_MM, Senses, estimate_distance};
+use super::senses::{FAR_MM, Senses, distance_features, estimate_distance};
 use super::teacher::{Departure, Teacher, TeacherState};
 use super::world::{SimConfig, World};
 use crate::maze::{Maze, plan};
@@ -171,10 +171,8 @@ pub fn run_imitation(
         if record {
             segment.push((feats.clone(), departure_label(&teacher.departures, step)));
             if learner.teacher_ahead() {
-                out.distance_samples.push((
-                    readings.proximity.iter().map(|p| p / 1023.0).collect(),
-                    truth_d,
-                ));
+                out.distance_samples
+                    .push((distance_features(&readings), truth_d));
             }
         }
         let (distance, departure, light) = match sensing {

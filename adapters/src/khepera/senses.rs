@@ -33,14 +33,21 @@ pub struct SensesReport {
 /// The distance the estimator is trained to answer when the teacher is out of sight, mm.
 pub const FAR_MM: f64 = 130.0;
 
+/// The distance estimator's inputs: each proximity reading on a log scale, 0 to 1. Reflected
+/// IR falls off about exponentially with distance, so on this scale a body's distance is
+/// nearly a linear function of the readings.
+pub fn distance_features(r: &Readings) -> Vec<f64> {
+    let top = 1024f64.ln();
+    r.proximity.iter().map(|p| (1.0 + p).ln() / top).collect()
+}
+
 /// The distance estimator's answer, mm. When no front sensor reads above its noise floor
 /// nothing is in range ahead, so the answer is "far" without asking the network.
 pub fn estimate_distance(net: &Mlp, r: &Readings) -> f64 {
     if r.proximity[1..5].iter().all(|p| *p < 7.0) {
         return FAR_MM;
     }
-    let x: Vec<f64> = r.proximity.iter().map(|p| p / 1023.0).collect();
-    net.forward(&x)[0] * 100.0
+    net.forward(&distance_features(r))[0] * 100.0
 }
 
 impl Senses {

@@ -47,7 +47,7 @@ pub fn collect_follow_data(
     distance.train_regressor(
         &dist_data,
         TrainConfig {
-            epochs: 20,
+            epochs: 60,
             lr: 0.02,
             seed: seed + 22,
         },
