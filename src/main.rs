@@ -29,6 +29,8 @@ enum Command {
     Paper(cmd::paper::PaperArgs),
     /// The teacher drives the optimal path; print the events the learner perceived.
     Sim(cmd::sim::SimArgs),
+    /// Maze files: generate one of a kind and a number of events; check one's events.
+    Maze(cmd::maze::MazeArgs),
     /// Train a TTH on sequences from a JSON file.
     Fit(cmd::fit::FitArgs),
     /// Run a saved network over sequences and print its outputs.
@@ -50,6 +52,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Paper(args) => cmd::paper::run(args),
         Command::Sim(args) => cmd::sim::run(args),
+        Command::Maze(args) => cmd::maze::run(args),
         Command::Fit(args) => cmd::fit::run(args),
         Command::Predict(args) => cmd::predict::run(args),
         Command::Sequences(args) => cmd::sequences::run(args),

@@ -2,6 +2,7 @@
 //! code.
 
 pub mod fit;
+pub mod maze;
 pub mod paper;
 pub mod predict;
 pub mod sequences;

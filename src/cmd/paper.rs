@@ -1,10 +1,12 @@
 //! `tth paper`: the paper's three phases (imitation, bootstrapping by Q-learning, continual
 //! adaptation to a changed task), printed as the paper's tables (Figs. 2, 3 and 6).
 //!
-//! `--env abstract` runs them on the decision-level path tasks (`data/tasks/*.json`, the
-//! paper's Fig. 1 and Fig. 5 tasks by default); `--env khepera` needs the simulator.
+//! `--env abstract` runs them on the decision-level path tasks: task files
+//! (`data/tasks/*.json`) or maze grids reduced to their optimal path's events, the paper's
+//! Fig. 1 and Fig. 5 tasks by default; `--env khepera` needs the simulator.
 
 use super::CliError;
+use super::maze::maze_from_text;
 use crate::fsio::{read_text, write_atomic};
 use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_latest, save};
 use crate::render::paper_pictures::paper_pictures;
@@ -35,7 +37,8 @@ pub enum EnvKind {
 
 #[derive(Debug, Args)]
 pub struct PaperArgs {
-    /// The original task (with --env abstract: a task file, as data/tasks/fig1.json).
+    /// The original maze (a grid, as mazes/fig1.maze; with --env abstract also a task file,
+    /// as data/tasks/fig1.json).
     #[arg(long, value_name = "FILE")]
     maze: Option<PathBuf>,
     /// The changed task adapted to in the last phase (default: the paper's Fig. 5).
@@ -58,16 +61,18 @@ pub struct PaperArgs {
     resume: Option<PathBuf>,
 }
 
-/// Reads a task file; grid mazes need the simulator's reader, which this command does not
-/// have yet.
+/// Reads a task: a task file (JSON, as data/tasks/fig1.json), or a maze grid whose optimal
+/// path's significant events make the task.
 fn read_task(path: &Path) -> Result<PathTask, CliError> {
     let text = read_text(path)?;
     if !text.trim_start().starts_with('{') {
-        return Err(CliError::BadInput(format!(
-            "{}:1:1: not a task file (JSON, as data/tasks/fig1.json); maze grids need \
-             --env khepera",
-            path.display()
-        )));
+        let maze = maze_from_text(path, &text)?;
+        return PathTask::from_maze(&maze).ok_or_else(|| {
+            CliError::BadInput(format!(
+                "{}: no way from the start to a goal",
+                path.display()
+            ))
+        });
     }
     PathTask::parse(&text, &path.display().to_string())
         .map_err(|e| CliError::BadInput(e.to_string()))

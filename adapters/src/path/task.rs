@@ -2,6 +2,7 @@
 //! sensation perceived there and the action that goes on. Stored as JSON data files
 //! (`data/tasks/*.json`); the paper's two tasks are built in.
 
+use crate::maze::{Maze, plan};
 use crate::vocab::{Action, Sensation};
 use serde::{Deserialize, Serialize};
 use tth_rl::{DemoStep, Demonstration};
@@ -102,6 +103,23 @@ impl PathTask {
         PathTask::parse(FIG5_JSON, "data/tasks/fig5.json").expect("the shipped task is valid")
     }
 
+    /// The decision-level task of a maze grid: the significant events of its optimal path, as
+    /// the grid planner gives them; `None` when no goal can be reached.
+    pub fn from_maze(maze: &Maze) -> Option<PathTask> {
+        let events = plan(maze)?
+            .iter()
+            .map(|e| Event {
+                sensation: e.sensation,
+                action: e.action,
+            })
+            .collect();
+        Some(PathTask {
+            name: maze.name.clone(),
+            description: "the optimal path's significant events on the grid".to_string(),
+            events,
+        })
+    }
+
     /// The teacher's demonstration of this path: one-hot sensations and action indices.
     pub fn demonstration(&self) -> Demonstration {
         Demonstration {
@@ -141,6 +159,18 @@ mod tests {
             pairs,
             [(0, 0), (2, 2), (0, 2), (2, 2), (1, 1), (0, 1), (3, 3)]
         );
+    }
+
+    #[test]
+    fn the_shipped_grids_give_the_shipped_tasks() {
+        let grid = |text: &str| crate::maze::parse_maze(text).unwrap();
+        let fig1 = PathTask::from_maze(&grid(include_str!("../../../mazes/fig1.maze"))).unwrap();
+        let fig5 = PathTask::from_maze(&grid(include_str!("../../../mazes/fig5.maze"))).unwrap();
+        assert_eq!(fig1.events, PathTask::fig1().events);
+        assert_eq!(fig5.events, PathTask::fig5().events);
+        fig5.validate("fig5.maze").unwrap();
+        let walled_in = grid("---\n#####\n#S#G#\n#####\n");
+        assert_eq!(PathTask::from_maze(&walled_in), None);
     }
 
     #[test]
