@@ -72,7 +72,14 @@ fn generate_writes_a_maze_whose_check_prints_the_events_asked_for() {
     let moved = scratch("crossing-goal.maze");
     ok(&tth(&[
         &args[..],
-        &["--seed", "2", "--changed", "goal", "--out", moved.to_str().unwrap()],
+        &[
+            "--seed",
+            "2",
+            "--changed",
+            "goal",
+            "--out",
+            moved.to_str().unwrap(),
+        ],
     ]
     .concat()));
     let check = tth(&["maze", "check", moved.to_str().unwrap()]);
@@ -166,8 +173,15 @@ fn abstract_paper_learns_the_events_of_a_generated_maze_and_refuses_a_bad_one() 
     let original = scratch("mixed.maze");
     let changed = scratch("mixed-start.maze");
     let generate = |extra: &[&str], file: &PathBuf| {
-        let base = ["maze", "generate", "--kind", "mixed", "--events", "6", "--seed", "3"];
-        ok(&tth(&[&base[..], extra, &["--out", file.to_str().unwrap()]].concat()));
+        let base = [
+            "maze", "generate", "--kind", "mixed", "--events", "6", "--seed", "3",
+        ];
+        ok(&tth(&[
+            &base[..],
+            extra,
+            &["--out", file.to_str().unwrap()],
+        ]
+        .concat()));
     };
     generate(&[], &original);
     generate(&["--changed", "start"], &changed);

@@ -24,25 +24,48 @@ fn ways(maze: &Maze) -> Vec<usize> {
     let ev = plan(maze).unwrap();
     ev[1..ev.len() - 1]
         .iter()
-        .map(|e| Heading::ALL.into_iter().filter(|h| maze.open(e.pos, *h)).count())
+        .map(|e| {
+            Heading::ALL
+                .into_iter()
+                .filter(|h| maze.open(e.pos, *h))
+                .count()
+        })
         .collect()
 }
 
 fn check_sound(maze: &Maze) {
     let f = facts(maze);
-    assert!(f.ambiguous_cells.is_empty(), "{}: {:?}", maze.name, f.ambiguous_cells);
+    assert!(
+        f.ambiguous_cells.is_empty(),
+        "{}: {:?}",
+        maze.name,
+        f.ambiguous_cells
+    );
     assert!(f.start_faces_open, "{}: the start faces a wall", maze.name);
     assert_eq!(f.goals.len(), 1);
-    assert_eq!(parse_maze(&maze.to_text()).as_ref(), Ok(maze), "{}", maze.name);
+    assert_eq!(
+        parse_maze(&maze.to_text()).as_ref(),
+        Ok(maze),
+        "{}",
+        maze.name
+    );
 }
 
 fn check_family(fam: &Family, kind: Kind, n: usize) {
     let original = events(&fam.original);
     assert_eq!(original.len(), n, "{}", fam.original.name);
-    for change in [None, Some(Change::Goal), Some(Change::Wall), Some(Change::Start)] {
+    for change in [
+        None,
+        Some(Change::Goal),
+        Some(Change::Wall),
+        Some(Change::Start),
+    ] {
         let maze = fam.get(change);
         check_sound(maze);
-        assert_eq!((maze.rows, maze.cols), (fam.original.rows, fam.original.cols));
+        assert_eq!(
+            (maze.rows, maze.cols),
+            (fam.original.rows, fam.original.cols)
+        );
         if change.is_some() {
             let changed = events(maze);
             assert_ne!(changed, original, "{}", maze.name);
@@ -108,7 +131,10 @@ fn the_whole_supported_range_over_three_seeds() {
             }
         }
     }
-    assert_eq!(family(Kind::Mixed, 3, 1), Err(GenError::EventsOutOfRange(3)));
+    assert_eq!(
+        family(Kind::Mixed, 3, 1),
+        Err(GenError::EventsOutOfRange(3))
+    );
     assert_eq!(
         family(Kind::Mixed, MAX_EVENTS + 1, 1),
         Err(GenError::EventsOutOfRange(MAX_EVENTS + 1))
@@ -130,7 +156,11 @@ fn same_request_same_maze_other_seed_other_maze() {
         let other = generate(&GenSpec { seed: 6, ..spec }).unwrap();
         assert_ne!(other.cells, a.cells);
         // The original is the same whichever version was asked for.
-        let original = generate(&GenSpec { change: None, ..spec }).unwrap();
+        let original = generate(&GenSpec {
+            change: None,
+            ..spec
+        })
+        .unwrap();
         assert_eq!(original, family(kind, 9, 5).unwrap().original);
     }
 }

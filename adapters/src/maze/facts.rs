@@ -35,7 +35,13 @@ pub fn ambiguous_cells(maze: &Maze) -> Vec<Pos> {
     (0..maze.rows)
         .flat_map(|r| (0..maze.cols).map(move |c| (r, c)))
         .filter(|p| maze.cell(*p).is_free())
-        .filter(|p| Heading::ALL.into_iter().filter(|h| maze.lamp(*p, *h)).count() > 1)
+        .filter(|p| {
+            Heading::ALL
+                .into_iter()
+                .filter(|h| maze.lamp(*p, *h))
+                .count()
+                > 1
+        })
         .collect()
 }
 
@@ -74,8 +80,14 @@ mod tests {
     fn fig1_facts() {
         let fig1 = parse_maze(include_str!("../../../mazes/fig1.maze")).unwrap();
         let f = facts(&fig1);
-        assert_eq!((f.rows, f.cols, f.start, f.heading), (11, 11, (5, 5), Heading::East));
-        assert_eq!((f.lamps, f.free_cells, f.goals.clone()), (4, 25, vec![(5, 1)]));
+        assert_eq!(
+            (f.rows, f.cols, f.start, f.heading),
+            (11, 11, (5, 5), Heading::East)
+        );
+        assert_eq!(
+            (f.lamps, f.free_cells, f.goals.clone()),
+            (4, 25, vec![(5, 1)])
+        );
         assert!(f.start_faces_open && f.ambiguous_cells.is_empty());
         assert_eq!(f.events.map(|e| e.len()), Some(7));
         // 4 east, 3 south, 6 west, 6 north, 2 west, 3 south.

@@ -67,8 +67,14 @@ impl Shape {
         use Rel::{Ahead, Left, Right};
         match self {
             Shape::Corner => vec![Junction::new(Left, &[]), Junction::new(Right, &[])],
-            Shape::PassT => vec![Junction::new(Ahead, &[Left]), Junction::new(Ahead, &[Right])],
-            Shape::TurnT => vec![Junction::new(Left, &[Ahead]), Junction::new(Right, &[Ahead])],
+            Shape::PassT => vec![
+                Junction::new(Ahead, &[Left]),
+                Junction::new(Ahead, &[Right]),
+            ],
+            Shape::TurnT => vec![
+                Junction::new(Left, &[Ahead]),
+                Junction::new(Right, &[Ahead]),
+            ],
             Shape::StemT => vec![Junction::new(Left, &[Right]), Junction::new(Right, &[Left])],
             Shape::Crossing => vec![
                 Junction::new(Ahead, &[Left, Right]),

@@ -118,7 +118,11 @@ impl Recipe {
             Kind::SideLamps => Recipe {
                 sides_only: true,
                 at_least_one: true,
-                ..recipe(pick(rng, &[Corner, PassT, TurnT]), 2.0 / 3.0, GoalLamp::Ahead)
+                ..recipe(
+                    pick(rng, &[Corner, PassT, TurnT]),
+                    2.0 / 3.0,
+                    GoalLamp::Ahead,
+                )
             },
             Kind::GoalLamp => recipe(
                 pick(rng, &[Corner, PassT, TurnT, StemT]),
@@ -126,9 +130,17 @@ impl Recipe {
                 GoalLamp::Beside,
             ),
             Kind::Mixed => {
-                let goal = [GoalLamp::Ahead, GoalLamp::Ahead, GoalLamp::Beside, GoalLamp::Dark]
-                    [rng.random_range(0..4)];
-                recipe(pick(rng, &[Corner, PassT, TurnT, StemT, Crossing]), 0.5, goal)
+                let goal = [
+                    GoalLamp::Ahead,
+                    GoalLamp::Ahead,
+                    GoalLamp::Beside,
+                    GoalLamp::Dark,
+                ][rng.random_range(0..4)];
+                recipe(
+                    pick(rng, &[Corner, PassT, TurnT, StemT, Crossing]),
+                    0.5,
+                    goal,
+                )
             }
         }
     }

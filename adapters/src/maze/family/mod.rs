@@ -103,7 +103,11 @@ pub enum GenError {
     #[error("the number of events must be from {MIN_EVENTS} to {MAX_EVENTS}, not {0}")]
     EventsOutOfRange(usize),
     #[error("no {kind} maze with {events} events found for seed {seed} in {ATTEMPTS} attempts")]
-    NoLayout { kind: Kind, events: usize, seed: u64 },
+    NoLayout {
+        kind: Kind,
+        events: usize,
+        seed: u64,
+    },
 }
 
 /// A generated maze and its three changed versions, all in the same frame.

@@ -109,7 +109,13 @@ impl Search<'_> {
     }
 
     /// `route` with the side corridors of `junction` at `room` (one or two rooms each).
-    fn branch(&mut self, route: &Route, room: At, h: Heading, junction: &Junction) -> Option<Route> {
+    fn branch(
+        &mut self,
+        route: &Route,
+        room: At,
+        h: Heading,
+        junction: &Junction,
+    ) -> Option<Route> {
         let mut r = route.clone();
         for rel in &junction.branches {
             let d = rel.of(h);
@@ -138,10 +144,7 @@ pub fn lay_route(
     budget: usize,
     rng: &mut ChaCha8Rng,
 ) -> Option<Route> {
-    let start = (
-        2 * rng.random_range(0..side),
-        2 * rng.random_range(0..side),
-    );
+    let start = (2 * rng.random_range(0..side), 2 * rng.random_range(0..side));
     let heading = Heading::ALL[rng.random_range(0..4)];
     let empty = Route {
         sketch: Sketch::new(start, heading),

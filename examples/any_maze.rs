@@ -1,0 +1,502 @@
+//! The measuring stick of "any maze": generated families of every kind and event count, each
+//! original with its three changed versions (goal, a wall, start moved), through the three
+//! stages of the pipeline:
+//!
+//! - `sim`: the learner follows the teacher (as `tth sim`) and every perceived event must equal
+//!   the grid's; run on the original and on each changed version;
+//! - `abstract`: the paper on the decision-level task of the grids (as `tth paper --env
+//!   abstract --maze A.maze --changed B.maze`): imitation converged, bootstrapping converged,
+//!   adaptation solved the changed maze, the original still solved; one run per change;
+//! - `khepera`: the same four in the simulator (as `tth paper`), from the demonstration the
+//!   learner recorded behind the teacher in the original.
+//!
+//!     cargo run --release --example any_maze -- --json any-maze.json
+//!
+//! Perception is trained once for `--training-seed` (on generated perfect mazes, never these
+//! families) and shared by every run. Each run's own seed is the family's seed. Prints the
+//! table by kind and event count, and the failures by stage with their messages.
+
+use clap::Parser;
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use tth_adapters::khepera::imitation::Event as Perceived;
+use tth_adapters::khepera::paper::{
+    Apprenticeship, KheperaSetup, MazeText, PaperError, PaperRun, Trails, follow_teacher,
+};
+use tth_adapters::khepera::senses::{Senses, SensesReport, train_senses};
+use tth_adapters::maze::family::{Change, Kind, family};
+use tth_adapters::maze::{Maze, plan};
+use tth_adapters::path::{PathEnv, PathTask};
+use tth_rl::{PhasedRun, PhasesConfig};
+
+#[derive(Debug, Parser)]
+struct Args {
+    /// Kinds of maze (default: all six).
+    #[arg(long, value_delimiter = ',')]
+    kinds: Vec<String>,
+    /// Event counts.
+    #[arg(long, value_delimiter = ',', default_values_t = [4, 6, 8, 10, 12, 14, 16])]
+    events: Vec<usize>,
+    /// Family seeds.
+    #[arg(long, value_delimiter = ',', default_values_t = [1, 2, 3, 4, 5])]
+    seeds: Vec<u64>,
+    /// The seed perception is trained with.
+    #[arg(long, default_value_t = 1)]
+    training_seed: u64,
+    /// Stages to run: sim, abstract, khepera.
+    #[arg(long, value_delimiter = ',', default_values_t = ["sim".to_string(), "abstract".to_string(), "khepera".to_string()])]
+    stages: Vec<String>,
+    /// Families run at the same time.
+    #[arg(long, default_value_t = 1)]
+    jobs: usize,
+    /// Writes every run as JSON to this file.
+    #[arg(long)]
+    json: Option<std::path::PathBuf>,
+}
+
+/// One run of one stage.
+#[derive(Debug, Clone, Serialize)]
+struct Run {
+    stage: &'static str,
+    kind: Kind,
+    events: usize,
+    seed: u64,
+    /// The maze run (sim) or the changed maze adapted to (abstract, khepera).
+    maze: String,
+    /// Which version: none for the original (sim only), else the change.
+    change: Option<Change>,
+    passed: bool,
+    /// Where it failed: following, imitation, bootstrap, adaptation, original.
+    failed_at: Option<&'static str>,
+    message: String,
+    imitation_epochs: Option<u64>,
+    bootstrap_trials: Option<usize>,
+    adaptation_trials: Option<usize>,
+}
+
+fn pairs_of_grid(maze: &Maze) -> Vec<(String, String)> {
+    plan(maze)
+        .unwrap_or_default()
+        .iter()
+        .map(|e| (e.sensation.name().into(), e.action.name().into()))
+        .collect()
+}
+
+fn pairs_perceived(events: &[Perceived]) -> Vec<(String, String)> {
+    events
+        .iter()
+        .map(|e| (e.sensation.name().into(), e.action.name().into()))
+        .collect()
+}
+
+/// Why perceived events differ from the grid's, or `None` if they are equal.
+fn difference(got: &[(String, String)], want: &[(String, String)]) -> Option<String> {
+    let first = got.iter().zip(want).position(|(g, w)| g != w);
+    match first {
+        Some(t) => Some(format!(
+            "event {} perceived {} {}, the grid's {} {}",
+            t + 1,
+            got[t].0,
+            got[t].1,
+            want[t].0,
+            want[t].1
+        )),
+        None if got.len() != want.len() => Some(format!(
+            "{} events perceived, the grid has {}",
+            got.len(),
+            want.len()
+        )),
+        None => None,
+    }
+}
+
+/// The four stages of a finished (or stopped) paper run: the first one that failed.
+fn judge(run: &PhasedRun, error: Option<(&'static str, String)>) -> (Option<&'static str>, String) {
+    if let Some((phase, reason)) = error {
+        return (Some(phase), reason);
+    }
+    let Some(outcome) = run.outcome() else {
+        return (Some("imitation"), "the run ended early".into());
+    };
+    let boot = &outcome.bootstrap;
+    let adapt = &outcome.adaptation;
+    if boot.converged_at.is_none() {
+        (
+            Some("bootstrap"),
+            format!("did not converge in {} trials", boot.log.len()),
+        )
+    } else if adapt.solved_at.is_none() {
+        (
+            Some("adaptation"),
+            format!("not solved in {} trials", adapt.log.len()),
+        )
+    } else if !adapt.solves_earlier.iter().all(|s| *s) {
+        (
+            Some("original"),
+            "the original maze is no longer solved".into(),
+        )
+    } else {
+        (None, String::new())
+    }
+}
+
+fn record(
+    stage: &'static str,
+    base: &Run,
+    run: Option<&PhasedRun>,
+    verdict: (Option<&'static str>, String),
+) -> Run {
+    let imitation_epochs = run
+        .and_then(|r| r.imitation.as_ref())
+        .map(|(_, o)| o.train.epochs);
+    let bootstrap_trials = run
+        .and_then(|r| r.bootstrap.as_ref())
+        .map(|(_, o)| o.log.len());
+    let adaptation_trials = run.and_then(|r| r.adaptation.as_ref()).map(|o| o.log.len());
+    Run {
+        stage,
+        passed: verdict.0.is_none(),
+        failed_at: verdict.0,
+        message: verdict.1,
+        imitation_epochs,
+        bootstrap_trials,
+        adaptation_trials,
+        ..base.clone()
+    }
+}
+
+/// The paper on the decision-level tasks of two grids.
+fn abstract_run(
+    original: &Maze,
+    changed: &Maze,
+    seed: u64,
+) -> (PhasedRun, Option<(&'static str, String)>) {
+    let task = |m: &Maze| PathTask::from_maze(m).expect("generated mazes are solvable");
+    let first = task(original);
+    let mut run = PhasedRun::new(first.demonstration(), PhasesConfig::default(), seed);
+    let (mut a, mut b) = (PathEnv::new(first), PathEnv::new(task(changed)));
+    while let Some(phase) = run.next_phase() {
+        if let Err(e) = run.advance(&mut a, &mut b) {
+            return (run, Some((phase.name(), e.to_string())));
+        }
+    }
+    (run, None)
+}
+
+/// The paper in the simulator, from an apprenticeship already recorded.
+fn khepera_run(
+    original: &Maze,
+    changed: &Maze,
+    a: &Apprenticeship,
+    setup: &KheperaSetup,
+    seed: u64,
+) -> (PhasedRun, Option<(&'static str, String)>) {
+    let mut run = PaperRun {
+        maze: MazeText::new(&original.name, original.to_text()),
+        changed: MazeText::new(&changed.name, changed.to_text()),
+        apprenticeship: a.clone(),
+        run: PhasedRun::new(a.demonstration(), PhasesConfig::default(), seed),
+        trails: Trails::default(),
+    };
+    let mut worlds = match run.worlds(setup) {
+        Ok(w) => w,
+        Err(e) => return (run.run, Some(("following", e.to_string()))),
+    };
+    loop {
+        let phase = run.run.next_phase().map_or("adaptation", |p| p.name());
+        match run.advance(&mut worlds) {
+            Ok(Some(_)) => {}
+            Ok(None) => return (run.run, None),
+            Err(PaperError::Phase { reason, .. }) => return (run.run, Some((phase, reason))),
+            Err(e) => return (run.run, Some((phase, e.to_string()))),
+        }
+    }
+}
+
+/// Every run of one family.
+fn family_runs(
+    kind: Kind,
+    events: usize,
+    seed: u64,
+    stages: &[String],
+    senses: Option<&(Senses, SensesReport)>,
+    setup: &KheperaSetup,
+) -> Vec<Run> {
+    let on = |s: &str| stages.iter().any(|x| x == s);
+    let fam = match family(kind, events, seed) {
+        Ok(f) => f,
+        Err(e) => panic!("the generator failed: {e}"),
+    };
+    let base = |maze: &Maze, change: Option<Change>| Run {
+        stage: "",
+        kind,
+        events,
+        seed,
+        maze: maze.name.clone(),
+        change,
+        passed: false,
+        failed_at: None,
+        message: String::new(),
+        imitation_epochs: None,
+        bootstrap_trials: None,
+        adaptation_trials: None,
+    };
+    let mut runs = Vec::new();
+    let mut apprenticeship = None;
+    if let Some((senses, report)) = senses {
+        for change in [
+            None,
+            Some(Change::Goal),
+            Some(Change::Wall),
+            Some(Change::Start),
+        ] {
+            let maze = fam.get(change);
+            let followed = follow_teacher(maze, setup, senses.clone(), *report, seed);
+            let verdict = match &followed {
+                Err(e) => (Some("following"), e.to_string()),
+                Ok(a) => match difference(&pairs_perceived(&a.events), &pairs_of_grid(maze)) {
+                    Some(d) => (Some("perception"), d),
+                    None => (None, String::new()),
+                },
+            };
+            if on("sim") {
+                runs.push(record("sim", &base(maze, change), None, verdict));
+            }
+            if change.is_none() {
+                apprenticeship = Some(followed);
+            }
+        }
+    }
+    for change in Change::ALL {
+        let changed = fam.get(Some(change));
+        if on("abstract") {
+            let (run, error) = abstract_run(&fam.original, changed, seed);
+            runs.push(record(
+                "abstract",
+                &base(changed, Some(change)),
+                Some(&run),
+                judge(&run, error),
+            ));
+        }
+        if on("khepera") {
+            let r = match apprenticeship.as_ref().expect("followed before") {
+                Err(e) => record(
+                    "khepera",
+                    &base(changed, Some(change)),
+                    None,
+                    (Some("following"), e.to_string()),
+                ),
+                Ok(a) => {
+                    let (run, error) = khepera_run(&fam.original, changed, a, setup, seed);
+                    record(
+                        "khepera",
+                        &base(changed, Some(change)),
+                        Some(&run),
+                        judge(&run, error),
+                    )
+                }
+            };
+            runs.push(r);
+        }
+    }
+    runs
+}
+
+/// A failure message without what differs from run to run (the maze's name, the event's
+/// number), so that alike failures count together.
+fn gist(message: &str) -> String {
+    let mut parts = message.split('`');
+    let mut out = parts.next().unwrap_or("").to_string();
+    for (i, part) in parts.enumerate() {
+        out.push_str(if i % 2 == 0 { "<maze>" } else { part });
+    }
+    match out.strip_prefix("event ") {
+        Some(rest) => format!(
+            "an event{}",
+            rest.trim_start_matches(|c: char| c.is_ascii_digit())
+        ),
+        None => out,
+    }
+}
+
+fn share(passed: usize, total: usize) -> String {
+    if total == 0 {
+        return "-".into();
+    }
+    format!(
+        "{passed}/{total} ({:.0} %)",
+        100.0 * passed as f64 / total as f64
+    )
+}
+
+/// The event count of a kind's total row (sorted after the others).
+const ALL: usize = usize::MAX;
+
+fn print_tables(runs: &[Run], stages: &[&'static str]) {
+    // Rows: (kind, events), with `None` for every kind and `ALL` for every event count.
+    let mut cells: BTreeMap<(Option<Kind>, usize, &str), (usize, usize)> = BTreeMap::new();
+    for r in runs {
+        let k = Some(r.kind);
+        for key in [(k, r.events), (k, ALL), (None, r.events), (None, ALL)] {
+            let c = cells.entry((key.0, key.1, r.stage)).or_default();
+            c.0 += usize::from(r.passed);
+            c.1 += 1;
+        }
+    }
+    println!("| kind | events | {} |", stages.join(" | "));
+    println!("|---|---|{}", "---|".repeat(stages.len()));
+    let mut keys: Vec<(Option<Kind>, usize)> = cells.keys().map(|(k, e, _)| (*k, *e)).collect();
+    keys.dedup();
+    // Every kind's rows last.
+    let every_kind = keys.iter().take_while(|(k, _)| k.is_none()).count();
+    keys.rotate_left(every_kind);
+    for (kind, events) in keys {
+        let kind_label = kind.map_or("**every kind**".to_string(), |k| k.to_string());
+        let label = if events == ALL {
+            "all".to_string()
+        } else {
+            events.to_string()
+        };
+        let row: Vec<String> = stages
+            .iter()
+            .map(|s| {
+                cells
+                    .get(&(kind, events, *s))
+                    .map_or("-".into(), |c| share(c.0, c.1))
+            })
+            .collect();
+        println!("| {kind_label} | {label} | {} |", row.join(" | "));
+    }
+    println!();
+    for s in stages {
+        let versions: Vec<String> = [
+            None,
+            Some(Change::Goal),
+            Some(Change::Wall),
+            Some(Change::Start),
+        ]
+        .into_iter()
+        .filter_map(|c| {
+            let of: Vec<&Run> = runs
+                .iter()
+                .filter(|r| r.stage == *s && r.change == c)
+                .collect();
+            let name = c.map_or("original".to_string(), |c| format!("{} moved", c.name()));
+            (!of.is_empty()).then(|| {
+                format!(
+                    "{name} {}",
+                    share(of.iter().filter(|r| r.passed).count(), of.len())
+                )
+            })
+        })
+        .collect();
+        println!("{s} by version: {}", versions.join(", "));
+    }
+    println!("\nFailures by stage (count, then the messages, most frequent first):");
+    for s in stages {
+        let mut by_stage: BTreeMap<&str, BTreeMap<String, usize>> = BTreeMap::new();
+        for r in runs.iter().filter(|r| r.stage == *s && !r.passed) {
+            let stage = r.failed_at.unwrap_or("?");
+            *by_stage
+                .entry(stage)
+                .or_default()
+                .entry(gist(&r.message))
+                .or_default() += 1;
+        }
+        for (stage, messages) in by_stage {
+            let n: usize = messages.values().sum();
+            let mut m: Vec<(String, usize)> = messages.into_iter().collect();
+            m.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
+            let shown: Vec<String> = m
+                .iter()
+                .take(4)
+                .map(|(msg, k)| format!("{k} x \"{msg}\""))
+                .collect();
+            let more = if m.len() > 4 {
+                format!("; {} other messages", m.len() - 4)
+            } else {
+                String::new()
+            };
+            println!("- {s}, {stage}: {n} runs: {}{more}", shown.join("; "));
+        }
+    }
+}
+
+fn main() {
+    let args = Args::parse();
+    let kinds: Vec<Kind> = if args.kinds.is_empty() {
+        Kind::ALL.to_vec()
+    } else {
+        args.kinds
+            .iter()
+            .map(|k| Kind::from_name(k).unwrap_or_else(|| panic!("unknown kind {k}")))
+            .collect()
+    };
+    let stages: Vec<&'static str> = ["sim", "abstract", "khepera"]
+        .into_iter()
+        .filter(|s| args.stages.iter().any(|x| x == s))
+        .collect();
+    let started = std::time::Instant::now();
+    let setup = KheperaSetup::default();
+    let needs_senses = stages.iter().any(|s| *s != "abstract");
+    let senses = needs_senses.then(|| train_senses(args.training_seed, &setup.sim));
+    let mut jobs: Vec<(Kind, usize, u64)> = Vec::new();
+    for &k in &kinds {
+        for &e in &args.events {
+            jobs.extend(args.seeds.iter().map(|&s| (k, e, s)));
+        }
+    }
+    let bar = ProgressBar::new(jobs.len() as u64);
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{spinner} families {pos}/{len} [{bar:30}] ({elapsed}, {eta} left)",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> "),
+    );
+    let next = AtomicUsize::new(0);
+    let done: Mutex<Vec<(usize, Vec<Run>)>> = Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..args.jobs.max(1) {
+            scope.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(&(kind, events, seed)) = jobs.get(i) else {
+                        break;
+                    };
+                    let runs =
+                        family_runs(kind, events, seed, &args.stages, senses.as_ref(), &setup);
+                    done.lock().expect("no worker panicked").push((i, runs));
+                    bar.inc(1);
+                }
+            });
+        }
+    });
+    bar.finish_and_clear();
+    let mut done = done.into_inner().expect("no worker panicked");
+    done.sort_by_key(|(i, _)| *i);
+    let runs: Vec<Run> = done.into_iter().flat_map(|(_, r)| r).collect();
+    if let Some((_, report)) = &senses {
+        println!(
+            "perception trained with seed {}: light {:.1} %, turn recall {:.1} % ({} false) on held-out generated mazes\n",
+            args.training_seed,
+            100.0 * report.light_accuracy,
+            100.0 * report.turn_recall,
+            report.false_detections
+        );
+    }
+    print_tables(&runs, &stages);
+    println!(
+        "\n({} runs of {} families in {:.0} s)",
+        runs.len(),
+        jobs.len(),
+        started.elapsed().as_secs_f64()
+    );
+    if let Some(path) = &args.json {
+        let text = serde_json::to_string_pretty(&runs).expect("runs serialise");
+        std::fs::write(path, text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    }
+}
