@@ -322,55 +322,70 @@ fn gist(message: &str) -> String {
     }
 }
 
-fn share(passed: usize, total: usize) -> String {
-    if total == 0 {
-        return "-".into();
+/// `passed/total`, with the percentage when `percent`.
+fn share(passed: usize, total: usize, percent: bool) -> String {
+    match total {
+        0 => "-".into(),
+        _ if percent => format!(
+            "{passed}/{total} ({:.0} %)",
+            100.0 * passed as f64 / total as f64
+        ),
+        _ => format!("{passed}/{total}"),
     }
-    format!(
-        "{passed}/{total} ({:.0} %)",
-        100.0 * passed as f64 / total as f64
-    )
 }
 
-/// The event count of a kind's total row (sorted after the others).
-const ALL: usize = usize::MAX;
-
-fn print_tables(runs: &[Run], stages: &[&'static str]) {
-    // Rows: (kind, events), with `None` for every kind and `ALL` for every event count.
-    let mut cells: BTreeMap<(Option<Kind>, usize, &str), (usize, usize)> = BTreeMap::new();
-    for r in runs {
-        let k = Some(r.kind);
-        for key in [(k, r.events), (k, ALL), (None, r.events), (None, ALL)] {
-            let c = cells.entry((key.0, key.1, r.stage)).or_default();
-            c.0 += usize::from(r.passed);
-            c.1 += 1;
+/// What each stage's table says a run passed.
+fn stage_title(stage: &str) -> &'static str {
+    match stage {
+        "sim" => {
+            "`tth sim`: every perceived event equal to the grid's (original and three changed versions)"
         }
+        "abstract" => {
+            "`tth paper --env abstract`: imitation, bootstrap, adaptation, original still solved (one run per change)"
+        }
+        _ => "`tth paper` in the simulator: the same four (one run per change)",
     }
-    println!("| kind | events | {} |", stages.join(" | "));
-    println!("|---|---|{}", "---|".repeat(stages.len()));
-    let mut keys: Vec<(Option<Kind>, usize)> = cells.keys().map(|(k, e, _)| (*k, *e)).collect();
-    keys.dedup();
-    // Every kind's rows last.
-    let every_kind = keys.iter().take_while(|(k, _)| k.is_none()).count();
-    keys.rotate_left(every_kind);
-    for (kind, events) in keys {
-        let kind_label = kind.map_or("**every kind**".to_string(), |k| k.to_string());
-        let label = if events == ALL {
-            "all".to_string()
-        } else {
-            events.to_string()
-        };
-        let row: Vec<String> = stages
-            .iter()
-            .map(|s| {
-                cells
-                    .get(&(kind, events, *s))
-                    .map_or("-".into(), |c| share(c.0, c.1))
-            })
-            .collect();
-        println!("| {kind_label} | {label} | {} |", row.join(" | "));
+}
+
+/// Passed of total for the runs `pick` takes.
+fn tally(runs: &[&Run], percent: bool, pick: impl Fn(&Run) -> bool) -> String {
+    let of: Vec<&&Run> = runs.iter().filter(|r| pick(r)).collect();
+    share(of.iter().filter(|r| r.passed).count(), of.len(), percent)
+}
+
+/// One table per stage: kinds down, event counts across.
+fn print_tables(runs: &[Run], stages: &[&'static str]) {
+    let mut kinds: Vec<Kind> = runs.iter().map(|r| r.kind).collect();
+    kinds.dedup();
+    let mut events: Vec<usize> = runs.iter().map(|r| r.events).collect();
+    events.sort_unstable();
+    events.dedup();
+    for stage in stages {
+        let of: Vec<&Run> = runs.iter().filter(|r| r.stage == *stage).collect();
+        println!(
+            "{}
+",
+            stage_title(stage)
+        );
+        let head: Vec<String> = events.iter().map(|e| format!("{e} events")).collect();
+        println!("| kind | {} | all |", head.join(" | "));
+        println!("|---|{}---|", "---|".repeat(events.len()));
+        for kind in kinds.iter().map(Some).chain([None]) {
+            let of_kind = |r: &Run| kind.is_none_or(|k| r.kind == *k);
+            let cells: Vec<String> = events
+                .iter()
+                .map(|e| tally(&of, false, |r| of_kind(r) && r.events == *e))
+                .collect();
+            let label = kind.map_or("**every kind**".to_string(), |k| k.to_string());
+            println!(
+                "| {label} | {} | {} |",
+                cells.join(" | "),
+                tally(&of, true, of_kind)
+            );
+        }
+        println!();
     }
-    println!();
+    let all: Vec<&Run> = runs.iter().collect();
     for s in stages {
         let versions: Vec<String> = [
             None,
@@ -379,18 +394,13 @@ fn print_tables(runs: &[Run], stages: &[&'static str]) {
             Some(Change::Start),
         ]
         .into_iter()
-        .filter_map(|c| {
-            let of: Vec<&Run> = runs
-                .iter()
-                .filter(|r| r.stage == *s && r.change == c)
-                .collect();
+        .filter(|c| s == &"sim" || c.is_some())
+        .map(|c| {
             let name = c.map_or("original".to_string(), |c| format!("{} moved", c.name()));
-            (!of.is_empty()).then(|| {
-                format!(
-                    "{name} {}",
-                    share(of.iter().filter(|r| r.passed).count(), of.len())
-                )
-            })
+            format!(
+                "{name} {}",
+                tally(&all, true, |r| r.stage == *s && r.change == c)
+            )
         })
         .collect();
         println!("{s} by version: {}", versions.join(", "));
