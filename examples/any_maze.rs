@@ -305,14 +305,31 @@ fn family_runs(
     runs
 }
 
-/// A failure message without what differs from run to run (the maze's name, the event's
-/// number), so that alike failures count together.
+/// A failure message without what differs from run to run (the maze's name in backticks,
+/// details in parentheses, the event's number), so that alike failures count together.
 fn gist(message: &str) -> String {
-    let mut parts = message.split('`');
-    let mut out = parts.next().unwrap_or("").to_string();
-    for (i, part) in parts.enumerate() {
-        out.push_str(if i % 2 == 0 { "<maze>" } else { part });
+    let mut out = String::new();
+    let mut depth = 0usize;
+    let mut quoted = false;
+    for ch in message.chars() {
+        match ch {
+            '`' => {
+                quoted = !quoted;
+                if quoted {
+                    out.push_str("<maze>");
+                }
+            }
+            '(' => depth += 1,
+            ')' => depth = depth.saturating_sub(1),
+            _ if quoted || depth > 0 => {}
+            _ => out.push(ch),
+        }
     }
+    let out = out
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+        .replace(" :", ":");
     match out.strip_prefix("event ") {
         Some(rest) => format!(
             "an event{}",
