@@ -27,7 +27,7 @@ use tth_adapters::khepera::paper::{
     Apprenticeship, KheperaSetup, MazeText, PaperError, PaperRun, Trails, follow_teacher,
 };
 use tth_adapters::khepera::senses::{Senses, SensesReport, train_senses};
-use tth_adapters::maze::family::{Change, Kind, family};
+use tth_adapters::maze::family::{Change, Kind, generate_family};
 use tth_adapters::maze::{Maze, plan};
 use tth_adapters::path::{PathEnv, PathTask};
 use tth_rl::{PhasedRun, PhasesConfig};
@@ -226,7 +226,7 @@ fn family_runs(
     setup: &KheperaSetup,
 ) -> Vec<Run> {
     let on = |s: &str| stages.iter().any(|x| x == s);
-    let fam = match family(kind, events, seed) {
+    let fam = match generate_family(kind, events, seed) {
         Ok(f) => f,
         Err(e) => panic!("the generator failed: {e}"),
     };

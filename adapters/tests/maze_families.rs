@@ -6,7 +6,7 @@
 //! are what the kind says.
 
 use tth_adapters::maze::family::{
-    Change, Family, GenError, GenSpec, Kind, MAX_EVENTS, MIN_EVENTS, family, generate,
+    Change, Family, GenError, GenSpec, Kind, MAX_EVENTS, MIN_EVENTS, generate, generate_family,
 };
 use tth_adapters::maze::{Heading, Maze, facts, parse_maze, plan};
 use tth_adapters::{Action, Sensation};
@@ -114,7 +114,7 @@ fn every_kind_and_event_count_from_4_to_16_over_ten_seeds() {
     for kind in Kind::ALL {
         for n in 4..=16 {
             for seed in 1..=10 {
-                let fam = family(kind, n, seed).unwrap_or_else(|e| panic!("{e}"));
+                let fam = generate_family(kind, n, seed).unwrap_or_else(|e| panic!("{e}"));
                 check_family(&fam, kind, n);
             }
         }
@@ -126,17 +126,17 @@ fn the_whole_supported_range_over_three_seeds() {
     for kind in Kind::ALL {
         for n in MIN_EVENTS..=MAX_EVENTS {
             for seed in 11..=13 {
-                let fam = family(kind, n, seed).unwrap_or_else(|e| panic!("{e}"));
+                let fam = generate_family(kind, n, seed).unwrap_or_else(|e| panic!("{e}"));
                 check_family(&fam, kind, n);
             }
         }
     }
     assert_eq!(
-        family(Kind::Mixed, 3, 1),
+        generate_family(Kind::Mixed, 3, 1),
         Err(GenError::EventsOutOfRange(3))
     );
     assert_eq!(
-        family(Kind::Mixed, MAX_EVENTS + 1, 1),
+        generate_family(Kind::Mixed, MAX_EVENTS + 1, 1),
         Err(GenError::EventsOutOfRange(MAX_EVENTS + 1))
     );
 }
@@ -161,6 +161,6 @@ fn same_request_same_maze_other_seed_other_maze() {
             ..spec
         })
         .unwrap();
-        assert_eq!(original, family(kind, 9, 5).unwrap().original);
+        assert_eq!(original, generate_family(kind, 9, 5).unwrap().original);
     }
 }

@@ -138,7 +138,7 @@ const SEARCH_BUDGET: usize = 2_000;
 
 /// The maze `spec` asks for.
 pub fn generate(spec: &GenSpec) -> Result<Maze, GenError> {
-    Ok(family(spec.kind, spec.events, spec.seed)?
+    Ok(generate_family(spec.kind, spec.events, spec.seed)?
         .get(spec.change)
         .clone())
 }
@@ -159,7 +159,7 @@ fn judge(sketch: &Sketch) -> Option<Vec<(Sensation, Action)>> {
 }
 
 /// The family of `kind` with `events` events from `seed`.
-pub fn family(kind: Kind, events: usize, seed: u64) -> Result<Family, GenError> {
+pub fn generate_family(kind: Kind, events: usize, seed: u64) -> Result<Family, GenError> {
     if !(MIN_EVENTS..=MAX_EVENTS).contains(&events) {
         return Err(GenError::EventsOutOfRange(events));
     }
