@@ -3,14 +3,16 @@
 //! name the file. A refused file is never touched.
 
 use crate::cmd::CliError;
-use crate::fsio::{read_bytes, write_atomic};
+use crate::fsio::{read_input, write_atomic};
 use std::path::Path;
+use tth_adapters::input::{Limits, checkpoint};
 use tth_core::Checkpoint;
 
 /// Reads and checks a checkpoint, or says which file is wrong and how.
-pub fn load_checkpoint(path: &Path) -> Result<Checkpoint, CliError> {
-    let bytes = read_bytes(path)?;
-    Checkpoint::decode(&bytes).map_err(|e| CliError::BadInput(format!("{}: {e}", path.display())))
+pub fn load_checkpoint(path: &Path, limits: &Limits) -> Result<Checkpoint, CliError> {
+    let bytes = read_input(path, limits.max_file_bytes)?;
+    checkpoint::load_training(&path.display().to_string(), &bytes, limits)
+        .map_err(|e| CliError::BadInput(e.to_string()))
 }
 
 /// Writes a checkpoint through a temporary file renamed over `path`.

@@ -4,18 +4,38 @@
 
 use crate::cmd::CliError;
 use std::fs;
-use std::io::Write;
+use std::io::{Read, Write};
 use std::path::Path;
 
-/// Reads a whole text file, or says which file could not be read.
-pub fn read_text(path: &Path) -> Result<String, CliError> {
-    fs::read_to_string(path)
-        .map_err(|e| CliError::BadInput(format!("{}: cannot read: {e}", path.display())))
-}
-
-/// Reads a whole binary file, or says which file could not be read.
-pub fn read_bytes(path: &Path) -> Result<Vec<u8>, CliError> {
-    fs::read(path).map_err(|e| CliError::BadInput(format!("{}: cannot read: {e}", path.display())))
+/// Reads a whole input file of at most `limit` bytes (checked before reading, and while
+/// reading, for files that grow or lie about their size), or says which file could not be read.
+pub fn read_input(path: &Path, limit: u64) -> Result<Vec<u8>, CliError> {
+    let shown = path.display().to_string();
+    let fail = |e: std::io::Error| CliError::BadInput(format!("{shown}: cannot read: {e}"));
+    let file = fs::File::open(path).map_err(fail)?;
+    let too_big = |len: u64| {
+        CliError::BadInput(format!(
+            "{shown}: the file has {len} bytes or more, over the limit of {limit} (raise it with \
+             --max-file-mib)"
+        ))
+    };
+    let meta = file.metadata().map_err(fail)?;
+    if meta.is_dir() {
+        return Err(CliError::BadInput(format!(
+            "{shown}: is a directory, not a file"
+        )));
+    }
+    if meta.len() > limit {
+        return Err(too_big(meta.len()));
+    }
+    let mut bytes = Vec::new();
+    file.take(limit.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(fail)?;
+    if bytes.len() as u64 > limit {
+        return Err(too_big(bytes.len() as u64));
+    }
+    Ok(bytes)
 }
 
 /// Writes `bytes` to `path` atomically: a temporary sibling, flushed and synced, then renamed.

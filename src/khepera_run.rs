@@ -3,8 +3,9 @@
 //! uninterrupted run would. The run itself is `tth_adapters::khepera::paper::PaperRun`.
 
 use crate::cmd::CliError;
-use crate::fsio::{read_bytes, write_atomic};
+use crate::fsio::{read_input, write_atomic};
 use std::path::{Path, PathBuf};
+use tth_adapters::input::{Limits, checkpoint};
 use tth_adapters::khepera::paper::{PaperError, PaperRun};
 use tth_rl::Phase;
 
@@ -30,13 +31,13 @@ pub fn checkpoint_path(dir: &Path, phase: Phase) -> PathBuf {
 }
 
 /// Reads the checkpoint of the latest phase finished in `dir`.
-pub fn load_latest(dir: &Path) -> Result<PaperRun, CliError> {
+pub fn load_latest(dir: &Path, limits: &Limits) -> Result<PaperRun, CliError> {
     for phase in Phase::ALL.iter().rev() {
         let path = checkpoint_path(dir, *phase);
         if path.exists() {
-            let bytes = read_bytes(&path)?;
-            return PaperRun::from_bytes(&bytes)
-                .map_err(|e| CliError::BadInput(format!("{}: {e}", path.display())));
+            let bytes = read_input(&path, limits.max_file_bytes)?;
+            return checkpoint::load_paper(&path.display().to_string(), &bytes, limits)
+                .map_err(|e| CliError::BadInput(e.to_string()));
         }
     }
     Err(CliError::BadInput(format!(

@@ -3,15 +3,17 @@
 //! The command line only parses flags, calls the libraries and writes what they return; every
 //! piece of substance lives in `tth-core`, `tth-rl` or `tth-adapters`.
 
+#[macro_use]
+mod console;
 mod ckptfile;
 mod cmd;
-mod datafile;
 mod fsio;
-mod jsonpos;
 mod khepera_run;
+mod limits;
 mod render;
 
 use clap::{Parser, Subcommand};
+use std::io::Write;
 use std::process::ExitCode;
 
 /// Temporal transition hierarchies: Ring's constructive networks, reinforcement, imitation and
@@ -54,10 +56,13 @@ fn main() -> ExitCode {
         Command::Predict(args) => cmd::predict::run(args),
         Command::Sequences(args) => cmd::sequences::run(args),
     };
+    let result = result.and_then(|()| console::finish().map_err(cmd::CliError::Failure));
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
-            eprintln!("tth: {err}");
+            // Messages quote file names and contents: control characters are escaped.
+            let message = tth_adapters::input::text::escape_controls(&err.to_string());
+            let _ = writeln!(std::io::stderr(), "tth: {message}");
             ExitCode::from(err.exit_code())
         }
     }

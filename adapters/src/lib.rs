@@ -1,5 +1,7 @@
 //! Tasks for temporal transition hierarchies, each a module on top of `tth-core` and `tth-rl`:
 //!
+//! - [`input`]: the user's files (sequence data, configurations, mazes, tasks, checkpoints),
+//!   one loader each with its checks, its limits and its placed messages.
 //! - [`vocab`]: the paper's sensations and actions, in the order of the network's units.
 //! - [`maze`]: maze files (parser with line and column errors), the grid planner that gives
 //!   the optimal path's significant events, and a seeded maze generator.
@@ -12,6 +14,7 @@
 //! - [`sequences`]: Ring's benchmark sequences (Reber grammars, variable-gap tasks) and an
 //!   Elman baseline.
 
+pub mod input;
 pub mod khepera;
 pub mod maze;
 pub mod path;

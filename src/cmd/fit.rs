@@ -5,12 +5,13 @@
 
 use super::CliError;
 use crate::ckptfile::{load_checkpoint, save_checkpoint};
-use crate::datafile::{load_config, load_dataset};
-use crate::fsio::write_atomic;
+use crate::fsio::{read_input, write_atomic};
+use crate::limits::LimitArgs;
 use crate::render::network_svg::network_svg;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
+use tth_adapters::input::{self, Limits};
 use tth_adapters::{Action, Sensation};
 use tth_core::prune::replay_of;
 use tth_core::{
@@ -66,6 +67,8 @@ pub struct FitArgs {
     /// networks of four inputs and four outputs).
     #[arg(long)]
     pub paper_names: bool,
+    #[command(flatten)]
+    pub limits: LimitArgs,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -92,6 +95,9 @@ struct FitReport<'a> {
     converged_at: Option<u64>,
     sse: f64,
     refused_growth: u64,
+    /// The cap on high-level units this run had, and whether it was reached.
+    unit_cap: Option<usize>,
+    unit_cap_reached: bool,
     created: &'a [CreatedUnit],
     history: &'a [EpochRecord],
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -124,16 +130,30 @@ pub fn run(args: FitArgs) -> Result<(), CliError> {
             "--prune must be a non-negative number, got {t}"
         )));
     }
-    let data = load_dataset(&args.data)?;
+    let limits = args.limits.limits();
+    let data = load_dataset(&args.data, &limits)?;
     let Checkpoint {
         network: mut net,
         trainer: saved_trainer,
         train_state: mut state,
         rngs,
     } = match &args.resume {
-        Some(path) => resumed(path, &args.data, &data)?,
+        Some(path) => resumed(path, &args.data, &data, &limits)?,
         None => {
-            let config = load_config(args.config.as_deref(), &data)?;
+            let file = match &args.config {
+                Some(path) => Some((
+                    path.display().to_string(),
+                    read_input(path, limits.max_file_bytes)?,
+                )),
+                None => None,
+            };
+            let config = input::config::load(
+                file.as_ref()
+                    .map(|(name, bytes)| (name.as_str(), bytes.as_slice())),
+                &limits,
+                (data.inputs, data.outputs),
+            )
+            .map_err(|e| CliError::BadInput(e.to_string()))?;
             let network = config
                 .build()
                 .map_err(|e| CliError::BadInput(e.to_string()))?;
@@ -171,14 +191,18 @@ pub fn run(args: FitArgs) -> Result<(), CliError> {
     let mut report = trainer
         .train(&mut net, &data, &mut state, |_| {})
         .map_err(|e| match e {
-            TthError::Diverged { .. } => CliError::Failure(e.to_string()),
+            TthError::Diverged { .. } | TthError::Divergence { .. } => {
+                CliError::Failure(format!("{}: {e}", args.data.display()))
+            }
             other => CliError::BadInput(format!("{}: {other}", args.data.display())),
         })?;
     let pruned = match args.prune {
         Some(tolerance) => Some(prune(&mut net, &trainer, &data, tolerance, &mut report)?),
         None => None,
     };
-    print_report(&report, &data, net.input_width());
+    let unit_cap = net.config().growth.max_units;
+    let unit_cap_reached = report.refused_growth > 0;
+    print_report(&report, &data, net.input_width(), unit_cap);
     if let Some(p) = &pruned {
         print_pruning(p);
     }
@@ -202,6 +226,8 @@ pub fn run(args: FitArgs) -> Result<(), CliError> {
             converged_at: report.converged_at,
             sse: report.final_evaluation.sse,
             refused_growth: report.refused_growth,
+            unit_cap,
+            unit_cap_reached,
             created: &report.created,
             history: &state.history,
             pruned: pruned.as_ref(),
@@ -211,9 +237,27 @@ pub fn run(args: FitArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-/// The run saved in `path`, checked against the data it is to continue on.
-fn resumed(path: &Path, data_path: &Path, data: &Dataset) -> Result<Checkpoint, CliError> {
-    let checkpoint = load_checkpoint(path)?;
+/// Reads and checks a data file.
+pub fn load_dataset(path: &Path, limits: &Limits) -> Result<Dataset, CliError> {
+    let bytes = read_input(path, limits.max_file_bytes)?;
+    input::data::load(&path.display().to_string(), &bytes, limits)
+        .map_err(|e| CliError::BadInput(e.to_string()))
+}
+
+/// The run saved in `path`, checked against the data it is to continue on; the unit cap of
+/// this run applies from here on.
+fn resumed(
+    path: &Path,
+    data_path: &Path,
+    data: &Dataset,
+    limits: &Limits,
+) -> Result<Checkpoint, CliError> {
+    let mut checkpoint = load_checkpoint(path, limits)?;
+    let growth = limits.cap_growth(checkpoint.network.config().growth.clone());
+    checkpoint
+        .network
+        .set_growth(growth)
+        .map_err(|e| CliError::BadInput(format!("{}: {e}", path.display())))?;
     let net = &checkpoint.network;
     if (data.inputs, data.outputs) != (net.inputs(), net.outputs()) {
         return Err(CliError::BadInput(format!(
@@ -261,7 +305,7 @@ fn prune(
 }
 
 fn print_pruning(p: &Pruning) {
-    println!(
+    outln!(
         "pruned: high-level units {} -> {}, wrong steps {} -> {}, sse {:.4} -> {:.4}",
         p.report.units_before,
         p.report.units_after,
@@ -276,9 +320,12 @@ fn print_pruning(p: &Pruning) {
         } else {
             format!(" with the units above it {:?}", unit.with_units_above)
         };
-        println!(
+        outln!(
             "  removed unit {} on weight {} <- input {}{above}: {:?}",
-            unit.number, unit.modified.0, unit.modified.1, unit.reason
+            unit.number,
+            unit.modified.0,
+            unit.modified.1,
+            unit.reason
         );
     }
 }
@@ -314,8 +361,8 @@ fn write_json(path: &Path, value: &impl Serialize) -> Result<(), CliError> {
 }
 
 /// `width` is the network's input width (inputs and bias): the paper numbers units after it.
-fn print_report(report: &TrainReport, data: &tth_core::Dataset, width: usize) {
-    println!(
+fn print_report(report: &TrainReport, data: &tth_core::Dataset, width: usize, cap: Option<usize>) {
+    outln!(
         "epochs {}  converged {}  high-level units {}  max height {}",
         report.epochs,
         if report.converged { "yes" } else { "no" },
@@ -323,7 +370,7 @@ fn print_report(report: &TrainReport, data: &tth_core::Dataset, width: usize) {
         report.max_height
     );
     for unit in &report.created {
-        println!(
+        outln!(
             "  epoch {:>3}: unit {} on weight {} <- input {} (height {})",
             unit.epoch,
             width + unit.event.node as usize,
@@ -333,8 +380,10 @@ fn print_report(report: &TrainReport, data: &tth_core::Dataset, width: usize) {
         );
     }
     if report.refused_growth > 0 {
-        eprintln!(
-            "tth: note: a unit cap refused {} creations; the network may be too small",
+        let cap = cap.map_or(String::new(), |c| format!(" of {c} units"));
+        note!(
+            "the unit cap{cap} was reached and refused {} creations; the network may be too \
+             small (raise it with --max-units or the configuration's growth.max_units)",
             report.refused_growth
         );
     }
@@ -344,7 +393,7 @@ fn print_report(report: &TrainReport, data: &tth_core::Dataset, width: usize) {
         .zip(&report.final_evaluation.outputs)
         .enumerate()
     {
-        println!("sequence {}", s + 1);
+        outln!("sequence {}", s + 1);
         for (t, (step, out)) in seq.iter().zip(outs).enumerate() {
             let fmt = |v: &[f64]| {
                 v.iter()
@@ -352,13 +401,13 @@ fn print_report(report: &TrainReport, data: &tth_core::Dataset, width: usize) {
                     .collect::<Vec<_>>()
                     .join(" ")
             };
-            println!("  t={:<3} In  {}", t + 1, fmt(&step.input));
-            println!("        Out {}", fmt(out));
+            outln!("  t={:<3} In  {}", t + 1, fmt(&step.input));
+            outln!("        Out {}", fmt(out));
         }
     }
     if !report.converged {
-        eprintln!(
-            "tth: note: not converged after {} epochs (raise --epochs or check the data)",
+        note!(
+            "not converged after {} epochs (raise --epochs or check the data)",
             report.epochs
         );
     }

@@ -5,14 +5,16 @@
 //! paper's Fig. 1 and Fig. 5 tasks by default); `--env khepera` needs the simulator.
 
 use super::CliError;
-use crate::fsio::{read_text, write_atomic};
+use crate::fsio::{read_input, write_atomic};
 use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_latest, save};
+use crate::limits::LimitArgs;
 use crate::render::paper_pictures::paper_pictures;
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+use tth_adapters::input::{self, Limits};
 use tth_adapters::khepera::paper::{KheperaSetup, MazeText, PaperRun};
 use tth_adapters::path::PathTask;
 use tth_adapters::path::paper::run_paper;
@@ -44,33 +46,38 @@ pub struct PaperArgs {
     /// The simulator or the decision-level abstraction.
     #[arg(long, value_enum, default_value = "khepera")]
     env: EnvKind,
-    /// Seeds every random choice.
-    #[arg(long, default_value_t = DEFAULT_SEED)]
-    seed: u64,
-    /// Writes report.json and tables.txt into this directory.
-    #[arg(long, value_name = "DIR")]
+    /// Seeds every random choice [default: 1, or with --resume the run's own].
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Writes report.json and tables.txt into this directory (and, with the simulator, the
+    /// pictures and a checkpoint after each phase). Not with --resume, which writes into the
+    /// directory it resumes.
+    #[arg(long, value_name = "DIR", conflicts_with = "resume")]
     out: Option<PathBuf>,
     /// Writes the JSON report to this file.
     #[arg(long, value_name = "FILE")]
     json: Option<PathBuf>,
-    /// Resumes a run from its checkpoints.
+    /// Resumes a run from its checkpoints, with its own seed and mazes, and writes the rest
+    /// of its files there.
     #[arg(long, value_name = "DIR")]
     resume: Option<PathBuf>,
+    #[command(flatten)]
+    limits: LimitArgs,
 }
 
-/// Reads a task file; grid mazes need the simulator's reader, which this command does not
-/// have yet.
-fn read_task(path: &Path) -> Result<PathTask, CliError> {
-    let text = read_text(path)?;
-    if !text.trim_start().starts_with('{') {
-        return Err(CliError::BadInput(format!(
-            "{}:1:1: not a task file (JSON, as data/tasks/fig1.json); maze grids need \
-             --env khepera",
-            path.display()
-        )));
-    }
-    PathTask::parse(&text, &path.display().to_string())
+/// Reads a decision-level task file.
+fn read_task(path: &Path, limits: &Limits) -> Result<PathTask, CliError> {
+    let bytes = read_input(path, limits.max_file_bytes)?;
+    input::task::load(&path.display().to_string(), &bytes, limits)
         .map_err(|e| CliError::BadInput(e.to_string()))
+}
+
+/// The phases' configuration with the unit cap applied to both networks' growth.
+fn phases_config(limits: &Limits) -> PhasesConfig {
+    let mut config = PhasesConfig::default();
+    config.network.growth = limits.cap_growth(config.network.growth);
+    config.utilities_growth = limits.cap_growth(config.utilities_growth);
+    config
 }
 
 pub fn run(args: PaperArgs) -> Result<(), CliError> {
@@ -87,16 +94,18 @@ fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
                 .into(),
         ));
     }
+    let limits = args.limits.limits();
     let original = match &args.maze {
-        Some(p) => read_task(p)?,
+        Some(p) => read_task(p, &limits)?,
         None => PathTask::fig1(),
     };
     let changed = match &args.changed {
-        Some(p) => read_task(p)?,
+        Some(p) => read_task(p, &limits)?,
         None => PathTask::fig5(),
     };
-    let config = PhasesConfig::default();
-    let (outcome, report) = run_paper(&original, &changed, &config, args.seed)
+    let config = phases_config(&limits);
+    let seed = args.seed.unwrap_or(DEFAULT_SEED);
+    let (outcome, report) = run_paper(&original, &changed, &config, seed)
         .map_err(|e| CliError::Failure(format!("the run failed: {e}")))?;
     let text = PaperReport::text(&outcome, &report);
     let json = serde_json::to_string_pretty(&report)
@@ -109,7 +118,7 @@ fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
     if let Some(path) = &args.json {
         write_atomic(path, json.as_bytes())?;
     }
-    print!("{text}");
+    out!("{text}");
     Ok(())
 }
 
@@ -145,6 +154,7 @@ struct FollowError {
 fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
     let started = Instant::now();
     let setup = KheperaSetup::default();
+    let limits = args.limits.limits();
     let (mut state, dir) = match &args.resume {
         Some(dir) => {
             if args.maze.is_some() || args.changed.is_some() {
@@ -153,29 +163,34 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
                         .into(),
                 ));
             }
-            let state = load_latest(dir)?;
-            if state.run.seed != args.seed && args.seed != DEFAULT_SEED {
+            let state = load_latest(dir, &limits)?;
+            if let Some(seed) = args.seed
+                && seed != state.run.seed
+            {
                 return Err(CliError::BadInput(format!(
-                    "{}: the run there has seed {}, not {}",
+                    "{}: the run there has seed {}, not {seed} (leave out --seed to continue it)",
                     dir.display(),
                     state.run.seed,
-                    args.seed
                 )));
             }
             (state, Some(dir.clone()))
         }
         None => {
-            let maze = maze_text(args.maze.as_deref(), "mazes/fig1.maze", FIG1_MAZE)?;
-            let changed = maze_text(args.changed.as_deref(), "mazes/fig5.maze", FIG5_MAZE)?;
-            // Check both mazes before the long work starts.
-            maze.parse().map_err(cli_error)?;
-            changed.parse().map_err(cli_error)?;
+            // Both mazes are checked before the long work starts.
+            let maze = maze_text(args.maze.as_deref(), "mazes/fig1.maze", FIG1_MAZE, &limits)?;
+            let changed = maze_text(
+                args.changed.as_deref(),
+                "mazes/fig5.maze",
+                FIG5_MAZE,
+                &limits,
+            )?;
             if let Some(dir) = &args.out {
                 create_dir(dir)?;
             }
             let bar = progress_bar();
             bar.set_message("training perception, following the teacher");
-            let state = PaperRun::start(maze, changed, &setup, PhasesConfig::default(), args.seed)
+            let seed = args.seed.unwrap_or(DEFAULT_SEED);
+            let state = PaperRun::start(maze, changed, &setup, phases_config(&limits), seed)
                 .map_err(cli_error)?;
             bar.finish_and_clear();
             (state, args.out.clone())
@@ -255,15 +270,26 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
     if let Some(path) = &args.json {
         write_atomic(path, json.as_bytes())?;
     }
-    print!("{text}");
-    println!("\n(took {:.1} s)", started.elapsed().as_secs_f64());
+    out!("{text}");
+    outln!("\n(took {:.1} s)", started.elapsed().as_secs_f64());
     Ok(())
 }
 
-/// The maze file the user named, or the built-in one.
-fn maze_text(path: Option<&Path>, name: &str, builtin: &str) -> Result<MazeText, CliError> {
+/// The maze file the user named (checked), or the built-in one.
+fn maze_text(
+    path: Option<&Path>,
+    name: &str,
+    builtin: &str,
+    limits: &Limits,
+) -> Result<MazeText, CliError> {
     Ok(match path {
-        Some(p) => MazeText::new(p.display().to_string(), read_text(p)?),
+        Some(p) => {
+            let shown = p.display().to_string();
+            let bytes = read_input(p, limits.max_file_bytes)?;
+            let (_, text) = input::maze::load(&shown, &bytes, limits)
+                .map_err(|e| CliError::BadInput(e.to_string()))?;
+            MazeText::new(shown, text)
+        }
         None => MazeText::new(name, builtin),
     })
 }

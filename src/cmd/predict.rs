@@ -3,9 +3,10 @@
 //! Targets in the data are optional; where present the outputs are judged as `tth fit` does.
 
 use super::CliError;
+use super::fit::load_dataset;
 use crate::ckptfile::load_checkpoint;
-use crate::datafile::load_dataset;
 use crate::fsio::write_atomic;
+use crate::limits::LimitArgs;
 use clap::Args;
 use serde::Serialize;
 use std::path::PathBuf;
@@ -25,6 +26,8 @@ pub struct PredictArgs {
     /// Write the outputs as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
+    #[command(flatten)]
+    pub limits: LimitArgs,
 }
 
 /// The `--json` report: the outputs of every step of every sequence, and the verdict on the
@@ -46,8 +49,9 @@ pub fn run(args: PredictArgs) -> Result<(), CliError> {
             "--tolerance must be a positive number, got {t}"
         )));
     }
-    let checkpoint = load_checkpoint(&args.model)?;
-    let data = load_dataset(&args.data)?;
+    let limits = args.limits.limits();
+    let checkpoint = load_checkpoint(&args.model, &limits)?;
+    let data = load_dataset(&args.data, &limits)?;
     let net = &checkpoint.network;
     if (data.inputs, data.outputs) != (net.inputs(), net.outputs()) {
         return Err(CliError::BadInput(format!(
@@ -64,9 +68,14 @@ pub fn run(args: PredictArgs) -> Result<(), CliError> {
         tolerance: args.tolerance.unwrap_or(checkpoint.trainer.tolerance),
         ..checkpoint.trainer.clone()
     });
-    let eval = judge
-        .evaluate(net, &data)
-        .map_err(|e| CliError::BadInput(format!("{}: {e}", args.data.display())))?;
+    let eval = judge.evaluate(net, &data).map_err(|e| match e {
+        tth_core::TthError::Divergence { .. } => CliError::Failure(format!(
+            "{} on {}: {e}",
+            args.model.display(),
+            args.data.display()
+        )),
+        other => CliError::BadInput(format!("{}: {other}", args.data.display())),
+    })?;
     let targeted_steps = data
         .sequences
         .iter()
@@ -80,16 +89,18 @@ pub fn run(args: PredictArgs) -> Result<(), CliError> {
             .join(" ")
     };
     for (s, (seq, outs)) in data.sequences.iter().zip(&eval.outputs).enumerate() {
-        println!("sequence {}", s + 1);
+        outln!("sequence {}", s + 1);
         for (t, (step, out)) in seq.iter().zip(outs).enumerate() {
-            println!("  t={:<3} In  {}", t + 1, fmt(&step.input));
-            println!("        Out {}", fmt(out));
+            outln!("  t={:<3} In  {}", t + 1, fmt(&step.input));
+            outln!("        Out {}", fmt(out));
         }
     }
     if targeted_steps > 0 {
-        println!(
+        outln!(
             "wrong steps {} of {} targeted (tolerance {})",
-            eval.wrong_steps, targeted_steps, judge.config.tolerance
+            eval.wrong_steps,
+            targeted_steps,
+            judge.config.tolerance
         );
     }
     if let Some(path) = &args.json {

@@ -3,6 +3,7 @@
 
 use super::CliError;
 use crate::fsio::write_atomic;
+use crate::limits::LimitArgs;
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
@@ -63,6 +64,8 @@ pub struct SequencesArgs {
     /// Ring's Reber parameters exactly as published (Theta 1.0) instead of the tuned 0.9.
     #[arg(long)]
     published_parameters: bool,
+    #[command(flatten)]
+    limits: LimitArgs,
 }
 
 /// One experiment: how to run a seed of each model, and what to print.
@@ -80,6 +83,14 @@ struct Plan {
 fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
     if args.runs == 0 {
         return Err(CliError::BadInput("--runs: must be at least 1".into()));
+    }
+    if args.seed.checked_add(args.runs - 1).is_none() {
+        return Err(CliError::BadInput(format!(
+            "--seed {} with --runs {}: the last run's seed would pass {} (the largest seed)",
+            args.seed,
+            args.runs,
+            u64::MAX
+        )));
     }
     if args.elman_budget == 0 {
         return Err(CliError::BadInput(
@@ -101,7 +112,7 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
     } else {
         ElmanConfig::reber(SYMBOLS.len())
     };
-    Ok(match args.task {
+    let mut plan = match args.task {
         Task::Reber => Plan {
             task: "reber",
             protocol: "ring1993",
@@ -155,7 +166,9 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
                 published: report::published_gap(gap),
             }
         }
-    })
+    };
+    plan.tth.config.growth = args.limits.limits().cap_growth(plan.tth.config.growth);
+    Ok(plan)
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -216,7 +229,8 @@ fn run_model(
         Model::Elman => "Elman",
     };
     let mut runs = Vec::new();
-    for seed in args.seed..args.seed + args.runs {
+    // `plan` checked that the last seed does not wrap.
+    for seed in args.seed..=args.seed + (args.runs - 1) {
         bar.set_message(format!("{name}, seed {seed}"));
         let mut last_shown = 0;
         let record = run_one(plan, model, budget, seed, &mut |done| {
@@ -233,14 +247,20 @@ fn run_model(
 }
 
 fn print_runs(report: &ModelReport, unit: &str) {
-    println!("\n{}: {}", report.model, report.parameters);
-    println!(
+    outln!("\n{}: {}", report.model, report.parameters);
+    outln!(
         "  {:>6} {:>7} {:>10} {:>6} {:>7} {:>9} {:>9}",
-        "seed", "solved", unit, "units", "height", "test", "seconds"
+        "seed",
+        "solved",
+        unit,
+        "units",
+        "height",
+        "test",
+        "seconds"
     );
     let capped = report.runs.iter().filter(|r| r.refused_units > 0).count();
     for r in &report.runs {
-        println!(
+        outln!(
             "  {:>6} {:>7} {:>10} {:>6} {:>7} {:>8.1}% {:>9.3}",
             r.seed,
             if r.solved { "yes" } else { "no" },
@@ -257,7 +277,7 @@ fn print_runs(report: &ModelReport, unit: &str) {
         s.sd_presentations,
         s.best_presentations,
     ) {
-        (Some(m), Some(sd), Some(best)) => println!(
+        (Some(m), Some(sd), Some(best)) => outln!(
             "  {}/{} solved; {unit}: mean {m:.1} (sd {sd:.1}), best {best}; units {:.1}; \
              test {:.1}%; {:.3} s a run",
             s.solved_runs,
@@ -266,7 +286,7 @@ fn print_runs(report: &ModelReport, unit: &str) {
             100.0 * s.mean_test_accuracy,
             s.mean_seconds
         ),
-        _ => println!(
+        _ => outln!(
             "  0/{} solved within {} {unit}; units {:.1}; test {:.1}%; {:.3} s a run",
             report.runs.len(),
             report.budget,
@@ -276,8 +296,14 @@ fn print_runs(report: &ModelReport, unit: &str) {
         ),
     }
     if capped > 0 {
-        println!(
+        outln!(
             "  the unit cap refused new units in {capped} of {} runs",
+            report.runs.len()
+        );
+        note!(
+            "{}: the unit cap was reached in {capped} of {} runs (`refused_units` in the JSON \
+             report)",
+            report.model,
             report.runs.len()
         );
     }
@@ -329,16 +355,19 @@ pub fn run(args: SequencesArgs) -> Result<(), CliError> {
     } else {
         "strings"
     };
-    println!("{}", plan.title);
+    outln!("{}", plan.title);
     print_runs(&report.tth, unit);
     for b in &report.baselines {
         print_runs(b, unit);
     }
-    println!("\nPublished:");
+    outln!("\nPublished:");
     for p in &report.published {
-        println!(
+        outln!(
             "  {:<32} {:<30} {:<45} {}",
-            p.source, p.model, p.presentations, p.units
+            p.source,
+            p.model,
+            p.presentations,
+            p.units
         );
     }
     if let Some(path) = &args.json {

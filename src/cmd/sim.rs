@@ -2,14 +2,14 @@
 //! trained senses and the command prints the significant events it perceived.
 
 use super::CliError;
-use crate::fsio::{read_text, write_atomic};
+use crate::fsio::{read_input, write_atomic};
+use crate::limits::LimitArgs;
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 use tth_adapters::khepera::SimConfig;
 use tth_adapters::khepera::imitation::{Event, ImitationConfig, Sensing, run_imitation};
 use tth_adapters::khepera::senses::train_senses;
 use tth_adapters::khepera::svg::{Track, maze_svg};
-use tth_adapters::maze::parse_maze;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Switch {
@@ -34,6 +34,8 @@ pub struct SimArgs {
     /// Motor and sensor noise.
     #[arg(long, value_enum, default_value_t = Switch::On)]
     pub noise: Switch,
+    #[command(flatten)]
+    pub limits: LimitArgs,
 }
 
 fn event_json(events: &[Event]) -> serde_json::Value {
@@ -48,14 +50,11 @@ fn event_json(events: &[Event]) -> serde_json::Value {
 }
 
 pub fn run(args: SimArgs) -> Result<(), CliError> {
+    let limits = args.limits.limits();
     let shown = args.maze.display().to_string();
-    let text = read_text(&args.maze)?;
-    let maze = parse_maze(&text).map_err(|e| CliError::BadInput(format!("{shown}:{e}")))?;
-    if tth_adapters::maze::plan(&maze).is_none() {
-        return Err(CliError::BadInput(format!(
-            "{shown}: no way from the start to a goal"
-        )));
-    }
+    let bytes = read_input(&args.maze, limits.max_file_bytes)?;
+    let (maze, _) = tth_adapters::input::maze::load(&shown, &bytes, &limits)
+        .map_err(|e| CliError::BadInput(e.to_string()))?;
     let sim = SimConfig::with_noise(args.noise == Switch::On);
     let (senses, report) = train_senses(args.seed, &sim);
     let cfg = ImitationConfig::default();
@@ -67,32 +66,35 @@ pub fn run(args: SimArgs) -> Result<(), CliError> {
         args.seed,
         false,
     )
-    .ok_or_else(|| CliError::Failure("the imitation run could not start".into()))?;
-    println!(
+    .ok_or_else(|| CliError::Failure(format!("{shown}: the imitation run could not start")))?;
+
+    outln!(
         "maze {} (seed {}, noise {:?})",
-        maze.name, args.seed, args.noise
+        maze.name,
+        args.seed,
+        args.noise
     );
-    println!("  t  sensation    action");
+    outln!("  t  sensation    action");
     for (t, e) in run.events.iter().enumerate() {
-        println!(
+        outln!(
             "{:>3}  {:<12} {}",
             t + 1,
             e.sensation.name(),
             e.action.name()
         );
     }
-    println!(
+    outln!(
         "reached goal: {}",
         if run.reached_goal { "yes" } else { "no" }
     );
-    println!(
+    outln!(
         "perceived events match the grid's: {}",
         if run.events == run.truth { "yes" } else { "no" }
     );
     let fe = &run.follow_errors;
     let follow_mean = fe.iter().sum::<f64>() / fe.len().max(1) as f64;
     let follow_max = fe.iter().cloned().fold(0.0, f64::max);
-    println!(
+    outln!(
         "perception: light {:.1} %, distance error mean {:.1} mm, turn recall {:.1} % ({} false); following error mean {:.1} mm, max {:.1} mm",
         100.0 * report.light_accuracy,
         report.distance_mean_error_mm,

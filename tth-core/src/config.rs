@@ -172,6 +172,16 @@ fn positive_finite(field: &str, value: f64) -> Result<()> {
 }
 
 impl TthConfig {
+    /// The most inputs, and the most outputs, a network may have: unit handles are `u32`, and
+    /// a checkpoint's decoded widths are checked against this before anything is sized from
+    /// them. Programs put lower limits of their own on what users hand them.
+    pub const MAX_WIDTH: usize = 1 << 20;
+
+    /// The largest initial weight range: units are linear, so weights far beyond the scale of
+    /// any target only make the first steps diverge (and past about 9e307 the range itself
+    /// overflows).
+    pub const MAX_INITIAL_RANGE: f64 = 1e3;
+
     /// The paper's imitation configuration (the same as `default()`).
     pub fn paper_imitation() -> Self {
         Preset::PaperImitation.config(4, 4)
@@ -187,11 +197,16 @@ impl TthConfig {
 
     /// Checks every parameter's range.
     pub fn validate(&self) -> Result<()> {
-        if self.inputs == 0 {
-            return Err(invalid("inputs", "must be at least 1"));
-        }
-        if self.outputs == 0 {
-            return Err(invalid("outputs", "must be at least 1"));
+        for (field, width) in [("inputs", self.inputs), ("outputs", self.outputs)] {
+            if width == 0 {
+                return Err(invalid(field, "must be at least 1"));
+            }
+            if width > Self::MAX_WIDTH {
+                return Err(invalid(
+                    field,
+                    format!("must be at most {}, got {width}", Self::MAX_WIDTH),
+                ));
+            }
         }
         if let Some(b) = self.bias
             && !b.is_finite()
@@ -231,11 +246,14 @@ impl TthConfig {
             return Err(invalid("max_lag", "must be at most 1024"));
         }
         if let InitialWeights::Uniform { range, .. } = self.initial_weights
-            && !(range.is_finite() && range >= 0.0)
+            && !(range.is_finite() && (0.0..=Self::MAX_INITIAL_RANGE).contains(&range))
         {
             return Err(invalid(
                 "initial_weights.range",
-                format!("must be a non-negative number, got {range}"),
+                format!(
+                    "must be a number from 0 to {}, got {range}",
+                    Self::MAX_INITIAL_RANGE
+                ),
             ));
         }
         Ok(())

@@ -30,15 +30,19 @@ impl Dataset {
             step,
             reason,
         };
-        if self.inputs == 0 || self.outputs == 0 {
-            return Err(bad(
-                0,
-                0,
-                "`inputs` and `outputs` must be at least 1".into(),
-            ));
+        for (field, width) in [("inputs", self.inputs), ("outputs", self.outputs)] {
+            if width == 0 {
+                return Err(TthError::DataShape {
+                    field,
+                    reason: "must be at least 1".into(),
+                });
+            }
         }
         if self.sequences.is_empty() {
-            return Err(bad(0, 0, "there are no sequences".into()));
+            return Err(TthError::DataShape {
+                field: "sequences",
+                reason: "is empty: there is nothing to learn (give at least one sequence)".into(),
+            });
         }
         for (s, seq) in self.sequences.iter().enumerate() {
             if seq.is_empty() {

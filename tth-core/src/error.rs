@@ -29,6 +29,10 @@ pub enum TthError {
         "learning diverged at learn step {step}: a weight became non-finite (lower the learning rate)"
     )]
     Diverged { step: u64 },
+    /// Outputs or errors grew beyond the bound a sane run stays within (or became non-finite):
+    /// the run diverged. `at` says where (epoch, sequence and step, counted from 1).
+    #[error("diverged at {at}: {what}")]
+    Divergence { at: String, what: String },
     /// A delayed `learn` asked for a step older than the kept input history.
     #[error("a learn delay of {lag} steps exceeds the configured maximum of {max}")]
     LagTooLarge { lag: usize, max: usize },
@@ -44,6 +48,9 @@ pub enum TthError {
     /// A batch state that does not fit the network (it grew, or the batch was built for another).
     #[error("batch state shape mismatch: {0}")]
     BatchShape(String),
+    /// Training data whose declared shape is unusable: `field` is the data file's key.
+    #[error("`{field}` {reason}")]
+    DataShape { field: &'static str, reason: String },
     /// Training data that does not fit the network or holds unusable values.
     #[error("sequence {sequence}, step {step}: {reason}")]
     Data {

@@ -33,9 +33,13 @@ impl InputHistory {
         self.depth
     }
 
-    /// Whether the buffer's layout is coherent (checked on data decoded from outside).
+    /// Whether the buffer's layout is coherent and its values finite (checked on data decoded
+    /// from outside, whose sizes may be anything: the product is checked, not wrapped).
     pub fn is_coherent(&self) -> bool {
-        self.depth >= 1 && self.head < self.depth && self.data.len() == self.width * self.depth
+        self.depth >= 1
+            && self.head < self.depth
+            && self.width.checked_mul(self.depth) == Some(self.data.len())
+            && self.data.iter().all(|v| v.is_finite())
     }
 
     /// The slot for the next input, made newest; the caller fills it.

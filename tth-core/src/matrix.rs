@@ -119,7 +119,12 @@ impl Serialize for Matrix {
 impl<'de> Deserialize<'de> for Matrix {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
         let data = MatrixData::deserialize(deserializer)?;
-        if data.values.len() != data.nrows * data.ncols {
+        // The shape comes from outside: check it against the values actually present, with
+        // checked arithmetic, before allocating anything from it. No dimension may exceed the
+        // number of values (or 1), so a declared 0 x 2^62 is refused instead of walked.
+        let cells = data.nrows.checked_mul(data.ncols);
+        if cells != Some(data.values.len()) || data.nrows.max(data.ncols) > data.values.len().max(1)
+        {
             return Err(serde::de::Error::custom(format!(
                 "matrix of {}x{} holds {} values",
                 data.nrows,
@@ -128,9 +133,10 @@ impl<'de> Deserialize<'de> for Matrix {
             )));
         }
         let mut m = Matrix::zeros(data.nrows, data.ncols);
-        for j in 0..data.ncols {
-            m.col_mut(j)
-                .copy_from_slice(&data.values[j * data.nrows..(j + 1) * data.nrows]);
+        if data.nrows > 0 {
+            for (j, column) in data.values.chunks_exact(data.nrows).enumerate() {
+                m.col_mut(j).copy_from_slice(column);
+            }
         }
         Ok(m)
     }
@@ -149,6 +155,25 @@ mod tests {
         m.remove_col(0);
         assert_eq!(m.get(0, 0), 1.0);
         assert_eq!(m.get(1, 1), 22.0);
+    }
+
+    #[test]
+    fn decoding_checks_the_shape_before_allocating() {
+        for (nrows, ncols, values) in [
+            (1usize << 32, 1usize << 32, 0usize),
+            (0, 1 << 62, 0),
+            (usize::MAX, 2, 2),
+            (2, 2, 3),
+        ] {
+            let text = format!(
+                "{{\"nrows\":{nrows},\"ncols\":{ncols},\"values\":{:?}}}",
+                vec![0.5; values]
+            );
+            let e = serde_json::from_str::<Matrix>(&text).unwrap_err();
+            assert!(e.to_string().contains("holds"), "{e}");
+        }
+        let m: Matrix = serde_json::from_str(r#"{"nrows":1,"ncols":0,"values":[]}"#).unwrap();
+        assert_eq!((m.nrows(), m.ncols()), (1, 0));
     }
 
     #[test]

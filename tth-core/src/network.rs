@@ -33,7 +33,14 @@ pub(crate) struct Modifier {
 ///
 /// Build one from a [`TthConfig`]; feed it with [`step`](Tth::step); teach it with
 /// [`learn_targets`](Tth::learn_targets) or [`learn_errors`](Tth::learn_errors).
+///
+/// Saved and loaded through its plain image (`snapshot.rs`), so that every network decoded
+/// from outside, in whatever it is embedded, is checked for consistency before use.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(
+    into = "crate::snapshot::NetworkImage",
+    try_from = "crate::snapshot::NetworkImage"
+)]
 pub struct Tth {
     pub(crate) config: TthConfig,
     /// Weights: one row per non-input unit, one column per input (bias last).

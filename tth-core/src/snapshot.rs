@@ -162,6 +162,20 @@ impl From<&Tth> for NetworkImage {
     }
 }
 
+impl From<Tth> for NetworkImage {
+    fn from(n: Tth) -> Self {
+        (&n).into()
+    }
+}
+
+impl TryFrom<NetworkImage> for Tth {
+    type Error = String;
+
+    fn try_from(image: NetworkImage) -> Result<Self, String> {
+        image.into_network()
+    }
+}
+
 impl NetworkImage {
     /// The network, after checking that its configuration is valid and its tables agree.
     pub(crate) fn into_network(self) -> Result<Tth, String> {

@@ -221,7 +221,10 @@ impl Tth {
         }
         same("outputs", self.output_rows.len(), self.config.outputs)?;
         same("output values", self.out.len(), self.config.outputs)?;
-        same("modifier table", self.modifier_of.len(), rows * width)?;
+        let cells = rows
+            .checked_mul(width)
+            .ok_or("the weight table's size overflows")?;
+        same("modifier table", self.modifier_of.len(), cells)?;
         for (what, len) in [
             ("activations", self.act.len()),
             ("previous activations", self.prev.len()),
@@ -260,7 +263,7 @@ impl Tth {
                 if to >= row || from >= width {
                     return Err(format!("row {row} modifies a weight that cannot exist"));
                 }
-                if node.height != self.nodes[to].height + 1 {
+                if self.nodes[to].height.checked_add(1) != Some(node.height) {
                     return Err(format!("row {row} has the wrong height"));
                 }
                 let md = self.modifiers.get(seen);
@@ -280,7 +283,37 @@ impl Tth {
         same("modifiers", self.modifiers.len(), seen)?;
         same("output units", rows - seen, self.config.outputs)?;
         let marked = self.modifier_of.iter().filter(|&&m| m != NO_UNIT).count();
-        same("marked weights", marked, seen)
+        same("marked weights", marked, seen)?;
+        self.check_finite_state()
+    }
+
+    /// Every number of the state is finite: a NaN or infinite weight, statistic or activation
+    /// in a decoded network is damage (training never leaves one: it stops as diverged).
+    fn check_finite_state(&self) -> std::result::Result<(), String> {
+        let mut matrices = vec![
+            ("weights", &self.weights),
+            ("growth statistics", &self.mean),
+            ("growth statistics", &self.mabs),
+        ];
+        if let Some(p) = &self.pending {
+            matrices.push(("deferred weight changes", p));
+        }
+        for (what, m) in matrices {
+            if !m.all_finite() {
+                return Err(format!("the {what} hold a non-finite value"));
+            }
+        }
+        for (what, values) in [
+            ("activations", &self.act),
+            ("previous activations", &self.prev),
+            ("outputs", &self.out),
+            ("deltas", &self.delta),
+        ] {
+            if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+                return Err(format!("the {what} hold a non-finite value at {i}"));
+            }
+        }
+        Ok(())
     }
 }
 

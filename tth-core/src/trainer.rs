@@ -4,7 +4,7 @@
 //! so a run can be checkpointed and resumed.
 
 use crate::data::Dataset;
-use crate::error::Result;
+use crate::error::{Result, TthError};
 use crate::growth::GrowthEvent;
 use crate::network::Tth;
 use serde::{Deserialize, Serialize};
@@ -142,13 +142,82 @@ pub fn step_correct(output: &[f64], target: &[f64], tolerance: f64) -> bool {
             .all(|(o, t)| (o - t).abs() <= tolerance)
 }
 
+/// How far outputs may stray before a run counts as diverged: this many times the largest
+/// target magnitude (at least 1). A run that learns stays within a few times its targets; one
+/// that diverges passes any such bound within a few steps on its way to infinity, so the
+/// exact factor matters little, and it is far from any figure a sane run reaches.
+pub const DIVERGENCE_FACTOR: f64 = 1e6;
+
+/// The divergence bound for `data` (see [`DIVERGENCE_FACTOR`]).
+pub fn divergence_bound(data: &Dataset) -> f64 {
+    let largest = data
+        .sequences
+        .iter()
+        .flatten()
+        .filter_map(|s| s.target.as_deref())
+        .flatten()
+        .fold(1.0f64, |m, t| m.max(t.abs()));
+    DIVERGENCE_FACTOR * largest
+}
+
+/// Where in a run a step is: `epoch` (None when evaluating a network without training it),
+/// sequence and step counted from 0 and shown from 1.
+fn place(epoch: Option<u64>, sequence: usize, step: usize) -> String {
+    let epoch = epoch.map_or(String::new(), |e| format!("epoch {e}, "));
+    format!("{epoch}sequence {}, step {}", sequence + 1, step + 1)
+}
+
+/// Refuses outputs that are non-finite, or beyond `bound` (from the target where there is
+/// one, else from zero).
+fn check_bounded(
+    out: &[f64],
+    target: Option<&[f64]>,
+    bound: f64,
+    at: impl Fn() -> String,
+) -> Result<()> {
+    for (i, &o) in out.iter().enumerate() {
+        let t = target.map_or(0.0, |t| t[i]);
+        if !(o - t).abs().is_finite() || (o - t).abs() > bound {
+            let from = if target.is_some() {
+                "its target"
+            } else {
+                "zero"
+            };
+            return Err(TthError::Divergence {
+                at: at(),
+                what: format!("output {} is {o:e}, more than {bound:e} from {from}", i + 1),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Adds the place to an error of the learning rule that has none.
+fn locate(e: TthError, at: impl Fn() -> String) -> TthError {
+    match e {
+        TthError::Diverged { step } => TthError::Divergence {
+            at: at(),
+            what: format!(
+                "a weight became non-finite at learn step {step} (lower the learning rate)"
+            ),
+        },
+        other => other,
+    }
+}
+
 impl SupervisedTrainer {
     pub fn new(config: TrainerConfig) -> Self {
         SupervisedTrainer { config }
     }
 
-    /// Runs the network over `data` without learning (on a copy) and judges it.
+    /// Runs the network over `data` without learning (on a copy) and judges it. Outputs
+    /// beyond the divergence bound are an error naming the sequence and step.
     pub fn evaluate(&self, net: &Tth, data: &Dataset) -> Result<Evaluation> {
+        self.evaluate_in(net, data, None)
+    }
+
+    fn evaluate_in(&self, net: &Tth, data: &Dataset, epoch: Option<u64>) -> Result<Evaluation> {
+        let bound = divergence_bound(data);
         let mut net = net.clone();
         net.reset();
         let mut eval = Evaluation {
@@ -157,13 +226,14 @@ impl SupervisedTrainer {
             wrong_steps: 0,
             outputs: Vec::with_capacity(data.sequences.len()),
         };
-        for seq in &data.sequences {
+        for (s, seq) in data.sequences.iter().enumerate() {
             if self.config.stream == StreamMode::ResetPerSequence {
                 net.reset();
             }
             let mut outs = Vec::with_capacity(seq.len());
-            for step in seq {
+            for (t, step) in seq.iter().enumerate() {
                 let out = net.step(&step.input)?;
+                check_bounded(out, step.target.as_deref(), bound, || place(epoch, s, t))?;
                 if let Some(target) = &step.target {
                     eval.sse += out
                         .iter()
@@ -192,6 +262,7 @@ impl SupervisedTrainer {
         mut on_epoch: impl FnMut(&EpochRecord),
     ) -> Result<TrainReport> {
         data.validate()?;
+        let bound = divergence_bound(data);
         let start = state.epochs;
         let stop = self.config.stop_when_converged;
         let deferred = self.config.update != UpdateMode::Online;
@@ -205,29 +276,34 @@ impl SupervisedTrainer {
             }
             net.reset();
             let mut training_sse = 0.0;
-            for seq in &data.sequences {
+            for (s, seq) in data.sequences.iter().enumerate() {
                 if self.config.stream == StreamMode::ResetPerSequence {
                     net.reset();
                 }
                 let mut learned = 0usize;
-                for step in seq {
+                for (t, step) in seq.iter().enumerate() {
+                    let at = || place(Some(epoch), s, t);
                     let out = net.step(&step.input)?;
+                    check_bounded(out, step.target.as_deref(), bound, at)?;
                     if let Some(target) = &step.target {
                         training_sse += out
                             .iter()
                             .zip(target)
                             .map(|(o, t)| (t - o).powi(2))
                             .sum::<f64>();
-                        net.learn_targets(target)?;
+                        net.learn_targets(target).map_err(|e| locate(e, at))?;
                         learned += 1;
                     }
                 }
+                let at = || place(Some(epoch), s, seq.len().saturating_sub(1));
                 match self.config.update {
                     UpdateMode::Online => {}
-                    UpdateMode::PerSequence => net.apply_deferred(1.0)?,
-                    UpdateMode::PerSequenceMean => {
-                        net.apply_deferred(1.0 / learned.max(1) as f64)?
+                    UpdateMode::PerSequence => {
+                        net.apply_deferred(1.0).map_err(|e| locate(e, at))?
                     }
+                    UpdateMode::PerSequenceMean => net
+                        .apply_deferred(1.0 / learned.max(1) as f64)
+                        .map_err(|e| locate(e, at))?,
                 }
             }
             if deferred {
@@ -240,7 +316,7 @@ impl SupervisedTrainer {
                     event: event.clone(),
                 });
             }
-            let eval = self.evaluate(net, data)?;
+            let eval = self.evaluate_in(net, data, Some(epoch))?;
             if eval.converged && state.converged_at.is_none() {
                 state.converged_at = Some(epoch);
             }

@@ -24,6 +24,8 @@ pub fn parse_maze(text: &str) -> Result<Maze, MazeError> {
     let mut name = String::from("maze");
     let mut cell_mm = 150.0;
     let mut heading = Heading::North;
+    // Where `heading` was given, to point at it if the start faces a wall.
+    let mut heading_at = None;
     let lines: Vec<&str> = text.lines().collect();
     let mut grid_start = None;
     for (i, raw) in lines.iter().enumerate() {
@@ -37,14 +39,16 @@ pub fn parse_maze(text: &str) -> Result<Maze, MazeError> {
             grid_start = Some(i + 1);
             break;
         }
-        let key_col = line.len() - line.trim_start().len() + 1;
+        // Columns count characters, as an editor shows them.
+        let indent = |s: &str| s.chars().count() - s.trim_start().chars().count();
+        let key_col = indent(line) + 1;
         let Some(eq) = line.find('=') else {
             return Err(err(line_no, key_col, "expected `key = value` or `---`"));
         };
         let key = line[..eq].trim();
         let value_raw = &line[eq + 1..];
         let value = value_raw.trim();
-        let value_col = eq + 2 + (value_raw.len() - value_raw.trim_start().len());
+        let value_col = line[..eq].chars().count() + 2 + indent(value_raw);
         match key {
             "name" => name = value.to_string(),
             "cell_mm" => {
@@ -61,6 +65,7 @@ pub fn parse_maze(text: &str) -> Result<Maze, MazeError> {
                     })?
             }
             "heading" => {
+                heading_at = Some((line_no, value_col));
                 heading = Heading::from_name(value).ok_or_else(|| {
                     err(
                         line_no,
@@ -157,7 +162,7 @@ pub fn parse_maze(text: &str) -> Result<Maze, MazeError> {
     if goals.is_empty() {
         return Err(err(first + 1, 1, "no goal `G` in the grid"));
     }
-    Ok(Maze {
+    let maze = Maze {
         name,
         cell_mm,
         heading,
@@ -166,7 +171,30 @@ pub fn parse_maze(text: &str) -> Result<Maze, MazeError> {
         cells,
         start,
         goals,
-    })
+    };
+    // The robot starts facing `heading`, and the start is its first event: facing a wall it
+    // could neither move nor perceive a first decision, so such a maze is refused here.
+    if !maze.open(start, heading) {
+        let s_at = (first + start.0 + 1, start.1 + 1);
+        let (line, col) = heading_at.unwrap_or(s_at);
+        let given = if heading_at.is_some() {
+            ""
+        } else {
+            " (the default)"
+        };
+        return Err(err(
+            line,
+            col,
+            format!(
+                "the start `S` (line {}, column {}) faces a wall to the {}{given}: set `heading` \
+                 to a side that is open",
+                s_at.0,
+                s_at.1,
+                heading.name()
+            ),
+        ));
+    }
+    Ok(maze)
 }
 
 #[cfg(test)]
@@ -208,6 +236,16 @@ mod tests {
         assert!(at("---\n#####\n#S..#\n#####\n").2.contains("no goal"));
         let (l, c, _) = at("heading = up\n---\n#####\n#S.G#\n#####\n");
         assert_eq!((l, c), (1, 11));
+        // Columns count characters, not bytes.
+        let (l, c, _) = at("name = é\nheading = ïp\n---\n#####\n#S.G#\n#####\n");
+        assert_eq!((l, c), (2, 11));
+        // A start facing a wall: at the heading line, or at the `S` for the default.
+        let (l, c, m) = at("heading = east\n---\n#####\n#G.S#\n#####\n");
+        assert_eq!((l, c), (1, 11));
+        assert!(m.contains("faces a wall to the east"), "{m}");
+        let (l, c, m) = at("---\n#####\n#G.S#\n#####\n");
+        assert_eq!((l, c), (3, 4));
+        assert!(m.contains("(the default)"), "{m}");
         // A free cell under a short line is open.
         let (l, c, _) = at("---\n###\n#S.G#\n#####\n");
         assert_eq!((l, c), (3, 4));

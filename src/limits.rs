@@ -1,0 +1,35 @@
+//! The limits every command takes on what its input files may ask for (see
+//! `tth_adapters::input::Limits`): they protect by default and can be raised.
+
+use clap::Args;
+use tth_adapters::input::Limits;
+
+const DEFAULT: Limits = Limits::DEFAULT;
+
+#[derive(Debug, Args)]
+pub struct LimitArgs {
+    /// Refuse input files larger than this many MiB.
+    #[arg(long, value_name = "MIB", default_value_t = DEFAULT.max_file_bytes >> 20)]
+    pub max_file_mib: u64,
+    /// Refuse data and networks with more inputs or outputs than this.
+    #[arg(long, value_name = "N", default_value_t = DEFAULT.max_width)]
+    pub max_width: usize,
+    /// Refuse data files with more time steps than this (all sequences together).
+    #[arg(long, value_name = "N", default_value_t = DEFAULT.max_steps)]
+    pub max_steps: usize,
+    /// Grow at most this many high-level units (a configuration's lower cap stays); reaching
+    /// the cap is reported.
+    #[arg(long, value_name = "N", default_value_t = DEFAULT.max_units)]
+    pub max_units: usize,
+}
+
+impl LimitArgs {
+    pub fn limits(&self) -> Limits {
+        Limits {
+            max_file_bytes: self.max_file_mib.saturating_mul(1 << 20),
+            max_width: self.max_width,
+            max_steps: self.max_steps,
+            max_units: self.max_units,
+        }
+    }
+}
