@@ -2,12 +2,69 @@
 // Each test crate uses its own subset.
 #![allow(dead_code)]
 
-use std::process::{Command, Output};
+use std::io::Read;
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
 
-/// Runs the `tth` binary built for these tests with `args` and waits for it.
+/// The binary under test: the one built for these tests, or the one named by `TTH_TEST_BIN`
+/// (to check that a regression test fails on an older build).
+pub fn binary() -> String {
+    std::env::var("TTH_TEST_BIN").unwrap_or_else(|_| env!("CARGO_BIN_EXE_tth").to_string())
+}
+
+/// Runs the `tth` binary with `args` and waits for it.
 pub fn tth(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tth"))
+    Command::new(binary())
         .args(args)
         .output()
         .expect("the tth binary runs")
+}
+
+/// Runs the `tth` binary with `args`, killing it (and failing the test) if it has not finished
+/// within `limit`: for inputs that once made it hang.
+pub fn tth_within(args: &[&str], limit: Duration) -> Output {
+    let mut child = Command::new(binary())
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the tth binary runs");
+    let (mut out, mut err) = (child.stdout.take().unwrap(), child.stderr.take().unwrap());
+    let readers = (
+        std::thread::spawn(move || {
+            let mut v = Vec::new();
+            let _ = out.read_to_end(&mut v);
+            v
+        }),
+        std::thread::spawn(move || {
+            let mut v = Vec::new();
+            let _ = err.read_to_end(&mut v);
+            v
+        }),
+    );
+    let started = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("waiting for tth") {
+            break status;
+        }
+        if started.elapsed() > limit {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("tth {args:?} did not finish within {limit:?}");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    Output {
+        status,
+        stdout: readers.0.join().unwrap(),
+        stderr: readers.1.join().unwrap(),
+    }
+}
+
+/// A fresh scratch directory for one test of one test crate.
+pub fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("tth-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
 }

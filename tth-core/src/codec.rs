@@ -22,10 +22,26 @@ pub(crate) fn encode<T: Serialize>(value: &T) -> Result<Vec<u8>, String> {
 
 /// Decodes a value that must fill `bytes` exactly.
 pub(crate) fn decode<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, String> {
-    let (value, used) =
-        bincode::serde::decode_from_slice(bytes, config()).map_err(|e| e.to_string())?;
+    let (value, used) = bincode::serde::decode_from_slice(bytes, config()).map_err(readable)?;
     if used != bytes.len() {
         return Err(format!("{} bytes left over", bytes.len() - used));
     }
     Ok(value)
+}
+
+/// A decoding error as a person reads it: the checks of the decoded types speak for
+/// themselves; bincode's own errors are named by what they mean.
+fn readable(e: bincode::error::DecodeError) -> String {
+    use bincode::error::DecodeError as E;
+    match e {
+        E::OtherString(message) => message,
+        E::UnexpectedEnd { additional } => {
+            format!("the content ends early ({additional} more bytes wanted)")
+        }
+        E::UnexpectedVariant {
+            type_name, found, ..
+        } => format!("{found} names no variant of {type_name}"),
+        E::Utf8 { .. } => "a name is not UTF-8".into(),
+        other => format!("{other:?}"),
+    }
 }
