@@ -21,12 +21,30 @@ pub(crate) fn encode<T: Serialize>(value: &T) -> Result<Vec<u8>, String> {
 }
 
 /// Decodes a value that must fill `bytes` exactly.
+///
+/// The decoder allocates a string or byte field at the length it declares before reading it,
+/// so a few damaged bytes could ask for gigabytes. A limit on the bytes decoded (bincode counts
+/// every value at its size in memory) stops that: 16 times the payload, at least 1 MiB, in
+/// steps, which a real payload (at most 8 bytes in memory per byte encoded) never reaches.
 pub(crate) fn decode<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, String> {
-    let (value, used) = bincode::serde::decode_from_slice(bytes, config()).map_err(readable)?;
+    let (value, used) = match bytes.len() {
+        n if n <= 1 << 16 => limited::<T, { 1 << 20 }>(bytes),
+        n if n <= 1 << 20 => limited::<T, { 1 << 24 }>(bytes),
+        n if n <= 1 << 24 => limited::<T, { 1 << 28 }>(bytes),
+        n if n <= 1 << 28 => limited::<T, { 1 << 32 }>(bytes),
+        _ => limited::<T, { 1 << 36 }>(bytes),
+    }
+    .map_err(readable)?;
     if used != bytes.len() {
         return Err(format!("{} bytes left over", bytes.len() - used));
     }
     Ok(value)
+}
+
+fn limited<T: DeserializeOwned, const LIMIT: usize>(
+    bytes: &[u8],
+) -> Result<(T, usize), bincode::error::DecodeError> {
+    bincode::serde::decode_from_slice(bytes, config().with_limit::<LIMIT>())
 }
 
 /// A decoding error as a person reads it: the checks of the decoded types speak for
@@ -42,6 +60,7 @@ fn readable(e: bincode::error::DecodeError) -> String {
             type_name, found, ..
         } => format!("{found} names no variant of {type_name}"),
         E::Utf8 { .. } => "a name is not UTF-8".into(),
+        E::LimitExceeded => "a length far beyond the content".into(),
         other => format!("{other:?}"),
     }
 }
