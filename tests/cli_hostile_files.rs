@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{scratch, tth, tth_within};
+use common::{reframed, refused, scratch, tth, tth_within};
 use std::path::Path;
 use std::process::Output;
 use std::time::Duration;
@@ -18,27 +18,6 @@ fn s(p: &Path) -> &str {
 
 fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-/// Exit code 2 and one message line starting `tth: PREFIX` and containing `part`.
-fn refused(out: &Output, prefix: &str, part: &str) {
-    let err = stderr(out);
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(!err.contains("panicked"), "{err}");
-    assert_eq!(err.lines().count(), 1, "one message: {err}");
-    assert!(err.starts_with(&format!("tth: {prefix}")), "{err}");
-    assert!(err.contains(part), "{err}");
-}
-
-/// A checkpoint's bytes with `payload` in place of its payload, framed and checksummed anew
-/// (so only the content is wrong, as a producer bug or a hand edit would make it).
-fn reframed(original: &[u8], payload: &[u8]) -> Vec<u8> {
-    let mut bytes = original[..12].to_vec();
-    bytes.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-    bytes.extend_from_slice(payload);
-    let sum = tth_core::envelope::fnv1a64(&bytes);
-    bytes.extend_from_slice(&sum.to_le_bytes());
-    bytes
 }
 
 /// bincode's variable-length integer for values of 2^32 and up.

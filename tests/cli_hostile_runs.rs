@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{scratch, tth};
+use common::{reframed, refused, scratch, tth};
 use std::io::Read;
 use std::path::Path;
 use std::process::{Command, Output, Stdio};
@@ -146,31 +146,25 @@ fn divergence_is_a_failure_that_says_where() {
 
 #[test]
 fn a_seed_range_past_the_largest_seed_is_refused() {
-    let out = tth(&[
-        "sequences",
-        "reber",
-        "--seed",
-        "18446744073709551615",
-        "--runs",
-        "2",
-    ]);
-    no_panic(&out);
-    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
-    assert!(
-        stderr(&out).contains("the last run's seed would pass"),
-        "{}",
-        stderr(&out)
+    let largest = u64::MAX.to_string();
+    let reber = |runs: &str| {
+        tth(&[
+            "sequences",
+            "reber",
+            "--seed",
+            &largest,
+            "--runs",
+            runs,
+            "--no-baseline",
+        ])
+    };
+    refused(
+        &reber("2"),
+        "--seed 18446744073709551615 with --runs 2",
+        "the last run's seed would pass",
     );
     // The largest seed alone is a run like any other.
-    let out = tth(&[
-        "sequences",
-        "reber",
-        "--seed",
-        "18446744073709551615",
-        "--runs",
-        "1",
-        "--no-baseline",
-    ]);
+    let out = reber("1");
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert!(String::from_utf8_lossy(&out.stdout).contains("/1 solved"));
 }
@@ -189,15 +183,11 @@ fn a_start_facing_a_wall_is_refused_at_its_heading() {
         vec!["paper", "--maze", s(&maze)],
     ] {
         let out = tth(&args);
-        no_panic(&out);
-        let err = stderr(&out);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert!(
-            err.starts_with(&format!(
-                "tth: {}:2:11: the start `S` (line 5, column 6) faces a wall to the east",
-                s(&maze)
-            )),
-            "{args:?}: {err}"
+        let at = format!("{}:2:11: ", s(&maze));
+        refused(
+            &out,
+            &at,
+            "the start `S` (line 5, column 6) faces a wall to the east",
         );
     }
 }
@@ -217,12 +207,7 @@ fn first_output_row_at_200(bytes: &[u8]) -> Vec<u8> {
         i += 1;
     }
     assert!(changed > 0);
-    let mut out = bytes[..12].to_vec();
-    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-    out.extend_from_slice(&payload);
-    let sum = tth_core::envelope::fnv1a64(&out);
-    out.extend_from_slice(&sum.to_le_bytes());
-    out
+    reframed(bytes, &payload)
 }
 
 #[test]
@@ -232,12 +217,10 @@ fn a_resume_refuses_another_seed_another_directory_and_damaged_networks() {
     let out = tth(&["paper", "--seed", "2", "--out", s(&run)]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let out = tth(&["paper", "--resume", s(&run), "--seed", "1"]);
-    no_panic(&out);
-    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
-    assert!(
-        stderr(&out).contains("the run there has seed 2, not 1"),
-        "{}",
-        stderr(&out)
+    refused(
+        &out,
+        &format!("{}: ", s(&run)),
+        "the run there has seed 2, not 1",
     );
     let out = tth(&[
         "paper",
@@ -256,11 +239,9 @@ fn a_resume_refuses_another_seed_another_directory_and_damaged_networks() {
     let path = damaged.join("checkpoint-1-imitation.bin");
     std::fs::write(&path, first_output_row_at_200(&first)).unwrap();
     let out = tth(&["paper", "--resume", s(&damaged)]);
-    no_panic(&out);
-    let err = stderr(&out);
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(
-        err.starts_with(&format!("tth: {}: damaged: ", s(&path))),
-        "{err}"
+    refused(
+        &out,
+        &format!("{}: damaged: ", s(&path)),
+        "output 0 points at row 200",
     );
 }

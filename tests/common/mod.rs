@@ -68,3 +68,24 @@ pub fn scratch(name: &str) -> std::path::PathBuf {
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
+
+/// A checkpoint's bytes with `payload` in place of its payload, framed and checksummed anew
+/// (so only the content is wrong, as a producer bug or a hand edit would make it).
+pub fn reframed(original: &[u8], payload: &[u8]) -> Vec<u8> {
+    let mut bytes = original[..12].to_vec();
+    bytes.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    bytes.extend_from_slice(payload);
+    let sum = tth_core::envelope::fnv1a64(&bytes);
+    bytes.extend_from_slice(&sum.to_le_bytes());
+    bytes
+}
+
+/// Exit code 2, no panic, and one message line starting `tth: PREFIX` and containing `part`.
+pub fn refused(out: &Output, prefix: &str, part: &str) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(err.lines().count(), 1, "one message: {err}");
+    assert!(err.starts_with(&format!("tth: {prefix}")), "{err}");
+    assert!(err.contains(part), "{err}");
+}

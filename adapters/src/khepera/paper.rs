@@ -158,15 +158,8 @@ impl MazeText {
     /// The parsed maze, which must have a way from the start to a goal. Errors read
     /// `NAME:LINE:COL: what is wrong`.
     pub fn parse(&self) -> Result<Maze, PaperError> {
-        let maze = crate::maze::parse_maze(&self.text)
-            .map_err(|e| PaperError::Maze(format!("{}:{e}", self.name)))?;
-        if crate::maze::plan(&maze).is_none() {
-            return Err(PaperError::Maze(format!(
-                "{}: no way from the start to a goal",
-                self.name
-            )));
-        }
-        Ok(maze)
+        crate::input::maze::parse(&self.name, &self.text)
+            .map_err(|e| PaperError::Maze(e.to_string()))
     }
 }
 
