@@ -127,7 +127,10 @@ mod tests {
 
     #[test]
     fn a_u_turn_at_the_start_is_two_turns() {
-        let m = parse_maze("heading = east\n---\n#####\n#G.S#\n##L##\n").unwrap();
+        // Maze files refuse a start facing a wall (the simulated robot has no first
+        // decision there); the planner itself handles it.
+        let mut m = parse_maze("heading = west\n---\n#####\n#G.S#\n##L##\n").unwrap();
+        m.heading = crate::maze::Heading::East;
         let ev = plan(&m).unwrap();
         assert_eq!(
             names(&ev),
