@@ -93,7 +93,9 @@ fn ambient_light_follows_the_ksim_law() {
 #[test]
 fn walls_occlude_lamps() {
     // The lamp at (1, 3) lights row 1; the robot in row 3 looks at it through the wall row.
-    let text = "cell_mm = 100\n---\n#######\n#..L..#\n#######\n#..SG.#\n#######\n";
+    // (The maze's own start faces east: a start facing a wall is refused; the robot is
+    // placed by hand anyway.)
+    let text = "cell_mm = 100\nheading = east\n---\n#######\n#..L..#\n#######\n#..SG.#\n#######\n";
     let mut w = room(text);
     let (x, y) = w.maze.centre((3, 3));
     let i = w.add_robot(x, y, std::f64::consts::FRAC_PI_2, 1);
@@ -106,7 +108,7 @@ fn walls_occlude_lamps() {
     assert!(w.occluded(sx, sy, lamp.x, lamp.y));
     assert!(w.read(i).ambient.iter().all(|v| *v == 500.0));
     // Without the wall row between, the same lamp is seen.
-    let open = "cell_mm = 100\n---\n#######\n#..L..#\n#.....#\n#..SG.#\n#######\n";
+    let open = "cell_mm = 100\nheading = east\n---\n#######\n#..L..#\n#.....#\n#..SG.#\n#######\n";
     let mut w2 = room(open);
     let j = w2.add_robot(x, y, std::f64::consts::FRAC_PI_2, 1);
     assert!(w2.read(j).ambient[2] < 450.0);
