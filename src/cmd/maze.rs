@@ -3,12 +3,13 @@
 //! the significant events of the optimal path the teacher drives).
 
 use super::CliError;
-use crate::fsio::{read_text, write_atomic};
+use crate::fsio::{read_input, write_atomic};
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Subcommand};
 use std::path::{Path, PathBuf};
 use tth_adapters::maze::family::{Change, GenError, GenSpec, Kind, generate};
-use tth_adapters::maze::{Maze, MazeFacts, facts, parse_maze};
+use tth_adapters::input::{self, Limits};
+use tth_adapters::maze::{Maze, MazeFacts, facts};
 
 #[derive(Debug, Args)]
 pub struct MazeArgs {
@@ -91,14 +92,14 @@ fn run_generate(args: &GenerateArgs) -> Result<(), CliError> {
     }
 }
 
-/// Reads and parses a maze file.
+/// Reads a maze file through the one maze loader (default limits); errors read
+/// `FILE:LINE:COL: what is wrong`.
 fn read_maze(path: &Path) -> Result<Maze, CliError> {
-    maze_from_text(path, &read_text(path)?)
-}
-
-/// Parses the text of maze file `path`; errors read `FILE:LINE:COL: what is wrong`.
-pub fn maze_from_text(path: &Path, text: &str) -> Result<Maze, CliError> {
-    parse_maze(text).map_err(|e| CliError::BadInput(format!("{}:{e}", path.display())))
+    let limits = Limits::DEFAULT;
+    let bytes = read_input(path, limits.max_file_bytes)?;
+    input::maze::load(&path.display().to_string(), &bytes, &limits)
+        .map(|(maze, _)| maze)
+        .map_err(|e| CliError::BadInput(e.to_string()))
 }
 
 fn run_check(args: &CheckArgs) -> Result<(), CliError> {
