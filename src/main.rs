@@ -3,6 +3,10 @@
 //! The command line only parses flags, calls the libraries and writes what they return; every
 //! piece of substance lives in `tth-core`, `tth-rl` or `tth-adapters`.
 
+// Standard output goes through `out!`/`outln!` (console.rs): a plain `print!` panics when the
+// reader closes the pipe early (`tth ... | head -1`).
+#![deny(clippy::print_stdout)]
+
 #[macro_use]
 mod console;
 mod ckptfile;

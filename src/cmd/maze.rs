@@ -86,7 +86,7 @@ fn run_generate(args: &GenerateArgs) -> Result<(), CliError> {
     match &args.out {
         Some(path) => write_atomic(path, text.as_bytes()),
         None => {
-            print!("{text}");
+            out!("{text}");
             Ok(())
         }
     }
@@ -111,15 +111,15 @@ fn run_check(args: &CheckArgs) -> Result<(), CliError> {
             args.file.display()
         )));
     };
-    print!("{}", facts_text(&f));
-    println!(
+    out!("{}", facts_text(&f));
+    outln!(
         "optimal path: {} cells, {} significant events",
         f.path_cells.unwrap_or(0),
         events.len()
     );
-    println!("  t  sensation    action");
+    outln!("  t  sensation    action");
     for (t, e) in events.iter().enumerate() {
-        println!(
+        outln!(
             "{:>3}  {:<12} {}",
             t + 1,
             e.sensation.name(),

@@ -92,7 +92,7 @@ mod tests {
         assert_eq!(f.events.map(|e| e.len()), Some(7));
         // 4 east, 3 south, 6 west, 6 north, 2 west, 3 south.
         assert_eq!(f.path_cells, Some(24));
-        let two = parse_maze("---\n#L###\n#S.GL\n#L###\n").unwrap();
+        let two = parse_maze("heading = east\n---\n#L###\n#S.GL\n#L###\n").unwrap();
         assert_eq!(ambiguous_cells(&two), vec![(1, 1)]);
     }
 }

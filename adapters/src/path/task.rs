@@ -169,8 +169,8 @@ mod tests {
         assert_eq!(fig1.events, PathTask::fig1().events);
         assert_eq!(fig5.events, PathTask::fig5().events);
         fig5.validate("fig5.maze").unwrap();
-        let walled_in = grid("---\n#####\n#S#G#\n#####\n");
-        assert_eq!(PathTask::from_maze(&walled_in), None);
+        let walled_off = grid("heading = east\n---\n#######\n#S.#.G#\n#######\n");
+        assert_eq!(PathTask::from_maze(&walled_off), None);
     }
 
     #[test]
