@@ -3,8 +3,9 @@
 //! uninterrupted run would. The run itself is `tth_adapters::khepera::paper::PaperRun`.
 
 use crate::cmd::CliError;
-use crate::fsio::{read_bytes, read_text, write_atomic};
+use crate::fsio::{read_input, write_atomic};
 use std::path::{Path, PathBuf};
+use tth_adapters::input::{Limits, checkpoint, senses};
 use tth_adapters::khepera::paper::{PaperError, PaperRun};
 use tth_adapters::khepera::senses::SavedSenses;
 use tth_rl::Phase;
@@ -18,10 +19,13 @@ pub const FIG5_MAZE: &str = include_str!("../mazes/fig5.maze");
 pub const SHIPPED_SENSES: &str = include_str!("../data/perception/ksim-seed1.json");
 
 /// The senses in the file the user named, or the built-in ones.
-pub fn load_senses(path: Option<&Path>) -> Result<SavedSenses, CliError> {
+pub fn load_senses(path: Option<&Path>, limits: &Limits) -> Result<SavedSenses, CliError> {
     match path {
-        Some(p) => SavedSenses::from_json(&read_text(p)?)
-            .map_err(|e| CliError::BadInput(format!("{}:{e}", p.display()))),
+        Some(p) => {
+            let bytes = read_input(p, limits.max_file_bytes)?;
+            senses::load(&p.display().to_string(), &bytes, limits)
+                .map_err(|e| CliError::BadInput(e.to_string()))
+        }
         None => SavedSenses::from_json(SHIPPED_SENSES)
             .map_err(|e| CliError::Failure(format!("the built-in senses are damaged: {e}"))),
     }
@@ -45,13 +49,13 @@ pub fn checkpoint_path(dir: &Path, phase: Phase) -> PathBuf {
 }
 
 /// Reads the checkpoint of the latest phase finished in `dir`.
-pub fn load_latest(dir: &Path) -> Result<PaperRun, CliError> {
+pub fn load_latest(dir: &Path, limits: &Limits) -> Result<PaperRun, CliError> {
     for phase in Phase::ALL.iter().rev() {
         let path = checkpoint_path(dir, *phase);
         if path.exists() {
-            let bytes = read_bytes(&path)?;
-            return PaperRun::from_bytes(&bytes)
-                .map_err(|e| CliError::BadInput(format!("{}: {e}", path.display())));
+            let bytes = read_input(&path, limits.max_file_bytes)?;
+            return checkpoint::load_paper(&path.display().to_string(), &bytes, limits)
+                .map_err(|e| CliError::BadInput(e.to_string()));
         }
     }
     Err(CliError::BadInput(format!(

@@ -3,15 +3,21 @@
 //! The command line only parses flags, calls the libraries and writes what they return; every
 //! piece of substance lives in `tth-core`, `tth-rl` or `tth-adapters`.
 
+// Standard output goes through `out!`/`outln!` (console.rs): a plain `print!` panics when the
+// reader closes the pipe early (`tth ... | head -1`).
+#![deny(clippy::print_stdout)]
+
+#[macro_use]
+mod console;
 mod ckptfile;
 mod cmd;
-mod datafile;
 mod fsio;
-mod jsonpos;
 mod khepera_run;
+mod limits;
 mod render;
 
 use clap::{Parser, Subcommand};
+use std::io::Write;
 use std::process::ExitCode;
 
 /// Temporal transition hierarchies: Ring's constructive networks, reinforcement, imitation and
@@ -31,6 +37,8 @@ enum Command {
     Sim(cmd::sim::SimArgs),
     /// Train the learner's senses on simulated readings and save them.
     Perception(cmd::perception::PerceptionArgs),
+    /// Maze files: generate one of a kind and a number of events; check one's events.
+    Maze(cmd::maze::MazeArgs),
     /// Train a TTH on sequences from a JSON file.
     Fit(cmd::fit::FitArgs),
     /// Run a saved network over sequences and print its outputs.
@@ -53,14 +61,18 @@ fn main() -> ExitCode {
         Command::Paper(args) => cmd::paper::run(args),
         Command::Sim(args) => cmd::sim::run(args),
         Command::Perception(args) => cmd::perception::run(args),
+        Command::Maze(args) => cmd::maze::run(args),
         Command::Fit(args) => cmd::fit::run(args),
         Command::Predict(args) => cmd::predict::run(args),
         Command::Sequences(args) => cmd::sequences::run(args),
     };
+    let result = result.and_then(|()| console::finish().map_err(cmd::CliError::Failure));
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
-            eprintln!("tth: {err}");
+            // Messages quote file names and contents: control characters are escaped.
+            let message = tth_adapters::input::text::escape_controls(&err.to_string());
+            let _ = writeln!(std::io::stderr(), "tth: {message}");
             ExitCode::from(err.exit_code())
         }
     }

@@ -24,7 +24,7 @@ pub fn run(args: PerceptionArgs) -> Result<(), CliError> {
     let saved = train_saved(args.seed, &SimConfig::with_noise(true));
     write_atomic(&args.out, saved.to_json().as_bytes())?;
     let r = &saved.report;
-    println!(
+    outln!(
         "senses trained with seed {} ({} preset), on held-out data: light {:.1} %, distance \
          error mean {:.1} mm (max {:.1}), turns {} of {} detected, {} false",
         saved.seed,

@@ -2,7 +2,7 @@
 //! pattern associator on the proximity readings) and the teacher-turn detector. How they are
 //! trained is `training.rs`.
 
-use super::detector::TurnDetector;
+use super::detector::{TURN_CLASSES, TURN_INPUTS, TurnDetector};
 use super::light::LightClassifier;
 use super::sensors::Readings;
 use crate::nets::Mlp;
@@ -73,15 +73,6 @@ pub struct SavedSenses {
     pub senses: Senses,
 }
 
-/// Why a saved file is not trained senses: where, and what is wrong.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{line}:{column}: {message}")]
-pub struct SensesFileError {
-    pub line: usize,
-    pub column: usize,
-    pub message: String,
-}
-
 impl SavedSenses {
     pub const FORMAT: &'static str = "tth-senses";
     pub const VERSION: u32 = 1;
@@ -104,30 +95,83 @@ impl SavedSenses {
         text
     }
 
-    pub fn from_json(text: &str) -> Result<Self, SensesFileError> {
-        let saved: SavedSenses = serde_json::from_str(text).map_err(|e| {
-            let full = e.to_string();
-            let at = format!(" at line {} column {}", e.line(), e.column());
-            SensesFileError {
-                line: e.line(),
-                column: e.column(),
-                message: full.strip_suffix(&at).unwrap_or(&full).to_string(),
-            }
-        })?;
-        if saved.format != Self::FORMAT || saved.version != Self::VERSION {
-            return Err(SensesFileError {
-                line: 1,
-                column: 1,
-                message: format!(
-                    "not trained senses of this program (format `{}` version {}, expected `{}` \
-                     version {})",
-                    saved.format,
-                    saved.version,
-                    Self::FORMAT,
-                    Self::VERSION
-                ),
-            });
+    /// Whether this is saved senses of this program, every network of the right shape.
+    pub fn validate(&self) -> Result<(), String> {
+        if self.format != Self::FORMAT || self.version != Self::VERSION {
+            return Err(format!(
+                "not trained senses of this program (format `{}` version {}, expected `{}` \
+                 version {})",
+                self.format,
+                self.version,
+                Self::FORMAT,
+                Self::VERSION
+            ));
         }
+        self.senses.validate().map_err(|e| format!("senses.{e}"))
+    }
+
+    /// Parses and validates saved senses (the binary's loader adds the file's name and the
+    /// place of a syntax error).
+    pub fn from_json(text: &str) -> Result<Self, String> {
+        let saved: SavedSenses = serde_json::from_str(text).map_err(|e| e.to_string())?;
+        saved.validate()?;
         Ok(saved)
     }
+}
+
+impl Senses {
+    /// Whether every network has the shape the learner runs it with and finite weights: any
+    /// other would make the robot read out of its weights. The error names the network.
+    pub fn validate(&self) -> Result<(), String> {
+        let s = self;
+        mlp_shape(&s.light.net, 8, 4).map_err(|e| format!("light: {e}"))?;
+        mlp_shape(&s.distance, 8, 1).map_err(|e| format!("distance: {e}"))?;
+        if s.turns.nets.is_empty() {
+            return Err("turns: no networks".into());
+        }
+        for (k, n) in s.turns.nets.iter().enumerate() {
+            let shape = n.shape;
+            if shape.inputs != TURN_INPUTS || shape.outputs != TURN_CLASSES || shape.hidden == 0 {
+                return Err(format!(
+                    "turns.nets[{k}]: shape {} -> {} -> {}, expected {TURN_INPUTS} inputs \
+                     and {TURN_CLASSES} outputs",
+                    shape.inputs, shape.hidden, shape.outputs
+                ));
+            }
+            if n.params.len() != shape.parameters() || n.params.iter().any(|w| !w.is_finite()) {
+                return Err(format!(
+                    "turns.nets[{k}]: {} weights, expected {} finite ones",
+                    n.params.len(),
+                    shape.parameters()
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Whether `net` maps `inputs` to `outputs` through layers that fit each other, every weight
+/// finite.
+fn mlp_shape(net: &Mlp, inputs: usize, outputs: usize) -> Result<(), String> {
+    let mut width = inputs;
+    for (k, layer) in net.layers.iter().enumerate() {
+        if layer.inp != width || layer.out == 0 || layer.w.len() != layer.out * (layer.inp + 1) {
+            return Err(format!(
+                "layer {k} does not fit: {} inputs, {} outputs, {} weights after a layer of {width}",
+                layer.inp,
+                layer.out,
+                layer.w.len()
+            ));
+        }
+        if layer.w.iter().any(|w| !w.is_finite()) {
+            return Err(format!(
+                "layer {k} has a weight that is not a finite number"
+            ));
+        }
+        width = layer.out;
+    }
+    if net.layers.is_empty() || width != outputs {
+        return Err(format!("{width} outputs, expected {outputs}"));
+    }
+    Ok(())
 }
