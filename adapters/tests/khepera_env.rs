@@ -3,9 +3,16 @@
 
 use tth_adapters::khepera::SimConfig;
 use tth_adapters::khepera::env::{EnvConfig, KheperaEnv};
-use tth_adapters::khepera::light::train_light;
+use tth_adapters::khepera::light::LightClassifier;
+use tth_adapters::khepera::senses::SavedSenses;
 use tth_adapters::maze::{parse_maze, plan};
 use tth_rl::env::{EnvError, Environment};
+
+/// The shipped senses' light classifier (trained on generated mazes only).
+fn light() -> LightClassifier {
+    let text = include_str!("../../data/perception/ksim-seed1.json");
+    SavedSenses::from_json(text).unwrap().senses.light
+}
 
 fn maze(name: &str) -> tth_adapters::maze::Maze {
     let path = format!("{}/../mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"));
@@ -15,7 +22,7 @@ fn maze(name: &str) -> tth_adapters::maze::Maze {
 #[test]
 fn the_optimal_plan_is_rewarded_and_observed_as_on_the_grid() {
     let sim = SimConfig::with_noise(true);
-    let (light, _) = train_light(3, &sim);
+    let light = light();
     for name in ["fig1", "fig5"] {
         let m = maze(name);
         let events = plan(&m).unwrap();
@@ -45,7 +52,7 @@ fn the_optimal_plan_is_rewarded_and_observed_as_on_the_grid() {
 #[test]
 fn stopping_outside_the_goal_earns_nothing_and_limits_truncate() {
     let sim = SimConfig::with_noise(false);
-    let (light, _) = train_light(3, &sim);
+    let light = light();
     let mut env = KheperaEnv::new(
         maze("fig1"),
         sim,
@@ -94,7 +101,7 @@ fn stopping_outside_the_goal_earns_nothing_and_limits_truncate() {
 #[test]
 fn a_physical_trial_goes_on_after_a_wrong_turn_and_ends_on_a_collision() {
     let sim = SimConfig::with_noise(true);
-    let (light, _) = train_light(3, &sim);
+    let light = light();
     let m = maze("fig1");
     let events = plan(&m).unwrap();
     let mut env = KheperaEnv::new(m, sim.clone(), light.clone(), EnvConfig::physical());

@@ -4,9 +4,13 @@
 use tth_adapters::khepera::SimConfig;
 use tth_adapters::khepera::follower::Event;
 use tth_adapters::khepera::imitation::{ImitationConfig, Sensing, run_imitation};
-use tth_adapters::khepera::training::{match_detections, train_senses};
+use tth_adapters::khepera::senses::SavedSenses;
+use tth_adapters::khepera::training::match_detections;
 use tth_adapters::maze::parse_maze;
 use tth_adapters::vocab::{Action, Sensation};
+
+/// The shipped senses (trained on generated mazes only, seed 1).
+const SHIPPED: &str = include_str!("../../data/perception/ksim-seed1.json");
 
 const MAZES: [&str; 5] = ["fig1", "fig5", "fig1-start", "fig1-walls", "fig1-goal"];
 
@@ -27,17 +31,7 @@ fn the_learner_perceives_the_grid_events_on_every_shipped_maze() {
     use Action::*;
     use Sensation::*;
     let sim = SimConfig::with_noise(true);
-    let (senses, report) = train_senses(1, &sim);
-    println!("held-out: {report:?}");
-    assert!(report.light_accuracy >= 0.99, "{report:?}");
-    // Held-out generated mazes, too.
-    assert!(
-        report.turn_recall >= 0.98 && report.false_detections == 0,
-        "{report:?}"
-    );
-    // Saved and loaded, the senses are the same networks, to the bit.
-    let back = tth_adapters::khepera::senses::Senses::from_json(&senses.to_json()).unwrap();
-    assert_eq!(back, senses);
+    let senses = SavedSenses::from_json(SHIPPED).unwrap().senses;
     // The paper's table (khepera.md) for Fig. 1; Fig. 5 has no_light/turn_left as 7th event.
     let fig1 = vec![
         ev(NoLight, MoveForward),

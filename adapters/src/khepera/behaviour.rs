@@ -31,6 +31,10 @@ pub struct Tuning {
     /// count: at a decision point the body beside the robot may be the other robot, which
     /// would look like an opening once passed.
     pub ignore_side_mm: f64,
+    /// After a turn, the side the robot came from is open in its own cell (and a robot that
+    /// followed it may stand there): "walls" on that side do not count before this distance,
+    /// the cell's half.
+    pub came_from_mm: f64,
     pub kp: f64,
     pub kd: f64,
 }
@@ -39,8 +43,7 @@ impl Tuning {
     pub fn new(p: &Preset, cell_mm: f64) -> Tuning {
         let front_gap = cell_mm / 2.0 - p.sensor_pos[2][0];
         let side_gap = cell_mm / 2.0 - p.sensor_pos[0][1].abs();
-        // Below 7 is the noise floor: nothing within range of any ray.
-        let side_open = 7.0;
+        let side_open = super::sensors::NOISE_FLOOR;
         // The rearmost ray of a side sensor that still reads above `side_open` at a wall
         // decides when the wall is lost.
         let n = p.rays_per_sensor.max(1);
@@ -63,6 +66,7 @@ impl Tuning {
             side_centred: p.proximity.response(side_gap),
             opening_to_centre: cell_mm / 2.0 - back + p.sensor_pos[0][0],
             ignore_side_mm: p.radius_mm + 17.5,
+            came_from_mm: cell_mm / 2.0,
             kp: 0.04,
             kd: 0.25,
         }
@@ -91,6 +95,8 @@ pub struct Driver {
     lost_at: [Option<f64>; 2],
     arrive_at: Option<f64>,
     forward_from: Option<f64>,
+    /// The side (0 left, 1 right) the robot came from, after a turn.
+    came_from: Option<usize>,
     e_prev: f64,
     /// Control steps since the behaviour started.
     pub steps: usize,
@@ -109,6 +115,7 @@ impl Driver {
             lost_at: [None; 2],
             arrive_at: None,
             forward_from: None,
+            came_from: None,
             e_prev: 0.0,
             steps: 0,
             speed_cap: None,
@@ -124,6 +131,12 @@ impl Driver {
         self.arrive_at = None;
         self.forward_from = None;
         self.e_prev = 0.0;
+        // Turned left, the way it came is on its left; turned right, on its right.
+        self.came_from = match action {
+            Action::TurnLeft => Some(0),
+            Action::TurnRight => Some(1),
+            _ => None,
+        };
         self.phase = match action {
             Action::MoveForward => Phase::Forward,
             Action::TurnLeft => Phase::Turning {
@@ -174,8 +187,20 @@ impl Driver {
         let front = p[2].max(p[3]);
         let sides = [p[0], p[5]];
         let from = *self.forward_from.get_or_insert(robot.odo_dist);
-        let settled = robot.odo_dist - from >= t.ignore_side_mm;
-        for ((seen, lost), &side) in self.seen_wall.iter_mut().zip(&mut self.lost_at).zip(&sides) {
+        let travelled = robot.odo_dist - from;
+        for (k, ((seen, lost), &side)) in self
+            .seen_wall
+            .iter_mut()
+            .zip(&mut self.lost_at)
+            .zip(&sides)
+            .enumerate()
+        {
+            let ignore = if self.came_from == Some(k) {
+                t.came_from_mm
+            } else {
+                t.ignore_side_mm
+            };
+            let settled = travelled >= ignore;
             if side >= t.side_open {
                 *lost = None;
             }

@@ -3,21 +3,20 @@
 //! probability that the teacher is moving off straight, to the left or to the right; a
 //! departure counts when one class stays confident for a few steps.
 
-use super::sensors::Readings;
+use super::sensors::{Readings, log_proximity};
 use crate::nets::elman::{Elman, ElmanState, Input};
-use crate::nets::mlp::argmax;
 use crate::vocab::Action;
 use serde::{Deserialize, Serialize};
 
 /// Inputs of the detector's networks.
-pub const TURN_INPUTS: usize = 15;
+pub const TURN_INPUTS: usize = 12;
 /// The detector's classes: nothing, or the teacher moving off straight, left, right.
 pub const TURN_CLASSES: usize = 4;
 
-/// A class probability at or above this is confident.
+/// A departure is detected when its class's probability, averaged over the last
+/// `CONFIRM_STEPS` steps, reaches `CONFIDENT`: single noisy readings make short spikes, a
+/// teacher moving off does not.
 const CONFIDENT: f64 = 0.8;
-/// Confident steps in a row that make a detection: single noisy readings make short spikes,
-/// a teacher moving off does not.
 const CONFIRM_STEPS: usize = 3;
 /// Steps after a detection in which no other is taken (one departure, one detection).
 const REFRACTORY_STEPS: usize = 25;
@@ -42,20 +41,38 @@ pub fn class_action(c: usize) -> Option<Action> {
     }
 }
 
-/// The detector's inputs: the eight proximity readings, how much the left and right halves of
-/// the front see and how that changed since the previous step (a body leaving to one side),
-/// and the learner's own wheels.
-pub fn turn_features(r: &Readings, prev: &Readings, left: f64, right: f64) -> Vec<f64> {
-    let p = &r.proximity;
-    let q = &prev.proximity;
-    let halves = |p: &[f64; 8]| ((p[0] + p[1] + p[2]) / 1023.0, (p[3] + p[4] + p[5]) / 1023.0);
-    let (l, rr) = halves(p);
-    let (l0, r0) = halves(q);
-    let mut f: Vec<f64> = p.iter().map(|v| v / 1023.0).collect();
-    f.extend([l, rr, 4.0 * (l - l0), 4.0 * (rr - r0), l - rr]);
-    f.push(left / 10.0);
-    f.push(right / 10.0);
-    f
+/// The front sensors (45 degrees left to 45 right): the only ones that see a teacher ahead.
+/// The side and rear sensors see walls only, and what is beside or behind the learner says
+/// nothing about what the teacher does.
+const FRONT: [usize; 4] = [1, 2, 3, 4];
+/// The longer of the two intervals over which the readings' change is seen, control steps.
+const SPAN: usize = 5;
+
+/// The detector's inputs, step by step: the four front readings on a log scale (a body's
+/// distance is about linear in them), how they changed over the last step and over the last
+/// [`SPAN`] steps (a body moving away, or off to one side), and the learner's own wheels.
+#[derive(Debug, Clone, Default)]
+pub struct TurnFeatures {
+    /// The last `SPAN` steps' log readings, the newest last.
+    history: std::collections::VecDeque<[f64; 4]>,
+}
+
+impl TurnFeatures {
+    /// The inputs for readings `r` with the learner's wheel commands `left`, `right`.
+    pub fn next(&mut self, r: &Readings) -> Vec<f64> {
+        let now = FRONT.map(|k| log_proximity(r.proximity[k]));
+        let last = self.history.back().copied().unwrap_or(now);
+        let first = self.history.front().copied().unwrap_or(now);
+        let mut f = Vec::with_capacity(TURN_INPUTS);
+        f.extend(now);
+        f.extend((0..4).map(|k| 4.0 * (now[k] - last[k])));
+        f.extend((0..4).map(|k| now[k] - first[k]));
+        if self.history.len() == SPAN {
+            self.history.pop_front();
+        }
+        self.history.push_back(now);
+        f
+    }
 }
 
 /// The trained detector: Elman networks from different initial weights, their class
@@ -70,8 +87,10 @@ pub struct TurnDetector {
 pub struct Watch {
     states: Vec<ElmanState>,
     probabilities: Vec<f64>,
-    last_class: usize,
-    run: usize,
+    /// The last `CONFIRM_STEPS` steps' probabilities, the newest last.
+    recent: std::collections::VecDeque<Vec<f64>>,
+    /// A class was confident at the last step (a detection takes a fresh crossing).
+    confident: bool,
     quiet_until: usize,
 }
 
@@ -81,8 +100,8 @@ impl TurnDetector {
         Watch {
             states: self.nets.iter().map(|n| n.start()).collect(),
             probabilities: vec![0.0; TURN_CLASSES],
-            last_class: 0,
-            run: 0,
+            recent: std::collections::VecDeque::with_capacity(CONFIRM_STEPS),
+            confident: false,
             quiet_until: 0,
         }
     }
@@ -113,23 +132,24 @@ impl TurnDetector {
 
     /// One control step `step` with inputs `x`: the teacher's departure, when one is detected.
     pub fn observe(&self, watch: &mut Watch, step: usize, x: &[f64]) -> Option<Action> {
-        let p = self.probabilities(watch, x);
-        let best = argmax(p);
-        let class = if best != 0 && p[best] >= CONFIDENT {
-            best
-        } else {
-            0
-        };
-        watch.run = if class == watch.last_class {
-            watch.run + 1
-        } else {
-            1
-        };
-        watch.last_class = class;
-        let detected = class != 0 && watch.run == CONFIRM_STEPS && step >= watch.quiet_until;
-        if detected {
-            watch.quiet_until = step + REFRACTORY_STEPS;
+        self.probabilities(watch, x);
+        if std::env::var("DBG").is_ok() {
+            eprintln!("{step}: {:.2?} x {:.2?}", watch.probabilities, x);
         }
-        detected.then(|| class_action(class)).flatten()
+        if watch.recent.len() == CONFIRM_STEPS {
+            watch.recent.pop_front();
+        }
+        watch.recent.push_back(watch.probabilities.clone());
+        let n = watch.recent.len() as f64;
+        let mean = |c: usize| watch.recent.iter().map(|p| p[c]).sum::<f64>() / n;
+        let class = (1..TURN_CLASSES).find(|&c| mean(c) >= CONFIDENT);
+        let fresh = !watch.confident;
+        watch.confident = class.is_some();
+        let class = class?;
+        if !fresh || step < watch.quiet_until {
+            return None;
+        }
+        watch.quiet_until = step + REFRACTORY_STEPS;
+        class_action(class)
     }
 }

@@ -7,8 +7,9 @@
 //! The learner's senses are either trained networks ([`Senses`]) or, to collect training
 //! data on generated mazes, an oracle that reads the ground truth.
 
-use super::detector::{departure_class, turn_features};
+use super::detector::{TurnFeatures, departure_class};
 use super::follower::{Event, FollowConfig, Follower, FollowerState, Percept};
+use super::light::LightPose;
 use super::run::driver_for;
 use super::senses::{FAR_MM, Senses, distance_features, estimate_distance};
 use super::teacher::{Departure, Teacher, TeacherState};
@@ -82,6 +83,9 @@ pub struct ImitationRun {
     pub distance_samples: Vec<(Vec<f64>, f64)>,
     /// Training data: the learner's feature sequences with the teacher's true action class.
     pub turn_sequences: Vec<LabelledSequence>,
+    /// Training data: where the learner perceived the light of each event it recorded, with
+    /// the grid's sensation of the event in the same place of the teacher's tour.
+    pub light_poses: Vec<LightPose>,
     pub teacher_trail: Vec<(f64, f64)>,
     pub learner_trail: Vec<(f64, f64)>,
 }
@@ -149,7 +153,7 @@ pub fn run_imitation(
     let mut segment: LabelledSequence = Vec::new();
     let dt = sim.control_dt;
     let far = cfg.follow.far;
-    let mut prev_readings = world.read(l);
+    let mut features = TurnFeatures::default();
     let mut stop_behind_teacher = false;
     for step in 0..cfg.max_steps {
         out.steps = step;
@@ -165,9 +169,7 @@ pub fn run_imitation(
         let truth_d = if in_sight { true_d } else { far };
         // What the learner perceives.
         let readings = world.read(l);
-        let lr = &world.robots[l];
-        let feats = turn_features(&readings, &prev_readings, lr.left, lr.right);
-        prev_readings = readings;
+        let feats = features.next(&readings);
         if record {
             segment.push((feats.clone(), departure_label(&teacher.departures, step)));
             if learner.teacher_ahead() {
@@ -205,8 +207,21 @@ pub fn run_imitation(
             light,
         };
         let was_done = learner.state == FollowerState::Done;
+        let recorded = learner.events.len();
         let ((wl, wr), fs) = learner.tick(step, &world.robots[l], seen, &sim.preset, dt);
         world.set_wheels(l, wl, wr);
+        if record
+            && learner.events.len() > recorded
+            && let Some(e) = out.truth.get(recorded)
+        {
+            let r = &world.robots[l];
+            out.light_poses.push(LightPose {
+                x: r.x,
+                y: r.y,
+                theta: r.theta,
+                sensation: e.sensation,
+            });
+        }
         if fs.standing_behind && teacher.state != TeacherState::Driving {
             out.follow_errors
                 .push((true_d - cfg.follow.set_distance).abs());

@@ -1,11 +1,12 @@
 //! The light-configuration classifier: a feed-forward network on the eight ambient readings,
-//! trained off-line on simulated readings taken in typical decision-point configurations
-//! (a junction cell with random openings, one lamp or none, distractor lamps, pose noise).
+//! trained off-line on readings taken in generated mazes about the poses where a follower
+//! perceived the light at its decision points: near the middle of a decision cell, and behind
+//! the start's and the goal's middle, where it stood behind the teacher.
 
 use super::sensors::Readings;
 use super::world::{SimConfig, World};
-use crate::maze::{Cell, Heading, Maze};
-use crate::nets::mlp::{Mlp, TrainConfig};
+use crate::maze::Maze;
+use crate::nets::mlp::Mlp;
 use crate::vocab::Sensation;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -28,110 +29,72 @@ impl LightClassifier {
     }
 }
 
-/// A 7 x 7 training cell: the robot in the middle facing north; openings at random, a lamp
-/// for `label` (none for `no_light`) and, sometimes, a lamp that must not count (behind, two
-/// cells ahead, diagonal).
-fn training_maze(label: Sensation, rng: &mut ChaCha8Rng) -> Maze {
-    let n = 7;
-    let mut cells = vec![Cell::Wall; n * n];
-    let set = |cells: &mut Vec<Cell>, (r, c): (usize, usize), v: Cell| cells[r * n + c] = v;
-    let centre = (3, 3);
-    set(&mut cells, centre, Cell::Free);
-    // (neighbour, the cell beyond it) for north, west, east, south.
-    let arms = [
-        ((2, 3), (1, 3)),
-        ((3, 2), (3, 1)),
-        ((3, 4), (3, 5)),
-        ((4, 3), (5, 3)),
-    ];
-    let lamp_arm = match label {
-        Sensation::LightAhead => Some(0),
-        Sensation::LightLeft => Some(1),
-        Sensation::LightRight => Some(2),
-        Sensation::NoLight => None,
-    };
-    let mut open = [false; 4];
-    for (k, &(near, far)) in arms.iter().enumerate() {
-        let p = if k == 3 { 0.8 } else { 0.5 };
-        open[k] = Some(k) != lamp_arm && rng.random_bool(p);
-        if open[k] {
-            set(&mut cells, near, Cell::Free);
-            if rng.random_bool(0.7) {
-                set(&mut cells, far, Cell::Free);
-            }
+/// Where a learner stood when it perceived the light at one of its decision points, and the
+/// grid's sensation there (ground truth: for training data and evaluation only).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LightPose {
+    pub x: f64,
+    pub y: f64,
+    pub theta: f64,
+    pub sensation: Sensation,
+}
+
+/// How far samples are drawn from the poses they are taken about: along and across the
+/// robot's heading (mm) and in heading (degrees).
+const JITTER_MM: f64 = 5.0;
+const JITTER_DEG: f64 = 3.0;
+
+/// `per_class` labelled noisy readings (features, sensation index) of each sensation, from
+/// stream `seed`: each about a pose, drawn at random among those of its sensation, of the
+/// mazes in `sources`. A sensation no pose has is left out.
+pub fn light_samples(
+    sources: &[(Maze, Vec<LightPose>)],
+    per_class: usize,
+    seed: u64,
+    config: &SimConfig,
+) -> Vec<(Vec<f64>, usize)> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut worlds: Vec<World> = Vec::with_capacity(sources.len());
+    let mut by_class: [Vec<(usize, LightPose)>; 4] = Default::default();
+    for (m, poses) in sources {
+        let mut w = World::new(m.clone(), config.clone());
+        w.add_robot(0.0, 0.0, 0.0, rng.random());
+        for p in poses {
+            by_class[p.sensation.index()].push((worlds.len(), *p));
         }
+        worlds.push(w);
     }
-    if let Some(k) = lamp_arm {
-        set(&mut cells, arms[k].0, Cell::Lamp);
-    }
-    // Distractors the grid does not count as this cell's sensation.
-    if rng.random_bool(0.3) {
-        let choice = rng.random_range(0..3);
-        match choice {
-            0 if !open[3] => set(&mut cells, arms[3].0, Cell::Lamp),
-            1 if open[0] && cells[3 + n] == Cell::Wall => set(&mut cells, (1, 3), Cell::Lamp),
-            _ => {
-                let diag = [(2, 2), (2, 4)][rng.random_range(0..2)];
-                if open[0] || open[1] || open[2] {
-                    set(&mut cells, diag, Cell::Lamp);
+    let radius = config.preset.radius_mm;
+    let mut out = Vec::with_capacity(4 * per_class);
+    for _ in 0..per_class {
+        for (label, poses) in by_class.iter().enumerate() {
+            if poses.is_empty() {
+                continue;
+            }
+            let (wi, p) = poses[rng.random_range(0..poses.len())];
+            let w = &mut worlds[wi];
+            // A pose the robot's body fits in, the pose itself if none nearby does.
+            for attempt in 0..20 {
+                let k = if attempt < 19 { 1.0 } else { 0.0 };
+                let along = k * rng.random_range(-JITTER_MM..JITTER_MM);
+                let across = k * rng.random_range(-JITTER_MM..JITTER_MM);
+                let turn = k * rng.random_range(-JITTER_DEG..JITTER_DEG).to_radians();
+                let (s, c) = p.theta.sin_cos();
+                let r = &mut w.robots[0];
+                r.x = p.x + along * c - across * s;
+                r.y = p.y + along * s + across * c;
+                r.theta = p.theta + turn;
+                let (x, y) = (r.x, r.y);
+                let on_floor = w
+                    .maze
+                    .cell_at(x, y)
+                    .is_some_and(|c| w.maze.cell(c).is_free());
+                if on_floor && w.wall_distance(0) > radius {
+                    break;
                 }
             }
+            out.push((light_features(&w.read(0)), label));
         }
     }
-    Maze {
-        name: "light-training".into(),
-        cell_mm: 150.0,
-        heading: Heading::North,
-        rows: n,
-        cols: n,
-        cells,
-        start: centre,
-        goals: vec![centre],
-    }
-}
-
-/// `n` labelled noisy readings (features, sensation index) from stream `seed`.
-pub fn light_samples(n: usize, seed: u64, config: &SimConfig) -> Vec<(Vec<f64>, usize)> {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut out = Vec::with_capacity(n);
-    for i in 0..n {
-        let label = Sensation::ALL[i % 4];
-        let m = training_maze(label, &mut rng);
-        let (x, y) = m.centre(m.start);
-        // The follower perceives at the start from behind the teacher, and at the goal it
-        // stops behind the teacher: lamps ahead (and none) are seen from up to 105 mm back.
-        let back = match label {
-            Sensation::LightAhead | Sensation::NoLight => -105.0,
-            _ => -45.0,
-        };
-        let along = rng.random_range(back..12.0);
-        let across = rng.random_range(-8.0..8.0);
-        let turn: f64 = rng.random_range(-6.0f64..6.0).to_radians();
-        let mut w = World::new(m, config.clone());
-        let id = w.add_robot(
-            x + across,
-            y + along,
-            Heading::North.angle() + turn,
-            rng.random(),
-        );
-        out.push((light_features(&w.read(id)), label.index()));
-    }
     out
-}
-
-/// Trains the classifier; returns it with its accuracy on held-out noisy readings.
-pub fn train_light(seed: u64, config: &SimConfig) -> (LightClassifier, f64) {
-    let train = light_samples(4000, seed.wrapping_mul(3).wrapping_add(11), config);
-    let test = light_samples(2000, seed.wrapping_mul(3).wrapping_add(12), config);
-    let mut net = Mlp::new(&[8, 12, 4], seed.wrapping_add(13));
-    net.train_classifier(
-        &train,
-        TrainConfig {
-            epochs: 30,
-            lr: 0.05,
-            seed: seed.wrapping_add(14),
-        },
-    );
-    let acc = net.accuracy(&test);
-    (LightClassifier { net }, acc)
 }

@@ -4,7 +4,7 @@
 
 use super::detector::{TURN_CLASSES, TURN_INPUTS, TurnDetector};
 use super::light::LightClassifier;
-use super::sensors::Readings;
+use super::sensors::{NOISE_FLOOR, Readings, log_proximity};
 use crate::nets::Mlp;
 use serde::{Deserialize, Serialize};
 
@@ -33,18 +33,15 @@ pub struct SensesReport {
 /// The distance the estimator is trained to answer when the teacher is out of sight, mm.
 pub const FAR_MM: f64 = 130.0;
 
-/// The distance estimator's inputs: each proximity reading on a log scale, 0 to 1. Reflected
-/// IR falls off about exponentially with distance, so on this scale a body's distance is
-/// nearly a linear function of the readings.
+/// The distance estimator's inputs: each proximity reading on a log scale.
 pub fn distance_features(r: &Readings) -> Vec<f64> {
-    let top = 1024f64.ln();
-    r.proximity.iter().map(|p| (1.0 + p).ln() / top).collect()
+    r.proximity.iter().map(|p| log_proximity(*p)).collect()
 }
 
 /// The distance estimator's answer, mm. When no front sensor reads above its noise floor
 /// nothing is in range ahead, so the answer is "far" without asking the network.
 pub fn estimate_distance(net: &Mlp, r: &Readings) -> f64 {
-    if r.proximity[1..5].iter().all(|p| *p < 7.0) {
+    if r.proximity[1..5].iter().all(|p| *p < NOISE_FLOOR) {
         return FAR_MM;
     }
     net.forward(&distance_features(r))[0] * 100.0

@@ -7,6 +7,18 @@ use parry2d::query::{Ray, RayCast};
 use parry2d::shape::{Ball, Segment};
 use rand::RngExt;
 
+/// Proximity readings below this are noise (KSim replaces them by uniform 0..6): nothing is
+/// within range of any ray.
+pub const NOISE_FLOOR: f64 = 7.0;
+
+/// A proximity reading on a log scale, 0 to 1, noise below the floor counted as nothing.
+/// Reflected IR falls off about exponentially with distance, so on this scale a body's
+/// distance is nearly linear in the reading.
+pub fn log_proximity(p: f64) -> f64 {
+    let p = if p < NOISE_FLOOR { 0.0 } else { p };
+    (1.0 + p).ln() / 1024f64.ln()
+}
+
 /// One reading of all eight sensors: proximity 0..=1023 and ambient light, integer-valued.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Readings {
@@ -203,8 +215,8 @@ impl World {
             let prox = &mut out.proximity[k];
             if noise {
                 // KSim: small values are replaced by uniform 0..6, others scaled by +-10 %.
-                if *prox < 7.0 {
-                    *prox = rng.random_range(0..7) as f64;
+                if *prox < NOISE_FLOOR {
+                    *prox = rng.random_range(0..NOISE_FLOOR as i32) as f64;
                 } else {
                     *prox *= rng.random_range(0.9..=1.1);
                 }

@@ -1,48 +1,127 @@
 //! Training the learner's senses off-line on simulated readings from generated mazes (never
-//! the shipped ones): the light classifier on readings in typical configurations, then the
-//! distance estimator and the turn detector on imitation runs where an oracle learner follows
-//! with the ground truth and records what its own sensors read.
+//! the shipped ones, never the figures' families): the light classifier on readings about the
+//! decision points, then the distance estimator and the turn detector on imitation runs where
+//! an oracle learner follows with the ground truth and records what its own sensors read.
 
-use super::detector::{TURN_CLASSES, TURN_INPUTS, TurnDetector};
-use super::imitation::{ImitationConfig, LabelledSequence, Sensing, run_imitation};
-use super::light::train_light;
+use super::detector::{TURN_CLASSES, TURN_INPUTS, TurnDetector, departure_class};
+use super::imitation::{ImitationConfig, ImitationRun, LabelledSequence, Sensing, run_imitation};
+use super::light::{LightClassifier, LightPose, light_samples};
 use super::senses::{SavedSenses, Senses, SensesReport};
 use super::teacher::Departure;
 use super::world::SimConfig;
-use crate::maze::generate_maze;
+use crate::maze::Maze;
+use crate::maze::family::{Kind, generate_family};
 use crate::nets::elman::{Elman, Shape};
 use crate::nets::{Mlp, TrainConfig};
 use crate::vocab::Action;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-/// Mazes the perception data come from: generated, so never the shipped ones.
-fn data_mazes(seed: u64, n: usize) -> Vec<crate::maze::Maze> {
-    (0..n as u64)
-        .map(|k| generate_maze(4, 3, 0.5, seed.wrapping_mul(1000).wrapping_add(k)))
+/// What a set of generated mazes is for: perception learns from one, chooses among candidate
+/// turn detectors on another, and is measured on a third.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MazeSet {
+    Training,
+    Validation,
+    Test,
+}
+
+/// The generated mazes of `set` for training seed `seed`: families of every kind (two of each
+/// for training, one for validation and test), 4 to 12 events, with their changed versions
+/// (the validation set: the original and the moved start).
+/// Their family seeds start at a million, so they are never the figures' (1-5), never the
+/// shipped mazes, and never another set's or another training seed's.
+pub fn perception_mazes(set: MazeSet, seed: u64) -> Vec<Maze> {
+    let (base, per_kind) = match set {
+        MazeSet::Training => (1_000_000, 2),
+        MazeSet::Validation => (2_000_000, 1),
+        MazeSet::Test => (3_000_000, 1),
+    };
+    let mut out = Vec::new();
+    let kinds = Kind::ALL
+        .into_iter()
+        .cycle()
+        .take(per_kind * Kind::ALL.len());
+    for (i, kind) in kinds.enumerate() {
+        let events = 4 + (3 * i + seed as usize) % 9;
+        let family_seed = base + 1_000 * seed + i as u64;
+        let Ok(f) = generate_family(kind, events, family_seed) else {
+            continue;
+        };
+        if set == MazeSet::Validation {
+            out.extend([f.original, f.start_moved]);
+        } else {
+            out.extend([f.original, f.goal_moved, f.wall_moved, f.start_moved]);
+        }
+    }
+    out
+}
+
+/// Mazes with the poses where a follower perceived the light at its decision points.
+pub type LightSources = Vec<(Maze, Vec<LightPose>)>;
+
+/// What the oracle follower collected on the training mazes.
+#[derive(Debug, Clone)]
+pub struct FollowData {
+    /// The trained distance estimator.
+    pub distance: Mlp,
+    /// The turn detector's labelled sequences.
+    pub sequences: Vec<LabelledSequence>,
+    /// Where the follower perceived the light.
+    pub light: LightSources,
+}
+
+/// Trains the light classifier on readings about the poses of `train`; returns it with its
+/// accuracy on readings about the poses of `test`.
+pub fn train_light(
+    train: &[(Maze, Vec<LightPose>)],
+    test: &[(Maze, Vec<LightPose>)],
+    seed: u64,
+    sim: &SimConfig,
+) -> (LightClassifier, f64) {
+    let train = light_samples(train, 1000, seed.wrapping_mul(3).wrapping_add(11), sim);
+    let test = light_samples(test, 500, seed.wrapping_mul(3).wrapping_add(12), sim);
+    let mut net = Mlp::new(&[8, 12, 4], seed.wrapping_add(13));
+    net.train_classifier(
+        &train,
+        TrainConfig {
+            epochs: 30,
+            lr: 0.05,
+            seed: seed.wrapping_add(14),
+        },
+    );
+    let accuracy = net.accuracy(&test);
+    (LightClassifier { net }, accuracy)
+}
+
+/// Runs the oracle follower through `mazes` (with the trained distance estimator, when
+/// given) and keeps what each run recorded for training.
+fn oracle_runs(
+    mazes: &[Maze],
+    distance: Option<&Mlp>,
+    sim: &SimConfig,
+    cfg: &ImitationConfig,
+    seed: u64,
+) -> Vec<(Maze, ImitationRun)> {
+    mazes
+        .iter()
+        .enumerate()
+        .filter_map(|(k, m)| {
+            let oracle = Sensing::Oracle { distance };
+            run_imitation(m, sim, cfg, oracle, seed ^ (k as u64 + 77), true).map(|r| (m.clone(), r))
+        })
         .collect()
 }
 
-/// The follower's training data from generated mazes: the trained distance estimator and the
-/// turn detector's labelled sequences.
-pub fn collect_follow_data(
-    seed: u64,
-    sim: &SimConfig,
-    cfg: &ImitationConfig,
-) -> (Mlp, Vec<LabelledSequence>) {
+/// The follower's training data from the training mazes of `seed`.
+pub fn collect_follow_data(seed: u64, sim: &SimConfig, cfg: &ImitationConfig) -> FollowData {
+    let mazes = perception_mazes(MazeSet::Training, seed);
     // Stage 1: an oracle follower (true distance, true actions) collects distance data.
-    let mazes = data_mazes(seed.wrapping_add(1), 12);
-    let mut dist_data = Vec::new();
-    for (k, m) in mazes.iter().enumerate() {
-        let oracle = Sensing::Oracle { distance: None };
-        if let Some(run) = run_imitation(m, sim, cfg, oracle, seed ^ (k as u64 + 77), true) {
-            dist_data.extend(
-                run.distance_samples
-                    .into_iter()
-                    .map(|(x, d)| (x, vec![d / 100.0])),
-            );
-        }
-    }
+    let dist_data: Vec<(Vec<f64>, Vec<f64>)> = oracle_runs(&mazes, None, sim, cfg, seed)
+        .into_iter()
+        .flat_map(|(_, run)| run.distance_samples)
+        .map(|(x, d)| (x, vec![d / 100.0]))
+        .collect();
     let mut distance = Mlp::new(&[8, 10, 1], seed.wrapping_add(21));
     distance.train_regressor(
         &dist_data,
@@ -53,17 +132,19 @@ pub fn collect_follow_data(
         },
     );
     // Stage 2: the follower keeps its distance with the trained estimator (true actions
-    // still), and its readings with the teacher's true departures train the turn detector.
-    let mut seqs = Vec::new();
-    for (k, m) in mazes.iter().enumerate() {
-        let oracle = Sensing::Oracle {
-            distance: Some(&distance),
-        };
-        if let Some(run) = run_imitation(m, sim, cfg, oracle, seed ^ (k as u64 + 177), true) {
-            seqs.extend(run.turn_sequences);
-        }
+    // still): its readings with the teacher's true departures train the turn detector, and
+    // where it perceived the light at its decision points the light classifier.
+    let mut sequences = Vec::new();
+    let mut light = Vec::new();
+    for (m, run) in oracle_runs(&mazes, Some(&distance), sim, cfg, seed.wrapping_add(100)) {
+        sequences.extend(run.turn_sequences);
+        light.push((m, run.light_poses));
     }
-    (distance, seqs)
+    FollowData {
+        distance,
+        sequences,
+        light,
+    }
 }
 
 /// Trains the senses from `seed` on readings of `sim`'s preset, ready to save.
@@ -75,62 +156,24 @@ pub fn train_saved(seed: u64, sim: &SimConfig) -> SavedSenses {
 /// Trains all three networks from `seed` and measures them on held-out data.
 pub fn train_senses(seed: u64, sim: &SimConfig) -> (Senses, SensesReport) {
     let cfg = ImitationConfig::default();
-    let (light, light_accuracy) = train_light(seed, sim);
-    let (distance, seqs) = collect_follow_data(seed, sim, &cfg);
-    // A few candidate detectors from different initial weights (one training run varies a
-    // lot with its seed); the one that does best on validation mazes (generated, neither
-    // training nor test) is kept.
-    let light_ref = &light;
-    let candidates: Vec<TurnDetector> = (0..4u64)
-        .map(|c| TurnDetector {
-            nets: (0..3u64)
-                .map(|k| {
-                    let off = 10 * k + 100 * c;
-                    let shape = Shape {
-                        inputs: TURN_INPUTS,
-                        hidden: 12,
-                        outputs: TURN_CLASSES,
-                    };
-                    let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_add(23 + off));
-                    let mut net = Elman::new(shape, 0.2, &mut rng);
-                    let cfg = TrainConfig {
-                        epochs: 40,
-                        lr: 0.02,
-                        seed: seed + 24 + off,
-                    };
-                    net.train_classifier(&seqs, &[1.0, 4.0, 4.0, 4.0], cfg);
-                    net
-                })
-                .collect(),
-        })
-        .collect();
-    let validation = data_mazes(seed.wrapping_add(5), 3);
-    let score = |turns: &TurnDetector| {
-        let trial = Senses {
-            light: light_ref.clone(),
-            distance: distance.clone(),
-            turns: turns.clone(),
-        };
-        let (mut solved, mut hits, mut falses) = (0i64, 0i64, 0i64);
-        for (k, m) in validation.iter().enumerate() {
-            let sensing = Sensing::Trained(&trial);
-            if let Some(run) = run_imitation(m, sim, &cfg, sensing, seed ^ (k as u64 + 55), false) {
-                let (h, f) = match_detections(&run.departures, &run.detections);
-                solved += i64::from(run.reached_goal && run.events.len() == run.truth.len());
-                hits += h as i64;
-                falses += f as i64;
-            }
-        }
-        (solved, hits - 2 * falses)
-    };
-    let scores: Vec<(i64, i64)> = candidates.iter().map(score).collect();
-    let best = (0..candidates.len())
-        .max_by_key(|&i| (scores[i], std::cmp::Reverse(i)))
-        .unwrap_or(0);
-    let turns = candidates
-        .into_iter()
-        .nth(best)
-        .unwrap_or(TurnDetector { nets: vec![] });
+    let FollowData {
+        distance,
+        sequences: seqs,
+        light: light_poses,
+    } = collect_follow_data(seed, sim, &cfg);
+    let test_mazes = perception_mazes(MazeSet::Test, seed);
+    let test_poses: LightSources = oracle_runs(
+        &test_mazes,
+        Some(&distance),
+        sim,
+        &cfg,
+        seed.wrapping_add(200),
+    )
+    .into_iter()
+    .map(|(m, run)| (m, run.light_poses))
+    .collect();
+    let (light, light_accuracy) = train_light(&light_poses, &test_poses, seed, sim);
+    let turns = train_detector(&seqs, &distance, sim, &cfg, seed);
     let senses = Senses {
         light,
         distance,
@@ -142,7 +185,7 @@ pub fn train_senses(seed: u64, sim: &SimConfig) -> (Senses, SensesReport) {
     };
     // Held-out: other generated mazes, the trained learner following.
     let (mut errs, mut hits, mut falses, mut deps) = (Vec::new(), 0usize, 0usize, 0usize);
-    for (k, m) in data_mazes(seed.wrapping_add(2), 3).iter().enumerate() {
+    for (k, m) in test_mazes.iter().enumerate() {
         let Some(run) = run_imitation(
             m,
             sim,
@@ -170,6 +213,111 @@ pub fn train_senses(seed: u64, sim: &SimConfig) -> (Senses, SensesReport) {
     report.false_detections = falses;
     report.departures = deps;
     (senses, report)
+}
+
+/// Candidate networks trained for the turn detector, and how many of them it keeps.
+const DETECTOR_CANDIDATES: u64 = 5;
+const DETECTOR_NETS: usize = 3;
+
+/// The turn detector: a few Elman networks trained from different initial weights (one
+/// training run varies a lot with its seed), in parallel; the ones that detect best on the
+/// validation mazes' sequences (generated, neither training nor test) are kept and averaged.
+fn train_detector(
+    train: &[LabelledSequence],
+    distance: &Mlp,
+    sim: &SimConfig,
+    cfg: &ImitationConfig,
+    seed: u64,
+) -> TurnDetector {
+    let shape = Shape {
+        inputs: TURN_INPUTS,
+        hidden: 12,
+        outputs: TURN_CLASSES,
+    };
+    let train_one = |c: u64| {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_add(23 + 10 * c));
+        let mut net = Elman::new(shape, 0.2, &mut rng);
+        let tc = TrainConfig {
+            epochs: 40,
+            lr: 0.02,
+            seed: seed.wrapping_add(24 + 10 * c),
+        };
+        net.train_classifier(train, &[1.0, 4.0, 4.0, 4.0], tc);
+        net
+    };
+    let nets: Vec<Elman> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..DETECTOR_CANDIDATES)
+            .map(|c| scope.spawn(move || train_one(c)))
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+            .collect()
+    });
+    let validation: Vec<LabelledSequence> = oracle_runs(
+        &perception_mazes(MazeSet::Validation, seed),
+        Some(distance),
+        sim,
+        cfg,
+        seed.wrapping_add(300),
+    )
+    .into_iter()
+    .flat_map(|(_, run)| run.turn_sequences)
+    .collect();
+    let mut ranked: Vec<(i64, usize)> = nets
+        .iter()
+        .enumerate()
+        .map(|(i, n)| {
+            let one = TurnDetector {
+                nets: vec![n.clone()],
+            };
+            let (hits, departures, falses) = replay_detections(&one, &validation);
+            let misses = departures - hits;
+            (-((misses + 2 * falses) as i64), i)
+        })
+        .collect();
+    ranked.sort_by_key(|&(score, i)| (std::cmp::Reverse(score), i));
+    TurnDetector {
+        nets: ranked
+            .iter()
+            .take(DETECTOR_NETS)
+            .map(|&(_, i)| nets[i].clone())
+            .collect(),
+    }
+}
+
+/// The detector over recorded sequences: (departures detected with the right class within
+/// 20 steps of the label's start, departures, detections matching none). A label running on
+/// from the sequence before (the learner left its decision point meanwhile) is not counted
+/// again.
+pub fn replay_detections(det: &TurnDetector, seqs: &[LabelledSequence]) -> (usize, usize, usize) {
+    let (mut hits, mut departures, mut falses) = (0, 0, 0);
+    for seq in seqs {
+        let mut watch = det.watch();
+        let detections: Vec<(usize, usize)> = seq
+            .iter()
+            .enumerate()
+            .filter_map(|(t, (x, _))| {
+                det.observe(&mut watch, t, x)
+                    .map(|a| (t, departure_class(a)))
+            })
+            .collect();
+        let starts = (1..seq.len()).filter(|&t| seq[t].1 != 0 && seq[t - 1].1 != seq[t].1);
+        let mut used = vec![false; detections.len()];
+        for t0 in starts {
+            departures += 1;
+            let class = seq[t0].1;
+            if let Some(j) = (0..detections.len()).find(|&j| {
+                let (t, c) = detections[j];
+                !used[j] && c == class && t + 2 >= t0 && t <= t0 + 20
+            }) {
+                used[j] = true;
+                hits += 1;
+            }
+        }
+        falses += used.iter().filter(|u| !**u).count();
+    }
+    (hits, departures, falses)
 }
 
 /// (departures detected with the right action within 30 steps of moving off, detections
