@@ -160,3 +160,34 @@ fn bad_maze_files_exit_2_with_line_and_column() {
     let out = tth(&["sim", "--maze", missing.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn senses_that_are_not_trained_senses_exit_2_with_the_file_and_place() {
+    let path = scratch("senses.json");
+    for (text, place) in [
+        ("{\"format\": \"tth-senses\",\n  \"version\": 1,", ":2:15:"),
+        ("{\"a\": 1}", ":1:"),
+    ] {
+        std::fs::write(&path, text).unwrap();
+        let out = tth(&[
+            "sim",
+            "--maze",
+            &shipped("fig1"),
+            "--perception",
+            path.to_str().unwrap(),
+        ]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{stderr}");
+        assert_eq!(stderr.lines().count(), 1, "one message: {stderr}");
+        assert!(stderr.contains(&format!("senses.json{place}")), "{stderr}");
+    }
+    // The built-in senses, saved and named, are the same as not naming any.
+    let builtin = format!(
+        "{}/data/perception/ksim-seed1.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let named = tth(&["sim", "--maze", &shipped("fig1"), "--perception", &builtin]);
+    let default = tth(&["sim", "--maze", &shipped("fig1")]);
+    assert!(named.status.success());
+    assert_eq!(named.stdout, default.stdout);
+}

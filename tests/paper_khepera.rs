@@ -1,15 +1,18 @@
 //! The paper end to end in the simulator (issue: `tth paper`): the default run through the
-//! binary, ten seeds, the variant mazes, and a run killed after its first phase and resumed.
+//! binary, ten run seeds, the variant mazes, and a run killed after its first phase and
+//! resumed, all with the built-in senses (the paper with senses trained for each seed is
+//! `cargo run --release --example paper_seeds`).
 //!
-//! Heavy: each run trains the perception networks and drives the robot through every trial, so
-//! these run in release builds only (CI runs `cargo test --workspace --release`).
+//! Heavy: each run drives the robot through every trial, so these run in release builds only
+//! (CI runs `cargo test --workspace --release`).
 
 mod common;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
-use tth_adapters::khepera::paper::{KheperaSetup, MazeText, PaperRun, run_paper};
+use tth_adapters::khepera::paper::{KheperaSetup, MazeText, PaperError, PaperRun};
+use tth_adapters::khepera::senses::SavedSenses;
 use tth_rl::report::PaperReport;
 
 const FIG3: [f64; 7] = [0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.00];
@@ -32,6 +35,29 @@ fn repo(path: &str) -> PathBuf {
 fn maze(name: &str) -> MazeText {
     let path = repo(&format!("mazes/{name}.maze"));
     MazeText::new(name, std::fs::read_to_string(path).unwrap())
+}
+
+/// The paper with the built-in senses (trained on generated mazes with seed 1), run seed
+/// `seed`.
+fn run_paper(
+    maze: MazeText,
+    changed: MazeText,
+    setup: &KheperaSetup,
+    seed: u64,
+) -> Result<PaperRun, PaperError> {
+    let text = include_str!("../data/perception/ksim-seed1.json");
+    let saved = SavedSenses::from_json(text).unwrap();
+    let config = tth_rl::PhasesConfig::default();
+    PaperRun::with_senses(
+        maze,
+        changed,
+        setup,
+        config,
+        saved.senses,
+        saved.report,
+        seed,
+    )?
+    .finish(setup)
 }
 
 fn scratch(name: &str) -> PathBuf {

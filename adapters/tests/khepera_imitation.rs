@@ -95,3 +95,59 @@ fn the_learner_perceives_the_grid_events_on_every_shipped_maze() {
         "follow error mean {mean}, max {max}"
     );
 }
+
+/// The figure: on generated families of every kind with 4 to 16 events and their
+/// changed versions, family seeds 1-5 (1,560 runs; perception never saw them), the learner
+/// records the whole tour with every event the grid's in at least 98 % of runs. The README
+/// states 99.5 % for the shipped senses (`cargo run --release --example perception_seeds`).
+#[test]
+#[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
+fn the_learner_perceives_every_event_in_98_percent_of_generated_runs() {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    use tth_adapters::maze::family::{Change, Kind, generate_family};
+    let sim = SimConfig::with_noise(true);
+    let senses = SavedSenses::from_json(SHIPPED).unwrap().senses;
+    let specs: Vec<(Kind, usize, u64)> = Kind::ALL
+        .into_iter()
+        .flat_map(|k| (4..=16).flat_map(move |e| (1..=5).map(move |s| (k, e, s))))
+        .collect();
+    let (next, right, runs) = (
+        AtomicUsize::new(0),
+        AtomicUsize::new(0),
+        AtomicUsize::new(0),
+    );
+    std::thread::scope(|scope| {
+        for _ in 0..2 {
+            scope.spawn(|| {
+                while let Some(&(kind, events, seed)) =
+                    specs.get(next.fetch_add(1, Ordering::Relaxed))
+                {
+                    let family = generate_family(kind, events, seed).unwrap();
+                    for change in [
+                        None,
+                        Some(Change::Goal),
+                        Some(Change::Wall),
+                        Some(Change::Start),
+                    ] {
+                        let m = family.get(change);
+                        let cfg = ImitationConfig::default();
+                        let run =
+                            run_imitation(m, &sim, &cfg, Sensing::Trained(&senses), seed, false)
+                                .unwrap();
+                        right.fetch_add(usize::from(run.perfect()), Ordering::Relaxed);
+                        runs.fetch_add(1, Ordering::Relaxed);
+                    }
+                }
+            });
+        }
+    });
+    let (right, runs) = (right.into_inner(), runs.into_inner());
+    println!("{right} of {runs} generated runs with every event right");
+    assert_eq!(runs, 1560);
+    assert!(right as f64 >= 0.98 * runs as f64, "{right} of {runs}");
+    // The README's figure, to its precision.
+    assert!(
+        (100.0 * right as f64 / runs as f64 - 99.5).abs() < 0.05,
+        "{right} of {runs}: the README says 99.5 %"
+    );
+}

@@ -73,8 +73,11 @@ impl Tuning {
     }
 }
 
-/// Travel over which a lost side wall must stay lost to count as an opening, mm.
-const CONFIRM_MM: f64 = 8.0;
+/// Travel over which a lost side wall must stay lost to count as an opening, mm: a robot a
+/// few millimetres off the corridor's middle reads the far wall near the noise floor, and
+/// dips below it for a step or two. The arrival point is measured from the first loss, so
+/// the wait costs nothing.
+const CONFIRM_MM: f64 = 30.0;
 
 /// What a behaviour is doing.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -224,8 +227,14 @@ impl Driver {
             self.phase = Phase::Stopped;
             return (0.0, 0.0);
         }
-        // Centring: both walls against each other, or the one wall against its centred value.
-        let (l, r) = (sides[0] >= t.side_wall, sides[1] >= t.side_wall);
+        // Centring: both walls against each other, or the one wall against its centred value;
+        // not on the side it came from before that side counts (the body there may be the
+        // robot that followed it).
+        let counts = |k: usize| self.came_from != Some(k) || travelled >= t.came_from_mm;
+        let (l, r) = (
+            sides[0] >= t.side_wall && counts(0),
+            sides[1] >= t.side_wall && counts(1),
+        );
         let mut e = match (l, r) {
             (true, true) => sides[0] - sides[1],
             (true, false) => sides[0] - t.side_centred,

@@ -133,9 +133,6 @@ impl TurnDetector {
     /// One control step `step` with inputs `x`: the teacher's departure, when one is detected.
     pub fn observe(&self, watch: &mut Watch, step: usize, x: &[f64]) -> Option<Action> {
         self.probabilities(watch, x);
-        if std::env::var("DBG").is_ok() {
-            eprintln!("{step}: {:.2?} x {:.2?}", watch.probabilities, x);
-        }
         if watch.recent.len() == CONFIRM_STEPS {
             watch.recent.pop_front();
         }

@@ -279,16 +279,22 @@ impl PaperRun {
     }
 }
 
-/// The whole paper in the simulator for `seed` on the given mazes, without files: what the
-/// tests and the seed tables run.
+/// The whole paper in the simulator for `seed` on the given mazes, without files, the senses
+/// trained with `seed` too: what the seed tables run.
 pub fn run_paper(
     maze: MazeText,
     changed: MazeText,
     setup: &KheperaSetup,
     seed: u64,
 ) -> Result<PaperRun, PaperError> {
-    let mut run = PaperRun::start(maze, changed, setup, tth_rl::PhasesConfig::default(), seed)?;
-    let mut worlds = run.worlds(setup)?;
-    while run.advance(&mut worlds)?.is_some() {}
-    Ok(run)
+    PaperRun::start(maze, changed, setup, tth_rl::PhasesConfig::default(), seed)?.finish(setup)
+}
+
+impl PaperRun {
+    /// Runs every phase not done yet.
+    pub fn finish(mut self, setup: &KheperaSetup) -> Result<Self, PaperError> {
+        let mut worlds = self.worlds(setup)?;
+        while self.advance(&mut worlds)?.is_some() {}
+        Ok(self)
+    }
 }
