@@ -165,7 +165,7 @@ fn bad_maze_files_exit_2_with_line_and_column() {
 fn senses_that_are_not_trained_senses_exit_2_with_the_file_and_place() {
     let path = scratch("senses.json");
     for (text, place) in [
-        ("{\"format\": \"tth-senses\",\n  \"version\": 1,", ":2:15:"),
+        ("{\"format\": \"tth-senses\",\n  \"version\": 1,", ":2:16:"),
         ("{\"a\": 1}", ":1:"),
     ] {
         std::fs::write(&path, text).unwrap();
