@@ -56,8 +56,17 @@ fn run(original: MazeText, changed: MazeText, setup: &KheperaSetup, seed: u64) -
             Ok(Some(_)) => {}
             Ok(None) => break,
             Err(PaperError::Phase { phase, reason }) => {
-                // Messages without their numbers, so that alike failures count together.
-                let gist: String = reason.split(" (").next().unwrap_or(&reason).into();
+                // Messages without their places and numbers, so that alike failures count
+                // together.
+                let gist = reason
+                    .split([',', '(', ':'])
+                    .next()
+                    .unwrap_or(&reason)
+                    .split(" at epoch")
+                    .next()
+                    .unwrap_or(&reason)
+                    .trim()
+                    .to_string();
                 failure = Some(format!("{phase}: {gist}"));
                 break;
             }
@@ -108,12 +117,14 @@ fn report(label: &str, rule: &str, outcomes: &[Outcome]) {
             *why.entry(f.as_str()).or_default() += 1;
         }
     }
+    let why: Vec<String> = why.iter().map(|(w, n)| format!("{n} x {w}")).collect();
     println!(
-        "| {label} | {rule} | {} | {} | {} | {whole} of {} | {why:?} |",
+        "| {label} | {rule} | {} | {} | {} | {whole} of {} | {} |",
         trials(&boot),
         trials(&adapt),
         outcomes.iter().filter(|o| o.original_solved).count(),
         outcomes.len(),
+        why.join("; "),
     );
 }
 

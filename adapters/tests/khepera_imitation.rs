@@ -87,12 +87,11 @@ fn the_learner_perceives_the_grid_events_on_every_shipped_maze() {
         "turn recall {recall} ({hits}/{departures}), false {falses}; follow error mean {mean:.2} mm, max {max:.2} mm"
     );
     assert!(failures.is_empty(), "{failures:#?}");
-    assert!(recall >= 0.98, "turn recall {recall}");
-    assert_eq!(falses, 0);
-    assert!(!follow.is_empty());
+    // The README's row for training seed 1, to its precision.
+    assert_eq!((hits, departures, falses), (280, 280, 0), "turn detection");
     assert!(
-        mean < 10.0 && max < 20.0,
-        "follow error mean {mean}, max {max}"
+        (mean - 0.3).abs() < 0.05 && (max - 1.8).abs() < 0.05,
+        "follow error mean {mean}, max {max}: the README says 0.3 and 1.8 mm"
     );
 }
 

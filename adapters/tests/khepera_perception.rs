@@ -21,3 +21,19 @@ fn retraining_with_seed_1_gives_the_shipped_senses_to_the_byte() {
     );
     assert_eq!(SavedSenses::from_json(&text).unwrap(), saved);
 }
+
+/// The built-in senses' figures on held-out data (the test families), as the README's row for
+/// training seed 1 states them.
+#[test]
+fn the_shipped_senses_meet_their_held_out_figures() {
+    let r = SavedSenses::from_json(SHIPPED).unwrap().report;
+    assert!(r.light_accuracy >= 0.99, "{r:?}");
+    assert!((100.0 * r.light_accuracy - 100.0).abs() < 0.05, "{r:?}");
+    assert!((r.distance_mean_error_mm - 1.4).abs() < 0.05, "{r:?}");
+    assert!((r.distance_max_error_mm - 26.2).abs() < 0.05, "{r:?}");
+    assert_eq!((r.departures, r.false_detections), (144, 0), "{r:?}");
+    assert!(
+        r.turn_recall >= 0.98 && (r.turn_recall - 1.0).abs() < 1e-12,
+        "{r:?}"
+    );
+}
