@@ -5,7 +5,7 @@ use tth_adapters::khepera::SimConfig;
 use tth_adapters::khepera::env::{EnvConfig, KheperaEnv};
 use tth_adapters::khepera::light::train_light;
 use tth_adapters::maze::{parse_maze, plan};
-use tth_rl::env::{EnvError, Environment};
+use tth_rl::env::{EnvError, Environment, Episode};
 
 fn maze(name: &str) -> tth_adapters::maze::Maze {
     let path = format!("{}/../mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"));
@@ -23,21 +23,17 @@ fn the_optimal_plan_is_rewarded_and_observed_as_on_the_grid() {
         assert_eq!(env.action_space().size(), 4);
         assert_eq!(env.observation_space().size(), 4);
         for seed in 0..3 {
-            let mut obs = env.reset(seed);
+            let mut obs = [0.0; 4];
+            env.reset(Episode::seeded(seed), &mut obs).unwrap();
             for (k, e) in events.iter().enumerate() {
-                assert_eq!(
-                    obs,
-                    e.sensation.one_hot().to_vec(),
-                    "{name} seed {seed} event {k}"
-                );
-                let t = env.step(e.action.index()).unwrap();
-                obs = t.observation.clone();
+                assert_eq!(obs, e.sensation.one_hot(), "{name} seed {seed} event {k}");
+                let t = env.step(e.action.index(), &mut obs).unwrap();
                 let last = k + 1 == events.len();
                 assert_eq!(t.terminated, last);
                 assert!(!t.truncated);
                 assert_eq!(t.reward, if last { 1.0 } else { 0.0 });
             }
-            assert_eq!(env.step(0), Err(EnvError::EpisodeOver));
+            assert_eq!(env.step(0, &mut obs), Err(EnvError::EpisodeOver));
         }
     }
 }
@@ -56,37 +52,39 @@ fn stopping_outside_the_goal_earns_nothing_and_limits_truncate() {
             ..EnvConfig::default()
         },
     );
-    env.reset(1);
+    let mut obs = [0.0; 4];
+    let mut reset = |env: &mut KheperaEnv, seed| env.reset(Episode::seeded(seed), &mut [0.0; 4]).unwrap();
+    reset(&mut env, 1);
     assert_eq!(
-        env.step(9),
+        env.step(9, &mut obs),
         Err(EnvError::InvalidAction {
             action: 9,
             actions: 4
         })
     );
-    let t = env.step(3).unwrap();
+    let t = env.step(3, &mut obs).unwrap();
     assert!(t.terminated && t.reward == 0.0);
-    env.reset(1);
+    reset(&mut env, 1);
     // Turning on the spot at the start again and again: the third decision truncates.
-    let a = env.step(1).unwrap();
-    let b = env.step(1).unwrap();
-    let c = env.step(1).unwrap();
+    let a = env.step(1, &mut obs).unwrap();
+    let b = env.step(1, &mut obs).unwrap();
+    let c = env.step(1, &mut obs).unwrap();
     assert!(!a.truncated && !b.truncated && c.truncated && !c.terminated);
     // By default a behaviour that leaves the robot where it was (turning to face the wall
     // beside the start) ends the trial at once, without reward.
     env.config.end_on_no_progress = true;
-    env.reset(1);
-    let t = env.step(1).unwrap();
+    reset(&mut env, 1);
+    let t = env.step(1, &mut obs).unwrap();
     assert!(t.terminated && !t.truncated && t.reward == 0.0);
-    env.reset(1);
-    let t = env.step(0).unwrap();
+    reset(&mut env, 1);
+    let t = env.step(0, &mut obs).unwrap();
     assert!(
         !t.terminated && !t.truncated,
         "moving forward from the start makes progress"
     );
     // The same seed and actions give the same observations.
-    env.reset(7);
-    let x = env.step(0).unwrap();
-    env.reset(7);
-    assert_eq!(env.step(0).unwrap(), x);
+    reset(&mut env, 7);
+    let x = (env.step(0, &mut obs).unwrap(), obs);
+    reset(&mut env, 7);
+    assert_eq!((env.step(0, &mut obs).unwrap(), obs), x);
 }

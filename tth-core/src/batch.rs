@@ -67,14 +67,14 @@ impl Tth {
         let (m, n, b) = (self.node_count(), self.input_width(), state.streams);
         if state.act.ncols() != m || state.input.ncols() != n || state.out.ncols() != self.outputs()
         {
-            return Err(TthError::BatchShape(format!(
+            return Err(TthError::StateShape(format!(
                 "state for {} units and {} inputs, network has {m} and {n}",
                 state.act.ncols(),
                 state.input.ncols()
             )));
         }
         if inputs.nrows() != self.inputs() || inputs.ncols() != b {
-            return Err(TthError::BatchShape(format!(
+            return Err(TthError::StateShape(format!(
                 "inputs are {}x{}, expected {}x{b}",
                 inputs.nrows(),
                 inputs.ncols(),

@@ -8,8 +8,9 @@ use serde::Serialize;
 use serde::de::DeserializeOwned;
 
 /// The payload format this build writes and reads. Raise it whenever the encoding or the
-/// checkpoint's shape changes.
-pub(crate) const FORMAT_VERSION: u32 = 1;
+/// checkpoint's shape changes. Version 2: trial records say how a trial ended and how many
+/// steps it took (the `tth paper` checkpoints carry them).
+pub(crate) const FORMAT_VERSION: u32 = 2;
 
 fn config() -> bincode::config::Configuration {
     bincode::config::standard()

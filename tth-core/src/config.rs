@@ -1,10 +1,10 @@
 //! The validated configuration that builds a network. Configuration, learned state and the
-//! learning loop are separate types: a [`TthConfig`] is checked once, then [`TthConfig::build`]
-//! makes a [`Tth`] that is always valid.
+//! learning loop are separate types: a [`TthConfig`] is checked once, then
+//! [`TthConfig::build`] (next to the network, in `network.rs`, so that this module knows
+//! nothing of it) makes a [`Tth`](crate::Tth) that is always valid.
 
 use crate::error::{Result, TthError};
-use crate::growth::{GrowthConfig, GrowthRule, StatisticsMode};
-use crate::network::Tth;
+use crate::growth::{GrowthConfig, GrowthRule};
 use serde::{Deserialize, Serialize};
 
 /// How the initial weights are set.
@@ -14,7 +14,12 @@ pub enum InitialWeights {
     /// All zero: fully deterministic, the paper's choice.
     Zero,
     /// Uniform in `[-range, range]`, drawn from a ChaCha8 stream seeded with `seed`.
-    Uniform { range: f64, seed: u64 },
+    Uniform {
+        /// The largest magnitude of an initial weight.
+        range: f64,
+        /// The seed of the stream the weights are drawn from.
+        seed: u64,
+    },
 }
 
 /// Which matrix-vector kernel the forward pass uses.
@@ -22,7 +27,7 @@ pub enum InitialWeights {
 #[serde(rename_all = "snake_case")]
 pub enum KernelChoice {
     /// A plain loop for small networks (faer's fixed cost per call dominates there), faer's
-    /// product from [`Tth::FAER_THRESHOLD`] weights up.
+    /// product from [`Tth::FAER_THRESHOLD`](crate::Tth::FAER_THRESHOLD) weights up.
     Auto,
     /// Always the plain loop (skips inactive inputs: fast on one-hot data).
     Loop,
@@ -31,6 +36,27 @@ pub enum KernelChoice {
 }
 
 /// Every parameter of the engine.
+///
+/// [`TthConfig::new`] gives the paper's parameters for any number of inputs and outputs, and
+/// the `with_*` methods change one parameter each; every field is public too, and TOML files
+/// ([`TthConfig::from_toml_str`]) name the fields. `Default` is the paper's imitation network
+/// of Fig. 2: four sensations in, four actions out.
+///
+/// Input encoding matters: the paper's and Ring's tasks feed one-hot inputs (one input at 1,
+/// the others 0), and the learning rates of the presets are tuned for that. With multi-hot
+/// inputs (several inputs at 1) every active input moves its weights at once, so one step
+/// changes an output by about `eta * active * error`; divide the learning rate by the number
+/// of active inputs, or learning diverges (a [`TthError::Diverged`] error).
+///
+/// ```
+/// use tth_core::TthConfig;
+///
+/// let config = TthConfig::new(6, 3).with_learning_rate(0.25);
+/// assert_eq!((config.inputs, config.outputs, config.learning_rate), (6, 3, 0.25));
+/// let net = config.build()?;
+/// assert_eq!(net.inputs(), 6);
+/// # Ok::<(), tth_core::TthError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct TthConfig {
@@ -69,90 +95,6 @@ impl Default for TthConfig {
     }
 }
 
-/// Named parameter sets known to work (see `spec/tth.md`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Preset {
-    /// The paper's imitation phase (Fig. 2).
-    PaperImitation,
-    /// The paper's utility phase (Figs. 3 and 6): the difference test with `Theta = 0.01`.
-    PaperUtilities,
-    /// Ring's Reber-grammar parameters.
-    Reber,
-    /// Ring's variable-gap parameters.
-    Gap,
-}
-
-impl Preset {
-    pub const ALL: [Preset; 4] = [
-        Preset::PaperImitation,
-        Preset::PaperUtilities,
-        Preset::Reber,
-        Preset::Gap,
-    ];
-
-    /// The preset's name on the command line and in files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Preset::PaperImitation => "paper-imitation",
-            Preset::PaperUtilities => "paper-utilities",
-            Preset::Reber => "reber",
-            Preset::Gap => "gap",
-        }
-    }
-
-    /// The preset called `name`.
-    pub fn from_name(name: &str) -> Option<Preset> {
-        Self::ALL.into_iter().find(|p| p.name() == name)
-    }
-
-    /// The preset's configuration for a network of `inputs` and `outputs` units.
-    pub fn config(self, inputs: usize, outputs: usize) -> TthConfig {
-        let base = TthConfig {
-            inputs,
-            outputs,
-            ..TthConfig::default()
-        };
-        match self {
-            Preset::PaperImitation => base,
-            Preset::PaperUtilities => TthConfig {
-                growth: GrowthConfig {
-                    rule: GrowthRule::Difference { theta: 0.01 },
-                    ..GrowthConfig::default()
-                },
-                ..base
-            },
-            Preset::Reber => TthConfig {
-                learning_rate: 0.04,
-                growth: GrowthConfig {
-                    rule: GrowthRule::Ratio {
-                        theta: 1.0,
-                        epsilon: 0.1,
-                    },
-                    sigma: 0.08,
-                    statistics: StatisticsMode::EveryStep,
-                    max_units: Some(40),
-                    ..GrowthConfig::default()
-                },
-                ..base
-            },
-            Preset::Gap => TthConfig {
-                learning_rate: 1.5,
-                growth: GrowthConfig {
-                    rule: GrowthRule::Ratio {
-                        theta: 1.0,
-                        epsilon: 0.1,
-                    },
-                    sigma: 0.2,
-                    statistics: StatisticsMode::ActiveOnly,
-                    ..GrowthConfig::default()
-                },
-                ..base
-            },
-        }
-    }
-}
-
 fn invalid(field: &str, reason: impl Into<String>) -> TthError {
     TthError::InvalidConfig {
         field: field.to_string(),
@@ -172,9 +114,44 @@ fn positive_finite(field: &str, value: f64) -> Result<()> {
 }
 
 impl TthConfig {
-    /// The paper's imitation configuration (the same as `default()`).
-    pub fn paper_imitation() -> Self {
-        Preset::PaperImitation.config(4, 4)
+    /// The paper's parameters (those of `default()`) for `inputs` inputs and `outputs` outputs.
+    pub fn new(inputs: usize, outputs: usize) -> Self {
+        TthConfig {
+            inputs,
+            outputs,
+            ..TthConfig::default()
+        }
+    }
+
+    /// The same configuration with learning rate `eta`.
+    pub fn with_learning_rate(self, learning_rate: f64) -> Self {
+        TthConfig {
+            learning_rate,
+            ..self
+        }
+    }
+
+    /// The same configuration with other growth parameters.
+    pub fn with_growth(self, growth: GrowthConfig) -> Self {
+        TthConfig { growth, ..self }
+    }
+
+    /// The same configuration with a constant extra input of value `bias` (or none).
+    pub fn with_bias(self, bias: Option<f64>) -> Self {
+        TthConfig { bias, ..self }
+    }
+
+    /// The same configuration with other initial weights.
+    pub fn with_initial_weights(self, initial_weights: InitialWeights) -> Self {
+        TthConfig {
+            initial_weights,
+            ..self
+        }
+    }
+
+    /// The same configuration allowing delayed learns of up to `max_lag` steps.
+    pub fn with_max_lag(self, max_lag: usize) -> Self {
+        TthConfig { max_lag, ..self }
     }
 
     /// Parses a TOML configuration; missing keys take their defaults, unknown keys are errors.
@@ -241,12 +218,6 @@ impl TthConfig {
         Ok(())
     }
 
-    /// Validates and builds the network.
-    pub fn build(&self) -> Result<Tth> {
-        self.validate()?;
-        Ok(Tth::from_valid_config(self.clone()))
-    }
-
     /// The width of the input vector the weights see (inputs plus the bias, if any).
     pub fn input_width(&self) -> usize {
         self.inputs + usize::from(self.bias.is_some())
@@ -276,14 +247,5 @@ mod tests {
         assert!(e.to_string().contains("learning_rate"), "{e}");
         let e = TthConfig::from_toml_str("[growth]\nsigma = 2.0").unwrap_err();
         assert!(e.to_string().contains("growth.sigma"), "{e}");
-    }
-
-    #[test]
-    fn presets_are_valid_and_named() {
-        for p in Preset::ALL {
-            p.config(7, 7).validate().unwrap();
-            assert_eq!(Preset::from_name(p.name()), Some(p));
-        }
-        assert_eq!(Preset::Reber.config(7, 7).growth.max_units, Some(40));
     }
 }

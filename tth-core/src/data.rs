@@ -8,7 +8,9 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Step {
+    /// One value per input unit.
     pub input: Vec<f64>,
+    /// One value per output unit, or none for a step that is only fed.
     #[serde(default)]
     pub target: Option<Vec<f64>>,
 }
@@ -17,8 +19,11 @@ pub struct Step {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Dataset {
+    /// The length of every input.
     pub inputs: usize,
+    /// The length of every target.
     pub outputs: usize,
+    /// The sequences, each a list of steps in time order.
     pub sequences: Vec<Vec<Step>>,
 }
 

@@ -20,24 +20,58 @@ const TRAILER: usize = 8;
 /// Why bytes were refused.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum EnvelopeError {
+    /// The bytes do not start with the expected magic number: another kind of file.
     #[error(
         "not a tth checkpoint of this kind (it does not start with the magic number `{expected}`)"
     )]
-    WrongKind { expected: String },
+    WrongKind {
+        /// The magic number looked for.
+        expected: String,
+    },
+    /// Written by a newer program.
     #[error(
         "format version {found} is newer than this program reads (version {supported}): use a newer tth"
     )]
-    FutureVersion { found: u32, supported: u32 },
+    FutureVersion {
+        /// The file's version.
+        found: u32,
+        /// The version this build reads.
+        supported: u32,
+    },
+    /// Written by an older program, in a format this one no longer reads.
     #[error("format version {found} is not supported (this program reads {supported})")]
-    UnsupportedVersion { found: u32, supported: u32 },
+    UnsupportedVersion {
+        /// The file's version.
+        found: u32,
+        /// The version this build reads.
+        supported: u32,
+    },
+    /// Shorter than its header says.
     #[error("truncated: {got} bytes, the header promises {expected}")]
-    Truncated { expected: u64, got: u64 },
+    Truncated {
+        /// The length the header promises.
+        expected: u64,
+        /// The length found.
+        got: u64,
+    },
+    /// Longer than its header says.
     #[error("{extra} unexpected bytes after the end")]
-    TrailingBytes { extra: u64 },
+    TrailingBytes {
+        /// Bytes beyond the promised end.
+        extra: u64,
+    },
+    /// The checksum does not match: the bytes were changed.
     #[error("damaged: checksum {computed:016x} does not match the stored {stored:016x}")]
-    Checksum { stored: u64, computed: u64 },
+    Checksum {
+        /// The checksum in the file.
+        stored: u64,
+        /// The checksum of the bytes read.
+        computed: u64,
+    },
+    /// The checksum matches but the payload does not decode.
     #[error("damaged: {0}")]
     Payload(String),
+    /// The value could not be encoded (a programming error).
     #[error("cannot encode: {0}")]
     Encode(String),
 }

@@ -6,33 +6,52 @@
 pub enum TthError {
     /// A configuration value is out of its valid range.
     #[error("invalid configuration: `{field}` {reason}")]
-    InvalidConfig { field: String, reason: String },
+    InvalidConfig {
+        /// The parameter, as named in TOML (`growth.sigma`).
+        field: String,
+        /// What is wrong with its value.
+        reason: String,
+    },
     /// A configuration file could not be parsed.
     #[error("configuration: {0}")]
     ConfigParse(String),
     /// A vector handed to the network has the wrong number of components.
     #[error("{what} has {got} values, expected {expected}")]
     Length {
+        /// The vector (`input`, `targets`, `errors`).
         what: &'static str,
+        /// The length the network needs.
         expected: usize,
+        /// The length given.
         got: usize,
     },
     /// A value handed to the network is NaN or infinite.
     #[error("{what} holds a non-finite value ({value}) at index {index}")]
     NonFinite {
+        /// The vector (`input`, `targets`, `errors`).
         what: &'static str,
+        /// The first non-finite component.
         index: usize,
+        /// Its value.
         value: f64,
     },
     /// Learning produced a NaN or infinite weight: the learning rate is too large for the task.
     #[error(
         "learning diverged at learn step {step}: a weight became non-finite (lower the learning rate)"
     )]
-    Diverged { step: u64 },
+    Diverged {
+        /// The network's learn-step counter when it happened.
+        step: u64,
+    },
     /// A delayed `learn` asked for a step older than the kept input history.
     #[error("a learn delay of {lag} steps exceeds the configured maximum of {max}")]
-    LagTooLarge { lag: usize, max: usize },
-    /// A unit handle that does not name a unit of this network.
+    LagTooLarge {
+        /// The delay asked for.
+        lag: usize,
+        /// The configured `max_lag`.
+        max: usize,
+    },
+    /// A unit handle that does not name a unit of this network (named by its unit number).
     #[error("no unit {0} in this network")]
     UnknownUnit(String),
     /// The weight already carries a high-level unit (a weight has at most one).
@@ -41,14 +60,18 @@ pub enum TthError {
     /// A structural change that would break a cap on units or height.
     #[error("cap reached: {0}")]
     CapReached(String),
-    /// A batch state that does not fit the network (it grew, or the batch was built for another).
-    #[error("batch state shape mismatch: {0}")]
-    BatchShape(String),
+    /// A batch or forward state that does not fit the network (it grew, or the state was made
+    /// for another).
+    #[error("state shape mismatch: {0}")]
+    StateShape(String),
     /// Training data that does not fit the network or holds unusable values.
     #[error("sequence {sequence}, step {step}: {reason}")]
     Data {
+        /// The sequence, 0-based.
         sequence: usize,
+        /// The step within it, 0-based.
         step: usize,
+        /// What is wrong.
         reason: String,
     },
 }

@@ -3,7 +3,7 @@
 //! `tth` binary draws it as SVG.
 //!
 //! The paper numbers inputs first (`0..width`, the bias last), then outputs, then high-level
-//! units in creation order ([`Tth::paper_number_of_node`]); so do these records.
+//! units in creation order ([`Tth::unit_number`]); so do these records.
 
 use crate::network::Tth;
 use crate::unit::{NodeId, NodeKind};
@@ -47,9 +47,11 @@ pub struct UnitRecord {
 /// The whole network.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct NetworkRecord {
+    /// The inputs, the bias last.
     pub inputs: Vec<InputRecord>,
     /// Outputs first, in output order, then high-level units in creation order.
     pub units: Vec<UnitRecord>,
+    /// The greatest unit height.
     pub max_height: usize,
 }
 
@@ -75,7 +77,7 @@ impl Tth {
             .iter()
             .enumerate()
             .map(|(row, node)| {
-                let number = self.paper_number_of_node(NodeId(row as u32));
+                let number = self.unit_number(NodeId(row as u32));
                 let weights = (0..width).map(|j| self.weights.get(row, j)).collect();
                 match node.kind {
                     NodeKind::Output { index } => UnitRecord {
@@ -92,7 +94,7 @@ impl Tth {
                         output: None,
                         height: node.height,
                         modifies: Some(LinkRecord {
-                            to: self.paper_number_of_node(link.to),
+                            to: self.unit_number(link.to),
                             from: link.from.0 as usize,
                         }),
                         weights,

@@ -3,7 +3,7 @@
 //! it vary with context. The test is a pluggable policy; Ring's ratio test and the difference
 //! test are provided.
 
-use crate::unit::Link;
+use crate::unit::{Link, NodeId};
 use serde::{Deserialize, Serialize};
 
 /// Decides from a weight's running statistics whether it wants a high-level unit.
@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 /// Return `Some(score)` when the weight should grow a unit: when several weights into one unit
 /// want one in the same step, the highest score wins.
 pub trait GrowthPolicy {
+    /// `Some(score)` if the weight with these statistics wants a unit.
     fn score(&self, mean: f64, mabs: f64) -> Option<f64>;
 }
 
@@ -24,9 +25,17 @@ pub enum GrowthRule {
     /// Never add units: a fixed network.
     Never,
     /// Ring's test: `mabs / (|mean| + epsilon) > theta`.
-    Ratio { theta: f64, epsilon: f64 },
+    Ratio {
+        /// The threshold on the ratio.
+        theta: f64,
+        /// Keeps the ratio finite when the mean is near zero.
+        epsilon: f64,
+    },
     /// The difference test: `mabs > theta + |mean|`.
-    Difference { theta: f64 },
+    Difference {
+        /// The margin by which the magnitude must exceed the mean.
+        theta: f64,
+    },
 }
 
 impl GrowthPolicy for GrowthRule {
@@ -93,8 +102,8 @@ impl Default for GrowthConfig {
 pub struct GrowthEvent {
     /// The network's learn-step counter when the unit was made.
     pub learn_step: u64,
-    /// The new unit's row among the non-input units.
-    pub node: u32,
+    /// The new unit (its paper number is [`Tth::unit_number`](crate::Tth::unit_number)).
+    pub node: NodeId,
     /// The weight it modifies.
     pub link: Link,
     /// Its height (1 + the height of the unit it feeds).

@@ -231,7 +231,7 @@ impl Tth {
             let node = self.insert_unit(link, height);
             self.growth_log.push(GrowthEvent {
                 learn_step: self.learn_steps,
-                node: node.0,
+                node,
                 link,
                 height,
             });

@@ -38,6 +38,8 @@
 //! # Ok::<(), tth_core::TthError>(())
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod batch;
 pub mod checkpoint;
 mod codec;
@@ -48,37 +50,55 @@ pub mod error;
 pub mod export;
 pub mod growth;
 mod history;
+pub mod io;
 pub mod learn;
 pub mod matrix;
 pub mod network;
+pub mod preset;
 pub mod prune;
+pub mod rng;
 mod snapshot;
 mod structure;
 pub mod trainer;
 pub mod unit;
 
+/// The linear-algebra crate behind [`Matrix`] and the batched path ([`Tth::step_batch`]
+/// takes and returns faer matrices), re-exported so that its users get the same version.
+pub use faer;
+/// The random-number traits (`RngExt::random`, `SeedableRng`) for drawing from an [`rng::Rng`].
+pub use rand;
+/// The ChaCha generators behind [`rng::Rng`].
+pub use rand_chacha;
+
 pub use batch::BatchState;
 pub use checkpoint::{Checkpoint, CheckpointError, RngStream};
-pub use config::{InitialWeights, KernelChoice, Preset, TthConfig};
+pub use config::{InitialWeights, KernelChoice, TthConfig};
 pub use data::{Dataset, Step};
+pub use envelope::EnvelopeError;
 pub use error::{Result, TthError};
 pub use export::{InputRecord, LinkRecord, NetworkRecord, UnitRecord};
 pub use growth::{GrowthConfig, GrowthEvent, GrowthPolicy, GrowthRule, StatisticsMode};
+pub use io::{FileAction, FileError};
 pub use learn::LearnOutcome;
 pub use matrix::Matrix;
-pub use network::Tth;
+pub use network::{ForwardState, Tth};
+pub use preset::Preset;
 pub use prune::{PruneCandidate, PrunePolicy, PruneReason, PruneReport, PruneRule, PrunedUnit};
+pub use rng::Rng;
 pub use trainer::{
-    CreatedUnit, EpochRecord, Evaluation, StreamMode, SupervisedTrainer, TrainReport, TrainState,
-    TrainerConfig, UpdateMode, step_correct,
+    CreatedUnit, EpochRecord, Evaluation, StreamMode, SupervisedTrainer, TrainFailure,
+    TrainReport, TrainState, TrainerConfig, UpdateMode, step_correct,
 };
-pub use unit::{InputId, Link, Node, NodeId, NodeKind};
+pub use unit::{InputId, Link, Node, NodeId, NodeKind, NumberedLink};
 
-/// The types most programs need.
+/// The types most programs need: `use tth_core::prelude::*;`.
 pub mod prelude {
     pub use crate::{
-        Dataset, GrowthPolicy, GrowthRule, InputId, Link, NodeId, Step, StreamMode,
-        SupervisedTrainer, TrainState, TrainerConfig, Tth, TthConfig, TthError, UpdateMode,
+        Checkpoint, CheckpointError, Dataset, Evaluation, ForwardState, GrowthConfig,
+        GrowthEvent, GrowthPolicy, GrowthRule, InitialWeights, InputId, LearnOutcome, Link,
+        NodeId, Preset, Rng, StatisticsMode, Step, StreamMode, SupervisedTrainer, TrainFailure,
+        TrainReport, TrainState, TrainerConfig, Tth, TthConfig, TthError, UpdateMode,
+        rng::stream,
     };
 }
 

@@ -19,10 +19,12 @@ impl Matrix {
         Matrix(Mat::from_fn(nrows, ncols, |_, _| value))
     }
 
+    /// Number of rows.
     pub fn nrows(&self) -> usize {
         self.0.nrows()
     }
 
+    /// Number of columns.
     pub fn ncols(&self) -> usize {
         self.0.ncols()
     }

@@ -9,10 +9,10 @@ use crate::error::{Result, TthError, check_finite, check_len};
 use crate::growth::GrowthEvent;
 use crate::history::InputHistory;
 use crate::matrix::Matrix;
+use crate::rng::Rng;
 use crate::unit::{InputId, Link, Node, NodeId, NodeKind};
 use faer::{Accum, MatMut, MatRef, Par};
 use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 /// Marks a weight without a high-level unit in the modifier table.
@@ -32,7 +32,9 @@ pub(crate) struct Modifier {
 /// A temporal transition hierarchy: Ring's constructive high-order network.
 ///
 /// Build one from a [`TthConfig`]; feed it with [`step`](Tth::step); teach it with
-/// [`learn_targets`](Tth::learn_targets) or [`learn_errors`](Tth::learn_errors).
+/// [`learn_targets`](Tth::learn_targets) or [`learn_errors`](Tth::learn_errors). Save it alone
+/// with [`to_bytes`](Tth::to_bytes) or [`save`](Tth::save); run it without disturbing it
+/// (evaluation, greedy paths) with [`step_forward`](Tth::step_forward).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Tth {
     pub(crate) config: TthConfig,
@@ -67,6 +69,42 @@ pub struct Tth {
     pub(crate) max_height: u32,
 }
 
+impl TthConfig {
+    /// Validates and builds the network.
+    pub fn build(&self) -> Result<Tth> {
+        self.validate()?;
+        Ok(Tth::from_valid_config(self.clone()))
+    }
+}
+
+/// The activations of one run through a network, kept outside it: [`Tth::step_forward`] runs
+/// the network on this state, so a network can be evaluated (a greedy path, a prediction)
+/// while its own activations, input history and pending delayed learn stay untouched, and
+/// without cloning its weights. Sized for the network's shape when made; a step allocates
+/// nothing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ForwardState {
+    /// The input at `t` (bias last), activations at `t` and `t-1`, outputs at `t`.
+    input: Vec<f64>,
+    act: Vec<f64>,
+    prev: Vec<f64>,
+    out: Vec<f64>,
+}
+
+impl ForwardState {
+    /// Forgets the past, as [`Tth::reset`] does for the network's own state.
+    pub fn reset(&mut self) {
+        self.act.fill(0.0);
+        self.prev.fill(0.0);
+        self.out.fill(0.0);
+    }
+
+    /// The outputs of the last step.
+    pub fn outputs(&self) -> &[f64] {
+        &self.out
+    }
+}
+
 impl Tth {
     /// From this many weights up, [`KernelChoice::Auto`] uses faer's product.
     pub const FAER_THRESHOLD: usize = 1024;
@@ -76,7 +114,7 @@ impl Tth {
         let m = config.outputs;
         let mut weights = Matrix::zeros(m, width);
         if let InitialWeights::Uniform { range, seed } = config.initial_weights {
-            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let mut rng = Rng::seed_from_u64(seed);
             for j in 0..width {
                 for w in weights.col_mut(j) {
                     *w = rng.random_range(-range..=range);
@@ -197,9 +235,12 @@ impl Tth {
         Ok(())
     }
 
-    /// The weight matrix: rows are non-input units, columns inputs (bias last).
-    pub fn weights(&self) -> MatRef<'_, f64> {
-        self.weights.0.as_ref()
+    /// The weight matrix: rows are non-input units, columns inputs (bias last). A
+    /// [`Matrix`] is this crate's own type: read it with [`Matrix::get`] and [`Matrix::col`]
+    /// (a column is a contiguous slice) without depending on faer; its field is the faer
+    /// matrix for those who do (the version [`crate::faer`] re-exports).
+    pub fn weights(&self) -> &Matrix {
+        &self.weights
     }
 
     /// The high-level unit on weight `link`, if any.
@@ -266,18 +307,59 @@ impl Tth {
             slot[input.len()] = b;
         }
         std::mem::swap(&mut self.act, &mut self.prev);
-        self.forward_current();
+        // Taken out for the pass and put back: an empty Vec allocates nothing.
+        let (mut act, mut out) = (std::mem::take(&mut self.act), std::mem::take(&mut self.out));
+        self.forward(self.history.get(0), &self.prev, &mut act, &mut out);
+        (self.act, self.out) = (act, out);
         self.steps += 1;
         Ok(&self.out)
     }
 
-    /// Computes `act` from the newest input in the history and `prev`.
-    fn forward_current(&mut self) {
-        let current = self.history.get(0);
+    /// A fresh [`ForwardState`] for this network (as after [`reset`](Tth::reset)).
+    pub fn forward_state(&self) -> ForwardState {
+        let m = self.nodes.len();
+        ForwardState {
+            input: vec![0.0; self.input_width()],
+            act: vec![0.0; m],
+            prev: vec![0.0; m],
+            out: vec![0.0; self.outputs()],
+        }
+    }
+
+    /// One time step on `state` instead of the network's own activations: the outputs are
+    /// exactly those [`step`](Tth::step) would give from the same past, and the network is not
+    /// changed (its step counter included). Allocates nothing.
+    ///
+    /// Errors if the input is wrong (as `step`) or the state was made for a network of
+    /// another shape (the network grew since: make a new state).
+    pub fn step_forward<'s>(&self, state: &'s mut ForwardState, input: &[f64]) -> Result<&'s [f64]> {
+        check_len("input", input, self.config.inputs)?;
+        check_finite("input", input)?;
+        if state.act.len() != self.nodes.len() || state.input.len() != self.input_width() {
+            return Err(TthError::StateShape(format!(
+                "state for {} units and {} inputs, network has {} and {}",
+                state.act.len(),
+                state.input.len(),
+                self.nodes.len(),
+                self.input_width()
+            )));
+        }
+        state.input[..input.len()].copy_from_slice(input);
+        if let Some(b) = self.config.bias {
+            state.input[input.len()] = b;
+        }
+        std::mem::swap(&mut state.act, &mut state.prev);
+        self.forward(&state.input, &state.prev, &mut state.act, &mut state.out);
+        Ok(&state.out)
+    }
+
+    /// Computes `act` from the input `current` and the previous activations `prev`, and
+    /// gathers the outputs into `out`.
+    fn forward(&self, current: &[f64], prev: &[f64], act: &mut [f64], out: &mut [f64]) {
         let (m, n) = (self.nodes.len(), current.len());
         if self.use_faer() {
             faer::linalg::matmul::matmul(
-                MatMut::from_column_major_slice_mut(&mut self.act, m, 1),
+                MatMut::from_column_major_slice_mut(act, m, 1),
                 Accum::Replace,
                 self.weights.0.as_ref(),
                 MatRef::from_column_major_slice(current, n, 1),
@@ -285,20 +367,20 @@ impl Tth {
                 Par::Seq,
             );
         } else {
-            self.act.fill(0.0);
+            act.fill(0.0);
             for (j, &x) in current.iter().enumerate() {
                 if x != 0.0 {
-                    for (a, &w) in self.act.iter_mut().zip(self.weights.col(j)) {
+                    for (a, &w) in act.iter_mut().zip(self.weights.col(j)) {
                         *a += x * w;
                     }
                 }
             }
         }
         for md in &self.modifiers {
-            self.act[md.to as usize] += current[md.from as usize] * self.prev[md.row as usize];
+            act[md.to as usize] += current[md.from as usize] * prev[md.row as usize];
         }
-        for (o, &row) in self.out.iter_mut().zip(&self.output_rows) {
-            *o = self.act[row as usize];
+        for (o, &row) in out.iter_mut().zip(&self.output_rows) {
+            *o = act[row as usize];
         }
     }
 
@@ -312,7 +394,10 @@ impl Tth {
 
     pub(crate) fn check_link(&self, link: Link) -> Result<()> {
         if link.to.0 as usize >= self.nodes.len() {
-            return Err(TthError::UnknownUnit(link.to.to_string()));
+            return Err(TthError::UnknownUnit(format!(
+                "unit {}",
+                self.unit_number(link.to)
+            )));
         }
         if link.from.0 as usize >= self.input_width() {
             return Err(TthError::UnknownUnit(link.from.to_string()));
@@ -327,7 +412,9 @@ impl Tth {
     pub fn add_unit(&mut self, link: Link) -> Result<NodeId> {
         self.check_link(link)?;
         if self.modifier(link).is_some() {
-            return Err(TthError::WeightTaken(link.to_string()));
+            return Err(TthError::WeightTaken(
+                link.numbered(self.input_width()).to_string(),
+            ));
         }
         let height = self.nodes[link.to.0 as usize].height + 1;
         if let Some(cap) = self.config.growth.max_units
@@ -376,9 +463,10 @@ impl Tth {
         NodeId(row as u32)
     }
 
-    /// The paper's unit numbering: inputs first (`0..width`), then non-input units in row order.
-    pub fn paper_number_of_node(&self, node: NodeId) -> usize {
-        self.input_width() + node.0 as usize
+    /// The paper's number of a non-input unit: inputs come first (`0..width`), then the
+    /// non-input units in row order (see [`crate::unit`] for the one numbering people read).
+    pub fn unit_number(&self, node: NodeId) -> usize {
+        node.unit_number(self.input_width())
     }
 
     /// Input `index` (the bias, if any, is the last input).

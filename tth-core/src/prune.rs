@@ -32,6 +32,7 @@ pub struct PruneCandidate<'a> {
 
 /// Decides whether a high-level unit may go, and says why.
 pub trait PrunePolicy {
+    /// `Some(reason)` if the candidate unit may go, `None` to keep it.
     fn judge(&self, candidate: &PruneCandidate<'_>) -> Result<Option<PruneReason>>;
 }
 
@@ -41,10 +42,16 @@ pub trait PrunePolicy {
 pub enum PruneReason {
     /// Without it the outputs over the replay moved by at most `max_change` from the unpruned
     /// network's.
-    NegligibleEffect { max_change: f64 },
+    NegligibleEffect {
+        /// The largest change of an output.
+        max_change: f64,
+    },
     /// Every weight into it, and every weight of the units above it, is at most `max_weight`
     /// in size.
-    SmallWeights { max_weight: f64 },
+    SmallWeights {
+        /// The largest weight's magnitude.
+        max_weight: f64,
+    },
 }
 
 /// The prune policies shipped with the engine.
@@ -55,10 +62,16 @@ pub enum PruneRule {
     #[default]
     Never,
     /// Remove a unit if, without it, no output over the replay moves by more than `tolerance`.
-    OutputEffect { tolerance: f64 },
+    OutputEffect {
+        /// The largest change of an output allowed.
+        tolerance: f64,
+    },
     /// Remove a unit whose incoming weights (and those of the units above it) all stayed
     /// within `threshold` of zero: its activation, and so its effect, is that small.
-    SmallWeights { threshold: f64 },
+    SmallWeights {
+        /// The largest weight's magnitude allowed.
+        threshold: f64,
+    },
 }
 
 impl PrunePolicy for PruneRule {
@@ -94,17 +107,22 @@ pub struct PrunedUnit {
     pub number: usize,
     /// The weight it modified, by the paper's numbers before pruning (`to`, `from`).
     pub modified: (usize, usize),
+    /// Its height.
     pub height: u32,
     /// The units above it that went with it (paper numbers before pruning).
     pub with_units_above: Vec<usize>,
+    /// Why it went.
     pub reason: PruneReason,
 }
 
 /// What pruning did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PruneReport {
+    /// High-level units before pruning.
     pub units_before: usize,
+    /// High-level units after pruning.
     pub units_after: usize,
+    /// The units judged removable, each with the units above it that went along.
     pub removed: Vec<PrunedUnit>,
 }
 
@@ -141,7 +159,7 @@ impl Tth {
         let units_before = self.high_level_units();
         // The paper number before pruning of each current row.
         let mut original: Vec<usize> = (0..self.node_count())
-            .map(|r| self.paper_number_of_node(NodeId(r as u32)))
+            .map(|r| self.unit_number(NodeId(r as u32)))
             .collect();
         let mut removed = Vec::new();
         let mut row = self.node_count();

@@ -81,10 +81,16 @@ impl Tth {
             }) => {}
             Some(_) => {
                 return Err(TthError::UnknownUnit(format!(
-                    "{unit}: an output unit cannot be removed"
+                    "unit {}: an output unit cannot be removed",
+                    self.unit_number(unit)
                 )));
             }
-            None => return Err(TthError::UnknownUnit(unit.to_string())),
+            None => {
+                return Err(TthError::UnknownUnit(format!(
+                    "unit {}",
+                    self.unit_number(unit)
+                )));
+            }
         }
         let mut removed = vec![unit];
         removed.extend(self.units_above(unit));

@@ -4,7 +4,7 @@
 //! so a run can be checkpointed and resumed.
 
 use crate::data::Dataset;
-use crate::error::Result;
+use crate::error::{Result, TthError};
 use crate::growth::GrowthEvent;
 use crate::network::Tth;
 use serde::{Deserialize, Serialize};
@@ -39,13 +39,18 @@ pub struct TrainerConfig {
     pub max_epochs: u64,
     /// Convergence: every targeted output within this distance of its target.
     pub tolerance: f64,
+    /// Whether activations are reset between sequences.
     pub stream: StreamMode,
+    /// When weight changes are applied ([`crate::Preset::trainer`] gives the one a preset
+    /// needs).
     pub update: UpdateMode,
     /// Stop at the first epoch after which the data is learned.
     pub stop_when_converged: bool,
 }
 
 impl Default for TrainerConfig {
+    /// At most 100 epochs, tolerance 0.1, a reset before each sequence, online updates, stop
+    /// at convergence.
     fn default() -> Self {
         TrainerConfig {
             max_epochs: 100,
@@ -68,24 +73,31 @@ pub struct EpochRecord {
     pub sse: f64,
     /// Targeted steps the network gets wrong after the epoch.
     pub wrong_steps: usize,
+    /// High-level units after the epoch.
     pub high_level_units: usize,
+    /// The greatest unit height after the epoch.
     pub max_height: usize,
 }
 
 /// A unit created during training, with the epoch that created it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CreatedUnit {
+    /// The 1-based epoch that created it.
     pub epoch: u64,
+    /// The unit and the weight it modifies.
     pub event: GrowthEvent,
 }
 
 /// What a training run has done so far: everything needed to continue it exactly.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct TrainState {
+    /// Epochs run so far.
     pub epochs: u64,
     /// The first epoch after which the data was learned, if any.
     pub converged_at: Option<u64>,
+    /// Every epoch's record, in order.
     pub history: Vec<EpochRecord>,
+    /// Every unit created, with its epoch.
     pub created: Vec<CreatedUnit>,
 }
 
@@ -95,7 +107,9 @@ pub struct Evaluation {
     /// Every targeted step right: the largest output is the target's largest, and every output
     /// within the tolerance.
     pub converged: bool,
+    /// Sum of squared errors over the targeted steps.
     pub sse: f64,
+    /// Targeted steps the network gets wrong.
     pub wrong_steps: usize,
     /// The outputs of every step of every sequence.
     pub outputs: Vec<Vec<Vec<f64>>>,
@@ -108,19 +122,62 @@ pub struct TrainReport {
     pub epochs: u64,
     /// Epochs run by this call.
     pub epochs_this_call: u64,
+    /// The network gets every targeted step right at the end.
     pub converged: bool,
+    /// The first epoch after which the data was learned, if any.
     pub converged_at: Option<u64>,
+    /// High-level units at the end.
     pub high_level_units: usize,
+    /// The greatest unit height at the end.
     pub max_height: usize,
+    /// Every unit created over the run, with its epoch.
     pub created: Vec<CreatedUnit>,
     /// Unit creations a cap refused (over the network's life).
     pub refused_growth: u64,
+    /// The network's behaviour on the data at the end (after a failure: as the failure left
+    /// it; empty outputs if even that could not be run).
     pub final_evaluation: Evaluation,
+}
+
+/// Training stopped by an error: what went wrong, where, and the report of the run up to
+/// there (the epochs before the failing one are in it and in the caller's [`TrainState`]).
+/// The network is left as the failure found it.
+///
+/// Converts into the [`TthError`] alone, so `?` works in functions returning `TthError`.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("training failed in epoch {epoch}, sequence {sequence}, step {step}: {error}")]
+pub struct TrainFailure {
+    /// The engine's error (a [`TthError::Diverged`], mostly).
+    pub error: TthError,
+    /// The 1-based epoch that failed.
+    pub epoch: u64,
+    /// The sequence being presented, 0-based as in [`TthError::Data`].
+    pub sequence: usize,
+    /// The step within it, 0-based (the sequence's last step for a deferred update applied at
+    /// its end).
+    pub step: usize,
+    /// The run's report up to the failure.
+    pub report: Box<TrainReport>,
+}
+
+impl From<TrainFailure> for TthError {
+    fn from(failure: TrainFailure) -> Self {
+        failure.error
+    }
+}
+
+/// Where training is, for [`TrainFailure`].
+#[derive(Debug, Clone, Copy, Default)]
+struct Position {
+    epoch: u64,
+    sequence: usize,
+    step: usize,
 }
 
 /// Trains a network on sequences.
 #[derive(Debug, Clone, Default)]
 pub struct SupervisedTrainer {
+    /// How to train.
     pub config: TrainerConfig,
 }
 
@@ -143,14 +200,15 @@ pub fn step_correct(output: &[f64], target: &[f64], tolerance: f64) -> bool {
 }
 
 impl SupervisedTrainer {
+    /// A trainer with `config`.
     pub fn new(config: TrainerConfig) -> Self {
         SupervisedTrainer { config }
     }
 
-    /// Runs the network over `data` without learning (on a copy) and judges it.
+    /// Runs the network over `data` without learning (on a [`ForwardState`](crate::ForwardState)
+    /// of its own, so the network is untouched) and judges it.
     pub fn evaluate(&self, net: &Tth, data: &Dataset) -> Result<Evaluation> {
-        let mut net = net.clone();
-        net.reset();
+        let mut run = net.forward_state();
         let mut eval = Evaluation {
             converged: true,
             sse: 0.0,
@@ -159,11 +217,11 @@ impl SupervisedTrainer {
         };
         for seq in &data.sequences {
             if self.config.stream == StreamMode::ResetPerSequence {
-                net.reset();
+                run.reset();
             }
             let mut outs = Vec::with_capacity(seq.len());
             for step in seq {
-                let out = net.step(&step.input)?;
+                let out = net.step_forward(&mut run, &step.input)?;
                 if let Some(target) = &step.target {
                     eval.sse += out
                         .iter()
@@ -184,14 +242,63 @@ impl SupervisedTrainer {
 
     /// Trains for up to `max_epochs` more epochs (none if `state` says the data is already
     /// learned and the trainer stops at convergence). `on_epoch` sees each epoch's record.
+    ///
+    /// Invalid data is refused before anything changes (a [`TthError::Data`] naming the
+    /// sequence and step, in a `TrainFailure` of epoch 0). A failure during training (a
+    /// diverging learning rate) comes with where it happened and the report so far.
     pub fn train(
         &self,
         net: &mut Tth,
         data: &Dataset,
         state: &mut TrainState,
+        on_epoch: impl FnMut(&EpochRecord),
+    ) -> std::result::Result<TrainReport, TrainFailure> {
+        let start = state.epochs;
+        let mut at = Position::default();
+        let result = data
+            .validate()
+            .and_then(|()| self.run_epochs(net, data, state, on_epoch, &mut at));
+        let evaluation = self.evaluate(net, data);
+        let report = |final_evaluation: Evaluation| TrainReport {
+            epochs: state.epochs,
+            epochs_this_call: state.epochs - start,
+            converged: final_evaluation.converged,
+            converged_at: state.converged_at,
+            high_level_units: net.high_level_units(),
+            max_height: net.max_height(),
+            created: state.created.clone(),
+            refused_growth: net.refused_growth(),
+            final_evaluation,
+        };
+        let (error, evaluation) = match (result, evaluation) {
+            (Ok(()), Ok(evaluation)) => return Ok(report(evaluation)),
+            (Err(error), evaluation) => (error, evaluation.ok()),
+            (Ok(()), Err(error)) => (error, None),
+        };
+        let evaluation = evaluation.unwrap_or_else(|| Evaluation {
+            converged: false,
+            sse: f64::NAN,
+            wrong_steps: data.steps(),
+            outputs: Vec::new(),
+        });
+        Err(TrainFailure {
+            error,
+            epoch: at.epoch,
+            sequence: at.sequence,
+            step: at.step,
+            report: Box::new(report(evaluation)),
+        })
+    }
+
+    /// The epochs of [`train`](SupervisedTrainer::train), keeping `at` on the step presented.
+    fn run_epochs(
+        &self,
+        net: &mut Tth,
+        data: &Dataset,
+        state: &mut TrainState,
         mut on_epoch: impl FnMut(&EpochRecord),
-    ) -> Result<TrainReport> {
-        data.validate()?;
+        at: &mut Position,
+    ) -> Result<()> {
         let start = state.epochs;
         let stop = self.config.stop_when_converged;
         let deferred = self.config.update != UpdateMode::Online;
@@ -199,18 +306,21 @@ impl SupervisedTrainer {
             && !(stop && state.converged_at.is_some())
         {
             let epoch = state.epochs + 1;
+            at.epoch = epoch;
             let units_before = net.growth_log().len();
             if deferred {
                 net.defer_updates();
             }
             net.reset();
             let mut training_sse = 0.0;
-            for seq in &data.sequences {
+            for (s, seq) in data.sequences.iter().enumerate() {
+                at.sequence = s;
                 if self.config.stream == StreamMode::ResetPerSequence {
                     net.reset();
                 }
                 let mut learned = 0usize;
-                for step in seq {
+                for (t, step) in seq.iter().enumerate() {
+                    at.step = t;
                     let out = net.step(&step.input)?;
                     if let Some(target) = &step.target {
                         training_sse += out
@@ -255,17 +365,6 @@ impl SupervisedTrainer {
             on_epoch(&record);
             state.history.push(record);
         }
-        let final_evaluation = self.evaluate(net, data)?;
-        Ok(TrainReport {
-            epochs: state.epochs,
-            epochs_this_call: state.epochs - start,
-            converged: final_evaluation.converged,
-            converged_at: state.converged_at,
-            high_level_units: net.high_level_units(),
-            max_height: net.max_height(),
-            created: state.created.clone(),
-            refused_growth: net.refused_growth(),
-            final_evaluation,
-        })
+        Ok(())
     }
 }

@@ -96,7 +96,7 @@ fn new_inputs_and_output_leave_the_fig2_outputs_unchanged_to_the_bit() {
         let new_row = old_row + 1;
         assert_eq!(grown.modifier(link(to, from)), Some(NodeId(new_row)));
         assert_eq!(
-            grown.paper_number_of_node(NodeId(new_row)),
+            grown.unit_number(NodeId(new_row)),
             6 + new_row as usize
         );
         for j in 0..4 {

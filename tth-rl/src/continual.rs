@@ -29,20 +29,22 @@
 //!   error of a sweep is below `replay_tolerance` (at most `max_replay_sweeps` sweeps; not
 //!   converging is reported in the [`ReplayReport`]).
 
-use crate::env::Environment;
-use crate::error::{Result, RlError};
+use crate::env::{Environment, Episode};
+use crate::error::{Result, RlError, check_utilities};
 use crate::explore::{Exploration, UtilityProportional};
-use crate::qlearn::{QConfig, check_fit, finite_outputs, q_target};
-use crate::record::{StepRecord, TrialRecord};
+use crate::qlearn::{QConfig, check_fit, q_target};
+use crate::record::{StepRecord, TrialEnd, TrialRecord};
+use crate::rollout::{Rollout, greedy_rollout};
+use crate::trial::{Flow, Learner, StepView, Trial, TrialError};
 use rand::RngExt;
-use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
-use tth_core::Tth;
+use tth_core::{Rng, Tth};
 
 /// The parameters of the continual learner.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ContinualConfig {
+    /// The discount and the step limit of a trial.
     pub q: QConfig,
     /// The probability that a decision uses LTM's utilities rather than STM's.
     pub ltm_probability: f64,
@@ -58,10 +60,12 @@ pub struct ContinualConfig {
     pub stm_learning_rate: Option<f64>,
     /// Replay stops when a sweep's largest error is below this.
     pub replay_tolerance: f64,
+    /// The most sweeps of one replay.
     pub max_replay_sweeps: usize,
 }
 
 impl Default for ContinualConfig {
+    /// The choices the module documentation gives, with their measured medians.
     fn default() -> Self {
         ContinualConfig {
             q: QConfig::default(),
@@ -77,6 +81,7 @@ impl Default for ContinualConfig {
 }
 
 impl ContinualConfig {
+    /// Checks the parameters' ranges for a network with `actions` outputs.
     pub fn validate(&self, actions: usize) -> Result<()> {
         self.q.validate()?;
         let bad = |field, reason: String| Err(RlError::InvalidConfig { field, reason });
@@ -129,7 +134,9 @@ pub enum Dominance {
 pub struct ReplayReport {
     /// The trial replayed.
     pub trial: usize,
+    /// Sweeps over the stored trial.
     pub sweeps: usize,
+    /// The last sweep's largest error was below the tolerance.
     pub converged: bool,
     /// The largest error of the last sweep.
     pub largest_error: f64,
@@ -146,12 +153,15 @@ struct Experience {
     terminal: bool,
 }
 
-/// The Fig. 4 learner: its two networks and its replays so far.
+/// The Fig. 4 learner: its two networks, its random stream and its replays so far. Driven
+/// one trial at a time through [`Learner`]; a greedy evaluation uses LTM.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ContinualLearner {
+    /// The learner's parameters.
     pub config: ContinualConfig,
     ltm: Tth,
     stm: Tth,
+    rng: Rng,
     replays: Vec<ReplayReport>,
 }
 
@@ -174,14 +184,23 @@ fn largest(errors: &[f64]) -> f64 {
     errors.iter().fold(0.0, |m, e| m.max(e.abs()))
 }
 
+/// The utilities of `net` for `observation`, refused if not finite.
+fn utilities(net: &mut Tth, observation: &[f64], name: &'static str) -> Result<Vec<f64>> {
+    let outputs = net.step(observation)?;
+    check_utilities(outputs, name)?;
+    Ok(outputs.to_vec())
+}
+
 impl ContinualLearner {
-    /// Starts from a trained network: LTM is it, STM a copy (the paper's step 1).
-    pub fn new(ltm: Tth, config: ContinualConfig) -> Result<Self> {
+    /// Starts from a trained network: LTM is it, STM a copy (the paper's step 1); every
+    /// random choice comes from `rng`.
+    pub fn new(ltm: Tth, config: ContinualConfig, rng: Rng) -> Result<Self> {
         config.validate(ltm.outputs())?;
         let mut learner = ContinualLearner {
             config,
             stm: ltm.clone(),
             ltm,
+            rng,
             replays: Vec::new(),
         };
         learner.copy_ltm_to_stm()?;
@@ -197,30 +216,39 @@ impl ContinualLearner {
         Ok(())
     }
 
+    /// The long-term memory: the network that has learned from successes only.
     pub fn ltm(&self) -> &Tth {
         &self.ltm
     }
 
+    /// The short-term memory: the copy of LTM that takes the search's updates.
     pub fn stm(&self) -> &Tth {
         &self.stm
     }
 
+    /// LTM, giving up the learner.
     pub fn into_ltm(self) -> Tth {
         self.ltm
     }
 
+    /// Every replay so far.
     pub fn replays(&self) -> &[ReplayReport] {
         &self.replays
     }
 
-    /// One trial (the paper's steps 2 to 8). The record's units are LTM's.
-    pub fn trial(
+    /// The random stream, at its current position.
+    pub fn rng(&self) -> &Rng {
+        &self.rng
+    }
+
+    /// One trial (the paper's steps 2 to 8), recording into `record`.
+    fn run(
         &mut self,
         env: &mut dyn Environment,
-        rng: &mut ChaCha8Rng,
-        env_seed: u64,
-        trial: usize,
-    ) -> Result<TrialRecord> {
+        trial: Trial,
+        hook: &mut dyn FnMut(&StepView<'_>) -> Flow,
+        record: &mut TrialRecord,
+    ) -> Result<()> {
         check_fit(&self.ltm, env)?;
         let cfg = self.config;
         let choose = UtilityProportional {
@@ -229,34 +257,39 @@ impl ContinualLearner {
         self.ltm.reset();
         self.stm.reset();
         let mut memory: Vec<Experience> = Vec::new();
-        let mut observation = env.reset(env_seed);
-        let mut ltm_out = finite_outputs(self.ltm.step(&observation)?, "LTM")?;
-        let mut stm_out = finite_outputs(self.stm.step(&observation)?, "STM")?;
-        let mut record = TrialRecord::new(trial);
-        let mut from_ltm = rng.random_bool(cfg.ltm_probability);
+        let mut observation = vec![0.0; self.ltm.inputs()];
+        let mut next_observation = observation.clone();
+        env.reset(trial.episode, &mut observation)?;
+        let mut ltm_out = utilities(&mut self.ltm, &observation, "LTM")?;
+        let mut stm_out = utilities(&mut self.stm, &observation, "STM")?;
+        let mut from_ltm = self.rng.random_bool(cfg.ltm_probability);
         for step in 0..cfg.q.max_steps {
             if step > 0 && cfg.choice == NetworkChoice::PerDecision {
-                from_ltm = rng.random_bool(cfg.ltm_probability);
+                from_ltm = self.rng.random_bool(cfg.ltm_probability);
             }
-            let utilities = if from_ltm { &ltm_out } else { &stm_out };
-            let action = choose.choose(utilities, rng);
-            let t = env.step(action)?;
-            record.reward += t.reward;
+            let deciding = if from_ltm { &ltm_out } else { &stm_out };
+            let action = choose.choose(deciding, &mut self.rng);
+            let outcome = env.step(action, &mut next_observation)?;
+            record.reward += outcome.reward;
             memory.push(Experience {
                 observation: observation.clone(),
                 action,
-                reward: t.reward,
-                terminal: t.terminated,
+                reward: outcome.reward,
+                terminal: outcome.terminated,
             });
-            let next = if t.terminated {
+            let next = if outcome.terminated {
                 None
             } else {
-                let l = finite_outputs(self.ltm.step(&t.observation)?, "LTM")?;
-                let s = finite_outputs(self.stm.step(&t.observation)?, "STM")?;
+                let l = utilities(&mut self.ltm, &next_observation, "LTM")?;
+                let s = utilities(&mut self.stm, &next_observation, "STM")?;
                 Some((l, s))
             };
-            let target = q_target(t.reward, cfg.q.gamma, next.as_ref().map(|n| n.1.as_slice()));
-            let survived = next.is_some() || t.reward > 0.0;
+            let target = q_target(
+                outcome.reward,
+                cfg.q.gamma,
+                next.as_ref().map(|n| n.1.as_slice()),
+            );
+            let survived = next.is_some() || outcome.reward > 0.0;
             let dominate = match cfg.dominance {
                 Dominance::Never => false,
                 Dominance::WhenTrialGoesOn => survived,
@@ -266,30 +299,55 @@ impl ContinualLearner {
             record.largest_error = record.largest_error.max(errors[action].abs());
             self.stm
                 .learn_errors(&errors, usize::from(next.is_some()))?;
-            record.steps.push(StepRecord {
-                observation: std::mem::take(&mut observation),
-                outputs: utilities.clone(),
-                action,
-                reward: t.reward,
-            });
-            record.terminated = t.terminated;
-            if t.reward > 0.0 {
-                self.replay(&memory, trial)?;
-                self.copy_ltm_to_stm()?;
-                break;
+            record.step_count += 1;
+            if trial.keep_steps {
+                record.steps.push(StepRecord {
+                    observation: observation.clone(),
+                    outputs: deciding.clone(),
+                    action,
+                    reward: outcome.reward,
+                });
             }
-            match next {
-                Some((l, s)) if !t.truncated => {
-                    observation = t.observation;
+            let rewarded = outcome.reward > 0.0;
+            if rewarded {
+                self.replay(&memory, trial.number)?;
+                self.copy_ltm_to_stm()?;
+            }
+            let flow = hook(&StepView {
+                trial: trial.number,
+                step: record.step_count,
+                observation: &observation,
+                utilities: deciding,
+                action,
+                outcome,
+                error: errors[action],
+                network: Some(&self.ltm),
+            });
+            let end = if outcome.terminated {
+                Some(TrialEnd::Terminated)
+            } else if outcome.truncated {
+                Some(TrialEnd::Truncated)
+            } else if rewarded {
+                Some(TrialEnd::Rewarded)
+            } else if flow == Flow::Stop {
+                Some(TrialEnd::Stopped)
+            } else {
+                None
+            };
+            match (end, next) {
+                (None, Some((l, s))) => {
+                    std::mem::swap(&mut observation, &mut next_observation);
                     ltm_out = l;
                     stm_out = s;
                 }
-                _ => break,
+                (end, _) => {
+                    record.end = end.unwrap_or(TrialEnd::Terminated);
+                    return Ok(());
+                }
             }
         }
-        record.solved = record.reward > 0.0;
-        record.high_level_units = self.ltm.high_level_units();
-        Ok(record)
+        record.end = TrialEnd::StepLimit;
+        Ok(())
     }
 
     /// Replays a successful trial into LTM until its outputs converge (the paper's step 6).
@@ -305,11 +363,11 @@ impl ContinualLearner {
         while report.sweeps < cfg.max_replay_sweeps && !report.converged {
             self.ltm.reset();
             let mut sweep_error: f64 = 0.0;
-            let mut outputs = finite_outputs(self.ltm.step(&memory[0].observation)?, "LTM")?;
+            let mut outputs = utilities(&mut self.ltm, &memory[0].observation, "LTM")?;
             for (i, exp) in memory.iter().enumerate() {
                 let next = match memory.get(i + 1) {
                     Some(n) if !exp.terminal => {
-                        Some(finite_outputs(self.ltm.step(&n.observation)?, "LTM")?)
+                        Some(utilities(&mut self.ltm, &n.observation, "LTM")?)
                     }
                     _ => None,
                 };
@@ -330,5 +388,29 @@ impl ContinualLearner {
         report.high_level_units = self.ltm.high_level_units();
         self.replays.push(report);
         Ok(())
+    }
+}
+
+impl Learner for ContinualLearner {
+    /// One trial; the record's units are LTM's.
+    fn trial_with(
+        &mut self,
+        env: &mut dyn Environment,
+        trial: Trial,
+        hook: &mut dyn FnMut(&StepView<'_>) -> Flow,
+    ) -> Result<TrialRecord, TrialError> {
+        let mut record = TrialRecord::new(trial.number, trial.episode);
+        let result = self.run(env, trial, hook, &mut record);
+        record.solved = record.reward > 0.0;
+        record.high_level_units = self.ltm.high_level_units();
+        match result {
+            Ok(()) => Ok(record),
+            Err(error) => Err(TrialError::new(error, record)),
+        }
+    }
+
+    /// LTM's greedy path.
+    fn greedy(&self, env: &mut dyn Environment, episode: Episode, max_steps: usize) -> Result<Rollout> {
+        greedy_rollout(&self.ltm, env, episode, max_steps)
     }
 }

@@ -1,48 +1,86 @@
-//! The environment interface: the shape reinforcement-learning users know from Gym-style
-//! libraries, with discrete actions (the paper's medium-level behaviours) and real-valued
-//! observations (the pre-processed sensations fed to the network's input units).
+//! The environment interface: the shape reinforcement-learning users know from Gymnasium,
+//! with discrete actions (the paper's medium-level behaviours) and real-valued observations
+//! (the pre-processed sensations fed to the network's input units).
+//!
+//! Nothing is allocated per step: the learner owns the observation buffer and the environment
+//! writes into it, so a step of Q-learning through this interface allocates nothing.
+//! Gymnasium's `reset(seed=..., options=...) -> (obs, info)` is [`Environment::reset`] with an
+//! [`Episode`] (a seed and a start state), its `step(a) -> (obs, reward, terminated,
+//! truncated, info)` is [`Environment::step`] returning an [`Outcome`], and its
+//! `observation_space` and `action_space` are the methods of those names ([`Space`] is
+//! `Box` or `Discrete`).
 
 use serde::{Deserialize, Serialize};
 
 /// What an environment's observations or actions look like.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum Space {
-    /// `n` discrete choices, each with a name for tables and reports.
-    Discrete { names: Vec<String> },
+    /// `n` discrete choices, numbered `0..n` (names, for tables, come from
+    /// [`Environment::action_names`]).
+    Discrete {
+        /// The number of choices.
+        n: usize,
+    },
     /// A real vector of `dim` components, each within `[low, high]`.
-    Box { dim: usize, low: f64, high: f64 },
+    Box {
+        /// The number of components.
+        dim: usize,
+        /// The least value of a component.
+        low: f64,
+        /// The greatest value of a component.
+        high: f64,
+    },
 }
 
 impl Space {
     /// The number of components (Box) or choices (Discrete).
     pub fn size(&self) -> usize {
-        match self {
-            Space::Discrete { names } => names.len(),
-            Space::Box { dim, .. } => *dim,
+        match *self {
+            Space::Discrete { n } => n,
+            Space::Box { dim, .. } => dim,
         }
     }
 
     /// Whether `value` is a member of a Box space (length and bounds) or a valid choice index.
     pub fn contains(&self, value: &[f64]) -> bool {
-        match self {
-            Space::Discrete { names } => {
-                value.len() == 1 && value[0] >= 0.0 && (value[0] as usize) < names.len()
-            }
+        match *self {
+            Space::Discrete { n } => value.len() == 1 && value[0] >= 0.0 && (value[0] as usize) < n,
             Space::Box { dim, low, high } => {
-                value.len() == *dim
+                value.len() == dim
                     && value
                         .iter()
-                        .all(|v| v.is_finite() && *v >= *low && *v <= *high)
+                        .all(|v| v.is_finite() && *v >= low && *v <= high)
             }
         }
     }
 }
 
-/// What one step of an environment returns.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Transition {
-    /// The observation after the action.
-    pub observation: Vec<f64>,
+/// How an episode starts: the seed of every random choice the environment makes in it, and
+/// which of its start states it starts from (evaluation from every start state is
+/// `0..env.start_states()`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct Episode {
+    /// Seeds the environment's random choices in this episode.
+    pub seed: u64,
+    /// The start state, `0..start_states()`.
+    pub start: usize,
+}
+
+impl Episode {
+    /// An episode from the first start state, seeded with `seed`.
+    pub fn seeded(seed: u64) -> Self {
+        Episode { seed, start: 0 }
+    }
+
+    /// The same episode from start state `start`.
+    pub fn from_start(self, start: usize) -> Self {
+        Episode { start, ..self }
+    }
+}
+
+/// What one step of an environment reports besides the observation.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Outcome {
     /// The reward for the action.
     pub reward: f64,
     /// The episode ended by the task's own logic (goal reached, stop chosen, failure).
@@ -51,12 +89,32 @@ pub struct Transition {
     pub truncated: bool,
 }
 
+impl Outcome {
+    /// Whether the episode is over (terminated or truncated).
+    pub fn ended(&self) -> bool {
+        self.terminated || self.truncated
+    }
+}
+
 /// Errors an environment may report to the learner.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum EnvError {
     /// The action index is not in the action space.
     #[error("action {action} is outside the action space of {actions} actions")]
-    InvalidAction { action: usize, actions: usize },
+    InvalidAction {
+        /// The action asked for.
+        action: usize,
+        /// The number of actions.
+        actions: usize,
+    },
+    /// The start state is not one of the environment's.
+    #[error("start state {start} does not exist (the environment has {starts})")]
+    InvalidStart {
+        /// The start state asked for.
+        start: usize,
+        /// The number of start states.
+        starts: usize,
+    },
     /// `step` was called on an episode that already ended, or before `reset`.
     #[error("step called on an episode that has ended; call reset first")]
     EpisodeOver,
@@ -67,16 +125,46 @@ pub enum EnvError {
 
 /// A task a learner acts in, one decision at a time.
 ///
-/// Implementations must be deterministic given the seed passed to `reset`: the same seed and
-/// the same actions give the same observations and rewards.
+/// Implementations must be deterministic given the [`Episode`] passed to `reset`: the same
+/// episode and the same actions give the same observations and outcomes. `observation` is
+/// always a buffer of `observation_space().size()` values, owned by the caller; `reset` and
+/// `step` fill all of it. [`crate::env_suite::check_environment`] checks an implementation.
 pub trait Environment {
     /// The observations' shape.
     fn observation_space(&self) -> Space;
-    /// The actions: always discrete here.
+
+    /// The actions: always [`Space::Discrete`] here.
     fn action_space(&self) -> Space;
-    /// Starts a new episode, seeding every random choice of the environment, and returns the
-    /// first observation.
-    fn reset(&mut self, seed: u64) -> Vec<f64>;
-    /// Carries out `action` and reports what happened.
-    fn step(&mut self, action: usize) -> Result<Transition, EnvError>;
+
+    /// The actions' names, for tables and reports (numbers by default).
+    fn action_names(&self) -> Vec<String> {
+        (0..self.action_space().size()).map(|a| a.to_string()).collect()
+    }
+
+    /// How many start states `reset` can start from (1 by default).
+    fn start_states(&self) -> usize {
+        1
+    }
+
+    /// Starts a new episode and writes its first observation into `observation`.
+    ///
+    /// Errors with [`EnvError::InvalidStart`] if `episode.start >= start_states()`.
+    fn reset(&mut self, episode: Episode, observation: &mut [f64]) -> Result<(), EnvError>;
+
+    /// Carries out `action`, writes the observation after it into `observation`, and reports
+    /// the reward and whether the episode ended.
+    fn step(&mut self, action: usize, observation: &mut [f64]) -> Result<Outcome, EnvError>;
+}
+
+/// The [`EnvError::InvalidStart`] check, for implementations: `Ok` if `episode.start` is
+/// below `starts`.
+pub fn check_start(episode: Episode, starts: usize) -> Result<(), EnvError> {
+    if episode.start < starts {
+        Ok(())
+    } else {
+        Err(EnvError::InvalidStart {
+            start: episode.start,
+            starts,
+        })
+    }
 }

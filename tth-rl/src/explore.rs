@@ -1,18 +1,25 @@
 //! Exploration: how an action is chosen from the utilities. A small trait with the strategies
-//! the paper and the textbooks use; every random choice comes from the caller's seeded stream.
+//! the paper and the textbooks use; every random choice comes from the caller's seeded stream,
+//! and no choice allocates (a Q-learning step allocates nothing).
+//!
+//! Ties: the greedy choices ([`Greedy`], and [`EpsilonGreedy`] when it exploits) break a tie
+//! for the best utility at random among the tied actions, from the same stream, so a fresh
+//! network (all utilities equal) does not always try action 0 first. A draw is made only when
+//! there is a tie: without one the stream is not touched.
 
 use crate::error::{Result, RlError};
 use rand::RngExt;
-use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
+use tth_core::Rng;
 
 /// Chooses an action index from one utility per action.
 pub trait Exploration {
-    fn choose(&self, utilities: &[f64], rng: &mut ChaCha8Rng) -> usize;
+    /// The action for `utilities` (finite, one per action), drawing from `rng` if it needs to.
+    fn choose(&self, utilities: &[f64], rng: &mut Rng) -> usize;
 }
 
-/// The index of the largest utility; ties go to the lowest index, so that the choice is
-/// deterministic (a fresh zero network always tries action 0 first).
+/// The index of the largest utility, the lowest index among ties (deterministic; the learners
+/// use [`argmax_random_ties`]).
 pub fn argmax(utilities: &[f64]) -> usize {
     let mut best = 0;
     for (i, &u) in utilities.iter().enumerate() {
@@ -23,69 +30,98 @@ pub fn argmax(utilities: &[f64]) -> usize {
     best
 }
 
-/// Draws an index from unnormalised non-negative weights (uniform if they sum to zero).
-fn draw(weights: &[f64], rng: &mut ChaCha8Rng) -> usize {
-    let total: f64 = weights.iter().sum();
+/// The index of the largest utility, a tie broken uniformly at random from `rng` (drawn only
+/// when there is a tie).
+pub fn argmax_random_ties(utilities: &[f64], rng: &mut Rng) -> usize {
+    let best = argmax(utilities);
+    let top = utilities[best];
+    let ties = utilities.iter().filter(|&&u| u == top).count();
+    if ties <= 1 {
+        return best;
+    }
+    let k = rng.random_range(0..ties);
+    utilities
+        .iter()
+        .enumerate()
+        .filter(|&(_, &u)| u == top)
+        .nth(k)
+        .map_or(best, |(i, _)| i)
+}
+
+/// Draws an index from `n` unnormalised non-negative weights given by `weight` (uniform if
+/// they sum to zero). The weights are computed twice rather than stored, so nothing is
+/// allocated; they are the same values both times.
+fn draw(n: usize, weight: impl Fn(usize) -> f64, rng: &mut Rng) -> usize {
+    let total: f64 = (0..n).map(&weight).sum();
     if !(total > 0.0 && total.is_finite()) {
-        return rng.random_range(0..weights.len());
+        return rng.random_range(0..n);
     }
     let mut x = rng.random::<f64>() * total;
-    for (i, &w) in weights.iter().enumerate() {
+    for i in 0..n {
+        let w = weight(i);
         if x < w {
             return i;
         }
         x -= w;
     }
     // Rounding left a sliver past the last bin: the last non-zero weight takes it.
-    weights.iter().rposition(|&w| w > 0.0).unwrap_or(0)
+    (0..n).rev().find(|&i| weight(i) > 0.0).unwrap_or(0)
 }
 
 /// The paper's rule: probability proportional to utility (negative utilities count as zero),
 /// with at least `min_probability` for every action.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct UtilityProportional {
+    /// The least probability of every action (at most `1 / actions`).
     pub min_probability: f64,
 }
 
 impl UtilityProportional {
-    /// The probability of each action.
-    pub fn probabilities(&self, utilities: &[f64]) -> Vec<f64> {
+    /// The probability of action `i` given `utilities`, whose positive parts sum to
+    /// `positive_total`.
+    fn probability(&self, utilities: &[f64], positive_total: f64, i: usize) -> f64 {
         let n = utilities.len() as f64;
         let floor = self.min_probability.clamp(0.0, 1.0 / n);
-        let positive: Vec<f64> = utilities.iter().map(|u| u.max(0.0)).collect();
-        let total: f64 = positive.iter().sum();
-        let free = 1.0 - n * floor;
-        positive
-            .iter()
-            .map(|&p| {
-                if total > 0.0 {
-                    floor + free * p / total
-                } else {
-                    1.0 / n
-                }
-            })
+        if positive_total > 0.0 {
+            floor + (1.0 - n * floor) * utilities[i].max(0.0) / positive_total
+        } else {
+            1.0 / n
+        }
+    }
+
+    /// The probability of each action.
+    pub fn probabilities(&self, utilities: &[f64]) -> Vec<f64> {
+        let total: f64 = utilities.iter().map(|u| u.max(0.0)).sum();
+        (0..utilities.len())
+            .map(|i| self.probability(utilities, total, i))
             .collect()
     }
 }
 
 impl Exploration for UtilityProportional {
-    fn choose(&self, utilities: &[f64], rng: &mut ChaCha8Rng) -> usize {
-        draw(&self.probabilities(utilities), rng)
+    fn choose(&self, utilities: &[f64], rng: &mut Rng) -> usize {
+        let total: f64 = utilities.iter().map(|u| u.max(0.0)).sum();
+        draw(
+            utilities.len(),
+            |i| self.probability(utilities, total, i),
+            rng,
+        )
     }
 }
 
 /// The best action, or with probability `epsilon` a uniformly random one.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct EpsilonGreedy {
+    /// The probability of a random action.
     pub epsilon: f64,
 }
 
 impl Exploration for EpsilonGreedy {
-    fn choose(&self, utilities: &[f64], rng: &mut ChaCha8Rng) -> usize {
+    fn choose(&self, utilities: &[f64], rng: &mut Rng) -> usize {
         if rng.random_bool(self.epsilon.clamp(0.0, 1.0)) {
             rng.random_range(0..utilities.len())
         } else {
-            argmax(utilities)
+            argmax_random_ties(utilities, rng)
         }
     }
 }
@@ -93,27 +129,28 @@ impl Exploration for EpsilonGreedy {
 /// Softmax of the utilities at `temperature`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Boltzmann {
+    /// The temperature: high spreads the choice, low concentrates it on the best action.
     pub temperature: f64,
 }
 
 impl Exploration for Boltzmann {
-    fn choose(&self, utilities: &[f64], rng: &mut ChaCha8Rng) -> usize {
+    fn choose(&self, utilities: &[f64], rng: &mut Rng) -> usize {
         let top = utilities[argmax(utilities)];
-        let weights: Vec<f64> = utilities
-            .iter()
-            .map(|u| ((u - top) / self.temperature).exp())
-            .collect();
-        draw(&weights, rng)
+        draw(
+            utilities.len(),
+            |i| ((utilities[i] - top) / self.temperature).exp(),
+            rng,
+        )
     }
 }
 
-/// Always the best action (no randomness).
+/// Always the best action; ties at random among the best.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Greedy;
 
 impl Exploration for Greedy {
-    fn choose(&self, utilities: &[f64], _rng: &mut ChaCha8Rng) -> usize {
-        argmax(utilities)
+    fn choose(&self, utilities: &[f64], rng: &mut Rng) -> usize {
+        argmax_random_ties(utilities, rng)
     }
 }
 
@@ -121,9 +158,22 @@ impl Exploration for Greedy {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum ExplorationConfig {
-    UtilityProportional { min_probability: f64 },
-    EpsilonGreedy { epsilon: f64 },
-    Boltzmann { temperature: f64 },
+    /// [`UtilityProportional`].
+    UtilityProportional {
+        /// The least probability of every action.
+        min_probability: f64,
+    },
+    /// [`EpsilonGreedy`].
+    EpsilonGreedy {
+        /// The probability of a random action.
+        epsilon: f64,
+    },
+    /// [`Boltzmann`].
+    Boltzmann {
+        /// The softmax temperature.
+        temperature: f64,
+    },
+    /// [`Greedy`].
     Greedy,
 }
 
@@ -159,7 +209,7 @@ impl ExplorationConfig {
 }
 
 impl Exploration for ExplorationConfig {
-    fn choose(&self, utilities: &[f64], rng: &mut ChaCha8Rng) -> usize {
+    fn choose(&self, utilities: &[f64], rng: &mut Rng) -> usize {
         match *self {
             ExplorationConfig::UtilityProportional { min_probability } => {
                 UtilityProportional { min_probability }.choose(utilities, rng)
@@ -178,10 +228,9 @@ impl Exploration for ExplorationConfig {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rand::SeedableRng;
 
     fn frequencies(e: &dyn Exploration, u: &[f64], n: usize) -> Vec<f64> {
-        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut rng = tth_core::rng::stream(3, 0);
         let mut counts = vec![0usize; u.len()];
         for _ in 0..n {
             counts[e.choose(u, &mut rng)] += 1;
@@ -212,6 +261,16 @@ mod tests {
             frequencies(&Greedy, &[0.1, 0.3, 0.2], 100),
             vec![0.0, 1.0, 0.0]
         );
+        // Ties go to each tied action about equally often, never to the others.
+        let f = frequencies(&Greedy, &[0.1, 0.5, 0.5, 0.5], 30000);
+        assert_eq!(f[0], 0.0);
+        for p in &f[1..] {
+            assert!((p - 1.0 / 3.0).abs() < 0.015, "{f:?}");
+        }
+        // Without a tie nothing is drawn: the stream is where it was.
+        let mut rng = tth_core::rng::stream(3, 0);
+        Greedy.choose(&[0.1, 0.9], &mut rng);
+        assert_eq!(rng, tth_core::rng::stream(3, 0));
         let f = frequencies(
             &EpsilonGreedy { epsilon: 0.2 },
             &[0.1, 0.3, 0.2, 0.0],

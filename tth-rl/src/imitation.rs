@@ -9,13 +9,16 @@ use tth_core::{Dataset, Step, SupervisedTrainer, TrainReport, TrainState, Traine
 /// One significant event: what the learner perceived and what the teacher did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DemoStep {
+    /// What the learner perceived.
     pub observation: Vec<f64>,
+    /// What the teacher did.
     pub action: usize,
 }
 
 /// One tour of the teacher, in temporal order.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Demonstration {
+    /// The events, in temporal order.
     pub steps: Vec<DemoStep>,
 }
 
@@ -66,7 +69,8 @@ pub fn demonstrations_to_dataset(
     })
 }
 
-/// Trains `net` on the demonstrations with the supervised trainer.
+/// Trains `net` on the demonstrations with the supervised trainer (a failure comes back as
+/// [`RlError::Training`], with where it happened and the report so far).
 pub fn imitate(
     net: &mut Tth,
     demos: &[Demonstration],

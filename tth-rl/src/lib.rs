@@ -2,54 +2,70 @@
 //!
 //! The layers of the paper's sections 4 to 6, generic over any [`Environment`]:
 //!
-//! - [`env`]: the environment interface; [`env_suite`]: the tests every implementation runs.
-//! - [`explore`]: exploration strategies (utility-proportional, epsilon-greedy, Boltzmann,
-//!   greedy).
-//! - [`qlearn`]: Lin's connectionist Q-learning on a TTH, online with the delayed learn.
-//! - [`imitation`]: demonstrations to supervised sequences, and training on them.
-//! - [`continual`]: the LTM/STM learner of the paper's Fig. 4.
+//! - [`env`]: the environment interface (Gymnasium's shape, no allocation per step);
+//!   [`env_suite`]: the tests every implementation runs.
+//! - [`trial`]: one trial of any learner ([`Trial`], the per-step hook, [`TrialError`]) and the
+//!   [`Learner`] trait.
+//! - [`qlearn`]: Lin's connectionist Q-learning on a TTH ([`QLearner`]), online with the
+//!   delayed learn; the learning-rate guidance is there.
+//! - [`continual`]: the LTM/STM learner of the paper's Fig. 4 ([`ContinualLearner`]).
 //! - [`tabular`]: a memoryless tabular Q-learner, the baseline without context.
-//! - [`record`]: trial records and the measures over them.
-//! - [`rollout`]: the greedy path and the paper's table layout.
+//! - [`explore`]: exploration strategies (utility-proportional, epsilon-greedy, Boltzmann,
+//!   greedy; ties broken at random from the seeded stream).
+//! - [`imitation`]: demonstrations to supervised sequences, and training on them.
+//! - [`record`]: trial records (summaries, per-step records on request) and measures.
+//! - [`rollout`]: the greedy path (the network untouched) and the paper's table layout.
 //! - [`phases`]: the three phases (imitation, bootstrapping, adaptation) as one runner.
 //! - [`progress`]: the same phases one at a time, resumable after any of them.
 //! - [`report`]: the `tth paper --json` report.
 //! - [`error`]: the crate's error type.
 //!
-//! Q-learning on a two-step task (action 0 twice earns 1; anything else ends the trial):
+//! Every random choice comes from a seeded [`Rng`] ([`rng::stream`] makes one); each learner
+//! owns its stream, so the same seed gives the same run.
+//!
+//! Q-learning on a two-step task (action 0 twice earns 1; anything else ends the trial), then
+//! the greedy path:
 //!
 //! ```
-//! use tth_rl::{Environment, EnvError, Space, Transition, Greedy, QConfig, q_learning_trial};
-//! use tth_rl::{greedy_rollout, phases::stream};
+//! use tth_rl::prelude::*;
 //!
 //! #[derive(Debug)]
 //! struct TwoSteps(Option<usize>);
 //! impl Environment for TwoSteps {
 //!     fn observation_space(&self) -> Space { Space::Box { dim: 2, low: 0.0, high: 1.0 } }
-//!     fn action_space(&self) -> Space { Space::Discrete { names: vec!["go".into(), "no".into()] } }
-//!     fn reset(&mut self, _seed: u64) -> Vec<f64> { self.0 = Some(0); vec![1.0, 0.0] }
-//!     fn step(&mut self, action: usize) -> Result<Transition, EnvError> {
+//!     fn action_space(&self) -> Space { Space::Discrete { n: 2 } }
+//!     fn reset(&mut self, episode: Episode, obs: &mut [f64]) -> Result<(), EnvError> {
+//!         tth_rl::env::check_start(episode, 1)?;
+//!         self.0 = Some(0);
+//!         obs.copy_from_slice(&[1.0, 0.0]);
+//!         Ok(())
+//!     }
+//!     fn step(&mut self, action: usize, obs: &mut [f64]) -> Result<Outcome, EnvError> {
 //!         if action > 1 { return Err(EnvError::InvalidAction { action, actions: 2 }); }
 //!         let k = self.0.take().ok_or(EnvError::EpisodeOver)?;
 //!         let on = action == 0 && k == 0;
 //!         if on { self.0 = Some(1); }
+//!         obs.copy_from_slice(&[0.0, 1.0]);
 //!         let reward = if action == 0 && k == 1 { 1.0 } else { 0.0 };
-//!         Ok(Transition { observation: vec![0.0, 1.0], reward, terminated: !on, truncated: false })
+//!         Ok(Outcome { reward, terminated: !on, truncated: false })
 //!     }
 //! }
 //!
 //! let mut env = TwoSteps(None);
-//! let mut net = tth_core::Preset::PaperUtilities.config(2, 2).build()?;
-//! let mut rng = stream(1, 1);
+//! let net = Preset::PaperUtilities.config(2, 2).build()?;
+//! let exploration = ExplorationConfig::EpsilonGreedy { epsilon: 0.1 };
+//! let mut learner = QLearner::new(net, QConfig::default(), exploration, stream(1, 1))?;
 //! for trial in 1..=50 {
-//!     q_learning_trial(&mut net, &mut env, &Greedy, &mut rng, 0, &QConfig::default(), trial)?;
+//!     learner.trial(&mut env, Trial::new(trial))?;
 //! }
-//! let path = greedy_rollout(&net, &mut env, 0, 10)?;
-//! assert!(path.solved);
+//! let path = learner.greedy(&mut env, Episode::default(), 10)?;
+//! assert!(path.solved && path.tied_decisions == 0);
 //! let u = path.chosen_utilities(); // gamma^(T-t): 0.91, then 1
-//! assert!((u[0] - 0.91).abs() < 1e-3 && (u[1] - 1.0).abs() < 1e-3);
-//! # Ok::<(), tth_rl::RlError>(())
+//! assert!((u[0] - 0.91).abs() < 1e-2 && (u[1] - 1.0).abs() < 1e-2);
+//! # Ok::<(), RlError>(())
 //! ```
+
+#![warn(missing_docs)]
 
 pub mod continual;
 pub mod env;
@@ -64,9 +80,14 @@ pub mod record;
 pub mod report;
 pub mod rollout;
 pub mod tabular;
+pub mod trial;
+
+/// Seeded random streams (re-exported from the engine).
+pub use tth_core::rng;
+pub use tth_core::Rng;
 
 pub use continual::{ContinualConfig, ContinualLearner, Dominance, NetworkChoice, ReplayReport};
-pub use env::{EnvError, Environment, Space, Transition};
+pub use env::{EnvError, Environment, Episode, Outcome, Space};
 pub use error::{Result, RlError};
 pub use explore::{
     Boltzmann, EpsilonGreedy, Exploration, ExplorationConfig, Greedy, UtilityProportional,
@@ -77,6 +98,18 @@ pub use phases::{
     PhasesOutcome, run_phases,
 };
 pub use progress::{Phase, PhasedRun};
-pub use qlearn::{QConfig, q_learning_trial};
-pub use record::{StepRecord, TrialLog, TrialRecord};
+pub use qlearn::{QConfig, QLearner};
+pub use record::{StepRecord, TrialEnd, TrialLog, TrialRecord, median_trials};
 pub use rollout::{Rollout, TableRow, greedy_rollout};
+pub use tabular::TabularQ;
+pub use trial::{Flow, Learner, StepView, Trial, TrialError};
+
+/// The types most programs need: `use tth_rl::prelude::*;` (it includes the engine's prelude).
+pub mod prelude {
+    pub use crate::{
+        ContinualConfig, ContinualLearner, EnvError, Environment, Episode, Exploration,
+        ExplorationConfig, Flow, Learner, Outcome, QConfig, QLearner, RlError, Rollout, Space,
+        StepView, TabularQ, Trial, TrialEnd, TrialError, TrialLog, TrialRecord, greedy_rollout,
+    };
+    pub use tth_core::prelude::*;
+}

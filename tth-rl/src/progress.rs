@@ -17,14 +17,19 @@ use tth_core::Tth;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Phase {
+    /// Imitating the teacher's demonstration (Fig. 2).
     Imitation,
+    /// Bootstrapping utilities by Q-learning (Fig. 3).
     Bootstrap,
+    /// Adapting to the changed task with the continual learner (Fig. 6).
     Adaptation,
 }
 
 impl Phase {
+    /// The three phases in order.
     pub const ALL: [Phase; 3] = [Phase::Imitation, Phase::Bootstrap, Phase::Adaptation];
 
+    /// The phase's name in files and messages.
     pub fn name(self) -> &'static str {
         match self {
             Phase::Imitation => "imitation",
@@ -42,13 +47,17 @@ impl Phase {
 /// A run of the three phases, as far as it has gone.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PhasedRun {
+    /// The run's seed.
     pub seed: u64,
+    /// The run's parameters.
     pub config: PhasesConfig,
+    /// The teacher's demonstration.
     pub demo: Demonstration,
     /// The network after imitation, and what imitation did.
     pub imitation: Option<(Tth, ImitationOutcome)>,
     /// The network after bootstrapping, and what bootstrapping did.
     pub bootstrap: Option<(Tth, BootstrapOutcome)>,
+    /// What adaptation did (the learner holds the networks).
     pub adaptation: Option<AdaptationOutcome>,
 }
 
@@ -114,9 +123,8 @@ impl PhasedRun {
                 let (net, _) = self.imitation.as_ref().expect("imitation is done");
                 let mut net = net.clone();
                 net.set_growth(self.config.utilities_growth.clone())?;
-                let outcome =
-                    bootstrap_phase(&mut net, original, &self.config.bootstrap, self.seed)?;
-                self.bootstrap = Some((net, outcome));
+                let done = bootstrap_phase(net, original, &self.config.bootstrap, self.seed)?;
+                self.bootstrap = Some(done);
             }
             Phase::Adaptation => {
                 let (net, _) = self.bootstrap.as_ref().expect("bootstrapping is done");
@@ -157,7 +165,7 @@ impl PhasedRun {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::env::{EnvError, Space, Transition};
+    use crate::env::{EnvError, Episode, Outcome, Space};
     use crate::imitation::DemoStep;
 
     /// The Fig. 1 task reduced to its decision points, enough to run the phases.
@@ -173,6 +181,11 @@ mod tests {
         v
     }
 
+    fn write_one_hot(i: usize, observation: &mut [f64]) {
+        observation.fill(0.0);
+        observation[i] = 1.0;
+    }
+
     impl Environment for Path {
         fn observation_space(&self) -> Space {
             Space::Box {
@@ -182,23 +195,22 @@ mod tests {
             }
         }
         fn action_space(&self) -> Space {
-            Space::Discrete {
-                names: (0..4).map(|i| i.to_string()).collect(),
-            }
+            Space::Discrete { n: 4 }
         }
-        fn reset(&mut self, _seed: u64) -> Vec<f64> {
+        fn reset(&mut self, _: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
             self.at = Some(0);
-            one_hot(self.events[0].0)
+            write_one_hot(self.events[0].0, observation);
+            Ok(())
         }
-        fn step(&mut self, action: usize) -> std::result::Result<Transition, EnvError> {
+        fn step(&mut self, action: usize, observation: &mut [f64]) -> Result<Outcome, EnvError> {
             let k = self.at.take().ok_or(EnvError::EpisodeOver)?;
             let right = action == self.events[k].1;
             let last = k + 1 == self.events.len();
             if right && !last {
                 self.at = Some(k + 1);
             }
-            Ok(Transition {
-                observation: one_hot(self.events[(k + 1).min(self.events.len() - 1)].0),
+            write_one_hot(self.events[(k + 1).min(self.events.len() - 1)].0, observation);
+            Ok(Outcome {
                 reward: if right && last { 1.0 } else { 0.0 },
                 terminated: !right || last,
                 truncated: false,

@@ -1,16 +1,30 @@
 //! Lin's connectionist Q-learning on a TTH: one output per action, read as its utility in the
 //! context the high-level units hold. After acting at `t` and seeing `r` and the next
 //! observation, the action taken is pulled towards `r + gamma * max_b O_b(t+1)` (or `r` when the
-//! trial ends); the other actions get no error. The target is known only after the next
-//! forward step, so the engine's delayed learn applies it to step `t` (`lag = 1`).
+//! episode terminates); the other actions get no error. The target is known only after the
+//! next forward step, so the engine's delayed learn applies it to step `t` (`lag = 1`).
+//!
+//! A [`QLearner`] owns its network, its exploration and its random stream, and runs one trial
+//! at a time ([`Learner::trial`]); a trial allocates nothing per step (unless it keeps its
+//! steps), and a hook ([`Learner::trial_with`]) sees every decision.
+//!
+//! The learning rate: the engine's step changes a chosen utility by about
+//! `eta * active inputs * error`, and a high-level unit adds its own share, so with one-hot
+//! observations the paper's `eta = 0.5` ([`Preset::PaperUtilities`](tth_core::Preset)) moves
+//! a utility halfway to its target per visit. That suits short deterministic tasks (the
+//! paper's seven decisions). With multi-hot observations, rewards much larger than 1, or
+//! stochastic transitions, lower it (0.05 to 0.2): the utilities of a state are then averages
+//! over many visits, and too large a rate oscillates or diverges (an
+//! [`RlError::NonFinite`] naming the network and output).
 
-use crate::env::{Environment, Space};
-use crate::error::{Result, RlError};
+use crate::env::{Environment, Episode, Space};
+use crate::error::{Result, RlError, check_utilities};
 use crate::explore::Exploration;
-use crate::record::{StepRecord, TrialRecord};
-use rand_chacha::ChaCha8Rng;
+use crate::record::{StepRecord, TrialEnd, TrialRecord};
+use crate::rollout::{Rollout, greedy_rollout};
+use crate::trial::{Flow, Learner, StepView, Trial, TrialError};
 use serde::{Deserialize, Serialize};
-use tth_core::Tth;
+use tth_core::{Rng, Tth};
 
 /// The parameters of Q-learning.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -18,11 +32,14 @@ use tth_core::Tth;
 pub struct QConfig {
     /// The discount; the paper uses 0.91.
     pub gamma: f64,
-    /// A trial is cut short after this many decisions.
+    /// The learner's limit on decisions per trial. A trial it cuts short ends with
+    /// [`TrialEnd::StepLimit`] (never silently); its last step is learned as a truncation
+    /// (bootstrapped from the next observation's utilities).
     pub max_steps: usize,
 }
 
 impl Default for QConfig {
+    /// The paper's discount, 0.91, and at most 100 decisions per trial.
     fn default() -> Self {
         QConfig {
             gamma: 0.91,
@@ -32,6 +49,7 @@ impl Default for QConfig {
 }
 
 impl QConfig {
+    /// Checks the parameters' ranges.
     pub fn validate(&self) -> Result<()> {
         if !(0.0..=1.0).contains(&self.gamma) {
             return Err(RlError::InvalidConfig {
@@ -60,7 +78,7 @@ pub fn check_fit(net: &Tth, env: &dyn Environment) -> Result<()> {
         });
     }
     let actions = match env.action_space() {
-        Space::Discrete { names } => names.len(),
+        Space::Discrete { n } => n,
         other => other.size(),
     };
     if net.outputs() != actions {
@@ -73,16 +91,8 @@ pub fn check_fit(net: &Tth, env: &dyn Environment) -> Result<()> {
     Ok(())
 }
 
-/// Fails on a non-finite utility instead of carrying it on.
-pub(crate) fn finite_outputs(outputs: &[f64], what: &str) -> Result<Vec<f64>> {
-    match outputs.iter().position(|o| !o.is_finite()) {
-        Some(i) => Err(RlError::NonFinite(format!("{what}, output {i}"))),
-        None => Ok(outputs.to_vec()),
-    }
-}
-
 /// The Q-learning target of an action: `r`, plus the discounted best next utility unless the
-/// trial ended there.
+/// episode terminated there.
 pub fn q_target(reward: f64, gamma: f64, next: Option<&[f64]>) -> f64 {
     match next {
         Some(next) => reward + gamma * next.iter().copied().fold(f64::NEG_INFINITY, f64::max),
@@ -90,54 +100,177 @@ pub fn q_target(reward: f64, gamma: f64, next: Option<&[f64]>) -> f64 {
     }
 }
 
-/// One trial of online Q-learning on `net` in `env`, reset with `env_seed`.
-pub fn q_learning_trial(
-    net: &mut Tth,
-    env: &mut dyn Environment,
-    exploration: &dyn Exploration,
-    rng: &mut ChaCha8Rng,
-    env_seed: u64,
-    config: &QConfig,
-    trial: usize,
-) -> Result<TrialRecord> {
-    check_fit(net, env)?;
-    net.reset();
-    let mut observation = env.reset(env_seed);
-    let mut outputs = finite_outputs(net.step(&observation)?, "Q-learning")?;
-    let mut record = TrialRecord::new(trial);
-    let mut errors = vec![0.0; net.outputs()];
-    for _ in 0..config.max_steps {
-        let action = exploration.choose(&outputs, rng);
-        let t = env.step(action)?;
-        record.reward += t.reward;
-        errors.fill(0.0);
-        let ends = t.terminated || t.truncated;
-        let next = if t.terminated {
-            None
-        } else {
-            Some(finite_outputs(net.step(&t.observation)?, "Q-learning")?)
-        };
-        let target = q_target(t.reward, config.gamma, next.as_deref());
-        errors[action] = target - outputs[action];
-        record.largest_error = record.largest_error.max(errors[action].abs());
-        // A terminal step is learned at once; otherwise the next step has been taken.
-        net.learn_errors(&errors, usize::from(next.is_some()))?;
-        record.steps.push(StepRecord {
-            observation,
-            outputs,
-            action,
-            reward: t.reward,
-        });
-        record.terminated = t.terminated;
-        match next {
-            Some(n) if !ends => {
-                observation = t.observation;
-                outputs = n;
-            }
-            _ => break,
+/// The buffers of a trial, sized once for the environment, so that steps allocate nothing.
+#[derive(Debug, Clone, Default, PartialEq)]
+struct Buffers {
+    observation: Vec<f64>,
+    next: Vec<f64>,
+    outputs: Vec<f64>,
+    next_outputs: Vec<f64>,
+    errors: Vec<f64>,
+}
+
+impl Buffers {
+    fn fit(&mut self, observations: usize, actions: usize) {
+        for (v, n) in [
+            (&mut self.observation, observations),
+            (&mut self.next, observations),
+            (&mut self.outputs, actions),
+            (&mut self.next_outputs, actions),
+            (&mut self.errors, actions),
+        ] {
+            v.resize(n, 0.0);
         }
     }
-    record.solved = record.reward > 0.0;
-    record.high_level_units = net.high_level_units();
-    Ok(record)
+}
+
+/// Online Q-learning on a TTH: the network, how it explores, and the stream it draws from.
+///
+/// ```
+/// use tth_rl::prelude::*;
+///
+/// let net = Preset::PaperUtilities.config(4, 4).build()?;
+/// let learner = QLearner::new(net, QConfig::default(), ExplorationConfig::Greedy, stream(1, 1))?;
+/// assert_eq!(learner.network().outputs(), 4);
+/// # Ok::<(), RlError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct QLearner<X = crate::explore::ExplorationConfig> {
+    net: Tth,
+    /// The discount and the step limit.
+    pub config: QConfig,
+    /// How actions are chosen while learning.
+    pub exploration: X,
+    rng: Rng,
+    #[serde(skip)]
+    buffers: Buffers,
+}
+
+impl<X: Exploration> QLearner<X> {
+    /// A learner that trains `net`, choosing with `exploration` from `rng`.
+    pub fn new(net: Tth, config: QConfig, exploration: X, rng: Rng) -> Result<Self> {
+        config.validate()?;
+        Ok(QLearner {
+            net,
+            config,
+            exploration,
+            rng,
+            buffers: Buffers::default(),
+        })
+    }
+
+    /// The network.
+    pub fn network(&self) -> &Tth {
+        &self.net
+    }
+
+    /// The network, to change between trials (its growth or learning rate, say).
+    pub fn network_mut(&mut self) -> &mut Tth {
+        &mut self.net
+    }
+
+    /// The network, giving up the learner.
+    pub fn into_network(self) -> Tth {
+        self.net
+    }
+
+    /// The random stream, at its current position.
+    pub fn rng(&self) -> &Rng {
+        &self.rng
+    }
+
+    /// The trial's steps, recording into `record`; errors leave the record as far as it got.
+    fn run(
+        &mut self,
+        env: &mut dyn Environment,
+        trial: Trial,
+        hook: &mut dyn FnMut(&StepView<'_>) -> Flow,
+        record: &mut TrialRecord,
+    ) -> Result<()> {
+        check_fit(&self.net, env)?;
+        let gamma = self.config.gamma;
+        let b = &mut self.buffers;
+        b.fit(self.net.inputs(), self.net.outputs());
+        self.net.reset();
+        env.reset(trial.episode, &mut b.observation)?;
+        let out = self.net.step(&b.observation)?;
+        check_utilities(out, "Q-learning")?;
+        b.outputs.copy_from_slice(out);
+        for _ in 0..self.config.max_steps {
+            let action = self.exploration.choose(&b.outputs, &mut self.rng);
+            let outcome = env.step(action, &mut b.next)?;
+            record.reward += outcome.reward;
+            let next = if outcome.terminated {
+                None
+            } else {
+                let out = self.net.step(&b.next)?;
+                check_utilities(out, "Q-learning")?;
+                b.next_outputs.copy_from_slice(out);
+                Some(b.next_outputs.as_slice())
+            };
+            let error = q_target(outcome.reward, gamma, next) - b.outputs[action];
+            b.errors.fill(0.0);
+            b.errors[action] = error;
+            record.largest_error = record.largest_error.max(error.abs());
+            // A terminal step is learned at once; otherwise the next step has been taken.
+            self.net.learn_errors(&b.errors, usize::from(next.is_some()))?;
+            record.step_count += 1;
+            if trial.keep_steps {
+                record.steps.push(StepRecord {
+                    observation: b.observation.clone(),
+                    outputs: b.outputs.clone(),
+                    action,
+                    reward: outcome.reward,
+                });
+            }
+            let flow = hook(&StepView {
+                trial: trial.number,
+                step: record.step_count,
+                observation: &b.observation,
+                utilities: &b.outputs,
+                action,
+                outcome,
+                error,
+                network: Some(&self.net),
+            });
+            if outcome.terminated {
+                record.end = TrialEnd::Terminated;
+                return Ok(());
+            }
+            if outcome.truncated {
+                record.end = TrialEnd::Truncated;
+                return Ok(());
+            }
+            if flow == Flow::Stop {
+                record.end = TrialEnd::Stopped;
+                return Ok(());
+            }
+            std::mem::swap(&mut b.observation, &mut b.next);
+            std::mem::swap(&mut b.outputs, &mut b.next_outputs);
+        }
+        record.end = TrialEnd::StepLimit;
+        Ok(())
+    }
+}
+
+impl<X: Exploration> Learner for QLearner<X> {
+    fn trial_with(
+        &mut self,
+        env: &mut dyn Environment,
+        trial: Trial,
+        hook: &mut dyn FnMut(&StepView<'_>) -> Flow,
+    ) -> Result<TrialRecord, TrialError> {
+        let mut record = TrialRecord::new(trial.number, trial.episode);
+        let result = self.run(env, trial, hook, &mut record);
+        record.solved = record.reward > 0.0;
+        record.high_level_units = self.net.high_level_units();
+        match result {
+            Ok(()) => Ok(record),
+            Err(error) => Err(TrialError::new(error, record)),
+        }
+    }
+
+    fn greedy(&self, env: &mut dyn Environment, episode: Episode, max_steps: usize) -> Result<Rollout> {
+        greedy_rollout(&self.net, env, episode, max_steps)
+    }
 }

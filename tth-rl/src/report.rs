@@ -11,15 +11,20 @@ use serde::{Deserialize, Serialize};
 /// A significant event by name.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct NamedEvent {
+    /// The observation's name.
     pub sensation: String,
+    /// The action's name.
     pub action: String,
 }
 
 /// Phase 1 in the report.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ImitationReport {
+    /// Epochs trained.
     pub epochs: u64,
+    /// The demonstration was learned.
     pub converged: bool,
+    /// High-level units after imitation.
     pub high_level_units: usize,
     /// The demonstration trained on.
     pub events: Vec<NamedEvent>,
@@ -32,14 +37,19 @@ pub struct ImitationReport {
 pub struct BootstrapReport {
     /// Trials until the utilities converged (all trials run if they did not).
     pub trials: usize,
+    /// The utilities converged.
     pub converged: bool,
+    /// High-level units after bootstrapping.
     pub high_level_units: usize,
+    /// Outputs at each decision of the greedy path.
     pub outputs: Vec<Vec<f64>>,
     /// The utility of the action taken at each decision of the greedy path.
     pub chosen_utilities: Vec<f64>,
+    /// The greedy path solves the task.
     pub solved: bool,
-    /// Reward and high-level units after every trial.
+    /// Reward after every trial.
     pub rewards: Vec<f64>,
+    /// High-level units after every trial.
     pub units: Vec<usize>,
 }
 
@@ -48,36 +58,50 @@ pub struct BootstrapReport {
 pub struct AdaptationReport {
     /// Trials until LTM's greedy path solved the changed task (all trials run if it did not).
     pub trials: usize,
+    /// LTM's greedy path solved the changed task.
     pub solved: bool,
     /// The first trial that earned reward.
     pub first_success: Option<usize>,
+    /// LTM's high-level units after adaptation.
     pub high_level_units: usize,
     /// LTM's greedy path on the changed task.
     pub events: Vec<NamedEvent>,
+    /// Outputs at each decision of that path.
     pub outputs: Vec<Vec<f64>>,
+    /// The utility of the action taken at each decision of that path.
     pub chosen_utilities: Vec<f64>,
     /// LTM still solves the original task.
     pub solves_original: bool,
+    /// Every replay into LTM.
     pub replays: Vec<ReplayReport>,
     /// Unit creations LTM's caps refused (none without caps).
     pub refused_growth: u64,
+    /// Reward after every trial.
     pub rewards: Vec<f64>,
+    /// LTM's high-level units after every trial.
     pub units: Vec<usize>,
 }
 
 /// The whole report.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PaperReport {
+    /// The run's seed.
     pub seed: u64,
+    /// The environment (`khepera` or `abstract`).
     pub env: String,
+    /// Phase 1.
     pub imitation: ImitationReport,
+    /// Phase 2.
     pub bootstrap: BootstrapReport,
+    /// Phase 3.
     pub adaptation: AdaptationReport,
 }
 
 /// How to name observations and actions.
 pub struct Vocabulary<'a> {
+    /// The name of an observation.
     pub observation: &'a dyn Fn(&[f64]) -> String,
+    /// The name of an action.
     pub action: &'a dyn Fn(usize) -> String,
 }
 
@@ -99,6 +123,7 @@ fn rollout_events(rollout: &Rollout, names: &Vocabulary) -> Vec<NamedEvent> {
 }
 
 impl PaperReport {
+    /// The report of `outcome`, trained on `demo` in `env`, named with `names`.
     pub fn new(
         outcome: &PhasesOutcome,
         demo: &Demonstration,

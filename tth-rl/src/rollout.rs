@@ -1,28 +1,50 @@
-//! The greedy path: what a network does when it always takes its best action, without learning.
+//! The greedy path: what a learner does when it always takes its best action, without learning.
 //! This is what the paper's tables print (inputs, reward, all outputs at each decision) and how
 //! "the task is solved" is judged.
+//!
+//! [`greedy_rollout`] runs a network on a [`ForwardState`](tth_core::ForwardState) of its
+//! own, so the network is not cloned and not touched: it can be evaluated between trials or in
+//! the middle of one (from a hook) without disturbing the trial. Ties for the best utility are
+//! broken at random from a stream seeded by the episode ([`TIE_STREAM`]), so a rollout is a
+//! function of the network and the episode; [`Rollout::tied_decisions`] counts them, since a
+//! path that solves a task only through lucky ties has not learned it.
 
-use crate::env::Environment;
-use crate::error::{Result, RlError};
-use crate::explore::argmax;
+use crate::env::{Environment, Episode};
+use crate::error::{Result, check_utilities};
+use crate::explore::argmax_random_ties;
+use crate::record::TrialEnd;
 use serde::{Deserialize, Serialize};
 use tth_core::Tth;
+
+/// The stream number, under the episode's seed, that breaks ties on a greedy path.
+pub const TIE_STREAM: u64 = 0x7e5;
 
 /// One row of a paper table: `t=k: In ... / r=.. Out ...`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TableRow {
+    /// The observation decided on.
     pub input: Vec<f64>,
+    /// The utilities of every action.
     pub outputs: Vec<f64>,
+    /// The action taken.
     pub action: usize,
+    /// Its reward.
     pub reward: f64,
 }
 
 /// A greedy run through the task.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Rollout {
+    /// Every decision.
     pub rows: Vec<TableRow>,
     /// Positive reward was earned.
     pub solved: bool,
+    /// The sum of the rewards.
+    pub reward: f64,
+    /// How the path ended ([`TrialEnd::StepLimit`] if `max_steps` cut it).
+    pub end: TrialEnd,
+    /// Decisions where the best utility was shared by several actions.
+    pub tied_decisions: usize,
 }
 
 impl Rollout {
@@ -53,40 +75,64 @@ impl Rollout {
     }
 }
 
-/// Runs `net` (a copy: the network itself is untouched) greedily through `env` from the reset
-/// with `seed`, for at most `max_steps` decisions.
-pub fn greedy_rollout(
-    net: &Tth,
+/// Runs any policy greedily through `env`: `utilities` maps an observation to one utility
+/// per action (it is called once per decision, in order, from the episode's start).
+pub fn rollout_with(
     env: &mut dyn Environment,
-    seed: u64,
+    episode: Episode,
     max_steps: usize,
+    mut utilities: impl FnMut(&[f64]) -> Result<Vec<f64>>,
 ) -> Result<Rollout> {
-    let mut net = net.clone();
-    net.reset();
-    let mut observation = env.reset(seed);
-    let mut rows = Vec::new();
-    let mut reward = 0.0;
+    let mut ties = tth_core::rng::stream(episode.seed, TIE_STREAM);
+    let mut observation = vec![0.0; env.observation_space().size()];
+    env.reset(episode, &mut observation)?;
+    let mut rollout = Rollout {
+        rows: Vec::new(),
+        solved: false,
+        reward: 0.0,
+        end: TrialEnd::StepLimit,
+        tied_decisions: 0,
+    };
     for _ in 0..max_steps {
-        let outputs = net.step(&observation)?.to_vec();
-        if let Some(i) = outputs.iter().position(|o| !o.is_finite()) {
-            return Err(RlError::NonFinite(format!("output {i} on the greedy path")));
-        }
-        let action = argmax(&outputs);
-        let t = env.step(action)?;
-        reward += t.reward;
-        rows.push(TableRow {
-            input: observation,
+        let outputs = utilities(&observation)?;
+        let top = outputs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        rollout.tied_decisions += usize::from(outputs.iter().filter(|&&u| u == top).count() > 1);
+        let action = argmax_random_ties(&outputs, &mut ties);
+        let input = observation.clone();
+        let outcome = env.step(action, &mut observation)?;
+        rollout.reward += outcome.reward;
+        rollout.rows.push(TableRow {
+            input,
             outputs,
             action,
-            reward: t.reward,
+            reward: outcome.reward,
         });
-        observation = t.observation;
-        if t.terminated || t.truncated {
+        if outcome.ended() {
+            rollout.end = if outcome.terminated {
+                TrialEnd::Terminated
+            } else {
+                TrialEnd::Truncated
+            };
             break;
         }
     }
-    Ok(Rollout {
-        rows,
-        solved: reward > 0.0,
+    rollout.solved = rollout.reward > 0.0;
+    Ok(rollout)
+}
+
+/// Runs `net` greedily through `env` from `episode`, for at most `max_steps` decisions. The
+/// network is not changed: it runs on a forward state of its own.
+pub fn greedy_rollout(
+    net: &Tth,
+    env: &mut dyn Environment,
+    episode: Episode,
+    max_steps: usize,
+) -> Result<Rollout> {
+    crate::qlearn::check_fit(net, env)?;
+    let mut state = net.forward_state();
+    rollout_with(env, episode, max_steps, |observation| {
+        let outputs = net.step_forward(&mut state, observation)?;
+        check_utilities(outputs, "greedy")?;
+        Ok(outputs.to_vec())
     })
 }

@@ -3,14 +3,10 @@
 //! learner must adapt to a changed last decision by replaying its success into LTM.
 
 use tth_core::{Preset, TthConfig};
-use tth_rl::continual::{ContinualConfig, ContinualLearner};
 use tth_rl::env_suite::check_environment;
-use tth_rl::explore::{Exploration, ExplorationConfig, Greedy};
-use tth_rl::phases::stream;
-use tth_rl::{
-    DemoStep, Demonstration, EnvError, Environment, QConfig, Space, Transition, greedy_rollout,
-    imitate, q_learning_trial,
-};
+use tth_rl::explore::Exploration;
+use tth_rl::prelude::*;
+use tth_rl::{DemoStep, Demonstration, imitate};
 
 /// `len` decision points, one-hot observations; `right[k]` goes on, anything else ends the
 /// trial without reward; the right action at the last point earns 1.
@@ -29,15 +25,15 @@ impl Environment for Corridor {
         }
     }
     fn action_space(&self) -> Space {
-        Space::Discrete {
-            names: vec!["a".into(), "b".into(), "c".into()],
-        }
+        Space::Discrete { n: 3 }
     }
-    fn reset(&mut self, _seed: u64) -> Vec<f64> {
+    fn reset(&mut self, episode: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
+        tth_rl::env::check_start(episode, 1)?;
         self.at = Some(0);
-        self.observe(0)
+        self.observe(0, observation);
+        Ok(())
     }
-    fn step(&mut self, action: usize) -> Result<Transition, EnvError> {
+    fn step(&mut self, action: usize, observation: &mut [f64]) -> Result<Outcome, EnvError> {
         if action >= 3 {
             return Err(EnvError::InvalidAction { action, actions: 3 });
         }
@@ -45,16 +41,16 @@ impl Environment for Corridor {
         let last = k + 1 == self.right.len();
         if action == self.right[k] && !last {
             self.at = Some(k + 1);
-            return Ok(Transition {
-                observation: self.observe(k + 1),
+            self.observe(k + 1, observation);
+            return Ok(Outcome {
                 reward: 0.0,
                 terminated: false,
                 truncated: false,
             });
         }
         self.at = None;
-        Ok(Transition {
-            observation: vec![0.0; self.right.len()],
+        observation.fill(0.0);
+        Ok(Outcome {
             reward: if action == self.right[k] { 1.0 } else { 0.0 },
             terminated: true,
             truncated: false,
@@ -69,10 +65,9 @@ impl Corridor {
             at: None,
         }
     }
-    fn observe(&self, k: usize) -> Vec<f64> {
-        let mut v = vec![0.0; self.right.len()];
-        v[k] = 1.0;
-        v
+    fn observe(&self, k: usize, observation: &mut [f64]) {
+        observation.fill(0.0);
+        observation[k] = 1.0;
     }
 }
 
@@ -98,35 +93,39 @@ fn the_suite_catches_an_environment_that_accepts_invalid_actions() {
         fn action_space(&self) -> Space {
             self.0.action_space()
         }
-        fn reset(&mut self, seed: u64) -> Vec<f64> {
-            self.0.reset(seed)
+        fn reset(&mut self, episode: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
+            self.0.reset(episode, observation)
         }
-        fn step(&mut self, action: usize) -> Result<Transition, EnvError> {
-            self.0.step(action % 3)
+        fn step(&mut self, action: usize, observation: &mut [f64]) -> Result<Outcome, EnvError> {
+            self.0.step(action % 3, observation)
         }
     }
     check_environment(|| Lax(Corridor::new(&[0, 1])), &[1]);
 }
 
+fn q_learner(net: tth_core::Tth, seed: u64) -> QLearner {
+    QLearner::new(net, QConfig::default(), ExplorationConfig::Greedy, stream(seed, 1)).unwrap()
+}
+
 #[test]
 fn q_learning_converges_to_discounted_utilities() {
     let mut env = Corridor::new(&[0, 0, 0, 0, 0]);
-    let mut net = utilities_config(5).build().unwrap();
-    let q = QConfig::default();
-    let mut rng = stream(1, 1);
-    for trial in 1..=200 {
-        let r = q_learning_trial(&mut net, &mut env, &Greedy, &mut rng, 0, &q, trial).unwrap();
-        assert!(r.solved);
-    }
-    let utilities = greedy_rollout(&net, &mut env, 0, 10)
-        .unwrap()
-        .chosen_utilities();
-    for (t, u) in utilities.iter().enumerate() {
+    let mut learner = q_learner(utilities_config(5).build().unwrap(), 1);
+    let solved: Vec<bool> = (1..=200)
+        .map(|t| learner.trial(&mut env, Trial::new(t)).unwrap().solved)
+        .collect();
+    // Greedy with ties at random: the first trials try the tied actions (a wrong one ends the
+    // trial with target 0 and leaves the tie) until the utilities of the right path have
+    // propagated back to the first decision; by then every trial solves.
+    assert!(solved[150..].iter().all(|&s| s), "{solved:?}");
+    let path = greedy_rollout(learner.network(), &mut env, Episode::default(), 10).unwrap();
+    assert_eq!(path.tied_decisions, 0);
+    for (t, u) in path.chosen_utilities().iter().enumerate() {
         let expected = 0.91f64.powi(4 - t as i32);
         assert!((u - expected).abs() < 1e-3, "t={t}: {u} vs {expected}");
     }
     assert_eq!(
-        net.high_level_units(),
+        learner.network().high_level_units(),
         0,
         "distinct states need no context units"
     );
@@ -135,16 +134,85 @@ fn q_learning_converges_to_discounted_utilities() {
 #[test]
 fn q_learning_does_not_touch_actions_not_taken_and_learns_failures() {
     let mut env = Corridor::new(&[1, 0]);
-    let mut net = utilities_config(2).build().unwrap();
-    let q = QConfig::default();
-    // Greedy on zero utilities takes action 0, which is wrong at the first point.
-    let r = q_learning_trial(&mut net, &mut env, &Greedy, &mut stream(1, 1), 0, &q, 1).unwrap();
-    assert!(!r.solved);
-    assert_eq!(r.actions(), vec![0]);
-    let mut probe = net.clone();
-    probe.reset();
-    // Target 0 for a zero utility: nothing to learn; the others untouched.
-    assert_eq!(probe.step(&[1.0, 0.0]).unwrap(), &[0.0, 0.0, 0.0]);
+    // Greedy on zero utilities breaks the three-way tie at random: over seeds it tries every
+    // action first, so a fresh network does not always try action 0.
+    let mut firsts = [0usize; 3];
+    for seed in 0..30 {
+        let mut learner = q_learner(utilities_config(2).build().unwrap(), seed);
+        let r = learner
+            .trial(&mut env, Trial::new(1).keeping_steps())
+            .unwrap();
+        let first = r.actions()[0];
+        firsts[first] += 1;
+        if first != 1 {
+            assert!(!r.solved);
+            assert_eq!((r.step_count, r.end), (1, TrialEnd::Terminated));
+            // Target 0 for a zero utility: nothing to learn; the others untouched.
+            let net = learner.network();
+            let mut state = net.forward_state();
+            assert_eq!(net.step_forward(&mut state, &[1.0, 0.0]).unwrap(), &[0.0; 3]);
+        }
+    }
+    assert!(firsts.iter().all(|&n| n >= 5), "first actions {firsts:?}");
+}
+
+#[test]
+fn trials_report_their_end_and_keep_the_failed_record() {
+    // A step limit that cuts the trial short says so.
+    let mut env = Corridor::new(&[0, 0, 0, 0, 0]);
+    let q = QConfig {
+        max_steps: 2,
+        ..QConfig::default()
+    };
+    let net = utilities_config(5).build().unwrap();
+    let exploration = ExplorationConfig::EpsilonGreedy { epsilon: 0.0 };
+    let mut learner = QLearner::new(net, q, exploration, stream(3, 1)).unwrap();
+    let ends: Vec<TrialEnd> = (1..=40)
+        .map(|t| learner.trial(&mut env, Trial::new(t)).unwrap().end)
+        .collect();
+    assert!(ends.contains(&TrialEnd::StepLimit), "{ends:?}");
+    assert!(ends.iter().all(|e| matches!(e, TrialEnd::StepLimit | TrialEnd::Terminated)));
+    // A hook that stops: the trial ends after that decision, named as stopped (on a learned
+    // corridor, so that the first decision does not end it anyway).
+    let mut env = Corridor::new(&[0, 0, 0]);
+    let mut learner = q_learner(utilities_config(3).build().unwrap(), 4);
+    let mut trials = 0;
+    while !learner.greedy(&mut env, Episode::default(), 5).unwrap().solved {
+        trials += 1;
+        assert!(trials < 1000, "the corridor is never learned");
+        learner.trial(&mut env, Trial::new(trials)).unwrap();
+    }
+    let mut seen = Vec::new();
+    let r = learner
+        .trial_with(&mut env, Trial::new(7), &mut |view| {
+            seen.push((view.trial, view.step, view.network.is_some()));
+            Flow::Stop
+        })
+        .unwrap();
+    assert_eq!((r.end, r.step_count), (TrialEnd::Stopped, 1));
+    assert_eq!(seen, vec![(7, 1, true)]);
+    let mut env = Corridor::new(&[0, 0, 0, 0, 0]);
+    // A network that does not fit: the error names the trial and keeps its record.
+    let mut learner = q_learner(utilities_config(4).build().unwrap(), 1);
+    let e = learner.trial(&mut env, Trial::new(9).seeded(5)).unwrap_err();
+    assert_eq!((e.trial, e.step, e.record.end), (9, 0, TrialEnd::Failed));
+    assert_eq!(e.record.episode, Episode::seeded(5));
+    assert!(e.to_string().starts_with("trial 9, after 0 steps: the network has 4 inputs"), "{e}");
+    // Divergence names the network and the output, after how many steps.
+    let net = utilities_config(5)
+        .with_learning_rate(1e200)
+        .with_initial_weights(tth_core::InitialWeights::Uniform { range: 0.5, seed: 1 })
+        .build()
+        .unwrap();
+    let mut learner = q_learner(net, 1);
+    let e = (1..=50)
+        .find_map(|t| learner.trial(&mut env, Trial::new(t)).err())
+        .expect("a rate of 1e200 diverges");
+    assert!(
+        matches!(e.error, RlError::Engine(tth_core::TthError::Diverged { .. }) | RlError::NonFinite { network: "Q-learning", .. }),
+        "{e}"
+    );
+    assert_eq!(e.record.step_count, e.step);
 }
 
 #[test]
@@ -186,13 +254,7 @@ fn imitation_learns_a_demonstration_with_hidden_state() {
             },
         ],
     };
-    let mut net = TthConfig {
-        inputs: 2,
-        outputs: 3,
-        ..TthConfig::default()
-    }
-    .build()
-    .unwrap();
+    let mut net = TthConfig::new(2, 3).build().unwrap();
     let trainer = tth_core::TrainerConfig {
         max_epochs: 200,
         ..Default::default()
@@ -209,17 +271,17 @@ fn imitation_learns_a_demonstration_with_hidden_state() {
 fn continual_learner_adapts_by_replay_and_copies_ltm_to_stm() {
     // Learn a corridor, then the last decision changes.
     let mut old = Corridor::new(&[0, 1, 0]);
-    let mut net = utilities_config(3).build().unwrap();
-    let q = QConfig::default();
-    let mut rng = stream(2, 1);
+    let mut q = q_learner(utilities_config(3).build().unwrap(), 2);
     for trial in 1..=100 {
-        q_learning_trial(&mut net, &mut old, &Greedy, &mut rng, 0, &q, trial).unwrap();
+        q.trial(&mut old, Trial::new(trial)).unwrap();
     }
+    assert!(q.greedy(&mut old, Episode::default(), 10).unwrap().solved);
     let mut new = Corridor::new(&[0, 1, 2]);
-    let mut learner = ContinualLearner::new(net, ContinualConfig::default()).unwrap();
+    let config = ContinualConfig::default();
+    let mut learner = ContinualLearner::new(q.into_network(), config, stream(2, 2)).unwrap();
     let mut solved_at = None;
     for trial in 1..=300 {
-        let r = learner.trial(&mut new, &mut rng, 0, trial).unwrap();
+        let r = learner.trial(&mut new, Trial::new(trial)).unwrap();
         if r.solved {
             solved_at = Some(trial);
             break;
@@ -233,10 +295,19 @@ fn continual_learner_adapts_by_replay_and_copies_ltm_to_stm() {
         learner.ltm(),
         "STM is a fresh copy of the new LTM"
     );
-    let path = greedy_rollout(learner.ltm(), &mut new, 0, 10).unwrap();
-    assert!(path.solved);
-    for (t, u) in path.chosen_utilities().iter().enumerate() {
+    // LTM along the new path: the utilities gamma^(T-t). LTM learns from successes only, so
+    // the old last action keeps its utility of about 1 (both actions ended with reward 1 in
+    // its experience); the replay guarantees the new one is within its tolerance of the best,
+    // not above it, so the greedy choice between the two is a near-tie.
+    let ltm = learner.ltm();
+    let mut state = ltm.forward_state();
+    for (t, &action) in [0, 1, 2].iter().enumerate() {
+        let mut obs = [0.0; 3];
+        obs[t] = 1.0;
+        let u = ltm.step_forward(&mut state, &obs).unwrap();
         let expected = 0.91f64.powi(2 - t as i32);
-        assert!((u - expected).abs() < 0.005, "t={t}: {u} vs {expected}");
+        assert!((u[action] - expected).abs() < 0.005, "t={t}: {u:?} vs {expected}");
+        let best = u.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        assert!(u[action] >= best - config.replay_tolerance, "t={t}: {u:?}");
     }
 }

@@ -8,7 +8,7 @@ use super::run::{driver_for, run_action};
 use super::world::{SimConfig, World};
 use crate::maze::Maze;
 use crate::vocab::{Action, Sensation};
-use tth_rl::env::{EnvError, Environment, Space, Transition};
+use tth_rl::env::{EnvError, Environment, Episode, Outcome, Space, check_start};
 
 /// Limits of one trial.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -89,9 +89,9 @@ impl KheperaEnv {
         })
     }
 
-    fn observe(&mut self, r: &super::sensors::Readings) -> Vec<f64> {
+    fn observe(&mut self, r: &super::sensors::Readings, observation: &mut [f64]) {
         self.last = self.light.classify(r);
-        self.last.one_hot().to_vec()
+        observation.copy_from_slice(&self.last.one_hot());
     }
 }
 
@@ -106,11 +106,17 @@ impl Environment for KheperaEnv {
 
     fn action_space(&self) -> Space {
         Space::Discrete {
-            names: Action::ALL.iter().map(|a| a.name().to_string()).collect(),
+            n: Action::ALL.len(),
         }
     }
 
-    fn reset(&mut self, seed: u64) -> Vec<f64> {
+    fn action_names(&self) -> Vec<String> {
+        Action::ALL.iter().map(|a| a.name().to_string()).collect()
+    }
+
+    fn reset(&mut self, episode: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
+        check_start(episode, 1)?;
+        let seed = episode.seed;
         let mut w = self.template.clone();
         let m = &w.maze;
         let (x, y) = m.centre(m.start);
@@ -121,10 +127,11 @@ impl Environment for KheperaEnv {
         self.world = Some(w);
         self.decisions = 0;
         self.over = false;
-        self.observe(&r)
+        self.observe(&r, observation);
+        Ok(())
     }
 
-    fn step(&mut self, action: usize) -> Result<Transition, EnvError> {
+    fn step(&mut self, action: usize, observation: &mut [f64]) -> Result<Outcome, EnvError> {
         let Some(a) = Action::from_index(action) else {
             return Err(EnvError::InvalidAction {
                 action,
@@ -141,8 +148,8 @@ impl Environment for KheperaEnv {
         if a == Action::Stop {
             self.over = true;
             let reward = if self.in_goal() { 1.0 } else { 0.0 };
-            return Ok(Transition {
-                observation: self.last.one_hot().to_vec(),
+            observation.copy_from_slice(&self.last.one_hot());
+            return Ok(Outcome {
                 reward,
                 terminated: true,
                 truncated: false,
@@ -158,14 +165,13 @@ impl Environment for KheperaEnv {
             self.config.max_behaviour_steps,
         );
         let stuck = cell(world) == from;
-        let observation = self.observe(&out.readings);
+        self.observe(&out.readings, observation);
         let terminated = (out.collided && self.config.end_on_collision)
             || (stuck && self.config.end_on_no_progress);
         let truncated =
             !terminated && (out.timed_out || self.decisions >= self.config.max_decisions);
         self.over = terminated || truncated;
-        Ok(Transition {
-            observation,
+        Ok(Outcome {
             reward: 0.0,
             terminated,
             truncated,

@@ -5,7 +5,8 @@
 
 use super::task::PathTask;
 use crate::vocab::{Action, Sensation};
-use tth_rl::{EnvError, Environment, Space, Transition};
+use tth_rl::env::check_start;
+use tth_rl::{EnvError, Environment, Episode, Outcome, Space};
 
 /// A [`PathTask`] as an [`Environment`].
 #[derive(Debug, Clone)]
@@ -27,8 +28,8 @@ impl PathEnv {
         &self.task
     }
 
-    fn observe(&self, point: usize) -> Vec<f64> {
-        self.task.events[point].sensation.one_hot().to_vec()
+    fn observe(&self, point: usize, observation: &mut [f64]) {
+        observation.copy_from_slice(&self.task.events[point].sensation.one_hot());
     }
 }
 
@@ -43,16 +44,22 @@ impl Environment for PathEnv {
 
     fn action_space(&self) -> Space {
         Space::Discrete {
-            names: Action::ALL.iter().map(|a| a.name().to_string()).collect(),
+            n: Action::ALL.len(),
         }
     }
 
-    fn reset(&mut self, _seed: u64) -> Vec<f64> {
-        self.position = Some(0);
-        self.observe(0)
+    fn action_names(&self) -> Vec<String> {
+        Action::ALL.iter().map(|a| a.name().to_string()).collect()
     }
 
-    fn step(&mut self, action: usize) -> Result<Transition, EnvError> {
+    fn reset(&mut self, episode: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
+        check_start(episode, 1)?;
+        self.position = Some(0);
+        self.observe(0, observation);
+        Ok(())
+    }
+
+    fn step(&mut self, action: usize, observation: &mut [f64]) -> Result<Outcome, EnvError> {
         let actions = Action::ALL.len();
         let Some(chosen) = Action::from_index(action) else {
             return Err(EnvError::InvalidAction { action, actions });
@@ -60,23 +67,22 @@ impl Environment for PathEnv {
         let point = self.position.ok_or(EnvError::EpisodeOver)?;
         let last = point + 1 == self.task.events.len();
         let right = chosen == self.task.events[point].action;
-        let ended = Transition {
-            observation: vec![0.0; Sensation::ALL.len()],
-            reward: if right && last { 1.0 } else { 0.0 },
-            terminated: true,
-            truncated: false,
-        };
         if right && !last {
             self.position = Some(point + 1);
-            return Ok(Transition {
-                observation: self.observe(point + 1),
+            self.observe(point + 1, observation);
+            return Ok(Outcome {
                 reward: 0.0,
                 terminated: false,
                 truncated: false,
             });
         }
         self.position = None;
-        Ok(ended)
+        observation.fill(0.0);
+        Ok(Outcome {
+            reward: if right && last { 1.0 } else { 0.0 },
+            terminated: true,
+            truncated: false,
+        })
     }
 }
 
@@ -95,24 +101,23 @@ mod tests {
     fn right_actions_reach_the_goal_and_wrong_ones_end_the_trial() {
         let task = PathTask::fig5();
         let mut env = PathEnv::new(task.clone());
-        assert_eq!(env.reset(0), Sensation::NoLight.one_hot().to_vec());
+        let mut obs = [0.0; 4];
+        env.reset(Episode::default(), &mut obs).unwrap();
+        assert_eq!(obs, Sensation::NoLight.one_hot());
         for (i, e) in task.events.iter().enumerate() {
-            let t = env.step(e.action.index()).unwrap();
+            let t = env.step(e.action.index(), &mut obs).unwrap();
             let last = i + 1 == task.events.len();
             assert_eq!(
                 (t.reward, t.terminated),
                 (if last { 1.0 } else { 0.0 }, last)
             );
             if !last {
-                assert_eq!(
-                    t.observation,
-                    task.events[i + 1].sensation.one_hot().to_vec()
-                );
+                assert_eq!(obs, task.events[i + 1].sensation.one_hot());
             }
         }
-        env.reset(0);
-        let t = env.step(Action::Stop.index()).unwrap();
+        env.reset(Episode::default(), &mut obs).unwrap();
+        let t = env.step(Action::Stop.index(), &mut obs).unwrap();
         assert_eq!((t.reward, t.terminated), (0.0, true));
-        assert_eq!(env.step(0), Err(EnvError::EpisodeOver));
+        assert_eq!(env.step(0, &mut obs), Err(EnvError::EpisodeOver));
     }
 }

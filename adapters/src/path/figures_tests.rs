@@ -2,10 +2,11 @@
 //! Fig. 6 (adaptation), and what the high-level units are needed for.
 
 use super::*;
-use tth_rl::phases::{adaptation_phase, bootstrap_phase, imitation_phase, stream};
+use tth_rl::phases::{adaptation_phase, bootstrap_phase, imitation_phase};
 use tth_rl::record::median_trials;
+use tth_rl::rng::stream;
 use tth_rl::tabular::TabularQ;
-use tth_rl::{Environment, QConfig};
+use tth_rl::{Environment, Episode, Learner, QConfig, Rng, Trial};
 
 const FIG3: [f64; 7] = [0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.00];
 const FIG6: [f64; 8] = [0.52, 0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.00];
@@ -90,7 +91,7 @@ fn continual_learner_reproduces_fig6_over_20_seeds() {
         assert!(adapt.learner.replays().iter().all(|r| r.converged));
     }
     let median = median_trials(&counts).unwrap();
-    assert!(median <= 20, "median {median} trials: {counts:?}");
+    assert!(median <= 20.0, "median {median} trials: {counts:?}");
 }
 
 /// The baseline without context: one utility per sensation cannot solve Fig. 1, because
@@ -101,15 +102,17 @@ fn memoryless_tabular_q_fails_fig1() {
     // No memoryless deterministic policy solves it: try all 4^4 of them.
     for code in 0..256usize {
         let policy = |s: usize| (code >> (2 * s)) & 3;
-        let mut obs = env.reset(0);
+        let mut obs = [0.0; 4];
+        env.reset(Episode::default(), &mut obs).unwrap();
         let mut reward = 0.0;
         loop {
-            let t = env.step(policy(tth_rl::explore::argmax(&obs))).unwrap();
+            let t = env
+                .step(policy(tth_rl::explore::argmax(&obs)), &mut obs)
+                .unwrap();
             reward += t.reward;
             if t.terminated {
                 break;
             }
-            obs = t.observation;
         }
         assert_eq!(reward, 0.0, "policy {code:08b} solved Fig. 1");
     }
@@ -117,7 +120,7 @@ fn memoryless_tabular_q_fails_fig1() {
     // best experience it could get), learns a greedy policy that fails.
     struct Teacher(std::cell::Cell<usize>, Vec<usize>);
     impl tth_rl::Exploration for Teacher {
-        fn choose(&self, _: &[f64], _: &mut rand_chacha::ChaCha8Rng) -> usize {
+        fn choose(&self, _: &[f64], _: &mut Rng) -> usize {
             let k = self.0.get();
             self.0.set((k + 1) % self.1.len());
             self.1[k]
@@ -131,19 +134,16 @@ fn memoryless_tabular_q_fails_fig1() {
             .map(|e| e.action.index())
             .collect(),
     );
-    let mut q = TabularQ::new(4, 0.5);
-    let mut rng = stream(1, 9);
+    let mut q = TabularQ::new(4, 0.5, QConfig::default(), teacher, stream(1, 9));
     for trial in 1..=200 {
-        let r = q
-            .trial(&mut env, &teacher, &mut rng, 0, &QConfig::default(), trial)
-            .unwrap();
+        let r = q.trial(&mut env, Trial::new(trial)).unwrap();
         assert!(r.solved);
     }
-    assert!(!q.greedy_solves(&mut env, 0, 20).unwrap());
+    assert!(!q.greedy(&mut env, Episode::default(), 20).unwrap().solved);
     // It fails where the context matters: no_light gets one action for all three steps.
     let no_light = Sensation::NoLight.one_hot();
     assert_eq!(
-        q.greedy(&no_light),
+        tth_rl::explore::argmax(&q.utilities(&no_light)),
         Action::TurnLeft.index(),
         "{:?}",
         q.utilities(&no_light)
@@ -159,7 +159,7 @@ fn the_phases_run_on_any_learner_state() {
     let (mut net, _) =
         imitation_phase(&mut fig1, &PathTask::fig1().demonstration(), &config).unwrap();
     net.set_growth(config.utilities_growth.clone()).unwrap();
-    let boot = bootstrap_phase(&mut net, &mut fig1, &config.bootstrap, 3).unwrap();
+    let (net, boot) = bootstrap_phase(net, &mut fig1, &config.bootstrap, 3).unwrap();
     assert!(boot.converged_at.is_some());
     let adapt = adaptation_phase(net.clone(), &mut fig5, &mut [&mut fig1], &config, 3).unwrap();
     assert_eq!(adapt.solves_earlier, vec![true]);
