@@ -68,7 +68,7 @@ fn batch_step(c: &mut Criterion) {
         b.iter(|| black_box(net.step_batch(&mut state, inputs.as_ref()).unwrap()[(0, 0)]))
     });
     // The bare product of the same shapes: what the batch path is measured against.
-    let weights = net.weights().to_owned();
+    let weights = net.weights().0.clone();
     let input_width = Mat::from_fn(net.input_width(), streams, |i, k| inputs[(i, k)]);
     let mut out = Mat::<f64>::zeros(net.node_count(), streams);
     c.bench_function("faer matmul 216x16 by 16x256", |b| {

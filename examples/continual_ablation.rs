@@ -9,7 +9,7 @@ use tth_rl::continual::{ContinualConfig, Dominance, NetworkChoice};
 use tth_rl::phases::PhasesConfig;
 use tth_rl::record::median_trials;
 
-fn median_for(continual: ContinualConfig) -> (Option<usize>, usize) {
+fn median_for(continual: ContinualConfig) -> (Option<f64>, usize) {
     let config = PhasesConfig {
         continual,
         ..PhasesConfig::default()

@@ -10,12 +10,11 @@
 use tth_adapters::path::{PathEnv, PathTask};
 use tth_core::{Preset, Tth};
 use tth_rl::explore::ExplorationConfig;
-use tth_rl::phases::{
-    PhasesConfig, adaptation_phase, bootstrap_phase, imitation_phase, stream, streams,
-};
+use tth_rl::phases::{PhasesConfig, adaptation_phase, bootstrap_phase, imitation_phase, streams};
 use tth_rl::record::median_trials;
+use tth_rl::rng::stream;
 use tth_rl::rollout::{Rollout, greedy_rollout};
-use tth_rl::{Environment, QConfig, q_learning_trial};
+use tth_rl::{Environment, Episode, Learner, QConfig, QLearner, Trial};
 
 const SEEDS: u64 = 20;
 const MAX_TRIALS: usize = 20_000;
@@ -37,36 +36,38 @@ fn greedy_td_error(rollout: &Rollout, gamma: f64) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// Trials of Q-learning until the greedy path solves `env`, and until it has converged.
+/// Trials of Q-learning until the greedy path solves `env`, and until it has converged;
+/// returns them and the network.
 fn q_until_solved(
-    net: &mut Tth,
+    net: Tth,
     env: &mut dyn Environment,
     seed: u64,
     exploration: ExplorationConfig,
-) -> (Option<usize>, Option<usize>) {
+) -> (Option<usize>, Option<usize>, Tth) {
     let q = QConfig::default();
     let check = |net: &Tth, env: &mut dyn Environment| {
-        let r = greedy_rollout(net, env, 0, q.max_steps).unwrap();
+        let r = greedy_rollout(net, env, Episode::default(), q.max_steps).unwrap();
         (
             r.solved,
             r.solved && greedy_td_error(&r, q.gamma) < TOLERANCE,
         )
     };
     let (mut solved, mut converged) = (None, None);
-    let (s0, c0) = check(net, env);
+    let (s0, c0) = check(&net, env);
     if s0 {
         solved = Some(0);
     }
     if c0 {
         converged = Some(0);
     }
-    let mut rng = stream(seed, streams::BOOTSTRAP);
+    let rng = stream(seed, streams::BOOTSTRAP);
+    let mut learner = QLearner::new(net, q, exploration, rng).unwrap();
     for trial in 1..=MAX_TRIALS {
         if converged.is_some() {
             break;
         }
-        q_learning_trial(net, env, &exploration, &mut rng, 0, &q, trial).unwrap();
-        let (s, c) = check(net, env);
+        learner.trial(env, Trial::new(trial)).unwrap();
+        let (s, c) = check(learner.network(), env);
         if s && solved.is_none() {
             solved = Some(trial);
         }
@@ -74,7 +75,7 @@ fn q_until_solved(
             converged = Some(trial);
         }
     }
-    (solved, converged)
+    (solved, converged, learner.into_network())
 }
 
 fn summary(counts: &[Option<usize>]) -> String {
@@ -103,26 +104,25 @@ fn main() {
         let mut env1 = PathEnv::new(fig1.clone());
         let mut env5 = PathEnv::new(fig5.clone());
         // Fig. 1 from scratch: the utilities network, zero weights, no imitation.
-        let mut net = Preset::PaperUtilities.config(4, 4).build().unwrap();
-        let (s, c) = q_until_solved(&mut net, &mut env1, seed, explore);
+        let net = Preset::PaperUtilities.config(4, 4).build().unwrap();
+        let (s, c, _) = q_until_solved(net, &mut env1, seed, explore);
         scratch_solved.push(s);
         scratch_conv.push(c);
         // Fig. 1 after imitation (13 epochs of supervised training on the teacher's events).
         let (mut net, _) = imitation_phase(&mut env1, &fig1.demonstration(), &config).unwrap();
         net.set_growth(config.utilities_growth.clone()).unwrap();
-        let (s, c) = q_until_solved(&mut net.clone(), &mut env1, seed, explore);
+        let (s, c, _) = q_until_solved(net.clone(), &mut env1, seed, explore);
         imit_solved.push(s);
         imit_conv.push(c);
         // Adaptation to Fig. 5 from the bootstrapped network of the paper's runner.
-        bootstrap_phase(&mut net, &mut env1, &config.bootstrap, seed).unwrap();
+        let (net, _) = bootstrap_phase(net, &mut env1, &config.bootstrap, seed).unwrap();
         let adapt =
             adaptation_phase(net.clone(), &mut env5, &mut [&mut env1], &config, seed).unwrap();
         cont.push(adapt.solved_at);
         cont_keeps += usize::from(adapt.solves_earlier[0]);
-        let mut plain_net = net;
-        let (s, _) = q_until_solved(&mut plain_net, &mut env5, seed, explore);
+        let (s, _, plain_net) = q_until_solved(net, &mut env5, seed, explore);
         plain.push(s);
-        let keeps = greedy_rollout(&plain_net, &mut env1, 0, 100)
+        let keeps = greedy_rollout(&plain_net, &mut env1, Episode::default(), 100)
             .unwrap()
             .solved;
         plain_keeps += usize::from(keeps);

@@ -1,11 +1,24 @@
 //! Reading user files with errors that name them, and writing outputs so that a crash never
-//! leaves a half-written file: everything goes to a temporary file beside the target and is
-//! renamed over it once complete.
+//! leaves a half-written file (the engine's [`tth_core::io::write_atomic`]: a temporary file
+//! beside the target, renamed over it once complete).
 
 use crate::cmd::CliError;
 use std::fs;
-use std::io::Write;
+use std::io::ErrorKind;
 use std::path::Path;
+use tth_core::io::{FileAction, FileError};
+
+/// A file error as the binary reports it: a file the user named that cannot be read, or a
+/// path that names no file, is bad input; a write that fails is a failure.
+impl From<FileError> for CliError {
+    fn from(e: FileError) -> Self {
+        if e.action == FileAction::Read || e.kind == ErrorKind::InvalidInput {
+            CliError::BadInput(e.to_string())
+        } else {
+            CliError::Failure(e.to_string())
+        }
+    }
+}
 
 /// Reads a whole text file, or says which file could not be read.
 pub fn read_text(path: &Path) -> Result<String, CliError> {
@@ -15,33 +28,10 @@ pub fn read_text(path: &Path) -> Result<String, CliError> {
 
 /// Reads a whole binary file, or says which file could not be read.
 pub fn read_bytes(path: &Path) -> Result<Vec<u8>, CliError> {
-    fs::read(path).map_err(|e| CliError::BadInput(format!("{}: cannot read: {e}", path.display())))
+    Ok(tth_core::io::read(path)?)
 }
 
-/// Writes `bytes` to `path` atomically: a temporary sibling, flushed and synced, then renamed.
+/// Writes `bytes` to `path` atomically.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
-    let fail =
-        |e: std::io::Error| CliError::Failure(format!("{}: cannot write: {e}", path.display()));
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .ok_or_else(|| CliError::BadInput(format!("{}: not a file name", path.display())))?;
-    let tmp = dir.join(format!(
-        ".{}.tmp-{}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = (|| {
-        let mut file = fs::File::create(&tmp)?;
-        file.write_all(bytes)?;
-        file.sync_all()?;
-        fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = fs::remove_file(&tmp);
-    }
-    result.map_err(fail)
+    Ok(tth_core::io::write_atomic(path, bytes)?)
 }

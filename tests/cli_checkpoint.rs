@@ -266,3 +266,29 @@ fn resuming_or_predicting_on_data_of_another_shape_is_bad_input() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_network_saved_alone_by_the_library_predicts() {
+    let dir = scratch("network-only");
+    let (run, alone, from_run, from_alone) = (
+        dir.join("run.ckpt"),
+        dir.join("alone.tth"),
+        dir.join("run.json"),
+        dir.join("alone.json"),
+    );
+    ok(&["fit", "--data", FIG2, "--save", s(&run)]);
+    let network = Checkpoint::decode(&std::fs::read(&run).unwrap())
+        .unwrap()
+        .network;
+    network.save(&alone).unwrap();
+    for (model, json) in [(&run, &from_run), (&alone, &from_alone)] {
+        ok(&["predict", "--model", s(model), "--data", FIG2, "--json", s(json)]);
+    }
+    let read = |p: &std::path::Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+    };
+    let (a, b) = (read(&from_run), read(&from_alone));
+    assert_eq!(a["outputs"], b["outputs"]);
+    assert_eq!(b["wrong_steps"], 0);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -170,7 +170,7 @@ pub fn run(args: FitArgs) -> Result<(), CliError> {
     });
     let mut report = trainer
         .train(&mut net, &data, &mut state, |_| {})
-        .map_err(|e| match e {
+        .map_err(|e| match e.error {
             TthError::Diverged { .. } => CliError::Failure(e.to_string()),
             other => CliError::BadInput(format!("{}: {other}", args.data.display())),
         })?;
@@ -324,11 +324,10 @@ fn print_report(report: &TrainReport, data: &tth_core::Dataset, width: usize) {
     );
     for unit in &report.created {
         println!(
-            "  epoch {:>3}: unit {} on weight {} <- input {} (height {})",
+            "  epoch {:>3}: unit {} on {} (height {})",
             unit.epoch,
-            width + unit.event.node as usize,
-            width + unit.event.link.to.0 as usize,
-            unit.event.link.from.0,
+            unit.event.node.unit_number(width),
+            unit.event.link.numbered(width),
             unit.event.height
         );
     }

@@ -3,7 +3,7 @@
 //! Targets in the data are optional; where present the outputs are judged as `tth fit` does.
 
 use super::CliError;
-use crate::ckptfile::load_checkpoint;
+use crate::ckptfile::load_model;
 use crate::datafile::load_dataset;
 use crate::fsio::write_atomic;
 use clap::Args;
@@ -13,7 +13,7 @@ use tth_core::{SupervisedTrainer, TrainerConfig};
 
 #[derive(Debug, Args)]
 pub struct PredictArgs {
-    /// A checkpoint written by `tth fit --save`.
+    /// A checkpoint written by `tth fit --save`, or a network saved alone by the library.
     #[arg(long)]
     pub model: PathBuf,
     /// The sequences to run (the `tth fit` format; targets may be null).
@@ -46,9 +46,9 @@ pub fn run(args: PredictArgs) -> Result<(), CliError> {
             "--tolerance must be a positive number, got {t}"
         )));
     }
-    let checkpoint = load_checkpoint(&args.model)?;
+    let (net, trainer) = load_model(&args.model)?;
     let data = load_dataset(&args.data)?;
-    let net = &checkpoint.network;
+    let net = &net;
     if (data.inputs, data.outputs) != (net.inputs(), net.outputs()) {
         return Err(CliError::BadInput(format!(
             "{}: the data has {} inputs and {} outputs, but the network in {} has {} and {}",
@@ -61,8 +61,8 @@ pub fn run(args: PredictArgs) -> Result<(), CliError> {
         )));
     }
     let judge = SupervisedTrainer::new(TrainerConfig {
-        tolerance: args.tolerance.unwrap_or(checkpoint.trainer.tolerance),
-        ..checkpoint.trainer.clone()
+        tolerance: args.tolerance.unwrap_or(trainer.tolerance),
+        ..trainer
     });
     let eval = judge
         .evaluate(net, &data)

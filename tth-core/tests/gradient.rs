@@ -101,11 +101,11 @@ fn accumulated_changes_equal_finite_differences_for_every_weight() {
             let scale = rule.abs().max(numeric.abs());
             assert!(
                 scale > 1e-6,
-                "weight {link}: gradient {numeric} too small to compare"
+                "{link:?}: gradient {numeric} too small to compare"
             );
             assert!(
                 (rule - numeric).abs() <= 1e-6 * scale,
-                "weight {link} (height {}): rule {rule}, finite difference {numeric}",
+                "{link:?} (height {}): rule {rule}, finite difference {numeric}",
                 net.nodes()[to as usize].height
             );
             checked += 1;
@@ -146,7 +146,7 @@ fn delayed_learn_equals_learning_at_the_step() {
                 from: InputId(from),
             };
             let (a, b) = (now.weight(link), later.weight(link));
-            assert!((a - b).abs() <= 1e-12, "weight {link}: {a} vs {b}");
+            assert!((a - b).abs() <= 1e-12, "{link:?}: {a} vs {b}");
         }
     }
 }

@@ -7,7 +7,7 @@ use common::fig2_data;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use tth_core::prelude::*;
-use tth_core::{Checkpoint, CheckpointError, RngStream, envelope::fnv1a64};
+use tth_core::{Checkpoint, CheckpointError, EnvelopeError, RngStream, envelope::fnv1a64};
 
 fn trainer(epochs: u64) -> SupervisedTrainer {
     SupervisedTrainer::new(TrainerConfig {
@@ -100,12 +100,12 @@ fn damaged_and_foreign_files_are_refused() {
     flipped[good.len() / 2] ^= 0x10;
     assert!(matches!(
         Checkpoint::decode(&flipped),
-        Err(CheckpointError::Checksum { .. })
+        Err(CheckpointError::Frame(EnvelopeError::Checksum { .. }))
     ));
     let truncated = &good[..good.len() - 100];
     assert!(matches!(
         Checkpoint::decode(truncated),
-        Err(CheckpointError::Truncated { .. })
+        Err(CheckpointError::Frame(EnvelopeError::Truncated { .. }))
     ));
     let mut future = good.clone();
     future[8..12].copy_from_slice(&(Checkpoint::FORMAT_VERSION + 1).to_le_bytes());
@@ -113,26 +113,26 @@ fn damaged_and_foreign_files_are_refused() {
     let e = Checkpoint::decode(&future).unwrap_err();
     assert_eq!(
         e,
-        CheckpointError::FutureVersion {
+        CheckpointError::Frame(EnvelopeError::FutureVersion {
             found: Checkpoint::FORMAT_VERSION + 1,
             supported: Checkpoint::FORMAT_VERSION
-        }
+        })
     );
     assert!(e.to_string().contains("newer"), "{e}");
     let text = br#"{"inputs": 4, "outputs": 4, "sequences": []}"#;
     assert!(matches!(
         Checkpoint::decode(text),
-        Err(CheckpointError::WrongKind { .. })
+        Err(CheckpointError::Frame(EnvelopeError::WrongKind { .. }))
     ));
     assert!(matches!(
         Checkpoint::decode(b""),
-        Err(CheckpointError::WrongKind { .. })
+        Err(CheckpointError::Frame(EnvelopeError::WrongKind { .. }))
     ));
     let mut longer = good.clone();
     longer.push(0);
     assert!(matches!(
         Checkpoint::decode(&longer),
-        Err(CheckpointError::TrailingBytes { extra: 1 })
+        Err(CheckpointError::Frame(EnvelopeError::TrailingBytes { extra: 1 }))
     ));
 }
 
