@@ -48,6 +48,12 @@ pub enum KernelChoice {
 /// changes an output by about `eta * active * error`; divide the learning rate by the number
 /// of active inputs, or learning diverges (a [`TthError::Diverged`] error).
 ///
+/// Long memories need a lower rate too: to carry a cue over `d` steps the network stacks a
+/// chain of about `d + 1` units, and along a chain one step moves the output by about
+/// `eta * (d + 1) * error`. The paper's `eta = 0.5` suits its one-step contexts; for a delay
+/// of `d` start from `0.5 / (d + 1)` (delays 1 to 3 with `eta = 0.125` converge in 13 epochs
+/// in `tests/library_user.rs`, while `eta = 0.5` grows 20 units and its outputs run away).
+///
 /// ```
 /// use tth_core::TthConfig;
 ///

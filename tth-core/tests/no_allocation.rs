@@ -1,36 +1,12 @@
-//! The engine's step allocates nothing: a counting allocator watches forward and learn steps
-//! of the paper's network and of a large one (once growth has stopped).
+//! The engine's step allocates nothing: a counting allocator watches forward and learn steps,
+//! and forward steps on a separate state, of the paper's network and of a large one (once
+//! growth has stopped).
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+mod counting;
+
+use counting::allocations_during;
 use tth_core::prelude::*;
-use tth_core::{GrowthConfig, KernelChoice};
-
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-// The workspace denies unsafe code; this test opts out for the one thing that needs it, an
-// allocator that only counts and forwards to the system allocator.
-#[allow(unsafe_code)]
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocations_during(f: impl FnOnce()) -> usize {
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
-    f();
-    ALLOCATIONS.load(Ordering::Relaxed) - before
-}
+use tth_core::KernelChoice;
 
 #[test]
 fn steps_allocate_nothing() {
@@ -40,14 +16,11 @@ fn steps_allocate_nothing() {
         (16, 16, 200, KernelChoice::Loop),
     ] {
         let config = TthConfig {
-            inputs,
-            outputs,
-            growth: GrowthConfig {
+            kernel,
+            ..TthConfig::new(inputs, outputs).with_growth(GrowthConfig {
                 rule: GrowthRule::Never,
                 ..GrowthConfig::default()
-            },
-            kernel,
-            ..TthConfig::default()
+            })
         };
         let mut net = config.build().unwrap();
         // A fixed structure of `units` units spread over the weights, stacked where possible.
@@ -73,12 +46,14 @@ fn steps_allocate_nothing() {
             net.step(&input).unwrap();
             net.learn_targets(&target).unwrap();
         }
+        let mut probe = net.forward_state();
         let count = allocations_during(|| {
             for _ in 0..100 {
                 net.step(&input).unwrap();
                 net.learn_targets(&target).unwrap();
                 net.step(&input).unwrap();
                 net.learn_errors(&errors, 1).unwrap();
+                net.step_forward(&mut probe, &input).unwrap();
             }
         });
         assert_eq!(
