@@ -27,9 +27,8 @@ pub fn save_checkpoint(path: &Path, checkpoint: &Checkpoint) -> Result<(), CliEr
 pub fn load_model(path: &Path) -> Result<(Tth, TrainerConfig), CliError> {
     let bytes = read_bytes(path)?;
     let bad = |e: CheckpointError| CliError::BadInput(format!("{}: {e}", path.display()));
-    let wrong_kind = |e: &CheckpointError| {
-        matches!(e, CheckpointError::Frame(EnvelopeError::WrongKind { .. }))
-    };
+    let wrong_kind =
+        |e: &CheckpointError| matches!(e, CheckpointError::Frame(EnvelopeError::WrongKind { .. }));
     match Checkpoint::decode(&bytes) {
         Ok(run) => Ok((run.network, run.trainer)),
         Err(e) if wrong_kind(&e) => match Tth::from_bytes(&bytes) {

@@ -282,7 +282,15 @@ fn a_network_saved_alone_by_the_library_predicts() {
         .network;
     network.save(&alone).unwrap();
     for (model, json) in [(&run, &from_run), (&alone, &from_alone)] {
-        ok(&["predict", "--model", s(model), "--data", FIG2, "--json", s(json)]);
+        ok(&[
+            "predict",
+            "--model",
+            s(model),
+            "--data",
+            FIG2,
+            "--json",
+            s(json),
+        ]);
     }
     let read = |p: &std::path::Path| -> serde_json::Value {
         serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()

@@ -19,15 +19,31 @@ fn one_hot(i: usize, n: usize) -> Vec<f64> {
 
 /// A cue, `delay` blanks, then the query, whose target names the cue; no targets before.
 fn recall(cue: usize, delay: usize) -> Vec<Step> {
-    let mut seq = vec![Step { input: one_hot(cue, 4), target: None }];
-    seq.extend((0..delay).map(|_| Step { input: one_hot(BLANK, 4), target: None }));
-    seq.push(Step { input: one_hot(QUERY, 4), target: Some(one_hot(cue, 2)) });
+    let mut seq = vec![Step {
+        input: one_hot(cue, 4),
+        target: None,
+    }];
+    seq.extend((0..delay).map(|_| Step {
+        input: one_hot(BLANK, 4),
+        target: None,
+    }));
+    seq.push(Step {
+        input: one_hot(QUERY, 4),
+        target: Some(one_hot(cue, 2)),
+    });
     seq
 }
 
 fn recall_data(delays: &[usize]) -> Dataset {
-    let sequences = delays.iter().flat_map(|&d| [recall(A, d), recall(B, d)]).collect();
-    Dataset { inputs: 4, outputs: 2, sequences }
+    let sequences = delays
+        .iter()
+        .flat_map(|&d| [recall(A, d), recall(B, d)])
+        .collect();
+    Dataset {
+        inputs: 4,
+        outputs: 2,
+        sequences,
+    }
 }
 
 #[test]
@@ -35,29 +51,54 @@ fn delayed_recall_is_learned_by_the_supervised_trainer() {
     let data = recall_data(&[1, 2, 3]);
     // The paper's parameters for this shape, with the learning rate the documentation gives
     // for a delay of 3: a chain of 4 units each adds eta to the step, so eta = 0.5 / 4.
-    let config = Preset::PaperImitation.config(4, 2).with_learning_rate(0.125);
+    let config = Preset::PaperImitation
+        .config(4, 2)
+        .with_learning_rate(0.125);
     let mut net = config.build().unwrap();
-    let trainer = SupervisedTrainer::new(TrainerConfig { max_epochs: 200, ..Preset::PaperImitation.trainer() });
-    let report = trainer.train(&mut net, &data, &mut TrainState::default(), |_| {}).unwrap();
+    let trainer = SupervisedTrainer::new(TrainerConfig {
+        max_epochs: 200,
+        ..Preset::PaperImitation.trainer()
+    });
+    let report = trainer
+        .train(&mut net, &data, &mut TrainState::default(), |_| {})
+        .unwrap();
     assert!(report.converged, "not learned in {} epochs", report.epochs);
     // Remembering the cue over 3 blanks needs units stacked to reach back that far.
     assert!(report.max_height >= 2, "height {}", report.max_height);
     for (seq, outputs) in data.sequences.iter().zip(&report.final_evaluation.outputs) {
-        let (target, out) = (seq.last().unwrap().target.as_ref().unwrap(), outputs.last().unwrap());
-        assert!(tth_core::step_correct(out, target, trainer.config.tolerance), "{out:?} for {target:?}");
+        let (target, out) = (
+            seq.last().unwrap().target.as_ref().unwrap(),
+            outputs.last().unwrap(),
+        );
+        assert!(
+            tth_core::step_correct(out, target, trainer.config.tolerance),
+            "{out:?} for {target:?}"
+        );
     }
     for event in net.growth_log() {
         assert!(event.node.unit_number(net.input_width()) >= 6); // after 4 inputs, 2 outputs
     }
 
     // Training that diverges says where, and keeps the report of the epochs before.
-    let mut wild = TthConfig::new(4, 2).with_learning_rate(1e155).build().unwrap();
+    let mut wild = TthConfig::new(4, 2)
+        .with_learning_rate(1e155)
+        .build()
+        .unwrap();
     let online = SupervisedTrainer::new(TrainerConfig::default());
-    let failure = online.train(&mut wild, &data, &mut TrainState::default(), |_| {}).unwrap_err();
-    assert!(matches!(failure.error, TthError::Diverged { .. }), "{failure}");
+    let failure = online
+        .train(&mut wild, &data, &mut TrainState::default(), |_| {})
+        .unwrap_err();
+    assert!(
+        matches!(failure.error, TthError::Diverged { .. }),
+        "{failure}"
+    );
     assert!(failure.epoch >= 1 && failure.sequence < data.sequences.len());
     assert_eq!(failure.report.epochs, failure.epoch - 1);
-    assert!(failure.to_string().starts_with(&format!("training failed in epoch {}", failure.epoch)));
+    assert!(
+        failure
+            .to_string()
+            .starts_with(&format!("training failed in epoch {}", failure.epoch))
+    );
 }
 
 // ---- 2. A POMDP: McCallum's cheese maze, Q-learning on a TTH -----------------------------
@@ -65,8 +106,19 @@ fn delayed_recall_is_learned_by_the_supervised_trainer() {
 /// The maze: a corridor of five cells over three dead-end shafts two cells deep; the cheese
 /// is at the bottom of the middle shaft. The agent senses only the walls around it, so the
 /// shafts' cells look alike and so do the corridor's second and fourth cells.
-const OPEN: [(i32, i32); 11] =
-    [(0, 0), (1, 0), (2, 0), (3, 0), (4, 0), (0, 1), (2, 1), (4, 1), (0, 2), (4, 2), (2, 2)];
+const OPEN: [(i32, i32); 11] = [
+    (0, 0),
+    (1, 0),
+    (2, 0),
+    (3, 0),
+    (4, 0),
+    (0, 1),
+    (2, 1),
+    (4, 1),
+    (0, 2),
+    (4, 2),
+    (2, 2),
+];
 const CHEESE: (i32, i32) = (2, 2);
 /// Wall patterns (north, east, south, west as bits 3..0) in observation order.
 const PATTERNS: [u8; 6] = [0b1001, 0b1010, 0b1000, 0b1100, 0b0101, 0b0111];
@@ -78,19 +130,38 @@ struct CheeseMaze(Option<(i32, i32)>);
 impl CheeseMaze {
     fn observe(cell: (i32, i32), observation: &mut [f64]) {
         let open = |(dx, dy): (i32, i32)| OPEN.contains(&(cell.0 + dx, cell.1 + dy));
-        let walls = MOVES.iter().fold(0u8, |bits, &m| (bits << 1) | u8::from(!open(m)));
-        let class = PATTERNS.iter().position(|&p| p == walls).expect("a known pattern");
+        let walls = MOVES
+            .iter()
+            .fold(0u8, |bits, &m| (bits << 1) | u8::from(!open(m)));
+        let class = PATTERNS
+            .iter()
+            .position(|&p| p == walls)
+            .expect("a known pattern");
         observation.fill(0.0);
         observation[class] = 1.0;
     }
 }
 
 impl Environment for CheeseMaze {
-    fn observation_space(&self) -> Space { Space::Box { dim: 6, low: 0.0, high: 1.0 } }
-    fn action_space(&self) -> Space { Space::Discrete { n: 4 } }
-    fn action_names(&self) -> Vec<String> { ["north", "east", "south", "west"].map(String::from).to_vec() }
+    fn observation_space(&self) -> Space {
+        Space::Box {
+            dim: 6,
+            low: 0.0,
+            high: 1.0,
+        }
+    }
+    fn action_space(&self) -> Space {
+        Space::Discrete { n: 4 }
+    }
+    fn action_names(&self) -> Vec<String> {
+        ["north", "east", "south", "west"]
+            .map(String::from)
+            .to_vec()
+    }
     /// Every open cell but the cheese.
-    fn start_states(&self) -> usize { OPEN.len() - 1 }
+    fn start_states(&self) -> usize {
+        OPEN.len() - 1
+    }
     fn reset(&mut self, episode: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
         tth_rl::env::check_start(episode, self.start_states())?;
         self.0 = Some(OPEN[episode.start]);
@@ -98,13 +169,23 @@ impl Environment for CheeseMaze {
         Ok(())
     }
     fn step(&mut self, action: usize, observation: &mut [f64]) -> Result<Outcome, EnvError> {
-        let (dx, dy) = *MOVES.get(action).ok_or(EnvError::InvalidAction { action, actions: 4 })?;
+        let (dx, dy) = *MOVES
+            .get(action)
+            .ok_or(EnvError::InvalidAction { action, actions: 4 })?;
         let at = self.0.ok_or(EnvError::EpisodeOver)?;
-        let next = if OPEN.contains(&(at.0 + dx, at.1 + dy)) { (at.0 + dx, at.1 + dy) } else { at };
+        let next = if OPEN.contains(&(at.0 + dx, at.1 + dy)) {
+            (at.0 + dx, at.1 + dy)
+        } else {
+            at
+        };
         let done = next == CHEESE;
         self.0 = (!done).then_some(next);
         CheeseMaze::observe(next, observation);
-        Ok(Outcome { reward: f64::from(u8::from(done)), terminated: done, truncated: false })
+        Ok(Outcome {
+            reward: f64::from(u8::from(done)),
+            terminated: done,
+            truncated: false,
+        })
     }
 }
 
@@ -118,10 +199,21 @@ fn q_learning_solves_the_cheese_maze_from_every_start_under_a_step_budget() {
     let starts = CheeseMaze::default().start_states();
     let solved_from_every_start = |net: &Tth| {
         let mut env = CheeseMaze::default();
-        (0..starts).all(|s| greedy_rollout(net, &mut env, Episode::default().from_start(s), 12).unwrap().solved)
+        (0..starts).all(|s| {
+            greedy_rollout(net, &mut env, Episode::default().from_start(s), 12)
+                .unwrap()
+                .solved
+        })
     };
-    let net = Preset::PaperUtilities.config(6, 4).with_learning_rate(0.1).build().unwrap();
-    let q = QConfig { gamma: 0.9, max_steps: 50 };
+    let net = Preset::PaperUtilities
+        .config(6, 4)
+        .with_learning_rate(0.1)
+        .build()
+        .unwrap();
+    let q = QConfig {
+        gamma: 0.9,
+        max_steps: 50,
+    };
     let explore = ExplorationConfig::EpsilonGreedy { epsilon: 0.1 };
     let mut learner = QLearner::new(net, q, explore, stream(7, 1)).unwrap();
     let mut starts_rng = stream(7, 2);
@@ -136,13 +228,20 @@ fn q_learning_solves_the_cheese_maze_from_every_start_under_a_step_budget() {
             if budget % 2000 == 0 && solved_from_every_start(view.network.unwrap()) {
                 solved_at = Some(40_000 - budget);
             }
-            if budget == 0 || solved_at.is_some() { Flow::Stop } else { Flow::Continue }
+            if budget == 0 || solved_at.is_some() {
+                Flow::Stop
+            } else {
+                Flow::Continue
+            }
         });
         let record = record.unwrap();
         assert!(record.end != TrialEnd::Failed && record.steps.is_empty());
     }
     let decisions = solved_at.expect("not solved from every start within 40,000 decisions");
-    assert!(solved_from_every_start(learner.network()), "after {decisions} decisions");
+    assert!(
+        solved_from_every_start(learner.network()),
+        "after {decisions} decisions"
+    );
     // The aliased cells need context: the network grew high-level units for it.
     assert!(learner.network().high_level_units() >= 1);
 }
@@ -153,8 +252,13 @@ fn q_learning_solves_the_cheese_maze_from_every_start_under_a_step_budget() {
 fn a_network_saved_alone_reloads_bit_identically() {
     let data = recall_data(&[1, 2]);
     let mut net = TthConfig::new(4, 2).build().unwrap();
-    let trainer = SupervisedTrainer::new(TrainerConfig { max_epochs: 5, ..TrainerConfig::default() });
-    trainer.train(&mut net, &data, &mut TrainState::default(), |_| {}).unwrap();
+    let trainer = SupervisedTrainer::new(TrainerConfig {
+        max_epochs: 5,
+        ..TrainerConfig::default()
+    });
+    trainer
+        .train(&mut net, &data, &mut TrainState::default(), |_| {})
+        .unwrap();
     net.step(&one_hot(A, 4)).unwrap(); // mid-sequence: activations and history matter too
     let from_bytes = Tth::from_bytes(&net.to_bytes().unwrap()).unwrap();
     let dir = std::env::temp_dir().join(format!("tth-library-user-{}", std::process::id()));
@@ -163,7 +267,10 @@ fn a_network_saved_alone_reloads_bit_identically() {
     net.save(&path).unwrap();
     let from_file = Tth::load(&path).unwrap();
     std::fs::remove_dir_all(&dir).unwrap();
-    assert!(matches!(Checkpoint::decode(&net.to_bytes().unwrap()), Err(CheckpointError::Frame(_))));
+    assert!(matches!(
+        Checkpoint::decode(&net.to_bytes().unwrap()),
+        Err(CheckpointError::Frame(_))
+    ));
     let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     for mut copy in [from_bytes, from_file] {
         let mut original = net.clone();

@@ -53,7 +53,8 @@ fn stopping_outside_the_goal_earns_nothing_and_limits_truncate() {
         },
     );
     let mut obs = [0.0; 4];
-    let reset = |env: &mut KheperaEnv, seed| env.reset(Episode::seeded(seed), &mut [0.0; 4]).unwrap();
+    let reset =
+        |env: &mut KheperaEnv, seed| env.reset(Episode::seeded(seed), &mut [0.0; 4]).unwrap();
     reset(&mut env, 1);
     assert_eq!(
         env.step(9, &mut obs),

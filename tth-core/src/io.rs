@@ -57,9 +57,12 @@ pub fn write_atomic(path: impl AsRef<Path>, bytes: &[u8]) -> Result<(), FileErro
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .ok_or_else(|| fail(io::Error::new(io::ErrorKind::InvalidInput, "not a file name")))?;
+    let name = path.file_name().ok_or_else(|| {
+        fail(io::Error::new(
+            io::ErrorKind::InvalidInput,
+            "not a file name",
+        ))
+    })?;
     let tmp = dir.join(format!(
         ".{}.tmp-{}",
         name.to_string_lossy(),
@@ -93,10 +96,19 @@ mod tests {
         assert_eq!(fs::read_dir(&dir).unwrap().count(), 1);
         let missing = dir.join("no-such-dir").join("x");
         let e = write_atomic(&missing, b"x").unwrap_err();
-        assert_eq!((e.action, e.kind), (FileAction::Write, io::ErrorKind::NotFound));
-        assert!(e.to_string().starts_with(&format!("{}: cannot write", missing.display())));
+        assert_eq!(
+            (e.action, e.kind),
+            (FileAction::Write, io::ErrorKind::NotFound)
+        );
+        assert!(
+            e.to_string()
+                .starts_with(&format!("{}: cannot write", missing.display()))
+        );
         let e = read(dir.join("absent")).unwrap_err();
-        assert_eq!((e.action, e.kind), (FileAction::Read, io::ErrorKind::NotFound));
+        assert_eq!(
+            (e.action, e.kind),
+            (FileAction::Read, io::ErrorKind::NotFound)
+        );
         let e = write_atomic(dir.join(".."), b"x").unwrap_err();
         assert_eq!(e.kind, io::ErrorKind::InvalidInput);
         fs::remove_dir_all(&dir).unwrap();

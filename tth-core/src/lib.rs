@@ -86,23 +86,17 @@ pub use preset::Preset;
 pub use prune::{PruneCandidate, PrunePolicy, PruneReason, PruneReport, PruneRule, PrunedUnit};
 pub use rng::Rng;
 pub use trainer::{
-    CreatedUnit, EpochRecord, Evaluation, StreamMode, SupervisedTrainer, TrainFailure,
-    TrainReport, TrainState, TrainerConfig, UpdateMode, step_correct,
+    CreatedUnit, EpochRecord, Evaluation, StreamMode, SupervisedTrainer, TrainFailure, TrainReport,
+    TrainState, TrainerConfig, UpdateMode, step_correct,
 };
 pub use unit::{InputId, Link, Node, NodeId, NodeKind, NumberedLink};
 
 /// The types most programs need: `use tth_core::prelude::*;`.
 pub mod prelude {
     pub use crate::{
-        Checkpoint, CheckpointError, Dataset, Evaluation, ForwardState, GrowthConfig,
-        GrowthEvent, GrowthPolicy, GrowthRule, InitialWeights, InputId, LearnOutcome, Link,
-        NodeId, Preset, Rng, StatisticsMode, Step, StreamMode, SupervisedTrainer, TrainFailure,
-        TrainReport, TrainState, TrainerConfig, Tth, TthConfig, TthError, UpdateMode,
-        rng::stream,
+        Checkpoint, CheckpointError, Dataset, Evaluation, ForwardState, GrowthConfig, GrowthEvent,
+        GrowthPolicy, GrowthRule, InitialWeights, InputId, LearnOutcome, Link, NodeId, Preset, Rng,
+        StatisticsMode, Step, StreamMode, SupervisedTrainer, TrainFailure, TrainReport, TrainState,
+        TrainerConfig, Tth, TthConfig, TthError, UpdateMode, rng::stream,
     };
 }
-
-/// The README's code examples, compiled and run as doctests so that they stay true.
-#[doc = include_str!("../../README.md")]
-#[cfg(doctest)]
-pub struct ReadmeDoctests;

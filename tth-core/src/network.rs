@@ -332,7 +332,11 @@ impl Tth {
     ///
     /// Errors if the input is wrong (as `step`) or the state was made for a network of
     /// another shape (the network grew since: make a new state).
-    pub fn step_forward<'s>(&self, state: &'s mut ForwardState, input: &[f64]) -> Result<&'s [f64]> {
+    pub fn step_forward<'s>(
+        &self,
+        state: &'s mut ForwardState,
+        input: &[f64],
+    ) -> Result<&'s [f64]> {
         check_len("input", input, self.config.inputs)?;
         check_finite("input", input)?;
         if state.act.len() != self.nodes.len() || state.input.len() != self.input_width() {

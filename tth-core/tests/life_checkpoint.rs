@@ -132,7 +132,9 @@ fn damaged_and_foreign_files_are_refused() {
     longer.push(0);
     assert!(matches!(
         Checkpoint::decode(&longer),
-        Err(CheckpointError::Frame(EnvelopeError::TrailingBytes { extra: 1 }))
+        Err(CheckpointError::Frame(EnvelopeError::TrailingBytes {
+            extra: 1
+        }))
     ));
 }
 

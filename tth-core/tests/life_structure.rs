@@ -95,10 +95,7 @@ fn new_inputs_and_output_leave_the_fig2_outputs_unchanged_to_the_bit() {
     for (old_row, (to, from)) in [(4u32, (0u32, 0u32)), (5, (2, 0)), (6, (1, 0))] {
         let new_row = old_row + 1;
         assert_eq!(grown.modifier(link(to, from)), Some(NodeId(new_row)));
-        assert_eq!(
-            grown.unit_number(NodeId(new_row)),
-            6 + new_row as usize
-        );
+        assert_eq!(grown.unit_number(NodeId(new_row)), 6 + new_row as usize);
         for j in 0..4 {
             assert_eq!(net.weight(link(old_row, j)), grown.weight(link(new_row, j)));
             assert_eq!(

@@ -5,8 +5,8 @@
 mod counting;
 
 use counting::allocations_during;
-use tth_core::prelude::*;
 use tth_core::KernelChoice;
+use tth_core::prelude::*;
 
 #[test]
 fn steps_allocate_nothing() {

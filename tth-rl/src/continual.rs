@@ -410,7 +410,12 @@ impl Learner for ContinualLearner {
     }
 
     /// LTM's greedy path.
-    fn greedy(&self, env: &mut dyn Environment, episode: Episode, max_steps: usize) -> Result<Rollout> {
+    fn greedy(
+        &self,
+        env: &mut dyn Environment,
+        episode: Episode,
+        max_steps: usize,
+    ) -> Result<Rollout> {
         greedy_rollout(&self.ltm, env, episode, max_steps)
     }
 }

@@ -138,7 +138,9 @@ pub trait Environment {
 
     /// The actions' names, for tables and reports (numbers by default).
     fn action_names(&self) -> Vec<String> {
-        (0..self.action_space().size()).map(|a| a.to_string()).collect()
+        (0..self.action_space().size())
+            .map(|a| a.to_string())
+            .collect()
     }
 
     /// How many start states `reset` can start from (1 by default).

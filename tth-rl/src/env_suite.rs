@@ -127,10 +127,16 @@ pub fn check_environment<E: Environment>(factory: impl Fn() -> E, seeds: &[u64])
             let mut b = factory();
             let run_a = play(&mut a, episode, seed ^ 0x5eed);
             let run_b = play(&mut b, episode, seed ^ 0x5eed);
-            assert_eq!(run_a, run_b, "{episode:?}: two runs with the same episode differ");
+            assert_eq!(
+                run_a, run_b,
+                "{episode:?}: two runs with the same episode differ"
+            );
             // The same instance, reset again, must replay the episode too.
             let again = play(&mut a, episode, seed ^ 0x5eed);
-            assert_eq!(run_a, again, "{episode:?}: a reset with the same episode does not replay");
+            assert_eq!(
+                run_a, again,
+                "{episode:?}: a reset with the same episode does not replay"
+            );
             ended_once |= run_a.1.last().is_some_and(|(_, o)| o.ended());
         }
     }

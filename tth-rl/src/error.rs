@@ -1,6 +1,6 @@
 //! The one error type of the reinforcement layer: the engine's and the environment's errors,
 //! plus what can go wrong between them. A trial that fails returns a
-//! [`TrialError`](crate::TrialError) (the error with the trial, the step and the record);
+//! [`TrialError`] (the error with the trial, the step and the record);
 //! it converts into [`RlError::Trial`] so `?` keeps all of that.
 
 use crate::env::EnvError;

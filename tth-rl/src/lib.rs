@@ -2,7 +2,7 @@
 //!
 //! The layers of the paper's sections 4 to 6, generic over any [`Environment`]:
 //!
-//! - [`env`]: the environment interface (Gymnasium's shape, no allocation per step);
+//! - [`env`](mod@env): the environment interface (Gymnasium's shape, no allocation per step);
 //!   [`env_suite`]: the tests every implementation runs.
 //! - [`trial`]: one trial of any learner ([`Trial`], the per-step hook, [`TrialError`]) and the
 //!   [`Learner`] trait.
@@ -82,9 +82,9 @@ pub mod rollout;
 pub mod tabular;
 pub mod trial;
 
+pub use tth_core::Rng;
 /// Seeded random streams (re-exported from the engine).
 pub use tth_core::rng;
-pub use tth_core::Rng;
 
 pub use continual::{ContinualConfig, ContinualLearner, Dominance, NetworkChoice, ReplayReport};
 pub use env::{EnvError, Environment, Episode, Outcome, Space};
@@ -113,3 +113,9 @@ pub mod prelude {
     };
     pub use tth_core::prelude::*;
 }
+
+/// The README's code examples, compiled and run as doctests so that they stay true (here, where
+/// both crates are in reach).
+#[doc = include_str!("../../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -209,7 +209,10 @@ mod tests {
             if right && !last {
                 self.at = Some(k + 1);
             }
-            write_one_hot(self.events[(k + 1).min(self.events.len() - 1)].0, observation);
+            write_one_hot(
+                self.events[(k + 1).min(self.events.len() - 1)].0,
+                observation,
+            );
             Ok(Outcome {
                 reward: if right && last { 1.0 } else { 0.0 },
                 terminated: !right || last,

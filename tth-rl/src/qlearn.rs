@@ -213,7 +213,8 @@ impl<X: Exploration> QLearner<X> {
             b.errors[action] = error;
             record.largest_error = record.largest_error.max(error.abs());
             // A terminal step is learned at once; otherwise the next step has been taken.
-            self.net.learn_errors(&b.errors, usize::from(next.is_some()))?;
+            self.net
+                .learn_errors(&b.errors, usize::from(next.is_some()))?;
             record.step_count += 1;
             if trial.keep_steps {
                 record.steps.push(StepRecord {
@@ -270,7 +271,12 @@ impl<X: Exploration> Learner for QLearner<X> {
         }
     }
 
-    fn greedy(&self, env: &mut dyn Environment, episode: Episode, max_steps: usize) -> Result<Rollout> {
+    fn greedy(
+        &self,
+        env: &mut dyn Environment,
+        episode: Episode,
+        max_steps: usize,
+    ) -> Result<Rollout> {
         greedy_rollout(&self.net, env, episode, max_steps)
     }
 }

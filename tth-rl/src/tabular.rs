@@ -33,7 +33,13 @@ fn key(observation: &[f64]) -> Vec<u64> {
 
 impl<X: Exploration> TabularQ<X> {
     /// An empty table for `actions` actions, learning at `learning_rate`.
-    pub fn new(actions: usize, learning_rate: f64, config: QConfig, exploration: X, rng: Rng) -> Self {
+    pub fn new(
+        actions: usize,
+        learning_rate: f64,
+        config: QConfig,
+        exploration: X,
+        rng: Rng,
+    ) -> Self {
         TabularQ {
             actions,
             learning_rate,
@@ -128,7 +134,12 @@ impl<X: Exploration> Learner for TabularQ<X> {
         }
     }
 
-    fn greedy(&self, env: &mut dyn Environment, episode: Episode, max_steps: usize) -> Result<Rollout> {
+    fn greedy(
+        &self,
+        env: &mut dyn Environment,
+        episode: Episode,
+        max_steps: usize,
+    ) -> Result<Rollout> {
         rollout_with(env, episode, max_steps, |observation| {
             Ok(self.utilities(observation))
         })

@@ -71,7 +71,10 @@ impl Trial {
 
     /// The same trial with the environment seeded with `seed`.
     pub fn seeded(self, seed: u64) -> Self {
-        self.in_episode(Episode { seed, ..self.episode })
+        self.in_episode(Episode {
+            seed,
+            ..self.episode
+        })
     }
 
     /// The same trial from start state `start`.
@@ -162,7 +165,11 @@ pub trait Learner {
     ) -> Result<TrialRecord, TrialError>;
 
     /// One trial in `env`, without a hook.
-    fn trial(&mut self, env: &mut dyn Environment, trial: Trial) -> Result<TrialRecord, TrialError> {
+    fn trial(
+        &mut self,
+        env: &mut dyn Environment,
+        trial: Trial,
+    ) -> Result<TrialRecord, TrialError> {
         self.trial_with(env, trial, &mut |_| Flow::Continue)
     }
 

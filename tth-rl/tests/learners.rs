@@ -104,7 +104,13 @@ fn the_suite_catches_an_environment_that_accepts_invalid_actions() {
 }
 
 fn q_learner(net: tth_core::Tth, seed: u64) -> QLearner {
-    QLearner::new(net, QConfig::default(), ExplorationConfig::Greedy, stream(seed, 1)).unwrap()
+    QLearner::new(
+        net,
+        QConfig::default(),
+        ExplorationConfig::Greedy,
+        stream(seed, 1),
+    )
+    .unwrap()
 }
 
 #[test]
@@ -150,7 +156,10 @@ fn q_learning_does_not_touch_actions_not_taken_and_learns_failures() {
             // Target 0 for a zero utility: nothing to learn; the others untouched.
             let net = learner.network();
             let mut state = net.forward_state();
-            assert_eq!(net.step_forward(&mut state, &[1.0, 0.0]).unwrap(), &[0.0; 3]);
+            assert_eq!(
+                net.step_forward(&mut state, &[1.0, 0.0]).unwrap(),
+                &[0.0; 3]
+            );
         }
     }
     assert!(firsts.iter().all(|&n| n >= 5), "first actions {firsts:?}");
@@ -171,13 +180,20 @@ fn trials_report_their_end_and_keep_the_failed_record() {
         .map(|t| learner.trial(&mut env, Trial::new(t)).unwrap().end)
         .collect();
     assert!(ends.contains(&TrialEnd::StepLimit), "{ends:?}");
-    assert!(ends.iter().all(|e| matches!(e, TrialEnd::StepLimit | TrialEnd::Terminated)));
+    assert!(
+        ends.iter()
+            .all(|e| matches!(e, TrialEnd::StepLimit | TrialEnd::Terminated))
+    );
     // A hook that stops: the trial ends after that decision, named as stopped (on a learned
     // corridor, so that the first decision does not end it anyway).
     let mut env = Corridor::new(&[0, 0, 0]);
     let mut learner = q_learner(utilities_config(3).build().unwrap(), 4);
     let mut trials = 0;
-    while !learner.greedy(&mut env, Episode::default(), 5).unwrap().solved {
+    while !learner
+        .greedy(&mut env, Episode::default(), 5)
+        .unwrap()
+        .solved
+    {
         trials += 1;
         assert!(trials < 1000, "the corridor is never learned");
         learner.trial(&mut env, Trial::new(trials)).unwrap();
@@ -194,14 +210,23 @@ fn trials_report_their_end_and_keep_the_failed_record() {
     let mut env = Corridor::new(&[0, 0, 0, 0, 0]);
     // A network that does not fit: the error names the trial and keeps its record.
     let mut learner = q_learner(utilities_config(4).build().unwrap(), 1);
-    let e = learner.trial(&mut env, Trial::new(9).seeded(5)).unwrap_err();
+    let e = learner
+        .trial(&mut env, Trial::new(9).seeded(5))
+        .unwrap_err();
     assert_eq!((e.trial, e.step, e.record.end), (9, 0, TrialEnd::Failed));
     assert_eq!(e.record.episode, Episode::seeded(5));
-    assert!(e.to_string().starts_with("trial 9, after 0 steps: the network has 4 inputs"), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("trial 9, after 0 steps: the network has 4 inputs"),
+        "{e}"
+    );
     // Divergence names the network and the output, after how many steps.
     let net = utilities_config(5)
         .with_learning_rate(1e200)
-        .with_initial_weights(tth_core::InitialWeights::Uniform { range: 0.5, seed: 1 })
+        .with_initial_weights(tth_core::InitialWeights::Uniform {
+            range: 0.5,
+            seed: 1,
+        })
         .build()
         .unwrap();
     let mut learner = q_learner(net, 1);
@@ -209,7 +234,14 @@ fn trials_report_their_end_and_keep_the_failed_record() {
         .find_map(|t| learner.trial(&mut env, Trial::new(t)).err())
         .expect("a rate of 1e200 diverges");
     assert!(
-        matches!(e.error, RlError::Engine(tth_core::TthError::Diverged { .. }) | RlError::NonFinite { network: "Q-learning", .. }),
+        matches!(
+            e.error,
+            RlError::Engine(tth_core::TthError::Diverged { .. })
+                | RlError::NonFinite {
+                    network: "Q-learning",
+                    ..
+                }
+        ),
         "{e}"
     );
     assert_eq!(e.record.step_count, e.step);
@@ -306,7 +338,10 @@ fn continual_learner_adapts_by_replay_and_copies_ltm_to_stm() {
         obs[t] = 1.0;
         let u = ltm.step_forward(&mut state, &obs).unwrap();
         let expected = 0.91f64.powi(2 - t as i32);
-        assert!((u[action] - expected).abs() < 0.005, "t={t}: {u:?} vs {expected}");
+        assert!(
+            (u[action] - expected).abs() < 0.005,
+            "t={t}: {u:?} vs {expected}"
+        );
         let best = u.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         assert!(u[action] >= best - config.replay_tolerance, "t={t}: {u:?}");
     }

@@ -87,11 +87,16 @@ fn q_learning_trials_allocate_nothing() {
         let mut steps = 0;
         let count = allocations_during(|| {
             for t in 2..=40 {
-                let record = learner.trial(&mut env, Trial::new(t).seeded(t as u64)).unwrap();
+                let record = learner
+                    .trial(&mut env, Trial::new(t).seeded(t as u64))
+                    .unwrap();
                 steps += record.step_count;
             }
         });
         assert!(steps > 200, "{exploration:?}: only {steps} steps");
-        assert_eq!(count, 0, "{exploration:?}: {count} allocations in {steps} steps");
+        assert_eq!(
+            count, 0,
+            "{exploration:?}: {count} allocations in {steps} steps"
+        );
     }
 }

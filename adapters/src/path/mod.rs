@@ -2,7 +2,7 @@
 //! learning without the simulator (`tth paper --env abstract`).
 //!
 //! - [`task`]: a path as data (`data/tasks/*.json`), its parser and the paper's two tasks.
-//! - [`env`]: the task as an [`Environment`](tth_rl::Environment).
+//! - [`env`](mod@env): the task as an [`Environment`](tth_rl::Environment).
 //! - [`paper`]: the three phases of the paper on path tasks, with the paper's vocabulary.
 
 pub mod env;
