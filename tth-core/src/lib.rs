@@ -30,13 +30,21 @@
 //!     outputs: 1,
 //!     sequences: vec![vec![step(a, 0.0), step(c, 0.0)], vec![step(b, 0.0), step(c, 1.0)]],
 //! };
-//! let mut net = TthConfig { inputs: 3, outputs: 1, ..TthConfig::default() }.build()?;
+//! let mut net = TthConfig::new(3, 1).build()?; // the paper's parameters, 3 inputs, 1 output
 //! let trainer = SupervisedTrainer::new(TrainerConfig { max_epochs: 200, ..Default::default() });
 //! let report = trainer.train(&mut net, &data, &mut TrainState::default(), |_| {})?;
 //! assert!(report.converged);
 //! assert!(report.high_level_units >= 1); // the context needed a unit
-//! # Ok::<(), tth_core::TthError>(())
+//! let saved = net.to_bytes()?; // the network alone; `net.save(path)` writes a file
+//! assert_eq!(Tth::from_bytes(&saved)?, net);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+//!
+//! Where to look: [`TthConfig`] (parameters, input encoding, learning rates) and [`Preset`];
+//! [`Tth`] (stepping, learning, structure, [`ForwardState`] for runs that leave the network
+//! alone); [`SupervisedTrainer`]; [`checkpoint`] and [`io`] for saving; [`rng`] for the
+//! seeded streams; [`unit`] for the unit numbering people read. Reinforcement learning on
+//! top of this is the `tth-rl` crate.
 
 #![warn(missing_docs)]
 

@@ -307,10 +307,19 @@ impl Tth {
             slot[input.len()] = b;
         }
         std::mem::swap(&mut self.act, &mut self.prev);
-        // Taken out for the pass and put back: an empty Vec allocates nothing.
-        let (mut act, mut out) = (std::mem::take(&mut self.act), std::mem::take(&mut self.out));
-        self.forward(self.history.get(0), &self.prev, &mut act, &mut out);
-        (self.act, self.out) = (act, out);
+        let wiring = Wiring {
+            weights: &self.weights,
+            modifiers: &self.modifiers,
+            output_rows: &self.output_rows,
+            faer: self.use_faer(),
+        };
+        // Field by field, so that the activations can be written while the wiring is read.
+        wiring.forward(
+            self.history.get(0),
+            &self.prev,
+            &mut self.act,
+            &mut self.out,
+        );
         self.steps += 1;
         Ok(&self.out)
     }
@@ -353,38 +362,18 @@ impl Tth {
             state.input[input.len()] = b;
         }
         std::mem::swap(&mut state.act, &mut state.prev);
-        self.forward(&state.input, &state.prev, &mut state.act, &mut state.out);
+        self.wiring()
+            .forward(&state.input, &state.prev, &mut state.act, &mut state.out);
         Ok(&state.out)
     }
 
-    /// Computes `act` from the input `current` and the previous activations `prev`, and
-    /// gathers the outputs into `out`.
-    fn forward(&self, current: &[f64], prev: &[f64], act: &mut [f64], out: &mut [f64]) {
-        let (m, n) = (self.nodes.len(), current.len());
-        if self.use_faer() {
-            faer::linalg::matmul::matmul(
-                MatMut::from_column_major_slice_mut(act, m, 1),
-                Accum::Replace,
-                self.weights.0.as_ref(),
-                MatRef::from_column_major_slice(current, n, 1),
-                1.0,
-                Par::Seq,
-            );
-        } else {
-            act.fill(0.0);
-            for (j, &x) in current.iter().enumerate() {
-                if x != 0.0 {
-                    for (a, &w) in act.iter_mut().zip(self.weights.col(j)) {
-                        *a += x * w;
-                    }
-                }
-            }
-        }
-        for md in &self.modifiers {
-            act[md.to as usize] += current[md.from as usize] * prev[md.row as usize];
-        }
-        for (o, &row) in out.iter_mut().zip(&self.output_rows) {
-            *o = act[row as usize];
+    /// What the forward pass reads of the network.
+    fn wiring(&self) -> Wiring<'_> {
+        Wiring {
+            weights: &self.weights,
+            modifiers: &self.modifiers,
+            output_rows: &self.output_rows,
+            faer: self.use_faer(),
         }
     }
 
@@ -479,6 +468,49 @@ impl Tth {
             Ok(InputId(index as u32))
         } else {
             Err(TthError::UnknownUnit(format!("input {index}")))
+        }
+    }
+}
+
+/// The parts of a network the forward pass reads, borrowed apart from the activations it
+/// writes, so that [`Tth::step`] and [`Tth::step_forward`] run the same code on different
+/// states.
+struct Wiring<'a> {
+    weights: &'a Matrix,
+    modifiers: &'a [Modifier],
+    output_rows: &'a [u32],
+    faer: bool,
+}
+
+impl Wiring<'_> {
+    /// Computes `act` from the input `current` and the previous activations `prev`, and
+    /// gathers the outputs into `out`.
+    fn forward(&self, current: &[f64], prev: &[f64], act: &mut [f64], out: &mut [f64]) {
+        let (m, n) = (act.len(), current.len());
+        if self.faer {
+            faer::linalg::matmul::matmul(
+                MatMut::from_column_major_slice_mut(act, m, 1),
+                Accum::Replace,
+                self.weights.0.as_ref(),
+                MatRef::from_column_major_slice(current, n, 1),
+                1.0,
+                Par::Seq,
+            );
+        } else {
+            act.fill(0.0);
+            for (j, &x) in current.iter().enumerate() {
+                if x != 0.0 {
+                    for (a, &w) in act.iter_mut().zip(self.weights.col(j)) {
+                        *a += x * w;
+                    }
+                }
+            }
+        }
+        for md in self.modifiers {
+            act[md.to as usize] += current[md.from as usize] * prev[md.row as usize];
+        }
+        for (o, &row) in out.iter_mut().zip(self.output_rows) {
+            *o = act[row as usize];
         }
     }
 }

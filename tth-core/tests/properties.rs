@@ -1,7 +1,9 @@
 //! Properties every network must keep, whatever its structure and weights:
 //! - creating a unit (zero incoming weights) changes no output, now or later;
 //! - a batch of independent streams gives exactly the per-stream results;
-//! - `reset` gives the same outputs as a freshly built network with the same weights.
+//! - `reset` gives the same outputs as a freshly built network with the same weights;
+//! - a run on a separate `ForwardState` gives `step`'s outputs to the bit and leaves the
+//!   network as it was.
 
 use faer::Mat;
 use proptest::prelude::*;
@@ -148,5 +150,45 @@ proptest! {
         run(&mut used, &junk);
         used.reset();
         prop_assert_eq!(run(&mut used, &probe), run(&mut fresh, &probe));
+    }
+
+    #[test]
+    fn a_forward_state_runs_like_the_network_and_leaves_it_alone(
+        data in task(3, 2),
+        probe in prop::collection::vec(prop::collection::vec(-1.0..1.0f64, 3), 1..12),
+        bias in any::<bool>(),
+        faer_kernel in any::<bool>(),
+    ) {
+        let mut net = grown_network(3, 2, &data, KernelChoice::Auto);
+        let kernel = if faer_kernel { KernelChoice::Faer } else { KernelChoice::Loop };
+        let config = TthConfig { kernel, bias: bias.then_some(0.5), ..net.config().clone() };
+        // Same units and weights, with the kernel and bias chosen here.
+        let mut other = config.build().unwrap();
+        for node in net.nodes() {
+            if let tth_core::NodeKind::HighLevel { link } = node.kind {
+                other.add_unit(link).unwrap();
+            }
+        }
+        for to in 0..net.node_count() as u32 {
+            for from in 0..net.input_width() as u32 {
+                let link = Link { to: NodeId(to), from: InputId(from) };
+                other.set_weight(link, net.weight(link)).unwrap();
+            }
+            if bias {
+                let link = Link { to: NodeId(to), from: InputId(3) };
+                other.set_weight(link, 0.25 - 0.1 * f64::from(to)).unwrap();
+            }
+        }
+        net = other;
+        net.reset();
+        let before = net.clone();
+        let mut state = net.forward_state();
+        let apart: Vec<Vec<f64>> = probe
+            .iter()
+            .map(|i| net.step_forward(&mut state, i).unwrap().to_vec())
+            .collect();
+        prop_assert_eq!(&net, &before);
+        let bits = |v: &[Vec<f64>]| v.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
+        prop_assert_eq!(bits(&apart), bits(&run(&mut net, &probe)));
     }
 }
