@@ -3,27 +3,27 @@
 //! trial-and-error updates of the search. When a trial earns reward, the stored trial is
 //! replayed into LTM until its outputs converge, and STM becomes a fresh copy of the new LTM.
 //!
-//! Details the paper leaves open, decided here (all in [`ContinualConfig`]; the medians are
+//! Details the paper leaves open, decided here (all in [`ContinualConfig`]; the medians, true medians of 20, are
 //! trials to adapt to the paper's Fig. 5 task over seeds 1-20, measured with the path task by
 //! `cargo run --release --example continual_ablation`):
 //! - which network's utilities decide is drawn once per trial, LTM with `ltm_probability`
-//!   0.5, so a trial follows one memory throughout (median 10). Drawing at every decision
+//!   0.5, so a trial follows one memory throughout (median 11.5). Drawing at every decision
 //!   ([`NetworkChoice::PerDecision`], the literal reading of Fig. 4's loop) mixes the two
 //!   memories within a trial: median 24;
 //! - the choice is utility-proportional (negative utilities count as zero) with
 //!   `min_probability` 0.02 for every action. The floor is the only way to try an action no
 //!   memory favours, and every floor also spoils steps that are right already: 0.015-0.02
-//!   gave medians 8-10, 0.01 gave 17, 0.025-0.03 gave 19-21;
+//!   gave medians 11.5-12, 0.01 gave 21.5, 0.025-0.03 gave 23.5-24.5;
 //! - "the chosen action's utility must not be smaller than the others'" ([`Dominance`]): when
 //!   the trial goes on after the action, every other action whose utility exceeds the chosen
 //!   action's new target gets an error pulling it down to that target. After a failure it is
 //!   not applied by default: it would push the right action down with the wrong one
-//!   ([`Dominance::Always`] gave 20, and one seed in 20 did not adapt within 500 trials;
-//!   [`Dominance::Never`] gave 10 as the default). On the path task only right actions survive and their
-//!   targets are mostly the largest utilities already, so the rule rarely fires there; it
+//!   ([`Dominance::Always`] gave 21.5, and one seed in 20 did not adapt within 500 trials;
+//!   [`Dominance::Never`] gave 11.5 as the default). On the path task only right actions
+//!   survive and their targets are mostly the largest utilities already, so the rule rarely fires there; it
 //!   matters where wrong actions do not end the trial;
 //! - STM learns at LTM's rate (`stm_learning_rate` None); a faster STM (1.0) forgot the old
-//!   path within a few failures: median 29;
+//!   path within a few failures: median 29.5;
 //! - the trial ends at the first reward (the paper's "suspend learning process");
 //! - replay is online Q-learning over the stored trial, sweep after sweep, until the largest
 //!   error of a sweep is below `replay_tolerance` (at most `max_replay_sweeps` sweeps; not
