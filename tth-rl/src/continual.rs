@@ -3,9 +3,9 @@
 //! trial-and-error updates of the search. When a trial earns reward, the stored trial is
 //! replayed into LTM until its outputs converge, and STM becomes a fresh copy of the new LTM.
 //!
-//! Details the paper leaves open, decided here (all in [`ContinualConfig`]; the medians, true medians of 20, are
-//! trials to adapt to the paper's Fig. 5 task over seeds 1-20, measured with the path task by
-//! `cargo run --release --example continual_ablation`):
+//! Details the paper leaves open, decided here (all in [`ContinualConfig`]; the medians are
+//! true medians of the trials to adapt to the paper's Fig. 5 task over seeds 1-20, measured
+//! with the path task by `cargo run --release --example continual_ablation`):
 //! - which network's utilities decide is drawn once per trial, LTM with `ltm_probability`
 //!   0.5, so a trial follows one memory throughout (median 11.5). Drawing at every decision
 //!   ([`NetworkChoice::PerDecision`], the literal reading of Fig. 4's loop) mixes the two
