@@ -43,6 +43,15 @@ pub enum TthError {
         /// The network's learn-step counter when it happened.
         step: u64,
     },
+    /// Outputs or errors grew beyond the bound a sane run stays within (or became non-finite):
+    /// the run diverged. `at` says where (epoch, sequence and step, counted from 1).
+    #[error("diverged at {at}: {what}")]
+    Divergence {
+        /// Where: epoch, sequence and step, counted from 1.
+        at: String,
+        /// What grew: the output or weight and its value.
+        what: String,
+    },
     /// A delayed `learn` asked for a step older than the kept input history.
     #[error("a learn delay of {lag} steps exceeds the configured maximum of {max}")]
     LagTooLarge {
@@ -64,6 +73,14 @@ pub enum TthError {
     /// for another).
     #[error("state shape mismatch: {0}")]
     StateShape(String),
+    /// Training data whose declared shape is unusable: `field` is the data file's key.
+    #[error("`{field}` {reason}")]
+    DataShape {
+        /// The data file's key (`inputs`, `outputs`, `sequences`).
+        field: &'static str,
+        /// What is wrong with it.
+        reason: String,
+    },
     /// Training data that does not fit the network or holds unusable values.
     #[error("sequence {sequence}, step {step}: {reason}")]
     Data {

@@ -143,18 +143,21 @@ pub struct TrainReport {
 /// there (the epochs before the failing one are in it and in the caller's [`TrainState`]).
 /// The network is left as the failure found it.
 ///
-/// Converts into the [`TthError`] alone, so `?` works in functions returning `TthError`.
+/// It displays as its error, which names the place itself (a divergence its epoch, sequence
+/// and step, counted from 1; bad data its sequence and step); the fields give the place to
+/// programs. Converts into the [`TthError`] alone, so `?` works in functions returning
+/// `TthError`.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("training failed in epoch {epoch}, sequence {sequence}, step {step}: {error}")]
+#[error("{error}")]
 pub struct TrainFailure {
-    /// The engine's error (a [`TthError::Diverged`], mostly).
+    /// The engine's error (a [`TthError::Divergence`], mostly).
     pub error: TthError,
-    /// The 1-based epoch that failed.
+    /// The epoch that failed, counted from 1 (0: the data was refused before the first).
     pub epoch: u64,
-    /// The sequence being presented, 0-based as in [`TthError::Data`].
+    /// The index of the sequence being presented in `data.sequences`.
     pub sequence: usize,
-    /// The step within it, 0-based (the sequence's last step for a deferred update applied at
-    /// its end).
+    /// The index of the step within it (the sequence's last step for a deferred update
+    /// applied at its end).
     pub step: usize,
     /// The run's report up to the failure.
     pub report: Box<TrainReport>,
@@ -199,6 +202,69 @@ pub fn step_correct(output: &[f64], target: &[f64], tolerance: f64) -> bool {
             .all(|(o, t)| (o - t).abs() <= tolerance)
 }
 
+/// How far outputs may stray before a run counts as diverged: this many times the largest
+/// target magnitude (at least 1). A run that learns stays within a few times its targets; one
+/// that diverges passes any such bound within a few steps on its way to infinity, so the
+/// exact factor matters little, and it is far from any figure a sane run reaches.
+pub const DIVERGENCE_FACTOR: f64 = 1e6;
+
+/// The divergence bound for `data` (see [`DIVERGENCE_FACTOR`]).
+pub fn divergence_bound(data: &Dataset) -> f64 {
+    let largest = data
+        .sequences
+        .iter()
+        .flatten()
+        .filter_map(|s| s.target.as_deref())
+        .flatten()
+        .fold(1.0f64, |m, t| m.max(t.abs()));
+    DIVERGENCE_FACTOR * largest
+}
+
+/// Where in a run a step is: `epoch` (None when evaluating a network without training it),
+/// sequence and step counted from 0 and shown from 1.
+fn place(epoch: Option<u64>, sequence: usize, step: usize) -> String {
+    let epoch = epoch.map_or(String::new(), |e| format!("epoch {e}, "));
+    format!("{epoch}sequence {}, step {}", sequence + 1, step + 1)
+}
+
+/// Refuses outputs that are non-finite, or beyond `bound` (from the target where there is
+/// one, else from zero).
+fn check_bounded(
+    out: &[f64],
+    target: Option<&[f64]>,
+    bound: f64,
+    at: impl Fn() -> String,
+) -> Result<()> {
+    for (i, &o) in out.iter().enumerate() {
+        let t = target.map_or(0.0, |t| t[i]);
+        if !(o - t).abs().is_finite() || (o - t).abs() > bound {
+            let from = if target.is_some() {
+                "its target"
+            } else {
+                "zero"
+            };
+            return Err(TthError::Divergence {
+                at: at(),
+                what: format!("output {} is {o:e}, more than {bound:e} from {from}", i + 1),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Adds the place to an error of the learning rule that has none.
+fn locate(e: TthError, at: impl Fn() -> String) -> TthError {
+    match e {
+        TthError::Diverged { step } => TthError::Divergence {
+            at: at(),
+            what: format!(
+                "a weight became non-finite at learn step {step} (lower the learning rate)"
+            ),
+        },
+        other => other,
+    }
+}
+
 impl SupervisedTrainer {
     /// A trainer with `config`.
     pub fn new(config: TrainerConfig) -> Self {
@@ -206,8 +272,14 @@ impl SupervisedTrainer {
     }
 
     /// Runs the network over `data` without learning (on a [`ForwardState`](crate::ForwardState)
-    /// of its own, so the network is untouched) and judges it.
+    /// of its own, so the network is untouched) and judges it. Outputs beyond the divergence
+    /// bound are an error naming the sequence and step.
     pub fn evaluate(&self, net: &Tth, data: &Dataset) -> Result<Evaluation> {
+        self.evaluate_in(net, data, None)
+    }
+
+    fn evaluate_in(&self, net: &Tth, data: &Dataset, epoch: Option<u64>) -> Result<Evaluation> {
+        let bound = divergence_bound(data);
         let mut run = net.forward_state();
         let mut eval = Evaluation {
             converged: true,
@@ -215,13 +287,14 @@ impl SupervisedTrainer {
             wrong_steps: 0,
             outputs: Vec::with_capacity(data.sequences.len()),
         };
-        for seq in &data.sequences {
+        for (s, seq) in data.sequences.iter().enumerate() {
             if self.config.stream == StreamMode::ResetPerSequence {
                 run.reset();
             }
             let mut outs = Vec::with_capacity(seq.len());
-            for step in seq {
+            for (t, step) in seq.iter().enumerate() {
                 let out = net.step_forward(&mut run, &step.input)?;
+                check_bounded(out, step.target.as_deref(), bound, || place(epoch, s, t))?;
                 if let Some(target) = &step.target {
                     eval.sse += out
                         .iter()
@@ -299,6 +372,7 @@ impl SupervisedTrainer {
         mut on_epoch: impl FnMut(&EpochRecord),
         at: &mut Position,
     ) -> Result<()> {
+        let bound = divergence_bound(data);
         let start = state.epochs;
         let stop = self.config.stop_when_converged;
         let deferred = self.config.update != UpdateMode::Online;
@@ -321,23 +395,28 @@ impl SupervisedTrainer {
                 let mut learned = 0usize;
                 for (t, step) in seq.iter().enumerate() {
                     at.step = t;
+                    let here = || place(Some(epoch), s, t);
                     let out = net.step(&step.input)?;
+                    check_bounded(out, step.target.as_deref(), bound, here)?;
                     if let Some(target) = &step.target {
                         training_sse += out
                             .iter()
                             .zip(target)
                             .map(|(o, t)| (t - o).powi(2))
                             .sum::<f64>();
-                        net.learn_targets(target)?;
+                        net.learn_targets(target).map_err(|e| locate(e, here))?;
                         learned += 1;
                     }
                 }
+                let here = || place(Some(epoch), s, seq.len().saturating_sub(1));
                 match self.config.update {
                     UpdateMode::Online => {}
-                    UpdateMode::PerSequence => net.apply_deferred(1.0)?,
-                    UpdateMode::PerSequenceMean => {
-                        net.apply_deferred(1.0 / learned.max(1) as f64)?
+                    UpdateMode::PerSequence => {
+                        net.apply_deferred(1.0).map_err(|e| locate(e, here))?
                     }
+                    UpdateMode::PerSequenceMean => net
+                        .apply_deferred(1.0 / learned.max(1) as f64)
+                        .map_err(|e| locate(e, here))?,
                 }
             }
             if deferred {
@@ -350,7 +429,7 @@ impl SupervisedTrainer {
                     event: event.clone(),
                 });
             }
-            let eval = self.evaluate(net, data)?;
+            let eval = self.evaluate_in(net, data, Some(epoch))?;
             if eval.converged && state.converged_at.is_none() {
                 state.converged_at = Some(epoch);
             }
