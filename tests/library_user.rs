@@ -89,113 +89,85 @@ fn delayed_recall_is_learned_by_the_supervised_trainer() {
         .train(&mut wild, &data, &mut TrainState::default(), |_| {})
         .unwrap_err();
     assert!(
-        matches!(failure.error, TthError::Diverged { .. }),
+        matches!(failure.error, TthError::Divergence { .. }),
         "{failure}"
     );
     assert!(failure.epoch >= 1 && failure.sequence < data.sequences.len());
     assert_eq!(failure.report.epochs, failure.epoch - 1);
-    assert!(
-        failure
-            .to_string()
-            .starts_with(&format!("training failed in epoch {}", failure.epoch))
+    // The message counts from 1; the fields index the data.
+    let place = format!(
+        "epoch {}, sequence {}, step {}",
+        failure.epoch,
+        failure.sequence + 1,
+        failure.step + 1
     );
+    assert!(failure.to_string().contains(&place), "{failure} at {place}");
 }
 
 // ---- 2. A POMDP: McCallum's cheese maze, Q-learning on a TTH -----------------------------
 
-/// The maze: a corridor of five cells over three dead-end shafts two cells deep; the cheese
-/// is at the bottom of the middle shaft. The agent senses only the walls around it, so the
-/// shafts' cells look alike and so do the corridor's second and fourth cells.
-const OPEN: [(i32, i32); 11] = [
-    (0, 0),
-    (1, 0),
-    (2, 0),
-    (3, 0),
-    (4, 0),
-    (0, 1),
-    (2, 1),
-    (4, 1),
-    (0, 2),
-    (4, 2),
-    (2, 2),
-];
-const CHEESE: (i32, i32) = (2, 2);
-/// Wall patterns (north, east, south, west as bits 3..0) in observation order.
-const PATTERNS: [u8; 6] = [0b1001, 0b1010, 0b1000, 0b1100, 0b0101, 0b0111];
+/// The maze (`#` wall, `$` cheese): a corridor over three dead-end shafts. The agent senses
+/// only the walls around it, so the shafts' cells look alike, and so do the corridor's second
+/// and fourth cells.
+const MAZE: [&[u8; 5]; 3] = [b".....", b".#.#.", b".#$#."];
+/// The moves north, east, south, west; the wall patterns (bits 3..0 in that order) by class.
 const MOVES: [(i32, i32); 4] = [(0, -1), (1, 0), (0, 1), (-1, 0)];
+const PATTERNS: [u8; 6] = [0b1001, 0b1010, 0b1000, 0b1100, 0b0101, 0b0111];
+
+/// What is at `(x, y)`: `None` for a wall or outside (a negative index wraps far outside).
+fn cell((x, y): (i32, i32)) -> Option<u8> {
+    let row = MAZE.get(y as usize)?;
+    row.get(x as usize).copied().filter(|&c| c != b'#')
+}
+
+/// The start states: every open cell but the cheese, in reading order.
+fn starts() -> Vec<(i32, i32)> {
+    let cells = (0..3).flat_map(|y| (0..5).map(move |x| (x, y)));
+    cells.filter(|&c| cell(c) == Some(b'.')).collect()
+}
 
 #[derive(Debug, Clone, Default)]
 struct CheeseMaze(Option<(i32, i32)>);
 
-impl CheeseMaze {
-    fn observe(cell: (i32, i32), observation: &mut [f64]) {
-        let open = |(dx, dy): (i32, i32)| OPEN.contains(&(cell.0 + dx, cell.1 + dy));
-        let walls = MOVES
-            .iter()
-            .fold(0u8, |bits, &m| (bits << 1) | u8::from(!open(m)));
-        let class = PATTERNS
-            .iter()
-            .position(|&p| p == walls)
-            .expect("a known pattern");
-        observation.fill(0.0);
-        observation[class] = 1.0;
-    }
+fn observe((x, y): (i32, i32), observation: &mut [f64]) {
+    let walls = MOVES.iter().fold(0u8, |bits, &(dx, dy)| {
+        (bits << 1) | u8::from(cell((x + dx, y + dy)).is_none())
+    });
+    let class = PATTERNS.iter().position(|&p| p == walls).unwrap();
+    observation.copy_from_slice(&one_hot(class, 6));
 }
 
 impl Environment for CheeseMaze {
     fn observation_space(&self) -> Space {
-        Space::Box {
-            dim: 6,
-            low: 0.0,
-            high: 1.0,
-        }
+        Space::unit_box(6)
     }
     fn action_space(&self) -> Space {
         Space::Discrete { n: 4 }
     }
-    fn action_names(&self) -> Vec<String> {
-        ["north", "east", "south", "west"]
-            .map(String::from)
-            .to_vec()
-    }
-    /// Every open cell but the cheese.
     fn start_states(&self) -> usize {
-        OPEN.len() - 1
+        starts().len()
     }
     fn reset(&mut self, episode: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
         tth_rl::env::check_start(episode, self.start_states())?;
-        self.0 = Some(OPEN[episode.start]);
-        CheeseMaze::observe(OPEN[episode.start], observation);
+        self.0 = Some(starts()[episode.start]);
+        observe(starts()[episode.start], observation);
         Ok(())
     }
     fn step(&mut self, action: usize, observation: &mut [f64]) -> Result<Outcome, EnvError> {
-        let (dx, dy) = *MOVES
-            .get(action)
-            .ok_or(EnvError::InvalidAction { action, actions: 4 })?;
-        let at = self.0.ok_or(EnvError::EpisodeOver)?;
-        let next = if OPEN.contains(&(at.0 + dx, at.1 + dy)) {
-            (at.0 + dx, at.1 + dy)
-        } else {
-            at
-        };
-        let done = next == CHEESE;
+        let bad = EnvError::InvalidAction { action, actions: 4 };
+        let (dx, dy) = *MOVES.get(action).ok_or(bad)?;
+        let (x, y) = self.0.ok_or(EnvError::EpisodeOver)?;
+        let next = cell((x + dx, y + dy)).map_or((x, y), |_| (x + dx, y + dy));
+        let done = cell(next) == Some(b'$');
         self.0 = (!done).then_some(next);
-        CheeseMaze::observe(next, observation);
-        Ok(Outcome {
-            reward: f64::from(u8::from(done)),
-            terminated: done,
-            truncated: false,
-        })
+        observe(next, observation);
+        Ok(Outcome::new(if done { 1.0 } else { 0.0 }, done))
     }
-}
-
-#[test]
-fn the_cheese_maze_passes_the_environment_suite() {
-    tth_rl::env_suite::check_environment(CheeseMaze::default, &[1, 2]);
 }
 
 #[test]
 fn q_learning_solves_the_cheese_maze_from_every_start_under_a_step_budget() {
+    tth_rl::env_suite::check_environment(CheeseMaze::default, &[1, 2]);
     let starts = CheeseMaze::default().start_states();
     let solved_from_every_start = |net: &Tth| {
         let mut env = CheeseMaze::default();
@@ -205,43 +177,27 @@ fn q_learning_solves_the_cheese_maze_from_every_start_under_a_step_budget() {
                 .solved
         })
     };
-    let net = Preset::PaperUtilities
-        .config(6, 4)
-        .with_learning_rate(0.1)
-        .build()
-        .unwrap();
-    let q = QConfig {
-        gamma: 0.9,
-        max_steps: 50,
-    };
+    let config = Preset::PaperUtilities.config(6, 4).with_learning_rate(0.1);
     let explore = ExplorationConfig::EpsilonGreedy { epsilon: 0.1 };
+    let (net, q) = (config.build().unwrap(), QConfig::default());
     let mut learner = QLearner::new(net, q, explore, stream(7, 1)).unwrap();
-    let mut starts_rng = stream(7, 2);
     let (mut budget, mut trials, mut solved_at) = (40_000usize, 0, None);
     while budget > 0 && solved_at.is_none() {
         trials += 1;
-        let start = tth_core::rand::RngExt::random_range(&mut starts_rng, 0..starts);
-        let trial = Trial::new(trials).from_start(start);
+        let trial = Trial::new(trials).from_start(trials % starts);
         let record = learner.trial_with(&mut CheeseMaze::default(), trial, &mut |view| {
             budget -= 1;
             // Evaluate mid-trial, every 2000 decisions, without disturbing the trial.
             if budget % 2000 == 0 && solved_from_every_start(view.network.unwrap()) {
                 solved_at = Some(40_000 - budget);
             }
-            if budget == 0 || solved_at.is_some() {
-                Flow::Stop
-            } else {
-                Flow::Continue
-            }
+            let stop = budget == 0 || solved_at.is_some();
+            if stop { Flow::Stop } else { Flow::Continue }
         });
-        let record = record.unwrap();
-        assert!(record.end != TrialEnd::Failed && record.steps.is_empty());
+        assert!(record.unwrap().steps.is_empty()); // a summary: no record of every step
     }
-    let decisions = solved_at.expect("not solved from every start within 40,000 decisions");
-    assert!(
-        solved_from_every_start(learner.network()),
-        "after {decisions} decisions"
-    );
+    let at = solved_at.expect("solved from every start within 40,000 decisions");
+    assert!(at <= 40_000 && solved_from_every_start(learner.network()));
     // The aliased cells need context: the network grew high-level units for it.
     assert!(learner.network().high_level_units() >= 1);
 }

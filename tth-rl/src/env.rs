@@ -33,6 +33,15 @@ pub enum Space {
 }
 
 impl Space {
+    /// A Box of `dim` components in `[0, 1]` (one-hot or multi-hot observations).
+    pub fn unit_box(dim: usize) -> Space {
+        Space::Box {
+            dim,
+            low: 0.0,
+            high: 1.0,
+        }
+    }
+
     /// The number of components (Box) or choices (Discrete).
     pub fn size(&self) -> usize {
         match *self {
@@ -90,6 +99,16 @@ pub struct Outcome {
 }
 
 impl Outcome {
+    /// A step's outcome by the task's own logic: its reward, and whether it ended the episode
+    /// (not truncated).
+    pub fn new(reward: f64, terminated: bool) -> Self {
+        Outcome {
+            reward,
+            terminated,
+            truncated: false,
+        }
+    }
+
     /// Whether the episode is over (terminated or truncated).
     pub fn ended(&self) -> bool {
         self.terminated || self.truncated
