@@ -43,7 +43,7 @@
 //! Where to look: [`TthConfig`] (parameters, input encoding, learning rates) and [`Preset`];
 //! [`Tth`] (stepping, learning, structure, [`ForwardState`] for runs that leave the network
 //! alone); [`SupervisedTrainer`]; [`checkpoint`] and [`io`] for saving; [`rng`] for the
-//! seeded streams; [`unit`] for the unit numbering people read. Reinforcement learning on
+//! seeded streams; [`unit`](mod@unit) for the unit numbering people read. Reinforcement learning on
 //! top of this is the `tth-rl` crate.
 
 #![warn(missing_docs)]
