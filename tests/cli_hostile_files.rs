@@ -39,7 +39,7 @@ fn checkpoints_with_inconsistent_content_are_damaged_not_trusted() {
     let payload = &bytes[20..bytes.len() - 8];
     // The weight matrix: rows, columns, the value count, then the values.
     let mut pattern = vec![rows as u8, cols as u8, (rows * cols) as u8];
-    pattern.extend_from_slice(&net.weights()[(0, 0)].to_le_bytes());
+    pattern.extend_from_slice(&net.weights().get(0, 0).to_le_bytes());
     let at = payload
         .windows(pattern.len())
         .position(|w| w == pattern.as_slice())
