@@ -6,7 +6,7 @@ use tth_adapters::khepera::env::{EnvConfig, KheperaEnv};
 use tth_adapters::khepera::light::LightClassifier;
 use tth_adapters::khepera::senses::SavedSenses;
 use tth_adapters::maze::{parse_maze, plan};
-use tth_rl::env::{EnvError, Environment};
+use tth_rl::env::{EnvError, Environment, Episode};
 
 /// The shipped senses' light classifier (trained on generated mazes only).
 fn light() -> LightClassifier {
@@ -30,21 +30,17 @@ fn the_optimal_plan_is_rewarded_and_observed_as_on_the_grid() {
         assert_eq!(env.action_space().size(), 4);
         assert_eq!(env.observation_space().size(), 4);
         for seed in 0..3 {
-            let mut obs = env.reset(seed);
+            let mut obs = [0.0; 4];
+            env.reset(Episode::seeded(seed), &mut obs).unwrap();
             for (k, e) in events.iter().enumerate() {
-                assert_eq!(
-                    obs,
-                    e.sensation.one_hot().to_vec(),
-                    "{name} seed {seed} event {k}"
-                );
-                let t = env.step(e.action.index()).unwrap();
-                obs = t.observation.clone();
+                assert_eq!(obs, e.sensation.one_hot(), "{name} seed {seed} event {k}");
+                let t = env.step(e.action.index(), &mut obs).unwrap();
                 let last = k + 1 == events.len();
                 assert_eq!(t.terminated, last);
                 assert!(!t.truncated);
                 assert_eq!(t.reward, if last { 1.0 } else { 0.0 });
             }
-            assert_eq!(env.step(0), Err(EnvError::EpisodeOver));
+            assert_eq!(env.step(0, &mut obs), Err(EnvError::EpisodeOver));
         }
     }
 }
@@ -63,39 +59,42 @@ fn stopping_outside_the_goal_earns_nothing_and_limits_truncate() {
             ..EnvConfig::default()
         },
     );
-    env.reset(1);
+    let mut obs = [0.0; 4];
+    let reset =
+        |env: &mut KheperaEnv, seed| env.reset(Episode::seeded(seed), &mut [0.0; 4]).unwrap();
+    reset(&mut env, 1);
     assert_eq!(
-        env.step(9),
+        env.step(9, &mut obs),
         Err(EnvError::InvalidAction {
             action: 9,
             actions: 4
         })
     );
-    let t = env.step(3).unwrap();
+    let t = env.step(3, &mut obs).unwrap();
     assert!(t.terminated && t.reward == 0.0);
-    env.reset(1);
+    reset(&mut env, 1);
     // Turning on the spot at the start again and again: the third decision truncates.
-    let a = env.step(1).unwrap();
-    let b = env.step(1).unwrap();
-    let c = env.step(1).unwrap();
+    let a = env.step(1, &mut obs).unwrap();
+    let b = env.step(1, &mut obs).unwrap();
+    let c = env.step(1, &mut obs).unwrap();
     assert!(!a.truncated && !b.truncated && c.truncated && !c.terminated);
     // By default a behaviour that leaves the robot where it was (turning to face the wall
     // beside the start) ends the trial at once, without reward.
     env.config.end_on_no_progress = true;
-    env.reset(1);
-    let t = env.step(1).unwrap();
+    reset(&mut env, 1);
+    let t = env.step(1, &mut obs).unwrap();
     assert!(t.terminated && !t.truncated && t.reward == 0.0);
-    env.reset(1);
-    let t = env.step(0).unwrap();
+    reset(&mut env, 1);
+    let t = env.step(0, &mut obs).unwrap();
     assert!(
         !t.terminated && !t.truncated,
         "moving forward from the start makes progress"
     );
     // The same seed and actions give the same observations.
-    env.reset(7);
-    let x = env.step(0).unwrap();
-    env.reset(7);
-    assert_eq!(env.step(0).unwrap(), x);
+    reset(&mut env, 7);
+    let x = (env.step(0, &mut obs).unwrap(), obs);
+    reset(&mut env, 7);
+    assert_eq!((env.step(0, &mut obs).unwrap(), obs), x);
 }
 
 #[test]
@@ -105,22 +104,19 @@ fn a_physical_trial_goes_on_after_a_wrong_turn_and_ends_on_a_collision() {
     let m = maze("fig1");
     let events = plan(&m).unwrap();
     let mut env = KheperaEnv::new(m, sim.clone(), light.clone(), EnvConfig::physical());
+    let mut obs = [0.0; 4];
     for seed in 0..3 {
-        env.reset(seed);
+        env.reset(Episode::seeded(seed), &mut obs).unwrap();
         // Turning left at the start faces a wall: a new decision, not the end of the trial.
-        let t = env.step(1).unwrap();
+        let t = env.step(1, &mut obs).unwrap();
         assert!(!t.terminated && !t.truncated, "seed {seed}: {t:?}");
         // Turning right goes back to the way out and on to the plan's second decision point,
         // and the rest of the plan reaches the goal.
-        let t = env.step(2).unwrap();
+        let t = env.step(2, &mut obs).unwrap();
         assert!(!t.terminated && !t.truncated);
-        assert_eq!(
-            t.observation,
-            events[1].sensation.one_hot().to_vec(),
-            "seed {seed}"
-        );
+        assert_eq!(obs, events[1].sensation.one_hot(), "seed {seed}");
         for (k, e) in events.iter().enumerate().skip(1) {
-            let t = env.step(e.action.index()).unwrap();
+            let t = env.step(e.action.index(), &mut obs).unwrap();
             let last = k + 1 == events.len();
             assert_eq!(
                 (t.terminated, t.reward),
@@ -133,7 +129,7 @@ fn a_physical_trial_goes_on_after_a_wrong_turn_and_ends_on_a_collision() {
     let mut narrow = parse_maze("heading = east\n---\n#####\n#S.G#\n#####\n").unwrap();
     narrow.cell_mm = 50.0;
     let mut env = KheperaEnv::new(narrow, sim, light, EnvConfig::physical());
-    env.reset(1);
-    let t = env.step(0).unwrap();
+    env.reset(Episode::seeded(1), &mut obs).unwrap();
+    let t = env.step(0, &mut obs).unwrap();
     assert!(t.terminated && !t.truncated && t.reward == 0.0, "{t:?}");
 }

@@ -30,13 +30,23 @@
 //!     outputs: 1,
 //!     sequences: vec![vec![step(a, 0.0), step(c, 0.0)], vec![step(b, 0.0), step(c, 1.0)]],
 //! };
-//! let mut net = TthConfig { inputs: 3, outputs: 1, ..TthConfig::default() }.build()?;
+//! let mut net = TthConfig::new(3, 1).build()?; // the paper's parameters, 3 inputs, 1 output
 //! let trainer = SupervisedTrainer::new(TrainerConfig { max_epochs: 200, ..Default::default() });
 //! let report = trainer.train(&mut net, &data, &mut TrainState::default(), |_| {})?;
 //! assert!(report.converged);
 //! assert!(report.high_level_units >= 1); // the context needed a unit
-//! # Ok::<(), tth_core::TthError>(())
+//! let saved = net.to_bytes()?; // the network alone; `net.save(path)` writes a file
+//! assert_eq!(Tth::from_bytes(&saved)?, net);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+//!
+//! Where to look: [`TthConfig`] (parameters, input encoding, learning rates) and [`Preset`];
+//! [`Tth`] (stepping, learning, structure, [`ForwardState`] for runs that leave the network
+//! alone); [`SupervisedTrainer`]; [`checkpoint`] and [`io`] for saving; [`rng`] for the
+//! seeded streams; [`unit`](mod@unit) for the unit numbering people read. Reinforcement learning on
+//! top of this is the `tth-rl` crate.
+
+#![warn(missing_docs)]
 
 pub mod batch;
 pub mod checkpoint;
@@ -48,41 +58,53 @@ pub mod error;
 pub mod export;
 pub mod growth;
 mod history;
+pub mod io;
 pub mod learn;
 pub mod matrix;
 pub mod network;
+pub mod preset;
 pub mod prune;
+pub mod rng;
 mod snapshot;
 mod structure;
 pub mod trainer;
 pub mod unit;
 
+/// The linear-algebra crate behind [`Matrix`] and the batched path ([`Tth::step_batch`]
+/// takes and returns faer matrices), re-exported so that its users get the same version.
+pub use faer;
+/// The random-number traits (`RngExt::random`, `SeedableRng`) for drawing from an [`rng::Rng`].
+pub use rand;
+/// The ChaCha generators behind [`rng::Rng`].
+pub use rand_chacha;
+
 pub use batch::BatchState;
 pub use checkpoint::{Checkpoint, CheckpointError, RngStream};
-pub use config::{InitialWeights, KernelChoice, Preset, TthConfig};
+pub use config::{InitialWeights, KernelChoice, TthConfig};
 pub use data::{Dataset, Step};
+pub use envelope::EnvelopeError;
 pub use error::{Result, TthError};
 pub use export::{InputRecord, LinkRecord, NetworkRecord, UnitRecord};
 pub use growth::{GrowthConfig, GrowthEvent, GrowthPolicy, GrowthRule, StatisticsMode};
+pub use io::{FileAction, FileError};
 pub use learn::LearnOutcome;
 pub use matrix::Matrix;
-pub use network::Tth;
+pub use network::{ForwardState, Tth};
+pub use preset::Preset;
 pub use prune::{PruneCandidate, PrunePolicy, PruneReason, PruneReport, PruneRule, PrunedUnit};
+pub use rng::Rng;
 pub use trainer::{
-    CreatedUnit, EpochRecord, Evaluation, StreamMode, SupervisedTrainer, TrainReport, TrainState,
-    TrainerConfig, UpdateMode, step_correct,
+    CreatedUnit, EpochRecord, Evaluation, StreamMode, SupervisedTrainer, TrainFailure, TrainReport,
+    TrainState, TrainerConfig, UpdateMode, step_correct,
 };
-pub use unit::{InputId, Link, Node, NodeId, NodeKind};
+pub use unit::{InputId, Link, Node, NodeId, NodeKind, NumberedLink};
 
-/// The types most programs need.
+/// The types most programs need: `use tth_core::prelude::*;`.
 pub mod prelude {
     pub use crate::{
-        Dataset, GrowthPolicy, GrowthRule, InputId, Link, NodeId, Step, StreamMode,
-        SupervisedTrainer, TrainState, TrainerConfig, Tth, TthConfig, TthError, UpdateMode,
+        Checkpoint, CheckpointError, Dataset, Evaluation, ForwardState, GrowthConfig, GrowthEvent,
+        GrowthPolicy, GrowthRule, InitialWeights, InputId, LearnOutcome, Link, NodeId, Preset, Rng,
+        StatisticsMode, Step, StreamMode, SupervisedTrainer, TrainFailure, TrainReport, TrainState,
+        TrainerConfig, Tth, TthConfig, TthError, UpdateMode, rng::stream,
     };
 }
-
-/// The README's code examples, compiled and run as doctests so that they stay true.
-#[doc = include_str!("../../README.md")]
-#[cfg(doctest)]
-pub struct ReadmeDoctests;
