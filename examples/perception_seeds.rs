@@ -11,13 +11,12 @@
 
 use clap::Parser;
 use std::collections::BTreeMap;
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use tth_adapters::khepera::SimConfig;
+use tth_adapters::khepera::families::follow_families;
 use tth_adapters::khepera::imitation::{ImitationConfig, ImitationRun, Sensing, run_imitation};
 use tth_adapters::khepera::senses::{SavedSenses, Senses};
 use tth_adapters::khepera::training::{match_detections, train_saved};
-use tth_adapters::maze::family::{Change, Kind, generate_family};
+use tth_adapters::maze::family::Kind;
 use tth_adapters::maze::{Maze, parse_maze};
 
 #[derive(Debug, Parser)]
@@ -59,44 +58,12 @@ type FamilyRun = (Kind, usize, bool, &'static str);
 
 /// Every family run with `senses`, on `jobs` threads.
 fn family_runs(senses: &Senses, seeds: &[u64], jobs: usize) -> Vec<FamilyRun> {
-    let sim = SimConfig::with_noise(true);
-    let cfg = ImitationConfig::default();
-    let specs: Vec<(Kind, usize, u64)> = Kind::ALL
-        .into_iter()
-        .flat_map(|k| (4..=16).flat_map(move |e| seeds.iter().map(move |s| (k, e, *s))))
-        .collect();
-    let next = AtomicUsize::new(0);
-    let out = Mutex::new(Vec::new());
-    std::thread::scope(|scope| {
-        for _ in 0..jobs.max(1) {
-            scope.spawn(|| {
-                while let Some(&(kind, events, seed)) =
-                    specs.get(next.fetch_add(1, Ordering::Relaxed))
-                {
-                    let family = generate_family(kind, events, seed).expect("the generator works");
-                    for change in [
-                        None,
-                        Some(Change::Goal),
-                        Some(Change::Wall),
-                        Some(Change::Start),
-                    ] {
-                        let m = family.get(change);
-                        let run =
-                            run_imitation(m, &sim, &cfg, Sensing::Trained(senses), seed, false)
-                                .expect("generated mazes are solvable");
-                        let right = run.perfect();
-                        let why = if right { "" } else { cause(&run) };
-                        out.lock()
-                            .expect("no worker panicked")
-                            .push((kind, events, right, why));
-                    }
-                }
-            });
-        }
-    });
-    let mut runs = out.into_inner().expect("no worker panicked");
-    runs.sort_by_key(|r| (r.0, r.1));
-    runs
+    follow_families(senses, 4..=16, seeds, jobs, |run| {
+        (run.perfect(), if run.perfect() { "" } else { cause(run) })
+    })
+    .into_iter()
+    .map(|(at, (right, why))| (at.kind, at.events, right, why))
+    .collect()
 }
 
 fn shipped(name: &str) -> Maze {

@@ -32,15 +32,7 @@ struct Outcome {
 fn run(original: MazeText, changed: MazeText, setup: &KheperaSetup, seed: u64) -> Outcome {
     let saved = SavedSenses::from_json(SENSES).expect("the built-in senses load");
     let config = PhasesConfig::default();
-    let mut run = match PaperRun::with_senses(
-        original,
-        changed,
-        setup,
-        config,
-        saved.senses,
-        saved.report,
-        seed,
-    ) {
+    let mut run = match PaperRun::with_senses(original, changed, setup, config, saved, seed) {
         Ok(r) => r,
         Err(e) => {
             return Outcome {

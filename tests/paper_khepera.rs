@@ -48,16 +48,7 @@ fn run_paper(
     let text = include_str!("../data/perception/ksim-seed1.json");
     let saved = SavedSenses::from_json(text).unwrap();
     let config = tth_rl::PhasesConfig::default();
-    PaperRun::with_senses(
-        maze,
-        changed,
-        setup,
-        config,
-        saved.senses,
-        saved.report,
-        seed,
-    )?
-    .finish(setup)
+    PaperRun::with_senses(maze, changed, setup, config, saved, seed)?.finish(setup)
 }
 
 fn scratch(name: &str) -> PathBuf {

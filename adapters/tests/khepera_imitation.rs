@@ -2,6 +2,7 @@
 //! turn detector and the follower against ground truth.
 
 use tth_adapters::khepera::SimConfig;
+use tth_adapters::khepera::families::follow_families;
 use tth_adapters::khepera::follower::Event;
 use tth_adapters::khepera::imitation::{ImitationConfig, Sensing, run_imitation};
 use tth_adapters::khepera::senses::SavedSenses;
@@ -102,45 +103,10 @@ fn the_learner_perceives_the_grid_events_on_every_shipped_maze() {
 #[test]
 #[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
 fn the_learner_perceives_every_event_in_98_percent_of_generated_runs() {
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    use tth_adapters::maze::family::{Change, Kind, generate_family};
-    let sim = SimConfig::with_noise(true);
     let senses = SavedSenses::from_json(SHIPPED).unwrap().senses;
-    let specs: Vec<(Kind, usize, u64)> = Kind::ALL
-        .into_iter()
-        .flat_map(|k| (4..=16).flat_map(move |e| (1..=5).map(move |s| (k, e, s))))
-        .collect();
-    let (next, right, runs) = (
-        AtomicUsize::new(0),
-        AtomicUsize::new(0),
-        AtomicUsize::new(0),
-    );
-    std::thread::scope(|scope| {
-        for _ in 0..2 {
-            scope.spawn(|| {
-                while let Some(&(kind, events, seed)) =
-                    specs.get(next.fetch_add(1, Ordering::Relaxed))
-                {
-                    let family = generate_family(kind, events, seed).unwrap();
-                    for change in [
-                        None,
-                        Some(Change::Goal),
-                        Some(Change::Wall),
-                        Some(Change::Start),
-                    ] {
-                        let m = family.get(change);
-                        let cfg = ImitationConfig::default();
-                        let run =
-                            run_imitation(m, &sim, &cfg, Sensing::Trained(&senses), seed, false)
-                                .unwrap();
-                        right.fetch_add(usize::from(run.perfect()), Ordering::Relaxed);
-                        runs.fetch_add(1, Ordering::Relaxed);
-                    }
-                }
-            });
-        }
-    });
-    let (right, runs) = (right.into_inner(), runs.into_inner());
+    let runs = follow_families(&senses, 4..=16, &[1, 2, 3, 4, 5], 2, |run| run.perfect());
+    let right = runs.iter().filter(|(_, ok)| *ok).count();
+    let runs = runs.len();
     println!("{right} of {runs} generated runs with every event right");
     assert_eq!(runs, 1560);
     assert!(right as f64 >= 0.98 * runs as f64, "{right} of {runs}");

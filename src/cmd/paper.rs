@@ -199,16 +199,9 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
             let bar = progress_bar();
             bar.set_message("following the teacher");
             let seed = args.seed.unwrap_or(DEFAULT_SEED);
-            let state = PaperRun::with_senses(
-                maze,
-                changed,
-                &setup,
-                phases_config(&limits),
-                saved.senses,
-                saved.report,
-                seed,
-            )
-            .map_err(cli_error)?;
+            let state =
+                PaperRun::with_senses(maze, changed, &setup, phases_config(&limits), saved, seed)
+                    .map_err(cli_error)?;
             bar.finish_and_clear();
             (state, args.out.clone())
         }

@@ -26,8 +26,9 @@ mod tests {
     fn the_shipped_senses_load_and_damaged_ones_are_refused_with_a_place() {
         let limits = Limits::DEFAULT;
         assert!(load("s.json", SHIPPED.as_bytes(), &limits).is_ok());
+        // A number where the format's name belongs, at its place.
         let e = load("s.json", b"{\"format\": 3", &limits).unwrap_err();
-        assert_eq!((e.file.as_str(), e.place), ("s.json", Some((1, 13))));
+        assert_eq!((e.file.as_str(), e.place), ("s.json", Some((1, 12))));
         let wrong = SHIPPED.replacen("\"format\": \"tth-senses\"", "\"format\": \"other\"", 1);
         let e = load("s.json", wrong.as_bytes(), &limits).unwrap_err();
         assert!(e.message.contains("not trained senses"), "{e}");

@@ -4,6 +4,7 @@
 pub mod behaviour;
 pub mod detector;
 pub mod env;
+pub mod families;
 pub mod follower;
 pub mod imitation;
 pub mod light;

@@ -6,8 +6,8 @@
 use super::env::{EnvConfig, KheperaEnv};
 use super::follower::Event;
 use super::imitation::{ImitationConfig, ImitationRun, Sensing, run_imitation};
-use super::senses::{Senses, SensesReport};
-use super::training::train_senses;
+use super::senses::{SavedSenses, Senses, SensesReport};
+use super::training::train_saved;
 use super::world::SimConfig;
 use crate::maze::Maze;
 use serde::{Deserialize, Serialize};
@@ -201,8 +201,8 @@ impl PaperRun {
         seed: u64,
     ) -> Result<Self, PaperError> {
         maze.parse()?;
-        let (senses, report) = train_senses(seed, &setup.sim);
-        Self::with_senses(maze, changed, setup, config, senses, report, seed)
+        let senses = train_saved(seed, &setup.sim);
+        Self::with_senses(maze, changed, setup, config, senses, seed)
     }
 
     /// A new run with senses trained before (or loaded): the learner follows the teacher
@@ -212,13 +212,12 @@ impl PaperRun {
         changed: MazeText,
         setup: &KheperaSetup,
         config: tth_rl::PhasesConfig,
-        senses: Senses,
-        report: SensesReport,
+        senses: SavedSenses,
         seed: u64,
     ) -> Result<Self, PaperError> {
         let grid = maze.parse()?;
         changed.parse()?;
-        let apprenticeship = follow_teacher(&grid, setup, senses, report, seed)?;
+        let apprenticeship = follow_teacher(&grid, setup, senses.senses, senses.report, seed)?;
         let run = tth_rl::PhasedRun::new(apprenticeship.demonstration(), config, seed);
         Ok(PaperRun {
             maze,

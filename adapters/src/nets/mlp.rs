@@ -117,40 +117,40 @@ impl Mlp {
         }
     }
 
-    /// Trains a softmax classifier on `(input, class)` pairs.
-    pub fn train_classifier(&mut self, data: &[(Vec<f64>, usize)], cfg: TrainConfig) {
+    /// Stochastic gradient descent over `data` in a shuffled order each epoch, the rate
+    /// decaying as `lr / (1 + 0.1 epoch)`; `grad` gives the output gradient of a sample.
+    fn fit<T>(
+        &mut self,
+        data: &[(Vec<f64>, T)],
+        cfg: TrainConfig,
+        grad: impl Fn(&[f64], &T) -> Vec<f64>,
+    ) {
         let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
         let mut order: Vec<usize> = (0..data.len()).collect();
         for epoch in 0..cfg.epochs {
             shuffle(&mut order, &mut rng);
             let lr = cfg.lr / (1.0 + epoch as f64 * 0.1);
             for &i in &order {
-                let (x, c) = &data[i];
-                self.learn(
-                    x,
-                    |y| {
-                        let mut p = softmax(y);
-                        p[*c] -= 1.0;
-                        p
-                    },
-                    lr,
-                );
+                let (x, target) = &data[i];
+                self.learn(x, |y| grad(y, target), lr);
             }
         }
     }
 
+    /// Trains a softmax classifier on `(input, class)` pairs (cross entropy).
+    pub fn train_classifier(&mut self, data: &[(Vec<f64>, usize)], cfg: TrainConfig) {
+        self.fit(data, cfg, |y, c| {
+            let mut p = softmax(y);
+            p[*c] -= 1.0;
+            p
+        });
+    }
+
     /// Trains a regressor on `(input, target)` pairs by squared error.
     pub fn train_regressor(&mut self, data: &[(Vec<f64>, Vec<f64>)], cfg: TrainConfig) {
-        let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
-        let mut order: Vec<usize> = (0..data.len()).collect();
-        for epoch in 0..cfg.epochs {
-            shuffle(&mut order, &mut rng);
-            let lr = cfg.lr / (1.0 + epoch as f64 * 0.1);
-            for &i in &order {
-                let (x, t) = &data[i];
-                self.learn(x, |y| y.iter().zip(t).map(|(y, t)| y - t).collect(), lr);
-            }
-        }
+        self.fit(data, cfg, |y, t| {
+            y.iter().zip(t).map(|(y, t)| y - t).collect()
+        });
     }
 
     /// The fraction of `data` classified correctly.
