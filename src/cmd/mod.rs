@@ -4,6 +4,7 @@
 pub mod fit;
 pub mod maze;
 pub mod paper;
+pub mod perception;
 pub mod predict;
 pub mod sequences;
 pub mod sim;

@@ -4,8 +4,10 @@
 //! only the world differs.
 
 use super::env::{EnvConfig, KheperaEnv};
-use super::imitation::{Event, ImitationConfig, ImitationRun, Sensing, run_imitation};
-use super::senses::{Senses, SensesReport, train_senses};
+use super::follower::Event;
+use super::imitation::{ImitationConfig, ImitationRun, Sensing, run_imitation};
+use super::senses::{SavedSenses, Senses, SensesReport};
+use super::training::train_saved;
 use super::world::SimConfig;
 use crate::maze::Maze;
 use serde::{Deserialize, Serialize};
@@ -68,17 +70,6 @@ pub fn demonstration(events: &[Event]) -> Demonstration {
             })
             .collect(),
     }
-}
-
-/// Trains the learner's senses on simulated readings (generated mazes, never `maze`), then lets
-/// it follow the teacher through `maze` and record the significant events.
-pub fn apprentice(
-    maze: &Maze,
-    setup: &KheperaSetup,
-    seed: u64,
-) -> Result<Apprenticeship, SetupError> {
-    let (senses, senses_report) = train_senses(seed, &setup.sim);
-    follow_teacher(maze, setup, senses, senses_report, seed)
 }
 
 /// The learner, with senses already trained, follows the teacher through `maze`.
@@ -209,9 +200,24 @@ impl PaperRun {
         config: tth_rl::PhasesConfig,
         seed: u64,
     ) -> Result<Self, PaperError> {
+        maze.parse()?;
+        let senses = train_saved(seed, &setup.sim);
+        Self::with_senses(maze, changed, setup, config, senses, seed)
+    }
+
+    /// A new run with senses trained before (or loaded): the learner follows the teacher
+    /// through `maze`.
+    pub fn with_senses(
+        maze: MazeText,
+        changed: MazeText,
+        setup: &KheperaSetup,
+        config: tth_rl::PhasesConfig,
+        senses: SavedSenses,
+        seed: u64,
+    ) -> Result<Self, PaperError> {
         let grid = maze.parse()?;
         changed.parse()?;
-        let apprenticeship = apprentice(&grid, setup, seed)?;
+        let apprenticeship = follow_teacher(&grid, setup, senses.senses, senses.report, seed)?;
         let run = tth_rl::PhasedRun::new(apprenticeship.demonstration(), config, seed);
         Ok(PaperRun {
             maze,
@@ -272,16 +278,22 @@ impl PaperRun {
     }
 }
 
-/// The whole paper in the simulator for `seed` on the given mazes, without files: what the
-/// tests and the seed tables run.
+/// The whole paper in the simulator for `seed` on the given mazes, without files, the senses
+/// trained with `seed` too: what the seed tables run.
 pub fn run_paper(
     maze: MazeText,
     changed: MazeText,
     setup: &KheperaSetup,
     seed: u64,
 ) -> Result<PaperRun, PaperError> {
-    let mut run = PaperRun::start(maze, changed, setup, tth_rl::PhasesConfig::default(), seed)?;
-    let mut worlds = run.worlds(setup)?;
-    while run.advance(&mut worlds)?.is_some() {}
-    Ok(run)
+    PaperRun::start(maze, changed, setup, tth_rl::PhasesConfig::default(), seed)?.finish(setup)
+}
+
+impl PaperRun {
+    /// Runs every phase not done yet.
+    pub fn finish(mut self, setup: &KheperaSetup) -> Result<Self, PaperError> {
+        let mut worlds = self.worlds(setup)?;
+        while self.advance(&mut worlds)?.is_some() {}
+        Ok(self)
+    }
 }
