@@ -26,9 +26,11 @@ mod junction;
 mod kind;
 mod lamps;
 mod route;
+mod sequence;
 mod sketch;
 
 pub use kind::Kind;
+pub use sequence::{Lifelong, change_of_task, generate_sequence};
 
 use super::facts::ambiguous_cells;
 use super::grid::Maze;

@@ -4,7 +4,7 @@
 //! is the one way to the goal and its decision points are exactly the recipe's. A depth-first
 //! search with a budget backs out of dead ends inside a square of rooms.
 
-use super::junction::{Junction, Shape};
+use super::junction::{Junction, Rel, Shape};
 use super::sketch::{At, Sketch, step};
 use crate::maze::Heading;
 use rand::RngExt;
@@ -161,6 +161,91 @@ pub fn lay_route(
         budget,
     };
     search.extend(&empty, start, heading, 0)
+}
+
+/// The route of a drawn maze, read back from its sketch: the way from the start to the goal
+/// (a tree has one), its decision points, the dead ends off it and the square around its rooms.
+/// `None` if the goal cannot be reached. This is what lets a change be made to a maze that
+/// was already changed.
+pub fn retrace(sketch: &Sketch) -> Option<Route> {
+    let mut parent = std::collections::BTreeMap::new();
+    let mut queue = std::collections::VecDeque::from([sketch.start]);
+    while let Some(room) = queue.pop_front() {
+        if room == sketch.goal {
+            break;
+        }
+        for h in sketch.exits(room) {
+            let next = step(room, h, 2);
+            if next != sketch.start && !parent.contains_key(&next) {
+                parent.insert(next, room);
+                queue.push_back(next);
+            }
+        }
+    }
+    let mut path = vec![sketch.goal];
+    while let Some(&p) = parent.get(path.last()?) {
+        path.push(p);
+        if p == sketch.start {
+            break;
+        }
+    }
+    if *path.last()? != sketch.start {
+        return None;
+    }
+    path.reverse();
+    let heading = |a: At, b: At| super::sketch::heading_between(a, b);
+    let rooms: Vec<(At, Heading)> = path
+        .windows(2)
+        .map(|w| Some((w[0], heading(w[0], w[1])?)))
+        .collect::<Option<_>>()?;
+    let relative = |h: Heading, arrival: Heading| {
+        if h == arrival {
+            Rel::Ahead
+        } else if h == arrival.left() {
+            Rel::Left
+        } else {
+            Rel::Right
+        }
+    };
+    let mut decisions = Vec::new();
+    for pair in rooms.windows(2) {
+        let ((_, arrival), (room, out)) = (pair[0], pair[1]);
+        let back = arrival.left().left();
+        let branches: Vec<Rel> = sketch
+            .exits(room)
+            .into_iter()
+            .filter(|h| *h != out && *h != back)
+            .map(|h| relative(h, arrival))
+            .collect();
+        if out != arrival || !branches.is_empty() {
+            decisions.push(Placed {
+                room,
+                arrival,
+                junction: Junction {
+                    out: relative(out, arrival),
+                    branches,
+                },
+            });
+        }
+    }
+    let reachable = sketch.reachable(sketch.start);
+    let branch_ends = reachable
+        .iter()
+        .filter(|r| **r != sketch.start && **r != sketch.goal)
+        .filter_map(|r| match sketch.exits(*r)[..] {
+            [back] => Some((*r, back)),
+            _ => None,
+        })
+        .collect();
+    let top = reachable.iter().map(|r| r.0.max(r.1)).max()?;
+    Some(Route {
+        sketch: sketch.clone(),
+        goal_arrival: rooms.last()?.1,
+        rooms,
+        decisions,
+        branch_ends,
+        side: top / 2 + 1,
+    })
 }
 
 #[cfg(test)]

@@ -73,6 +73,32 @@ impl Sketch {
         }
     }
 
+    /// A maze's grid as a sketch, shifted so that its start (and so every room) sits at even
+    /// coordinates: how a change is made to a maze that was itself already changed.
+    pub fn from_maze(maze: &Maze) -> Sketch {
+        let shift = |(r, c): (usize, usize)| -> At {
+            (
+                r as i32 - (maze.start.0 % 2) as i32,
+                c as i32 - (maze.start.1 % 2) as i32,
+            )
+        };
+        let mut cells = BTreeMap::new();
+        for r in 0..maze.rows {
+            for c in 0..maze.cols {
+                let cell = maze.cell((r, c));
+                if cell != Cell::Wall {
+                    cells.insert(shift((r, c)), cell);
+                }
+            }
+        }
+        Sketch {
+            cells,
+            start: shift(maze.start),
+            heading: maze.heading,
+            goal: shift(maze.goals[0]),
+        }
+    }
+
     pub fn cell(&self, at: At) -> Cell {
         self.cells.get(&at).copied().unwrap_or(Cell::Wall)
     }
