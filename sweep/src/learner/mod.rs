@@ -1,0 +1,215 @@
+//! The learners a plan can name, and how each learns a sequence of tasks.
+//!
+//! A learner is three choices: how it starts on the first task ([`Start`]: imitating the
+//! teacher's demonstration, or from a zero network), whether the paper's greedy bootstrapping
+//! follows imitation, and how it learns from trials afterwards and on every later task
+//! ([`Method`]). The named presets:
+//!
+//! | name | start | bootstrap | method | trials per task |
+//! |---|---|---|---|---|
+//! | `continual` | imitation | yes | the LTM/STM learner of the paper's Fig. 4 | 500 |
+//! | `q` | imitation | yes | plain Q-learning on the one network | 500 |
+//! | `q-replay` | imitation | yes | Q-learning with experience replay | 500 |
+//! | `scratch` | zero network | no | plain Q-learning | 20,000 |
+//! | `imitation-only` | imitation | no | imitating each task's demonstration, no trials | - |
+//! | `tabular` | empty table | no | memoryless tabular Q-learning | 20,000 |
+//! | `windowed` | empty table | no | tabular Q-learning on the last 1 to 3 observations | 20,000 |
+//!
+//! [`state`] holds the learner while it runs: the one place that calls `tth-rl`.
+
+pub mod state;
+
+pub use state::{LearnerState, StageOutcome};
+
+use serde::{Deserialize, Serialize};
+use tth_rl::{ExplorationConfig, PhasesConfig};
+
+/// How a learner begins on the first task.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Start {
+    /// A fresh network trained on the teacher's demonstration of the first task.
+    Imitation,
+    /// A zero network (or an empty table): everything from trials.
+    Scratch,
+}
+
+/// How a learner learns from trials (or, for imitation, from each task's demonstration).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    /// The paper's LTM/STM learner.
+    Continual,
+    /// Plain online Q-learning on one network.
+    Q,
+    /// Q-learning with experience replay.
+    QReplay,
+    /// Supervised training on each new task's demonstration, continuing the same network.
+    Imitation,
+    /// One utility per (observation, action).
+    Tabular,
+    /// One utility per (last `window` observations, action).
+    Windowed,
+}
+
+impl Method {
+    /// Why this build cannot run the method, if it cannot.
+    pub fn unavailable(self) -> Option<&'static str> {
+        match self {
+            Method::QReplay => Some(
+                "Q-learning with experience replay is not available in this build (it comes with \
+                 the replay work of tth-rl)",
+            ),
+            Method::Windowed => Some(
+                "the windowed tabular baseline is not available in this build (it comes with \
+                 tth-rl's windowed.rs)",
+            ),
+            _ => None,
+        }
+    }
+}
+
+/// When a task counts as learned and its trials stop.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Until {
+    /// The greedy policy (no learning, no exploration) earns the reward.
+    Solved,
+    /// Solved, and every temporal-difference error along the greedy path is below the
+    /// bootstrapping tolerance (0.01 by default). Tabular learners stop at solved.
+    Converged,
+}
+
+/// A learner, every choice resolved: what a run's id is computed from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LearnerSpec {
+    /// The label in records and reports.
+    pub name: String,
+    pub start: Start,
+    /// The paper's greedy bootstrapping after imitation, on the first task.
+    pub bootstrap: bool,
+    pub method: Method,
+    pub until: Until,
+    /// The most trials per task (and per relearning).
+    pub max_trials: usize,
+    /// How Q-learning and tabular trials choose actions (the continual learner's own choice is
+    /// in `phases.continual`; bootstrapping's in `phases.bootstrap`).
+    pub exploration: ExplorationConfig,
+    /// The windowed baseline's number of observations.
+    pub window: Option<usize>,
+    /// Every parameter of the networks and phases: `network` (a `TthConfig`), `imitation`,
+    /// `utilities_growth`, `bootstrap`, `continual`.
+    pub phases: PhasesConfig,
+}
+
+/// The names of the presets.
+pub const PRESETS: [&str; 7] = [
+    "continual",
+    "q",
+    "q-replay",
+    "scratch",
+    "imitation-only",
+    "tabular",
+    "windowed",
+];
+
+impl LearnerSpec {
+    /// The preset called `preset`, labelled `name`; `None` for an unknown preset.
+    pub fn preset(preset: &str, name: &str) -> Option<LearnerSpec> {
+        let phases = PhasesConfig::default();
+        let exploration = ExplorationConfig::UtilityProportional {
+            min_probability: phases.continual.min_probability,
+        };
+        let (start, bootstrap, method, max_trials) = match preset {
+            "continual" => (Start::Imitation, true, Method::Continual, 500),
+            "q" => (Start::Imitation, true, Method::Q, 500),
+            "q-replay" => (Start::Imitation, true, Method::QReplay, 500),
+            "scratch" => (Start::Scratch, false, Method::Q, 20_000),
+            "imitation-only" => (Start::Imitation, false, Method::Imitation, 0),
+            "tabular" => (Start::Scratch, false, Method::Tabular, 20_000),
+            "windowed" => (Start::Scratch, false, Method::Windowed, 20_000),
+            _ => return None,
+        };
+        Some(LearnerSpec {
+            name: name.to_string(),
+            start,
+            bootstrap,
+            method,
+            until: Until::Solved,
+            max_trials,
+            exploration,
+            window: (method == Method::Windowed).then_some(1),
+            phases,
+        })
+    }
+
+    /// What is inconsistent in the spec, naming the field.
+    pub fn check(&self) -> Result<(), (&'static str, String)> {
+        if let Some(why) = self.method.unavailable() {
+            return Err(("learner", why.to_string()));
+        }
+        let tabular = matches!(self.method, Method::Tabular | Method::Windowed);
+        if tabular && self.start == Start::Imitation {
+            return Err((
+                "start",
+                "a tabular learner has no network to imitate with; use start = \"scratch\"".into(),
+            ));
+        }
+        if self.method == Method::Imitation && self.start == Start::Scratch {
+            return Err((
+                "start",
+                "the imitation method starts by imitating; use start = \"imitation\"".into(),
+            ));
+        }
+        if self.bootstrap && self.start == Start::Scratch {
+            return Err((
+                "bootstrap",
+                "bootstrapping follows imitation; a learner from scratch has none".into(),
+            ));
+        }
+        if self.method != Method::Imitation && self.max_trials == 0 {
+            return Err(("max_trials", "must be at least 1".into()));
+        }
+        if let Some(w) = self.window
+            && !(1..=3).contains(&w)
+        {
+            return Err(("window", format!("must be from 1 to 3, not {w}")));
+        }
+        self.exploration
+            .validate(4)
+            .map_err(|e| ("exploration", e.to_string()))?;
+        self.phases
+            .network
+            .validate()
+            .map_err(|e| ("phases.network", e.to_string()))?;
+        self.phases
+            .continual
+            .validate(4)
+            .map_err(|e| ("phases.continual", e.to_string()))?;
+        self.phases
+            .bootstrap
+            .q
+            .validate()
+            .map_err(|e| ("phases.bootstrap", e.to_string()))?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_preset_resolves_and_the_missing_ones_say_why() {
+        for name in PRESETS {
+            let spec = LearnerSpec::preset(name, name).unwrap();
+            let checked = spec.check();
+            match spec.method.unavailable() {
+                Some(_) => assert!(checked.unwrap_err().1.contains("not available")),
+                None => assert_eq!(checked, Ok(()), "{name}"),
+            }
+        }
+        assert!(LearnerSpec::preset("sarsa", "x").is_none());
+    }
+}

@@ -1,0 +1,317 @@
+//! A learner while it runs through its task sequence: the one place in the sweep that calls
+//! the learners of `tth-rl`, so that a change of their API touches this file only.
+//!
+//! Random streams, all from the run's seed, as the paper's runner draws them
+//! ([`tth_rl::phases::streams`]): bootstrapping its own; Q-learning and tabular exploration
+//! `BOOTSTRAP` (a fresh stream, as `rl_comparison` had it); the continual learner's draws
+//! `ADAPTATION`; every later trial's environment seed `ADAPTATION_ENV`. On the paper's two
+//! tasks the continual learner's run is exactly `tth paper`'s.
+
+use super::{LearnerSpec, Method, Start, Until};
+use crate::record::{BootstrapRecord, ImitationRecord, StageRecord, TrialRow};
+use rand::RngExt;
+use rand_chacha::ChaCha8Rng;
+use tth_core::Tth;
+use tth_rl::phases::{bootstrap_phase, imitation_phase, stream, streams};
+use tth_rl::rollout::{Rollout, greedy_rollout};
+use tth_rl::tabular::TabularQ;
+use tth_rl::{ContinualLearner, Demonstration, Environment, TrialRecord, imitate, q_learning_trial};
+
+/// What the learner holds.
+#[derive(Debug, Clone)]
+enum Body {
+    Net(Tth),
+    Continual(ContinualLearner),
+    Table(TabularQ),
+}
+
+/// A learner part-way through its sequence.
+#[derive(Debug, Clone)]
+pub struct LearnerState {
+    spec: LearnerSpec,
+    seed: u64,
+    body: Body,
+    /// Exploration of Q-learning and tabular trials (made at the first such trial).
+    explore: Option<ChaCha8Rng>,
+    /// The continual learner's draws.
+    draws: ChaCha8Rng,
+    env_seeds: ChaCha8Rng,
+}
+
+/// What learning one task did, before the runner adds the task's place and time.
+pub type StageOutcome = StageRecord;
+
+/// A trial's summary row.
+fn row(t: &TrialRecord) -> TrialRow {
+    TrialRow(t.steps.len(), t.reward, t.high_level_units, t.largest_error)
+}
+
+/// The largest TD error along a greedy path, judged without learning.
+fn greedy_td_error(rollout: &Rollout, gamma: f64) -> f64 {
+    let rows = &rollout.rows;
+    rows.iter()
+        .enumerate()
+        .map(|(t, r)| {
+            let next = rows.get(t + 1).map_or(0.0, |n| {
+                n.outputs.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+            });
+            (r.reward + gamma * next - r.outputs[r.action]).abs()
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Errors of the learners, as text for the record.
+fn text(e: impl std::fmt::Display) -> String {
+    e.to_string()
+}
+
+impl LearnerState {
+    /// The learner before anything is learned: a fresh network (the imitation network, or the
+    /// utilities network from scratch) or an empty table.
+    pub fn new(spec: &LearnerSpec, seed: u64) -> Result<Self, String> {
+        let p = &spec.phases;
+        let body = match (spec.method, spec.start) {
+            (Method::Tabular | Method::Windowed, _) => {
+                Body::Table(TabularQ::new(p.network.outputs, p.network.learning_rate))
+            }
+            (_, Start::Imitation) => Body::Net(p.network.build().map_err(text)?),
+            (_, Start::Scratch) => {
+                let mut config = p.network.clone();
+                config.growth = p.utilities_growth.clone();
+                Body::Net(config.build().map_err(text)?)
+            }
+        };
+        Ok(LearnerState {
+            spec: spec.clone(),
+            seed,
+            body,
+            explore: None,
+            draws: stream(seed, streams::ADAPTATION),
+            env_seeds: stream(seed, streams::ADAPTATION_ENV),
+        })
+    }
+
+    /// The greedy path in `env` (the network untouched), or for a table whether it solves.
+    fn greedy(&self, env: &mut dyn Environment) -> Result<Rollout, String> {
+        let max_steps = self.spec.phases.bootstrap.q.max_steps;
+        let net = match &self.body {
+            Body::Net(net) => net,
+            Body::Continual(c) => c.ltm(),
+            Body::Table(t) => {
+                let solved = t.greedy_solves(env, 0, max_steps).map_err(text)?;
+                return Ok(Rollout {
+                    rows: Vec::new(),
+                    solved,
+                });
+            }
+        };
+        greedy_rollout(net, env, 0, max_steps).map_err(text)
+    }
+
+    /// Whether the greedy policy solves `env`.
+    pub fn solves(&self, env: &mut dyn Environment) -> Result<bool, String> {
+        Ok(self.greedy(env)?.solved)
+    }
+
+    /// High-level units of the network that decides (LTM's for the continual learner).
+    pub fn units(&self) -> usize {
+        match &self.body {
+            Body::Net(net) => net.high_level_units(),
+            Body::Continual(c) => c.ltm().high_level_units(),
+            Body::Table(_) => 0,
+        }
+    }
+
+    /// Whether the greedy path solves `env`, and has converged.
+    fn judge(&self, env: &mut dyn Environment) -> Result<(bool, bool), String> {
+        let path = self.greedy(env)?;
+        let tolerance = self.spec.phases.bootstrap.tolerance;
+        let gamma = self.spec.phases.bootstrap.q.gamma;
+        let converged = path.solved
+            && (matches!(self.body, Body::Table(_)) || greedy_td_error(&path, gamma) < tolerance);
+        Ok((path.solved, converged))
+    }
+
+    /// One trial of the learner's method in `env`.
+    fn trial(&mut self, env: &mut dyn Environment, number: usize) -> Result<TrialRecord, String> {
+        let env_seed = self.env_seeds.random();
+        let seed = self.seed;
+        let spec = &self.spec;
+        if spec.method == Method::Continual
+            && let Body::Net(net) = &self.body
+        {
+            let learner = ContinualLearner::new(net.clone(), spec.phases.continual).map_err(text)?;
+            self.body = Body::Continual(learner);
+        }
+        let explore = self
+            .explore
+            .get_or_insert_with(|| stream(seed, streams::BOOTSTRAP));
+        match &mut self.body {
+            Body::Continual(c) => c.trial(env, &mut self.draws, env_seed, number),
+            Body::Net(net) => q_learning_trial(
+                net,
+                env,
+                &spec.exploration,
+                explore,
+                env_seed,
+                &spec.phases.bootstrap.q,
+                number,
+            ),
+            Body::Table(t) => t.trial(
+                env,
+                &spec.exploration,
+                explore,
+                env_seed,
+                &spec.phases.bootstrap.q,
+                number,
+            ),
+        }
+        .map_err(text)
+    }
+
+    /// Trials of the learner's method until its criterion holds (checked before the first
+    /// trial too) or `max_trials`: the rows, `solved_at`, `converged_at`.
+    fn train(
+        &mut self,
+        env: &mut dyn Environment,
+    ) -> Result<(Vec<TrialRow>, Option<usize>, Option<usize>), String> {
+        let mut rows = Vec::new();
+        let (mut solved_at, mut converged_at) = (None, None);
+        for trial in 0..=self.spec.max_trials {
+            if trial > 0 {
+                rows.push(row(&self.trial(env, trial)?));
+            }
+            let (solved, converged) = self.judge(env)?;
+            if solved && solved_at.is_none() {
+                solved_at = Some(trial);
+            }
+            if converged {
+                converged_at = Some(trial);
+            }
+            let done = match self.spec.until {
+                Until::Solved => solved_at.is_some(),
+                Until::Converged => converged_at.is_some(),
+            };
+            if done {
+                break;
+            }
+        }
+        Ok((rows, solved_at, converged_at))
+    }
+
+    fn replays(&self) -> usize {
+        match &self.body {
+            Body::Continual(c) => c.replays().len(),
+            _ => 0,
+        }
+    }
+
+    fn network_mut(&mut self) -> Result<&mut Tth, String> {
+        match &mut self.body {
+            Body::Net(net) => Ok(net),
+            _ => Err("imitation needs a single network".into()),
+        }
+    }
+
+    /// Learns task `task` in `env`; `demo` gives the teacher's demonstration of it when the
+    /// learner imitates.
+    pub fn learn(
+        &mut self,
+        task: usize,
+        env: &mut dyn Environment,
+        demo: &dyn Fn() -> Result<Demonstration, String>,
+    ) -> Result<StageOutcome, String> {
+        let replays_before = self.replays();
+        let mut stage = StageRecord {
+            task,
+            imitation: None,
+            bootstrap: None,
+            trials: Vec::new(),
+            solved_at: None,
+            converged_at: None,
+            trials_to_learn: None,
+            learned: false,
+            units: 0,
+            utilities: Vec::new(),
+            replays: 0,
+            seconds: 0.0,
+        };
+        let p = self.spec.phases.clone();
+        let imitates = (task == 0 && self.spec.start == Start::Imitation)
+            || self.spec.method == Method::Imitation;
+        let mut trained = false;
+        if imitates {
+            let demo = demo()?;
+            let train = if task == 0 {
+                let (net, outcome) = imitation_phase(env, &demo, &p).map_err(text)?;
+                self.body = Body::Net(net);
+                outcome.train
+            } else {
+                imitate(self.network_mut()?, &[demo], &p.imitation).map_err(text)?
+            };
+            stage.imitation = Some(ImitationRecord {
+                epochs: train.epochs,
+                converged: train.converged,
+                units: train.high_level_units,
+            });
+            if self.spec.method == Method::Imitation {
+                stage.trials_to_learn = Some(0);
+                trained = true;
+            } else {
+                self.network_mut()?
+                    .set_growth(p.utilities_growth.clone())
+                    .map_err(text)?;
+            }
+        }
+        if task == 0 && self.spec.bootstrap {
+            let seed = self.seed;
+            let outcome =
+                bootstrap_phase(self.network_mut()?, env, &p.bootstrap, seed).map_err(text)?;
+            stage.bootstrap = Some(BootstrapRecord {
+                trials: outcome.log.trials.iter().map(row).collect(),
+                converged_at: outcome.converged_at,
+            });
+            stage.trials_to_learn = outcome.converged_at;
+            trained = true;
+        }
+        if !trained {
+            let (rows, solved_at, converged_at) = self.train(env)?;
+            stage.trials = rows;
+            stage.solved_at = solved_at;
+            stage.converged_at = converged_at;
+            stage.trials_to_learn = match self.spec.until {
+                Until::Solved => solved_at,
+                Until::Converged => converged_at,
+            };
+        }
+        let path = self.greedy(env)?;
+        stage.learned = path.solved;
+        stage.utilities = path.chosen_utilities();
+        stage.units = self.units();
+        stage.replays = self.replays() - replays_before;
+        Ok(stage)
+    }
+
+    /// Trials a copy of the learner needs to solve `env` again (0 if it still does), by its
+    /// own method (imitation: re-imitating gives the task back, counted as 0 trials when it
+    /// does); `None` if not within the budget.
+    pub fn relearn(
+        &self,
+        env: &mut dyn Environment,
+        demo: &dyn Fn() -> Result<Demonstration, String>,
+    ) -> Result<Option<usize>, String> {
+        if self.solves(env)? {
+            return Ok(Some(0));
+        }
+        let mut copy = self.clone();
+        if self.spec.method == Method::Imitation {
+            imitate(copy.network_mut()?, &[demo()?], &self.spec.phases.imitation).map_err(text)?;
+            return Ok(copy.solves(env)?.then_some(0));
+        }
+        let until = copy.spec.until;
+        copy.spec.until = Until::Solved;
+        let (_, solved_at, _) = copy.train(env)?;
+        copy.spec.until = until;
+        Ok(solved_at)
+    }
+}

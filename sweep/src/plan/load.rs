@@ -1,0 +1,507 @@
+//! Reading a plan file: TOML as [`super`] shows it, every mistake reported once as
+//! `FILE:LINE:COL: what is wrong` (the plan's place, or the maze file's own), within limits
+//! that keep a typo from asking for billions of runs.
+
+use super::seeds::Seeds;
+use super::{EnvKind, MazeFile, Plan, SourceInfo, TaskSequence};
+use crate::learner::{LearnerSpec, PRESETS, Start, Until};
+use serde::Deserialize;
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+use toml::Spanned;
+use tth_adapters::maze::family::{
+    Change, Kind, MAX_EVENTS, MIN_EVENTS, generate_family, generate_sequence,
+};
+use tth_adapters::maze::{Maze, parse_maze, plan};
+use tth_rl::{ExplorationConfig, PhasesConfig};
+
+/// The largest plan or maze file read.
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+/// The most tasks of a lifelong sequence.
+pub const MAX_LIFELONG: usize = 64;
+/// The most runs a plan may expand to.
+pub const MAX_RUNS: usize = 1_000_000;
+
+/// What is wrong with a plan, and where: the file (the plan or a maze it names), the 1-based
+/// line and column if the problem has a place.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{file}{}: {message}", place.map_or(String::new(), |(l, c)| format!(":{l}:{c}")))]
+pub struct PlanError {
+    pub file: String,
+    pub place: Option<(usize, usize)>,
+    pub message: String,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PlanFile {
+    name: Option<String>,
+    env: Option<EnvKind>,
+    seeds: Spanned<Seeds>,
+    perception_seed: Option<u64>,
+    relearn: Option<bool>,
+    #[serde(default)]
+    files: Vec<FilesFile>,
+    #[serde(default)]
+    generated: Vec<Spanned<GeneratedFile>>,
+    learners: Spanned<Vec<LearnerFile>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FilesFile {
+    /// One sequence, in this order (globs expand in sorted order, in place).
+    tasks: Option<Vec<Spanned<String>>>,
+    /// Every file matched: a sequence of one task.
+    each: Option<Vec<Spanned<String>>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct GeneratedFile {
+    kinds: Option<Vec<Spanned<String>>>,
+    events: Spanned<Vec<usize>>,
+    seeds: Seeds,
+    changes: Option<Vec<Change>>,
+    lifelong: Option<Spanned<usize>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LearnerFile {
+    name: Spanned<String>,
+    learner: Option<Spanned<String>>,
+    start: Option<Spanned<Start>>,
+    bootstrap: Option<Spanned<bool>>,
+    until: Option<Until>,
+    max_trials: Option<Spanned<usize>>,
+    exploration: Option<Spanned<ExplorationConfig>>,
+    window: Option<Spanned<usize>>,
+    phases: Option<Spanned<PhasesConfig>>,
+}
+
+/// The plan file's text and name, for placing errors.
+struct Placer<'a> {
+    file: &'a str,
+    text: &'a str,
+}
+
+impl Placer<'_> {
+    fn at(&self, span: Range<usize>, message: impl Into<String>) -> PlanError {
+        PlanError {
+            file: self.file.to_string(),
+            place: Some(line_col(self.text, span.start)),
+            message: message.into(),
+        }
+    }
+}
+
+/// The 1-based line and column (in characters) of byte `offset` of `text`.
+pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    let line = 1 + before.matches('\n').count();
+    (line, 1 + before[line_start..].chars().count())
+}
+
+/// Reads a file of at most [`MAX_FILE_BYTES`], as text.
+fn read_text(path: &Path) -> Result<String, PlanError> {
+    let shown = path.display().to_string();
+    let fail = |message: String| PlanError {
+        file: shown.clone(),
+        place: None,
+        message,
+    };
+    let meta = std::fs::metadata(path).map_err(|e| fail(format!("cannot read: {e}")))?;
+    if meta.is_dir() {
+        return Err(fail("is a directory, not a file".into()));
+    }
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(fail(format!(
+            "the file has {} bytes, over the limit of {MAX_FILE_BYTES}",
+            meta.len()
+        )));
+    }
+    let bytes = std::fs::read(path).map_err(|e| fail(format!("cannot read: {e}")))?;
+    let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(&bytes);
+    String::from_utf8(bytes.to_vec()).map_err(|e| {
+        fail(format!(
+            "not UTF-8 text (byte {} cannot start or continue a character)",
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}
+
+/// Reads the plan at `path`, and every maze file it names (relative to the plan's folder).
+pub fn load_plan(path: &Path) -> Result<Plan, PlanError> {
+    let text = read_text(path)?;
+    let file = path.display().to_string();
+    let placer = Placer {
+        file: &file,
+        text: &text,
+    };
+    let raw: PlanFile = toml::from_str(&text).map_err(|e| {
+        let message = e.message().trim_end().to_string();
+        match e.span() {
+            Some(span) => placer.at(span, message),
+            None => PlanError {
+                file: file.clone(),
+                place: None,
+                message,
+            },
+        }
+    })?;
+    let folder = path.parent().unwrap_or(Path::new("")).to_path_buf();
+    let mut sequences = Vec::new();
+    for entry in &raw.files {
+        sequences.extend(files_source(entry, &folder, &placer)?);
+    }
+    for entry in &raw.generated {
+        sequences.extend(generated_source(entry, &placer)?);
+    }
+    if sequences.is_empty() {
+        return Err(PlanError {
+            file: file.clone(),
+            place: None,
+            message: "the plan names no mazes: add a [[files]] or a [[generated]] table".into(),
+        });
+    }
+    let learners = learners(&raw.learners, &placer)?;
+    let plan = Plan {
+        name: raw.name.unwrap_or_else(|| {
+            path.file_stem()
+                .map_or("plan".into(), |s| s.to_string_lossy().into_owned())
+        }),
+        env: raw.env.unwrap_or(EnvKind::Abstract),
+        seeds: raw.seeds.get_ref().0.clone(),
+        perception_seed: raw.perception_seed.unwrap_or(1),
+        relearn: raw.relearn.unwrap_or(false),
+        sequences,
+        learners,
+    };
+    let runs = plan.sequences.len() * plan.seeds.len() * plan.learners.len();
+    if runs > MAX_RUNS {
+        return Err(placer.at(
+            raw.seeds.span(),
+            format!("the plan expands to {runs} runs, over the limit of {MAX_RUNS}"),
+        ));
+    }
+    Ok(plan)
+}
+
+/// The files a plan's entry names: globs (`*` and `?` in the file name) in sorted order.
+fn matches(pattern: &Spanned<String>, folder: &Path, placer: &Placer) -> Result<Vec<PathBuf>, PlanError> {
+    let written = Path::new(pattern.get_ref());
+    let full = folder.join(written);
+    let name = full
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    if !name.contains(['*', '?']) {
+        return Ok(vec![full]);
+    }
+    let dir = full.parent().unwrap_or(Path::new("")).to_path_buf();
+    let listing = std::fs::read_dir(if dir.as_os_str().is_empty() { Path::new(".") } else { &dir })
+        .map_err(|e| placer.at(pattern.span(), format!("cannot list {}: {e}", dir.display())))?;
+    let mut found: Vec<PathBuf> = listing
+        .filter_map(|e| e.ok())
+        .filter(|e| glob_match(&name, &e.file_name().to_string_lossy()))
+        .map(|e| dir.join(e.file_name()))
+        .collect();
+    found.sort();
+    if found.is_empty() {
+        return Err(placer.at(pattern.span(), format!("no file matches `{}`", pattern.get_ref())));
+    }
+    Ok(found)
+}
+
+/// Whether `name` matches `pattern`, where `*` is any run of characters and `?` one.
+fn glob_match(pattern: &str, name: &str) -> bool {
+    let (p, n): (Vec<char>, Vec<char>) = (pattern.chars().collect(), name.chars().collect());
+    // Classic two-pointer match with backtracking to the last star.
+    let (mut i, mut j, mut star, mut mark) = (0, 0, None, 0);
+    while j < n.len() {
+        if i < p.len() && (p[i] == '?' || p[i] == n[j]) {
+            i += 1;
+            j += 1;
+        } else if i < p.len() && p[i] == '*' {
+            star = Some(i);
+            mark = j;
+            i += 1;
+        } else if let Some(s) = star {
+            i = s + 1;
+            mark += 1;
+            j = mark;
+        } else {
+            return false;
+        }
+    }
+    p[i..].iter().all(|&c| c == '*')
+}
+
+/// A maze file, read and checked: parsed, with a way from the start to a goal.
+fn maze_file(path: &Path) -> Result<MazeFile, PlanError> {
+    let text = read_text(path)?;
+    let shown = path.display().to_string();
+    let maze = parse_maze(&text).map_err(|e| PlanError {
+        file: shown.clone(),
+        place: Some((e.line, e.col)),
+        message: e.message.clone(),
+    })?;
+    if plan(&maze).is_none() {
+        return Err(PlanError {
+            file: shown,
+            place: None,
+            message: "no way from the start to a goal".into(),
+        });
+    }
+    let name = path
+        .file_stem()
+        .map_or("maze".into(), |s| s.to_string_lossy().into_owned());
+    Ok(MazeFile { name, text })
+}
+
+/// The number of significant events on a maze's optimal path.
+fn events_of(text: &str) -> usize {
+    parse_maze(text)
+        .ok()
+        .and_then(|m| plan(&m))
+        .map_or(0, |p| p.len())
+}
+
+fn generated(maze: &Maze) -> MazeFile {
+    MazeFile {
+        name: maze.name.clone(),
+        text: maze.to_text(),
+    }
+}
+
+fn files_source(
+    entry: &FilesFile,
+    folder: &Path,
+    placer: &Placer,
+) -> Result<Vec<TaskSequence>, PlanError> {
+    let sequence = |tasks: Vec<MazeFile>, name: &str| TaskSequence {
+        info: SourceInfo {
+            kind: "file".into(),
+            events: events_of(&tasks[0].text),
+            family_seed: None,
+            sequence: name.into(),
+        },
+        tasks,
+    };
+    let read_all = |patterns: &[Spanned<String>]| -> Result<Vec<MazeFile>, PlanError> {
+        let mut out = Vec::new();
+        for p in patterns {
+            for path in matches(p, folder, placer)? {
+                out.push(maze_file(&path)?);
+            }
+        }
+        Ok(out)
+    };
+    match (&entry.tasks, &entry.each) {
+        (Some(tasks), None) if !tasks.is_empty() => {
+            let tasks = read_all(tasks)?;
+            let name = if tasks.len() == 1 { "single" } else { "files" };
+            Ok(vec![sequence(tasks, name)])
+        }
+        (None, Some(each)) if !each.is_empty() => Ok(read_all(each)?
+            .into_iter()
+            .map(|m| sequence(vec![m], "single"))
+            .collect()),
+        _ => Err(PlanError {
+            file: placer.file.to_string(),
+            place: None,
+            message: "each [[files]] table needs either `tasks` (one sequence) or `each` (one \
+                      task per file), not empty and not both"
+                .into(),
+        }),
+    }
+}
+
+/// Which sequences a generated family gives.
+enum Sequences {
+    /// One sequence per change: the original, then the changed version (none: the original
+    /// alone).
+    Changes(Vec<Change>),
+    /// One sequence of this many tasks, changes in turn.
+    Lifelong(usize),
+}
+
+fn generated_source(
+    entry: &Spanned<GeneratedFile>,
+    placer: &Placer,
+) -> Result<Vec<TaskSequence>, PlanError> {
+    let g = entry.get_ref();
+    let kinds = match &g.kinds {
+        None => Kind::ALL.to_vec(),
+        Some(names) => names
+            .iter()
+            .map(|n| {
+                Kind::from_name(n.get_ref()).ok_or_else(|| {
+                    let all: Vec<&str> = Kind::ALL.iter().map(|k| k.name()).collect();
+                    placer.at(
+                        n.span(),
+                        format!(
+                            "unknown maze kind `{}` (one of {})",
+                            n.get_ref(),
+                            all.join(", ")
+                        ),
+                    )
+                })
+            })
+            .collect::<Result<_, _>>()?,
+    };
+    let events = g.events.get_ref().clone();
+    if events.is_empty() || events.iter().any(|e| !(MIN_EVENTS..=MAX_EVENTS).contains(e)) {
+        return Err(placer.at(
+            g.events.span(),
+            format!("events must be a list of numbers from {MIN_EVENTS} to {MAX_EVENTS}"),
+        ));
+    }
+    let sequences = match (&g.changes, &g.lifelong) {
+        (Some(_), Some(l)) => {
+            return Err(placer.at(l.span(), "`changes` and `lifelong` exclude each other"));
+        }
+        (_, Some(l)) => {
+            let n = *l.get_ref();
+            if !(2..=MAX_LIFELONG).contains(&n) {
+                return Err(placer.at(
+                    l.span(),
+                    format!("a lifelong sequence has from 2 to {MAX_LIFELONG} tasks, not {n}"),
+                ));
+            }
+            Sequences::Lifelong(n)
+        }
+        (changes, None) => Sequences::Changes(changes.clone().unwrap_or(Change::ALL.to_vec())),
+    };
+    let families = kinds.len() * events.len() * g.seeds.0.len();
+    if families > MAX_RUNS {
+        return Err(placer.at(entry.span(), format!("{families} families, over {MAX_RUNS}")));
+    }
+    let mut out = Vec::new();
+    for &kind in &kinds {
+        for &n in &events {
+            for &seed in &g.seeds.0 {
+                let fail = |e: tth_adapters::maze::family::GenError| {
+                    placer.at(entry.span(), format!("the maze generator failed: {e}"))
+                };
+                let info = |sequence: String| SourceInfo {
+                    kind: kind.name().into(),
+                    events: n,
+                    family_seed: Some(seed),
+                    sequence,
+                };
+                match &sequences {
+                    Sequences::Lifelong(tasks) => {
+                        let lifelong = generate_sequence(kind, n, seed, *tasks).map_err(fail)?;
+                        out.push(TaskSequence {
+                            info: info("lifelong".into()),
+                            tasks: lifelong.mazes.iter().map(generated).collect(),
+                        });
+                    }
+                    Sequences::Changes(changes) => {
+                        let family = generate_family(kind, n, seed).map_err(fail)?;
+                        let original = generated(&family.original);
+                        if changes.is_empty() {
+                            out.push(TaskSequence {
+                                info: info("single".into()),
+                                tasks: vec![original.clone()],
+                            });
+                        }
+                        for &c in changes {
+                            out.push(TaskSequence {
+                                info: info(c.name().into()),
+                                tasks: vec![original.clone(), generated(family.get(Some(c)))],
+                            });
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+fn learners(raw: &Spanned<Vec<LearnerFile>>, placer: &Placer) -> Result<Vec<LearnerSpec>, PlanError> {
+    if raw.get_ref().is_empty() {
+        return Err(placer.at(raw.span(), "the plan names no learners"));
+    }
+    let mut specs: Vec<LearnerSpec> = Vec::new();
+    for l in raw.get_ref() {
+        let name = l.name.get_ref();
+        if specs.iter().any(|s| &s.name == name) {
+            return Err(placer.at(l.name.span(), format!("learner `{name}` is named twice")));
+        }
+        let (preset, preset_span) = match &l.learner {
+            Some(p) => (p.get_ref().as_str(), p.span()),
+            None => (name.as_str(), l.name.span()),
+        };
+        let mut spec = LearnerSpec::preset(preset, name).ok_or_else(|| {
+            placer.at(
+                preset_span.clone(),
+                format!(
+                    "unknown learner `{preset}` (one of {}; name a preset with `learner = ...` \
+                     to give it another name)",
+                    PRESETS.join(", ")
+                ),
+            )
+        })?;
+        if let Some(v) = &l.start {
+            spec.start = *v.get_ref();
+        }
+        if let Some(v) = &l.bootstrap {
+            spec.bootstrap = *v.get_ref();
+        }
+        if let Some(v) = l.until {
+            spec.until = v;
+        }
+        if let Some(v) = &l.max_trials {
+            spec.max_trials = *v.get_ref();
+        }
+        if let Some(v) = &l.exploration {
+            spec.exploration = *v.get_ref();
+        }
+        if let Some(v) = &l.window {
+            spec.window = Some(*v.get_ref());
+        }
+        if let Some(v) = &l.phases {
+            spec.phases = v.get_ref().clone();
+        }
+        if let Err((field, why)) = spec.check() {
+            let span = match field {
+                "start" => l.start.as_ref().map(Spanned::span),
+                "bootstrap" => l.bootstrap.as_ref().map(Spanned::span),
+                "max_trials" => l.max_trials.as_ref().map(Spanned::span),
+                "window" => l.window.as_ref().map(Spanned::span),
+                "exploration" => l.exploration.as_ref().map(Spanned::span),
+                f if f.starts_with("phases") => l.phases.as_ref().map(Spanned::span),
+                _ => None,
+            }
+            .unwrap_or(preset_span);
+            return Err(placer.at(span, format!("learner `{name}`: {why}")));
+        }
+        specs.push(spec);
+    }
+    Ok(specs)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn globs_match_stars_and_single_characters() {
+        assert!(glob_match("fig*.maze", "fig1-walls.maze"));
+        assert!(glob_match("fig?.maze", "fig5.maze"));
+        assert!(!glob_match("fig?.maze", "fig15.maze"));
+        assert!(glob_match("*", "anything"));
+        assert!(!glob_match("*.maze", "fig1.json"));
+    }
+
+    #[test]
+    fn line_col_counts_characters() {
+        assert_eq!(line_col("ab\nçé x", "ab\nçé ".len()), (2, 4));
+        assert_eq!(line_col("x", 0), (1, 1));
+    }
+}

@@ -1,0 +1,135 @@
+//! What a finished run leaves: one [`RunRecord`], one JSON line of `runs.jsonl`. Everything the
+//! report computes comes from these records alone.
+
+use crate::plan::RunEntry;
+use serde::{Deserialize, Serialize};
+
+/// The version of the record format; a reader refuses records of a newer one.
+pub const RECORD_FORMAT: u32 = 1;
+
+/// Which program made a record.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Versions {
+    /// The `tth` workspace version.
+    pub tth: String,
+    /// [`RECORD_FORMAT`] when written.
+    pub record: u32,
+}
+
+impl Versions {
+    pub fn current() -> Versions {
+        Versions {
+            tth: env!("CARGO_PKG_VERSION").to_string(),
+            record: RECORD_FORMAT,
+        }
+    }
+}
+
+/// One trial, as `[decisions, reward, high-level units after it, largest TD error]`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TrialRow(pub usize, pub f64, pub usize, pub f64);
+
+impl TrialRow {
+    pub fn solved(&self) -> bool {
+        self.1 > 0.0
+    }
+}
+
+/// Imitation of a task's demonstration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ImitationRecord {
+    pub epochs: u64,
+    pub converged: bool,
+    pub units: usize,
+}
+
+/// The paper's bootstrapping after imitation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BootstrapRecord {
+    pub trials: Vec<TrialRow>,
+    /// The trial after which the utilities had converged.
+    pub converged_at: Option<usize>,
+}
+
+/// How a learner learned one task of its sequence.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StageRecord {
+    /// The task's place in the sequence (0: the first).
+    pub task: usize,
+    pub imitation: Option<ImitationRecord>,
+    pub bootstrap: Option<BootstrapRecord>,
+    /// The learner's own trials on this task (after imitation and bootstrapping, if any).
+    pub trials: Vec<TrialRow>,
+    /// Trials after which the greedy policy first solved the task (0: before any).
+    pub solved_at: Option<usize>,
+    /// Trials after which the greedy path was solved with every TD error below tolerance.
+    pub converged_at: Option<usize>,
+    /// Trials the task took to learn by the learner's criterion: bootstrapping's trials to
+    /// convergence where bootstrapping was the stage, else `solved_at` or `converged_at`; 0 for
+    /// a task learned by imitation alone. `None`: not learned within the budget.
+    pub trials_to_learn: Option<usize>,
+    /// The greedy policy solves the task at the end of the stage.
+    pub learned: bool,
+    /// High-level units at the end of the stage (LTM's for the continual learner).
+    pub units: usize,
+    /// The utility of the action chosen at each decision of the greedy path at the end (the
+    /// numbers of the paper's Figs. 3 and 6; empty for tabular learners).
+    pub utilities: Vec<f64>,
+    /// Successful trials replayed into LTM during the stage (the continual learner).
+    pub replays: usize,
+    pub seconds: f64,
+}
+
+/// A finished run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunRecord {
+    pub id: String,
+    /// The hash of the plan the run belongs to.
+    pub plan: String,
+    pub entry: RunEntry,
+    pub versions: Versions,
+    /// Whether the learner, before learning anything, solves each task (the baseline `b_i` of
+    /// forward transfer).
+    pub initial: Vec<bool>,
+    pub stages: Vec<StageRecord>,
+    /// `solved[j][i]`: after learning task `j`, the greedy policy solves task `i` (every task,
+    /// later ones included: the accuracy matrix `R_{j,i}` of the report).
+    pub solved: Vec<Vec<bool>>,
+    /// `relearn[j][i]` for `i < j` (when the plan asks): trials a copy of the learner needed
+    /// after task `j` to solve task `i` again; 0 if still solved, `null` if not within the
+    /// budget.
+    pub relearn: Option<Vec<Vec<Option<usize>>>>,
+    /// Why the run stopped before its last task (numerical trouble, a lost teacher), if it did.
+    pub error: Option<String>,
+    /// Wall-clock seconds of the whole run.
+    pub seconds: f64,
+}
+
+impl RunRecord {
+    /// Every task learned in its stage, and every task still solved at the end.
+    pub fn success(&self) -> bool {
+        self.error.is_none() && self.learned_all() && self.retained_all()
+    }
+
+    /// Every task's stage ended with the task solved (and no stage is missing).
+    pub fn learned_all(&self) -> bool {
+        self.stages.len() == self.entry.tasks.len() && self.stages.iter().all(|s| s.learned)
+    }
+
+    /// After the last stage, every task is solved.
+    pub fn retained_all(&self) -> bool {
+        self.stages.len() == self.entry.tasks.len()
+            && self.solved.last().is_some_and(|row| row.iter().all(|&s| s))
+    }
+
+    /// The record with every wall-clock time set to zero: what two runs of the same entry
+    /// must agree on.
+    pub fn without_times(&self) -> RunRecord {
+        let mut r = self.clone();
+        r.seconds = 0.0;
+        for s in &mut r.stages {
+            s.seconds = 0.0;
+        }
+        r
+    }
+}

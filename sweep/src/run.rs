@@ -1,0 +1,139 @@
+//! One run: a learner through its task sequence, each task learned after the last, every task
+//! judged after each (the accuracy matrix), earlier tasks relearned on a copy where the plan
+//! asks. The world is the decision-level task of each maze or the simulator; a simulated run
+//! perceives with senses trained once per perception seed and shared by every run.
+
+use crate::learner::LearnerState;
+use crate::plan::{EnvKind, RunSpec};
+use crate::record::{RunRecord, Versions};
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
+use tth_adapters::khepera::paper::{KheperaSetup, environment, follow_teacher};
+use tth_adapters::khepera::senses::{Senses, SensesReport, train_senses};
+use tth_adapters::maze::{Maze, parse_maze};
+use tth_adapters::path::{PathEnv, PathTask};
+use tth_rl::{Demonstration, Environment};
+
+/// What runs share: the simulator's set-up and the trained senses.
+#[derive(Debug, Default)]
+pub struct Context {
+    pub setup: KheperaSetup,
+    senses: Mutex<HashMap<u64, Arc<(Senses, SensesReport)>>>,
+}
+
+impl Context {
+    /// The senses trained with `seed` (trained at the first call, then shared).
+    pub fn senses(&self, seed: u64) -> Arc<(Senses, SensesReport)> {
+        let mut cache = self.senses.lock().unwrap_or_else(|e| e.into_inner());
+        Arc::clone(
+            cache
+                .entry(seed)
+                .or_insert_with(|| Arc::new(train_senses(seed, &self.setup.sim))),
+        )
+    }
+}
+
+/// A task's world and how to get the teacher's demonstration of it.
+struct Task {
+    maze: Maze,
+    env: Box<dyn Environment>,
+}
+
+fn tasks(spec: &RunSpec, ctx: &Context) -> Result<Vec<Task>, String> {
+    let e = &spec.entry;
+    spec.mazes
+        .iter()
+        .map(|m| {
+            let maze = parse_maze(&m.text).map_err(|err| format!("{}:{err}", m.name))?;
+            let env: Box<dyn Environment> = match e.env {
+                EnvKind::Abstract => Box::new(PathEnv::new(
+                    PathTask::from_maze(&maze).ok_or(format!("{}: no way to the goal", m.name))?,
+                )),
+                EnvKind::Khepera => {
+                    let senses = ctx.senses(e.perception_seed.unwrap_or(1));
+                    Box::new(environment(&maze, &ctx.setup, &senses.0))
+                }
+            };
+            Ok(Task { maze, env })
+        })
+        .collect()
+}
+
+/// The teacher's demonstration of `maze`: the grid's events on the decision-level task, the
+/// events the learner perceived behind the teacher in the simulator.
+fn demonstration(spec: &RunSpec, ctx: &Context, maze: &Maze) -> Result<Demonstration, String> {
+    let e = &spec.entry;
+    match e.env {
+        EnvKind::Abstract => PathTask::from_maze(maze)
+            .map(|t| t.demonstration())
+            .ok_or(format!("{}: no way to the goal", maze.name)),
+        EnvKind::Khepera => {
+            let senses = ctx.senses(e.perception_seed.unwrap_or(1));
+            follow_teacher(maze, &ctx.setup, senses.0.clone(), senses.1, e.seed)
+                .map(|a| a.demonstration())
+                .map_err(|err| err.to_string())
+        }
+    }
+}
+
+/// Runs `spec` to its end (or its first error, recorded) and returns its record.
+pub fn run(spec: &RunSpec, plan_hash: &str, ctx: &Context) -> RunRecord {
+    let started = Instant::now();
+    let entry = &spec.entry;
+    let mut record = RunRecord {
+        id: spec.id.clone(),
+        plan: plan_hash.to_string(),
+        entry: entry.clone(),
+        versions: Versions::current(),
+        initial: Vec::new(),
+        stages: Vec::new(),
+        solved: Vec::new(),
+        relearn: entry.relearn.then(Vec::new),
+        error: None,
+        seconds: 0.0,
+    };
+    if let Err(e) = go(spec, ctx, &mut record) {
+        record.error = Some(e);
+    }
+    record.seconds = started.elapsed().as_secs_f64();
+    record
+}
+
+fn go(spec: &RunSpec, ctx: &Context, record: &mut RunRecord) -> Result<(), String> {
+    let mut tasks = tasks(spec, ctx)?;
+    let mut learner = LearnerState::new(&spec.entry.learner, spec.entry.seed)?;
+    for t in tasks.iter_mut() {
+        record.initial.push(learner.solves(t.env.as_mut())?);
+    }
+    let name = &spec.entry.learner.name;
+    for j in 0..tasks.len() {
+        let started = Instant::now();
+        let maze = tasks[j].maze.clone();
+        let demo = || demonstration(spec, ctx, &maze);
+        let mut stage = learner
+            .learn(j, tasks[j].env.as_mut(), &demo)
+            .map_err(|e| format!("task {j} ({name}): {e}"))?;
+        stage.seconds = started.elapsed().as_secs_f64();
+        record.stages.push(stage);
+        let mut row = Vec::with_capacity(tasks.len());
+        for t in tasks.iter_mut() {
+            row.push(learner.solves(t.env.as_mut())?);
+        }
+        if let Some(relearn) = record.relearn.as_mut() {
+            let mut trials = Vec::with_capacity(j);
+            for i in 0..j {
+                let maze = tasks[i].maze.clone();
+                let demo = || demonstration(spec, ctx, &maze);
+                trials.push(
+                    learner
+                        .relearn(tasks[i].env.as_mut(), &demo)
+                        .map_err(|e| format!("relearning task {i} after task {j}: {e}"))?,
+                );
+            }
+            relearn.push(trials);
+        }
+        record.solved.push(row);
+    }
+    Ok(())
+}

@@ -1,0 +1,69 @@
+//! Running a plan's runs across the machine's cores: which runs this invocation does (its
+//! shard, its limit, those not yet recorded), and the runs themselves on a rayon pool, each
+//! record handed to the caller (who appends it) as soon as the run ends.
+
+use crate::plan::{RunSpec, expand::shard};
+use crate::record::RunRecord;
+use crate::run::{Context, run};
+use rayon::prelude::*;
+use std::collections::HashSet;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// The runs this invocation is to do: slice `shard` = `(i, n)` of the plan (all of it if
+/// none), its first `limit` runs in plan order, less those already `done`. Also returns the
+/// size of the limited slice.
+pub fn select(
+    runs: &[RunSpec],
+    slice: Option<(usize, usize)>,
+    limit: Option<usize>,
+    done: &HashSet<String>,
+) -> (Vec<RunSpec>, usize) {
+    let mut mine = match slice {
+        Some((i, n)) => shard(runs, i, n),
+        None => runs.to_vec(),
+    };
+    if let Some(limit) = limit {
+        mine.truncate(limit);
+    }
+    let total = mine.len();
+    mine.retain(|r| !done.contains(&r.id));
+    (mine, total)
+}
+
+/// Runs `todo` on `threads` threads; `sink` gets each record as its run ends (from any
+/// thread). After the first error of `sink` no new run starts, and that error is returned.
+pub fn run_all<E: Send>(
+    todo: &[RunSpec],
+    plan_hash: &str,
+    ctx: &Context,
+    threads: usize,
+    sink: &(dyn Fn(RunRecord) -> Result<(), E> + Sync),
+) -> Result<(), E> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.max(1))
+        .build()
+        .expect("a thread pool");
+    let stop = AtomicBool::new(false);
+    let first_error: Mutex<Option<E>> = Mutex::new(None);
+    pool.install(|| {
+        // One run per task, taken in plan order as threads come free.
+        todo.par_iter().with_max_len(1).for_each(|spec| {
+            if stop.load(Ordering::Relaxed) {
+                return;
+            }
+            let record = run(spec, plan_hash, ctx);
+            if let Err(e) = sink(record) {
+                stop.store(true, Ordering::Relaxed);
+                first_error
+                    .lock()
+                    .unwrap_or_else(|p| p.into_inner())
+                    .get_or_insert(e);
+            }
+        });
+    });
+    match first_error.into_inner().unwrap_or_else(|p| p.into_inner()) {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
+}
