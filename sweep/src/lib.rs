@@ -15,6 +15,8 @@
 pub mod learner;
 pub mod plan;
 pub mod record;
+pub mod report;
 pub mod run;
 pub mod runner;
+pub mod stats;
 pub mod store;
