@@ -37,6 +37,8 @@ enum Command {
     Predict(cmd::predict::PredictArgs),
     /// Ring's benchmark sequences: the Reber grammars and the variable-gap tasks.
     Sequences(cmd::sequences::SequencesArgs),
+    /// A plan of many runs across cores, resumable and shardable; `merge`; `report`.
+    Sweep(cmd::sweep::SweepArgs),
 }
 
 fn main() -> ExitCode {
@@ -56,6 +58,7 @@ fn main() -> ExitCode {
         Command::Fit(args) => cmd::fit::run(args),
         Command::Predict(args) => cmd::predict::run(args),
         Command::Sequences(args) => cmd::sequences::run(args),
+        Command::Sweep(args) => cmd::sweep::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -7,6 +7,7 @@ pub mod paper;
 pub mod predict;
 pub mod sequences;
 pub mod sim;
+pub mod sweep;
 
 use std::fmt;
 

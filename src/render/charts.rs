@@ -29,7 +29,7 @@ const TOP: f64 = 40.0;
 const BOTTOM: f64 = 52.0;
 
 /// Round tick spacing for a range: 1, 2 or 5 times a power of ten, about five ticks.
-fn tick_step(span: f64) -> f64 {
+pub(crate) fn tick_step(span: f64) -> f64 {
     if span <= 0.0 || !span.is_finite() {
         return 1.0;
     }
@@ -48,7 +48,7 @@ fn tick_step(span: f64) -> f64 {
     nice * magnitude
 }
 
-fn escape(text: &str) -> String {
+pub(crate) fn escape(text: &str) -> String {
     text.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
@@ -176,7 +176,7 @@ impl Chart {
 }
 
 /// A tick label without a trailing ".0" or float noise.
-fn trim(v: f64) -> String {
+pub(crate) fn trim(v: f64) -> String {
     let r = (v * 1e6).round() / 1e6;
     if r.fract() == 0.0 {
         format!("{}", r as i64)

@@ -3,3 +3,4 @@
 pub mod charts;
 pub mod network_svg;
 pub mod paper_pictures;
+pub mod sweep_charts;

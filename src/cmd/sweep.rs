@@ -1,0 +1,195 @@
+//! `tth sweep PLAN --out DIR`: a plan of runs across the machine's cores, resumable and
+//! shardable; `tth sweep merge DIR... --out DIR` joins shard folders; `tth sweep report DIR`
+//! computes the report from the records. The substance is in `tth-sweep`.
+
+use super::CliError;
+use crate::render::sweep_charts;
+use clap::{Args, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::path::{Path, PathBuf};
+use tth_sweep::plan::expand::plan_hash;
+use tth_sweep::plan::{expand, load_plan};
+use tth_sweep::report::Report;
+use tth_sweep::run::Context;
+use tth_sweep::runner::{run_all, select};
+use tth_sweep::store::{self, OutDir, PlanMeta, StoreError};
+
+#[derive(Debug, Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct SweepArgs {
+    #[command(subcommand)]
+    command: Option<SweepCommand>,
+    /// The plan file (TOML).
+    #[arg(required = true)]
+    plan: Option<PathBuf>,
+    /// The output folder: `plan.json` and `runs.jsonl`; rerunning into it skips recorded runs.
+    #[arg(long, value_name = "DIR", required = true)]
+    out: Option<PathBuf>,
+    /// Threads (default: every core).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Runs only slice I (0-based) of N disjoint slices, e.g. `--shard 0/3`.
+    #[arg(long, value_name = "I/N", value_parser = parse_shard)]
+    shard: Option<(usize, usize)>,
+    /// Runs only the first N runs of the plan (or of the slice), in plan order.
+    #[arg(long, value_name = "N")]
+    limit: Option<usize>,
+}
+
+#[derive(Debug, Subcommand)]
+enum SweepCommand {
+    /// Joins the records of shard folders of one plan into one folder.
+    Merge {
+        /// The folders to join.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// The merged folder.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
+    /// The report of a folder's records: Markdown, JSON and SVG pictures.
+    Report {
+        /// The folder of records.
+        dir: PathBuf,
+        /// Where the report goes (default: DIR itself).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+}
+
+fn parse_shard(text: &str) -> Result<(usize, usize), String> {
+    let bad = || format!("`{text}` is not I/N with 0 <= I < N (e.g. 0/3)");
+    let (i, n) = text.split_once('/').ok_or_else(bad)?;
+    let (i, n): (usize, usize) = (i.parse().map_err(|_| bad())?, n.parse().map_err(|_| bad())?);
+    if n == 0 || i >= n {
+        return Err(bad());
+    }
+    Ok((i, n))
+}
+
+fn store_error(e: StoreError) -> CliError {
+    match e {
+        StoreError::Mismatch(m) => CliError::BadInput(m),
+        StoreError::Io(m) => CliError::Failure(m),
+    }
+}
+
+pub fn run(args: SweepArgs) -> Result<(), CliError> {
+    match args.command {
+        Some(SweepCommand::Merge { dirs, out }) => merge(&dirs, &out),
+        Some(SweepCommand::Report { dir, out }) => report(&dir, out.as_deref().unwrap_or(&dir)),
+        None => sweep(
+            args.plan.as_deref().expect("clap requires it"),
+            args.out.as_deref().expect("clap requires it"),
+            args.threads,
+            args.shard,
+            args.limit,
+        ),
+    }
+}
+
+fn sweep(
+    plan_path: &Path,
+    out: &Path,
+    threads: Option<usize>,
+    shard: Option<(usize, usize)>,
+    limit: Option<usize>,
+) -> Result<(), CliError> {
+    let plan = load_plan(plan_path).map_err(|e| CliError::BadInput(e.to_string()))?;
+    let runs = expand(&plan);
+    let hash = plan_hash(&runs);
+    let meta = PlanMeta {
+        format: 1,
+        plan: hash.clone(),
+        name: plan.name.clone(),
+        runs: runs.len(),
+        shard: shard.map(|(i, n)| [i, n]),
+    };
+    let dir = OutDir::open(out, &meta).map_err(store_error)?;
+    if let Some(note) = &dir.torn {
+        eprintln!("tth: note: {note}");
+    }
+    let (todo, slice) = select(&runs, shard, limit, &dir.done);
+    let threads = threads.unwrap_or_else(|| {
+        std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+    });
+    let bar = ProgressBar::new(todo.len() as u64);
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{spinner} runs {pos}/{len} [{bar:30}] {elapsed} elapsed, {eta} left",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> "),
+    );
+    let ctx = Context::default();
+    let failed = std::sync::atomic::AtomicUsize::new(0);
+    let result = run_all(&todo, &hash, &ctx, threads, &|record| {
+        if record.error.is_some() {
+            failed.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        }
+        dir.append(&record)?;
+        bar.inc(1);
+        Ok::<(), StoreError>(())
+    });
+    bar.finish_and_clear();
+    result.map_err(store_error)?;
+    let failed = failed.into_inner();
+    println!(
+        "{}: {} runs done now, {} recorded before, of {slice} in {} (plan `{}`, {} runs, hash \
+         {hash}){}",
+        out.display(),
+        todo.len(),
+        slice - todo.len(),
+        shard.map_or("the plan".into(), |(i, n)| format!("shard {i}/{n}")),
+        plan.name,
+        runs.len(),
+        if failed > 0 {
+            format!("; {failed} runs stopped by an error (recorded; see the report)")
+        } else {
+            String::new()
+        }
+    );
+    Ok(())
+}
+
+fn merge(dirs: &[PathBuf], out: &Path) -> Result<(), CliError> {
+    let (n, notes) = store::merge(dirs, out).map_err(store_error)?;
+    for note in notes {
+        eprintln!("tth: note: {note}");
+    }
+    println!("{}: {n} runs from {} folders", out.display(), dirs.len());
+    Ok(())
+}
+
+fn report(dir: &Path, out: &Path) -> Result<(), CliError> {
+    let meta = store::read_meta(dir)
+        .map_err(store_error)?
+        .ok_or_else(|| {
+            CliError::BadInput(format!(
+                "{}: no {}: not a sweep's output folder",
+                dir.display(),
+                store::PLAN
+            ))
+        })?;
+    let found = store::read_records(dir).map_err(store_error)?;
+    if let Some(note) = &found.torn {
+        eprintln!("tth: note: {note}");
+    }
+    let report = Report::new(&meta.name, &meta.plan, &found.records);
+    std::fs::create_dir_all(out)
+        .map_err(|e| CliError::Failure(format!("{}: {e}", out.display())))?;
+    let write = |name: &str, text: &str| {
+        store::write_atomic(&out.join(name), text.as_bytes()).map_err(store_error)
+    };
+    let markdown = report.markdown();
+    write("report.md", &markdown)?;
+    write(
+        "report.json",
+        &serde_json::to_string_pretty(&report).expect("a report serialises"),
+    )?;
+    for (name, svg) in sweep_charts::pictures(&report) {
+        write(&name, &svg)?;
+    }
+    print!("{markdown}");
+    Ok(())
+}

@@ -1,0 +1,283 @@
+//! The pictures of a sweep's report: success against the number of events (with Wilson
+//! intervals), the distribution of trials per learner (box plots on a log scale), and each
+//! accuracy matrix as a heat map.
+
+use super::charts::{escape, tick_step, trim};
+use std::fmt::Write;
+use tth_sweep::report::{Lifelong, Report};
+use tth_sweep::stats::Quartiles;
+
+const COLOURS: [&str; 8] = [
+    "#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf",
+];
+const WIDTH: f64 = 720.0;
+const HEIGHT: f64 = 380.0;
+const LEFT: f64 = 64.0;
+const RIGHT: f64 = 170.0;
+const TOP: f64 = 40.0;
+const BOTTOM: f64 = 56.0;
+
+/// Every picture of `report`: file name and SVG text.
+pub fn pictures(report: &Report) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    if !report.by_events.is_empty() {
+        out.push(("success-by-events.svg".into(), success_by_events(report)));
+    }
+    if !report.later_trials.is_empty() {
+        out.push(("trials-by-learner.svg".into(), trials_by_learner(report)));
+    }
+    for l in &report.lifelong {
+        let name = format!("transfer-{}-{}-tasks.svg", file_safe(&l.learner), l.tasks);
+        out.push((name, heat_map(l)));
+    }
+    out
+}
+
+fn file_safe(name: &str) -> String {
+    name.chars()
+        .map(|c| if c.is_ascii_alphanumeric() || c == '-' { c } else { '_' })
+        .collect()
+}
+
+/// The document's head: size, background, title.
+fn head(svg: &mut String, width: f64, height: f64, title: &str) {
+    let _ = writeln!(
+        svg,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" font-family="sans-serif" font-size="12">"#
+    );
+    let _ = writeln!(svg, r#"<rect width="100%" height="100%" fill="white"/>"#);
+    let _ = writeln!(
+        svg,
+        r#"<text x="{}" y="22" text-anchor="middle" font-size="15">{}</text>"#,
+        width / 2.0,
+        escape(title)
+    );
+}
+
+/// Axis labels and the plot's frame.
+fn frame(svg: &mut String, x_label: &str, y_label: &str) {
+    let (w, h) = (WIDTH - LEFT - RIGHT, HEIGHT - TOP - BOTTOM);
+    let _ = writeln!(
+        svg,
+        r##"<rect x="{LEFT}" y="{TOP}" width="{w}" height="{h}" fill="none" stroke="#333"/>"##
+    );
+    let _ = writeln!(
+        svg,
+        r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
+        LEFT + w / 2.0,
+        HEIGHT - 12.0,
+        escape(x_label)
+    );
+    let _ = writeln!(
+        svg,
+        r#"<text x="16" y="{0}" text-anchor="middle" transform="rotate(-90 16 {0})">{1}</text>"#,
+        TOP + h / 2.0,
+        escape(y_label)
+    );
+}
+
+fn legend(svg: &mut String, k: usize, colour: &str, label: &str) {
+    let (lx, ly) = (WIDTH - RIGHT + 14.0, TOP + 14.0 + 20.0 * k as f64);
+    let _ = writeln!(
+        svg,
+        r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{colour}" stroke-width="3"/><text x="{}" y="{}">{}</text>"#,
+        lx + 20.0,
+        lx + 26.0,
+        ly + 4.0,
+        escape(label)
+    );
+}
+
+/// Success share against events, one line per learner, Wilson intervals as bars.
+fn success_by_events(report: &Report) -> String {
+    let mut learners: Vec<&str> = Vec::new();
+    for b in &report.by_events {
+        if !learners.contains(&b.learner.as_str()) {
+            learners.push(&b.learner);
+        }
+    }
+    let (x0, x1) = report
+        .by_events
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), e| {
+            (a.min(e.events as f64), b.max(e.events as f64))
+        });
+    let (x0, x1) = if x1 > x0 { (x0 - 0.5, x1 + 0.5) } else { (x0 - 1.0, x0 + 1.0) };
+    let (w, h) = (WIDTH - LEFT - RIGHT, HEIGHT - TOP - BOTTOM);
+    let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * w;
+    let py = |y: f64| TOP + h - y * h;
+    let mut svg = String::new();
+    head(&mut svg, WIDTH, HEIGHT, "Success against the number of events (95 % Wilson intervals)");
+    for k in 0..=5 {
+        let y = k as f64 / 5.0;
+        let _ = writeln!(
+            svg,
+            r##"<line x1="{LEFT}" y1="{0:.1}" x2="{1:.1}" y2="{0:.1}" stroke="#ddd"/><text x="{2}" y="{3:.1}" text-anchor="end">{4}</text>"##,
+            py(y),
+            LEFT + w,
+            LEFT - 6.0,
+            py(y) + 4.0,
+            trim(y)
+        );
+    }
+    let step = tick_step(x1 - x0).max(1.0);
+    let mut x = (x0 / step).ceil() * step;
+    while x <= x1 {
+        let _ = writeln!(
+            svg,
+            r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"#,
+            px(x),
+            TOP + h + 16.0,
+            trim(x)
+        );
+        x += step;
+    }
+    frame(&mut svg, "significant events on the first task's optimal path", "share of runs that succeeded");
+    for (k, learner) in learners.iter().enumerate() {
+        let colour = COLOURS[k % COLOURS.len()];
+        // Spread the learners a little so that their bars do not overlap.
+        let dx = (k as f64 - (learners.len() as f64 - 1.0) / 2.0) * 0.08;
+        let points: Vec<(f64, &tth_sweep::report::Rate)> = report
+            .by_events
+            .iter()
+            .filter(|b| b.learner == *learner)
+            .map(|b| (b.events as f64 + dx, &b.success))
+            .collect();
+        let line: Vec<String> = points
+            .iter()
+            .map(|(x, r)| format!("{:.1},{:.1}", px(*x), py(r.share())))
+            .collect();
+        let _ = writeln!(
+            svg,
+            r#"<polyline points="{}" fill="none" stroke="{colour}" stroke-width="2"/>"#,
+            line.join(" ")
+        );
+        for (x, r) in &points {
+            let _ = writeln!(
+                svg,
+                r#"<line x1="{0:.1}" y1="{1:.1}" x2="{0:.1}" y2="{2:.1}" stroke="{colour}"/><circle cx="{0:.1}" cy="{3:.1}" r="3" fill="{colour}"/>"#,
+                px(*x),
+                py(r.low),
+                py(r.high),
+                py(r.share())
+            );
+        }
+        legend(&mut svg, k, colour, learner);
+    }
+    svg.push_str("</svg>\n");
+    svg
+}
+
+/// Box plots of trials to learn each later task, log scale; runs that never got there are
+/// counted under each box.
+fn trials_by_learner(report: &Report) -> String {
+    let n = report.later_trials.len();
+    let finite: Vec<f64> = report
+        .later_trials
+        .iter()
+        .flat_map(|(_, v)| v.iter().copied().filter(|x| x.is_finite()))
+        .collect();
+    let top = finite.iter().copied().fold(1.0f64, f64::max);
+    let decades = (top + 1.0).log10().ceil().max(1.0);
+    let (w, h) = (WIDTH - LEFT - RIGHT, HEIGHT - TOP - BOTTOM);
+    let py = |t: f64| TOP + h - (t + 1.0).log10() / decades * h;
+    let slot = w / n as f64;
+    let mut svg = String::new();
+    head(&mut svg, WIDTH, HEIGHT, "Trials to learn each task after the first");
+    for d in 0..=decades as i32 {
+        let t = 10f64.powi(d) - 1.0;
+        let _ = writeln!(
+            svg,
+            r##"<line x1="{LEFT}" y1="{0:.1}" x2="{1:.1}" y2="{0:.1}" stroke="#ddd"/><text x="{2}" y="{3:.1}" text-anchor="end">{4}</text>"##,
+            py(t),
+            LEFT + w,
+            LEFT - 6.0,
+            py(t) + 4.0,
+            trim(t)
+        );
+    }
+    frame(&mut svg, "learner (under each: runs that never learned the task)", "trials (log scale of trials + 1)");
+    for (k, (learner, values)) in report.later_trials.iter().enumerate() {
+        let colour = COLOURS[k % COLOURS.len()];
+        let cx = LEFT + slot * (k as f64 + 0.5);
+        let done: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
+        let never = values.len() - done.len();
+        if let Some(q) = Quartiles::of(&done) {
+            let (lo, hi) = done
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+            let bw = (slot * 0.4).min(50.0);
+            let _ = writeln!(
+                svg,
+                r#"<line x1="{cx:.1}" y1="{:.1}" x2="{cx:.1}" y2="{:.1}" stroke="{colour}"/><rect x="{:.1}" y="{:.1}" width="{bw:.1}" height="{:.1}" fill="{colour}" fill-opacity="0.25" stroke="{colour}"/><line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="{colour}" stroke-width="3"/>"#,
+                py(lo),
+                py(hi),
+                cx - bw / 2.0,
+                py(q.q3),
+                (py(q.q1) - py(q.q3)).max(1.0),
+                cx - bw / 2.0,
+                py(q.median),
+                cx + bw / 2.0,
+                py(q.median)
+            );
+        }
+        let _ = writeln!(
+            svg,
+            r##"<text x="{cx:.1}" y="{:.1}" text-anchor="middle">{}</text><text x="{cx:.1}" y="{:.1}" text-anchor="middle" fill="#555">{never} never</text>"##,
+            TOP + h + 16.0,
+            escape(learner),
+            TOP + h + 30.0
+        );
+    }
+    svg.push_str("</svg>\n");
+    svg
+}
+
+/// The accuracy matrix as a heat map: white 0, dark blue 1, the share written in each cell.
+fn heat_map(l: &Lifelong) -> String {
+    let cell = 44.0;
+    let (left, top) = (96.0, 64.0);
+    let width = left + cell * l.tasks as f64 + 40.0;
+    let height = top + cell * (l.tasks + 1) as f64 + 40.0;
+    let mut svg = String::new();
+    head(
+        &mut svg,
+        width.max(360.0),
+        height,
+        &format!("{}: task solved after learning each task ({} runs)", l.learner, l.runs),
+    );
+    let rows = std::iter::once(("nothing".to_string(), &l.baseline))
+        .chain(l.accuracy.iter().enumerate().map(|(i, r)| (format!("after {}", i + 1), r)));
+    for (i, (label, row)) in rows.enumerate() {
+        let y = top + cell * i as f64;
+        let _ = writeln!(
+            svg,
+            r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{}</text>"#,
+            left - 6.0,
+            y + cell / 2.0 + 4.0,
+            escape(&label)
+        );
+        for (j, v) in row.iter().enumerate() {
+            let x = left + cell * j as f64;
+            let shade = (255.0 * (1.0 - 0.8 * v.clamp(0.0, 1.0))) as u8;
+            let ink = if *v > 0.6 { "white" } else { "black" };
+            let _ = writeln!(
+                svg,
+                r##"<rect x="{x:.1}" y="{y:.1}" width="{cell}" height="{cell}" fill="rgb({shade},{shade},255)" stroke="#fff"/><text x="{:.1}" y="{:.1}" text-anchor="middle" fill="{ink}">{v:.2}</text>"##,
+                x + cell / 2.0,
+                y + cell / 2.0 + 4.0
+            );
+        }
+    }
+    for j in 0..l.tasks {
+        let _ = writeln!(
+            svg,
+            r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">task {}</text>"#,
+            left + cell * (j as f64 + 0.5),
+            top - 8.0,
+            j + 1
+        );
+    }
+    svg.push_str("</svg>\n");
+    svg
+}
