@@ -162,15 +162,13 @@ fn merge(dirs: &[PathBuf], out: &Path) -> Result<(), CliError> {
 }
 
 fn report(dir: &Path, out: &Path) -> Result<(), CliError> {
-    let meta = store::read_meta(dir)
-        .map_err(store_error)?
-        .ok_or_else(|| {
-            CliError::BadInput(format!(
-                "{}: no {}: not a sweep's output folder",
-                dir.display(),
-                store::PLAN
-            ))
-        })?;
+    let meta = store::read_meta(dir).map_err(store_error)?.ok_or_else(|| {
+        CliError::BadInput(format!(
+            "{}: no {}: not a sweep's output folder",
+            dir.display(),
+            store::PLAN
+        ))
+    })?;
     let found = store::read_records(dir).map_err(store_error)?;
     if let Some(note) = &found.torn {
         eprintln!("tth: note: {note}");

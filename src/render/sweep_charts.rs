@@ -35,7 +35,13 @@ pub fn pictures(report: &Report) -> Vec<(String, String)> {
 
 fn file_safe(name: &str) -> String {
     name.chars()
-        .map(|c| if c.is_ascii_alphanumeric() || c == '-' { c } else { '_' })
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
         .collect()
 }
 
@@ -102,12 +108,21 @@ fn success_by_events(report: &Report) -> String {
         .fold((f64::MAX, f64::MIN), |(a, b), e| {
             (a.min(e.events as f64), b.max(e.events as f64))
         });
-    let (x0, x1) = if x1 > x0 { (x0 - 0.5, x1 + 0.5) } else { (x0 - 1.0, x0 + 1.0) };
+    let (x0, x1) = if x1 > x0 {
+        (x0 - 0.5, x1 + 0.5)
+    } else {
+        (x0 - 1.0, x0 + 1.0)
+    };
     let (w, h) = (WIDTH - LEFT - RIGHT, HEIGHT - TOP - BOTTOM);
     let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * w;
     let py = |y: f64| TOP + h - y * h;
     let mut svg = String::new();
-    head(&mut svg, WIDTH, HEIGHT, "Success against the number of events (95 % Wilson intervals)");
+    head(
+        &mut svg,
+        WIDTH,
+        HEIGHT,
+        "Success against the number of events (95 % Wilson intervals)",
+    );
     for k in 0..=5 {
         let y = k as f64 / 5.0;
         let _ = writeln!(
@@ -132,7 +147,11 @@ fn success_by_events(report: &Report) -> String {
         );
         x += step;
     }
-    frame(&mut svg, "significant events on the first task's optimal path", "share of runs that succeeded");
+    frame(
+        &mut svg,
+        "significant events on the first task's optimal path",
+        "share of runs that succeeded",
+    );
     for (k, learner) in learners.iter().enumerate() {
         let colour = COLOURS[k % COLOURS.len()];
         // Spread the learners a little so that their bars do not overlap.
@@ -183,7 +202,12 @@ fn trials_by_learner(report: &Report) -> String {
     let py = |t: f64| TOP + h - (t + 1.0).log10() / decades * h;
     let slot = w / n as f64;
     let mut svg = String::new();
-    head(&mut svg, WIDTH, HEIGHT, "Trials to learn each task after the first");
+    head(
+        &mut svg,
+        WIDTH,
+        HEIGHT,
+        "Trials to learn each task after the first",
+    );
     for d in 0..=decades as i32 {
         let t = 10f64.powi(d) - 1.0;
         let _ = writeln!(
@@ -196,7 +220,11 @@ fn trials_by_learner(report: &Report) -> String {
             trim(t)
         );
     }
-    frame(&mut svg, "learner (under each: runs that never learned the task)", "trials (log scale of trials + 1)");
+    frame(
+        &mut svg,
+        "learner (under each: runs that never learned the task)",
+        "trials (log scale of trials + 1)",
+    );
     for (k, (learner, values)) in report.later_trials.iter().enumerate() {
         let colour = COLOURS[k % COLOURS.len()];
         let cx = LEFT + slot * (k as f64 + 0.5);
@@ -244,10 +272,17 @@ fn heat_map(l: &Lifelong) -> String {
         &mut svg,
         width.max(360.0),
         height,
-        &format!("{}: task solved after learning each task ({} runs)", l.learner, l.runs),
+        &format!(
+            "{}: task solved after learning each task ({} runs)",
+            l.learner, l.runs
+        ),
     );
-    let rows = std::iter::once(("nothing".to_string(), &l.baseline))
-        .chain(l.accuracy.iter().enumerate().map(|(i, r)| (format!("after {}", i + 1), r)));
+    let rows = std::iter::once(("nothing".to_string(), &l.baseline)).chain(
+        l.accuracy
+            .iter()
+            .enumerate()
+            .map(|(i, r)| (format!("after {}", i + 1), r)),
+    );
     for (i, (label, row)) in rows.enumerate() {
         let y = top + cell * i as f64;
         let _ = writeln!(

@@ -26,7 +26,11 @@ impl Rate {
     }
 
     pub fn share(&self) -> f64 {
-        if self.n == 0 { 0.0 } else { self.k as f64 / self.n as f64 }
+        if self.n == 0 {
+            0.0
+        } else {
+            self.k as f64 / self.n as f64
+        }
     }
 }
 
@@ -147,42 +151,53 @@ fn group(learner: &str, kind: &str, runs: &[&RunRecord]) -> Group {
     }
 }
 
+/// A run's accuracy matrix, `tasks` rows: a run stopped by an error solves nothing from the
+/// task it stopped at on.
+fn matrix(r: &RunRecord, tasks: usize) -> Vec<Vec<f64>> {
+    (0..tasks)
+        .map(|j| {
+            (0..tasks)
+                .map(|i| {
+                    let solved = r.solved.get(j).and_then(|row| row.get(i));
+                    f64::from(u8::from(solved.copied().unwrap_or(false)))
+                })
+                .collect()
+        })
+        .collect()
+}
+
 fn lifelong(learner: &str, tasks: usize, runs: &[&RunRecord]) -> Option<Lifelong> {
-    let complete: Vec<&&RunRecord> = runs.iter().filter(|r| r.solved.len() == tasks).collect();
-    let as_f = |m: &[Vec<bool>]| -> Vec<Vec<f64>> {
-        m.iter()
-            .map(|row| row.iter().map(|&s| f64::from(u8::from(s))).collect())
-            .collect()
-    };
-    let mut per_run = Vec::new();
-    for r in &complete {
-        let b: Vec<f64> = r.initial.iter().map(|&s| f64::from(u8::from(s))).collect();
-        per_run.extend(transfer(&as_f(&r.solved), &b));
-    }
-    let n = complete.len();
+    let n = runs.len();
     if n == 0 {
         return None;
     }
+    let mut per_run = Vec::new();
     let mut accuracy = vec![vec![0.0; tasks]; tasks];
     let mut baseline = vec![0.0; tasks];
-    for r in &complete {
-        for (j, row) in r.solved.iter().enumerate() {
-            for (i, &s) in row.iter().enumerate() {
-                accuracy[j][i] += f64::from(u8::from(s)) / n as f64;
+    for r in runs {
+        let b: Vec<f64> = (0..tasks)
+            .map(|i| f64::from(u8::from(r.initial.get(i).copied().unwrap_or(false))))
+            .collect();
+        let m = matrix(r, tasks);
+        per_run.extend(transfer(&m, &b));
+        for j in 0..tasks {
+            baseline[j] += b[j] / n as f64;
+            for i in 0..tasks {
+                accuracy[j][i] += m[j][i] / n as f64;
             }
         }
-        for (i, &s) in r.initial.iter().enumerate() {
-            baseline[i] += f64::from(u8::from(s)) / n as f64;
-        }
     }
-    let relearn = complete.iter().all(|r| r.relearn.is_some()).then(|| {
+    let relearn = runs.iter().all(|r| r.relearn.is_some()).then(|| {
         (0..tasks)
             .map(|j| {
                 (0..j)
                     .map(|i| {
-                        let values: Vec<f64> = complete
+                        let values: Vec<f64> = runs
                             .iter()
-                            .map(|r| trials(r.relearn.as_ref().expect("checked")[j][i]))
+                            .map(|r| {
+                                let rows = r.relearn.as_ref().expect("checked");
+                                trials(rows.get(j).and_then(|row| row[i]))
+                            })
                             .collect();
                         quantile(&values, 0.5).unwrap_or(f64::INFINITY)
                     })
@@ -402,7 +417,8 @@ impl Report {
              mean over j of R[T][j]; BWT = mean over j < T of R[T][j] - R[j][j] (negative: \
              forgetting); FWT = mean over j > 1 of R[j-1][j] - b[j]; forgetting (Chaudhry et al. \
              2018) = mean over j < T of the largest R[l][j] - R[T][j] for j <= l < T. Means over \
-             runs with 95 % normal intervals.\n"
+             runs with 95 % normal intervals. A run stopped by an error solves nothing from \
+             then on.\n"
         );
         let _ = writeln!(
             s,
@@ -436,15 +452,21 @@ impl Report {
                 let cells: Vec<String> = row
                     .iter()
                     .enumerate()
-                    .map(|(j, v)| match l.relearn.as_ref().and_then(|r| r[i].get(j)) {
-                        Some(t) if *v < 1.0 => format!("{v:.2} (relearned in {})", number(*t)),
-                        _ => format!("{v:.2}"),
-                    })
+                    .map(
+                        |(j, v)| match l.relearn.as_ref().and_then(|r| r[i].get(j)) {
+                            Some(t) if *v < 1.0 => format!("{v:.2} (relearned in {})", number(*t)),
+                            _ => format!("{v:.2}"),
+                        },
+                    )
                     .collect();
                 let _ = writeln!(s, "| task {} | {} |", i + 1, cells.join(" | "));
             }
         }
-        if self.lifelong.iter().any(|l| l.relearn.is_some() && l.tasks >= 3) {
+        if self
+            .lifelong
+            .iter()
+            .any(|l| l.relearn.is_some() && l.tasks >= 3)
+        {
             let _ = writeln!(
                 s,
                 "\n\"relearned in n\": the median trials a copy of the learner took, at that \

@@ -131,9 +131,9 @@ pub fn read_records(dir: &Path) -> Result<Records, StoreError> {
 pub fn read_meta(dir: &Path) -> Result<Option<PlanMeta>, StoreError> {
     let path = dir.join(PLAN);
     match fs::read(&path) {
-        Ok(b) => serde_json::from_slice(&b)
-            .map(Some)
-            .map_err(|e| StoreError::Mismatch(format!("{}: not a sweep's plan file: {e}", path.display()))),
+        Ok(b) => serde_json::from_slice(&b).map(Some).map_err(|e| {
+            StoreError::Mismatch(format!("{}: not a sweep's plan file: {e}", path.display()))
+        }),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
         Err(e) => Err(io(&path, e)),
     }
@@ -232,12 +232,16 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<(usize, Vec<String>), Store
     let mut notes = Vec::new();
     let mut seen = HashSet::new();
     let mut lines = Vec::new();
-    let sources = dirs.iter().map(PathBuf::as_path).chain(
-        read_meta(out)?.is_some().then_some(out),
-    );
+    let sources = dirs
+        .iter()
+        .map(PathBuf::as_path)
+        .chain(read_meta(out)?.is_some().then_some(out));
     for dir in sources {
         let m = read_meta(dir)?.ok_or_else(|| {
-            StoreError::Mismatch(format!("{}: no {PLAN}: not a sweep's output folder", dir.display()))
+            StoreError::Mismatch(format!(
+                "{}: no {PLAN}: not a sweep's output folder",
+                dir.display()
+            ))
         })?;
         match &meta {
             Some(first) if first.plan != m.plan => {

@@ -15,7 +15,9 @@ use tth_core::Tth;
 use tth_rl::phases::{bootstrap_phase, imitation_phase, stream, streams};
 use tth_rl::rollout::{Rollout, greedy_rollout};
 use tth_rl::tabular::TabularQ;
-use tth_rl::{ContinualLearner, Demonstration, Environment, TrialRecord, imitate, q_learning_trial};
+use tth_rl::{
+    ContinualLearner, Demonstration, Environment, TrialRecord, imitate, q_learning_trial,
+};
 
 /// What the learner holds.
 #[derive(Debug, Clone)]
@@ -140,7 +142,8 @@ impl LearnerState {
         if spec.method == Method::Continual
             && let Body::Net(net) = &self.body
         {
-            let learner = ContinualLearner::new(net.clone(), spec.phases.continual).map_err(text)?;
+            let learner =
+                ContinualLearner::new(net.clone(), spec.phases.continual).map_err(text)?;
             self.body = Body::Continual(learner);
         }
         let explore = self

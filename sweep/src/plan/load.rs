@@ -190,7 +190,11 @@ pub fn load_plan(path: &Path) -> Result<Plan, PlanError> {
 }
 
 /// The files a plan's entry names: globs (`*` and `?` in the file name) in sorted order.
-fn matches(pattern: &Spanned<String>, folder: &Path, placer: &Placer) -> Result<Vec<PathBuf>, PlanError> {
+fn matches(
+    pattern: &Spanned<String>,
+    folder: &Path,
+    placer: &Placer,
+) -> Result<Vec<PathBuf>, PlanError> {
     let written = Path::new(pattern.get_ref());
     let full = folder.join(written);
     let name = full
@@ -201,8 +205,17 @@ fn matches(pattern: &Spanned<String>, folder: &Path, placer: &Placer) -> Result<
         return Ok(vec![full]);
     }
     let dir = full.parent().unwrap_or(Path::new("")).to_path_buf();
-    let listing = std::fs::read_dir(if dir.as_os_str().is_empty() { Path::new(".") } else { &dir })
-        .map_err(|e| placer.at(pattern.span(), format!("cannot list {}: {e}", dir.display())))?;
+    let listing = std::fs::read_dir(if dir.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        &dir
+    })
+    .map_err(|e| {
+        placer.at(
+            pattern.span(),
+            format!("cannot list {}: {e}", dir.display()),
+        )
+    })?;
     let mut found: Vec<PathBuf> = listing
         .filter_map(|e| e.ok())
         .filter(|e| glob_match(&name, &e.file_name().to_string_lossy()))
@@ -210,7 +223,10 @@ fn matches(pattern: &Spanned<String>, folder: &Path, placer: &Placer) -> Result<
         .collect();
     found.sort();
     if found.is_empty() {
-        return Err(placer.at(pattern.span(), format!("no file matches `{}`", pattern.get_ref())));
+        return Err(placer.at(
+            pattern.span(),
+            format!("no file matches `{}`", pattern.get_ref()),
+        ));
     }
     Ok(found)
 }
@@ -353,7 +369,11 @@ fn generated_source(
             .collect::<Result<_, _>>()?,
     };
     let events = g.events.get_ref().clone();
-    if events.is_empty() || events.iter().any(|e| !(MIN_EVENTS..=MAX_EVENTS).contains(e)) {
+    if events.is_empty()
+        || events
+            .iter()
+            .any(|e| !(MIN_EVENTS..=MAX_EVENTS).contains(e))
+    {
         return Err(placer.at(
             g.events.span(),
             format!("events must be a list of numbers from {MIN_EVENTS} to {MAX_EVENTS}"),
@@ -377,7 +397,10 @@ fn generated_source(
     };
     let families = kinds.len() * events.len() * g.seeds.0.len();
     if families > MAX_RUNS {
-        return Err(placer.at(entry.span(), format!("{families} families, over {MAX_RUNS}")));
+        return Err(placer.at(
+            entry.span(),
+            format!("{families} families, over {MAX_RUNS}"),
+        ));
     }
     let mut out = Vec::new();
     for &kind in &kinds {
@@ -423,7 +446,10 @@ fn generated_source(
     Ok(out)
 }
 
-fn learners(raw: &Spanned<Vec<LearnerFile>>, placer: &Placer) -> Result<Vec<LearnerSpec>, PlanError> {
+fn learners(
+    raw: &Spanned<Vec<LearnerFile>>,
+    placer: &Placer,
+) -> Result<Vec<LearnerSpec>, PlanError> {
     if raw.get_ref().is_empty() {
         return Err(placer.at(raw.span(), "the plan names no learners"));
     }
@@ -479,7 +505,12 @@ fn learners(raw: &Spanned<Vec<LearnerFile>>, placer: &Placer) -> Result<Vec<Lear
                 _ => None,
             }
             .unwrap_or(preset_span);
-            return Err(placer.at(span, format!("learner `{name}`: {why}")));
+            let what = if field == "learner" {
+                why
+            } else {
+                format!("{field}: {why}")
+            };
+            return Err(placer.at(span, format!("learner `{name}`: {what}")));
         }
         specs.push(spec);
     }

@@ -1,0 +1,348 @@
+//! `tth sweep` through the binary: three shards merged give the records of one unsharded run
+//! (apart from wall times); a sweep killed mid-run and resumed gives them too, and a torn last
+//! line is dropped with a note; rerunning skips what is recorded; `--limit` runs the plan's
+//! first runs; merge refuses folders of different plans; a bad plan ends with exit code 2 and
+//! its file, line and column; the report's figures are the records'.
+
+mod common;
+
+use common::tth;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+use tth_sweep::record::RunRecord;
+use tth_sweep::store::read_records;
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("tth-cli-sweep-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+fn plan(name: &str) -> String {
+    format!(
+        "{}/tests/data/sweep/{name}.toml",
+        env!("CARGO_MANIFEST_DIR")
+    )
+}
+
+fn ok(out: &std::process::Output) -> String {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// A folder's records by id, wall times zeroed.
+fn records(dir: &Path) -> BTreeMap<String, RunRecord> {
+    read_records(dir)
+        .unwrap()
+        .records
+        .into_iter()
+        .map(|r| (r.id.clone(), r.without_times()))
+        .collect()
+}
+
+fn sweep(plan: &str, out: &Path, extra: &[&str]) -> std::process::Output {
+    let mut args = vec![
+        "sweep",
+        plan,
+        "--out",
+        out.to_str().unwrap(),
+        "--threads",
+        "2",
+    ];
+    args.extend_from_slice(extra);
+    tth(&args)
+}
+
+#[test]
+fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_records() {
+    let small = plan("small");
+    let whole = scratch("whole");
+    let text = ok(&sweep(&small, &whole, &[]));
+    assert!(
+        text.contains("72 runs done now, 0 recorded before"),
+        "{text}"
+    );
+    let reference = records(&whole);
+    assert_eq!(reference.len(), 72);
+    // The same command again runs nothing.
+    let again = ok(&sweep(&small, &whole, &[]));
+    assert!(
+        again.contains("0 runs done now, 72 recorded before"),
+        "{again}"
+    );
+
+    let shards: Vec<PathBuf> = (0..3).map(|i| scratch(&format!("shard{i}"))).collect();
+    let mut sizes = Vec::new();
+    for (i, dir) in shards.iter().enumerate() {
+        ok(&sweep(&small, dir, &["--shard", &format!("{i}/3")]));
+        sizes.push(records(dir).len());
+    }
+    assert_eq!(sizes, [24, 24, 24], "disjoint slices of equal size");
+    let merged = scratch("merged");
+    let mut args = vec!["sweep", "merge"];
+    args.extend(shards.iter().map(|d| d.to_str().unwrap()));
+    args.extend(["--out", merged.to_str().unwrap()]);
+    assert!(ok(&tth(&args)).contains("72 runs from 3 folders"));
+    assert_eq!(records(&merged), reference);
+    // A merge is deterministic: the lines in the order of merging the unsharded folder.
+    let remerged = scratch("remerged");
+    ok(&tth(&[
+        "sweep",
+        "merge",
+        whole.to_str().unwrap(),
+        "--out",
+        remerged.to_str().unwrap(),
+    ]));
+    let ids = |dir: &Path| -> Vec<String> {
+        read_records(dir)
+            .unwrap()
+            .records
+            .into_iter()
+            .map(|r| r.id)
+            .collect()
+    };
+    assert_eq!(ids(&merged), ids(&remerged));
+
+    // A shard folder refuses another slice, and the report is the records' arithmetic.
+    let wrong = sweep(&small, &shards[0], &["--shard", "1/3"]);
+    assert_eq!(wrong.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&wrong.stderr).contains("holds shard 0/3, not shard 1/3"));
+    let report = ok(&tth(&["sweep", "report", merged.to_str().unwrap()]));
+    for learner in ["continual", "q", "scratch", "tabular"] {
+        let mine: Vec<&RunRecord> = reference
+            .values()
+            .filter(|r| r.entry.learner.name == learner)
+            .collect();
+        let k = mine.iter().filter(|r| r.success()).count();
+        let all_row = format!("| {learner} | all | {} | {k}/{} = ", mine.len(), mine.len());
+        assert!(report.contains(&all_row), "{all_row} in\n{report}");
+    }
+    // The paper's two mazes: the continual learner adapts and keeps Fig. 1 in every seed.
+    assert!(
+        report.contains("| continual | file | 3 | 3/3 = 100 % (44-100 %)"),
+        "{report}"
+    );
+    for file in [
+        "report.md",
+        "report.json",
+        "success-by-events.svg",
+        "trials-by-learner.svg",
+    ] {
+        assert!(merged.join(file).exists(), "{file}");
+    }
+    assert!(merged.join("transfer-continual-5-tasks.svg").exists());
+}
+
+#[test]
+fn a_killed_sweep_resumed_gives_the_same_records() {
+    let slow = plan("slow");
+    let reference = scratch("slow-whole");
+    ok(&sweep(&slow, &reference, &[]));
+    let reference = records(&reference);
+    assert_eq!(reference.len(), 80);
+
+    let dir = scratch("slow-killed");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_tth"))
+        .args([
+            "sweep",
+            &slow,
+            "--out",
+            dir.to_str().unwrap(),
+            "--threads",
+            "1",
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let runs = dir.join("runs.jsonl");
+    let started = Instant::now();
+    while std::fs::read(&runs).map_or(0, |b| b.iter().filter(|&&c| c == b'\n').count()) < 3 {
+        assert!(started.elapsed() < Duration::from_secs(60), "no records");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let partial = records(&dir);
+    assert!(
+        partial.len() >= 3 && partial.len() < 80,
+        "{} recorded",
+        partial.len()
+    );
+    for (id, r) in &partial {
+        assert_eq!(r, &reference[id], "a record written before the kill");
+    }
+    // A write cut off by a kill: half a line at the end.
+    let whole_line = std::fs::read_to_string(&runs).unwrap();
+    let first = whole_line.lines().next().unwrap();
+    let mut file = std::fs::OpenOptions::new()
+        .append(true)
+        .open(&runs)
+        .unwrap();
+    std::io::Write::write_all(&mut file, &first.as_bytes()[..first.len() / 2]).unwrap();
+    drop(file);
+
+    let out = sweep(&slow, &dir, &[]);
+    let text = ok(&out);
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("cut off by an interrupted write"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        text.contains(&format!("{} recorded before", partial.len())),
+        "{text}"
+    );
+    assert_eq!(records(&dir), reference);
+}
+
+#[test]
+fn limit_runs_the_plans_first_runs_and_merge_refuses_other_plans() {
+    let small = plan("small");
+    let limited = scratch("limited");
+    ok(&sweep(&small, &limited, &["--limit", "5"]));
+    let got = records(&limited);
+    assert_eq!(got.len(), 5);
+    // The first five in plan order: the first sequence's first seed and every learner, then
+    // the next seed's first learner.
+    let mut learners: Vec<String> = got.values().map(|r| r.entry.learner.name.clone()).collect();
+    learners.sort_unstable();
+    assert_eq!(
+        learners,
+        ["continual", "continual", "q", "scratch", "tabular"]
+    );
+    let other = scratch("other");
+    ok(&sweep(&plan("slow"), &other, &["--limit", "1"]));
+    let out = tth(&[
+        "sweep",
+        "merge",
+        limited.to_str().unwrap(),
+        other.to_str().unwrap(),
+        "--out",
+        scratch("mixed").to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("refusing to merge different plans"));
+    // And a sweep into a folder of another plan is refused too.
+    let out = sweep(&small, &other, &[]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("holds runs of another plan"));
+}
+
+#[test]
+fn bad_plans_end_with_exit_2_and_their_place() {
+    let dir = scratch("bad");
+    std::fs::create_dir_all(&dir).unwrap();
+    let maze = format!("{}/mazes/fig1.maze", env!("CARGO_MANIFEST_DIR"));
+    // Line 1 `seeds`, the case's lines from line 2, the maze file's table last.
+    let files = format!("[[files]]\ntasks = [\"{maze}\"]\n");
+    let cases = [
+        ("learners = 3\n", 2, 12, "invalid type"),
+        (
+            "[[learners]]\nname = \"sarsa\"\n",
+            3,
+            8,
+            "unknown learner `sarsa`",
+        ),
+        (
+            "[[learners]]\nname = \"q-replay\"\n",
+            3,
+            8,
+            "not available in this build",
+        ),
+        (
+            "[[learners]]\nname = \"windowed\"\n",
+            3,
+            8,
+            "not available in this build",
+        ),
+        (
+            "[[learners]]\nname = \"q\"\nmax_trials = 0\n",
+            4,
+            14,
+            "max_trials: must be at least 1",
+        ),
+        (
+            "[[learners]]\nname = \"q\"\nphases = { network = { learning_rate = -1 } }\n",
+            4,
+            10,
+            "learning_rate",
+        ),
+        (
+            "[[generated]]\nkinds = [\"spiral\"]\nevents = [4]\nseeds = 1\n[[learners]]\nname = \"q\"\n",
+            3,
+            10,
+            "unknown maze kind `spiral`",
+        ),
+        (
+            "[[generated]]\nevents = [3]\nseeds = 1\n[[learners]]\nname = \"q\"\n",
+            3,
+            10,
+            "events must be a list of numbers from 4 to 24",
+        ),
+        (
+            "[[learners]]\nname = \"q\"\ncolour = 1\n",
+            4,
+            1,
+            "unknown field `colour`",
+        ),
+    ];
+    for (i, (tail, line, col, what)) in cases.iter().enumerate() {
+        let path = dir.join(format!("bad{i}.toml"));
+        std::fs::write(&path, format!("seeds = 2\n{tail}{files}")).unwrap();
+        let out = tth(&[
+            "sweep",
+            path.to_str().unwrap(),
+            "--out",
+            dir.join("o").to_str().unwrap(),
+        ]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{tail}: {err}");
+        let place = format!("{}:{line}:{col}: ", path.display());
+        assert!(err.contains(&place) && err.contains(what), "{tail}: {err}");
+        assert_eq!(err.lines().count(), 1, "one message: {err}");
+        assert!(!dir.join("o").exists(), "nothing written for a bad plan");
+    }
+    // A maze file's own mistake is placed in the maze file.
+    let bad_maze = dir.join("bad.maze");
+    std::fs::write(&bad_maze, "name = x\nwidth 3\n---\n###\n").unwrap();
+    let path = dir.join("maze.toml");
+    std::fs::write(
+        &path,
+        format!("seeds = 1\n[[files]]\neach = [\"bad.maze\"]\n[[learners]]\nname = \"q\"\n"),
+    )
+    .unwrap();
+    let out = tth(&[
+        "sweep",
+        path.to_str().unwrap(),
+        "--out",
+        dir.join("o").to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains(&format!("{}:2:1: ", bad_maze.display())),
+        "{err}"
+    );
+    // A glob that matches nothing, and a shard that does not exist.
+    std::fs::write(
+        &path,
+        "seeds = 1\n[[files]]\neach = [\"none*.maze\"]\n[[learners]]\nname = \"q\"\n",
+    )
+    .unwrap();
+    let out = tth(&[
+        "sweep",
+        path.to_str().unwrap(),
+        "--out",
+        dir.join("o").to_str().unwrap(),
+    ]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains(":3:9: no file matches `none*.maze`"));
+    let out = tth(&["sweep", &plan("small"), "--out", "x", "--shard", "3/3"]);
+    assert_eq!(out.status.code(), Some(2));
+}
