@@ -3,12 +3,13 @@
 //! the significant events of the optimal path the teacher drives).
 
 use super::CliError;
-use crate::fsio::{read_text, write_atomic};
+use crate::fsio::{read_input, write_atomic};
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Subcommand};
 use std::path::{Path, PathBuf};
 use tth_adapters::maze::family::{Change, GenError, GenSpec, Kind, generate};
-use tth_adapters::maze::{Maze, MazeFacts, facts, parse_maze};
+use tth_adapters::input::{self, Limits};
+use tth_adapters::maze::{Maze, MazeFacts, facts};
 
 #[derive(Debug, Args)]
 pub struct MazeArgs {
@@ -85,20 +86,20 @@ fn run_generate(args: &GenerateArgs) -> Result<(), CliError> {
     match &args.out {
         Some(path) => write_atomic(path, text.as_bytes()),
         None => {
-            print!("{text}");
+            out!("{text}");
             Ok(())
         }
     }
 }
 
-/// Reads and parses a maze file.
+/// Reads a maze file through the one maze loader (default limits); errors read
+/// `FILE:LINE:COL: what is wrong`.
 fn read_maze(path: &Path) -> Result<Maze, CliError> {
-    maze_from_text(path, &read_text(path)?)
-}
-
-/// Parses the text of maze file `path`; errors read `FILE:LINE:COL: what is wrong`.
-pub fn maze_from_text(path: &Path, text: &str) -> Result<Maze, CliError> {
-    parse_maze(text).map_err(|e| CliError::BadInput(format!("{}:{e}", path.display())))
+    let limits = Limits::DEFAULT;
+    let bytes = read_input(path, limits.max_file_bytes)?;
+    input::maze::load(&path.display().to_string(), &bytes, &limits)
+        .map(|(maze, _)| maze)
+        .map_err(|e| CliError::BadInput(e.to_string()))
 }
 
 fn run_check(args: &CheckArgs) -> Result<(), CliError> {
@@ -110,15 +111,15 @@ fn run_check(args: &CheckArgs) -> Result<(), CliError> {
             args.file.display()
         )));
     };
-    print!("{}", facts_text(&f));
-    println!(
+    out!("{}", facts_text(&f));
+    outln!(
         "optimal path: {} cells, {} significant events",
         f.path_cells.unwrap_or(0),
         events.len()
     );
-    println!("  t  sensation    action");
+    outln!("  t  sensation    action");
     for (t, e) in events.iter().enumerate() {
-        println!(
+        outln!(
             "{:>3}  {:<12} {}",
             t + 1,
             e.sensation.name(),
