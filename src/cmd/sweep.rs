@@ -3,6 +3,7 @@
 //! computes the report from the records. The substance is in `tth-sweep`.
 
 use super::CliError;
+use crate::limits::LimitArgs;
 use crate::render::sweep_charts;
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -34,6 +35,8 @@ pub struct SweepArgs {
     /// Runs only the first N runs of the plan (or of the slice), in plan order.
     #[arg(long, value_name = "N")]
     limit: Option<usize>,
+    #[command(flatten)]
+    limits: LimitArgs,
 }
 
 #[derive(Debug, Subcommand)]
@@ -79,6 +82,7 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
         Some(SweepCommand::Merge { dirs, out }) => merge(&dirs, &out),
         Some(SweepCommand::Report { dir, out }) => report(&dir, out.as_deref().unwrap_or(&dir)),
         None => sweep(
+            &args.limits,
             args.plan.as_deref().expect("clap requires it"),
             args.out.as_deref().expect("clap requires it"),
             args.threads,
@@ -89,13 +93,15 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
 }
 
 fn sweep(
+    limits: &LimitArgs,
     plan_path: &Path,
     out: &Path,
     threads: Option<usize>,
     shard: Option<(usize, usize)>,
     limit: Option<usize>,
 ) -> Result<(), CliError> {
-    let plan = load_plan(plan_path).map_err(|e| CliError::BadInput(e.to_string()))?;
+    let plan =
+        load_plan(plan_path, &limits.limits()).map_err(|e| CliError::BadInput(e.to_string()))?;
     let runs = expand(&plan);
     let hash = plan_hash(&runs);
     let meta = PlanMeta {
@@ -107,7 +113,7 @@ fn sweep(
     };
     let dir = OutDir::open(out, &meta).map_err(store_error)?;
     if let Some(note) = &dir.torn {
-        eprintln!("tth: note: {note}");
+        note!("{note}");
     }
     let (todo, slice) = select(&runs, shard, limit, &dir.done);
     let threads = threads.unwrap_or_else(|| {
@@ -134,7 +140,7 @@ fn sweep(
     bar.finish_and_clear();
     result.map_err(store_error)?;
     let failed = failed.into_inner();
-    println!(
+    outln!(
         "{}: {} runs done now, {} recorded before, of {slice} in {} (plan `{}`, {} runs, hash \
          {hash}){}",
         out.display(),
@@ -155,9 +161,9 @@ fn sweep(
 fn merge(dirs: &[PathBuf], out: &Path) -> Result<(), CliError> {
     let (n, notes) = store::merge(dirs, out).map_err(store_error)?;
     for note in notes {
-        eprintln!("tth: note: {note}");
+        note!("{note}");
     }
-    println!("{}: {n} runs from {} folders", out.display(), dirs.len());
+    outln!("{}: {n} runs from {} folders", out.display(), dirs.len());
     Ok(())
 }
 
@@ -171,7 +177,7 @@ fn report(dir: &Path, out: &Path) -> Result<(), CliError> {
     })?;
     let found = store::read_records(dir).map_err(store_error)?;
     if let Some(note) = &found.torn {
-        eprintln!("tth: note: {note}");
+        note!("{note}");
     }
     let report = Report::new(&meta.name, &meta.plan, &found.records);
     std::fs::create_dir_all(out)
@@ -188,6 +194,6 @@ fn report(dir: &Path, out: &Path) -> Result<(), CliError> {
     for (name, svg) in sweep_charts::pictures(&report) {
         write(&name, &svg)?;
     }
-    print!("{markdown}");
+    out!("{markdown}");
     Ok(())
 }

@@ -1,6 +1,7 @@
-//! Reading a plan file: TOML as [`super`] shows it, every mistake reported once as
-//! `FILE:LINE:COL: what is wrong` (the plan's place, or the maze file's own), within limits
-//! that keep a typo from asking for billions of runs.
+//! Reading a plan file (the plan loader beside `tth_adapters::input`'s, to the same
+//! standards): TOML as [`super`] shows it, every mistake reported once as
+//! `FILE:LINE:COL: what is wrong` (the plan's place, or the maze file's own), within the
+//! input limits and limits of its own that keep a typo from asking for billions of runs.
 
 use super::seeds::Seeds;
 use super::{EnvKind, MazeFile, Plan, SourceInfo, TaskSequence};
@@ -12,25 +13,17 @@ use toml::Spanned;
 use tth_adapters::maze::family::{
     Change, Kind, MAX_EVENTS, MIN_EVENTS, generate_family, generate_sequence,
 };
+use tth_adapters::input::{self, InputError, Limits, text};
 use tth_adapters::maze::{Maze, parse_maze, plan};
 use tth_rl::{ExplorationConfig, PhasesConfig};
 
-/// The largest plan or maze file read.
-pub const MAX_FILE_BYTES: u64 = 1 << 20;
 /// The most tasks of a lifelong sequence.
 pub const MAX_LIFELONG: usize = 64;
 /// The most runs a plan may expand to.
 pub const MAX_RUNS: usize = 1_000_000;
 
-/// What is wrong with a plan, and where: the file (the plan or a maze it names), the 1-based
-/// line and column if the problem has a place.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{file}{}: {message}", place.map_or(String::new(), |(l, c)| format!(":{l}:{c}")))]
-pub struct PlanError {
-    pub file: String,
-    pub place: Option<(usize, usize)>,
-    pub message: String,
-}
+/// What is wrong with a plan: the input loaders' error, placed in the plan or in a maze file.
+pub type PlanError = InputError;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -87,84 +80,57 @@ struct Placer<'a> {
 }
 
 impl Placer<'_> {
-    fn at(&self, span: Range<usize>, message: impl Into<String>) -> PlanError {
-        PlanError {
-            file: self.file.to_string(),
-            place: Some(line_col(self.text, span.start)),
-            message: message.into(),
-        }
+    fn at(&self, span: Range<usize>, message: impl AsRef<str>) -> PlanError {
+        InputError::at(self.file, text::line_col(self.text.as_bytes(), span.start), message)
+    }
+
+    fn file(&self, message: impl AsRef<str>) -> PlanError {
+        InputError::file(self.file, message)
     }
 }
 
-/// The 1-based line and column (in characters) of byte `offset` of `text`.
-pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
-    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-    let line = 1 + before.matches('\n').count();
-    (line, 1 + before[line_start..].chars().count())
-}
-
-/// Reads a file of at most [`MAX_FILE_BYTES`], as text.
-fn read_text(path: &Path) -> Result<String, PlanError> {
+/// The bytes of a file within the size limit.
+fn read(path: &Path, limits: &Limits) -> Result<Vec<u8>, PlanError> {
     let shown = path.display().to_string();
-    let fail = |message: String| PlanError {
-        file: shown.clone(),
-        place: None,
-        message,
-    };
-    let meta = std::fs::metadata(path).map_err(|e| fail(format!("cannot read: {e}")))?;
+    let fail = |e: std::io::Error| InputError::file(&shown, format!("cannot read: {e}"));
+    let meta = std::fs::metadata(path).map_err(fail)?;
     if meta.is_dir() {
-        return Err(fail("is a directory, not a file".into()));
+        return Err(InputError::file(&shown, "is a directory, not a file"));
     }
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(fail(format!(
-            "the file has {} bytes, over the limit of {MAX_FILE_BYTES}",
-            meta.len()
-        )));
-    }
-    let bytes = std::fs::read(path).map_err(|e| fail(format!("cannot read: {e}")))?;
-    let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(&bytes);
-    String::from_utf8(bytes.to_vec()).map_err(|e| {
-        fail(format!(
-            "not UTF-8 text (byte {} cannot start or continue a character)",
-            e.utf8_error().valid_up_to()
-        ))
-    })
+    limits.check_size(&shown, meta.len())?;
+    let bytes = std::fs::read(path).map_err(fail)?;
+    limits.check_size(&shown, bytes.len() as u64)?;
+    Ok(bytes)
 }
 
 /// Reads the plan at `path`, and every maze file it names (relative to the plan's folder).
-pub fn load_plan(path: &Path) -> Result<Plan, PlanError> {
-    let text = read_text(path)?;
+pub fn load_plan(path: &Path, limits: &Limits) -> Result<Plan, PlanError> {
     let file = path.display().to_string();
+    let bytes = read(path, limits)?;
+    let text = text::decode(&file, &bytes)?;
     let placer = Placer {
         file: &file,
-        text: &text,
+        text,
     };
-    let raw: PlanFile = toml::from_str(&text).map_err(|e| {
+    let raw: PlanFile = toml::from_str(text).map_err(|e| {
         let message = e.message().trim_end().to_string();
         match e.span() {
             Some(span) => placer.at(span, message),
-            None => PlanError {
-                file: file.clone(),
-                place: None,
-                message,
-            },
+            None => placer.file(message),
         }
     })?;
     let folder = path.parent().unwrap_or(Path::new("")).to_path_buf();
     let mut sequences = Vec::new();
     for entry in &raw.files {
-        sequences.extend(files_source(entry, &folder, &placer)?);
+        sequences.extend(files_source(entry, &folder, &placer, limits)?);
     }
     for entry in &raw.generated {
         sequences.extend(generated_source(entry, &placer)?);
     }
     if sequences.is_empty() {
-        return Err(PlanError {
-            file: file.clone(),
-            place: None,
-            message: "the plan names no mazes: add a [[files]] or a [[generated]] table".into(),
-        });
+        return Err(placer.file(
+            "the plan names no mazes: add a [[files]] or a [[generated]] table",
+        ));
     }
     let learners = learners(&raw.learners, &placer)?;
     let plan = Plan {
@@ -255,22 +221,9 @@ fn glob_match(pattern: &str, name: &str) -> bool {
     p[i..].iter().all(|&c| c == '*')
 }
 
-/// A maze file, read and checked: parsed, with a way from the start to a goal.
-fn maze_file(path: &Path) -> Result<MazeFile, PlanError> {
-    let text = read_text(path)?;
-    let shown = path.display().to_string();
-    let maze = parse_maze(&text).map_err(|e| PlanError {
-        file: shown.clone(),
-        place: Some((e.line, e.col)),
-        message: e.message.clone(),
-    })?;
-    if plan(&maze).is_none() {
-        return Err(PlanError {
-            file: shown,
-            place: None,
-            message: "no way from the start to a goal".into(),
-        });
-    }
+/// A maze file, read and checked by the maze loader.
+fn maze_file(path: &Path, limits: &Limits) -> Result<MazeFile, PlanError> {
+    let (_, text) = input::maze::load(&path.display().to_string(), &read(path, limits)?, limits)?;
     let name = path
         .file_stem()
         .map_or("maze".into(), |s| s.to_string_lossy().into_owned());
@@ -296,6 +249,7 @@ fn files_source(
     entry: &FilesFile,
     folder: &Path,
     placer: &Placer,
+    limits: &Limits,
 ) -> Result<Vec<TaskSequence>, PlanError> {
     let sequence = |tasks: Vec<MazeFile>, name: &str| TaskSequence {
         info: SourceInfo {
@@ -310,7 +264,7 @@ fn files_source(
         let mut out = Vec::new();
         for p in patterns {
             for path in matches(p, folder, placer)? {
-                out.push(maze_file(&path)?);
+                out.push(maze_file(&path, limits)?);
             }
         }
         Ok(out)
@@ -325,13 +279,10 @@ fn files_source(
             .into_iter()
             .map(|m| sequence(vec![m], "single"))
             .collect()),
-        _ => Err(PlanError {
-            file: placer.file.to_string(),
-            place: None,
-            message: "each [[files]] table needs either `tasks` (one sequence) or `each` (one \
-                      task per file), not empty and not both"
-                .into(),
-        }),
+        _ => Err(placer.file(
+            "each [[files]] table needs either `tasks` (one sequence) or `each` (one task per \
+             file), not empty and not both",
+        )),
     }
 }
 
@@ -528,11 +479,5 @@ mod tests {
         assert!(!glob_match("fig?.maze", "fig15.maze"));
         assert!(glob_match("*", "anything"));
         assert!(!glob_match("*.maze", "fig1.json"));
-    }
-
-    #[test]
-    fn line_col_counts_characters() {
-        assert_eq!(line_col("ab\nçé x", "ab\nçé ".len()), (2, 4));
-        assert_eq!(line_col("x", 0), (1, 1));
     }
 }
