@@ -89,7 +89,10 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
     args.extend(shards.iter().map(|d| d.to_str().unwrap()));
     args.extend(["--out", merged.to_str().unwrap()]);
     assert!(ok(&tth(&args)).contains("72 runs from 3 folders"));
-    assert_eq!(records(&merged), reference);
+    assert!(
+        records(&merged) == reference,
+        "the merged shards differ from the sweep"
+    );
     // A merge is deterministic: the lines in the order of merging the unsharded folder.
     let remerged = scratch("remerged");
     ok(&tth(&[
@@ -176,7 +179,10 @@ fn a_killed_sweep_resumed_gives_the_same_records() {
         partial.len()
     );
     for (id, r) in &partial {
-        assert_eq!(r, &reference[id], "a record written before the kill");
+        assert!(
+            r == &reference[id],
+            "run {id}, written before the kill, differs"
+        );
     }
     // A write cut off by a kill: half a line at the end.
     let whole_line = std::fs::read_to_string(&runs).unwrap();
@@ -199,7 +205,7 @@ fn a_killed_sweep_resumed_gives_the_same_records() {
         text.contains(&format!("{} recorded before", partial.len())),
         "{text}"
     );
-    assert_eq!(records(&dir), reference);
+    assert!(records(&dir) == reference, "the resumed sweep differs");
 }
 
 #[test]

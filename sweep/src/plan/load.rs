@@ -10,10 +10,10 @@ use serde::Deserialize;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
+use tth_adapters::input::{self, InputError, Limits, text};
 use tth_adapters::maze::family::{
     Change, Kind, MAX_EVENTS, MIN_EVENTS, generate_family, generate_sequence,
 };
-use tth_adapters::input::{self, InputError, Limits, text};
 use tth_adapters::maze::{Maze, parse_maze, plan};
 use tth_rl::{ExplorationConfig, PhasesConfig};
 
@@ -81,7 +81,11 @@ struct Placer<'a> {
 
 impl Placer<'_> {
     fn at(&self, span: Range<usize>, message: impl AsRef<str>) -> PlanError {
-        InputError::at(self.file, text::line_col(self.text.as_bytes(), span.start), message)
+        InputError::at(
+            self.file,
+            text::line_col(self.text.as_bytes(), span.start),
+            message,
+        )
     }
 
     fn file(&self, message: impl AsRef<str>) -> PlanError {
@@ -108,10 +112,7 @@ pub fn load_plan(path: &Path, limits: &Limits) -> Result<Plan, PlanError> {
     let file = path.display().to_string();
     let bytes = read(path, limits)?;
     let text = text::decode(&file, &bytes)?;
-    let placer = Placer {
-        file: &file,
-        text,
-    };
+    let placer = Placer { file: &file, text };
     let raw: PlanFile = toml::from_str(text).map_err(|e| {
         let message = e.message().trim_end().to_string();
         match e.span() {
@@ -128,9 +129,9 @@ pub fn load_plan(path: &Path, limits: &Limits) -> Result<Plan, PlanError> {
         sequences.extend(generated_source(entry, &placer)?);
     }
     if sequences.is_empty() {
-        return Err(placer.file(
-            "the plan names no mazes: add a [[files]] or a [[generated]] table",
-        ));
+        return Err(
+            placer.file("the plan names no mazes: add a [[files]] or a [[generated]] table")
+        );
     }
     let learners = learners(&raw.learners, &placer)?;
     let plan = Plan {
