@@ -345,7 +345,7 @@ impl Report {
         let _ = writeln!(s, "# Sweep `{}`\n", self.name);
         let _ = writeln!(
             s,
-            "{} runs (plan {}), {:.2} core-hours (the sum of the runs' wall-clock times). Rates \
+            "{} runs (plan {}), {:.3} core-hours (the sum of the runs' wall-clock times). Rates \
              carry 95 % Wilson intervals; trials are median [first quartile, third quartile], \
              \"never\" where the runs beyond that quantile did not get there.\n",
             self.runs, self.plan, self.core_hours

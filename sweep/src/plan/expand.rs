@@ -85,7 +85,13 @@ pub fn expand(plan: &Plan) -> Vec<RunSpec> {
             })
             .collect();
         for &seed in &plan.seeds {
-            for learner in &plan.learners {
+            let named = |l: &&LearnerSpec| {
+                sequence
+                    .learners
+                    .as_ref()
+                    .is_none_or(|names| names.contains(&l.name))
+            };
+            for learner in plan.learners.iter().filter(named) {
                 let entry = RunEntry {
                     env: plan.env,
                     perception_seed: (plan.env == EnvKind::Khepera).then_some(plan.perception_seed),

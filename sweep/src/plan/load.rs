@@ -47,6 +47,8 @@ struct FilesFile {
     tasks: Option<Vec<Spanned<String>>>,
     /// Every file matched: a sequence of one task.
     each: Option<Vec<Spanned<String>>>,
+    /// Only these learners run on these mazes.
+    learners: Option<Vec<Spanned<String>>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -57,6 +59,8 @@ struct GeneratedFile {
     seeds: Seeds,
     changes: Option<Vec<Change>>,
     lifelong: Option<Spanned<usize>>,
+    /// Only these learners run on these mazes.
+    learners: Option<Vec<Spanned<String>>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -134,6 +138,19 @@ pub fn load_plan(path: &Path, limits: &Limits) -> Result<Plan, PlanError> {
         );
     }
     let learners = learners(&raw.learners, &placer)?;
+    let filters = raw
+        .files
+        .iter()
+        .map(|f| &f.learners)
+        .chain(raw.generated.iter().map(|g| &g.get_ref().learners));
+    for names in filters.flatten().flatten() {
+        if !learners.iter().any(|l| &l.name == names.get_ref()) {
+            return Err(placer.at(
+                names.span(),
+                format!("no learner is named `{}`", names.get_ref()),
+            ));
+        }
+    }
     let plan = Plan {
         name: raw.name.unwrap_or_else(|| {
             path.file_stem()
@@ -252,7 +269,12 @@ fn files_source(
     placer: &Placer,
     limits: &Limits,
 ) -> Result<Vec<TaskSequence>, PlanError> {
+    let only = entry
+        .learners
+        .as_ref()
+        .map(|v| v.iter().map(|n| n.get_ref().clone()).collect());
     let sequence = |tasks: Vec<MazeFile>, name: &str| TaskSequence {
+        learners: Clone::clone(&only),
         info: SourceInfo {
             kind: "file".into(),
             events: events_of(&tasks[0].text),
@@ -354,6 +376,10 @@ fn generated_source(
             format!("{families} families, over {MAX_RUNS}"),
         ));
     }
+    let only: Option<Vec<String>> = g
+        .learners
+        .as_ref()
+        .map(|v| v.iter().map(|n| n.get_ref().clone()).collect());
     let mut out = Vec::new();
     for &kind in &kinds {
         for &n in &events {
@@ -371,6 +397,7 @@ fn generated_source(
                     Sequences::Lifelong(tasks) => {
                         let lifelong = generate_sequence(kind, n, seed, *tasks).map_err(fail)?;
                         out.push(TaskSequence {
+                            learners: only.clone(),
                             info: info("lifelong".into()),
                             tasks: lifelong.mazes.iter().map(generated).collect(),
                         });
@@ -380,12 +407,14 @@ fn generated_source(
                         let original = generated(&family.original);
                         if changes.is_empty() {
                             out.push(TaskSequence {
+                                learners: only.clone(),
                                 info: info("single".into()),
                                 tasks: vec![original.clone()],
                             });
                         }
                         for &c in changes {
                             out.push(TaskSequence {
+                                learners: only.clone(),
                                 info: info(c.name().into()),
                                 tasks: vec![original.clone(), generated(family.get(Some(c)))],
                             });

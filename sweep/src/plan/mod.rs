@@ -72,6 +72,8 @@ pub struct Plan {
 pub struct TaskSequence {
     pub info: SourceInfo,
     pub tasks: Vec<MazeFile>,
+    /// The learners that run on it (`None`: every learner of the plan).
+    pub learners: Option<Vec<String>>,
 }
 
 /// A maze, named, with its text.
