@@ -99,6 +99,54 @@ pub struct Report {
     pub later_trials: Vec<(String, Vec<f64>)>,
     /// The most common errors: message and count.
     pub errors: Vec<(String, usize)>,
+    /// One line per run, for plans of at most [`RUN_TABLE_LIMIT`] runs.
+    pub run_lines: Vec<RunLine>,
+}
+
+/// Plans of at most this many runs list every run in the report.
+pub const RUN_TABLE_LIMIT: usize = 60;
+
+/// One run in a few numbers: per task, trials to learn it and units after it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunLine {
+    pub learner: String,
+    pub tasks: Vec<String>,
+    pub seed: u64,
+    /// Per task: trials to learn it (`None`: not learned), units after it, and the largest
+    /// distance of the greedy path's utilities from `gamma^(T-t)`.
+    pub stages: Vec<(Option<usize>, usize, Option<f64>)>,
+    /// Every task still solved at the end.
+    pub kept: bool,
+    pub error: Option<String>,
+}
+
+/// The largest distance of a greedy path's chosen utilities from `gamma^(T-t)`, what
+/// Q-learning converges to on a path of `T` decisions (the paper's Figs. 3 and 6).
+pub fn deviation(utilities: &[f64], gamma: f64) -> Option<f64> {
+    let n = utilities.len();
+    (n > 0).then(|| {
+        utilities
+            .iter()
+            .enumerate()
+            .map(|(t, u)| (u - gamma.powi((n - 1 - t) as i32)).abs())
+            .fold(0.0, f64::max)
+    })
+}
+
+fn run_line(r: &RunRecord) -> RunLine {
+    let gamma = r.entry.learner.phases.bootstrap.q.gamma;
+    RunLine {
+        learner: r.entry.learner.name.clone(),
+        tasks: r.entry.tasks.iter().map(|t| t.name.clone()).collect(),
+        seed: r.entry.seed,
+        stages: r
+            .stages
+            .iter()
+            .map(|s| (s.trials_to_learn, s.units, deviation(&s.utilities, gamma)))
+            .collect(),
+        kept: r.retained_all(),
+        error: r.error.clone(),
+    }
 }
 
 /// Trials as a number, `None` (never) as infinity.
@@ -298,6 +346,11 @@ impl Report {
             lifelong: lifelongs,
             later_trials: later,
             errors,
+            run_lines: if records.len() <= RUN_TABLE_LIMIT {
+                records.iter().map(run_line).collect()
+            } else {
+                Vec::new()
+            },
         }
     }
 }
@@ -398,6 +451,9 @@ impl Report {
         if !self.lifelong.is_empty() {
             self.transfer_markdown(&mut s);
         }
+        if !self.run_lines.is_empty() {
+            self.runs_markdown(&mut s);
+        }
         if !self.errors.is_empty() {
             let _ = writeln!(s, "\n## Runs stopped by an error\n");
             for (m, n) in &self.errors {
@@ -405,6 +461,42 @@ impl Report {
             }
         }
         s
+    }
+
+    fn runs_markdown(&self, s: &mut String) {
+        let _ = writeln!(
+            s,
+            "\n## Every run\n\nPer task: trials to learn it, high-level units after it, and \
+             \"dev\", the largest distance of the greedy path's utilities from gamma^(T-t).\n"
+        );
+        let _ = writeln!(
+            s,
+            "| learner | tasks | seed | per task | all kept |\n|---|---|---|---|---|"
+        );
+        for l in &self.run_lines {
+            let stages: Vec<String> = l
+                .stages
+                .iter()
+                .map(|(t, u, d)| {
+                    let trials = t.map_or("not learned".into(), |t| format!("{t} trials"));
+                    let dev = d.map_or(String::new(), |d| format!(", dev {d:.3}"));
+                    format!("{trials}, {u} units{dev}")
+                })
+                .collect();
+            let kept = match &l.error {
+                Some(e) => format!("stopped: {e}"),
+                None if l.kept => "yes".into(),
+                None => "no".into(),
+            };
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} | {kept} |",
+                l.learner,
+                l.tasks.join(" -> "),
+                l.seed,
+                stages.join("; ")
+            );
+        }
     }
 
     fn transfer_markdown(&self, s: &mut String) {

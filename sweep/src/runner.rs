@@ -67,3 +67,24 @@ pub fn run_all<E: Send>(
         None => Ok(()),
     }
 }
+
+/// Every run of the plan file at `path` on `threads` threads, in memory (no output folder),
+/// and the report of their records: what the examples that became plans print.
+pub fn report_of_plan(
+    path: &std::path::Path,
+    threads: usize,
+) -> Result<crate::report::Report, String> {
+    let plan = crate::plan::load_plan(path, &tth_adapters::input::Limits::DEFAULT)
+        .map_err(|e| e.to_string())?;
+    let runs = crate::plan::expand(&plan);
+    let hash = crate::plan::expand::plan_hash(&runs);
+    let records = Mutex::new(Vec::new());
+    run_all(&runs, &hash, &Context::default(), threads, &|r| {
+        records.lock().unwrap_or_else(|p| p.into_inner()).push(r);
+        Ok::<(), ()>(())
+    })
+    .map_err(|()| "a run could not be recorded".to_string())?;
+    let mut records = records.into_inner().unwrap_or_else(|p| p.into_inner());
+    records.sort_by_key(|r| runs.iter().position(|s| s.id == r.id));
+    Ok(crate::report::Report::new(&plan.name, &hash, &records))
+}

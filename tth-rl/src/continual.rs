@@ -5,7 +5,7 @@
 //!
 //! Details the paper leaves open, decided here (all in [`ContinualConfig`]; the medians are
 //! trials to adapt to the paper's Fig. 5 task over seeds 1-20, measured with the path task by
-//! `cargo run --release --example continual_ablation`):
+//! `tth sweep plans/continual_ablation.toml`, lower middle values of the 20):
 //! - which network's utilities decide is drawn once per trial, LTM with `ltm_probability`
 //!   0.5, so a trial follows one memory throughout (median 10). Drawing at every decision
 //!   ([`NetworkChoice::PerDecision`], the literal reading of Fig. 4's loop) mixes the two
