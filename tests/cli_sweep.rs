@@ -321,7 +321,7 @@ fn bad_plans_end_with_exit_2_and_their_place() {
     let path = dir.join("maze.toml");
     std::fs::write(
         &path,
-        format!("seeds = 1\n[[files]]\neach = [\"bad.maze\"]\n[[learners]]\nname = \"q\"\n"),
+        "seeds = 1\n[[files]]\neach = [\"bad.maze\"]\n[[learners]]\nname = \"q\"\n",
     )
     .unwrap();
     let out = tth(&[

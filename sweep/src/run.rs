@@ -122,12 +122,12 @@ fn go(spec: &RunSpec, ctx: &Context, record: &mut RunRecord) -> Result<(), Strin
         }
         if let Some(relearn) = record.relearn.as_mut() {
             let mut trials = Vec::with_capacity(j);
-            for i in 0..j {
-                let maze = tasks[i].maze.clone();
+            for (i, earlier) in tasks[..j].iter_mut().enumerate() {
+                let maze = earlier.maze.clone();
                 let demo = || demonstration(spec, ctx, &maze);
                 trials.push(
                     learner
-                        .relearn(tasks[i].env.as_mut(), &demo)
+                        .relearn(earlier.env.as_mut(), &demo)
                         .map_err(|e| format!("relearning task {i} after task {j}: {e}"))?,
                 );
             }

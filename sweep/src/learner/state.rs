@@ -19,13 +19,16 @@ use tth_rl::{
     ContinualLearner, Demonstration, Environment, TrialRecord, imitate, q_learning_trial,
 };
 
-/// What the learner holds.
+/// What the learner holds (networks boxed: a table is small).
 #[derive(Debug, Clone)]
 enum Body {
-    Net(Tth),
-    Continual(ContinualLearner),
+    Net(Box<Tth>),
+    Continual(Box<ContinualLearner>),
     Table(TabularQ),
 }
+
+/// A stage's trials: their rows, `solved_at` and `converged_at`.
+type Trained = (Vec<TrialRow>, Option<usize>, Option<usize>);
 
 /// A learner part-way through its sequence.
 #[derive(Debug, Clone)]
@@ -76,11 +79,11 @@ impl LearnerState {
             (Method::Tabular | Method::Windowed, _) => {
                 Body::Table(TabularQ::new(p.network.outputs, p.network.learning_rate))
             }
-            (_, Start::Imitation) => Body::Net(p.network.build().map_err(text)?),
+            (_, Start::Imitation) => Body::Net(Box::new(p.network.build().map_err(text)?)),
             (_, Start::Scratch) => {
                 let mut config = p.network.clone();
                 config.growth = p.utilities_growth.clone();
-                Body::Net(config.build().map_err(text)?)
+                Body::Net(Box::new(config.build().map_err(text)?))
             }
         };
         Ok(LearnerState {
@@ -143,8 +146,8 @@ impl LearnerState {
             && let Body::Net(net) = &self.body
         {
             let learner =
-                ContinualLearner::new(net.clone(), spec.phases.continual).map_err(text)?;
-            self.body = Body::Continual(learner);
+                ContinualLearner::new((**net).clone(), spec.phases.continual).map_err(text)?;
+            self.body = Body::Continual(Box::new(learner));
         }
         let explore = self
             .explore
@@ -174,10 +177,7 @@ impl LearnerState {
 
     /// Trials of the learner's method until its criterion holds (checked before the first
     /// trial too) or `max_trials`: the rows, `solved_at`, `converged_at`.
-    fn train(
-        &mut self,
-        env: &mut dyn Environment,
-    ) -> Result<(Vec<TrialRow>, Option<usize>, Option<usize>), String> {
+    fn train(&mut self, env: &mut dyn Environment) -> Result<Trained, String> {
         let mut rows = Vec::new();
         let (mut solved_at, mut converged_at) = (None, None);
         for trial in 0..=self.spec.max_trials {
@@ -211,7 +211,7 @@ impl LearnerState {
 
     fn network_mut(&mut self) -> Result<&mut Tth, String> {
         match &mut self.body {
-            Body::Net(net) => Ok(net),
+            Body::Net(net) => Ok(&mut **net),
             _ => Err("imitation needs a single network".into()),
         }
     }
@@ -247,7 +247,7 @@ impl LearnerState {
             let demo = demo()?;
             let train = if task == 0 {
                 let (net, outcome) = imitation_phase(env, &demo, &p).map_err(text)?;
-                self.body = Body::Net(net);
+                self.body = Body::Net(Box::new(net));
                 outcome.train
             } else {
                 imitate(self.network_mut()?, &[demo], &p.imitation).map_err(text)?
