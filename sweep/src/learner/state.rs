@@ -296,8 +296,8 @@ impl LearnerState {
     }
 
     /// Trials a copy of the learner needs to solve `env` again (0 if it still does), by its
-    /// own method (imitation: re-imitating gives the task back, counted as 0 trials when it
-    /// does); `None` if not within the budget.
+    /// own method (imitation: 1, the demonstration shown once more, if that gives the task
+    /// back); `None` if not within the budget.
     pub fn relearn(
         &self,
         env: &mut dyn Environment,
@@ -309,7 +309,7 @@ impl LearnerState {
         let mut copy = self.clone();
         if self.spec.method == Method::Imitation {
             imitate(copy.network_mut()?, &[demo()?], &self.spec.phases.imitation).map_err(text)?;
-            return Ok(copy.solves(env)?.then_some(0));
+            return Ok(copy.solves(env)?.then_some(1));
         }
         let until = copy.spec.until;
         copy.spec.until = Until::Solved;

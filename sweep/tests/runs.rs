@@ -1,0 +1,113 @@
+//! Runs and their ids: an id depends on the run alone (not on the plan's order, nor on
+//! sharding); shards are disjoint, cover the plan and differ in size by one at most; the
+//! continual learner's run on the paper's two mazes is `tth paper --env abstract`'s, seed for
+//! seed; and a lifelong run's matrix says what its stages did.
+
+use std::collections::BTreeSet;
+use std::path::Path;
+use tth_adapters::input::Limits;
+use tth_adapters::path::PathTask;
+use tth_adapters::path::paper::run_paper;
+use tth_rl::PhasesConfig;
+use tth_sweep::plan::expand::{plan_hash, shard};
+use tth_sweep::plan::{Plan, RunSpec, expand, load_plan};
+use tth_sweep::run::{Context, run};
+
+fn small() -> Plan {
+    let path = format!("{}/../tests/data/sweep/small.toml", env!("CARGO_MANIFEST_DIR"));
+    load_plan(Path::new(&path), &Limits::DEFAULT).unwrap()
+}
+
+fn ids(runs: &[RunSpec]) -> BTreeSet<String> {
+    runs.iter().map(|r| r.id.clone()).collect()
+}
+
+#[test]
+fn ids_do_not_depend_on_the_plans_order_and_shards_partition_the_plan() {
+    let plan = small();
+    let runs = expand(&plan);
+    assert_eq!(runs.len(), 72);
+    assert_eq!(ids(&runs).len(), 72, "every run its own id");
+    let mut reordered = plan.clone();
+    reordered.sequences.reverse();
+    reordered.learners.reverse();
+    reordered.seeds.reverse();
+    let again = expand(&reordered);
+    assert_eq!(ids(&again), ids(&runs));
+    assert_eq!(plan_hash(&again), plan_hash(&runs));
+    for n in [1, 3, 7] {
+        let slices: Vec<Vec<RunSpec>> = (0..n).map(|i| shard(&runs, i, n)).collect();
+        let sizes: Vec<usize> = slices.iter().map(Vec::len).collect();
+        assert_eq!(sizes.iter().sum::<usize>(), 72);
+        assert!(sizes.iter().max().unwrap() - sizes.iter().min().unwrap() <= 1);
+        let union: BTreeSet<String> = slices.iter().flat_map(|s| ids(s)).collect();
+        assert_eq!(union, ids(&runs), "{n} shards cover the plan");
+        // The same slices from the reordered plan.
+        for (i, s) in slices.iter().enumerate() {
+            assert_eq!(ids(&shard(&again, i, n)), ids(s));
+        }
+    }
+    // Another seed is another run.
+    let mut other = plan.clone();
+    other.seeds = vec![4];
+    assert!(ids(&expand(&other)).is_disjoint(&ids(&runs)));
+}
+
+#[test]
+fn the_continual_learner_on_the_papers_mazes_is_tth_papers_run() {
+    let plan = small();
+    let ctx = Context::default();
+    for spec in expand(&plan)
+        .iter()
+        .filter(|r| r.entry.source.kind == "file" && r.entry.learner.name == "continual")
+    {
+        let record = run(spec, "test", &ctx);
+        let (outcome, _) = run_paper(
+            &PathTask::fig1(),
+            &PathTask::fig5(),
+            &PhasesConfig::default(),
+            spec.entry.seed,
+        )
+        .unwrap();
+        let (first, second) = (&record.stages[0], &record.stages[1]);
+        assert_eq!(first.trials_to_learn, outcome.bootstrap.converged_at);
+        assert_eq!(first.imitation.unwrap().epochs, outcome.imitation.train.epochs);
+        assert_eq!(first.utilities, outcome.bootstrap.rollout.chosen_utilities());
+        assert_eq!(second.trials_to_learn, outcome.adaptation.solved_at);
+        assert_eq!(second.trials.len(), outcome.adaptation.log.len());
+        assert_eq!(second.utilities, outcome.adaptation.rollout.chosen_utilities());
+        assert_eq!(
+            record.solved[1],
+            vec![outcome.adaptation.solves_earlier[0], true]
+        );
+        assert_eq!(second.units, outcome.adaptation.learner.ltm().high_level_units());
+    }
+}
+
+#[test]
+fn a_lifelong_runs_matrix_agrees_with_its_stages() {
+    let plan = small();
+    let ctx = Context::default();
+    let runs = expand(&plan);
+    let lifelong: Vec<&RunSpec> = runs
+        .iter()
+        .filter(|r| r.entry.source.sequence == "lifelong")
+        .collect();
+    assert_eq!(lifelong.len(), 12, "3 seeds, 4 learners");
+    for spec in lifelong {
+        let r = run(spec, "test", &ctx);
+        assert_eq!(r.entry.tasks.len(), 5);
+        assert_eq!(r.initial, vec![false; 5], "nothing solved before learning");
+        for (j, stage) in r.stages.iter().enumerate() {
+            assert_eq!(r.solved[j][j], stage.learned, "{}: task {j}", spec.entry.learner.name);
+            let relearn = &r.relearn.as_ref().unwrap()[j];
+            assert_eq!(relearn.len(), j);
+            for (i, trials) in relearn.iter().enumerate() {
+                // Still solved means nothing to relearn; not solved means trials, or never.
+                assert_eq!(*trials == Some(0), r.solved[j][i], "after {j}, task {i}");
+            }
+        }
+        let again = run(spec, "test", &ctx);
+        assert_eq!(again.without_times(), r.without_times(), "same seed, same run");
+    }
+}
