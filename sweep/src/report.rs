@@ -380,10 +380,17 @@ fn number(v: f64) -> String {
     }
 }
 
-/// `median [q1, q3]`.
+/// `median [q1, q3] (min-max)`.
 pub fn quartiles_text(q: &Option<Quartiles>) -> String {
     q.map_or("-".into(), |q| {
-        format!("{} [{}, {}]", number(q.median), number(q.q1), number(q.q3))
+        format!(
+            "{} [{}, {}] ({}-{})",
+            number(q.median),
+            number(q.q1),
+            number(q.q3),
+            number(q.min),
+            number(q.max)
+        )
     })
 }
 
@@ -399,8 +406,9 @@ impl Report {
         let _ = writeln!(
             s,
             "{} runs (plan {}), {:.3} core-hours (the sum of the runs' wall-clock times). Rates \
-             carry 95 % Wilson intervals; trials are median [first quartile, third quartile], \
-             \"never\" where the runs beyond that quantile did not get there.\n",
+             carry 95 % Wilson intervals; trials are median [first quartile, third quartile] \
+             (least-most of the runs that got there), quantiles interpolated (Hyndman and Fan's type 7), \"never\" where \
+             the runs beyond that quantile did not get there.\n",
             self.runs, self.plan, self.core_hours
         );
         let _ = writeln!(s, "## Success by learner and maze kind\n");

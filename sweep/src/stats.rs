@@ -53,21 +53,27 @@ pub fn quantile(values: &[f64], q: f64) -> Option<f64> {
     Some(a + (h - lo as f64) * (b - a))
 }
 
-/// Median and quartiles.
+/// Median and quartiles (infinite values counted), and the range of the finite values
+/// (infinite if there are none).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Quartiles {
+    pub min: f64,
     pub q1: f64,
     pub median: f64,
     pub q3: f64,
+    pub max: f64,
     pub n: usize,
 }
 
 impl Quartiles {
     pub fn of(values: &[f64]) -> Option<Quartiles> {
+        let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
         Some(Quartiles {
+            min: quantile(&finite, 0.0).unwrap_or(f64::INFINITY),
             q1: quantile(values, 0.25)?,
             median: quantile(values, 0.5)?,
             q3: quantile(values, 0.75)?,
+            max: quantile(&finite, 1.0).unwrap_or(f64::INFINITY),
             n: values.len(),
         })
     }
@@ -168,11 +174,12 @@ mod tests {
         let q = Quartiles::of(&[8.0, 1.0, 7.0, 2.0, 6.0, 3.0, 5.0, 4.0]).unwrap();
         // h = 7 q: 1.75 -> 2.75, 3.5 -> 4.5, 5.25 -> 6.25.
         assert_eq!((q.q1, q.median, q.q3), (2.75, 4.5, 6.25));
+        assert_eq!((q.min, q.max), (1.0, 8.0));
         let q = Quartiles::of(&[3.0, 1.0, 2.0]).unwrap();
         assert_eq!((q.q1, q.median, q.q3), (1.5, 2.0, 2.5));
         // A run that never got there is larger than any number.
         let q = Quartiles::of(&[1.0, 2.0, f64::INFINITY, f64::INFINITY]).unwrap();
-        assert_eq!((q.q1, q.median), (1.75, f64::INFINITY));
+        assert_eq!((q.q1, q.median, q.max), (1.75, f64::INFINITY, 2.0));
         assert!(Quartiles::of(&[]).is_none());
     }
 

@@ -14,7 +14,10 @@ use tth_sweep::plan::{Plan, RunSpec, expand, load_plan};
 use tth_sweep::run::{Context, run};
 
 fn small() -> Plan {
-    let path = format!("{}/../tests/data/sweep/small.toml", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../tests/data/sweep/small.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
     load_plan(Path::new(&path), &Limits::DEFAULT).unwrap()
 }
 
@@ -71,16 +74,28 @@ fn the_continual_learner_on_the_papers_mazes_is_tth_papers_run() {
         .unwrap();
         let (first, second) = (&record.stages[0], &record.stages[1]);
         assert_eq!(first.trials_to_learn, outcome.bootstrap.converged_at);
-        assert_eq!(first.imitation.unwrap().epochs, outcome.imitation.train.epochs);
-        assert_eq!(first.utilities, outcome.bootstrap.rollout.chosen_utilities());
+        assert_eq!(
+            first.imitation.unwrap().epochs,
+            outcome.imitation.train.epochs
+        );
+        assert_eq!(
+            first.utilities,
+            outcome.bootstrap.rollout.chosen_utilities()
+        );
         assert_eq!(second.trials_to_learn, outcome.adaptation.solved_at);
         assert_eq!(second.trials.len(), outcome.adaptation.log.len());
-        assert_eq!(second.utilities, outcome.adaptation.rollout.chosen_utilities());
+        assert_eq!(
+            second.utilities,
+            outcome.adaptation.rollout.chosen_utilities()
+        );
         assert_eq!(
             record.solved[1],
             vec![outcome.adaptation.solves_earlier[0], true]
         );
-        assert_eq!(second.units, outcome.adaptation.learner.ltm().high_level_units());
+        assert_eq!(
+            second.units,
+            outcome.adaptation.learner.ltm().high_level_units()
+        );
     }
 }
 
@@ -99,7 +114,11 @@ fn a_lifelong_runs_matrix_agrees_with_its_stages() {
         assert_eq!(r.entry.tasks.len(), 5);
         assert_eq!(r.initial, vec![false; 5], "nothing solved before learning");
         for (j, stage) in r.stages.iter().enumerate() {
-            assert_eq!(r.solved[j][j], stage.learned, "{}: task {j}", spec.entry.learner.name);
+            assert_eq!(
+                r.solved[j][j], stage.learned,
+                "{}: task {j}",
+                spec.entry.learner.name
+            );
             let relearn = &r.relearn.as_ref().unwrap()[j];
             assert_eq!(relearn.len(), j);
             for (i, trials) in relearn.iter().enumerate() {
@@ -108,6 +127,10 @@ fn a_lifelong_runs_matrix_agrees_with_its_stages() {
             }
         }
         let again = run(spec, "test", &ctx);
-        assert_eq!(again.without_times(), r.without_times(), "same seed, same run");
+        assert_eq!(
+            again.without_times(),
+            r.without_times(),
+            "same seed, same run"
+        );
     }
 }
