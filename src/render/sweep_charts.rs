@@ -208,8 +208,8 @@ fn trials_by_learner(report: &Report) -> String {
         HEIGHT,
         "Trials to learn each task after the first",
     );
-    for d in 0..=decades as i32 {
-        let t = 10f64.powi(d) - 1.0;
+    let ticks = std::iter::once(0.0).chain((0..decades as i32).map(|d| 10f64.powi(d)));
+    for t in ticks {
         let _ = writeln!(
             svg,
             r##"<line x1="{LEFT}" y1="{0:.1}" x2="{1:.1}" y2="{0:.1}" stroke="#ddd"/><text x="{2}" y="{3:.1}" text-anchor="end">{4}</text>"##,
@@ -265,12 +265,12 @@ fn trials_by_learner(report: &Report) -> String {
 fn heat_map(l: &Lifelong) -> String {
     let cell = 44.0;
     let (left, top) = (96.0, 64.0);
-    let width = left + cell * l.tasks as f64 + 40.0;
-    let height = top + cell * (l.tasks + 1) as f64 + 40.0;
+    let width = (left + cell * l.tasks as f64 + 40.0).max(560.0);
+    let height = top + cell * (l.tasks + 1) as f64 + 24.0;
     let mut svg = String::new();
     head(
         &mut svg,
-        width.max(360.0),
+        width,
         height,
         &format!(
             "{}: task solved after learning each task ({} runs)",

@@ -35,6 +35,51 @@ impl TrialRow {
     }
 }
 
+/// A stage's trials: a summary always, and every trial's row when the plan keeps them
+/// (`keep_trials`, on by default; a big plan of learners from scratch, 20,000 trials a task,
+/// turns it off to keep its records small).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Trials {
+    /// How many trials.
+    pub count: usize,
+    /// Decisions over all of them.
+    pub decisions: usize,
+    /// The (1-based) trials that earned reward.
+    pub rewarded: Vec<usize>,
+    /// `[trial, units]` after the first trial and after each trial that changed them.
+    pub units: Vec<(usize, usize)>,
+    /// The largest TD error of the last trial.
+    pub last_error: f64,
+    /// Every trial, if kept.
+    pub rows: Option<Vec<TrialRow>>,
+}
+
+impl Trials {
+    /// No trials yet; `keep`: keep every row.
+    pub fn new(keep: bool) -> Trials {
+        Trials {
+            rows: keep.then(Vec::new),
+            ..Trials::default()
+        }
+    }
+
+    /// Adds the next trial.
+    pub fn push(&mut self, row: TrialRow) {
+        self.count += 1;
+        self.decisions += row.0;
+        if row.solved() {
+            self.rewarded.push(self.count);
+        }
+        if self.units.last().is_none_or(|&(_, u)| u != row.2) {
+            self.units.push((self.count, row.2));
+        }
+        self.last_error = row.3;
+        if let Some(rows) = &mut self.rows {
+            rows.push(row);
+        }
+    }
+}
+
 /// Imitation of a task's demonstration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub struct ImitationRecord {
@@ -46,7 +91,7 @@ pub struct ImitationRecord {
 /// The paper's bootstrapping after imitation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BootstrapRecord {
-    pub trials: Vec<TrialRow>,
+    pub trials: Trials,
     /// The trial after which the utilities had converged.
     pub converged_at: Option<usize>,
 }
@@ -59,7 +104,7 @@ pub struct StageRecord {
     pub imitation: Option<ImitationRecord>,
     pub bootstrap: Option<BootstrapRecord>,
     /// The learner's own trials on this task (after imitation and bootstrapping, if any).
-    pub trials: Vec<TrialRow>,
+    pub trials: Trials,
     /// Trials after which the greedy policy first solved the task (0: before any).
     pub solved_at: Option<usize>,
     /// Trials after which the greedy path was solved with every TD error below tolerance.

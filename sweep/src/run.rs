@@ -102,7 +102,8 @@ pub fn run(spec: &RunSpec, plan_hash: &str, ctx: &Context) -> RunRecord {
 
 fn go(spec: &RunSpec, ctx: &Context, record: &mut RunRecord) -> Result<(), String> {
     let mut tasks = tasks(spec, ctx)?;
-    let mut learner = LearnerState::new(&spec.entry.learner, spec.entry.seed)?;
+    let e = &spec.entry;
+    let mut learner = LearnerState::new(&e.learner, e.seed, e.keep_trials)?;
     for t in tasks.iter_mut() {
         record.initial.push(learner.solves(t.env.as_mut())?);
     }

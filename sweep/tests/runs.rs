@@ -83,7 +83,11 @@ fn the_continual_learner_on_the_papers_mazes_is_tth_papers_run() {
             outcome.bootstrap.rollout.chosen_utilities()
         );
         assert_eq!(second.trials_to_learn, outcome.adaptation.solved_at);
-        assert_eq!(second.trials.len(), outcome.adaptation.log.len());
+        assert_eq!(second.trials.count, outcome.adaptation.log.len());
+        assert_eq!(
+            second.trials.rows.as_ref().map(Vec::len),
+            Some(second.trials.count)
+        );
         assert_eq!(
             second.utilities,
             outcome.adaptation.rollout.chosen_utilities()

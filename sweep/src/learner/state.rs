@@ -8,7 +8,7 @@
 //! tasks the continual learner's run is exactly `tth paper`'s.
 
 use super::{LearnerSpec, Method, Start, Until};
-use crate::record::{BootstrapRecord, ImitationRecord, StageRecord, TrialRow};
+use crate::record::{BootstrapRecord, ImitationRecord, StageRecord, TrialRow, Trials};
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use tth_core::Tth;
@@ -27,14 +27,16 @@ enum Body {
     Table(TabularQ),
 }
 
-/// A stage's trials: their rows, `solved_at` and `converged_at`.
-type Trained = (Vec<TrialRow>, Option<usize>, Option<usize>);
+/// A stage's trials, `solved_at` and `converged_at`.
+type Trained = (Trials, Option<usize>, Option<usize>);
 
 /// A learner part-way through its sequence.
 #[derive(Debug, Clone)]
 pub struct LearnerState {
     spec: LearnerSpec,
     seed: u64,
+    /// Keep every trial's row in the records.
+    keep_trials: bool,
     body: Body,
     /// Exploration of Q-learning and tabular trials (made at the first such trial).
     explore: Option<ChaCha8Rng>,
@@ -73,7 +75,7 @@ fn text(e: impl std::fmt::Display) -> String {
 impl LearnerState {
     /// The learner before anything is learned: a fresh network (the imitation network, or the
     /// utilities network from scratch) or an empty table.
-    pub fn new(spec: &LearnerSpec, seed: u64) -> Result<Self, String> {
+    pub fn new(spec: &LearnerSpec, seed: u64, keep_trials: bool) -> Result<Self, String> {
         let p = &spec.phases;
         let body = match (spec.method, spec.start) {
             (Method::Tabular | Method::Windowed, _) => {
@@ -89,6 +91,7 @@ impl LearnerState {
         Ok(LearnerState {
             spec: spec.clone(),
             seed,
+            keep_trials,
             body,
             explore: None,
             draws: stream(seed, streams::ADAPTATION),
@@ -178,7 +181,7 @@ impl LearnerState {
     /// Trials of the learner's method until its criterion holds (checked before the first
     /// trial too) or `max_trials`: the rows, `solved_at`, `converged_at`.
     fn train(&mut self, env: &mut dyn Environment) -> Result<Trained, String> {
-        let mut rows = Vec::new();
+        let mut rows = Trials::new(self.keep_trials);
         let (mut solved_at, mut converged_at) = (None, None);
         for trial in 0..=self.spec.max_trials {
             if trial > 0 {
@@ -229,7 +232,7 @@ impl LearnerState {
             task,
             imitation: None,
             bootstrap: None,
-            trials: Vec::new(),
+            trials: Trials::new(self.keep_trials),
             solved_at: None,
             converged_at: None,
             trials_to_learn: None,
@@ -270,8 +273,12 @@ impl LearnerState {
             let seed = self.seed;
             let outcome =
                 bootstrap_phase(self.network_mut()?, env, &p.bootstrap, seed).map_err(text)?;
+            let mut trials = Trials::new(self.keep_trials);
+            for t in &outcome.log.trials {
+                trials.push(row(t));
+            }
             stage.bootstrap = Some(BootstrapRecord {
-                trials: outcome.log.trials.iter().map(row).collect(),
+                trials,
                 converged_at: outcome.converged_at,
             });
             stage.trials_to_learn = outcome.converged_at;

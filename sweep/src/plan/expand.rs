@@ -45,6 +45,8 @@ pub struct RunEntry {
     pub seed: u64,
     /// Earlier tasks no longer solved are relearned on a copy after each task.
     pub relearn: bool,
+    /// The record keeps every trial's row (else a summary of each stage's trials).
+    pub keep_trials: bool,
 }
 
 /// A run ready to go: its id, its place in the plan and the mazes it needs.
@@ -100,6 +102,7 @@ pub fn expand(plan: &Plan) -> Vec<RunSpec> {
                     learner: learner.clone(),
                     seed,
                     relearn: plan.relearn,
+                    keep_trials: plan.keep_trials,
                 };
                 let id = entry.id();
                 if !seen.insert(id.clone()) {

@@ -33,6 +33,7 @@ struct PlanFile {
     seeds: Spanned<Seeds>,
     perception_seed: Option<u64>,
     relearn: Option<bool>,
+    keep_trials: Option<bool>,
     #[serde(default)]
     files: Vec<FilesFile>,
     #[serde(default)]
@@ -160,6 +161,7 @@ pub fn load_plan(path: &Path, limits: &Limits) -> Result<Plan, PlanError> {
         seeds: raw.seeds.get_ref().0.clone(),
         perception_seed: raw.perception_seed.unwrap_or(1),
         relearn: raw.relearn.unwrap_or(false),
+        keep_trials: raw.keep_trials.unwrap_or(true),
         sequences,
         learners,
     };

@@ -63,6 +63,8 @@ pub struct Plan {
     /// After each task, relearn every earlier task that is no longer solved (on a copy of the
     /// learner) and count the trials.
     pub relearn: bool,
+    /// Records keep every trial's row (else each stage's summary only).
+    pub keep_trials: bool,
     pub sequences: Vec<TaskSequence>,
     pub learners: Vec<LearnerSpec>,
 }
