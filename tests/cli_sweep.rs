@@ -1,6 +1,6 @@
 //! `tth sweep` through the binary: three shards merged give the records of one unsharded run
 //! (apart from wall times); a sweep killed mid-run and resumed gives them too, and a torn last
-//! line is dropped with a note; rerunning skips what is recorded; `--limit` runs the plan's
+//! line is dropped with a note; a running sweep's folder is locked; rerunning skips what is recorded; `--limit` runs the plan's
 //! first runs; merge refuses folders of different plans; a bad plan ends with exit code 2 and
 //! its file, line and column; the report's figures are the records'.
 
@@ -170,6 +170,10 @@ fn a_killed_sweep_resumed_gives_the_same_records() {
         assert!(started.elapsed() < Duration::from_secs(60), "no records");
         std::thread::sleep(Duration::from_millis(5));
     }
+    // While it runs, a second sweep into the same folder is refused.
+    let second = sweep(&slow, &dir, &[]);
+    assert_eq!(second.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&second.stderr).contains("in use by another sweep"));
     child.kill().unwrap();
     child.wait().unwrap();
     let partial = records(&dir);
