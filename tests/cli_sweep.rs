@@ -6,8 +6,7 @@
 
 mod common;
 
-use common::tth;
-use std::collections::BTreeMap;
+use common::{sweep_records as records, tth};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -34,16 +33,6 @@ fn ok(out: &std::process::Output) -> String {
         String::from_utf8_lossy(&out.stderr)
     );
     String::from_utf8_lossy(&out.stdout).into_owned()
-}
-
-/// A folder's records by id, wall times zeroed.
-fn records(dir: &Path) -> BTreeMap<String, RunRecord> {
-    read_records(dir)
-        .unwrap()
-        .records
-        .into_iter()
-        .map(|r| (r.id.clone(), r.without_times()))
-        .collect()
 }
 
 fn sweep(plan: &str, out: &Path, extra: &[&str]) -> std::process::Output {
@@ -303,56 +292,53 @@ fn bad_plans_end_with_exit_2_and_their_place() {
             "unknown field `colour`",
         ),
     ];
-    for (i, (tail, line, col, what)) in cases.iter().enumerate() {
-        let path = dir.join(format!("bad{i}.toml"));
-        std::fs::write(&path, format!("seeds = 2\n{tail}{files}")).unwrap();
+    // The plan `text` written to `name` and swept: its exit code and message.
+    let refused = |name: &str, text: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
         let out = tth(&[
             "sweep",
             path.to_str().unwrap(),
             "--out",
             dir.join("o").to_str().unwrap(),
         ]);
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{tail}: {err}");
+        assert!(!dir.join("o").exists(), "nothing written for a bad plan");
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+            path,
+        )
+    };
+    for (i, (tail, line, col, what)) in cases.iter().enumerate() {
+        let (code, err, path) = refused(
+            &format!("bad{i}.toml"),
+            &format!("seeds = 2\n{tail}{files}"),
+        );
+        assert_eq!(code, Some(2), "{tail}: {err}");
         let place = format!("{}:{line}:{col}: ", path.display());
         assert!(err.contains(&place) && err.contains(what), "{tail}: {err}");
         assert_eq!(err.lines().count(), 1, "one message: {err}");
-        assert!(!dir.join("o").exists(), "nothing written for a bad plan");
     }
     // A maze file's own mistake is placed in the maze file.
     let bad_maze = dir.join("bad.maze");
     std::fs::write(&bad_maze, "name = x\nwidth 3\n---\n###\n").unwrap();
-    let path = dir.join("maze.toml");
-    std::fs::write(
-        &path,
-        "seeds = 1\n[[files]]\neach = [\"bad.maze\"]\n[[learners]]\nname = \"q\"\n",
-    )
-    .unwrap();
-    let out = tth(&[
-        "sweep",
-        path.to_str().unwrap(),
-        "--out",
-        dir.join("o").to_str().unwrap(),
-    ]);
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let learner = "[[learners]]\nname = \"q\"\n";
+    let (code, err, _) = refused(
+        "maze.toml",
+        &format!("seeds = 1\n[[files]]\neach = [\"bad.maze\"]\n{learner}"),
+    );
+    assert_eq!(code, Some(2));
     assert!(
         err.contains(&format!("{}:2:1: ", bad_maze.display())),
         "{err}"
     );
     // A glob that matches nothing, and a shard that does not exist.
-    std::fs::write(
-        &path,
-        "seeds = 1\n[[files]]\neach = [\"none*.maze\"]\n[[learners]]\nname = \"q\"\n",
-    )
-    .unwrap();
-    let out = tth(&[
-        "sweep",
-        path.to_str().unwrap(),
-        "--out",
-        dir.join("o").to_str().unwrap(),
-    ]);
-    assert!(String::from_utf8_lossy(&out.stderr).contains(":3:9: no file matches `none*.maze`"));
+    let (code, err, _) = refused(
+        "glob.toml",
+        &format!("seeds = 1\n[[files]]\neach = [\"none*.maze\"]\n{learner}"),
+    );
+    assert_eq!(code, Some(2));
+    assert!(err.contains(":3:9: no file matches `none*.maze`"), "{err}");
     let out = tth(&["sweep", &plan("small"), "--out", "x", "--shard", "3/3"]);
     assert_eq!(out.status.code(), Some(2));
 }

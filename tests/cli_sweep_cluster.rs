@@ -5,12 +5,11 @@
 
 mod common;
 
-use common::tth;
+use common::{sweep_records as records, tth};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use tth_sweep::record::RunRecord;
-use tth_sweep::store::read_records;
 
 /// The doc's shell blocks, by the name on their `# file:` line.
 fn scripts() -> BTreeMap<String, String> {
@@ -38,15 +37,6 @@ fn scratch(name: &str) -> PathBuf {
 
 fn plan() -> String {
     format!("{}/tests/data/sweep/small.toml", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn records(dir: &Path) -> BTreeMap<String, RunRecord> {
-    read_records(dir)
-        .unwrap()
-        .records
-        .into_iter()
-        .map(|r| (r.id.clone(), r.without_times()))
-        .collect()
 }
 
 /// Runs `script` with bash in `dir`, `tth` on the path, and `env` set.

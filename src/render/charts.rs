@@ -54,6 +54,65 @@ pub(crate) fn escape(text: &str) -> String {
         .replace('>', "&gt;")
 }
 
+/// Where a plot sits in its SVG document: its left and top edges and its size.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Area {
+    pub left: f64,
+    pub top: f64,
+    pub w: f64,
+    pub h: f64,
+}
+
+/// Opens an SVG document of `width` x `height` on white with `title` centred on `title_x`.
+pub(crate) fn open_svg(svg: &mut String, width: f64, height: f64, title_x: f64, title: &str) {
+    let _ = writeln!(
+        svg,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" font-family="sans-serif" font-size="12">"#
+    );
+    let _ = writeln!(svg, r#"<rect width="100%" height="100%" fill="white"/>"#);
+    let _ = writeln!(
+        svg,
+        r#"<text x="{title_x}" y="22" text-anchor="middle" font-size="15">{}</text>"#,
+        escape(title)
+    );
+}
+
+/// A horizontal grid line across `area` at `y` (document units) with its label on the left.
+pub(crate) fn y_tick(svg: &mut String, area: Area, y: f64, label: &str) {
+    let _ = writeln!(
+        svg,
+        r##"<line x1="{0}" y1="{1:.1}" x2="{2:.1}" y2="{1:.1}" stroke="#ddd"/><text x="{3}" y="{4:.1}" text-anchor="end">{5}</text>"##,
+        area.left,
+        y,
+        area.left + area.w,
+        area.left - 6.0,
+        y + 4.0,
+        label
+    );
+}
+
+/// The plot's frame, and the axis labels (the x label near the document's bottom, `height`).
+pub(crate) fn frame(svg: &mut String, area: Area, height: f64, x_label: &str, y_label: &str) {
+    let Area { left, top, w, h } = area;
+    let _ = writeln!(
+        svg,
+        r##"<rect x="{left}" y="{top}" width="{w}" height="{h}" fill="none" stroke="#333"/>"##
+    );
+    let _ = writeln!(
+        svg,
+        r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
+        left + w / 2.0,
+        height - 12.0,
+        escape(x_label)
+    );
+    let _ = writeln!(
+        svg,
+        r#"<text x="16" y="{0}" text-anchor="middle" transform="rotate(-90 16 {0})">{1}</text>"#,
+        top + h / 2.0,
+        escape(y_label)
+    );
+}
+
 impl Chart {
     /// The chart as a complete SVG document.
     pub fn to_svg(&self) -> String {
@@ -81,30 +140,18 @@ impl Chart {
         let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * plot_w;
         let py = |y: f64| TOP + plot_h - (y - y0) / (y1 - y0) * plot_h;
 
+        let area = Area {
+            left: LEFT,
+            top: TOP,
+            w: plot_w,
+            h: plot_h,
+        };
         let mut svg = String::new();
-        let _ = writeln!(
-            svg,
-            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{HEIGHT}" viewBox="0 0 {WIDTH} {HEIGHT}" font-family="sans-serif" font-size="12">"#
-        );
-        let _ = writeln!(svg, r#"<rect width="100%" height="100%" fill="white"/>"#);
-        let _ = writeln!(
-            svg,
-            r#"<text x="{}" y="22" text-anchor="middle" font-size="15">{}</text>"#,
-            LEFT + plot_w / 2.0,
-            escape(&self.title)
-        );
+        open_svg(&mut svg, WIDTH, HEIGHT, LEFT + plot_w / 2.0, &self.title);
         // Grid and ticks.
         let mut y = (y0 / ys).ceil() * ys;
         while y <= y1 + 1e-9 {
-            let _ = writeln!(
-                svg,
-                r##"<line x1="{LEFT}" y1="{0:.1}" x2="{1:.1}" y2="{0:.1}" stroke="#ddd"/><text x="{2}" y="{3:.1}" text-anchor="end">{4}</text>"##,
-                py(y),
-                LEFT + plot_w,
-                LEFT - 6.0,
-                py(y) + 4.0,
-                trim(y)
-            );
+            y_tick(&mut svg, area, py(y), &trim(y));
             y += ys;
         }
         let mut x = (x0 / xs).ceil() * xs;
@@ -119,23 +166,7 @@ impl Chart {
             );
             x += xs;
         }
-        let _ = writeln!(
-            svg,
-            r##"<rect x="{LEFT}" y="{TOP}" width="{plot_w}" height="{plot_h}" fill="none" stroke="#333"/>"##
-        );
-        let _ = writeln!(
-            svg,
-            r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
-            LEFT + plot_w / 2.0,
-            HEIGHT - 12.0,
-            escape(&self.x_label)
-        );
-        let _ = writeln!(
-            svg,
-            r#"<text x="16" y="{0}" text-anchor="middle" transform="rotate(-90 16 {0})">{1}</text>"#,
-            TOP + plot_h / 2.0,
-            escape(&self.y_label)
-        );
+        frame(&mut svg, area, HEIGHT, &self.x_label, &self.y_label);
         // Lines, markers and the legend.
         for (k, s) in self.series.iter().enumerate() {
             let path: Vec<String> = s

@@ -2,7 +2,7 @@
 //! intervals), the distribution of trials per learner (box plots on a log scale), and each
 //! accuracy matrix as a heat map.
 
-use super::charts::{escape, tick_step, trim};
+use super::charts::{Area, escape, frame, open_svg, tick_step, trim, y_tick};
 use std::fmt::Write;
 use tth_sweep::report::{Lifelong, Report};
 use tth_sweep::stats::Quartiles;
@@ -45,42 +45,13 @@ fn file_safe(name: &str) -> String {
         .collect()
 }
 
-/// The document's head: size, background, title.
-fn head(svg: &mut String, width: f64, height: f64, title: &str) {
-    let _ = writeln!(
-        svg,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" font-family="sans-serif" font-size="12">"#
-    );
-    let _ = writeln!(svg, r#"<rect width="100%" height="100%" fill="white"/>"#);
-    let _ = writeln!(
-        svg,
-        r#"<text x="{}" y="22" text-anchor="middle" font-size="15">{}</text>"#,
-        width / 2.0,
-        escape(title)
-    );
-}
-
-/// Axis labels and the plot's frame.
-fn frame(svg: &mut String, x_label: &str, y_label: &str) {
-    let (w, h) = (WIDTH - LEFT - RIGHT, HEIGHT - TOP - BOTTOM);
-    let _ = writeln!(
-        svg,
-        r##"<rect x="{LEFT}" y="{TOP}" width="{w}" height="{h}" fill="none" stroke="#333"/>"##
-    );
-    let _ = writeln!(
-        svg,
-        r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
-        LEFT + w / 2.0,
-        HEIGHT - 12.0,
-        escape(x_label)
-    );
-    let _ = writeln!(
-        svg,
-        r#"<text x="16" y="{0}" text-anchor="middle" transform="rotate(-90 16 {0})">{1}</text>"#,
-        TOP + h / 2.0,
-        escape(y_label)
-    );
-}
+/// The plot area of the two charts.
+const AREA: Area = Area {
+    left: LEFT,
+    top: TOP,
+    w: WIDTH - LEFT - RIGHT,
+    h: HEIGHT - TOP - BOTTOM,
+};
 
 fn legend(svg: &mut String, k: usize, colour: &str, label: &str) {
     let (lx, ly) = (WIDTH - RIGHT + 14.0, TOP + 14.0 + 20.0 * k as f64);
@@ -117,23 +88,11 @@ fn success_by_events(report: &Report) -> String {
     let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * w;
     let py = |y: f64| TOP + h - y * h;
     let mut svg = String::new();
-    head(
-        &mut svg,
-        WIDTH,
-        HEIGHT,
-        "Success against the number of events (95 % Wilson intervals)",
-    );
+    let title = "Success against the number of events (95 % Wilson intervals)";
+    open_svg(&mut svg, WIDTH, HEIGHT, LEFT + w / 2.0, title);
     for k in 0..=5 {
         let y = k as f64 / 5.0;
-        let _ = writeln!(
-            svg,
-            r##"<line x1="{LEFT}" y1="{0:.1}" x2="{1:.1}" y2="{0:.1}" stroke="#ddd"/><text x="{2}" y="{3:.1}" text-anchor="end">{4}</text>"##,
-            py(y),
-            LEFT + w,
-            LEFT - 6.0,
-            py(y) + 4.0,
-            trim(y)
-        );
+        y_tick(&mut svg, AREA, py(y), &trim(y));
     }
     let step = tick_step(x1 - x0).max(1.0);
     let mut x = (x0 / step).ceil() * step;
@@ -149,6 +108,8 @@ fn success_by_events(report: &Report) -> String {
     }
     frame(
         &mut svg,
+        AREA,
+        HEIGHT,
         "significant events on the first task's optimal path",
         "share of runs that succeeded",
     );
@@ -202,26 +163,21 @@ fn trials_by_learner(report: &Report) -> String {
     let py = |t: f64| TOP + h - (t + 1.0).log10() / decades * h;
     let slot = w / n as f64;
     let mut svg = String::new();
-    head(
+    open_svg(
         &mut svg,
         WIDTH,
         HEIGHT,
+        LEFT + w / 2.0,
         "Trials to learn each task after the first",
     );
     let ticks = std::iter::once(0.0).chain((0..decades as i32).map(|d| 10f64.powi(d)));
     for t in ticks {
-        let _ = writeln!(
-            svg,
-            r##"<line x1="{LEFT}" y1="{0:.1}" x2="{1:.1}" y2="{0:.1}" stroke="#ddd"/><text x="{2}" y="{3:.1}" text-anchor="end">{4}</text>"##,
-            py(t),
-            LEFT + w,
-            LEFT - 6.0,
-            py(t) + 4.0,
-            trim(t)
-        );
+        y_tick(&mut svg, AREA, py(t), &trim(t));
     }
     frame(
         &mut svg,
+        AREA,
+        HEIGHT,
         "learner (under each: runs that never learned the task)",
         "trials (log scale of trials + 1)",
     );
@@ -268,15 +224,11 @@ fn heat_map(l: &Lifelong) -> String {
     let width = (left + cell * l.tasks as f64 + 40.0).max(560.0);
     let height = top + cell * (l.tasks + 1) as f64 + 24.0;
     let mut svg = String::new();
-    head(
-        &mut svg,
-        width,
-        height,
-        &format!(
-            "{}: task solved after learning each task ({} runs)",
-            l.learner, l.runs
-        ),
+    let title = format!(
+        "{}: task solved after learning each task ({} runs)",
+        l.learner, l.runs
     );
+    open_svg(&mut svg, width, height, width / 2.0, &title);
     let rows = std::iter::once(("nothing".to_string(), &l.baseline)).chain(
         l.accuracy
             .iter()

@@ -89,3 +89,16 @@ pub fn refused(out: &Output, prefix: &str, part: &str) {
     assert!(err.starts_with(&format!("tth: {prefix}")), "{err}");
     assert!(err.contains(part), "{err}");
 }
+
+/// A sweep folder's records by run id, wall times zeroed: what two sweeps of the same plan
+/// must agree on.
+pub fn sweep_records(
+    dir: &std::path::Path,
+) -> std::collections::BTreeMap<String, tth_sweep::record::RunRecord> {
+    tth_sweep::store::read_records(dir)
+        .unwrap()
+        .records
+        .into_iter()
+        .map(|r| (r.id.clone(), r.without_times()))
+        .collect()
+}
