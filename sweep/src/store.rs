@@ -46,19 +46,10 @@ fn io(path: &Path, e: std::io::Error) -> StoreError {
     StoreError::Io(format!("{}: {e}", path.display()))
 }
 
-/// Writes `bytes` to `path` through a synced temporary file renamed over it.
+/// Writes `bytes` to `path` through the engine's atomic write (a synced temporary file
+/// renamed over it).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), StoreError> {
-    let tmp = path.with_extension(format!("tmp-{}", std::process::id()));
-    let result = (|| {
-        let mut f = File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = fs::remove_file(&tmp);
-    }
-    result.map_err(|e| io(path, e))
+    tth_core::io::write_atomic(path, bytes).map_err(|e| StoreError::Io(e.to_string()))
 }
 
 /// The records of a runs file and what was wrong with its end, if anything.

@@ -1,4 +1,5 @@
-//! Saved runs: a `tth fit` checkpoint and a `tth paper` phase checkpoint. The frame (magic
+//! Saved runs: a `tth fit` checkpoint, a network saved alone, and a `tth paper` phase
+//! checkpoint. The frame (magic
 //! number, version, checksum) and every network inside are checked by the engine as they are
 //! decoded (shapes against the values present before anything is allocated from them, tables
 //! against each other, every number finite); this adds the limits and the parts of a paper run
@@ -10,13 +11,22 @@ use super::{InputError, Limits};
 use crate::khepera::paper::PaperRun;
 use crate::perception::elman::Elman;
 use crate::perception::mlp::Mlp;
-use tth_core::{Checkpoint, Tth};
+use tth_core::{Checkpoint, CheckpointError, EnvelopeError, TrainerConfig, Tth};
 
 /// A training checkpoint (`tth fit --save`).
 pub fn load_training(file: &str, bytes: &[u8], limits: &Limits) -> Result<Checkpoint, InputError> {
     limits.check_size(file, bytes.len() as u64)?;
     let checkpoint =
         Checkpoint::decode(bytes).map_err(|e| InputError::file(file, e.to_string()))?;
+    check_training(file, checkpoint, limits)
+}
+
+/// A decoded training checkpoint within the limits, with a usable tolerance.
+fn check_training(
+    file: &str,
+    checkpoint: Checkpoint,
+    limits: &Limits,
+) -> Result<Checkpoint, InputError> {
     check_network(file, &checkpoint.network, limits)?;
     let tolerance = checkpoint.trainer.tolerance;
     if !(tolerance.is_finite() && tolerance > 0.0) {
@@ -26,6 +36,32 @@ pub fn load_training(file: &str, bytes: &[u8], limits: &Limits) -> Result<Checkp
         ));
     }
     Ok(checkpoint)
+}
+
+/// A model to predict with: a training checkpoint (its network and trainer settings), or a
+/// network saved alone ([`Tth::to_bytes`]; judged with the default trainer settings). A file
+/// of neither kind is refused as not a training checkpoint, the kind `tth predict` names.
+pub fn load_model(
+    file: &str,
+    bytes: &[u8],
+    limits: &Limits,
+) -> Result<(Tth, TrainerConfig), InputError> {
+    limits.check_size(file, bytes.len() as u64)?;
+    let wrong_kind =
+        |e: &CheckpointError| matches!(e, CheckpointError::Frame(EnvelopeError::WrongKind { .. }));
+    let refused = |e: CheckpointError| InputError::file(file, e.to_string());
+    match Checkpoint::decode(bytes) {
+        Ok(run) => check_training(file, run, limits).map(|c| (c.network, c.trainer)),
+        Err(e) if wrong_kind(&e) => match Tth::from_bytes(bytes) {
+            Ok(net) => {
+                check_network(file, &net, limits)?;
+                Ok((net, TrainerConfig::default()))
+            }
+            Err(other) if wrong_kind(&other) => Err(refused(e)),
+            Err(other) => Err(refused(other)),
+        },
+        Err(e) => Err(refused(e)),
+    }
 }
 
 /// A phase checkpoint of a simulated paper run (`tth paper --out`).

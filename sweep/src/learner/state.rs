@@ -10,21 +10,24 @@
 use super::{LearnerSpec, Method, Start, Until};
 use crate::record::{BootstrapRecord, ImitationRecord, StageRecord, TrialRow, Trials};
 use rand::RngExt;
-use rand_chacha::ChaCha8Rng;
 use tth_core::Tth;
-use tth_rl::phases::{bootstrap_phase, imitation_phase, stream, streams};
+use tth_core::rng::{Rng, stream};
+use tth_rl::phases::{bootstrap_phase, imitation_phase, streams};
 use tth_rl::rollout::{Rollout, greedy_rollout};
 use tth_rl::tabular::TabularQ;
 use tth_rl::{
-    ContinualLearner, Demonstration, Environment, TrialRecord, imitate, q_learning_trial,
+    ContinualLearner, Demonstration, Environment, Episode, ExplorationConfig, Learner, QLearner,
+    Trial, TrialRecord, imitate,
 };
 
-/// What the learner holds (networks boxed: a table is small).
+/// What the learner holds (boxed: a network is large, a table small).
 #[derive(Debug, Clone)]
 enum Body {
+    /// A network no trial learner holds yet (before the first trial, after imitation).
     Net(Box<Tth>),
+    Q(Box<QLearner>),
     Continual(Box<ContinualLearner>),
-    Table(TabularQ),
+    Table(Box<TabularQ<ExplorationConfig>>),
 }
 
 /// A stage's trials, `solved_at` and `converged_at`.
@@ -38,11 +41,7 @@ pub struct LearnerState {
     /// Keep every trial's row in the records.
     keep_trials: bool,
     body: Body,
-    /// Exploration of Q-learning and tabular trials (made at the first such trial).
-    explore: Option<ChaCha8Rng>,
-    /// The continual learner's draws.
-    draws: ChaCha8Rng,
-    env_seeds: ChaCha8Rng,
+    env_seeds: Rng,
 }
 
 /// What learning one task did, before the runner adds the task's place and time.
@@ -50,7 +49,7 @@ pub type StageOutcome = StageRecord;
 
 /// A trial's summary row.
 fn row(t: &TrialRecord) -> TrialRow {
-    TrialRow(t.steps.len(), t.reward, t.high_level_units, t.largest_error)
+    TrialRow(t.step_count, t.reward, t.high_level_units, t.largest_error)
 }
 
 /// The largest TD error along a greedy path, judged without learning.
@@ -78,9 +77,13 @@ impl LearnerState {
     pub fn new(spec: &LearnerSpec, seed: u64, keep_trials: bool) -> Result<Self, String> {
         let p = &spec.phases;
         let body = match (spec.method, spec.start) {
-            (Method::Tabular | Method::Windowed, _) => {
-                Body::Table(TabularQ::new(p.network.outputs, p.network.learning_rate))
-            }
+            (Method::Tabular | Method::Windowed, _) => Body::Table(Box::new(TabularQ::new(
+                p.network.outputs,
+                p.network.learning_rate,
+                p.bootstrap.q,
+                spec.exploration,
+                stream(seed, streams::BOOTSTRAP),
+            ))),
             (_, Start::Imitation) => Body::Net(Box::new(p.network.build().map_err(text)?)),
             (_, Start::Scratch) => {
                 let mut config = p.network.clone();
@@ -93,27 +96,20 @@ impl LearnerState {
             seed,
             keep_trials,
             body,
-            explore: None,
-            draws: stream(seed, streams::ADAPTATION),
             env_seeds: stream(seed, streams::ADAPTATION_ENV),
         })
     }
 
-    /// The greedy path in `env` (the network untouched), or for a table whether it solves.
+    /// The greedy path in `env` from the default episode, the learner untouched.
     fn greedy(&self, env: &mut dyn Environment) -> Result<Rollout, String> {
-        let max_steps = self.spec.phases.bootstrap.q.max_steps;
-        let net = match &self.body {
-            Body::Net(net) => net,
-            Body::Continual(c) => c.ltm(),
-            Body::Table(t) => {
-                let solved = t.greedy_solves(env, 0, max_steps).map_err(text)?;
-                return Ok(Rollout {
-                    rows: Vec::new(),
-                    solved,
-                });
-            }
-        };
-        greedy_rollout(net, env, 0, max_steps).map_err(text)
+        let (start, max_steps) = (Episode::default(), self.spec.phases.bootstrap.q.max_steps);
+        match &self.body {
+            Body::Net(net) => greedy_rollout(net, env, start, max_steps),
+            Body::Q(q) => q.greedy(env, start, max_steps),
+            Body::Continual(c) => c.greedy(env, start, max_steps),
+            Body::Table(t) => t.greedy(env, start, max_steps),
+        }
+        .map_err(text)
     }
 
     /// Whether the greedy policy solves `env`.
@@ -125,6 +121,7 @@ impl LearnerState {
     pub fn units(&self) -> usize {
         match &self.body {
             Body::Net(net) => net.high_level_units(),
+            Body::Q(q) => q.network().high_level_units(),
             Body::Continual(c) => c.ltm().high_level_units(),
             Body::Table(_) => 0,
         }
@@ -140,40 +137,48 @@ impl LearnerState {
         Ok((path.solved, converged))
     }
 
-    /// One trial of the learner's method in `env`.
+    /// A copy of the network of a `Net` body, to hand to a phase or a trial learner (which
+    /// then replaces the body).
+    fn take_network(&self) -> Result<Tth, String> {
+        match &self.body {
+            Body::Net(net) => Ok((**net).clone()),
+            _ => Err("the network is held by a trial learner already".into()),
+        }
+    }
+
+    /// One trial of the learner's method in `env`; the first makes the trial learner from
+    /// the network (Q-learning's exploration stream fresh, as `rl_comparison` had it).
     fn trial(&mut self, env: &mut dyn Environment, number: usize) -> Result<TrialRecord, String> {
         let env_seed = self.env_seeds.random();
-        let seed = self.seed;
-        let spec = &self.spec;
-        if spec.method == Method::Continual
-            && let Body::Net(net) = &self.body
-        {
-            let learner =
-                ContinualLearner::new((**net).clone(), spec.phases.continual).map_err(text)?;
-            self.body = Body::Continual(Box::new(learner));
+        if let Body::Net(_) = self.body {
+            let net = self.take_network()?;
+            let spec = &self.spec;
+            self.body = match spec.method {
+                Method::Continual => Body::Continual(Box::new(
+                    ContinualLearner::new(
+                        net,
+                        spec.phases.continual,
+                        stream(self.seed, streams::ADAPTATION),
+                    )
+                    .map_err(text)?,
+                )),
+                _ => Body::Q(Box::new(
+                    QLearner::new(
+                        net,
+                        spec.phases.bootstrap.q,
+                        spec.exploration,
+                        stream(self.seed, streams::BOOTSTRAP),
+                    )
+                    .map_err(text)?,
+                )),
+            };
         }
-        let explore = self
-            .explore
-            .get_or_insert_with(|| stream(seed, streams::BOOTSTRAP));
+        let trial = Trial::new(number).seeded(env_seed);
         match &mut self.body {
-            Body::Continual(c) => c.trial(env, &mut self.draws, env_seed, number),
-            Body::Net(net) => q_learning_trial(
-                net,
-                env,
-                &spec.exploration,
-                explore,
-                env_seed,
-                &spec.phases.bootstrap.q,
-                number,
-            ),
-            Body::Table(t) => t.trial(
-                env,
-                &spec.exploration,
-                explore,
-                env_seed,
-                &spec.phases.bootstrap.q,
-                number,
-            ),
+            Body::Q(q) => q.trial(env, trial),
+            Body::Continual(c) => c.trial(env, trial),
+            Body::Table(t) => t.trial(env, trial),
+            Body::Net(_) => unreachable!("replaced above"),
         }
         .map_err(text)
     }
@@ -215,6 +220,7 @@ impl LearnerState {
     fn network_mut(&mut self) -> Result<&mut Tth, String> {
         match &mut self.body {
             Body::Net(net) => Ok(&mut **net),
+            Body::Q(q) => Ok(q.network_mut()),
             _ => Err("imitation needs a single network".into()),
         }
     }
@@ -270,9 +276,10 @@ impl LearnerState {
             }
         }
         if task == 0 && self.spec.bootstrap {
-            let seed = self.seed;
-            let outcome =
-                bootstrap_phase(self.network_mut()?, env, &p.bootstrap, seed).map_err(text)?;
+            let net = self.take_network()?;
+            let (net, outcome) =
+                bootstrap_phase(net, env, &p.bootstrap, self.seed).map_err(text)?;
+            self.body = Body::Net(Box::new(net));
             let mut trials = Trials::new(self.keep_trials);
             for t in &outcome.log.trials {
                 trials.push(row(t));
