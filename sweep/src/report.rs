@@ -112,12 +112,23 @@ pub struct RunLine {
     pub learner: String,
     pub tasks: Vec<String>,
     pub seed: u64,
-    /// Per task: trials to learn it (`None`: not learned), units after it, and the largest
-    /// distance of the greedy path's utilities from `gamma^(T-t)`.
-    pub stages: Vec<(Option<usize>, usize, Option<f64>)>,
+    /// Per task: what it took and left.
+    pub stages: Vec<StageLine>,
     /// Every task still solved at the end.
     pub kept: bool,
     pub error: Option<String>,
+}
+
+/// One task of a run: imitation epochs (if it imitated), trials to learn it (`None`: not
+/// learned), units after it, decisions on the greedy path and their utilities' largest
+/// distance from `gamma^(T-t)`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StageLine {
+    pub epochs: Option<u64>,
+    pub trials: Option<usize>,
+    pub units: usize,
+    pub steps: usize,
+    pub deviation: Option<f64>,
 }
 
 /// The largest distance of a greedy path's chosen utilities from `gamma^(T-t)`, what
@@ -142,7 +153,13 @@ fn run_line(r: &RunRecord) -> RunLine {
         stages: r
             .stages
             .iter()
-            .map(|s| (s.trials_to_learn, s.units, deviation(&s.utilities, gamma)))
+            .map(|s| StageLine {
+                epochs: s.imitation.map(|i| i.epochs),
+                trials: s.trials_to_learn,
+                units: s.units,
+                steps: s.utilities.len(),
+                deviation: deviation(&s.utilities, gamma),
+            })
             .collect(),
         kept: r.retained_all(),
         error: r.error.clone(),
@@ -474,8 +491,9 @@ impl Report {
     fn runs_markdown(&self, s: &mut String) {
         let _ = writeln!(
             s,
-            "\n## Every run\n\nPer task: trials to learn it, high-level units after it, and \
-             \"dev\", the largest distance of the greedy path's utilities from gamma^(T-t).\n"
+            "\n## Every run\n\nPer task: imitation epochs, trials to learn it, high-level units \
+             after it, decisions on the greedy path, and \"dev\", the largest distance of their \
+             utilities from gamma^(T-t).\n"
         );
         let _ = writeln!(
             s,
@@ -485,10 +503,15 @@ impl Report {
             let stages: Vec<String> = l
                 .stages
                 .iter()
-                .map(|(t, u, d)| {
-                    let trials = t.map_or("not learned".into(), |t| format!("{t} trials"));
-                    let dev = d.map_or(String::new(), |d| format!(", dev {d:.3}"));
-                    format!("{trials}, {u} units{dev}")
+                .map(|st| {
+                    let epochs = st.epochs.map_or(String::new(), |e| format!("{e} epochs, "));
+                    let trials = st
+                        .trials
+                        .map_or("not learned".into(), |t| format!("{t} trials"));
+                    let dev = st.deviation.map_or(String::new(), |d| {
+                        format!(", {} steps, dev {d:.3}", st.steps)
+                    });
+                    format!("{epochs}{trials}, {} units{dev}", st.units)
                 })
                 .collect();
             let kept = match &l.error {
