@@ -45,6 +45,8 @@ enum Command {
     Predict(cmd::predict::PredictArgs),
     /// Ring's benchmark sequences: the Reber grammars and the variable-gap tasks.
     Sequences(cmd::sequences::SequencesArgs),
+    /// A plan of many runs across cores, resumable and shardable; `merge`; `report`.
+    Sweep(cmd::sweep::SweepArgs),
 }
 
 fn main() -> ExitCode {
@@ -65,6 +67,7 @@ fn main() -> ExitCode {
         Command::Fit(args) => cmd::fit::run(args),
         Command::Predict(args) => cmd::predict::run(args),
         Command::Sequences(args) => cmd::sequences::run(args),
+        Command::Sweep(args) => cmd::sweep::run(args),
     };
     let result = result.and_then(|()| console::finish().map_err(cmd::CliError::Failure));
     match result {

@@ -8,6 +8,7 @@ pub mod perception;
 pub mod predict;
 pub mod sequences;
 pub mod sim;
+pub mod sweep;
 
 use std::fmt;
 
