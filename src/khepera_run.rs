@@ -16,7 +16,7 @@ pub const FIG5_MAZE: &str = include_str!("../mazes/fig5.maze");
 
 /// The learner's senses trained with seed 1, built in so that no run waits for training:
 /// `tth perception --seed 1 --out data/perception/ksim-seed1.json` makes this file again.
-pub const SHIPPED_SENSES: &str = include_str!("../data/perception/ksim-seed1.json");
+pub const SHIPPED_SENSES: &str = tth_adapters::khepera::training::BUILT_IN_SEED_1;
 
 /// The senses in the file the user named, or the built-in ones.
 pub fn load_senses(path: Option<&Path>, limits: &Limits) -> Result<SavedSenses, CliError> {

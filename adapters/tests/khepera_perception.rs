@@ -3,7 +3,7 @@
 
 use tth_adapters::khepera::SimConfig;
 use tth_adapters::khepera::senses::SavedSenses;
-use tth_adapters::khepera::training::train_saved;
+use tth_adapters::khepera::training::{senses_for, train_saved};
 
 const SHIPPED: &str = include_str!("../../data/perception/ksim-seed1.json");
 
@@ -36,4 +36,14 @@ fn the_shipped_senses_meet_their_held_out_figures() {
         r.turn_recall >= 0.98 && (r.turn_recall - 1.0).abs() < 1e-12,
         "{r:?}"
     );
+}
+
+/// Runs with perception seed 1 on the default simulator (the sweep's) take the built-in senses
+/// rather than training them again: that simulator is the one they were trained on.
+#[test]
+fn seed_1_on_the_default_simulator_takes_the_built_in_senses() {
+    assert_eq!(SimConfig::default(), SimConfig::with_noise(true));
+    let saved = SavedSenses::from_json(SHIPPED).unwrap();
+    let (senses, report) = senses_for(1, &SimConfig::default());
+    assert_eq!((senses, report), (saved.senses, saved.report));
 }

@@ -11,7 +11,7 @@ use std::sync::{Arc, Mutex};
 use std::time::Instant;
 use tth_adapters::khepera::paper::{KheperaSetup, environment, follow_teacher};
 use tth_adapters::khepera::senses::{Senses, SensesReport};
-use tth_adapters::khepera::training::train_senses;
+use tth_adapters::khepera::training::senses_for;
 use tth_adapters::maze::{Maze, parse_maze};
 use tth_adapters::path::{PathEnv, PathTask};
 use tth_rl::{Demonstration, Environment};
@@ -24,13 +24,14 @@ pub struct Context {
 }
 
 impl Context {
-    /// The senses trained with `seed` (trained at the first call, then shared).
+    /// The senses trained with `seed` (the built-in ones for seed 1, else trained at the first
+    /// call; then shared).
     pub fn senses(&self, seed: u64) -> Arc<(Senses, SensesReport)> {
         let mut cache = self.senses.lock().unwrap_or_else(|e| e.into_inner());
         Arc::clone(
             cache
                 .entry(seed)
-                .or_insert_with(|| Arc::new(train_senses(seed, &self.setup.sim))),
+                .or_insert_with(|| Arc::new(senses_for(seed, &self.setup.sim))),
         )
     }
 }

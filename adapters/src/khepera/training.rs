@@ -153,6 +153,25 @@ pub fn train_saved(seed: u64, sim: &SimConfig) -> SavedSenses {
     SavedSenses::new(&sim.preset.name, seed, senses, report)
 }
 
+/// The senses `train_saved(1, &SimConfig::with_noise(true))` makes (what `tth perception --seed
+/// 1 --out data/perception/ksim-seed1.json` writes), built in so that no run waits for their
+/// training; `adapters/tests/khepera_perception.rs` checks that retraining gives them to the
+/// byte.
+pub const BUILT_IN_SEED_1: &str = include_str!("../../../data/perception/ksim-seed1.json");
+
+/// The senses trained from `seed` on readings of `sim`: the built-in ones when they are those
+/// (seed 1, the default noisy simulator), else trained now.
+pub fn senses_for(seed: u64, sim: &SimConfig) -> (Senses, SensesReport) {
+    if seed == 1 && *sim == SimConfig::with_noise(true) {
+        // The file is part of the build and its tests load it; were it ever unreadable,
+        // training gives the same senses, only later.
+        if let Ok(saved) = SavedSenses::from_json(BUILT_IN_SEED_1) {
+            return (saved.senses, saved.report);
+        }
+    }
+    train_senses(seed, sim)
+}
+
 /// Trains all three networks from `seed` and measures them on held-out data.
 pub fn train_senses(seed: u64, sim: &SimConfig) -> (Senses, SensesReport) {
     let cfg = ImitationConfig::default();
