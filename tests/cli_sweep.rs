@@ -1,7 +1,8 @@
 //! `tth sweep` through the binary: three shards merged give the records of one unsharded run
 //! (apart from wall times); a sweep killed mid-run and resumed gives them too, and a torn last
-//! line is dropped with a note; a running sweep's folder is locked; rerunning skips what is recorded; `--limit` runs the plan's
-//! first runs; merge refuses folders of different plans; a bad plan ends with exit code 2 and
+//! line is dropped with a note; a running sweep's folder is locked; rerunning skips what is
+//! recorded; a plan that grew runs only its added runs; `--limit` runs the plan's first runs;
+//! merge refuses folders of different plans; a bad plan ends with exit code 2 and
 //! its file, line and column; the report's figures are the records'.
 
 mod common;
@@ -232,6 +233,59 @@ fn limit_runs_the_plans_first_runs_and_merge_refuses_other_plans() {
     let out = sweep(&small, &other, &[]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("holds runs of another plan"));
+}
+
+/// A plan of generated mazes with these learners, written into `dir`.
+fn plan_with(dir: &Path, file: &str, learners: &[&str]) -> String {
+    let mut text = String::from(
+        "name = \"grow\"\nseeds = 2\n[[generated]]\nkinds = [\"corners\"]\nevents = [4]\n\
+         seeds = 1\nchanges = [\"goal\"]\n",
+    );
+    for l in learners {
+        text.push_str(&format!("[[learners]]\nname = \"{l}\"\n"));
+    }
+    std::fs::create_dir_all(dir).unwrap();
+    let path = dir.join(file);
+    std::fs::write(&path, text).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+#[test]
+fn a_plan_that_grew_runs_only_its_added_runs_and_one_that_lost_runs_is_refused() {
+    let plans = scratch("grow-plans");
+    let first = plan_with(&plans, "first.toml", &["continual"]);
+    let grown = plan_with(&plans, "grown.toml", &["continual", "q"]);
+    let dir = scratch("grow");
+    ok(&sweep(&first, &dir, &[]));
+    let before = records(&dir);
+    assert_eq!(before.len(), 2);
+    let out = sweep(&grown, &dir, &[]);
+    assert!(ok(&out).contains("2 runs done now, 2 recorded before, of 4"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("the plan grew from `grow`"));
+    let after = records(&dir);
+    for (id, r) in &before {
+        assert!(after[id] == *r, "run {id} changed");
+    }
+    // The same records as the grown plan swept from the start, but for the plan each names
+    // (the runs recorded before were the first plan's).
+    let fresh = scratch("grow-fresh");
+    ok(&sweep(&grown, &fresh, &[]));
+    let fresh = records(&fresh);
+    for (id, r) in &after {
+        let plan = &fresh[id].plan;
+        assert_eq!(before.contains_key(id), r.plan != *plan, "run {id}");
+        let same_plan = RunRecord {
+            plan: plan.clone(),
+            ..r.clone()
+        };
+        assert!(same_plan == fresh[id], "run {id} differs");
+    }
+    assert_eq!(fresh.len(), after.len());
+    // A plan without the continual learner's recorded runs is another plan.
+    let lost = plan_with(&plans, "lost.toml", &["q"]);
+    let out = sweep(&lost, &dir, &[]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("is not one of this plan's"));
 }
 
 #[test]

@@ -111,9 +111,22 @@ fn sweep(
         runs: runs.len(),
         shard: shard.map(|(i, n)| [i, n]),
     };
-    let dir = OutDir::open(out, &meta).map_err(store_error)?;
+    let (slice_runs, _) = select(&runs, shard, None, &Default::default());
+    let ids = slice_runs.into_iter().map(|r| r.id).collect();
+    let dir = OutDir::open(out, &meta, &ids).map_err(store_error)?;
     if let Some(note) = &dir.torn {
         note!("{note}");
+    }
+    if let Some(old) = &dir.grown {
+        note!(
+            "{}: the plan grew from `{}` (hash {}, {} runs): its {} runs recorded are kept, \
+             the others run",
+            out.display(),
+            old.name,
+            old.plan,
+            old.runs,
+            dir.done.len()
+        );
     }
     let (todo, slice) = select(&runs, shard, limit, &dir.done);
     let threads = threads.unwrap_or_else(|| {

@@ -2,7 +2,9 @@
 //! `runs.jsonl` (one finished run a line). A record is appended as one whole line in a single
 //! write and synced before the next, so a kill loses at most the runs in progress and at worst
 //! leaves a torn last line, which the next reader drops (and says so) and the next writer cuts
-//! off before appending. A lock on `plan.json` keeps two sweeps out of one folder.
+//! off before appending. A lock on the folder's `lock` file keeps two sweeps out of one folder.
+//! A plan that grew (every run recorded is still one of its runs: learners or mazes added)
+//! takes the folder over, so that only the added runs run.
 
 use crate::record::{RECORD_FORMAT, RunRecord};
 use serde::{Deserialize, Serialize};
@@ -16,6 +18,8 @@ use std::sync::Mutex;
 pub const RUNS: &str = "runs.jsonl";
 /// The plan file inside an output folder.
 pub const PLAN: &str = "plan.json";
+/// The file a running sweep holds locked (`plan.json` is replaced when a plan grows).
+pub const LOCK: &str = "lock";
 
 /// What an output folder holds runs of.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
@@ -141,26 +145,39 @@ pub struct OutDir {
     pub done: HashSet<String>,
     /// The note about a torn last line, if one was cut off.
     pub torn: Option<String>,
+    /// The earlier plan the folder held, when this plan grew from it.
+    pub grown: Option<PlanMeta>,
+}
+
+fn write_meta(dir: &Path, meta: &PlanMeta) -> Result<(), StoreError> {
+    let text = serde_json::to_vec_pretty(meta).expect("plan meta serialises");
+    write_atomic(&dir.join(PLAN), &text)
 }
 
 impl OutDir {
-    /// Opens (or creates) `dir` for the runs of `meta`: a folder of another plan or slice is
-    /// refused, the records already there are read, and a torn last line is cut off.
-    pub fn open(dir: &Path, meta: &PlanMeta) -> Result<OutDir, StoreError> {
+    /// Opens (or creates) `dir` for the runs of `meta`, whose ids are `ids` (the runs of its
+    /// slice): a folder of another slice, or holding a run that is not among `ids`, is
+    /// refused; a folder of an earlier version of the plan whose records are all among `ids`
+    /// is taken over (`grown` says so). The records already there are read, and a torn last
+    /// line is cut off.
+    pub fn open(dir: &Path, meta: &PlanMeta, ids: &HashSet<String>) -> Result<OutDir, StoreError> {
         fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
-        let lock_path = dir.join(PLAN);
+        let lock_path = dir.join(LOCK);
+        let lock = OpenOptions::new()
+            .create(true)
+            .truncate(false)
+            .write(true)
+            .open(&lock_path)
+            .map_err(|e| io(&lock_path, e))?;
+        if lock.try_lock().is_err() {
+            return Err(StoreError::Mismatch(format!(
+                "{} is in use by another sweep (its lock file is locked)",
+                dir.display()
+            )));
+        }
+        let found = read_records(dir)?;
+        let mut grown = None;
         match read_meta(dir)? {
-            Some(old) if old.plan != meta.plan => {
-                return Err(StoreError::Mismatch(format!(
-                    "{} holds runs of another plan (`{}`, hash {}; this one is `{}`, hash {}): \
-                     give another --out",
-                    dir.display(),
-                    old.name,
-                    old.plan,
-                    meta.name,
-                    meta.plan
-                )));
-            }
             Some(old) if old.shard != meta.shard => {
                 let show = |s: Option<[usize; 2]>| {
                     s.map_or("the whole plan".into(), |[i, n]| format!("shard {i}/{n}"))
@@ -172,20 +189,25 @@ impl OutDir {
                     show(meta.shard)
                 )));
             }
-            Some(_) => {}
-            None => {
-                let text = serde_json::to_vec_pretty(meta).expect("plan meta serialises");
-                write_atomic(&lock_path, &text)?;
+            Some(old) if old.plan != meta.plan => {
+                if let Some(stray) = found.records.iter().find(|r| !ids.contains(&r.id)) {
+                    return Err(StoreError::Mismatch(format!(
+                        "{} holds runs of another plan (`{}`, hash {}; this one is `{}`, hash \
+                         {}; its run {} is not one of this plan's): give another --out",
+                        dir.display(),
+                        old.name,
+                        old.plan,
+                        meta.name,
+                        meta.plan,
+                        stray.id
+                    )));
+                }
+                grown = Some(old);
+                write_meta(dir, meta)?;
             }
+            Some(_) => {}
+            None => write_meta(dir, meta)?,
         }
-        let lock = File::open(&lock_path).map_err(|e| io(&lock_path, e))?;
-        if lock.try_lock().is_err() {
-            return Err(StoreError::Mismatch(format!(
-                "{} is in use by another sweep (its plan file is locked)",
-                dir.display()
-            )));
-        }
-        let found = read_records(dir)?;
         let path = dir.join(RUNS);
         let file = OpenOptions::new()
             .create(true)
@@ -201,6 +223,7 @@ impl OutDir {
             _lock: lock,
             done: found.records.iter().map(|r| r.id.clone()).collect(),
             torn: found.torn,
+            grown,
         })
     }
 
