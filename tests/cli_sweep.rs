@@ -108,23 +108,32 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
     assert!(String::from_utf8_lossy(&wrong.stderr).contains("holds shard 0/3, not shard 1/3"));
     let report = ok(&tth(&["sweep", "report", merged.to_str().unwrap()]));
     for learner in ["continual", "q", "scratch", "tabular"] {
-        let mine: Vec<&RunRecord> = reference
-            .values()
-            .filter(|r| r.entry.learner.name == learner)
-            .collect();
-        let k = mine.iter().filter(|r| r.success()).count();
-        let all_row = format!("| {learner} | all | {} | {k}/{} = ", mine.len(), mine.len());
-        assert!(report.contains(&all_row), "{all_row} in\n{report}");
+        // Pairs and the lifelong sequence of five tasks, never pooled.
+        for tasks in [2, 5] {
+            let mine: Vec<&RunRecord> = reference
+                .values()
+                .filter(|r| r.entry.learner.name == learner && r.entry.tasks.len() == tasks)
+                .collect();
+            let k = mine.iter().filter(|r| r.success()).count();
+            let learned = mine.iter().filter(|r| r.learned_all()).count();
+            let n = mine.len();
+            let all_row = format!("| {learner} | {tasks} | all | {n} | {k}/{n} = ");
+            assert!(report.contains(&all_row), "{all_row} in\n{report}");
+            let kept = format!("| {k}/{learned} = ");
+            let row = report.lines().find(|l| l.starts_with(&all_row)).unwrap();
+            assert!(learned == 0 || row.contains(&kept), "{kept} in {row}");
+        }
     }
     // The paper's two mazes: the continual learner adapts and keeps Fig. 1 in every seed.
     assert!(
-        report.contains("| continual | file | 3 | 3/3 = 100 % (44-100 %)"),
+        report.contains("| continual | 2 | file | 3 | 3/3 = 100 % (44-100 %)"),
         "{report}"
     );
     for file in [
         "report.md",
         "report.json",
-        "success-by-events.svg",
+        "success-by-events-2-tasks.svg",
+        "success-by-events-5-tasks.svg",
         "trials-by-learner.svg",
     ] {
         assert!(merged.join(file).exists(), "{file}");

@@ -20,8 +20,11 @@ const BOTTOM: f64 = 56.0;
 /// Every picture of `report`: file name and SVG text.
 pub fn pictures(report: &Report) -> Vec<(String, String)> {
     let mut out = Vec::new();
-    if !report.by_events.is_empty() {
-        out.push(("success-by-events.svg".into(), success_by_events(report)));
+    let lengths: std::collections::BTreeSet<usize> =
+        report.by_events.iter().map(|b| b.tasks).collect();
+    for tasks in lengths {
+        let name = format!("success-by-events-{tasks}-tasks.svg");
+        out.push((name, success_by_events(report, tasks)));
     }
     if !report.later_trials.is_empty() {
         out.push(("trials-by-learner.svg".into(), trials_by_learner(report)));
@@ -65,16 +68,18 @@ fn legend(svg: &mut String, k: usize, colour: &str, label: &str) {
     );
 }
 
-/// Success share against events, one line per learner, Wilson intervals as bars.
-fn success_by_events(report: &Report) -> String {
+/// Success share against events on sequences of `tasks` tasks, one line per learner, Wilson
+/// intervals as bars.
+fn success_by_events(report: &Report, tasks: usize) -> String {
+    let by_events: Vec<&tth_sweep::report::ByEvents> =
+        report.by_events.iter().filter(|b| b.tasks == tasks).collect();
     let mut learners: Vec<&str> = Vec::new();
-    for b in &report.by_events {
+    for b in &by_events {
         if !learners.contains(&b.learner.as_str()) {
             learners.push(&b.learner);
         }
     }
-    let (x0, x1) = report
-        .by_events
+    let (x0, x1) = by_events
         .iter()
         .fold((f64::MAX, f64::MIN), |(a, b), e| {
             (a.min(e.events as f64), b.max(e.events as f64))
@@ -88,8 +93,9 @@ fn success_by_events(report: &Report) -> String {
     let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * w;
     let py = |y: f64| TOP + h - y * h;
     let mut svg = String::new();
-    let title = "Success against the number of events (95 % Wilson intervals)";
-    open_svg(&mut svg, WIDTH, HEIGHT, LEFT + w / 2.0, title);
+    let title =
+        format!("Success against the number of events, {tasks} tasks (95 % Wilson intervals)");
+    open_svg(&mut svg, WIDTH, HEIGHT, LEFT + w / 2.0, &title);
     for k in 0..=5 {
         let y = k as f64 / 5.0;
         y_tick(&mut svg, AREA, py(y), &trim(y));
@@ -117,8 +123,7 @@ fn success_by_events(report: &Report) -> String {
         let colour = COLOURS[k % COLOURS.len()];
         // Spread the learners a little so that their bars do not overlap.
         let dx = (k as f64 - (learners.len() as f64 - 1.0) / 2.0) * 0.08;
-        let points: Vec<(f64, &tth_sweep::report::Rate)> = report
-            .by_events
+        let points: Vec<(f64, &tth_sweep::report::Rate)> = by_events
             .iter()
             .filter(|b| b.learner == *learner)
             .map(|b| (b.events as f64 + dx, &b.success))

@@ -144,6 +144,11 @@ pub struct RunRecord {
     /// after task `j` to solve task `i` again; 0 if still solved, `null` if not within the
     /// budget.
     pub relearn: Option<Vec<Vec<Option<usize>>>>,
+    /// Relearnings stopped by an error (numerical trouble on the copy, a lost teacher): each
+    /// counts as not relearned (`null` in `relearn`) and its message is kept here; the run
+    /// itself goes on, the copy being thrown away.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub relearn_errors: Vec<String>,
     /// Why the run stopped before its last task (numerical trouble, a lost teacher), if it did.
     pub error: Option<String>,
     /// Wall-clock seconds of the whole run.

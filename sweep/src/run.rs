@@ -92,6 +92,7 @@ pub fn run(spec: &RunSpec, plan_hash: &str, ctx: &Context) -> RunRecord {
         stages: Vec::new(),
         solved: Vec::new(),
         relearn: entry.relearn.then(Vec::new),
+        relearn_errors: Vec::new(),
         error: None,
         seconds: 0.0,
     };
@@ -123,20 +124,25 @@ fn go(spec: &RunSpec, ctx: &Context, record: &mut RunRecord) -> Result<(), Strin
         for t in tasks.iter_mut() {
             row.push(learner.solves(t.env.as_mut())?);
         }
+        record.solved.push(row);
         if let Some(relearn) = record.relearn.as_mut() {
             let mut trials = Vec::with_capacity(j);
             for (i, earlier) in tasks[..j].iter_mut().enumerate() {
                 let maze = earlier.maze.clone();
                 let demo = || demonstration(spec, ctx, &maze);
+                // The copy's trouble is its own: it counts as not relearned, and is kept.
                 trials.push(
                     learner
                         .relearn(earlier.env.as_mut(), &demo)
-                        .map_err(|e| format!("relearning task {i} after task {j}: {e}"))?,
+                        .unwrap_or_else(|e| {
+                            let e = format!("relearning task {i} after task {j} ({name}): {e}");
+                            record.relearn_errors.push(e);
+                            None
+                        }),
                 );
             }
             relearn.push(trials);
         }
-        record.solved.push(row);
     }
     Ok(())
 }

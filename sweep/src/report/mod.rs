@@ -1,14 +1,18 @@
 //! The report of a folder of records, computed from the records alone: success with Wilson
 //! intervals and trials and units by quartiles, per learner and maze kind and per number of
 //! events; for sequences of two or more tasks the accuracy matrix, its relearning trials, and
-//! the transfer measures of [`crate::stats`]. [`Report::markdown`] is the summary a paper can
+//! the transfer measures of [`crate::stats`]. Sequences of different lengths (pairs, lifelong
+//! sequences) are never pooled. [`Report::markdown`] ([`markdown`]) is the summary a paper can
 //! cite; the `tth` binary draws the pictures from the same values.
+
+pub mod markdown;
+
+pub use markdown::{quartiles_text, rate_text};
 
 use crate::record::RunRecord;
 use crate::stats::{Mean, Quartiles, Transfer, quantile, transfer, wilson};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
-use std::fmt::Write;
 
 /// `k` of `n`, with its Wilson interval.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -34,16 +38,20 @@ impl Rate {
     }
 }
 
-/// One learner on one kind of maze (`kind` "all": every kind).
+/// One learner on one kind of maze (`kind` "all": every kind), sequences of `tasks` tasks.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Group {
     pub learner: String,
     pub kind: String,
+    pub tasks: usize,
     pub runs: usize,
     /// Every task learned in its turn and every task still solved at the end.
     pub success: Rate,
     pub learned: Rate,
     pub retained: Rate,
+    /// Of the runs that learned every task in its turn, those that still solve every task at
+    /// the end: old behaviour kept while new was added.
+    pub kept_of_learned: Rate,
     /// Trials to learn the first task (unsolved: infinite).
     pub first_trials: Option<Quartiles>,
     /// Trials to learn each later task, all later tasks pooled.
@@ -54,10 +62,11 @@ pub struct Group {
     pub errors: usize,
 }
 
-/// Success of one learner at one number of events.
+/// Success of one learner at one number of events, sequences of `tasks` tasks.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ByEvents {
     pub learner: String,
+    pub tasks: usize,
     pub events: usize,
     pub success: Rate,
 }
@@ -97,7 +106,8 @@ pub struct Report {
     pub lifelong: Vec<Lifelong>,
     /// Trials to learn each later task, per learner (for the distributions' picture).
     pub later_trials: Vec<(String, Vec<f64>)>,
-    /// The most common errors: message and count.
+    /// Errors by kind (the message with its numbers as `#`), most common first: runs stopped
+    /// by one, and relearnings (on a copy) that counted as not relearned.
     pub errors: Vec<(String, usize)>,
     /// One line per run, for plans of at most [`RUN_TABLE_LIMIT`] runs.
     pub run_lines: Vec<RunLine>,
@@ -183,7 +193,7 @@ fn later_trials(r: &RunRecord) -> Vec<f64> {
 }
 
 /// Values in first-seen order.
-fn ordered<'a>(values: impl Iterator<Item = &'a str>) -> Vec<String> {
+pub(crate) fn ordered<'a>(values: impl Iterator<Item = &'a str>) -> Vec<String> {
     let mut out: Vec<String> = Vec::new();
     for v in values {
         if !out.iter().any(|o| o == v) {
@@ -193,7 +203,7 @@ fn ordered<'a>(values: impl Iterator<Item = &'a str>) -> Vec<String> {
     out
 }
 
-fn group(learner: &str, kind: &str, runs: &[&RunRecord]) -> Group {
+fn group(learner: &str, kind: &str, tasks: usize, runs: &[&RunRecord]) -> Group {
     let n = runs.len();
     let count = |f: &dyn Fn(&RunRecord) -> bool| runs.iter().filter(|r| f(r)).count();
     let first: Vec<f64> = runs.iter().map(|r| first_trials(r)).collect();
@@ -202,13 +212,17 @@ fn group(learner: &str, kind: &str, runs: &[&RunRecord]) -> Group {
         .iter()
         .filter_map(|r| r.stages.last().map(|s| s.units as f64))
         .collect();
+    let success = count(&|r| r.success());
+    let learned = count(&|r| r.learned_all());
     Group {
         learner: learner.into(),
         kind: kind.into(),
+        tasks,
         runs: n,
-        success: Rate::of(count(&|r| r.success()), n),
-        learned: Rate::of(count(&|r| r.learned_all()), n),
+        success: Rate::of(success, n),
+        learned: Rate::of(learned, n),
         retained: Rate::of(count(&|r| r.retained_all()), n),
+        kept_of_learned: Rate::of(success, learned),
         first_trials: Quartiles::of(&first),
         later_trials: Quartiles::of(&later),
         units: Quartiles::of(&units),
@@ -305,38 +319,41 @@ impl Report {
         let mut later = Vec::new();
         for learner in &learners {
             let mine = of(learner);
-            for kind in &kinds {
-                let runs: Vec<&RunRecord> = mine
-                    .iter()
-                    .copied()
-                    .filter(|r| &r.entry.source.kind == kind)
-                    .collect();
-                if !runs.is_empty() {
-                    groups.push(group(learner, kind, &runs));
-                }
-            }
-            if kinds.len() > 1 {
-                groups.push(group(learner, "all", &mine));
-            }
-            let events: BTreeSet<usize> = mine.iter().map(|r| r.entry.source.events).collect();
-            for e in events {
-                let at: Vec<&&RunRecord> =
-                    mine.iter().filter(|r| r.entry.source.events == e).collect();
-                let k = at.iter().filter(|r| r.success()).count();
-                by_events.push(ByEvents {
-                    learner: learner.clone(),
-                    events: e,
-                    success: Rate::of(k, at.len()),
-                });
-            }
             let lengths: BTreeSet<usize> = mine.iter().map(|r| r.entry.tasks.len()).collect();
-            for t in lengths.into_iter().filter(|&t| t >= 2) {
-                let runs: Vec<&RunRecord> = mine
+            for &t in &lengths {
+                let long: Vec<&RunRecord> = mine
                     .iter()
                     .copied()
                     .filter(|r| r.entry.tasks.len() == t)
                     .collect();
-                lifelongs.extend(lifelong(learner, t, &runs));
+                for kind in &kinds {
+                    let runs: Vec<&RunRecord> = long
+                        .iter()
+                        .copied()
+                        .filter(|r| &r.entry.source.kind == kind)
+                        .collect();
+                    if !runs.is_empty() {
+                        groups.push(group(learner, kind, t, &runs));
+                    }
+                }
+                if kinds.len() > 1 {
+                    groups.push(group(learner, "all", t, &long));
+                }
+                let events: BTreeSet<usize> = long.iter().map(|r| r.entry.source.events).collect();
+                for e in events {
+                    let at: Vec<&&RunRecord> =
+                        long.iter().filter(|r| r.entry.source.events == e).collect();
+                    let k = at.iter().filter(|r| r.success()).count();
+                    by_events.push(ByEvents {
+                        learner: learner.clone(),
+                        tasks: t,
+                        events: e,
+                        success: Rate::of(k, at.len()),
+                    });
+                }
+                if t >= 2 {
+                    lifelongs.extend(lifelong(learner, t, &long));
+                }
             }
             let values: Vec<f64> = mine.iter().flat_map(|r| later_trials(r)).collect();
             if !values.is_empty() {
@@ -344,9 +361,12 @@ impl Report {
             }
         }
         let mut errors: Vec<(String, usize)> = Vec::new();
-        for e in records.iter().filter_map(|r| r.error.as_deref()) {
-            // The message without the run's own details: what comes after the task's name.
-            let gist = e.split_once("): ").map_or(e, |(_, rest)| rest).to_string();
+        let messages = records.iter().flat_map(|r| {
+            let stopped = r.error.iter().map(|e| format!("stopped: {e}"));
+            stopped.chain(r.relearn_errors.iter().map(|e| format!("not relearned: {e}")))
+        });
+        for e in messages {
+            let gist = gist(&e);
             match errors.iter_mut().find(|(m, _)| *m == gist) {
                 Some((_, n)) => *n += 1,
                 None => errors.push((gist, 1)),
@@ -372,229 +392,38 @@ impl Report {
     }
 }
 
-/// `k/n = p % (low-high %)`.
-pub fn rate_text(r: &Rate) -> String {
-    if r.n == 0 {
-        return "-".into();
-    }
-    format!(
-        "{}/{} = {:.0} % ({:.0}-{:.0} %)",
-        r.k,
-        r.n,
-        100.0 * r.share(),
-        100.0 * r.low,
-        100.0 * r.high
-    )
-}
 
-fn number(v: f64) -> String {
-    if v.is_infinite() {
-        "never".into()
-    } else if v.fract() == 0.0 {
-        format!("{v:.0}")
-    } else {
-        format!("{v:.1}")
-    }
-}
-
-/// `median [q1, q3] (min-max)`.
-pub fn quartiles_text(q: &Option<Quartiles>) -> String {
-    q.map_or("-".into(), |q| {
-        format!(
-            "{} [{}, {}] ({}-{})",
-            number(q.median),
-            number(q.q1),
-            number(q.q3),
-            number(q.min),
-            number(q.max)
-        )
-    })
-}
-
-fn mean_text(m: &Mean) -> String {
-    format!("{:+.2} ({:+.2} to {:+.2})", m.mean, m.low, m.high)
-}
-
-impl Report {
-    /// The summary in Markdown: tables with intervals and the definitions used.
-    pub fn markdown(&self) -> String {
-        let mut s = String::new();
-        let _ = writeln!(s, "# Sweep `{}`\n", self.name);
-        let _ = writeln!(
-            s,
-            "{} runs (plan {}), {:.3} core-hours (the sum of the runs' wall-clock times). Rates \
-             carry 95 % Wilson intervals; trials are median [first quartile, third quartile] \
-             (least-most of the runs that got there), quantiles interpolated (Hyndman and Fan's type 7), \"never\" where \
-             the runs beyond that quantile did not get there.\n",
-            self.runs, self.plan, self.core_hours
-        );
-        let _ = writeln!(s, "## Success by learner and maze kind\n");
-        let _ = writeln!(
-            s,
-            "Success: every task of the sequence learned in its turn (the greedy policy solves \
-             it) and every task still solved after the last one.\n"
-        );
-        let _ = writeln!(
-            s,
-            "| learner | maze kind | runs | success | learned every task | kept every task | trials, first task | trials, each later task | units at the end |"
-        );
-        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
-        for g in &self.groups {
-            let _ = writeln!(
-                s,
-                "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
-                g.learner,
-                g.kind,
-                g.runs,
-                rate_text(&g.success),
-                rate_text(&g.learned),
-                rate_text(&g.retained),
-                quartiles_text(&g.first_trials),
-                quartiles_text(&g.later_trials),
-                quartiles_text(&g.units)
-            );
-        }
-        let events: BTreeSet<usize> = self.by_events.iter().map(|b| b.events).collect();
-        if events.len() > 1 {
-            let _ = writeln!(s, "\n## Success against the number of events\n");
-            let head: Vec<String> = events.iter().map(|e| format!("{e} events")).collect();
-            let _ = writeln!(s, "| learner | {} |", head.join(" | "));
-            let _ = writeln!(s, "|---|{}", "---|".repeat(events.len()));
-            for learner in ordered(self.by_events.iter().map(|b| b.learner.as_str())) {
-                let cells: Vec<String> = events
-                    .iter()
-                    .map(|e| {
-                        self.by_events
-                            .iter()
-                            .find(|b| b.learner == learner && b.events == *e)
-                            .map_or("-".into(), |b| rate_text(&b.success))
-                    })
-                    .collect();
-                let _ = writeln!(s, "| {learner} | {} |", cells.join(" | "));
+/// A message without the run's own numbers (every word with a digit in it becomes `#`), so
+/// that the same trouble in different runs counts as one kind.
+pub fn gist(message: &str) -> String {
+    let words: Vec<String> = message
+        .split(' ')
+        .map(|w| {
+            if w.chars().any(|c| c.is_ascii_digit()) {
+                let end = w.trim_end_matches([',', ':', ';', ')', '.']);
+                let start = end.trim_start_matches('(');
+                format!("{}#{}", &end[..end.len() - start.len()], &w[end.len()..])
+            } else {
+                w.to_string()
             }
-        }
-        if !self.lifelong.is_empty() {
-            self.transfer_markdown(&mut s);
-        }
-        if !self.run_lines.is_empty() {
-            self.runs_markdown(&mut s);
-        }
-        if !self.errors.is_empty() {
-            let _ = writeln!(s, "\n## Runs stopped by an error\n");
-            for (m, n) in &self.errors {
-                let _ = writeln!(s, "- {n} x {m}");
-            }
-        }
-        s
-    }
+        })
+        .collect();
+    words.join(" ")
+}
 
-    fn runs_markdown(&self, s: &mut String) {
-        let _ = writeln!(
-            s,
-            "\n## Every run\n\nPer task: imitation epochs, trials to learn it, high-level units \
-             after it, decisions on the greedy path, and \"dev\", the largest distance of their \
-             utilities from gamma^(T-t).\n"
-        );
-        let _ = writeln!(
-            s,
-            "| learner | tasks | seed | per task | all kept |\n|---|---|---|---|---|"
-        );
-        for l in &self.run_lines {
-            let stages: Vec<String> = l
-                .stages
-                .iter()
-                .map(|st| {
-                    let epochs = st.epochs.map_or(String::new(), |e| format!("{e} epochs, "));
-                    let trials = st
-                        .trials
-                        .map_or("not learned".into(), |t| format!("{t} trials"));
-                    let dev = st.deviation.map_or(String::new(), |d| {
-                        format!(", {} steps, dev {d:.3}", st.steps)
-                    });
-                    format!("{epochs}{trials}, {} units{dev}", st.units)
-                })
-                .collect();
-            let kept = match &l.error {
-                Some(e) => format!("stopped: {e}"),
-                None if l.kept => "yes".into(),
-                None => "no".into(),
-            };
-            let _ = writeln!(
-                s,
-                "| {} | {} | {} | {} | {kept} |",
-                l.learner,
-                l.tasks.join(" -> "),
-                l.seed,
-                stages.join("; ")
-            );
-        }
-    }
+#[cfg(test)]
+mod tests {
+    use super::gist;
 
-    fn transfer_markdown(&self, s: &mut String) {
-        let _ = writeln!(s, "\n## Keeping old tasks while learning new ones\n");
-        let _ = writeln!(
-            s,
-            "`R[i][j]`: the share of runs whose greedy policy solves task `j` after learning \
-             task `i` (tasks numbered from 1 in the sequence); `b[j]`: the share before \
-             anything is learned. Per run (R of 0 or 1), Lopez-Paz and Ranzato (2017): ACC = \
-             mean over j of R[T][j]; BWT = mean over j < T of R[T][j] - R[j][j] (negative: \
-             forgetting); FWT = mean over j > 1 of R[j-1][j] - b[j]; forgetting (Chaudhry et al. \
-             2018) = mean over j < T of the largest R[l][j] - R[T][j] for j <= l < T. Means over \
-             runs with 95 % normal intervals. A run stopped by an error solves nothing from \
-             then on.\n"
+    #[test]
+    fn a_gist_hides_the_runs_numbers_and_keeps_the_words() {
+        assert_eq!(
+            gist("task 0 (q): diverged at epoch 13, sequence 1, step 3: output 1 is -1.47e6, more than 1e6 from its target"),
+            "task # (q): diverged at epoch #, sequence #, step #: output # is #, more than # from its target"
         );
-        let _ = writeln!(
-            s,
-            "| learner | tasks | runs | ACC | BWT | FWT | forgetting |\n|---|---|---|---|---|---|---|"
+        assert_eq!(
+            gist("trial 344, after 7 steps: utilities became non-finite (LTM, output 1 is inf): learning diverged (4)."),
+            "trial #, after # steps: utilities became non-finite (LTM, output # is inf): learning diverged (#)."
         );
-        for l in &self.lifelong {
-            let _ = writeln!(
-                s,
-                "| {} | {} | {} | {} | {} | {} | {} |",
-                l.learner,
-                l.tasks,
-                l.runs,
-                mean_text(&l.acc),
-                mean_text(&l.bwt),
-                mean_text(&l.fwt),
-                mean_text(&l.forgetting)
-            );
-        }
-        for l in self.lifelong.iter().filter(|l| l.tasks >= 3) {
-            let _ = writeln!(
-                s,
-                "\n### {}: after learning task i (rows), task j solved (columns), {} runs\n",
-                l.learner, l.runs
-            );
-            let head: Vec<String> = (1..=l.tasks).map(|j| format!("task {j}")).collect();
-            let _ = writeln!(s, "| after | {} |", head.join(" | "));
-            let _ = writeln!(s, "|---|{}", "---|".repeat(l.tasks));
-            let base: Vec<String> = l.baseline.iter().map(|b| format!("{b:.2}")).collect();
-            let _ = writeln!(s, "| nothing | {} |", base.join(" | "));
-            for (i, row) in l.accuracy.iter().enumerate() {
-                let cells: Vec<String> = row
-                    .iter()
-                    .enumerate()
-                    .map(
-                        |(j, v)| match l.relearn.as_ref().and_then(|r| r[i].get(j)) {
-                            Some(t) if *v < 1.0 => format!("{v:.2} (relearned in {})", number(*t)),
-                            _ => format!("{v:.2}"),
-                        },
-                    )
-                    .collect();
-                let _ = writeln!(s, "| task {} | {} |", i + 1, cells.join(" | "));
-            }
-        }
-        if self
-            .lifelong
-            .iter()
-            .any(|l| l.relearn.is_some() && l.tasks >= 3)
-        {
-            let _ = writeln!(
-                s,
-                "\n\"relearned in n\": the median trials a copy of the learner took, at that \
-                 point, to solve the task again (0 where it was still solved)."
-            );
-        }
     }
 }

@@ -1,0 +1,246 @@
+//! The report as Markdown: the summary a paper can cite, every figure with its interval and
+//! the definitions it uses.
+
+use super::{Rate, Report, ordered};
+use crate::stats::{Mean, Quartiles};
+use std::collections::BTreeSet;
+use std::fmt::Write;
+
+/// `k/n = p % (low-high %)`.
+pub fn rate_text(r: &Rate) -> String {
+    if r.n == 0 {
+        return "-".into();
+    }
+    format!(
+        "{}/{} = {:.0} % ({:.0}-{:.0} %)",
+        r.k,
+        r.n,
+        100.0 * r.share(),
+        100.0 * r.low,
+        100.0 * r.high
+    )
+}
+
+fn number(v: f64) -> String {
+    if v.is_infinite() {
+        "never".into()
+    } else if v.fract() == 0.0 {
+        format!("{v:.0}")
+    } else {
+        format!("{v:.1}")
+    }
+}
+
+/// `median [q1, q3] (min-max)`.
+pub fn quartiles_text(q: &Option<Quartiles>) -> String {
+    q.map_or("-".into(), |q| {
+        format!(
+            "{} [{}, {}] ({}-{})",
+            number(q.median),
+            number(q.q1),
+            number(q.q3),
+            number(q.min),
+            number(q.max)
+        )
+    })
+}
+
+fn mean_text(m: &Mean) -> String {
+    format!("{:+.2} ({:+.2} to {:+.2})", m.mean, m.low, m.high)
+}
+
+impl Report {
+    /// The summary in Markdown: tables with intervals and the definitions used.
+    pub fn markdown(&self) -> String {
+        let mut s = String::new();
+        let _ = writeln!(s, "# Sweep `{}`\n", self.name);
+        let _ = writeln!(
+            s,
+            "{} runs (plan {}), {:.3} core-hours (the sum of the runs' wall-clock times). Rates \
+             carry 95 % Wilson intervals; trials are median [first quartile, third quartile] \
+             (least-most of the runs that got there), quantiles interpolated (Hyndman and Fan's type 7), \"never\" where \
+             the runs beyond that quantile did not get there.\n",
+            self.runs, self.plan, self.core_hours
+        );
+        let _ = writeln!(s, "## Success by learner and maze kind\n");
+        let _ = writeln!(
+            s,
+            "Success: every task of the sequence learned in its turn (the greedy policy solves \
+             it) and every task still solved after the last one.\n"
+        );
+        let _ = writeln!(
+            s,
+            "| learner | tasks | maze kind | runs | success | learned every task | kept every task | kept, of those that learned every task | trials, first task | trials, each later task | units at the end |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|");
+        for g in &self.groups {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                g.learner,
+                g.tasks,
+                g.kind,
+                g.runs,
+                rate_text(&g.success),
+                rate_text(&g.learned),
+                rate_text(&g.retained),
+                rate_text(&g.kept_of_learned),
+                quartiles_text(&g.first_trials),
+                quartiles_text(&g.later_trials),
+                quartiles_text(&g.units)
+            );
+        }
+        let events: BTreeSet<usize> = self.by_events.iter().map(|b| b.events).collect();
+        if events.len() > 1 {
+            let _ = writeln!(s, "\n## Success against the number of events\n");
+            let head: Vec<String> = events.iter().map(|e| format!("{e} events")).collect();
+            let _ = writeln!(s, "| learner | tasks | {} |", head.join(" | "));
+            let _ = writeln!(s, "|---|---|{}", "---|".repeat(events.len()));
+            let lengths: BTreeSet<usize> = self.by_events.iter().map(|b| b.tasks).collect();
+            for t in lengths {
+                for learner in ordered(self.by_events.iter().map(|b| b.learner.as_str())) {
+                    let cells: Vec<String> = events
+                        .iter()
+                        .map(|e| {
+                            self.by_events
+                                .iter()
+                                .find(|b| b.learner == learner && b.tasks == t && b.events == *e)
+                                .map_or("-".into(), |b| rate_text(&b.success))
+                        })
+                        .collect();
+                    if cells.iter().any(|c| c != "-") {
+                        let _ = writeln!(s, "| {learner} | {t} | {} |", cells.join(" | "));
+                    }
+                }
+            }
+        }
+        if !self.lifelong.is_empty() {
+            self.transfer_markdown(&mut s);
+        }
+        if !self.run_lines.is_empty() {
+            self.runs_markdown(&mut s);
+        }
+        if !self.errors.is_empty() {
+            let _ = writeln!(
+                s,
+                "\n## Errors\n\nRuns stopped by numerical trouble (\"stopped\"; such a run \
+                 solves nothing from then on), and relearnings on a copy that did (\"not \
+                 relearned\"; the run went on), by kind (numbers as #):\n"
+            );
+            for (m, n) in &self.errors {
+                let _ = writeln!(s, "- {n} x {m}");
+            }
+        }
+        s
+    }
+
+    fn runs_markdown(&self, s: &mut String) {
+        let _ = writeln!(
+            s,
+            "\n## Every run\n\nPer task: imitation epochs, trials to learn it, high-level units \
+             after it, decisions on the greedy path, and \"dev\", the largest distance of their \
+             utilities from gamma^(T-t).\n"
+        );
+        let _ = writeln!(
+            s,
+            "| learner | tasks | seed | per task | all kept |\n|---|---|---|---|---|"
+        );
+        for l in &self.run_lines {
+            let stages: Vec<String> = l
+                .stages
+                .iter()
+                .map(|st| {
+                    let epochs = st.epochs.map_or(String::new(), |e| format!("{e} epochs, "));
+                    let trials = st
+                        .trials
+                        .map_or("not learned".into(), |t| format!("{t} trials"));
+                    let dev = st.deviation.map_or(String::new(), |d| {
+                        format!(", {} steps, dev {d:.3}", st.steps)
+                    });
+                    format!("{epochs}{trials}, {} units{dev}", st.units)
+                })
+                .collect();
+            let kept = match &l.error {
+                Some(e) => format!("stopped: {e}"),
+                None if l.kept => "yes".into(),
+                None => "no".into(),
+            };
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} | {kept} |",
+                l.learner,
+                l.tasks.join(" -> "),
+                l.seed,
+                stages.join("; ")
+            );
+        }
+    }
+
+    fn transfer_markdown(&self, s: &mut String) {
+        let _ = writeln!(s, "\n## Keeping old tasks while learning new ones\n");
+        let _ = writeln!(
+            s,
+            "`R[i][j]`: the share of runs whose greedy policy solves task `j` after learning \
+             task `i` (tasks numbered from 1 in the sequence); `b[j]`: the share before \
+             anything is learned. Per run (R of 0 or 1), Lopez-Paz and Ranzato (2017): ACC = \
+             mean over j of R[T][j]; BWT = mean over j < T of R[T][j] - R[j][j] (negative: \
+             forgetting); FWT = mean over j > 1 of R[j-1][j] - b[j]; forgetting (Chaudhry et al. \
+             2018) = mean over j < T of the largest R[l][j] - R[T][j] for j <= l < T. Means over \
+             runs with 95 % normal intervals. A run stopped by an error solves nothing from \
+             then on.\n"
+        );
+        let _ = writeln!(
+            s,
+            "| learner | tasks | runs | ACC | BWT | FWT | forgetting |\n|---|---|---|---|---|---|---|"
+        );
+        for l in &self.lifelong {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} | {} | {} | {} |",
+                l.learner,
+                l.tasks,
+                l.runs,
+                mean_text(&l.acc),
+                mean_text(&l.bwt),
+                mean_text(&l.fwt),
+                mean_text(&l.forgetting)
+            );
+        }
+        for l in self.lifelong.iter().filter(|l| l.tasks >= 3) {
+            let _ = writeln!(
+                s,
+                "\n### {}: after learning task i (rows), task j solved (columns), {} runs\n",
+                l.learner, l.runs
+            );
+            let head: Vec<String> = (1..=l.tasks).map(|j| format!("task {j}")).collect();
+            let _ = writeln!(s, "| after | {} |", head.join(" | "));
+            let _ = writeln!(s, "|---|{}", "---|".repeat(l.tasks));
+            let base: Vec<String> = l.baseline.iter().map(|b| format!("{b:.2}")).collect();
+            let _ = writeln!(s, "| nothing | {} |", base.join(" | "));
+            for (i, row) in l.accuracy.iter().enumerate() {
+                let cells: Vec<String> = row
+                    .iter()
+                    .enumerate()
+                    .map(
+                        |(j, v)| match l.relearn.as_ref().and_then(|r| r[i].get(j)) {
+                            Some(t) if *v < 1.0 => format!("{v:.2} (relearned in {})", number(*t)),
+                            _ => format!("{v:.2}"),
+                        },
+                    )
+                    .collect();
+                let _ = writeln!(s, "| task {} | {} |", i + 1, cells.join(" | "));
+            }
+        }
+        if self
+            .lifelong
+            .iter()
+            .any(|l| l.relearn.is_some() && l.tasks >= 3)
+        {
+            let _ = writeln!(
+                s,
+                "\n\"relearned in n\": the median trials a copy of the learner took, at that \
+                 point, to solve the task again (0 where it was still solved)."
+            );
+        }
+    }
+}
