@@ -71,19 +71,20 @@ fn legend(svg: &mut String, k: usize, colour: &str, label: &str) {
 /// Success share against events on sequences of `tasks` tasks, one line per learner, Wilson
 /// intervals as bars.
 fn success_by_events(report: &Report, tasks: usize) -> String {
-    let by_events: Vec<&tth_sweep::report::ByEvents> =
-        report.by_events.iter().filter(|b| b.tasks == tasks).collect();
+    let by_events: Vec<&tth_sweep::report::ByEvents> = report
+        .by_events
+        .iter()
+        .filter(|b| b.tasks == tasks)
+        .collect();
     let mut learners: Vec<&str> = Vec::new();
     for b in &by_events {
         if !learners.contains(&b.learner.as_str()) {
             learners.push(&b.learner);
         }
     }
-    let (x0, x1) = by_events
-        .iter()
-        .fold((f64::MAX, f64::MIN), |(a, b), e| {
-            (a.min(e.events as f64), b.max(e.events as f64))
-        });
+    let (x0, x1) = by_events.iter().fold((f64::MAX, f64::MIN), |(a, b), e| {
+        (a.min(e.events as f64), b.max(e.events as f64))
+    });
     let (x0, x1) = if x1 > x0 {
         (x0 - 0.5, x1 + 0.5)
     } else {

@@ -1,7 +1,8 @@
 //! Runs and their ids: an id depends on the run alone (not on the plan's order, nor on
 //! sharding); shards are disjoint, cover the plan and differ in size by one at most; the
 //! continual learner's run on the paper's two mazes is `tth paper --env abstract`'s, seed for
-//! seed; and a lifelong run's matrix says what its stages did.
+//! seed; a lifelong run's matrix says what its stages did; and a relearning in trouble on its
+//! copy does not stop the run.
 
 use std::collections::BTreeSet;
 use std::path::Path;
@@ -137,4 +138,40 @@ fn a_lifelong_runs_matrix_agrees_with_its_stages() {
             "same seed, same run"
         );
     }
+}
+
+/// A relearning whose copy runs into numerical trouble counts as not relearned and leaves the
+/// run going: its accuracy row is recorded, the message kept, the run not stopped.
+#[test]
+fn a_relearning_that_diverges_on_its_copy_does_not_stop_the_run() {
+    let dir = std::env::temp_dir().join(format!("tth-sweep-relearn-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("plan.toml");
+    std::fs::write(
+        &path,
+        "name = \"relearn\"\nseeds = [1]\nrelearn = true\n[[generated]]\n\
+         kinds = [\"side-lamps\"]\nevents = [8]\nseeds = 6\n[[learners]]\nname = \"continual\"\n",
+    )
+    .unwrap();
+    let plan = load_plan(&path, &Limits::DEFAULT).unwrap();
+    let ctx = Context::default();
+    let mut troubled = 0;
+    for spec in expand(&plan) {
+        let r = run(&spec, "test", &ctx);
+        if r.relearn_errors.is_empty() || r.error.is_some() {
+            continue;
+        }
+        troubled += 1;
+        assert_eq!(r.stages.len(), 2, "both tasks learned in turn");
+        assert_eq!(r.solved.len(), 2, "a row after each task");
+        let relearn = r.relearn.as_ref().unwrap();
+        let unsolved = relearn.iter().flatten().filter(|t| t.is_none()).count();
+        assert!(unsolved >= r.relearn_errors.len(), "each failure a `null`");
+        assert!(r.relearn_errors[0].starts_with("relearning task 0 after task 1 (continual): "));
+    }
+    assert!(
+        troubled > 0,
+        "no relearning ran into trouble: the test tests nothing"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -363,7 +363,11 @@ impl Report {
         let mut errors: Vec<(String, usize)> = Vec::new();
         let messages = records.iter().flat_map(|r| {
             let stopped = r.error.iter().map(|e| format!("stopped: {e}"));
-            stopped.chain(r.relearn_errors.iter().map(|e| format!("not relearned: {e}")))
+            stopped.chain(
+                r.relearn_errors
+                    .iter()
+                    .map(|e| format!("not relearned: {e}")),
+            )
         });
         for e in messages {
             let gist = gist(&e);
@@ -392,7 +396,6 @@ impl Report {
     }
 }
 
-
 /// A message without the run's own numbers (every word with a digit in it becomes `#`), so
 /// that the same trouble in different runs counts as one kind.
 pub fn gist(message: &str) -> String {
@@ -418,11 +421,15 @@ mod tests {
     #[test]
     fn a_gist_hides_the_runs_numbers_and_keeps_the_words() {
         assert_eq!(
-            gist("task 0 (q): diverged at epoch 13, sequence 1, step 3: output 1 is -1.47e6, more than 1e6 from its target"),
+            gist(
+                "task 0 (q): diverged at epoch 13, sequence 1, step 3: output 1 is -1.47e6, more than 1e6 from its target"
+            ),
             "task # (q): diverged at epoch #, sequence #, step #: output # is #, more than # from its target"
         );
         assert_eq!(
-            gist("trial 344, after 7 steps: utilities became non-finite (LTM, output 1 is inf): learning diverged (4)."),
+            gist(
+                "trial 344, after 7 steps: utilities became non-finite (LTM, output 1 is inf): learning diverged (4)."
+            ),
             "trial #, after # steps: utilities became non-finite (LTM, output # is inf): learning diverged (#)."
         );
     }
