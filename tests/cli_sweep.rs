@@ -122,6 +122,17 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
             let kept = format!("| {k}/{learned} = ");
             let row = report.lines().find(|l| l.starts_with(&all_row)).unwrap();
             assert!(learned == 0 || row.contains(&kept), "{kept} in {row}");
+            // Old tasks kept: of those solved when learned, those still solved at the end.
+            let at = |r: &RunRecord, j: usize, i: usize| r.solved.get(j).is_some_and(|row| row[i]);
+            let (mut solved, mut still) = (0, 0);
+            for r in &mine {
+                for i in 0..tasks - 1 {
+                    solved += usize::from(at(r, i, i));
+                    still += usize::from(at(r, i, i) && at(r, tasks - 1, i));
+                }
+            }
+            let kept = format!("| {learner} | {tasks} | {n} | {still}/{solved} = ");
+            assert!(solved == 0 || report.contains(&kept), "{kept} in\n{report}");
         }
     }
     // The paper's two mazes: the continual learner adapts and keeps Fig. 1 in every seed.

@@ -186,27 +186,30 @@ impl Report {
              mean over j of R[T][j]; BWT = mean over j < T of R[T][j] - R[j][j] (negative: \
              forgetting); FWT = mean over j > 1 of R[j-1][j] - b[j]; forgetting (Chaudhry et al. \
              2018) = mean over j < T of the largest R[l][j] - R[T][j] for j <= l < T. Means over \
-             runs with 95 % normal intervals. A run stopped by an error solves nothing from \
-             then on.\n"
+             runs with 95 % normal intervals. Kept: of the earlier tasks (j < T) solved right \
+             after they were learned (R[j][j] = 1), the share still solved at the end (R[T][j] \
+             = 1), pooled over runs, with its Wilson interval. A run stopped by an error solves \
+             nothing from then on.\n"
         );
         let _ = writeln!(
             s,
-            "| learner | tasks | runs | ACC | BWT | FWT | forgetting |\n|---|---|---|---|---|---|---|"
+            "| learner | tasks | runs | kept | ACC | BWT | FWT | forgetting |\n|---|---|---|---|---|---|---|---|"
         );
         for l in &self.lifelong {
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {} | {} | {} | {} |",
+                "| {} | {} | {} | {} | {} | {} | {} | {} |",
                 l.learner,
                 l.tasks,
                 l.runs,
+                rate_text(&l.kept),
                 mean_text(&l.acc),
                 mean_text(&l.bwt),
                 mean_text(&l.fwt),
                 mean_text(&l.forgetting)
             );
         }
-        for l in self.lifelong.iter().filter(|l| l.tasks >= 3) {
+        for l in &self.lifelong {
             let _ = writeln!(
                 s,
                 "\n### {}: after learning task i (rows), task j solved (columns), {} runs\n",
@@ -231,11 +234,7 @@ impl Report {
                 let _ = writeln!(s, "| task {} | {} |", i + 1, cells.join(" | "));
             }
         }
-        if self
-            .lifelong
-            .iter()
-            .any(|l| l.relearn.is_some() && l.tasks >= 3)
-        {
+        if self.lifelong.iter().any(|l| l.relearn.is_some()) {
             let _ = writeln!(
                 s,
                 "\n\"relearned in n\": the median trials a copy of the learner took, at that \

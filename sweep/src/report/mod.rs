@@ -91,6 +91,9 @@ pub struct Lifelong {
     pub forgetting: Mean,
     /// The measures of the mean matrix (equal to the means for ACC, BWT and FWT).
     pub of_mean: Transfer,
+    /// Old behaviour kept: of the earlier tasks (all but the last) solved right after they
+    /// were learned, the share still solved after the last task (pooled over runs).
+    pub kept: Rate,
 }
 
 /// Everything the report shows.
@@ -251,6 +254,7 @@ fn lifelong(learner: &str, tasks: usize, runs: &[&RunRecord]) -> Option<Lifelong
         return None;
     }
     let mut per_run = Vec::new();
+    let (mut learned, mut kept) = (0, 0);
     let mut accuracy = vec![vec![0.0; tasks]; tasks];
     let mut baseline = vec![0.0; tasks];
     for r in runs {
@@ -259,6 +263,12 @@ fn lifelong(learner: &str, tasks: usize, runs: &[&RunRecord]) -> Option<Lifelong
             .collect();
         let m = matrix(r, tasks);
         per_run.extend(transfer(&m, &b));
+        for i in 0..tasks - 1 {
+            if m[i][i] == 1.0 {
+                learned += 1;
+                kept += usize::from(m[tasks - 1][i] == 1.0);
+            }
+        }
         for j in 0..tasks {
             baseline[j] += b[j] / n as f64;
             for i in 0..tasks {
@@ -292,6 +302,7 @@ fn lifelong(learner: &str, tasks: usize, runs: &[&RunRecord]) -> Option<Lifelong
         tasks,
         runs: n,
         of_mean: transfer(&accuracy, &baseline)?,
+        kept: Rate::of(kept, learned),
         accuracy,
         baseline,
         relearn,
