@@ -263,8 +263,8 @@ fn lifelong(learner: &str, tasks: usize, runs: &[&RunRecord]) -> Option<Lifelong
             .collect();
         let m = matrix(r, tasks);
         per_run.extend(transfer(&m, &b));
-        for i in 0..tasks - 1 {
-            if m[i][i] == 1.0 {
+        for (i, row) in m.iter().enumerate().take(tasks - 1) {
+            if row[i] == 1.0 {
                 learned += 1;
                 kept += usize::from(m[tasks - 1][i] == 1.0);
             }
