@@ -9,7 +9,7 @@ use serde::de::DeserializeOwned;
 
 /// The payload format this build writes and reads. Raise it whenever the encoding or the
 /// checkpoint's shape changes.
-pub(crate) const FORMAT_VERSION: u32 = 1;
+pub(crate) const FORMAT_VERSION: u32 = 2;
 
 fn config() -> bincode::config::Configuration {
     bincode::config::standard()

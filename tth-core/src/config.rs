@@ -30,6 +30,20 @@ pub enum KernelChoice {
     Faer,
 }
 
+/// How large a learn step is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StepSize {
+    /// Every weight moves by `eta` times its raw change (Ring's rule as published).
+    Fixed,
+    /// Normalised least mean squares: where the squared length `G` of an output's gradient
+    /// (over its whole tree of high-level units) exceeds 1, that output's step is divided by
+    /// `G`. A chain of `d` units all active moves its output by `eta * (d + 1)` times the error
+    /// at a fixed step and overshoots once that passes 2; normalised, it moves by `eta` times
+    /// the error whatever the depth. With one-hot inputs and no units `G` is 1: nothing changes.
+    Normalised,
+}
+
 /// Every parameter of the engine.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -42,6 +56,8 @@ pub struct TthConfig {
     pub bias: Option<f64>,
     /// The learning rate `eta`.
     pub learning_rate: f64,
+    /// Fixed or normalised steps.
+    pub step_size: StepSize,
     /// When and how units are added.
     pub growth: GrowthConfig,
     /// The largest delay, in steps, of a delayed learn (1 suffices for Q-learning).
@@ -61,6 +77,7 @@ impl Default for TthConfig {
             outputs: 4,
             bias: None,
             learning_rate: 0.5,
+            step_size: StepSize::Fixed,
             growth: GrowthConfig::default(),
             max_lag: 1,
             initial_weights: InitialWeights::Zero,

@@ -54,6 +54,12 @@ pub enum StatisticsMode {
     /// Only when the weight's input was active (non-zero) at the step it served: suits sparse
     /// inputs and long gaps, where a weight used once per sequence would otherwise never pass.
     ActiveOnly,
+    /// Only when the weight's raw change is non-zero: its input was active and an error
+    /// reached its unit. A high-level unit's weights carry error only at steps where the weight
+    /// it modifies was in use, and in Q-learning an action's weights only where it was chosen;
+    /// counting the other steps, even with the input active, dilutes a conflict that happens
+    /// once per sequence until the test never sees it.
+    OnChange,
 }
 
 /// Everything about growth: the test, the averaging, the caps.

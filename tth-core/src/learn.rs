@@ -6,6 +6,7 @@
 //! of `E(t) = 1/2 sum (T - O)^2`, with no back-propagation through time: a unit's activation
 //! reaches an output along one path, after exactly `tau` steps.
 
+use crate::config::StepSize;
 use crate::error::{Result, TthError, check_finite, check_len};
 use crate::growth::{GrowthEvent, GrowthPolicy, GrowthRule, StatisticsMode};
 use crate::matrix::Matrix;
@@ -137,10 +138,11 @@ impl Tth {
         for (offset, node) in self.source_slot.iter_mut().zip(&self.nodes) {
             *offset = self.history.slot(lag + node.height as usize) * width;
         }
-        let eta = self.config.learning_rate;
+        self.set_step_scales();
         let sigma = self.config.growth.sigma;
         let keep = 1.0 - sigma;
         let every_step = self.config.growth.statistics == StatisticsMode::EveryStep;
+        let on_change = self.config.growth.statistics == StatisticsMode::OnChange;
         let inputs = self.history.data();
         let mut finite = true;
         for j in 0..self.weights.ncols() {
@@ -154,12 +156,13 @@ impl Tth {
                 .iter_mut()
                 .zip(mabs.iter_mut())
                 .zip(target.iter_mut())
-                .zip(self.source_slot.iter().zip(&self.delta));
-            for (((m, a), w), (&offset, &d)) in rows {
+                .zip(self.source_slot.iter().zip(&self.delta))
+                .zip(&self.step_scale);
+            for ((((m, a), w), (&offset, &d)), &eta) in rows {
                 let x = inputs[offset + j];
                 let dw = x * d;
                 // Straight-line code in the every-step case, so the loop stays branch-free.
-                if every_step || x != 0.0 {
+                if every_step || (x != 0.0 && (d != 0.0 || !on_change)) {
                     *m = sigma * dw + keep * *m;
                     *a = sigma * dw.abs() + keep * *a;
                 }
@@ -187,6 +190,42 @@ impl Tth {
             Some(p) => Ok(self.grow(p)),
             None if rule == GrowthRule::Never => Ok(LearnOutcome::default()),
             None => Ok(self.grow(&rule)),
+        }
+    }
+
+    /// Each unit's step: `eta`, or with normalised steps `eta / max(1, G)` where `G` is the
+    /// squared length of the gradient of the unit's output with respect to every weight of
+    /// that output's tree. A unit's delta is its output's error times the product of the link
+    /// inputs on its way down, so `G * e^2` is the sum over the tree of `delta^2 |I|^2`, with
+    /// `I` the input vector the unit's weights see; the sums gather up the tree, the scales
+    /// come back down it (a unit is always created after the unit it feeds).
+    fn set_step_scales(&mut self) {
+        let eta = self.config.learning_rate;
+        if self.config.step_size == StepSize::Fixed {
+            self.step_scale.fill(eta);
+            return;
+        }
+        let inputs = self.history.data();
+        let width = self.history.width();
+        for ((g, &d), &offset) in self
+            .step_scale
+            .iter_mut()
+            .zip(&self.delta)
+            .zip(&self.source_slot)
+        {
+            let norm: f64 = inputs[offset..offset + width].iter().map(|x| x * x).sum();
+            *g = d * d * norm;
+        }
+        for md in self.modifiers.iter().rev() {
+            self.step_scale[md.to as usize] += self.step_scale[md.row as usize];
+        }
+        for &row in &self.output_rows {
+            let (d, total) = (self.delta[row as usize], self.step_scale[row as usize]);
+            let length = if d == 0.0 { 0.0 } else { total / (d * d) };
+            self.step_scale[row as usize] = if length > 1.0 { eta / length } else { eta };
+        }
+        for md in &self.modifiers {
+            self.step_scale[md.row as usize] = self.step_scale[md.to as usize];
         }
     }
 

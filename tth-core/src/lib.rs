@@ -59,7 +59,7 @@ pub mod unit;
 
 pub use batch::BatchState;
 pub use checkpoint::{Checkpoint, CheckpointError, RngStream};
-pub use config::{InitialWeights, KernelChoice, Preset, TthConfig};
+pub use config::{InitialWeights, KernelChoice, Preset, StepSize, TthConfig};
 pub use data::{Dataset, Step};
 pub use error::{Result, TthError};
 pub use export::{InputRecord, LinkRecord, NetworkRecord, UnitRecord};

@@ -58,6 +58,8 @@ pub struct Tth {
     pub(crate) pending: Option<Matrix>,
     /// Scratch for learning, sized with the network so that a step allocates nothing.
     pub(crate) delta: Vec<f64>,
+    /// Each unit's step, `eta` or less (see [`StepSize`](crate::config::StepSize)).
+    pub(crate) step_scale: Vec<f64>,
     pub(crate) source_slot: Vec<usize>,
     pub(crate) growth_log: Vec<GrowthEvent>,
     /// Creations refused because a cap was reached.
@@ -104,6 +106,7 @@ impl Tth {
             mabs: Matrix::zeros(m, width),
             pending: None,
             delta: vec![0.0; m],
+            step_scale: vec![0.0; m],
             source_slot: vec![0; m],
             growth_log: Vec::new(),
             refused_growth: 0,
@@ -367,6 +370,7 @@ impl Tth {
         self.act.push(0.0);
         self.prev.push(0.0);
         self.delta.push(0.0);
+        self.step_scale.push(0.0);
         self.source_slot.push(0);
         if height > self.max_height {
             self.max_height = height;

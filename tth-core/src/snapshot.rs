@@ -6,7 +6,7 @@
 //! the state field by field with plain serde shapes; building a `Tth` from it names every field,
 //! so a field added to the network fails to compile here instead of being silently dropped.
 
-use crate::config::{InitialWeights, KernelChoice, TthConfig};
+use crate::config::{InitialWeights, KernelChoice, StepSize, TthConfig};
 use crate::growth::{GrowthConfig, GrowthEvent, GrowthRule, StatisticsMode};
 use crate::history::InputHistory;
 use crate::matrix::Matrix;
@@ -34,6 +34,7 @@ struct ConfigImage {
     outputs: usize,
     bias: Option<f64>,
     learning_rate: f64,
+    step_size: StepSize,
     rule: RuleImage,
     sigma: f64,
     statistics: StatisticsMode,
@@ -62,6 +63,7 @@ pub(crate) struct NetworkImage {
     mabs: Matrix,
     pending: Option<Matrix>,
     delta: Vec<f64>,
+    step_scale: Vec<f64>,
     source_slot: Vec<usize>,
     growth_log: Vec<GrowthEvent>,
     refused_growth: u64,
@@ -86,6 +88,7 @@ impl From<&TthConfig> for ConfigImage {
             outputs: c.outputs,
             bias: c.bias,
             learning_rate: c.learning_rate,
+            step_size: c.step_size,
             rule: match c.growth.rule {
                 GrowthRule::Never => RuleImage::Never,
                 GrowthRule::Ratio { theta, epsilon } => RuleImage::Ratio { theta, epsilon },
@@ -113,6 +116,7 @@ impl From<ConfigImage> for TthConfig {
             outputs: c.outputs,
             bias: c.bias,
             learning_rate: c.learning_rate,
+            step_size: c.step_size,
             growth: GrowthConfig {
                 rule: match c.rule {
                     RuleImage::Never => GrowthRule::Never,
@@ -152,6 +156,7 @@ impl From<&Tth> for NetworkImage {
             mabs: n.mabs.clone(),
             pending: n.pending.clone(),
             delta: n.delta.clone(),
+            step_scale: n.step_scale.clone(),
             source_slot: n.source_slot.clone(),
             growth_log: n.growth_log.clone(),
             refused_growth: n.refused_growth,
@@ -182,6 +187,7 @@ impl NetworkImage {
             mabs: self.mabs,
             pending: self.pending,
             delta: self.delta,
+            step_scale: self.step_scale,
             source_slot: self.source_slot,
             growth_log: self.growth_log,
             refused_growth: self.refused_growth,

@@ -186,6 +186,7 @@ impl Tth {
             .map(|&r| self.act[r as usize])
             .collect();
         self.delta = vec![0.0; self.nodes.len()];
+        self.step_scale = vec![0.0; self.nodes.len()];
         self.source_slot = vec![0; self.nodes.len()];
         if let Some(c) = new_col {
             self.history.insert_column(c);
@@ -226,6 +227,7 @@ impl Tth {
             ("activations", self.act.len()),
             ("previous activations", self.prev.len()),
             ("deltas", self.delta.len()),
+            ("step scales", self.step_scale.len()),
             ("source slots", self.source_slot.len()),
         ] {
             same(what, len, rows)?;

@@ -172,3 +172,39 @@ fn a_diverging_learning_rate_is_reported() {
         "{result:?}"
     );
 }
+
+/// Input 0 is on at every step of an 8-step sequence, but output 0 gets an error only at the
+/// last, +0.5 and -0.5 in turn (as a Q-learner's action chosen once per trial): a conflict the
+/// statistics must see through the silent steps.
+fn rare_conflict(statistics: StatisticsMode, sequences: usize) -> usize {
+    let growth = GrowthConfig {
+        statistics,
+        ..GrowthConfig::default()
+    };
+    let mut net = config(growth).build().unwrap();
+    for s in 0..sequences {
+        net.reset();
+        for t in 0..8 {
+            net.step(&[1.0, 0.0]).unwrap();
+            let error = match t {
+                7 if s % 2 == 0 => 0.5,
+                7 => -0.5,
+                _ => 0.0,
+            };
+            net.learn_errors(&[error], 0).unwrap();
+        }
+        if net.high_level_units() > 0 {
+            return s + 1;
+        }
+    }
+    usize::MAX
+}
+
+#[test]
+fn on_change_statistics_see_a_conflict_that_silent_steps_hide() {
+    assert!(rare_conflict(StatisticsMode::OnChange, 10) <= 3);
+    // Counted at every step, or whenever the input is on, the zero changes in between decay
+    // the averages until the latest change dominates both and the test never fires.
+    assert_eq!(rare_conflict(StatisticsMode::ActiveOnly, 200), usize::MAX);
+    assert_eq!(rare_conflict(StatisticsMode::EveryStep, 200), usize::MAX);
+}

@@ -4,7 +4,7 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use tth_core::prelude::*;
-use tth_core::{GrowthConfig, KernelChoice};
+use tth_core::{GrowthConfig, KernelChoice, StepSize};
 
 struct Counting;
 
@@ -34,10 +34,11 @@ fn allocations_during(f: impl FnOnce()) -> usize {
 
 #[test]
 fn steps_allocate_nothing() {
-    for (inputs, outputs, units, kernel) in [
-        (4, 4, 3, KernelChoice::Auto),
-        (16, 16, 200, KernelChoice::Auto),
-        (16, 16, 200, KernelChoice::Loop),
+    for (inputs, outputs, units, kernel, step_size) in [
+        (4, 4, 3, KernelChoice::Auto, StepSize::Fixed),
+        (4, 4, 3, KernelChoice::Auto, StepSize::Normalised),
+        (16, 16, 200, KernelChoice::Auto, StepSize::Fixed),
+        (16, 16, 200, KernelChoice::Loop, StepSize::Normalised),
     ] {
         let config = TthConfig {
             inputs,
@@ -47,6 +48,7 @@ fn steps_allocate_nothing() {
                 ..GrowthConfig::default()
             },
             kernel,
+            step_size,
             ..TthConfig::default()
         };
         let mut net = config.build().unwrap();
@@ -83,7 +85,7 @@ fn steps_allocate_nothing() {
         });
         assert_eq!(
             count, 0,
-            "{inputs}x{outputs} with {units} units, {kernel:?}"
+            "{inputs}x{outputs} with {units} units, {kernel:?}, {step_size:?}"
         );
     }
 }

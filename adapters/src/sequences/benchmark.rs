@@ -120,6 +120,7 @@ impl TthSetup {
         let stats = match g.statistics {
             StatisticsMode::EveryStep => "every-step statistics",
             StatisticsMode::ActiveOnly => "active-only statistics",
+            StatisticsMode::OnChange => "on-change statistics",
         };
         let update = match self.update {
             UpdateMode::Online => "online updates",
