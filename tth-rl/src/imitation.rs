@@ -1,10 +1,19 @@
 //! Imitation (the paper's section 4): the teacher's demonstrations, sequences of
 //! (sensation, action) events in temporal order, become supervised sequences (target 1 for the
 //! teacher's action, 0 for the others) and train the network with Ring's supervised rule.
+//!
+//! Longer demonstrations need more epochs, and a learning rate that suits seven events can
+//! overshoot on sixteen (a deep chain of units moves its output by `eta` times the chain's
+//! length). So [`imitate_with_control`] trains within a budget that grows with the events
+//! ([`ImitationConfig::budget`]) and, when training diverges or the budget passes without
+//! convergence, starts again from the untrained network with a smaller learning rate; every
+//! attempt is reported.
 
 use crate::error::{Result, RlError};
 use serde::{Deserialize, Serialize};
-use tth_core::{Dataset, Step, SupervisedTrainer, TrainReport, TrainState, TrainerConfig, Tth};
+use tth_core::{
+    Dataset, Step, SupervisedTrainer, TrainReport, TrainState, TrainerConfig, Tth, TthError,
+};
 
 /// One significant event: what the learner perceived and what the teacher did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -77,6 +86,118 @@ pub fn imitate(
     Ok(trainer.train(net, &data, &mut TrainState::default(), |_| {})?)
 }
 
+/// How imitation trains, and how it recovers.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ImitationConfig {
+    /// The trainer; its `max_epochs` is the least budget.
+    pub trainer: TrainerConfig,
+    /// The budget grows by this many epochs per demonstrated event.
+    pub epochs_per_event: u64,
+    /// Attempts after the first, each from the untrained network.
+    pub restarts: usize,
+    /// Each restart's learning rate is the last one's times this.
+    pub rate_factor: f64,
+}
+
+impl Default for ImitationConfig {
+    /// At least 30 epochs (the paper's "less than 30"), 20 more per event beyond 1.5, and up to
+    /// three restarts at half the rate. On the paper's seven events the budget is 140 epochs
+    /// and the first attempt converges in 13, so the paper's Fig. 2 is unchanged.
+    fn default() -> Self {
+        ImitationConfig {
+            trainer: TrainerConfig {
+                max_epochs: 30,
+                ..TrainerConfig::default()
+            },
+            epochs_per_event: 20,
+            restarts: 3,
+            rate_factor: 0.5,
+        }
+    }
+}
+
+impl ImitationConfig {
+    /// The epochs one attempt may take on `events` demonstrated events in all.
+    pub fn budget(&self, events: usize) -> u64 {
+        self.trainer
+            .max_epochs
+            .max(self.epochs_per_event.saturating_mul(events as u64))
+    }
+
+    pub fn validate(&self) -> Result<()> {
+        if !(self.rate_factor > 0.0 && self.rate_factor < 1.0) {
+            return Err(RlError::InvalidConfig {
+                field: "imitation.rate_factor",
+                reason: format!("{} must be in (0, 1)", self.rate_factor),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// How one attempt ended.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AttemptEnd {
+    Converged,
+    /// The budget passed first.
+    NotConverged,
+    /// A weight or output became non-finite; the message says where.
+    Diverged(String),
+}
+
+/// One attempt at imitation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ImitationAttempt {
+    pub learning_rate: f64,
+    pub epochs: u64,
+    pub end: AttemptEnd,
+}
+
+/// Imitation with the budget and the restarts of `config`, from the untrained `fresh`
+/// network. Returns the trained network (the last attempt's, converged or not), the last
+/// attempt's report (`None` if it diverged) and every attempt.
+pub fn imitate_with_control(
+    fresh: &Tth,
+    demos: &[Demonstration],
+    config: &ImitationConfig,
+) -> Result<(Tth, Option<TrainReport>, Vec<ImitationAttempt>)> {
+    config.validate()?;
+    let data = demonstrations_to_dataset(demos, fresh.inputs(), fresh.outputs())?;
+    let events: usize = data.sequences.iter().map(Vec::len).sum();
+    let trainer = SupervisedTrainer::new(TrainerConfig {
+        max_epochs: config.budget(events),
+        ..config.trainer.clone()
+    });
+    let mut attempts = Vec::new();
+    let mut rate = fresh.config().learning_rate;
+    loop {
+        let mut net = fresh.clone();
+        net.set_learning_rate(rate)?;
+        let mut state = TrainState::default();
+        let (end, report) = match trainer.train(&mut net, &data, &mut state, |_| {}) {
+            Ok(r) if r.converged => (AttemptEnd::Converged, Some(r)),
+            Ok(r) => (AttemptEnd::NotConverged, Some(r)),
+            Err(e @ (TthError::Diverged { .. } | TthError::NonFinite { .. })) => {
+                (AttemptEnd::Diverged(e.to_string()), None)
+            }
+            Err(e) => return Err(e.into()),
+        };
+        let done = end == AttemptEnd::Converged || attempts.len() >= config.restarts;
+        attempts.push(ImitationAttempt {
+            learning_rate: rate,
+            epochs: state.epochs,
+            end,
+        });
+        if done {
+            // The network keeps the rate that worked for what follows.
+            return Ok((net, report, attempts));
+        }
+        rate *= config.rate_factor;
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -102,5 +223,40 @@ mod tests {
         assert!(e.to_string().starts_with("demonstration 0, event 0"), "{e}");
         let e = demonstrations_to_dataset(&[demo], 2, 1).unwrap_err();
         assert!(e.to_string().contains("action 1 of only 1"), "{e}");
+    }
+
+    #[test]
+    fn a_rate_that_overshoots_is_halved_until_imitation_converges() {
+        let one_hot = |i: usize| (0..4).map(|j| f64::from(u8::from(i == j))).collect();
+        let demo = Demonstration {
+            steps: [(0, 0), (2, 2), (0, 2), (2, 2), (1, 1), (0, 1), (3, 3)]
+                .iter()
+                .map(|&(s, a)| DemoStep {
+                    observation: one_hot(s),
+                    action: a,
+                })
+                .collect(),
+        };
+        let fresh = tth_core::TthConfig {
+            learning_rate: 4.0,
+            ..tth_core::TthConfig::default()
+        }
+        .build()
+        .unwrap();
+        let config = ImitationConfig::default();
+        assert_eq!(config.budget(7), 140);
+        assert_eq!(config.budget(1), 30);
+        let (net, report, attempts) = imitate_with_control(&fresh, &[demo], &config).unwrap();
+        let rates: Vec<f64> = attempts.iter().map(|a| a.learning_rate).collect();
+        assert_eq!(rates, [4.0, 2.0, 1.0, 0.5][..attempts.len()]);
+        assert!(attempts.len() > 1, "{attempts:?}");
+        assert!(
+            attempts[..attempts.len() - 1]
+                .iter()
+                .all(|a| a.end != AttemptEnd::Converged)
+        );
+        assert_eq!(attempts.last().unwrap().end, AttemptEnd::Converged);
+        assert!(report.unwrap().converged);
+        assert_eq!(net.config().learning_rate, *rates.last().unwrap());
     }
 }

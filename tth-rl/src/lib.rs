@@ -61,8 +61,10 @@ pub mod phases;
 pub mod progress;
 pub mod qlearn;
 pub mod record;
+pub mod replay;
 pub mod report;
 pub mod rollout;
+pub mod search;
 pub mod tabular;
 
 pub use continual::{ContinualConfig, ContinualLearner, Dominance, NetworkChoice, ReplayReport};

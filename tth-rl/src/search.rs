@@ -1,0 +1,268 @@
+//! A systematic search for the continual learner: which actions, after exactly this history of
+//! the trial (every observation and action since the reset), ended a trial without reward, and
+//! which went on. The paper's short-term memory keeps track of unsuccessful actions in a
+//! network, where a failure only lowers a utility (and does nothing to a utility already
+//! zero, as every utility of a fresh network is); so the only way it has to try an action
+//! no memory favours is the minimum probability, and the chance of finding `k` new decisions
+//! in one trial falls like that probability to the power `k`. Remembering the failures
+//! themselves makes the search systematic:
+//!
+//! - an action that ended a trial without reward after this history is not tried there again
+//!   (while another is left);
+//! - an action after which the trial went on is preferred to actions not tried yet, so that
+//!   a trial follows the known way to the first decision not yet solved (depth first);
+//! - when every action after a history has failed, the action that led to that history
+//!   failed too.
+//!
+//! A success clears the memory (the learner's long-term memory has then learned from it, and
+//! the short-term one starts again as its copy). Histories are kept as 64-bit hashes of the
+//! observations' bits and the actions, and the memory holds at most `capacity` of them: when
+//! it is full it starts again empty, so a long search is bounded in memory, not in length.
+
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// The most actions the memory can tell apart (one bit each).
+pub const MAX_ACTIONS: usize = 64;
+
+/// What is known about the actions after one history.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+struct Known {
+    /// Actions that ended a trial without reward (or led only to such ends).
+    failed: u64,
+    /// Actions after which the trial went on.
+    went_on: u64,
+}
+
+/// The search memory of one learner.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SearchMemory {
+    actions: usize,
+    capacity: usize,
+    known: BTreeMap<u64, Known>,
+    /// The running trial: the hash of its history so far, and each decision's history hash
+    /// and action.
+    history: u64,
+    path: Vec<(u64, usize)>,
+}
+
+/// Mixes `value` into the running hash `h` (the finaliser of SplitMix64 after an add).
+fn mix(h: u64, value: u64) -> u64 {
+    let mut z = h.wrapping_add(value).wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+impl SearchMemory {
+    /// An empty memory for `actions` actions (at most [`MAX_ACTIONS`]) holding at most
+    /// `capacity` histories.
+    pub fn new(actions: usize, capacity: usize) -> Self {
+        assert!(
+            (1..=MAX_ACTIONS).contains(&actions),
+            "the search memory handles 1 to {MAX_ACTIONS} actions, not {actions}"
+        );
+        SearchMemory {
+            actions,
+            capacity: capacity.max(1),
+            known: BTreeMap::new(),
+            history: 0,
+            path: Vec::new(),
+        }
+    }
+
+    fn all(&self) -> u64 {
+        if self.actions == MAX_ACTIONS {
+            u64::MAX
+        } else {
+            (1u64 << self.actions) - 1
+        }
+    }
+
+    /// Histories with something known.
+    pub fn len(&self) -> usize {
+        self.known.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.known.is_empty()
+    }
+
+    /// Forgets everything (after a success).
+    pub fn clear(&mut self) {
+        self.known.clear();
+        self.path.clear();
+        self.history = 0;
+    }
+
+    /// A trial starts: its history is empty.
+    pub fn start(&mut self) {
+        self.history = 0;
+        self.path.clear();
+    }
+
+    /// The observation the next decision is made on.
+    pub fn observe(&mut self, observation: &[f64]) {
+        for v in observation {
+            // +0.0 and -0.0 are one observation.
+            self.history = mix(self.history, (v + 0.0).to_bits());
+        }
+    }
+
+    /// Restricts a choice's `weights` (one per action, not all zero) after the current
+    /// history: failed actions get weight 0; if an action went on (and has not failed) only
+    /// such actions keep their weight; an action left with no weight that may still be tried
+    /// gets the smallest positive weight there is, so that restricting never leaves nothing
+    /// to choose. If every action has failed, the weights are left as they are.
+    pub fn restrict(&self, weights: &mut [f64]) {
+        let Some(known) = self.known.get(&self.history) else {
+            return;
+        };
+        let open = self.all() & !known.failed;
+        if open == 0 {
+            return;
+        }
+        let preferred = known.went_on & open;
+        let allowed = if preferred != 0 { preferred } else { open };
+        let mut any = false;
+        for (a, w) in weights.iter_mut().enumerate() {
+            if allowed & (1 << a) == 0 {
+                *w = 0.0;
+            } else {
+                any |= *w > 0.0;
+            }
+        }
+        if !any {
+            for (a, w) in weights.iter_mut().enumerate() {
+                if allowed & (1 << a) != 0 {
+                    *w = f64::MIN_POSITIVE;
+                }
+            }
+        }
+    }
+
+    /// The action taken at the current history, and whether the trial went on after it.
+    pub fn acted(&mut self, action: usize, went_on: bool) {
+        debug_assert!(action < self.actions);
+        if went_on {
+            self.entry(self.history).went_on |= 1 << action;
+        }
+        self.path.push((self.history, action));
+        self.history = mix(self.history, u64::MAX - action as u64);
+    }
+
+    /// The trial ended without reward: its last action failed, and so does every action that
+    /// led only to failures.
+    pub fn failed(&mut self) {
+        let all = self.all();
+        while let Some((history, action)) = self.path.pop() {
+            let known = self.entry(history);
+            known.failed |= 1 << action;
+            if known.failed & all != all {
+                break;
+            }
+        }
+    }
+
+    fn entry(&mut self, history: u64) -> &mut Known {
+        if self.known.len() >= self.capacity && !self.known.contains_key(&history) {
+            self.known.clear();
+        }
+        self.known.entry(history).or_default()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn weights_after(memory: &mut SearchMemory, steps: &[(f64, usize)], obs: f64) -> Vec<f64> {
+        memory.start();
+        for &(o, a) in steps {
+            memory.observe(&[o]);
+            memory.acted(a, true);
+        }
+        memory.observe(&[obs]);
+        let mut w = vec![0.5, 0.2, 0.0, 0.3];
+        memory.restrict(&mut w);
+        w
+    }
+
+    #[test]
+    fn failures_are_not_repeated_and_the_way_on_is_preferred() {
+        let mut m = SearchMemory::new(4, 100);
+        // Trial 1: after observation 1, action 0 went on; after (1, 0) and observation 2,
+        // action 0 failed.
+        m.start();
+        m.observe(&[1.0]);
+        m.acted(0, true);
+        m.observe(&[2.0]);
+        m.acted(0, false);
+        m.failed();
+        // At the first decision only the action that went on is left.
+        assert_eq!(weights_after(&mut m, &[], 1.0), vec![0.5, 0.0, 0.0, 0.0]);
+        // At the second, action 0 is out, the rest keep their weights.
+        assert_eq!(
+            weights_after(&mut m, &[(1.0, 0)], 2.0),
+            vec![0.0, 0.2, 0.0, 0.3]
+        );
+        // Another history (another observation first) knows nothing.
+        assert_eq!(
+            weights_after(&mut m, &[(3.0, 0)], 2.0),
+            vec![0.5, 0.2, 0.0, 0.3]
+        );
+        // A weight-less action that may be tried keeps a sliver.
+        let mut m2 = m.clone();
+        for a in [1, 3] {
+            m2.start();
+            m2.observe(&[1.0]);
+            m2.acted(0, true);
+            m2.observe(&[2.0]);
+            m2.acted(a, false);
+            m2.failed();
+        }
+        let w = weights_after(&mut m2, &[(1.0, 0)], 2.0);
+        assert_eq!(w, vec![0.0, 0.0, f64::MIN_POSITIVE, 0.0]);
+    }
+
+    #[test]
+    fn an_exhausted_history_fails_the_action_that_led_there() {
+        let mut m = SearchMemory::new(2, 100);
+        for a in 0..2 {
+            m.start();
+            m.observe(&[1.0]);
+            m.acted(1, true);
+            m.observe(&[2.0]);
+            m.acted(a, false);
+            m.failed();
+        }
+        // Both actions after (1, 1) failed: action 1 at the start failed with them.
+        m.start();
+        m.observe(&[1.0]);
+        let mut w = vec![0.4, 0.6];
+        m.restrict(&mut w);
+        assert_eq!(w, vec![0.4, 0.0]);
+        // And when everything failed, the choice is left alone.
+        m.acted(0, false);
+        m.failed();
+        m.start();
+        m.observe(&[1.0]);
+        let mut w = vec![0.4, 0.6];
+        m.restrict(&mut w);
+        assert_eq!(w, vec![0.4, 0.6]);
+    }
+
+    #[test]
+    fn the_memory_is_bounded_and_cleared() {
+        let mut m = SearchMemory::new(4, 3);
+        for o in 0..10 {
+            m.start();
+            m.observe(&[o as f64]);
+            m.acted(0, false);
+            m.failed();
+            assert!(m.len() <= 3);
+        }
+        m.clear();
+        assert!(m.is_empty());
+    }
+}
