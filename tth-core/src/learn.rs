@@ -138,38 +138,16 @@ impl Tth {
         for (offset, node) in self.source_slot.iter_mut().zip(&self.nodes) {
             *offset = self.history.slot(lag + node.height as usize) * width;
         }
-        self.set_step_scales();
-        let sigma = self.config.growth.sigma;
-        let keep = 1.0 - sigma;
-        let every_step = self.config.growth.statistics == StatisticsMode::EveryStep;
-        let on_change = self.config.growth.statistics == StatisticsMode::OnChange;
-        let inputs = self.history.data();
-        let mut finite = true;
-        for j in 0..self.weights.ncols() {
-            let mean = self.mean.col_mut(j);
-            let mabs = self.mabs.col_mut(j);
-            let target = match &mut self.pending {
-                Some(p) => p.col_mut(j),
-                None => self.weights.col_mut(j),
-            };
-            let rows = mean
-                .iter_mut()
-                .zip(mabs.iter_mut())
-                .zip(target.iter_mut())
-                .zip(self.source_slot.iter().zip(&self.delta))
-                .zip(&self.step_scale);
-            for ((((m, a), w), (&offset, &d)), &eta) in rows {
-                let x = inputs[offset + j];
-                let dw = x * d;
-                // Straight-line code in the every-step case, so the loop stays branch-free.
-                if every_step || (x != 0.0 && (d != 0.0 || !on_change)) {
-                    *m = sigma * dw + keep * *m;
-                    *a = sigma * dw.abs() + keep * *a;
-                }
-                *w += eta * dw;
-                finite &= w.is_finite();
-            }
+        let normalised = self.config.step_size == StepSize::Normalised;
+        if normalised {
+            self.set_step_scales();
         }
+        let statistics = self.config.growth.statistics;
+        let finite = if normalised {
+            self.update_weights::<true>(statistics)
+        } else {
+            self.update_weights::<false>(statistics)
+        };
         self.learn_steps += 1;
         if self.learn_steps.is_multiple_of(FLUSH_EVERY) {
             for stats in [&mut self.mean, &mut self.mabs] {
@@ -193,7 +171,46 @@ impl Tth {
         }
     }
 
-    /// Each unit's step: `eta`, or with normalised steps `eta / max(1, G)` where `G` is the
+    /// `w += eta * dw` for every weight (into the pending changes when deferring), and the
+    /// growth statistics of `dw`; with `NORMALISED` each unit's `eta` is its step scale.
+    /// Returns whether every weight is still finite.
+    fn update_weights<const NORMALISED: bool>(&mut self, statistics: StatisticsMode) -> bool {
+        let eta = self.config.learning_rate;
+        let sigma = self.config.growth.sigma;
+        let keep = 1.0 - sigma;
+        let every_step = statistics == StatisticsMode::EveryStep;
+        let on_change = statistics == StatisticsMode::OnChange;
+        let inputs = self.history.data();
+        let mut finite = true;
+        for j in 0..self.weights.ncols() {
+            let mean = self.mean.col_mut(j);
+            let mabs = self.mabs.col_mut(j);
+            let target = match &mut self.pending {
+                Some(p) => p.col_mut(j),
+                None => self.weights.col_mut(j),
+            };
+            let rows = mean
+                .iter_mut()
+                .zip(mabs.iter_mut())
+                .zip(target.iter_mut())
+                .zip(self.source_slot.iter().zip(&self.delta));
+            for (r, (((m, a), w), (&offset, &d))) in rows.enumerate() {
+                let x = inputs[offset + j];
+                let dw = x * d;
+                // Straight-line code in the every-step case, so the loop stays branch-free.
+                if every_step || (x != 0.0 && (d != 0.0 || !on_change)) {
+                    *m = sigma * dw + keep * *m;
+                    *a = sigma * dw.abs() + keep * *a;
+                }
+                let eta = if NORMALISED { self.step_scale[r] } else { eta };
+                *w += eta * dw;
+                finite &= w.is_finite();
+            }
+        }
+        finite
+    }
+
+    /// Each unit's step with normalised steps: `eta / max(1, G)`, where `G` is the
     /// squared length of the gradient of the unit's output with respect to every weight of
     /// that output's tree. A unit's delta is its output's error times the product of the link
     /// inputs on its way down, so `G * e^2` is the sum over the tree of `delta^2 |I|^2`, with
@@ -201,10 +218,6 @@ impl Tth {
     /// come back down it (a unit is always created after the unit it feeds).
     fn set_step_scales(&mut self) {
         let eta = self.config.learning_rate;
-        if self.config.step_size == StepSize::Fixed {
-            self.step_scale.fill(eta);
-            return;
-        }
         let inputs = self.history.data();
         let width = self.history.width();
         for ((g, &d), &offset) in self

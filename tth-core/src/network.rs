@@ -58,7 +58,8 @@ pub struct Tth {
     pub(crate) pending: Option<Matrix>,
     /// Scratch for learning, sized with the network so that a step allocates nothing.
     pub(crate) delta: Vec<f64>,
-    /// Each unit's step, `eta` or less (see [`StepSize`](crate::config::StepSize)).
+    /// With normalised steps, each unit's step, `eta` or less (see
+    /// [`StepSize`](crate::config::StepSize)); unused with fixed steps.
     pub(crate) step_scale: Vec<f64>,
     pub(crate) source_slot: Vec<usize>,
     pub(crate) growth_log: Vec<GrowthEvent>,

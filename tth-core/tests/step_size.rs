@@ -2,8 +2,8 @@
 //! that exceeds 1, so a deep chain of units cannot overshoot; where it is at most 1 (one-hot
 //! inputs, no units) the step is the fixed one, to the bit.
 
-use tth_core::prelude::*;
 use tth_core::StepSize;
+use tth_core::prelude::*;
 
 /// One input, one output, and a chain of `depth` units stacked on its only weight.
 fn chain(depth: usize, step_size: StepSize) -> Tth {
@@ -21,7 +21,12 @@ fn chain(depth: usize, step_size: StepSize) -> Tth {
     .unwrap();
     let mut to = net.output_node(0);
     for _ in 0..depth {
-        to = net.add_unit(Link { to, from: InputId(0) }).unwrap();
+        to = net
+            .add_unit(Link {
+                to,
+                from: InputId(0),
+            })
+            .unwrap();
     }
     net
 }
@@ -68,7 +73,10 @@ fn normalised_steps_keep_a_deep_chain_stable_where_fixed_steps_diverge() {
         (result, net.output_values()[0])
     };
     let (fixed, out_fixed) = run(StepSize::Fixed);
-    assert!(fixed.is_err() || out_fixed.abs() > 1e30, "{fixed:?} {out_fixed}");
+    assert!(
+        fixed.is_err() || out_fixed.abs() > 1e30,
+        "{fixed:?} {out_fixed}"
+    );
     let (normalised, out) = run(StepSize::Normalised);
     assert!(normalised.is_ok());
     assert!((out - 1.0).abs() < 1e-3, "normalised: {out}");
