@@ -139,7 +139,7 @@ fn bad_mazes_and_flags_are_bad_input() {
     assert!(!json.exists());
 
     let shut = scratch("shut.maze");
-    std::fs::write(&shut, "---\n#####\n#S#G#\n#####\n").unwrap();
+    std::fs::write(&shut, "heading = east\n---\n#######\n#S.#.G#\n#######\n").unwrap();
     let out = tth(&["maze", "check", shut.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("no way from the start to a goal"));
