@@ -6,12 +6,21 @@ use crate::cmd::CliError;
 use crate::fsio::{read_input, write_atomic};
 use std::path::Path;
 use tth_adapters::input::{Limits, checkpoint};
-use tth_core::Checkpoint;
+use tth_core::{Checkpoint, TrainerConfig, Tth};
 
 /// Reads and checks a checkpoint, or says which file is wrong and how.
 pub fn load_checkpoint(path: &Path, limits: &Limits) -> Result<Checkpoint, CliError> {
     let bytes = read_input(path, limits.max_file_bytes)?;
     checkpoint::load_training(&path.display().to_string(), &bytes, limits)
+        .map_err(|e| CliError::BadInput(e.to_string()))
+}
+
+/// Reads the model `tth predict` runs: a training run's checkpoint (`tth fit --save`), or a
+/// network saved alone (`Tth::save`, as a library or the Python package writes it), which is
+/// judged with the default trainer's settings.
+pub fn load_model(path: &Path, limits: &Limits) -> Result<(Tth, TrainerConfig), CliError> {
+    let bytes = read_input(path, limits.max_file_bytes)?;
+    checkpoint::load_model(&path.display().to_string(), &bytes, limits)
         .map_err(|e| CliError::BadInput(e.to_string()))
 }
 

@@ -7,8 +7,8 @@ use crate::fsio::{read_input, write_atomic};
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Subcommand};
 use std::path::{Path, PathBuf};
-use tth_adapters::maze::family::{Change, GenError, GenSpec, Kind, generate};
 use tth_adapters::input::{self, Limits};
+use tth_adapters::maze::family::{Change, GenError, GenSpec, Kind, generate};
 use tth_adapters::maze::{Maze, MazeFacts, facts};
 
 #[derive(Debug, Args)]
@@ -86,7 +86,7 @@ fn run_generate(args: &GenerateArgs) -> Result<(), CliError> {
     match &args.out {
         Some(path) => write_atomic(path, text.as_bytes()),
         None => {
-            print!("{text}");
+            out!("{text}");
             Ok(())
         }
     }
@@ -111,15 +111,15 @@ fn run_check(args: &CheckArgs) -> Result<(), CliError> {
             args.file.display()
         )));
     };
-    print!("{}", facts_text(&f));
-    println!(
+    out!("{}", facts_text(&f));
+    outln!(
         "optimal path: {} cells, {} significant events",
         f.path_cells.unwrap_or(0),
         events.len()
     );
-    println!("  t  sensation    action");
+    outln!("  t  sensation    action");
     for (t, e) in events.iter().enumerate() {
-        println!(
+        outln!(
             "{:>3}  {:<12} {}",
             t + 1,
             e.sensation.name(),

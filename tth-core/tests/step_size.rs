@@ -110,7 +110,7 @@ fn without_units_and_with_one_hot_inputs_the_steps_are_the_fixed_ones() {
     let bits = |net: &Tth| -> Vec<u64> {
         let w = net.weights();
         (0..w.nrows())
-            .flat_map(|i| (0..w.ncols()).map(move |j| w[(i, j)].to_bits()))
+            .flat_map(|i| (0..w.ncols()).map(move |j| w.get(i, j).to_bits()))
             .collect()
     };
     assert_eq!(bits(&nets[0]), bits(&nets[1]));

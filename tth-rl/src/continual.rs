@@ -4,45 +4,68 @@
 //! replayed into LTM until its outputs converge, and STM becomes a fresh copy of the new LTM.
 //!
 //! Details the paper leaves open, decided here (all in [`ContinualConfig`]; the medians are
-//! trials to adapt to the paper's Fig. 5 task over seeds 1-20, measured with the path task by
-//! `cargo run --release --example continual_ablation`):
+//! true medians of the trials to adapt to the paper's Fig. 5 task over seeds 1-20, measured
+//! with the path task by `cargo run --release --example continual_ablation`):
 //! - which network's utilities decide is drawn once per trial, LTM with `ltm_probability`
-//!   0.5, so a trial follows one memory throughout (median 10). Drawing at every decision
+//!   0.5, so a trial follows one memory throughout (median 11.5). Drawing at every decision
 //!   ([`NetworkChoice::PerDecision`], the literal reading of Fig. 4's loop) mixes the two
 //!   memories within a trial: median 24;
 //! - the choice is utility-proportional (negative utilities count as zero) with
 //!   `min_probability` 0.02 for every action. The floor is the only way to try an action no
 //!   memory favours, and every floor also spoils steps that are right already: 0.015-0.02
-//!   gave medians 8-10, 0.01 gave 17, 0.025-0.03 gave 19-21;
+//!   gave medians 11.5-12, 0.01 gave 21.5, 0.025-0.03 gave 23.5-24.5;
 //! - "the chosen action's utility must not be smaller than the others'" ([`Dominance`]): when
 //!   the trial goes on after the action, every other action whose utility exceeds the chosen
 //!   action's new target gets an error pulling it down to that target. After a failure it is
 //!   not applied by default: it would push the right action down with the wrong one
-//!   ([`Dominance::Always`] gave 20, and one seed in 20 did not adapt within 500 trials;
-//!   [`Dominance::Never`] gave 10 as the default). On the path task only right actions survive and their
-//!   targets are mostly the largest utilities already, so the rule rarely fires there; it
+//!   ([`Dominance::Always`] gave 21.5, and one seed in 20 did not adapt within 500 trials;
+//!   [`Dominance::Never`] gave 11.5 as the default). On the path task only right actions
+//!   survive and their targets are mostly the largest utilities already, so the rule rarely fires there; it
 //!   matters where wrong actions do not end the trial;
 //! - STM learns at LTM's rate (`stm_learning_rate` None); a faster STM (1.0) forgot the old
-//!   path within a few failures: median 29;
+//!   path within a few failures: median 29.5;
 //! - the trial ends at the first reward (the paper's "suspend learning process");
 //! - replay is online Q-learning over the stored trial, sweep after sweep, until the largest
 //!   error of a sweep is below `replay_tolerance` (at most `max_replay_sweeps` sweeps; not
-//!   converging is reported in the [`ReplayReport`]).
+//!   converging is reported in the [`ReplayReport`]). A replay that diverges (a non-finite
+//!   utility, or an error beyond any a utility can have) starts again from LTM as it was, at
+//!   half the rate, at most `replay_restarts` times; each replay reports its restarts.
+//!
+//! Beyond the paper, for long paths and changes that need several new decisions
+//! ([`ContinualConfig::robust`]; all off in the paper's default):
+//! - a systematic search ([`crate::search`]): STM's memory of the trial histories after which
+//!   an action failed or went on, so that a failure is not repeated and the known way is
+//!   followed to the first decision not yet solved, instead of waiting for the minimum
+//!   probability to find each new decision;
+//! - LTM keeps its last `successes_kept` successes (and the imitation lesson, if the phase
+//!   gives it) and replays them together, each only from where it parts from every newer one,
+//!   so that the new success decides the values of the way they share and the old one keeps
+//!   its own decisions: the original task is not forgotten where one network can solve both.
+//!   A new success that contradicts an old one (the same observations and actions up to a
+//!   decision made otherwise) replaces it;
+//! - `replay_margin`: in replay, the other actions are pulled down to `(1 - margin)` times the
+//!   chosen action's target rather than to the target itself. With no margin a replay that
+//!   converges can leave another action tied with the right one, and a greedy path that
+//!   breaks the tie the wrong way fails however often the trial is replayed.
 
-use crate::env::Environment;
-use crate::error::{Result, RlError};
-use crate::explore::{Exploration, UtilityProportional};
-use crate::qlearn::{QConfig, check_fit, finite_outputs, q_target};
-use crate::record::{StepRecord, TrialRecord};
+use crate::env::{Environment, Episode};
+use crate::error::{Result, RlError, check_utilities};
+use crate::explore::{Exploration, UtilityProportional, draw_weights};
+use crate::qlearn::{QConfig, check_fit, q_target};
+use crate::record::{StepRecord, TrialEnd, TrialRecord};
+use crate::replay::{Experience, PassRule, ReplayOrder, StoredTrial, is_divergence, replay_pass};
+use crate::rollout::{Rollout, greedy_rollout};
+use crate::search::{MAX_ACTIONS, SearchMemory};
+use crate::trial::{Flow, Learner, StepView, Trial, TrialError};
 use rand::RngExt;
-use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
-use tth_core::Tth;
+use tth_core::{Rng, Tth};
 
 /// The parameters of the continual learner.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ContinualConfig {
+    /// The discount and the step limit of a trial.
     pub q: QConfig,
     /// The probability that a decision uses LTM's utilities rather than STM's.
     pub ltm_probability: f64,
@@ -58,10 +81,39 @@ pub struct ContinualConfig {
     pub stm_learning_rate: Option<f64>,
     /// Replay stops when a sweep's largest error is below this.
     pub replay_tolerance: f64,
+    /// The most sweeps of one replay.
     pub max_replay_sweeps: usize,
+    /// Restarts of a diverging replay, each at half the rate of the last.
+    pub replay_restarts: usize,
+    /// In replay the other actions are pulled down to `(1 - replay_margin)` times the chosen
+    /// action's target (0: to the target, the paper's rule).
+    pub replay_margin: f64,
+    /// The order of each replay pass.
+    pub replay_order: ReplayOrder,
+    /// Successes LTM keeps and replays together (1: the one just found, the paper's).
+    pub successes_kept: usize,
+    /// The systematic search, or `None` (the paper's: only the minimum probability tries an
+    /// action no memory favours).
+    pub search: Option<SearchConfig>,
+}
+
+/// The systematic search's memory.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SearchConfig {
+    /// The most trial histories remembered (the memory starts again empty when full).
+    pub capacity: usize,
+}
+
+impl Default for SearchConfig {
+    /// 65,536 histories.
+    fn default() -> Self {
+        SearchConfig { capacity: 1 << 16 }
+    }
 }
 
 impl Default for ContinualConfig {
+    /// The choices the module documentation gives, with their measured medians.
     fn default() -> Self {
         ContinualConfig {
             q: QConfig::default(),
@@ -72,11 +124,36 @@ impl Default for ContinualConfig {
             stm_learning_rate: None,
             replay_tolerance: 1e-3,
             max_replay_sweeps: 1000,
+            replay_restarts: 3,
+            replay_margin: 0.0,
+            replay_order: ReplayOrder::Forward,
+            successes_kept: 1,
+            search: None,
         }
     }
 }
 
 impl ContinualConfig {
+    /// The robust setting, chosen on generated maze families (generator seeds 101-200, never
+    /// the paper's tasks): the systematic search with no minimum probability (the search
+    /// tries unfavoured actions; a floor only spoils decisions that are right), four
+    /// successes kept, others pulled to 0.9 times the target in replay, and replay converged
+    /// at 0.01, the precision the utilities' growth test resolves (at 0.001 one replay in ten
+    /// on long paths ran its 1,000 sweeps without getting there).
+    pub fn robust() -> Self {
+        ContinualConfig {
+            min_probability: 0.0,
+            replay_tolerance: 0.01,
+            replay_margin: 0.1,
+            successes_kept: 4,
+            search: Some(SearchConfig::default()),
+            ..ContinualConfig::default()
+        }
+    }
+}
+
+impl ContinualConfig {
+    /// Checks the parameters' ranges for a network with `actions` outputs.
     pub fn validate(&self, actions: usize) -> Result<()> {
         self.q.validate()?;
         let bad = |field, reason: String| Err(RlError::InvalidConfig { field, reason });
@@ -94,6 +171,21 @@ impl ContinualConfig {
         }
         if !(self.replay_tolerance.is_finite() && self.replay_tolerance > 0.0) {
             return bad("replay_tolerance", "must be positive".into());
+        }
+        if !(0.0..1.0).contains(&self.replay_margin) {
+            return bad(
+                "replay_margin",
+                format!("{} not in [0, 1)", self.replay_margin),
+            );
+        }
+        if self.successes_kept == 0 {
+            return bad("successes_kept", "must be at least 1".into());
+        }
+        if self.search.is_some() && actions > MAX_ACTIONS {
+            return bad(
+                "search",
+                format!("the search handles at most {MAX_ACTIONS} actions, not {actions}"),
+            );
         }
         Ok(())
     }
@@ -129,7 +221,15 @@ pub enum Dominance {
 pub struct ReplayReport {
     /// The trial replayed.
     pub trial: usize,
+    /// Successes replayed together (the trial's and those kept from before).
+    pub successes: usize,
+    /// Sweeps over the stored successes (of the attempt that ended the replay).
     pub sweeps: usize,
+    /// Attempts given up because they diverged; each restart halved the rate.
+    pub restarts: usize,
+    /// The learning rate of the attempt that ended the replay.
+    pub learning_rate: f64,
+    /// The last sweep's largest error was below the tolerance.
     pub converged: bool,
     /// The largest error of the last sweep.
     pub largest_error: f64,
@@ -137,22 +237,19 @@ pub struct ReplayReport {
     pub high_level_units: usize,
 }
 
-/// A stored experience `(s, a, r)`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-struct Experience {
-    observation: Vec<f64>,
-    action: usize,
-    reward: f64,
-    terminal: bool,
-}
-
-/// The Fig. 4 learner: its two networks and its replays so far.
+/// The Fig. 4 learner: its two networks, its random stream and its replays so far. Driven
+/// one trial at a time through [`Learner`]; a greedy evaluation uses LTM.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ContinualLearner {
+    /// The learner's parameters.
     pub config: ContinualConfig,
     ltm: Tth,
     stm: Tth,
+    rng: Rng,
     replays: Vec<ReplayReport>,
+    /// The successes LTM replays, oldest first.
+    successes: Vec<StoredTrial>,
+    search: Option<SearchMemory>,
 }
 
 /// The errors of one step: the Q error of the chosen action and, if asked, errors pulling the
@@ -170,22 +267,45 @@ fn step_errors(outputs: &[f64], action: usize, target: f64, dominate: bool) -> V
     errors
 }
 
-fn largest(errors: &[f64]) -> f64 {
-    errors.iter().fold(0.0, |m, e| m.max(e.abs()))
+/// The utilities of `net` for `observation`, refused if not finite.
+fn utilities(net: &mut Tth, observation: &[f64], name: &'static str) -> Result<Vec<f64>> {
+    let outputs = net.step(observation)?;
+    check_utilities(outputs, name)?;
+    Ok(outputs.to_vec())
 }
 
 impl ContinualLearner {
-    /// Starts from a trained network: LTM is it, STM a copy (the paper's step 1).
-    pub fn new(ltm: Tth, config: ContinualConfig) -> Result<Self> {
+    /// Starts from a trained network: LTM is it, STM a copy (the paper's step 1); every
+    /// random choice comes from `rng`.
+    pub fn new(ltm: Tth, config: ContinualConfig, rng: Rng) -> Result<Self> {
         config.validate(ltm.outputs())?;
         let mut learner = ContinualLearner {
             config,
             stm: ltm.clone(),
+            search: config
+                .search
+                .map(|s| SearchMemory::new(ltm.outputs(), s.capacity)),
             ltm,
+            rng,
             replays: Vec::new(),
+            successes: Vec::new(),
         };
         learner.copy_ltm_to_stm()?;
         Ok(learner)
+    }
+
+    /// Gives LTM a success to keep and replay with its own (the imitation lesson, Lin's
+    /// teaching), as the oldest; kept only when `successes_kept` is more than 1.
+    pub fn with_lesson(mut self, lesson: StoredTrial) -> Self {
+        if self.config.successes_kept > 1 {
+            self.successes.insert(0, lesson);
+        }
+        self
+    }
+
+    /// The successes LTM keeps, oldest first.
+    pub fn successes(&self) -> &[StoredTrial] {
+        &self.successes
     }
 
     /// STM = a fresh copy of LTM, with STM's learning rate.
@@ -197,30 +317,39 @@ impl ContinualLearner {
         Ok(())
     }
 
+    /// The long-term memory: the network that has learned from successes only.
     pub fn ltm(&self) -> &Tth {
         &self.ltm
     }
 
+    /// The short-term memory: the copy of LTM that takes the search's updates.
     pub fn stm(&self) -> &Tth {
         &self.stm
     }
 
+    /// LTM, giving up the learner.
     pub fn into_ltm(self) -> Tth {
         self.ltm
     }
 
+    /// Every replay so far.
     pub fn replays(&self) -> &[ReplayReport] {
         &self.replays
     }
 
-    /// One trial (the paper's steps 2 to 8). The record's units are LTM's.
-    pub fn trial(
+    /// The random stream, at its current position.
+    pub fn rng(&self) -> &Rng {
+        &self.rng
+    }
+
+    /// One trial (the paper's steps 2 to 8), recording into `record`.
+    fn run(
         &mut self,
         env: &mut dyn Environment,
-        rng: &mut ChaCha8Rng,
-        env_seed: u64,
-        trial: usize,
-    ) -> Result<TrialRecord> {
+        trial: Trial,
+        hook: &mut dyn FnMut(&StepView<'_>) -> Flow,
+        record: &mut TrialRecord,
+    ) -> Result<()> {
         check_fit(&self.ltm, env)?;
         let cfg = self.config;
         let choose = UtilityProportional {
@@ -229,34 +358,53 @@ impl ContinualLearner {
         self.ltm.reset();
         self.stm.reset();
         let mut memory: Vec<Experience> = Vec::new();
-        let mut observation = env.reset(env_seed);
-        let mut ltm_out = finite_outputs(self.ltm.step(&observation)?, "LTM")?;
-        let mut stm_out = finite_outputs(self.stm.step(&observation)?, "STM")?;
-        let mut record = TrialRecord::new(trial);
-        let mut from_ltm = rng.random_bool(cfg.ltm_probability);
+        if let Some(search) = &mut self.search {
+            search.start();
+        }
+        let mut observation = vec![0.0; self.ltm.inputs()];
+        let mut next_observation = observation.clone();
+        env.reset(trial.episode, &mut observation)?;
+        let mut ltm_out = utilities(&mut self.ltm, &observation, "LTM")?;
+        let mut stm_out = utilities(&mut self.stm, &observation, "STM")?;
+        let mut from_ltm = self.rng.random_bool(cfg.ltm_probability);
         for step in 0..cfg.q.max_steps {
             if step > 0 && cfg.choice == NetworkChoice::PerDecision {
-                from_ltm = rng.random_bool(cfg.ltm_probability);
+                from_ltm = self.rng.random_bool(cfg.ltm_probability);
             }
-            let utilities = if from_ltm { &ltm_out } else { &stm_out };
-            let action = choose.choose(utilities, rng);
-            let t = env.step(action)?;
-            record.reward += t.reward;
+            let deciding = if from_ltm { &ltm_out } else { &stm_out };
+            let action = match &mut self.search {
+                None => choose.choose(deciding, &mut self.rng),
+                Some(search) => {
+                    search.observe(&observation);
+                    let mut weights = choose.probabilities(deciding);
+                    search.restrict(&mut weights);
+                    draw_weights(&weights, &mut self.rng)
+                }
+            };
+            let outcome = env.step(action, &mut next_observation)?;
+            if let Some(search) = &mut self.search {
+                search.acted(action, !outcome.ended());
+            }
+            record.reward += outcome.reward;
             memory.push(Experience {
                 observation: observation.clone(),
                 action,
-                reward: t.reward,
-                terminal: t.terminated,
+                reward: outcome.reward,
+                terminal: outcome.terminated,
             });
-            let next = if t.terminated {
+            let next = if outcome.terminated {
                 None
             } else {
-                let l = finite_outputs(self.ltm.step(&t.observation)?, "LTM")?;
-                let s = finite_outputs(self.stm.step(&t.observation)?, "STM")?;
+                let l = utilities(&mut self.ltm, &next_observation, "LTM")?;
+                let s = utilities(&mut self.stm, &next_observation, "STM")?;
                 Some((l, s))
             };
-            let target = q_target(t.reward, cfg.q.gamma, next.as_ref().map(|n| n.1.as_slice()));
-            let survived = next.is_some() || t.reward > 0.0;
+            let target = q_target(
+                outcome.reward,
+                cfg.q.gamma,
+                next.as_ref().map(|n| n.1.as_slice()),
+            );
+            let survived = next.is_some() || outcome.reward > 0.0;
             let dominate = match cfg.dominance {
                 Dominance::Never => false,
                 Dominance::WhenTrialGoesOn => survived,
@@ -266,69 +414,179 @@ impl ContinualLearner {
             record.largest_error = record.largest_error.max(errors[action].abs());
             self.stm
                 .learn_errors(&errors, usize::from(next.is_some()))?;
-            record.steps.push(StepRecord {
-                observation: std::mem::take(&mut observation),
-                outputs: utilities.clone(),
-                action,
-                reward: t.reward,
-            });
-            record.terminated = t.terminated;
-            if t.reward > 0.0 {
-                self.replay(&memory, trial)?;
-                self.copy_ltm_to_stm()?;
-                break;
+            record.step_count += 1;
+            if trial.keep_steps {
+                record.steps.push(StepRecord {
+                    observation: observation.clone(),
+                    outputs: deciding.clone(),
+                    action,
+                    reward: outcome.reward,
+                });
             }
-            match next {
-                Some((l, s)) if !t.truncated => {
-                    observation = t.observation;
+            let rewarded = outcome.reward > 0.0;
+            if rewarded {
+                self.learn_success(std::mem::take(&mut memory), trial.number)?;
+                self.copy_ltm_to_stm()?;
+                if let Some(search) = &mut self.search {
+                    search.clear();
+                }
+            }
+            let flow = hook(&StepView {
+                trial: trial.number,
+                step: record.step_count,
+                observation: &observation,
+                utilities: deciding,
+                action,
+                outcome,
+                error: errors[action],
+                network: Some(&self.ltm),
+            });
+            let end = if outcome.terminated {
+                Some(TrialEnd::Terminated)
+            } else if outcome.truncated {
+                Some(TrialEnd::Truncated)
+            } else if rewarded {
+                Some(TrialEnd::Rewarded)
+            } else if flow == Flow::Stop {
+                Some(TrialEnd::Stopped)
+            } else {
+                None
+            };
+            match (end, next) {
+                (None, Some((l, s))) => {
+                    std::mem::swap(&mut observation, &mut next_observation);
                     ltm_out = l;
                     stm_out = s;
                 }
-                _ => break,
+                (end, _) => {
+                    record.end = end.unwrap_or(TrialEnd::Terminated);
+                    self.search_failed(rewarded);
+                    return Ok(());
+                }
             }
         }
-        record.solved = record.reward > 0.0;
-        record.high_level_units = self.ltm.high_level_units();
-        Ok(record)
+        record.end = TrialEnd::StepLimit;
+        self.search_failed(false);
+        Ok(())
     }
 
-    /// Replays a successful trial into LTM until its outputs converge (the paper's step 6).
-    fn replay(&mut self, memory: &[Experience], trial: usize) -> Result<()> {
+    /// A trial without reward tells the search that its last action failed.
+    fn search_failed(&mut self, rewarded: bool) {
+        if let Some(search) = self.search.as_mut().filter(|_| !rewarded) {
+            search.failed();
+        }
+    }
+
+    /// Keeps the successful trial in `memory` (a contradicted older success goes, and the
+    /// oldest beyond `successes_kept`) and replays the successes into LTM.
+    fn learn_success(&mut self, memory: Vec<Experience>, trial: usize) -> Result<()> {
+        let success = StoredTrial {
+            steps: memory,
+            last_observation: None,
+        };
+        self.successes.retain(|old| !old.contradicts(&success));
+        self.successes.push(success);
+        let excess = self
+            .successes
+            .len()
+            .saturating_sub(self.config.successes_kept);
+        self.successes.drain(..excess);
+        self.replay(trial)
+    }
+
+    /// Replays the kept successes into LTM until its outputs converge (the paper's step 6),
+    /// starting again at half the rate from LTM as it was if a sweep diverges.
+    fn replay(&mut self, trial: usize) -> Result<()> {
         let cfg = self.config;
+        let before = self.ltm.clone();
+        let rate = before.config().learning_rate;
         let mut report = ReplayReport {
             trial,
+            successes: self.successes.len(),
             sweeps: 0,
+            restarts: 0,
+            learning_rate: rate,
             converged: false,
             largest_error: f64::INFINITY,
             high_level_units: 0,
         };
-        while report.sweeps < cfg.max_replay_sweeps && !report.converged {
-            self.ltm.reset();
-            let mut sweep_error: f64 = 0.0;
-            let mut outputs = finite_outputs(self.ltm.step(&memory[0].observation)?, "LTM")?;
-            for (i, exp) in memory.iter().enumerate() {
-                let next = match memory.get(i + 1) {
-                    Some(n) if !exp.terminal => {
-                        Some(finite_outputs(self.ltm.step(&n.observation)?, "LTM")?)
-                    }
-                    _ => None,
-                };
-                let target = q_target(exp.reward, cfg.q.gamma, next.as_deref());
-                let errors = step_errors(&outputs, exp.action, target, true);
-                sweep_error = sweep_error.max(largest(&errors));
-                self.ltm
-                    .learn_errors(&errors, usize::from(next.is_some()))?;
-                match next {
-                    Some(n) => outputs = n,
-                    None => break,
+        loop {
+            match self.sweep_until_converged(&mut report) {
+                Ok(()) => break,
+                Err(e) if is_divergence(&e) && report.restarts < cfg.replay_restarts => {
+                    report.restarts += 1;
+                    report.learning_rate *= 0.5;
+                    self.ltm = before.clone();
+                    self.ltm.set_learning_rate(report.learning_rate)?;
                 }
+                Err(e) => return Err(e),
+            }
+        }
+        self.ltm.set_learning_rate(rate)?;
+        report.high_level_units = self.ltm.high_level_units();
+        self.replays.push(report);
+        Ok(())
+    }
+
+    /// Sweeps over the kept successes, each from where it parts from every newer one, until
+    /// a sweep's largest error is below the tolerance or the sweeps run out.
+    fn sweep_until_converged(&mut self, report: &mut ReplayReport) -> Result<()> {
+        let cfg = self.config;
+        let rule = PassRule {
+            gamma: cfg.q.gamma,
+            dominance_margin: Some(cfg.replay_margin),
+        };
+        let starts: Vec<usize> = (0..self.successes.len())
+            .map(|i| {
+                self.successes[i + 1..]
+                    .iter()
+                    .map(|newer| self.successes[i].shared_decisions(newer))
+                    .max()
+                    .unwrap_or(0)
+            })
+            .collect();
+        report.sweeps = 0;
+        report.converged = false;
+        while report.sweeps < cfg.max_replay_sweeps && !report.converged {
+            let mut sweep_error: f64 = 0.0;
+            for (success, &from) in self.successes.iter().zip(&starts) {
+                let error =
+                    replay_pass(&mut self.ltm, success, cfg.replay_order, &rule, from, "LTM")?;
+                sweep_error = sweep_error.max(error);
             }
             report.sweeps += 1;
             report.largest_error = sweep_error;
             report.converged = sweep_error < cfg.replay_tolerance;
         }
-        report.high_level_units = self.ltm.high_level_units();
-        self.replays.push(report);
         Ok(())
+    }
+}
+
+impl Learner for ContinualLearner {
+    /// One trial; the record's units are LTM's.
+    fn trial_with(
+        &mut self,
+        env: &mut dyn Environment,
+        trial: Trial,
+        hook: &mut dyn FnMut(&StepView<'_>) -> Flow,
+    ) -> Result<TrialRecord, TrialError> {
+        let mut record = TrialRecord::new(trial.number, trial.episode);
+        let result = self.run(env, trial, hook, &mut record);
+        record.solved = record.reward > 0.0;
+        record.high_level_units = self.ltm.high_level_units();
+        match result {
+            Ok(()) => Ok(record),
+            Err(error) => Err(TrialError::new(error, record)),
+        }
+    }
+
+    /// LTM's greedy path.
+    fn greedy(
+        &self,
+        env: &mut dyn Environment,
+        episode: Episode,
+        max_steps: usize,
+    ) -> Result<Rollout> {
+        greedy_rollout(&self.ltm, env, episode, max_steps)
     }
 }

@@ -18,13 +18,16 @@ use tth_core::{
 /// One significant event: what the learner perceived and what the teacher did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DemoStep {
+    /// What the learner perceived.
     pub observation: Vec<f64>,
+    /// What the teacher did.
     pub action: usize,
 }
 
 /// One tour of the teacher, in temporal order.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Demonstration {
+    /// The events, in temporal order.
     pub steps: Vec<DemoStep>,
 }
 
@@ -75,7 +78,8 @@ pub fn demonstrations_to_dataset(
     })
 }
 
-/// Trains `net` on the demonstrations with the supervised trainer.
+/// Trains `net` on the demonstrations with the supervised trainer (a failure comes back as
+/// [`RlError::Training`], with where it happened and the report so far).
 pub fn imitate(
     net: &mut Tth,
     demos: &[Demonstration],
@@ -84,6 +88,14 @@ pub fn imitate(
     let data = demonstrations_to_dataset(demos, net.inputs(), net.outputs())?;
     let trainer = SupervisedTrainer::new(trainer.clone());
     Ok(trainer.train(net, &data, &mut TrainState::default(), |_| {})?)
+}
+
+/// Whether a training error is learning gone numerically wrong (which a smaller rate may cure).
+fn diverged(error: &TthError) -> bool {
+    matches!(
+        error,
+        TthError::Diverged { .. } | TthError::Divergence { .. } | TthError::NonFinite { .. }
+    )
 }
 
 /// How imitation trains, and how it recovers.
@@ -125,6 +137,7 @@ impl ImitationConfig {
             .max(self.epochs_per_event.saturating_mul(events as u64))
     }
 
+    /// Checks the parameters' ranges.
     pub fn validate(&self) -> Result<()> {
         if !(self.rate_factor > 0.0 && self.rate_factor < 1.0) {
             return Err(RlError::InvalidConfig {
@@ -140,6 +153,7 @@ impl ImitationConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum AttemptEnd {
+    /// Every event learned within the tolerance.
     Converged,
     /// The budget passed first.
     NotConverged,
@@ -150,8 +164,11 @@ pub enum AttemptEnd {
 /// One attempt at imitation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ImitationAttempt {
+    /// The attempt's learning rate.
     pub learning_rate: f64,
+    /// Epochs it ran.
     pub epochs: u64,
+    /// How it ended.
     pub end: AttemptEnd,
 }
 
@@ -179,10 +196,10 @@ pub fn imitate_with_control(
         let (end, report) = match trainer.train(&mut net, &data, &mut state, |_| {}) {
             Ok(r) if r.converged => (AttemptEnd::Converged, Some(r)),
             Ok(r) => (AttemptEnd::NotConverged, Some(r)),
-            Err(e @ (TthError::Diverged { .. } | TthError::NonFinite { .. })) => {
-                (AttemptEnd::Diverged(e.to_string()), None)
+            Err(failure) if diverged(&failure.error) => {
+                (AttemptEnd::Diverged(failure.error.to_string()), None)
             }
-            Err(e) => return Err(e.into()),
+            Err(failure) => return Err(failure.into()),
         };
         let done = end == AttemptEnd::Converged || attempts.len() >= config.restarts;
         attempts.push(ImitationAttempt {

@@ -2,26 +2,37 @@
 //! imitation (Fig. 2), bootstrapping Q-learning (Fig. 3), then continual adaptation to a changed
 //! task (Fig. 6) with a check that every earlier task is still solved (backward transfer).
 //!
-//! Greedy paths (the tables, "solved" checks) reset the environment with seed 0; trials draw
-//! their environment seeds from their own streams.
+//! Greedy paths (the tables, "solved" checks) reset the environment to the default episode
+//! (seed 0, the first start state); trials draw their environment seeds from their own streams
+//! and keep summaries only.
 //!
 //! Bootstrapping explores greedily by default: after imitation the net already follows the
 //! teacher's path, and the paper's Fig. 3 shows the utilities of that path only; any
 //! [`ExplorationConfig`] can be chosen instead. It stops at the first solved trial whose
-//! largest chosen-action error is below `tolerance`.
+//! largest chosen-action error is below `tolerance`. A trial that diverges is taken back (the
+//! network as it was before it) and bootstrapping goes on at half the rate, at most
+//! `rate_restarts` times, each reported.
+//!
+//! Two presets ([`Preset`]): the paper's parameters ([`PhasesConfig::paper`], the default,
+//! which reproduces Figs. 2, 3 and 6), and a robust setting for long paths and changed mazes
+//! ([`PhasesConfig::robust`]), chosen on generated maze families (generator seeds 101-200):
+//! normalised steps and on-change growth statistics in the network, lesson replay while
+//! bootstrapping, and the continual learner's systematic search and kept successes.
 
 use crate::continual::{ContinualConfig, ContinualLearner};
-use crate::env::Environment;
+use crate::env::{Environment, Episode};
 use crate::error::{Result, RlError};
 use crate::explore::ExplorationConfig;
-use crate::imitation::{Demonstration, imitate};
-use crate::qlearn::{QConfig, q_learning_trial};
+use crate::imitation::{Demonstration, ImitationAttempt, ImitationConfig, imitate_with_control};
+use crate::qlearn::{QConfig, QLearner};
 use crate::record::TrialLog;
+use crate::replay::{ReplayConfig, ReplayOrder, StoredTrial, is_divergence};
 use crate::rollout::{Rollout, greedy_rollout};
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use crate::trial::{Learner, Trial};
+use rand::RngExt;
 use serde::{Deserialize, Serialize};
-use tth_core::{GrowthConfig, Preset, TrainReport, TrainerConfig, Tth, TthConfig};
+use tth_core::rng::stream;
+use tth_core::{GrowthConfig, StatisticsMode, StepSize, TrainReport, Tth, TthConfig};
 
 /// Everything the three phases need.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -29,27 +40,114 @@ use tth_core::{GrowthConfig, Preset, TrainReport, TrainerConfig, Tth, TthConfig}
 pub struct PhasesConfig {
     /// The network before imitation (the paper's: eta 0.5, sigma 0.3, Theta 0.05).
     pub network: TthConfig,
-    pub imitation: TrainerConfig,
+    /// The imitation phase: its trainer, its budget and its restarts.
+    pub imitation: ImitationConfig,
     /// Growth while utilities form (the paper's: the difference test, Theta 0.01).
     pub utilities_growth: GrowthConfig,
+    /// Bootstrapping by Q-learning.
     pub bootstrap: BootstrapConfig,
+    /// The continual learner of the adaptation phase.
     pub continual: ContinualConfig,
     /// The most trials of the adaptation phase.
     pub adaptation_max_trials: usize,
 }
 
 impl Default for PhasesConfig {
+    /// The paper's parameters ([`PhasesConfig::paper`]).
     fn default() -> Self {
+        PhasesConfig::paper()
+    }
+}
+
+/// A named set of parameters for the three phases.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Preset {
+    /// The paper's ([`PhasesConfig::paper`]).
+    Paper,
+    /// For long paths and changed mazes ([`PhasesConfig::robust`]).
+    Robust,
+}
+
+impl Preset {
+    /// Both, in order.
+    pub const ALL: [Preset; 2] = [Preset::Paper, Preset::Robust];
+
+    /// The name on the command line and in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Paper => "paper",
+            Preset::Robust => "robust",
+        }
+    }
+
+    /// The preset called `name`.
+    pub fn from_name(name: &str) -> Option<Preset> {
+        Self::ALL.into_iter().find(|p| p.name() == name)
+    }
+
+    /// Its parameters.
+    pub fn config(self) -> PhasesConfig {
+        match self {
+            Preset::Paper => PhasesConfig::paper(),
+            Preset::Robust => PhasesConfig::robust(),
+        }
+    }
+}
+
+impl PhasesConfig {
+    /// The paper's parameters: the imitation network of Fig. 2 (eta 0.5, sigma 0.3, the
+    /// difference test with Theta 0.05), utilities grown with Theta 0.01, greedy
+    /// bootstrapping, the continual learner's paper defaults, 500 adaptation trials. Imitation
+    /// gets a budget that grows with the events and restarts at half the rate
+    /// ([`ImitationConfig::default`]), which leaves Fig. 2 as it is.
+    pub fn paper() -> Self {
         PhasesConfig {
             network: TthConfig::default(),
-            imitation: TrainerConfig {
-                max_epochs: 30,
-                ..TrainerConfig::default()
-            },
-            utilities_growth: Preset::PaperUtilities.config(4, 4).growth,
+            imitation: ImitationConfig::default(),
+            utilities_growth: tth_core::Preset::PaperUtilities.config(4, 4).growth,
             bootstrap: BootstrapConfig::default(),
             continual: ContinualConfig::default(),
             adaptation_max_trials: 500,
+        }
+    }
+
+    /// The robust setting, chosen on generated maze families of every kind with 4 to 16
+    /// events (generator seeds 101-200):
+    /// - normalised steps ([`StepSize::Normalised`]) and on-change growth statistics
+    ///   ([`StatisticsMode::OnChange`]) for imitation and utilities alike: with fixed steps
+    ///   the deep chains long event sequences need overshoot and diverge, and with every-step
+    ///   statistics a conflict met once per sequence never reaches the growth test;
+    /// - bootstrapping replays the imitation lesson once, backwards, after every trial
+    ///   (Lin's teaching), so the utilities along the taught path converge in under 3 trials
+    ///   per event, and ties are no trap;
+    /// - the continual learner's robust setting ([`ContinualConfig::robust`]) with the
+    ///   lesson kept among its successes;
+    /// - at most 100 adaptation trials.
+    pub fn robust() -> Self {
+        let robust = |growth: GrowthConfig| GrowthConfig {
+            statistics: StatisticsMode::OnChange,
+            ..growth
+        };
+        let paper = PhasesConfig::paper();
+        PhasesConfig {
+            network: TthConfig {
+                step_size: StepSize::Normalised,
+                growth: robust(paper.network.growth.clone()),
+                ..paper.network.clone()
+            },
+            utilities_growth: robust(paper.utilities_growth.clone()),
+            bootstrap: BootstrapConfig {
+                replay: ReplayConfig {
+                    lesson_passes: 1,
+                    order: ReplayOrder::Backward,
+                    ..ReplayConfig::default()
+                },
+                ..BootstrapConfig::default()
+            },
+            continual: ContinualConfig::robust(),
+            adaptation_max_trials: 100,
+            ..paper
         }
     }
 }
@@ -58,20 +156,30 @@ impl Default for PhasesConfig {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct BootstrapConfig {
+    /// The discount and the step limit.
     pub q: QConfig,
+    /// How actions are chosen (greedy by default: imitation has found the path already).
     pub exploration: ExplorationConfig,
+    /// The most trials.
     pub max_trials: usize,
     /// Converged: a solved trial whose chosen actions' errors are all below this.
     pub tolerance: f64,
+    /// Experience replay and lesson replay after each trial (none in the paper).
+    pub replay: ReplayConfig,
+    /// Times a diverging trial may be taken back and bootstrapping go on at half the rate.
+    pub rate_restarts: usize,
 }
 
 impl Default for BootstrapConfig {
+    /// Greedy, at most 100 trials, tolerance 0.01.
     fn default() -> Self {
         BootstrapConfig {
             q: QConfig::default(),
             exploration: ExplorationConfig::Greedy,
             max_trials: 100,
             tolerance: 0.01,
+            replay: ReplayConfig::default(),
+            rate_restarts: 3,
         }
     }
 }
@@ -79,22 +187,61 @@ impl Default for BootstrapConfig {
 /// What imitation did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ImitationOutcome {
+    /// The supervised trainer's report (of the last attempt).
     pub train: TrainReport,
+    /// Every attempt: its learning rate, epochs and how it ended.
+    pub attempts: Vec<ImitationAttempt>,
+    /// The greedy path after imitation.
     pub rollout: Rollout,
+}
+
+impl ImitationOutcome {
+    /// An error unless imitation converged (the next phase needs it), naming the attempts.
+    pub fn require_converged(&self) -> Result<()> {
+        if self.train.converged {
+            return Ok(());
+        }
+        let rates: Vec<String> = self
+            .attempts
+            .iter()
+            .map(|a| format!("{} ({} epochs)", a.learning_rate, a.epochs))
+            .collect();
+        Err(RlError::NotConverged(format!(
+            "imitation did not converge in {} attempts at learning rates {}",
+            self.attempts.len(),
+            rates.join(", ")
+        )))
+    }
 }
 
 /// What bootstrapping did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BootstrapOutcome {
+    /// Every trial.
     pub log: TrialLog,
     /// The trial after which the utilities had converged.
     pub converged_at: Option<usize>,
+    /// Diverging trials taken back (each halved the rate).
+    pub rate_restarts: usize,
+    /// The learning rate at the end.
+    pub learning_rate: f64,
+    /// The greedy path after bootstrapping.
     pub rollout: Rollout,
+}
+
+impl BootstrapOutcome {
+    /// The demonstration as a success for the continual learner to keep: it ends with the
+    /// reward of the last trial, if that trial solved the task.
+    pub fn lesson(&self, demo: &Demonstration) -> Option<StoredTrial> {
+        let last = self.log.trials.last().filter(|t| t.solved)?;
+        Some(StoredTrial::from_demonstration(demo, last.reward))
+    }
 }
 
 /// What adaptation did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AdaptationOutcome {
+    /// Every trial.
     pub log: TrialLog,
     /// The first trial after which LTM's greedy path solves the changed task.
     pub solved_at: Option<usize>,
@@ -102,15 +249,20 @@ pub struct AdaptationOutcome {
     pub rollout: Rollout,
     /// Whether LTM still solves each earlier task, in the order given.
     pub solves_earlier: Vec<bool>,
+    /// The learner as the phase left it.
     pub learner: ContinualLearner,
 }
 
 /// All three phases.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PhasesOutcome {
+    /// The run's seed.
     pub seed: u64,
+    /// Phase 1.
     pub imitation: ImitationOutcome,
+    /// Phase 2.
     pub bootstrap: BootstrapOutcome,
+    /// Phase 3.
     pub adaptation: AdaptationOutcome,
 }
 
@@ -126,62 +278,85 @@ pub mod streams {
     pub const ADAPTATION_ENV: u64 = 4;
 }
 
-/// The ChaCha8 stream `stream` of `seed`.
-pub fn stream(seed: u64, stream: u64) -> ChaCha8Rng {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    rng.set_stream(stream);
-    rng
-}
-
 /// Phase 1: a fresh network imitates the demonstration.
 pub fn imitation_phase(
     env: &mut dyn Environment,
     demo: &Demonstration,
     config: &PhasesConfig,
 ) -> Result<(Tth, ImitationOutcome)> {
-    let mut net = config.network.build()?;
-    let train = imitate(&mut net, std::slice::from_ref(demo), &config.imitation)?;
-    let rollout = greedy_rollout(&net, env, 0, config.bootstrap.q.max_steps)?;
-    Ok((net, ImitationOutcome { train, rollout }))
+    let fresh = config.network.build()?;
+    let (net, train, attempts) =
+        imitate_with_control(&fresh, std::slice::from_ref(demo), &config.imitation)?;
+    let Some(train) = train else {
+        return Err(RlError::NotConverged(format!(
+            "imitation diverged in all {} attempts (the last at learning rate {})",
+            attempts.len(),
+            attempts.last().map_or(0.0, |a| a.learning_rate)
+        )));
+    };
+    let rollout = greedy_rollout(&net, env, Episode::default(), config.bootstrap.q.max_steps)?;
+    Ok((
+        net,
+        ImitationOutcome {
+            train,
+            attempts,
+            rollout,
+        },
+    ))
 }
 
-/// Phase 2: Q-learning on `net` in `env` until its utilities converge.
+/// Phase 2: Q-learning on `net` in `env` until its utilities converge; returns the network
+/// and what happened.
 pub fn bootstrap_phase(
-    net: &mut Tth,
+    net: Tth,
     env: &mut dyn Environment,
+    demo: &Demonstration,
     config: &BootstrapConfig,
     seed: u64,
-) -> Result<BootstrapOutcome> {
-    config.q.validate()?;
+) -> Result<(Tth, BootstrapOutcome)> {
     config.exploration.validate(net.outputs())?;
-    let mut rng = stream(seed, streams::BOOTSTRAP);
+    let mut learner = QLearner::new(
+        net,
+        config.q,
+        config.exploration,
+        stream(seed, streams::BOOTSTRAP),
+    )?
+    .with_replay(config.replay, vec![demo.clone()]);
     let mut env_seeds = stream(seed, streams::BOOTSTRAP_ENV);
     let mut log = TrialLog::default();
     let mut converged_at = None;
-    for trial in 1..=config.max_trials {
-        let env_seed = env_seeds.random();
-        let record = q_learning_trial(
-            net,
-            env,
-            &config.exploration,
-            &mut rng,
-            env_seed,
-            &config.q,
-            trial,
-        )?;
+    let mut rate_restarts = 0;
+    let mut trial = 1;
+    while trial <= config.max_trials {
+        let before = learner.clone();
+        let record = match learner.trial(env, Trial::new(trial).seeded(env_seeds.random())) {
+            Ok(record) => record,
+            Err(e) if is_divergence(&e.error) && rate_restarts < config.rate_restarts => {
+                rate_restarts += 1;
+                let rate = before.network().config().learning_rate * 0.5;
+                learner = before;
+                learner.network_mut().set_learning_rate(rate)?;
+                continue;
+            }
+            Err(e) => return Err(e.into()),
+        };
         let done = record.solved && record.largest_error < config.tolerance;
         log.push(record);
         if done {
             converged_at = Some(trial);
             break;
         }
+        trial += 1;
     }
-    let rollout = greedy_rollout(net, env, 0, config.q.max_steps)?;
-    Ok(BootstrapOutcome {
+    let rollout = learner.greedy(env, Episode::default(), config.q.max_steps)?;
+    let outcome = BootstrapOutcome {
         log,
         converged_at,
+        rate_restarts,
+        learning_rate: learner.network().config().learning_rate,
         rollout,
-    })
+    };
+    Ok((learner.into_network(), outcome))
 }
 
 /// Phase 3: the continual learner on the changed task, then a greedy check of every earlier
@@ -190,28 +365,33 @@ pub fn adaptation_phase(
     net: Tth,
     changed: &mut dyn Environment,
     earlier: &mut [&mut dyn Environment],
+    lesson: Option<StoredTrial>,
     config: &PhasesConfig,
     seed: u64,
 ) -> Result<AdaptationOutcome> {
-    let mut learner = ContinualLearner::new(net, config.continual)?;
-    let mut rng = stream(seed, streams::ADAPTATION);
+    let mut learner =
+        ContinualLearner::new(net, config.continual, stream(seed, streams::ADAPTATION))?;
+    if let Some(lesson) = lesson {
+        learner = learner.with_lesson(lesson);
+    }
     let mut env_seeds = stream(seed, streams::ADAPTATION_ENV);
     let max_steps = config.continual.q.max_steps;
+    let start = Episode::default();
     let mut log = TrialLog::default();
     let mut solved_at = None;
     for trial in 1..=config.adaptation_max_trials {
-        let record = learner.trial(changed, &mut rng, env_seeds.random(), trial)?;
+        let record = learner.trial(changed, Trial::new(trial).seeded(env_seeds.random()))?;
         let solved = record.solved;
         log.push(record);
-        if solved && greedy_rollout(learner.ltm(), changed, 0, max_steps)?.solved {
+        if solved && learner.greedy(changed, start, max_steps)?.solved {
             solved_at = Some(trial);
             break;
         }
     }
-    let rollout = greedy_rollout(learner.ltm(), changed, 0, max_steps)?;
+    let rollout = learner.greedy(changed, start, max_steps)?;
     let mut solves_earlier = Vec::with_capacity(earlier.len());
     for env in earlier.iter_mut() {
-        solves_earlier.push(greedy_rollout(learner.ltm(), &mut **env, 0, max_steps)?.solved);
+        solves_earlier.push(learner.greedy(&mut **env, start, max_steps)?.solved);
     }
     Ok(AdaptationOutcome {
         log,
@@ -232,15 +412,11 @@ pub fn run_phases(
     seed: u64,
 ) -> Result<PhasesOutcome> {
     let (mut net, imitation) = imitation_phase(original, demo, config)?;
-    if !imitation.train.converged {
-        return Err(RlError::NotConverged(format!(
-            "imitation did not converge in {} epochs",
-            imitation.train.epochs
-        )));
-    }
+    imitation.require_converged()?;
     net.set_growth(config.utilities_growth.clone())?;
-    let bootstrap = bootstrap_phase(&mut net, original, &config.bootstrap, seed)?;
-    let adaptation = adaptation_phase(net, changed, &mut [original], config, seed)?;
+    let (net, bootstrap) = bootstrap_phase(net, original, demo, &config.bootstrap, seed)?;
+    let lesson = bootstrap.lesson(demo);
+    let adaptation = adaptation_phase(net, changed, &mut [original], lesson, config, seed)?;
     Ok(PhasesOutcome {
         seed,
         imitation,

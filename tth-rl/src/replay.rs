@@ -12,7 +12,7 @@
 //! decisions takes `T (T + 1) / 2` forward steps, and each learn is an online learn of that
 //! decision in its context).
 
-use crate::error::{Result, RlError};
+use crate::error::{Result, RlError, check_utilities};
 use crate::imitation::Demonstration;
 use crate::qlearn::q_target;
 use serde::{Deserialize, Serialize};
@@ -23,9 +23,13 @@ use tth_core::Tth;
 /// the trial ended there (so the target has no next utility).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Experience {
+    /// What the learner saw.
     pub observation: Vec<f64>,
+    /// What it did.
     pub action: usize,
+    /// What that earned.
     pub reward: f64,
+    /// The episode ended there by the task's own logic.
     pub terminal: bool,
 }
 
@@ -33,7 +37,9 @@ pub struct Experience {
 /// (cut short), the observation after the last decision, whose utilities its target uses.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct StoredTrial {
+    /// The decisions, in order.
     pub steps: Vec<Experience>,
+    /// The observation after the last decision, when the trial was cut short there.
     pub last_observation: Option<Vec<f64>>,
 }
 
@@ -78,6 +84,16 @@ impl StoredTrial {
         false
     }
 
+    /// How many decisions from the start this trial shares with `other`: the same observation
+    /// and the same action.
+    pub fn shared_decisions(&self, other: &StoredTrial) -> usize {
+        self.steps
+            .iter()
+            .zip(&other.steps)
+            .take_while(|(a, b)| a.observation == b.observation && a.action == b.action)
+            .count()
+    }
+
     /// The observation after decision `k`, if the target of `k` bootstraps from one.
     fn next_observation(&self, k: usize) -> Option<&[f64]> {
         if self.steps[k].terminal {
@@ -103,6 +119,7 @@ pub enum ReplayOrder {
 /// How a pass turns a decision into errors.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PassRule {
+    /// The discount.
     pub gamma: f64,
     /// Also pull every other action whose utility exceeds `(1 - margin) * target` down to
     /// that (the paper's rule that the chosen action's utility must not be smaller than the
@@ -134,26 +151,45 @@ fn decision_errors(
 }
 
 /// The utilities of the step just taken, refused if not finite.
-fn checked(outputs: &[f64], what: &str) -> Result<Vec<f64>> {
-    match outputs.iter().position(|o| !o.is_finite()) {
-        Some(i) => Err(RlError::NonFinite(format!("{what}, output {i}"))),
-        None => Ok(outputs.to_vec()),
+fn checked(outputs: &[f64], what: &'static str) -> Result<Vec<f64>> {
+    check_utilities(outputs, what)?;
+    Ok(outputs.to_vec())
+}
+
+/// The largest error a pass may meet before it counts as diverging: utilities are sums of
+/// discounted rewards, and no task here comes near this.
+pub const DIVERGED_ERROR: f64 = 1e6;
+
+/// Whether `error` is learning gone numerically wrong (a non-finite utility or weight, or an
+/// error beyond [`DIVERGED_ERROR`]), which a smaller learning rate may cure.
+pub fn is_divergence(error: &RlError) -> bool {
+    use tth_core::TthError;
+    match error {
+        RlError::NonFinite { .. } => true,
+        RlError::Engine(e) => matches!(
+            e,
+            TthError::Diverged { .. } | TthError::Divergence { .. } | TthError::NonFinite { .. }
+        ),
+        RlError::Trial(t) => is_divergence(&t.error),
+        _ => false,
     }
 }
 
-/// One pass over `trial` into `net`; returns the largest error of the pass (before its
-/// updates). `what` names the network in errors.
+/// One pass over `trial` into `net`, learning its decisions from `from` on (the earlier ones
+/// are only run through, to give the later ones their context); returns the largest error of
+/// the pass (each decision's before its update). `what` names the network in errors.
 pub fn replay_pass(
     net: &mut Tth,
     trial: &StoredTrial,
     order: ReplayOrder,
     rule: &PassRule,
-    what: &str,
+    from: usize,
+    what: &'static str,
 ) -> Result<f64> {
     let n = trial.steps.len();
     let mut errors = vec![0.0; net.outputs()];
     let mut largest: f64 = 0.0;
-    if n == 0 {
+    if from >= n {
         return Ok(0.0);
     }
     match order {
@@ -165,10 +201,12 @@ pub fn replay_pass(
                     Some(o) => Some(checked(net.step(o)?, what)?),
                     None => None,
                 };
-                let e = &trial.steps[k];
-                let size = decision_errors(rule, e, &outputs, next.as_deref(), &mut errors);
-                largest = largest.max(size);
-                net.learn_errors(&errors, usize::from(next.is_some()))?;
+                if k >= from {
+                    let e = &trial.steps[k];
+                    let size = decision_errors(rule, e, &outputs, next.as_deref(), &mut errors);
+                    largest = largest.max(size);
+                    net.learn_errors(&errors, usize::from(next.is_some()))?;
+                }
                 match next {
                     Some(o) if k + 1 < n => outputs = o,
                     _ => break,
@@ -176,7 +214,7 @@ pub fn replay_pass(
             }
         }
         ReplayOrder::Backward => {
-            for k in (0..n).rev() {
+            for k in (from..n).rev() {
                 net.reset();
                 let mut outputs = Vec::new();
                 for e in &trial.steps[..=k] {
@@ -193,22 +231,32 @@ pub fn replay_pass(
             }
         }
     }
+    if largest > DIVERGED_ERROR {
+        return Err(RlError::NonFinite {
+            network: what,
+            output: 0,
+            value: largest,
+        });
+    }
     Ok(largest)
 }
 
 /// Experience replay for a Q-learner: after each trial, the most recent `trials` trials are
 /// replayed `passes` times each, newest first, in `order`; the teacher's lessons (if given to
-/// the learner) `lesson_passes` times each. `trials: 0` and `lesson_passes: 0` is no replay,
-/// the paper's online Q-learning.
+/// the learner) `lesson_passes` times each, once the learner has earned a reward itself (a
+/// lesson's last event earns the reward of the learner's first rewarded trial: a
+/// demonstration records what the teacher did, not what it earned). `trials: 0` and
+/// `lesson_passes: 0` is no replay, the paper's online Q-learning.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ReplayConfig {
-    /// The buffer: how many recent trials are kept.
+    /// The buffer: how many recent trials are kept (newest first in replay).
     pub trials: usize,
     /// Passes over each kept trial after every trial.
     pub passes: usize,
     /// Passes over each lesson after every trial.
     pub lesson_passes: usize,
+    /// The order of every pass.
     pub order: ReplayOrder,
 }
 
@@ -239,6 +287,7 @@ pub struct ReplayBuffer {
 }
 
 impl ReplayBuffer {
+    /// An empty buffer for `capacity` trials.
     pub fn new(capacity: usize) -> Self {
         ReplayBuffer {
             capacity,
@@ -257,10 +306,12 @@ impl ReplayBuffer {
         self.trials.push_back(trial);
     }
 
+    /// Trials kept.
     pub fn len(&self) -> usize {
         self.trials.len()
     }
 
+    /// Whether no trial is kept.
     pub fn is_empty(&self) -> bool {
         self.trials.is_empty()
     }
@@ -268,5 +319,96 @@ impl ReplayBuffer {
     /// Newest first.
     pub fn newest_first(&self) -> impl Iterator<Item = &StoredTrial> {
         self.trials.iter().rev()
+    }
+}
+
+/// The replay part of a learner: its configuration, the buffer of recent trials, the lessons,
+/// and the trial being recorded.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Replayer {
+    /// What is replayed, and how often.
+    pub config: ReplayConfig,
+    buffer: ReplayBuffer,
+    lessons: Vec<Demonstration>,
+    /// The reward of the learner's first rewarded trial, which its lessons end with.
+    lesson_reward: Option<f64>,
+    #[serde(skip)]
+    current: StoredTrial,
+}
+
+impl Replayer {
+    /// Replay as `config` says, with the teacher's `lessons`.
+    pub fn new(config: ReplayConfig, lessons: Vec<Demonstration>) -> Self {
+        Replayer {
+            config,
+            buffer: ReplayBuffer::new(config.trials),
+            lessons,
+            lesson_reward: None,
+            current: StoredTrial::default(),
+        }
+    }
+
+    /// The recent trials kept.
+    pub fn buffer(&self) -> &ReplayBuffer {
+        &self.buffer
+    }
+
+    fn keeps_trials(&self) -> bool {
+        self.config.trials > 0
+    }
+
+    /// A trial starts.
+    pub fn start(&mut self) {
+        self.current.steps.clear();
+        self.current.last_observation = None;
+    }
+
+    /// One decision of the running trial (kept only if trials are replayed).
+    pub fn record(&mut self, observation: &[f64], action: usize, reward: f64, terminal: bool) {
+        if self.keeps_trials() {
+            self.current.steps.push(Experience {
+                observation: observation.to_vec(),
+                action,
+                reward,
+                terminal,
+            });
+        }
+    }
+
+    /// The running trial was cut short: its last target bootstrapped from `observation`.
+    pub fn cut_short(&mut self, observation: &[f64]) {
+        if self.keeps_trials() {
+            self.current.last_observation = Some(observation.to_vec());
+        }
+    }
+
+    /// The trial is over (it earned `reward`): keep it, then replay into `net` with plain
+    /// Q-learning at discount `gamma`.
+    pub fn after_trial(&mut self, net: &mut Tth, reward: f64, gamma: f64) -> Result<()> {
+        if reward > 0.0 && self.lesson_reward.is_none() {
+            self.lesson_reward = Some(reward);
+        }
+        if self.keeps_trials() && !self.current.steps.is_empty() {
+            self.buffer.push(std::mem::take(&mut self.current));
+        }
+        let rule = PassRule {
+            gamma,
+            dominance_margin: None,
+        };
+        let order = self.config.order;
+        for trial in self.buffer.newest_first() {
+            for _ in 0..self.config.passes {
+                replay_pass(net, trial, order, &rule, 0, "Q-learning")?;
+            }
+        }
+        if let Some(reward) = self.lesson_reward {
+            for lesson in &self.lessons {
+                let lesson = StoredTrial::from_demonstration(lesson, reward);
+                for _ in 0..self.config.lesson_passes {
+                    replay_pass(net, &lesson, order, &rule, 0, "Q-learning")?;
+                }
+            }
+        }
+        Ok(())
     }
 }

@@ -84,6 +84,7 @@ impl SearchMemory {
         self.known.len()
     }
 
+    /// Whether nothing is known.
     pub fn is_empty(&self) -> bool {
         self.known.is_empty()
     }
