@@ -30,7 +30,7 @@ use tth_adapters::khepera::senses::{Senses, SensesReport, train_senses};
 use tth_adapters::maze::family::{Change, Kind, generate_family};
 use tth_adapters::maze::{Maze, plan};
 use tth_adapters::path::{PathEnv, PathTask};
-use tth_rl::{PhasedRun, PhasesConfig};
+use tth_rl::{PhasedRun, Preset};
 
 #[derive(Debug, Parser)]
 struct Args {
@@ -55,6 +55,13 @@ struct Args {
     /// Writes every run as JSON to this file.
     #[arg(long)]
     json: Option<std::path::PathBuf>,
+    /// The learners' parameters: `paper` (the paper's) or `robust`.
+    #[arg(long, default_value = "paper", value_parser = parse_preset)]
+    preset: Preset,
+}
+
+fn parse_preset(name: &str) -> Result<Preset, String> {
+    Preset::from_name(name).ok_or_else(|| format!("no preset `{name}` (paper or robust)"))
 }
 
 /// One run of one stage.
@@ -75,6 +82,9 @@ struct Run {
     imitation_epochs: Option<u64>,
     bootstrap_trials: Option<usize>,
     adaptation_trials: Option<usize>,
+    /// Whether one network can solve the original and the changed maze at all: their grids'
+    /// decisions do not decide the same history differently (abstract and khepera only).
+    both_solvable: Option<bool>,
 }
 
 fn pairs_of_grid(maze: &Maze) -> Vec<(String, String)> {
@@ -173,10 +183,11 @@ fn abstract_run(
     original: &Maze,
     changed: &Maze,
     seed: u64,
+    preset: Preset,
 ) -> (PhasedRun, Option<(&'static str, String)>) {
     let task = |m: &Maze| PathTask::from_maze(m).expect("generated mazes are solvable");
     let first = task(original);
-    let mut run = PhasedRun::new(first.demonstration(), PhasesConfig::default(), seed);
+    let mut run = PhasedRun::new(first.demonstration(), preset.config(), seed);
     let (mut a, mut b) = (PathEnv::new(first), PathEnv::new(task(changed)));
     while let Some(phase) = run.next_phase() {
         if let Err(e) = run.advance(&mut a, &mut b) {
@@ -193,12 +204,13 @@ fn khepera_run(
     a: &Apprenticeship,
     setup: &KheperaSetup,
     seed: u64,
+    preset: Preset,
 ) -> (PhasedRun, Option<(&'static str, String)>) {
     let mut run = PaperRun {
         maze: MazeText::new(&original.name, original.to_text()),
         changed: MazeText::new(&changed.name, changed.to_text()),
         apprenticeship: a.clone(),
-        run: PhasedRun::new(a.demonstration(), PhasesConfig::default(), seed),
+        run: PhasedRun::new(a.demonstration(), preset.config(), seed),
         trails: Trails::default(),
     };
     let mut worlds = match run.worlds(setup) {
@@ -224,6 +236,7 @@ fn family_runs(
     stages: &[String],
     senses: Option<&(Senses, SensesReport)>,
     setup: &KheperaSetup,
+    preset: Preset,
 ) -> Vec<Run> {
     let on = |s: &str| stages.iter().any(|x| x == s);
     let fam = match generate_family(kind, events, seed) {
@@ -243,7 +256,14 @@ fn family_runs(
         imitation_epochs: None,
         bootstrap_trials: None,
         adaptation_trials: None,
+        both_solvable: None,
     };
+    let demo = |m: &Maze| {
+        PathTask::from_maze(m)
+            .expect("generated mazes are solvable")
+            .demonstration()
+    };
+    let both_solvable = |m: &Maze| Some(demo(&fam.original).conflict_with(&demo(m)).is_none());
     let mut runs = Vec::new();
     let mut apprenticeship = None;
     if let Some((senses, report)) = senses {
@@ -272,8 +292,12 @@ fn family_runs(
     }
     for change in Change::ALL {
         let changed = fam.get(Some(change));
+        let base = |maze: &Maze, change| Run {
+            both_solvable: both_solvable(maze),
+            ..base(maze, change)
+        };
         if on("abstract") {
-            let (run, error) = abstract_run(&fam.original, changed, seed);
+            let (run, error) = abstract_run(&fam.original, changed, seed, preset);
             runs.push(record(
                 "abstract",
                 &base(changed, Some(change)),
@@ -290,7 +314,7 @@ fn family_runs(
                     (Some("following"), e.to_string()),
                 ),
                 Ok(a) => {
-                    let (run, error) = khepera_run(&fam.original, changed, a, setup, seed);
+                    let (run, error) = khepera_run(&fam.original, changed, a, setup, seed, preset);
                     record(
                         "khepera",
                         &base(changed, Some(change)),
@@ -422,6 +446,19 @@ fn print_tables(runs: &[Run], stages: &[&'static str]) {
         .collect();
         println!("{s} by version: {}", versions.join(", "));
     }
+    for s in stages.iter().filter(|s| **s != "sim") {
+        let of: Vec<&Run> = runs.iter().filter(|r| r.stage == *s).collect();
+        let solvable = of.iter().filter(|r| r.both_solvable == Some(true)).count();
+        let impossible =
+            |r: &Run| r.failed_at == Some("original") && r.both_solvable == Some(false);
+        let passed = of.iter().filter(|r| r.passed || impossible(r)).count();
+        println!(
+            "{s}: one network can solve both mazes in {} of the pairs; all four stages, counting \
+             the original as solved where no network can solve both: {}",
+            share(solvable, of.len(), true),
+            share(passed, of.len(), true)
+        );
+    }
     println!("\nFailures by stage (count, then the messages, most frequent first):");
     for s in stages {
         let mut by_stage: BTreeMap<&str, BTreeMap<String, usize>> = BTreeMap::new();
@@ -494,8 +531,15 @@ fn main() {
                     let Some(&(kind, events, seed)) = jobs.get(i) else {
                         break;
                     };
-                    let runs =
-                        family_runs(kind, events, seed, &args.stages, senses.as_ref(), &setup);
+                    let runs = family_runs(
+                        kind,
+                        events,
+                        seed,
+                        &args.stages,
+                        senses.as_ref(),
+                        &setup,
+                        args.preset,
+                    );
                     done.lock().expect("no worker panicked").push((i, runs));
                     bar.inc(1);
                 }
@@ -503,6 +547,7 @@ fn main() {
         }
     });
     bar.finish_and_clear();
+    println!("preset: {}\n", args.preset.name());
     let mut done = done.into_inner().expect("no worker panicked");
     done.sort_by_key(|(i, _)| *i);
     let runs: Vec<Run> = done.into_iter().flat_map(|(_, r)| r).collect();

@@ -21,7 +21,7 @@ use tth_adapters::path::PathTask;
 use tth_adapters::path::paper::run_paper;
 use tth_adapters::path::paper::vocabulary;
 use tth_rl::Phase;
-use tth_rl::phases::PhasesConfig;
+use tth_rl::phases::{PhasesConfig, Preset};
 use tth_rl::report::NamedEvent;
 use tth_rl::report::PaperReport;
 
@@ -36,6 +36,37 @@ pub enum EnvKind {
     Abstract,
 }
 
+/// The named parameter sets of the three phases.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PresetArg {
+    /// The paper's parameters (reproduces Figs. 2, 3 and 6).
+    Paper,
+    /// The robust setting.
+    Robust,
+}
+
+impl PresetArg {
+    fn preset(self) -> Preset {
+        match self {
+            PresetArg::Paper => Preset::Paper,
+            PresetArg::Robust => Preset::Robust,
+        }
+    }
+
+    fn name(self) -> &'static str {
+        self.preset().name()
+    }
+
+    /// A line before the tables naming a preset other than the paper's (whose output stays
+    /// the paper's tables alone).
+    fn header(self) -> String {
+        match self {
+            PresetArg::Paper => String::new(),
+            PresetArg::Robust => "Parameters: the robust preset (not the paper's)\n\n".into(),
+        }
+    }
+}
+
 #[derive(Debug, Args)]
 pub struct PaperArgs {
     /// The original maze (a grid, as mazes/fig1.maze; with --env abstract also a task file,
@@ -48,6 +79,11 @@ pub struct PaperArgs {
     /// The simulator or the decision-level abstraction.
     #[arg(long, value_enum, default_value = "khepera")]
     env: EnvKind,
+    /// The learners' parameters: the paper's, or the robust setting for long paths and
+    /// changed mazes (normalised steps, lesson replay, the continual learner's systematic
+    /// search). Not with --resume, which goes on with the run's own.
+    #[arg(long, value_enum, default_value = "paper", conflicts_with = "resume")]
+    preset: PresetArg,
     /// Seeds every random choice [default: 1, or with --resume the run's own].
     #[arg(long)]
     seed: Option<u64>,
@@ -75,9 +111,9 @@ fn read_task(path: &Path, limits: &Limits) -> Result<PathTask, CliError> {
         .map_err(|e| CliError::BadInput(e.to_string()))
 }
 
-/// The phases' configuration with the unit cap applied to both networks' growth.
-fn phases_config(limits: &Limits) -> PhasesConfig {
-    let mut config = PhasesConfig::default();
+/// The preset's configuration with the unit cap applied to both networks' growth.
+fn phases_config(preset: PresetArg, limits: &Limits) -> PhasesConfig {
+    let mut config = preset.preset().config();
     config.network.growth = limits.cap_growth(config.network.growth);
     config.utilities_growth = limits.cap_growth(config.utilities_growth);
     config
@@ -106,11 +142,12 @@ fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
         Some(p) => read_task(p, &limits)?,
         None => PathTask::fig5(),
     };
-    let config = phases_config(&limits);
+    let config = phases_config(args.preset, &limits);
     let seed = args.seed.unwrap_or(DEFAULT_SEED);
-    let (outcome, report) = run_paper(&original, &changed, &config, seed)
+    let (outcome, mut report) = run_paper(&original, &changed, &config, seed)
         .map_err(|e| CliError::Failure(format!("the run failed: {e}")))?;
-    let text = PaperReport::text(&outcome, &report);
+    report.preset = Some(args.preset.name().to_string());
+    let text = args.preset.header() + &PaperReport::text(&outcome, &report);
     let json = serde_json::to_string_pretty(&report)
         .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;
     if let Some(dir) = &args.out {
@@ -193,8 +230,14 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
             let bar = progress_bar();
             bar.set_message("training perception, following the teacher");
             let seed = args.seed.unwrap_or(DEFAULT_SEED);
-            let state = PaperRun::start(maze, changed, &setup, phases_config(&limits), seed)
-                .map_err(cli_error)?;
+            let state = PaperRun::start(
+                maze,
+                changed,
+                &setup,
+                phases_config(args.preset, &limits),
+                seed,
+            )
+            .map_err(cli_error)?;
             bar.finish_and_clear();
             (state, args.out.clone())
         }
@@ -219,7 +262,10 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
         .run
         .outcome()
         .ok_or_else(|| CliError::Failure("the run ended before its last phase".into()))?;
-    let report = PaperReport::new(&outcome, &state.run.demo, "khepera", &vocabulary());
+    let mut report = PaperReport::new(&outcome, &state.run.demo, "khepera", &vocabulary());
+    // A resumed run goes on with the parameters it was started with.
+    let preset = args.resume.is_none().then_some(args.preset);
+    report.preset = preset.map(|p| p.name().to_string());
     let a = &state.apprenticeship;
     let names = |events: &[tth_adapters::khepera::imitation::Event]| -> Vec<NamedEvent> {
         events
@@ -258,6 +304,7 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
         a.senses_report.false_detections,
         a.follow_error_mm.0
     );
+    text.push_str(&preset.map_or(String::new(), PresetArg::header));
     text.push_str(&PaperReport::text(&outcome, &report));
     let json = serde_json::to_string_pretty(&full)
         .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;

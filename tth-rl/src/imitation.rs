@@ -31,6 +31,40 @@ pub struct Demonstration {
     pub steps: Vec<DemoStep>,
 }
 
+/// The first decision at which two sequences of (observation, action) decisions, alike up to
+/// there, decide the same observation differently: no greedy policy, whatever it remembers
+/// of the sequence, can follow both past it. `None` if they never conflict (they part on an
+/// observation, or one ends first).
+pub fn first_conflict<'a>(
+    a: impl IntoIterator<Item = (&'a [f64], usize)>,
+    b: impl IntoIterator<Item = (&'a [f64], usize)>,
+) -> Option<usize> {
+    for (k, ((oa, aa), (ob, ab))) in a.into_iter().zip(b).enumerate() {
+        if oa != ob {
+            return None;
+        }
+        if aa != ab {
+            return Some(k);
+        }
+    }
+    None
+}
+
+impl Demonstration {
+    /// The events as (observation, action) pairs.
+    pub fn decisions(&self) -> impl Iterator<Item = (&[f64], usize)> {
+        self.steps
+            .iter()
+            .map(|s| (s.observation.as_slice(), s.action))
+    }
+
+    /// Where this demonstration and `other` decide the same history differently
+    /// ([`first_conflict`]): one network cannot solve both tasks.
+    pub fn conflict_with(&self, other: &Demonstration) -> Option<usize> {
+        first_conflict(self.decisions(), other.decisions())
+    }
+}
+
 /// Turns demonstrations into a dataset: one sequence per demonstration (each starts from reset
 /// activations), the order of events kept.
 pub fn demonstrations_to_dataset(

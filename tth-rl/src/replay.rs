@@ -13,7 +13,7 @@
 //! decision in its context).
 
 use crate::error::{Result, RlError, check_utilities};
-use crate::imitation::Demonstration;
+use crate::imitation::{Demonstration, first_conflict};
 use crate::qlearn::q_target;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
@@ -73,15 +73,14 @@ impl StoredTrial {
     /// decision made on the same observation with another action. One greedy network cannot
     /// follow both there.
     pub fn contradicts(&self, other: &StoredTrial) -> bool {
-        for (a, b) in self.steps.iter().zip(&other.steps) {
-            if a.observation != b.observation {
-                return false;
-            }
-            if a.action != b.action {
-                return true;
-            }
-        }
-        false
+        first_conflict(self.decisions(), other.decisions()).is_some()
+    }
+
+    /// The decisions as (observation, action) pairs.
+    fn decisions(&self) -> impl Iterator<Item = (&[f64], usize)> {
+        self.steps
+            .iter()
+            .map(|e| (e.observation.as_slice(), e.action))
     }
 
     /// How many decisions from the start this trial shares with `other`: the same observation

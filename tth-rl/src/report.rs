@@ -3,7 +3,7 @@
 //! actions come from the caller, so any environment's vocabulary fits.
 
 use crate::continual::ReplayReport;
-use crate::imitation::Demonstration;
+use crate::imitation::{Demonstration, ImitationAttempt};
 use crate::phases::PhasesOutcome;
 use crate::rollout::Rollout;
 use serde::{Deserialize, Serialize};
@@ -30,6 +30,9 @@ pub struct ImitationReport {
     pub events: Vec<NamedEvent>,
     /// Outputs at each decision of the greedy path after imitation.
     pub outputs: Vec<Vec<f64>>,
+    /// Every attempt (more than one when training diverged or ran out of budget and started
+    /// again at a smaller rate).
+    pub attempts: Vec<ImitationAttempt>,
 }
 
 /// Phase 2 in the report.
@@ -51,6 +54,8 @@ pub struct BootstrapReport {
     pub rewards: Vec<f64>,
     /// High-level units after every trial.
     pub units: Vec<usize>,
+    /// Diverging trials taken back, each halving the learning rate.
+    pub rate_restarts: usize,
 }
 
 /// Phase 3 in the report.
@@ -87,6 +92,9 @@ pub struct AdaptationReport {
 pub struct PaperReport {
     /// The run's seed.
     pub seed: u64,
+    /// The named parameter set, if the run used one (`paper`, `robust`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preset: Option<String>,
     /// The environment (`khepera` or `abstract`).
     pub env: String,
     /// Phase 1.
@@ -133,6 +141,7 @@ impl PaperReport {
         let (imit, boot, adapt) = (&outcome.imitation, &outcome.bootstrap, &outcome.adaptation);
         PaperReport {
             seed: outcome.seed,
+            preset: None,
             env: env.to_string(),
             imitation: ImitationReport {
                 epochs: imit.train.epochs,
@@ -147,6 +156,7 @@ impl PaperReport {
                     })
                     .collect(),
                 outputs: imit.rollout.outputs(),
+                attempts: imit.attempts.clone(),
             },
             bootstrap: BootstrapReport {
                 trials: boot.converged_at.unwrap_or(boot.log.len()),
@@ -157,6 +167,7 @@ impl PaperReport {
                 solved: boot.rollout.solved,
                 rewards: boot.log.rewards(),
                 units: boot.log.units(),
+                rate_restarts: boot.rate_restarts,
             },
             adaptation: AdaptationReport {
                 trials: adapt.solved_at.unwrap_or(adapt.log.len()),
