@@ -11,6 +11,7 @@
 //! - [`continual`]: the LTM/STM learner of the paper's Fig. 4 ([`ContinualLearner`]).
 //! - [`replay`]: Lin's experience replay and teaching: stored trials replayed into a network,
 //!   in time order or backwards, from a bounded buffer.
+//! - [`spec`]: every learner and setting by name and as a serialisable configuration.
 //! - [`search`]: the continual learner's systematic search (which actions failed or went on
 //!   after each trial history).
 //! - [`tabular`]: a memoryless tabular Q-learner, the baseline without context.
@@ -86,6 +87,7 @@ pub mod replay;
 pub mod report;
 pub mod rollout;
 pub mod search;
+pub mod spec;
 pub mod tabular;
 pub mod trial;
 

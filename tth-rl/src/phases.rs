@@ -125,18 +125,14 @@ impl PhasesConfig {
     ///   lesson kept among its successes;
     /// - at most 100 adaptation trials.
     pub fn robust() -> Self {
-        let robust = |growth: GrowthConfig| GrowthConfig {
-            statistics: StatisticsMode::OnChange,
-            ..growth
-        };
         let paper = PhasesConfig::paper();
         PhasesConfig {
-            network: TthConfig {
-                step_size: StepSize::Normalised,
-                growth: robust(paper.network.growth.clone()),
+            network: robust_network(paper.network.clone()),
+            utilities_growth: robust_network(TthConfig {
+                growth: paper.utilities_growth.clone(),
                 ..paper.network.clone()
-            },
-            utilities_growth: robust(paper.utilities_growth.clone()),
+            })
+            .growth,
             bootstrap: BootstrapConfig {
                 replay: ReplayConfig {
                     lesson_passes: 1,
@@ -149,6 +145,19 @@ impl PhasesConfig {
             adaptation_max_trials: 100,
             ..paper
         }
+    }
+}
+
+/// `config` with the robust preset's learning rule: normalised steps and on-change growth
+/// statistics ([`PhasesConfig::robust`] says why).
+pub fn robust_network(config: TthConfig) -> TthConfig {
+    TthConfig {
+        step_size: StepSize::Normalised,
+        growth: GrowthConfig {
+            statistics: StatisticsMode::OnChange,
+            ..config.growth.clone()
+        },
+        ..config
     }
 }
 

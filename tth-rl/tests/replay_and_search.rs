@@ -196,8 +196,9 @@ fn lessons_are_replayed_once_the_learner_has_earned_a_reward() {
 }
 
 /// Trials until LTM's greedy path solves `env`, for a continual learner from a zero network.
-fn from_scratch(env: &mut Corridor, config: ContinualConfig, seed: u64) -> Option<usize> {
-    let net = utilities_config(env.len()).build().unwrap();
+fn from_scratch(right: &[usize], config: ContinualConfig, seed: u64) -> Option<usize> {
+    let env = &mut Corridor::new(right);
+    let net = utilities_config(right.len()).build().unwrap();
     let mut learner = ContinualLearner::new(net, config, stream(seed, 2)).unwrap();
     (1..=3000).find(|&t| {
         let solved = learner.trial(env, Trial::new(t)).unwrap().solved;
@@ -208,16 +209,15 @@ fn from_scratch(env: &mut Corridor, config: ContinualConfig, seed: u64) -> Optio
 #[test]
 fn the_search_fails_each_wrong_action_at_most_once() {
     let right = [0, 2, 1, 0, 2, 1];
-    let mut env = Corridor::new(&right);
     for seed in 1..=20 {
         // Two wrong actions at each of six decisions: at most twelve failed trials, then the
         // success, which LTM's replay makes its greedy path.
-        let trials = from_scratch(&mut env, ContinualConfig::robust(), seed).unwrap();
+        let trials = from_scratch(&right, ContinualConfig::robust(), seed).unwrap();
         assert!(trials <= 13, "seed {seed}: {trials} trials");
     }
     // Without it the paper's learner walks at random: 3^6 = 729 paths, one of them right.
     let paper: Vec<Option<usize>> = (1..=5)
-        .map(|seed| from_scratch(&mut env, ContinualConfig::default(), seed))
+        .map(|seed| from_scratch(&right, ContinualConfig::default(), seed))
         .collect();
     assert!(paper.iter().all(|t| t.is_none_or(|t| t > 13)), "{paper:?}");
 }

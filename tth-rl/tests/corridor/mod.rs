@@ -62,11 +62,6 @@ impl Corridor {
             at: None,
         }
     }
-    /// Decision points.
-    pub fn len(&self) -> usize {
-        self.right.len()
-    }
-
     fn observe(&self, k: usize, observation: &mut [f64]) {
         observation.fill(0.0);
         observation[k] = 1.0;
