@@ -35,6 +35,8 @@ enum Command {
     Paper(cmd::paper::PaperArgs),
     /// The teacher drives the optimal path; print the events the learner perceived.
     Sim(cmd::sim::SimArgs),
+    /// Train the learner's senses on simulated readings and save them.
+    Perception(cmd::perception::PerceptionArgs),
     /// Maze files: generate one of a kind and a number of events; check one's events.
     Maze(cmd::maze::MazeArgs),
     /// Train a TTH on sequences from a JSON file.
@@ -43,6 +45,8 @@ enum Command {
     Predict(cmd::predict::PredictArgs),
     /// Ring's benchmark sequences: the Reber grammars and the variable-gap tasks.
     Sequences(cmd::sequences::SequencesArgs),
+    /// A plan of many runs across cores, resumable and shardable; `merge`; `report`.
+    Sweep(cmd::sweep::SweepArgs),
 }
 
 fn main() -> ExitCode {
@@ -58,10 +62,12 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Paper(args) => cmd::paper::run(args),
         Command::Sim(args) => cmd::sim::run(args),
+        Command::Perception(args) => cmd::perception::run(args),
         Command::Maze(args) => cmd::maze::run(args),
         Command::Fit(args) => cmd::fit::run(args),
         Command::Predict(args) => cmd::predict::run(args),
         Command::Sequences(args) => cmd::sequences::run(args),
+        Command::Sweep(args) => cmd::sweep::run(args),
     };
     let result = result.and_then(|()| console::finish().map_err(cmd::CliError::Failure));
     match result {

@@ -171,6 +171,15 @@ impl ImitationConfig {
             .max(self.epochs_per_event.saturating_mul(events as u64))
     }
 
+    /// The trainer of one attempt on `demos`, its epochs within [`ImitationConfig::budget`].
+    pub fn trainer_for(&self, demos: &[Demonstration]) -> TrainerConfig {
+        let events = demos.iter().map(|d| d.steps.len()).sum();
+        TrainerConfig {
+            max_epochs: self.budget(events),
+            ..self.trainer.clone()
+        }
+    }
+
     /// Checks the parameters' ranges.
     pub fn validate(&self) -> Result<()> {
         if !(self.rate_factor > 0.0 && self.rate_factor < 1.0) {
@@ -216,11 +225,7 @@ pub fn imitate_with_control(
 ) -> Result<(Tth, Option<TrainReport>, Vec<ImitationAttempt>)> {
     config.validate()?;
     let data = demonstrations_to_dataset(demos, fresh.inputs(), fresh.outputs())?;
-    let events: usize = data.sequences.iter().map(Vec::len).sum();
-    let trainer = SupervisedTrainer::new(TrainerConfig {
-        max_epochs: config.budget(events),
-        ..config.trainer.clone()
-    });
+    let trainer = SupervisedTrainer::new(config.trainer_for(demos));
     let mut attempts = Vec::new();
     let mut rate = fresh.config().learning_rate;
     loop {

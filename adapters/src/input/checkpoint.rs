@@ -9,8 +9,6 @@
 
 use super::{InputError, Limits};
 use crate::khepera::paper::PaperRun;
-use crate::perception::elman::Elman;
-use crate::perception::mlp::Mlp;
 use tth_core::{Checkpoint, CheckpointError, EnvelopeError, TrainerConfig, Tth};
 
 /// A training checkpoint (`tth fit --save`).
@@ -72,15 +70,10 @@ pub fn load_paper(file: &str, bytes: &[u8], limits: &Limits) -> Result<PaperRun,
         super::maze::parse(&maze.name, &maze.text)
             .map_err(|e| damaged(file, format!("its maze {e}")))?;
     }
-    let senses = &run.apprenticeship.senses;
-    check_mlp(file, "light classifier", &senses.light.net, 8, 4)?;
-    check_mlp(file, "distance estimator", &senses.distance, 8, 1)?;
-    if senses.turns.nets.is_empty() {
-        return Err(damaged(file, "the turn detector has no networks"));
-    }
-    for net in &senses.turns.nets {
-        check_elman(file, net)?;
-    }
+    run.apprenticeship
+        .senses
+        .validate()
+        .map_err(|e| damaged(file, format!("its senses: {e}")))?;
     let phases = &run.run;
     phases
         .config
@@ -144,53 +137,4 @@ fn check_network(file: &str, net: &Tth, limits: &Limits) -> Result<(), InputErro
         ));
     }
     Ok(())
-}
-
-/// Weights of `rows x cols`, all finite.
-fn sized(values: &[f64], rows: usize, cols: usize) -> bool {
-    rows.checked_mul(cols) == Some(values.len()) && values.iter().all(|v| v.is_finite())
-}
-
-fn check_mlp(
-    file: &str,
-    what: &str,
-    net: &Mlp,
-    inputs: usize,
-    outputs: usize,
-) -> Result<(), InputError> {
-    let chained = net.layers.windows(2).all(|w| w[0].out == w[1].inp);
-    let ends = net.layers.first().map(|l| l.inp) == Some(inputs)
-        && net.layers.last().map(|l| l.out) == Some(outputs);
-    let weights = net.layers.iter().all(|l| {
-        l.inp
-            .checked_add(1)
-            .is_some_and(|cols| sized(&l.w, l.out, cols))
-    });
-    if chained && ends && weights {
-        Ok(())
-    } else {
-        Err(damaged(
-            file,
-            format!("the {what}'s layers do not fit together"),
-        ))
-    }
-}
-
-fn check_elman(file: &str, net: &Elman) -> Result<(), InputError> {
-    let ok = net.inputs == crate::khepera::senses::TURN_INPUTS
-        && net.outputs == 4
-        && net
-            .inputs
-            .checked_add(net.hidden)
-            .and_then(|n| n.checked_add(1))
-            .is_some_and(|cols| sized(&net.w_h, net.hidden, cols))
-        && sized(&net.w_o, net.outputs, net.hidden + 1);
-    if ok {
-        Ok(())
-    } else {
-        Err(damaged(
-            file,
-            "a turn detector network's weights do not fit its sizes",
-        ))
-    }
 }

@@ -1,0 +1,353 @@
+//! A learner while it runs through its task sequence: the one place in the sweep that calls
+//! the learners of `tth-rl`, so that a change of their API touches this file only.
+//!
+//! Random streams, all from the run's seed, as the paper's runner draws them
+//! ([`tth_rl::phases::streams`]): bootstrapping its own; Q-learning and tabular exploration
+//! `BOOTSTRAP` (a fresh stream, as `rl_comparison` had it); the continual learner's draws
+//! `ADAPTATION`; every later trial's environment seed `ADAPTATION_ENV`. On the paper's two
+//! tasks the continual learner's run is exactly `tth paper`'s.
+
+use super::{LearnerSpec, Method, Start, Until};
+use crate::record::{BootstrapRecord, ImitationRecord, StageRecord, TrialRow, Trials};
+use rand::RngExt;
+use tth_core::Tth;
+use tth_core::rng::{Rng, stream};
+use tth_rl::phases::{bootstrap_phase, imitation_phase, streams};
+use tth_rl::rollout::{Rollout, greedy_rollout};
+use tth_rl::tabular::TabularQ;
+use tth_rl::{
+    ContinualLearner, Demonstration, Environment, Episode, ExplorationConfig, Learner, QLearner,
+    StoredTrial, Trial, TrialRecord, imitate,
+};
+
+/// What the learner holds (boxed: a network is large, a table small).
+#[derive(Debug, Clone)]
+enum Body {
+    /// A network no trial learner holds yet (before the first trial, after imitation).
+    Net(Box<Tth>),
+    Q(Box<QLearner>),
+    Continual(Box<ContinualLearner>),
+    Table(Box<TabularQ<ExplorationConfig>>),
+}
+
+/// A stage's trials, `solved_at` and `converged_at`.
+type Trained = (Trials, Option<usize>, Option<usize>);
+
+/// A learner part-way through its sequence.
+#[derive(Debug, Clone)]
+pub struct LearnerState {
+    spec: LearnerSpec,
+    seed: u64,
+    /// Keep every trial's row in the records.
+    keep_trials: bool,
+    body: Body,
+    env_seeds: Rng,
+    /// The first task's demonstration, when the learner imitated it: `q-replay`'s lesson.
+    taught: Option<Demonstration>,
+    /// The demonstration as bootstrapping's last solved trial earned it: the continual
+    /// learner keeps it among its successes (if its setting keeps more than one), as
+    /// `tth paper` does.
+    lesson: Option<StoredTrial>,
+}
+
+/// What learning one task did, before the runner adds the task's place and time.
+pub type StageOutcome = StageRecord;
+
+/// A trial's summary row.
+fn row(t: &TrialRecord) -> TrialRow {
+    TrialRow(t.step_count, t.reward, t.high_level_units, t.largest_error)
+}
+
+/// The largest TD error along a greedy path, judged without learning.
+fn greedy_td_error(rollout: &Rollout, gamma: f64) -> f64 {
+    let rows = &rollout.rows;
+    rows.iter()
+        .enumerate()
+        .map(|(t, r)| {
+            let next = rows.get(t + 1).map_or(0.0, |n| {
+                n.outputs.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+            });
+            (r.reward + gamma * next - r.outputs[r.action]).abs()
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Errors of the learners, as text for the record.
+fn text(e: impl std::fmt::Display) -> String {
+    e.to_string()
+}
+
+impl LearnerState {
+    /// The learner before anything is learned: a fresh network (the imitation network, or the
+    /// utilities network from scratch) or an empty table.
+    pub fn new(spec: &LearnerSpec, seed: u64, keep_trials: bool) -> Result<Self, String> {
+        let p = &spec.phases;
+        let body = match (spec.method, spec.start) {
+            (Method::Tabular | Method::Windowed, _) => Body::Table(Box::new(TabularQ::new(
+                p.network.outputs,
+                p.network.learning_rate,
+                p.bootstrap.q,
+                spec.exploration,
+                stream(seed, streams::BOOTSTRAP),
+            ))),
+            (_, Start::Imitation) => Body::Net(Box::new(p.network.build().map_err(text)?)),
+            (_, Start::Scratch) => {
+                let mut config = p.network.clone();
+                config.growth = p.utilities_growth.clone();
+                Body::Net(Box::new(config.build().map_err(text)?))
+            }
+        };
+        Ok(LearnerState {
+            spec: spec.clone(),
+            seed,
+            keep_trials,
+            body,
+            env_seeds: stream(seed, streams::ADAPTATION_ENV),
+            taught: None,
+            lesson: None,
+        })
+    }
+
+    /// The greedy path in `env` from the default episode, the learner untouched.
+    fn greedy(&self, env: &mut dyn Environment) -> Result<Rollout, String> {
+        let (start, max_steps) = (Episode::default(), self.spec.phases.bootstrap.q.max_steps);
+        match &self.body {
+            Body::Net(net) => greedy_rollout(net, env, start, max_steps),
+            Body::Q(q) => q.greedy(env, start, max_steps),
+            Body::Continual(c) => c.greedy(env, start, max_steps),
+            Body::Table(t) => t.greedy(env, start, max_steps),
+        }
+        .map_err(text)
+    }
+
+    /// Whether the greedy policy solves `env`.
+    pub fn solves(&self, env: &mut dyn Environment) -> Result<bool, String> {
+        Ok(self.greedy(env)?.solved)
+    }
+
+    /// High-level units of the network that decides (LTM's for the continual learner).
+    pub fn units(&self) -> usize {
+        match &self.body {
+            Body::Net(net) => net.high_level_units(),
+            Body::Q(q) => q.network().high_level_units(),
+            Body::Continual(c) => c.ltm().high_level_units(),
+            Body::Table(_) => 0,
+        }
+    }
+
+    /// Whether the greedy path solves `env`, and has converged.
+    fn judge(&self, env: &mut dyn Environment) -> Result<(bool, bool), String> {
+        let path = self.greedy(env)?;
+        let tolerance = self.spec.phases.bootstrap.tolerance;
+        let gamma = self.spec.phases.bootstrap.q.gamma;
+        let converged = path.solved
+            && (matches!(self.body, Body::Table(_)) || greedy_td_error(&path, gamma) < tolerance);
+        Ok((path.solved, converged))
+    }
+
+    /// A copy of the network of a `Net` body, to hand to a phase or a trial learner (which
+    /// then replaces the body).
+    fn take_network(&self) -> Result<Tth, String> {
+        match &self.body {
+            Body::Net(net) => Ok((**net).clone()),
+            _ => Err("the network is held by a trial learner already".into()),
+        }
+    }
+
+    /// One trial of the learner's method in `env`; the first makes the trial learner from
+    /// the network (Q-learning's exploration stream fresh, as `rl_comparison` had it).
+    fn trial(&mut self, env: &mut dyn Environment, number: usize) -> Result<TrialRecord, String> {
+        let env_seed = self.env_seeds.random();
+        if let Body::Net(_) = self.body {
+            let net = self.take_network()?;
+            let spec = &self.spec;
+            self.body = match spec.method {
+                Method::Continual => {
+                    let mut learner = ContinualLearner::new(
+                        net,
+                        spec.phases.continual,
+                        stream(self.seed, streams::ADAPTATION),
+                    )
+                    .map_err(text)?;
+                    if let Some(lesson) = self.lesson.clone() {
+                        learner = learner.with_lesson(lesson);
+                    }
+                    Body::Continual(Box::new(learner))
+                }
+                _ => Body::Q(Box::new(
+                    QLearner::new(
+                        net,
+                        spec.phases.bootstrap.q,
+                        spec.exploration,
+                        stream(self.seed, streams::BOOTSTRAP),
+                    )
+                    .map_err(text)?
+                    .with_replay(spec.replay, self.taught.iter().cloned().collect()),
+                )),
+            };
+        }
+        let trial = Trial::new(number).seeded(env_seed);
+        match &mut self.body {
+            Body::Q(q) => q.trial(env, trial),
+            Body::Continual(c) => c.trial(env, trial),
+            Body::Table(t) => t.trial(env, trial),
+            Body::Net(_) => unreachable!("replaced above"),
+        }
+        .map_err(text)
+    }
+
+    /// Trials of the learner's method until its criterion holds (checked before the first
+    /// trial too) or `max_trials`: the rows, `solved_at`, `converged_at`.
+    fn train(&mut self, env: &mut dyn Environment) -> Result<Trained, String> {
+        let mut rows = Trials::new(self.keep_trials);
+        let (mut solved_at, mut converged_at) = (None, None);
+        for trial in 0..=self.spec.max_trials {
+            if trial > 0 {
+                rows.push(row(&self.trial(env, trial)?));
+            }
+            let (solved, converged) = self.judge(env)?;
+            if solved && solved_at.is_none() {
+                solved_at = Some(trial);
+            }
+            if converged {
+                converged_at = Some(trial);
+            }
+            let done = match self.spec.until {
+                Until::Solved => solved_at.is_some(),
+                Until::Converged => converged_at.is_some(),
+            };
+            if done {
+                break;
+            }
+        }
+        Ok((rows, solved_at, converged_at))
+    }
+
+    fn replays(&self) -> usize {
+        match &self.body {
+            Body::Continual(c) => c.replays().len(),
+            _ => 0,
+        }
+    }
+
+    fn network_mut(&mut self) -> Result<&mut Tth, String> {
+        match &mut self.body {
+            Body::Net(net) => Ok(&mut **net),
+            Body::Q(q) => Ok(q.network_mut()),
+            _ => Err("imitation needs a single network".into()),
+        }
+    }
+
+    /// Learns task `task` in `env`; `demo` gives the teacher's demonstration of it when the
+    /// learner imitates.
+    pub fn learn(
+        &mut self,
+        task: usize,
+        env: &mut dyn Environment,
+        demo: &dyn Fn() -> Result<Demonstration, String>,
+    ) -> Result<StageOutcome, String> {
+        let replays_before = self.replays();
+        let mut stage = StageRecord {
+            task,
+            imitation: None,
+            bootstrap: None,
+            trials: Trials::new(self.keep_trials),
+            solved_at: None,
+            converged_at: None,
+            trials_to_learn: None,
+            learned: false,
+            units: 0,
+            utilities: Vec::new(),
+            replays: 0,
+            seconds: 0.0,
+        };
+        let p = self.spec.phases.clone();
+        let imitates = (task == 0 && self.spec.start == Start::Imitation)
+            || self.spec.method == Method::Imitation;
+        let mut trained = false;
+        let demo = if imitates { Some(demo()?) } else { None };
+        if let Some(demo) = &demo {
+            let train = if task == 0 {
+                let (net, outcome) = imitation_phase(env, demo, &p).map_err(text)?;
+                self.body = Body::Net(Box::new(net));
+                self.taught = Some(demo.clone());
+                outcome.train
+            } else {
+                let demos = [demo.clone()];
+                let trainer = p.imitation.trainer_for(&demos);
+                imitate(self.network_mut()?, &demos, &trainer).map_err(text)?
+            };
+            stage.imitation = Some(ImitationRecord {
+                epochs: train.epochs,
+                converged: train.converged,
+                units: train.high_level_units,
+            });
+            if self.spec.method == Method::Imitation {
+                stage.trials_to_learn = Some(0);
+                trained = true;
+            } else {
+                self.network_mut()?
+                    .set_growth(p.utilities_growth.clone())
+                    .map_err(text)?;
+            }
+        }
+        if let Some(demo) = demo.as_ref().filter(|_| task == 0 && self.spec.bootstrap) {
+            let net = self.take_network()?;
+            let (net, outcome) =
+                bootstrap_phase(net, env, demo, &p.bootstrap, self.seed).map_err(text)?;
+            self.body = Body::Net(Box::new(net));
+            self.lesson = outcome.lesson(demo);
+            let mut trials = Trials::new(self.keep_trials);
+            for t in &outcome.log.trials {
+                trials.push(row(t));
+            }
+            stage.bootstrap = Some(BootstrapRecord {
+                trials,
+                converged_at: outcome.converged_at,
+            });
+            stage.trials_to_learn = outcome.converged_at;
+            trained = true;
+        }
+        if !trained {
+            let (rows, solved_at, converged_at) = self.train(env)?;
+            stage.trials = rows;
+            stage.solved_at = solved_at;
+            stage.converged_at = converged_at;
+            stage.trials_to_learn = match self.spec.until {
+                Until::Solved => solved_at,
+                Until::Converged => converged_at,
+            };
+        }
+        let path = self.greedy(env)?;
+        stage.learned = path.solved;
+        stage.utilities = path.chosen_utilities();
+        stage.units = self.units();
+        stage.replays = self.replays() - replays_before;
+        Ok(stage)
+    }
+
+    /// Trials a copy of the learner needs to solve `env` again (0 if it still does), by its
+    /// own method (imitation: 1, the demonstration shown once more, if that gives the task
+    /// back); `None` if not within the budget.
+    pub fn relearn(
+        &self,
+        env: &mut dyn Environment,
+        demo: &dyn Fn() -> Result<Demonstration, String>,
+    ) -> Result<Option<usize>, String> {
+        if self.solves(env)? {
+            return Ok(Some(0));
+        }
+        let mut copy = self.clone();
+        if self.spec.method == Method::Imitation {
+            let demos = [demo()?];
+            let trainer = self.spec.phases.imitation.trainer_for(&demos);
+            imitate(copy.network_mut()?, &demos, &trainer).map_err(text)?;
+            return Ok(copy.solves(env)?.then_some(1));
+        }
+        let until = copy.spec.until;
+        copy.spec.until = Until::Solved;
+        let (_, solved_at, _) = copy.train(env)?;
+        copy.spec.until = until;
+        Ok(solved_at)
+    }
+}
