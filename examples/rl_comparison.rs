@@ -1,19 +1,29 @@
-//! The comparison the paper did not make, over 20 seeds, on the decision-level tasks (Fig. 1
-//! from scratch against after imitation; Fig. 5 with the continual learner against plain
-//! Q-learning): the plan `plans/rl_comparison.toml` run by the sweep runner in memory.
+//! The comparison the paper did not make, over 20 seeds, every learner and setting in one
+//! table: Fig. 1 from scratch (plain Q-learning, Q-learning with experience replay, the
+//! paper's and the robust continual learner, the tabular baseline) against after imitation,
+//! and Fig. 5 after Fig. 1 (the continual learner with the paper's and the robust preset,
+//! plain Q-learning and Q-learning with replay). It is the plan `plans/rl_comparison.toml`
+//! run by the sweep runner in memory; with `--sim`, `plans/rl_comparison_sim.toml` too (the
+//! robust continual learner in the simulator).
 //!
-//!     cargo run --release --example rl_comparison
+//!     cargo run --release --example rl_comparison [-- --sim]
 //!
-//! prints the report that `tth sweep plans/rl_comparison.toml --out DIR` and `tth sweep report DIR` give.
+//! prints the reports that `tth sweep PLAN --out DIR` and `tth sweep report DIR` give.
 
 fn main() {
-    let plan = concat!(env!("CARGO_MANIFEST_DIR"), "/plans/rl_comparison.toml");
+    let mut plans = vec!["plans/rl_comparison.toml"];
+    if std::env::args().any(|a| a == "--sim") {
+        plans.push("plans/rl_comparison_sim.toml");
+    }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    match tth_sweep::runner::report_of_plan(std::path::Path::new(plan), threads) {
-        Ok(report) => print!("{}", report.markdown()),
-        Err(e) => {
-            eprintln!("{e}");
-            std::process::exit(1);
+    for plan in plans {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(plan);
+        match tth_sweep::runner::report_of_plan(&path, threads) {
+            Ok(report) => print!("{}", report.markdown()),
+            Err(e) => {
+                eprintln!("{e}");
+                std::process::exit(1);
+            }
         }
     }
 }

@@ -39,13 +39,12 @@ fn imitation_reproduces_fig2_in_13_epochs_with_3_units() {
 
 #[test]
 fn bootstrapping_reproduces_fig3() {
-    let (outcome, report) = run_paper(
-        &PathTask::fig1(),
-        &PathTask::fig5(),
-        &PhasesConfig::default(),
-        1,
-    )
-    .unwrap();
+    // The paper's default replays nothing: no experience, no lessons, no kept successes and no
+    // search in the continual learner (Figs. 3 and 6 are reproduced without them).
+    let config = PhasesConfig::default();
+    assert!(config.bootstrap.replay.is_off());
+    assert!(config.continual.search.is_none() && config.continual.successes_kept <= 1);
+    let (outcome, report) = run_paper(&PathTask::fig1(), &PathTask::fig5(), &config, 1).unwrap();
     let boot = &outcome.bootstrap;
     let trials = boot.converged_at.expect("Q-learning converged");
     assert!(trials <= 15, "{trials} trials");

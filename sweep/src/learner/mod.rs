@@ -9,7 +9,7 @@
 //! |---|---|---|---|---|
 //! | `continual` | imitation | yes | the LTM/STM learner of the paper's Fig. 4 | 500 |
 //! | `q` | imitation | yes | plain Q-learning on the one network | 500 |
-//! | `q-replay` | imitation | yes | Q-learning replaying its last 8 trials backwards after each | 500 |
+//! | `q-replay` | imitation | yes | Q-learning replaying its last 8 trials backwards after each, on the robust preset | 500 |
 //! | `continual-robust` | imitation | yes | the LTM/STM learner with the robust preset (`tth paper --preset robust`) | 100 |
 //! | `scratch` | zero network | no | plain Q-learning | 20,000 |
 //! | `imitation-only` | imitation | no | imitating each task's demonstration, no trials | - |
@@ -126,7 +126,10 @@ impl LearnerSpec {
     /// The preset called `preset`, labelled `name`; `None` for an unknown preset.
     pub fn preset(preset: &str, name: &str) -> Option<LearnerSpec> {
         let phases = match preset {
-            "continual-robust" => PhasesConfig::robust(),
+            // Replay multiplies the updates of fixed steps, which diverge on the paper's
+            // network (measured: `q-replay` on it stopped at non-finite utilities in every
+            // run of plans/rl_comparison.toml); the robust preset's normalised steps do not.
+            "continual-robust" | "q-replay" => PhasesConfig::robust(),
             _ => PhasesConfig::paper(),
         };
         let exploration = ExplorationConfig::UtilityProportional {
