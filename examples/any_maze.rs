@@ -396,8 +396,42 @@ fn tally(runs: &[&Run], percent: bool, pick: impl Fn(&Run) -> bool) -> String {
     share(of.iter().filter(|r| r.passed).count(), of.len(), percent)
 }
 
-/// One table per stage: kinds down, event counts across.
-fn print_tables(runs: &[Run], stages: &[&'static str]) {
+/// Whether bootstrapping converged within 3 trials per event of the original's path.
+fn quick_bootstrap(r: &Run) -> bool {
+    let converged = !matches!(r.failed_at, Some("following" | "imitation" | "bootstrap"));
+    converged && r.bootstrap_trials.is_some_and(|t| t <= 3 * r.events)
+}
+
+/// Kinds down, event counts across (and all of them together): `cell` of the runs in each,
+/// with a percentage in the last column.
+fn table(of: &[&Run], kinds: &[Kind], events: &[usize], cell: &dyn Fn(&[&Run], bool) -> String) {
+    let head: Vec<String> = events.iter().map(|e| format!("{e} events")).collect();
+    println!("| kind | {} | all |", head.join(" | "));
+    println!("|---|{}---|", "---|".repeat(events.len()));
+    for kind in kinds.iter().map(Some).chain([None]) {
+        let of_kind: Vec<&Run> = (of.iter().copied())
+            .filter(|r| kind.is_none_or(|k| r.kind == *k))
+            .collect();
+        let cells: Vec<String> = events
+            .iter()
+            .map(|e| {
+                let these: Vec<&Run> = of_kind.iter().copied().filter(|r| r.events == *e).collect();
+                cell(&these, false)
+            })
+            .collect();
+        let label = kind.map_or("**every kind**".to_string(), |k| k.to_string());
+        println!(
+            "| {label} | {} | {} |",
+            cells.join(" | "),
+            cell(&of_kind, true)
+        );
+    }
+    println!();
+}
+
+/// One table per stage: kinds down, event counts across; for the paper's stages also the
+/// pairs one network can solve, and the bootstrapping and adaptation budgets.
+fn print_tables(runs: &[Run], stages: &[&'static str], adaptation_budget: usize) {
     let mut kinds: Vec<Kind> = runs.iter().map(|r| r.kind).collect();
     kinds.dedup();
     let mut events: Vec<usize> = runs.iter().map(|r| r.events).collect();
@@ -405,28 +439,30 @@ fn print_tables(runs: &[Run], stages: &[&'static str]) {
     events.dedup();
     for stage in stages {
         let of: Vec<&Run> = runs.iter().filter(|r| r.stage == *stage).collect();
-        println!(
-            "{}
-",
-            stage_title(stage)
-        );
-        let head: Vec<String> = events.iter().map(|e| format!("{e} events")).collect();
-        println!("| kind | {} | all |", head.join(" | "));
-        println!("|---|{}---|", "---|".repeat(events.len()));
-        for kind in kinds.iter().map(Some).chain([None]) {
-            let of_kind = |r: &Run| kind.is_none_or(|k| r.kind == *k);
-            let cells: Vec<String> = events
-                .iter()
-                .map(|e| tally(&of, false, |r| of_kind(r) && r.events == *e))
-                .collect();
-            let label = kind.map_or("**every kind**".to_string(), |k| k.to_string());
-            println!(
-                "| {label} | {} | {} |",
-                cells.join(" | "),
-                tally(&of, true, of_kind)
-            );
+        let show = |cell: &dyn Fn(&[&Run], bool) -> String| table(&of, &kinds, &events, cell);
+        println!("{}\n", stage_title(stage));
+        show(&|these, pct| tally(these, pct, |_| true));
+        if *stage == "sim" {
+            continue;
         }
-        println!();
+        let impossible = of.iter().filter(|r| r.both_solvable == Some(false)).count();
+        println!(
+            "{stage}, the same four where one network can solve both mazes of the pair \
+             (`Demonstration::conflict_with`: no two decisions after the same observations ask \
+             for different actions; none can in {impossible} of {} pairs), passed of such pairs:\n",
+            of.len()
+        );
+        show(&|these, pct| tally(these, pct, |r| r.both_solvable == Some(true)));
+        println!(
+            "{stage}: bootstrapping converged within 3 trials per event of the original (mazes, \
+             counted once per change), and the most adaptation trials of a run (budget \
+             {adaptation_budget}):\n"
+        );
+        show(&|these, pct| {
+            let quick = these.iter().filter(|r| quick_bootstrap(r)).count();
+            let most = these.iter().filter_map(|r| r.adaptation_trials).max();
+            format!("{}, {}", share(quick, these.len(), pct), most.unwrap_or(0))
+        });
     }
     let all: Vec<&Run> = runs.iter().collect();
     for s in stages {
@@ -447,19 +483,6 @@ fn print_tables(runs: &[Run], stages: &[&'static str]) {
         })
         .collect();
         println!("{s} by version: {}", versions.join(", "));
-    }
-    for s in stages.iter().filter(|s| **s != "sim") {
-        let of: Vec<&Run> = runs.iter().filter(|r| r.stage == *s).collect();
-        let solvable = of.iter().filter(|r| r.both_solvable == Some(true)).count();
-        let impossible =
-            |r: &Run| r.failed_at == Some("original") && r.both_solvable == Some(false);
-        let passed = of.iter().filter(|r| r.passed || impossible(r)).count();
-        println!(
-            "{s}: one network can solve both mazes in {} of the pairs; all four stages, counting \
-             the original as solved where no network can solve both: {}",
-            share(solvable, of.len(), true),
-            share(passed, of.len(), true)
-        );
     }
     println!("\nFailures by stage (count, then the messages, most frequent first):");
     for s in stages {
@@ -562,7 +585,7 @@ fn main() {
             report.false_detections
         );
     }
-    print_tables(&runs, &stages);
+    print_tables(&runs, &stages, args.preset.config().adaptation_max_trials);
     println!(
         "\n({} runs of {} families in {:.0} s)",
         runs.len(),
