@@ -250,10 +250,16 @@ fn bad_plans_end_with_exit_2_and_their_place() {
             "unknown learner `sarsa`",
         ),
         (
-            "[[learners]]\nname = \"q-replay\"\n",
-            3,
-            8,
-            "not available in this build",
+            "[[learners]]\nname = \"q-replay\"\nreplay = { trials = 0 }\n",
+            4,
+            10,
+            "replay: q-replay needs trials or lesson_passes",
+        ),
+        (
+            "[[learners]]\nname = \"q\"\nreplay = { trials = 8 }\n",
+            4,
+            10,
+            "replay: only q-replay replays",
         ),
         (
             "[[learners]]\nname = \"windowed\"\n",

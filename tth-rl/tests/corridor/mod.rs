@@ -14,11 +14,7 @@ pub struct Corridor {
 
 impl Environment for Corridor {
     fn observation_space(&self) -> Space {
-        Space::Box {
-            dim: self.right.len(),
-            low: 0.0,
-            high: 1.0,
-        }
+        Space::unit_box(self.right.len())
     }
     fn action_space(&self) -> Space {
         Space::Discrete { n: 3 }
