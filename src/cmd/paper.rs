@@ -270,8 +270,14 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
         .outcome()
         .ok_or_else(|| CliError::Failure("the run ended before its last phase".into()))?;
     let mut report = PaperReport::new(&outcome, &state.run.demo, "khepera", &vocabulary());
-    // A resumed run goes on with the parameters it was started with.
-    let preset = args.resume.is_none().then_some(args.preset);
+    // A resumed run goes on with the parameters it was started with: its preset is the one
+    // they are (none if they are neither, as when resumed under other limits).
+    let preset = match args.resume {
+        None => Some(args.preset),
+        Some(_) => [PresetArg::Paper, PresetArg::Robust]
+            .into_iter()
+            .find(|&p| phases_config(p, &limits) == state.run.config),
+    };
     report.preset = preset.map(|p| p.name().to_string());
     let a = &state.apprenticeship;
     let names = |events: &[tth_adapters::khepera::follower::Event]| -> Vec<NamedEvent> {
