@@ -9,6 +9,7 @@ use tth_adapters::input::Limits;
 use tth_adapters::path::PathTask;
 use tth_adapters::path::paper::run_paper;
 use tth_rl::PhasesConfig;
+use tth_sweep::learner::LearnerSpec;
 use tth_sweep::plan::expand::{plan_hash, shard};
 use tth_sweep::plan::{Plan, RunSpec, expand, load_plan};
 use tth_sweep::run::{Context, run};
@@ -60,15 +61,23 @@ fn ids_do_not_depend_on_the_plans_order_and_shards_partition_the_plan() {
 fn the_continual_learner_on_the_papers_mazes_is_tth_papers_run() {
     let plan = small();
     let ctx = Context::default();
-    for spec in expand(&plan)
-        .iter()
-        .filter(|r| r.entry.source.kind == "file" && r.entry.learner.name == "continual")
+    let continual = expand(&plan)
+        .into_iter()
+        .filter(|r| r.entry.source.kind == "file" && r.entry.learner.name == "continual");
+    // With either preset: `continual-robust` is `tth paper --preset robust`.
+    let presets = [
+        ("continual", PhasesConfig::paper()),
+        ("continual-robust", PhasesConfig::robust()),
+    ];
+    for (mut spec, (preset, config)) in
+        continual.flat_map(|r| presets.clone().map(|p| (r.clone(), p)))
     {
-        let record = run(spec, "test", &ctx);
+        spec.entry.learner = LearnerSpec::preset(preset, preset).unwrap();
+        let record = run(&spec, "test", &ctx);
         let (outcome, _) = run_paper(
             &PathTask::fig1(),
             &PathTask::fig5(),
-            &PhasesConfig::default(),
+            &config,
             spec.entry.seed,
         )
         .unwrap();
