@@ -27,14 +27,35 @@
 //! - the trial ends at the first reward (the paper's "suspend learning process");
 //! - replay is online Q-learning over the stored trial, sweep after sweep, until the largest
 //!   error of a sweep is below `replay_tolerance` (at most `max_replay_sweeps` sweeps; not
-//!   converging is reported in the [`ReplayReport`]).
+//!   converging is reported in the [`ReplayReport`]). A replay that diverges (a non-finite
+//!   utility, or an error beyond any a utility can have) starts again from LTM as it was, at
+//!   half the rate, at most `replay_restarts` times; each replay reports its restarts.
+//!
+//! Beyond the paper, for long paths and changes that need several new decisions
+//! ([`ContinualConfig::robust`]; all off in the paper's default):
+//! - a systematic search ([`crate::search`]): STM's memory of the trial histories after which
+//!   an action failed or went on, so that a failure is not repeated and the known way is
+//!   followed to the first decision not yet solved, instead of waiting for the minimum
+//!   probability to find each new decision;
+//! - LTM keeps its last `successes_kept` successes (and the imitation lesson, if the phase
+//!   gives it) and replays them together, each only from where it parts from every newer one,
+//!   so that the new success decides the values of the way they share and the old one keeps
+//!   its own decisions: the original task is not forgotten where one network can solve both.
+//!   A new success that contradicts an old one (the same observations and actions up to a
+//!   decision made otherwise) replaces it;
+//! - `replay_margin`: in replay, the other actions are pulled down to `(1 - margin)` times the
+//!   chosen action's target rather than to the target itself. With no margin a replay that
+//!   converges can leave another action tied with the right one, and a greedy path that
+//!   breaks the tie the wrong way fails however often the trial is replayed.
 
 use crate::env::{Environment, Episode};
 use crate::error::{Result, RlError, check_utilities};
-use crate::explore::{Exploration, UtilityProportional};
+use crate::explore::{Exploration, UtilityProportional, draw_weights};
 use crate::qlearn::{QConfig, check_fit, q_target};
 use crate::record::{StepRecord, TrialEnd, TrialRecord};
+use crate::replay::{Experience, PassRule, ReplayOrder, StoredTrial, is_divergence, replay_pass};
 use crate::rollout::{Rollout, greedy_rollout};
+use crate::search::{MAX_ACTIONS, SearchMemory};
 use crate::trial::{Flow, Learner, StepView, Trial, TrialError};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
@@ -62,6 +83,33 @@ pub struct ContinualConfig {
     pub replay_tolerance: f64,
     /// The most sweeps of one replay.
     pub max_replay_sweeps: usize,
+    /// Restarts of a diverging replay, each at half the rate of the last.
+    pub replay_restarts: usize,
+    /// In replay the other actions are pulled down to `(1 - replay_margin)` times the chosen
+    /// action's target (0: to the target, the paper's rule).
+    pub replay_margin: f64,
+    /// The order of each replay pass.
+    pub replay_order: ReplayOrder,
+    /// Successes LTM keeps and replays together (1: the one just found, the paper's).
+    pub successes_kept: usize,
+    /// The systematic search, or `None` (the paper's: only the minimum probability tries an
+    /// action no memory favours).
+    pub search: Option<SearchConfig>,
+}
+
+/// The systematic search's memory.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SearchConfig {
+    /// The most trial histories remembered (the memory starts again empty when full).
+    pub capacity: usize,
+}
+
+impl Default for SearchConfig {
+    /// 65,536 histories.
+    fn default() -> Self {
+        SearchConfig { capacity: 1 << 16 }
+    }
 }
 
 impl Default for ContinualConfig {
@@ -76,6 +124,30 @@ impl Default for ContinualConfig {
             stm_learning_rate: None,
             replay_tolerance: 1e-3,
             max_replay_sweeps: 1000,
+            replay_restarts: 3,
+            replay_margin: 0.0,
+            replay_order: ReplayOrder::Forward,
+            successes_kept: 1,
+            search: None,
+        }
+    }
+}
+
+impl ContinualConfig {
+    /// The robust setting, chosen on generated maze families (generator seeds 101-200, never
+    /// the paper's tasks): the systematic search with no minimum probability (the search
+    /// tries unfavoured actions; a floor only spoils decisions that are right), four
+    /// successes kept, others pulled to 0.9 times the target in replay, and replay converged
+    /// at 0.01, the precision the utilities' growth test resolves (at 0.001 one replay in ten
+    /// on long paths ran its 1,000 sweeps without getting there).
+    pub fn robust() -> Self {
+        ContinualConfig {
+            min_probability: 0.0,
+            replay_tolerance: 0.01,
+            replay_margin: 0.1,
+            successes_kept: 4,
+            search: Some(SearchConfig::default()),
+            ..ContinualConfig::default()
         }
     }
 }
@@ -99,6 +171,21 @@ impl ContinualConfig {
         }
         if !(self.replay_tolerance.is_finite() && self.replay_tolerance > 0.0) {
             return bad("replay_tolerance", "must be positive".into());
+        }
+        if !(0.0..1.0).contains(&self.replay_margin) {
+            return bad(
+                "replay_margin",
+                format!("{} not in [0, 1)", self.replay_margin),
+            );
+        }
+        if self.successes_kept == 0 {
+            return bad("successes_kept", "must be at least 1".into());
+        }
+        if self.search.is_some() && actions > MAX_ACTIONS {
+            return bad(
+                "search",
+                format!("the search handles at most {MAX_ACTIONS} actions, not {actions}"),
+            );
         }
         Ok(())
     }
@@ -134,23 +221,20 @@ pub enum Dominance {
 pub struct ReplayReport {
     /// The trial replayed.
     pub trial: usize,
-    /// Sweeps over the stored trial.
+    /// Successes replayed together (the trial's and those kept from before).
+    pub successes: usize,
+    /// Sweeps over the stored successes (of the attempt that ended the replay).
     pub sweeps: usize,
+    /// Attempts given up because they diverged; each restart halved the rate.
+    pub restarts: usize,
+    /// The learning rate of the attempt that ended the replay.
+    pub learning_rate: f64,
     /// The last sweep's largest error was below the tolerance.
     pub converged: bool,
     /// The largest error of the last sweep.
     pub largest_error: f64,
     /// LTM's high-level units after the replay.
     pub high_level_units: usize,
-}
-
-/// A stored experience `(s, a, r)`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-struct Experience {
-    observation: Vec<f64>,
-    action: usize,
-    reward: f64,
-    terminal: bool,
 }
 
 /// The Fig. 4 learner: its two networks, its random stream and its replays so far. Driven
@@ -163,6 +247,9 @@ pub struct ContinualLearner {
     stm: Tth,
     rng: Rng,
     replays: Vec<ReplayReport>,
+    /// The successes LTM replays, oldest first.
+    successes: Vec<StoredTrial>,
+    search: Option<SearchMemory>,
 }
 
 /// The errors of one step: the Q error of the chosen action and, if asked, errors pulling the
@@ -180,10 +267,6 @@ fn step_errors(outputs: &[f64], action: usize, target: f64, dominate: bool) -> V
     errors
 }
 
-fn largest(errors: &[f64]) -> f64 {
-    errors.iter().fold(0.0, |m, e| m.max(e.abs()))
-}
-
 /// The utilities of `net` for `observation`, refused if not finite.
 fn utilities(net: &mut Tth, observation: &[f64], name: &'static str) -> Result<Vec<f64>> {
     let outputs = net.step(observation)?;
@@ -199,12 +282,30 @@ impl ContinualLearner {
         let mut learner = ContinualLearner {
             config,
             stm: ltm.clone(),
+            search: config
+                .search
+                .map(|s| SearchMemory::new(ltm.outputs(), s.capacity)),
             ltm,
             rng,
             replays: Vec::new(),
+            successes: Vec::new(),
         };
         learner.copy_ltm_to_stm()?;
         Ok(learner)
+    }
+
+    /// Gives LTM a success to keep and replay with its own (the imitation lesson, Lin's
+    /// teaching), as the oldest; kept only when `successes_kept` is more than 1.
+    pub fn with_lesson(mut self, lesson: StoredTrial) -> Self {
+        if self.config.successes_kept > 1 {
+            self.successes.insert(0, lesson);
+        }
+        self
+    }
+
+    /// The successes LTM keeps, oldest first.
+    pub fn successes(&self) -> &[StoredTrial] {
+        &self.successes
     }
 
     /// STM = a fresh copy of LTM, with STM's learning rate.
@@ -257,6 +358,9 @@ impl ContinualLearner {
         self.ltm.reset();
         self.stm.reset();
         let mut memory: Vec<Experience> = Vec::new();
+        if let Some(search) = &mut self.search {
+            search.start();
+        }
         let mut observation = vec![0.0; self.ltm.inputs()];
         let mut next_observation = observation.clone();
         env.reset(trial.episode, &mut observation)?;
@@ -268,8 +372,19 @@ impl ContinualLearner {
                 from_ltm = self.rng.random_bool(cfg.ltm_probability);
             }
             let deciding = if from_ltm { &ltm_out } else { &stm_out };
-            let action = choose.choose(deciding, &mut self.rng);
+            let action = match &mut self.search {
+                None => choose.choose(deciding, &mut self.rng),
+                Some(search) => {
+                    search.observe(&observation);
+                    let mut weights = choose.probabilities(deciding);
+                    search.restrict(&mut weights);
+                    draw_weights(&weights, &mut self.rng)
+                }
+            };
             let outcome = env.step(action, &mut next_observation)?;
+            if let Some(search) = &mut self.search {
+                search.acted(action, !outcome.ended());
+            }
             record.reward += outcome.reward;
             memory.push(Experience {
                 observation: observation.clone(),
@@ -310,8 +425,11 @@ impl ContinualLearner {
             }
             let rewarded = outcome.reward > 0.0;
             if rewarded {
-                self.replay(&memory, trial.number)?;
+                self.learn_success(std::mem::take(&mut memory), trial.number)?;
                 self.copy_ltm_to_stm()?;
+                if let Some(search) = &mut self.search {
+                    search.clear();
+                }
             }
             let flow = hook(&StepView {
                 trial: trial.number,
@@ -342,51 +460,104 @@ impl ContinualLearner {
                 }
                 (end, _) => {
                     record.end = end.unwrap_or(TrialEnd::Terminated);
+                    self.search_failed(rewarded);
                     return Ok(());
                 }
             }
         }
         record.end = TrialEnd::StepLimit;
+        self.search_failed(false);
         Ok(())
     }
 
-    /// Replays a successful trial into LTM until its outputs converge (the paper's step 6).
-    fn replay(&mut self, memory: &[Experience], trial: usize) -> Result<()> {
+    /// A trial without reward tells the search that its last action failed.
+    fn search_failed(&mut self, rewarded: bool) {
+        if let Some(search) = self.search.as_mut().filter(|_| !rewarded) {
+            search.failed();
+        }
+    }
+
+    /// Keeps the successful trial in `memory` (a contradicted older success goes, and the
+    /// oldest beyond `successes_kept`) and replays the successes into LTM.
+    fn learn_success(&mut self, memory: Vec<Experience>, trial: usize) -> Result<()> {
+        let success = StoredTrial {
+            steps: memory,
+            last_observation: None,
+        };
+        self.successes.retain(|old| !old.contradicts(&success));
+        self.successes.push(success);
+        let excess = self
+            .successes
+            .len()
+            .saturating_sub(self.config.successes_kept);
+        self.successes.drain(..excess);
+        self.replay(trial)
+    }
+
+    /// Replays the kept successes into LTM until its outputs converge (the paper's step 6),
+    /// starting again at half the rate from LTM as it was if a sweep diverges.
+    fn replay(&mut self, trial: usize) -> Result<()> {
         let cfg = self.config;
+        let before = self.ltm.clone();
+        let rate = before.config().learning_rate;
         let mut report = ReplayReport {
             trial,
+            successes: self.successes.len(),
             sweeps: 0,
+            restarts: 0,
+            learning_rate: rate,
             converged: false,
             largest_error: f64::INFINITY,
             high_level_units: 0,
         };
-        while report.sweeps < cfg.max_replay_sweeps && !report.converged {
-            self.ltm.reset();
-            let mut sweep_error: f64 = 0.0;
-            let mut outputs = utilities(&mut self.ltm, &memory[0].observation, "LTM")?;
-            for (i, exp) in memory.iter().enumerate() {
-                let next = match memory.get(i + 1) {
-                    Some(n) if !exp.terminal => {
-                        Some(utilities(&mut self.ltm, &n.observation, "LTM")?)
-                    }
-                    _ => None,
-                };
-                let target = q_target(exp.reward, cfg.q.gamma, next.as_deref());
-                let errors = step_errors(&outputs, exp.action, target, true);
-                sweep_error = sweep_error.max(largest(&errors));
-                self.ltm
-                    .learn_errors(&errors, usize::from(next.is_some()))?;
-                match next {
-                    Some(n) => outputs = n,
-                    None => break,
+        loop {
+            match self.sweep_until_converged(&mut report) {
+                Ok(()) => break,
+                Err(e) if is_divergence(&e) && report.restarts < cfg.replay_restarts => {
+                    report.restarts += 1;
+                    report.learning_rate *= 0.5;
+                    self.ltm = before.clone();
+                    self.ltm.set_learning_rate(report.learning_rate)?;
                 }
+                Err(e) => return Err(e),
+            }
+        }
+        self.ltm.set_learning_rate(rate)?;
+        report.high_level_units = self.ltm.high_level_units();
+        self.replays.push(report);
+        Ok(())
+    }
+
+    /// Sweeps over the kept successes, each from where it parts from every newer one, until
+    /// a sweep's largest error is below the tolerance or the sweeps run out.
+    fn sweep_until_converged(&mut self, report: &mut ReplayReport) -> Result<()> {
+        let cfg = self.config;
+        let rule = PassRule {
+            gamma: cfg.q.gamma,
+            dominance_margin: Some(cfg.replay_margin),
+        };
+        let starts: Vec<usize> = (0..self.successes.len())
+            .map(|i| {
+                self.successes[i + 1..]
+                    .iter()
+                    .map(|newer| self.successes[i].shared_decisions(newer))
+                    .max()
+                    .unwrap_or(0)
+            })
+            .collect();
+        report.sweeps = 0;
+        report.converged = false;
+        while report.sweeps < cfg.max_replay_sweeps && !report.converged {
+            let mut sweep_error: f64 = 0.0;
+            for (success, &from) in self.successes.iter().zip(&starts) {
+                let error =
+                    replay_pass(&mut self.ltm, success, cfg.replay_order, &rule, from, "LTM")?;
+                sweep_error = sweep_error.max(error);
             }
             report.sweeps += 1;
             report.largest_error = sweep_error;
             report.converged = sweep_error < cfg.replay_tolerance;
         }
-        report.high_level_units = self.ltm.high_level_units();
-        self.replays.push(report);
         Ok(())
     }
 }

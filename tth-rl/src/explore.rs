@@ -68,6 +68,11 @@ fn draw(n: usize, weight: impl Fn(usize) -> f64, rng: &mut Rng) -> usize {
     (0..n).rev().find(|&i| weight(i) > 0.0).unwrap_or(0)
 }
 
+/// Draws an index from unnormalised non-negative `weights` (uniform if they sum to zero).
+pub fn draw_weights(weights: &[f64], rng: &mut Rng) -> usize {
+    draw(weights.len(), |i| weights[i], rng)
+}
+
 /// The paper's rule: probability proportional to utility (negative utilities count as zero),
 /// with at least `min_probability` for every action.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
