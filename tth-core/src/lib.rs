@@ -80,7 +80,7 @@ pub use rand_chacha;
 
 pub use batch::BatchState;
 pub use checkpoint::{Checkpoint, CheckpointError, RngStream};
-pub use config::{InitialWeights, KernelChoice, TthConfig};
+pub use config::{InitialWeights, KernelChoice, StepSize, TthConfig};
 pub use data::{Dataset, Step};
 pub use envelope::EnvelopeError;
 pub use error::{Result, TthError};

@@ -5,18 +5,20 @@
 mod counting;
 
 use counting::allocations_during;
-use tth_core::KernelChoice;
 use tth_core::prelude::*;
+use tth_core::{KernelChoice, StepSize};
 
 #[test]
 fn steps_allocate_nothing() {
-    for (inputs, outputs, units, kernel) in [
-        (4, 4, 3, KernelChoice::Auto),
-        (16, 16, 200, KernelChoice::Auto),
-        (16, 16, 200, KernelChoice::Loop),
+    for (inputs, outputs, units, kernel, step_size) in [
+        (4, 4, 3, KernelChoice::Auto, StepSize::Fixed),
+        (4, 4, 3, KernelChoice::Auto, StepSize::Normalised),
+        (16, 16, 200, KernelChoice::Auto, StepSize::Fixed),
+        (16, 16, 200, KernelChoice::Loop, StepSize::Normalised),
     ] {
         let config = TthConfig {
             kernel,
+            step_size,
             ..TthConfig::new(inputs, outputs).with_growth(GrowthConfig {
                 rule: GrowthRule::Never,
                 ..GrowthConfig::default()
@@ -58,7 +60,7 @@ fn steps_allocate_nothing() {
         });
         assert_eq!(
             count, 0,
-            "{inputs}x{outputs} with {units} units, {kernel:?}"
+            "{inputs}x{outputs} with {units} units, {kernel:?}, {step_size:?}"
         );
     }
 }

@@ -4,7 +4,7 @@
 //! environments are reset with seeds from those streams, so nothing else carries over.
 
 use crate::env::Environment;
-use crate::error::{Result, RlError};
+use crate::error::Result;
 use crate::imitation::Demonstration;
 use crate::phases::{
     AdaptationOutcome, BootstrapOutcome, ImitationOutcome, PhasesConfig, PhasesOutcome,
@@ -111,27 +111,24 @@ impl PhasedRun {
         match phase {
             Phase::Imitation => {
                 let (net, outcome) = imitation_phase(original, &self.demo, &self.config)?;
-                if !outcome.train.converged {
-                    return Err(RlError::NotConverged(format!(
-                        "imitation did not converge in {} epochs",
-                        outcome.train.epochs
-                    )));
-                }
+                outcome.require_converged()?;
                 self.imitation = Some((net, outcome));
             }
             Phase::Bootstrap => {
                 let (net, _) = self.imitation.as_ref().expect("imitation is done");
                 let mut net = net.clone();
                 net.set_growth(self.config.utilities_growth.clone())?;
-                let done = bootstrap_phase(net, original, &self.config.bootstrap, self.seed)?;
+                let done =
+                    bootstrap_phase(net, original, &self.demo, &self.config.bootstrap, self.seed)?;
                 self.bootstrap = Some(done);
             }
             Phase::Adaptation => {
-                let (net, _) = self.bootstrap.as_ref().expect("bootstrapping is done");
+                let (net, boot) = self.bootstrap.as_ref().expect("bootstrapping is done");
                 let outcome = adaptation_phase(
                     net.clone(),
                     changed,
                     &mut [original],
+                    boot.lesson(&self.demo),
                     &self.config,
                     self.seed,
                 )?;
