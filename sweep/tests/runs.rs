@@ -159,7 +159,8 @@ fn a_relearning_that_diverges_on_its_copy_does_not_stop_the_run() {
     std::fs::write(
         &path,
         "name = \"relearn\"\nseeds = [1]\nrelearn = true\n[[generated]]\n\
-         kinds = [\"side-lamps\"]\nevents = [8]\nseeds = 6\n[[learners]]\nname = \"continual\"\n",
+         kinds = [\"tjunction\"]\nevents = [12]\nseeds = 20\nchanges = [\"goal\"]\n\
+         [[learners]]\nname = \"imitation-only\"\n",
     )
     .unwrap();
     let plan = load_plan(&path, &Limits::DEFAULT).unwrap();
@@ -176,7 +177,11 @@ fn a_relearning_that_diverges_on_its_copy_does_not_stop_the_run() {
         let relearn = r.relearn.as_ref().unwrap();
         let unsolved = relearn.iter().flatten().filter(|t| t.is_none()).count();
         assert!(unsolved >= r.relearn_errors.len(), "each failure a `null`");
-        assert!(r.relearn_errors[0].starts_with("relearning task 0 after task 1 (continual): "));
+        let e = &r.relearn_errors[0];
+        assert!(
+            e.starts_with("relearning task 0 after task 1 (imitation-only): diverged"),
+            "{e}"
+        );
     }
     assert!(
         troubled > 0,
