@@ -96,6 +96,56 @@ fn gap_report_counts_epochs() {
     assert_eq!(v["baselines"].as_array().unwrap().len(), 0);
 }
 
+/// Ring's stated reading by name, and by the older flag: the same runs, the reading in the
+/// report's parameters.
+#[test]
+fn a_reading_is_chosen_by_name() {
+    let report = |flags: &[&str], name: &str| {
+        let path = scratch(name);
+        let mut args = vec![
+            "sequences",
+            "reber",
+            "--runs",
+            "1",
+            "--no-baseline",
+            "--json",
+        ];
+        args.push(path.to_str().unwrap());
+        args.extend(flags);
+        let out = tth(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        v
+    };
+    let stated = report(&["--reading", "ring-stated"], "stated.json");
+    let old_flag = report(&["--published-parameters"], "old-flag.json");
+    let default = report(&[], "default.json");
+    assert!(
+        stated["parameters"]
+            .as_str()
+            .unwrap()
+            .contains("reading ring-stated")
+    );
+    assert!(
+        default["parameters"]
+            .as_str()
+            .unwrap()
+            .contains("reading legal-set")
+    );
+    assert_eq!(
+        stated["runs"][0]["presentations"],
+        old_flag["runs"][0]["presentations"]
+    );
+    assert!(
+        default["runs"][0]["presentations"].as_u64() < stated["runs"][0]["presentations"].as_u64()
+    );
+}
+
 #[test]
 fn bad_flags_exit_2_and_write_nothing() {
     let path = scratch("never.json");
@@ -112,6 +162,24 @@ fn bad_flags_exit_2_and_write_nothing() {
             "sequences",
             "embedded-reber",
             "--published-parameters",
+            "--json",
+            json,
+        ],
+        vec![
+            "sequences",
+            "gap",
+            "--gap",
+            "2",
+            "--reading",
+            "ring-stated",
+            "--json",
+            json,
+        ],
+        vec![
+            "sequences",
+            "reber",
+            "--reading",
+            "set/top-k",
             "--json",
             json,
         ],

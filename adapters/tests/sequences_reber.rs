@@ -5,22 +5,27 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use tth_adapters::sequences::benchmark::{self, TthSetup};
 use tth_adapters::sequences::elman::{ElmanConfig, ElmanNet};
+use tth_adapters::sequences::reading::ReberReading;
 use tth_adapters::sequences::reber::{self, SYMBOLS};
 use tth_adapters::sequences::report::Summary;
 use tth_adapters::sequences::stream::{self, StreamProtocol};
 
-/// Ten runs, seeds 1-10, Ring's protocol and cap of 40 units: every run reaches 100 correct
-/// strings in a row and predicts all 128 fresh strings; the mean is at most 300 strings
-/// (Ring: 206.3, best 176).
-#[test]
-#[cfg_attr(debug_assertions, ignore = "ten full runs: release only")]
-fn ten_runs_reach_ring_criterion_and_generalise() {
-    let setup = TthSetup::reber();
-    let protocol = StreamProtocol::ring1993(20_000);
-    let runs: Vec<_> = (1..=10)
-        .map(|seed| benchmark::reber_tth(&setup, seed, &protocol, &mut |_| {}).unwrap())
-        .collect();
-    for r in &runs {
+fn ten_runs(reading: &ReberReading) -> Vec<benchmark::RunRecord> {
+    (1..=10)
+        .map(|seed| {
+            benchmark::reber_tth(
+                &reading.setup(seed),
+                seed,
+                &reading.protocol(20_000),
+                &mut |_| {},
+            )
+            .unwrap()
+        })
+        .collect()
+}
+
+fn assert_all_solved_and_generalise(runs: &[benchmark::RunRecord]) {
+    for r in runs {
         assert!(r.solved, "seed {} did not reach the criterion", r.seed);
         assert_eq!(
             r.test_accuracy, 1.0,
@@ -30,11 +35,34 @@ fn ten_runs_reach_ring_criterion_and_generalise() {
         assert!(r.high_level_units <= 40, "the cap holds");
         assert!(r.presentations >= 100, "the streak itself is 100 strings");
     }
+}
+
+/// The default reading (Ring's parameters, targets on the legal successors), seeds 1-10:
+/// every run reaches 100 correct strings in a row and predicts all 128 fresh strings, in a
+/// mean of at most Ring's 206 strings (the streak counted), well inside the 40-unit cap.
+#[test]
+#[cfg_attr(debug_assertions, ignore = "ten full runs: release only")]
+fn the_default_reading_reaches_ring_figure() {
+    let runs = ten_runs(&ReberReading::legal_set());
+    assert_all_solved_and_generalise(&runs);
     let s = Summary::of(&runs);
     let mean = s.mean_presentations.unwrap();
-    assert!(mean <= 300.0, "mean strings {mean} (Ring: 206.3)");
-    // The cap is what limits the net: it is (nearly) always reached.
-    assert!(s.mean_units >= 35.0, "mean units {}", s.mean_units);
+    assert!(mean <= 206.0, "mean strings {mean} (Ring: 206.3)");
+    assert!(s.mean_units <= 25.0, "mean units {}", s.mean_units);
+}
+
+/// Ring's stated reading (targets on the symbol that came): every run solves and generalises,
+/// but in about 350 strings, and the net wants units up to the cap: the random branches pull
+/// weights both ways.
+#[test]
+#[cfg_attr(debug_assertions, ignore = "ten full runs: release only")]
+fn ring_stated_reading_solves_later_with_more_units() {
+    let runs = ten_runs(&ReberReading::ring_stated());
+    assert_all_solved_and_generalise(&runs);
+    let s = Summary::of(&runs);
+    let mean = s.mean_presentations.unwrap();
+    assert!((300.0..=400.0).contains(&mean), "mean strings {mean}");
+    assert!(s.mean_units >= 30.0, "mean units {}", s.mean_units);
 }
 
 /// The same seed gives the same run, string for string and unit for unit.

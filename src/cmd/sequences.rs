@@ -6,14 +6,14 @@ use crate::fsio::write_atomic;
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
-use tth_adapters::sequences::SequenceError;
 use tth_adapters::sequences::benchmark::{self, RunRecord, TthSetup};
 use tth_adapters::sequences::elman::ElmanConfig;
 use tth_adapters::sequences::epochs::EpochProtocol;
 use tth_adapters::sequences::gap::{GapTask, MAX_GAP};
+use tth_adapters::sequences::reading::ReberReading;
 use tth_adapters::sequences::reber::SYMBOLS;
 use tth_adapters::sequences::report::{self, ModelReport, Published, TaskReport};
-use tth_adapters::sequences::stream::StreamProtocol;
+use tth_adapters::sequences::{Criterion, SequenceError};
 
 /// Training strings a TTH run may take on the Reber grammar before it counts as failed.
 const TTH_REBER_BUDGET: u64 = 20_000;
@@ -60,8 +60,13 @@ pub struct SequencesArgs {
     /// Skip the Elman baseline.
     #[arg(long)]
     no_baseline: bool,
-    /// Ring's Reber parameters exactly as published (Theta 1.0) instead of the tuned 0.9.
-    #[arg(long)]
+    /// The reading of Ring's Reber protocol (`ring-stated`, `legal-set`, or one of the
+    /// combinations named as `targets/criterion/units/test/initial`, for example
+    /// `set/threshold-0.3/one/theta-1/zero`; the README lists them).
+    #[arg(long, default_value = "legal-set")]
+    reading: String,
+    /// The same as `--reading ring-stated` (kept for scripts written before `--reading`).
+    #[arg(long, hide = true)]
     published_parameters: bool,
 }
 
@@ -72,6 +77,8 @@ struct Plan {
     title: String,
     gap: Option<usize>,
     tth: TthSetup,
+    /// The Reber grammar's reading of Ring's protocol (its TTH is drawn per seed).
+    reading: ReberReading,
     tth_budget: u64,
     elman: ElmanConfig,
     published: Vec<Published>,
@@ -91,9 +98,21 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
             "--gap: only the gap task takes a gap".into(),
         ));
     }
-    if args.published_parameters && args.task != Task::Reber {
+    let reading = if args.published_parameters {
+        ReberReading::ring_stated()
+    } else {
+        ReberReading::from_name(&args.reading).ok_or_else(|| {
+            CliError::BadInput(format!(
+                "--reading {}: not a reading of Ring's protocol (try ring-stated or legal-set)",
+                args.reading
+            ))
+        })?
+    };
+    if args.task != Task::Reber
+        && (args.published_parameters || reading != ReberReading::legal_set())
+    {
         return Err(CliError::BadInput(
-            "--published-parameters: only the Reber grammar has a tuned alternative".into(),
+            "--reading: only the Reber grammar has readings of Ring's protocol".into(),
         ));
     }
     let elman = if args.elman_copy_back {
@@ -109,11 +128,8 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
                     entirely correct, then 128 fresh strings"
                 .into(),
             gap: None,
-            tth: if args.published_parameters {
-                TthSetup::reber_published()
-            } else {
-                TthSetup::reber()
-            },
+            tth: reading.setup(args.seed),
+            reading,
             tth_budget: TTH_REBER_BUDGET,
             elman,
             published: report::published_reber(),
@@ -126,6 +142,7 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
                 .into(),
             gap: None,
             tth: TthSetup::embedded_reber(),
+            reading,
             tth_budget: EMBEDDED_PASSES,
             elman,
             published: report::published_embedded_reber(),
@@ -147,6 +164,7 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
                 ),
                 gap: Some(gap),
                 tth: TthSetup::gap(task),
+                reading,
                 tth_budget: TTH_GAP_BUDGET,
                 elman: ElmanConfig {
                     symbols: task.alphabet(),
@@ -172,15 +190,15 @@ fn run_one(
     progress: &mut dyn FnMut(u64),
 ) -> Result<RunRecord, SequenceError> {
     match (plan.task, model) {
-        ("reber", Model::Tth) => {
-            benchmark::reber_tth(&plan.tth, seed, &StreamProtocol::ring1993(budget), progress)
-        }
-        ("reber", Model::Elman) => benchmark::reber_elman(
-            &plan.elman,
+        ("reber", Model::Tth) => benchmark::reber_tth(
+            &plan.reading.setup(seed),
             seed,
-            &StreamProtocol::ring1993(budget),
+            &plan.reading.protocol(budget),
             progress,
         ),
+        ("reber", Model::Elman) => {
+            benchmark::reber_elman(&plan.elman, seed, &plan.reading.protocol(budget), progress)
+        }
         ("embedded-reber", Model::Tth) => benchmark::embedded_reber_tth(
             &plan.tth,
             seed,
@@ -283,6 +301,14 @@ fn print_runs(report: &ModelReport, unit: &str) {
     }
 }
 
+fn criterion_words(c: Criterion) -> String {
+    match c {
+        Criterion::TopK => "right when the k most active outputs are the k legal successors".into(),
+        Criterion::MostActiveLegal => "right when the most active output is legal".into(),
+        Criterion::Threshold(t) => format!("right when exactly the legal outputs exceed {t}"),
+    }
+}
+
 pub fn run(args: SequencesArgs) -> Result<(), CliError> {
     let plan = plan(&args)?;
     let models = if args.no_baseline { 1 } else { 2 };
@@ -316,11 +342,20 @@ pub fn run(args: SequencesArgs) -> Result<(), CliError> {
         Task::EmbeddedReber => plan.tth_budget * 256,
         _ => plan.tth_budget,
     };
+    let parameters = match args.task {
+        Task::Reber => format!(
+            "reading {}: {}, judged {}",
+            plan.reading.name(),
+            plan.tth.describe(),
+            criterion_words(plan.reading.criterion)
+        ),
+        _ => plan.tth.describe(),
+    };
     let report = TaskReport {
         task: plan.task.into(),
         protocol: plan.protocol.into(),
         gap: plan.gap,
-        tth: ModelReport::new("tth", plan.tth.describe(), tth_budget, tth_runs),
+        tth: ModelReport::new("tth", parameters, tth_budget, tth_runs),
         baselines,
         published: plan.published.clone(),
     };

@@ -56,6 +56,18 @@ pub enum StatisticsMode {
     ActiveOnly,
 }
 
+/// How many units one unit's incoming weights may grow in one learn step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum UnitsPerStep {
+    /// One: the weight with the highest score among those that pass (the statistics of the
+    /// unit's weights are then reset, so one conflict grows one unit).
+    #[default]
+    OnePerUnit,
+    /// A unit on every weight that passes the test (caps permitting).
+    EveryWeight,
+}
+
 /// Everything about growth: the test, the averaging, the caps.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -69,6 +81,8 @@ pub struct GrowthConfig {
     /// Reset the statistics of every weight into the destination unit when a unit is created
     /// (`mabs = 0`, `mean = 1`), as Ring does, so that one conflict grows one unit.
     pub reset_on_creation: bool,
+    /// One unit per destination unit and step, or one on every weight that passes.
+    pub units_per_step: UnitsPerStep,
     /// The most high-level units the network may hold; `None` for no cap.
     pub max_units: Option<usize>,
     /// The greatest height a unit may have (outputs are height 0); `None` for no cap.
@@ -82,6 +96,7 @@ impl Default for GrowthConfig {
             sigma: 0.3,
             statistics: StatisticsMode::EveryStep,
             reset_on_creation: true,
+            units_per_step: UnitsPerStep::OnePerUnit,
             max_units: None,
             max_height: None,
         }

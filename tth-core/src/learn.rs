@@ -7,7 +7,7 @@
 //! reaches an output along one path, after exactly `tau` steps.
 
 use crate::error::{Result, TthError, check_finite, check_len};
-use crate::growth::{GrowthEvent, GrowthPolicy, GrowthRule, StatisticsMode};
+use crate::growth::{GrowthEvent, GrowthPolicy, GrowthRule, StatisticsMode, UnitsPerStep};
 use crate::matrix::Matrix;
 use crate::network::{NO_UNIT, Tth};
 use crate::unit::{InputId, Link, NodeId};
@@ -190,60 +190,69 @@ impl Tth {
         }
     }
 
-    /// Adds a unit on the weight of each unit that wants one most, if caps allow.
+    /// Adds a unit on the weight of each unit that wants one most (or on every weight that
+    /// wants one, by [`UnitsPerStep`]), if caps allow.
     fn grow<P: GrowthPolicy + ?Sized>(&mut self, policy: &P) -> LearnOutcome {
         let mut outcome = LearnOutcome::default();
         let width = self.input_width();
         let rows = self.nodes.len();
+        let every_weight = self.config.growth.units_per_step == UnitsPerStep::EveryWeight;
         for r in 0..rows {
             let mut best: Option<(usize, f64)> = None;
+            let mut created_here = false;
             for j in 0..width {
                 if self.modifier_of[r * width + j] != NO_UNIT {
                     continue;
                 }
-                if let Some(s) = policy.score(self.mean.get(r, j), self.mabs.get(r, j))
-                    && best.is_none_or(|(_, b)| s > b)
-                {
+                let Some(s) = policy.score(self.mean.get(r, j), self.mabs.get(r, j)) else {
+                    continue;
+                };
+                if every_weight {
+                    created_here |= self.try_add_unit(r, j, &mut outcome);
+                } else if best.is_none_or(|(_, b)| s > b) {
                     best = Some((j, s));
                 }
             }
-            let Some((j, _)) = best else { continue };
-            let height = self.nodes[r].height + 1;
-            let over_units = self
-                .config
-                .growth
-                .max_units
-                .is_some_and(|cap| self.modifiers.len() >= cap);
-            let over_height = self
-                .config
-                .growth
-                .max_height
-                .is_some_and(|cap| height as usize > cap);
-            if over_units || over_height {
-                outcome.refused += 1;
-                self.refused_growth += 1;
-                continue;
+            if let Some((j, _)) = best {
+                created_here |= self.try_add_unit(r, j, &mut outcome);
             }
-            let link = Link {
-                to: NodeId(r as u32),
-                from: InputId(j as u32),
-            };
-            let node = self.insert_unit(link, height);
-            self.growth_log.push(GrowthEvent {
-                learn_step: self.learn_steps,
-                node: node.0,
-                link,
-                height,
-            });
-            if self.config.growth.reset_on_creation {
+            if created_here && self.config.growth.reset_on_creation {
                 for c in 0..width {
                     *self.mean.get_mut(r, c) = 1.0;
                     *self.mabs.get_mut(r, c) = 0.0;
                 }
             }
-            outcome.created += 1;
         }
         outcome
+    }
+
+    /// Adds a unit on the weight into row `r` from input `j` unless a cap refuses it; says
+    /// whether it was added.
+    fn try_add_unit(&mut self, r: usize, j: usize, outcome: &mut LearnOutcome) -> bool {
+        let height = self.nodes[r].height + 1;
+        let growth = &self.config.growth;
+        let over_units = growth
+            .max_units
+            .is_some_and(|cap| self.modifiers.len() >= cap);
+        let over_height = growth.max_height.is_some_and(|cap| height as usize > cap);
+        if over_units || over_height {
+            outcome.refused += 1;
+            self.refused_growth += 1;
+            return false;
+        }
+        let link = Link {
+            to: NodeId(r as u32),
+            from: InputId(j as u32),
+        };
+        let node = self.insert_unit(link, height);
+        self.growth_log.push(GrowthEvent {
+            learn_step: self.learn_steps,
+            node: node.0,
+            link,
+            height,
+        });
+        outcome.created += 1;
+        true
     }
 
     /// From now on, collect weight changes instead of applying them (Ring's per-sequence

@@ -63,7 +63,9 @@ pub use config::{InitialWeights, KernelChoice, Preset, TthConfig};
 pub use data::{Dataset, Step};
 pub use error::{Result, TthError};
 pub use export::{InputRecord, LinkRecord, NetworkRecord, UnitRecord};
-pub use growth::{GrowthConfig, GrowthEvent, GrowthPolicy, GrowthRule, StatisticsMode};
+pub use growth::{
+    GrowthConfig, GrowthEvent, GrowthPolicy, GrowthRule, StatisticsMode, UnitsPerStep,
+};
 pub use learn::LearnOutcome;
 pub use matrix::Matrix;
 pub use network::Tth;

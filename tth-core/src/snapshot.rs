@@ -7,7 +7,7 @@
 //! so a field added to the network fails to compile here instead of being silently dropped.
 
 use crate::config::{InitialWeights, KernelChoice, TthConfig};
-use crate::growth::{GrowthConfig, GrowthEvent, GrowthRule, StatisticsMode};
+use crate::growth::{GrowthConfig, GrowthEvent, GrowthRule, StatisticsMode, UnitsPerStep};
 use crate::history::InputHistory;
 use crate::matrix::Matrix;
 use crate::network::{Modifier, Tth};
@@ -15,11 +15,43 @@ use crate::trainer::{CreatedUnit, EpochRecord, TrainState};
 use crate::unit::Node;
 use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+/// The growth test, and how many units a step may grow. The choice of units per step came
+/// after format 1 was fixed: it is a variant appended at the end (so files written before it
+/// still read as one unit per step) rather than a field, which would change every file.
+#[derive(Debug, Clone, Serialize, Deserialize)]
 enum RuleImage {
     Never,
     Ratio { theta: f64, epsilon: f64 },
     Difference { theta: f64 },
+    EveryWeight(Box<RuleImage>),
+}
+
+impl RuleImage {
+    fn of(growth: &GrowthConfig) -> RuleImage {
+        let rule = match growth.rule {
+            GrowthRule::Never => RuleImage::Never,
+            GrowthRule::Ratio { theta, epsilon } => RuleImage::Ratio { theta, epsilon },
+            GrowthRule::Difference { theta } => RuleImage::Difference { theta },
+        };
+        match growth.units_per_step {
+            UnitsPerStep::OnePerUnit => rule,
+            UnitsPerStep::EveryWeight => RuleImage::EveryWeight(Box::new(rule)),
+        }
+    }
+
+    fn rule(self) -> (GrowthRule, UnitsPerStep) {
+        match self {
+            RuleImage::Never => (GrowthRule::Never, UnitsPerStep::OnePerUnit),
+            RuleImage::Ratio { theta, epsilon } => (
+                GrowthRule::Ratio { theta, epsilon },
+                UnitsPerStep::OnePerUnit,
+            ),
+            RuleImage::Difference { theta } => {
+                (GrowthRule::Difference { theta }, UnitsPerStep::OnePerUnit)
+            }
+            RuleImage::EveryWeight(inner) => (inner.rule().0, UnitsPerStep::EveryWeight),
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, Serialize, Deserialize)]
@@ -86,11 +118,7 @@ impl From<&TthConfig> for ConfigImage {
             outputs: c.outputs,
             bias: c.bias,
             learning_rate: c.learning_rate,
-            rule: match c.growth.rule {
-                GrowthRule::Never => RuleImage::Never,
-                GrowthRule::Ratio { theta, epsilon } => RuleImage::Ratio { theta, epsilon },
-                GrowthRule::Difference { theta } => RuleImage::Difference { theta },
-            },
+            rule: RuleImage::of(&c.growth),
             sigma: c.growth.sigma,
             statistics: c.growth.statistics,
             reset_on_creation: c.growth.reset_on_creation,
@@ -108,20 +136,18 @@ impl From<&TthConfig> for ConfigImage {
 
 impl From<ConfigImage> for TthConfig {
     fn from(c: ConfigImage) -> Self {
+        let (rule, units_per_step) = c.rule.rule();
         TthConfig {
             inputs: c.inputs,
             outputs: c.outputs,
             bias: c.bias,
             learning_rate: c.learning_rate,
             growth: GrowthConfig {
-                rule: match c.rule {
-                    RuleImage::Never => GrowthRule::Never,
-                    RuleImage::Ratio { theta, epsilon } => GrowthRule::Ratio { theta, epsilon },
-                    RuleImage::Difference { theta } => GrowthRule::Difference { theta },
-                },
+                rule,
                 sigma: c.sigma,
                 statistics: c.statistics,
                 reset_on_creation: c.reset_on_creation,
+                units_per_step,
                 max_units: c.max_units,
                 max_height: c.max_height,
             },

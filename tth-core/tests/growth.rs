@@ -1,7 +1,7 @@
 //! Growth: the statistics, their reset on creation, the two modes, and the caps.
 
 use tth_core::prelude::*;
-use tth_core::{GrowthConfig, StatisticsMode};
+use tth_core::{GrowthConfig, StatisticsMode, UnitsPerStep};
 
 /// A weight pulled both ways: input 0 must give +1 on even steps and -1 on odd ones.
 fn conflicting(net: &mut Tth, steps: usize) -> usize {
@@ -171,4 +171,83 @@ fn a_diverging_learning_rate_is_reported() {
         matches!(result, Err(TthError::Diverged { .. })),
         "{result:?}"
     );
+}
+
+/// Two inputs always on together: both weights into the output see the same changes and pass
+/// the test in the same step. One unit per unit and step grows one of them; every-weight
+/// growth grows both at once.
+#[test]
+fn every_weight_growth_adds_all_passing_weights_in_one_step() {
+    let dense = |units_per_step| {
+        let mut net = config(GrowthConfig {
+            units_per_step,
+            ..GrowthConfig::default()
+        })
+        .build()
+        .unwrap();
+        let mut t = 0;
+        while net.high_level_units() == 0 {
+            assert!(t < 50, "no unit after 50 conflicting steps");
+            net.step(&[1.0, 1.0]).unwrap();
+            net.learn_targets(&[if t % 2 == 0 { 1.0 } else { -1.0 }])
+                .unwrap();
+            t += 1;
+        }
+        net
+    };
+    let one = dense(UnitsPerStep::OnePerUnit);
+    let every = dense(UnitsPerStep::EveryWeight);
+    assert_eq!(one.high_level_units(), 1);
+    assert_eq!(every.high_level_units(), 2);
+    let steps: Vec<u64> = every.growth_log().iter().map(|e| e.learn_step).collect();
+    assert_eq!(steps[0], steps[1], "both in the same step");
+    assert_eq!(steps[0], one.growth_log()[0].learn_step);
+}
+
+/// With one-hot inputs only one weight into a unit changes in a step, and with every-step
+/// statistics the others' ratios only decay, so at most one weight per unit can newly pass:
+/// both choices grow the same network.
+#[test]
+fn with_one_hot_inputs_both_choices_grow_the_same_network() {
+    use rand::{RngExt, SeedableRng};
+    let run = |units_per_step| {
+        let mut net = TthConfig {
+            inputs: 4,
+            outputs: 4,
+            growth: GrowthConfig {
+                rule: GrowthRule::Ratio {
+                    theta: 1.0,
+                    epsilon: 0.1,
+                },
+                units_per_step,
+                ..GrowthConfig::default()
+            },
+            learning_rate: 0.1,
+            ..TthConfig::default()
+        }
+        .build()
+        .unwrap();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let mut input = [0.0; 4];
+        for _ in 0..2_000 {
+            input.fill(0.0);
+            input[rng.random_range(0..4)] = 1.0;
+            net.step(&input).unwrap();
+            let mut target = [0.0; 4];
+            target[rng.random_range(0..4)] = 1.0;
+            net.learn_targets(&target).unwrap();
+        }
+        net
+    };
+    let (mut one, mut every) = (
+        run(UnitsPerStep::OnePerUnit),
+        run(UnitsPerStep::EveryWeight),
+    );
+    assert!(one.high_level_units() >= 5, "{}", one.high_level_units());
+    assert_eq!(one.growth_log(), every.growth_log());
+    for k in 0..4 {
+        let mut input = [0.0; 4];
+        input[k] = 1.0;
+        assert_eq!(one.step(&input).unwrap(), every.step(&input).unwrap());
+    }
 }

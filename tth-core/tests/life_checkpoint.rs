@@ -167,3 +167,30 @@ fn a_resealed_payload_that_does_not_decode_is_refused_not_a_panic() {
         }
     }
 }
+
+/// A checkpoint written before the units-per-step choice existed (format 1, the Fig. 2 run
+/// after 6 epochs, `tests/data/format1-fig2-epoch6.ckpt`) still reads, as one unit per step,
+/// and this build writes it back to the same bytes.
+#[test]
+fn a_checkpoint_from_before_units_per_step_still_reads() {
+    let bytes = std::fs::read(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data/format1-fig2-epoch6.ckpt"),
+    )
+    .unwrap();
+    let old = Checkpoint::decode(&bytes).unwrap();
+    assert_eq!(
+        old.network.config().growth.units_per_step,
+        tth_core::UnitsPerStep::OnePerUnit
+    );
+    assert_eq!(old, checkpoint_mid_run());
+    assert_eq!(old.encode().unwrap(), bytes);
+    let mut every = old.clone();
+    let growth = tth_core::GrowthConfig {
+        units_per_step: tth_core::UnitsPerStep::EveryWeight,
+        ..every.network.config().growth.clone()
+    };
+    every.network.set_growth(growth).unwrap();
+    let back = Checkpoint::decode(&every.encode().unwrap()).unwrap();
+    assert_eq!(back, every, "every-weight growth survives a checkpoint");
+}

@@ -6,14 +6,15 @@ use super::epochs::EpochProtocol;
 use super::error::SequenceError;
 use super::gap::{GapTask, TRIGGER_X, TRIGGER_Y};
 use super::labelled::LabelledSequence;
-use super::learner::{SequenceLearner, TthLearner};
+use super::learner::{SequenceLearner, Targets, TthLearner};
+use super::reading::ReberReading;
 use super::reber::{self, SYMBOLS};
 use super::stream::StreamProtocol;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
-use tth_core::{GrowthRule, Preset, StatisticsMode, TthConfig, UpdateMode};
+use tth_core::{GrowthRule, Preset, StatisticsMode, TthConfig, UnitsPerStep, UpdateMode};
 
 /// The random streams of one seed: each component draws from its own.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -53,30 +54,24 @@ pub struct RunRecord {
 pub struct TthSetup {
     pub config: TthConfig,
     pub update: UpdateMode,
+    /// What the outputs learn towards.
+    pub targets: Targets,
 }
 
 impl TthSetup {
-    /// Ring's Reber parameters ([`Preset::Reber`] over 7 symbols, online), with one change:
-    /// the ratio test's Theta is 0.9, not 1.0. With 1.0 the runs need about 350 strings (seeds
-    /// 1-10: mean 348); with 0.9 units come a little earlier and the mean is about 270 (see
-    /// the README's Reber section for both over 50 seeds).
+    /// The default for the Reber grammar: Ring's parameters, learning towards the set of
+    /// legal successors ([`ReberReading::legal_set`]).
     pub fn reber() -> TthSetup {
-        let mut config = Preset::Reber.config(SYMBOLS.len(), SYMBOLS.len());
-        config.growth.rule = GrowthRule::Ratio {
-            theta: 0.9,
-            epsilon: 0.1,
-        };
-        TthSetup {
-            config,
-            update: UpdateMode::Online,
-        }
+        ReberReading::legal_set().setup(0)
     }
 
-    /// Ring's Reber parameters exactly as published ([`Preset::Reber`], online).
+    /// Ring's Reber parameters exactly as published ([`Preset::Reber`], online), learning
+    /// towards the symbol that came.
     pub fn reber_published() -> TthSetup {
         TthSetup {
             config: Preset::Reber.config(SYMBOLS.len(), SYMBOLS.len()),
             update: UpdateMode::Online,
+            targets: Targets::Observed,
         }
     }
 
@@ -89,6 +84,7 @@ impl TthSetup {
         TthSetup {
             config: Preset::Gap.config(task.alphabet(), task.alphabet()),
             update: UpdateMode::PerSequenceMean,
+            targets: Targets::Observed,
         }
     }
 
@@ -100,6 +96,7 @@ impl TthSetup {
         TthSetup {
             config,
             update: UpdateMode::Online,
+            targets: Targets::Observed,
         }
     }
 
@@ -121,19 +118,38 @@ impl TthSetup {
             StatisticsMode::EveryStep => "every-step statistics",
             StatisticsMode::ActiveOnly => "active-only statistics",
         };
+        let per_step = match g.units_per_step {
+            UnitsPerStep::OnePerUnit => "one unit per unit and step",
+            UnitsPerStep::EveryWeight => "a unit on every passing weight",
+        };
+        let targets = match self.targets {
+            Targets::Observed => "targets on the symbol that came",
+            Targets::LegalSet => "targets 1 on every legal successor",
+            Targets::LegalShare => "targets 1/k on each of k legal successors",
+        };
+        let initial = match c.initial_weights {
+            tth_core::InitialWeights::Zero => "zero initial weights".to_string(),
+            tth_core::InitialWeights::Uniform { range, .. } => {
+                format!("initial weights uniform in +-{range}")
+            }
+        };
         let update = match self.update {
             UpdateMode::Online => "online updates",
             UpdateMode::PerSequence => "updates summed per sequence",
             UpdateMode::PerSequenceMean => "updates averaged per sequence",
         };
         format!(
-            "eta {}, sigma {}, {rule}, {cap}, {stats}, {update}",
+            "eta {}, sigma {}, {rule}, {cap}, {per_step}, {stats}, {update}, {targets}, {initial}",
             c.learning_rate, g.sigma
         )
     }
 
     fn learner(&self) -> Result<TthLearner, SequenceError> {
-        Ok(TthLearner::new(self.config.build()?, self.update))
+        Ok(TthLearner::with_targets(
+            self.config.build()?,
+            self.update,
+            self.targets,
+        ))
     }
 }
 

@@ -88,6 +88,40 @@ pub fn predicts_exactly(outputs: &[f64], legal: SymbolSet) -> bool {
     weakest_legal > strongest_other
 }
 
+/// How a prediction is judged against the legal successors: the readings of Ring's "the most
+/// active outputs are the legal successors".
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Criterion {
+    /// The `k` most active outputs are exactly the `k` legal successors; a tie at the
+    /// boundary is wrong ([`predicts_exactly`]).
+    TopK,
+    /// The most active output is a legal successor (a tie at the top is right only when every
+    /// output at the top is legal).
+    MostActiveLegal,
+    /// Every legal successor's output is above the threshold and every other output below it.
+    Threshold(f64),
+}
+
+impl Criterion {
+    /// Whether `outputs` predict `legal` (an empty set judges nothing: always right).
+    pub fn judge(self, outputs: &[f64], legal: SymbolSet) -> bool {
+        if legal.is_empty() {
+            return true;
+        }
+        match self {
+            Criterion::TopK => predicts_exactly(outputs, legal),
+            Criterion::MostActiveLegal => {
+                let top = outputs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                (0..outputs.len()).all(|s| outputs[s] < top || legal.contains(s))
+            }
+            Criterion::Threshold(level) => {
+                (0..outputs.len()).all(|s| (outputs[s] > level) == legal.contains(s))
+            }
+        }
+    }
+}
+
 /// A one-hot vector of `width` with a 1 at `symbol`, written into `out`.
 pub fn one_hot_into(symbol: usize, out: &mut [f64]) {
     out.fill(0.0);
@@ -110,6 +144,41 @@ mod tests {
         assert!(predicts_exactly(&[0.0, 1.0, 0.0], SymbolSet::single(1)));
         assert!(!predicts_exactly(&[0.0, 1.0, 0.0], SymbolSet::single(2)));
         assert!(predicts_exactly(&[0.3, 0.1], SymbolSet::EMPTY));
+    }
+
+    #[test]
+    fn the_three_criteria() {
+        let legal: SymbolSet = [1, 3].into_iter().collect();
+        let both = [0.1, 0.5, 0.2, 0.4];
+        let one = [0.1, 0.5, 0.45, 0.4];
+        assert!(Criterion::TopK.judge(&both, legal));
+        assert!(!Criterion::TopK.judge(&one, legal));
+        assert!(Criterion::MostActiveLegal.judge(&one, legal));
+        assert!(
+            !Criterion::MostActiveLegal.judge(&[0.5, 0.5, 0.0, 0.0], legal),
+            "tie at top"
+        );
+        assert!(
+            Criterion::MostActiveLegal.judge(&[0.0, 0.5, 0.0, 0.5], legal),
+            "legal tie"
+        );
+        assert!(!Criterion::MostActiveLegal.judge(&[0.6, 0.5, 0.0, 0.4], legal));
+        assert!(Criterion::Threshold(0.3).judge(&both, legal));
+        assert!(
+            !Criterion::Threshold(0.3).judge(&one, legal),
+            "0.45 is not legal"
+        );
+        assert!(
+            !Criterion::Threshold(0.45).judge(&both, legal),
+            "0.4 is legal"
+        );
+        for c in [
+            Criterion::TopK,
+            Criterion::MostActiveLegal,
+            Criterion::Threshold(0.3),
+        ] {
+            assert!(c.judge(&[0.0; 4], SymbolSet::EMPTY));
+        }
     }
 
     #[test]

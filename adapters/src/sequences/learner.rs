@@ -3,7 +3,8 @@
 //! judged by the same code.
 
 use super::error::SequenceError;
-use super::labelled::one_hot_into;
+use super::labelled::{SymbolSet, one_hot_into};
+use serde::{Deserialize, Serialize};
 use tth_core::{Tth, UpdateMode};
 
 /// A next-symbol predictor over one-hot symbols.
@@ -14,6 +15,12 @@ pub trait SequenceLearner {
     fn observe(&mut self, symbol: usize) -> Result<&[f64], SequenceError>;
     /// Learns that `next` followed the last observed symbol.
     fn learn(&mut self, next: usize) -> Result<(), SequenceError>;
+    /// Learns that `next` followed, where any symbol of `legal` could have: learners that can
+    /// take the set as their target override this; the default learns `next`.
+    fn learn_labelled(&mut self, next: usize, legal: SymbolSet) -> Result<(), SequenceError> {
+        let _ = legal;
+        self.learn(next)
+    }
     /// A sequence (a string, in a continuous stream) is over: learners with per-sequence
     /// updates apply them here.
     fn end_sequence(&mut self) -> Result<(), SequenceError> {
@@ -29,20 +36,59 @@ pub trait SequenceLearner {
     }
 }
 
+/// What a TTH predicting the next symbol learns towards.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Targets {
+    /// One-hot on the symbol that came. At a 50/50 branch of a grammar this pulls the same
+    /// weights both ways at random.
+    Observed,
+    /// 1 on every legal successor (multi-hot): a branch pulls no weight both ways.
+    LegalSet,
+    /// `1/k` on each of the `k` legal successors: the successors' probabilities.
+    LegalShare,
+}
+
+impl Targets {
+    /// Writes the target for `next` out of `legal` into `out` (the symbol that came when the
+    /// step has no legal set).
+    pub fn write(self, next: usize, legal: SymbolSet, out: &mut [f64]) {
+        if self == Targets::Observed || legal.is_empty() {
+            one_hot_into(next, out);
+            return;
+        }
+        let value = match self {
+            Targets::LegalShare => 1.0 / legal.len() as f64,
+            _ => 1.0,
+        };
+        for (s, t) in out.iter_mut().enumerate() {
+            *t = if legal.contains(s) { value } else { 0.0 };
+        }
+    }
+}
+
 /// A TTH predicting the next symbol: one input and one output per symbol, learning towards the
-/// one-hot next symbol, either online (Ring's Reber protocol) or per sequence.
+/// next symbol (or the set of legal successors, see [`Targets`]), either online (Ring's Reber
+/// protocol) or per sequence.
 #[derive(Debug, Clone)]
 pub struct TthLearner {
     pub net: Tth,
     update: UpdateMode,
+    targets: Targets,
     target: Vec<f64>,
     input: Vec<f64>,
     learned: usize,
 }
 
 impl TthLearner {
-    /// Wraps `net` (its inputs and outputs must both be the alphabet's size).
+    /// Wraps `net` (its inputs and outputs must both be the alphabet's size), learning towards
+    /// the symbol that came.
     pub fn new(net: Tth, update: UpdateMode) -> TthLearner {
+        TthLearner::with_targets(net, update, Targets::Observed)
+    }
+
+    /// Wraps `net`, learning towards `targets`.
+    pub fn with_targets(net: Tth, update: UpdateMode, targets: Targets) -> TthLearner {
         let n = net.outputs();
         let mut net = net;
         if update != UpdateMode::Online {
@@ -53,6 +99,7 @@ impl TthLearner {
             input: vec![0.0; net.inputs()],
             net,
             update,
+            targets,
             learned: 0,
         }
     }
@@ -69,7 +116,11 @@ impl SequenceLearner for TthLearner {
     }
 
     fn learn(&mut self, next: usize) -> Result<(), SequenceError> {
-        one_hot_into(next, &mut self.target);
+        self.learn_labelled(next, SymbolSet::EMPTY)
+    }
+
+    fn learn_labelled(&mut self, next: usize, legal: SymbolSet) -> Result<(), SequenceError> {
+        self.targets.write(next, legal, &mut self.target);
         self.net.learn_targets(&self.target)?;
         self.learned += 1;
         Ok(())

@@ -7,6 +7,7 @@
 //! - [`gap`]: the variable-gap tasks, fixed and with random intervening symbols.
 //! - [`learner`]: the predictor interface the protocols drive, and the TTH behind it.
 //! - [`stream`]: Ring's continuous-stream protocol (the Reber grammar).
+//! - [`reading`]: the readings of Ring's Reber experiment where his text is open.
 //! - [`epochs`]: the epoch protocol (the gap tasks, the embedded Reber grammar).
 //! - [`elman`]: the Elman network trained by back-propagation through time.
 //! - [`benchmark`]: the published experiments, run per seed.
@@ -20,10 +21,11 @@ pub mod error;
 pub mod gap;
 pub mod labelled;
 pub mod learner;
+pub mod reading;
 pub mod reber;
 pub mod report;
 pub mod stream;
 
 pub use error::SequenceError;
-pub use labelled::{LabelledSequence, SymbolSet, predicts_exactly};
-pub use learner::{SequenceLearner, TthLearner};
+pub use labelled::{Criterion, LabelledSequence, SymbolSet, predicts_exactly};
+pub use learner::{SequenceLearner, Targets, TthLearner};

@@ -4,12 +4,12 @@
 //! correctly. Then `test_strings` fresh strings continue the stream with learning off.
 
 use super::error::SequenceError;
-use super::labelled::{LabelledSequence, predicts_exactly};
+use super::labelled::{Criterion, LabelledSequence};
 use super::learner::SequenceLearner;
 use rand_chacha::ChaCha8Rng;
 
 /// The stream protocol's parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StreamProtocol {
     /// Strings in a row that must be entirely correct (Ring: 100).
     pub streak: u64,
@@ -17,6 +17,8 @@ pub struct StreamProtocol {
     pub max_strings: u64,
     /// Fresh strings predicted after training, with learning off (Ring: 128).
     pub test_strings: usize,
+    /// How a prediction is judged, in training and in the test.
+    pub criterion: Criterion,
 }
 
 impl StreamProtocol {
@@ -26,6 +28,7 @@ impl StreamProtocol {
             streak: 100,
             max_strings,
             test_strings: 128,
+            criterion: Criterion::TopK,
         }
     }
 }
@@ -49,12 +52,22 @@ impl StreamOutcome {
     }
 }
 
-/// Presents `seq` (without reset) and returns whether every judged prediction was right.
-/// Learns from each step when `learn` is set.
+/// Presents `seq` (without reset) and returns whether every judged prediction was right by
+/// Ring's top-k criterion. Learns from each step when `learn` is set.
 pub fn present<L: SequenceLearner + ?Sized>(
     learner: &mut L,
     seq: &LabelledSequence,
     learn: bool,
+) -> Result<bool, SequenceError> {
+    present_judged(learner, seq, learn, Criterion::TopK)
+}
+
+/// As [`present`], judging by `criterion`.
+pub fn present_judged<L: SequenceLearner + ?Sized>(
+    learner: &mut L,
+    seq: &LabelledSequence,
+    learn: bool,
+    criterion: Criterion,
 ) -> Result<bool, SequenceError> {
     let mut all_right = true;
     for k in 0..seq.len() {
@@ -65,9 +78,9 @@ pub fn present<L: SequenceLearner + ?Sized>(
                 presentations: 0,
             });
         }
-        all_right &= predicts_exactly(outputs, seq.legal[k]);
+        all_right &= criterion.judge(outputs, seq.legal[k]);
         if learn && let Some(next) = seq.next[k] {
-            learner.learn(next)?;
+            learner.learn_labelled(next, seq.legal[k])?;
         }
     }
     if learn {
@@ -89,7 +102,7 @@ pub fn step_accuracy<L: SequenceLearner + ?Sized>(
             let outputs = learner.observe(seq.symbols[k])?;
             if !seq.legal[k].is_empty() {
                 judged += 1;
-                right += usize::from(predicts_exactly(outputs, seq.legal[k]));
+                right += usize::from(Criterion::TopK.judge(outputs, seq.legal[k]));
             }
         }
     }
@@ -111,7 +124,8 @@ impl StreamProtocol {
         let mut in_a_row = 0;
         while in_a_row < self.streak && strings < self.max_strings {
             let seq = source(train_rng);
-            let right = present(learner, &seq, true).map_err(|e| count(e, strings))?;
+            let right = present_judged(learner, &seq, true, self.criterion)
+                .map_err(|e| count(e, strings))?;
             strings += 1;
             in_a_row = if right { in_a_row + 1 } else { 0 };
             progress(strings);
@@ -120,7 +134,7 @@ impl StreamProtocol {
         let mut test_correct = 0;
         for _ in 0..self.test_strings {
             let seq = source(test_rng);
-            test_correct += usize::from(present(learner, &seq, false)?);
+            test_correct += usize::from(present_judged(learner, &seq, false, self.criterion)?);
         }
         Ok(StreamOutcome {
             solved,
