@@ -5,7 +5,7 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
-use tth_adapters::sequences::benchmark::TthSetup;
+use tth_adapters::sequences::reading::{GrowthTest, ReberReading};
 use tth_adapters::sequences::reber;
 use tth_adapters::sequences::stream::present;
 use tth_adapters::sequences::{SequenceLearner, TthLearner};
@@ -13,8 +13,14 @@ use tth_adapters::sequences::{SequenceLearner, TthLearner};
 /// Symbols of the stream each benchmark iteration feeds.
 const STREAM: usize = 10_000;
 
+/// The 40-unit network of the reading that fills the cap (targets on the symbol that came,
+/// Theta 0.9): the default reading grows only 18 units, and a full cap is the costlier case.
 fn grown_learner() -> TthLearner {
-    let setup = TthSetup::reber();
+    let reading = ReberReading {
+        test: GrowthTest::Ratio { theta: 0.9 },
+        ..ReberReading::ring_stated()
+    };
+    let setup = reading.setup(0);
     let mut learner = TthLearner::new(setup.config.build().expect("valid preset"), setup.update);
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     for _ in 0..400 {
