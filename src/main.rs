@@ -33,6 +33,8 @@ enum Command {
     Sim(cmd::sim::SimArgs),
     /// Maze files: generate one of a kind and a number of events; check one's events.
     Maze(cmd::maze::MazeArgs),
+    /// Hidden-state RL benchmarks: steps until the greedy policy is optimal, TTH and tables.
+    BenchRl(cmd::bench_rl::BenchRlArgs),
     /// Train a TTH on sequences from a JSON file.
     Fit(cmd::fit::FitArgs),
     /// Run a saved network over sequences and print its outputs.
@@ -55,6 +57,7 @@ fn main() -> ExitCode {
         Command::Paper(args) => cmd::paper::run(args),
         Command::Sim(args) => cmd::sim::run(args),
         Command::Maze(args) => cmd::maze::run(args),
+        Command::BenchRl(args) => cmd::bench_rl::run(args),
         Command::Fit(args) => cmd::fit::run(args),
         Command::Predict(args) => cmd::predict::run(args),
         Command::Sequences(args) => cmd::sequences::run(args),

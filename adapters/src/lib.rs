@@ -13,13 +13,20 @@
 //! - [`path`]: the decision-level path task (the paper's mazes as decision points).
 //! - [`sequences`]: Ring's benchmark sequences (Reber grammars, variable-gap tasks) and an
 //!   Elman baseline.
+//! - [`cheese`], [`tmaze`], [`tiger`]: hidden-state reinforcement benchmarks (McCallum's
+//!   cheese maze, Bakker's T-maze, the Tiger problem), each an environment with its exact
+//!   optimum.
 
+pub mod cheese;
+pub mod hidden;
 pub mod input;
 pub mod khepera;
 pub mod maze;
 pub mod path;
 pub mod perception;
 pub mod sequences;
+pub mod tiger;
+pub mod tmaze;
 pub mod vocab;
 
 pub use vocab::{Action, Sensation};

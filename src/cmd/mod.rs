@@ -1,6 +1,7 @@
 //! One file per subcommand; this module holds what they share: the error that decides the exit
 //! code.
 
+pub mod bench_rl;
 pub mod fit;
 pub mod maze;
 pub mod paper;

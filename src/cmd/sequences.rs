@@ -80,7 +80,7 @@ struct Plan {
     title: String,
     gap: Option<usize>,
     tth: TthSetup,
-    /// The Reber grammar's reading of Ring's protocol (its TTH is drawn per seed).
+    /// The Reber grammar's reading of Ring's protocol (its initial weights are drawn per seed).
     reading: ReberReading,
     tth_budget: u64,
     elman: ElmanConfig,
@@ -203,12 +203,12 @@ fn run_one(
     progress: &mut dyn FnMut(u64),
 ) -> Result<RunRecord, SequenceError> {
     match (plan.task, model) {
-        ("reber", Model::Tth) => benchmark::reber_tth(
-            &plan.reading.setup(seed),
-            seed,
-            &plan.reading.protocol(budget),
-            progress,
-        ),
+        ("reber", Model::Tth) => {
+            // The plan's TTH (with the limits' cap), its initial weights drawn for the seed.
+            let mut setup = plan.tth.clone();
+            setup.config.initial_weights = plan.reading.initial_weights(seed);
+            benchmark::reber_tth(&setup, seed, &plan.reading.protocol(budget), progress)
+        }
         ("reber", Model::Elman) => {
             benchmark::reber_elman(&plan.elman, seed, &plan.reading.protocol(budget), progress)
         }

@@ -9,6 +9,11 @@
 //! - [`imitation`]: demonstrations to supervised sequences, and training on them.
 //! - [`continual`]: the LTM/STM learner of the paper's Fig. 4.
 //! - [`tabular`]: a memoryless tabular Q-learner, the baseline without context.
+//! - [`windowed`]: tabular Q-learning on the last k observations and actions, the baseline
+//!   with a fixed memory.
+//! - [`policy`]: a greedy policy as a function of the observation history.
+//! - [`pomdp`]: deterministic POMDPs, the exact optimum over histories, evaluation of a greedy
+//!   policy from every start state; [`pomdp_env`]: any of them as an environment.
 //! - [`record`]: trial records and the measures over them.
 //! - [`rollout`]: the greedy path and the paper's table layout.
 //! - [`phases`]: the three phases (imitation, bootstrapping, adaptation) as one runner.
@@ -58,12 +63,16 @@ pub mod error;
 pub mod explore;
 pub mod imitation;
 pub mod phases;
+pub mod policy;
+pub mod pomdp;
+pub mod pomdp_env;
 pub mod progress;
 pub mod qlearn;
 pub mod record;
 pub mod report;
 pub mod rollout;
 pub mod tabular;
+pub mod windowed;
 
 pub use continual::{ContinualConfig, ContinualLearner, Dominance, NetworkChoice, ReplayReport};
 pub use env::{EnvError, Environment, Space, Transition};
@@ -76,7 +85,11 @@ pub use phases::{
     AdaptationOutcome, BootstrapConfig, BootstrapOutcome, ImitationOutcome, PhasesConfig,
     PhasesOutcome, run_phases,
 };
+pub use policy::{GreedyPolicy, TthPolicy};
+pub use pomdp::{DeterministicPomdp, PomdpStep};
+pub use pomdp_env::PomdpEnv;
 pub use progress::{Phase, PhasedRun};
 pub use qlearn::{QConfig, q_learning_trial};
 pub use record::{StepRecord, TrialLog, TrialRecord};
 pub use rollout::{Rollout, TableRow, greedy_rollout};
+pub use windowed::{WindowedConfig, WindowedQ};

@@ -179,12 +179,17 @@ impl ReberReading {
         let config = &mut setup.config;
         config.growth.rule = self.test.rule();
         config.growth.units_per_step = self.units_per_step;
-        config.initial_weights = match self.initial {
-            Initial::Zero => InitialWeights::Zero,
-            Initial::Uniform { range } => InitialWeights::Uniform { range, seed },
-        };
+        config.initial_weights = self.initial_weights(seed);
         setup.targets = self.targets;
         setup
+    }
+
+    /// The initial weights of a run with `seed`.
+    pub fn initial_weights(&self, seed: u64) -> InitialWeights {
+        match self.initial {
+            Initial::Zero => InitialWeights::Zero,
+            Initial::Uniform { range } => InitialWeights::Uniform { range, seed },
+        }
     }
 
     /// Ring's stream protocol judged by this reading's criterion.

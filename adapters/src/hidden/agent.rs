@@ -1,0 +1,187 @@
+//! The learners `tth bench-rl` compares, behind one interface: a TTH learning utilities by
+//! Lin's Q-learning, and the windowed tabular baseline.
+
+use super::task::Task;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use tth_core::{GrowthRule, Preset, StatisticsMode, Tth, TthConfig};
+use tth_rl::windowed::WindowedGreedy;
+use tth_rl::{
+    Environment, ExplorationConfig, GreedyPolicy, QConfig, Result, TthPolicy, WindowedConfig,
+    WindowedQ, q_learning_trial,
+};
+
+/// A learner and its settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LearnerSpec {
+    /// Q-learning on a TTH; the configuration's inputs and outputs are set from the task.
+    Tth {
+        network: TthConfig,
+        exploration: ExplorationConfig,
+    },
+    /// Tabular Q-learning on the last `window` observations and actions.
+    Windowed {
+        config: WindowedConfig,
+        exploration: ExplorationConfig,
+    },
+}
+
+/// A TTH Q-learner: the paper's utility network with `eta`, the difference test at `theta`,
+/// `sigma`, statistics every step or only when active, epsilon-greedy exploration.
+fn tth(eta: f64, theta: f64, sigma: f64, active_only: bool, epsilon: f64) -> LearnerSpec {
+    let mut network = Preset::PaperUtilities.config(1, 1);
+    network.learning_rate = eta;
+    network.growth.rule = GrowthRule::Difference { theta };
+    network.growth.sigma = sigma;
+    if active_only {
+        network.growth.statistics = StatisticsMode::ActiveOnly;
+    }
+    LearnerSpec::Tth {
+        network,
+        exploration: ExplorationConfig::EpsilonGreedy { epsilon },
+    }
+}
+
+impl LearnerSpec {
+    /// The TTH learner's settings for `task`, chosen on seeds 101-110 (the README's
+    /// hidden-state section gives the search): the cheese maze with eta 0.3, Theta 0.05,
+    /// sigma 0.3, epsilon 0.2; the T-maze, whose signal must cross the corridor, with
+    /// statistics only when a weight's input is active, slower averages (sigma 0.1), eta 0.02,
+    /// Theta 0.03, epsilon 0.1 (larger rates diverge along the chain of units); the Tiger
+    /// problem with eta 0.1, Theta 0.05, sigma 0.3, epsilon 0.2.
+    pub fn tth_for(task: &Task) -> LearnerSpec {
+        match task {
+            Task::Cheese => tth(0.3, 0.05, 0.3, false, 0.2),
+            Task::TMaze { .. } => tth(0.02, 0.03, 0.1, true, 0.1),
+            Task::Tiger { .. } => tth(0.1, 0.05, 0.3, false, 0.2),
+        }
+    }
+
+    /// The windowed baseline's settings for `task` and `window`, chosen on seeds 101-110:
+    /// learning rate 1 on the deterministic mazes (epsilon 0.2 on the cheese maze, 0.1 on the
+    /// T-maze), 0.1 on the noisy Tiger problem (epsilon 0.2).
+    pub fn windowed_for(task: &Task, window: usize) -> LearnerSpec {
+        let (learning_rate, epsilon) = match task {
+            Task::Cheese => (1.0, 0.2),
+            Task::TMaze { .. } => (1.0, 0.1),
+            Task::Tiger { .. } => (0.1, 0.2),
+        };
+        LearnerSpec::Windowed {
+            config: WindowedConfig {
+                window,
+                learning_rate,
+            },
+            exploration: ExplorationConfig::EpsilonGreedy { epsilon },
+        }
+    }
+
+    /// A short name for tables: `tth`, `window-1`, ...
+    pub fn name(&self) -> String {
+        match self {
+            LearnerSpec::Tth { .. } => "tth".into(),
+            LearnerSpec::Windowed { config, .. } => format!("window-{}", config.window),
+        }
+    }
+
+    /// A fresh learner for a task of `observations` and `actions`.
+    pub fn build(&self, observations: usize, actions: usize) -> Result<Agent> {
+        Ok(match self {
+            LearnerSpec::Tth {
+                network,
+                exploration,
+            } => {
+                exploration.validate(actions)?;
+                let config = TthConfig {
+                    inputs: observations,
+                    outputs: actions,
+                    ..network.clone()
+                };
+                Agent::Tth(config.build()?, *exploration)
+            }
+            LearnerSpec::Windowed {
+                config,
+                exploration,
+            } => {
+                exploration.validate(actions)?;
+                Agent::Windowed(WindowedQ::new(actions, *config)?, *exploration)
+            }
+        })
+    }
+}
+
+/// A learner in the middle of its life.
+#[derive(Debug, Clone)]
+pub enum Agent {
+    Tth(Tth, ExplorationConfig),
+    Windowed(WindowedQ, ExplorationConfig),
+}
+
+impl Agent {
+    /// One learning trial; returns the environment steps it took.
+    pub fn trial(
+        &mut self,
+        env: &mut dyn Environment,
+        rng: &mut ChaCha8Rng,
+        env_seed: u64,
+        config: &QConfig,
+        trial: usize,
+    ) -> Result<usize> {
+        let record = match self {
+            Agent::Tth(net, exploration) => {
+                q_learning_trial(net, env, exploration, rng, env_seed, config, trial)?
+            }
+            Agent::Windowed(q, exploration) => {
+                q.trial(env, exploration, rng, env_seed, config, trial)?
+            }
+        };
+        Ok(record.steps.len())
+    }
+
+    /// What the learner has grown: high-level units of the TTH, entries of the table.
+    pub fn units(&self) -> usize {
+        match self {
+            Agent::Tth(net, _) => net.high_level_units(),
+            Agent::Windowed(q, _) => q.entries(),
+        }
+    }
+
+    /// The TTH's greatest unit height (the window for the table).
+    pub fn height(&self) -> usize {
+        match self {
+            Agent::Tth(net, _) => net.max_height(),
+            Agent::Windowed(q, _) => q.config().window,
+        }
+    }
+
+    /// The greedy policy as it is now.
+    pub fn policy(&self) -> AgentPolicy<'_> {
+        match self {
+            Agent::Tth(net, _) => AgentPolicy::Tth(TthPolicy::new(net)),
+            Agent::Windowed(q, _) => AgentPolicy::Windowed(q.greedy()),
+        }
+    }
+}
+
+/// The greedy policy of an [`Agent`].
+#[derive(Debug, Clone)]
+pub enum AgentPolicy<'a> {
+    Tth(TthPolicy),
+    Windowed(WindowedGreedy<'a>),
+}
+
+impl GreedyPolicy for AgentPolicy<'_> {
+    fn reset(&mut self) {
+        match self {
+            AgentPolicy::Tth(p) => p.reset(),
+            AgentPolicy::Windowed(p) => p.reset(),
+        }
+    }
+
+    fn act(&mut self, observation: &[f64]) -> Result<Option<usize>> {
+        match self {
+            AgentPolicy::Tth(p) => p.act(observation),
+            AgentPolicy::Windowed(p) => p.act(observation),
+        }
+    }
+}
