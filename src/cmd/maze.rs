@@ -7,8 +7,8 @@ use crate::fsio::{read_input, write_atomic};
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Subcommand};
 use std::path::{Path, PathBuf};
-use tth_adapters::maze::family::{Change, GenError, GenSpec, Kind, generate};
 use tth_adapters::input::{self, Limits};
+use tth_adapters::maze::family::{Change, GenError, GenSpec, Kind, generate};
 use tth_adapters::maze::{Maze, MazeFacts, facts};
 
 #[derive(Debug, Args)]

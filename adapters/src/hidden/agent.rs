@@ -27,46 +27,88 @@ pub enum LearnerSpec {
     },
 }
 
-/// A TTH Q-learner: the paper's utility network with `eta`, the difference test at `theta`,
-/// `sigma`, statistics every step or only when active, epsilon-greedy exploration.
-fn tth(eta: f64, theta: f64, sigma: f64, active_only: bool, epsilon: f64) -> LearnerSpec {
-    let mut network = Preset::PaperUtilities.config(1, 1);
-    network.learning_rate = eta;
-    network.growth.rule = GrowthRule::Difference { theta };
-    network.growth.sigma = sigma;
-    if active_only {
-        network.growth.statistics = StatisticsMode::ActiveOnly;
+/// The settings of a TTH Q-learner searched over: the paper's utility network with these
+/// changes, epsilon-greedy exploration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TthSettings {
+    /// The learning rate.
+    pub eta: f64,
+    /// The difference growth test's Theta.
+    pub theta: f64,
+    /// The averaging rate of the growth statistics.
+    pub sigma: f64,
+    /// Statistics only when a weight's input is active (else every step).
+    pub active_only: bool,
+    /// The probability of a random action.
+    pub epsilon: f64,
+}
+
+impl TthSettings {
+    /// The learner.
+    pub fn spec(&self) -> LearnerSpec {
+        let mut network = Preset::PaperUtilities.config(1, 1);
+        network.learning_rate = self.eta;
+        network.growth.rule = GrowthRule::Difference { theta: self.theta };
+        network.growth.sigma = self.sigma;
+        if self.active_only {
+            network.growth.statistics = StatisticsMode::ActiveOnly;
+        }
+        LearnerSpec::Tth {
+            network,
+            exploration: ExplorationConfig::EpsilonGreedy {
+                epsilon: self.epsilon,
+            },
+        }
     }
-    LearnerSpec::Tth {
-        network,
-        exploration: ExplorationConfig::EpsilonGreedy { epsilon },
+}
+
+const fn settings(eta: f64, theta: f64, sigma: f64, active_only: bool, epsilon: f64) -> TthSettings {
+    TthSettings {
+        eta,
+        theta,
+        sigma,
+        active_only,
+        epsilon,
+    }
+}
+
+impl TthSettings {
+    /// The settings chosen for `task` on seeds 101-110: the cheese maze with eta 0.3, Theta
+    /// 0.01, sigma 0.3, epsilon 0.2; the T-maze, whose signal must cross the corridor, with
+    /// statistics only when a weight's input is active, slow averages (sigma 0.05), eta 0.02,
+    /// Theta 0.03, epsilon 0.1 (larger rates diverge along the chain of units); the Tiger
+    /// problem with eta 0.3, Theta 0.2, sigma 0.3, epsilon 0.2.
+    pub fn chosen(task: &Task) -> TthSettings {
+        match task {
+            Task::Cheese => settings(0.3, 0.01, 0.3, false, 0.2),
+            Task::TMaze { .. } => settings(0.02, 0.03, 0.05, true, 0.1),
+            Task::Tiger { .. } => settings(0.3, 0.2, 0.3, false, 0.2),
+        }
     }
 }
 
 impl LearnerSpec {
     /// The TTH learner's settings for `task`, chosen on seeds 101-110 (the README's
-    /// hidden-state section gives the search): the cheese maze with eta 0.3, Theta 0.05,
-    /// sigma 0.3, epsilon 0.2; the T-maze, whose signal must cross the corridor, with
-    /// statistics only when a weight's input is active, slower averages (sigma 0.1), eta 0.02,
-    /// Theta 0.03, epsilon 0.1 (larger rates diverge along the chain of units); the Tiger
-    /// problem with eta 0.1, Theta 0.05, sigma 0.3, epsilon 0.2.
+    /// hidden-state section gives the search; `examples/hidden_state_search.rs` repeats it).
     pub fn tth_for(task: &Task) -> LearnerSpec {
-        match task {
-            Task::Cheese => tth(0.3, 0.05, 0.3, false, 0.2),
-            Task::TMaze { .. } => tth(0.02, 0.03, 0.1, true, 0.1),
-            Task::Tiger { .. } => tth(0.1, 0.05, 0.3, false, 0.2),
-        }
+        TthSettings::chosen(task).spec()
     }
 
     /// The windowed baseline's settings for `task` and `window`, chosen on seeds 101-110:
-    /// learning rate 1 on the deterministic mazes (epsilon 0.2 on the cheese maze, 0.1 on the
-    /// T-maze), 0.1 on the noisy Tiger problem (epsilon 0.2).
+    /// learning rate 1 (0.3 for window 2 on the noisy Tiger problem), epsilon 0.2 (0.1 on the
+    /// T-maze).
     pub fn windowed_for(task: &Task, window: usize) -> LearnerSpec {
         let (learning_rate, epsilon) = match task {
             Task::Cheese => (1.0, 0.2),
             Task::TMaze { .. } => (1.0, 0.1),
-            Task::Tiger { .. } => (0.1, 0.2),
+            Task::Tiger { .. } if window == 2 => (0.3, 0.2),
+            Task::Tiger { .. } => (1.0, 0.2),
         };
+        LearnerSpec::windowed(window, learning_rate, epsilon)
+    }
+
+    /// The windowed baseline with epsilon-greedy exploration.
+    pub fn windowed(window: usize, learning_rate: f64, epsilon: f64) -> LearnerSpec {
         LearnerSpec::Windowed {
             config: WindowedConfig {
                 window,

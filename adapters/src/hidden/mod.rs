@@ -13,6 +13,6 @@ pub mod report;
 pub mod run;
 pub mod task;
 
-pub use agent::LearnerSpec;
-pub use run::{RunRecord, run};
+pub use agent::{LearnerSpec, TthSettings};
+pub use run::{RunRecord, run, run_with};
 pub use task::Task;

@@ -1,0 +1,120 @@
+//! The README's hidden-state tables: the cheese maze, the T-maze by corridor length and the
+//! Tiger problem at two depths, each with the TTH Q-learner and the windowed tabular baseline
+//! (windows 1 to 3), ten seeds: environment steps until the greedy policy is optimal (tested
+//! exactly after every trial), and what each learner grew.
+//!
+//! Run: `cargo run --release --example hidden_state` (seeds 1-10, the reported ones; add
+//! `-- --seeds 101` for the seeds the settings were chosen on, `-- --lengths 2,4` for other
+//! T-maze lengths). Takes about ten minutes on one core, most of it the long T-mazes.
+
+use tth_adapters::hidden::report::{LearnerReport, Summary};
+use tth_adapters::hidden::run::run_with;
+use tth_adapters::hidden::{LearnerSpec, Task};
+
+const RUNS: u64 = 10;
+
+fn learners(task: &Task) -> Vec<LearnerSpec> {
+    std::iter::once(LearnerSpec::tth_for(task))
+        .chain((1..=3).map(|k| LearnerSpec::windowed_for(task, k)))
+        .collect()
+}
+
+fn reports(task: &Task, first_seed: u64) -> Vec<LearnerReport> {
+    let oracle = task.oracle().expect("the exact optimum");
+    learners(task)
+        .into_iter()
+        .map(|spec| {
+            let runs = (first_seed..first_seed + RUNS)
+                .map(|seed| run_with(task, &oracle, &spec, seed, task.budget()).expect("a run"))
+                .collect();
+            LearnerReport::new(spec, runs)
+        })
+        .collect()
+}
+
+fn solved(s: &Summary) -> String {
+    format!("{}/{}", s.solved_runs, s.runs)
+}
+
+fn units(s: &Summary) -> String {
+    format!("{} ({}-{})", s.median_units, s.min_units, s.max_units)
+}
+
+fn failures(r: &LearnerReport) -> String {
+    match r.summary.failed_runs {
+        0 => String::new(),
+        n => format!(", {n} diverged"),
+    }
+}
+
+fn task_table(task: &Task, first_seed: u64) {
+    println!(
+        "\n{} (gamma {}, budget {} steps a run):\n",
+        task.name(),
+        task.gamma(),
+        task.budget()
+    );
+    println!("| learner | optimal | steps: median (range) | units or table entries: median (range) |");
+    println!("|---|---|---|---|");
+    for r in reports(task, first_seed) {
+        let s = &r.summary;
+        println!(
+            "| {} | {}{} | {} | {} |",
+            r.learner,
+            solved(s),
+            failures(&r),
+            s.steps_cell(task.budget()),
+            units(s)
+        );
+    }
+}
+
+fn tmaze_table(lengths: &[usize], first_seed: u64) {
+    println!("\nT-maze by corridor length (gamma 0.98, budget 500000 steps a run):\n");
+    println!(
+        "| N | TTH optimal | TTH steps: median (range) | TTH units: median (range) | TTH height: median | window-1 | window-2 | window-3 |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
+    for &length in lengths {
+        let task = Task::TMaze { length };
+        let r = reports(&task, first_seed);
+        let tth = &r[0];
+        let mut heights: Vec<usize> = tth.runs.iter().map(|r| r.height).collect();
+        heights.sort();
+        let window = |k: usize| {
+            let s = &r[k].summary;
+            format!("{}, {}", solved(s), s.steps_cell(task.budget()))
+        };
+        println!(
+            "| {length} | {}{} | {} | {} | {} | {} | {} | {} |",
+            solved(&tth.summary),
+            failures(tth),
+            tth.summary.steps_cell(task.budget()),
+            units(&tth.summary),
+            heights[(heights.len() - 1) / 2],
+            window(1),
+            window(2),
+            window(3)
+        );
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let value = |flag: &str| {
+        args.iter()
+            .position(|a| a == flag)
+            .and_then(|i| args.get(i + 1))
+    };
+    let first_seed = value("--seeds").map_or(1, |s| s.parse().expect("--seeds N"));
+    let lengths: Vec<usize> = value("--lengths").map_or(
+        vec![2, 4, 6, 8, 10, 15, 20, 30, 40],
+        |s| s.split(',').map(|n| n.parse().expect("--lengths N,M")).collect(),
+    );
+    println!("Seeds {first_seed}-{}.", first_seed + RUNS - 1);
+    task_table(&Task::Cheese, first_seed);
+    tmaze_table(&lengths, first_seed);
+    for depth in [2, 4] {
+        task_table(&Task::Tiger { depth }, first_seed);
+    }
+}
