@@ -54,7 +54,9 @@ fn task_table(task: &Task, first_seed: u64) {
         task.gamma(),
         task.budget()
     );
-    println!("| learner | optimal | steps: median (range) | units or table entries: median (range) |");
+    println!(
+        "| learner | optimal | steps: median (range) | units or table entries: median (range) |"
+    );
     println!("|---|---|---|---|");
     for r in reports(task, first_seed) {
         let s = &r.summary;
@@ -107,10 +109,12 @@ fn main() {
             .and_then(|i| args.get(i + 1))
     };
     let first_seed = value("--seeds").map_or(1, |s| s.parse().expect("--seeds N"));
-    let lengths: Vec<usize> = value("--lengths").map_or(
-        vec![2, 4, 6, 8, 10, 15, 20, 30, 40],
-        |s| s.split(',').map(|n| n.parse().expect("--lengths N,M")).collect(),
-    );
+    let lengths: Vec<usize> =
+        value("--lengths").map_or(vec![2, 4, 6, 8, 10, 15, 20, 30, 40], |s| {
+            s.split(',')
+                .map(|n| n.parse().expect("--lengths N,M"))
+                .collect()
+        });
     println!("Seeds {first_seed}-{}.", first_seed + RUNS - 1);
     task_table(&Task::Cheese, first_seed);
     tmaze_table(&lengths, first_seed);

@@ -86,7 +86,12 @@ fn grid(title: &str, tasks: &[Task], budget: u64, rows: Rows) {
                     0 => String::new(),
                     n => format!(", {n} diverged"),
                 };
-                format!("{}/{}{diverged}, {}", s.solved_runs, s.runs, s.steps_cell(budget))
+                format!(
+                    "{}/{}{diverged}, {}",
+                    s.solved_runs,
+                    s.runs,
+                    s.steps_cell(budget)
+                )
             })
             .collect();
         let mark = if Some(i) == chosen { " *" } else { "" };
@@ -95,7 +100,11 @@ fn grid(title: &str, tasks: &[Task], budget: u64, rows: Rows) {
 }
 
 fn tth_row(s: TthSettings) -> (String, Option<f64>, LearnerSpec) {
-    let stats = if s.active_only { "active-only" } else { "every step" };
+    let stats = if s.active_only {
+        "active-only"
+    } else {
+        "every step"
+    };
     (
         format!(
             "eta {} Theta {} sigma {} {stats} epsilon {}",
@@ -168,7 +177,12 @@ fn tmaze() {
     grid("T-maze, TTH", &lengths, 500_000, rows);
     // A window of k remembers k - 1 moves: only length 2 is within reach of window 3.
     for rows in windowed_rows(&[3], &[0.1, 0.2], &[0.3, 1.0]) {
-        grid("T-maze, windowed", &[Task::TMaze { length: 2 }], 100_000, rows);
+        grid(
+            "T-maze, windowed",
+            &[Task::TMaze { length: 2 }],
+            100_000,
+            rows,
+        );
     }
 }
 
@@ -182,7 +196,12 @@ fn tiger() {
     grid("Tiger, TTH", &[Task::Tiger { depth: 4 }], 200_000, rows);
     // Windows of at most 3 cannot be optimal to depth 4: they are chosen at depth 2.
     for rows in windowed_rows(&[1, 2, 3], &[0.2], &[0.03, 0.1, 0.3, 1.0]) {
-        grid("Tiger, windowed", &[Task::Tiger { depth: 2 }], 200_000, rows);
+        grid(
+            "Tiger, windowed",
+            &[Task::Tiger { depth: 2 }],
+            200_000,
+            rows,
+        );
     }
 }
 

@@ -6,7 +6,12 @@ use tth_adapters::hidden::report::Summary;
 use tth_adapters::hidden::run::run_with;
 use tth_adapters::hidden::{LearnerSpec, RunRecord, Task};
 
-fn runs(task: &Task, spec: &LearnerSpec, seeds: std::ops::Range<u64>, budget: u64) -> Vec<RunRecord> {
+fn runs(
+    task: &Task,
+    spec: &LearnerSpec,
+    seeds: std::ops::Range<u64>,
+    budget: u64,
+) -> Vec<RunRecord> {
     let oracle = task.oracle().unwrap();
     seeds
         .map(|seed| run_with(task, &oracle, spec, seed, budget).unwrap())
@@ -69,7 +74,10 @@ fn t_maze_a_window_of_k_reaches_k_minus_1_moves() {
 #[cfg_attr(debug_assertions, ignore = "ten runs: release only")]
 fn tiger_to_depth_two() {
     let task = Task::Tiger { depth: 2 };
-    for spec in [LearnerSpec::tth_for(&task), LearnerSpec::windowed_for(&task, 2)] {
+    for spec in [
+        LearnerSpec::tth_for(&task),
+        LearnerSpec::windowed_for(&task, 2),
+    ] {
         let r = runs(&task, &spec, 1..11, task.budget());
         assert_eq!(Summary::of(&r).solved_runs, 10, "{}: {r:?}", spec.name());
     }

@@ -83,13 +83,18 @@ fn task(args: &BenchRlArgs) -> Result<Task, CliError> {
 }
 
 fn print_learner(report: &LearnerReport, budget: u64) {
-    println!("\n{}", report.learner);
-    println!(
+    outln!("\n{}", report.learner);
+    outln!(
         "  {:>6} {:>7} {:>9} {:>7} {:>6} {:>7}",
-        "seed", "optimal", "steps", "trials", "units", "height"
+        "seed",
+        "optimal",
+        "steps",
+        "trials",
+        "units",
+        "height"
     );
     for r in &report.runs {
-        println!(
+        outln!(
             "  {:>6} {:>7} {:>9} {:>7} {:>6} {:>7}{}",
             r.seed,
             if r.solved { "yes" } else { "no" },
@@ -103,7 +108,7 @@ fn print_learner(report: &LearnerReport, budget: u64) {
         );
     }
     let s = &report.summary;
-    println!(
+    outln!(
         "  {}/{} optimal; steps: median {}; units: median {} ({}-{})",
         s.solved_runs,
         s.runs,
@@ -153,10 +158,12 @@ pub fn run(args: BenchRlArgs) -> Result<(), CliError> {
         budget,
         learners: reports,
     };
-    println!(
+    outln!(
         "{}: gamma {}, optimal value {:.6}; environment steps until the greedy policy is optimal \
          (at most {budget} a run)",
-        report.name, report.gamma, report.optimum
+        report.name,
+        report.gamma,
+        report.optimum
     );
     for l in &report.learners {
         print_learner(l, budget);

@@ -4,7 +4,7 @@
 
 use super::CliError;
 use super::fit::load_dataset;
-use crate::ckptfile::load_checkpoint;
+use crate::ckptfile::load_model;
 use crate::fsio::write_atomic;
 use crate::limits::LimitArgs;
 use clap::Args;
@@ -14,7 +14,7 @@ use tth_core::{SupervisedTrainer, TrainerConfig};
 
 #[derive(Debug, Args)]
 pub struct PredictArgs {
-    /// A checkpoint written by `tth fit --save`.
+    /// A checkpoint written by `tth fit --save`, or a network saved alone by the library.
     #[arg(long)]
     pub model: PathBuf,
     /// The sequences to run (the `tth fit` format; targets may be null).
@@ -50,9 +50,9 @@ pub fn run(args: PredictArgs) -> Result<(), CliError> {
         )));
     }
     let limits = args.limits.limits();
-    let checkpoint = load_checkpoint(&args.model, &limits)?;
+    let (net, trainer) = load_model(&args.model, &limits)?;
     let data = load_dataset(&args.data, &limits)?;
-    let net = &checkpoint.network;
+    let net = &net;
     if (data.inputs, data.outputs) != (net.inputs(), net.outputs()) {
         return Err(CliError::BadInput(format!(
             "{}: the data has {} inputs and {} outputs, but the network in {} has {} and {}",
@@ -65,8 +65,8 @@ pub fn run(args: PredictArgs) -> Result<(), CliError> {
         )));
     }
     let judge = SupervisedTrainer::new(TrainerConfig {
-        tolerance: args.tolerance.unwrap_or(checkpoint.trainer.tolerance),
-        ..checkpoint.trainer.clone()
+        tolerance: args.tolerance.unwrap_or(trainer.tolerance),
+        ..trainer
     });
     let eval = judge.evaluate(net, &data).map_err(|e| match e {
         tth_core::TthError::Divergence { .. } => CliError::Failure(format!(

@@ -2,9 +2,8 @@
 //! (from every start state, over every history) drive. A tie for the best utility is reported
 //! as `None`: a policy that needs a lucky tie-break has not learned its choice.
 
-use crate::error::Result;
-use crate::qlearn::finite_outputs;
-use tth_core::Tth;
+use crate::error::{Result, check_utilities};
+use tth_core::{ForwardState, Tth};
 
 /// A greedy policy fed one observation at a time from the start of an episode.
 pub trait GreedyPolicy {
@@ -23,31 +22,33 @@ pub fn unique_argmax(utilities: &[f64]) -> Option<usize> {
     if best.next().is_some() { None } else { first }
 }
 
-/// A TTH's greedy policy: a copy of the network (the learner's is untouched), stepped on the
-/// observations; the action is the output with the largest utility.
+/// A TTH's greedy policy: the network run on activations of its own (the network is not
+/// touched); the action is the output with the largest utility.
 #[derive(Debug, Clone)]
-pub struct TthPolicy {
-    net: Tth,
+pub struct TthPolicy<'a> {
+    net: &'a Tth,
+    state: ForwardState,
 }
 
-impl TthPolicy {
-    /// The greedy policy of (a copy of) `net`.
-    pub fn new(net: &Tth) -> Self {
-        TthPolicy { net: net.clone() }
+impl<'a> TthPolicy<'a> {
+    /// The greedy policy of `net`.
+    pub fn new(net: &'a Tth) -> Self {
+        TthPolicy {
+            net,
+            state: net.forward_state(),
+        }
     }
 }
 
-impl GreedyPolicy for TthPolicy {
+impl GreedyPolicy for TthPolicy<'_> {
     fn reset(&mut self) {
-        self.net.reset();
+        self.state.reset();
     }
 
     fn act(&mut self, observation: &[f64]) -> Result<Option<usize>> {
-        let utilities = self.net.step(observation)?;
-        Ok(unique_argmax(&finite_outputs(
-            utilities,
-            "the greedy policy",
-        )?))
+        let utilities = self.net.step_forward(&mut self.state, observation)?;
+        check_utilities(utilities, "greedy")?;
+        Ok(unique_argmax(utilities))
     }
 }
 

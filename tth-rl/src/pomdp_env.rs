@@ -1,11 +1,9 @@
-//! Any [`DeterministicPomdp`] as an [`Environment`]: observations one-hot, an episode cut
-//! short (truncated) after a step limit, and the start state drawn uniformly from the reset's
-//! seed or chosen ([`PomdpEnv::reset_to`]) for evaluations from every start.
+//! Any [`DeterministicPomdp`] as an [`Environment`]: observations one-hot, one start state per
+//! start of the task (the episode's `start`), and an episode cut short (truncated) after a
+//! step limit. Nothing is random: the episode's seed changes nothing.
 
-use crate::env::{EnvError, Environment, Space, Transition};
+use crate::env::{EnvError, Environment, Episode, Outcome, Space, check_start};
 use crate::pomdp::{DeterministicPomdp, one_hot};
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 
 /// A deterministic POMDP to act in.
 #[derive(Debug, Clone)]
@@ -32,53 +30,36 @@ impl<P: DeterministicPomdp> PomdpEnv<P> {
     pub fn pomdp(&self) -> &P {
         &self.pomdp
     }
-
-    /// How many start states there are.
-    pub fn start_states(&self) -> usize {
-        self.starts.len()
-    }
-
-    /// Starts an episode in start state `start` (in the order of `starts()`).
-    pub fn reset_to(&mut self, start: usize) -> Result<Vec<f64>, EnvError> {
-        let state = *self.starts.get(start).ok_or_else(|| {
-            EnvError::Failure(format!(
-                "start state {start} does not exist ({} start states)",
-                self.starts.len()
-            ))
-        })?;
-        self.state = Some((state, 0));
-        Ok(self.observation_of(state))
-    }
-
-    fn observation_of(&self, state: P::State) -> Vec<f64> {
-        let mut o = vec![0.0; self.pomdp.observations()];
-        one_hot(self.pomdp.observe(state), &mut o);
-        o
-    }
 }
 
 impl<P: DeterministicPomdp> Environment for PomdpEnv<P> {
     fn observation_space(&self) -> Space {
-        Space::Box {
-            dim: self.pomdp.observations(),
-            low: 0.0,
-            high: 1.0,
-        }
+        Space::unit_box(self.pomdp.observations())
     }
 
     fn action_space(&self) -> Space {
         Space::Discrete {
-            names: self.pomdp.action_names(),
+            n: self.pomdp.actions(),
         }
     }
 
-    fn reset(&mut self, seed: u64) -> Vec<f64> {
-        let start = ChaCha8Rng::seed_from_u64(seed).random_range(0..self.starts.len());
-        self.reset_to(start)
-            .expect("a start drawn among the start states")
+    fn action_names(&self) -> Vec<String> {
+        self.pomdp.action_names()
     }
 
-    fn step(&mut self, action: usize) -> Result<Transition, EnvError> {
+    fn start_states(&self) -> usize {
+        self.starts.len()
+    }
+
+    fn reset(&mut self, episode: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
+        check_start(episode, self.starts.len())?;
+        let state = self.starts[episode.start];
+        self.state = Some((state, 0));
+        one_hot(self.pomdp.observe(state), observation);
+        Ok(())
+    }
+
+    fn step(&mut self, action: usize, observation: &mut [f64]) -> Result<Outcome, EnvError> {
         let actions = self.pomdp.actions();
         if action >= actions {
             return Err(EnvError::InvalidAction { action, actions });
@@ -88,8 +69,8 @@ impl<P: DeterministicPomdp> Environment for PomdpEnv<P> {
         let steps = steps + 1;
         let truncated = !step.terminal && steps >= self.max_steps;
         self.state = (!step.terminal && !truncated).then_some((step.next, steps));
-        Ok(Transition {
-            observation: self.observation_of(step.next),
+        one_hot(self.pomdp.observe(step.next), observation);
+        Ok(Outcome {
             reward: step.reward,
             terminated: step.terminal,
             truncated,

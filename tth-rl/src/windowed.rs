@@ -3,17 +3,16 @@
 //! `(o_t, a_{t-1}, o_{t-1}, ..., o_{t-k+1}, a_{t-k})`. With `k = 1` the key is the observation
 //! and the action that led to it. The baseline for hidden-state tasks: it remembers exactly
 //! `k` steps, no more and no less, where a TTH grows the context it needs. At the start of an
-//! episode the window holds what there is (a shorter key, distinct from every full one).
+//! episode the window holds what there is (a shorter key, distinct from every full one). The
+//! learning loop is the memoryless table's ([`TableQ`]), with the window as its context.
 
-use crate::env::Environment;
 use crate::error::{Result, RlError};
 use crate::explore::Exploration;
-use crate::policy::{GreedyPolicy, unique_argmax};
-use crate::qlearn::{QConfig, q_target};
-use crate::record::{StepRecord, TrialRecord};
-use rand_chacha::ChaCha8Rng;
+use crate::qlearn::QConfig;
+use crate::tabular::{Context, TableQ};
 use serde::{Deserialize, Serialize};
-use std::collections::{HashMap, VecDeque};
+use std::collections::VecDeque;
+use tth_core::Rng;
 
 /// The parameters of windowed tabular Q-learning.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -63,6 +62,11 @@ impl Window {
         }
     }
 
+    /// Observations (and actions) the key holds at most.
+    pub fn size(&self) -> usize {
+        self.k
+    }
+
     /// Forgets everything (a new episode).
     pub fn clear(&mut self) {
         self.observations.clear();
@@ -92,118 +96,42 @@ impl Window {
     }
 }
 
-/// The table of utilities, keyed by the window.
-#[derive(Debug, Clone, PartialEq)]
-pub struct WindowedQ {
-    actions: usize,
-    config: WindowedConfig,
-    table: HashMap<Vec<u64>, Vec<f64>>,
+impl Context for Window {
+    fn clear(&mut self) {
+        Window::clear(self);
+    }
+    fn observe(&mut self, observation: &[f64]) {
+        Window::observe(self, observation);
+    }
+    fn act(&mut self, action: usize) {
+        Window::act(self, action);
+    }
+    fn key(&self) -> Vec<u64> {
+        Window::key(self)
+    }
 }
 
-impl WindowedQ {
-    /// An empty table for `actions` actions.
-    pub fn new(actions: usize, config: WindowedConfig) -> Result<Self> {
-        config.validate()?;
-        Ok(WindowedQ {
+/// The windowed table: [`TableQ`] keyed by a [`Window`].
+pub type WindowedQ<X> = TableQ<X, Window>;
+
+impl<X: Exploration> WindowedQ<X> {
+    /// An empty table for `actions` actions, keyed by windows of `windowed.window`.
+    pub fn new(
+        actions: usize,
+        windowed: WindowedConfig,
+        config: QConfig,
+        exploration: X,
+        rng: Rng,
+    ) -> Result<Self> {
+        windowed.validate()?;
+        Ok(TableQ::with_context(
             actions,
+            windowed.learning_rate,
+            Window::new(windowed.window),
             config,
-            table: HashMap::new(),
-        })
-    }
-
-    /// The parameters.
-    pub fn config(&self) -> WindowedConfig {
-        self.config
-    }
-
-    /// The keys with an entry: the table's size, what it has grown to.
-    pub fn entries(&self) -> usize {
-        self.table.len()
-    }
-
-    /// The utilities under `key` (zero until learned).
-    pub fn utilities(&self, key: &[u64]) -> Vec<f64> {
-        self.table
-            .get(key)
-            .cloned()
-            .unwrap_or_else(|| vec![0.0; self.actions])
-    }
-
-    /// One trial of one-step Q-learning in `env`, reset with `env_seed`.
-    pub fn trial(
-        &mut self,
-        env: &mut dyn Environment,
-        exploration: &dyn Exploration,
-        rng: &mut ChaCha8Rng,
-        env_seed: u64,
-        config: &QConfig,
-        trial: usize,
-    ) -> Result<TrialRecord> {
-        let mut window = Window::new(self.config.window);
-        let mut observation = env.reset(env_seed);
-        window.observe(&observation);
-        let mut key = window.key();
-        let mut record = TrialRecord::new(trial);
-        for _ in 0..config.max_steps {
-            let outputs = self.utilities(&key);
-            let action = exploration.choose(&outputs, rng);
-            let t = env.step(action)?;
-            record.reward += t.reward;
-            window.act(action);
-            window.observe(&t.observation);
-            let next_key = window.key();
-            let next = (!t.terminated).then(|| self.utilities(&next_key));
-            let error = q_target(t.reward, config.gamma, next.as_deref()) - outputs[action];
-            record.largest_error = record.largest_error.max(error.abs());
-            let actions = self.actions;
-            self.table.entry(key).or_insert_with(|| vec![0.0; actions])[action] +=
-                self.config.learning_rate * error;
-            record.steps.push(StepRecord {
-                observation,
-                outputs,
-                action,
-                reward: t.reward,
-            });
-            record.terminated = t.terminated;
-            if t.terminated || t.truncated {
-                break;
-            }
-            observation = t.observation;
-            key = next_key;
-        }
-        record.solved = record.reward > 0.0;
-        record.high_level_units = self.entries();
-        Ok(record)
-    }
-
-    /// The greedy policy of the table as it is now.
-    pub fn greedy(&self) -> WindowedGreedy<'_> {
-        WindowedGreedy {
-            q: self,
-            window: Window::new(self.config.window),
-        }
-    }
-}
-
-/// The greedy policy of a [`WindowedQ`]: it keeps its own window.
-#[derive(Debug, Clone)]
-pub struct WindowedGreedy<'a> {
-    q: &'a WindowedQ,
-    window: Window,
-}
-
-impl GreedyPolicy for WindowedGreedy<'_> {
-    fn reset(&mut self) {
-        self.window.clear();
-    }
-
-    fn act(&mut self, observation: &[f64]) -> Result<Option<usize>> {
-        self.window.observe(observation);
-        let action = unique_argmax(&self.q.utilities(&self.window.key()));
-        if let Some(a) = action {
-            self.window.act(a);
-        }
-        Ok(action)
+            exploration,
+            rng,
+        ))
     }
 }
 

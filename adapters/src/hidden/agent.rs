@@ -2,13 +2,13 @@
 //! Lin's Q-learning, and the windowed tabular baseline.
 
 use super::task::Task;
-use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
-use tth_core::{GrowthRule, Preset, StatisticsMode, Tth, TthConfig};
-use tth_rl::windowed::WindowedGreedy;
+use tth_core::{GrowthRule, Preset, StatisticsMode, TthConfig};
+use tth_rl::tabular::TableGreedy;
+use tth_rl::windowed::Window;
 use tth_rl::{
-    Environment, ExplorationConfig, GreedyPolicy, QConfig, Result, TthPolicy, WindowedConfig,
-    WindowedQ, q_learning_trial,
+    Environment, ExplorationConfig, GreedyPolicy, Learner, QConfig, QLearner, Result, Rng, Trial,
+    TthPolicy, WindowedConfig, WindowedQ,
 };
 
 /// A learner and its settings.
@@ -62,7 +62,13 @@ impl TthSettings {
     }
 }
 
-const fn settings(eta: f64, theta: f64, sigma: f64, active_only: bool, epsilon: f64) -> TthSettings {
+const fn settings(
+    eta: f64,
+    theta: f64,
+    sigma: f64,
+    active_only: bool,
+    epsilon: f64,
+) -> TthSettings {
     TthSettings {
         eta,
         theta,
@@ -126,27 +132,40 @@ impl LearnerSpec {
         }
     }
 
-    /// A fresh learner for a task of `observations` and `actions`.
-    pub fn build(&self, observations: usize, actions: usize) -> Result<Agent> {
+    /// A fresh learner for a task of `observations` and `actions`, with the discount and the
+    /// step limit of `config`, drawing from `rng`.
+    pub fn build(
+        &self,
+        observations: usize,
+        actions: usize,
+        config: QConfig,
+        rng: Rng,
+    ) -> Result<Agent> {
         Ok(match self {
             LearnerSpec::Tth {
                 network,
                 exploration,
             } => {
                 exploration.validate(actions)?;
-                let config = TthConfig {
+                let network = TthConfig {
                     inputs: observations,
                     outputs: actions,
                     ..network.clone()
                 };
-                Agent::Tth(config.build()?, *exploration)
+                Agent::Tth(QLearner::new(network.build()?, config, *exploration, rng)?)
             }
             LearnerSpec::Windowed {
-                config,
+                config: windowed,
                 exploration,
             } => {
                 exploration.validate(actions)?;
-                Agent::Windowed(WindowedQ::new(actions, *config)?, *exploration)
+                Agent::Windowed(WindowedQ::new(
+                    actions,
+                    *windowed,
+                    config,
+                    *exploration,
+                    rng,
+                )?)
             }
         })
     }
@@ -155,52 +174,41 @@ impl LearnerSpec {
 /// A learner in the middle of its life.
 #[derive(Debug, Clone)]
 pub enum Agent {
-    Tth(Tth, ExplorationConfig),
-    Windowed(WindowedQ, ExplorationConfig),
+    Tth(QLearner<ExplorationConfig>),
+    Windowed(WindowedQ<ExplorationConfig>),
 }
 
 impl Agent {
     /// One learning trial; returns the environment steps it took.
-    pub fn trial(
-        &mut self,
-        env: &mut dyn Environment,
-        rng: &mut ChaCha8Rng,
-        env_seed: u64,
-        config: &QConfig,
-        trial: usize,
-    ) -> Result<usize> {
+    pub fn trial(&mut self, env: &mut dyn Environment, trial: Trial) -> Result<usize> {
         let record = match self {
-            Agent::Tth(net, exploration) => {
-                q_learning_trial(net, env, exploration, rng, env_seed, config, trial)?
-            }
-            Agent::Windowed(q, exploration) => {
-                q.trial(env, exploration, rng, env_seed, config, trial)?
-            }
+            Agent::Tth(q) => q.trial(env, trial),
+            Agent::Windowed(q) => q.trial(env, trial),
         };
-        Ok(record.steps.len())
+        record.map(|r| r.step_count).map_err(|e| e.error)
     }
 
     /// What the learner has grown: high-level units of the TTH, entries of the table.
     pub fn units(&self) -> usize {
         match self {
-            Agent::Tth(net, _) => net.high_level_units(),
-            Agent::Windowed(q, _) => q.entries(),
+            Agent::Tth(q) => q.network().high_level_units(),
+            Agent::Windowed(q) => q.entries(),
         }
     }
 
     /// The TTH's greatest unit height (the window for the table).
     pub fn height(&self) -> usize {
         match self {
-            Agent::Tth(net, _) => net.max_height(),
-            Agent::Windowed(q, _) => q.config().window,
+            Agent::Tth(q) => q.network().max_height(),
+            Agent::Windowed(q) => q.context().size(),
         }
     }
 
     /// The greedy policy as it is now.
     pub fn policy(&self) -> AgentPolicy<'_> {
         match self {
-            Agent::Tth(net, _) => AgentPolicy::Tth(TthPolicy::new(net)),
-            Agent::Windowed(q, _) => AgentPolicy::Windowed(q.greedy()),
+            Agent::Tth(q) => AgentPolicy::Tth(TthPolicy::new(q.network())),
+            Agent::Windowed(q) => AgentPolicy::Windowed(q.greedy_policy()),
         }
     }
 }
@@ -208,8 +216,8 @@ impl Agent {
 /// The greedy policy of an [`Agent`].
 #[derive(Debug, Clone)]
 pub enum AgentPolicy<'a> {
-    Tth(TthPolicy),
-    Windowed(WindowedGreedy<'a>),
+    Tth(TthPolicy<'a>),
+    Windowed(TableGreedy<'a, ExplorationConfig, Window>),
 }
 
 impl GreedyPolicy for AgentPolicy<'_> {

@@ -6,8 +6,8 @@ use super::task::{Oracle, Task};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 use tth_core::TthError;
-use tth_rl::phases::stream;
-use tth_rl::{QConfig, Result, RlError};
+use tth_rl::rng::stream;
+use tth_rl::{Episode, QConfig, Result, RlError, Trial};
 
 /// The random streams of a run: exploration, and the episodes (start states, the environment's
 /// own noise).
@@ -37,7 +37,7 @@ pub struct RunRecord {
 fn numerical(e: &RlError) -> bool {
     matches!(
         e,
-        RlError::NonFinite(_)
+        RlError::NonFinite { .. }
             | RlError::Engine(TthError::Diverged { .. } | TthError::NonFinite { .. })
     )
 }
@@ -58,14 +58,19 @@ pub fn run_with(
     budget: u64,
 ) -> Result<RunRecord> {
     let (observations, actions) = task.shape();
-    let mut agent = learner.build(observations, actions)?;
-    let mut env = task.env();
-    let mut exploration = stream(seed, EXPLORATION_STREAM);
-    let mut episodes = stream(seed, EPISODE_STREAM);
     let config = QConfig {
         gamma: task.gamma(),
         max_steps: task.trial_steps(),
     };
+    let mut agent = learner.build(
+        observations,
+        actions,
+        config,
+        stream(seed, EXPLORATION_STREAM),
+    )?;
+    let mut env = task.env();
+    let mut episodes = stream(seed, EPISODE_STREAM);
+    let starts = env.start_states();
     let mut record = RunRecord {
         seed,
         solved: false,
@@ -77,14 +82,14 @@ pub fn run_with(
     };
     while record.steps < budget {
         record.trials += 1;
-        let env_seed = episodes.random::<u64>();
+        let episode = Episode {
+            seed: episodes.random::<u64>(),
+            start: episodes.random_range(0..starts),
+        };
         let trial = agent
             .trial(
                 env.as_mut(),
-                &mut exploration,
-                env_seed,
-                &config,
-                record.trials as usize,
+                Trial::new(record.trials as usize).in_episode(episode),
             )
             .and_then(|steps| {
                 record.steps += steps as u64;

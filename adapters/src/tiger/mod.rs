@@ -14,9 +14,9 @@
 
 pub mod optimal;
 
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
-use tth_rl::{EnvError, Environment, Space, Transition};
+use rand::RngExt;
+use tth_rl::env::check_start;
+use tth_rl::{EnvError, Environment, Episode, Outcome, Rng, Space, rng};
 
 /// The actions, in the order of the network's outputs.
 pub const ACTIONS: [&str; 3] = ["listen", "open-left", "open-right"];
@@ -37,12 +37,13 @@ pub const LISTEN_REWARD: f64 = -1.0;
 pub const TIGER_REWARD: f64 = -100.0;
 pub const TREASURE_REWARD: f64 = 10.0;
 
-/// The Tiger problem as an [`Environment`].
+/// The Tiger problem as an [`Environment`]. Two start states: the tiger behind the left door
+/// (0) or the right one (1); the episode's seed draws what is heard.
 #[derive(Debug, Clone)]
 pub struct Tiger {
     max_steps: usize,
     /// The episode: where the tiger is (`true`: left), the decisions so far, the noise.
-    episode: Option<(bool, usize, ChaCha8Rng)>,
+    episode: Option<(bool, usize, Rng)>,
 }
 
 impl Tiger {
@@ -56,59 +57,64 @@ impl Tiger {
 }
 
 /// The one-hot vector of observation `o`.
-pub fn observation(o: usize) -> Vec<f64> {
-    let mut v = vec![0.0; OBSERVATIONS.len()];
+pub fn observation(o: usize) -> [f64; 3] {
+    let mut v = [0.0; OBSERVATIONS.len()];
     v[o] = 1.0;
     v
 }
 
 impl Environment for Tiger {
     fn observation_space(&self) -> Space {
-        Space::Box {
-            dim: OBSERVATIONS.len(),
-            low: 0.0,
-            high: 1.0,
-        }
+        Space::unit_box(OBSERVATIONS.len())
     }
 
     fn action_space(&self) -> Space {
-        Space::Discrete {
-            names: ACTIONS.iter().map(|a| a.to_string()).collect(),
-        }
+        Space::Discrete { n: ACTIONS.len() }
     }
 
-    fn reset(&mut self, seed: u64) -> Vec<f64> {
-        let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let left = rng.random_bool(0.5);
-        self.episode = Some((left, 0, rng));
-        observation(START)
+    fn action_names(&self) -> Vec<String> {
+        ACTIONS.iter().map(|a| a.to_string()).collect()
     }
 
-    fn step(&mut self, action: usize) -> Result<Transition, EnvError> {
+    fn start_states(&self) -> usize {
+        2
+    }
+
+    fn reset(&mut self, episode: Episode, out: &mut [f64]) -> Result<(), EnvError> {
+        check_start(episode, 2)?;
+        self.episode = Some((episode.start == 0, 0, rng::stream(episode.seed, 0)));
+        out.copy_from_slice(&observation(START));
+        Ok(())
+    }
+
+    fn step(&mut self, action: usize, out: &mut [f64]) -> Result<Outcome, EnvError> {
         if action >= ACTIONS.len() {
             return Err(EnvError::InvalidAction {
                 action,
                 actions: ACTIONS.len(),
             });
         }
-        let (left, steps, mut rng) = self.episode.take().ok_or(EnvError::EpisodeOver)?;
+        let (left, steps, mut noise) = self.episode.take().ok_or(EnvError::EpisodeOver)?;
         if action != LISTEN {
             let tiger = (action == OPEN_LEFT) == left;
-            return Ok(Transition {
-                observation: observation(START),
-                reward: if tiger { TIGER_REWARD } else { TREASURE_REWARD },
-                terminated: true,
-                truncated: false,
-            });
+            out.copy_from_slice(&observation(START));
+            return Ok(Outcome::new(
+                if tiger { TIGER_REWARD } else { TREASURE_REWARD },
+                true,
+            ));
         }
-        let heard_left = left == rng.random_bool(LISTEN_ACCURACY);
+        let heard_left = left == noise.random_bool(LISTEN_ACCURACY);
         let steps = steps + 1;
         let truncated = steps >= self.max_steps;
         if !truncated {
-            self.episode = Some((left, steps, rng));
+            self.episode = Some((left, steps, noise));
         }
-        Ok(Transition {
-            observation: observation(if heard_left { HEAR_LEFT } else { HEAR_RIGHT }),
+        out.copy_from_slice(&observation(if heard_left {
+            HEAR_LEFT
+        } else {
+            HEAR_RIGHT
+        }));
+        Ok(Outcome {
             reward: LISTEN_REWARD,
             terminated: false,
             truncated,
@@ -123,20 +129,27 @@ mod tests {
     #[test]
     fn listening_is_right_85_percent_of_the_time_and_opening_ends() {
         let mut env = Tiger::new(1_000_000);
+        let mut o = [0.0; 3];
         let mut right = 0;
         let n = 20_000;
         for seed in 0..n {
-            env.reset(seed);
-            let heard = env.step(LISTEN).unwrap();
+            env.reset(
+                Episode {
+                    seed,
+                    start: (seed % 2) as usize,
+                },
+                &mut o,
+            )
+            .unwrap();
+            let heard = env.step(LISTEN, &mut o).unwrap();
             assert_eq!(heard.reward, LISTEN_REWARD);
             // Opening the door it was heard behind: right hearing means the tiger.
-            let opened = env
-                .step(if heard.observation[HEAR_LEFT] == 1.0 {
-                    OPEN_LEFT
-                } else {
-                    OPEN_RIGHT
-                })
-                .unwrap();
+            let door = if o[HEAR_LEFT] == 1.0 {
+                OPEN_LEFT
+            } else {
+                OPEN_RIGHT
+            };
+            let opened = env.step(door, &mut o).unwrap();
             assert!(opened.terminated);
             right += usize::from(opened.reward == TIGER_REWARD);
         }
