@@ -1,7 +1,7 @@
 //! One seeded run of a learner on a task: trials until its greedy policy is optimal (checked
 //! exactly after every trial) or a budget of environment steps is spent.
 
-use super::agent::LearnerSpec;
+use super::agent::{Agent, LearnerSpec};
 use super::task::{Oracle, Task};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
@@ -57,6 +57,17 @@ pub fn run_with(
     seed: u64,
     budget: u64,
 ) -> Result<RunRecord> {
+    train(task, oracle, learner, seed, budget).map(|(record, _)| record)
+}
+
+/// As [`run_with`], giving back the learner as it ended too.
+pub fn train(
+    task: &Task,
+    oracle: &Oracle,
+    learner: &LearnerSpec,
+    seed: u64,
+    budget: u64,
+) -> Result<(RunRecord, Agent)> {
     let (observations, actions) = task.shape();
     let config = QConfig {
         gamma: task.gamma(),
@@ -110,5 +121,5 @@ pub fn run_with(
     }
     record.units = agent.units();
     record.height = agent.height();
-    Ok(record)
+    Ok((record, agent))
 }
