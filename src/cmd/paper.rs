@@ -7,7 +7,7 @@
 
 use super::CliError;
 use crate::fsio::{read_input, write_atomic};
-use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_latest, save};
+use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_latest, load_senses, save};
 use crate::limits::LimitArgs;
 use crate::render::paper_pictures::paper_pictures;
 use clap::{Args, ValueEnum};
@@ -63,6 +63,10 @@ pub struct PaperArgs {
     /// of its files there.
     #[arg(long, value_name = "DIR")]
     resume: Option<PathBuf>,
+    /// The learner's trained senses (written by `tth perception`; default: the built-in ones,
+    /// trained with seed 1).
+    #[arg(long, value_name = "FILE")]
+    perception: Option<PathBuf>,
     #[command(flatten)]
     limits: LimitArgs,
 }
@@ -160,9 +164,10 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
     let limits = args.limits.limits();
     let (mut state, dir) = match &args.resume {
         Some(dir) => {
-            if args.maze.is_some() || args.changed.is_some() {
+            if args.maze.is_some() || args.changed.is_some() || args.perception.is_some() {
                 return Err(CliError::BadInput(
-                    "--resume continues a run with its own mazes: leave out --maze and --changed"
+                    "--resume continues a run with its own mazes and senses: leave out --maze, \
+                     --changed and --perception"
                         .into(),
                 ));
             }
@@ -187,14 +192,16 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
                 FIG5_MAZE,
                 &limits,
             )?;
+            let saved = load_senses(args.perception.as_deref(), &limits)?;
             if let Some(dir) = &args.out {
                 create_dir(dir)?;
             }
             let bar = progress_bar();
-            bar.set_message("training perception, following the teacher");
+            bar.set_message("following the teacher");
             let seed = args.seed.unwrap_or(DEFAULT_SEED);
-            let state = PaperRun::start(maze, changed, &setup, phases_config(&limits), seed)
-                .map_err(cli_error)?;
+            let state =
+                PaperRun::with_senses(maze, changed, &setup, phases_config(&limits), saved, seed)
+                    .map_err(cli_error)?;
             bar.finish_and_clear();
             (state, args.out.clone())
         }
@@ -221,7 +228,7 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
         .ok_or_else(|| CliError::Failure("the run ended before its last phase".into()))?;
     let report = PaperReport::new(&outcome, &state.run.demo, "khepera", &vocabulary());
     let a = &state.apprenticeship;
-    let names = |events: &[tth_adapters::khepera::imitation::Event]| -> Vec<NamedEvent> {
+    let names = |events: &[tth_adapters::khepera::follower::Event]| -> Vec<NamedEvent> {
         events
             .iter()
             .map(|e| NamedEvent {

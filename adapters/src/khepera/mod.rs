@@ -2,7 +2,10 @@
 //! and follower, the decision-level environment and pictures.
 
 pub mod behaviour;
+pub mod detector;
 pub mod env;
+pub mod families;
+pub mod follower;
 pub mod imitation;
 pub mod light;
 pub mod paper;
@@ -11,6 +14,8 @@ pub mod run;
 pub mod senses;
 pub mod sensors;
 pub mod svg;
+pub mod teacher;
+pub mod training;
 pub mod world;
 
 pub use preset::{MotorNoise, Preset, ProximityCurve};
