@@ -256,10 +256,16 @@ fn bad_plans_end_with_exit_2_and_their_place() {
             "not available in this build",
         ),
         (
-            "[[learners]]\nname = \"windowed\"\n",
-            3,
-            8,
-            "not available in this build",
+            "[[learners]]\nname = \"windowed\"\nwindow = 4\n",
+            4,
+            10,
+            "window: must be from 1 to 3, not 4",
+        ),
+        (
+            "[[learners]]\nname = \"q\"\nwindow = 2\n",
+            4,
+            10,
+            "window: only the windowed learner has a window",
         ),
         (
             "[[learners]]\nname = \"q\"\nmax_trials = 0\n",

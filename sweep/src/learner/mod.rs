@@ -13,7 +13,7 @@
 //! | `scratch` | zero network | no | plain Q-learning | 20,000 |
 //! | `imitation-only` | imitation | no | imitating each task's demonstration, no trials | - |
 //! | `tabular` | empty table | no | memoryless tabular Q-learning | 20,000 |
-//! | `windowed` | empty table | no | tabular Q-learning on the last 1 to 3 observations | 20,000 |
+//! | `windowed` | empty table | no | tth-rl's windowed table: the last `window` (1 to 3, default 1) observations and actions | 20,000 |
 //!
 //! [`state`] holds the learner while it runs: the one place that calls `tth-rl`.
 
@@ -59,10 +59,6 @@ impl Method {
             Method::QReplay => Some(
                 "Q-learning with experience replay is not available in this build (it comes with \
                  the replay work of tth-rl)",
-            ),
-            Method::Windowed => Some(
-                "the windowed tabular baseline is not available in this build (it comes with \
-                 tth-rl's windowed.rs)",
             ),
             _ => None,
         }
@@ -171,10 +167,20 @@ impl LearnerSpec {
         if self.method != Method::Imitation && self.max_trials == 0 {
             return Err(("max_trials", "must be at least 1".into()));
         }
-        if let Some(w) = self.window
-            && !(1..=3).contains(&w)
-        {
-            return Err(("window", format!("must be from 1 to 3, not {w}")));
+        match (self.method, self.window) {
+            (Method::Windowed, None) => {
+                return Err((
+                    "window",
+                    "the windowed learner needs one, from 1 to 3".into(),
+                ));
+            }
+            (Method::Windowed, Some(w)) if !(1..=3).contains(&w) => {
+                return Err(("window", format!("must be from 1 to 3, not {w}")));
+            }
+            (Method::Windowed, Some(_)) | (_, None) => {}
+            (_, Some(_)) => {
+                return Err(("window", "only the windowed learner has a window".into()));
+            }
         }
         self.exploration
             .validate(4)

@@ -15,6 +15,7 @@ use tth_core::rng::{Rng, stream};
 use tth_rl::phases::{bootstrap_phase, imitation_phase, streams};
 use tth_rl::rollout::{Rollout, greedy_rollout};
 use tth_rl::tabular::TabularQ;
+use tth_rl::windowed::{WindowedConfig, WindowedQ};
 use tth_rl::{
     ContinualLearner, Demonstration, Environment, Episode, ExplorationConfig, Learner, QLearner,
     Trial, TrialRecord, imitate,
@@ -28,6 +29,7 @@ enum Body {
     Q(Box<QLearner>),
     Continual(Box<ContinualLearner>),
     Table(Box<TabularQ<ExplorationConfig>>),
+    Window(Box<WindowedQ<ExplorationConfig>>),
 }
 
 /// A stage's trials, `solved_at` and `converged_at`.
@@ -77,13 +79,29 @@ impl LearnerState {
     pub fn new(spec: &LearnerSpec, seed: u64, keep_trials: bool) -> Result<Self, String> {
         let p = &spec.phases;
         let body = match (spec.method, spec.start) {
-            (Method::Tabular | Method::Windowed, _) => Body::Table(Box::new(TabularQ::new(
+            (Method::Tabular, _) => Body::Table(Box::new(TabularQ::new(
                 p.network.outputs,
                 p.network.learning_rate,
                 p.bootstrap.q,
                 spec.exploration,
                 stream(seed, streams::BOOTSTRAP),
             ))),
+            (Method::Windowed, _) => {
+                let windowed = WindowedConfig {
+                    window: spec.window.ok_or("the windowed learner needs a window")?,
+                    learning_rate: p.network.learning_rate,
+                };
+                Body::Window(Box::new(
+                    WindowedQ::new(
+                        p.network.outputs,
+                        windowed,
+                        p.bootstrap.q,
+                        spec.exploration,
+                        stream(seed, streams::BOOTSTRAP),
+                    )
+                    .map_err(text)?,
+                ))
+            }
             (_, Start::Imitation) => Body::Net(Box::new(p.network.build().map_err(text)?)),
             (_, Start::Scratch) => {
                 let mut config = p.network.clone();
@@ -108,6 +126,7 @@ impl LearnerState {
             Body::Q(q) => q.greedy(env, start, max_steps),
             Body::Continual(c) => c.greedy(env, start, max_steps),
             Body::Table(t) => t.greedy(env, start, max_steps),
+            Body::Window(w) => w.greedy(env, start, max_steps),
         }
         .map_err(text)
     }
@@ -123,7 +142,7 @@ impl LearnerState {
             Body::Net(net) => net.high_level_units(),
             Body::Q(q) => q.network().high_level_units(),
             Body::Continual(c) => c.ltm().high_level_units(),
-            Body::Table(_) => 0,
+            Body::Table(_) | Body::Window(_) => 0,
         }
     }
 
@@ -133,7 +152,8 @@ impl LearnerState {
         let tolerance = self.spec.phases.bootstrap.tolerance;
         let gamma = self.spec.phases.bootstrap.q.gamma;
         let converged = path.solved
-            && (matches!(self.body, Body::Table(_)) || greedy_td_error(&path, gamma) < tolerance);
+            && (matches!(self.body, Body::Table(_) | Body::Window(_))
+                || greedy_td_error(&path, gamma) < tolerance);
         Ok((path.solved, converged))
     }
 
@@ -178,6 +198,7 @@ impl LearnerState {
             Body::Q(q) => q.trial(env, trial),
             Body::Continual(c) => c.trial(env, trial),
             Body::Table(t) => t.trial(env, trial),
+            Body::Window(w) => w.trial(env, trial),
             Body::Net(_) => unreachable!("replaced above"),
         }
         .map_err(text)
