@@ -6,16 +6,26 @@ use tth_adapters::sequences::epochs::EpochProtocol;
 use tth_adapters::sequences::gap::GapTask;
 use tth_adapters::sequences::report::ring_gap;
 
+/// The README's epochs for the TTH (gaps 2 to 24), which the changes made for Ring's Reber
+/// figure (issue 14) must keep: the task and the zero initial weights are deterministic, so a
+/// change of the learning rule shows here as a change of epochs.
+const OUR_EPOCHS: [(usize, u64); 6] = [(2, 7), (4, 8), (6, 10), (8, 13), (10, 15), (24, 34)];
+
 /// Runs three seeds of a gap and checks each against Ring: solved, epochs within 2x, units
-/// within 1.5x (either way).
+/// within 1.5x (either way); and the epochs against the README's.
 fn check_gap(gap: usize) {
     let task = GapTask::new(gap).unwrap();
     let setup = TthSetup::gap(task);
     let (epochs, units) = ring_gap(gap).unwrap();
+    let ours = OUR_EPOCHS.iter().find(|(g, _)| *g == gap).unwrap().1;
     for seed in 1..=3 {
         let r = benchmark::gap_tth(&setup, task, seed, &EpochProtocol::gap(1_000), &mut |_| {})
             .unwrap();
         assert!(r.solved, "gap {gap}, seed {seed}");
+        assert_eq!(
+            r.presentations, ours,
+            "gap {gap}, seed {seed}: the README's epochs"
+        );
         assert_eq!(r.test_accuracy, 1.0);
         let ratio = r.presentations as f64 / epochs as f64;
         assert!(
