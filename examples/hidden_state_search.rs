@@ -136,22 +136,12 @@ fn windowed_rows(windows: &[usize], epsilons: &[f64], rates: &[f64]) -> Vec<Rows
         .collect()
 }
 
-fn settings(eta: f64, theta: f64, sigma: f64, active_only: bool, epsilon: f64) -> TthSettings {
-    TthSettings {
-        eta,
-        theta,
-        sigma,
-        active_only,
-        epsilon,
-    }
-}
-
 fn cheese() {
     let mut rows = Vec::new();
     for epsilon in [0.05, 0.1, 0.2] {
         for eta in [0.3, 0.5, 0.7] {
             for theta in [0.01, 0.05, 0.1] {
-                rows.push(tth_row(settings(eta, theta, 0.3, false, epsilon)));
+                rows.push(tth_row(TthSettings::new(eta, theta, 0.3, false, epsilon)));
             }
         }
     }
@@ -164,14 +154,14 @@ fn cheese() {
 fn tmaze() {
     let lengths = [2, 8, 16].map(|length| Task::TMaze { length });
     let candidates = [
-        settings(0.01, 0.02, 0.3, false, 0.2),
-        settings(0.03, 0.02, 0.3, false, 0.2),
-        settings(0.03, 0.1, 0.3, true, 0.2),
-        settings(0.02, 0.03, 0.1, true, 0.1),
-        settings(0.02, 0.06, 0.1, true, 0.1),
-        settings(0.02, 0.03, 0.05, true, 0.1),
-        settings(0.02, 0.06, 0.05, true, 0.1),
-        settings(0.05, 0.03, 0.1, true, 0.1),
+        TthSettings::new(0.01, 0.02, 0.3, false, 0.2),
+        TthSettings::new(0.03, 0.02, 0.3, false, 0.2),
+        TthSettings::new(0.03, 0.1, 0.3, true, 0.2),
+        TthSettings::new(0.02, 0.03, 0.1, true, 0.1),
+        TthSettings::new(0.02, 0.06, 0.1, true, 0.1),
+        TthSettings::new(0.02, 0.03, 0.05, true, 0.1),
+        TthSettings::new(0.02, 0.06, 0.05, true, 0.1),
+        TthSettings::new(0.05, 0.03, 0.1, true, 0.1),
     ];
     let rows = candidates.into_iter().map(tth_row).collect();
     grid("T-maze, TTH", &lengths, 500_000, rows);
@@ -190,7 +180,7 @@ fn tiger() {
     let mut rows = Vec::new();
     for eta in [0.03, 0.1, 0.3] {
         for theta in [0.05, 0.2, 0.5] {
-            rows.push(tth_row(settings(eta, theta, 0.3, false, 0.2)));
+            rows.push(tth_row(TthSettings::new(eta, theta, 0.3, false, 0.2)));
         }
     }
     grid("Tiger, TTH", &[Task::Tiger { depth: 4 }], 200_000, rows);

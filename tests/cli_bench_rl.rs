@@ -3,18 +3,11 @@
 
 mod common;
 
-use common::tth;
-use std::path::PathBuf;
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("tth-cli-bench-rl-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
+use common::{scratch, tth};
 
 #[test]
 fn cheese_report_has_every_learner_and_its_runs() {
-    let path = scratch("cheese.json");
+    let path = scratch("bench-rl-cheese").join("cheese.json");
     let out = tth(&[
         "bench-rl",
         "cheese",
@@ -59,6 +52,7 @@ fn cheese_report_has_every_learner_and_its_runs() {
         }
         let solved = runs.iter().filter(|r| r["solved"] == true).count();
         assert_eq!(l["solved_runs"].as_u64().unwrap() as usize, solved);
+        assert_eq!(l["run_count"], 2);
     }
     // The TTH learner reaches the optimum in both runs, the window of one in neither.
     assert_eq!(v["learners"][0]["solved_runs"], 2);
@@ -69,7 +63,7 @@ fn cheese_report_has_every_learner_and_its_runs() {
 
 #[test]
 fn bad_flags_exit_2_and_write_nothing() {
-    let path = scratch("never.json");
+    let path = scratch("bench-rl-bad-flags").join("never.json");
     let json = path.to_str().unwrap();
     for args in [
         vec!["bench-rl", "tmaze", "--json", json],

@@ -44,6 +44,17 @@ pub struct TthSettings {
 }
 
 impl TthSettings {
+    /// The settings, in the order of the fields.
+    pub const fn new(eta: f64, theta: f64, sigma: f64, active_only: bool, epsilon: f64) -> Self {
+        TthSettings {
+            eta,
+            theta,
+            sigma,
+            active_only,
+            epsilon,
+        }
+    }
+
     /// The learner.
     pub fn spec(&self) -> LearnerSpec {
         let mut network = Preset::PaperUtilities.config(1, 1);
@@ -62,22 +73,6 @@ impl TthSettings {
     }
 }
 
-const fn settings(
-    eta: f64,
-    theta: f64,
-    sigma: f64,
-    active_only: bool,
-    epsilon: f64,
-) -> TthSettings {
-    TthSettings {
-        eta,
-        theta,
-        sigma,
-        active_only,
-        epsilon,
-    }
-}
-
 impl TthSettings {
     /// The settings chosen for `task` on seeds 101-110: the cheese maze with eta 0.3, Theta
     /// 0.01, sigma 0.3, epsilon 0.2; the T-maze, whose signal must cross the corridor, with
@@ -86,9 +81,9 @@ impl TthSettings {
     /// problem with eta 0.3, Theta 0.2, sigma 0.3, epsilon 0.2.
     pub fn chosen(task: &Task) -> TthSettings {
         match task {
-            Task::Cheese => settings(0.3, 0.01, 0.3, false, 0.2),
-            Task::TMaze { .. } => settings(0.02, 0.03, 0.05, true, 0.1),
-            Task::Tiger { .. } => settings(0.3, 0.2, 0.3, false, 0.2),
+            Task::Cheese => TthSettings::new(0.3, 0.01, 0.3, false, 0.2),
+            Task::TMaze { .. } => TthSettings::new(0.02, 0.03, 0.05, true, 0.1),
+            Task::Tiger { .. } => TthSettings::new(0.3, 0.2, 0.3, false, 0.2),
         }
     }
 }

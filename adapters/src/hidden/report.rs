@@ -9,6 +9,8 @@ use serde::{Deserialize, Serialize};
 /// more than any budget, so a median over fewer than half solved is none), units over all.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
+    /// Runs made (`run_count` in JSON, where the learner's report lists the `runs`).
+    #[serde(rename = "run_count")]
     pub runs: usize,
     pub solved_runs: usize,
     /// The median of the steps, unsolved runs counted as larger than any; the lower middle
