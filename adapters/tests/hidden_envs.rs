@@ -31,10 +31,10 @@ fn tiger_passes_the_suite_from_either_door() {
     let mut o = [0.0; 3];
     let mut heard_left = [0, 0];
     for seed in 0..400 {
-        for start in 0..2 {
+        for (start, heard) in heard_left.iter_mut().enumerate() {
             env.reset(Episode { seed, start }, &mut o).unwrap();
             env.step(tth_adapters::tiger::LISTEN, &mut o).unwrap();
-            heard_left[start] += usize::from(o[tth_adapters::tiger::HEAR_LEFT] == 1.0);
+            *heard += usize::from(o[tth_adapters::tiger::HEAR_LEFT] == 1.0);
         }
     }
     assert!(heard_left[0] > 300 && heard_left[1] < 100, "{heard_left:?}");

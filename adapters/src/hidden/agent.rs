@@ -147,30 +147,35 @@ impl LearnerSpec {
                     outputs: actions,
                     ..network.clone()
                 };
-                Agent::Tth(QLearner::new(network.build()?, config, *exploration, rng)?)
+                Agent::Tth(Box::new(QLearner::new(
+                    network.build()?,
+                    config,
+                    *exploration,
+                    rng,
+                )?))
             }
             LearnerSpec::Windowed {
                 config: windowed,
                 exploration,
             } => {
                 exploration.validate(actions)?;
-                Agent::Windowed(WindowedQ::new(
+                Agent::Windowed(Box::new(WindowedQ::new(
                     actions,
                     *windowed,
                     config,
                     *exploration,
                     rng,
-                )?)
+                )?))
             }
         })
     }
 }
 
-/// A learner in the middle of its life.
+/// A learner in the middle of its life (boxed: a network or a table is large, the handle small).
 #[derive(Debug, Clone)]
 pub enum Agent {
-    Tth(QLearner<ExplorationConfig>),
-    Windowed(WindowedQ<ExplorationConfig>),
+    Tth(Box<QLearner<ExplorationConfig>>),
+    Windowed(Box<WindowedQ<ExplorationConfig>>),
 }
 
 impl Agent {

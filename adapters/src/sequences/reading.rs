@@ -42,7 +42,7 @@ impl GrowthTest {
 
     fn name(self) -> String {
         match self {
-            GrowthTest::Ratio { theta } if theta == 1.0 => "theta-1".into(),
+            GrowthTest::Ratio { theta: 1.0 } => "theta-1".into(),
             GrowthTest::Ratio { theta } => format!("ratio-{theta}"),
             GrowthTest::Product { theta } => format!("product-{theta}"),
         }
