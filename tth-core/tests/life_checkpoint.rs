@@ -170,14 +170,15 @@ fn a_resealed_payload_that_does_not_decode_is_refused_not_a_panic() {
     }
 }
 
-/// A checkpoint written before the units-per-step choice existed (format 1, the Fig. 2 run
-/// after 6 epochs, `tests/data/format1-fig2-epoch6.ckpt`) still reads, as one unit per step,
-/// and this build writes it back to the same bytes.
+/// A checkpoint as a build without the units-per-step choice writes it (format 2, the Fig. 2
+/// run after 6 epochs, `tests/data/format2-fig2-epoch6.ckpt`: the choice is an appended
+/// variant, so such files have the same bytes) still reads, as one unit per step, and this
+/// build writes it back to the same bytes.
 #[test]
 fn a_checkpoint_from_before_units_per_step_still_reads() {
     let bytes = std::fs::read(
         std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("tests/data/format1-fig2-epoch6.ckpt"),
+            .join("tests/data/format2-fig2-epoch6.ckpt"),
     )
     .unwrap();
     let old = Checkpoint::decode(&bytes).unwrap();
