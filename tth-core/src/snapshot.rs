@@ -6,7 +6,7 @@
 //! the state field by field with plain serde shapes; building a `Tth` from it names every field,
 //! so a field added to the network fails to compile here instead of being silently dropped.
 
-use crate::config::{InitialWeights, KernelChoice, TthConfig};
+use crate::config::{InitialWeights, KernelChoice, StepSize, TthConfig};
 use crate::growth::{GrowthConfig, GrowthEvent, GrowthRule, StatisticsMode, UnitsPerStep};
 use crate::history::InputHistory;
 use crate::matrix::Matrix;
@@ -66,6 +66,7 @@ struct ConfigImage {
     outputs: usize,
     bias: Option<f64>,
     learning_rate: f64,
+    step_size: StepSize,
     rule: RuleImage,
     sigma: f64,
     statistics: StatisticsMode,
@@ -94,6 +95,7 @@ pub(crate) struct NetworkImage {
     mabs: Matrix,
     pending: Option<Matrix>,
     delta: Vec<f64>,
+    step_scale: Vec<f64>,
     source_slot: Vec<usize>,
     growth_log: Vec<GrowthEvent>,
     refused_growth: u64,
@@ -118,6 +120,7 @@ impl From<&TthConfig> for ConfigImage {
             outputs: c.outputs,
             bias: c.bias,
             learning_rate: c.learning_rate,
+            step_size: c.step_size,
             rule: RuleImage::of(&c.growth),
             sigma: c.growth.sigma,
             statistics: c.growth.statistics,
@@ -142,6 +145,7 @@ impl From<ConfigImage> for TthConfig {
             outputs: c.outputs,
             bias: c.bias,
             learning_rate: c.learning_rate,
+            step_size: c.step_size,
             growth: GrowthConfig {
                 rule,
                 sigma: c.sigma,
@@ -178,6 +182,7 @@ impl From<&Tth> for NetworkImage {
             mabs: n.mabs.clone(),
             pending: n.pending.clone(),
             delta: n.delta.clone(),
+            step_scale: n.step_scale.clone(),
             source_slot: n.source_slot.clone(),
             growth_log: n.growth_log.clone(),
             refused_growth: n.refused_growth,
@@ -222,6 +227,7 @@ impl NetworkImage {
             mabs: self.mabs,
             pending: self.pending,
             delta: self.delta,
+            step_scale: self.step_scale,
             source_slot: self.source_slot,
             growth_log: self.growth_log,
             refused_growth: self.refused_growth,

@@ -9,6 +9,10 @@
 //! - [`qlearn`]: Lin's connectionist Q-learning on a TTH ([`QLearner`]), online with the
 //!   delayed learn; the learning-rate guidance is there.
 //! - [`continual`]: the LTM/STM learner of the paper's Fig. 4 ([`ContinualLearner`]).
+//! - [`replay`]: Lin's experience replay and teaching: stored trials replayed into a network,
+//!   in time order or backwards, from a bounded buffer.
+//! - [`search`]: the continual learner's systematic search (which actions failed or went on
+//!   after each trial history).
 //! - [`tabular`]: a memoryless tabular Q-learner, the baseline without context.
 //! - [`windowed`]: tabular Q-learning on the last k observations and actions, the baseline
 //!   with a fixed memory.
@@ -17,7 +21,8 @@
 //!   policy from every start state; [`pomdp_env`]: any of them as an environment.
 //! - [`explore`]: exploration strategies (utility-proportional, epsilon-greedy, Boltzmann,
 //!   greedy; ties broken at random from the seeded stream).
-//! - [`imitation`]: demonstrations to supervised sequences, and training on them.
+//! - [`imitation`]: demonstrations to supervised sequences, and training on them (within a
+//!   budget that grows with the events, restarting at a smaller rate when it diverges).
 //! - [`record`]: trial records (summaries, per-step records on request) and measures.
 //! - [`rollout`]: the greedy path (the network untouched) and the paper's table layout.
 //! - [`phases`]: the three phases (imitation, bootstrapping, adaptation) as one runner.
@@ -85,8 +90,10 @@ pub mod pomdp_env;
 pub mod progress;
 pub mod qlearn;
 pub mod record;
+pub mod replay;
 pub mod report;
 pub mod rollout;
+pub mod search;
 pub mod tabular;
 pub mod trial;
 pub mod windowed;
@@ -95,16 +102,21 @@ pub use tth_core::Rng;
 /// Seeded random streams (re-exported from the engine).
 pub use tth_core::rng;
 
-pub use continual::{ContinualConfig, ContinualLearner, Dominance, NetworkChoice, ReplayReport};
+pub use continual::{
+    ContinualConfig, ContinualLearner, Dominance, NetworkChoice, ReplayReport, SearchConfig,
+};
 pub use env::{EnvError, Environment, Episode, Outcome, Space};
 pub use error::{Result, RlError};
 pub use explore::{
     Boltzmann, EpsilonGreedy, Exploration, ExplorationConfig, Greedy, UtilityProportional,
 };
-pub use imitation::{DemoStep, Demonstration, demonstrations_to_dataset, imitate};
+pub use imitation::{
+    DemoStep, Demonstration, ImitationConfig, demonstrations_to_dataset, imitate,
+    imitate_with_control,
+};
 pub use phases::{
     AdaptationOutcome, BootstrapConfig, BootstrapOutcome, ImitationOutcome, PhasesConfig,
-    PhasesOutcome, run_phases,
+    PhasesOutcome, Preset, run_phases,
 };
 pub use policy::{GreedyPolicy, TthPolicy};
 pub use pomdp::{DeterministicPomdp, PomdpStep};
@@ -112,6 +124,7 @@ pub use pomdp_env::PomdpEnv;
 pub use progress::{Phase, PhasedRun};
 pub use qlearn::{QConfig, QLearner};
 pub use record::{StepRecord, TrialEnd, TrialLog, TrialRecord, median_trials};
+pub use replay::{ReplayConfig, ReplayOrder, StoredTrial};
 pub use rollout::{Rollout, TableRow, greedy_rollout};
 pub use tabular::TabularQ;
 pub use trial::{Flow, Learner, StepView, Trial, TrialError};

@@ -9,21 +9,30 @@
 //! Bootstrapping explores greedily by default: after imitation the net already follows the
 //! teacher's path, and the paper's Fig. 3 shows the utilities of that path only; any
 //! [`ExplorationConfig`] can be chosen instead. It stops at the first solved trial whose
-//! largest chosen-action error is below `tolerance`.
+//! largest chosen-action error is below `tolerance`. A trial that diverges is taken back (the
+//! network as it was before it) and bootstrapping goes on at half the rate, at most
+//! `rate_restarts` times, each reported.
+//!
+//! Two presets ([`Preset`]): the paper's parameters ([`PhasesConfig::paper`], the default,
+//! which reproduces Figs. 2, 3 and 6), and a robust setting for long paths and changed mazes
+//! ([`PhasesConfig::robust`]), chosen on generated maze families (generator seeds 101-200):
+//! normalised steps and on-change growth statistics in the network, lesson replay while
+//! bootstrapping, and the continual learner's systematic search and kept successes.
 
 use crate::continual::{ContinualConfig, ContinualLearner};
 use crate::env::{Environment, Episode};
 use crate::error::{Result, RlError};
 use crate::explore::ExplorationConfig;
-use crate::imitation::{Demonstration, imitate};
+use crate::imitation::{Demonstration, ImitationAttempt, ImitationConfig, imitate_with_control};
 use crate::qlearn::{QConfig, QLearner};
 use crate::record::TrialLog;
+use crate::replay::{ReplayConfig, ReplayOrder, StoredTrial, is_divergence};
 use crate::rollout::{Rollout, greedy_rollout};
 use crate::trial::{Learner, Trial};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 use tth_core::rng::stream;
-use tth_core::{GrowthConfig, Preset, TrainReport, TrainerConfig, Tth, TthConfig};
+use tth_core::{GrowthConfig, StatisticsMode, StepSize, TrainReport, Tth, TthConfig};
 
 /// Everything the three phases need.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -31,8 +40,8 @@ use tth_core::{GrowthConfig, Preset, TrainReport, TrainerConfig, Tth, TthConfig}
 pub struct PhasesConfig {
     /// The network before imitation (the paper's: eta 0.5, sigma 0.3, Theta 0.05).
     pub network: TthConfig,
-    /// The supervised trainer of the imitation phase.
-    pub imitation: TrainerConfig,
+    /// The imitation phase: its trainer, its budget and its restarts.
+    pub imitation: ImitationConfig,
     /// Growth while utilities form (the paper's: the difference test, Theta 0.01).
     pub utilities_growth: GrowthConfig,
     /// Bootstrapping by Q-learning.
@@ -44,19 +53,111 @@ pub struct PhasesConfig {
 }
 
 impl Default for PhasesConfig {
-    /// The paper's parameters.
+    /// The paper's parameters ([`PhasesConfig::paper`]).
     fn default() -> Self {
+        PhasesConfig::paper()
+    }
+}
+
+/// A named set of parameters for the three phases.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Preset {
+    /// The paper's ([`PhasesConfig::paper`]).
+    Paper,
+    /// For long paths and changed mazes ([`PhasesConfig::robust`]).
+    Robust,
+}
+
+impl Preset {
+    /// Both, in order.
+    pub const ALL: [Preset; 2] = [Preset::Paper, Preset::Robust];
+
+    /// The name on the command line and in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Paper => "paper",
+            Preset::Robust => "robust",
+        }
+    }
+
+    /// The preset called `name`.
+    pub fn from_name(name: &str) -> Option<Preset> {
+        Self::ALL.into_iter().find(|p| p.name() == name)
+    }
+
+    /// Its parameters.
+    pub fn config(self) -> PhasesConfig {
+        match self {
+            Preset::Paper => PhasesConfig::paper(),
+            Preset::Robust => PhasesConfig::robust(),
+        }
+    }
+}
+
+impl PhasesConfig {
+    /// The paper's parameters: the imitation network of Fig. 2 (eta 0.5, sigma 0.3, the
+    /// difference test with Theta 0.05), utilities grown with Theta 0.01, greedy
+    /// bootstrapping, the continual learner's paper defaults, 500 adaptation trials. Imitation
+    /// gets a budget that grows with the events and restarts at half the rate
+    /// ([`ImitationConfig::default`]), which leaves Fig. 2 as it is.
+    pub fn paper() -> Self {
         PhasesConfig {
             network: TthConfig::default(),
-            imitation: TrainerConfig {
-                max_epochs: 30,
-                ..TrainerConfig::default()
-            },
-            utilities_growth: Preset::PaperUtilities.config(4, 4).growth,
+            imitation: ImitationConfig::default(),
+            utilities_growth: tth_core::Preset::PaperUtilities.config(4, 4).growth,
             bootstrap: BootstrapConfig::default(),
             continual: ContinualConfig::default(),
             adaptation_max_trials: 500,
         }
+    }
+
+    /// The robust setting, chosen on generated maze families of every kind with 4 to 16
+    /// events (generator seeds 101-200):
+    /// - normalised steps ([`StepSize::Normalised`]) and on-change growth statistics
+    ///   ([`StatisticsMode::OnChange`]) for imitation and utilities alike: with fixed steps
+    ///   the deep chains long event sequences need overshoot and diverge, and with every-step
+    ///   statistics a conflict met once per sequence never reaches the growth test;
+    /// - bootstrapping replays the imitation lesson once, backwards, after every trial
+    ///   (Lin's teaching), so the utilities along the taught path converge in under 3 trials
+    ///   per event, and ties are no trap;
+    /// - the continual learner's robust setting ([`ContinualConfig::robust`]) with the
+    ///   lesson kept among its successes;
+    /// - at most 100 adaptation trials.
+    pub fn robust() -> Self {
+        let paper = PhasesConfig::paper();
+        PhasesConfig {
+            network: robust_network(paper.network.clone()),
+            utilities_growth: robust_network(TthConfig {
+                growth: paper.utilities_growth.clone(),
+                ..paper.network.clone()
+            })
+            .growth,
+            bootstrap: BootstrapConfig {
+                replay: ReplayConfig {
+                    lesson_passes: 1,
+                    order: ReplayOrder::Backward,
+                    ..ReplayConfig::default()
+                },
+                ..BootstrapConfig::default()
+            },
+            continual: ContinualConfig::robust(),
+            adaptation_max_trials: 100,
+            ..paper
+        }
+    }
+}
+
+/// `config` with the robust preset's learning rule: normalised steps and on-change growth
+/// statistics ([`PhasesConfig::robust`] says why).
+pub fn robust_network(config: TthConfig) -> TthConfig {
+    TthConfig {
+        step_size: StepSize::Normalised,
+        growth: GrowthConfig {
+            statistics: StatisticsMode::OnChange,
+            ..config.growth.clone()
+        },
+        ..config
     }
 }
 
@@ -72,6 +173,10 @@ pub struct BootstrapConfig {
     pub max_trials: usize,
     /// Converged: a solved trial whose chosen actions' errors are all below this.
     pub tolerance: f64,
+    /// Experience replay and lesson replay after each trial (none in the paper).
+    pub replay: ReplayConfig,
+    /// Times a diverging trial may be taken back and bootstrapping go on at half the rate.
+    pub rate_restarts: usize,
 }
 
 impl Default for BootstrapConfig {
@@ -82,6 +187,8 @@ impl Default for BootstrapConfig {
             exploration: ExplorationConfig::Greedy,
             max_trials: 100,
             tolerance: 0.01,
+            replay: ReplayConfig::default(),
+            rate_restarts: 3,
         }
     }
 }
@@ -89,10 +196,31 @@ impl Default for BootstrapConfig {
 /// What imitation did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ImitationOutcome {
-    /// The supervised trainer's report.
+    /// The supervised trainer's report (of the last attempt).
     pub train: TrainReport,
+    /// Every attempt: its learning rate, epochs and how it ended.
+    pub attempts: Vec<ImitationAttempt>,
     /// The greedy path after imitation.
     pub rollout: Rollout,
+}
+
+impl ImitationOutcome {
+    /// An error unless imitation converged (the next phase needs it), naming the attempts.
+    pub fn require_converged(&self) -> Result<()> {
+        if self.train.converged {
+            return Ok(());
+        }
+        let rates: Vec<String> = self
+            .attempts
+            .iter()
+            .map(|a| format!("{} ({} epochs)", a.learning_rate, a.epochs))
+            .collect();
+        Err(RlError::NotConverged(format!(
+            "imitation did not converge in {} attempts at learning rates {}",
+            self.attempts.len(),
+            rates.join(", ")
+        )))
+    }
 }
 
 /// What bootstrapping did.
@@ -102,8 +230,21 @@ pub struct BootstrapOutcome {
     pub log: TrialLog,
     /// The trial after which the utilities had converged.
     pub converged_at: Option<usize>,
+    /// Diverging trials taken back (each halved the rate).
+    pub rate_restarts: usize,
+    /// The learning rate at the end.
+    pub learning_rate: f64,
     /// The greedy path after bootstrapping.
     pub rollout: Rollout,
+}
+
+impl BootstrapOutcome {
+    /// The demonstration as a success for the continual learner to keep: it ends with the
+    /// reward of the last trial, if that trial solved the task.
+    pub fn lesson(&self, demo: &Demonstration) -> Option<StoredTrial> {
+        let last = self.log.trials.last().filter(|t| t.solved)?;
+        Some(StoredTrial::from_demonstration(demo, last.reward))
+    }
 }
 
 /// What adaptation did.
@@ -152,10 +293,25 @@ pub fn imitation_phase(
     demo: &Demonstration,
     config: &PhasesConfig,
 ) -> Result<(Tth, ImitationOutcome)> {
-    let mut net = config.network.build()?;
-    let train = imitate(&mut net, std::slice::from_ref(demo), &config.imitation)?;
+    let fresh = config.network.build()?;
+    let (net, train, attempts) =
+        imitate_with_control(&fresh, std::slice::from_ref(demo), &config.imitation)?;
+    let Some(train) = train else {
+        return Err(RlError::NotConverged(format!(
+            "imitation diverged in all {} attempts (the last at learning rate {})",
+            attempts.len(),
+            attempts.last().map_or(0.0, |a| a.learning_rate)
+        )));
+    };
     let rollout = greedy_rollout(&net, env, Episode::default(), config.bootstrap.q.max_steps)?;
-    Ok((net, ImitationOutcome { train, rollout }))
+    Ok((
+        net,
+        ImitationOutcome {
+            train,
+            attempts,
+            rollout,
+        },
+    ))
 }
 
 /// Phase 2: Q-learning on `net` in `env` until its utilities converge; returns the network
@@ -163,6 +319,7 @@ pub fn imitation_phase(
 pub fn bootstrap_phase(
     net: Tth,
     env: &mut dyn Environment,
+    demo: &Demonstration,
     config: &BootstrapConfig,
     seed: u64,
 ) -> Result<(Tth, BootstrapOutcome)> {
@@ -172,23 +329,40 @@ pub fn bootstrap_phase(
         config.q,
         config.exploration,
         stream(seed, streams::BOOTSTRAP),
-    )?;
+    )?
+    .with_replay(config.replay, vec![demo.clone()]);
     let mut env_seeds = stream(seed, streams::BOOTSTRAP_ENV);
     let mut log = TrialLog::default();
     let mut converged_at = None;
-    for trial in 1..=config.max_trials {
-        let record = learner.trial(env, Trial::new(trial).seeded(env_seeds.random()))?;
+    let mut rate_restarts = 0;
+    let mut trial = 1;
+    while trial <= config.max_trials {
+        let before = learner.clone();
+        let record = match learner.trial(env, Trial::new(trial).seeded(env_seeds.random())) {
+            Ok(record) => record,
+            Err(e) if is_divergence(&e.error) && rate_restarts < config.rate_restarts => {
+                rate_restarts += 1;
+                let rate = before.network().config().learning_rate * 0.5;
+                learner = before;
+                learner.network_mut().set_learning_rate(rate)?;
+                continue;
+            }
+            Err(e) => return Err(e.into()),
+        };
         let done = record.solved && record.largest_error < config.tolerance;
         log.push(record);
         if done {
             converged_at = Some(trial);
             break;
         }
+        trial += 1;
     }
     let rollout = learner.greedy(env, Episode::default(), config.q.max_steps)?;
     let outcome = BootstrapOutcome {
         log,
         converged_at,
+        rate_restarts,
+        learning_rate: learner.network().config().learning_rate,
         rollout,
     };
     Ok((learner.into_network(), outcome))
@@ -200,11 +374,15 @@ pub fn adaptation_phase(
     net: Tth,
     changed: &mut dyn Environment,
     earlier: &mut [&mut dyn Environment],
+    lesson: Option<StoredTrial>,
     config: &PhasesConfig,
     seed: u64,
 ) -> Result<AdaptationOutcome> {
     let mut learner =
         ContinualLearner::new(net, config.continual, stream(seed, streams::ADAPTATION))?;
+    if let Some(lesson) = lesson {
+        learner = learner.with_lesson(lesson);
+    }
     let mut env_seeds = stream(seed, streams::ADAPTATION_ENV);
     let max_steps = config.continual.q.max_steps;
     let start = Episode::default();
@@ -243,15 +421,11 @@ pub fn run_phases(
     seed: u64,
 ) -> Result<PhasesOutcome> {
     let (mut net, imitation) = imitation_phase(original, demo, config)?;
-    if !imitation.train.converged {
-        return Err(RlError::NotConverged(format!(
-            "imitation did not converge in {} epochs",
-            imitation.train.epochs
-        )));
-    }
+    imitation.require_converged()?;
     net.set_growth(config.utilities_growth.clone())?;
-    let (net, bootstrap) = bootstrap_phase(net, original, &config.bootstrap, seed)?;
-    let adaptation = adaptation_phase(net, changed, &mut [original], config, seed)?;
+    let (net, bootstrap) = bootstrap_phase(net, original, demo, &config.bootstrap, seed)?;
+    let lesson = bootstrap.lesson(demo);
+    let adaptation = adaptation_phase(net, changed, &mut [original], lesson, config, seed)?;
     Ok(PhasesOutcome {
         seed,
         imitation,

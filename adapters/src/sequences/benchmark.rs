@@ -117,6 +117,7 @@ impl TthSetup {
         let stats = match g.statistics {
             StatisticsMode::EveryStep => "every-step statistics",
             StatisticsMode::ActiveOnly => "active-only statistics",
+            StatisticsMode::OnChange => "on-change statistics",
         };
         let per_step = match g.units_per_step {
             UnitsPerStep::OnePerUnit => "one unit per unit and step",
