@@ -170,24 +170,24 @@ fn a_resealed_payload_that_does_not_decode_is_refused_not_a_panic() {
     }
 }
 
-/// A checkpoint as a build without the units-per-step choice writes it (format 2, the Fig. 2
-/// run after 6 epochs, `tests/data/format2-fig2-epoch6.ckpt`: the choice is an appended
-/// variant, so such files have the same bytes) still reads, as one unit per step, and this
-/// build writes it back to the same bytes.
+/// The shipped format-2 file (the Fig. 2 run after 6 epochs, before the step-size choice
+/// moved the format to 3) is refused by its version, not misread; a checkpoint of this format
+/// reads back as one unit per step, and every-weight growth survives the round trip.
 #[test]
-fn a_checkpoint_from_before_units_per_step_still_reads() {
+fn units_per_step_survives_a_checkpoint_and_format_2_is_refused() {
     let bytes = std::fs::read(
         std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("tests/data/format2-fig2-epoch6.ckpt"),
     )
     .unwrap();
-    let old = Checkpoint::decode(&bytes).unwrap();
+    let refused = Checkpoint::decode(&bytes).unwrap_err().to_string();
+    assert!(refused.contains('2'), "{refused}");
+    let old = Checkpoint::decode(&checkpoint_mid_run().encode().unwrap()).unwrap();
+    assert_eq!(old, checkpoint_mid_run());
     assert_eq!(
         old.network.config().growth.units_per_step,
         tth_core::UnitsPerStep::OnePerUnit
     );
-    assert_eq!(old, checkpoint_mid_run());
-    assert_eq!(old.encode().unwrap(), bytes);
     let mut every = old.clone();
     let growth = tth_core::GrowthConfig {
         units_per_step: tth_core::UnitsPerStep::EveryWeight,
