@@ -169,3 +169,31 @@ fn a_resealed_payload_that_does_not_decode_is_refused_not_a_panic() {
         }
     }
 }
+
+/// The shipped format-2 file (the Fig. 2 run after 6 epochs, before the step-size choice
+/// moved the format to 3) is refused by its version, not misread; a checkpoint of this format
+/// reads back as one unit per step, and every-weight growth survives the round trip.
+#[test]
+fn units_per_step_survives_a_checkpoint_and_format_2_is_refused() {
+    let bytes = std::fs::read(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data/format2-fig2-epoch6.ckpt"),
+    )
+    .unwrap();
+    let refused = Checkpoint::decode(&bytes).unwrap_err().to_string();
+    assert!(refused.contains('2'), "{refused}");
+    let old = Checkpoint::decode(&checkpoint_mid_run().encode().unwrap()).unwrap();
+    assert_eq!(old, checkpoint_mid_run());
+    assert_eq!(
+        old.network.config().growth.units_per_step,
+        tth_core::UnitsPerStep::OnePerUnit
+    );
+    let mut every = old.clone();
+    let growth = tth_core::GrowthConfig {
+        units_per_step: tth_core::UnitsPerStep::EveryWeight,
+        ..every.network.config().growth.clone()
+    };
+    every.network.set_growth(growth).unwrap();
+    let back = Checkpoint::decode(&every.encode().unwrap()).unwrap();
+    assert_eq!(back, every, "every-weight growth survives a checkpoint");
+}

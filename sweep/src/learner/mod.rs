@@ -14,7 +14,7 @@
 //! | `scratch` | zero network | no | plain Q-learning | 20,000 |
 //! | `imitation-only` | imitation | no | imitating each task's demonstration, no trials | - |
 //! | `tabular` | empty table | no | memoryless tabular Q-learning | 20,000 |
-//! | `windowed` | empty table | no | tabular Q-learning on the last 1 to 3 observations | 20,000 |
+//! | `windowed` | empty table | no | tth-rl's windowed table: the last `window` (1 to 3, default 1) observations and actions | 20,000 |
 //!
 //! [`state`] holds the learner while it runs: the one place that calls `tth-rl`.
 
@@ -52,19 +52,6 @@ pub enum Method {
     Tabular,
     /// One utility per (last `window` observations, action).
     Windowed,
-}
-
-impl Method {
-    /// Why this build cannot run the method, if it cannot.
-    pub fn unavailable(self) -> Option<&'static str> {
-        match self {
-            Method::Windowed => Some(
-                "the windowed tabular baseline is not available in this build (it comes with \
-                 tth-rl's windowed.rs)",
-            ),
-            _ => None,
-        }
-    }
 }
 
 /// When a task counts as learned and its trials stop.
@@ -175,9 +162,6 @@ impl LearnerSpec {
 
     /// What is inconsistent in the spec, naming the field.
     pub fn check(&self) -> Result<(), (&'static str, String)> {
-        if let Some(why) = self.method.unavailable() {
-            return Err(("learner", why.to_string()));
-        }
         let tabular = matches!(self.method, Method::Tabular | Method::Windowed);
         if tabular && self.start == Start::Imitation {
             return Err((
@@ -210,10 +194,20 @@ impl LearnerSpec {
         if self.method != Method::Imitation && self.max_trials == 0 {
             return Err(("max_trials", "must be at least 1".into()));
         }
-        if let Some(w) = self.window
-            && !(1..=3).contains(&w)
-        {
-            return Err(("window", format!("must be from 1 to 3, not {w}")));
+        match (self.method, self.window) {
+            (Method::Windowed, None) => {
+                return Err((
+                    "window",
+                    "the windowed learner needs one, from 1 to 3".into(),
+                ));
+            }
+            (Method::Windowed, Some(w)) if !(1..=3).contains(&w) => {
+                return Err(("window", format!("must be from 1 to 3, not {w}")));
+            }
+            (Method::Windowed, Some(_)) | (_, None) => {}
+            (_, Some(_)) => {
+                return Err(("window", "only the windowed learner has a window".into()));
+            }
         }
         self.exploration
             .validate(4)
@@ -240,14 +234,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_preset_resolves_and_the_missing_ones_say_why() {
+    fn every_preset_resolves_and_checks() {
         for name in PRESETS {
             let spec = LearnerSpec::preset(name, name).unwrap();
-            let checked = spec.check();
-            match spec.method.unavailable() {
-                Some(_) => assert!(checked.unwrap_err().1.contains("not available")),
-                None => assert_eq!(checked, Ok(()), "{name}"),
-            }
+            assert_eq!(spec.check(), Ok(()), "{name}");
         }
         assert!(LearnerSpec::preset("sarsa", "x").is_none());
     }
