@@ -85,7 +85,9 @@ pub use data::{Dataset, Step};
 pub use envelope::EnvelopeError;
 pub use error::{Result, TthError};
 pub use export::{InputRecord, LinkRecord, NetworkRecord, UnitRecord};
-pub use growth::{GrowthConfig, GrowthEvent, GrowthPolicy, GrowthRule, StatisticsMode};
+pub use growth::{
+    GrowthConfig, GrowthEvent, GrowthPolicy, GrowthRule, StatisticsMode, UnitsPerStep,
+};
 pub use io::{FileAction, FileError};
 pub use learn::LearnOutcome;
 pub use matrix::Matrix;
