@@ -5,7 +5,7 @@
 use crate::cmd::CliError;
 use crate::fsio::{read_input, write_atomic};
 use std::path::{Path, PathBuf};
-use tth_adapters::input::{Limits, checkpoint};
+use tth_adapters::input::{Limits, paper_run};
 use tth_adapters::khepera::paper::{PaperError, PaperRun};
 use tth_rl::Phase;
 
@@ -23,11 +23,17 @@ pub fn cli_error(e: PaperError) -> CliError {
 
 /// The checkpoint file of `phase` in `dir`.
 pub fn checkpoint_path(dir: &Path, phase: Phase) -> PathBuf {
-    dir.join(format!(
-        "checkpoint-{}-{}.bin",
-        phase.number(),
-        phase.name()
-    ))
+    dir.join(checkpoint_name(phase))
+}
+
+/// The name of the checkpoint file of `phase`.
+fn checkpoint_name(phase: Phase) -> String {
+    format!("checkpoint-{}-{}.bin", phase.number(), phase.name())
+}
+
+/// The names of every phase's checkpoint file.
+pub fn checkpoint_names() -> Vec<String> {
+    Phase::ALL.iter().map(|p| checkpoint_name(*p)).collect()
 }
 
 /// Reads the checkpoint of the latest phase finished in `dir`.
@@ -36,7 +42,7 @@ pub fn load_latest(dir: &Path, limits: &Limits) -> Result<PaperRun, CliError> {
         let path = checkpoint_path(dir, *phase);
         if path.exists() {
             let bytes = read_input(&path, limits.max_file_bytes)?;
-            return checkpoint::load_paper(&path.display().to_string(), &bytes, limits)
+            return paper_run::load(&path.display().to_string(), &bytes, limits)
                 .map_err(|e| CliError::BadInput(e.to_string()));
         }
     }

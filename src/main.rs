@@ -11,6 +11,7 @@
 mod console;
 mod ckptfile;
 mod cmd;
+mod flags;
 mod fsio;
 mod khepera_run;
 mod limits;

@@ -194,3 +194,106 @@ fn messages_place_bad_text_in_characters_and_escape_what_they_quote() {
     );
     assert!(!out.stderr.contains(&0x1b), "{}", stderr(&out));
 }
+
+#[test]
+fn a_task_file_s_invalid_event_is_placed() {
+    let dir = scratch("hostile-task");
+    let task = dir.join("early.json");
+    std::fs::write(
+        &task,
+        "{\"name\": \"early\", \"events\": [\n  {\"sensation\": \"no_light\", \"action\": \"move_forward\"},\n  {\"sensation\": \"light_left\", \"action\": \"stop\"},\n  {\"sensation\": \"no_light\", \"action\": \"stop\"}]}\n",
+    )
+    .unwrap();
+    let out = tth(&["paper", "--env", "abstract", "--maze", s(&task)]);
+    refused(
+        &out,
+        &format!("{}:3:3: ", s(&task)),
+        "event 2: stop before the last event would end the path",
+    );
+}
+
+#[path = "../adapters/tests/support/paper_fixture.rs"]
+mod paper_fixture;
+
+#[test]
+fn a_paper_checkpoint_whose_parts_disagree_is_damaged() {
+    use tth_adapters::khepera::paper::PaperRun;
+    let dir = scratch("hostile-paper-parts");
+    let complete = paper_fixture::paper_runs().pop().unwrap();
+    let resume = |name: &str, run: &PaperRun| {
+        let run_dir = dir.join(name);
+        std::fs::create_dir_all(&run_dir).unwrap();
+        let path = run_dir.join("checkpoint-3-adaptation.bin");
+        std::fs::write(&path, run.to_bytes().unwrap()).unwrap();
+        (tth(&["paper", "--resume", s(&run_dir)]), path)
+    };
+    // As saved, the run is whole: resuming it writes its report.
+    let (out, _) = resume("whole", &complete);
+    assert!(out.status.success(), "{}", stderr(&out));
+    type Change = fn(&mut PaperRun);
+    let changes: [(&str, Change, &str); 10] = [
+        (
+            "learner-config",
+            |r| r.run.adaptation.as_mut().unwrap().learner.config.ltm_probability = 0.75,
+            "the continual learner's configuration is not the run's",
+        ),
+        (
+            "bad-config",
+            |r| r.run.config.continual.min_probability = 0.9,
+            "its continual learner's configuration: invalid parameter `min_probability`",
+        ),
+        (
+            "demo",
+            |r| r.run.demo.steps[0].action = 3,
+            "the demonstration is not the events the learner recorded",
+        ),
+        (
+            "phase-order",
+            |r| r.run.imitation = None,
+            "a phase is saved without the phase before it",
+        ),
+        (
+            "imitation-units",
+            |r| r.run.imitation.as_mut().unwrap().1.train.high_level_units += 1,
+            "imitation's report does not fit its network",
+        ),
+        (
+            "trial-steps",
+            |r| r.run.bootstrap.as_mut().unwrap().1.log.trials[0].step_count = 10_000,
+            "bootstrapping's trial record 1 is inconsistent",
+        ),
+        (
+            "trial-units",
+            |r| {
+                let log = &mut r.run.adaptation.as_mut().unwrap().log;
+                log.trials.last_mut().unwrap().high_level_units += 5;
+            },
+            "adaptation's units after each trial do not lead to its network's",
+        ),
+        (
+            "solved-at",
+            |r| {
+                let a = r.run.adaptation.as_mut().unwrap();
+                a.solved_at = Some(a.log.len() + 5);
+            },
+            "adaptation was solved at a trial that earned no reward",
+        ),
+        (
+            "rollout",
+            |r| r.run.adaptation.as_mut().unwrap().rollout.rows[0].action = 9,
+            "adaptation's greedy path does not fit its network",
+        ),
+        (
+            "trail",
+            |r| r.trails.after_adaptation = vec![(f64::NAN, 0.0)],
+            "a phase's trail has a non-finite point",
+        ),
+    ];
+    for (name, change, what) in changes {
+        let mut run = complete.clone();
+        change(&mut run);
+        let (out, path) = resume(name, &run);
+        refused(&out, &format!("{}: damaged: ", s(&path)), what);
+        assert!(!path.with_file_name("report.json").exists(), "{name}");
+    }
+}

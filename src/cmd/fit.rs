@@ -5,7 +5,7 @@
 
 use super::CliError;
 use crate::ckptfile::{load_checkpoint, save_checkpoint};
-use crate::fsio::{read_input, write_atomic};
+use crate::fsio::{Files, read_input, write_atomic};
 use crate::limits::LimitArgs;
 use crate::render::network_svg::network_svg;
 use clap::{Args, ValueEnum};
@@ -34,7 +34,7 @@ pub struct FitArgs {
     pub config: Option<PathBuf>,
     /// Converged when every targeted output is within this distance of its target
     /// [default: 0.1, or the checkpoint's].
-    #[arg(long)]
+    #[arg(long, value_parser = crate::flags::positive)]
     pub tolerance: Option<f64>,
     /// Reset activations per sequence, or run each epoch as one stream [default: reset, or
     /// the checkpoint's].
@@ -47,7 +47,8 @@ pub struct FitArgs {
     /// Write the report as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
-    /// Save the whole run (network, growth statistics, trainer state) to this checkpoint.
+    /// Save the whole run (network, growth statistics, trainer state) to this checkpoint (it
+    /// may be the `--resume` checkpoint, continued in place; no other input).
     #[arg(long)]
     pub save: Option<PathBuf>,
     /// Continue the run saved in this checkpoint; `--epochs` counts the epochs to add.
@@ -55,7 +56,7 @@ pub struct FitArgs {
     pub resume: Option<PathBuf>,
     /// After training, remove high-level units whose removal moves no output over the data's
     /// inputs by more than this (and the units above them); the report lists them.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::flags::non_negative)]
     pub prune: Option<f64>,
     /// Write the trained network as JSON: units, heights, the weight each modifies, weights.
     #[arg(long)]
@@ -116,20 +117,16 @@ struct Pruning {
 }
 
 pub fn run(args: FitArgs) -> Result<(), CliError> {
-    if let Some(t) = args.tolerance
-        && !(t.is_finite() && t > 0.0)
-    {
-        return Err(CliError::BadInput(format!(
-            "--tolerance must be a positive number, got {t}"
-        )));
-    }
-    if let Some(t) = args.prune
-        && !(t.is_finite() && t >= 0.0)
-    {
-        return Err(CliError::BadInput(format!(
-            "--prune must be a non-negative number, got {t}"
-        )));
-    }
+    Files::default()
+        .read("--data", Some(&args.data))
+        .read("--config", args.config.as_deref())
+        .read("--resume", args.resume.as_deref())
+        .write("--json", args.json.as_deref())
+        .write("--save", args.save.as_deref())
+        .write("--export-json", args.export_json.as_deref())
+        .write("--svg", args.svg.as_deref())
+        .may_replace("--save", "--resume")
+        .check()?;
     let limits = args.limits.limits();
     let data = load_dataset(&args.data, &limits)?;
     let Checkpoint {
@@ -258,18 +255,13 @@ fn resumed(
         .network
         .set_growth(growth)
         .map_err(|e| CliError::BadInput(format!("{}: {e}", path.display())))?;
-    let net = &checkpoint.network;
-    if (data.inputs, data.outputs) != (net.inputs(), net.outputs()) {
-        return Err(CliError::BadInput(format!(
-            "{}: the data has {} inputs and {} outputs, but the network in {} has {} and {}",
-            data_path.display(),
-            data.inputs,
-            data.outputs,
-            path.display(),
-            net.inputs(),
-            net.outputs()
-        )));
-    }
+    input::data::check_fits(
+        &data_path.display().to_string(),
+        data,
+        &path.display().to_string(),
+        &checkpoint.network,
+    )
+    .map_err(|e| CliError::BadInput(e.to_string()))?;
     Ok(checkpoint)
 }
 

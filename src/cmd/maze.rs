@@ -3,7 +3,8 @@
 //! the significant events of the optimal path the teacher drives).
 
 use super::CliError;
-use crate::fsio::{read_input, write_atomic};
+use crate::fsio::{Files, read_input, write_atomic};
+use crate::limits::LimitArgs;
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Subcommand};
 use std::path::{Path, PathBuf};
@@ -31,7 +32,8 @@ struct GenerateArgs {
     #[arg(long, value_parser = PossibleValuesParser::new(Kind::ALL.map(Kind::name))
         .map(|s| Kind::from_name(&s).expect("a listed kind")))]
     kind: Kind,
-    /// Significant events on the optimal path, the start's and the final stop included.
+    /// Significant events on the optimal path, the start's and the final stop included: 4
+    /// to 24.
     #[arg(long)]
     events: usize,
     /// Seeds every random choice: the same kind, events, seed and change give the same file.
@@ -53,6 +55,8 @@ struct CheckArgs {
     /// Writes the facts and events as JSON to this file.
     #[arg(long, value_name = "FILE")]
     json: Option<PathBuf>,
+    #[command(flatten)]
+    limits: LimitArgs,
 }
 
 pub fn run(args: MazeArgs) -> Result<(), CliError> {
@@ -92,25 +96,24 @@ fn run_generate(args: &GenerateArgs) -> Result<(), CliError> {
     }
 }
 
-/// Reads a maze file through the one maze loader (default limits); errors read
-/// `FILE:LINE:COL: what is wrong`.
-fn read_maze(path: &Path) -> Result<Maze, CliError> {
-    let limits = Limits::DEFAULT;
+/// Reads a maze file through the one maze loader; errors read `FILE:LINE:COL: what is
+/// wrong`.
+fn read_maze(path: &Path, limits: &Limits) -> Result<Maze, CliError> {
     let bytes = read_input(path, limits.max_file_bytes)?;
-    input::maze::load(&path.display().to_string(), &bytes, &limits)
+    input::maze::load(&path.display().to_string(), &bytes, limits)
         .map(|(maze, _)| maze)
         .map_err(|e| CliError::BadInput(e.to_string()))
 }
 
 fn run_check(args: &CheckArgs) -> Result<(), CliError> {
-    let maze = read_maze(&args.file)?;
+    Files::default()
+        .read("FILE", Some(&args.file))
+        .write("--json", args.json.as_deref())
+        .check()?;
+    let maze = read_maze(&args.file, &args.limits.limits())?;
     let f = facts(&maze);
-    let Some(events) = &f.events else {
-        return Err(CliError::BadInput(format!(
-            "{}: no way from the start to a goal",
-            args.file.display()
-        )));
-    };
+    // The loader refuses a maze without a way to a goal, so the events are there.
+    let events = f.events.as_deref().unwrap_or_default();
     out!("{}", facts_text(&f));
     outln!(
         "optimal path: {} cells, {} significant events",

@@ -6,10 +6,10 @@
 //! Fig. 1 and Fig. 5 tasks by default; `--env khepera` needs the simulator.
 
 use super::CliError;
-use crate::fsio::{read_input, write_atomic};
-use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_latest, save};
+use crate::fsio::{Files, lock_dir, read_input, write_atomic};
+use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, checkpoint_names, cli_error, load_latest, save};
 use crate::limits::LimitArgs;
-use crate::render::paper_pictures::paper_pictures;
+use crate::render::paper_pictures::{self, paper_pictures};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
@@ -52,8 +52,8 @@ pub struct PaperArgs {
     #[arg(long)]
     seed: Option<u64>,
     /// Writes report.json and tables.txt into this directory (and, with the simulator, the
-    /// pictures and a checkpoint after each phase). Not with --resume, which writes into the
-    /// directory it resumes.
+    /// pictures and a checkpoint after each phase), holding it against a second run while it
+    /// works (DIR/tth.lock). Not with --resume, which writes into the directory it resumes.
     #[arg(long, value_name = "DIR", conflicts_with = "resume")]
     out: Option<PathBuf>,
     /// Writes the JSON report to this file.
@@ -83,11 +83,38 @@ fn phases_config(limits: &Limits) -> PhasesConfig {
     config
 }
 
+/// The report and the tables a run writes into its directory.
+const REPORTS: [&str; 2] = ["report.json", "tables.txt"];
+
 pub fn run(args: PaperArgs) -> Result<(), CliError> {
+    files(&args).check()?;
     match args.env {
         EnvKind::Khepera => run_khepera(&args),
         EnvKind::Abstract => run_abstract(&args),
     }
+}
+
+/// What a run reads and writes: the mazes (or the checkpoints it resumes), and the files of
+/// its directory and `--json`.
+fn files(args: &PaperArgs) -> Files {
+    let owned = |names: &[&str]| names.iter().map(|n| n.to_string()).collect::<Vec<_>>();
+    let mut written = owned(&REPORTS);
+    written.push(tth_core::DirLock::FILE_NAME.to_string());
+    if args.env == EnvKind::Khepera {
+        written.extend(owned(&paper_pictures::NAMES));
+    }
+    let checkpoints = checkpoint_names();
+    let mut files = Files::default()
+        .read("--maze", args.maze.as_deref())
+        .read("--changed", args.changed.as_deref())
+        .read_in("--resume", args.resume.as_deref(), &checkpoints)
+        .write("--json", args.json.as_deref())
+        .write_in("--out", args.out.as_deref(), &written)
+        .write_in("--resume", args.resume.as_deref(), &written);
+    if args.env == EnvKind::Khepera {
+        files = files.write_in("--out", args.out.as_deref(), &checkpoints);
+    }
+    files
 }
 
 fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
@@ -106,17 +133,17 @@ fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
         Some(p) => read_task(p, &limits)?,
         None => PathTask::fig5(),
     };
+    let _lock = args.out.as_deref().map(lock_dir).transpose()?;
     let config = phases_config(&limits);
     let seed = args.seed.unwrap_or(DEFAULT_SEED);
     let (outcome, report) = run_paper(&original, &changed, &config, seed)
         .map_err(|e| CliError::Failure(format!("the run failed: {e}")))?;
+    note_unit_cap(&report, &limits);
     let text = PaperReport::text(&outcome, &report);
     let json = serde_json::to_string_pretty(&report)
         .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;
     if let Some(dir) = &args.out {
-        create_dir(dir)?;
-        write_atomic(&dir.join("report.json"), json.as_bytes())?;
-        write_atomic(&dir.join("tables.txt"), text.as_bytes())?;
+        write_reports(dir, &json, &text)?;
     }
     if let Some(path) = &args.json {
         write_atomic(path, json.as_bytes())?;
@@ -125,13 +152,24 @@ fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-fn create_dir(dir: &Path) -> Result<(), CliError> {
-    std::fs::create_dir_all(dir).map_err(|e| {
-        CliError::Failure(format!(
-            "{}: cannot create the directory: {e}",
-            dir.display()
-        ))
-    })
+/// The report and the tables, into the run's directory.
+fn write_reports(dir: &Path, json: &str, text: &str) -> Result<(), CliError> {
+    let [report, tables] = REPORTS;
+    write_atomic(&dir.join(report), json.as_bytes())?;
+    write_atomic(&dir.join(tables), text.as_bytes())
+}
+
+/// Says on standard error when the unit cap refused growth (the report's
+/// `adaptation.refused_growth` counts the refusals over the network's whole life).
+fn note_unit_cap(report: &PaperReport, limits: &Limits) {
+    let refused = report.adaptation.refused_growth;
+    if refused > 0 {
+        note!(
+            "the unit cap of {} units was reached and refused {refused} creations; the network \
+             may be too small (raise it with --max-units)",
+            limits.max_units
+        );
+    }
 }
 
 /// The simulated report: the abstract report's fields, and what perception and following did.
@@ -158,7 +196,7 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
     let started = Instant::now();
     let setup = KheperaSetup::default();
     let limits = args.limits.limits();
-    let (mut state, dir) = match &args.resume {
+    let (mut state, dir, _lock) = match &args.resume {
         Some(dir) => {
             if args.maze.is_some() || args.changed.is_some() {
                 return Err(CliError::BadInput(
@@ -166,6 +204,13 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
                         .into(),
                 ));
             }
+            if !dir.is_dir() {
+                return Err(CliError::BadInput(format!(
+                    "{}: no checkpoint to resume from (there is no such directory)",
+                    dir.display()
+                )));
+            }
+            let lock = lock_dir(dir)?;
             let state = load_latest(dir, &limits)?;
             if let Some(seed) = args.seed
                 && seed != state.run.seed
@@ -176,7 +221,7 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
                     state.run.seed,
                 )));
             }
-            (state, Some(dir.clone()))
+            (state, Some(dir.clone()), Some(lock))
         }
         None => {
             // Both mazes are checked before the long work starts.
@@ -187,16 +232,14 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
                 FIG5_MAZE,
                 &limits,
             )?;
-            if let Some(dir) = &args.out {
-                create_dir(dir)?;
-            }
+            let lock = args.out.as_deref().map(lock_dir).transpose()?;
             let bar = progress_bar();
             bar.set_message("training perception, following the teacher");
             let seed = args.seed.unwrap_or(DEFAULT_SEED);
             let state = PaperRun::start(maze, changed, &setup, phases_config(&limits), seed)
                 .map_err(cli_error)?;
             bar.finish_and_clear();
-            (state, args.out.clone())
+            (state, args.out.clone(), lock)
         }
     };
     let mut worlds = state.worlds(&setup).map_err(cli_error)?;
@@ -220,6 +263,7 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
         .outcome()
         .ok_or_else(|| CliError::Failure("the run ended before its last phase".into()))?;
     let report = PaperReport::new(&outcome, &state.run.demo, "khepera", &vocabulary());
+    note_unit_cap(&report, &limits);
     let a = &state.apprenticeship;
     let names = |events: &[tth_adapters::khepera::imitation::Event]| -> Vec<NamedEvent> {
         events
@@ -262,8 +306,7 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
     let json = serde_json::to_string_pretty(&full)
         .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;
     if let Some(dir) = &dir {
-        write_atomic(&dir.join("report.json"), json.as_bytes())?;
-        write_atomic(&dir.join("tables.txt"), text.as_bytes())?;
+        write_reports(dir, &json, &text)?;
         let original = state.maze.parse().map_err(cli_error)?;
         let changed = state.changed.parse().map_err(cli_error)?;
         for (name, svg) in paper_pictures(&state, &original, &changed) {

@@ -5,7 +5,7 @@
 use super::CliError;
 use super::fit::load_dataset;
 use crate::ckptfile::load_model;
-use crate::fsio::write_atomic;
+use crate::fsio::{Files, write_atomic};
 use crate::limits::LimitArgs;
 use clap::Args;
 use serde::Serialize;
@@ -21,7 +21,7 @@ pub struct PredictArgs {
     #[arg(long)]
     pub data: PathBuf,
     /// Judge outputs against targets with this tolerance [default: the model's].
-    #[arg(long)]
+    #[arg(long, value_parser = crate::flags::positive)]
     pub tolerance: Option<f64>,
     /// Write the outputs as JSON to this file.
     #[arg(long)]
@@ -42,28 +42,22 @@ struct PredictReport<'a> {
 }
 
 pub fn run(args: PredictArgs) -> Result<(), CliError> {
-    if let Some(t) = args.tolerance
-        && !(t.is_finite() && t > 0.0)
-    {
-        return Err(CliError::BadInput(format!(
-            "--tolerance must be a positive number, got {t}"
-        )));
-    }
+    Files::default()
+        .read("--model", Some(&args.model))
+        .read("--data", Some(&args.data))
+        .write("--json", args.json.as_deref())
+        .check()?;
     let limits = args.limits.limits();
     let (net, trainer) = load_model(&args.model, &limits)?;
     let data = load_dataset(&args.data, &limits)?;
     let net = &net;
-    if (data.inputs, data.outputs) != (net.inputs(), net.outputs()) {
-        return Err(CliError::BadInput(format!(
-            "{}: the data has {} inputs and {} outputs, but the network in {} has {} and {}",
-            args.data.display(),
-            data.inputs,
-            data.outputs,
-            args.model.display(),
-            net.inputs(),
-            net.outputs()
-        )));
-    }
+    tth_adapters::input::data::check_fits(
+        &args.data.display().to_string(),
+        &data,
+        &args.model.display().to_string(),
+        net,
+    )
+    .map_err(|e| CliError::BadInput(e.to_string()))?;
     let judge = SupervisedTrainer::new(TrainerConfig {
         tolerance: args.tolerance.unwrap_or(trainer.tolerance),
         ..trainer

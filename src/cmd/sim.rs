@@ -2,7 +2,7 @@
 //! trained senses and the command prints the significant events it perceived.
 
 use super::CliError;
-use crate::fsio::{read_input, write_atomic};
+use crate::fsio::{Files, read_input, write_atomic};
 use crate::limits::LimitArgs;
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
@@ -50,6 +50,11 @@ fn event_json(events: &[Event]) -> serde_json::Value {
 }
 
 pub fn run(args: SimArgs) -> Result<(), CliError> {
+    Files::default()
+        .read("--maze", Some(&args.maze))
+        .write("--json", args.json.as_deref())
+        .write("--svg", args.svg.as_deref())
+        .check()?;
     let limits = args.limits.limits();
     let shown = args.maze.display().to_string();
     let bytes = read_input(&args.maze, limits.max_file_bytes)?;

@@ -12,12 +12,33 @@ use tth_core::Tth;
 const TEACHER: &str = "#1f5fbf";
 const LEARNER: &str = "#d62728";
 
+const MAZE_IMITATION: &str = "maze-1-imitation.svg";
+const NETWORK_IMITATION: &str = "network-1-imitation.svg";
+const MAZE_BOOTSTRAP: &str = "maze-2-bootstrap.svg";
+const NETWORK_BOOTSTRAP: &str = "network-2-bootstrap.svg";
+const MAZE_ADAPTATION: &str = "maze-3-adaptation.svg";
+const MAZE_ORIGINAL_CHECK: &str = "maze-3-original-check.svg";
+const NETWORK_ADAPTATION: &str = "network-3-adaptation.svg";
+const LEARNING_CURVES: &str = "learning-curves.svg";
+
+/// The pictures' file names (a command refuses inputs that one of them would overwrite).
+pub const NAMES: [&str; 8] = [
+    MAZE_IMITATION,
+    NETWORK_IMITATION,
+    MAZE_BOOTSTRAP,
+    NETWORK_BOOTSTRAP,
+    MAZE_ADAPTATION,
+    MAZE_ORIGINAL_CHECK,
+    NETWORK_ADAPTATION,
+    LEARNING_CURVES,
+];
+
 /// Every picture of the run as (file name, SVG text); phases not yet run are left out.
 pub fn paper_pictures(state: &PaperRun, original: &Maze, changed: &Maze) -> Vec<(String, String)> {
     let mut pictures = Vec::new();
     let a = &state.apprenticeship;
     pictures.push((
-        "maze-1-imitation.svg".to_string(),
+        MAZE_IMITATION.to_string(),
         maze_svg(
             original,
             &[
@@ -37,11 +58,11 @@ pub fn paper_pictures(state: &PaperRun, original: &Maze, changed: &Maze) -> Vec<
     let run = &state.run;
     let t = &state.trails;
     if let Some((net, _)) = &run.imitation {
-        pictures.push(("network-1-imitation.svg".into(), diagram(net)));
+        pictures.push((NETWORK_IMITATION.into(), diagram(net)));
     }
     if let Some((net, _)) = &run.bootstrap {
         pictures.push((
-            "maze-2-bootstrap.svg".into(),
+            MAZE_BOOTSTRAP.into(),
             maze_svg(
                 original,
                 &[Track {
@@ -51,11 +72,11 @@ pub fn paper_pictures(state: &PaperRun, original: &Maze, changed: &Maze) -> Vec<
                 }],
             ),
         ));
-        pictures.push(("network-2-bootstrap.svg".into(), diagram(net)));
+        pictures.push((NETWORK_BOOTSTRAP.into(), diagram(net)));
     }
     if let Some(adaptation) = &run.adaptation {
         pictures.push((
-            "maze-3-adaptation.svg".into(),
+            MAZE_ADAPTATION.into(),
             maze_svg(
                 changed,
                 &[Track {
@@ -66,7 +87,7 @@ pub fn paper_pictures(state: &PaperRun, original: &Maze, changed: &Maze) -> Vec<
             ),
         ));
         pictures.push((
-            "maze-3-original-check.svg".into(),
+            MAZE_ORIGINAL_CHECK.into(),
             maze_svg(
                 original,
                 &[Track {
@@ -77,12 +98,12 @@ pub fn paper_pictures(state: &PaperRun, original: &Maze, changed: &Maze) -> Vec<
             ),
         ));
         pictures.push((
-            "network-3-adaptation.svg".into(),
+            NETWORK_ADAPTATION.into(),
             diagram(adaptation.learner.ltm()),
         ));
     }
     if let Some(chart) = learning_curves(state) {
-        pictures.push(("learning-curves.svg".into(), chart.to_svg()));
+        pictures.push((LEARNING_CURVES.into(), chart.to_svg()));
     }
     pictures
 }

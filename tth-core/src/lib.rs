@@ -86,7 +86,7 @@ pub use envelope::EnvelopeError;
 pub use error::{Result, TthError};
 pub use export::{InputRecord, LinkRecord, NetworkRecord, UnitRecord};
 pub use growth::{GrowthConfig, GrowthEvent, GrowthPolicy, GrowthRule, StatisticsMode};
-pub use io::{FileAction, FileError};
+pub use io::{DirLock, FileAction, FileError, LockError};
 pub use learn::LearnOutcome;
 pub use matrix::Matrix;
 pub use network::{ForwardState, Tth};

@@ -30,7 +30,8 @@
 //!   converging is reported in the [`ReplayReport`]).
 
 use crate::env::{Environment, Episode};
-use crate::error::{Result, RlError, check_utilities};
+use crate::bound::UtilityBound;
+use crate::error::{Result, RlError};
 use crate::explore::{Exploration, UtilityProportional};
 use crate::qlearn::{QConfig, check_fit, q_target};
 use crate::record::{StepRecord, TrialEnd, TrialRecord};
@@ -38,6 +39,7 @@ use crate::rollout::{Rollout, greedy_rollout};
 use crate::trial::{Flow, Learner, StepView, Trial, TrialError};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
+use std::collections::VecDeque;
 use tth_core::{Rng, Tth};
 
 /// The parameters of the continual learner.
@@ -153,7 +155,11 @@ struct Experience {
     terminal: bool,
 }
 
-/// The Fig. 4 learner: its two networks, its random stream and its replays so far. Driven
+/// The replays a learner keeps: the latest, so that a learner living for millions of trials
+/// does not grow with them (its trial records say which trials earned reward).
+pub const KEPT_REPLAYS: usize = 1000;
+
+/// The Fig. 4 learner: its two networks, its random stream and its latest replays. Driven
 /// one trial at a time through [`Learner`]; a greedy evaluation uses LTM.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ContinualLearner {
@@ -162,7 +168,9 @@ pub struct ContinualLearner {
     ltm: Tth,
     stm: Tth,
     rng: Rng,
-    replays: Vec<ReplayReport>,
+    replays: VecDeque<ReplayReport>,
+    #[serde(skip)]
+    bound: UtilityBound,
 }
 
 /// The errors of one step: the Q error of the chosen action and, if asked, errors pulling the
@@ -184,10 +192,16 @@ fn largest(errors: &[f64]) -> f64 {
     errors.iter().fold(0.0, |m, e| m.max(e.abs()))
 }
 
-/// The utilities of `net` for `observation`, refused if not finite.
-fn utilities(net: &mut Tth, observation: &[f64], name: &'static str) -> Result<Vec<f64>> {
+/// The utilities of `net` for `observation`, refused if not finite or beyond `bound`.
+fn utilities(
+    net: &mut Tth,
+    observation: &[f64],
+    name: &'static str,
+    bound: &UtilityBound,
+    q: &QConfig,
+) -> Result<Vec<f64>> {
     let outputs = net.step(observation)?;
-    check_utilities(outputs, name)?;
+    bound.check(outputs, name, q)?;
     Ok(outputs.to_vec())
 }
 
@@ -201,7 +215,8 @@ impl ContinualLearner {
             stm: ltm.clone(),
             ltm,
             rng,
-            replays: Vec::new(),
+            replays: VecDeque::new(),
+            bound: UtilityBound::default(),
         };
         learner.copy_ltm_to_stm()?;
         Ok(learner)
@@ -231,8 +246,8 @@ impl ContinualLearner {
         self.ltm
     }
 
-    /// Every replay so far.
-    pub fn replays(&self) -> &[ReplayReport] {
+    /// The latest replays, oldest first: every one, up to [`KEPT_REPLAYS`].
+    pub fn replays(&self) -> &VecDeque<ReplayReport> {
         &self.replays
     }
 
@@ -260,8 +275,8 @@ impl ContinualLearner {
         let mut observation = vec![0.0; self.ltm.inputs()];
         let mut next_observation = observation.clone();
         env.reset(trial.episode, &mut observation)?;
-        let mut ltm_out = utilities(&mut self.ltm, &observation, "LTM")?;
-        let mut stm_out = utilities(&mut self.stm, &observation, "STM")?;
+        let mut ltm_out = utilities(&mut self.ltm, &observation, "LTM", &self.bound, &cfg.q)?;
+        let mut stm_out = utilities(&mut self.stm, &observation, "STM", &self.bound, &cfg.q)?;
         let mut from_ltm = self.rng.random_bool(cfg.ltm_probability);
         for step in 0..cfg.q.max_steps {
             if step > 0 && cfg.choice == NetworkChoice::PerDecision {
@@ -271,6 +286,7 @@ impl ContinualLearner {
             let action = choose.choose(deciding, &mut self.rng);
             let outcome = env.step(action, &mut next_observation)?;
             record.reward += outcome.reward;
+            self.bound.see(outcome.reward);
             memory.push(Experience {
                 observation: observation.clone(),
                 action,
@@ -280,8 +296,8 @@ impl ContinualLearner {
             let next = if outcome.terminated {
                 None
             } else {
-                let l = utilities(&mut self.ltm, &next_observation, "LTM")?;
-                let s = utilities(&mut self.stm, &next_observation, "STM")?;
+                let l = utilities(&mut self.ltm, &next_observation, "LTM", &self.bound, &cfg.q)?;
+                let s = utilities(&mut self.stm, &next_observation, "STM", &self.bound, &cfg.q)?;
                 Some((l, s))
             };
             let target = q_target(
@@ -363,11 +379,11 @@ impl ContinualLearner {
         while report.sweeps < cfg.max_replay_sweeps && !report.converged {
             self.ltm.reset();
             let mut sweep_error: f64 = 0.0;
-            let mut outputs = utilities(&mut self.ltm, &memory[0].observation, "LTM")?;
+            let mut outputs = utilities(&mut self.ltm, &memory[0].observation, "LTM", &self.bound, &cfg.q)?;
             for (i, exp) in memory.iter().enumerate() {
                 let next = match memory.get(i + 1) {
                     Some(n) if !exp.terminal => {
-                        Some(utilities(&mut self.ltm, &n.observation, "LTM")?)
+                        Some(utilities(&mut self.ltm, &n.observation, "LTM", &self.bound, &cfg.q)?)
                     }
                     _ => None,
                 };
@@ -386,7 +402,10 @@ impl ContinualLearner {
             report.converged = sweep_error < cfg.replay_tolerance;
         }
         report.high_level_units = self.ltm.high_level_units();
-        self.replays.push(report);
+        if self.replays.len() == KEPT_REPLAYS {
+            self.replays.pop_front();
+        }
+        self.replays.push_back(report);
         Ok(())
     }
 }

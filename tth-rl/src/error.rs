@@ -65,6 +65,22 @@ pub enum RlError {
         /// Its value.
         value: f64,
     },
+    /// A utility grew far beyond any return the rewards allow (the bound of
+    /// [`UtilityBound`](crate::bound::UtilityBound)): learning diverged.
+    #[error(
+        "utilities diverged ({network}, output {output} is {value:e}, beyond the bound {bound:e}: \
+         10^6 times the largest return the rewards allow): lower the learning rate"
+    )]
+    Diverged {
+        /// The network (`Q-learning`, `LTM`, `STM`).
+        network: &'static str,
+        /// The first output beyond the bound.
+        output: usize,
+        /// Its value.
+        value: f64,
+        /// The bound.
+        bound: f64,
+    },
 }
 
 impl From<TrialError> for RlError {

@@ -67,6 +67,7 @@
 
 #![warn(missing_docs)]
 
+pub mod bound;
 pub mod continual;
 pub mod env;
 pub mod env_suite;

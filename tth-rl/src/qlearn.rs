@@ -15,10 +15,12 @@
 //! paper's seven decisions). With multi-hot observations, rewards much larger than 1, or
 //! stochastic transitions, lower it (0.05 to 0.2): the utilities of a state are then averages
 //! over many visits, and too large a rate oscillates or diverges (an
-//! [`RlError::NonFinite`] naming the network and output).
+//! [`RlError::Diverged`] naming the network and output once a utility is far beyond any
+//! return the rewards allow; see [`crate::bound`]).
 
 use crate::env::{Environment, Episode, Space};
-use crate::error::{Result, RlError, check_utilities};
+use crate::bound::UtilityBound;
+use crate::error::{Result, RlError};
 use crate::explore::Exploration;
 use crate::record::{StepRecord, TrialEnd, TrialRecord};
 use crate::rollout::{Rollout, greedy_rollout};
@@ -144,6 +146,8 @@ pub struct QLearner<X = crate::explore::ExplorationConfig> {
     rng: Rng,
     #[serde(skip)]
     buffers: Buffers,
+    #[serde(skip)]
+    bound: UtilityBound,
 }
 
 impl<X: Exploration> QLearner<X> {
@@ -156,6 +160,7 @@ impl<X: Exploration> QLearner<X> {
             exploration,
             rng,
             buffers: Buffers::default(),
+            bound: UtilityBound::default(),
         })
     }
 
@@ -194,17 +199,18 @@ impl<X: Exploration> QLearner<X> {
         self.net.reset();
         env.reset(trial.episode, &mut b.observation)?;
         let out = self.net.step(&b.observation)?;
-        check_utilities(out, "Q-learning")?;
+        self.bound.check(out, "Q-learning", &self.config)?;
         b.outputs.copy_from_slice(out);
         for _ in 0..self.config.max_steps {
             let action = self.exploration.choose(&b.outputs, &mut self.rng);
             let outcome = env.step(action, &mut b.next)?;
             record.reward += outcome.reward;
+            self.bound.see(outcome.reward);
             let next = if outcome.terminated {
                 None
             } else {
                 let out = self.net.step(&b.next)?;
-                check_utilities(out, "Q-learning")?;
+                self.bound.check(out, "Q-learning", &self.config)?;
                 b.next_outputs.copy_from_slice(out);
                 Some(b.next_outputs.as_slice())
             };

@@ -72,7 +72,8 @@ pub struct AdaptationReport {
     pub chosen_utilities: Vec<f64>,
     /// LTM still solves the original task.
     pub solves_original: bool,
-    /// Every replay into LTM.
+    /// Every replay into LTM (the latest [`KEPT_REPLAYS`](crate::continual::KEPT_REPLAYS)
+    /// of a longer life).
     pub replays: Vec<ReplayReport>,
     /// Unit creations LTM's caps refused (none without caps).
     pub refused_growth: u64,
@@ -167,7 +168,7 @@ impl PaperReport {
                 outputs: adapt.rollout.outputs(),
                 chosen_utilities: adapt.rollout.chosen_utilities(),
                 solves_original: adapt.solves_earlier.iter().all(|&s| s),
-                replays: adapt.learner.replays().to_vec(),
+                replays: adapt.learner.replays().iter().cloned().collect(),
                 refused_growth: adapt.learner.ltm().refused_growth(),
                 rewards: adapt.log.rewards(),
                 units: adapt.log.units(),

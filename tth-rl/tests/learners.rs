@@ -241,6 +241,10 @@ fn trials_report_their_end_and_keep_the_failed_record() {
                     network: "Q-learning",
                     ..
                 }
+                | RlError::Diverged {
+                    network: "Q-learning",
+                    ..
+                }
         ),
         "{e}"
     );

@@ -1,16 +1,12 @@
-//! Saved runs: a `tth fit` checkpoint, a network saved alone, and a `tth paper` phase
-//! checkpoint. The frame (magic
+//! Saved training runs: a `tth fit` checkpoint, and a network saved alone. The frame (magic
 //! number, version, checksum) and every network inside are checked by the engine as they are
 //! decoded (shapes against the values present before anything is allocated from them, tables
-//! against each other, every number finite); this adds the limits and the parts of a paper run
-//! the engine does not know (its mazes, perception networks and demonstration), so that a
-//! file with a valid checksum but inconsistent content is refused as
-//! `FILE: damaged: what is inconsistent` instead of trusted.
+//! against each other, every number finite); this adds the limits and the trainer's settings,
+//! so that a file with a valid checksum but inconsistent content is refused as
+//! `FILE: damaged: what is inconsistent` instead of trusted. A `tth paper` phase checkpoint
+//! is [`super::paper_run`]'s.
 
 use super::{InputError, Limits};
-use crate::khepera::paper::PaperRun;
-use crate::perception::elman::Elman;
-use crate::perception::mlp::Mlp;
 use tth_core::{Checkpoint, CheckpointError, EnvelopeError, TrainerConfig, Tth};
 
 /// A training checkpoint (`tth fit --save`).
@@ -64,64 +60,13 @@ pub fn load_model(
     }
 }
 
-/// A phase checkpoint of a simulated paper run (`tth paper --out`).
-pub fn load_paper(file: &str, bytes: &[u8], limits: &Limits) -> Result<PaperRun, InputError> {
-    limits.check_size(file, bytes.len() as u64)?;
-    let run = PaperRun::from_bytes(bytes).map_err(|e| InputError::file(file, e.to_string()))?;
-    for maze in [&run.maze, &run.changed] {
-        super::maze::parse(&maze.name, &maze.text)
-            .map_err(|e| damaged(file, format!("its maze {e}")))?;
-    }
-    let senses = &run.apprenticeship.senses;
-    check_mlp(file, "light classifier", &senses.light.net, 8, 4)?;
-    check_mlp(file, "distance estimator", &senses.distance, 8, 1)?;
-    if senses.turns.nets.is_empty() {
-        return Err(damaged(file, "the turn detector has no networks"));
-    }
-    for net in &senses.turns.nets {
-        check_elman(file, net)?;
-    }
-    let phases = &run.run;
-    phases
-        .config
-        .network
-        .validate()
-        .map_err(|e| damaged(file, format!("its network configuration: {e}")))?;
-    let (inputs, outputs) = (phases.config.network.inputs, phases.config.network.outputs);
-    for (t, step) in phases.demo.steps.iter().enumerate() {
-        if step.observation.len() != inputs || step.action >= outputs {
-            return Err(damaged(
-                file,
-                format!(
-                    "demonstration step {} does not fit a network of {inputs} inputs and {outputs} outputs",
-                    t + 1
-                ),
-            ));
-        }
-    }
-    let networks = phases
-        .imitation
-        .iter()
-        .map(|(n, _)| n)
-        .chain(phases.bootstrap.iter().map(|(n, _)| n));
-    for net in networks {
-        check_network(file, net, limits)?;
-        if (net.inputs(), net.outputs()) != (inputs, outputs) {
-            return Err(damaged(
-                file,
-                "a phase's network does not fit the run's configuration",
-            ));
-        }
-    }
-    Ok(run)
-}
-
-fn damaged(file: &str, what: impl AsRef<str>) -> InputError {
+/// A file whose content is inconsistent.
+pub(super) fn damaged(file: &str, what: impl AsRef<str>) -> InputError {
     InputError::file(file, format!("damaged: {}", what.as_ref()))
 }
 
 /// A decoded network within the limits (its consistency the engine checked on decoding).
-fn check_network(file: &str, net: &Tth, limits: &Limits) -> Result<(), InputError> {
+pub(super) fn check_network(file: &str, net: &Tth, limits: &Limits) -> Result<(), InputError> {
     if net.inputs().max(net.outputs()) > limits.max_width {
         return Err(InputError::file(
             file,
@@ -144,53 +89,4 @@ fn check_network(file: &str, net: &Tth, limits: &Limits) -> Result<(), InputErro
         ));
     }
     Ok(())
-}
-
-/// Weights of `rows x cols`, all finite.
-fn sized(values: &[f64], rows: usize, cols: usize) -> bool {
-    rows.checked_mul(cols) == Some(values.len()) && values.iter().all(|v| v.is_finite())
-}
-
-fn check_mlp(
-    file: &str,
-    what: &str,
-    net: &Mlp,
-    inputs: usize,
-    outputs: usize,
-) -> Result<(), InputError> {
-    let chained = net.layers.windows(2).all(|w| w[0].out == w[1].inp);
-    let ends = net.layers.first().map(|l| l.inp) == Some(inputs)
-        && net.layers.last().map(|l| l.out) == Some(outputs);
-    let weights = net.layers.iter().all(|l| {
-        l.inp
-            .checked_add(1)
-            .is_some_and(|cols| sized(&l.w, l.out, cols))
-    });
-    if chained && ends && weights {
-        Ok(())
-    } else {
-        Err(damaged(
-            file,
-            format!("the {what}'s layers do not fit together"),
-        ))
-    }
-}
-
-fn check_elman(file: &str, net: &Elman) -> Result<(), InputError> {
-    let ok = net.inputs == crate::khepera::senses::TURN_INPUTS
-        && net.outputs == 4
-        && net
-            .inputs
-            .checked_add(net.hidden)
-            .and_then(|n| n.checked_add(1))
-            .is_some_and(|cols| sized(&net.w_h, net.hidden, cols))
-        && sized(&net.w_o, net.outputs, net.hidden + 1);
-    if ok {
-        Ok(())
-    } else {
-        Err(damaged(
-            file,
-            "a turn detector network's weights do not fit its sizes",
-        ))
-    }
 }

@@ -4,7 +4,7 @@
 
 use super::json::{locate_element, locate_key, syntax_error};
 use super::{InputError, Limits, text};
-use tth_core::{Dataset, TthError};
+use tth_core::{Dataset, Tth, TthError};
 
 /// Decodes and checks a data file.
 pub fn load(file: &str, bytes: &[u8], limits: &Limits) -> Result<Dataset, InputError> {
@@ -49,6 +49,24 @@ pub fn load(file: &str, bytes: &[u8], limits: &Limits) -> Result<Dataset, InputE
         _ => InputError::file(file, e.to_string()),
     })?;
     Ok(data)
+}
+
+/// Refuses data (the file `file`) that does not fit the network saved in `model`: another
+/// number of inputs or outputs.
+pub fn check_fits(file: &str, data: &Dataset, model: &str, net: &Tth) -> Result<(), InputError> {
+    if (data.inputs, data.outputs) == (net.inputs(), net.outputs()) {
+        return Ok(());
+    }
+    Err(InputError::file(
+        file,
+        format!(
+            "the data has {} inputs and {} outputs, but the network in {model} has {} and {}",
+            data.inputs,
+            data.outputs,
+            net.inputs(),
+            net.outputs()
+        ),
+    ))
 }
 
 #[cfg(test)]

@@ -64,7 +64,7 @@ fn skip_string(bytes: &[u8], mut i: usize) -> usize {
 }
 
 /// The offsets of the start of `"key"` at nesting depth 1 of the top-level object, and just
-/// after it.
+/// after it (a key: followed by a colon, not a string value that happens to read the same).
 fn find_top_level_key(bytes: &[u8], key: &[u8]) -> Option<(usize, usize)> {
     let mut depth = 0usize;
     let mut i = 0;
@@ -72,7 +72,11 @@ fn find_top_level_key(bytes: &[u8], key: &[u8]) -> Option<(usize, usize)> {
         match bytes[i] {
             b'"' => {
                 let end = skip_string(bytes, i);
-                if depth == 1 && end >= i + 2 && &bytes[i + 1..end - 1] == key {
+                if depth == 1
+                    && end >= i + 2
+                    && &bytes[i + 1..end - 1] == key
+                    && skip_to_value(bytes, end).is_some_and(|v| bytes[end..v].contains(&b':'))
+                {
                     return Some((i, end));
                 }
                 i = end;
@@ -152,6 +156,8 @@ mod tests {
         assert_eq!(at(1, 1), None);
         assert_eq!(at(2, 0), None);
         assert_eq!(locate_key(text, "sequences"), Some((2, 2)));
+        let text = "{\"name\": \"events\", \"events\": [1]}";
+        assert_eq!(locate_key(text, "events"), Some((1, 20)));
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! The user's files. One loader per kind of file owns its decoding, its checks and its limits:
 //! [`data`] (sequence data, JSON), [`config`] (engine configuration, TOML), [`maze`] (maze
-//! grids), [`task`] (decision-level tasks, JSON) and [`checkpoint`] (saved runs). Each takes the
+//! grids), [`task`] (decision-level tasks, JSON), [`checkpoint`] (saved training runs and
+//! networks) and [`paper_run`] (`tth paper` phase checkpoints). Each takes the
 //! file's name and bytes and returns the value or one [`InputError`] reading
 //! `FILE:LINE:COL: what is wrong` (columns count characters) or, for a checkpoint,
 //! `FILE: damaged: what is inconsistent`. Reading the file is the caller's (so the loaders can
@@ -13,6 +14,7 @@ pub mod config;
 pub mod data;
 mod json;
 pub mod maze;
+pub mod paper_run;
 pub mod task;
 pub mod text;
 

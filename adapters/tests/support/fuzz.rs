@@ -1,52 +1,25 @@
 //! What the randomised tests of the input loaders and the long campaign
-//! (`examples/input_campaign.rs`) share: a counting allocator, the valid files each loader is
-//! fed mutated copies of, structure-aware mutation (numbers, symbols, lines and special
-//! characters of the format, as well as bytes), and one call per loader that runs an input
-//! and measures it.
+//! (`examples/input_campaign.rs`) share: a counting allocator ([`counting`]), the valid files
+//! each loader is fed mutated copies of ([`corpus`]), structure-aware mutation (numbers,
+//! symbols, lines and special characters of the format, as well as bytes), and one call per
+//! loader that runs an input and measures it.
 #![allow(dead_code)]
+
+#[path = "corpus.rs"]
+mod corpus;
+#[path = "counting.rs"]
+mod counting;
+#[path = "paper_fixture.rs"]
+mod paper_fixture;
+
+pub use corpus::corpus;
+pub use counting::{live_bytes, peak_during};
 
 use rand::{Rng, RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
 use tth_adapters::input::{self, Limits};
-use tth_core::{Checkpoint, Dataset, SupervisedTrainer, TrainState, TrainerConfig};
-
-/// Counts live bytes and their high-water mark; forwards to the system allocator.
-pub struct Counting;
-
-static LIVE: AtomicUsize = AtomicUsize::new(0);
-static PEAK: AtomicUsize = AtomicUsize::new(0);
-
-// The workspace denies unsafe code; an allocator that only counts needs it.
-#[allow(unsafe_code)]
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let live = LIVE.fetch_add(layout.size(), Ordering::Relaxed) + layout.size();
-        PEAK.fetch_max(live, Ordering::Relaxed);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        LIVE.fetch_sub(layout.size(), Ordering::Relaxed);
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
-/// Live bytes now.
-pub fn live_bytes() -> usize {
-    LIVE.load(Ordering::Relaxed)
-}
-
-/// The most bytes `f` had allocated at once beyond what was live before it.
-pub fn peak_during<T>(f: impl FnOnce() -> T) -> (T, usize) {
-    let before = LIVE.load(Ordering::Relaxed);
-    PEAK.store(before, Ordering::Relaxed);
-    let value = f();
-    (value, PEAK.load(Ordering::Relaxed) - before)
-}
+use tth_adapters::khepera::paper::PaperRun;
+use tth_core::{Checkpoint, Dataset, SupervisedTrainer, TrainState, TrainerConfig, Tth};
 
 /// The allocation a loader may make for an input of `len` bytes: a multiple of the input
 /// (decoded numbers take 8 bytes where the text took 2; vectors double as they grow) plus a
@@ -62,15 +35,24 @@ pub enum Loader {
     Maze,
     Data,
     Config,
+    Task,
+    /// A training checkpoint (`tth fit --save`).
     Checkpoint,
+    /// A network saved alone (`Tth::to_bytes`), as `tth predict --model` reads it.
+    Model,
+    /// A `tth paper` phase checkpoint.
+    Paper,
 }
 
 impl Loader {
-    pub const ALL: [Loader; 4] = [
+    pub const ALL: [Loader; 7] = [
         Loader::Maze,
         Loader::Data,
         Loader::Config,
+        Loader::Task,
         Loader::Checkpoint,
+        Loader::Model,
+        Loader::Paper,
     ];
 
     pub fn name(self) -> &'static str {
@@ -78,63 +60,17 @@ impl Loader {
             Loader::Maze => "maze",
             Loader::Data => "sequence data",
             Loader::Config => "TOML config",
+            Loader::Task => "task",
             Loader::Checkpoint => "checkpoint",
+            Loader::Model => "network alone",
+            Loader::Paper => "paper run",
         }
     }
-}
 
-const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
-
-/// Valid files of a loader's kind: the shipped ones and a few written here.
-pub fn corpus(loader: Loader) -> Vec<Vec<u8>> {
-    let read = |p: &str| std::fs::read(format!("{ROOT}/{p}")).expect("a shipped file");
-    match loader {
-        Loader::Maze => ["mazes/fig1.maze", "mazes/fig5.maze", "mazes/fig1-walls.maze"]
-            .iter()
-            .map(|p| read(p))
-            .chain([b"name = t\nheading = east\n---\n#####\n#S.G#\n#L###\n".to_vec()])
-            .collect(),
-        Loader::Data => vec![
-            read("examples/data/fig2.json"),
-            br#"{"inputs": 2, "outputs": 1, "sequences": [[{"input": [1, 0], "target": [0.5]}, {"input": [0, 1], "target": null}]]}"#.to_vec(),
-        ],
-        Loader::Config => vec![
-            b"learning_rate = 0.04\n[growth]\nrule = { ratio = { theta = 1.0, epsilon = 0.1 } }\nsigma = 0.08\nmax_units = 40\n".to_vec(),
-            b"bias = 1.0\nmax_lag = 2\ninitial_weights = { uniform = { range = 0.5, seed = 3 } }\n[growth]\nrule = { difference = { theta = 0.05 } }\nstatistics = \"active_only\"\n".to_vec(),
-            b"kernel = \"loop\"\n[growth]\nrule = \"never\"\n".to_vec(),
-        ],
-        Loader::Checkpoint => vec![trained_checkpoint(), Checkpoint {
-            network: tth_core::TthConfig::default().build().unwrap(),
-            trainer: TrainerConfig::default(),
-            train_state: TrainState::default(),
-            rngs: Vec::new(),
-        }
-        .encode()
-        .unwrap()],
+    /// Saved runs: framed, so that mutations are framed anew to pass the checksum.
+    fn framed(self) -> bool {
+        matches!(self, Loader::Checkpoint | Loader::Model | Loader::Paper)
     }
-}
-
-/// The Fig. 2 network after 5 epochs, saved.
-fn trained_checkpoint() -> Vec<u8> {
-    let bytes = std::fs::read(format!("{ROOT}/examples/data/fig2.json")).unwrap();
-    let data = input::data::load("fig2.json", &bytes, &Limits::DEFAULT).unwrap();
-    let mut network = tth_core::TthConfig::default().build().unwrap();
-    let mut train_state = TrainState::default();
-    let trainer = SupervisedTrainer::new(TrainerConfig {
-        max_epochs: 5,
-        ..TrainerConfig::default()
-    });
-    trainer
-        .train(&mut network, &data, &mut train_state, |_| {})
-        .unwrap();
-    Checkpoint {
-        network,
-        trainer: trainer.config,
-        train_state,
-        rngs: Vec::new(),
-    }
-    .encode()
-    .unwrap()
 }
 
 /// Numbers and characters that have broken parsers: extremes, non-finite spellings, widths
@@ -316,9 +252,10 @@ pub fn next_input(rng: &mut ChaCha8Rng, loader: Loader, corpus: &[Vec<u8>]) -> V
     }
     let mut input = corpus[rng.random_range(0..corpus.len())].clone();
     for _ in 0..rng.random_range(1..=3) {
-        input = match loader {
-            Loader::Checkpoint => mutate_checkpoint(rng, &input, corpus),
-            _ => mutate(rng, &input, corpus),
+        input = if loader.framed() {
+            mutate_checkpoint(rng, &input, corpus)
+        } else {
+            mutate(rng, &input, corpus)
         };
     }
     input
@@ -329,7 +266,10 @@ pub enum Loaded {
     Maze,
     Data(Dataset),
     Config(tth_core::TthConfig),
+    Task(tth_adapters::path::PathTask),
     Checkpoint(Box<Checkpoint>),
+    Model(Box<Tth>),
+    Paper(Box<PaperRun>),
 }
 
 /// Runs `loader` on `input`: what it accepted, and the most bytes it had allocated at once.
@@ -345,9 +285,18 @@ pub fn load(loader: Loader, input: &[u8]) -> (Option<Loaded>, usize) {
         Loader::Config => input::config::load(Some(("c.toml", input)), &limits, (4, 4))
             .ok()
             .map(Loaded::Config),
+        Loader::Task => input::task::load("t.json", input, &limits)
+            .ok()
+            .map(Loaded::Task),
         Loader::Checkpoint => input::checkpoint::load_training("c.ckpt", input, &limits)
             .ok()
             .map(|c| Loaded::Checkpoint(Box::new(c))),
+        Loader::Model => input::checkpoint::load_model("n.bin", input, &limits)
+            .ok()
+            .map(|(net, _)| Loaded::Model(Box::new(net))),
+        Loader::Paper => input::paper_run::load("checkpoint-2-bootstrap.bin", input, &limits)
+            .ok()
+            .map(|run| Loaded::Paper(Box::new(run))),
     })
 }
 
@@ -386,17 +335,46 @@ pub fn exercise(loaded: Loaded) {
                 let _ = net.learn_targets(&[0.0, 1.0, 0.0, 0.0]);
             }
         }
-        Loaded::Checkpoint(ckpt) => {
-            let mut net = ckpt.network;
-            let x: Vec<f64> = (0..net.inputs()).map(|i| (i % 2) as f64).collect();
-            let t: Vec<f64> = (0..net.outputs()).map(|i| (i % 3) as f64 * 0.5).collect();
-            for _ in 0..3 {
-                let _ = net.step(&x);
-                let _ = net.learn_targets(&t);
+        Loaded::Task(task) => {
+            let _ = task.demonstration();
+        }
+        Loaded::Checkpoint(ckpt) => exercise_network(ckpt.network),
+        Loaded::Model(net) => exercise_network(*net),
+        Loaded::Paper(run) => {
+            // Whatever a resumed run starts from: the phases' networks, the learner's
+            // memories, the report of a finished run.
+            let phases = &run.run;
+            let networks = phases.imitation.iter().map(|(n, _)| n.clone());
+            let networks = networks.chain(phases.bootstrap.iter().map(|(n, _)| n.clone()));
+            let networks = networks.chain(
+                phases
+                    .adaptation
+                    .iter()
+                    .flat_map(|a| [a.learner.ltm().clone(), a.learner.stm().clone()]),
+            );
+            networks.for_each(exercise_network);
+            let _ = run.apprenticeship.demonstration();
+            if let Some(outcome) = phases.outcome() {
+                let names = tth_adapters::path::paper::vocabulary();
+                let report = tth_rl::report::PaperReport::new(&outcome, &phases.demo, "khepera", &names);
+                let _ = tth_rl::report::PaperReport::text(&outcome, &report);
             }
-            let _ = net.export();
+            for maze in [&run.maze, &run.changed] {
+                maze.parse().expect("a checked maze parses");
+            }
         }
     }
+}
+
+/// A network steps, learns and is exported.
+fn exercise_network(mut net: Tth) {
+    let x: Vec<f64> = (0..net.inputs()).map(|i| (i % 2) as f64).collect();
+    let t: Vec<f64> = (0..net.outputs()).map(|i| (i % 3) as f64 * 0.5).collect();
+    for _ in 0..3 {
+        let _ = net.step(&x);
+        let _ = net.learn_targets(&t);
+    }
+    let _ = net.export();
 }
 
 /// A fresh generator for a campaign or test seed.
