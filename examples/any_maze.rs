@@ -12,9 +12,10 @@
 //!
 //!     cargo run --release --example any_maze -- --json any-maze.json
 //!
-//! Perception is trained once for `--training-seed` (on generated perfect mazes, never these
-//! families) and shared by every run. Each run's own seed is the family's seed. Prints the
-//! table by kind and event count, and the failures by stage with their messages.
+//! Perception is trained once for `--training-seed` (on other generated families, family seeds
+//! from a million up, never these) and shared by every run. Each run's own seed is the
+//! family's seed. Prints the table by kind and event count, and the failures by stage with
+//! their messages.
 
 use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -22,11 +23,12 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use tth_adapters::khepera::imitation::Event as Perceived;
+use tth_adapters::khepera::follower::Event as Perceived;
 use tth_adapters::khepera::paper::{
     Apprenticeship, KheperaSetup, MazeText, PaperError, PaperRun, Trails, follow_teacher,
 };
-use tth_adapters::khepera::senses::{Senses, SensesReport, train_senses};
+use tth_adapters::khepera::senses::{Senses, SensesReport};
+use tth_adapters::khepera::training::train_senses;
 use tth_adapters::maze::family::{Change, Kind, generate_family};
 use tth_adapters::maze::{Maze, plan};
 use tth_adapters::path::{PathEnv, PathTask};

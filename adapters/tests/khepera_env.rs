@@ -3,9 +3,16 @@
 
 use tth_adapters::khepera::SimConfig;
 use tth_adapters::khepera::env::{EnvConfig, KheperaEnv};
-use tth_adapters::khepera::light::train_light;
+use tth_adapters::khepera::light::LightClassifier;
+use tth_adapters::khepera::senses::SavedSenses;
 use tth_adapters::maze::{parse_maze, plan};
 use tth_rl::env::{EnvError, Environment, Episode};
+
+/// The shipped senses' light classifier (trained on generated mazes only).
+fn light() -> LightClassifier {
+    let text = include_str!("../../data/perception/ksim-seed1.json");
+    SavedSenses::from_json(text).unwrap().senses.light
+}
 
 fn maze(name: &str) -> tth_adapters::maze::Maze {
     let path = format!("{}/../mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"));
@@ -15,7 +22,7 @@ fn maze(name: &str) -> tth_adapters::maze::Maze {
 #[test]
 fn the_optimal_plan_is_rewarded_and_observed_as_on_the_grid() {
     let sim = SimConfig::with_noise(true);
-    let (light, _) = train_light(3, &sim);
+    let light = light();
     for name in ["fig1", "fig5"] {
         let m = maze(name);
         let events = plan(&m).unwrap();
@@ -41,7 +48,7 @@ fn the_optimal_plan_is_rewarded_and_observed_as_on_the_grid() {
 #[test]
 fn stopping_outside_the_goal_earns_nothing_and_limits_truncate() {
     let sim = SimConfig::with_noise(false);
-    let (light, _) = train_light(3, &sim);
+    let light = light();
     let mut env = KheperaEnv::new(
         maze("fig1"),
         sim,
@@ -88,4 +95,41 @@ fn stopping_outside_the_goal_earns_nothing_and_limits_truncate() {
     let x = (env.step(0, &mut obs).unwrap(), obs);
     reset(&mut env, 7);
     assert_eq!((env.step(0, &mut obs).unwrap(), obs), x);
+}
+
+#[test]
+fn a_physical_trial_goes_on_after_a_wrong_turn_and_ends_on_a_collision() {
+    let sim = SimConfig::with_noise(true);
+    let light = light();
+    let m = maze("fig1");
+    let events = plan(&m).unwrap();
+    let mut env = KheperaEnv::new(m, sim.clone(), light.clone(), EnvConfig::physical());
+    let mut obs = [0.0; 4];
+    for seed in 0..3 {
+        env.reset(Episode::seeded(seed), &mut obs).unwrap();
+        // Turning left at the start faces a wall: a new decision, not the end of the trial.
+        let t = env.step(1, &mut obs).unwrap();
+        assert!(!t.terminated && !t.truncated, "seed {seed}: {t:?}");
+        // Turning right goes back to the way out and on to the plan's second decision point,
+        // and the rest of the plan reaches the goal.
+        let t = env.step(2, &mut obs).unwrap();
+        assert!(!t.terminated && !t.truncated);
+        assert_eq!(obs, events[1].sensation.one_hot(), "seed {seed}");
+        for (k, e) in events.iter().enumerate().skip(1) {
+            let t = env.step(e.action.index(), &mut obs).unwrap();
+            let last = k + 1 == events.len();
+            assert_eq!(
+                (t.terminated, t.reward),
+                (last, if last { 1.0 } else { 0.0 })
+            );
+        }
+    }
+    // A corridor narrower than the robot (no maze file may have one): it touches a wall at
+    // once, and the trial ends.
+    let mut narrow = parse_maze("heading = east\n---\n#####\n#S.G#\n#####\n").unwrap();
+    narrow.cell_mm = 50.0;
+    let mut env = KheperaEnv::new(narrow, sim, light, EnvConfig::physical());
+    env.reset(Episode::seeded(1), &mut obs).unwrap();
+    let t = env.step(0, &mut obs).unwrap();
+    assert!(t.terminated && !t.truncated && t.reward == 0.0, "{t:?}");
 }

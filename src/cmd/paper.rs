@@ -7,7 +7,9 @@
 
 use super::CliError;
 use crate::fsio::{Files, lock_dir, read_input, write_atomic};
-use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, checkpoint_names, cli_error, load_latest, save};
+use crate::khepera_run::{
+    FIG1_MAZE, FIG5_MAZE, checkpoint_names, cli_error, load_latest, load_senses, save,
+};
 use crate::limits::LimitArgs;
 use crate::render::paper_pictures::{self, paper_pictures};
 use clap::{Args, ValueEnum};
@@ -63,6 +65,10 @@ pub struct PaperArgs {
     /// of its files there.
     #[arg(long, value_name = "DIR")]
     resume: Option<PathBuf>,
+    /// The learner's trained senses (written by `tth perception`; default: the built-in ones,
+    /// trained with seed 1).
+    #[arg(long, value_name = "FILE")]
+    perception: Option<PathBuf>,
     #[command(flatten)]
     limits: LimitArgs,
 }
@@ -107,6 +113,7 @@ fn files(args: &PaperArgs) -> Files {
     let mut files = Files::default()
         .read("--maze", args.maze.as_deref())
         .read("--changed", args.changed.as_deref())
+        .read("--perception", args.perception.as_deref())
         .read_in("--resume", args.resume.as_deref(), &checkpoints)
         .write("--json", args.json.as_deref())
         .write_in("--out", args.out.as_deref(), &written)
@@ -198,9 +205,10 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
     let limits = args.limits.limits();
     let (mut state, dir, _lock) = match &args.resume {
         Some(dir) => {
-            if args.maze.is_some() || args.changed.is_some() {
+            if args.maze.is_some() || args.changed.is_some() || args.perception.is_some() {
                 return Err(CliError::BadInput(
-                    "--resume continues a run with its own mazes: leave out --maze and --changed"
+                    "--resume continues a run with its own mazes and senses: leave out --maze, \
+                     --changed and --perception"
                         .into(),
                 ));
             }
@@ -232,12 +240,14 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
                 FIG5_MAZE,
                 &limits,
             )?;
+            let saved = load_senses(args.perception.as_deref(), &limits)?;
             let lock = args.out.as_deref().map(lock_dir).transpose()?;
             let bar = progress_bar();
-            bar.set_message("training perception, following the teacher");
+            bar.set_message("following the teacher");
             let seed = args.seed.unwrap_or(DEFAULT_SEED);
-            let state = PaperRun::start(maze, changed, &setup, phases_config(&limits), seed)
-                .map_err(cli_error)?;
+            let state =
+                PaperRun::with_senses(maze, changed, &setup, phases_config(&limits), saved, seed)
+                    .map_err(cli_error)?;
             bar.finish_and_clear();
             (state, args.out.clone(), lock)
         }
@@ -265,7 +275,7 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
     let report = PaperReport::new(&outcome, &state.run.demo, "khepera", &vocabulary());
     note_unit_cap(&report, &limits);
     let a = &state.apprenticeship;
-    let names = |events: &[tth_adapters::khepera::imitation::Event]| -> Vec<NamedEvent> {
+    let names = |events: &[tth_adapters::khepera::follower::Event]| -> Vec<NamedEvent> {
         events
             .iter()
             .map(|e| NamedEvent {

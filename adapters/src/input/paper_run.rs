@@ -13,9 +13,6 @@
 use super::checkpoint::{check_network, damaged};
 use super::{InputError, Limits};
 use crate::khepera::paper::PaperRun;
-use crate::khepera::senses::TURN_INPUTS;
-use crate::perception::elman::Elman;
-use crate::perception::mlp::Mlp;
 use tth_core::{Tth, TthConfig};
 use tth_rl::phases::PhasesConfig;
 use tth_rl::{ContinualLearner, Rollout, TrialLog};
@@ -75,15 +72,9 @@ impl Check<'_> {
 
     fn senses(&self, run: &PaperRun) -> Result<(), InputError> {
         let a = &run.apprenticeship;
-        let senses = &a.senses;
-        self.mlp("light classifier", &senses.light.net, 8, 4)?;
-        self.mlp("distance estimator", &senses.distance, 8, 1)?;
-        self.ensure(!senses.turns.nets.is_empty(), || {
-            "the turn detector has no networks".into()
-        })?;
-        for net in &senses.turns.nets {
-            self.elman(net)?;
-        }
+        a.senses
+            .validate()
+            .map_err(|e| damaged(self.file, format!("its senses: {e}")))?;
         let r = &a.senses_report;
         let share = |v: f64| (0.0..=1.0).contains(&v);
         self.ensure(
@@ -343,40 +334,4 @@ impl Check<'_> {
             || format!("{phase}'s greedy path does not fit its network"),
         )
     }
-
-    fn mlp(&self, what: &str, net: &Mlp, inputs: usize, outputs: usize) -> Result<(), InputError> {
-        let chained = net.layers.windows(2).all(|w| w[0].out == w[1].inp);
-        let ends = net.layers.first().map(|l| l.inp) == Some(inputs)
-            && net.layers.last().map(|l| l.out) == Some(outputs);
-        let weights = net.layers.iter().all(|l| {
-            l.inp
-                .checked_add(1)
-                .is_some_and(|cols| sized(&l.w, l.out, cols))
-        });
-        self.ensure(chained && ends && weights, || {
-            format!("the {what}'s layers do not fit together")
-        })
-    }
-
-    fn elman(&self, net: &Elman) -> Result<(), InputError> {
-        let ok = net.inputs == TURN_INPUTS
-            && net.outputs == 4
-            && net
-                .inputs
-                .checked_add(net.hidden)
-                .and_then(|n| n.checked_add(1))
-                .is_some_and(|cols| sized(&net.w_h, net.hidden, cols))
-            && net
-                .hidden
-                .checked_add(1)
-                .is_some_and(|cols| sized(&net.w_o, net.outputs, cols));
-        self.ensure(ok, || {
-            "a turn detector network's weights do not fit its sizes".into()
-        })
-    }
-}
-
-/// Weights of `rows x cols`, all finite.
-fn sized(values: &[f64], rows: usize, cols: usize) -> bool {
-    rows.checked_mul(cols) == Some(values.len()) && values.iter().all(|v| v.is_finite())
 }

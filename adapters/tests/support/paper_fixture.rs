@@ -3,18 +3,15 @@
 //! tests).
 #![allow(dead_code)]
 
-use tth_adapters::khepera::imitation::Event;
-use tth_adapters::khepera::light::LightClassifier;
+use tth_adapters::khepera::follower::Event;
 use tth_adapters::khepera::paper::{Apprenticeship, MazeText, PaperRun, Trails};
-use tth_adapters::khepera::senses::{Senses, SensesReport, TURN_INPUTS, TurnDetector};
+use tth_adapters::khepera::senses::SavedSenses;
 use tth_adapters::path::PathTask;
 use tth_adapters::path::env::PathEnv;
-use tth_adapters::perception::elman::Elman;
-use tth_adapters::perception::mlp::Mlp;
 use tth_rl::{PhasedRun, PhasesConfig};
 
-/// The run after each of its phases: the perception
-/// networks untrained (the loader checks their shapes, not their skill), the recorded events
+/// The run after each of its phases: the perception networks the shipped ones (the loader
+/// checks their shapes, not their skill), the recorded events
 /// the Fig. 1 task's, and the phases run on the decision-level tasks instead of the simulator
 /// (the saved run has the same parts either way).
 pub fn paper_runs() -> Vec<PaperRun> {
@@ -27,25 +24,12 @@ pub fn paper_runs() -> Vec<PaperRun> {
             action: e.action,
         })
         .collect();
+    let saved =
+        SavedSenses::from_json(include_str!("../../../data/perception/ksim-seed1.json")).unwrap();
     let trail = vec![(40.0, 40.0), (120.0, 40.0), (120.5, 160.25)];
     let apprenticeship = Apprenticeship {
-        senses: Senses {
-            light: LightClassifier {
-                net: Mlp::new(&[8, 6, 4], 1),
-            },
-            distance: Mlp::new(&[8, 5, 1], 2),
-            turns: TurnDetector {
-                nets: vec![Elman::new(TURN_INPUTS, 4, 4, 3)],
-            },
-        },
-        senses_report: SensesReport {
-            light_accuracy: 0.98,
-            distance_mean_error_mm: 1.5,
-            distance_max_error_mm: 6.0,
-            turn_recall: 1.0,
-            false_detections: 0,
-            departures: 6,
-        },
+        senses: saved.senses,
+        senses_report: saved.report,
         truth: events.clone(),
         events,
         reached_goal: true,
@@ -62,7 +46,7 @@ pub fn paper_runs() -> Vec<PaperRun> {
         trails: Trails::default(),
     };
     let (mut original, mut changed) = (PathEnv::new(fig1), PathEnv::new(PathTask::fig5()));
-    let mut saved = Vec::new();
+    let mut runs = Vec::new();
     while state
         .run
         .advance(&mut original, &mut changed)
@@ -70,7 +54,7 @@ pub fn paper_runs() -> Vec<PaperRun> {
         .is_some()
     {
         state.trails.after_imitation = trail.clone();
-        saved.push(state.clone());
+        runs.push(state.clone());
     }
-    saved
+    runs
 }

@@ -18,6 +18,7 @@ const ATTEMPTS: usize = 8;
 /// An output directory held by this process.
 #[derive(Debug)]
 pub struct DirLock {
+    dir: PathBuf,
     path: PathBuf,
     /// Open for as long as the lock is held: closing it releases the lock.
     file: File,
@@ -88,6 +89,7 @@ impl DirLock {
             writeln!(file, "{own}").map_err(fail)?;
             file.flush().map_err(fail)?;
             return Ok(DirLock {
+                dir: dir.to_path_buf(),
                 path,
                 file,
                 took_over,
@@ -101,6 +103,11 @@ impl DirLock {
     /// The process id of the dead run whose lock file this one took over, if there was one.
     pub fn took_over(&self) -> Option<u32> {
         self.took_over
+    }
+
+    /// The directory held.
+    pub fn dir(&self) -> &Path {
+        &self.dir
     }
 
     /// The lock file.
