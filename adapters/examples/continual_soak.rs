@@ -5,7 +5,8 @@
 //! of ten the example prints the bytes the program holds (a counting allocator's live bytes),
 //! the resident set and its peak (`VmRSS`, `VmHWM` from `/proc/self/status`, Linux), LTM's
 //! units, the replays the learner keeps and the share of solved trials since the last row;
-//! at the end, how much the live bytes grew after the network's last unit.
+//! at the end, how much the live bytes grew once the network had its last unit and the
+//! learner's history of replays was full (it keeps the latest `KEPT_REPLAYS`).
 //!
 //! `cargo run --release -p tth-adapters --example continual_soak -- [--trials N] [--seed S]`
 
@@ -16,6 +17,7 @@ use rand::RngExt;
 use std::time::Instant;
 use tth_adapters::input::Limits;
 use tth_adapters::path::{PathEnv, PathTask};
+use tth_rl::continual::KEPT_REPLAYS;
 use tth_rl::phases::{bootstrap_phase, imitation_phase, streams};
 use tth_rl::prelude::*;
 use tth_rl::rng::stream;
@@ -57,7 +59,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let started = Instant::now();
     let (mut solved, mut since) = (0usize, 0usize);
     let mut last_growth = (0usize, learner.ltm().high_level_units());
-    // Live bytes at the first row after the network's last growth, and at the end.
+    // Live bytes at the first row with the network at its last size and the replays' history
+    // full, and at the end.
     let mut settled: Option<(usize, usize)> = None;
     let mut next_row = 1;
     for t in 1..=trials {
@@ -78,7 +81,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 100.0 * solved as f64 / since as f64,
                 started.elapsed().as_secs_f64()
             );
-            settled.get_or_insert((t, live));
+            if learner.replays().len() == KEPT_REPLAYS {
+                settled.get_or_insert((t, live));
+            }
             (solved, since) = (0, 0);
             next_row = if next_row < 10 { 10 } else { next_row * 10 };
         }
@@ -90,7 +95,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     if let Some((t, live)) = settled {
         println!(
-            "live bytes from trial {t} to the end: {live} -> {end} ({:+} bytes)",
+            "live bytes from trial {t} (network at its last size, {KEPT_REPLAYS} replays kept) \
+             to the end: {live} -> {end} ({:+} bytes)",
             end as i64 - live as i64
         );
     }

@@ -6,18 +6,19 @@
 //! infinity, as supervised training reports outputs far beyond their targets.
 //!
 //! The largest reward is the largest in size the learner has seen (at least 1, so that a
-//! learner that has seen none yet is bounded too). It is not saved with the learner: a learner
-//! read back starts again from 1 and the rewards it sees.
+//! learner that has seen none yet is bounded too). It is saved with the learner, so that a
+//! learner read back is bounded exactly as it was.
 
 use crate::error::{Result, RlError, check_utilities};
 use crate::qlearn::QConfig;
+use serde::{Deserialize, Serialize};
 
 /// How many times the largest possible return a utility may reach before learning counts as
 /// diverged.
 pub const DIVERGENCE_FACTOR: f64 = 1e6;
 
 /// The largest reward a learner has seen, and so the bound on its utilities.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct UtilityBound {
     largest_reward: f64,
 }
@@ -28,6 +29,11 @@ impl UtilityBound {
         if reward.is_finite() {
             self.largest_reward = self.largest_reward.max(reward.abs());
         }
+    }
+
+    /// The largest reward in size seen so far (0 before any).
+    pub fn largest_reward(&self) -> f64 {
+        self.largest_reward
     }
 
     /// The largest size a utility may have under the discount and step limit of `q`.

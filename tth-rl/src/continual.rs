@@ -169,7 +169,7 @@ pub struct ContinualLearner {
     stm: Tth,
     rng: Rng,
     replays: VecDeque<ReplayReport>,
-    #[serde(skip)]
+    /// Saved with the learner, so that a resumed one checks as an uninterrupted one would.
     bound: UtilityBound,
 }
 
@@ -244,6 +244,11 @@ impl ContinualLearner {
     /// LTM, giving up the learner.
     pub fn into_ltm(self) -> Tth {
         self.ltm
+    }
+
+    /// The bound its utilities are checked against.
+    pub fn bound(&self) -> &UtilityBound {
+        &self.bound
     }
 
     /// The latest replays, oldest first: every one, up to [`KEPT_REPLAYS`].

@@ -146,7 +146,7 @@ pub struct QLearner<X = crate::explore::ExplorationConfig> {
     rng: Rng,
     #[serde(skip)]
     buffers: Buffers,
-    #[serde(skip)]
+    /// Saved with the learner, so that a resumed one checks as an uninterrupted one would.
     bound: UtilityBound,
 }
 

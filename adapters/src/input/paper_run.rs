@@ -15,6 +15,7 @@ use super::{InputError, Limits};
 use crate::khepera::paper::PaperRun;
 use tth_core::{Tth, TthConfig};
 use tth_rl::phases::PhasesConfig;
+use tth_rl::continual::KEPT_REPLAYS;
 use tth_rl::{ContinualLearner, Rollout, TrialLog};
 
 /// Decodes and checks a paper checkpoint, and caps its growth at `limits`.
@@ -215,7 +216,7 @@ impl Check<'_> {
             let replays = learner.replays();
             let solved = log.trials.iter().filter(|t| t.solved).count();
             self.ensure(
-                replays.len() <= solved
+                replays.len() <= solved.min(KEPT_REPLAYS)
                     && replays.iter().all(|r| {
                         (1..=log.len()).contains(&r.trial)
                             && log.trials[r.trial - 1].solved
@@ -263,6 +264,10 @@ impl Check<'_> {
         self.network("the short-term memory", learner.stm(), config, 0)?;
         self.ensure(learner.config == config.continual, || {
             "the continual learner's configuration is not the run's".into()
+        })?;
+        let largest = learner.bound().largest_reward();
+        self.ensure(largest.is_finite() && largest >= 0.0, || {
+            format!("the continual learner's largest reward seen ({largest}) is impossible")
         })
     }
 

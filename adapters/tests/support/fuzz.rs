@@ -13,7 +13,7 @@ mod counting;
 mod paper_fixture;
 
 pub use corpus::corpus;
-pub use counting::{live_bytes, peak_during};
+pub use counting::peak_during;
 
 use rand::{Rng, RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
