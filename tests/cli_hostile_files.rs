@@ -234,7 +234,15 @@ fn a_paper_checkpoint_whose_parts_disagree_is_damaged() {
     let changes: [(&str, Change, &str); 10] = [
         (
             "learner-config",
-            |r| r.run.adaptation.as_mut().unwrap().learner.config.ltm_probability = 0.75,
+            |r| {
+                r.run
+                    .adaptation
+                    .as_mut()
+                    .unwrap()
+                    .learner
+                    .config
+                    .ltm_probability = 0.75
+            },
             "the continual learner's configuration is not the run's",
         ),
         (

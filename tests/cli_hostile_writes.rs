@@ -8,7 +8,6 @@ mod common;
 use common::{refused, scratch, tth};
 use std::path::Path;
 use std::process::{Command, Output, Stdio};
-use std::time::{Duration, Instant};
 
 const FIG2: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/data/fig2.json");
 const FIG1_MAZE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/mazes/fig1.maze");
@@ -66,7 +65,15 @@ fn outputs_naming_an_input_are_refused_before_anything_runs() {
     #[cfg(not(unix))]
     std::fs::copy(&data, &link).unwrap();
     let ckpt = dir.join("run.ckpt");
-    let out = tth(&["fit", "--data", s(&data), "--epochs", "2", "--save", s(&ckpt)]);
+    let out = tth(&[
+        "fit",
+        "--data",
+        s(&data),
+        "--epochs",
+        "2",
+        "--save",
+        s(&ckpt),
+    ]);
     assert!(out.status.success(), "{}", stderr(&out));
     let saved = std::fs::read(&ckpt).unwrap();
     let fit = |extra: &[&str]| {
@@ -90,7 +97,13 @@ fn outputs_naming_an_input_are_refused_before_anything_runs() {
         ),
         (
             tth(&[
-                "predict", "--model", s(&ckpt), "--data", s(&data), "--json", s(&ckpt),
+                "predict",
+                "--model",
+                s(&ckpt),
+                "--data",
+                s(&data),
+                "--json",
+                s(&ckpt),
             ]),
             "--json",
             "--model",
@@ -107,14 +120,24 @@ fn outputs_naming_an_input_are_refused_before_anything_runs() {
         ),
         (
             tth(&[
-                "paper", "--env", "abstract", "--maze", s(&maze), "--json", s(&maze),
+                "paper",
+                "--env",
+                "abstract",
+                "--maze",
+                s(&maze),
+                "--json",
+                s(&maze),
             ]),
             "--json",
             "--maze",
         ),
     ];
     for (out, output, input) in &cases {
-        refused(out, &format!("{output} ("), &format!("is the same file as {input} ("));
+        refused(
+            out,
+            &format!("{output} ("),
+            &format!("is the same file as {input} ("),
+        );
         assert!(stderr(out).contains("never writes over its own input"));
     }
     // Files not there yet, through their canonical parent: the directory of a run against
@@ -139,7 +162,10 @@ fn outputs_naming_an_input_are_refused_before_anything_runs() {
     // Nothing was written over.
     assert_eq!(std::fs::read(&data).unwrap(), original);
     assert_eq!(std::fs::read(&ckpt).unwrap(), saved);
-    assert_eq!(std::fs::read(&inside).unwrap(), std::fs::read(FIG1_MAZE).unwrap());
+    assert_eq!(
+        std::fs::read(&inside).unwrap(),
+        std::fs::read(FIG1_MAZE).unwrap()
+    );
     assert!(!dir.join("x").exists() && !run.join("tables.txt").exists());
     // A checkpoint continued in place stays allowed.
     let out = fit(&["--resume", s(&ckpt), "--save", s(&ckpt)]);
@@ -147,54 +173,55 @@ fn outputs_naming_an_input_are_refused_before_anything_runs() {
     assert_ne!(std::fs::read(&ckpt).unwrap(), saved);
 }
 
-/// The lock file of `dir` once a process id is in it, within `limit`.
-fn lock_owner(dir: &Path, limit: Duration) -> Option<u32> {
-    let started = Instant::now();
-    while started.elapsed() < limit {
-        if let Ok(text) = std::fs::read_to_string(dir.join("tth.lock"))
-            && let Ok(pid) = text.trim().parse()
-        {
-            return Some(pid);
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    None
-}
-
 #[test]
 fn a_second_run_into_a_directory_in_use_is_refused_and_a_killed_runs_lock_taken_over() {
     let dir = scratch("writes-lock");
     let out_dir = dir.join("run");
-    // A simulated run takes seconds before its first file: long enough to meet it at work.
-    let mut first = Command::new(common::binary())
-        .args(["paper", "--seed", "1", "--out", s(&out_dir)])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
-    let owner = lock_owner(&out_dir, Duration::from_secs(30));
-    let second = tth(&[
-        "paper", "--env", "abstract", "--seed", "2", "--out", s(&out_dir),
-    ]);
-    let _ = first.kill();
-    let _ = first.wait();
-    assert_eq!(owner, Some(first.id()), "the first run holds the directory");
+    std::fs::create_dir(&out_dir).unwrap();
+    // Another run at work: this test's process holds the directory, as a run of the binary
+    // would (the lock belongs to the holding process, whatever it is).
+    let held = tth_core::io::DirLock::acquire(&out_dir).unwrap();
+    let paper = |seed: &str| {
+        tth(&[
+            "paper",
+            "--env",
+            "abstract",
+            "--seed",
+            seed,
+            "--out",
+            s(&out_dir),
+        ])
+    };
+    let second = paper("2");
     refused(
         &second,
-        &format!("{}: another run (process {}) is writing", s(&out_dir), first.id()),
+        &format!(
+            "{}: another run (process {}) is writing",
+            s(&out_dir),
+            std::process::id()
+        ),
         "tth.lock): wait for it to end, or give another directory",
     );
-    assert!(!out_dir.join("report.json").exists(), "the second run wrote nothing");
-    // Killed, the first run left its lock file; the next run takes it over and says so.
-    assert!(out_dir.join("tth.lock").exists());
-    let third = tth(&[
-        "paper", "--env", "abstract", "--seed", "2", "--out", s(&out_dir),
-    ]);
+    assert!(
+        !out_dir.join("report.json").exists(),
+        "the second run wrote nothing"
+    );
+    drop(held);
+    // What a killed run leaves: its lock file, naming a process that no longer runs and
+    // holding no lock. The next run takes it over and says so.
+    let mut dead = Command::new(common::binary())
+        .arg("--version")
+        .stdout(Stdio::null())
+        .spawn()
+        .unwrap();
+    dead.wait().unwrap();
+    std::fs::write(out_dir.join("tth.lock"), format!("{}\n", dead.id())).unwrap();
+    let third = paper("2");
     assert!(third.status.success(), "{}", stderr(&third));
     assert!(
         stderr(&third).contains(&format!(
             "tth.lock: took over the lock of process {}, which is no longer running",
-            first.id()
+            dead.id()
         )),
         "{}",
         stderr(&third)

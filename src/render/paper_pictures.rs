@@ -97,10 +97,7 @@ pub fn paper_pictures(state: &PaperRun, original: &Maze, changed: &Maze) -> Vec<
                 }],
             ),
         ));
-        pictures.push((
-            NETWORK_ADAPTATION.into(),
-            diagram(adaptation.learner.ltm()),
-        ));
+        pictures.push((NETWORK_ADAPTATION.into(), diagram(adaptation.learner.ltm())));
     }
     if let Some(chart) = learning_curves(state) {
         pictures.push((LEARNING_CURVES.into(), chart.to_svg()));

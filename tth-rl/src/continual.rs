@@ -29,8 +29,8 @@
 //!   error of a sweep is below `replay_tolerance` (at most `max_replay_sweeps` sweeps; not
 //!   converging is reported in the [`ReplayReport`]).
 
-use crate::env::{Environment, Episode};
 use crate::bound::UtilityBound;
+use crate::env::{Environment, Episode};
 use crate::error::{Result, RlError};
 use crate::explore::{Exploration, UtilityProportional};
 use crate::qlearn::{QConfig, check_fit, q_target};
@@ -384,12 +384,22 @@ impl ContinualLearner {
         while report.sweeps < cfg.max_replay_sweeps && !report.converged {
             self.ltm.reset();
             let mut sweep_error: f64 = 0.0;
-            let mut outputs = utilities(&mut self.ltm, &memory[0].observation, "LTM", &self.bound, &cfg.q)?;
+            let mut outputs = utilities(
+                &mut self.ltm,
+                &memory[0].observation,
+                "LTM",
+                &self.bound,
+                &cfg.q,
+            )?;
             for (i, exp) in memory.iter().enumerate() {
                 let next = match memory.get(i + 1) {
-                    Some(n) if !exp.terminal => {
-                        Some(utilities(&mut self.ltm, &n.observation, "LTM", &self.bound, &cfg.q)?)
-                    }
+                    Some(n) if !exp.terminal => Some(utilities(
+                        &mut self.ltm,
+                        &n.observation,
+                        "LTM",
+                        &self.bound,
+                        &cfg.q,
+                    )?),
                     _ => None,
                 };
                 let target = q_target(exp.reward, cfg.q.gamma, next.as_deref());

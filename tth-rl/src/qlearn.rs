@@ -18,8 +18,8 @@
 //! [`RlError::Diverged`] naming the network and output once a utility is far beyond any
 //! return the rewards allow; see [`crate::bound`]).
 
-use crate::env::{Environment, Episode, Space};
 use crate::bound::UtilityBound;
+use crate::env::{Environment, Episode, Space};
 use crate::error::{Result, RlError};
 use crate::explore::Exploration;
 use crate::record::{StepRecord, TrialEnd, TrialRecord};

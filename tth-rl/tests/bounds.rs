@@ -83,7 +83,8 @@ fn q_learning_divergence_is_reported_while_the_utilities_are_finite() {
         other => panic!("{other}"),
     }
     assert!(
-        e.to_string().contains("utilities diverged (Q-learning, output 0"),
+        e.to_string()
+            .contains("utilities diverged (Q-learning, output 0"),
         "{e}"
     );
 }

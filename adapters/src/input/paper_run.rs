@@ -14,8 +14,8 @@ use super::checkpoint::{check_network, damaged};
 use super::{InputError, Limits};
 use crate::khepera::paper::PaperRun;
 use tth_core::{Tth, TthConfig};
-use tth_rl::phases::PhasesConfig;
 use tth_rl::continual::KEPT_REPLAYS;
+use tth_rl::phases::PhasesConfig;
 use tth_rl::{ContinualLearner, Rollout, TrialLog};
 
 /// Decodes and checks a paper checkpoint, and caps its growth at `limits`.
@@ -32,7 +32,9 @@ pub fn load(file: &str, bytes: &[u8], limits: &Limits) -> Result<PaperRun, Input
         .into_iter()
         .chain([&run.trails.after_adaptation, &run.trails.original_check])
         .all(|t| t.iter().all(|(x, y)| x.is_finite() && y.is_finite()));
-    check.ensure(finite_trails, || "a phase's trail has a non-finite point".into())?;
+    check.ensure(finite_trails, || {
+        "a phase's trail has a non-finite point".into()
+    })?;
     cap_growth(&mut run, limits).map_err(|e| damaged(file, format!("its growth: {e}")))?;
     Ok(run)
 }
@@ -121,7 +123,9 @@ impl Check<'_> {
             .map_err(|e| invalid("utilities' growth", &e))?;
         let outputs = config.network.outputs;
         let boot = &config.bootstrap;
-        boot.q.validate().map_err(|e| invalid("bootstrapping", &e))?;
+        boot.q
+            .validate()
+            .map_err(|e| invalid("bootstrapping", &e))?;
         boot.exploration
             .validate(outputs)
             .map_err(|e| invalid("bootstrapping", &e))?;
@@ -150,10 +154,9 @@ impl Check<'_> {
                 },
             )?;
         }
-        self.ensure(
-            phases.demo == run.apprenticeship.demonstration(),
-            || "the demonstration is not the events the learner recorded".into(),
-        )
+        self.ensure(phases.demo == run.apprenticeship.demonstration(), || {
+            "the demonstration is not the events the learner recorded".into()
+        })
     }
 
     /// The phases in order, each against the configuration and the one before.
@@ -182,14 +185,24 @@ impl Check<'_> {
                         .all(|o| o.len() == net.outputs() && o.iter().all(|v| v.is_finite())),
                 || "imitation's outputs do not fit the demonstration".into(),
             )?;
-            self.rollout("imitation", &outcome.rollout, net, config.bootstrap.q.max_steps)?;
+            self.rollout(
+                "imitation",
+                &outcome.rollout,
+                net,
+                config.bootstrap.q.max_steps,
+            )?;
             units = net.high_level_units();
         }
         if let Some((net, outcome)) = &phases.bootstrap {
             self.network("bootstrapping", net, config, units)?;
             let boot = &config.bootstrap;
             let n = outcome.log.len();
-            self.trials("bootstrapping", &outcome.log, boot.max_trials, boot.q.max_steps)?;
+            self.trials(
+                "bootstrapping",
+                &outcome.log,
+                boot.max_trials,
+                boot.q.max_steps,
+            )?;
             self.units("bootstrapping", &outcome.log, units, net)?;
             self.ensure(
                 outcome.converged_at.is_none_or(|t| {

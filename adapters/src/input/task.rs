@@ -52,7 +52,8 @@ mod tests {
         );
         let no_stop = "{\"name\": \"x\",\n \"events\": [{\"sensation\": \"no_light\", \"action\": \"turn_left\"}]}";
         assert!(
-            error(no_stop).starts_with("t.json:2:13: event 1: the last event's action must be stop"),
+            error(no_stop)
+                .starts_with("t.json:2:13: event 1: the last event's action must be stop"),
             "{}",
             error(no_stop)
         );

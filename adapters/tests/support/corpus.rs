@@ -63,8 +63,12 @@ pub fn corpus(loader: Loader) -> Vec<Vec<u8>> {
 
 /// The Fig. 2 network after 5 epochs, with its trainer.
 fn trained_checkpoint() -> Checkpoint {
-    let data = input::data::load("fig2.json", &read("examples/data/fig2.json"), &Limits::DEFAULT)
-        .unwrap();
+    let data = input::data::load(
+        "fig2.json",
+        &read("examples/data/fig2.json"),
+        &Limits::DEFAULT,
+    )
+    .unwrap();
     let mut network = tth_core::TthConfig::default().build().unwrap();
     let mut train_state = TrainState::default();
     let trainer = SupervisedTrainer::new(TrainerConfig {

@@ -356,7 +356,8 @@ pub fn exercise(loaded: Loaded) {
             let _ = run.apprenticeship.demonstration();
             if let Some(outcome) = phases.outcome() {
                 let names = tth_adapters::path::paper::vocabulary();
-                let report = tth_rl::report::PaperReport::new(&outcome, &phases.demo, "khepera", &names);
+                let report =
+                    tth_rl::report::PaperReport::new(&outcome, &phases.demo, "khepera", &names);
                 let _ = tth_rl::report::PaperReport::text(&outcome, &report);
             }
             for maze in [&run.maze, &run.changed] {

@@ -139,7 +139,11 @@ mod tests {
         let held = File::create(&working).unwrap();
         held.lock().unwrap();
         // Not temporaries of this file: left alone.
-        let others = [".other.json.tmp-4000003", ".report.json.tmp-x", "report.json.tmp-7"];
+        let others = [
+            ".other.json.tmp-4000003",
+            ".report.json.tmp-x",
+            "report.json.tmp-7",
+        ];
         for other in others {
             fs::write(dir.join(other), b"x").unwrap();
         }

@@ -144,10 +144,7 @@ mod tests {
         let lock = DirLock::acquire(&dir).unwrap();
         assert_eq!(lock.took_over(), None);
         let own = std::process::id();
-        assert_eq!(
-            fs::read_to_string(lock.path()).unwrap(),
-            format!("{own}\n")
-        );
+        assert_eq!(fs::read_to_string(lock.path()).unwrap(), format!("{own}\n"));
         // Another holder (here another open file: locks belong to open files) is refused.
         match DirLock::acquire(&dir).unwrap_err() {
             LockError::Held { owner, file, .. } => {

@@ -80,7 +80,9 @@ fn resolved(path: &Path) -> Option<PathBuf> {
         return Some(canonical);
     }
     let name = path.file_name()?;
-    fs::canonicalize(parent_dir(path)).ok().map(|p| p.join(name))
+    fs::canonicalize(parent_dir(path))
+        .ok()
+        .map(|p| p.join(name))
 }
 
 /// The directory `path` is in (`.` for a bare name).
