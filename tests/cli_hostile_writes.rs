@@ -64,6 +64,9 @@ fn outputs_naming_an_input_are_refused_before_anything_runs() {
     std::os::unix::fs::symlink(&data, &link).unwrap();
     #[cfg(not(unix))]
     std::fs::copy(&data, &link).unwrap();
+    // A plan kept where a sweep keeps its own plan file.
+    let plan = dir.join("plan.json");
+    std::fs::write(&plan, b"name = \"mine\"\n").unwrap();
     let ckpt = dir.join("run.ckpt");
     let out = tth(&[
         "fit",
@@ -131,6 +134,11 @@ fn outputs_naming_an_input_are_refused_before_anything_runs() {
             "--json",
             "--maze",
         ),
+        (
+            tth(&["sweep", s(&plan), "--out", s(&dir)]),
+            "--out",
+            "PLAN",
+        ),
     ];
     for (out, output, input) in &cases {
         refused(
@@ -161,6 +169,7 @@ fn outputs_naming_an_input_are_refused_before_anything_runs() {
     refused(&out, "--svg (", "one output would overwrite the other");
     // Nothing was written over.
     assert_eq!(std::fs::read(&data).unwrap(), original);
+    assert_eq!(std::fs::read(&plan).unwrap(), b"name = \"mine\"\n");
     assert_eq!(std::fs::read(&ckpt).unwrap(), saved);
     assert_eq!(
         std::fs::read(&inside).unwrap(),

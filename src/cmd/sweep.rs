@@ -3,7 +3,7 @@
 //! computes the report from the records. The substance is in `tth-sweep`.
 
 use super::CliError;
-use crate::fsio::lock_dir;
+use crate::fsio::{Files, lock_dir};
 use crate::limits::LimitArgs;
 use crate::render::sweep_charts;
 use clap::{Args, Subcommand};
@@ -101,6 +101,10 @@ fn sweep(
     shard: Option<(usize, usize)>,
     limit: Option<usize>,
 ) -> Result<(), CliError> {
+    Files::default()
+        .read("PLAN", Some(plan_path))
+        .write_in("--out", Some(out), &[store::PLAN.into(), store::RUNS.into()])
+        .check()?;
     let plan =
         load_plan(plan_path, &limits.limits()).map_err(|e| CliError::BadInput(e.to_string()))?;
     let runs = expand(&plan);
