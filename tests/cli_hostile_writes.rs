@@ -134,11 +134,7 @@ fn outputs_naming_an_input_are_refused_before_anything_runs() {
             "--json",
             "--maze",
         ),
-        (
-            tth(&["sweep", s(&plan), "--out", s(&dir)]),
-            "--out",
-            "PLAN",
-        ),
+        (tth(&["sweep", s(&plan), "--out", s(&dir)]), "--out", "PLAN"),
     ];
     for (out, output, input) in &cases {
         refused(

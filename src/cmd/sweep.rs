@@ -103,7 +103,11 @@ fn sweep(
 ) -> Result<(), CliError> {
     Files::default()
         .read("PLAN", Some(plan_path))
-        .write_in("--out", Some(out), &[store::PLAN.into(), store::RUNS.into()])
+        .write_in(
+            "--out",
+            Some(out),
+            &[store::PLAN.into(), store::RUNS.into()],
+        )
         .check()?;
     let plan =
         load_plan(plan_path, &limits.limits()).map_err(|e| CliError::BadInput(e.to_string()))?;
