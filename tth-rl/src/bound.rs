@@ -79,11 +79,11 @@ mod tests {
         assert!((bound.limit(&q) - 2e8).abs() < 1e-2);
         let undiscounted = QConfig { gamma: 1.0, ..q };
         assert_eq!(bound.limit(&undiscounted), 20.0 * 50.0 * DIVERGENCE_FACTOR);
-        assert!(bound.check(&[1.9e8, -1.9e8], "STM", &q).is_ok());
-        let e = bound.check(&[0.0, -2.5e8], "STM", &q).unwrap_err();
+        assert!(bound.check(&[1.9e8, -1.9e8], "LTM", &q).is_ok());
+        let e = bound.check(&[0.0, -2.5e8], "LTM", &q).unwrap_err();
         assert_eq!(
             e.to_string(),
-            "utilities diverged (STM, output 1 is -2.5e8, beyond the bound 2e8: 10^6 times the \
+            "utilities diverged (LTM, output 1 is -2.5e8, beyond the bound 2.000e8: 10^6 times the \
              largest return the rewards allow): lower the learning rate"
         );
         assert!(matches!(

@@ -31,7 +31,7 @@
 
 use crate::bound::UtilityBound;
 use crate::env::{Environment, Episode};
-use crate::error::{Result, RlError};
+use crate::error::{Result, RlError, check_utilities};
 use crate::explore::{Exploration, UtilityProportional};
 use crate::qlearn::{QConfig, check_fit, q_target};
 use crate::record::{StepRecord, TrialEnd, TrialRecord};
@@ -192,16 +192,22 @@ fn largest(errors: &[f64]) -> f64 {
     errors.iter().fold(0.0, |m, e| m.max(e.abs()))
 }
 
-/// The utilities of `net` for `observation`, refused if not finite or beyond `bound`.
+/// The utilities of `net` for `observation`, refused if not finite or beyond `bound` (if
+/// given). STM is given none: it searches, may run far off in the trials that fail, and is
+/// replaced by a copy of LTM at the next success (default runs of the paper's Fig. 5 task
+/// reach 10^7 in STM and still adapt); LTM, which keeps what was learned, is bounded.
 fn utilities(
     net: &mut Tth,
     observation: &[f64],
     name: &'static str,
-    bound: &UtilityBound,
+    bound: Option<&UtilityBound>,
     q: &QConfig,
 ) -> Result<Vec<f64>> {
     let outputs = net.step(observation)?;
-    bound.check(outputs, name, q)?;
+    match bound {
+        Some(bound) => bound.check(outputs, name, q)?,
+        None => check_utilities(outputs, name)?,
+    }
     Ok(outputs.to_vec())
 }
 
@@ -280,8 +286,14 @@ impl ContinualLearner {
         let mut observation = vec![0.0; self.ltm.inputs()];
         let mut next_observation = observation.clone();
         env.reset(trial.episode, &mut observation)?;
-        let mut ltm_out = utilities(&mut self.ltm, &observation, "LTM", &self.bound, &cfg.q)?;
-        let mut stm_out = utilities(&mut self.stm, &observation, "STM", &self.bound, &cfg.q)?;
+        let mut ltm_out = utilities(
+            &mut self.ltm,
+            &observation,
+            "LTM",
+            Some(&self.bound),
+            &cfg.q,
+        )?;
+        let mut stm_out = utilities(&mut self.stm, &observation, "STM", None, &cfg.q)?;
         let mut from_ltm = self.rng.random_bool(cfg.ltm_probability);
         for step in 0..cfg.q.max_steps {
             if step > 0 && cfg.choice == NetworkChoice::PerDecision {
@@ -301,8 +313,14 @@ impl ContinualLearner {
             let next = if outcome.terminated {
                 None
             } else {
-                let l = utilities(&mut self.ltm, &next_observation, "LTM", &self.bound, &cfg.q)?;
-                let s = utilities(&mut self.stm, &next_observation, "STM", &self.bound, &cfg.q)?;
+                let l = utilities(
+                    &mut self.ltm,
+                    &next_observation,
+                    "LTM",
+                    Some(&self.bound),
+                    &cfg.q,
+                )?;
+                let s = utilities(&mut self.stm, &next_observation, "STM", None, &cfg.q)?;
                 Some((l, s))
             };
             let target = q_target(
@@ -388,7 +406,7 @@ impl ContinualLearner {
                 &mut self.ltm,
                 &memory[0].observation,
                 "LTM",
-                &self.bound,
+                Some(&self.bound),
                 &cfg.q,
             )?;
             for (i, exp) in memory.iter().enumerate() {
@@ -397,7 +415,7 @@ impl ContinualLearner {
                         &mut self.ltm,
                         &n.observation,
                         "LTM",
-                        &self.bound,
+                        Some(&self.bound),
                         &cfg.q,
                     )?),
                     _ => None,

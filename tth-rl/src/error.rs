@@ -68,7 +68,7 @@ pub enum RlError {
     /// A utility grew far beyond any return the rewards allow (the bound of
     /// [`UtilityBound`](crate::bound::UtilityBound)): learning diverged.
     #[error(
-        "utilities diverged ({network}, output {output} is {value:e}, beyond the bound {bound:e}: \
+        "utilities diverged ({network}, output {output} is {value:e}, beyond the bound {bound:.3e}: \
          10^6 times the largest return the rewards allow): lower the learning rate"
     )]
     Diverged {
