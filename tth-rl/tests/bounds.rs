@@ -34,12 +34,12 @@ impl Environment for Lever {
     }
 }
 
-/// A fixed network (no growth) whose every update overshoots its target: with the input and
-/// the bias active, a rate of 1.5 moves a utility three times its error, so the error doubles
-/// and flips sign at every update.
+/// A fixed network (no growth) whose every update overshoots its target: a rate of 3.5 moves
+/// a utility at least 3.5 times its error, so the error grows at least 2.5-fold and flips sign
+/// at every update.
 fn overshooting() -> Tth {
     TthConfig::new(1, 2)
-        .with_learning_rate(1.5)
+        .with_learning_rate(3.5)
         .with_growth(GrowthConfig {
             rule: GrowthRule::Never,
             ..GrowthConfig::default()
@@ -66,8 +66,8 @@ fn q_learning_divergence_is_reported_while_the_utilities_are_finite() {
     let e = (1..=2000)
         .find_map(|t| learner.trial(&mut Lever, Trial::new(t)).err())
         .expect("an overshooting rate diverges");
-    // |error| doubles per update from 1: past 1e6 / 0.09 in about 24 updates of the rewarded
-    // action, where infinity takes about a thousand.
+    // |error| grows 2.5-fold per update from 1: past 1e6 / 0.1 in about 18 updates of the
+    // rewarded action, where infinity takes several hundred.
     assert!(e.trial < 150, "found only at trial {}", e.trial);
     assert_eq!(e.step, 0, "{e}");
     match e.error {
