@@ -40,9 +40,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     config.utilities_growth = limits.cap_growth(config.utilities_growth);
     let fig1 = PathTask::fig1();
     let mut original = PathEnv::new(fig1.clone());
-    let (mut net, _) = imitation_phase(&mut original, &fig1.demonstration(), &config)?;
+    let demo = fig1.demonstration();
+    let (mut net, _) = imitation_phase(&mut original, &demo, &config)?;
     net.set_growth(config.utilities_growth.clone())?;
-    let (net, _) = bootstrap_phase(net, &mut original, &config.bootstrap, seed)?;
+    let (net, _) = bootstrap_phase(net, &mut original, &demo, &config.bootstrap, seed)?;
 
     let mut changed = PathEnv::new(PathTask::fig5());
     let mut learner =

@@ -1,4 +1,4 @@
-//! The divergence bound on utilities, shared by the learners: a utility estimates a
+//! The divergence bound on the Q-learner's utilities: a utility estimates a
 //! discounted return, and no return is larger in size than the largest reward times the
 //! horizon `1 / (1 - gamma)` (the step limit when `gamma` is 1). Learning that pushes a utility
 //! [`DIVERGENCE_FACTOR`] times beyond that has diverged; it is reported then
@@ -29,11 +29,6 @@ impl UtilityBound {
         if reward.is_finite() {
             self.largest_reward = self.largest_reward.max(reward.abs());
         }
-    }
-
-    /// The largest reward in size seen so far (0 before any).
-    pub fn largest_reward(&self) -> f64 {
-        self.largest_reward
     }
 
     /// The largest size a utility may have under the discount and step limit of `q`.

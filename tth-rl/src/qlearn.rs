@@ -22,7 +22,9 @@ use crate::bound::UtilityBound;
 use crate::env::{Environment, Episode, Space};
 use crate::error::{Result, RlError};
 use crate::explore::Exploration;
+use crate::imitation::Demonstration;
 use crate::record::{StepRecord, TrialEnd, TrialRecord};
+use crate::replay::{ReplayConfig, Replayer};
 use crate::rollout::{Rollout, greedy_rollout};
 use crate::trial::{Flow, Learner, StepView, Trial, TrialError};
 use serde::{Deserialize, Serialize};
@@ -144,6 +146,8 @@ pub struct QLearner<X = crate::explore::ExplorationConfig> {
     /// How actions are chosen while learning.
     pub exploration: X,
     rng: Rng,
+    /// Experience replay and lessons (none by default: the paper's online Q-learning).
+    pub replay: Replayer,
     #[serde(skip)]
     buffers: Buffers,
     /// Saved with the learner, so that a resumed one checks as an uninterrupted one would.
@@ -159,9 +163,17 @@ impl<X: Exploration> QLearner<X> {
             config,
             exploration,
             rng,
+            replay: Replayer::default(),
             buffers: Buffers::default(),
             bound: UtilityBound::default(),
         })
+    }
+
+    /// The same learner replaying as `config` says after every trial, with the teacher's
+    /// `lessons` (Lin's experience replay and teaching, [`crate::replay`]).
+    pub fn with_replay(mut self, config: ReplayConfig, lessons: Vec<Demonstration>) -> Self {
+        self.replay = Replayer::new(config, lessons);
+        self
     }
 
     /// The network.
@@ -197,6 +209,7 @@ impl<X: Exploration> QLearner<X> {
         let b = &mut self.buffers;
         b.fit(self.net.inputs(), self.net.outputs());
         self.net.reset();
+        self.replay.start();
         env.reset(trial.episode, &mut b.observation)?;
         let out = self.net.step(&b.observation)?;
         self.bound.check(out, "Q-learning", &self.config)?;
@@ -221,6 +234,8 @@ impl<X: Exploration> QLearner<X> {
             // A terminal step is learned at once; otherwise the next step has been taken.
             self.net
                 .learn_errors(&b.errors, usize::from(next.is_some()))?;
+            self.replay
+                .record(&b.observation, action, outcome.reward, outcome.terminated);
             record.step_count += 1;
             if trial.keep_steps {
                 record.steps.push(StepRecord {
@@ -244,18 +259,20 @@ impl<X: Exploration> QLearner<X> {
                 record.end = TrialEnd::Terminated;
                 return Ok(());
             }
-            if outcome.truncated {
-                record.end = TrialEnd::Truncated;
-                return Ok(());
-            }
-            if flow == Flow::Stop {
-                record.end = TrialEnd::Stopped;
+            if outcome.truncated || flow == Flow::Stop {
+                record.end = if outcome.truncated {
+                    TrialEnd::Truncated
+                } else {
+                    TrialEnd::Stopped
+                };
+                self.replay.cut_short(&b.next);
                 return Ok(());
             }
             std::mem::swap(&mut b.observation, &mut b.next);
             std::mem::swap(&mut b.outputs, &mut b.next_outputs);
         }
         record.end = TrialEnd::StepLimit;
+        self.replay.cut_short(&b.observation);
         Ok(())
     }
 }
@@ -268,7 +285,10 @@ impl<X: Exploration> Learner for QLearner<X> {
         hook: &mut dyn FnMut(&StepView<'_>) -> Flow,
     ) -> Result<TrialRecord, TrialError> {
         let mut record = TrialRecord::new(trial.number, trial.episode);
-        let result = self.run(env, trial, hook, &mut record);
+        let result = self.run(env, trial, hook, &mut record).and_then(|()| {
+            self.replay
+                .after_trial(&mut self.net, record.reward, self.config.gamma)
+        });
         record.solved = record.reward > 0.0;
         record.high_level_units = self.net.high_level_units();
         match result {

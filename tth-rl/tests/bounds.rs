@@ -90,24 +90,6 @@ fn q_learning_divergence_is_reported_while_the_utilities_are_finite() {
 }
 
 #[test]
-fn continual_divergence_in_a_replay_is_reported_while_finite() {
-    let mut learner =
-        ContinualLearner::new(overshooting(), ContinualConfig::default(), stream(1, 2)).unwrap();
-    let e = (1..=200)
-        .find_map(|t| learner.trial(&mut Lever, Trial::new(t)).err())
-        .expect("an overshooting rate diverges");
-    match e.error {
-        RlError::Diverged {
-            network: "LTM",
-            value,
-            bound: b,
-            ..
-        } => assert!(value.is_finite() && value.abs() > b),
-        other => panic!("{other}"),
-    }
-}
-
-#[test]
 fn the_continual_learner_keeps_only_its_latest_replays() {
     let net = TthConfig::new(1, 2)
         .with_learning_rate(0.5)

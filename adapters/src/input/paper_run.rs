@@ -133,7 +133,11 @@ impl Check<'_> {
             .continual
             .validate(outputs)
             .map_err(|e| invalid("continual learner's", &e))?;
-        let tolerances = [config.imitation.tolerance, boot.tolerance];
+        config
+            .imitation
+            .validate()
+            .map_err(|e| invalid("imitation", &e))?;
+        let tolerances = [config.imitation.trainer.tolerance, boot.tolerance];
         self.ensure(tolerances.iter().all(|t| t.is_finite() && *t > 0.0), || {
             "a tolerance of its configuration is not a positive number".into()
         })
@@ -277,10 +281,6 @@ impl Check<'_> {
         self.network("the short-term memory", learner.stm(), config, 0)?;
         self.ensure(learner.config == config.continual, || {
             "the continual learner's configuration is not the run's".into()
-        })?;
-        let largest = learner.bound().largest_reward();
-        self.ensure(largest.is_finite() && largest >= 0.0, || {
-            format!("the continual learner's largest reward seen ({largest}) is impossible")
         })
     }
 

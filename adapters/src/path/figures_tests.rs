@@ -39,13 +39,12 @@ fn imitation_reproduces_fig2_in_13_epochs_with_3_units() {
 
 #[test]
 fn bootstrapping_reproduces_fig3() {
-    let (outcome, report) = run_paper(
-        &PathTask::fig1(),
-        &PathTask::fig5(),
-        &PhasesConfig::default(),
-        1,
-    )
-    .unwrap();
+    // The paper's default replays nothing: no experience, no lessons, no kept successes and no
+    // search in the continual learner (Figs. 3 and 6 are reproduced without them).
+    let config = PhasesConfig::default();
+    assert!(config.bootstrap.replay.is_off());
+    assert!(config.continual.search.is_none() && config.continual.successes_kept <= 1);
+    let (outcome, report) = run_paper(&PathTask::fig1(), &PathTask::fig5(), &config, 1).unwrap();
     let boot = &outcome.bootstrap;
     let trials = boot.converged_at.expect("Q-learning converged");
     assert!(trials <= 15, "{trials} trials");
@@ -156,15 +155,24 @@ fn the_phases_run_on_any_learner_state() {
     let config = PhasesConfig::default();
     let mut fig1 = PathEnv::new(PathTask::fig1());
     let mut fig5 = PathEnv::new(PathTask::fig5());
-    let (mut net, _) =
-        imitation_phase(&mut fig1, &PathTask::fig1().demonstration(), &config).unwrap();
+    let demo = PathTask::fig1().demonstration();
+    let (mut net, _) = imitation_phase(&mut fig1, &demo, &config).unwrap();
     net.set_growth(config.utilities_growth.clone()).unwrap();
-    let (net, boot) = bootstrap_phase(net, &mut fig1, &config.bootstrap, 3).unwrap();
+    let (net, boot) = bootstrap_phase(net, &mut fig1, &demo, &config.bootstrap, 3).unwrap();
     assert!(boot.converged_at.is_some());
-    let adapt = adaptation_phase(net.clone(), &mut fig5, &mut [&mut fig1], &config, 3).unwrap();
+    let lesson = boot.lesson(&demo);
+    let adapt = adaptation_phase(
+        net.clone(),
+        &mut fig5,
+        &mut [&mut fig1],
+        lesson.clone(),
+        &config,
+        3,
+    )
+    .unwrap();
     assert_eq!(adapt.solves_earlier, vec![true]);
     // Same seed, same result.
-    let again = adaptation_phase(net, &mut fig5, &mut [&mut fig1], &config, 3).unwrap();
+    let again = adaptation_phase(net, &mut fig5, &mut [&mut fig1], lesson, &config, 3).unwrap();
     assert_eq!(adapt.log, again.log);
     assert_eq!(adapt.learner, again.learner);
 }

@@ -17,7 +17,7 @@ use tth_rl::rollout::{Rollout, greedy_rollout};
 use tth_rl::tabular::TabularQ;
 use tth_rl::{
     ContinualLearner, Demonstration, Environment, Episode, ExplorationConfig, Learner, QLearner,
-    Trial, TrialRecord, imitate,
+    StoredTrial, Trial, TrialRecord, imitate,
 };
 
 /// What the learner holds (boxed: a network is large, a table small).
@@ -42,6 +42,12 @@ pub struct LearnerState {
     keep_trials: bool,
     body: Body,
     env_seeds: Rng,
+    /// The first task's demonstration, when the learner imitated it: `q-replay`'s lesson.
+    taught: Option<Demonstration>,
+    /// The demonstration as bootstrapping's last solved trial earned it: the continual
+    /// learner keeps it among its successes (if its setting keeps more than one), as
+    /// `tth paper` does.
+    lesson: Option<StoredTrial>,
 }
 
 /// What learning one task did, before the runner adds the task's place and time.
@@ -97,6 +103,8 @@ impl LearnerState {
             keep_trials,
             body,
             env_seeds: stream(seed, streams::ADAPTATION_ENV),
+            taught: None,
+            lesson: None,
         })
     }
 
@@ -154,14 +162,18 @@ impl LearnerState {
             let net = self.take_network()?;
             let spec = &self.spec;
             self.body = match spec.method {
-                Method::Continual => Body::Continual(Box::new(
-                    ContinualLearner::new(
+                Method::Continual => {
+                    let mut learner = ContinualLearner::new(
                         net,
                         spec.phases.continual,
                         stream(self.seed, streams::ADAPTATION),
                     )
-                    .map_err(text)?,
-                )),
+                    .map_err(text)?;
+                    if let Some(lesson) = self.lesson.clone() {
+                        learner = learner.with_lesson(lesson);
+                    }
+                    Body::Continual(Box::new(learner))
+                }
                 _ => Body::Q(Box::new(
                     QLearner::new(
                         net,
@@ -169,7 +181,8 @@ impl LearnerState {
                         spec.exploration,
                         stream(self.seed, streams::BOOTSTRAP),
                     )
-                    .map_err(text)?,
+                    .map_err(text)?
+                    .with_replay(spec.replay, self.taught.iter().cloned().collect()),
                 )),
             };
         }
@@ -252,14 +265,17 @@ impl LearnerState {
         let imitates = (task == 0 && self.spec.start == Start::Imitation)
             || self.spec.method == Method::Imitation;
         let mut trained = false;
-        if imitates {
-            let demo = demo()?;
+        let demo = if imitates { Some(demo()?) } else { None };
+        if let Some(demo) = &demo {
             let train = if task == 0 {
-                let (net, outcome) = imitation_phase(env, &demo, &p).map_err(text)?;
+                let (net, outcome) = imitation_phase(env, demo, &p).map_err(text)?;
                 self.body = Body::Net(Box::new(net));
+                self.taught = Some(demo.clone());
                 outcome.train
             } else {
-                imitate(self.network_mut()?, &[demo], &p.imitation).map_err(text)?
+                let demos = [demo.clone()];
+                let trainer = p.imitation.trainer_for(&demos);
+                imitate(self.network_mut()?, &demos, &trainer).map_err(text)?
             };
             stage.imitation = Some(ImitationRecord {
                 epochs: train.epochs,
@@ -275,11 +291,12 @@ impl LearnerState {
                     .map_err(text)?;
             }
         }
-        if task == 0 && self.spec.bootstrap {
+        if let Some(demo) = demo.as_ref().filter(|_| task == 0 && self.spec.bootstrap) {
             let net = self.take_network()?;
             let (net, outcome) =
-                bootstrap_phase(net, env, &p.bootstrap, self.seed).map_err(text)?;
+                bootstrap_phase(net, env, demo, &p.bootstrap, self.seed).map_err(text)?;
             self.body = Body::Net(Box::new(net));
+            self.lesson = outcome.lesson(demo);
             let mut trials = Trials::new(self.keep_trials);
             for t in &outcome.log.trials {
                 trials.push(row(t));
@@ -322,7 +339,9 @@ impl LearnerState {
         }
         let mut copy = self.clone();
         if self.spec.method == Method::Imitation {
-            imitate(copy.network_mut()?, &[demo()?], &self.spec.phases.imitation).map_err(text)?;
+            let demos = [demo()?];
+            let trainer = self.spec.phases.imitation.trainer_for(&demos);
+            imitate(copy.network_mut()?, &demos, &trainer).map_err(text)?;
             return Ok(copy.solves(env)?.then_some(1));
         }
         let until = copy.spec.until;
