@@ -1,0 +1,209 @@
+//! The Rust side of the Gymnasium environments (`tth.gym`): the decision-level path task and
+//! the simulated Khepera maze, each behind the `Environment` trait, so that changes to either
+//! flow through. The Python classes in `python/tth/gym.py` add the spaces, seeding and
+//! registration; the learners of `learners.rs` drive these cores directly.
+
+use crate::convert::{array1, array2};
+use crate::errors;
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+use tth_adapters::input::{self, InputError, Limits};
+use tth_adapters::khepera::SimConfig;
+use tth_adapters::khepera::env::{EnvConfig, KheperaEnv};
+use tth_adapters::khepera::light::{LightClassifier, train_light};
+use tth_adapters::path::{PathEnv, PathTask};
+use tth_adapters::vocab::Sensation;
+use tth_rl::{Environment, Episode};
+
+/// An environment of the package, with its observation buffer.
+#[pyclass(name = "Env", module = "tth._tth")]
+pub struct PyEnv {
+    env: Box<dyn Environment + Send + Sync>,
+    /// The path task's teacher, for imitation (none in the simulator).
+    task: Option<PathTask>,
+    name: String,
+    observation: Vec<f64>,
+}
+
+impl std::fmt::Debug for PyEnv {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Env({})", self.name)
+    }
+}
+
+impl PyEnv {
+    fn new(env: Box<dyn Environment + Send + Sync>, task: Option<PathTask>, name: String) -> Self {
+        let observation = vec![0.0; env.observation_space().size()];
+        PyEnv {
+            env,
+            task,
+            name,
+            observation,
+        }
+    }
+
+    /// The environment, for a learner.
+    pub fn env(&mut self) -> &mut dyn Environment {
+        &mut *self.env
+    }
+}
+
+fn bad_input(e: InputError) -> PyErr {
+    errors::InputError::new_err(e.to_string())
+}
+
+/// The light classifier the `tth` binary perceives with by default: trained on generated
+/// mazes (never the one used) from `seed`, as `tth paper` and `tth sim` do.
+fn trained_light(seed: u64, sim: &SimConfig) -> LightClassifier {
+    train_light(seed, sim).0
+}
+
+#[pymethods]
+impl PyEnv {
+    /// The decision-level path task of a file's bytes (task JSON or a maze grid; ``name``
+    /// names it in messages), or the paper's Fig. 1 task.
+    #[staticmethod]
+    #[pyo3(signature = (name=None, data=None))]
+    fn path_task(name: Option<&str>, data: Option<&[u8]>) -> PyResult<Self> {
+        let task = match data {
+            None => PathTask::fig1(),
+            Some(bytes) => {
+                input::task::load(name.unwrap_or("task"), bytes, &Limits::default())
+                    .map_err(bad_input)?
+            }
+        };
+        let label = task.name.clone();
+        Ok(PyEnv::new(
+            Box::new(PathEnv::new(task.clone())),
+            Some(task),
+            label,
+        ))
+    }
+
+    /// The simulated robot in a maze given as a file's bytes (the paper's Fig. 1 maze by
+    /// default), perceiving with the light classifier trained from ``perception_seed``.
+    #[staticmethod]
+    #[pyo3(signature = (name=None, data=None, noise=true, perception_seed=1, max_decisions=20))]
+    fn khepera(
+        py: Python<'_>,
+        name: Option<&str>,
+        data: Option<&[u8]>,
+        noise: bool,
+        perception_seed: u64,
+        max_decisions: usize,
+    ) -> PyResult<Self> {
+        let (file, bytes) = match data {
+            Some(bytes) => (name.unwrap_or("maze"), bytes),
+            None => ("fig1.maze", FIG1_MAZE.as_bytes()),
+        };
+        let (maze, _) = input::maze::load(file, bytes, &Limits::default()).map_err(bad_input)?;
+        if max_decisions == 0 {
+            return Err(errors::ConfigError::new_err("max_decisions must be at least 1"));
+        }
+        let sim = SimConfig::with_noise(noise);
+        let light = py.detach(|| trained_light(perception_seed, &sim));
+        let config = EnvConfig {
+            max_decisions,
+            ..EnvConfig::default()
+        };
+        let label = maze.name.clone();
+        let env = KheperaEnv::new(maze, sim, light, config);
+        Ok(PyEnv::new(Box::new(env), None, label))
+    }
+
+    /// Starts an episode; returns the first observation.
+    #[pyo3(signature = (seed=0, start=0))]
+    fn reset<'py>(
+        &mut self,
+        py: Python<'py>,
+        seed: u64,
+        start: usize,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let episode = Episode::seeded(seed).from_start(start);
+        self.env
+            .reset(episode, &mut self.observation)
+            .map_err(errors::env)?;
+        Ok(array1(py, &self.observation))
+    }
+
+    /// One action; returns ``(observation, reward, terminated, truncated)``.
+    fn step<'py>(
+        &mut self,
+        py: Python<'py>,
+        action: usize,
+    ) -> PyResult<(Bound<'py, PyArray1<f64>>, f64, bool, bool)> {
+        let o = self
+            .env
+            .step(action, &mut self.observation)
+            .map_err(errors::env)?;
+        Ok((array1(py, &self.observation), o.reward, o.terminated, o.truncated))
+    }
+
+    /// Components of an observation.
+    #[getter]
+    fn observation_size(&self) -> usize {
+        self.observation.len()
+    }
+
+    /// Number of actions.
+    #[getter]
+    fn actions(&self) -> usize {
+        self.env.action_space().size()
+    }
+
+    /// The actions' names, in index order.
+    #[getter]
+    fn action_names(&self) -> Vec<String> {
+        self.env.action_names()
+    }
+
+    /// The observation components' names (the sensations), in index order.
+    #[getter]
+    fn observation_names(&self) -> Vec<&'static str> {
+        Sensation::ALL.iter().map(|s| s.name()).collect()
+    }
+
+    /// Number of start states.
+    #[getter]
+    fn start_states(&self) -> usize {
+        self.env.start_states()
+    }
+
+    /// The task's or maze's name.
+    #[getter]
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The teacher's demonstration of a path task: one-hot sensations (steps by 4) and the
+    /// right actions one-hot (steps by 4), ready for ``SupervisedTrainer.train``.
+    fn demonstration<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>)> {
+        let Some(task) = &self.task else {
+            return Err(errors::EnvError::new_err(
+                "only the path task has a demonstration here",
+            ));
+        };
+        let demo = task.demonstration();
+        let actions = self.actions();
+        let inputs: Vec<Vec<f64>> = demo.steps.iter().map(|s| s.observation.clone()).collect();
+        let targets: Vec<Vec<f64>> = demo
+            .steps
+            .iter()
+            .map(|s| (0..actions).map(|a| f64::from(u8::from(a == s.action))).collect())
+            .collect();
+        Ok((
+            array2(py, &inputs, self.observation.len())?,
+            array2(py, &targets, actions)?,
+        ))
+    }
+
+    fn __repr__(&self) -> String {
+        format!("{self:?}")
+    }
+}
+
+/// The paper's Fig. 1 maze, the simulator's default.
+const FIG1_MAZE: &str = include_str!("../../mazes/fig1.maze");

@@ -1,0 +1,45 @@
+//! The compiled core of the Python package `tth` (built by maturin from `tth-py/`; the
+//! pure-Python part, with the Gymnasium environments, is `tth-py/python/tth/`).
+//!
+//! - [`engine`]: `tth.Tth`, the network (numpy in and out, bytes in the engine's frame);
+//! - [`trainer`]: `tth.SupervisedTrainer` on lists of numpy sequences;
+//! - [`learners`]: `tth.QLearner` and `tth.ContinualLearner`;
+//! - [`envs`]: the Rust side of `tth.gym`'s environments;
+//! - [`convert`]: Python data to serde values and back, numpy arrays as slices;
+//! - [`errors`]: the exceptions, carrying the Rust messages.
+//!
+//! Nothing in the workspace depends on this crate; it depends on `tth-core`, `tth-rl` and
+//! `tth-adapters` only through their public APIs.
+
+pub mod convert;
+pub mod engine;
+pub mod envs;
+pub mod errors;
+pub mod learners;
+pub mod trainer;
+
+use pyo3::prelude::*;
+
+/// Temporal transition hierarchies: the engine, its supervised trainer, the Q-learner and the
+/// continual learner, and the cores of the Gymnasium environments.
+#[pymodule(name = "_tth")]
+mod module {
+    #[pymodule_export]
+    use super::engine::PyTth;
+    #[pymodule_export]
+    use super::envs::PyEnv;
+    #[pymodule_export]
+    use super::errors::{
+        CheckpointError, ConfigError, DivergenceError, EnvError, InputError, TthError,
+    };
+    #[pymodule_export]
+    use super::learners::{PyContinualLearner, PyQLearner};
+    #[pymodule_export]
+    use super::trainer::PyTrainer;
+
+    /// The package's version (the workspace's).
+    #[pymodule_export]
+    const VERSION: &str = env!("CARGO_PKG_VERSION");
+}
+
+pub use module::*;
