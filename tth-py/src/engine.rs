@@ -30,7 +30,8 @@ pub fn config_from(
     let base = match config {
         None => None,
         Some(c) if c.is_instance_of::<PyString>() => {
-            let parsed = TthConfig::from_toml_str(&c.extract::<String>()?).map_err(errors::engine)?;
+            let parsed =
+                TthConfig::from_toml_str(&c.extract::<String>()?).map_err(errors::engine)?;
             Some(serde_json::to_value(parsed).map_err(|e| errors::config("configuration", e))?)
         }
         Some(c) => Some(to_json(c, "configuration")?),
@@ -69,13 +70,22 @@ pub fn events_list<'py>(
 impl PyTth {
     #[new]
     #[pyo3(signature = (config=None, **fields))]
-    fn new(config: Option<&Bound<'_, PyAny>>, fields: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let net = config_from(config, fields)?.build().map_err(errors::engine)?;
+    fn new(
+        config: Option<&Bound<'_, PyAny>>,
+        fields: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let net = config_from(config, fields)?
+            .build()
+            .map_err(errors::engine)?;
         Ok(PyTth { net })
     }
 
     /// One step forward on input ``x`` (one value per input); returns the outputs.
-    fn step<'py>(&mut self, py: Python<'py>, x: Vector<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn step<'py>(
+        &mut self,
+        py: Python<'py>,
+        x: Vector<'py>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let out = with_slice(&x, |x| self.net.step(x).map(|o| array1(py, o)));
         out.map_err(errors::engine)
     }
@@ -178,7 +188,9 @@ impl PyTth {
 
     /// Sets the learning rate.
     fn set_learning_rate(&mut self, learning_rate: f64) -> PyResult<()> {
-        self.net.set_learning_rate(learning_rate).map_err(errors::engine)
+        self.net
+            .set_learning_rate(learning_rate)
+            .map_err(errors::engine)
     }
 
     /// Replaces the growth parameters (a dict of ``GrowthConfig`` fields, as in the
@@ -229,7 +241,9 @@ impl PyTth {
     }
 
     /// Pickles as its bytes.
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyBytes>,))> {
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyBytes>,))> {
         let rebuild = slf.get_type().getattr("from_bytes")?;
         Ok((rebuild, (slf.borrow().to_bytes(slf.py())?,)))
     }

@@ -67,10 +67,8 @@ impl PyEnv {
     fn path_task(name: Option<&str>, data: Option<&[u8]>) -> PyResult<Self> {
         let task = match data {
             None => PathTask::fig1(),
-            Some(bytes) => {
-                input::task::load(name.unwrap_or("task"), bytes, &Limits::default())
-                    .map_err(bad_input)?
-            }
+            Some(bytes) => input::task::load(name.unwrap_or("task"), bytes, &Limits::default())
+                .map_err(bad_input)?,
         };
         let label = task.name.clone();
         Ok(PyEnv::new(
@@ -98,7 +96,9 @@ impl PyEnv {
         };
         let (maze, _) = input::maze::load(file, bytes, &Limits::default()).map_err(bad_input)?;
         if max_decisions == 0 {
-            return Err(errors::ConfigError::new_err("max_decisions must be at least 1"));
+            return Err(errors::ConfigError::new_err(
+                "max_decisions must be at least 1",
+            ));
         }
         let sim = SimConfig::with_noise(noise);
         let light = py.detach(|| trained_light(perception_seed, &sim));
@@ -136,7 +136,12 @@ impl PyEnv {
             .env
             .step(action, &mut self.observation)
             .map_err(errors::env)?;
-        Ok((array1(py, &self.observation), o.reward, o.terminated, o.truncated))
+        Ok((
+            array1(py, &self.observation),
+            o.reward,
+            o.terminated,
+            o.truncated,
+        ))
     }
 
     /// Components of an observation.
@@ -192,7 +197,11 @@ impl PyEnv {
         let targets: Vec<Vec<f64>> = demo
             .steps
             .iter()
-            .map(|s| (0..actions).map(|a| f64::from(u8::from(a == s.action))).collect())
+            .map(|s| {
+                (0..actions)
+                    .map(|a| f64::from(u8::from(a == s.action)))
+                    .collect()
+            })
             .collect();
         Ok((
             array2(py, &inputs, self.observation.len())?,

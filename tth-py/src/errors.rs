@@ -45,26 +45,48 @@ create_exception!(
     "An environment refused an action or a start state, or was stepped after its end."
 );
 
-/// The engine's error as the exception of its kind.
-pub fn engine(e: CoreError) -> PyErr {
-    let message = e.to_string();
+/// Makes an exception of one class from a message.
+type Raise = fn(String) -> PyErr;
+
+/// The class of an engine error.
+fn engine_class(e: &CoreError) -> Raise {
     match e {
-        CoreError::InvalidConfig { .. } | CoreError::ConfigParse(_) => {
-            ConfigError::new_err(message)
-        }
-        CoreError::Diverged { .. } | CoreError::Divergence { .. } => {
-            DivergenceError::new_err(message)
-        }
+        CoreError::InvalidConfig { .. } | CoreError::ConfigParse(_) => ConfigError::new_err,
+        CoreError::Diverged { .. } | CoreError::Divergence { .. } => DivergenceError::new_err,
         CoreError::Length { .. }
         | CoreError::NonFinite { .. }
         | CoreError::LagTooLarge { .. }
         | CoreError::DataShape { .. }
         | CoreError::Data { .. }
-        | CoreError::StateShape(_) => InputError::new_err(message),
+        | CoreError::StateShape(_) => InputError::new_err,
         CoreError::UnknownUnit(_) | CoreError::WeightTaken(_) | CoreError::CapReached(_) => {
-            TthError::new_err(message)
+            TthError::new_err
         }
     }
+}
+
+/// The class of a reinforcement-layer error (a failed trial's is its cause's).
+fn rl_class(e: &RlError) -> Raise {
+    match e {
+        RlError::Engine(inner) => engine_class(inner),
+        RlError::Trial(trial) => rl_class(&trial.error),
+        RlError::Env(_) => EnvError::new_err,
+        RlError::NonFinite { .. } => DivergenceError::new_err,
+        RlError::InvalidConfig { .. } => ConfigError::new_err,
+        RlError::Mismatch { .. } | RlError::Demonstration { .. } => InputError::new_err,
+        RlError::Training(_) | RlError::NotConverged(_) => TthError::new_err,
+    }
+}
+
+/// The engine's error as the exception of its kind.
+pub fn engine(e: CoreError) -> PyErr {
+    engine_class(&e)(e.to_string())
+}
+
+/// The reinforcement layer's error as the exception of its kind, with its whole message
+/// (a failed trial's names the trial and the step).
+pub fn rl(e: RlError) -> PyErr {
+    rl_class(&e)(e.to_string())
 }
 
 /// A checkpoint that could not be written or read back.
@@ -75,32 +97,6 @@ pub fn checkpoint(e: CoreCheckpointError) -> PyErr {
 /// An environment's refusal.
 pub fn env(e: CoreEnvError) -> PyErr {
     EnvError::new_err(e.to_string())
-}
-
-/// The reinforcement layer's error: the engine's and the environment's as theirs, the rest by
-/// kind.
-pub fn rl(e: RlError) -> PyErr {
-    match e {
-        RlError::Engine(inner) => engine(inner),
-        RlError::Env(inner) => env(inner),
-        RlError::Trial(trial) => {
-            let message = trial.to_string();
-            match trial.error {
-                RlError::Env(_) => EnvError::new_err(message),
-                RlError::NonFinite { .. }
-                | RlError::Engine(CoreError::Diverged { .. } | CoreError::Divergence { .. }) => {
-                    DivergenceError::new_err(message)
-                }
-                _ => TthError::new_err(message),
-            }
-        }
-        RlError::NonFinite { .. } => DivergenceError::new_err(e.to_string()),
-        RlError::InvalidConfig { .. } => ConfigError::new_err(e.to_string()),
-        RlError::Mismatch { .. } | RlError::Demonstration { .. } => {
-            InputError::new_err(e.to_string())
-        }
-        RlError::Training(_) | RlError::NotConverged(_) => TthError::new_err(e.to_string()),
-    }
 }
 
 /// A user's configuration value that serde refused.

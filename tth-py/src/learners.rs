@@ -25,9 +25,7 @@ fn core<'py>(env: &Bound<'py, PyAny>) -> PyResult<PyRefMut<'py, PyEnv>> {
     let inner = env
         .getattr("unwrapped")
         .and_then(|u| u.getattr("_core"))
-        .map_err(|_| {
-            errors::EnvError::new_err("not an environment of this package (tth.gym)")
-        })?;
+        .map_err(|_| errors::EnvError::new_err("not an environment of this package (tth.gym)"))?;
     Ok(inner.cast_into::<PyEnv>()?.borrow_mut())
 }
 
@@ -60,7 +58,11 @@ fn run_greedy<'py>(
 
 fn trial_spec(number: usize, seed: u64, start: usize, keep_steps: bool) -> Trial {
     let trial = Trial::new(number).seeded(seed).from_start(start);
-    if keep_steps { trial.keeping_steps() } else { trial }
+    if keep_steps {
+        trial.keeping_steps()
+    } else {
+        trial
+    }
 }
 
 /// Lin's connectionist Q-learning on a TTH.
@@ -109,7 +111,11 @@ impl PyQLearner {
         start: usize,
         keep_steps: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
-        run_trial(&mut self.learner, env, trial_spec(number, seed, start, keep_steps))
+        run_trial(
+            &mut self.learner,
+            env,
+            trial_spec(number, seed, start, keep_steps),
+        )
     }
 
     /// The greedy path in ``env`` (the best action at every decision, nothing learned):
@@ -170,7 +176,11 @@ impl PyContinualLearner {
         start: usize,
         keep_steps: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
-        run_trial(&mut self.learner, env, trial_spec(number, seed, start, keep_steps))
+        run_trial(
+            &mut self.learner,
+            env,
+            trial_spec(number, seed, start, keep_steps),
+        )
     }
 
     /// LTM's greedy path in ``env`` (see ``QLearner.greedy``).

@@ -67,7 +67,8 @@ fn dataset(
     target_seqs: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Dataset> {
     let inputs: Vec<Bound<'_, PyAny>> = inputs.extract()?;
-    let target_seqs: Option<Vec<Bound<'_, PyAny>>> = target_seqs.map(|t| t.extract()).transpose()?;
+    let target_seqs: Option<Vec<Bound<'_, PyAny>>> =
+        target_seqs.map(|t| t.extract()).transpose()?;
     if let Some(t) = &target_seqs
         && t.len() != inputs.len()
     {
@@ -169,7 +170,10 @@ fn failure(py: Python<'_>, f: TrainFailure, state: &TrainState, net: &PyTth) -> 
 impl PyTrainer {
     #[new]
     #[pyo3(signature = (config=None, **fields))]
-    fn new(config: Option<&Bound<'_, PyAny>>, fields: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+    fn new(
+        config: Option<&Bound<'_, PyAny>>,
+        fields: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
         let base = config.map(|c| to_json(c, "trainer")).transpose()?;
         let config: TrainerConfig = from_fields(base, fields, "trainer")?;
         if !(config.tolerance.is_finite() && config.tolerance > 0.0) {
@@ -218,7 +222,10 @@ impl PyTrainer {
         targets: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let data = dataset(&net, inputs, targets)?;
-        let eval = self.trainer.evaluate(&net.net, &data).map_err(errors::engine)?;
+        let eval = self
+            .trainer
+            .evaluate(&net.net, &data)
+            .map_err(errors::engine)?;
         let d = PyDict::new(py);
         put_evaluation(&d, &eval, net.net.outputs())?;
         Ok(d)
@@ -238,4 +245,3 @@ impl PyTrainer {
         )
     }
 }
-

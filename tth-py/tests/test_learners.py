@@ -1,0 +1,60 @@
+"""The learners through Python: the paper's three phases on the path task, driven from Python
+with the bindings, give the numbers `tth paper --env abstract` prints."""
+
+import numpy as np
+import gymnasium
+
+import tth
+
+TOL = 1e-12
+UTILITIES_GROWTH = {"rule": {"difference": {"theta": 0.01}}}  # the paper's (Preset::PaperUtilities)
+
+
+def phases_in_python(seed, changed_task):
+    fig1 = gymnasium.make("tth.gym.PathTask-v0")
+    fig5 = gymnasium.make("tth.gym.PathTask-v0", task=changed_task)
+    # Imitation: the teacher's events through the supervised trainer (at most 30 epochs).
+    net = tth.Tth()
+    inputs, targets = fig1.unwrapped.demonstration()
+    imitation = tth.SupervisedTrainer(max_epochs=30).train(net, [inputs], [targets])
+    net.set_growth(UTILITIES_GROWTH)
+    # Bootstrapping: greedy Q-learning until a solved trial's errors are below 0.01.
+    q = tth.QLearner(net, seed=seed, exploration="greedy")
+    for bootstrap in range(1, 101):
+        r = q.trial(fig1, number=bootstrap)
+        if r["solved"] and r["largest_error"] < 0.01:
+            break
+    after_bootstrap = q.greedy(fig1)
+    # Adaptation to Fig. 5 by the continual learner.
+    c = tth.ContinualLearner(q.network, seed=seed)
+    for adaptation in range(1, 501):
+        r = c.trial(fig5, number=adaptation)
+        if r["solved"] and c.greedy(fig5)["solved"]:
+            break
+    return imitation, bootstrap, after_bootstrap, adaptation, c.greedy(fig5), c.greedy(fig1)
+
+
+def test_three_phases_equal_tth_paper_abstract(root, run_tth, tmp_path):
+    for seed in (1, 2):
+        paper = run_tth(["paper", "--env", "abstract", "--seed", seed], tmp_path)
+        imitation, boot, boot_path, adapt, adapt_path, original = phases_in_python(seed, root / "data" / "tasks" / "fig5.json")
+        assert imitation["epochs"] == paper["imitation"]["epochs"]
+        assert imitation["high_level_units"] == paper["imitation"]["high_level_units"]
+        assert boot == paper["bootstrap"]["trials"]
+        assert adapt == paper["adaptation"]["trials"]
+        for path, phase in ((boot_path, "bootstrap"), (adapt_path, "adaptation")):
+            assert path["solved"]
+            outputs = np.array([row["outputs"] for row in path["rows"]])
+            np.testing.assert_allclose(outputs, paper[phase]["outputs"], rtol=0, atol=TOL)
+        assert original["solved"] == paper["adaptation"]["solves_original"] is True
+
+
+def test_learners_refuse_what_does_not_fit():
+    import pytest
+
+    with pytest.raises(tth.InputError, match="the network has 3 inputs, the environment 4"):
+        tth.QLearner(tth.Tth(inputs=3, outputs=4)).trial(gymnasium.make("tth.gym.PathTask-v0"))
+    with pytest.raises(tth.ConfigError, match="min_probability"):
+        tth.ContinualLearner(tth.Tth(), min_probability=0.5)
+    with pytest.raises(tth.EnvError, match="not an environment of this package"):
+        tth.QLearner(tth.Tth()).trial(object())
