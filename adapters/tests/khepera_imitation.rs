@@ -2,10 +2,16 @@
 //! turn detector and the follower against ground truth.
 
 use tth_adapters::khepera::SimConfig;
-use tth_adapters::khepera::imitation::{Event, ImitationConfig, Sensing, run_imitation};
-use tth_adapters::khepera::senses::{match_detections, train_senses};
+use tth_adapters::khepera::families::follow_families;
+use tth_adapters::khepera::follower::Event;
+use tth_adapters::khepera::imitation::{ImitationConfig, Sensing, run_imitation};
+use tth_adapters::khepera::senses::SavedSenses;
+use tth_adapters::khepera::training::match_detections;
 use tth_adapters::maze::parse_maze;
 use tth_adapters::vocab::{Action, Sensation};
+
+/// The shipped senses (trained on generated mazes only, seed 1).
+const SHIPPED: &str = include_str!("../../data/perception/ksim-seed1.json");
 
 const MAZES: [&str; 5] = ["fig1", "fig5", "fig1-start", "fig1-walls", "fig1-goal"];
 
@@ -26,35 +32,7 @@ fn the_learner_perceives_the_grid_events_on_every_shipped_maze() {
     use Action::*;
     use Sensation::*;
     let sim = SimConfig::with_noise(true);
-    let (senses, report) = train_senses(1, &sim);
-    println!("held-out: {report:?}");
-    assert!(report.light_accuracy >= 0.99, "{report:?}");
-    // Held-out generated mazes, too.
-    assert!(
-        report.turn_recall >= 0.98 && report.false_detections == 0,
-        "{report:?}"
-    );
-    // Saved and loaded, the senses are the same networks.
-    let back = tth_adapters::khepera::senses::Senses::from_json(&senses.to_json()).unwrap();
-    let close = |a: &[f64], b: &[f64]| {
-        a.len() == b.len()
-            && a.iter()
-                .zip(b)
-                .all(|(x, y)| (x - y).abs() <= 1e-12 * x.abs().max(1.0))
-    };
-    for (a, b) in back
-        .light
-        .net
-        .layers
-        .iter()
-        .zip(&senses.light.net.layers)
-        .chain(back.distance.layers.iter().zip(&senses.distance.layers))
-    {
-        assert!(close(&a.w, &b.w));
-    }
-    for (a, b) in back.turns.nets.iter().zip(&senses.turns.nets) {
-        assert!(close(&a.w_h, &b.w_h) && close(&a.w_o, &b.w_o));
-    }
+    let senses = SavedSenses::from_json(SHIPPED).unwrap().senses;
     // The paper's table (khepera.md) for Fig. 1; Fig. 5 has no_light/turn_left as 7th event.
     let fig1 = vec![
         ev(NoLight, MoveForward),
@@ -110,11 +88,31 @@ fn the_learner_perceives_the_grid_events_on_every_shipped_maze() {
         "turn recall {recall} ({hits}/{departures}), false {falses}; follow error mean {mean:.2} mm, max {max:.2} mm"
     );
     assert!(failures.is_empty(), "{failures:#?}");
-    assert!(recall >= 0.98, "turn recall {recall}");
-    assert_eq!(falses, 0);
-    assert!(!follow.is_empty());
+    // The README's row for training seed 1, to its precision.
+    assert_eq!((hits, departures, falses), (280, 280, 0), "turn detection");
     assert!(
-        mean < 10.0 && max < 20.0,
-        "follow error mean {mean}, max {max}"
+        (mean - 0.3).abs() < 0.05 && (max - 1.8).abs() < 0.05,
+        "follow error mean {mean}, max {max}: the README says 0.3 and 1.8 mm"
+    );
+}
+
+/// The figure: on generated families of every kind with 4 to 16 events and their
+/// changed versions, family seeds 1-5 (1,560 runs; perception never saw them), the learner
+/// records the whole tour with every event the grid's in at least 98 % of runs. The README
+/// states 99.5 % for the shipped senses (`cargo run --release --example perception_seeds`).
+#[test]
+#[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
+fn the_learner_perceives_every_event_in_98_percent_of_generated_runs() {
+    let senses = SavedSenses::from_json(SHIPPED).unwrap().senses;
+    let runs = follow_families(&senses, 4..=16, &[1, 2, 3, 4, 5], 2, |run| run.perfect());
+    let right = runs.iter().filter(|(_, ok)| *ok).count();
+    let runs = runs.len();
+    println!("{right} of {runs} generated runs with every event right");
+    assert_eq!(runs, 1560);
+    assert!(right as f64 >= 0.98 * runs as f64, "{right} of {runs}");
+    // The README's figure, to its precision.
+    assert!(
+        (100.0 * right as f64 / runs as f64 - 99.5).abs() < 0.05,
+        "{right} of {runs}: the README says 99.5 %"
     );
 }

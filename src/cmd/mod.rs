@@ -4,9 +4,11 @@
 pub mod fit;
 pub mod maze;
 pub mod paper;
+pub mod perception;
 pub mod predict;
 pub mod sequences;
 pub mod sim;
+pub mod sweep;
 
 use std::fmt;
 

@@ -10,7 +10,7 @@ use pyo3::prelude::*;
 use tth_adapters::input::{self, InputError, Limits};
 use tth_adapters::khepera::SimConfig;
 use tth_adapters::khepera::env::{EnvConfig, KheperaEnv};
-use tth_adapters::khepera::light::{LightClassifier, train_light};
+use tth_adapters::khepera::senses::SavedSenses;
 use tth_adapters::path::{PathEnv, PathTask};
 use tth_adapters::vocab::Sensation;
 use tth_rl::{Environment, Episode};
@@ -52,12 +52,6 @@ fn bad_input(e: InputError) -> PyErr {
     errors::InputError::new_err(e.to_string())
 }
 
-/// The light classifier the `tth` binary perceives with by default: trained on generated
-/// mazes (never the one used) from `seed`, as `tth paper` and `tth sim` do.
-fn trained_light(seed: u64, sim: &SimConfig) -> LightClassifier {
-    train_light(seed, sim).0
-}
-
 #[pymethods]
 impl PyEnv {
     /// The decision-level path task of a file's bytes (task JSON or a maze grid; ``name``
@@ -79,15 +73,17 @@ impl PyEnv {
     }
 
     /// The simulated robot in a maze given as a file's bytes (the paper's Fig. 1 maze by
-    /// default), perceiving with the light classifier trained from ``perception_seed``.
+    /// default), perceiving with the light classifier of saved senses (``tth perception
+    /// --out FILE``; ``senses_name`` names them in messages), by default the ones built into
+    /// the `tth` binary (trained with seed 1 on generated mazes).
     #[staticmethod]
-    #[pyo3(signature = (name=None, data=None, noise=true, perception_seed=1, max_decisions=20))]
+    #[pyo3(signature = (name=None, data=None, noise=true, senses_name=None, senses=None, max_decisions=20))]
     fn khepera(
-        py: Python<'_>,
         name: Option<&str>,
         data: Option<&[u8]>,
         noise: bool,
-        perception_seed: u64,
+        senses_name: Option<&str>,
+        senses: Option<&[u8]>,
         max_decisions: usize,
     ) -> PyResult<Self> {
         let (file, bytes) = match data {
@@ -101,13 +97,21 @@ impl PyEnv {
             ));
         }
         let sim = SimConfig::with_noise(noise);
-        let light = py.detach(|| trained_light(perception_seed, &sim));
+        let saved = match senses {
+            Some(bytes) => {
+                input::senses::load(senses_name.unwrap_or("senses"), bytes, &Limits::default())
+                    .map_err(bad_input)?
+            }
+            None => SavedSenses::from_json(SHIPPED_SENSES).map_err(|e| {
+                errors::TthError::new_err(format!("the built-in senses are damaged: {e}"))
+            })?,
+        };
         let config = EnvConfig {
             max_decisions,
             ..EnvConfig::default()
         };
         let label = maze.name.clone();
-        let env = KheperaEnv::new(maze, sim, light, config);
+        let env = KheperaEnv::new(maze, sim, saved.senses.light, config);
         Ok(PyEnv::new(Box::new(env), None, label))
     }
 
@@ -216,3 +220,5 @@ impl PyEnv {
 
 /// The paper's Fig. 1 maze, the simulator's default.
 const FIG1_MAZE: &str = include_str!("../../mazes/fig1.maze");
+/// The senses the `tth` binary perceives with by default (`tth perception --seed 1`).
+const SHIPPED_SENSES: &str = include_str!("../../data/perception/ksim-seed1.json");

@@ -6,8 +6,9 @@
   the paper's Fig. 1 task by default.
 - ``tth.gym.KheperaMaze-v0``: the simulated Khepera robot; an action is one of the four
   behaviours run to the next decision point. Options: ``maze`` (a maze file) or ``maze_text``;
-  ``noise`` (motor and sensor noise, on), ``perception_seed`` (the trained light classifier's
-  seed, 1 as in ``tth paper``), ``max_decisions`` (20, then the episode is truncated). The
+  ``noise`` (motor and sensor noise, on), ``senses`` (a senses file of ``tth perception
+  --out``; by default the ones built into ``tth``, trained with seed 1 on generated mazes,
+  never the maze used), ``max_decisions`` (20, then the episode is truncated). The
   paper's Fig. 1 maze by default.
 
 Observations are the one-hot light configuration the robot perceives (``no_light``,
@@ -100,11 +101,14 @@ class KheperaMaze(_TthEnv):
         maze: Optional[os.PathLike | str] = None,
         maze_text: Optional[str] = None,
         noise: bool = True,
-        perception_seed: int = 1,
+        senses: Optional[os.PathLike | str] = None,
         max_decisions: int = 20,
     ):
         name, data = _source(maze, maze_text, "maze")
-        super().__init__(_Core.khepera(name, data, noise, perception_seed, max_decisions))
+        senses_name, senses_data = _source(senses, None, "senses")
+        super().__init__(
+            _Core.khepera(name, data, noise, senses_name, senses_data, max_decisions)
+        )
         self.maze_name = self._core.name
 
 
