@@ -7,8 +7,8 @@ twice), so a memoryless policy cannot solve it: the LSTM of RecurrentPPO and the
 units of a TTH are what carry the context.
 
 Each learner counts trials (episodes) until its greedy policy (for PPO the deterministic
-policy with its LSTM state carried along the episode) earns the reward, and the wall time to
-get there:
+policy with its LSTM state carried along the episode) earns the reward, and the wall time and
+the process's CPU time to get there (on a shared machine the CPU time is the fairer figure):
 
 - RecurrentPPO (sb3-contrib, MlpLstmPolicy, the library's default hyperparameters), from
   scratch, evaluated after every rollout of `n_steps` steps;
@@ -38,6 +38,16 @@ ENV_ID = "tth.gym.PathTask-v0"
 UTILITIES = {"inputs": 4, "outputs": 4, "growth": {"rule": {"difference": {"theta": 0.01}}}}
 
 
+class Clock:
+    """Wall time and this process's CPU time since it was made."""
+
+    def __init__(self):
+        self.wall, self.cpu = time.perf_counter(), time.process_time()
+
+    def read(self):
+        return time.perf_counter() - self.wall, time.process_time() - self.cpu
+
+
 def greedy_solves(learner, env) -> bool:
     return learner.greedy(env)["solved"]
 
@@ -45,7 +55,7 @@ def greedy_solves(learner, env) -> bool:
 def tth_continual(seed, imitate, max_trials):
     """Trials of the continual learner until LTM's greedy path solves Fig. 1."""
     env = gymnasium.make(ENV_ID)
-    start = time.perf_counter()
+    clock = Clock()
     net = tth.Tth() if imitate else tth.Tth(UTILITIES)
     if imitate:
         inputs, targets = env.unwrapped.demonstration()
@@ -58,19 +68,19 @@ def tth_continual(seed, imitate, max_trials):
         # LTM changes only when a rewarded trial is replayed into it: judge it then.
         if learner.trial(env, number=trials)["solved"]:
             solved = greedy_solves(learner, env)
-    return (trials if solved else None), time.perf_counter() - start
+    return (trials if solved else None), clock.read()
 
 
 def tth_q_learning(seed, max_trials):
     """Trials of Q-learning from scratch until the greedy path solves Fig. 1."""
     env = gymnasium.make(ENV_ID)
-    start = time.perf_counter()
+    clock = Clock()
     learner = tth.QLearner(tth.Tth(UTILITIES), seed=seed)
     for trial in range(max_trials + 1):
         if greedy_solves(learner, env):
-            return trial, time.perf_counter() - start
+            return trial, clock.read()
         learner.trial(env, number=trial + 1)
-    return None, time.perf_counter() - start
+    return None, clock.read()
 
 
 def ppo_deterministic_solves(model, env) -> bool:
@@ -106,12 +116,12 @@ def sb3_recurrent_ppo(seed, max_steps):
             if self.solved_at is None and ppo_deterministic_solves(self.model, self.judge):
                 self.solved_at, self.stop = self.episodes, True
 
-    start = time.perf_counter()
+    clock = Clock()
     env = gymnasium.make(ENV_ID)
     model = RecurrentPPO("MlpLstmPolicy", env, seed=seed, device="cpu", verbose=0)
     callback = UntilSolved()
     model.learn(total_timesteps=max_steps, callback=callback)
-    return callback.solved_at, time.perf_counter() - start, callback.episodes, model.num_timesteps
+    return callback.solved_at, clock.read(), callback.episodes, model.num_timesteps
 
 
 def main():
@@ -131,14 +141,14 @@ def main():
             "tth Q-learning, from scratch": []}
     names = list(rows)
     for seed in args.seeds:
-        solved, seconds, episodes, steps = sb3_recurrent_ppo(seed, args.max_ppo_steps)
-        rows[names[0]].append({"seed": seed, "trials": solved, "seconds": seconds,
+        solved, (wall, cpu), episodes, steps = sb3_recurrent_ppo(seed, args.max_ppo_steps)
+        rows[names[0]].append({"seed": seed, "trials": solved, "seconds": wall, "cpu_seconds": cpu,
                                "episodes_run": episodes, "steps_run": steps})
         for name, run in ((names[1], lambda s: tth_continual(s, True, args.max_trials)),
                           (names[2], lambda s: tth_continual(s, False, args.max_trials)),
                           (names[3], lambda s: tth_q_learning(s, args.max_trials))):
-            trials, seconds = run(seed)
-            rows[name].append({"seed": seed, "trials": trials, "seconds": seconds})
+            trials, (wall, cpu) = run(seed)
+            rows[name].append({"seed": seed, "trials": trials, "seconds": wall, "cpu_seconds": cpu})
         print(f"seed {seed}: " + "; ".join(f"{n}: {r[-1]['trials']}" for n, r in rows.items()),
               flush=True)
 
@@ -152,16 +162,17 @@ def main():
     print(f"\nFig. 1 path task, seeds {args.seeds}; trials until the greedy policy solves "
           f"(- = not within {args.max_trials} trials or {args.max_ppo_steps} PPO steps)")
     print("versions: " + ", ".join(f"{k} {v}" for k, v in versions.items()) + "\n")
-    print("| learner | trials per seed | median trials | wall time per seed, s |")
-    print("|---|---|---|---|")
+    print("| learner | trials per seed | median trials | wall time per seed, s | CPU time per seed, s |")
+    print("|---|---|---|---|---|")
     for name, runs in rows.items():
         trials = [r["trials"] for r in runs]
         # Runs that never got there count as more than any number (the README's convention).
         middle = np.median([np.inf if t is None else t for t in trials])
         median = "-" if np.isinf(middle) else f"{middle:g}"
         shown = ", ".join("-" if t is None else str(t) for t in trials)
-        secs = ", ".join(f"{r['seconds']:.1f}" for r in runs)
-        print(f"| {name} | {shown} | {median} | {secs} |")
+        wall = ", ".join(f"{r['seconds']:.2f}" for r in runs)
+        cpu = ", ".join(f"{r['cpu_seconds']:.2f}" for r in runs)
+        print(f"| {name} | {shown} | {median} | {wall} | {cpu} |")
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"versions": versions, "seeds": args.seeds, "runs": rows}, f, indent=1)

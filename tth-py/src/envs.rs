@@ -48,6 +48,9 @@ impl PyEnv {
     }
 }
 
+/// A numpy matrix handed to Python.
+type Matrix<'py> = Bound<'py, PyArray2<f64>>;
+
 fn bad_input(e: InputError) -> PyErr {
     errors::InputError::new_err(e.to_string())
 }
@@ -186,10 +189,7 @@ impl PyEnv {
 
     /// The teacher's demonstration of a path task: one-hot sensations (steps by 4) and the
     /// right actions one-hot (steps by 4), ready for ``SupervisedTrainer.train``.
-    fn demonstration<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>)> {
+    fn demonstration<'py>(&self, py: Python<'py>) -> PyResult<(Matrix<'py>, Matrix<'py>)> {
         let Some(task) = &self.task else {
             return Err(errors::EnvError::new_err(
                 "only the path task has a demonstration here",
