@@ -32,7 +32,7 @@ use tth_adapters::khepera::training::train_senses;
 use tth_adapters::maze::family::{Change, Kind, generate_family};
 use tth_adapters::maze::{Maze, plan};
 use tth_adapters::path::{PathEnv, PathTask};
-use tth_rl::{PhasedRun, PhasesConfig};
+use tth_rl::{PhasedRun, Preset};
 
 #[derive(Debug, Parser)]
 struct Args {
@@ -57,6 +57,13 @@ struct Args {
     /// Writes every run as JSON to this file.
     #[arg(long)]
     json: Option<std::path::PathBuf>,
+    /// The learners' parameters: `paper` (the paper's) or `robust`.
+    #[arg(long, default_value = "paper", value_parser = parse_preset)]
+    preset: Preset,
+}
+
+fn parse_preset(name: &str) -> Result<Preset, String> {
+    Preset::from_name(name).ok_or_else(|| format!("no preset `{name}` (paper or robust)"))
 }
 
 /// One run of one stage.
@@ -77,6 +84,9 @@ struct Run {
     imitation_epochs: Option<u64>,
     bootstrap_trials: Option<usize>,
     adaptation_trials: Option<usize>,
+    /// Whether one network can solve the original and the changed maze at all: their grids'
+    /// decisions do not decide the same history differently (abstract and khepera only).
+    both_solvable: Option<bool>,
 }
 
 fn pairs_of_grid(maze: &Maze) -> Vec<(String, String)> {
@@ -175,10 +185,11 @@ fn abstract_run(
     original: &Maze,
     changed: &Maze,
     seed: u64,
+    preset: Preset,
 ) -> (PhasedRun, Option<(&'static str, String)>) {
     let task = |m: &Maze| PathTask::from_maze(m).expect("generated mazes are solvable");
     let first = task(original);
-    let mut run = PhasedRun::new(first.demonstration(), PhasesConfig::default(), seed);
+    let mut run = PhasedRun::new(first.demonstration(), preset.config(), seed);
     let (mut a, mut b) = (PathEnv::new(first), PathEnv::new(task(changed)));
     while let Some(phase) = run.next_phase() {
         if let Err(e) = run.advance(&mut a, &mut b) {
@@ -195,12 +206,13 @@ fn khepera_run(
     a: &Apprenticeship,
     setup: &KheperaSetup,
     seed: u64,
+    preset: Preset,
 ) -> (PhasedRun, Option<(&'static str, String)>) {
     let mut run = PaperRun {
         maze: MazeText::new(&original.name, original.to_text()),
         changed: MazeText::new(&changed.name, changed.to_text()),
         apprenticeship: a.clone(),
-        run: PhasedRun::new(a.demonstration(), PhasesConfig::default(), seed),
+        run: PhasedRun::new(a.demonstration(), preset.config(), seed),
         trails: Trails::default(),
     };
     let mut worlds = match run.worlds(setup) {
@@ -226,6 +238,7 @@ fn family_runs(
     stages: &[String],
     senses: Option<&(Senses, SensesReport)>,
     setup: &KheperaSetup,
+    preset: Preset,
 ) -> Vec<Run> {
     let on = |s: &str| stages.iter().any(|x| x == s);
     let fam = match generate_family(kind, events, seed) {
@@ -245,7 +258,14 @@ fn family_runs(
         imitation_epochs: None,
         bootstrap_trials: None,
         adaptation_trials: None,
+        both_solvable: None,
     };
+    let demo = |m: &Maze| {
+        PathTask::from_maze(m)
+            .expect("generated mazes are solvable")
+            .demonstration()
+    };
+    let both_solvable = |m: &Maze| Some(demo(&fam.original).conflict_with(&demo(m)).is_none());
     let mut runs = Vec::new();
     let mut apprenticeship = None;
     if let Some((senses, report)) = senses {
@@ -274,8 +294,12 @@ fn family_runs(
     }
     for change in Change::ALL {
         let changed = fam.get(Some(change));
+        let base = |maze: &Maze, change| Run {
+            both_solvable: both_solvable(maze),
+            ..base(maze, change)
+        };
         if on("abstract") {
-            let (run, error) = abstract_run(&fam.original, changed, seed);
+            let (run, error) = abstract_run(&fam.original, changed, seed, preset);
             runs.push(record(
                 "abstract",
                 &base(changed, Some(change)),
@@ -292,7 +316,7 @@ fn family_runs(
                     (Some("following"), e.to_string()),
                 ),
                 Ok(a) => {
-                    let (run, error) = khepera_run(&fam.original, changed, a, setup, seed);
+                    let (run, error) = khepera_run(&fam.original, changed, a, setup, seed, preset);
                     record(
                         "khepera",
                         &base(changed, Some(change)),
@@ -372,8 +396,42 @@ fn tally(runs: &[&Run], percent: bool, pick: impl Fn(&Run) -> bool) -> String {
     share(of.iter().filter(|r| r.passed).count(), of.len(), percent)
 }
 
-/// One table per stage: kinds down, event counts across.
-fn print_tables(runs: &[Run], stages: &[&'static str]) {
+/// Whether bootstrapping converged within 3 trials per event of the original's path.
+fn quick_bootstrap(r: &Run) -> bool {
+    let converged = !matches!(r.failed_at, Some("following" | "imitation" | "bootstrap"));
+    converged && r.bootstrap_trials.is_some_and(|t| t <= 3 * r.events)
+}
+
+/// Kinds down, event counts across (and all of them together): `cell` of the runs in each,
+/// with a percentage in the last column.
+fn table(of: &[&Run], kinds: &[Kind], events: &[usize], cell: &dyn Fn(&[&Run], bool) -> String) {
+    let head: Vec<String> = events.iter().map(|e| format!("{e} events")).collect();
+    println!("| kind | {} | all |", head.join(" | "));
+    println!("|---|{}---|", "---|".repeat(events.len()));
+    for kind in kinds.iter().map(Some).chain([None]) {
+        let of_kind: Vec<&Run> = (of.iter().copied())
+            .filter(|r| kind.is_none_or(|k| r.kind == *k))
+            .collect();
+        let cells: Vec<String> = events
+            .iter()
+            .map(|e| {
+                let these: Vec<&Run> = of_kind.iter().copied().filter(|r| r.events == *e).collect();
+                cell(&these, false)
+            })
+            .collect();
+        let label = kind.map_or("**every kind**".to_string(), |k| k.to_string());
+        println!(
+            "| {label} | {} | {} |",
+            cells.join(" | "),
+            cell(&of_kind, true)
+        );
+    }
+    println!();
+}
+
+/// One table per stage: kinds down, event counts across; for the paper's stages also the
+/// pairs one network can solve, and the bootstrapping and adaptation budgets.
+fn print_tables(runs: &[Run], stages: &[&'static str], adaptation_budget: usize) {
     let mut kinds: Vec<Kind> = runs.iter().map(|r| r.kind).collect();
     kinds.dedup();
     let mut events: Vec<usize> = runs.iter().map(|r| r.events).collect();
@@ -381,28 +439,30 @@ fn print_tables(runs: &[Run], stages: &[&'static str]) {
     events.dedup();
     for stage in stages {
         let of: Vec<&Run> = runs.iter().filter(|r| r.stage == *stage).collect();
-        println!(
-            "{}
-",
-            stage_title(stage)
-        );
-        let head: Vec<String> = events.iter().map(|e| format!("{e} events")).collect();
-        println!("| kind | {} | all |", head.join(" | "));
-        println!("|---|{}---|", "---|".repeat(events.len()));
-        for kind in kinds.iter().map(Some).chain([None]) {
-            let of_kind = |r: &Run| kind.is_none_or(|k| r.kind == *k);
-            let cells: Vec<String> = events
-                .iter()
-                .map(|e| tally(&of, false, |r| of_kind(r) && r.events == *e))
-                .collect();
-            let label = kind.map_or("**every kind**".to_string(), |k| k.to_string());
-            println!(
-                "| {label} | {} | {} |",
-                cells.join(" | "),
-                tally(&of, true, of_kind)
-            );
+        let show = |cell: &dyn Fn(&[&Run], bool) -> String| table(&of, &kinds, &events, cell);
+        println!("{}\n", stage_title(stage));
+        show(&|these, pct| tally(these, pct, |_| true));
+        if *stage == "sim" {
+            continue;
         }
-        println!();
+        let impossible = of.iter().filter(|r| r.both_solvable == Some(false)).count();
+        println!(
+            "{stage}, the same four where one network can solve both mazes of the pair \
+             (`Demonstration::conflict_with`: no two decisions after the same observations ask \
+             for different actions; none can in {impossible} of {} pairs), passed of such pairs:\n",
+            of.len()
+        );
+        show(&|these, pct| tally(these, pct, |r| r.both_solvable == Some(true)));
+        println!(
+            "{stage}: bootstrapping converged within 3 trials per event of the original (mazes, \
+             counted once per change), and the most adaptation trials of a run (budget \
+             {adaptation_budget}):\n"
+        );
+        show(&|these, pct| {
+            let quick = these.iter().filter(|r| quick_bootstrap(r)).count();
+            let most = these.iter().filter_map(|r| r.adaptation_trials).max();
+            format!("{}, {}", share(quick, these.len(), pct), most.unwrap_or(0))
+        });
     }
     let all: Vec<&Run> = runs.iter().collect();
     for s in stages {
@@ -496,8 +556,15 @@ fn main() {
                     let Some(&(kind, events, seed)) = jobs.get(i) else {
                         break;
                     };
-                    let runs =
-                        family_runs(kind, events, seed, &args.stages, senses.as_ref(), &setup);
+                    let runs = family_runs(
+                        kind,
+                        events,
+                        seed,
+                        &args.stages,
+                        senses.as_ref(),
+                        &setup,
+                        args.preset,
+                    );
                     done.lock().expect("no worker panicked").push((i, runs));
                     bar.inc(1);
                 }
@@ -505,6 +572,7 @@ fn main() {
         }
     });
     bar.finish_and_clear();
+    println!("preset: {}\n", args.preset.name());
     let mut done = done.into_inner().expect("no worker panicked");
     done.sort_by_key(|(i, _)| *i);
     let runs: Vec<Run> = done.into_iter().flat_map(|(_, r)| r).collect();
@@ -517,7 +585,7 @@ fn main() {
             report.false_detections
         );
     }
-    print_tables(&runs, &stages);
+    print_tables(&runs, &stages, args.preset.config().adaptation_max_trials);
     println!(
         "\n({} runs of {} families in {:.0} s)",
         runs.len(),

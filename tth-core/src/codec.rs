@@ -9,8 +9,9 @@ use serde::de::DeserializeOwned;
 
 /// The payload format this build writes and reads. Raise it whenever the encoding or the
 /// checkpoint's shape changes. Version 2: trial records say how a trial ended and how many
-/// steps it took (the `tth paper` checkpoints carry them).
-pub(crate) const FORMAT_VERSION: u32 = 2;
+/// steps it took (the `tth paper` checkpoints carry them). Version 3: a network's
+/// configuration has its step size (fixed or normalised), and the network its step scales.
+pub(crate) const FORMAT_VERSION: u32 = 3;
 
 fn config() -> bincode::config::Configuration {
     bincode::config::standard()

@@ -9,7 +9,8 @@
 //! |---|---|---|---|---|
 //! | `continual` | imitation | yes | the LTM/STM learner of the paper's Fig. 4 | 500 |
 //! | `q` | imitation | yes | plain Q-learning on the one network | 500 |
-//! | `q-replay` | imitation | yes | Q-learning with experience replay | 500 |
+//! | `q-replay` | imitation | yes | Q-learning replaying its last 8 trials backwards after each, on the robust preset | 500 |
+//! | `continual-robust` | imitation | yes | the LTM/STM learner with the robust preset (`tth paper --preset robust`) | 100 |
 //! | `scratch` | zero network | no | plain Q-learning | 20,000 |
 //! | `imitation-only` | imitation | no | imitating each task's demonstration, no trials | - |
 //! | `tabular` | empty table | no | memoryless tabular Q-learning | 20,000 |
@@ -22,7 +23,7 @@ pub mod state;
 pub use state::{LearnerState, StageOutcome};
 
 use serde::{Deserialize, Serialize};
-use tth_rl::{ExplorationConfig, PhasesConfig};
+use tth_rl::{ExplorationConfig, PhasesConfig, ReplayConfig, ReplayOrder};
 
 /// How a learner begins on the first task.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -42,7 +43,8 @@ pub enum Method {
     Continual,
     /// Plain online Q-learning on one network.
     Q,
-    /// Q-learning with experience replay.
+    /// Q-learning with experience replay and lessons (`replay`; the first task's
+    /// demonstration is the lesson when the learner imitated).
     QReplay,
     /// Supervised training on each new task's demonstration, continuing the same network.
     Imitation,
@@ -56,10 +58,6 @@ impl Method {
     /// Why this build cannot run the method, if it cannot.
     pub fn unavailable(self) -> Option<&'static str> {
         match self {
-            Method::QReplay => Some(
-                "Q-learning with experience replay is not available in this build (it comes with \
-                 the replay work of tth-rl)",
-            ),
             Method::Windowed => Some(
                 "the windowed tabular baseline is not available in this build (it comes with \
                  tth-rl's windowed.rs)",
@@ -101,11 +99,21 @@ pub struct LearnerSpec {
     /// Every parameter of the networks and phases: `network` (a `TthConfig`), `imitation`,
     /// `utilities_growth`, `bootstrap`, `continual`.
     pub phases: PhasesConfig,
+    /// What `q-replay` replays after every trial (none for every other method; the
+    /// continual learner's own replay is in `phases.continual`). Left out of the record when
+    /// off, so that the other learners' run ids stay what they were.
+    #[serde(default, skip_serializing_if = "no_replay")]
+    pub replay: ReplayConfig,
+}
+
+fn no_replay(replay: &ReplayConfig) -> bool {
+    *replay == ReplayConfig::default()
 }
 
 /// The names of the presets.
-pub const PRESETS: [&str; 7] = [
+pub const PRESETS: [&str; 8] = [
     "continual",
+    "continual-robust",
     "q",
     "q-replay",
     "scratch",
@@ -117,12 +125,24 @@ pub const PRESETS: [&str; 7] = [
 impl LearnerSpec {
     /// The preset called `preset`, labelled `name`; `None` for an unknown preset.
     pub fn preset(preset: &str, name: &str) -> Option<LearnerSpec> {
-        let phases = PhasesConfig::default();
+        let phases = match preset {
+            // Replay multiplies the updates of fixed steps, which diverge on the paper's
+            // network (measured: `q-replay` on it stopped at non-finite utilities in every
+            // run of plans/rl_comparison.toml); the robust preset's normalised steps do not.
+            "continual-robust" | "q-replay" => PhasesConfig::robust(),
+            _ => PhasesConfig::paper(),
+        };
         let exploration = ExplorationConfig::UtilityProportional {
             min_probability: phases.continual.min_probability,
         };
         let (start, bootstrap, method, max_trials) = match preset {
             "continual" => (Start::Imitation, true, Method::Continual, 500),
+            "continual-robust" => (
+                Start::Imitation,
+                true,
+                Method::Continual,
+                phases.adaptation_max_trials,
+            ),
             "q" => (Start::Imitation, true, Method::Q, 500),
             "q-replay" => (Start::Imitation, true, Method::QReplay, 500),
             "scratch" => (Start::Scratch, false, Method::Q, 20_000),
@@ -141,6 +161,15 @@ impl LearnerSpec {
             exploration,
             window: (method == Method::Windowed).then_some(1),
             phases,
+            replay: match method {
+                Method::QReplay => ReplayConfig {
+                    trials: 8,
+                    passes: 1,
+                    lesson_passes: 0,
+                    order: ReplayOrder::Backward,
+                },
+                _ => ReplayConfig::default(),
+            },
         })
     }
 
@@ -167,6 +196,16 @@ impl LearnerSpec {
                 "bootstrap",
                 "bootstrapping follows imitation; a learner from scratch has none".into(),
             ));
+        }
+        match (self.method, self.replay.is_off()) {
+            (Method::QReplay, true) => {
+                return Err(("replay", "q-replay needs trials or lesson_passes".into()));
+            }
+            (Method::QReplay, false) => {}
+            _ if !no_replay(&self.replay) => {
+                return Err(("replay", "only q-replay replays".into()));
+            }
+            _ => {}
         }
         if self.method != Method::Imitation && self.max_trials == 0 {
             return Err(("max_trials", "must be at least 1".into()));

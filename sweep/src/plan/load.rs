@@ -15,7 +15,7 @@ use tth_adapters::maze::family::{
     Change, Kind, MAX_EVENTS, MIN_EVENTS, generate_family, generate_sequence,
 };
 use tth_adapters::maze::{Maze, parse_maze, plan};
-use tth_rl::{ExplorationConfig, PhasesConfig};
+use tth_rl::{ExplorationConfig, PhasesConfig, ReplayConfig};
 
 /// The most tasks of a lifelong sequence.
 pub const MAX_LIFELONG: usize = 64;
@@ -76,6 +76,7 @@ struct LearnerFile {
     exploration: Option<Spanned<ExplorationConfig>>,
     window: Option<Spanned<usize>>,
     phases: Option<Spanned<PhasesConfig>>,
+    replay: Option<Spanned<ReplayConfig>>,
 }
 
 /// The plan file's text and name, for placing errors.
@@ -477,6 +478,9 @@ fn learners(
         if let Some(v) = &l.phases {
             spec.phases = v.get_ref().clone();
         }
+        if let Some(v) = &l.replay {
+            spec.replay = *v.get_ref();
+        }
         if let Err((field, why)) = spec.check() {
             let span = match field {
                 "start" => l.start.as_ref().map(Spanned::span),
@@ -484,6 +488,7 @@ fn learners(
                 "max_trials" => l.max_trials.as_ref().map(Spanned::span),
                 "window" => l.window.as_ref().map(Spanned::span),
                 "exploration" => l.exploration.as_ref().map(Spanned::span),
+                "replay" => l.replay.as_ref().map(Spanned::span),
                 f if f.starts_with("phases") => l.phases.as_ref().map(Spanned::span),
                 _ => None,
             }
