@@ -50,7 +50,7 @@ const SPAN: usize = 5;
 
 /// The detector's inputs, step by step: the four front readings on a log scale (a body's
 /// distance is about linear in them), how they changed over the last step and over the last
-/// [`SPAN`] steps (a body moving away, or off to one side), and the learner's own wheels.
+/// `SPAN` steps (a body moving away, or off to one side), and the learner's own wheels.
 #[derive(Debug, Clone, Default)]
 pub struct TurnFeatures {
     /// The last `SPAN` steps' log readings, the newest last.

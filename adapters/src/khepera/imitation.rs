@@ -1,5 +1,5 @@
 //! Imitation (the paper's section 4): the [`Teacher`] drives the optimal path, the
-//! [`Follower`] keeps behind it with its own sensors and the [`TurnDetector`] tells it what the
+//! [`Follower`] keeps behind it with its own sensors and the [`TurnDetector`](super::detector::TurnDetector) tells it what the
 //! teacher did; at each of its own decision points the learner records (its light
 //! configuration, the teacher's action). Ground truth is kept beside, for evaluation and for
 //! labelling training data only: nothing in the robots' loop reads it.

@@ -1,5 +1,5 @@
 //! A plan of runs: which task sequences, which learners, which seeds, in which environment.
-//! [`load`] reads a plan file (TOML) into a checked [`Plan`]; [`expand`] turns it into the
+//! [`load`] reads a plan file (TOML) into a checked [`Plan`]; [`expand()`] turns it into the
 //! list of runs, each with a stable id.
 //!
 //! ```toml
