@@ -39,6 +39,8 @@ enum Command {
     Perception(cmd::perception::PerceptionArgs),
     /// Maze files: generate one of a kind and a number of events; check one's events.
     Maze(cmd::maze::MazeArgs),
+    /// Hidden-state RL benchmarks: steps until the greedy policy is optimal, TTH and tables.
+    BenchRl(cmd::bench_rl::BenchRlArgs),
     /// Train a TTH on sequences from a JSON file.
     Fit(cmd::fit::FitArgs),
     /// Run a saved network over sequences and print its outputs.
@@ -64,6 +66,7 @@ fn main() -> ExitCode {
         Command::Sim(args) => cmd::sim::run(args),
         Command::Perception(args) => cmd::perception::run(args),
         Command::Maze(args) => cmd::maze::run(args),
+        Command::BenchRl(args) => cmd::bench_rl::run(args),
         Command::Fit(args) => cmd::fit::run(args),
         Command::Predict(args) => cmd::predict::run(args),
         Command::Sequences(args) => cmd::sequences::run(args),

@@ -14,6 +14,11 @@
 //! - [`search`]: the continual learner's systematic search (which actions failed or went on
 //!   after each trial history).
 //! - [`tabular`]: a memoryless tabular Q-learner, the baseline without context.
+//! - [`windowed`]: tabular Q-learning on the last k observations and actions, the baseline
+//!   with a fixed memory.
+//! - [`policy`]: a greedy policy as a function of the observation history.
+//! - [`pomdp`]: deterministic POMDPs, the exact optimum over histories, evaluation of a greedy
+//!   policy from every start state; [`pomdp_env`]: any of them as an environment.
 //! - [`explore`]: exploration strategies (utility-proportional, epsilon-greedy, Boltzmann,
 //!   greedy; ties broken at random from the seeded stream).
 //! - [`imitation`]: demonstrations to supervised sequences, and training on them (within a
@@ -79,6 +84,9 @@ pub mod error;
 pub mod explore;
 pub mod imitation;
 pub mod phases;
+pub mod policy;
+pub mod pomdp;
+pub mod pomdp_env;
 pub mod progress;
 pub mod qlearn;
 pub mod record;
@@ -88,6 +96,7 @@ pub mod rollout;
 pub mod search;
 pub mod tabular;
 pub mod trial;
+pub mod windowed;
 
 pub use tth_core::Rng;
 /// Seeded random streams (re-exported from the engine).
@@ -109,6 +118,9 @@ pub use phases::{
     AdaptationOutcome, BootstrapConfig, BootstrapOutcome, ImitationOutcome, PhasesConfig,
     PhasesOutcome, Preset, run_phases,
 };
+pub use policy::{GreedyPolicy, TthPolicy};
+pub use pomdp::{DeterministicPomdp, PomdpStep};
+pub use pomdp_env::PomdpEnv;
 pub use progress::{Phase, PhasedRun};
 pub use qlearn::{QConfig, QLearner};
 pub use record::{StepRecord, TrialEnd, TrialLog, TrialRecord, median_trials};
@@ -116,6 +128,7 @@ pub use replay::{ReplayConfig, ReplayOrder, StoredTrial};
 pub use rollout::{Rollout, TableRow, greedy_rollout};
 pub use tabular::TabularQ;
 pub use trial::{Flow, Learner, StepView, Trial, TrialError};
+pub use windowed::{WindowedConfig, WindowedQ};
 
 /// The types most programs need: `use tth_rl::prelude::*;` (it includes the engine's prelude).
 pub mod prelude {
