@@ -5,7 +5,7 @@
 //!
 //! - [`task`]: the tasks, their discounts and their exact tests.
 //! - [`agent`]: the learners behind one interface.
-//! - [`run`]: one seeded run.
+//! - [`mod@run`]: one seeded run.
 //! - [`report`]: summaries over runs, the `tth bench-rl --json` report.
 
 pub mod agent;
