@@ -75,13 +75,14 @@ impl Rollout {
     }
 }
 
-/// Runs any policy greedily through `env`: `utilities` maps an observation to one utility
-/// per action (it is called once per decision, in order, from the episode's start).
+/// Runs any policy greedily through `env`: `utilities` maps an observation, and the action
+/// taken before it (`None` at the first decision), to one utility per action (it is called
+/// once per decision, in order, from the episode's start).
 pub fn rollout_with(
     env: &mut dyn Environment,
     episode: Episode,
     max_steps: usize,
-    mut utilities: impl FnMut(&[f64]) -> Result<Vec<f64>>,
+    mut utilities: impl FnMut(&[f64], Option<usize>) -> Result<Vec<f64>>,
 ) -> Result<Rollout> {
     let mut ties = tth_core::rng::stream(episode.seed, TIE_STREAM);
     let mut observation = vec![0.0; env.observation_space().size()];
@@ -93,11 +94,13 @@ pub fn rollout_with(
         end: TrialEnd::StepLimit,
         tied_decisions: 0,
     };
+    let mut last = None;
     for _ in 0..max_steps {
-        let outputs = utilities(&observation)?;
+        let outputs = utilities(&observation, last)?;
         let top = outputs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         rollout.tied_decisions += usize::from(outputs.iter().filter(|&&u| u == top).count() > 1);
         let action = argmax_random_ties(&outputs, &mut ties);
+        last = Some(action);
         let input = observation.clone();
         let outcome = env.step(action, &mut observation)?;
         rollout.reward += outcome.reward;
@@ -130,7 +133,7 @@ pub fn greedy_rollout(
 ) -> Result<Rollout> {
     crate::qlearn::check_fit(net, env)?;
     let mut state = net.forward_state();
-    rollout_with(env, episode, max_steps, |observation| {
+    rollout_with(env, episode, max_steps, |observation, _| {
         let outputs = net.step_forward(&mut state, observation)?;
         check_utilities(outputs, "greedy")?;
         Ok(outputs.to_vec())
