@@ -71,7 +71,7 @@ fn rl_class(e: &RlError) -> Raise {
         RlError::Engine(inner) => engine_class(inner),
         RlError::Trial(trial) => rl_class(&trial.error),
         RlError::Env(_) => EnvError::new_err,
-        RlError::NonFinite { .. } => DivergenceError::new_err,
+        RlError::NonFinite { .. } | RlError::Diverged { .. } => DivergenceError::new_err,
         RlError::InvalidConfig { .. } => ConfigError::new_err,
         RlError::Mismatch { .. } | RlError::Demonstration { .. } => InputError::new_err,
         RlError::Training(_) | RlError::NotConverged(_) => TthError::new_err,
