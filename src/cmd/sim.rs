@@ -2,7 +2,7 @@
 //! trained senses and the command prints the significant events it perceived.
 
 use super::CliError;
-use crate::fsio::{read_input, write_atomic};
+use crate::fsio::{Files, read_input, write_atomic};
 use crate::khepera_run::load_senses;
 use crate::limits::LimitArgs;
 use clap::{Args, ValueEnum};
@@ -55,6 +55,12 @@ fn event_json(events: &[Event]) -> serde_json::Value {
 }
 
 pub fn run(args: SimArgs) -> Result<(), CliError> {
+    Files::default()
+        .read("--maze", Some(&args.maze))
+        .read("--perception", args.perception.as_deref())
+        .write("--json", args.json.as_deref())
+        .write("--svg", args.svg.as_deref())
+        .check()?;
     let limits = args.limits.limits();
     let shown = args.maze.display().to_string();
     let bytes = read_input(&args.maze, limits.max_file_bytes)?;

@@ -3,6 +3,7 @@
 //! computes the report from the records. The substance is in `tth-sweep`.
 
 use super::CliError;
+use crate::fsio::{Files, lock_dir};
 use crate::limits::LimitArgs;
 use crate::render::sweep_charts;
 use clap::{Args, Subcommand};
@@ -100,6 +101,14 @@ fn sweep(
     shard: Option<(usize, usize)>,
     limit: Option<usize>,
 ) -> Result<(), CliError> {
+    Files::default()
+        .read("PLAN", Some(plan_path))
+        .write_in(
+            "--out",
+            Some(out),
+            &[store::PLAN.into(), store::RUNS.into()],
+        )
+        .check()?;
     let plan =
         load_plan(plan_path, &limits.limits()).map_err(|e| CliError::BadInput(e.to_string()))?;
     let runs = expand(&plan);
@@ -111,7 +120,7 @@ fn sweep(
         runs: runs.len(),
         shard: shard.map(|(i, n)| [i, n]),
     };
-    let dir = OutDir::open(out, &meta).map_err(store_error)?;
+    let dir = OutDir::open(lock_dir(out)?, &meta).map_err(store_error)?;
     if let Some(note) = &dir.torn {
         note!("{note}");
     }
@@ -159,6 +168,7 @@ fn sweep(
 }
 
 fn merge(dirs: &[PathBuf], out: &Path) -> Result<(), CliError> {
+    let _lock = lock_dir(out)?;
     let (n, notes) = store::merge(dirs, out).map_err(store_error)?;
     for note in notes {
         note!("{note}");
@@ -180,8 +190,7 @@ fn report(dir: &Path, out: &Path) -> Result<(), CliError> {
         note!("{note}");
     }
     let report = Report::new(&meta.name, &meta.plan, &found.records);
-    std::fs::create_dir_all(out)
-        .map_err(|e| CliError::Failure(format!("{}: {e}", out.display())))?;
+    let _lock = lock_dir(out)?;
     let write = |name: &str, text: &str| {
         store::write_atomic(&out.join(name), text.as_bytes()).map_err(store_error)
     };

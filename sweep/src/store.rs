@@ -2,7 +2,8 @@
 //! `runs.jsonl` (one finished run a line). A record is appended as one whole line in a single
 //! write and synced before the next, so a kill loses at most the runs in progress and at worst
 //! leaves a torn last line, which the next reader drops (and says so) and the next writer cuts
-//! off before appending. A lock on `plan.json` keeps two sweeps out of one folder.
+//! off before appending. The folder is opened only under the engine's [`DirLock`] (`DIR/tth.lock`,
+//! the one lock every command writing a directory takes), which keeps two runs out of it.
 
 use crate::record::{RECORD_FORMAT, RunRecord};
 use serde::{Deserialize, Serialize};
@@ -11,6 +12,7 @@ use std::fs::{self, File, OpenOptions};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
+use tth_core::io::DirLock;
 
 /// The runs file inside an output folder.
 pub const RUNS: &str = "runs.jsonl";
@@ -135,8 +137,8 @@ pub fn read_meta(dir: &Path) -> Result<Option<PlanMeta>, StoreError> {
 pub struct OutDir {
     pub dir: PathBuf,
     runs: Mutex<File>,
-    /// Held open for its lock while the sweep runs.
-    _lock: File,
+    /// Held while the sweep runs.
+    _lock: DirLock,
     /// The ids already recorded when the folder was opened.
     pub done: HashSet<String>,
     /// The note about a torn last line, if one was cut off.
@@ -144,11 +146,13 @@ pub struct OutDir {
 }
 
 impl OutDir {
-    /// Opens (or creates) `dir` for the runs of `meta`: a folder of another plan or slice is
-    /// refused, the records already there are read, and a torn last line is cut off.
-    pub fn open(dir: &Path, meta: &PlanMeta) -> Result<OutDir, StoreError> {
-        fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
-        let lock_path = dir.join(PLAN);
+    /// Opens the folder `lock` holds (its caller created and locked it) for the runs of
+    /// `meta`: a folder of another plan or slice is refused, the records already there are
+    /// read, and a torn last line is cut off.
+    pub fn open(lock: DirLock, meta: &PlanMeta) -> Result<OutDir, StoreError> {
+        let owned = lock.dir().to_path_buf();
+        let dir = owned.as_path();
+        let plan_path = dir.join(PLAN);
         match read_meta(dir)? {
             Some(old) if old.plan != meta.plan => {
                 return Err(StoreError::Mismatch(format!(
@@ -175,15 +179,8 @@ impl OutDir {
             Some(_) => {}
             None => {
                 let text = serde_json::to_vec_pretty(meta).expect("plan meta serialises");
-                write_atomic(&lock_path, &text)?;
+                write_atomic(&plan_path, &text)?;
             }
-        }
-        let lock = File::open(&lock_path).map_err(|e| io(&lock_path, e))?;
-        if lock.try_lock().is_err() {
-            return Err(StoreError::Mismatch(format!(
-                "{} is in use by another sweep (its plan file is locked)",
-                dir.display()
-            )));
         }
         let found = read_records(dir)?;
         let path = dir.join(RUNS);

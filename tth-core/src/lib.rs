@@ -88,7 +88,7 @@ pub use export::{InputRecord, LinkRecord, NetworkRecord, UnitRecord};
 pub use growth::{
     GrowthConfig, GrowthEvent, GrowthPolicy, GrowthRule, StatisticsMode, UnitsPerStep,
 };
-pub use io::{FileAction, FileError};
+pub use io::{DirLock, FileAction, FileError, LockError};
 pub use learn::LearnOutcome;
 pub use matrix::Matrix;
 pub use network::{ForwardState, Tth};

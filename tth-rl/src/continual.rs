@@ -59,6 +59,7 @@ use crate::search::{MAX_ACTIONS, SearchMemory};
 use crate::trial::{Flow, Learner, StepView, Trial, TrialError};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
+use std::collections::VecDeque;
 use tth_core::{Rng, Tth};
 
 /// The parameters of the continual learner.
@@ -237,7 +238,11 @@ pub struct ReplayReport {
     pub high_level_units: usize,
 }
 
-/// The Fig. 4 learner: its two networks, its random stream and its replays so far. Driven
+/// The replays a learner keeps: the latest, so that a learner living for millions of trials
+/// does not grow with them (its trial records say which trials earned reward).
+pub const KEPT_REPLAYS: usize = 1000;
+
+/// The Fig. 4 learner: its two networks, its random stream and its latest replays. Driven
 /// one trial at a time through [`Learner`]; a greedy evaluation uses LTM.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ContinualLearner {
@@ -246,7 +251,7 @@ pub struct ContinualLearner {
     ltm: Tth,
     stm: Tth,
     rng: Rng,
-    replays: Vec<ReplayReport>,
+    replays: VecDeque<ReplayReport>,
     /// The successes LTM replays, oldest first.
     successes: Vec<StoredTrial>,
     search: Option<SearchMemory>,
@@ -287,7 +292,7 @@ impl ContinualLearner {
                 .map(|s| SearchMemory::new(ltm.outputs(), s.capacity)),
             ltm,
             rng,
-            replays: Vec::new(),
+            replays: VecDeque::new(),
             successes: Vec::new(),
         };
         learner.copy_ltm_to_stm()?;
@@ -332,8 +337,8 @@ impl ContinualLearner {
         self.ltm
     }
 
-    /// Every replay so far.
-    pub fn replays(&self) -> &[ReplayReport] {
+    /// The latest replays, oldest first: every one, up to [`KEPT_REPLAYS`].
+    pub fn replays(&self) -> &VecDeque<ReplayReport> {
         &self.replays
     }
 
@@ -524,7 +529,10 @@ impl ContinualLearner {
         }
         self.ltm.set_learning_rate(rate)?;
         report.high_level_units = self.ltm.high_level_units();
-        self.replays.push(report);
+        if self.replays.len() == KEPT_REPLAYS {
+            self.replays.pop_front();
+        }
+        self.replays.push_back(report);
         Ok(())
     }
 

@@ -1,14 +1,12 @@
-//! Saved runs: a `tth fit` checkpoint, a network saved alone, and a `tth paper` phase
-//! checkpoint. The frame (magic
+//! Saved training runs: a `tth fit` checkpoint, and a network saved alone. The frame (magic
 //! number, version, checksum) and every network inside are checked by the engine as they are
 //! decoded (shapes against the values present before anything is allocated from them, tables
-//! against each other, every number finite); this adds the limits and the parts of a paper run
-//! the engine does not know (its mazes, perception networks and demonstration), so that a
-//! file with a valid checksum but inconsistent content is refused as
-//! `FILE: damaged: what is inconsistent` instead of trusted.
+//! against each other, every number finite); this adds the limits and the trainer's settings,
+//! so that a file with a valid checksum but inconsistent content is refused as
+//! `FILE: damaged: what is inconsistent` instead of trusted. A `tth paper` phase checkpoint
+//! is [`super::paper_run`]'s.
 
 use super::{InputError, Limits};
-use crate::khepera::paper::PaperRun;
 use tth_core::{Checkpoint, CheckpointError, EnvelopeError, TrainerConfig, Tth};
 
 /// A training checkpoint (`tth fit --save`).
@@ -62,59 +60,13 @@ pub fn load_model(
     }
 }
 
-/// A phase checkpoint of a simulated paper run (`tth paper --out`).
-pub fn load_paper(file: &str, bytes: &[u8], limits: &Limits) -> Result<PaperRun, InputError> {
-    limits.check_size(file, bytes.len() as u64)?;
-    let run = PaperRun::from_bytes(bytes).map_err(|e| InputError::file(file, e.to_string()))?;
-    for maze in [&run.maze, &run.changed] {
-        super::maze::parse(&maze.name, &maze.text)
-            .map_err(|e| damaged(file, format!("its maze {e}")))?;
-    }
-    run.apprenticeship
-        .senses
-        .validate()
-        .map_err(|e| damaged(file, format!("its senses: {e}")))?;
-    let phases = &run.run;
-    phases
-        .config
-        .network
-        .validate()
-        .map_err(|e| damaged(file, format!("its network configuration: {e}")))?;
-    let (inputs, outputs) = (phases.config.network.inputs, phases.config.network.outputs);
-    for (t, step) in phases.demo.steps.iter().enumerate() {
-        if step.observation.len() != inputs || step.action >= outputs {
-            return Err(damaged(
-                file,
-                format!(
-                    "demonstration step {} does not fit a network of {inputs} inputs and {outputs} outputs",
-                    t + 1
-                ),
-            ));
-        }
-    }
-    let networks = phases
-        .imitation
-        .iter()
-        .map(|(n, _)| n)
-        .chain(phases.bootstrap.iter().map(|(n, _)| n));
-    for net in networks {
-        check_network(file, net, limits)?;
-        if (net.inputs(), net.outputs()) != (inputs, outputs) {
-            return Err(damaged(
-                file,
-                "a phase's network does not fit the run's configuration",
-            ));
-        }
-    }
-    Ok(run)
-}
-
-fn damaged(file: &str, what: impl AsRef<str>) -> InputError {
+/// A file whose content is inconsistent.
+pub(super) fn damaged(file: &str, what: impl AsRef<str>) -> InputError {
     InputError::file(file, format!("damaged: {}", what.as_ref()))
 }
 
 /// A decoded network within the limits (its consistency the engine checked on decoding).
-fn check_network(file: &str, net: &Tth, limits: &Limits) -> Result<(), InputError> {
+pub(super) fn check_network(file: &str, net: &Tth, limits: &Limits) -> Result<(), InputError> {
     if net.inputs().max(net.outputs()) > limits.max_width {
         return Err(InputError::file(
             file,
