@@ -11,7 +11,9 @@ use serde::de::DeserializeOwned;
 /// checkpoint's shape changes. Version 2: trial records say how a trial ended and how many
 /// steps it took (the `tth paper` checkpoints carry them). Version 3: a network's
 /// configuration has its step size (fixed or normalised), and the network its step scales.
-pub(crate) const FORMAT_VERSION: u32 = 3;
+/// Version 4: a Q-learner carries its utility bound, and the continual learner its search
+/// memory, kept successes and bounded replays (`tth paper` checkpoints).
+pub(crate) const FORMAT_VERSION: u32 = 4;
 
 fn config() -> bincode::config::Configuration {
     bincode::config::standard()
