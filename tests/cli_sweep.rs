@@ -183,7 +183,7 @@ fn a_killed_sweep_resumed_gives_the_same_records() {
     // While it runs, a second sweep into the same folder is refused.
     let second = sweep(&slow, &dir, &[]);
     assert_eq!(second.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&second.stderr).contains("in use by another sweep"));
+    assert!(String::from_utf8_lossy(&second.stderr).contains("another run (process"));
     child.kill().unwrap();
     child.wait().unwrap();
     let partial = records(&dir);

@@ -3,6 +3,7 @@
 //! computes the report from the records. The substance is in `tth-sweep`.
 
 use super::CliError;
+use crate::fsio::{Files, lock_dir};
 use crate::limits::LimitArgs;
 use crate::render::sweep_charts;
 use clap::{Args, Subcommand};
@@ -100,6 +101,14 @@ fn sweep(
     shard: Option<(usize, usize)>,
     limit: Option<usize>,
 ) -> Result<(), CliError> {
+    Files::default()
+        .read("PLAN", Some(plan_path))
+        .write_in(
+            "--out",
+            Some(out),
+            &[store::PLAN.into(), store::RUNS.into()],
+        )
+        .check()?;
     let plan =
         load_plan(plan_path, &limits.limits()).map_err(|e| CliError::BadInput(e.to_string()))?;
     let runs = expand(&plan);
@@ -113,7 +122,7 @@ fn sweep(
     };
     let (slice_runs, _) = select(&runs, shard, None, &Default::default());
     let ids = slice_runs.into_iter().map(|r| r.id).collect();
-    let dir = OutDir::open(out, &meta, &ids).map_err(store_error)?;
+    let dir = OutDir::open(lock_dir(out)?, &meta, &ids).map_err(store_error)?;
     if let Some(note) = &dir.torn {
         note!("{note}");
     }
@@ -172,6 +181,7 @@ fn sweep(
 }
 
 fn merge(dirs: &[PathBuf], out: &Path) -> Result<(), CliError> {
+    let _lock = lock_dir(out)?;
     let (n, notes) = store::merge(dirs, out).map_err(store_error)?;
     for note in notes {
         note!("{note}");
@@ -193,8 +203,7 @@ fn report(dir: &Path, out: &Path) -> Result<(), CliError> {
         note!("{note}");
     }
     let report = Report::new(&meta.name, &meta.plan, &found.records);
-    std::fs::create_dir_all(out)
-        .map_err(|e| CliError::Failure(format!("{}: {e}", out.display())))?;
+    let _lock = lock_dir(out)?;
     let write = |name: &str, text: &str| {
         store::write_atomic(&out.join(name), text.as_bytes()).map_err(store_error)
     };

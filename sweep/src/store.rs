@@ -2,7 +2,8 @@
 //! `runs.jsonl` (one finished run a line). A record is appended as one whole line in a single
 //! write and synced before the next, so a kill loses at most the runs in progress and at worst
 //! leaves a torn last line, which the next reader drops (and says so) and the next writer cuts
-//! off before appending. A lock on the folder's `lock` file keeps two sweeps out of one folder.
+//! off before appending. The folder is opened only under the engine's [`DirLock`] (`DIR/tth.lock`,
+//! the one lock every command writing a directory takes), which keeps two runs out of it.
 //! A plan that grew (every run recorded is still one of its runs: learners or mazes added)
 //! takes the folder over, so that only the added runs run.
 
@@ -13,13 +14,12 @@ use std::fs::{self, File, OpenOptions};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
+use tth_core::io::DirLock;
 
 /// The runs file inside an output folder.
 pub const RUNS: &str = "runs.jsonl";
 /// The plan file inside an output folder.
 pub const PLAN: &str = "plan.json";
-/// The file a running sweep holds locked (`plan.json` is replaced when a plan grows).
-pub const LOCK: &str = "lock";
 
 /// What an output folder holds runs of.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
@@ -139,8 +139,8 @@ pub fn read_meta(dir: &Path) -> Result<Option<PlanMeta>, StoreError> {
 pub struct OutDir {
     pub dir: PathBuf,
     runs: Mutex<File>,
-    /// Held open for its lock while the sweep runs.
-    _lock: File,
+    /// Held while the sweep runs.
+    _lock: DirLock,
     /// The ids already recorded when the folder was opened.
     pub done: HashSet<String>,
     /// The note about a torn last line, if one was cut off.
@@ -155,26 +155,18 @@ fn write_meta(dir: &Path, meta: &PlanMeta) -> Result<(), StoreError> {
 }
 
 impl OutDir {
-    /// Opens (or creates) `dir` for the runs of `meta`, whose ids are `ids` (the runs of its
-    /// slice): a folder of another slice, or holding a run that is not among `ids`, is
-    /// refused; a folder of an earlier version of the plan whose records are all among `ids`
-    /// is taken over (`grown` says so). The records already there are read, and a torn last
-    /// line is cut off.
-    pub fn open(dir: &Path, meta: &PlanMeta, ids: &HashSet<String>) -> Result<OutDir, StoreError> {
-        fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
-        let lock_path = dir.join(LOCK);
-        let lock = OpenOptions::new()
-            .create(true)
-            .truncate(false)
-            .write(true)
-            .open(&lock_path)
-            .map_err(|e| io(&lock_path, e))?;
-        if lock.try_lock().is_err() {
-            return Err(StoreError::Mismatch(format!(
-                "{} is in use by another sweep (its lock file is locked)",
-                dir.display()
-            )));
-        }
+    /// Opens the folder `lock` holds (its caller created and locked it) for the runs of
+    /// `meta`, whose ids are `ids` (the runs of its slice): a folder of another slice, or
+    /// holding a run that is not among `ids`, is refused; a folder of an earlier version of
+    /// the plan whose records are all among `ids` is taken over (`grown` says so). The
+    /// records already there are read, and a torn last line is cut off.
+    pub fn open(
+        lock: DirLock,
+        meta: &PlanMeta,
+        ids: &HashSet<String>,
+    ) -> Result<OutDir, StoreError> {
+        let owned = lock.dir().to_path_buf();
+        let dir = owned.as_path();
         let found = read_records(dir)?;
         let mut grown = None;
         match read_meta(dir)? {

@@ -164,7 +164,7 @@ pub const DIVERGED_ERROR: f64 = 1e6;
 pub fn is_divergence(error: &RlError) -> bool {
     use tth_core::TthError;
     match error {
-        RlError::NonFinite { .. } => true,
+        RlError::NonFinite { .. } | RlError::Diverged { .. } => true,
         RlError::Engine(e) => matches!(
             e,
             TthError::Diverged { .. } | TthError::Divergence { .. } | TthError::NonFinite { .. }
