@@ -11,7 +11,7 @@ use std::sync::{Arc, Mutex};
 use std::time::Instant;
 use tth_adapters::khepera::paper::{KheperaSetup, environment, follow_teacher};
 use tth_adapters::khepera::senses::{Senses, SensesReport};
-use tth_adapters::khepera::training::train_senses;
+use tth_adapters::khepera::training::senses_for;
 use tth_adapters::maze::{Maze, parse_maze};
 use tth_adapters::path::{PathEnv, PathTask};
 use tth_rl::{Demonstration, Environment};
@@ -24,13 +24,14 @@ pub struct Context {
 }
 
 impl Context {
-    /// The senses trained with `seed` (trained at the first call, then shared).
+    /// The senses trained with `seed` (the built-in ones for seed 1, else trained at the first
+    /// call; then shared).
     pub fn senses(&self, seed: u64) -> Arc<(Senses, SensesReport)> {
         let mut cache = self.senses.lock().unwrap_or_else(|e| e.into_inner());
         Arc::clone(
             cache
                 .entry(seed)
-                .or_insert_with(|| Arc::new(train_senses(seed, &self.setup.sim))),
+                .or_insert_with(|| Arc::new(senses_for(seed, &self.setup.sim))),
         )
     }
 }
@@ -91,6 +92,7 @@ pub fn run(spec: &RunSpec, plan_hash: &str, ctx: &Context) -> RunRecord {
         stages: Vec::new(),
         solved: Vec::new(),
         relearn: entry.relearn.then(Vec::new),
+        relearn_errors: Vec::new(),
         error: None,
         seconds: 0.0,
     };
@@ -122,20 +124,25 @@ fn go(spec: &RunSpec, ctx: &Context, record: &mut RunRecord) -> Result<(), Strin
         for t in tasks.iter_mut() {
             row.push(learner.solves(t.env.as_mut())?);
         }
+        record.solved.push(row);
         if let Some(relearn) = record.relearn.as_mut() {
             let mut trials = Vec::with_capacity(j);
             for (i, earlier) in tasks[..j].iter_mut().enumerate() {
                 let maze = earlier.maze.clone();
                 let demo = || demonstration(spec, ctx, &maze);
+                // The copy's trouble is its own: it counts as not relearned, and is kept.
                 trials.push(
                     learner
                         .relearn(earlier.env.as_mut(), &demo)
-                        .map_err(|e| format!("relearning task {i} after task {j}: {e}"))?,
+                        .unwrap_or_else(|e| {
+                            let e = format!("relearning task {i} after task {j} ({name}): {e}");
+                            record.relearn_errors.push(e);
+                            None
+                        }),
                 );
             }
             relearn.push(trials);
         }
-        record.solved.push(row);
     }
     Ok(())
 }

@@ -4,6 +4,8 @@
 //! leaves a torn last line, which the next reader drops (and says so) and the next writer cuts
 //! off before appending. The folder is opened only under the engine's [`DirLock`] (`DIR/tth.lock`,
 //! the one lock every command writing a directory takes), which keeps two runs out of it.
+//! A plan that grew (every run recorded is still one of its runs: learners or mazes added)
+//! takes the folder over, so that only the added runs run.
 
 use crate::record::{RECORD_FORMAT, RunRecord};
 use serde::{Deserialize, Serialize};
@@ -143,28 +145,31 @@ pub struct OutDir {
     pub done: HashSet<String>,
     /// The note about a torn last line, if one was cut off.
     pub torn: Option<String>,
+    /// The earlier plan the folder held, when this plan grew from it.
+    pub grown: Option<PlanMeta>,
+}
+
+fn write_meta(dir: &Path, meta: &PlanMeta) -> Result<(), StoreError> {
+    let text = serde_json::to_vec_pretty(meta).expect("plan meta serialises");
+    write_atomic(&dir.join(PLAN), &text)
 }
 
 impl OutDir {
     /// Opens the folder `lock` holds (its caller created and locked it) for the runs of
-    /// `meta`: a folder of another plan or slice is refused, the records already there are
-    /// read, and a torn last line is cut off.
-    pub fn open(lock: DirLock, meta: &PlanMeta) -> Result<OutDir, StoreError> {
+    /// `meta`, whose ids are `ids` (the runs of its slice): a folder of another slice, or
+    /// holding a run that is not among `ids`, is refused; a folder of an earlier version of
+    /// the plan whose records are all among `ids` is taken over (`grown` says so). The
+    /// records already there are read, and a torn last line is cut off.
+    pub fn open(
+        lock: DirLock,
+        meta: &PlanMeta,
+        ids: &HashSet<String>,
+    ) -> Result<OutDir, StoreError> {
         let owned = lock.dir().to_path_buf();
         let dir = owned.as_path();
-        let plan_path = dir.join(PLAN);
+        let found = read_records(dir)?;
+        let mut grown = None;
         match read_meta(dir)? {
-            Some(old) if old.plan != meta.plan => {
-                return Err(StoreError::Mismatch(format!(
-                    "{} holds runs of another plan (`{}`, hash {}; this one is `{}`, hash {}): \
-                     give another --out",
-                    dir.display(),
-                    old.name,
-                    old.plan,
-                    meta.name,
-                    meta.plan
-                )));
-            }
             Some(old) if old.shard != meta.shard => {
                 let show = |s: Option<[usize; 2]>| {
                     s.map_or("the whole plan".into(), |[i, n]| format!("shard {i}/{n}"))
@@ -176,13 +181,25 @@ impl OutDir {
                     show(meta.shard)
                 )));
             }
-            Some(_) => {}
-            None => {
-                let text = serde_json::to_vec_pretty(meta).expect("plan meta serialises");
-                write_atomic(&plan_path, &text)?;
+            Some(old) if old.plan != meta.plan => {
+                if let Some(stray) = found.records.iter().find(|r| !ids.contains(&r.id)) {
+                    return Err(StoreError::Mismatch(format!(
+                        "{} holds runs of another plan (`{}`, hash {}; this one is `{}`, hash \
+                         {}; its run {} is not one of this plan's): give another --out",
+                        dir.display(),
+                        old.name,
+                        old.plan,
+                        meta.name,
+                        meta.plan,
+                        stray.id
+                    )));
+                }
+                grown = Some(old);
+                write_meta(dir, meta)?;
             }
+            Some(_) => {}
+            None => write_meta(dir, meta)?,
         }
-        let found = read_records(dir)?;
         let path = dir.join(RUNS);
         let file = OpenOptions::new()
             .create(true)
@@ -198,6 +215,7 @@ impl OutDir {
             _lock: lock,
             done: found.records.iter().map(|r| r.id.clone()).collect(),
             torn: found.torn,
+            grown,
         })
     }
 
