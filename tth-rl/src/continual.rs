@@ -56,7 +56,7 @@ use crate::record::{StepRecord, TrialEnd, TrialRecord};
 use crate::replay::{Experience, PassRule, ReplayOrder, StoredTrial, is_divergence, replay_pass};
 use crate::rollout::{Rollout, greedy_rollout};
 use crate::search::{MAX_ACTIONS, SearchMemory};
-use crate::trial::{Flow, Learner, StepView, Trial, TrialError};
+use crate::trial::{Flow, Learner, StepView, Trial, TrialError, recorded_trial};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
@@ -578,14 +578,11 @@ impl Learner for ContinualLearner {
         trial: Trial,
         hook: &mut dyn FnMut(&StepView<'_>) -> Flow,
     ) -> Result<TrialRecord, TrialError> {
-        let mut record = TrialRecord::new(trial.number, trial.episode);
-        let result = self.run(env, trial, hook, &mut record);
-        record.solved = record.reward > 0.0;
-        record.high_level_units = self.ltm.high_level_units();
-        match result {
-            Ok(()) => Ok(record),
-            Err(error) => Err(TrialError::new(error, record)),
-        }
+        recorded_trial(trial, |record| {
+            let result = self.run(env, trial, hook, record);
+            record.high_level_units = self.ltm.high_level_units();
+            result
+        })
     }
 
     /// LTM's greedy path.

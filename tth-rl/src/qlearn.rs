@@ -26,7 +26,7 @@ use crate::imitation::Demonstration;
 use crate::record::{StepRecord, TrialEnd, TrialRecord};
 use crate::replay::{ReplayConfig, Replayer};
 use crate::rollout::{Rollout, greedy_rollout};
-use crate::trial::{Flow, Learner, StepView, Trial, TrialError};
+use crate::trial::{Flow, Learner, StepView, Trial, TrialError, recorded_trial};
 use serde::{Deserialize, Serialize};
 use tth_core::{Rng, Tth};
 
@@ -284,17 +284,14 @@ impl<X: Exploration> Learner for QLearner<X> {
         trial: Trial,
         hook: &mut dyn FnMut(&StepView<'_>) -> Flow,
     ) -> Result<TrialRecord, TrialError> {
-        let mut record = TrialRecord::new(trial.number, trial.episode);
-        let result = self.run(env, trial, hook, &mut record).and_then(|()| {
-            self.replay
-                .after_trial(&mut self.net, record.reward, self.config.gamma)
-        });
-        record.solved = record.reward > 0.0;
-        record.high_level_units = self.net.high_level_units();
-        match result {
-            Ok(()) => Ok(record),
-            Err(error) => Err(TrialError::new(error, record)),
-        }
+        recorded_trial(trial, |record| {
+            let result = self.run(env, trial, hook, record).and_then(|()| {
+                self.replay
+                    .after_trial(&mut self.net, record.reward, self.config.gamma)
+            });
+            record.high_level_units = self.net.high_level_units();
+            result
+        })
     }
 
     fn greedy(

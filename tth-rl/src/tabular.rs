@@ -12,7 +12,7 @@ use crate::policy::{GreedyPolicy, unique_argmax};
 use crate::qlearn::{QConfig, q_target};
 use crate::record::{StepRecord, TrialEnd, TrialRecord};
 use crate::rollout::{Rollout, rollout_with};
-use crate::trial::{Flow, Learner, StepView, Trial, TrialError};
+use crate::trial::{Flow, Learner, StepView, Trial, TrialError, recorded_trial};
 use std::collections::BTreeMap;
 use tth_core::Rng;
 
@@ -214,13 +214,7 @@ impl<X: Exploration, C: Context> Learner for TableQ<X, C> {
         trial: Trial,
         hook: &mut dyn FnMut(&StepView<'_>) -> Flow,
     ) -> Result<TrialRecord, TrialError> {
-        let mut record = TrialRecord::new(trial.number, trial.episode);
-        let result = self.run(env, trial, hook, &mut record);
-        record.solved = record.reward > 0.0;
-        match result {
-            Ok(()) => Ok(record),
-            Err(error) => Err(TrialError::new(error, record)),
-        }
+        recorded_trial(trial, |record| self.run(env, trial, hook, record))
     }
 
     fn greedy(

@@ -151,6 +151,21 @@ impl TrialError {
     }
 }
 
+/// Runs one trial's steps (`run`) into a fresh record and closes it the same way for every
+/// learner: solved when rewarded, and a failure keeps the record as far as it got.
+pub(crate) fn recorded_trial(
+    trial: Trial,
+    run: impl FnOnce(&mut TrialRecord) -> crate::error::Result<()>,
+) -> Result<TrialRecord, TrialError> {
+    let mut record = TrialRecord::new(trial.number, trial.episode);
+    let result = run(&mut record);
+    record.solved = record.reward > 0.0;
+    match result {
+        Ok(()) => Ok(record),
+        Err(error) => Err(TrialError::new(error, record)),
+    }
+}
+
 /// A learner driven one trial at a time: Q-learning ([`QLearner`](crate::QLearner)), the
 /// continual LTM/STM learner ([`ContinualLearner`](crate::ContinualLearner)) and the tabular
 /// baseline ([`TabularQ`](crate::tabular::TabularQ)). Each owns its random stream, so a
