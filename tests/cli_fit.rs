@@ -43,11 +43,7 @@ fn fig2_report_and_exports() {
         s(&svg),
         "--paper-names",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::succeeded(&out);
     let r = read_json(&report);
     assert_eq!(r["epochs"], 13);
     assert_eq!(r["converged"], true);
@@ -155,11 +151,7 @@ fn pruning_after_training_on_noisy_data() {
         "--save",
         s(&model),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::succeeded(&out);
     let r = read_json(&report);
     let p = &r["pruned"];
     let (before, after) = (

@@ -31,11 +31,7 @@ fn rows(stdout: &[u8]) -> Vec<(String, String)> {
 }
 
 fn ok(out: &std::process::Output) {
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::succeeded(out);
 }
 
 #[test]

@@ -24,11 +24,7 @@ fn abstract_run_prints_the_tables_and_writes_the_report() {
         "--json",
         json.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::succeeded(&out);
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(
         text.contains("t=1:\tIn\t 1.00  0.00  0.00  0.00\nr=0\tOut\t 0.57"),
@@ -104,11 +100,7 @@ fn a_bad_task_file_is_bad_input_naming_file_and_place() {
 fn out_dir_gets_the_report_and_the_tables() {
     let dir = scratch("out");
     let out = tth(&["paper", "--env", "abstract", "--out", dir.to_str().unwrap()]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::succeeded(&out);
     let tables = std::fs::read_to_string(dir.join("tables.txt")).unwrap();
     assert_eq!(tables, String::from_utf8(out.stdout).unwrap());
     let report: serde_json::Value =

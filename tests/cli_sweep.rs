@@ -28,11 +28,7 @@ fn plan(name: &str) -> String {
 }
 
 fn ok(out: &std::process::Output) -> String {
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::succeeded(out);
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 

@@ -112,11 +112,7 @@ fn the_default_run_reproduces_the_papers_tables_through_the_binary() {
         .arg(&json)
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::succeeded(&out);
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(
         text.contains("Imitation (Fig. 2)") && text.contains("t=7:"),
@@ -240,11 +236,7 @@ fn paper(args: &[&str]) -> std::process::Output {
 fn a_run_killed_after_its_first_phase_resumes_to_the_same_report() {
     let whole = scratch("whole");
     let out = paper(&["--out", whole.to_str().unwrap()]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::succeeded(&out);
     let expected = std::fs::read_to_string(whole.join("report.json")).unwrap();
 
     let cut = scratch("cut");
@@ -275,11 +267,7 @@ fn a_run_killed_after_its_first_phase_resumes_to_the_same_report() {
         let _ = std::fs::remove_file(cut.join(late));
     }
     let out = paper(&["--resume", cut.to_str().unwrap()]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::succeeded(&out);
     let resumed = std::fs::read_to_string(cut.join("report.json")).unwrap();
     assert_eq!(resumed, expected);
     for name in [

@@ -80,6 +80,16 @@ pub fn reframed(original: &[u8], payload: &[u8]) -> Vec<u8> {
     bytes
 }
 
+/// Exit code 0; otherwise the test fails showing what the binary said on standard error.
+#[track_caller]
+pub fn succeeded(out: &Output) {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 /// Exit code 2, no panic, and one message line starting `tth: PREFIX` and containing `part`.
 pub fn refused(out: &Output, prefix: &str, part: &str) {
     let err = String::from_utf8_lossy(&out.stderr);
