@@ -578,7 +578,7 @@ impl Learner for ContinualLearner {
         trial: Trial,
         hook: &mut dyn FnMut(&StepView<'_>) -> Flow,
     ) -> Result<TrialRecord, TrialError> {
-        recorded_trial(trial, |record| {
+        recorded_trial(trial, env, |env, record| {
             let result = self.run(env, trial, hook, record);
             record.high_level_units = self.ltm.high_level_units();
             result

@@ -175,6 +175,14 @@ pub trait Environment {
     /// Carries out `action`, writes the observation after it into `observation`, and reports
     /// the reward and whether the episode ended.
     fn step(&mut self, action: usize, observation: &mut [f64]) -> Result<Outcome, EnvError>;
+
+    /// Why the episode ended, in the task's own words (`stop_rewarded`, `collision`, ...: the
+    /// names belong to the task), once `step` has reported it terminated or truncated; `None`
+    /// while it runs, before the first `reset`, or from an environment that does not say (the
+    /// default). A trial's record keeps it ([`TrialRecord::ending`](crate::TrialRecord)).
+    fn ending(&self) -> Option<&'static str> {
+        None
+    }
 }
 
 /// The [`EnvError::InvalidStart`] check, for implementations: `Ok` if `episode.start` is

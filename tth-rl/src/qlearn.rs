@@ -284,7 +284,7 @@ impl<X: Exploration> Learner for QLearner<X> {
         trial: Trial,
         hook: &mut dyn FnMut(&StepView<'_>) -> Flow,
     ) -> Result<TrialRecord, TrialError> {
-        recorded_trial(trial, |record| {
+        recorded_trial(trial, env, |env, record| {
             let result = self.run(env, trial, hook, record).and_then(|()| {
                 self.replay
                     .after_trial(&mut self.net, record.reward, self.config.gamma)

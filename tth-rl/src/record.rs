@@ -7,6 +7,7 @@
 
 use crate::env::Episode;
 use serde::{Deserialize, Serialize};
+use std::borrow::Cow;
 
 /// One decision of a trial.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -41,6 +42,20 @@ pub enum TrialEnd {
     Failed,
 }
 
+impl TrialEnd {
+    /// The name serde writes.
+    pub fn name(self) -> &'static str {
+        match self {
+            TrialEnd::Terminated => "terminated",
+            TrialEnd::Truncated => "truncated",
+            TrialEnd::StepLimit => "step_limit",
+            TrialEnd::Rewarded => "rewarded",
+            TrialEnd::Stopped => "stopped",
+            TrialEnd::Failed => "failed",
+        }
+    }
+}
+
 /// One trial from reset to its end.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TrialRecord {
@@ -62,6 +77,10 @@ pub struct TrialRecord {
     pub largest_error: f64,
     /// High-level units of the learning network after the trial.
     pub high_level_units: usize,
+    /// Why the environment ended the episode, in its own words
+    /// ([`Environment::ending`](crate::Environment::ending)); `None` when the environment does
+    /// not say, or when the learner, a hook or an error ended the trial first.
+    pub ending: Option<Cow<'static, str>>,
 }
 
 impl TrialRecord {
@@ -77,6 +96,7 @@ impl TrialRecord {
             solved: false,
             largest_error: 0.0,
             high_level_units: 0,
+            ending: None,
         }
     }
 

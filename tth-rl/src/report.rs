@@ -5,6 +5,7 @@
 use crate::continual::ReplayReport;
 use crate::imitation::{Demonstration, ImitationAttempt};
 use crate::phases::PhasesOutcome;
+use crate::record::{TrialLog, TrialRecord};
 use crate::rollout::Rollout;
 use serde::{Deserialize, Serialize};
 
@@ -15,6 +16,39 @@ pub struct NamedEvent {
     pub sensation: String,
     /// The action's name.
     pub action: String,
+}
+
+/// One trial in the report: its decisions, its reward and how it ended (the environment's
+/// word, [`TrialRecord::ending`]; else how the learner's loop ended it, as
+/// [`TrialEnd`](crate::TrialEnd) names it).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrialSummary {
+    /// Decisions taken.
+    pub decisions: usize,
+    /// The trial's reward.
+    pub reward: f64,
+    /// How it ended.
+    pub end: String,
+}
+
+impl TrialSummary {
+    /// The summary of `record`.
+    pub fn of(record: &TrialRecord) -> Self {
+        let end = match &record.ending {
+            Some(e) => e.to_string(),
+            None => record.end.name().to_string(),
+        };
+        TrialSummary {
+            decisions: record.step_count,
+            reward: record.reward,
+            end,
+        }
+    }
+
+    /// Every trial of `log`.
+    pub fn list(log: &TrialLog) -> Vec<TrialSummary> {
+        log.trials.iter().map(TrialSummary::of).collect()
+    }
 }
 
 /// Phase 1 in the report.
@@ -56,6 +90,9 @@ pub struct BootstrapReport {
     pub units: Vec<usize>,
     /// Diverging trials taken back, each halving the learning rate.
     pub rate_restarts: usize,
+    /// Every trial: decisions, reward, how it ended.
+    #[serde(default)]
+    pub trial_list: Vec<TrialSummary>,
 }
 
 /// Phase 3 in the report.
@@ -86,6 +123,9 @@ pub struct AdaptationReport {
     pub rewards: Vec<f64>,
     /// LTM's high-level units after every trial.
     pub units: Vec<usize>,
+    /// Every trial: decisions, reward, how it ended.
+    #[serde(default)]
+    pub trial_list: Vec<TrialSummary>,
 }
 
 /// The whole report.
@@ -98,6 +138,9 @@ pub struct PaperReport {
     pub preset: Option<String>,
     /// The environment (`khepera` or `abstract`).
     pub env: String,
+    /// How the environment ended trials (`paper`, `no-progress`), if the caller says.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trial_rule: Option<String>,
     /// Phase 1.
     pub imitation: ImitationReport,
     /// Phase 2.
@@ -144,6 +187,7 @@ impl PaperReport {
             seed: outcome.seed,
             preset: None,
             env: env.to_string(),
+            trial_rule: None,
             imitation: ImitationReport {
                 epochs: imit.train.epochs,
                 converged: imit.train.converged,
@@ -169,6 +213,7 @@ impl PaperReport {
                 rewards: boot.log.rewards(),
                 units: boot.log.units(),
                 rate_restarts: boot.rate_restarts,
+                trial_list: TrialSummary::list(&boot.log),
             },
             adaptation: AdaptationReport {
                 trials: adapt.solved_at.unwrap_or(adapt.log.len()),
@@ -183,6 +228,7 @@ impl PaperReport {
                 refused_growth: adapt.learner.ltm().refused_growth(),
                 rewards: adapt.log.rewards(),
                 units: adapt.log.units(),
+                trial_list: TrialSummary::list(&adapt.log),
             },
         }
     }

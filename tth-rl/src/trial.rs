@@ -37,7 +37,8 @@
 
 use crate::env::{Environment, Episode, Outcome};
 use crate::error::RlError;
-use crate::record::TrialRecord;
+use crate::record::{TrialEnd, TrialRecord};
+use std::borrow::Cow;
 use crate::rollout::Rollout;
 use serde::{Deserialize, Serialize};
 use tth_core::Tth;
@@ -141,7 +142,7 @@ pub struct TrialError {
 impl TrialError {
     /// Wraps `error` with the trial it ended, marking the record failed.
     pub(crate) fn new(error: RlError, mut record: TrialRecord) -> Self {
-        record.end = crate::record::TrialEnd::Failed;
+        record.end = TrialEnd::Failed;
         TrialError {
             trial: record.trial,
             step: record.step_count,
@@ -151,15 +152,22 @@ impl TrialError {
     }
 }
 
-/// Runs one trial's steps (`run`) into a fresh record and closes it the same way for every
-/// learner: solved when rewarded, and a failure keeps the record as far as it got.
+/// Runs one trial's steps (`run`, in `env`) into a fresh record and closes it the same way for
+/// every learner: solved when rewarded, the environment's word on how it ended, and a failure
+/// keeps the record as far as it got.
 pub(crate) fn recorded_trial(
     trial: Trial,
-    run: impl FnOnce(&mut TrialRecord) -> crate::error::Result<()>,
+    env: &mut dyn Environment,
+    run: impl FnOnce(&mut dyn Environment, &mut TrialRecord) -> crate::error::Result<()>,
 ) -> Result<TrialRecord, TrialError> {
     let mut record = TrialRecord::new(trial.number, trial.episode);
-    let result = run(&mut record);
+    let result = run(env, &mut record);
     record.solved = record.reward > 0.0;
+    // Only an episode the environment ended has its word; one the learner's step limit, a
+    // hook or an error cut is still running there.
+    if matches!(record.end, TrialEnd::Terminated | TrialEnd::Truncated | TrialEnd::Rewarded) {
+        record.ending = env.ending().map(Cow::Borrowed);
+    }
     match result {
         Ok(()) => Ok(record),
         Err(error) => Err(TrialError::new(error, record)),
