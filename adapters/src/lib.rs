@@ -12,6 +12,8 @@
 //! - [`nets`]: small feed-forward and Elman networks: the robot's perception, the sequence
 //!   baseline.
 //! - [`path`]: the decision-level path task (the paper's mazes as decision points).
+//! - [`rule`]: how a trial in a maze ends (the paper's rule or `no-progress`) and the names of
+//!   its endings.
 //! - [`sequences`]: Ring's benchmark sequences (Reber grammars, variable-gap tasks) and an
 //!   Elman baseline.
 //! - [`cheese`], [`tmaze`], [`tiger`]: hidden-state reinforcement benchmarks (McCallum's
@@ -25,9 +27,11 @@ pub mod khepera;
 pub mod maze;
 pub mod nets;
 pub mod path;
+pub mod rule;
 pub mod sequences;
 pub mod tiger;
 pub mod tmaze;
 pub mod vocab;
 
+pub use rule::{TrialEnding, TrialRule};
 pub use vocab::{Action, Sensation};

@@ -28,6 +28,9 @@ pub fn load(file: &str, bytes: &[u8], limits: &Limits) -> Result<PaperRun, Input
     check.config(&run.run.config)?;
     check.demonstration(&run)?;
     check.phases(&run)?;
+    check.ensure(run.env.max_decisions > 0 && run.env.max_steps > 0, || {
+        "its trial rule has an empty decision or time budget".into()
+    })?;
     let finite_trails = [&run.trails.after_imitation, &run.trails.after_bootstrap]
         .into_iter()
         .chain([&run.trails.after_adaptation, &run.trails.original_check])

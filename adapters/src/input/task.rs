@@ -3,16 +3,28 @@
 
 use super::json::{locate_element, locate_key, syntax_error};
 use super::{InputError, Limits, text};
+use crate::maze::Maze;
 use crate::path::{PathTask, TaskError};
 
 /// The task of a file: JSON when it starts with `{`, else a maze grid.
 pub fn load(file: &str, bytes: &[u8], limits: &Limits) -> Result<PathTask, InputError> {
+    load_with_maze(file, bytes, limits).map(|(task, _)| task)
+}
+
+/// The task of a file, and the maze when the file is a maze grid (the grid environment and
+/// the paper's trial rule need it; a task file has only the right path's decisions).
+pub fn load_with_maze(
+    file: &str,
+    bytes: &[u8],
+    limits: &Limits,
+) -> Result<(PathTask, Option<Maze>), InputError> {
     limits.check_size(file, bytes.len() as u64)?;
     let text = text::decode(file, bytes)?;
     if !text.trim_start().starts_with('{') {
         let maze = super::maze::parse(file, text)?;
-        return PathTask::from_maze(&maze)
-            .ok_or_else(|| InputError::file(file, "no way from the start to a goal"));
+        let task = PathTask::from_maze(&maze)
+            .ok_or_else(|| InputError::file(file, "no way from the start to a goal"))?;
+        return Ok((task, Some(maze)));
     }
     let task: PathTask = serde_json::from_str(text).map_err(|e| syntax_error(file, text, &e))?;
     task.validate(file).map_err(|e| match e {
@@ -30,7 +42,7 @@ pub fn load(file: &str, bytes: &[u8], limits: &Limits) -> Result<PathTask, Input
         }
         other => InputError::file(file, other.to_string()),
     })?;
-    Ok(task)
+    Ok((task, None))
 }
 
 #[cfg(test)]

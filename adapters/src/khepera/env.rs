@@ -7,20 +7,15 @@ use super::light::LightClassifier;
 use super::run::{driver_for, run_action};
 use super::world::{SimConfig, World};
 use crate::maze::Maze;
+use serde::{Deserialize, Serialize};
+use crate::rule::{TrialEnding, TrialRule};
 use crate::vocab::{Action, Sensation};
 use tth_rl::env::{EnvError, Environment, Episode, Outcome, Space, check_start};
 
-/// How a trial ends. Two rules:
-///
-/// - [`EnvConfig::physical`], as on a physical robot and as the paper's Fig. 4 has it (a
-///   trial ends when the robot chooses `stop`): a wrong turn that leaves the robot facing a
-///   wall is simply its next decision point; the trial ends with `stop` (rewarded inside the
-///   goal area), on a collision, or when its decisions or its time run out.
-/// - the default, [`EnvConfig::no_progress_ends`]: as above, but a behaviour that leaves the
-///   robot where it started ends the trial without reward, as in the decision-level task.
-///   The continual learner needs it today: with the physical rule its long-term network
-///   diverges in the replay of long successful trials (README, "trial rules").
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// How a trial ends: a [`TrialRule`]'s budgets and endings, as fields a caller may change
+/// one at a time ([`EnvConfig::for_rule`] gives a rule's; the `Default` is the default
+/// rule's).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct EnvConfig {
     /// Decisions after which the trial is truncated.
     pub max_decisions: usize,
@@ -36,30 +31,36 @@ pub struct EnvConfig {
 
 impl Default for EnvConfig {
     fn default() -> Self {
-        EnvConfig::no_progress_ends()
+        EnvConfig::for_rule(TrialRule::default())
     }
 }
 
 impl EnvConfig {
-    /// Trials as a physical robot has them.
-    pub fn physical() -> Self {
+    /// The configuration of `rule`.
+    pub fn for_rule(rule: TrialRule) -> Self {
         EnvConfig {
-            max_decisions: 100,
-            max_steps: 6_000,
-            end_on_collision: true,
-            end_on_no_progress: false,
+            max_decisions: rule.max_decisions(),
+            max_steps: rule.max_steps(),
+            end_on_collision: rule.ends_on_collision(),
+            end_on_no_progress: rule.ends_on_no_progress(),
         }
     }
 
-    /// A behaviour that makes no progress ends the trial (at most 20 decisions; collisions
-    /// do not end it).
+    /// Trials as a physical robot and the paper have them: [`TrialRule::Paper`].
+    pub fn physical() -> Self {
+        EnvConfig::for_rule(TrialRule::Paper)
+    }
+
+    /// A behaviour that makes no progress ends the trial: [`TrialRule::NoProgress`].
     pub fn no_progress_ends() -> Self {
-        EnvConfig {
-            max_decisions: 20,
-            end_on_collision: false,
-            end_on_no_progress: true,
-            ..EnvConfig::physical()
-        }
+        EnvConfig::for_rule(TrialRule::NoProgress)
+    }
+
+    /// The rule this configuration is, if it is one unchanged.
+    pub fn rule(&self) -> Option<TrialRule> {
+        TrialRule::ALL
+            .into_iter()
+            .find(|&r| EnvConfig::for_rule(r) == *self)
     }
 }
 
@@ -75,6 +76,14 @@ pub struct KheperaEnv {
     steps: usize,
     over: bool,
     last: Sensation,
+    /// How the trial ended, once it has.
+    ending: Option<TrialEnding>,
+    /// Decisions on the maze's optimal path (the planner's), against which a rewarded trial
+    /// is a detour.
+    optimal: usize,
+    /// The path of the first rewarded trial that took more decisions than the optimal one, and
+    /// its decisions (kept while `record` is on, for the pictures).
+    detour: Option<(Vec<(f64, f64)>, usize)>,
     /// Record the robot's path (for pictures); off by default for speed.
     pub record: bool,
 }
@@ -83,8 +92,11 @@ impl KheperaEnv {
     /// An environment on `maze` that perceives with the trained `light` classifier. The
     /// walls are built once; each trial clones them.
     pub fn new(maze: Maze, sim: SimConfig, light: LightClassifier, config: EnvConfig) -> Self {
+        let optimal = crate::maze::plan(&maze).map_or(0, |p| p.len());
         let template = World::new(maze, sim);
         KheperaEnv {
+            optimal,
+            detour: None,
             driver: driver_for(&template),
             template,
             world: None,
@@ -94,6 +106,7 @@ impl KheperaEnv {
             steps: 0,
             over: true,
             last: Sensation::NoLight,
+            ending: None,
             record: false,
         }
     }
@@ -155,6 +168,7 @@ impl Environment for KheperaEnv {
         self.decisions = 0;
         self.steps = 0;
         self.over = false;
+        self.ending = None;
         self.observe(&r, observation);
         Ok(())
     }
@@ -175,7 +189,17 @@ impl Environment for KheperaEnv {
         self.decisions += 1;
         if a == Action::Stop {
             self.over = true;
-            let reward = if self.in_goal() { 1.0 } else { 0.0 };
+            let goal = self.in_goal();
+            self.ending = Some(if goal {
+                TrialEnding::StopRewarded
+            } else {
+                TrialEnding::StopOutsideGoal
+            });
+            if goal && self.record && self.detour.is_none() && self.decisions > self.optimal {
+                let trail = self.world.as_ref().map(|w| w.robots[0].trail.clone());
+                self.detour = trail.map(|t| (t, self.decisions));
+            }
+            let reward = if goal { 1.0 } else { 0.0 };
             observation.copy_from_slice(&self.last.one_hot());
             return Ok(Outcome {
                 reward,
@@ -190,15 +214,47 @@ impl Environment for KheperaEnv {
         // By odometry: less than half a cell travelled is no way forward.
         let stuck = world.robots[0].odo_dist - from < world.maze.cell_mm / 2.0;
         self.observe(&out.readings, observation);
-        let terminated = (out.collided && self.config.end_on_collision)
-            || (stuck && self.config.end_on_no_progress);
-        let truncated =
-            !terminated && (out.timed_out || self.decisions >= self.config.max_decisions);
+        // The task's own endings first, then the budgets.
+        self.ending = if out.collided && self.config.end_on_collision {
+            Some(TrialEnding::Collision)
+        } else if stuck && self.config.end_on_no_progress {
+            Some(TrialEnding::NoProgress)
+        } else if out.timed_out {
+            Some(TrialEnding::TimeBudget)
+        } else if self.decisions >= self.config.max_decisions {
+            Some(TrialEnding::DecisionBudget)
+        } else {
+            None
+        };
+        let terminated = self.ending.is_some_and(|e| !e.truncated());
+        let truncated = self.ending.is_some_and(TrialEnding::truncated);
         self.over = terminated || truncated;
         Ok(Outcome {
             reward: 0.0,
             terminated,
             truncated,
         })
+    }
+
+    fn ending(&self) -> Option<&'static str> {
+        self.ending.map(TrialEnding::name)
+    }
+}
+
+impl KheperaEnv {
+    /// The path of the first rewarded trial with a detour (more decisions than the optimal
+    /// path), and its decisions, if one was recorded (`record` on).
+    pub fn detour(&self) -> Option<(&[(f64, f64)], usize)> {
+        self.detour.as_ref().map(|(t, n)| (t.as_slice(), *n))
+    }
+
+    /// The control steps of the running (or last) trial: the robot's time.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// How the trial ended, once it has.
+    pub fn trial_ending(&self) -> Option<TrialEnding> {
+        self.ending
     }
 }

@@ -128,6 +128,10 @@ pub struct Trails {
     /// LTM's greedy path in the changed maze, and the check back in the original one.
     pub after_adaptation: Vec<(f64, f64)>,
     pub original_check: Vec<(f64, f64)>,
+    /// The first rewarded adaptation trial that took a detour (more decisions than the
+    /// changed maze's optimal path), and its decisions; empty if none did.
+    pub adaptation_detour: Vec<(f64, f64)>,
+    pub detour_decisions: usize,
 }
 
 /// A maze as the user gave it: a name for messages and the file's text (kept, so that a
@@ -179,6 +183,8 @@ pub struct PaperRun {
     pub apprenticeship: Apprenticeship,
     pub run: tth_rl::PhasedRun,
     pub trails: Trails,
+    /// How its trials end (the set-up's when it started; a resumed run keeps it).
+    pub env: EnvConfig,
 }
 
 /// The two simulated worlds of a run.
@@ -225,12 +231,18 @@ impl PaperRun {
             apprenticeship,
             run,
             trails: Trails::default(),
+            env: setup.env,
         })
     }
 
     /// The simulated worlds the phases run in, perceiving with the trained senses and
-    /// recording the robot's path for the pictures.
+    /// recording the robot's path for the pictures; trials end as the run's own
+    /// [`EnvConfig`] says (the set-up's other parts are `setup`'s).
     pub fn worlds(&self, setup: &KheperaSetup) -> Result<Worlds, PaperError> {
+        let setup = &KheperaSetup {
+            env: self.env,
+            ..setup.clone()
+        };
         let senses = &self.apprenticeship.senses;
         let mut original = environment(&self.maze.parse()?, setup, senses);
         let mut changed = environment(&self.changed.parse()?, setup, senses);
@@ -261,6 +273,10 @@ impl PaperRun {
             Phase::Bootstrap => self.trails.after_bootstrap = trail(&worlds.original),
             Phase::Adaptation => {
                 self.trails.after_adaptation = trail(&worlds.changed);
+                if let Some((points, decisions)) = worlds.changed.detour() {
+                    self.trails.adaptation_detour = points.to_vec();
+                    self.trails.detour_decisions = decisions;
+                }
                 self.trails.original_check = trail(&worlds.original);
             }
         }

@@ -2,7 +2,8 @@
 
 use super::behaviour::{Driver, Tuning};
 use super::sensors::Readings;
-use super::world::World;
+use super::world::{SimConfig, World};
+use crate::maze::Timing;
 use crate::vocab::Action;
 
 /// How one behaviour ended.
@@ -58,5 +59,18 @@ pub fn run_action(
         collided,
         timed_out: !driver.done(),
         readings,
+    }
+}
+
+/// The nominal control steps of the behaviours in `sim` on cells of `cell_mm`: a cell at the
+/// driver's cruising speed, a quarter turn at its turning speed (from the preset's wheel base
+/// and speed unit). The grid environment times its moves with them.
+pub fn grid_timing(sim: &SimConfig, cell_mm: f64) -> Timing {
+    let p = &sim.preset;
+    let t = Tuning::new(p, cell_mm);
+    let mm_per_step = |units: f64| units * p.unit_mm_s * sim.control_dt;
+    Timing {
+        steps_per_cell: cell_mm / mm_per_step(t.cruise),
+        steps_per_turn: std::f64::consts::FRAC_PI_2 * p.wheel_base_mm / 2.0 / mm_per_step(t.turn),
     }
 }

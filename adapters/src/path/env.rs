@@ -4,6 +4,7 @@
 //! the goal, ends it with reward 1. No randomness: the seed of `reset` changes nothing.
 
 use super::task::PathTask;
+use crate::rule::TrialEnding;
 use crate::vocab::{Action, Sensation};
 use tth_rl::env::check_start;
 use tth_rl::{EnvError, Environment, Episode, Outcome, Space};
@@ -14,13 +15,21 @@ pub struct PathEnv {
     task: PathTask,
     /// The decision point the learner is at, or `None` before `reset` and after the end.
     position: Option<usize>,
+    /// How the episode ended, once it has: `stop_rewarded`, `stop_outside_goal` (a `stop`
+    /// before the goal), or `off_path` (any other wrong action; this task's own ending, which
+    /// neither trial rule of a maze has).
+    ending: Option<&'static str>,
 }
+
+/// The ending of a wrong action other than `stop` on the path task.
+pub const OFF_PATH: &str = "off_path";
 
 impl PathEnv {
     pub fn new(task: PathTask) -> Self {
         PathEnv {
             task,
             position: None,
+            ending: None,
         }
     }
 
@@ -55,6 +64,7 @@ impl Environment for PathEnv {
     fn reset(&mut self, episode: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
         check_start(episode, 1)?;
         self.position = Some(0);
+        self.ending = None;
         self.observe(0, observation);
         Ok(())
     }
@@ -77,12 +87,23 @@ impl Environment for PathEnv {
             });
         }
         self.position = None;
+        self.ending = Some(if right && last {
+            TrialEnding::StopRewarded.name()
+        } else if chosen == Action::Stop {
+            TrialEnding::StopOutsideGoal.name()
+        } else {
+            OFF_PATH
+        });
         observation.fill(0.0);
         Ok(Outcome {
             reward: if right && last { 1.0 } else { 0.0 },
             terminated: true,
             truncated: false,
         })
+    }
+
+    fn ending(&self) -> Option<&'static str> {
+        self.ending
     }
 }
 
@@ -115,9 +136,15 @@ mod tests {
                 assert_eq!(obs, task.events[i + 1].sensation.one_hot());
             }
         }
+        assert_eq!(env.ending(), Some("stop_rewarded"));
         env.reset(Episode::default(), &mut obs).unwrap();
+        assert_eq!(env.ending(), None);
         let t = env.step(Action::Stop.index(), &mut obs).unwrap();
         assert_eq!((t.reward, t.terminated), (0.0, true));
+        assert_eq!(env.ending(), Some("stop_outside_goal"));
+        env.reset(Episode::default(), &mut obs).unwrap();
+        env.step(Action::TurnRight.index(), &mut obs).unwrap();
+        assert_eq!(env.ending(), Some(OFF_PATH));
         assert_eq!(env.step(0, &mut obs), Err(EnvError::EpisodeOver));
     }
 }

@@ -4,6 +4,8 @@
 
 use super::env::PathEnv;
 use super::task::PathTask;
+use crate::maze::{GridEnv, Maze, Timing};
+use crate::rule::TrialRule;
 use crate::vocab::{Action, Sensation};
 use tth_rl::phases::{PhasesConfig, PhasesOutcome, run_phases};
 use tth_rl::report::{PaperReport, Vocabulary};
@@ -43,6 +45,30 @@ pub fn run_paper(
     let outcome = run_phases(&mut original_env, &demo, &mut changed_env, config, seed)?;
     let report = PaperReport::new(&outcome, &demo, "abstract", &vocabulary());
     Ok((outcome, report))
+}
+
+/// The three phases on the maze grids themselves ([`GridEnv`] under `rule`, moves timed by
+/// `timing`): the teacher's demonstration is the original's optimal path, as in
+/// [`run_paper`], but a wrong action is lived through as the rule says instead of ending the
+/// trial. What `tth paper --env abstract` runs under the paper's rule.
+pub fn run_paper_on_grid(
+    original: &Maze,
+    changed: &Maze,
+    rule: TrialRule,
+    timing: Timing,
+    config: &PhasesConfig,
+    seed: u64,
+) -> tth_rl::Result<Option<(PhasesOutcome, PaperReport)>> {
+    let Some(task) = PathTask::from_maze(original) else {
+        return Ok(None);
+    };
+    let demo = task.demonstration();
+    let mut original_env = GridEnv::new(original.clone(), rule, timing);
+    let mut changed_env = GridEnv::new(changed.clone(), rule, timing);
+    let outcome = run_phases(&mut original_env, &demo, &mut changed_env, config, seed)?;
+    let mut report = PaperReport::new(&outcome, &demo, "abstract", &vocabulary());
+    report.trial_rule = Some(rule.name().to_string());
+    Ok(Some((outcome, report)))
 }
 
 #[cfg(test)]

@@ -3,6 +3,7 @@
 //! tests).
 #![allow(dead_code)]
 
+use tth_adapters::khepera::env::EnvConfig;
 use tth_adapters::khepera::follower::Event;
 use tth_adapters::khepera::paper::{Apprenticeship, MazeText, PaperRun, Trails};
 use tth_adapters::khepera::senses::SavedSenses;
@@ -44,6 +45,7 @@ pub fn paper_runs() -> Vec<PaperRun> {
         run: PhasedRun::new(apprenticeship.demonstration(), config, 1),
         apprenticeship,
         trails: Trails::default(),
+        env: EnvConfig::default(),
     };
     let (mut original, mut changed) = (PathEnv::new(fig1), PathEnv::new(PathTask::fig5()));
     let mut runs = Vec::new();
