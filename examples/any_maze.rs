@@ -214,6 +214,7 @@ fn khepera_run(
         apprenticeship: a.clone(),
         run: PhasedRun::new(a.demonstration(), preset.config(), seed),
         trails: Trails::default(),
+        env: setup.env,
     };
     let mut worlds = match run.worlds(setup) {
         Ok(w) => w,

@@ -1,17 +1,19 @@
-//! The two trial rules of the simulated maze, side by side, with the existing continual
-//! learner: the physical one (a wrong turn that faces a wall is the next decision; a trial
-//! ends with `stop`, a collision or its budget) and the default one (a behaviour that makes
-//! no progress ends the trial, as in the decision-level task).
+//! The two trial rules of the simulated maze (`tth_adapters::TrialRule`), side by side, with
+//! the existing continual learner: the paper's (a wrong turn that faces a wall is the next
+//! decision; a trial ends with `stop`, a collision or its budget) and `no-progress` (not the
+//! paper's: a behaviour that makes no progress ends the trial, as in the decision-level task).
 //!
 //!     cargo run --release --example trial_rules
 //!
 //! On the shipped mazes (Fig. 1 to Fig. 5 and to each variant and back, run seeds 1-5) and on
 //! generated families (every kind, 4, 8, 12 and 16 events, family seeds 1-3, each change),
 //! from the demonstration the learner recorded with the built-in senses: for each rule, how
-//! many runs each phase finished, the trials bootstrapping and adaptation took, and why runs
-//! stopped.
+//! many runs each phase finished, the trials bootstrapping and adaptation took, how the
+//! adaptation trials ended, and, below the table, every run that stopped, with its whole
+//! reason.
 
 use std::collections::BTreeMap;
+use tth_adapters::TrialRule;
 use tth_adapters::khepera::env::EnvConfig;
 use tth_adapters::khepera::paper::{KheperaSetup, MazeText, PaperError, PaperRun};
 use tth_adapters::khepera::senses::SavedSenses;
@@ -23,6 +25,10 @@ const SENSES: &str = include_str!("../data/perception/ksim-seed1.json");
 /// What one run did.
 #[derive(Debug, Default)]
 struct Outcome {
+    /// The mazes and the seed.
+    label: String,
+    /// How many adaptation trials ended each way.
+    endings: BTreeMap<String, usize>,
     bootstrap_trials: Option<usize>,
     adaptation_trials: Option<usize>,
     original_solved: bool,
@@ -30,12 +36,14 @@ struct Outcome {
 }
 
 fn run(original: MazeText, changed: MazeText, setup: &KheperaSetup, seed: u64) -> Outcome {
+    let label = format!("{} to {}, seed {seed}", original.name, changed.name);
     let saved = SavedSenses::from_json(SENSES).expect("the built-in senses load");
     let config = PhasesConfig::default();
     let mut run = match PaperRun::with_senses(original, changed, setup, config, saved, seed) {
         Ok(r) => r,
         Err(e) => {
             return Outcome {
+                label,
                 failure: Some(format!("following: {e}")),
                 ..Outcome::default()
             };
@@ -48,18 +56,7 @@ fn run(original: MazeText, changed: MazeText, setup: &KheperaSetup, seed: u64) -
             Ok(Some(_)) => {}
             Ok(None) => break,
             Err(PaperError::Phase { phase, reason }) => {
-                // Messages without their places and numbers, so that alike failures count
-                // together.
-                let gist = reason
-                    .split([',', '(', ':'])
-                    .next()
-                    .unwrap_or(&reason)
-                    .split(" at epoch")
-                    .next()
-                    .unwrap_or(&reason)
-                    .trim()
-                    .to_string();
-                failure = Some(format!("{phase}: {gist}"));
+                failure = Some(format!("{phase}: {reason}"));
                 break;
             }
             Err(e) => {
@@ -69,7 +66,14 @@ fn run(original: MazeText, changed: MazeText, setup: &KheperaSetup, seed: u64) -
         }
     }
     let phases = &run.run;
+    let mut endings = BTreeMap::new();
+    for t in phases.adaptation.iter().flat_map(|a| &a.log.trials) {
+        let end = tth_rl::report::TrialSummary::of(t).end;
+        *endings.entry(end).or_default() += 1;
+    }
     Outcome {
+        label,
+        endings,
         bootstrap_trials: phases.bootstrap.as_ref().and_then(|(_, b)| b.converged_at),
         adaptation_trials: phases.adaptation.as_ref().and_then(|a| a.solved_at),
         original_solved: phases
@@ -103,21 +107,40 @@ fn report(label: &str, rule: &str, outcomes: &[Outcome]) {
         .iter()
         .filter(|o| o.adaptation_trials.is_some() && o.original_solved && o.failure.is_none())
         .count();
+    // Stopped runs by phase here; each with its whole reason below the table.
     let mut why: BTreeMap<&str, usize> = BTreeMap::new();
+    let mut endings: BTreeMap<&str, usize> = BTreeMap::new();
     for o in outcomes {
         if let Some(f) = &o.failure {
-            *why.entry(f.as_str()).or_default() += 1;
+            *why.entry(f.split(':').next().unwrap_or(f)).or_default() += 1;
+        }
+        for (e, n) in &o.endings {
+            *endings.entry(e.as_str()).or_default() += n;
         }
     }
-    let why: Vec<String> = why.iter().map(|(w, n)| format!("{n} x {w}")).collect();
+    let why: Vec<String> = why.iter().map(|(w, n)| format!("{n} in {w}")).collect();
+    let endings: Vec<String> = endings.iter().map(|(e, n)| format!("{e} {n}")).collect();
     println!(
-        "| {label} | {rule} | {} | {} | {} | {whole} of {} | {} |",
+        "| {label} | {rule} | {} | {} | {} | {whole} of {} | {} | {} |",
         trials(&boot),
         trials(&adapt),
         outcomes.iter().filter(|o| o.original_solved).count(),
         outcomes.len(),
+        endings.join(", "),
         why.join("; "),
     );
+}
+
+/// Every stopped run with its whole reason.
+fn failures(rule: &str, outcomes: &[Outcome]) -> Vec<String> {
+    outcomes
+        .iter()
+        .filter_map(|o| {
+            o.failure
+                .as_ref()
+                .map(|f| format!("- {rule}, {}: {f}", o.label))
+        })
+        .collect()
 }
 
 fn shipped(name: &str) -> MazeText {
@@ -126,18 +149,25 @@ fn shipped(name: &str) -> MazeText {
 }
 
 fn main() {
-    let rules = [
-        ("no progress ends (default)", EnvConfig::no_progress_ends()),
-        ("physical", EnvConfig::physical()),
-    ];
+    let label = |r: TrialRule| {
+        let default = if r == TrialRule::DEFAULT {
+            " (default)"
+        } else {
+            ""
+        };
+        let papers = if r.is_papers() { "" } else { ", not the paper's" };
+        format!("{}{default}{papers}", r.name())
+    };
+    let rules = TrialRule::ALL.map(|r| (label(r), EnvConfig::for_rule(r)));
+    let mut stopped = Vec::new();
     let mut pairs = vec![("fig1", "fig5")];
     for v in ["fig1-walls", "fig1-start", "fig1-goal"] {
         pairs.extend([("fig1", v), (v, "fig1")]);
     }
     println!(
-        "| mazes | trial rule | bootstrapping converged (trials) | adaptation solved (trials) | original still solved | all four | stopped by |"
+        "| mazes | trial rule | bootstrapping converged (trials) | adaptation solved (trials) | original still solved | all four | adaptation trials ended | stopped in |"
     );
-    println!("|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|");
     for (rule, env) in rules {
         let setup = KheperaSetup {
             env,
@@ -149,7 +179,8 @@ fn main() {
                 outcomes.push(run(shipped(a), shipped(b), &setup, seed));
             }
         }
-        report("shipped, 7 pairs x 5 seeds", rule, &outcomes);
+        report("shipped, 7 pairs x 5 seeds", &rule, &outcomes);
+        stopped.extend(failures(&rule, &outcomes));
         let mut outcomes = Vec::new();
         for kind in Kind::ALL {
             for events in [4, 8, 12, 16] {
@@ -165,8 +196,13 @@ fn main() {
         }
         report(
             "generated, 6 kinds x 4 sizes x 3 seeds x 3 changes",
-            rule,
+            &rule,
             &outcomes,
         );
+        stopped.extend(failures(&rule, &outcomes));
+    }
+    println!("\nRuns that stopped ({}):", stopped.len());
+    for s in &stopped {
+        println!("{s}");
     }
 }

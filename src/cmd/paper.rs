@@ -20,7 +20,11 @@ use std::time::Instant;
 use tth_adapters::input::{self, Limits};
 use tth_adapters::khepera::paper::{KheperaSetup, MazeText, PaperRun};
 use tth_adapters::path::PathTask;
-use tth_adapters::path::paper::run_paper;
+use tth_adapters::path::paper::{run_paper, run_paper_on_grid};
+use tth_adapters::khepera::env::EnvConfig;
+use tth_adapters::khepera::run::grid_timing;
+use tth_adapters::maze::Maze;
+use tth_adapters::TrialRule;
 use tth_adapters::path::paper::vocabulary;
 use tth_rl::Phase;
 use tth_rl::phases::{PhasesConfig, Preset};
@@ -69,6 +73,37 @@ impl PresetArg {
     }
 }
 
+/// How a trial ends (`tth_adapters::TrialRule`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TrialRuleArg {
+    /// The paper's: a trial ends at `stop`, on a collision, or when its decision or time
+    /// budget runs out; a wrong turn is lived through.
+    Paper,
+    /// Not the paper's: a behaviour that makes no progress ends the trial.
+    NoProgress,
+}
+
+impl TrialRuleArg {
+    fn rule(self) -> TrialRule {
+        match self {
+            TrialRuleArg::Paper => TrialRule::Paper,
+            TrialRuleArg::NoProgress => TrialRule::NoProgress,
+        }
+    }
+}
+
+/// A line before the tables naming a rule other than the paper's.
+fn rule_header(rule: TrialRule) -> String {
+    if rule.is_papers() {
+        String::new()
+    } else {
+        format!(
+            "Trial rule: {} (not the paper's: a behaviour that makes no progress ends the trial)\n\n",
+            rule.name()
+        )
+    }
+}
+
 #[derive(Debug, Args)]
 pub struct PaperArgs {
     /// The original maze (a grid, as mazes/fig1.maze; with --env abstract also a task file,
@@ -86,6 +121,12 @@ pub struct PaperArgs {
     /// search). Not with --resume, which goes on with the run's own.
     #[arg(long, value_enum, default_value = "paper", conflicts_with = "resume")]
     preset: PresetArg,
+    /// How a trial ends: `paper` (at `stop`, a collision or a budget, as the paper's Fig. 4;
+    /// with --env abstract it needs maze grids, not task files) or `no-progress` (not the
+    /// paper's: a behaviour that makes no progress ends the trial) [default: the library's,
+    /// `tth_adapters::TrialRule::DEFAULT`]. Not with --resume, which goes on with the run's own.
+    #[arg(long, value_enum, conflicts_with = "resume")]
+    trial_rule: Option<TrialRuleArg>,
     /// Seeds every random choice [default: 1, or with --resume the run's own].
     #[arg(long)]
     seed: Option<u64>,
@@ -111,10 +152,32 @@ pub struct PaperArgs {
 
 /// Reads a decision-level task: a task file (JSON, as data/tasks/fig1.json), or a maze grid
 /// whose optimal path's significant events make the task.
-fn read_task(path: &Path, limits: &Limits) -> Result<PathTask, CliError> {
+fn read_task(path: &Path, limits: &Limits) -> Result<(PathTask, Option<Maze>), CliError> {
     let bytes = read_input(path, limits.max_file_bytes)?;
-    input::task::load(&path.display().to_string(), &bytes, limits)
+    input::task::load_with_maze(&path.display().to_string(), &bytes, limits)
         .map_err(|e| CliError::BadInput(e.to_string()))
+}
+
+/// The maze of `path` for the grid environment, or the built-in one; a task file is refused
+/// (it has only the right path's decisions, not the corridors a wrong turn leads into).
+fn read_grid(
+    path: Option<&Path>,
+    flag: &str,
+    name: &str,
+    builtin: &str,
+    limits: &Limits,
+) -> Result<Maze, CliError> {
+    match path {
+        Some(p) => match read_task(p, limits)? {
+            (_, Some(maze)) => Ok(maze),
+            (_, None) => Err(CliError::BadInput(format!(
+                "{}: {flag} is a task file, which has only the right path's decisions; the \
+                 paper's trial rule needs the maze grid (or use --trial-rule no-progress)",
+                p.display()
+            ))),
+        },
+        None => input::maze::parse(name, builtin).map_err(|e| CliError::Failure(e.to_string())),
+    }
 }
 
 /// The preset's configuration with the unit cap applied to both networks' growth.
@@ -168,22 +231,57 @@ fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
         ));
     }
     let limits = args.limits.limits();
-    let original = match &args.maze {
-        Some(p) => read_task(p, &limits)?,
-        None => PathTask::fig1(),
-    };
-    let changed = match &args.changed {
-        Some(p) => read_task(p, &limits)?,
-        None => PathTask::fig5(),
-    };
-    let _lock = args.out.as_deref().map(lock_dir).transpose()?;
+    let rule = args.trial_rule.map_or(TrialRule::DEFAULT, TrialRuleArg::rule);
     let config = phases_config(args.preset, &limits);
     let seed = args.seed.unwrap_or(DEFAULT_SEED);
-    let (outcome, mut report) = run_paper(&original, &changed, &config, seed)
-        .map_err(|e| CliError::Failure(format!("the run failed: {e}")))?;
+    // The inputs are read and checked before the directory is taken and the run starts.
+    enum Inputs {
+        Tasks(PathTask, PathTask),
+        Grids(Maze, Maze),
+    }
+    let inputs = if rule == TrialRule::NoProgress {
+        // The decision-level task, as before the grid: any wrong action ends the trial.
+        let original = match &args.maze {
+            Some(p) => read_task(p, &limits)?.0,
+            None => PathTask::fig1(),
+        };
+        let changed = match &args.changed {
+            Some(p) => read_task(p, &limits)?.0,
+            None => PathTask::fig5(),
+        };
+        Inputs::Tasks(original, changed)
+    } else {
+        let original = read_grid(
+            args.maze.as_deref(),
+            "--maze",
+            "mazes/fig1.maze",
+            FIG1_MAZE,
+            &limits,
+        )?;
+        let changed = read_grid(
+            args.changed.as_deref(),
+            "--changed",
+            "mazes/fig5.maze",
+            FIG5_MAZE,
+            &limits,
+        )?;
+        Inputs::Grids(original, changed)
+    };
+    let _lock = args.out.as_deref().map(lock_dir).transpose()?;
+    let run = match &inputs {
+        Inputs::Tasks(original, changed) => run_paper(original, changed, &config, seed).map(Some),
+        Inputs::Grids(original, changed) => {
+            let timing = grid_timing(&KheperaSetup::default().sim, original.cell_mm);
+            run_paper_on_grid(original, changed, rule, timing, &config, seed)
+        }
+    };
+    let (outcome, mut report) = run
+        .map_err(|e| CliError::Failure(format!("the run failed: {e}")))?
+        .ok_or_else(|| CliError::BadInput("the maze has no way from the start to a goal".into()))?;
+    report.trial_rule = Some(rule.name().to_string());
     note_unit_cap(&report, &limits);
     report.preset = Some(args.preset.name().to_string());
-    let text = args.preset.header() + &PaperReport::text(&outcome, &report);
+    let text = rule_header(rule) + &args.preset.header() + &PaperReport::text(&outcome, &report);
     let json = serde_json::to_string_pretty(&report)
         .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;
     if let Some(dir) = &args.out {
@@ -238,7 +336,13 @@ struct FollowError {
 
 fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
     let started = Instant::now();
-    let setup = KheperaSetup::default();
+    // A new run's trials end by the rule asked for; a resumed run's by its own
+    // (`PaperRun::env`, which `worlds` uses).
+    let rule = args.trial_rule.map_or(TrialRule::DEFAULT, TrialRuleArg::rule);
+    let setup = KheperaSetup {
+        env: EnvConfig::for_rule(rule),
+        ..KheperaSetup::default()
+    };
     let limits = args.limits.limits();
     let (mut state, dir, _lock) = match &args.resume {
         Some(dir) => {
@@ -325,6 +429,8 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
             .find(|&p| phases_config(p, &limits) == state.run.config),
     };
     report.preset = preset.map(|p| p.name().to_string());
+    let run_rule = state.env.rule();
+    report.trial_rule = Some(run_rule.map_or("custom", TrialRule::name).to_string());
     note_unit_cap(&report, &limits);
     let a = &state.apprenticeship;
     let names = |events: &[tth_adapters::khepera::follower::Event]| -> Vec<NamedEvent> {
@@ -364,6 +470,7 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
         a.senses_report.false_detections,
         a.follow_error_mm.0
     );
+    text.push_str(&run_rule.map_or(String::new(), rule_header));
     text.push_str(&preset.map_or(String::new(), PresetArg::header));
     text.push_str(&PaperReport::text(&outcome, &report));
     let json = serde_json::to_string_pretty(&full)

@@ -18,17 +18,19 @@ const MAZE_BOOTSTRAP: &str = "maze-2-bootstrap.svg";
 const NETWORK_BOOTSTRAP: &str = "network-2-bootstrap.svg";
 const MAZE_ADAPTATION: &str = "maze-3-adaptation.svg";
 const MAZE_ORIGINAL_CHECK: &str = "maze-3-original-check.svg";
+const MAZE_DETOUR: &str = "maze-3-adaptation-detour.svg";
 const NETWORK_ADAPTATION: &str = "network-3-adaptation.svg";
 const LEARNING_CURVES: &str = "learning-curves.svg";
 
 /// The pictures' file names (a command refuses inputs that one of them would overwrite).
-pub const NAMES: [&str; 8] = [
+pub const NAMES: [&str; 9] = [
     MAZE_IMITATION,
     NETWORK_IMITATION,
     MAZE_BOOTSTRAP,
     NETWORK_BOOTSTRAP,
     MAZE_ADAPTATION,
     MAZE_ORIGINAL_CHECK,
+    MAZE_DETOUR,
     NETWORK_ADAPTATION,
     LEARNING_CURVES,
 ];
@@ -97,6 +99,23 @@ pub fn paper_pictures(state: &PaperRun, original: &Maze, changed: &Maze) -> Vec<
                 }],
             ),
         ));
+        if !t.adaptation_detour.is_empty() {
+            let label = format!(
+                "a rewarded adaptation trial with a detour ({} decisions)",
+                t.detour_decisions
+            );
+            pictures.push((
+                MAZE_DETOUR.into(),
+                maze_svg(
+                    changed,
+                    &[Track {
+                        label: &label,
+                        colour: LEARNER,
+                        points: &t.adaptation_detour,
+                    }],
+                ),
+            ));
+        }
         pictures.push((NETWORK_ADAPTATION.into(), diagram(adaptation.learner.ltm())));
     }
     if let Some(chart) = learning_curves(state) {

@@ -3,6 +3,7 @@
 
 use crate::plan::RunEntry;
 use serde::{Deserialize, Serialize};
+use tth_adapters::TrialRule;
 
 /// The version of the record format; a reader refuses records of a newer one.
 pub const RECORD_FORMAT: u32 = 1;
@@ -23,6 +24,11 @@ impl Versions {
             record: RECORD_FORMAT,
         }
     }
+}
+
+/// The rule of records written before they named theirs.
+fn no_progress() -> TrialRule {
+    TrialRule::NoProgress
 }
 
 /// One trial, as `[decisions, reward, high-level units after it, largest TD error]`.
@@ -52,6 +58,13 @@ pub struct Trials {
     pub last_error: f64,
     /// Every trial, if kept.
     pub rows: Option<Vec<TrialRow>>,
+    /// How many trials ended each way (`stop_rewarded`, `collision`, ...: the environment's
+    /// word, else the learner's loop's, as `tth paper --json` names them).
+    #[serde(default)]
+    pub endings: std::collections::BTreeMap<String, usize>,
+    /// How each trial ended, beside `rows` (kept when they are).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ends: Option<Vec<String>>,
 }
 
 impl Trials {
@@ -59,12 +72,17 @@ impl Trials {
     pub fn new(keep: bool) -> Trials {
         Trials {
             rows: keep.then(Vec::new),
+            ends: keep.then(Vec::new),
             ..Trials::default()
         }
     }
 
-    /// Adds the next trial.
-    pub fn push(&mut self, row: TrialRow) {
+    /// Adds the next trial, which ended as `end` says.
+    pub fn push(&mut self, row: TrialRow, end: &str) {
+        *self.endings.entry(end.to_string()).or_default() += 1;
+        if let Some(ends) = &mut self.ends {
+            ends.push(end.to_string());
+        }
         self.count += 1;
         self.decisions += row.0;
         if row.solved() {
@@ -133,6 +151,10 @@ pub struct RunRecord {
     pub plan: String,
     pub entry: RunEntry,
     pub versions: Versions,
+    /// How the run's trials ended (`paper`, `no-progress`): the entry's rule, said in so many
+    /// words (records before the field are `no-progress`'s).
+    #[serde(default = "no_progress")]
+    pub trial_rule: TrialRule,
     /// Whether the learner, before learning anything, solves each task (the baseline `b_i` of
     /// forward transfer).
     pub initial: Vec<bool>,

@@ -12,7 +12,10 @@ use std::time::Instant;
 use tth_adapters::khepera::paper::{KheperaSetup, environment, follow_teacher};
 use tth_adapters::khepera::senses::{Senses, SensesReport};
 use tth_adapters::khepera::training::senses_for;
-use tth_adapters::maze::{Maze, parse_maze};
+use tth_adapters::TrialRule;
+use tth_adapters::khepera::env::EnvConfig;
+use tth_adapters::khepera::run::grid_timing;
+use tth_adapters::maze::{GridEnv, Maze, parse_maze};
 use tth_adapters::path::{PathEnv, PathTask};
 use tth_rl::{Demonstration, Environment};
 
@@ -48,13 +51,22 @@ fn tasks(spec: &RunSpec, ctx: &Context) -> Result<Vec<Task>, String> {
         .iter()
         .map(|m| {
             let maze = parse_maze(&m.text).map_err(|err| format!("{}:{err}", m.name))?;
-            let env: Box<dyn Environment> = match e.env {
-                EnvKind::Abstract => Box::new(PathEnv::new(
+            let env: Box<dyn Environment> = match (e.env, e.rule()) {
+                // The decision-level task, as before the grid: any wrong action ends the trial.
+                (EnvKind::Abstract, TrialRule::NoProgress) => Box::new(PathEnv::new(
                     PathTask::from_maze(&maze).ok_or(format!("{}: no way to the goal", m.name))?,
                 )),
-                EnvKind::Khepera => {
+                (EnvKind::Abstract, rule) => {
+                    let timing = grid_timing(&ctx.setup.sim, maze.cell_mm);
+                    Box::new(GridEnv::new(maze.clone(), rule, timing))
+                }
+                (EnvKind::Khepera, rule) => {
                     let senses = ctx.senses(e.perception_seed.unwrap_or(1));
-                    Box::new(environment(&maze, &ctx.setup, &senses.0))
+                    let setup = KheperaSetup {
+                        env: EnvConfig::for_rule(rule),
+                        ..ctx.setup.clone()
+                    };
+                    Box::new(environment(&maze, &setup, &senses.0))
                 }
             };
             Ok(Task { maze, env })
@@ -88,6 +100,7 @@ pub fn run(spec: &RunSpec, plan_hash: &str, ctx: &Context) -> RunRecord {
         plan: plan_hash.to_string(),
         entry: entry.clone(),
         versions: Versions::current(),
+        trial_rule: entry.rule(),
         initial: Vec::new(),
         stages: Vec::new(),
         solved: Vec::new(),

@@ -189,3 +189,56 @@ fn a_relearning_that_diverges_on_its_copy_does_not_stop_the_run() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn under_the_papers_rule_a_continual_run_is_tth_papers_grid_run_and_records_its_endings() {
+    use tth_adapters::TrialRule;
+    use tth_adapters::khepera::SimConfig;
+    use tth_adapters::khepera::run::grid_timing;
+    use tth_adapters::maze::parse_maze;
+    use tth_adapters::path::paper::run_paper_on_grid;
+    let mut plan = small();
+    let before = expand(&plan);
+    plan.trial_rule = TrialRule::Paper;
+    let after = expand(&plan);
+    // The rule is part of a run's id only when it is not `no-progress`, the rule of every run
+    // recorded before plans had the field.
+    assert!(before.iter().all(|r| r.entry.trial_rule.is_none()));
+    assert!(after.iter().all(|r| r.entry.trial_rule == Some(TrialRule::Paper)));
+    assert!(ids(&before).is_disjoint(&ids(&after)));
+    let ctx = Context::default();
+    let maze = |name: &str| {
+        let path = format!("{}/../mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"));
+        parse_maze(&std::fs::read_to_string(path).unwrap()).unwrap()
+    };
+    let (fig1, fig5) = (maze("fig1"), maze("fig5"));
+    let timing = grid_timing(&SimConfig::default(), fig1.cell_mm);
+    let spec = after
+        .into_iter()
+        .find(|r| r.entry.source.kind == "file" && r.entry.learner.name == "continual")
+        .unwrap();
+    let record = run(&spec, "test", &ctx);
+    assert_eq!(record.trial_rule, TrialRule::Paper);
+    let config = PhasesConfig::paper();
+    let (outcome, report) = run_paper_on_grid(
+        &fig1,
+        &fig5,
+        TrialRule::Paper,
+        timing,
+        &config,
+        spec.entry.seed,
+    )
+    .unwrap()
+    .unwrap();
+    let second = &record.stages[1];
+    assert_eq!(second.trials.count, outcome.adaptation.log.len());
+    let ends: Vec<String> = report
+        .adaptation
+        .trial_list
+        .iter()
+        .map(|t| t.end.clone())
+        .collect();
+    assert_eq!(second.trials.ends.as_ref(), Some(&ends));
+    assert_eq!(second.trials.endings.values().sum::<usize>(), ends.len());
+    assert!(ends.iter().all(|e| tth_adapters::TrialEnding::from_name(e).is_some()));
+}

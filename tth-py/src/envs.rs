@@ -9,7 +9,10 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use tth_adapters::input::{self, InputError, Limits};
 use tth_adapters::khepera::SimConfig;
+use tth_adapters::TrialRule;
 use tth_adapters::khepera::env::{EnvConfig, KheperaEnv};
+use tth_adapters::khepera::run::grid_timing;
+use tth_adapters::maze::GridEnv;
 use tth_adapters::khepera::senses::SavedSenses;
 use tth_adapters::path::{PathEnv, PathTask};
 use tth_adapters::vocab::Sensation;
@@ -19,6 +22,9 @@ use tth_rl::{Environment, Episode};
 #[pyclass(name = "Env", module = "tth._tth")]
 pub struct PyEnv {
     env: Box<dyn Environment + Send + Sync>,
+    /// How its trials end, and its budgets (decisions, control steps).
+    rule: TrialRule,
+    budgets: (usize, usize),
     /// The path task's teacher, for imitation (none in the simulator).
     task: Option<PathTask>,
     name: String,
@@ -32,10 +38,17 @@ impl std::fmt::Debug for PyEnv {
 }
 
 impl PyEnv {
-    fn new(env: Box<dyn Environment + Send + Sync>, task: Option<PathTask>, name: String) -> Self {
+    fn new(
+        env: Box<dyn Environment + Send + Sync>,
+        (rule, budgets): (TrialRule, (usize, usize)),
+        task: Option<PathTask>,
+        name: String,
+    ) -> Self {
         let observation = vec![0.0; env.observation_space().size()];
         PyEnv {
             env,
+            rule,
+            budgets,
             task,
             name,
             observation,
@@ -55,24 +68,58 @@ fn bad_input(e: InputError) -> PyErr {
     errors::InputError::new_err(e.to_string())
 }
 
+/// The rule named `name` (`paper`, `no-progress`), or the library's default.
+fn trial_rule(name: Option<&str>) -> PyResult<TrialRule> {
+    match name {
+        None => Ok(TrialRule::DEFAULT),
+        Some(n) => TrialRule::from_name(n).ok_or_else(|| {
+            errors::ConfigError::new_err(format!(
+                "trial_rule must be `paper` or `no-progress`, not `{n}`"
+            ))
+        }),
+    }
+}
+
 #[pymethods]
 impl PyEnv {
     /// The decision-level path task of a file's bytes (task JSON or a maze grid; ``name``
     /// names it in messages), or the paper's Fig. 1 task.
     #[staticmethod]
-    #[pyo3(signature = (name=None, data=None))]
-    fn path_task(name: Option<&str>, data: Option<&[u8]>) -> PyResult<Self> {
-        let task = match data {
-            None => PathTask::fig1(),
-            Some(bytes) => input::task::load(name.unwrap_or("task"), bytes, &Limits::default())
-                .map_err(bad_input)?,
+    #[pyo3(signature = (name=None, data=None, trial_rule=None))]
+    fn path_task(name: Option<&str>, data: Option<&[u8]>, trial_rule: Option<&str>) -> PyResult<Self> {
+        let rule = self::trial_rule(trial_rule)?;
+        let (task, maze) = match data {
+            None => {
+                let maze = input::maze::parse("fig1.maze", FIG1_MAZE).map_err(bad_input)?;
+                (PathTask::fig1(), Some(maze))
+            }
+            Some(bytes) => {
+                input::task::load_with_maze(name.unwrap_or("task"), bytes, &Limits::default())
+                    .map_err(bad_input)?
+            }
         };
         let label = task.name.clone();
-        Ok(PyEnv::new(
-            Box::new(PathEnv::new(task.clone())),
-            Some(task),
-            label,
-        ))
+        // Under `no-progress`, the decision-level task as before (any wrong action ends the
+        // episode); under the paper's rule the maze's grid, where wrong turns are lived
+        // through.
+        let env: Box<dyn Environment + Send + Sync> = match (rule, maze) {
+            (TrialRule::NoProgress, _) => Box::new(PathEnv::new(task.clone())),
+            (rule, Some(maze)) => {
+                let timing = grid_timing(&SimConfig::with_noise(false), maze.cell_mm);
+                Box::new(GridEnv::new(maze, rule, timing))
+            }
+            (_, None) => {
+                return Err(errors::ConfigError::new_err(
+                    "a task file has only the right path's decisions: the paper's trial rule \
+                     needs a maze file (or trial_rule=\"no-progress\")",
+                ));
+            }
+        };
+        let budgets = match rule {
+            TrialRule::NoProgress => (task.events.len(), usize::MAX),
+            rule => (rule.max_decisions(), rule.max_steps()),
+        };
+        Ok(PyEnv::new(env, (rule, budgets), Some(task), label))
     }
 
     /// The simulated robot in a maze given as a file's bytes (the paper's Fig. 1 maze by
@@ -80,15 +127,18 @@ impl PyEnv {
     /// --out FILE``; ``senses_name`` names them in messages), by default the ones built into
     /// the `tth` binary (trained with seed 1 on generated mazes).
     #[staticmethod]
-    #[pyo3(signature = (name=None, data=None, noise=true, senses_name=None, senses=None, max_decisions=20))]
+    #[pyo3(signature = (name=None, data=None, noise=true, senses_name=None, senses=None, max_decisions=None, trial_rule=None))]
     fn khepera(
         name: Option<&str>,
         data: Option<&[u8]>,
         noise: bool,
         senses_name: Option<&str>,
         senses: Option<&[u8]>,
-        max_decisions: usize,
+        max_decisions: Option<usize>,
+        trial_rule: Option<&str>,
     ) -> PyResult<Self> {
+        let rule = self::trial_rule(trial_rule)?;
+        let max_decisions = max_decisions.unwrap_or(rule.max_decisions());
         let (file, bytes) = match data {
             Some(bytes) => (name.unwrap_or("maze"), bytes),
             None => ("fig1.maze", FIG1_MAZE.as_bytes()),
@@ -111,11 +161,12 @@ impl PyEnv {
         };
         let config = EnvConfig {
             max_decisions,
-            ..EnvConfig::default()
+            ..EnvConfig::for_rule(rule)
         };
         let label = maze.name.clone();
         let env = KheperaEnv::new(maze, sim, saved.senses.light, config);
-        Ok(PyEnv::new(Box::new(env), None, label))
+        let budgets = (config.max_decisions, config.max_steps);
+        Ok(PyEnv::new(Box::new(env), (rule, budgets), None, label))
     }
 
     /// Starts an episode; returns the first observation.
@@ -149,6 +200,33 @@ impl PyEnv {
             o.terminated,
             o.truncated,
         ))
+    }
+
+    /// How the last episode ended (``stop_rewarded``, ``stop_outside_goal``, ``collision``,
+    /// ``decision_budget``, ``time_budget``, ``no_progress``; the path task under
+    /// ``no-progress``: ``stop_rewarded``, ``off_path``), or ``None`` while it runs.
+    #[getter]
+    fn ending(&self) -> Option<&'static str> {
+        self.env.ending()
+    }
+
+    /// The trial rule (``paper`` or ``no-progress``).
+    #[getter]
+    fn trial_rule(&self) -> &'static str {
+        self.rule.name()
+    }
+
+    /// Decisions after which an episode is truncated (Gymnasium's ``max_episode_steps``).
+    #[getter]
+    fn max_decisions(&self) -> usize {
+        self.budgets.0
+    }
+
+    /// The simulator's time budget in control steps of 100 ms (the grid's, modelled);
+    /// ``None`` where there is none.
+    #[getter]
+    fn max_time_steps(&self) -> Option<usize> {
+        (self.budgets.1 != usize::MAX).then_some(self.budgets.1)
     }
 
     /// Components of an observation.

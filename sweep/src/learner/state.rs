@@ -16,6 +16,7 @@ use tth_rl::phases::{bootstrap_phase, imitation_phase, streams};
 use tth_rl::rollout::{Rollout, greedy_rollout};
 use tth_rl::tabular::TabularQ;
 use tth_rl::windowed::{WindowedConfig, WindowedQ};
+use tth_rl::report::TrialSummary;
 use tth_rl::{
     ContinualLearner, Demonstration, Environment, Episode, ExplorationConfig, Learner, QLearner,
     StoredTrial, Trial, TrialRecord, imitate,
@@ -224,7 +225,8 @@ impl LearnerState {
         let (mut solved_at, mut converged_at) = (None, None);
         for trial in 0..=self.spec.max_trials {
             if trial > 0 {
-                rows.push(row(&self.trial(env, trial)?));
+                let t = self.trial(env, trial)?;
+                rows.push(row(&t), &TrialSummary::of(&t).end);
             }
             let (solved, converged) = self.judge(env)?;
             if solved && solved_at.is_none() {
@@ -320,7 +322,7 @@ impl LearnerState {
             self.lesson = outcome.lesson(demo);
             let mut trials = Trials::new(self.keep_trials);
             for t in &outcome.log.trials {
-                trials.push(row(t));
+                trials.push(row(t), &TrialSummary::of(t).end);
             }
             stage.bootstrap = Some(BootstrapRecord {
                 trials,

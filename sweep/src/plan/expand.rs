@@ -7,6 +7,7 @@
 use super::{EnvKind, MazeFile, Plan};
 use crate::learner::LearnerSpec;
 use serde::{Deserialize, Serialize};
+use tth_adapters::TrialRule;
 use std::sync::Arc;
 use tth_core::envelope::fnv1a64;
 
@@ -47,6 +48,17 @@ pub struct RunEntry {
     pub relearn: bool,
     /// The record keeps every trial's row (else a summary of each stage's trials).
     pub keep_trials: bool,
+    /// How trials end; left out for `no-progress`, the rule of every run before plans had the
+    /// field, so that their ids (hashes of this entry) stay what they were.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trial_rule: Option<TrialRule>,
+}
+
+impl RunEntry {
+    /// How this run's trials end.
+    pub fn rule(&self) -> TrialRule {
+        self.trial_rule.unwrap_or(TrialRule::NoProgress)
+    }
 }
 
 /// A run ready to go: its id, its place in the plan and the mazes it needs.
@@ -103,6 +115,8 @@ pub fn expand(plan: &Plan) -> Vec<RunSpec> {
                     seed,
                     relearn: plan.relearn,
                     keep_trials: plan.keep_trials,
+                    trial_rule: (plan.trial_rule != TrialRule::NoProgress)
+                        .then_some(plan.trial_rule),
                 };
                 let id = entry.id();
                 if !seen.insert(id.clone()) {

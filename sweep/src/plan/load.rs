@@ -10,6 +10,7 @@ use serde::Deserialize;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
+use tth_adapters::TrialRule;
 use tth_adapters::input::{self, InputError, Limits, text};
 use tth_adapters::maze::family::{
     Change, Kind, MAX_EVENTS, MIN_EVENTS, generate_family, generate_sequence,
@@ -34,6 +35,7 @@ struct PlanFile {
     perception_seed: Option<u64>,
     relearn: Option<bool>,
     keep_trials: Option<bool>,
+    trial_rule: Option<TrialRule>,
     #[serde(default)]
     files: Vec<FilesFile>,
     #[serde(default)]
@@ -163,6 +165,7 @@ pub fn load_plan(path: &Path, limits: &Limits) -> Result<Plan, PlanError> {
         perception_seed: raw.perception_seed.unwrap_or(1),
         relearn: raw.relearn.unwrap_or(false),
         keep_trials: raw.keep_trials.unwrap_or(true),
+        trial_rule: raw.trial_rule.unwrap_or_default(),
         sequences,
         learners,
     };

@@ -41,6 +41,7 @@ pub use seeds::Seeds;
 
 use crate::learner::LearnerSpec;
 use serde::{Deserialize, Serialize};
+use tth_adapters::TrialRule;
 
 /// Which world the runs act in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -65,6 +66,8 @@ pub struct Plan {
     pub relearn: bool,
     /// Records keep every trial's row (else each stage's summary only).
     pub keep_trials: bool,
+    /// How trials end (`trial_rule = "paper"` or `"no-progress"`; the library's default).
+    pub trial_rule: TrialRule,
     pub sequences: Vec<TaskSequence>,
     pub learners: Vec<LearnerSpec>,
 }

@@ -8,8 +8,20 @@
   behaviours run to the next decision point. Options: ``maze`` (a maze file) or ``maze_text``;
   ``noise`` (motor and sensor noise, on), ``senses`` (a senses file of ``tth perception
   --out``; by default the ones built into ``tth``, trained with seed 1 on generated mazes,
-  never the maze used), ``max_decisions`` (20, then the episode is truncated). The
+  never the maze used), ``max_decisions`` (the trial rule's: 100 under ``paper``, 20 under ``no-progress``; then the
+  episode is truncated). The
   paper's Fig. 1 maze by default.
+
+Both take ``trial_rule``: ``"paper"`` (a trial ends when the robot chooses ``stop``, rewarded
+only inside the goal area, on a collision, or when its decision or time budget runs out, which
+is a truncation; a wrong turn is lived through; the path task then runs on the maze's grid and
+needs a maze, not a task file) or ``"no-progress"`` (not the paper's: a behaviour that makes no
+progress ends the trial; the path task as above). The default is the library's
+(``tth_adapters::TrialRule::DEFAULT``). ``env.spec.max_episode_steps`` is the decision budget;
+``max_time_steps`` the time budget in control steps of 100 ms. At the end of an episode
+``info["ending"]`` says how it ended (``stop_rewarded``, ``stop_outside_goal``, ``collision``,
+``decision_budget``, ``time_budget``, ``no_progress``; the path task under ``no-progress``:
+``off_path`` for a wrong action).
 
 Observations are the one-hot light configuration the robot perceives (``no_light``,
 ``light_right``, ``light_left``, ``light_ahead``; all zero after a wrong action ends a path
@@ -20,6 +32,7 @@ picks a start state.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 from typing import Any, Optional
 
@@ -57,12 +70,32 @@ class _TthEnv(gymnasium.Env):
         self.action_space = spaces.Discrete(core.actions)
         self.action_names = tuple(core.action_names)
         self.observation_names = tuple(core.observation_names)
+        self.trial_rule = core.trial_rule
+        self.max_decisions = core.max_decisions
+        self.max_time_steps = core.max_time_steps
         self._decisions = 0
+        self._spec = None
+
+    @property
+    def spec(self):
+        return self._spec
+
+    @spec.setter
+    def spec(self, value):
+        # ``gymnasium.make`` sets the spec after construction; the decision budget is the
+        # environment's own (it truncates there itself), so it is the spec's budget too.
+        if value is not None and value.max_episode_steps is None:
+            value = dataclasses.replace(value, max_episode_steps=self.max_decisions)
+        self._spec = value
 
     def _info(self, obs: np.ndarray) -> dict[str, Any]:
         seen = obs.any()
         sensation = self.observation_names[int(obs.argmax())] if seen else None
-        return {"decisions": self._decisions, "sensation": sensation}
+        info = {"decisions": self._decisions, "sensation": sensation}
+        ending = self._core.ending
+        if ending is not None:
+            info["ending"] = ending
+        return info
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
         super().reset(seed=seed)
@@ -83,9 +116,14 @@ class _TthEnv(gymnasium.Env):
 class PathTask(_TthEnv):
     """The decision-level path task (``tth.gym.PathTask-v0``)."""
 
-    def __init__(self, task: Optional[os.PathLike | str] = None, task_text: Optional[str] = None):
+    def __init__(
+        self,
+        task: Optional[os.PathLike | str] = None,
+        task_text: Optional[str] = None,
+        trial_rule: Optional[str] = None,
+    ):
         name, data = _source(task, task_text, "task")
-        super().__init__(_Core.path_task(name, data))
+        super().__init__(_Core.path_task(name, data, trial_rule))
         self.task_name = self._core.name
 
     def demonstration(self) -> tuple[np.ndarray, np.ndarray]:
@@ -102,12 +140,15 @@ class KheperaMaze(_TthEnv):
         maze_text: Optional[str] = None,
         noise: bool = True,
         senses: Optional[os.PathLike | str] = None,
-        max_decisions: int = 20,
+        max_decisions: Optional[int] = None,
+        trial_rule: Optional[str] = None,
     ):
         name, data = _source(maze, maze_text, "maze")
         senses_name, senses_data = _source(senses, None, "senses")
         super().__init__(
-            _Core.khepera(name, data, noise, senses_name, senses_data, max_decisions)
+            _Core.khepera(
+                name, data, noise, senses_name, senses_data, max_decisions, trial_rule
+            )
         )
         self.maze_name = self._core.name
 
