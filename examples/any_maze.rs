@@ -369,11 +369,19 @@ fn gist(message: &str) -> String {
 fn share(passed: usize, total: usize, percent: bool) -> String {
     match total {
         0 => "-".into(),
-        _ if percent => format!(
-            "{passed}/{total} ({:.0} %)",
-            100.0 * passed as f64 / total as f64
-        ),
+        _ if percent => format!("{passed}/{total} ({} %)", percentage(passed, total)),
         _ => format!("{passed}/{total}"),
+    }
+}
+
+/// Whole percent, except where rounding would claim all or none of a share that is neither:
+/// 836 of 840 is 99.5 %, not 100 %.
+fn percentage(passed: usize, total: usize) -> String {
+    let p = 100.0 * passed as f64 / total as f64;
+    if (passed < total && p >= 99.5) || (passed > 0 && p < 0.5) {
+        format!("{p:.1}")
+    } else {
+        format!("{p:.0}")
     }
 }
 
