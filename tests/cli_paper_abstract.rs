@@ -1,4 +1,4 @@
-//! `tth paper --env abstract` end to end: the tables, the JSON report of interfaces.md, the
+//! `tth paper --env abstract` end to end: the tables, the JSON report of docs/reference/reports.md, the
 //! errors for bad task files, and `--out`.
 
 mod common;

@@ -85,7 +85,7 @@ pub enum Update {
     PerSequenceMean,
 }
 
-/// The `--json` report (interfaces.md): the documented fields first, details after.
+/// The `--json` report (docs/reference/reports.md): the documented fields first, details after.
 #[derive(Debug, Serialize)]
 struct FitReport<'a> {
     epochs: u64,

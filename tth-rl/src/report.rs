@@ -1,4 +1,4 @@
-//! The `tth paper --json` report (interfaces.md) and the text the command prints: the three
+//! The `tth paper --json` report (docs/reference/reports.md) and the text the command prints: the three
 //! tables in the paper's layout and a summary of trials and units. Names of sensations and
 //! actions come from the caller, so any environment's vocabulary fits.
 

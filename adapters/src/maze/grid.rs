@@ -124,7 +124,7 @@ impl Maze {
     }
 
     /// A decision point for a robot arriving in `p` with heading `h`: the way ahead is blocked
-    /// or a side opens (interfaces.md, "Significant events on a grid").
+    /// or a side opens (docs/reference/formats.md, "Significant events on a grid").
     pub fn is_decision(&self, p: Pos, h: Heading) -> bool {
         !self.open(p, h) || self.open(p, h.left()) || self.open(p, h.right())
     }

@@ -1,4 +1,4 @@
-//! The maze file format of interfaces.md, with errors that name the line and column.
+//! The maze file format of docs/reference/formats.md, with errors that name the line and column.
 
 use super::grid::{Cell, Heading, Maze, Pos};
 
