@@ -1,4 +1,4 @@
-//! Fixtures shared by the benchmarks: networks of the sizes the README's figures quote.
+//! Fixtures shared by the benchmarks: networks of the sizes docs/benchmarks.md's figures quote.
 
 use tth_core::{GrowthConfig, GrowthRule, InputId, KernelChoice, Link, NodeId, Tth, TthConfig};
 

@@ -1,4 +1,4 @@
-//! The README's hidden-state tables: the cheese maze, the T-maze by corridor length and the
+//! The hidden-state tables of docs/hidden-state-benchmarks.md: the cheese maze, the T-maze by corridor length and the
 //! Tiger problem at two depths, each with the TTH Q-learner and the windowed tabular baseline
 //! (windows 1 to 3), ten seeds: environment steps until the greedy policy is optimal (tested
 //! exactly after every trial), and what each learner grew.

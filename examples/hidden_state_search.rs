@@ -1,5 +1,5 @@
 //! The search that chose the hidden-state learners' settings, on seeds 101-110 only (the
-//! README reports seeds 1-10). Every setting of each grid runs ten seeds; the chosen one (`*`)
+//! docs/hidden-state-benchmarks.md reports seeds 1-10). Every setting of each grid runs ten seeds; the chosen one (`*`)
 //! is, among the settings whose ten runs all reached the optimum and whose learning rate
 //! diverged for no other setting of the grid, the one whose slowest run took the fewest
 //! steps. For the T-maze a setting must pass at every length searched (2, 8, 16) and is

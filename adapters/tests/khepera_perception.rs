@@ -22,7 +22,7 @@ fn retraining_with_seed_1_gives_the_shipped_senses_to_the_byte() {
     assert_eq!(SavedSenses::from_json(&text).unwrap(), saved);
 }
 
-/// The built-in senses' figures on held-out data (the test families), as the README's row for
+/// The built-in senses' figures on held-out data (the test families), as docs/simulator.md's row for
 /// training seed 1 states them.
 #[test]
 fn the_shipped_senses_meet_their_held_out_figures() {

@@ -1,5 +1,5 @@
 //! The robust preset on generated maze families (the decision-level task of their grids):
-//! every kind, 4 to 16 events, every change, family seeds 1 and 2 (the README's figures are
+//! every kind, 4 to 16 events, every change, family seeds 1 and 2 (docs/mazes.md's figures are
 //! `cargo run --release --example any_maze -- --stages abstract --preset robust`, seeds 1-5;
 //! the preset's settings were chosen on generator seeds 101-200). Imitation converges within
 //! its budget, bootstrapping within 3 trials per event, adaptation within the preset's 100

@@ -6,13 +6,13 @@ use tth_adapters::sequences::epochs::EpochProtocol;
 use tth_adapters::sequences::gap::GapTask;
 use tth_adapters::sequences::report::ring_gap;
 
-/// The README's epochs for the TTH (gaps 2 to 24), which the changes made for Ring's Reber
+/// The epochs of docs/ring.md for the TTH (gaps 2 to 24), which the changes made for Ring's Reber
 /// figure (issue 14) must keep: the task and the zero initial weights are deterministic, so a
 /// change of the learning rule shows here as a change of epochs.
 const OUR_EPOCHS: [(usize, u64); 6] = [(2, 7), (4, 8), (6, 10), (8, 13), (10, 15), (24, 34)];
 
 /// Runs three seeds of a gap and checks each against Ring: solved, epochs within 2x, units
-/// within 1.5x (either way); and the epochs against the README's.
+/// within 1.5x (either way); and the epochs against docs/ring.md's.
 fn check_gap(gap: usize) {
     let task = GapTask::new(gap).unwrap();
     let setup = TthSetup::gap(task);
@@ -24,7 +24,7 @@ fn check_gap(gap: usize) {
         assert!(r.solved, "gap {gap}, seed {seed}");
         assert_eq!(
             r.presentations, ours,
-            "gap {gap}, seed {seed}: the README's epochs"
+            "gap {gap}, seed {seed}: the epochs of docs/ring.md"
         );
         assert_eq!(r.test_accuracy, 1.0);
         let ratio = r.presentations as f64 / epochs as f64;

@@ -14,9 +14,9 @@ the process's CPU time to get there (on a shared machine the CPU time is the fai
   scratch, evaluated after every rollout of `n_steps` steps;
 - tth's continual learner (the paper's Fig. 4) after imitation of the teacher's seven events;
 - tth's continual learner from scratch (a zero network with the paper's utility parameters);
-- tth's Q-learner from scratch (the same network), the README's other baseline.
+- tth's Q-learner from scratch (the same network), the other baseline of docs/library.md.
 
-Run (one thread, at low priority, as the README's figures were made):
+Run (one thread, at low priority, as the figures of docs/library.md were made):
 
     pip install -r examples/python/requirements.txt
     (cd tth-py && maturin develop --release)
@@ -166,7 +166,7 @@ def main():
     print("|---|---|---|---|---|")
     for name, runs in rows.items():
         trials = [r["trials"] for r in runs]
-        # Runs that never got there count as more than any number (the README's convention).
+        # Runs that never got there count as more than any number (the book's convention).
         middle = np.median([np.inf if t is None else t for t in trials])
         median = "-" if np.isinf(middle) else f"{middle:g}"
         shown = ", ".join("-" if t is None else str(t) for t in trials)

@@ -63,7 +63,7 @@ pub struct SequencesArgs {
     no_baseline: bool,
     /// The reading of Ring's Reber protocol (`ring-stated`, `legal-set`, or one of the
     /// combinations named as `targets/criterion/units/test/initial`, for example
-    /// `set/threshold-0.3/one/theta-1/zero`; the README lists them).
+    /// `set/threshold-0.3/one/theta-1/zero`; docs/sequences.md lists them).
     #[arg(long, default_value = "legal-set")]
     reading: String,
     /// The same as `--reading ring-stated` (kept for scripts written before `--reading`).

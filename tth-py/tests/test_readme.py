@@ -1,4 +1,4 @@
-"""The README's Python examples ("Use it as a library"), run as written."""
+"""The Python examples of the README and of the book's library chapter, run as written."""
 
 import re
 
@@ -6,17 +6,26 @@ import pytest
 
 from conftest import ROOT
 
+# The pages whose Python blocks are examples to run; `tests/book.rs` checks that no other page
+# of the book holds a Python block, so that none goes untested.
+PAGES = ["README.md", "docs/library.md"]
+
 
 def python_examples():
-    text = (ROOT / "README.md").read_text()
-    section = text.split("### Python", 1)[1].split("\n## ", 1)[0]
-    return re.findall(r"```python\n(.*?)```", section, flags=re.S)
+    found = []
+    for page in PAGES:
+        text = (ROOT / page).read_text()
+        for k, block in enumerate(re.findall(r"```python\n(.*?)```", text, flags=re.S)):
+            found.append((f"{page} python example {k + 1}", block))
+    return found
 
 
-def test_the_readme_has_its_python_examples():
-    assert len(python_examples()) == 2
+def test_the_pages_have_their_python_examples():
+    names = [name for name, _ in python_examples()]
+    assert names == ["README.md python example 1", "docs/library.md python example 1"]
 
 
 @pytest.mark.parametrize("k", range(2))
-def test_readme_python_example_runs(k):
-    exec(compile(python_examples()[k], f"README.md python example {k + 1}", "exec"), {})
+def test_python_example_runs(k):
+    name, block = python_examples()[k]
+    exec(compile(block, name, "exec"), {})

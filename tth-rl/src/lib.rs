@@ -146,3 +146,9 @@ pub mod prelude {
 #[doc = include_str!("../../README.md")]
 #[cfg(doctest)]
 pub struct ReadmeDoctests;
+
+/// The Rust examples of the book's library chapter, run the same way (`tests/book.rs` checks
+/// that no other page of the book holds a Rust block).
+#[doc = include_str!("../../docs/library.md")]
+#[cfg(doctest)]
+pub struct BookLibraryDoctests;

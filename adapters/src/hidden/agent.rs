@@ -89,7 +89,7 @@ impl TthSettings {
 }
 
 impl LearnerSpec {
-    /// The TTH learner's settings for `task`, chosen on seeds 101-110 (the README's
+    /// The TTH learner's settings for `task`, chosen on seeds 101-110 (docs/hidden-state-benchmarks.md's
     /// hidden-state section gives the search; `examples/hidden_state_search.rs` repeats it).
     pub fn tth_for(task: &Task) -> LearnerSpec {
         TthSettings::chosen(task).spec()

@@ -19,7 +19,7 @@ use tth_rl::env::{EnvError, Environment, Episode, Outcome, Space, check_start};
 /// - the default, [`EnvConfig::no_progress_ends`]: as above, but a behaviour that leaves the
 ///   robot where it started ends the trial without reward, as in the decision-level task.
 ///   The continual learner needs it today: with the physical rule its long-term network
-///   diverges in the replay of long successful trials (README, "trial rules").
+///   diverges in the replay of long successful trials (docs/simulator.md, "Trial rules").
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EnvConfig {
     /// Decisions after which the trial is truncated.

@@ -88,7 +88,7 @@ impl ReberReading {
     }
 
     /// The default: Ring's stated reading with the targets on the legal successors (chosen
-    /// on seeds 101-110, see the README's Reber section).
+    /// on seeds 101-110, see docs/ring.md's Reber section).
     pub fn legal_set() -> ReberReading {
         ReberReading {
             targets: Targets::LegalSet,
