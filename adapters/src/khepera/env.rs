@@ -14,7 +14,7 @@ use tth_rl::env::{EnvError, Environment, Episode, Outcome, Space, check_start};
 
 /// How a trial ends: a [`TrialRule`]'s budgets and endings, as fields a caller may change
 /// one at a time ([`EnvConfig::for_rule`] gives a rule's; the `Default` is the default
-/// rule's).
+/// rule's). The rules themselves: `docs/trial-rules.md`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct EnvConfig {
     /// Decisions after which the trial is truncated.
