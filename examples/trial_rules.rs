@@ -155,7 +155,11 @@ fn main() {
         } else {
             ""
         };
-        let papers = if r.is_papers() { "" } else { ", not the paper's" };
+        let papers = if r.is_papers() {
+            ""
+        } else {
+            ", not the paper's"
+        };
         format!("{}{default}{papers}", r.name())
     };
     let rules = TrialRule::ALL.map(|r| (label(r), EnvConfig::for_rule(r)));

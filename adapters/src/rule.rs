@@ -156,7 +156,8 @@ mod tests {
         assert_eq!(TrialRule::NoProgress.max_decisions(), 20);
         assert!(TrialRule::Paper.ends_on_collision() && !TrialRule::Paper.ends_on_no_progress());
         assert!(
-            !TrialRule::NoProgress.ends_on_collision() && TrialRule::NoProgress.ends_on_no_progress()
+            !TrialRule::NoProgress.ends_on_collision()
+                && TrialRule::NoProgress.ends_on_no_progress()
         );
         assert!(TrialEnding::DecisionBudget.truncated() && TrialEnding::TimeBudget.truncated());
         assert!(!TrialEnding::Collision.truncated());

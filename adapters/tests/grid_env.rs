@@ -73,7 +73,11 @@ fn compare(maze: &Maze, rule: TrialRule, actions: &[Action], seed: u64, tally: &
         return;
     }
     for (i, a) in actions.iter().enumerate() {
-        let where_ = format!("{name} {rule} seed {seed} decision {} ({})", i + 1, a.name());
+        let where_ = format!(
+            "{name} {rule} seed {seed} decision {} ({})",
+            i + 1,
+            a.name()
+        );
         let tk = k.step(a.index(), &mut ok).unwrap();
         let tg = g.step(a.index(), &mut og).unwrap();
         tally.decisions += 1;
@@ -146,4 +150,17 @@ fn grid_and_simulator_make_the_same_decisions() {
     }
     eprintln!("{tally:?}");
     assert!(tally.misperceived * 20 <= tally.trials, "{tally:?}");
+    // Every way these trials end was met (budgets are the grid's unit tests').
+    for end in ["stop_rewarded", "stop_outside_goal", "no_progress"] {
+        assert!(
+            tally.endings.get(end).is_some_and(|&n| n > 0),
+            "{end}: {tally:?}"
+        );
+    }
+    // The grid's nominal time is the simulator's to within a tenth over the compared trials.
+    let ratio = tally.grid_steps / tally.sim_steps;
+    assert!(
+        (0.9..=1.1).contains(&ratio),
+        "time ratio {ratio}: {tally:?}"
+    );
 }

@@ -17,15 +17,15 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+use tth_adapters::TrialRule;
 use tth_adapters::input::{self, Limits};
-use tth_adapters::khepera::paper::{KheperaSetup, MazeText, PaperRun};
-use tth_adapters::path::PathTask;
-use tth_adapters::path::paper::{run_paper, run_paper_on_grid};
 use tth_adapters::khepera::env::EnvConfig;
+use tth_adapters::khepera::paper::{KheperaSetup, MazeText, PaperRun};
 use tth_adapters::khepera::run::grid_timing;
 use tth_adapters::maze::Maze;
-use tth_adapters::TrialRule;
+use tth_adapters::path::PathTask;
 use tth_adapters::path::paper::vocabulary;
+use tth_adapters::path::paper::{run_paper, run_paper_on_grid};
 use tth_rl::Phase;
 use tth_rl::phases::{PhasesConfig, Preset};
 use tth_rl::report::NamedEvent;
@@ -231,7 +231,9 @@ fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
         ));
     }
     let limits = args.limits.limits();
-    let rule = args.trial_rule.map_or(TrialRule::DEFAULT, TrialRuleArg::rule);
+    let rule = args
+        .trial_rule
+        .map_or(TrialRule::DEFAULT, TrialRuleArg::rule);
     let config = phases_config(args.preset, &limits);
     let seed = args.seed.unwrap_or(DEFAULT_SEED);
     // The inputs are read and checked before the directory is taken and the run starts.
@@ -338,7 +340,9 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
     let started = Instant::now();
     // A new run's trials end by the rule asked for; a resumed run's by its own
     // (`PaperRun::env`, which `worlds` uses).
-    let rule = args.trial_rule.map_or(TrialRule::DEFAULT, TrialRuleArg::rule);
+    let rule = args
+        .trial_rule
+        .map_or(TrialRule::DEFAULT, TrialRuleArg::rule);
     let setup = KheperaSetup {
         env: EnvConfig::for_rule(rule),
         ..KheperaSetup::default()

@@ -204,7 +204,11 @@ fn under_the_papers_rule_a_continual_run_is_tth_papers_grid_run_and_records_its_
     // The rule is part of a run's id only when it is not `no-progress`, the rule of every run
     // recorded before plans had the field.
     assert!(before.iter().all(|r| r.entry.trial_rule.is_none()));
-    assert!(after.iter().all(|r| r.entry.trial_rule == Some(TrialRule::Paper)));
+    assert!(
+        after
+            .iter()
+            .all(|r| r.entry.trial_rule == Some(TrialRule::Paper))
+    );
     assert!(ids(&before).is_disjoint(&ids(&after)));
     let ctx = Context::default();
     let maze = |name: &str| {
@@ -240,5 +244,8 @@ fn under_the_papers_rule_a_continual_run_is_tth_papers_grid_run_and_records_its_
         .collect();
     assert_eq!(second.trials.ends.as_ref(), Some(&ends));
     assert_eq!(second.trials.endings.values().sum::<usize>(), ends.len());
-    assert!(ends.iter().all(|e| tth_adapters::TrialEnding::from_name(e).is_some()));
+    assert!(
+        ends.iter()
+            .all(|e| tth_adapters::TrialEnding::from_name(e).is_some())
+    );
 }

@@ -7,13 +7,13 @@ use crate::convert::{array1, array2};
 use crate::errors;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
+use tth_adapters::TrialRule;
 use tth_adapters::input::{self, InputError, Limits};
 use tth_adapters::khepera::SimConfig;
-use tth_adapters::TrialRule;
 use tth_adapters::khepera::env::{EnvConfig, KheperaEnv};
 use tth_adapters::khepera::run::grid_timing;
-use tth_adapters::maze::GridEnv;
 use tth_adapters::khepera::senses::SavedSenses;
+use tth_adapters::maze::GridEnv;
 use tth_adapters::path::{PathEnv, PathTask};
 use tth_adapters::vocab::Sensation;
 use tth_rl::{Environment, Episode};
@@ -86,7 +86,11 @@ impl PyEnv {
     /// names it in messages), or the paper's Fig. 1 task.
     #[staticmethod]
     #[pyo3(signature = (name=None, data=None, trial_rule=None))]
-    fn path_task(name: Option<&str>, data: Option<&[u8]>, trial_rule: Option<&str>) -> PyResult<Self> {
+    fn path_task(
+        name: Option<&str>,
+        data: Option<&[u8]>,
+        trial_rule: Option<&str>,
+    ) -> PyResult<Self> {
         let rule = self::trial_rule(trial_rule)?;
         let (task, maze) = match data {
             None => {

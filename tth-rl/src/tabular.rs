@@ -214,9 +214,7 @@ impl<X: Exploration, C: Context> Learner for TableQ<X, C> {
         trial: Trial,
         hook: &mut dyn FnMut(&StepView<'_>) -> Flow,
     ) -> Result<TrialRecord, TrialError> {
-        recorded_trial(trial, env, |env, record| {
-            self.run(env, trial, hook, record)
-        })
+        recorded_trial(trial, env, |env, record| self.run(env, trial, hook, record))
     }
 
     fn greedy(

@@ -38,9 +38,9 @@
 use crate::env::{Environment, Episode, Outcome};
 use crate::error::RlError;
 use crate::record::{TrialEnd, TrialRecord};
-use std::borrow::Cow;
 use crate::rollout::Rollout;
 use serde::{Deserialize, Serialize};
+use std::borrow::Cow;
 use tth_core::Tth;
 
 /// How to run one trial: its number (for the record), the episode the environment is reset
@@ -165,7 +165,10 @@ pub(crate) fn recorded_trial(
     record.solved = record.reward > 0.0;
     // Only an episode the environment ended has its word; one the learner's step limit, a
     // hook or an error cut is still running there.
-    if matches!(record.end, TrialEnd::Terminated | TrialEnd::Truncated | TrialEnd::Rewarded) {
+    if matches!(
+        record.end,
+        TrialEnd::Terminated | TrialEnd::Truncated | TrialEnd::Rewarded
+    ) {
         record.ending = env.ending().map(Cow::Borrowed);
     }
     match result {

@@ -7,9 +7,9 @@ use super::light::LightClassifier;
 use super::run::{driver_for, run_action};
 use super::world::{SimConfig, World};
 use crate::maze::Maze;
-use serde::{Deserialize, Serialize};
 use crate::rule::{TrialEnding, TrialRule};
 use crate::vocab::{Action, Sensation};
+use serde::{Deserialize, Serialize};
 use tth_rl::env::{EnvError, Environment, Episode, Outcome, Space, check_start};
 
 /// How a trial ends: a [`TrialRule`]'s budgets and endings, as fields a caller may change

@@ -240,7 +240,14 @@ mod tests {
         // turns; back past the junction to the goal.
         let out = run(
             &mut env,
-            &[MoveForward, TurnRight, TurnLeft, TurnLeft, MoveForward, Stop],
+            &[
+                MoveForward,
+                TurnRight,
+                TurnLeft,
+                TurnLeft,
+                MoveForward,
+                Stop,
+            ],
         );
         assert!(out[..5].iter().all(|(_, o)| !o.ended()));
         assert_eq!(env.position(), None);

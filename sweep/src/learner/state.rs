@@ -13,10 +13,10 @@ use rand::RngExt;
 use tth_core::Tth;
 use tth_core::rng::{Rng, stream};
 use tth_rl::phases::{bootstrap_phase, imitation_phase, streams};
+use tth_rl::report::TrialSummary;
 use tth_rl::rollout::{Rollout, greedy_rollout};
 use tth_rl::tabular::TabularQ;
 use tth_rl::windowed::{WindowedConfig, WindowedQ};
-use tth_rl::report::TrialSummary;
 use tth_rl::{
     ContinualLearner, Demonstration, Environment, Episode, ExplorationConfig, Learner, QLearner,
     StoredTrial, Trial, TrialRecord, imitate,

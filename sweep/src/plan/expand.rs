@@ -7,8 +7,8 @@
 use super::{EnvKind, MazeFile, Plan};
 use crate::learner::LearnerSpec;
 use serde::{Deserialize, Serialize};
-use tth_adapters::TrialRule;
 use std::sync::Arc;
+use tth_adapters::TrialRule;
 use tth_core::envelope::fnv1a64;
 
 /// Where a run's task sequence came from, for the report's groups.
