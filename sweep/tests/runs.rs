@@ -217,13 +217,17 @@ fn under_the_papers_rule_a_continual_run_is_tth_papers_grid_run_and_records_its_
     };
     let (fig1, fig5) = (maze("fig1"), maze("fig5"));
     let timing = grid_timing(&SimConfig::default(), fig1.cell_mm);
-    let spec = after
+    let mut spec = after
         .into_iter()
         .find(|r| r.entry.source.kind == "file" && r.entry.learner.name == "continual")
         .unwrap();
+    // The robust preset: under this rule the paper preset's long-term network can diverge in
+    // the replay of long successful trials (the learner's matter; this test is the rule's).
+    spec.entry.learner = LearnerSpec::preset("continual-robust", "continual-robust").unwrap();
     let record = run(&spec, "test", &ctx);
+    assert_eq!(record.error, None);
     assert_eq!(record.trial_rule, TrialRule::Paper);
-    let config = PhasesConfig::paper();
+    let config = PhasesConfig::robust();
     let (outcome, report) = run_paper_on_grid(
         &fig1,
         &fig5,
