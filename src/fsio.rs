@@ -6,7 +6,7 @@
 
 use crate::cmd::CliError;
 use std::fs;
-use std::io::{ErrorKind, Read};
+use std::io::ErrorKind;
 use std::path::{Path, PathBuf};
 use tth_core::io::{DirLock, FileAction, FileError, LockError, same_file};
 
@@ -32,35 +32,11 @@ impl From<LockError> for CliError {
     }
 }
 
-/// Reads a whole input file of at most `limit` bytes (checked before reading, and while
-/// reading, for files that grow or lie about their size), or says which file could not be read.
+/// Reads a whole input file of at most `limit` bytes, or says which file could not be read:
+/// regular files only (a FIFO, a device or a directory is refused by name), the size checked
+/// before and while reading (`tth_adapters::input::file`, the one reader of users' files).
 pub fn read_input(path: &Path, limit: u64) -> Result<Vec<u8>, CliError> {
-    let shown = path.display().to_string();
-    let fail = |e: std::io::Error| CliError::BadInput(format!("{shown}: cannot read: {e}"));
-    let file = fs::File::open(path).map_err(fail)?;
-    let too_big = |len: u64| {
-        CliError::BadInput(format!(
-            "{shown}: the file has {len} bytes or more, over the limit of {limit} (raise it with \
-             --max-file-mib)"
-        ))
-    };
-    let meta = file.metadata().map_err(fail)?;
-    if meta.is_dir() {
-        return Err(CliError::BadInput(format!(
-            "{shown}: is a directory, not a file"
-        )));
-    }
-    if meta.len() > limit {
-        return Err(too_big(meta.len()));
-    }
-    let mut bytes = Vec::new();
-    file.take(limit.saturating_add(1))
-        .read_to_end(&mut bytes)
-        .map_err(fail)?;
-    if bytes.len() as u64 > limit {
-        return Err(too_big(bytes.len() as u64));
-    }
-    Ok(bytes)
+    tth_adapters::input::file::read_file(path, limit).map_err(|e| CliError::BadInput(e.to_string()))
 }
 
 /// Writes `bytes` to `path` atomically (the engine's [`tth_core::io::write_atomic`]).

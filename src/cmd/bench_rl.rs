@@ -48,6 +48,9 @@ pub struct BenchRlArgs {
     json: Option<PathBuf>,
 }
 
+/// The most runs per learner (each a full learning run; a million take days).
+const MAX_RUNS: u64 = 1_000_000;
+
 fn task(args: &BenchRlArgs) -> Result<Task, CliError> {
     let bad = |m: &str| Err(CliError::BadInput(m.into()));
     if args.length.is_some() && args.task != TaskName::Tmaze {
@@ -56,8 +59,21 @@ fn task(args: &BenchRlArgs) -> Result<Task, CliError> {
     if args.depth.is_some() && args.task != TaskName::Tiger {
         return bad("--depth: only the Tiger problem has a depth");
     }
-    if args.runs == 0 {
-        return bad("--runs: must be at least 1");
+    if !(1..=MAX_RUNS).contains(&args.runs) {
+        return Err(CliError::BadInput(format!(
+            "--runs: must be from 1 to {MAX_RUNS}, not {}",
+            args.runs
+        )));
+    }
+    // The seeds are seed, seed+1, ..., seed+runs-1: past the largest seed the range would
+    // wrap to nothing and report 0 of 0 runs.
+    if args.seed.checked_add(args.runs - 1).is_none() {
+        return Err(CliError::BadInput(format!(
+            "--seed {} with --runs {}: the last run's seed would pass {} (the largest seed)",
+            args.seed,
+            args.runs,
+            u64::MAX
+        )));
     }
     if args.budget == Some(0) {
         return bad("--budget: must be at least 1");
@@ -135,7 +151,7 @@ pub fn run(args: BenchRlArgs) -> Result<(), CliError> {
     let mut reports = Vec::new();
     for spec in learners {
         let mut runs = Vec::new();
-        for seed in args.seed..args.seed + args.runs {
+        for seed in args.seed..=args.seed + (args.runs - 1) {
             bar.set_message(format!("{}, seed {seed}", spec.name()));
             let record = run_with(&task, &oracle, &spec, seed, budget).map_err(|e| {
                 CliError::Failure(format!(

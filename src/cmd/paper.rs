@@ -22,6 +22,7 @@ use tth_adapters::khepera::paper::{KheperaSetup, MazeText, PaperRun};
 use tth_adapters::path::PathTask;
 use tth_adapters::path::paper::run_paper;
 use tth_adapters::path::paper::vocabulary;
+use tth_adapters::vocab::{Action, Sensation};
 use tth_rl::Phase;
 use tth_rl::phases::{PhasesConfig, Preset};
 use tth_rl::report::NamedEvent;
@@ -118,11 +119,17 @@ fn read_task(path: &Path, limits: &Limits) -> Result<PathTask, CliError> {
 }
 
 /// The preset's configuration with the unit cap applied to both networks' growth.
-fn phases_config(preset: PresetArg, limits: &Limits) -> PhasesConfig {
+/// Checked by tth-rl's one validation of the settings (the one plans and the Python package
+/// use), against the task's four sensations and four actions: a limit flag can take a
+/// setting out of range (`--max-units` past the engine's cap).
+fn phases_config(preset: PresetArg, limits: &Limits) -> Result<PhasesConfig, CliError> {
     let mut config = preset.preset().config();
     config.network.growth = limits.cap_growth(config.network.growth);
     config.utilities_growth = limits.cap_growth(config.utilities_growth);
     config
+        .validate_for(Sensation::ALL.len(), Action::ALL.len())
+        .map_err(|e| CliError::BadInput(format!("the {} preset: {e}", preset.name())))?;
+    Ok(config)
 }
 
 /// The report and the tables a run writes into its directory.
@@ -177,7 +184,7 @@ fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
         None => PathTask::fig5(),
     };
     let _lock = args.out.as_deref().map(lock_dir).transpose()?;
-    let config = phases_config(args.preset, &limits);
+    let config = phases_config(args.preset, &limits)?;
     let seed = args.seed.unwrap_or(DEFAULT_SEED);
     let (outcome, mut report) = run_paper(&original, &changed, &config, seed)
         .map_err(|e| CliError::Failure(format!("the run failed: {e}")))?;
@@ -286,7 +293,7 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
                 maze,
                 changed,
                 &setup,
-                phases_config(args.preset, &limits),
+                phases_config(args.preset, &limits)?,
                 saved,
                 seed,
             )
@@ -322,7 +329,7 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
         None => Some(args.preset),
         Some(_) => [PresetArg::Paper, PresetArg::Robust]
             .into_iter()
-            .find(|&p| phases_config(p, &limits) == state.run.config),
+            .find(|&p| phases_config(p, &limits).is_ok_and(|c| c == state.run.config)),
     };
     report.preset = preset.map(|p| p.name().to_string());
     note_unit_cap(&report, &limits);

@@ -9,11 +9,12 @@ use crate::render::sweep_charts;
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};
+use tth_sweep::plan::expand;
 use tth_sweep::plan::expand::plan_hash;
-use tth_sweep::plan::{expand, load_plan};
+use tth_sweep::plan::load::load_plan_with;
 use tth_sweep::report::Report;
 use tth_sweep::run::Context;
-use tth_sweep::runner::{run_all, select};
+use tth_sweep::runner::{MAX_THREADS, RunAllError, run_all, select};
 use tth_sweep::store::{self, OutDir, PlanMeta, StoreError};
 
 #[derive(Debug, Args)]
@@ -27,9 +28,9 @@ pub struct SweepArgs {
     /// The output folder: `plan.json` and `runs.jsonl`; rerunning into it skips recorded runs.
     #[arg(long, value_name = "DIR", required = true)]
     out: Option<PathBuf>,
-    /// Threads (default: every core).
-    #[arg(long)]
-    threads: Option<usize>,
+    /// Threads, from 1 to 256 (default: every core).
+    #[arg(long, value_parser = clap::value_parser!(u16).range(1..=MAX_THREADS as i64))]
+    threads: Option<u16>,
     /// Runs only slice I (0-based) of N disjoint slices, e.g. `--shard 0/3`.
     #[arg(long, value_name = "I/N", value_parser = parse_shard)]
     shard: Option<(usize, usize)>,
@@ -86,7 +87,7 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
             &args.limits,
             args.plan.as_deref().expect("clap requires it"),
             args.out.as_deref().expect("clap requires it"),
-            args.threads,
+            args.threads.map(usize::from),
             args.shard,
             args.limit,
         ),
@@ -109,8 +110,7 @@ fn sweep(
             &[store::PLAN.into(), store::RUNS.into()],
         )
         .check()?;
-    let plan =
-        load_plan(plan_path, &limits.limits()).map_err(|e| CliError::BadInput(e.to_string()))?;
+    let plan = load_with_progress(plan_path, &limits.limits())?;
     let runs = expand(&plan);
     let hash = plan_hash(&runs);
     let meta = PlanMeta {
@@ -119,11 +119,12 @@ fn sweep(
         name: plan.name.clone(),
         runs: runs.len(),
         shard: shard.map(|(i, n)| [i, n]),
+        earlier: Vec::new(),
     };
     let (slice_runs, _) = select(&runs, shard, None, &Default::default());
     let ids = slice_runs.into_iter().map(|r| r.id).collect();
     let dir = OutDir::open(lock_dir(out)?, &meta, &ids).map_err(store_error)?;
-    if let Some(note) = &dir.torn {
+    for note in dir.skipped.iter().chain(&dir.torn) {
         note!("{note}");
     }
     if let Some(old) = &dir.grown {
@@ -139,7 +140,9 @@ fn sweep(
     }
     let (todo, slice) = select(&runs, shard, limit, &dir.done);
     let threads = threads.unwrap_or_else(|| {
-        std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+        std::thread::available_parallelism()
+            .map_or(1, std::num::NonZeroUsize::get)
+            .min(MAX_THREADS)
     });
     let bar = ProgressBar::new(todo.len() as u64);
     bar.set_style(
@@ -160,7 +163,10 @@ fn sweep(
         Ok::<(), StoreError>(())
     });
     bar.finish_and_clear();
-    result.map_err(store_error)?;
+    result.map_err(|e| match e {
+        RunAllError::Threads(why) => CliError::Failure(format!("--threads: {why}")),
+        RunAllError::Sink(e) => store_error(e),
+    })?;
     let failed = failed.into_inner();
     outln!(
         "{}: {} runs done now, {} recorded before, of {slice} in {} (plan `{}`, {} runs, hash \
@@ -178,6 +184,39 @@ fn sweep(
         }
     );
     Ok(())
+}
+
+/// The plan, with a bar for the generated families once loading has taken a second (a small
+/// plan loads in milliseconds and shows none).
+fn load_with_progress(
+    path: &Path,
+    limits: &tth_adapters::input::Limits,
+) -> Result<tth_sweep::plan::Plan, CliError> {
+    let started = std::time::Instant::now();
+    let bar: std::cell::OnceCell<ProgressBar> = std::cell::OnceCell::new();
+    let progress = |done: usize, total: usize| {
+        if bar.get().is_none() && started.elapsed() < std::time::Duration::from_secs(1) {
+            return;
+        }
+        let bar = bar.get_or_init(|| {
+            let bar = ProgressBar::new(total as u64);
+            bar.set_style(
+                ProgressStyle::with_template(
+                    "{spinner} generating mazes: families {pos}/{len} [{bar:30}] {elapsed} \
+                     elapsed, {eta} left",
+                )
+                .unwrap_or_else(|_| ProgressStyle::default_bar())
+                .progress_chars("=> "),
+            );
+            bar
+        });
+        bar.set_position(done as u64);
+    };
+    let plan = load_plan_with(path, limits, &progress);
+    if let Some(bar) = bar.get() {
+        bar.finish_and_clear();
+    }
+    plan.map_err(|e| CliError::BadInput(e.to_string()))
 }
 
 fn merge(dirs: &[PathBuf], out: &Path) -> Result<(), CliError> {
@@ -199,7 +238,8 @@ fn report(dir: &Path, out: &Path) -> Result<(), CliError> {
         ))
     })?;
     let found = store::read_records(dir).map_err(store_error)?;
-    if let Some(note) = &found.torn {
+    store::check_records(dir, &meta, &found, None).map_err(store_error)?;
+    for note in found.notes() {
         note!("{note}");
     }
     let report = Report::new(&meta.name, &meta.plan, &found.records);

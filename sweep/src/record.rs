@@ -172,6 +172,44 @@ impl RunRecord {
             && self.solved.last().is_some_and(|row| row.iter().all(|&s| s))
     }
 
+    /// The record as one line of `runs.jsonl`, newline included, checked to read back. JSON
+    /// has no NaN or infinity (serde writes them as `null`, which no reader takes back): a
+    /// record holding one (a diverged TD error, a utility) would poison every later read of
+    /// the folder. It is replaced by the run's record without its stages and results, its
+    /// error saying why, which reads back; if even that does not (a non-finite number in
+    /// the entry itself), the error says so and nothing is written.
+    pub fn to_line(&self) -> Result<Vec<u8>, String> {
+        let encode = |r: &RunRecord| -> Result<Vec<u8>, String> {
+            let mut line = serde_json::to_vec(r).map_err(|e| e.to_string())?;
+            serde_json::from_slice::<RunRecord>(&line).map_err(|e| e.to_string())?;
+            line.push(b'\n');
+            Ok(line)
+        };
+        match encode(self) {
+            Ok(line) => Ok(line),
+            Err(why) => {
+                let mut stripped = RunRecord {
+                    stages: Vec::new(),
+                    solved: Vec::new(),
+                    relearn: None,
+                    relearn_errors: Vec::new(),
+                    error: Some(format!(
+                        "the record would not read back ({why}: a non-finite number); {}",
+                        self.error
+                            .as_deref()
+                            .unwrap_or("the run ended without an error")
+                    )),
+                    ..self.clone()
+                };
+                if !stripped.seconds.is_finite() {
+                    stripped.seconds = 0.0;
+                }
+                encode(&stripped)
+                    .map_err(|e| format!("run {}: its record would not read back: {e}", self.id))
+            }
+        }
+    }
+
     /// The record with every wall-clock time set to zero: what two runs of the same entry
     /// must agree on.
     pub fn without_times(&self) -> RunRecord {

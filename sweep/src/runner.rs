@@ -31,19 +31,39 @@ pub fn select(
     (mine, total)
 }
 
-/// Runs `todo` on `threads` threads; `sink` gets each record as its run ends (from any
-/// thread). After the first error of `sink` no new run starts, and that error is returned.
+/// The most threads a sweep may ask for: each run is single-threaded, so threads past the
+/// cores only share them, and every thread reserves its stack (thousands of them exhaust a
+/// limited address space).
+pub const MAX_THREADS: usize = 256;
+
+/// Why [`run_all`] stopped.
+#[derive(Debug)]
+pub enum RunAllError<E> {
+    /// The threads could not be started (too many asked for, or the system refused).
+    Threads(String),
+    /// The sink's first error.
+    Sink(E),
+}
+
+/// Runs `todo` on `threads` threads (1 to [`MAX_THREADS`]); `sink` gets each record as its
+/// run ends (from any thread). After the first error of `sink` no new run starts, and that
+/// error is returned.
 pub fn run_all<E: Send>(
     todo: &[RunSpec],
     plan_hash: &str,
     ctx: &Context,
     threads: usize,
     sink: &(dyn Fn(RunRecord) -> Result<(), E> + Sync),
-) -> Result<(), E> {
+) -> Result<(), RunAllError<E>> {
+    if !(1..=MAX_THREADS).contains(&threads) {
+        return Err(RunAllError::Threads(format!(
+            "{threads} threads: a sweep takes from 1 to {MAX_THREADS}"
+        )));
+    }
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.max(1))
+        .num_threads(threads)
         .build()
-        .expect("a thread pool");
+        .map_err(|e| RunAllError::Threads(format!("cannot start {threads} threads: {e}")))?;
     let stop = AtomicBool::new(false);
     let first_error: Mutex<Option<E>> = Mutex::new(None);
     pool.install(|| {
@@ -63,7 +83,7 @@ pub fn run_all<E: Send>(
         });
     });
     match first_error.into_inner().unwrap_or_else(|p| p.into_inner()) {
-        Some(e) => Err(e),
+        Some(e) => Err(RunAllError::Sink(e)),
         None => Ok(()),
     }
 }
@@ -74,6 +94,7 @@ pub fn report_of_plan(
     path: &std::path::Path,
     threads: usize,
 ) -> Result<crate::report::Report, String> {
+    let threads = threads.clamp(1, MAX_THREADS);
     let plan = crate::plan::load_plan(path, &tth_adapters::input::Limits::DEFAULT)
         .map_err(|e| e.to_string())?;
     let runs = crate::plan::expand(&plan);
@@ -83,7 +104,10 @@ pub fn report_of_plan(
         records.lock().unwrap_or_else(|p| p.into_inner()).push(r);
         Ok::<(), ()>(())
     })
-    .map_err(|()| "a run could not be recorded".to_string())?;
+    .map_err(|e| match e {
+        RunAllError::Threads(why) => why,
+        RunAllError::Sink(()) => "a run could not be recorded".to_string(),
+    })?;
     let mut records = records.into_inner().unwrap_or_else(|p| p.into_inner());
     records.sort_by_key(|r| runs.iter().position(|s| s.id == r.id));
     Ok(crate::report::Report::new(&plan.name, &hash, &records))

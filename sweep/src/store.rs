@@ -33,6 +33,17 @@ pub struct PlanMeta {
     /// `[i, n]`: the folder holds slice `i` (0-based) of `n`; absent for a whole plan or a
     /// merge.
     pub shard: Option<[usize; 2]>,
+    /// The hashes of the earlier versions of the plan the folder grew from: records made
+    /// under them are the folder's too (each record names the plan it was made under).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub earlier: Vec<String>,
+}
+
+impl PlanMeta {
+    /// Whether a record made under plan `hash` belongs in this folder.
+    pub fn owns(&self, hash: &str) -> bool {
+        self.plan == hash || self.earlier.iter().any(|h| h == hash)
+    }
 }
 
 /// Why an output folder cannot be used.
@@ -56,7 +67,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), StoreError> {
     tth_core::io::write_atomic(path, bytes).map_err(|e| StoreError::Io(e.to_string()))
 }
 
-/// The records of a runs file and what was wrong with its end, if anything.
+/// The records of a runs file and what was wrong with it, if anything.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Records {
     pub records: Vec<RunRecord>,
@@ -64,20 +75,51 @@ pub struct Records {
     pub good_len: u64,
     /// A note about a torn last line that was dropped.
     pub torn: Option<String>,
+    /// A note for each whole line that is not a readable record: skipped, named by line and
+    /// column, so that one damaged line costs that line and not the folder (its run runs
+    /// again on the next sweep).
+    pub skipped: Vec<String>,
+}
+
+impl Records {
+    /// Every note: the skipped lines, then the torn end.
+    pub fn notes(&self) -> impl Iterator<Item = &String> {
+        self.skipped.iter().chain(&self.torn)
+    }
+}
+
+/// The largest `plan.json` read: a few hundred bytes are written.
+const MAX_META_BYTES: u64 = 1 << 20;
+
+/// The bytes of `DIR/NAME`, none if it is not there; only a regular file is read (a FIFO or
+/// a device put in its place is refused by name), within `limit` bytes.
+fn read_in(path: &Path, limit: u64) -> Result<Option<Vec<u8>>, StoreError> {
+    match fs::symlink_metadata(path) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(io(path, e)),
+        Ok(_) => {}
+    }
+    tth_adapters::input::file::read_file(path, limit)
+        .map(Some)
+        .map_err(|e| StoreError::Mismatch(e.to_string()))
 }
 
 /// Reads `DIR/runs.jsonl` (none: no records). A last line without its newline or unreadable
-/// is a write cut off by a kill: dropped, with a note. Any other bad line is damage.
+/// is a write cut off by a kill: dropped, with a note. Any other unreadable line is skipped
+/// with a note naming it; a record of a newer format than this program's is refused.
 pub fn read_records(dir: &Path) -> Result<Records, StoreError> {
     let path = dir.join(RUNS);
-    let bytes = match fs::read(&path) {
-        Ok(b) => b,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Vec::new(),
-        Err(e) => return Err(io(&path, e)),
-    };
+    let bytes = read_in(&path, u64::MAX)?.unwrap_or_default();
+    parse_records(&path, &bytes)
+}
+
+/// The records of the bytes of a runs file at `path` (named in the notes), as
+/// [`read_records`] reads them.
+pub fn parse_records(path: &Path, bytes: &[u8]) -> Result<Records, StoreError> {
     let mut records = Vec::new();
     let mut offset = 0usize;
     let mut torn = None;
+    let mut skipped = Vec::new();
     let mut line_no = 0;
     while offset < bytes.len() {
         line_no += 1;
@@ -105,33 +147,86 @@ pub fn read_records(dir: &Path) -> Result<Records, StoreError> {
                 ));
                 break;
             }
-            (Err(e), _) => {
-                return Err(StoreError::Mismatch(format!(
-                    "{}:{line_no}:{}: not a run record: {e}",
+            (Err(e), Some(end)) => {
+                skipped.push(format!(
+                    "{}:{line_no}:{}: not a run record: {}; line skipped (its run runs again)",
                     path.display(),
-                    e.column()
-                )));
+                    e.column(),
+                    tth_adapters::input::text::escape_controls(&e.to_string())
+                ));
+                offset += end + 1;
             }
-            (Ok(_), None) => unreachable!("a line without its newline is the last"),
+            (_, None) => unreachable!("a line without its newline is the last"),
         }
     }
     Ok(Records {
         records,
         good_len: offset as u64,
         torn,
+        skipped,
     })
+}
+
+/// The first record of `found` that does not belong to the folder of `meta`, as a message
+/// naming it: made under another plan, or not what its id says (its entry hashes to another
+/// id). `ids`, if given, are the runs the folder is opened for: a record among none of them
+/// is refused too.
+pub fn check_records(
+    dir: &Path,
+    meta: &PlanMeta,
+    found: &Records,
+    ids: Option<&HashSet<String>>,
+) -> Result<(), StoreError> {
+    let path = dir.join(RUNS);
+    for r in &found.records {
+        let why = if !meta.owns(&r.plan) {
+            format!(
+                "was made under plan hash {}, and the folder's {PLAN} is of plan `{}` (hash {})",
+                r.plan, meta.name, meta.plan
+            )
+        } else if r.entry.id() != r.id {
+            format!(
+                "does not match its own entry (which is run {})",
+                r.entry.id()
+            )
+        } else if ids.is_some_and(|ids| !ids.contains(&r.id)) {
+            format!(
+                "is not one of the runs of plan `{}` (hash {})",
+                meta.name, meta.plan
+            )
+        } else {
+            continue;
+        };
+        return Err(StoreError::Mismatch(format!(
+            "{}: run {} {why}: the folder holds records of another plan (give another --out, \
+             or restore its {PLAN})",
+            path.display(),
+            r.id
+        )));
+    }
+    Ok(())
 }
 
 /// Reads `DIR/plan.json`, if there is one.
 pub fn read_meta(dir: &Path) -> Result<Option<PlanMeta>, StoreError> {
     let path = dir.join(PLAN);
-    match fs::read(&path) {
-        Ok(b) => serde_json::from_slice(&b).map(Some).map_err(|e| {
-            StoreError::Mismatch(format!("{}: not a sweep's plan file: {e}", path.display()))
-        }),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-        Err(e) => Err(io(&path, e)),
+    match read_in(&path, MAX_META_BYTES)? {
+        Some(b) => parse_meta(&path, &b).map(Some),
+        None => Ok(None),
     }
+}
+
+/// The plan file of a folder from its bytes (`path` names it in messages).
+pub fn parse_meta(path: &Path, bytes: &[u8]) -> Result<PlanMeta, StoreError> {
+    serde_json::from_slice(bytes).map_err(|e| {
+        StoreError::Mismatch(format!(
+            "{}:{}:{}: not a sweep's plan file: {}",
+            path.display(),
+            e.line(),
+            e.column(),
+            tth_adapters::input::text::escape_controls(&e.to_string())
+        ))
+    })
 }
 
 /// An output folder open for appending records.
@@ -145,12 +240,14 @@ pub struct OutDir {
     pub done: HashSet<String>,
     /// The note about a torn last line, if one was cut off.
     pub torn: Option<String>,
+    /// The notes about damaged lines skipped.
+    pub skipped: Vec<String>,
     /// The earlier plan the folder held, when this plan grew from it.
     pub grown: Option<PlanMeta>,
 }
 
 fn write_meta(dir: &Path, meta: &PlanMeta) -> Result<(), StoreError> {
-    let text = serde_json::to_vec_pretty(meta).expect("plan meta serialises");
+    let text = serde_json::to_vec_pretty(meta).map_err(|e| StoreError::Io(e.to_string()))?;
     write_atomic(&dir.join(PLAN), &text)
 }
 
@@ -182,6 +279,7 @@ impl OutDir {
                 )));
             }
             Some(old) if old.plan != meta.plan => {
+                check_records(dir, &old, &found, None)?;
                 if let Some(stray) = found.records.iter().find(|r| !ids.contains(&r.id)) {
                     return Err(StoreError::Mismatch(format!(
                         "{} holds runs of another plan (`{}`, hash {}; this one is `{}`, hash \
@@ -194,11 +292,20 @@ impl OutDir {
                         stray.id
                     )));
                 }
+                let mut earlier = old.earlier.clone();
+                earlier.push(old.plan.clone());
+                let grown_meta = PlanMeta {
+                    earlier,
+                    ..meta.clone()
+                };
                 grown = Some(old);
+                write_meta(dir, &grown_meta)?;
+            }
+            Some(old) => check_records(dir, &old, &found, Some(ids))?,
+            None => {
+                check_records(dir, meta, &found, Some(ids))?;
                 write_meta(dir, meta)?;
             }
-            Some(_) => {}
-            None => write_meta(dir, meta)?,
         }
         let path = dir.join(RUNS);
         let file = OpenOptions::new()
@@ -215,14 +322,15 @@ impl OutDir {
             _lock: lock,
             done: found.records.iter().map(|r| r.id.clone()).collect(),
             torn: found.torn,
+            skipped: found.skipped,
             grown,
         })
     }
 
-    /// Appends one record as one line, in one write, synced.
+    /// Appends one record as one line, in one write, synced. A record that would not read
+    /// back is never written: its run's error is recorded instead ([`RunRecord::to_line`]).
     pub fn append(&self, record: &RunRecord) -> Result<(), StoreError> {
-        let mut line = serde_json::to_vec(record).expect("a record serialises");
-        line.push(b'\n');
+        let line = record.to_line().map_err(StoreError::Mismatch)?;
         let path = self.dir.join(RUNS);
         let mut file = self.runs.lock().unwrap_or_else(|e| e.into_inner());
         file.write_all(&line).map_err(|e| io(&path, e))?;
@@ -249,7 +357,9 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<(usize, Vec<String>), Store
                 dir.display()
             ))
         })?;
-        match &meta {
+        let found = read_records(dir)?;
+        check_records(dir, &m, &found, None)?;
+        match &mut meta {
             Some(first) if first.plan != m.plan => {
                 return Err(StoreError::Mismatch(format!(
                     "{} holds runs of plan `{}` (hash {}), the others of `{}` (hash {}): \
@@ -261,15 +371,19 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<(usize, Vec<String>), Store
                     first.plan
                 )));
             }
-            Some(_) => {}
+            Some(first) => {
+                for h in m.earlier {
+                    if !first.earlier.contains(&h) {
+                        first.earlier.push(h);
+                    }
+                }
+            }
             None => meta = Some(m),
         }
-        let found = read_records(dir)?;
-        notes.extend(found.torn);
+        notes.extend(found.notes().cloned());
         for r in found.records {
             if seen.insert(r.id.clone()) {
-                let mut line = serde_json::to_vec(&r).expect("a record serialises");
-                line.push(b'\n');
+                let line = r.to_line().map_err(StoreError::Mismatch)?;
                 lines.push((r.id.clone(), line));
             }
         }

@@ -189,3 +189,33 @@ fn a_relearning_that_diverges_on_its_copy_does_not_stop_the_run() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_record_with_a_non_finite_number_is_written_as_its_error_and_reads_back() {
+    let plan = small();
+    let runs = expand(&plan);
+    let hash = plan_hash(&runs);
+    let spec = runs
+        .iter()
+        .find(|r| r.entry.learner.name == "tabular")
+        .unwrap();
+    let mut record = run(spec, &hash, &Context::default());
+    assert!(!record.stages.is_empty());
+    // A diverged TD error: JSON has no NaN, and serde writes `null`, which no reader took
+    // back (every later read of the folder failed).
+    record.stages[0].trials.last_error = f64::NAN;
+    let line = record.to_line().unwrap();
+    let back: tth_sweep::record::RunRecord = serde_json::from_slice(&line).unwrap();
+    assert_eq!(back.id, record.id);
+    assert!(back.stages.is_empty() && !back.success());
+    let error = back.error.unwrap();
+    assert!(
+        error.starts_with("the record would not read back"),
+        "{error}"
+    );
+    // A record that reads back is written as it is.
+    let fine = run(spec, &hash, &Context::default());
+    let back: tth_sweep::record::RunRecord =
+        serde_json::from_slice(&fine.to_line().unwrap()).unwrap();
+    assert_eq!(back.without_times(), fine.without_times());
+}

@@ -147,6 +147,19 @@ impl TthConfig {
     /// overflows).
     pub const MAX_INITIAL_RANGE: f64 = 1e3;
 
+    /// The most weights the first layer may have (input width times outputs): each width
+    /// alone may be within [`TthConfig::MAX_WIDTH`] and their product still ask for
+    /// terabytes (a million by a million is 8 TB of weights before any statistics). About
+    /// 16 million weights, with the statistics each keeps, stay under a gigabyte.
+    pub const MAX_WEIGHTS: usize = 1 << 24;
+
+    /// The most high-level units a configuration may ask for as its cap.
+    pub const MAX_UNITS: usize = 1 << 20;
+
+    /// The most epochs or steps of any count a configuration names: far beyond any run,
+    /// low enough that a budget times a few parameters never overflows.
+    pub const MAX_COUNT: u64 = 1 << 32;
+
     /// The paper's parameters (those of `default()`) for `inputs` inputs and `outputs` outputs.
     pub fn new(inputs: usize, outputs: usize) -> Self {
         TthConfig {
@@ -208,6 +221,19 @@ impl TthConfig {
                 ));
             }
         }
+        let weights = self.input_width().saturating_mul(self.outputs);
+        if weights > Self::MAX_WEIGHTS {
+            return Err(invalid(
+                "inputs",
+                format!(
+                    "{} inputs (with the bias, if any) times {} outputs is {weights} weights, over \
+                     the limit of {}",
+                    self.input_width(),
+                    self.outputs,
+                    Self::MAX_WEIGHTS
+                ),
+            ));
+        }
         if let Some(b) = self.bias
             && !b.is_finite()
         {
@@ -240,6 +266,18 @@ impl TthConfig {
             return Err(invalid(
                 "growth.max_height",
                 "must be at least 1 (use rule = never for a fixed network)",
+            ));
+        }
+        if g.max_units.is_some_and(|u| u > Self::MAX_UNITS) {
+            return Err(invalid(
+                "growth.max_units",
+                format!("must be at most {}", Self::MAX_UNITS),
+            ));
+        }
+        if g.max_height.is_some_and(|h| h > Self::MAX_UNITS) {
+            return Err(invalid(
+                "growth.max_height",
+                format!("must be at most {}", Self::MAX_UNITS),
             ));
         }
         if self.max_lag > 1024 {

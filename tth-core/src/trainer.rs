@@ -62,6 +62,31 @@ impl Default for TrainerConfig {
     }
 }
 
+impl TrainerConfig {
+    /// Checks the parameters' ranges: a positive finite tolerance (a NaN one never converges
+    /// and a non-finite one converges on anything) and at most
+    /// [`TthConfig::MAX_COUNT`](crate::TthConfig::MAX_COUNT) epochs.
+    pub fn validate(&self) -> Result<()> {
+        if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
+            return Err(TthError::InvalidConfig {
+                field: "tolerance".into(),
+                reason: format!("must be a positive number, got {}", self.tolerance),
+            });
+        }
+        if self.max_epochs > crate::TthConfig::MAX_COUNT {
+            return Err(TthError::InvalidConfig {
+                field: "max_epochs".into(),
+                reason: format!(
+                    "must be at most {}, got {}",
+                    crate::TthConfig::MAX_COUNT,
+                    self.max_epochs
+                ),
+            });
+        }
+        Ok(())
+    }
+}
+
 /// One epoch, as recorded.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct EpochRecord {

@@ -106,6 +106,12 @@ pub struct SearchConfig {
     pub capacity: usize,
 }
 
+/// The most successes LTM may keep (each is a stored trial replayed after every success).
+pub const MAX_KEPT: usize = 10_000;
+
+/// The largest memory of the systematic search, in trial histories.
+pub const MAX_SEARCH_CAPACITY: usize = 1 << 24;
+
 impl Default for SearchConfig {
     /// 65,536 histories.
     fn default() -> Self {
@@ -179,8 +185,46 @@ impl ContinualConfig {
                 format!("{} not in [0, 1)", self.replay_margin),
             );
         }
-        if self.successes_kept == 0 {
-            return bad("successes_kept", "must be at least 1".into());
+        if self.successes_kept == 0 || self.successes_kept > MAX_KEPT {
+            return bad(
+                "successes_kept",
+                format!("must be from 1 to {MAX_KEPT}, got {}", self.successes_kept),
+            );
+        }
+        if let Some(eta) = self.stm_learning_rate
+            && !(eta.is_finite() && eta > 0.0)
+        {
+            return bad(
+                "stm_learning_rate",
+                format!("must be a positive number, got {eta}"),
+            );
+        }
+        if self.max_replay_sweeps == 0 || self.max_replay_sweeps > crate::phases::MAX_TRIALS {
+            return bad(
+                "max_replay_sweeps",
+                format!(
+                    "must be from 1 to {}, got {}",
+                    crate::phases::MAX_TRIALS,
+                    self.max_replay_sweeps
+                ),
+            );
+        }
+        if self.replay_restarts > crate::phases::MAX_RESTARTS {
+            return bad(
+                "replay_restarts",
+                format!("must be at most {}", crate::phases::MAX_RESTARTS),
+            );
+        }
+        if let Some(search) = self.search
+            && !(1..=MAX_SEARCH_CAPACITY).contains(&search.capacity)
+        {
+            return bad(
+                "search.capacity",
+                format!(
+                    "must be from 1 to {MAX_SEARCH_CAPACITY}, got {}",
+                    search.capacity
+                ),
+            );
         }
         if self.search.is_some() && actions > MAX_ACTIONS {
             return bad(

@@ -184,8 +184,29 @@ impl ImitationConfig {
     pub fn validate(&self) -> Result<()> {
         if !(self.rate_factor > 0.0 && self.rate_factor < 1.0) {
             return Err(RlError::InvalidConfig {
-                field: "imitation.rate_factor",
+                field: "rate_factor",
                 reason: format!("{} must be in (0, 1)", self.rate_factor),
+            });
+        }
+        self.trainer
+            .validate()
+            .map_err(|e| RlError::InvalidConfig {
+                field: "trainer",
+                reason: match e {
+                    TthError::InvalidConfig { field, reason } => format!("{field}: {reason}"),
+                    other => other.to_string(),
+                },
+            })?;
+        if self.epochs_per_event > tth_core::TthConfig::MAX_COUNT {
+            return Err(RlError::InvalidConfig {
+                field: "epochs_per_event",
+                reason: format!("must be at most {}", tth_core::TthConfig::MAX_COUNT),
+            });
+        }
+        if self.restarts > crate::phases::MAX_RESTARTS {
+            return Err(RlError::InvalidConfig {
+                field: "restarts",
+                reason: format!("must be at most {}", crate::phases::MAX_RESTARTS),
             });
         }
         Ok(())

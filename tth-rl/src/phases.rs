@@ -148,6 +148,134 @@ impl PhasesConfig {
     }
 }
 
+/// The most trials (or decisions, or replay sweeps) any count of the settings may name.
+pub const MAX_TRIALS: usize = 10_000_000;
+
+/// The most restarts at a smaller rate any part may take (each halves the rate: 60 halvings
+/// take any rate below the smallest step that still changes a weight).
+pub const MAX_RESTARTS: usize = 60;
+
+/// An error of part `field`: a part's own field named inside the reason.
+fn invalid(field: &'static str, e: impl Into<Nested>) -> RlError {
+    RlError::InvalidConfig {
+        field,
+        reason: e.into().0,
+    }
+}
+
+/// The reason of an inner error, naming the inner field.
+struct Nested(String);
+
+impl From<String> for Nested {
+    fn from(s: String) -> Self {
+        Nested(s)
+    }
+}
+
+impl From<RlError> for Nested {
+    fn from(e: RlError) -> Self {
+        Nested(match e {
+            RlError::InvalidConfig { field, reason } => format!("{field}: {reason}"),
+            RlError::Engine(inner) => Nested::from(inner).0,
+            other => other.to_string(),
+        })
+    }
+}
+
+impl From<tth_core::TthError> for Nested {
+    fn from(e: tth_core::TthError) -> Self {
+        Nested(match e {
+            tth_core::TthError::InvalidConfig { field, reason } => format!("{field}: {reason}"),
+            other => other.to_string(),
+        })
+    }
+}
+
+impl PhasesConfig {
+    /// Checks every setting of the three phases: the one validation `tth paper`, plans and
+    /// the Python package share, so that a setting checked in one place is checked in all.
+    /// Every float finite and in its range, every count bounded, the network's size (inputs
+    /// times outputs) within [`TthConfig::MAX_WEIGHTS`]. Errors name the field as a plan
+    /// writes it (`bootstrap.tolerance`, `utilities_growth`...).
+    pub fn validate(&self) -> Result<()> {
+        self.network.validate().map_err(|e| invalid("network", e))?;
+        // The utilities grow on the same network: its growth checked as the network's.
+        TthConfig {
+            growth: self.utilities_growth.clone(),
+            ..self.network.clone()
+        }
+        .validate()
+        .map_err(|e| invalid("utilities_growth", e))?;
+        self.imitation
+            .validate()
+            .map_err(|e| invalid("imitation", e))?;
+        let actions = self.network.outputs;
+        self.bootstrap.validate(actions)?;
+        self.continual
+            .validate(actions)
+            .map_err(|e| invalid("continual", e))?;
+        if self.adaptation_max_trials > MAX_TRIALS {
+            return Err(invalid(
+                "adaptation_max_trials",
+                format!("must be at most {MAX_TRIALS}"),
+            ));
+        }
+        Ok(())
+    }
+
+    /// [`PhasesConfig::validate`], and the network's widths those of the task: `inputs`
+    /// observations and `outputs` actions (the paper's four sensations and four actions).
+    pub fn validate_for(&self, inputs: usize, outputs: usize) -> Result<()> {
+        for (what, network, task) in [
+            ("inputs", self.network.inputs, inputs),
+            ("outputs", self.network.outputs, outputs),
+        ] {
+            if network != task {
+                return Err(RlError::InvalidConfig {
+                    field: if what == "inputs" {
+                        "network.inputs"
+                    } else {
+                        "network.outputs"
+                    },
+                    reason: format!("the network has {network} {what}, the task {task}"),
+                });
+            }
+        }
+        self.validate()
+    }
+}
+
+impl BootstrapConfig {
+    /// Checks bootstrapping's settings for `actions` actions.
+    pub fn validate(&self, actions: usize) -> Result<()> {
+        self.q.validate().map_err(|e| invalid("bootstrap.q", e))?;
+        self.exploration
+            .validate(actions)
+            .map_err(|e| invalid("bootstrap.exploration", e))?;
+        if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
+            return Err(invalid(
+                "bootstrap.tolerance",
+                format!("must be a positive number, got {}", self.tolerance),
+            ));
+        }
+        if self.max_trials > MAX_TRIALS {
+            return Err(invalid(
+                "bootstrap.max_trials",
+                format!("must be at most {MAX_TRIALS}"),
+            ));
+        }
+        if self.rate_restarts > MAX_RESTARTS {
+            return Err(invalid(
+                "bootstrap.rate_restarts",
+                format!("must be at most {MAX_RESTARTS}"),
+            ));
+        }
+        self.replay
+            .validate()
+            .map_err(|e| invalid("bootstrap.replay", e))
+    }
+}
+
 /// `config` with the robust preset's learning rule: normalised steps and on-change growth
 /// statistics ([`PhasesConfig::robust`] says why).
 pub fn robust_network(config: TthConfig) -> TthConfig {

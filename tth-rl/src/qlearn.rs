@@ -61,10 +61,14 @@ impl QConfig {
                 reason: format!("{} must be in [0, 1]", self.gamma),
             });
         }
-        if self.max_steps == 0 {
+        if self.max_steps == 0 || self.max_steps > crate::phases::MAX_TRIALS {
             return Err(RlError::InvalidConfig {
                 field: "max_steps",
-                reason: "must be at least 1".into(),
+                reason: format!(
+                    "must be from 1 to {}, got {}",
+                    crate::phases::MAX_TRIALS,
+                    self.max_steps
+                ),
             });
         }
         Ok(())

@@ -276,6 +276,27 @@ impl ReplayConfig {
     pub fn is_off(&self) -> bool {
         (self.trials == 0 || self.passes == 0) && self.lesson_passes == 0
     }
+
+    /// The most trials kept, and the most passes of either kind: replay costs their product
+    /// after every trial.
+    pub const MAX: usize = 10_000;
+
+    /// Checks that every count is at most [`ReplayConfig::MAX`].
+    pub fn validate(&self) -> crate::Result<()> {
+        for (field, n) in [
+            ("trials", self.trials),
+            ("passes", self.passes),
+            ("lesson_passes", self.lesson_passes),
+        ] {
+            if n > Self::MAX {
+                return Err(crate::RlError::InvalidConfig {
+                    field,
+                    reason: format!("must be at most {}, got {n}", Self::MAX),
+                });
+            }
+        }
+        Ok(())
+    }
 }
 
 /// The most recent trials, at most `capacity` of them (the oldest goes first).

@@ -13,7 +13,7 @@
 use super::checkpoint::{check_network, damaged};
 use super::{InputError, Limits};
 use crate::khepera::paper::PaperRun;
-use tth_core::{Tth, TthConfig};
+use tth_core::Tth;
 use tth_rl::continual::KEPT_REPLAYS;
 use tth_rl::phases::PhasesConfig;
 use tth_rl::{ContinualLearner, Rollout, TrialLog};
@@ -106,41 +106,12 @@ impl Check<'_> {
         })
     }
 
+    /// Every setting through tth-rl's one validation of them (the one `tth paper`, plans
+    /// and the Python package use).
     fn config(&self, config: &PhasesConfig) -> Result<(), InputError> {
-        let invalid = |part: &str, e: &dyn std::fmt::Display| {
-            damaged(self.file, format!("its {part} configuration: {e}"))
-        };
         config
-            .network
             .validate()
-            .map_err(|e| invalid("network", &e))?;
-        let utilities = TthConfig {
-            growth: config.utilities_growth.clone(),
-            ..config.network.clone()
-        };
-        utilities
-            .validate()
-            .map_err(|e| invalid("utilities' growth", &e))?;
-        let outputs = config.network.outputs;
-        let boot = &config.bootstrap;
-        boot.q
-            .validate()
-            .map_err(|e| invalid("bootstrapping", &e))?;
-        boot.exploration
-            .validate(outputs)
-            .map_err(|e| invalid("bootstrapping", &e))?;
-        config
-            .continual
-            .validate(outputs)
-            .map_err(|e| invalid("continual learner's", &e))?;
-        config
-            .imitation
-            .validate()
-            .map_err(|e| invalid("imitation", &e))?;
-        let tolerances = [config.imitation.trainer.tolerance, boot.tolerance];
-        self.ensure(tolerances.iter().all(|t| t.is_finite() && *t > 0.0), || {
-            "a tolerance of its configuration is not a positive number".into()
-        })
+            .map_err(|e| damaged(self.file, format!("its configuration: {e}")))
     }
 
     fn demonstration(&self, run: &PaperRun) -> Result<(), InputError> {

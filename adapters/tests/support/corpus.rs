@@ -58,6 +58,7 @@ pub fn corpus(loader: Loader) -> Vec<Vec<u8>> {
             .iter()
             .map(|run| run.to_bytes().unwrap())
             .collect(),
+        Loader::Senses => vec![read("data/perception/ksim-seed1.json")],
     }
 }
 

@@ -42,10 +42,12 @@ pub enum Loader {
     Model,
     /// A `tth paper` phase checkpoint.
     Paper,
+    /// Trained senses (`tth perception --out`, read by `tth sim --perception`).
+    Senses,
 }
 
 impl Loader {
-    pub const ALL: [Loader; 7] = [
+    pub const ALL: [Loader; 8] = [
         Loader::Maze,
         Loader::Data,
         Loader::Config,
@@ -53,6 +55,7 @@ impl Loader {
         Loader::Checkpoint,
         Loader::Model,
         Loader::Paper,
+        Loader::Senses,
     ];
 
     pub fn name(self) -> &'static str {
@@ -64,6 +67,7 @@ impl Loader {
             Loader::Checkpoint => "checkpoint",
             Loader::Model => "network alone",
             Loader::Paper => "paper run",
+            Loader::Senses => "senses",
         }
     }
 
@@ -270,6 +274,7 @@ pub enum Loaded {
     Checkpoint(Box<Checkpoint>),
     Model(Box<Tth>),
     Paper(Box<PaperRun>),
+    Senses,
 }
 
 /// Runs `loader` on `input`: what it accepted, and the most bytes it had allocated at once.
@@ -297,6 +302,9 @@ pub fn load(loader: Loader, input: &[u8]) -> (Option<Loaded>, usize) {
         Loader::Paper => input::paper_run::load("checkpoint-2-bootstrap.bin", input, &limits)
             .ok()
             .map(|run| Loaded::Paper(Box::new(run))),
+        Loader::Senses => input::senses::load("s.json", input, &limits)
+            .ok()
+            .map(|_| Loaded::Senses),
     })
 }
 
@@ -309,7 +317,7 @@ pub fn exercise(loaded: Loaded) {
         config
     };
     match loaded {
-        Loaded::Maze => {}
+        Loaded::Maze | Loaded::Senses => {}
         Loaded::Data(data) => {
             if data.steps() > 2_000 || data.inputs * data.outputs > 4_096 {
                 return;

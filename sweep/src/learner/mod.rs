@@ -97,6 +97,11 @@ fn no_replay(replay: &ReplayConfig) -> bool {
     *replay == ReplayConfig::default()
 }
 
+/// The maze task's observations (the paper's four sensations) and actions (its four
+/// behaviours): every network of a plan has these widths.
+const OBSERVATIONS: usize = tth_adapters::vocab::Sensation::ALL.len();
+const ACTIONS: usize = tth_adapters::vocab::Action::ALL.len();
+
 /// The names of the presets.
 pub const PRESETS: [&str; 8] = [
     "continual",
@@ -209,22 +214,23 @@ impl LearnerSpec {
                 return Err(("window", "only the windowed learner has a window".into()));
             }
         }
+        if self.max_trials > tth_rl::phases::MAX_TRIALS {
+            return Err((
+                "max_trials",
+                format!("must be at most {}", tth_rl::phases::MAX_TRIALS),
+            ));
+        }
         self.exploration
-            .validate(4)
+            .validate(ACTIONS)
             .map_err(|e| ("exploration", e.to_string()))?;
-        self.phases
-            .network
+        self.replay
             .validate()
-            .map_err(|e| ("phases.network", e.to_string()))?;
+            .map_err(|e| ("replay", e.to_string()))?;
+        // Every network and phase setting through tth-rl's one validation (the one `tth
+        // paper` and the Python package use), against the maze task's widths.
         self.phases
-            .continual
-            .validate(4)
-            .map_err(|e| ("phases.continual", e.to_string()))?;
-        self.phases
-            .bootstrap
-            .q
-            .validate()
-            .map_err(|e| ("phases.bootstrap", e.to_string()))?;
+            .validate_for(OBSERVATIONS, ACTIONS)
+            .map_err(|e| ("phases", e.to_string()))?;
         Ok(())
     }
 }

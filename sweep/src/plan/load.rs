@@ -21,6 +21,10 @@ use tth_rl::{ExplorationConfig, PhasesConfig, ReplayConfig};
 pub const MAX_LIFELONG: usize = 64;
 /// The most runs a plan may expand to.
 pub const MAX_RUNS: usize = 1_000_000;
+/// The most tasks (mazes) a plan's sequences may hold together, counted before any is read
+/// or generated: each is kept in memory as text (a few kilobytes) for the whole sweep, and
+/// generating one takes milliseconds.
+pub const MAX_TASKS: usize = 200_000;
 
 /// What is wrong with a plan: the input loaders' error, placed in the plan or in a maze file.
 pub type PlanError = InputError;
@@ -35,7 +39,7 @@ struct PlanFile {
     relearn: Option<bool>,
     keep_trials: Option<bool>,
     #[serde(default)]
-    files: Vec<FilesFile>,
+    files: Vec<Spanned<FilesFile>>,
     #[serde(default)]
     generated: Vec<Spanned<GeneratedFile>>,
     learners: Spanned<Vec<LearnerFile>>,
@@ -99,25 +103,52 @@ impl Placer<'_> {
     }
 }
 
-/// The bytes of a file within the size limit.
+/// The bytes of a regular file within the size limit (FIFOs, devices and directories refused
+/// by name).
 fn read(path: &Path, limits: &Limits) -> Result<Vec<u8>, PlanError> {
-    let shown = path.display().to_string();
-    let fail = |e: std::io::Error| InputError::file(&shown, format!("cannot read: {e}"));
-    let meta = std::fs::metadata(path).map_err(fail)?;
-    if meta.is_dir() {
-        return Err(InputError::file(&shown, "is a directory, not a file"));
-    }
-    limits.check_size(&shown, meta.len())?;
-    let bytes = std::fs::read(path).map_err(fail)?;
-    limits.check_size(&shown, bytes.len() as u64)?;
-    Ok(bytes)
+    input::file::read_file(path, limits.max_file_bytes)
 }
 
 /// Reads the plan at `path`, and every maze file it names (relative to the plan's folder).
 pub fn load_plan(path: &Path, limits: &Limits) -> Result<Plan, PlanError> {
-    let file = path.display().to_string();
+    load_plan_with(path, limits, &|_, _| {})
+}
+
+/// [`load_plan`], calling `progress(done, total)` as the generated families are made (the
+/// slow part of a large plan: each family is generated and checked by the planner).
+pub fn load_plan_with(
+    path: &Path,
+    limits: &Limits,
+    progress: &dyn Fn(usize, usize),
+) -> Result<Plan, PlanError> {
     let bytes = read(path, limits)?;
-    let text = text::decode(&file, &bytes)?;
+    let folder = path.parent().unwrap_or(Path::new(""));
+    let stem = path
+        .file_stem()
+        .map_or("plan".into(), |s| s.to_string_lossy().into_owned());
+    parse_plan(
+        &path.display().to_string(),
+        &bytes,
+        folder,
+        &stem,
+        limits,
+        progress,
+    )
+}
+
+/// A plan from its bytes: `file` names it in messages, maze paths are relative to `folder`,
+/// `stem` is its name when it gives none (what the fuzz campaign feeds any bytes).
+pub fn parse_plan(
+    file: &str,
+    bytes: &[u8],
+    folder: &Path,
+    stem: &str,
+    limits: &Limits,
+    progress: &dyn Fn(usize, usize),
+) -> Result<Plan, PlanError> {
+    limits.check_size(file, bytes.len() as u64)?;
+    let file = file.to_string();
+    let text = text::decode(&file, bytes)?;
     let placer = Placer { file: &file, text };
     let raw: PlanFile = toml::from_str(text).map_err(|e| {
         let message = e.message().trim_end().to_string();
@@ -126,24 +157,45 @@ pub fn load_plan(path: &Path, limits: &Limits) -> Result<Plan, PlanError> {
             None => placer.file(message),
         }
     })?;
-    let folder = path.parent().unwrap_or(Path::new("")).to_path_buf();
+    let folder = folder.to_path_buf();
+    // Counted before anything is generated: a plan within the run limit can still ask for
+    // millions of mazes.
+    let mut tasks = 0usize;
+    for entry in &raw.generated {
+        tasks = tasks.saturating_add(generated_tasks(entry, &placer)?);
+        if tasks > MAX_TASKS {
+            return Err(placer.at(
+                entry.span(),
+                format!(
+                    "the plan's generated families hold {tasks} mazes or more, over the limit \
+                     of {MAX_TASKS}: fewer kinds, events, seeds or tasks per sequence"
+                ),
+            ));
+        }
+    }
     let mut sequences = Vec::new();
     for entry in &raw.files {
         sequences.extend(files_source(entry, &folder, &placer, limits)?);
     }
+    let families: usize = raw.generated.iter().map(|g| families_of(g.get_ref())).sum();
+    let mut done = 0;
     for entry in &raw.generated {
-        sequences.extend(generated_source(entry, &placer)?);
+        sequences.extend(generated_source(entry, &placer, &mut |n| {
+            done += n;
+            progress(done, families);
+        })?);
     }
     if sequences.is_empty() {
-        return Err(
-            placer.file("the plan names no mazes: add a [[files]] or a [[generated]] table")
-        );
+        return Err(placer.at(
+            0..0,
+            "the plan names no mazes: add a [[files]] or a [[generated]] table",
+        ));
     }
     let learners = learners(&raw.learners, &placer)?;
     let filters = raw
         .files
         .iter()
-        .map(|f| &f.learners)
+        .map(|f| &f.get_ref().learners)
         .chain(raw.generated.iter().map(|g| &g.get_ref().learners));
     for names in filters.flatten().flatten() {
         if !learners.iter().any(|l| &l.name == names.get_ref()) {
@@ -154,10 +206,7 @@ pub fn load_plan(path: &Path, limits: &Limits) -> Result<Plan, PlanError> {
         }
     }
     let plan = Plan {
-        name: raw.name.unwrap_or_else(|| {
-            path.file_stem()
-                .map_or("plan".into(), |s| s.to_string_lossy().into_owned())
-        }),
+        name: raw.name.unwrap_or_else(|| stem.to_string()),
         env: raw.env.unwrap_or(EnvKind::Abstract),
         seeds: raw.seeds.get_ref().0.clone(),
         perception_seed: raw.perception_seed.unwrap_or(1),
@@ -242,9 +291,17 @@ fn glob_match(pattern: &str, name: &str) -> bool {
     p[i..].iter().all(|&c| c == '*')
 }
 
-/// A maze file, read and checked by the maze loader.
-fn maze_file(path: &Path, limits: &Limits) -> Result<MazeFile, PlanError> {
-    let (_, text) = input::maze::load(&path.display().to_string(), &read(path, limits)?, limits)?;
+/// A maze file, read and checked by the maze loader. A file that cannot be read is placed
+/// where the plan names it (`pattern`); a maze that does not parse, at its own line and
+/// column.
+fn maze_file(
+    path: &Path,
+    limits: &Limits,
+    pattern: &Spanned<String>,
+    placer: &Placer,
+) -> Result<MazeFile, PlanError> {
+    let bytes = read(path, limits).map_err(|e| placer.at(pattern.span(), e.to_string()))?;
+    let (_, text) = input::maze::load(&path.display().to_string(), &bytes, limits)?;
     let name = path
         .file_stem()
         .map_or("maze".into(), |s| s.to_string_lossy().into_owned());
@@ -267,11 +324,12 @@ fn generated(maze: &Maze) -> MazeFile {
 }
 
 fn files_source(
-    entry: &FilesFile,
+    spanned: &Spanned<FilesFile>,
     folder: &Path,
     placer: &Placer,
     limits: &Limits,
 ) -> Result<Vec<TaskSequence>, PlanError> {
+    let entry = spanned.get_ref();
     let only = entry
         .learners
         .as_ref()
@@ -290,7 +348,7 @@ fn files_source(
         let mut out = Vec::new();
         for p in patterns {
             for path in matches(p, folder, placer)? {
-                out.push(maze_file(&path, limits)?);
+                out.push(maze_file(&path, limits, p, placer)?);
             }
         }
         Ok(out)
@@ -305,7 +363,8 @@ fn files_source(
             .into_iter()
             .map(|m| sequence(vec![m], "single"))
             .collect()),
-        _ => Err(placer.file(
+        _ => Err(placer.at(
+            spanned.span(),
             "each [[files]] table needs either `tasks` (one sequence) or `each` (one task per \
              file), not empty and not both",
         )),
@@ -321,9 +380,37 @@ enum Sequences {
     Lifelong(usize),
 }
 
+/// The families a generated entry makes: one per kind, event count and seed.
+fn families_of(g: &GeneratedFile) -> usize {
+    let kinds = g.kinds.as_ref().map_or(Kind::ALL.len(), Vec::len);
+    kinds
+        .saturating_mul(g.events.get_ref().len())
+        .saturating_mul(g.seeds.0.len())
+}
+
+/// The mazes a generated entry makes, from its counts alone (nothing generated).
+fn generated_tasks(entry: &Spanned<GeneratedFile>, placer: &Placer) -> Result<usize, PlanError> {
+    let g = entry.get_ref();
+    let per_family = match (&g.changes, &g.lifelong) {
+        (_, Some(l)) => *l.get_ref(),
+        (Some(c), None) if c.is_empty() => 1,
+        (Some(c), None) => 2 * c.len(),
+        (None, None) => 2 * Change::ALL.len(),
+    };
+    let families = families_of(g);
+    if families > MAX_RUNS {
+        return Err(placer.at(
+            entry.span(),
+            format!("{families} families, over {MAX_RUNS}"),
+        ));
+    }
+    Ok(families.saturating_mul(per_family))
+}
+
 fn generated_source(
     entry: &Spanned<GeneratedFile>,
     placer: &Placer,
+    progress: &mut dyn FnMut(usize),
 ) -> Result<Vec<TaskSequence>, PlanError> {
     let g = entry.get_ref();
     let kinds = match &g.kinds {
@@ -424,6 +511,7 @@ fn generated_source(
                         }
                     }
                 }
+                progress(1);
             }
         }
     }

@@ -3,7 +3,7 @@
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
 
-/// The most seeds a count may ask for (a typo of a few zeros would otherwise expand to
+/// The most seeds a count (or a list) may ask for (a typo of a few zeros would otherwise expand to
 /// billions of runs).
 pub const MAX_SEEDS: u64 = 100_000;
 
@@ -38,9 +38,16 @@ impl<'de> Visitor<'de> for SeedsVisitor {
 
     fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Seeds, A::Error> {
         let mut seeds = Vec::new();
+        // A set beside the list: the duplicate check stays linear in the seeds.
+        let mut seen = std::collections::HashSet::new();
         while let Some(s) = seq.next_element::<u64>()? {
-            if seeds.contains(&s) {
+            if !seen.insert(s) {
                 return Err(de::Error::custom(format!("seed {s} is listed twice")));
+            }
+            if seeds.len() as u64 == MAX_SEEDS {
+                return Err(de::Error::custom(format!(
+                    "a list of seeds has at most {MAX_SEEDS} seeds"
+                )));
             }
             seeds.push(s);
         }
