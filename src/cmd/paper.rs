@@ -26,6 +26,7 @@ use tth_adapters::maze::Maze;
 use tth_adapters::path::PathTask;
 use tth_adapters::path::paper::vocabulary;
 use tth_adapters::path::paper::{run_paper, run_paper_on_grid};
+use tth_adapters::vocab::{Action, Sensation};
 use tth_rl::Phase;
 use tth_rl::phases::{PhasesConfig, Preset};
 use tth_rl::report::NamedEvent;
@@ -181,11 +182,17 @@ fn read_grid(
 }
 
 /// The preset's configuration with the unit cap applied to both networks' growth.
-fn phases_config(preset: PresetArg, limits: &Limits) -> PhasesConfig {
+/// Checked by tth-rl's one validation of the settings (the one plans and the Python package
+/// use), against the task's four sensations and four actions: a limit flag can take a
+/// setting out of range (`--max-units` past the engine's cap).
+fn phases_config(preset: PresetArg, limits: &Limits) -> Result<PhasesConfig, CliError> {
     let mut config = preset.preset().config();
     config.network.growth = limits.cap_growth(config.network.growth);
     config.utilities_growth = limits.cap_growth(config.utilities_growth);
     config
+        .validate_for(Sensation::ALL.len(), Action::ALL.len())
+        .map_err(|e| CliError::BadInput(format!("the {} preset: {e}", preset.name())))?;
+    Ok(config)
 }
 
 /// The report and the tables a run writes into its directory.
@@ -234,7 +241,7 @@ fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
     let rule = args
         .trial_rule
         .map_or(TrialRule::DEFAULT, TrialRuleArg::rule);
-    let config = phases_config(args.preset, &limits);
+    let config = phases_config(args.preset, &limits)?;
     let seed = args.seed.unwrap_or(DEFAULT_SEED);
     // The inputs are read and checked before the directory is taken and the run starts.
     enum Inputs {
@@ -394,7 +401,7 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
                 maze,
                 changed,
                 &setup,
-                phases_config(args.preset, &limits),
+                phases_config(args.preset, &limits)?,
                 saved,
                 seed,
             )
@@ -430,7 +437,7 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
         None => Some(args.preset),
         Some(_) => [PresetArg::Paper, PresetArg::Robust]
             .into_iter()
-            .find(|&p| phases_config(p, &limits) == state.run.config),
+            .find(|&p| phases_config(p, &limits).is_ok_and(|c| c == state.run.config)),
     };
     report.preset = preset.map(|p| p.name().to_string());
     let run_rule = state.env.rule();
