@@ -27,9 +27,14 @@
 //! - the trial ends at the first reward (the paper's "suspend learning process");
 //! - replay is online Q-learning over the stored trial, sweep after sweep, until the largest
 //!   error of a sweep is below `replay_tolerance` (at most `max_replay_sweeps` sweeps; not
-//!   converging is reported in the [`ReplayReport`]). A replay that diverges (a non-finite
-//!   utility, or an error beyond any a utility can have) starts again from LTM as it was, at
-//!   half the rate, at most `replay_restarts` times; each replay reports its restarts.
+//!   converging is reported in the [`ReplayReport`]). A replay that stops contracting (a
+//!   sweep error beyond any a utility can have, a non-finite utility, or `max_steps` sweeps
+//!   without a new smallest error) starts again from LTM as it was, at half the rate, at
+//!   most `replay_restarts` times; after that it is abandoned: LTM stays as it was, the
+//!   success is not kept, and the search goes on ([`ReplayEnd::Abandoned`]). Under the
+//!   paper's trial rule a success can live through wrong turns and come back to the same
+//!   sensation many times with other actions; replaying such a trial can feed on itself
+//!   (see `docs/long-trials.md`), and it must not end the learner.
 //!
 //! Beyond the paper, for long paths and changes that need several new decisions
 //! ([`ContinualConfig::robust`]; all off in the paper's default):
@@ -236,6 +241,80 @@ pub struct ReplayReport {
     pub largest_error: f64,
     /// LTM's high-level units after the replay.
     pub high_level_units: usize,
+    /// How the replay ended.
+    pub end: ReplayEnd,
+    /// Decisions in the successes replayed (the trial's length, when it is replayed alone).
+    pub decisions: usize,
+    /// The most decisions one success makes on the same observation: a trial that lives
+    /// through wrong turns comes back to the same sensation again and again, and each time
+    /// replay pulls the same weights towards another target.
+    pub most_repeats: usize,
+    /// The largest sweep error of any attempt (the first sweep's, when replay contracts).
+    pub peak_error: f64,
+    /// High-level units the replay's attempts grew, all together (kept or not).
+    pub units_grown: usize,
+}
+
+/// How a replay of successes into LTM ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ReplayEnd {
+    /// A sweep's largest error went below the tolerance.
+    Converged,
+    /// The sweeps ran out while the error was still going down.
+    SweepLimit,
+    /// Every attempt stopped contracting or diverged: LTM was left as it was before the
+    /// replay and the new success was not kept. The learner goes on searching.
+    Abandoned,
+}
+
+/// Why an attempt at a replay stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Attempt {
+    Converged,
+    SweepLimit,
+    /// The sweep error grew beyond any a utility can have, or went `patience` sweeps
+    /// without a new smallest value.
+    NotContracting,
+}
+
+/// The most decisions one of `successes` makes on the same observation.
+fn most_repeats(successes: &[StoredTrial]) -> usize {
+    successes
+        .iter()
+        .map(|s| {
+            s.steps
+                .iter()
+                .map(|e| {
+                    s.steps
+                        .iter()
+                        .filter(|o| o.observation == e.observation)
+                        .count()
+                })
+                .max()
+                .unwrap_or(0)
+        })
+        .max()
+        .unwrap_or(0)
+}
+
+/// The largest error a contracting replay can meet: utilities and their targets both lie
+/// within the largest return the successes' rewards allow, `r_max / (1 - gamma)` (`r_max`
+/// at least 1), so no error between them is more than twice that. An error beyond it is
+/// learning that feeds on itself (bootstrapped targets chasing the utilities they are made
+/// of), however long before it reaches [`crate::replay::DIVERGED_ERROR`].
+fn expansion_limit(successes: &[StoredTrial], gamma: f64) -> f64 {
+    let largest = successes
+        .iter()
+        .flat_map(|s| &s.steps)
+        .map(|e| e.reward.abs())
+        .fold(1.0, f64::max);
+    let horizon = if gamma < 1.0 {
+        1.0 / (1.0 - gamma)
+    } else {
+        successes.iter().map(|s| s.steps.len()).max().unwrap_or(1) as f64
+    };
+    2.0 * largest * horizon
 }
 
 /// The replays a learner keeps: the latest, so that a learner living for millions of trials
@@ -483,12 +562,14 @@ impl ContinualLearner {
     }
 
     /// Keeps the successful trial in `memory` (a contradicted older success goes, and the
-    /// oldest beyond `successes_kept`) and replays the successes into LTM.
+    /// oldest beyond `successes_kept`) and replays the successes into LTM; if the replay is
+    /// abandoned, the successes are as they were.
     fn learn_success(&mut self, memory: Vec<Experience>, trial: usize) -> Result<()> {
         let success = StoredTrial {
             steps: memory,
             last_observation: None,
         };
+        let kept = self.successes.clone();
         self.successes.retain(|old| !old.contradicts(&success));
         self.successes.push(success);
         let excess = self
@@ -496,12 +577,18 @@ impl ContinualLearner {
             .len()
             .saturating_sub(self.config.successes_kept);
         self.successes.drain(..excess);
-        self.replay(trial)
+        if self.replay(trial)? == ReplayEnd::Abandoned {
+            self.successes = kept;
+        }
+        Ok(())
     }
 
-    /// Replays the kept successes into LTM until its outputs converge (the paper's step 6),
-    /// starting again at half the rate from LTM as it was if a sweep diverges.
-    fn replay(&mut self, trial: usize) -> Result<()> {
+    /// Replays the kept successes into LTM until its outputs converge (the paper's step 6).
+    /// An attempt that stops contracting or diverges starts again from LTM as it was at half
+    /// the rate, at most `replay_restarts` times; after that the replay is abandoned and LTM
+    /// stays as it was (reported, never an error: a success LTM cannot take in is not worth
+    /// a learner).
+    fn replay(&mut self, trial: usize) -> Result<ReplayEnd> {
         let cfg = self.config;
         let before = self.ltm.clone();
         let rate = before.config().learning_rate;
@@ -514,31 +601,68 @@ impl ContinualLearner {
             converged: false,
             largest_error: f64::INFINITY,
             high_level_units: 0,
+            end: ReplayEnd::Abandoned,
+            decisions: self.successes.iter().map(|s| s.steps.len()).sum(),
+            most_repeats: most_repeats(&self.successes),
+            peak_error: 0.0,
+            units_grown: 0,
         };
         loop {
-            match self.sweep_until_converged(&mut report) {
-                Ok(()) => break,
-                Err(e) if is_divergence(&e) && report.restarts < cfg.replay_restarts => {
-                    report.restarts += 1;
-                    report.learning_rate *= 0.5;
-                    self.ltm = before.clone();
-                    self.ltm.set_learning_rate(report.learning_rate)?;
+            let attempt = self.sweep_until_converged(&mut report);
+            report.units_grown += self
+                .ltm
+                .high_level_units()
+                .saturating_sub(before.high_level_units());
+            let failed = match attempt {
+                Ok(Attempt::Converged) => {
+                    report.end = ReplayEnd::Converged;
+                    false
+                }
+                Ok(Attempt::SweepLimit) => {
+                    report.end = ReplayEnd::SweepLimit;
+                    false
+                }
+                Ok(Attempt::NotContracting) => true,
+                Err(e) if is_divergence(&e) => {
+                    // The sweep that diverged counts, with the error it met.
+                    report.sweeps += 1;
+                    report.largest_error = crate::replay::DIVERGED_ERROR;
+                    report.peak_error = report.peak_error.max(report.largest_error);
+                    true
                 }
                 Err(e) => return Err(e),
+            };
+            if !failed {
+                break;
             }
+            self.ltm = before.clone();
+            if report.restarts == cfg.replay_restarts {
+                report.end = ReplayEnd::Abandoned;
+                report.converged = false;
+                break;
+            }
+            report.restarts += 1;
+            report.learning_rate *= 0.5;
+            self.ltm.set_learning_rate(report.learning_rate)?;
         }
         self.ltm.set_learning_rate(rate)?;
         report.high_level_units = self.ltm.high_level_units();
+        let end = report.end;
         if self.replays.len() == KEPT_REPLAYS {
             self.replays.pop_front();
         }
         self.replays.push_back(report);
-        Ok(())
+        Ok(end)
     }
 
     /// Sweeps over the kept successes, each from where it parts from every newer one, until
-    /// a sweep's largest error is below the tolerance or the sweeps run out.
-    fn sweep_until_converged(&mut self, report: &mut ReplayReport) -> Result<()> {
+    /// a sweep's largest error is below the tolerance, the sweeps run out, or the sweeps stop
+    /// contracting. Replay of a deterministic success is value iteration along it: once the
+    /// reward has travelled back (one decision per forward sweep, so at most `max_steps`
+    /// sweeps), each sweep shrinks the error by about `gamma`. A sweep error beyond
+    /// [`expansion_limit`], or `max_steps` sweeps without a new smallest error, is learning
+    /// that does not contract, and more sweeps only grow units and weights.
+    fn sweep_until_converged(&mut self, report: &mut ReplayReport) -> Result<Attempt> {
         let cfg = self.config;
         let rule = PassRule {
             gamma: cfg.q.gamma,
@@ -553,9 +677,12 @@ impl ContinualLearner {
                     .unwrap_or(0)
             })
             .collect();
+        let limit = expansion_limit(&self.successes, cfg.q.gamma);
+        let patience = cfg.q.max_steps;
+        let (mut best, mut since_best) = (f64::INFINITY, 0);
         report.sweeps = 0;
         report.converged = false;
-        while report.sweeps < cfg.max_replay_sweeps && !report.converged {
+        while report.sweeps < cfg.max_replay_sweeps {
             let mut sweep_error: f64 = 0.0;
             for (success, &from) in self.successes.iter().zip(&starts) {
                 let error =
@@ -564,9 +691,24 @@ impl ContinualLearner {
             }
             report.sweeps += 1;
             report.largest_error = sweep_error;
-            report.converged = sweep_error < cfg.replay_tolerance;
+            report.peak_error = report.peak_error.max(sweep_error);
+            if sweep_error < cfg.replay_tolerance {
+                report.converged = true;
+                return Ok(Attempt::Converged);
+            }
+            if sweep_error > limit {
+                return Ok(Attempt::NotContracting);
+            }
+            if sweep_error < best {
+                (best, since_best) = (sweep_error, 0);
+            } else {
+                since_best += 1;
+                if since_best >= patience {
+                    return Ok(Attempt::NotContracting);
+                }
+            }
         }
-        Ok(())
+        Ok(Attempt::SweepLimit)
     }
 }
 

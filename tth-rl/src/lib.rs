@@ -104,7 +104,8 @@ pub use tth_core::Rng;
 pub use tth_core::rng;
 
 pub use continual::{
-    ContinualConfig, ContinualLearner, Dominance, NetworkChoice, ReplayReport, SearchConfig,
+    ContinualConfig, ContinualLearner, Dominance, NetworkChoice, ReplayEnd, ReplayReport,
+    SearchConfig,
 };
 pub use env::{EnvError, Environment, Episode, Outcome, Space};
 pub use error::{Result, RlError};
