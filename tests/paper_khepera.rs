@@ -303,3 +303,61 @@ fn bad_mazes_and_resume_dirs_are_refused_with_exit_code_2() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("checkpoint-1-imitation.bin"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The deviation of `got` from the paper's utilities `0.91^(T-t)` along its own length `T`.
+fn off_geometric(got: &[f64]) -> f64 {
+    let t = got.len();
+    got.iter()
+        .enumerate()
+        .map(|(i, g)| (g - 0.91f64.powi((t - 1 - i) as i32)).abs())
+        .fold(0.0, f64::max)
+}
+
+/// The paper's own trial rule (a trial ends at `stop`, a collision or its budget; wrong turns
+/// are lived through) on the default mazes, run seeds 1-10, the default preset. Successes
+/// that come back to the same sensation many times made LTM's replay feed on itself (errors
+/// up to 1.8e3, dozens of units grown, then "learning diverged" on seeds 1 and 6); replay now
+/// stops such an attempt and, after its restarts, abandons it, so no run diverges. Measured
+/// by `cargo run --release --example long_trials`.
+#[test]
+#[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
+fn under_the_papers_trial_rule_no_run_diverges_and_fig3_holds_at_0_01() {
+    let setup = KheperaSetup {
+        env: tth_adapters::khepera::env::EnvConfig::physical(),
+        ..KheperaSetup::default()
+    };
+    let mut short_adaptations = 0;
+    for seed in 1..=10 {
+        let run = run_paper(maze("fig1"), maze("fig5"), &setup, seed)
+            .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+        let outcome = run.run.outcome().expect("all phases ran");
+        assert!(run.apprenticeship.events_match_truth(), "seed {seed}");
+        let imit = &outcome.imitation.train;
+        assert!(imit.converged && imit.high_level_units == 3, "seed {seed}");
+        let (boot_net, _) = run.run.bootstrap.as_ref().unwrap();
+        let boot = outcome.bootstrap.rollout.chosen_utilities();
+        assert_eq!(boot_net.high_level_units(), 5, "seed {seed}");
+        assert!(
+            boot.len() == 7 && off_geometric(&boot) <= 0.01,
+            "seed {seed}: bootstrap {boot:?}"
+        );
+        assert!(
+            outcome.bootstrap.converged_at.is_some_and(|t| t <= 15),
+            "seed {seed}"
+        );
+        let adaptation = &outcome.adaptation;
+        assert!(adaptation.solved_at.is_some(), "seed {seed}: not adapted");
+        assert_eq!(adaptation.solves_earlier, [true], "seed {seed}");
+        // Every replay ended, none in an error; those LTM could not take in left it as it was.
+        for replay in adaptation.learner.replays() {
+            assert!(replay.largest_error.is_finite(), "seed {seed}: {replay:?}");
+        }
+        let adapt = adaptation.rollout.chosen_utilities();
+        if adapt.len() == 8 && off_geometric(&adapt) <= 0.01 {
+            short_adaptations += 1;
+        }
+    }
+    // Fig. 6 at the paper's length (8 decisions) and precision: seeds whose first success
+    // was a clean one. The others learned a longer way (see docs/long-trials.md).
+    assert!(short_adaptations >= 1, "{short_adaptations}");
+}

@@ -9,7 +9,7 @@ use corridor::{Corridor, utilities_config};
 use tth_core::Tth;
 use tth_rl::prelude::*;
 use tth_rl::replay::{PassRule, ReplayBuffer, replay_pass};
-use tth_rl::{DemoStep, Demonstration, ReplayConfig, ReplayOrder, StoredTrial};
+use tth_rl::{DemoStep, Demonstration, ReplayConfig, ReplayEnd, ReplayOrder, StoredTrial};
 
 const PLAIN: PassRule = PassRule {
     gamma: 0.91,
@@ -270,7 +270,7 @@ fn with_a_margin_the_new_action_is_preferred_and_a_diverging_replay_restarts() {
         replay_restarts: 6,
         ..ContinualConfig::default()
     };
-    let learner = adapt(fast, config);
+    let learner = adapt(fast.clone(), config);
     let replay = &learner.replays()[0];
     assert!(replay.restarts >= 1, "{replay:?}");
     assert_eq!(
@@ -282,5 +282,27 @@ fn with_a_margin_the_new_action_is_preferred_and_a_diverging_replay_restarts() {
         learner.ltm().config().learning_rate,
         16.0,
         "the rate is LTM's again"
+    );
+    assert_eq!(replay.end, ReplayEnd::Converged);
+    // With no restarts left the replay that does not contract is abandoned, not an error:
+    // LTM stays as it was (it still solves the old corridor), the success is not kept, and
+    // the report says so.
+    let config = ContinualConfig {
+        stm_learning_rate: Some(0.5),
+        replay_restarts: 0,
+        ..ContinualConfig::default()
+    };
+    let learner = adapt(fast.clone(), config);
+    let replay = &learner.replays()[0];
+    assert_eq!(replay.end, ReplayEnd::Abandoned, "{replay:?}");
+    assert!(!replay.converged && replay.restarts == 0, "{replay:?}");
+    assert!(replay.largest_error.is_finite() && replay.sweeps >= 1);
+    assert!(learner.successes().is_empty());
+    assert_eq!(learner.ltm().high_level_units(), fast.high_level_units());
+    assert!(
+        learner
+            .greedy(&mut old, Episode::default(), 20)
+            .unwrap()
+            .solved
     );
 }
