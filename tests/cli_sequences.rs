@@ -110,28 +110,25 @@ fn a_reading_is_chosen_by_name() {
             serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
         v
     };
-    let stated = report(&["--reading", "ring-stated"], "stated.json");
+    let legal = report(&["--reading", "legal-set"], "legal.json");
     let old_flag = report(&["--published-parameters"], "old-flag.json");
     let default = report(&[], "default.json");
-    assert!(
-        stated["parameters"]
-            .as_str()
-            .unwrap()
-            .contains("reading ring-stated")
-    );
-    assert!(
-        default["parameters"]
-            .as_str()
-            .unwrap()
-            .contains("reading legal-set")
-    );
+    let softmax = report(&["--output", "softmax"], "softmax.json");
+    let parameters = |v: &serde_json::Value| v["parameters"].as_str().unwrap().to_string();
+    // Ring's stated reading is the default, with his linear outputs.
+    assert!(parameters(&default).contains("reading ring-stated"));
+    assert!(parameters(&default).contains("linear outputs"));
+    assert!(parameters(&legal).contains("reading legal-set"));
+    assert!(parameters(&softmax).contains("reading ring-stated"));
+    assert!(parameters(&softmax).contains("softmax outputs"));
     assert_eq!(
-        stated["runs"][0]["presentations"],
+        default["runs"][0]["presentations"],
         old_flag["runs"][0]["presentations"]
     );
-    assert!(
-        default["runs"][0]["presentations"].as_u64() < stated["runs"][0]["presentations"].as_u64()
-    );
+    let strings = |v: &serde_json::Value| v["runs"][0]["presentations"].as_u64().unwrap();
+    // The easier task, and the softmax on the stated one, both take fewer strings (seed 1).
+    assert!(strings(&legal) < strings(&default));
+    assert!(strings(&softmax) < strings(&default));
 }
 
 #[test]
@@ -168,6 +165,17 @@ fn bad_flags_exit_2_and_write_nothing() {
             "reber",
             "--reading",
             "set/top-k",
+            "--json",
+            json,
+        ],
+        vec!["sequences", "reber", "--output", "sigmoid", "--json", json],
+        vec![
+            "sequences",
+            "gap",
+            "--gap",
+            "2",
+            "--output",
+            "softmax",
             "--json",
             json,
         ],

@@ -10,11 +10,15 @@ use tth_adapters::sequences::reber::{self, SYMBOLS};
 use tth_adapters::sequences::report::Summary;
 use tth_adapters::sequences::stream::{self, StreamProtocol};
 
-fn ten_runs(reading: &ReberReading) -> Vec<benchmark::RunRecord> {
-    (1..=10)
+fn runs(
+    setup_of: impl Fn(u64) -> TthSetup,
+    reading: &ReberReading,
+    seeds: std::ops::RangeInclusive<u64>,
+) -> Vec<benchmark::RunRecord> {
+    seeds
         .map(|seed| {
             benchmark::reber_tth(
-                &reading.setup(seed),
+                &setup_of(seed),
                 seed,
                 &reading.protocol(20_000),
                 &mut |_| {},
@@ -22,6 +26,10 @@ fn ten_runs(reading: &ReberReading) -> Vec<benchmark::RunRecord> {
             .unwrap()
         })
         .collect()
+}
+
+fn ten_runs(reading: &ReberReading) -> Vec<benchmark::RunRecord> {
+    runs(|seed| reading.setup(seed), reading, 1..=10)
 }
 
 fn assert_all_solved_and_generalise(runs: &[benchmark::RunRecord]) {
@@ -37,32 +45,55 @@ fn assert_all_solved_and_generalise(runs: &[benchmark::RunRecord]) {
     }
 }
 
-/// The default reading (Ring's parameters, targets on the legal successors), seeds 1-10:
-/// every run reaches 100 correct strings in a row and predicts all 128 fresh strings, in a
-/// mean of at most Ring's 206 strings (the streak counted), well inside the 40-unit cap.
-#[test]
-#[cfg_attr(debug_assertions, ignore = "ten full runs: release only")]
-fn the_default_reading_reaches_ring_figure() {
-    let runs = ten_runs(&ReberReading::legal_set());
-    assert_all_solved_and_generalise(&runs);
-    let s = Summary::of(&runs);
-    let mean = s.mean_presentations.unwrap();
-    assert!(mean <= 206.0, "mean strings {mean} (Ring: 206.3)");
-    assert!(s.mean_units <= 25.0, "mean units {}", s.mean_units);
+/// The mean strings to the criterion over the solved runs, to the tenth docs/sequences.md
+/// states it.
+fn mean_to_a_tenth(runs: &[benchmark::RunRecord]) -> f64 {
+    (Summary::of(runs).mean_presentations.unwrap() * 10.0).round() / 10.0
 }
 
-/// Ring's stated reading (targets on the symbol that came): every run solves and generalises,
-/// but in about 350 strings, and the net wants units up to the cap: the random branches pull
-/// weights both ways.
+/// The legal-set reading (targets 1 on every legal successor: a different, easier task, whose
+/// targets carry the grammar's hidden state), seeds 1-10: every run reaches 100 correct
+/// strings in a row and predicts all 128 fresh strings, in a mean of 174.7 strings, well
+/// inside the 40-unit cap.
 #[test]
 #[cfg_attr(debug_assertions, ignore = "ten full runs: release only")]
-fn ring_stated_reading_solves_later_with_more_units() {
-    let runs = ten_runs(&ReberReading::ring_stated());
+fn the_legal_set_task_takes_fewer_strings() {
+    let runs = ten_runs(&ReberReading::legal_set());
     assert_all_solved_and_generalise(&runs);
-    let s = Summary::of(&runs);
-    let mean = s.mean_presentations.unwrap();
-    assert!((300.0..=400.0).contains(&mean), "mean strings {mean}");
-    assert!(s.mean_units >= 30.0, "mean units {}", s.mean_units);
+    assert_eq!(mean_to_a_tenth(&runs), 174.7);
+    assert!(Summary::of(&runs).mean_units <= 25.0);
+}
+
+/// Ring's stated reading (targets on the symbol that came), the default, with his linear
+/// outputs: every run solves and generalises, in 347.6 strings on seeds 1-10 and 331.6 on
+/// seeds 11-20, against Ring's 206.3; the net wants units up to the cap, as his did.
+#[test]
+#[cfg_attr(debug_assertions, ignore = "twenty full runs: release only")]
+fn ring_stated_reading_with_linear_outputs() {
+    let reading = ReberReading::ring_stated();
+    assert_eq!(TthSetup::reber(), reading.setup(0));
+    let first = ten_runs(&reading);
+    assert_all_solved_and_generalise(&first);
+    assert_eq!(mean_to_a_tenth(&first), 347.6);
+    assert!(Summary::of(&first).mean_units >= 30.0);
+    let second = runs(|seed| reading.setup(seed), &reading, 11..=20);
+    assert_all_solved_and_generalise(&second);
+    assert_eq!(mean_to_a_tenth(&second), 331.6);
+}
+
+/// The softmax variant on Ring's stated reading (eta 0.4, chosen on seeds 101-130): seeds 1-10
+/// all solve and predict 128 of 128 fresh strings in 311.4 strings; on seeds 11-20 nine of ten
+/// solve, in 275.8 strings. Better than the linear outputs, not yet Ring's 206.3.
+#[test]
+#[cfg_attr(debug_assertions, ignore = "twenty full runs: release only")]
+fn ring_stated_reading_with_softmax_outputs() {
+    let reading = ReberReading::ring_stated();
+    let first = runs(|seed| reading.with_softmax(seed), &reading, 1..=10);
+    assert_all_solved_and_generalise(&first);
+    assert_eq!(mean_to_a_tenth(&first), 311.4);
+    let second = runs(|seed| reading.with_softmax(seed), &reading, 11..=20);
+    assert_eq!(Summary::of(&second).solved_runs, 9);
+    assert_eq!(mean_to_a_tenth(&second), 275.8);
 }
 
 /// The same seed gives the same run, string for string and unit for unit.

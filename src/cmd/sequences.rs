@@ -33,6 +33,15 @@ pub enum Task {
     Gap,
 }
 
+/// The output layers `--output` names.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Output {
+    /// Ring's linear outputs, squared error.
+    Linear,
+    /// A softmax over the outputs, cross-entropy.
+    Softmax,
+}
+
 #[derive(Debug, Args)]
 pub struct SequencesArgs {
     /// The benchmark.
@@ -61,11 +70,17 @@ pub struct SequencesArgs {
     /// Skip the Elman baseline.
     #[arg(long)]
     no_baseline: bool,
-    /// The reading of Ring's Reber protocol (`ring-stated`, `legal-set`, or one of the
-    /// combinations named as `targets/criterion/units/test/initial`, for example
-    /// `set/threshold-0.3/one/theta-1/zero`; the README lists them).
-    #[arg(long, default_value = "legal-set")]
+    /// The reading of Ring's Reber protocol: `ring-stated` (his benchmark: the target is the
+    /// symbol that came), `legal-set` (a different, easier task: targets 1 on every legal
+    /// successor, which carry the grammar's hidden state), or one of the combinations named
+    /// as `targets/criterion/units/test/initial`, for example `set/threshold-0.3/one/theta-1/zero`.
+    #[arg(long, default_value = "ring-stated")]
     reading: String,
+    /// The TTH's output layer on the Reber grammar: `linear` (Ring's, squared error) or
+    /// `softmax` (a variant of the engine: a softmax with cross-entropy, at its own learning
+    /// rate).
+    #[arg(long, value_enum, default_value_t = Output::Linear)]
+    output: Output,
     /// The same as `--reading ring-stated` (kept for scripts written before `--reading`).
     #[arg(long, hide = true)]
     published_parameters: bool,
@@ -120,10 +135,15 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
         })?
     };
     if args.task != Task::Reber
-        && (args.published_parameters || reading != ReberReading::legal_set())
+        && (args.published_parameters || reading != ReberReading::ring_stated())
     {
         return Err(CliError::BadInput(
             "--reading: only the Reber grammar has readings of Ring's protocol".into(),
+        ));
+    }
+    if args.task != Task::Reber && args.output != Output::Linear {
+        return Err(CliError::BadInput(
+            "--output: only the Reber grammar has a softmax variant (chosen for it)".into(),
         ));
     }
     let elman = if args.elman_copy_back {
@@ -139,7 +159,10 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
                     entirely correct, then 128 fresh strings"
                 .into(),
             gap: None,
-            tth: reading.setup(args.seed),
+            tth: match args.output {
+                Output::Linear => reading.setup(args.seed),
+                Output::Softmax => reading.with_softmax(args.seed),
+            },
             reading,
             tth_budget: TTH_REBER_BUDGET,
             elman,

@@ -6,6 +6,7 @@
 use crate::error::{Result, TthError};
 use crate::matrix::Matrix;
 use crate::network::Tth;
+use crate::output::{OutputLayer, softmax_in_place};
 use faer::{Accum, MatRef, Par};
 
 /// The per-stream state of a batch: activations at `t` and `t-1` for every stream.
@@ -19,6 +20,8 @@ pub struct BatchState {
     out: Matrix,
     /// One stream's vectors, for the small-network path that must agree with `step` bit for bit.
     scratch_act: Vec<f64>,
+    /// One stream's outputs, for the softmax of [`OutputLayer::Softmax`].
+    scratch_out: Vec<f64>,
 }
 
 impl BatchState {
@@ -51,6 +54,7 @@ impl Tth {
             prev: Matrix::zeros(streams, m),
             out: Matrix::zeros(streams, self.outputs()),
             scratch_act: vec![0.0; m],
+            scratch_out: vec![0.0; self.outputs()],
         }
     }
 
@@ -144,6 +148,19 @@ impl Tth {
         for (o, &row) in self.output_rows.iter().enumerate() {
             let (act, out) = (&state.act, &mut state.out);
             out.col_mut(o).copy_from_slice(act.col(row as usize));
+        }
+        if self.config.output == OutputLayer::Softmax {
+            // Stream by stream: the columns of `out` are outputs, a stream is a row.
+            for k in 0..b {
+                let out = &mut state.scratch_out;
+                for (o, v) in out.iter_mut().enumerate() {
+                    *v = state.out.get(k, o);
+                }
+                softmax_in_place(out);
+                for (o, &v) in out.iter().enumerate() {
+                    *state.out.get_mut(k, o) = v;
+                }
+            }
         }
         Ok(state.out.0.as_ref().transpose())
     }

@@ -5,6 +5,7 @@
 
 use crate::error::{Result, TthError};
 use crate::growth::{GrowthConfig, GrowthRule};
+use crate::output::OutputLayer;
 use serde::{Deserialize, Serialize};
 
 /// How the initial weights are set.
@@ -98,6 +99,8 @@ pub struct TthConfig {
     pub initial_weights: InitialWeights,
     /// The forward kernel.
     pub kernel: KernelChoice,
+    /// Linear outputs with squared error (Ring's) or a softmax with cross-entropy.
+    pub output: OutputLayer,
 }
 
 impl Default for TthConfig {
@@ -114,6 +117,7 @@ impl Default for TthConfig {
             max_lag: 1,
             initial_weights: InitialWeights::Zero,
             kernel: KernelChoice::Auto,
+            output: OutputLayer::Linear,
         }
     }
 }
@@ -180,6 +184,11 @@ impl TthConfig {
             initial_weights,
             ..self
         }
+    }
+
+    /// The same configuration with another output layer.
+    pub fn with_output(self, output: OutputLayer) -> Self {
+        TthConfig { output, ..self }
     }
 
     /// The same configuration allowing delayed learns of up to `max_lag` steps.

@@ -5,6 +5,10 @@
 //! weight it modifies. Computed bottom-up from the pre-update weights this is the exact gradient
 //! of `E(t) = 1/2 sum (T - O)^2`, with no back-propagation through time: a unit's activation
 //! reaches an output along one path, after exactly `tau` steps.
+//!
+//! With a softmax output layer ([`OutputLayer::Softmax`](crate::OutputLayer)) `O` is the
+//! softmax of the linear sums and `E` the cross-entropy; its gradient at the sums is again
+//! `T - O`, so the same code computes the exact gradient of that loss.
 
 use crate::config::StepSize;
 use crate::error::{Result, TthError, check_finite, check_len};
@@ -39,7 +43,8 @@ pub struct LearnOutcome {
 }
 
 impl Tth {
-    /// Learns the last step's outputs towards `targets` (one per output).
+    /// Learns the last step's outputs towards `targets` (one per output). With a softmax
+    /// output layer the targets should sum to 1 (a one-hot symbol, or probabilities).
     pub fn learn_targets(&mut self, targets: &[f64]) -> Result<LearnOutcome> {
         check_len("targets", targets, self.outputs())?;
         check_finite("targets", targets)?;
@@ -51,7 +56,8 @@ impl Tth {
     }
 
     /// Learns the last step's outputs towards `targets`, where `None` means no target (no error)
-    /// for that output.
+    /// for that output. With a softmax output layer the outputs depend on each other, so the
+    /// error `T - O` on the outputs given is the gradient of a squared error on them only.
     pub fn learn_partial_targets(&mut self, targets: &[Option<f64>]) -> Result<LearnOutcome> {
         if targets.len() != self.outputs() {
             return Err(TthError::Length {
@@ -77,6 +83,8 @@ impl Tth {
     }
 
     /// Learns from output errors `T - O` of the step `lag` steps ago (0 = the last step).
+    /// The errors are taken at the linear sums: with a softmax output layer, pass
+    /// `T - softmax` (the cross-entropy's gradient) yourself.
     ///
     /// Reinforcement learning knows the target of step `t` only at `t+1`: call this with
     /// `lag = 1` after the next step. The weights must not have changed in between (they do

@@ -62,6 +62,7 @@ pub mod io;
 pub mod learn;
 pub mod matrix;
 pub mod network;
+pub mod output;
 pub mod preset;
 pub mod prune;
 pub mod rng;
@@ -92,6 +93,7 @@ pub use io::{DirLock, FileAction, FileError, LockError};
 pub use learn::LearnOutcome;
 pub use matrix::Matrix;
 pub use network::{ForwardState, Tth};
+pub use output::OutputLayer;
 pub use preset::Preset;
 pub use prune::{PruneCandidate, PrunePolicy, PruneReason, PruneReport, PruneRule, PrunedUnit};
 pub use rng::Rng;
@@ -105,8 +107,8 @@ pub use unit::{InputId, Link, Node, NodeId, NodeKind, NumberedLink};
 pub mod prelude {
     pub use crate::{
         Checkpoint, CheckpointError, Dataset, Evaluation, ForwardState, GrowthConfig, GrowthEvent,
-        GrowthPolicy, GrowthRule, InitialWeights, InputId, LearnOutcome, Link, NodeId, Preset, Rng,
-        StatisticsMode, Step, StreamMode, SupervisedTrainer, TrainFailure, TrainReport, TrainState,
-        TrainerConfig, Tth, TthConfig, TthError, UpdateMode, rng::stream,
+        GrowthPolicy, GrowthRule, InitialWeights, InputId, LearnOutcome, Link, NodeId, OutputLayer,
+        Preset, Rng, StatisticsMode, Step, StreamMode, SupervisedTrainer, TrainFailure,
+        TrainReport, TrainState, TrainerConfig, Tth, TthConfig, TthError, UpdateMode, rng::stream,
     };
 }

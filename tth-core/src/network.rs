@@ -9,6 +9,7 @@ use crate::error::{Result, TthError, check_finite, check_len};
 use crate::growth::GrowthEvent;
 use crate::history::InputHistory;
 use crate::matrix::Matrix;
+use crate::output::OutputLayer;
 use crate::rng::Rng;
 use crate::unit::{InputId, Link, Node, NodeId, NodeKind};
 use faer::{Accum, MatMut, MatRef, Par};
@@ -323,6 +324,7 @@ impl Tth {
             modifiers: &self.modifiers,
             output_rows: &self.output_rows,
             faer: self.use_faer(),
+            output: self.config.output,
         };
         // Field by field, so that the activations can be written while the wiring is read.
         wiring.forward(
@@ -385,6 +387,7 @@ impl Tth {
             modifiers: &self.modifiers,
             output_rows: &self.output_rows,
             faer: self.use_faer(),
+            output: self.config.output,
         }
     }
 
@@ -492,6 +495,7 @@ struct Wiring<'a> {
     modifiers: &'a [Modifier],
     output_rows: &'a [u32],
     faer: bool,
+    output: OutputLayer,
 }
 
 impl Wiring<'_> {
@@ -524,5 +528,8 @@ impl Wiring<'_> {
         for (o, &row) in out.iter_mut().zip(self.output_rows) {
             *o = act[row as usize];
         }
+        // The activations stay the linear sums (a unit on an output's weight never sees the
+        // softmax); only the outputs are normalised.
+        self.output.apply(out);
     }
 }

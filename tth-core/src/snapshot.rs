@@ -11,6 +11,7 @@ use crate::growth::{GrowthConfig, GrowthEvent, GrowthRule, StatisticsMode, Units
 use crate::history::InputHistory;
 use crate::matrix::Matrix;
 use crate::network::{Modifier, Tth};
+use crate::output::OutputLayer;
 use crate::trainer::{CreatedUnit, EpochRecord, TrainState};
 use crate::unit::Node;
 use serde::{Deserialize, Serialize};
@@ -54,6 +55,35 @@ impl RuleImage {
     }
 }
 
+/// The step size, and the output layer. The softmax output came after format 4 was fixed: like
+/// [`RuleImage::EveryWeight`] it is a variant appended at the end (files written before it
+/// still read as linear outputs, the first two variants being `StepSize`'s own) rather than a
+/// field, which would change every file.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+enum StepImage {
+    Fixed,
+    Normalised,
+    Softmax(StepSize),
+}
+
+impl StepImage {
+    fn of(c: &TthConfig) -> StepImage {
+        match (c.output, c.step_size) {
+            (OutputLayer::Softmax, step) => StepImage::Softmax(step),
+            (OutputLayer::Linear, StepSize::Fixed) => StepImage::Fixed,
+            (OutputLayer::Linear, StepSize::Normalised) => StepImage::Normalised,
+        }
+    }
+
+    fn parts(self) -> (StepSize, OutputLayer) {
+        match self {
+            StepImage::Fixed => (StepSize::Fixed, OutputLayer::Linear),
+            StepImage::Normalised => (StepSize::Normalised, OutputLayer::Linear),
+            StepImage::Softmax(step) => (step, OutputLayer::Softmax),
+        }
+    }
+}
+
 #[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 enum InitialImage {
     Zero,
@@ -66,7 +96,7 @@ struct ConfigImage {
     outputs: usize,
     bias: Option<f64>,
     learning_rate: f64,
-    step_size: StepSize,
+    step_size: StepImage,
     rule: RuleImage,
     sigma: f64,
     statistics: StatisticsMode,
@@ -120,7 +150,7 @@ impl From<&TthConfig> for ConfigImage {
             outputs: c.outputs,
             bias: c.bias,
             learning_rate: c.learning_rate,
-            step_size: c.step_size,
+            step_size: StepImage::of(c),
             rule: RuleImage::of(&c.growth),
             sigma: c.growth.sigma,
             statistics: c.growth.statistics,
@@ -140,12 +170,13 @@ impl From<&TthConfig> for ConfigImage {
 impl From<ConfigImage> for TthConfig {
     fn from(c: ConfigImage) -> Self {
         let (rule, units_per_step) = c.rule.rule();
+        let (step_size, output) = c.step_size.parts();
         TthConfig {
             inputs: c.inputs,
             outputs: c.outputs,
             bias: c.bias,
             learning_rate: c.learning_rate,
-            step_size: c.step_size,
+            step_size,
             growth: GrowthConfig {
                 rule,
                 sigma: c.sigma,
@@ -161,6 +192,7 @@ impl From<ConfigImage> for TthConfig {
                 InitialImage::Uniform { range, seed } => InitialWeights::Uniform { range, seed },
             },
             kernel: c.kernel,
+            output,
         }
     }
 }
@@ -267,5 +299,29 @@ impl From<TrainStateImage> for TrainState {
                 .map(|(epoch, event)| CreatedUnit { epoch, event })
                 .collect(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Files of format 4 stored a `StepSize` where `StepImage` now stands: its first two
+    /// variants must encode to the same bytes, so those files read as linear outputs.
+    #[test]
+    fn step_image_reads_the_step_sizes_of_earlier_files() {
+        for (step, image) in [
+            (StepSize::Fixed, StepImage::Fixed),
+            (StepSize::Normalised, StepImage::Normalised),
+        ] {
+            let old = crate::codec::encode(&step).unwrap();
+            assert_eq!(old, crate::codec::encode(&image).unwrap());
+            let read: StepImage = crate::codec::decode(&old).unwrap();
+            assert_eq!(read.parts(), (step, OutputLayer::Linear));
+        }
+        let softmax = StepImage::Softmax(StepSize::Normalised);
+        let read: StepImage =
+            crate::codec::decode(&crate::codec::encode(&softmax).unwrap()).unwrap();
+        assert_eq!(read.parts(), (StepSize::Normalised, OutputLayer::Softmax));
     }
 }

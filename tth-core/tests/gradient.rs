@@ -1,6 +1,7 @@
 //! Ring's learning rule is the exact gradient of the summed squared error: on a frozen network
 //! (weights fixed through the sequence, no growth) the accumulated changes `sum_t dw(t)` equal
-//! `-dE/dw` for `E = sum_t 1/2 |T(t) - O(t)|^2`, for every weight, at every height.
+//! `-dE/dw` for `E = sum_t 1/2 |T(t) - O(t)|^2`, for every weight, at every height. With the
+//! softmax output layer they equal `-dE/dw` for the cross-entropy `E = -sum_t sum_k T_k ln O_k`.
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -11,10 +12,11 @@ const OUTPUTS: usize = 2;
 const STEPS: usize = 14;
 
 /// A network with a chain of height 4 and a side unit, random weights, no growth.
-fn stacked_network(rng: &mut ChaCha8Rng) -> Tth {
+fn stacked_network(rng: &mut ChaCha8Rng, output: OutputLayer) -> Tth {
     let config = TthConfig {
         inputs: INPUTS,
         outputs: OUTPUTS,
+        output,
         learning_rate: 1.0,
         growth: tth_core::GrowthConfig {
             rule: GrowthRule::Never,
@@ -42,36 +44,56 @@ fn stacked_network(rng: &mut ChaCha8Rng) -> Tth {
     net
 }
 
-fn sequence(rng: &mut ChaCha8Rng) -> Vec<(Vec<f64>, Vec<f64>)> {
+/// Random inputs; random targets in [-1, 1] for linear outputs, random probabilities (summing
+/// to 1, as cross-entropy wants) for the softmax.
+fn sequence(rng: &mut ChaCha8Rng, output: OutputLayer) -> Vec<(Vec<f64>, Vec<f64>)> {
     (0..STEPS)
         .map(|_| {
             let input = (0..INPUTS).map(|_| rng.random_range(0.2..1.0)).collect();
-            let target = (0..OUTPUTS).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let mut target: Vec<f64> = match output {
+                OutputLayer::Linear => (0..OUTPUTS).map(|_| rng.random_range(-1.0..1.0)).collect(),
+                OutputLayer::Softmax => (0..OUTPUTS).map(|_| rng.random_range(0.0..1.0)).collect(),
+            };
+            if output == OutputLayer::Softmax {
+                let total: f64 = target.iter().sum();
+                target.iter_mut().for_each(|t| *t /= total);
+            }
             (input, target)
         })
         .collect()
 }
 
+/// The loss the rule descends: squared error for linear outputs, cross-entropy for the softmax.
 fn summed_error(net: &Tth, seq: &[(Vec<f64>, Vec<f64>)]) -> f64 {
     let mut net = net.clone();
     net.reset();
+    let output = net.config().output;
     seq.iter()
         .map(|(input, target)| {
             let out = net.step(input).unwrap();
-            0.5 * out
-                .iter()
-                .zip(target)
-                .map(|(o, t)| (t - o).powi(2))
-                .sum::<f64>()
+            let terms = out.iter().zip(target);
+            match output {
+                OutputLayer::Linear => 0.5 * terms.map(|(o, t)| (t - o).powi(2)).sum::<f64>(),
+                OutputLayer::Softmax => -terms.map(|(o, t)| t * o.ln()).sum::<f64>(),
+            }
         })
         .sum()
 }
 
 #[test]
 fn accumulated_changes_equal_finite_differences_for_every_weight() {
+    changes_equal_finite_differences(OutputLayer::Linear);
+}
+
+#[test]
+fn softmax_changes_equal_finite_differences_of_the_cross_entropy() {
+    changes_equal_finite_differences(OutputLayer::Softmax);
+}
+
+fn changes_equal_finite_differences(output: OutputLayer) {
     let mut rng = ChaCha8Rng::seed_from_u64(11);
-    let net = stacked_network(&mut rng);
-    let seq = sequence(&mut rng);
+    let net = stacked_network(&mut rng, output);
+    let seq = sequence(&mut rng, output);
 
     // Accumulate Ring's changes with the weights frozen (eta = 1, applied at the end).
     let mut learner = net.clone();
@@ -119,8 +141,8 @@ fn delayed_learn_equals_learning_at_the_step() {
     // Learning the step-t error one step later (lag 1) gives the same weights as learning it
     // at t, as long as nothing was learned in between.
     let mut rng = ChaCha8Rng::seed_from_u64(5);
-    let net = stacked_network(&mut rng);
-    let seq = sequence(&mut rng);
+    let net = stacked_network(&mut rng, OutputLayer::Linear);
+    let seq = sequence(&mut rng, OutputLayer::Linear);
     let mut now = net.clone();
     let mut later = net.clone();
     now.defer_updates();

@@ -197,3 +197,26 @@ fn units_per_step_survives_a_checkpoint_and_format_2_is_refused() {
     let back = Checkpoint::decode(&every.encode().unwrap()).unwrap();
     assert_eq!(back, every, "every-weight growth survives a checkpoint");
 }
+
+/// A network with softmax outputs comes back from a checkpoint with them, and steps as before.
+#[test]
+fn the_softmax_output_survives_a_checkpoint() {
+    let mut net = TthConfig::new(3, 3)
+        .with_output(tth_core::OutputLayer::Softmax)
+        .build()
+        .unwrap();
+    for k in 0..20 {
+        let mut input = [0.0; 3];
+        input[k % 3] = 1.0;
+        net.step(&input).unwrap();
+        let mut target = [0.0; 3];
+        target[(k + 1) % 3] = 1.0;
+        net.learn_targets(&target).unwrap();
+    }
+    let mut back = Tth::from_bytes(&net.to_bytes().unwrap()).unwrap();
+    assert_eq!(back, net);
+    assert_eq!(back.config().output, tth_core::OutputLayer::Softmax);
+    let out = back.step(&[1.0, 0.0, 0.0]).unwrap().to_vec();
+    assert_eq!(out, net.step(&[1.0, 0.0, 0.0]).unwrap());
+    assert!((out.iter().sum::<f64>() - 1.0).abs() < 1e-12, "{out:?}");
+}

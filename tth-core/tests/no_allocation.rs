@@ -10,15 +10,26 @@ use tth_core::{KernelChoice, StepSize};
 
 #[test]
 fn steps_allocate_nothing() {
-    for (inputs, outputs, units, kernel, step_size) in [
-        (4, 4, 3, KernelChoice::Auto, StepSize::Fixed),
-        (4, 4, 3, KernelChoice::Auto, StepSize::Normalised),
-        (16, 16, 200, KernelChoice::Auto, StepSize::Fixed),
-        (16, 16, 200, KernelChoice::Loop, StepSize::Normalised),
+    use OutputLayer::{Linear, Softmax};
+    for (inputs, outputs, units, kernel, step_size, output) in [
+        (4, 4, 3, KernelChoice::Auto, StepSize::Fixed, Linear),
+        (4, 4, 3, KernelChoice::Auto, StepSize::Normalised, Linear),
+        (7, 7, 40, KernelChoice::Auto, StepSize::Fixed, Softmax),
+        (16, 16, 200, KernelChoice::Auto, StepSize::Fixed, Linear),
+        (
+            16,
+            16,
+            200,
+            KernelChoice::Loop,
+            StepSize::Normalised,
+            Linear,
+        ),
+        (16, 16, 200, KernelChoice::Faer, StepSize::Fixed, Softmax),
     ] {
         let config = TthConfig {
             kernel,
             step_size,
+            output,
             ..TthConfig::new(inputs, outputs).with_growth(GrowthConfig {
                 rule: GrowthRule::Never,
                 ..GrowthConfig::default()
@@ -60,7 +71,7 @@ fn steps_allocate_nothing() {
         });
         assert_eq!(
             count, 0,
-            "{inputs}x{outputs} with {units} units, {kernel:?}, {step_size:?}"
+            "{inputs}x{outputs} with {units} units, {kernel:?}, {step_size:?}, {output:?}"
         );
     }
 }

@@ -14,7 +14,12 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
-use tth_core::{GrowthRule, Preset, StatisticsMode, TthConfig, UnitsPerStep, UpdateMode};
+use tth_core::{
+    GrowthRule, OutputLayer, Preset, StatisticsMode, TthConfig, UnitsPerStep, UpdateMode,
+};
+
+/// The learning rate of [`TthSetup::reber_softmax`].
+pub const SOFTMAX_REBER_ETA: f64 = 0.4;
 
 /// The random streams of one seed: each component draws from its own.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -59,10 +64,21 @@ pub struct TthSetup {
 }
 
 impl TthSetup {
-    /// The default for the Reber grammar: Ring's parameters, learning towards the set of
-    /// legal successors ([`ReberReading::legal_set`]).
+    /// The default for the Reber grammar: Ring's stated reading ([`ReberReading::ring_stated`]),
+    /// his parameters and linear outputs, learning towards the symbol that came.
     pub fn reber() -> TthSetup {
-        ReberReading::legal_set().setup(0)
+        ReberReading::ring_stated().setup(0)
+    }
+
+    /// A variant of the engine on Ring's stated reading: the same task and parameters with a
+    /// softmax output layer learned by cross-entropy ([`OutputLayer::Softmax`]), at the
+    /// learning rate [`SOFTMAX_REBER_ETA`] (chosen on seeds 101-130 by
+    /// `cargo run --release --example reber_outputs`).
+    pub fn reber_softmax() -> TthSetup {
+        let mut setup = TthSetup::reber();
+        setup.config.output = OutputLayer::Softmax;
+        setup.config.learning_rate = SOFTMAX_REBER_ETA;
+        setup
     }
 
     /// Ring's Reber parameters exactly as published ([`Preset::Reber`], online), learning
@@ -139,8 +155,13 @@ impl TthSetup {
             UpdateMode::PerSequence => "updates summed per sequence",
             UpdateMode::PerSequenceMean => "updates averaged per sequence",
         };
+        let output = match c.output {
+            OutputLayer::Linear => "linear outputs (squared error)",
+            OutputLayer::Softmax => "softmax outputs (cross-entropy)",
+        };
         format!(
-            "eta {}, sigma {}, {rule}, {cap}, {per_step}, {stats}, {update}, {targets}, {initial}",
+            "eta {}, sigma {}, {rule}, {cap}, {per_step}, {stats}, {update}, {output}, {targets}, \
+             {initial}",
             c.learning_rate, g.sigma
         )
     }

@@ -87,8 +87,11 @@ impl ReberReading {
         }
     }
 
-    /// The default: Ring's stated reading with the targets on the legal successors (chosen
-    /// on seeds 101-110, see the README's Reber section).
+    /// Ring's stated reading with the targets on the legal successors. A different, easier
+    /// task than Ring's: which successors are legal depends on the grammar's hidden state, which
+    /// the stream never shows, so these targets hand the learner what the benchmark withholds.
+    /// Kept to compare with the earlier figures (it was chosen on seeds 101-110 as the lowest
+    /// mean of every reading); report it only as its own task.
     pub fn legal_set() -> ReberReading {
         ReberReading {
             targets: Targets::LegalSet,
@@ -181,6 +184,16 @@ impl ReberReading {
         config.growth.units_per_step = self.units_per_step;
         config.initial_weights = self.initial_weights(seed);
         setup.targets = self.targets;
+        setup
+    }
+
+    /// As [`setup`](ReberReading::setup), with the engine's softmax output layer (cross-entropy)
+    /// at its own learning rate ([`TthSetup::reber_softmax`]).
+    pub fn with_softmax(&self, seed: u64) -> TthSetup {
+        let mut setup = self.setup(seed);
+        let softmax = TthSetup::reber_softmax().config;
+        setup.config.output = softmax.output;
+        setup.config.learning_rate = softmax.learning_rate;
         setup
     }
 
