@@ -1,5 +1,6 @@
 //! The Reber stream through a TTH grown under Ring's protocol (40 units): engine steps per
-//! second, learning online (step + learn, what training costs) and predicting only.
+//! second, learning online (step + learn, what training costs) and predicting only, with Ring's
+//! linear outputs and with the softmax output layer.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use rand::SeedableRng;
@@ -9,18 +10,20 @@ use tth_adapters::sequences::reading::{GrowthTest, ReberReading};
 use tth_adapters::sequences::reber;
 use tth_adapters::sequences::stream::present;
 use tth_adapters::sequences::{SequenceLearner, TthLearner};
+use tth_core::OutputLayer;
 
 /// Symbols of the stream each benchmark iteration feeds.
 const STREAM: usize = 10_000;
 
 /// The 40-unit network of the reading that fills the cap (targets on the symbol that came,
-/// Theta 0.9): the default reading grows only 18 units, and a full cap is the costlier case.
-fn grown_learner() -> TthLearner {
+/// Theta 0.9): the default reading grows fewer units, and a full cap is the costlier case.
+fn grown_learner(output: OutputLayer) -> TthLearner {
     let reading = ReberReading {
         test: GrowthTest::Ratio { theta: 0.9 },
         ..ReberReading::ring_stated()
     };
-    let setup = reading.setup(0);
+    let mut setup = reading.setup(0);
+    setup.config.output = output;
     let mut learner = TthLearner::new(setup.config.build().expect("valid preset"), setup.update);
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     for _ in 0..400 {
@@ -39,27 +42,30 @@ fn stream_symbols() -> Vec<usize> {
 }
 
 fn reber_stream(c: &mut Criterion) {
-    let learner = grown_learner();
     let symbols = stream_symbols();
     let mut group = c.benchmark_group("reber_stream");
     group.throughput(Throughput::Elements(STREAM as u64));
-    group.bench_function(format!("learn_online_{}_units", learner.units()), |b| {
-        let mut net = learner.clone();
-        b.iter(|| {
-            for k in 0..STREAM {
-                black_box(net.observe(symbols[k]).expect("valid symbol"));
-                net.learn(symbols[k + 1]).expect("stable");
-            }
-        })
-    });
-    group.bench_function(format!("predict_{}_units", learner.units()), |b| {
-        let mut net = learner.clone();
-        b.iter(|| {
-            for &s in &symbols[..STREAM] {
-                black_box(net.observe(s).expect("valid symbol"));
-            }
-        })
-    });
+    for output in [OutputLayer::Linear, OutputLayer::Softmax] {
+        let learner = grown_learner(output);
+        let name = |what: &str| format!("{what}_{}_{}_units", output.name(), learner.units());
+        group.bench_function(name("learn_online"), |b| {
+            let mut net = learner.clone();
+            b.iter(|| {
+                for k in 0..STREAM {
+                    black_box(net.observe(symbols[k]).expect("valid symbol"));
+                    net.learn(symbols[k + 1]).expect("stable");
+                }
+            })
+        });
+        group.bench_function(name("predict"), |b| {
+            let mut net = learner.clone();
+            b.iter(|| {
+                for &s in &symbols[..STREAM] {
+                    black_box(net.observe(s).expect("valid symbol"));
+                }
+            })
+        });
+    }
     group.finish();
 }
 
