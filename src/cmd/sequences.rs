@@ -73,7 +73,8 @@ pub struct SequencesArgs {
     /// The reading of Ring's Reber protocol: `ring-stated` (his benchmark: the target is the
     /// symbol that came), `legal-set` (a different, easier task: targets 1 on every legal
     /// successor, which carry the grammar's hidden state), or one of the combinations named
-    /// as `targets/criterion/units/test/initial`, for example `set/threshold-0.3/one/theta-1/zero`.
+    /// as `targets/criterion/units/test/initial`, for example `set/threshold-0.3/one/theta-1/zero`
+    /// (docs/sequences.md lists them).
     #[arg(long, default_value = "ring-stated")]
     reading: String,
     /// The TTH's output layer on the Reber grammar: `linear` (Ring's, squared error) or
