@@ -1,10 +1,11 @@
 //! Every reading of Ring's Reber protocol (`tth_adapters::sequences::reading`), each over the
-//! same seeds: 101-110 to choose the default by, 1-10 to report. Prints a Markdown table:
+//! same seeds: 101-110 to choose by, 1-10 to report. Prints a Markdown table:
 //! strings to the criterion counting the 100-string streak and without it, runs that reached
 //! it, fresh strings right, units.
 //!
 //! Run: `cargo run --release --example reber_readings` (add `--one-factor` for only the
-//! readings that differ from Ring's stated one, or from the default, in one answer).
+//! readings that differ from Ring's stated one, the default, or from `legal-set`, a different
+//! task, in one answer).
 
 use tth_adapters::sequences::benchmark::{self, RunRecord};
 use tth_adapters::sequences::reading::ReberReading;
@@ -52,14 +53,14 @@ fn mean_cell(s: &Summary, runs: usize, minus: f64) -> String {
 fn main() {
     let only_one_factor = std::env::args().any(|a| a == "--one-factor");
     let stated = ReberReading::ring_stated();
-    let default = ReberReading::legal_set();
+    let legal = ReberReading::legal_set();
     println!(
         "| reading (targets/criterion/units per step/test/initial weights) | seeds 101-110: mean strings | \
          seeds 1-10: mean strings, streak included | streak excluded | best | solved | fresh strings right | units |"
     );
     println!("|---|---|---|---|---|---|---|---|");
     for reading in ReberReading::all() {
-        if only_one_factor && !one_factor(&reading, &stated) && !one_factor(&reading, &default) {
+        if only_one_factor && !one_factor(&reading, &stated) && !one_factor(&reading, &legal) {
             continue;
         }
         let select = Summary::of(&runs(&reading, SELECTION_SEEDS));
