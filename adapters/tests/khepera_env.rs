@@ -133,3 +133,33 @@ fn a_physical_trial_goes_on_after_a_wrong_turn_and_ends_on_a_collision() {
     let t = env.step(0, &mut obs).unwrap();
     assert!(t.terminated && !t.truncated && t.reward == 0.0, "{t:?}");
 }
+
+#[test]
+fn every_decision_point_of_the_plan_is_a_start_state() {
+    let light = light();
+    for name in ["fig1", "fig5"] {
+        let m = maze(name);
+        let events = plan(&m).unwrap();
+        let sim = SimConfig::with_noise(true);
+        let mut env = KheperaEnv::new(m, sim, light.clone(), EnvConfig::default());
+        assert_eq!(env.start_states(), events.len(), "{name}");
+        let mut obs = [0.0; 4];
+        for k in 0..events.len() {
+            // Placed at decision point k, the robot sees what the path sees there, and the
+            // rest of the teacher's actions earn the reward.
+            env.reset(Episode::seeded(k as u64).from_start(k), &mut obs)
+                .unwrap();
+            let mut reward = 0.0;
+            for (j, e) in events.iter().enumerate().skip(k) {
+                assert_eq!(obs, e.sensation.one_hot(), "{name} start {k} event {j}");
+                reward = env.step(e.action.index(), &mut obs).unwrap().reward;
+            }
+            assert_eq!(reward, 1.0, "{name} start {k}");
+        }
+        let beyond = Episode::default().from_start(events.len());
+        assert!(matches!(
+            env.reset(beyond, &mut obs),
+            Err(EnvError::InvalidStart { .. })
+        ));
+    }
+}

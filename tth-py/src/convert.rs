@@ -4,14 +4,14 @@
 //! slices (no copy per element) and made from slices.
 
 use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1, PyArrayLike2, PyArrayMethods};
-use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 use serde_json::{Map, Number, Value};
 
-/// Plain Python data as a JSON value; anything else is a `TypeError` naming `what`.
+/// Plain Python data as a JSON value; anything else is an `ArgumentError` (a `TypeError`)
+/// naming `what`.
 pub fn to_json(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Value> {
     if obj.is_none() {
         return Ok(Value::Null);
@@ -23,13 +23,15 @@ pub fn to_json(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Value> {
         if let Ok(i) = obj.extract::<i64>() {
             return Ok(Value::from(i));
         }
-        return Ok(Value::from(obj.extract::<u64>()?));
+        return obj.extract::<u64>().map(Value::from).map_err(|_| {
+            crate::errors::ConfigError::new_err(format!("{what}: {obj} is out of range"))
+        });
     }
     if let Ok(f) = obj.cast::<PyFloat>() {
         let x = f.value();
         return Number::from_f64(x)
             .map(Value::Number)
-            .ok_or_else(|| PyTypeError::new_err(format!("{what}: {x} is not a finite number")));
+            .ok_or_else(|| crate::errors::ConfigError::new_err(format!("{what}: {x} is not a finite number")));
     }
     if let Ok(s) = obj.cast::<PyString>() {
         return Ok(Value::String(s.extract::<String>()?));
@@ -39,7 +41,7 @@ pub fn to_json(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Value> {
         for (k, v) in d.iter() {
             let key: String = k
                 .extract()
-                .map_err(|_| PyTypeError::new_err(format!("{what}: keys must be strings")))?;
+                .map_err(|_| crate::errors::wrong_type(obj.py(), format!("{what}: keys must be strings")))?;
             let inner = format!("{what}.{key}");
             map.insert(key, to_json(&v, &inner)?);
         }
@@ -57,9 +59,9 @@ pub fn to_json(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Value> {
     if let Ok(x) = obj.extract::<f64>() {
         return Number::from_f64(x)
             .map(Value::Number)
-            .ok_or_else(|| PyTypeError::new_err(format!("{what}: {x} is not a finite number")));
+            .ok_or_else(|| crate::errors::ConfigError::new_err(format!("{what}: {x} is not a finite number")));
     }
-    Err(PyTypeError::new_err(format!(
+    Err(crate::errors::wrong_type(obj.py(), format!(
         "{what}: cannot use a {} here (dicts, lists, numbers, strings and None only)",
         obj.get_type().name()?
     )))

@@ -3,7 +3,7 @@
 //! nothing on the Rust side.
 
 use crate::convert::{Vector, array1, from_fields, from_python, to_json, to_python, with_slice};
-use crate::errors;
+use crate::{checks, errors, files};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyList, PyString, PyTuple};
@@ -20,6 +20,42 @@ use tth_core::{GrowthConfig, GrowthEvent, Tth, TthConfig};
 pub struct PyTth {
     /// The network itself.
     pub net: Tth,
+    /// Steps taken since the network was made, read or reset: a learn call needs one (a
+    /// step `lag` back needs `lag + 1`), else it would learn from activations of nothing.
+    since_reset: u64,
+}
+
+impl PyTth {
+    /// A network as Python sees it, fresh (no step to learn from yet).
+    pub fn of(net: Tth) -> Self {
+        PyTth {
+            net,
+            since_reset: 0,
+        }
+    }
+
+    /// Refuses a learn call about the step `lag` back when there is no such step.
+    fn check_stepped(&self, what: &str, lag: usize) -> PyResult<()> {
+        if self.since_reset <= lag as u64 {
+            return Err(errors::InputError::new_err(format!(
+                "{what} learns about the step {lag} back, but the network has taken {} step(s) \
+                 since it was made, read or reset: call step first",
+                self.since_reset
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// A vector argument, or an `ArgumentError` naming `what`.
+fn vector<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Vector<'py>> {
+    obj.extract::<Vector<'py>>().map_err(|e| {
+        let e: PyErr = e.into();
+        errors::wrong_type(
+            obj.py(),
+            format!("{what}: must be a vector of numbers (a list or a numpy array): {e}"),
+        )
+    })
 }
 
 /// A configuration from a dict or TOML text, with keyword fields on top.
@@ -37,6 +73,7 @@ pub fn config_from(
         Some(c) => Some(to_json(c, "configuration")?),
     };
     let config: TthConfig = from_fields(base, fields, "configuration")?;
+    let config = checks::network_config(config)?;
     config.validate().map_err(errors::engine)?;
     Ok(config)
 }
@@ -77,28 +114,35 @@ impl PyTth {
         let net = config_from(config, fields)?
             .build()
             .map_err(errors::engine)?;
-        Ok(PyTth { net })
+        Ok(PyTth::of(net))
     }
 
     /// One step forward on input ``x`` (one value per input); returns the outputs.
     fn step<'py>(
         &mut self,
         py: Python<'py>,
-        x: Vector<'py>,
+        x: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let x = vector(x, "input")?;
         let out = with_slice(&x, |x| self.net.step(x).map(|o| array1(py, o)));
-        out.map_err(errors::engine)
+        let out = out.map_err(errors::engine)?;
+        self.since_reset += 1;
+        Ok(out)
     }
 
     /// Learns the last step's outputs towards ``targets`` (one per output; a list may hold
     /// ``None`` for outputs without a target). Returns the number of units created.
     fn learn_targets(&mut self, targets: &Bound<'_, PyAny>) -> PyResult<usize> {
+        self.check_stepped("learn_targets", 0)?;
         let partial = targets.is_instance_of::<PyList>() || targets.is_instance_of::<PyTuple>();
         let outcome = if partial && targets.try_iter()?.any(|t| t.is_ok_and(|t| t.is_none())) {
-            let t: Vec<Option<f64>> = targets.extract()?;
+            let t = targets.extract::<Vec<Option<f64>>>().map_err(|e| {
+                let e: PyErr = e.into();
+                errors::wrong_type(targets.py(), format!("targets: numbers or None: {e}"))
+            })?;
             self.net.learn_partial_targets(&t)
         } else {
-            let t: Vector<'_> = targets.extract()?;
+            let t = vector(targets, "targets")?;
             with_slice(&t, |t| self.net.learn_targets(t))
         };
         Ok(outcome.map_err(errors::engine)?.created)
@@ -107,7 +151,9 @@ impl PyTth {
     /// Learns from output errors ``T - O`` of the step ``lag`` steps ago (0: the last step;
     /// at most the configuration's ``max_lag``). Returns the number of units created.
     #[pyo3(signature = (errors, lag=0))]
-    fn learn_errors(&mut self, errors: Vector<'_>, lag: usize) -> PyResult<usize> {
+    fn learn_errors(&mut self, errors: &Bound<'_, PyAny>, lag: usize) -> PyResult<usize> {
+        self.check_stepped("learn_errors", lag)?;
+        let errors = vector(errors, "errors")?;
         let outcome = with_slice(&errors, |e| self.net.learn_errors(e, lag));
         Ok(outcome.map_err(errors::engine)?.created)
     }
@@ -115,6 +161,7 @@ impl PyTth {
     /// Resets the activations and the input history (the weights and units stay).
     fn reset(&mut self) {
         self.net.reset();
+        self.since_reset = 0;
     }
 
     /// The outputs of the last step.
@@ -197,7 +244,7 @@ impl PyTth {
     /// configuration's ``growth`` table).
     fn set_growth(&mut self, growth: &Bound<'_, PyAny>) -> PyResult<()> {
         let growth: GrowthConfig = from_python(growth, "growth")?;
-        self.net.set_growth(growth).map_err(errors::engine)
+        self.net.set_growth(checks::growth(growth)).map_err(errors::engine)
     }
 
     /// The network alone, in the engine's checkpoint frame (what ``Tth::to_bytes`` writes;
@@ -211,8 +258,9 @@ impl PyTth {
     /// ``CheckpointError``.
     #[staticmethod]
     fn from_bytes(data: &[u8]) -> PyResult<Self> {
-        let net = Tth::from_bytes(data).map_err(errors::checkpoint)?;
-        Ok(PyTth { net })
+        let mut net = Tth::from_bytes(data).map_err(errors::checkpoint)?;
+        checks::network(&mut net)?;
+        Ok(PyTth::of(net))
     }
 
     /// Writes ``to_bytes()`` to ``path`` (through a temporary file renamed over it).
@@ -220,11 +268,18 @@ impl PyTth {
         self.net.save(path).map_err(errors::checkpoint)
     }
 
-    /// Reads a network written by ``save`` (or ``Tth::save`` in Rust).
+    /// Reads a network written by ``save`` (or ``Tth::save`` in Rust). Only a regular file
+    /// of at most 64 MiB is read (``InputError`` otherwise); damaged bytes raise
+    /// ``CheckpointError``.
     #[staticmethod]
-    fn load(path: std::path::PathBuf) -> PyResult<Self> {
-        let net = Tth::load(path).map_err(errors::checkpoint)?;
-        Ok(PyTth { net })
+    fn load(path: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let path = files::path_of(path)?;
+        let bytes = files::read_regular(&path)?;
+        let mut net = Tth::from_bytes(&bytes).map_err(|e| {
+            errors::CheckpointError::new_err(format!("{}: {e}", path.display()))
+        })?;
+        checks::network(&mut net)?;
+        Ok(PyTth::of(net))
     }
 
     /// An independent copy.

@@ -1,28 +1,44 @@
-//! The Rust side of the Gymnasium environments (`tth.gym`): the decision-level path task and
-//! the simulated Khepera maze, each behind the `Environment` trait, so that changes to either
-//! flow through. The Python classes in `python/tth/gym.py` add the spaces, seeding and
-//! registration; the learners of `learners.rs` drive these cores directly.
+//! The Rust side of the Gymnasium environments (`tth.gym`): the decision-level path task, the
+//! simulated Khepera maze, McCallum's cheese maze, Bakker's T-maze and the Tiger problem, each
+//! behind the `Environment` trait, so that changes to any of them flow through. The Python
+//! classes in `python/tth/gym.py` add the spaces, seeding and registration; the learners of
+//! `learners.rs` drive these cores directly.
+//!
+//! Two things are the bindings' own: an action must be an integer (`1.7`, `"1"` and `True`
+//! are refused with `ArgumentError`, never cast), and an episode that ends returns the last
+//! observation the agent really had when the task itself has none to show (the path task, lost
+//! after a wrong turn, reports all zeros to the learners; a Gymnasium user gets the decision
+//! point where it went wrong).
 
 use crate::convert::{array1, array2};
 use crate::errors;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
+use tth_adapters::cheese::CheeseMaze;
+use tth_adapters::hidden::task::Task;
 use tth_adapters::input::{self, InputError, Limits};
 use tth_adapters::khepera::SimConfig;
 use tth_adapters::khepera::env::{EnvConfig, KheperaEnv};
 use tth_adapters::khepera::senses::SavedSenses;
 use tth_adapters::path::{PathEnv, PathTask};
+use tth_adapters::tiger::{self, Tiger};
+use tth_adapters::tmaze::{self, TMaze};
 use tth_adapters::vocab::Sensation;
-use tth_rl::{Environment, Episode};
+use tth_rl::{DeterministicPomdp, Environment, Episode};
 
-/// An environment of the package, with its observation buffer.
+/// An environment of the package, with its observation buffers.
 #[pyclass(name = "Env", module = "tth._tth")]
 pub struct PyEnv {
     env: Box<dyn Environment + Send + Sync>,
-    /// The path task's teacher, for imitation (none in the simulator).
+    /// The path task's teacher, for imitation (none elsewhere).
     task: Option<PathTask>,
     name: String,
+    observation_names: Vec<String>,
+    /// The decisions after which the core truncates an episode, if it does.
+    max_episode_steps: Option<usize>,
     observation: Vec<f64>,
+    /// The observation before the last step (kept for an ending that shows nothing).
+    previous: Vec<f64>,
 }
 
 impl std::fmt::Debug for PyEnv {
@@ -31,14 +47,27 @@ impl std::fmt::Debug for PyEnv {
     }
 }
 
+/// The names of the path task's and the robot's observations.
+fn sensation_names() -> Vec<String> {
+    Sensation::ALL.iter().map(|s| s.name().to_string()).collect()
+}
+
 impl PyEnv {
-    fn new(env: Box<dyn Environment + Send + Sync>, task: Option<PathTask>, name: String) -> Self {
-        let observation = vec![0.0; env.observation_space().size()];
+    fn new(
+        env: Box<dyn Environment + Send + Sync>,
+        name: String,
+        observation_names: Vec<String>,
+        max_episode_steps: Option<usize>,
+    ) -> Self {
+        let size = env.observation_space().size();
         PyEnv {
             env,
-            task,
+            task: None,
             name,
-            observation,
+            observation_names,
+            max_episode_steps,
+            observation: vec![0.0; size],
+            previous: vec![0.0; size],
         }
     }
 
@@ -55,6 +84,58 @@ fn bad_input(e: InputError) -> PyErr {
     errors::InputError::new_err(e.to_string())
 }
 
+/// An action argument as an index: an integer (a Python `int` or a numpy integer), never a
+/// bool, a float or a string.
+fn action_index(action: &Bound<'_, PyAny>, actions: usize) -> PyResult<usize> {
+    let py = action.py();
+    let type_name = action.get_type().name()?.to_string();
+    // `bool` is an `int` in Python, and numpy's is named `bool` too: neither is an action.
+    if type_name == "bool" || type_name == "bool_" {
+        return Err(errors::wrong_type(
+            py,
+            format!("an action is an integer 0..{actions}, not a bool ({action})"),
+        ));
+    }
+    let index: i64 = action.extract().map_err(|_| {
+        errors::wrong_type(
+            py,
+            format!("an action is an integer 0..{actions}, not a {type_name} ({action})"),
+        )
+    })?;
+    usize::try_from(index).map_err(|_| {
+        errors::EnvError::new_err(format!(
+            "action {index} is outside the action space (0..{actions})"
+        ))
+    })
+}
+
+/// A decision count argument: at least 1.
+fn at_least_one(what: &str, n: usize) -> PyResult<usize> {
+    if n == 0 {
+        return Err(errors::ConfigError::new_err(format!(
+            "{what} must be at least 1"
+        )));
+    }
+    Ok(n)
+}
+
+/// The cheese maze's observation names: each wall configuration by the sides that are walls
+/// (`walls-NW` for a corner), in the order of the observation's components; the cheese last.
+fn cheese_names(maze: &CheeseMaze) -> Vec<String> {
+    let mut names = vec![String::new(); maze.observations()];
+    for cell in maze.starts() {
+        let sides: String = maze
+            .walls(cell)
+            .iter()
+            .zip(["N", "E", "S", "W"])
+            .filter_map(|(&wall, side)| wall.then_some(side))
+            .collect();
+        names[maze.observe(cell)] = format!("walls-{sides}");
+    }
+    names[maze.observe(maze.goal())] = "cheese".to_string();
+    names
+}
+
 #[pymethods]
 impl PyEnv {
     /// The decision-level path task of a file's bytes (task JSON or a maze grid; ``name``
@@ -68,11 +149,14 @@ impl PyEnv {
                 .map_err(bad_input)?,
         };
         let label = task.name.clone();
-        Ok(PyEnv::new(
+        let mut env = PyEnv::new(
             Box::new(PathEnv::new(task.clone())),
-            Some(task),
             label,
-        ))
+            sensation_names(),
+            None,
+        );
+        env.task = Some(task);
+        Ok(env)
     }
 
     /// The simulated robot in a maze given as a file's bytes (the paper's Fig. 1 maze by
@@ -94,11 +178,7 @@ impl PyEnv {
             None => ("fig1.maze", FIG1_MAZE.as_bytes()),
         };
         let (maze, _) = input::maze::load(file, bytes, &Limits::default()).map_err(bad_input)?;
-        if max_decisions == 0 {
-            return Err(errors::ConfigError::new_err(
-                "max_decisions must be at least 1",
-            ));
-        }
+        let max_decisions = at_least_one("max_decisions", max_decisions)?;
         let sim = SimConfig::with_noise(noise);
         let saved = match senses {
             Some(bytes) => {
@@ -115,7 +195,69 @@ impl PyEnv {
         };
         let label = maze.name.clone();
         let env = KheperaEnv::new(maze, sim, saved.senses.light, config);
-        Ok(PyEnv::new(Box::new(env), None, label))
+        Ok(PyEnv::new(
+            Box::new(env),
+            label,
+            sensation_names(),
+            Some(max_decisions),
+        ))
+    }
+
+    /// McCallum's cheese maze: ten start cells, episodes truncated after ``max_steps``
+    /// decisions (by default the hidden-state benchmark's, 100).
+    #[staticmethod]
+    #[pyo3(signature = (max_steps=None))]
+    fn cheese(max_steps: Option<usize>) -> PyResult<Self> {
+        let max_steps = at_least_one("max_steps", max_steps.unwrap_or(Task::Cheese.trial_steps()))?;
+        let names = cheese_names(&CheeseMaze::new());
+        Ok(PyEnv::new(
+            Box::new(CheeseMaze::env(max_steps)),
+            "cheese".to_string(),
+            names,
+            Some(max_steps),
+        ))
+    }
+
+    /// Bakker's T-maze with a corridor of ``length`` (1 to 1,000): two start states (the
+    /// signal up or down), episodes truncated after ``max_steps`` decisions (by default the
+    /// hidden-state benchmark's, ``4 (length + 1)``).
+    #[staticmethod]
+    #[pyo3(signature = (length=10, max_steps=None))]
+    fn tmaze(length: usize, max_steps: Option<usize>) -> PyResult<Self> {
+        let Some(maze) = TMaze::new(length) else {
+            return Err(errors::ConfigError::new_err(format!(
+                "length must be 1 to {}, got {length}",
+                tmaze::MAX_LENGTH
+            )));
+        };
+        let protocol = Task::TMaze { length }.trial_steps();
+        let max_steps = at_least_one("max_steps", max_steps.unwrap_or(protocol))?;
+        let names = ["start-up", "start-down", "corridor", "junction"]
+            .map(String::from)
+            .to_vec();
+        Ok(PyEnv::new(
+            Box::new(maze.env(max_steps)),
+            format!("tmaze-{length}"),
+            names,
+            Some(max_steps),
+        ))
+    }
+
+    /// The Tiger problem: two start states (the tiger behind the left door or the right one),
+    /// what is heard drawn from the episode's seed, episodes truncated after ``max_steps``
+    /// decisions (by default the hidden-state benchmark's, 50).
+    #[staticmethod]
+    #[pyo3(signature = (max_steps=None))]
+    fn tiger(max_steps: Option<usize>) -> PyResult<Self> {
+        let protocol = Task::Tiger { depth: 0 }.trial_steps();
+        let max_steps = at_least_one("max_steps", max_steps.unwrap_or(protocol))?;
+        let names = tiger::OBSERVATIONS.map(String::from).to_vec();
+        Ok(PyEnv::new(
+            Box::new(Tiger::new(max_steps)),
+            "tiger".to_string(),
+            names,
+            Some(max_steps),
+        ))
     }
 
     /// Starts an episode; returns the first observation.
@@ -133,16 +275,21 @@ impl PyEnv {
         Ok(array1(py, &self.observation))
     }
 
-    /// One action; returns ``(observation, reward, terminated, truncated)``.
+    /// One action (an integer); returns ``(observation, reward, terminated, truncated)``.
     fn step<'py>(
         &mut self,
         py: Python<'py>,
-        action: usize,
+        action: &Bound<'py, PyAny>,
     ) -> PyResult<(Bound<'py, PyArray1<f64>>, f64, bool, bool)> {
+        let action = action_index(action, self.actions())?;
+        self.previous.copy_from_slice(&self.observation);
         let o = self
             .env
             .step(action, &mut self.observation)
             .map_err(errors::env)?;
+        if o.terminated && self.observation.iter().all(|&x| x == 0.0) {
+            self.observation.copy_from_slice(&self.previous);
+        }
         Ok((
             array1(py, &self.observation),
             o.reward,
@@ -169,16 +316,22 @@ impl PyEnv {
         self.env.action_names()
     }
 
-    /// The observation components' names (the sensations), in index order.
+    /// The observation components' names, in index order.
     #[getter]
-    fn observation_names(&self) -> Vec<&'static str> {
-        Sensation::ALL.iter().map(|s| s.name()).collect()
+    fn observation_names(&self) -> Vec<String> {
+        self.observation_names.clone()
     }
 
     /// Number of start states.
     #[getter]
     fn start_states(&self) -> usize {
         self.env.start_states()
+    }
+
+    /// The decisions after which the core truncates an episode (``None``: it never does).
+    #[getter]
+    fn max_episode_steps(&self) -> Option<usize> {
+        self.max_episode_steps
     }
 
     /// The task's or maze's name.

@@ -3,8 +3,10 @@
 //! it is, so that a caller can catch bad input apart from a diverging run.
 
 use pyo3::create_exception;
-use pyo3::exceptions::PyException;
+use pyo3::exceptions::{PyException, PyTypeError};
 use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyDict, PyTuple, PyType};
 use tth_core::{CheckpointError as CoreCheckpointError, TthError as CoreError};
 use tth_rl::{EnvError as CoreEnvError, RlError};
 
@@ -44,6 +46,43 @@ create_exception!(
     TthError,
     "An environment refused an action or a start state, or was stepped after its end."
 );
+
+/// `tth.ArgumentError`: an argument of the wrong type (an action given as `1.7`, `"1"` or
+/// `True`, a maze text given as a number). It is both a `TthError`, so that one `except`
+/// catches everything the package refuses, and a `TypeError`, which is what Python code
+/// expects of a wrong type. `create_exception!` takes one base, so the class is made once by
+/// calling `type` with both.
+static ARGUMENT_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
+
+/// The class `tth.ArgumentError` (made on first use).
+pub fn argument_error_type(py: Python<'_>) -> PyResult<&Bound<'_, PyType>> {
+    ARGUMENT_ERROR
+        .get_or_try_init(py, || {
+            let bases = PyTuple::new(
+                py,
+                [py.get_type::<TthError>(), py.get_type::<PyTypeError>()],
+            )?;
+            let namespace = PyDict::new(py);
+            namespace.set_item("__module__", "tth")?;
+            namespace.set_item(
+                "__doc__",
+                "An argument of the wrong type (a TthError and a TypeError).",
+            )?;
+            let made = py
+                .get_type::<PyType>()
+                .call1(("ArgumentError", bases, namespace))?;
+            Ok(made.cast_into::<PyType>()?.unbind())
+        })
+        .map(|t| t.bind(py))
+}
+
+/// An `ArgumentError` with `message`.
+pub fn wrong_type(py: Python<'_>, message: impl Into<String>) -> PyErr {
+    match argument_error_type(py) {
+        Ok(class) => PyErr::from_type(class.clone(), message.into()),
+        Err(e) => e,
+    }
+}
 
 /// Makes an exception of one class from a message.
 type Raise = fn(String) -> PyErr;

@@ -136,9 +136,7 @@ impl PyQLearner {
     /// A copy of the learner's network.
     #[getter]
     fn network(&self) -> PyTth {
-        PyTth {
-            net: self.learner.network().clone(),
-        }
+        PyTth::of(self.learner.network().clone())
     }
 }
 
@@ -199,17 +197,13 @@ impl PyContinualLearner {
     /// A copy of the long-term memory.
     #[getter]
     fn ltm(&self) -> PyTth {
-        PyTth {
-            net: self.learner.ltm().clone(),
-        }
+        PyTth::of(self.learner.ltm().clone())
     }
 
     /// A copy of the short-term memory.
     #[getter]
     fn stm(&self) -> PyTth {
-        PyTth {
-            net: self.learner.stm().clone(),
-        }
+        PyTth::of(self.learner.stm().clone())
     }
 
     /// Every replay into LTM so far (dicts: ``trial``, ``sweeps``, ``converged``, ...).

@@ -6,15 +6,19 @@
 //! - [`learners`]: `tth.QLearner` and `tth.ContinualLearner`;
 //! - [`envs`]: the Rust side of `tth.gym`'s environments;
 //! - [`convert`]: Python data to serde values and back, numpy arrays as slices;
-//! - [`errors`]: the exceptions, carrying the Rust messages.
+//! - [`errors`]: the exceptions, carrying the Rust messages;
+//! - [`files`]: the user's files, regular and at most 64 MiB;
+//! - [`checks`]: a network's widths and unit cap held to the command line's limits.
 //!
 //! Nothing in the workspace depends on this crate; it depends on `tth-core`, `tth-rl` and
 //! `tth-adapters` only through their public APIs.
 
+pub mod checks;
 pub mod convert;
 pub mod engine;
 pub mod envs;
 pub mod errors;
+pub mod files;
 pub mod learners;
 pub mod trainer;
 
@@ -36,6 +40,15 @@ mod module {
     use super::learners::{PyContinualLearner, PyQLearner};
     #[pymodule_export]
     use super::trainer::PyTrainer;
+    #[pymodule_export]
+    use super::files::read_input;
+
+    /// Adds `ArgumentError`, the one exception made at run time (two bases).
+    #[pymodule_init]
+    fn init(m: &pyo3::Bound<'_, pyo3::types::PyModule>) -> pyo3::PyResult<()> {
+        use pyo3::types::PyModuleMethods;
+        m.add("ArgumentError", super::errors::argument_error_type(m.py())?)
+    }
 
     /// The package's version (the workspace's).
     #[pymodule_export]

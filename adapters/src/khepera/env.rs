@@ -6,7 +6,7 @@ use super::behaviour::Driver;
 use super::light::LightClassifier;
 use super::run::{driver_for, run_action};
 use super::world::{SimConfig, World};
-use crate::maze::Maze;
+use crate::maze::{Heading, Maze, Pos, plan};
 use crate::vocab::{Action, Sensation};
 use tth_rl::env::{EnvError, Environment, Episode, Outcome, Space, check_start};
 
@@ -67,6 +67,9 @@ impl EnvConfig {
 #[derive(Debug, Clone)]
 pub struct KheperaEnv {
     template: World,
+    /// The start states: the cells and headings of the optimal path's decision points, in
+    /// order (start 0 is the maze's `S`); the maze's start alone if no goal can be reached.
+    starts: Vec<(Pos, Heading)>,
     world: Option<World>,
     light: LightClassifier,
     pub config: EnvConfig,
@@ -83,10 +86,15 @@ impl KheperaEnv {
     /// An environment on `maze` that perceives with the trained `light` classifier. The
     /// walls are built once; each trial clones them.
     pub fn new(maze: Maze, sim: SimConfig, light: LightClassifier, config: EnvConfig) -> Self {
+        let starts = match plan(&maze) {
+            Some(events) => events.iter().map(|e| (e.pos, e.heading)).collect(),
+            None => vec![(maze.start, maze.heading)],
+        };
         let template = World::new(maze, sim);
         KheperaEnv {
             driver: driver_for(&template),
             template,
+            starts,
             world: None,
             light,
             config,
@@ -141,13 +149,19 @@ impl Environment for KheperaEnv {
         Action::ALL.iter().map(|a| a.name().to_string()).collect()
     }
 
+    /// One start state per decision point of the optimal path: the robot placed at its cell,
+    /// facing the way the path arrives there.
+    fn start_states(&self) -> usize {
+        self.starts.len()
+    }
+
     fn reset(&mut self, episode: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
-        check_start(episode, 1)?;
+        check_start(episode, self.starts.len())?;
         let seed = episode.seed;
         let mut w = self.template.clone();
-        let m = &w.maze;
-        let (x, y) = m.centre(m.start);
-        let th = m.heading.angle();
+        let (cell, heading) = self.starts[episode.start];
+        let (x, y) = w.maze.centre(cell);
+        let th = heading.angle();
         let i = w.add_robot(x, y, th, seed);
         w.robots[i].record = self.record;
         let r = w.read(i);

@@ -1,7 +1,9 @@
 //! The decision-level path environment: the learner stands at the decision points of a
 //! [`PathTask`] one after another. The right action goes on to the next point; any other ends
 //! the trial without reward (the robot is lost); the right action at the last point, `stop` at
-//! the goal, ends it with reward 1. No randomness: the seed of `reset` changes nothing.
+//! the goal, ends it with reward 1. No randomness: the seed of `reset` changes nothing. Each
+//! decision point is a start state (start 0 is the task's first; start `k` begins the trial
+//! at the `k`-th, as a robot placed there would).
 
 use super::task::PathTask;
 use crate::vocab::{Action, Sensation};
@@ -52,10 +54,14 @@ impl Environment for PathEnv {
         Action::ALL.iter().map(|a| a.name().to_string()).collect()
     }
 
+    fn start_states(&self) -> usize {
+        self.task.events.len()
+    }
+
     fn reset(&mut self, episode: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
-        check_start(episode, 1)?;
-        self.position = Some(0);
-        self.observe(0, observation);
+        check_start(episode, self.task.events.len())?;
+        self.position = Some(episode.start);
+        self.observe(episode.start, observation);
         Ok(())
     }
 
@@ -119,5 +125,28 @@ mod tests {
         let t = env.step(Action::Stop.index(), &mut obs).unwrap();
         assert_eq!((t.reward, t.terminated), (0.0, true));
         assert_eq!(env.step(0, &mut obs), Err(EnvError::EpisodeOver));
+    }
+
+    #[test]
+    fn every_decision_point_is_a_start_state() {
+        let task = PathTask::fig1();
+        let mut env = PathEnv::new(task.clone());
+        assert_eq!(env.start_states(), 7);
+        let mut obs = [0.0; 4];
+        for (k, e) in task.events.iter().enumerate() {
+            env.reset(Episode::default().from_start(k), &mut obs).unwrap();
+            assert_eq!(obs, e.sensation.one_hot());
+            // From start k, the teacher's remaining actions earn the reward.
+            let mut last = None;
+            for rest in &task.events[k..] {
+                last = Some(env.step(rest.action.index(), &mut obs).unwrap());
+            }
+            assert_eq!(last.map(|o| (o.reward, o.terminated)), Some((1.0, true)));
+        }
+        let beyond = Episode::default().from_start(7);
+        assert!(matches!(
+            env.reset(beyond, &mut obs),
+            Err(EnvError::InvalidStart { .. })
+        ));
     }
 }

@@ -2,14 +2,18 @@
 
 The engine (:class:`Tth`), its supervised trainer (:class:`SupervisedTrainer`), the learners
 (:class:`QLearner`, :class:`ContinualLearner`) and, with Gymnasium installed, the registered
-environments ``tth.gym.KheperaMaze-v0`` and ``tth.gym.PathTask-v0`` (see :mod:`tth.gym`).
-Everything is computed by the Rust crates; errors carry their messages.
+environments ``tth.gym.PathTask-v0``, ``tth.gym.KheperaMaze-v0``, ``tth.gym.CheeseMaze-v0``,
+``tth.gym.TMaze-v0`` and ``tth.gym.Tiger-v0`` (see :mod:`tth.gym`). Everything is computed by
+the Rust crates; errors carry their messages, and every error the package raises is a
+:class:`TthError` (:class:`ArgumentError`, for an argument of the wrong type, is a
+``TypeError`` too).
 """
 
 from importlib.util import find_spec as _find_spec
 
 from ._tth import (
     VERSION as __version__,
+    ArgumentError,
     CheckpointError,
     ConfigError,
     ContinualLearner,
@@ -20,9 +24,11 @@ from ._tth import (
     SupervisedTrainer,
     Tth,
     TthError,
+    read_input,
 )
 
 __all__ = [
+    "ArgumentError",
     "CheckpointError",
     "ConfigError",
     "ContinualLearner",
@@ -33,6 +39,7 @@ __all__ = [
     "SupervisedTrainer",
     "Tth",
     "TthError",
+    "read_input",
 ]
 
 # With Gymnasium installed, `import tth` is enough for `gymnasium.make("tth.gym.PathTask-v0")`.
