@@ -29,9 +29,9 @@ pub fn to_json(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Value> {
     }
     if let Ok(f) = obj.cast::<PyFloat>() {
         let x = f.value();
-        return Number::from_f64(x)
-            .map(Value::Number)
-            .ok_or_else(|| crate::errors::ConfigError::new_err(format!("{what}: {x} is not a finite number")));
+        return Number::from_f64(x).map(Value::Number).ok_or_else(|| {
+            crate::errors::ConfigError::new_err(format!("{what}: {x} is not a finite number"))
+        });
     }
     if let Ok(s) = obj.cast::<PyString>() {
         return Ok(Value::String(s.extract::<String>()?));
@@ -39,9 +39,9 @@ pub fn to_json(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Value> {
     if let Ok(d) = obj.cast::<PyDict>() {
         let mut map = Map::new();
         for (k, v) in d.iter() {
-            let key: String = k
-                .extract()
-                .map_err(|_| crate::errors::wrong_type(obj.py(), format!("{what}: keys must be strings")))?;
+            let key: String = k.extract().map_err(|_| {
+                crate::errors::wrong_type(obj.py(), format!("{what}: keys must be strings"))
+            })?;
             let inner = format!("{what}.{key}");
             map.insert(key, to_json(&v, &inner)?);
         }
@@ -57,14 +57,17 @@ pub fn to_json(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Value> {
     }
     // numpy scalars and anything else that knows how to be a float.
     if let Ok(x) = obj.extract::<f64>() {
-        return Number::from_f64(x)
-            .map(Value::Number)
-            .ok_or_else(|| crate::errors::ConfigError::new_err(format!("{what}: {x} is not a finite number")));
+        return Number::from_f64(x).map(Value::Number).ok_or_else(|| {
+            crate::errors::ConfigError::new_err(format!("{what}: {x} is not a finite number"))
+        });
     }
-    Err(crate::errors::wrong_type(obj.py(), format!(
-        "{what}: cannot use a {} here (dicts, lists, numbers, strings and None only)",
-        obj.get_type().name()?
-    )))
+    Err(crate::errors::wrong_type(
+        obj.py(),
+        format!(
+            "{what}: cannot use a {} here (dicts, lists, numbers, strings and None only)",
+            obj.get_type().name()?
+        ),
+    ))
 }
 
 /// A JSON value as plain Python data.

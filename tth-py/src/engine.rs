@@ -244,7 +244,9 @@ impl PyTth {
     /// configuration's ``growth`` table).
     fn set_growth(&mut self, growth: &Bound<'_, PyAny>) -> PyResult<()> {
         let growth: GrowthConfig = from_python(growth, "growth")?;
-        self.net.set_growth(checks::growth(growth)).map_err(errors::engine)
+        self.net
+            .set_growth(checks::growth(growth))
+            .map_err(errors::engine)
     }
 
     /// The network alone, in the engine's checkpoint frame (what ``Tth::to_bytes`` writes;
@@ -275,9 +277,8 @@ impl PyTth {
     fn load(path: &Bound<'_, PyAny>) -> PyResult<Self> {
         let path = files::path_of(path)?;
         let bytes = files::read_regular(&path)?;
-        let mut net = Tth::from_bytes(&bytes).map_err(|e| {
-            errors::CheckpointError::new_err(format!("{}: {e}", path.display()))
-        })?;
+        let mut net = Tth::from_bytes(&bytes)
+            .map_err(|e| errors::CheckpointError::new_err(format!("{}: {e}", path.display())))?;
         checks::network(&mut net)?;
         Ok(PyTth::of(net))
     }

@@ -49,7 +49,10 @@ impl std::fmt::Debug for PyEnv {
 
 /// The names of the path task's and the robot's observations.
 fn sensation_names() -> Vec<String> {
-    Sensation::ALL.iter().map(|s| s.name().to_string()).collect()
+    Sensation::ALL
+        .iter()
+        .map(|s| s.name().to_string())
+        .collect()
 }
 
 impl PyEnv {

@@ -18,7 +18,8 @@ pub const MAX_FILE_BYTES: u64 = Limits::DEFAULT.max_file_bytes;
 /// `InputError` naming the file.
 pub fn read_regular(path: &Path) -> PyResult<Vec<u8>> {
     let shown = path.display();
-    let fail = |e: std::io::Error| errors::InputError::new_err(format!("{shown}: cannot read: {e}"));
+    let fail =
+        |e: std::io::Error| errors::InputError::new_err(format!("{shown}: cannot read: {e}"));
     // `metadata` follows links but opens nothing: a FIFO is refused before `open` can block.
     let meta = fs::metadata(path).map_err(fail)?;
     if !meta.is_file() {

@@ -37,11 +37,11 @@ mod module {
         CheckpointError, ConfigError, DivergenceError, EnvError, InputError, TthError,
     };
     #[pymodule_export]
+    use super::files::read_input;
+    #[pymodule_export]
     use super::learners::{PyContinualLearner, PyQLearner};
     #[pymodule_export]
     use super::trainer::PyTrainer;
-    #[pymodule_export]
-    use super::files::read_input;
 
     /// Adds `ArgumentError`, the one exception made at run time (two bases).
     #[pymodule_init]

@@ -134,7 +134,8 @@ mod tests {
         assert_eq!(env.start_states(), 7);
         let mut obs = [0.0; 4];
         for (k, e) in task.events.iter().enumerate() {
-            env.reset(Episode::default().from_start(k), &mut obs).unwrap();
+            env.reset(Episode::default().from_start(k), &mut obs)
+                .unwrap();
             assert_eq!(obs, e.sensation.one_hot());
             // From start k, the teacher's remaining actions earn the reward.
             let mut last = None;
