@@ -5,6 +5,7 @@
 //! - [`trainer`]: `tth.SupervisedTrainer` on lists of numpy sequences;
 //! - [`learners`]: `tth.QLearner` and `tth.ContinualLearner`;
 //! - [`envs`]: the Rust side of `tth.gym`'s environments;
+//! - [`sequences`]: the data of `tth sequences` for learners in Python (the PyTorch peers);
 //! - [`convert`]: Python data to serde values and back, numpy arrays as slices;
 //! - [`errors`]: the exceptions, carrying the Rust messages.
 //!
@@ -16,6 +17,7 @@ pub mod engine;
 pub mod envs;
 pub mod errors;
 pub mod learners;
+pub mod sequences;
 pub mod trainer;
 
 use pyo3::prelude::*;
@@ -34,6 +36,8 @@ mod module {
     };
     #[pymodule_export]
     use super::learners::{PyContinualLearner, PyQLearner};
+    #[pymodule_export]
+    use super::sequences::sequence_data;
     #[pymodule_export]
     use super::trainer::PyTrainer;
 

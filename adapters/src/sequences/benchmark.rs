@@ -154,6 +154,29 @@ impl TthSetup {
     }
 }
 
+/// The two random streams of a Reber run of `seed`: the training strings' and the fresh test
+/// strings'. Every Reber run, and [`reber_strings`], draws from these two alone.
+pub fn reber_rngs(seed: u64) -> (ChaCha8Rng, ChaCha8Rng) {
+    (rng(seed, Stream::Training), rng(seed, Stream::Test))
+}
+
+/// The first `train` training strings and the first `test` fresh test strings that a Reber run
+/// of `seed` presents, in order: the same data for a learner outside this crate (the PyTorch
+/// peers read them through the Python package), so that nobody re-implements the grammar.
+pub fn reber_strings(
+    seed: u64,
+    train: usize,
+    test: usize,
+) -> (Vec<LabelledSequence>, Vec<LabelledSequence>) {
+    let (mut train_rng, mut test_rng) = reber_rngs(seed);
+    (
+        (0..train)
+            .map(|_| reber::stream_string(&mut train_rng))
+            .collect(),
+        (0..test).map(|_| reber::stream_string(&mut test_rng)).collect(),
+    )
+}
+
 /// Ring's Reber protocol for any learner.
 pub fn reber_run<L: SequenceLearner + ?Sized>(
     learner: &mut L,
@@ -162,11 +185,12 @@ pub fn reber_run<L: SequenceLearner + ?Sized>(
     progress: &mut dyn FnMut(u64),
 ) -> Result<RunRecord, SequenceError> {
     let start = Instant::now();
+    let (mut train_rng, mut test_rng) = reber_rngs(seed);
     let outcome = protocol.run(
         learner,
         &reber::stream_string,
-        &mut rng(seed, Stream::Training),
-        &mut rng(seed, Stream::Test),
+        &mut train_rng,
+        &mut test_rng,
         progress,
     )?;
     Ok(RunRecord {
@@ -329,4 +353,57 @@ pub fn embedded_reber_elman(
     let (train, test) = embedded_reber_sets(seed);
     let mut net = ElmanNet::new(config, &mut rng(seed, Stream::Weights))?;
     epoch_run(&mut net, seed, protocol, &train, &test, progress)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A learner that predicts nothing and remembers every symbol it was shown.
+    struct Recorder {
+        seen: Vec<usize>,
+        outputs: Vec<f64>,
+    }
+
+    impl SequenceLearner for Recorder {
+        fn reset(&mut self) {}
+        fn observe(&mut self, symbol: usize) -> Result<&[f64], SequenceError> {
+            self.seen.push(symbol);
+            Ok(&self.outputs)
+        }
+        fn learn(&mut self, _next: usize) -> Result<(), SequenceError> {
+            Ok(())
+        }
+        fn units(&self) -> usize {
+            0
+        }
+        fn height(&self) -> usize {
+            1
+        }
+    }
+
+    #[test]
+    fn the_exported_strings_are_the_ones_a_run_presents() {
+        let protocol = StreamProtocol {
+            test_strings: 20,
+            ..StreamProtocol::ring1993(60)
+        };
+        for seed in [1, 7] {
+            let mut recorder = Recorder {
+                seen: Vec::new(),
+                outputs: vec![0.0; SYMBOLS.len()],
+            };
+            // All outputs tie, so no string is right and all 60 are presented, then the test.
+            let record = reber_run(&mut recorder, seed, &protocol, &mut |_| {}).unwrap();
+            assert_eq!((record.solved, record.presentations), (false, 60));
+            let (train, test) = reber_strings(seed, 60, 20);
+            let exported: Vec<usize> = train
+                .iter()
+                .chain(&test)
+                .flat_map(|s| s.symbols.iter().copied())
+                .collect();
+            assert_eq!(recorder.seen, exported, "seed {seed}");
+        }
+        assert_ne!(reber_strings(1, 5, 0).0, reber_strings(2, 5, 0).0);
+    }
 }

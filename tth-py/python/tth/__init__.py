@@ -3,7 +3,8 @@
 The engine (:class:`Tth`), its supervised trainer (:class:`SupervisedTrainer`), the learners
 (:class:`QLearner`, :class:`ContinualLearner`) and, with Gymnasium installed, the registered
 environments ``tth.gym.KheperaMaze-v0`` and ``tth.gym.PathTask-v0`` (see :mod:`tth.gym`).
-Everything is computed by the Rust crates; errors carry their messages.
+``sequence_data`` hands out the strings of ``tth sequences`` for a seed, for learners written
+in Python. Everything is computed by the Rust crates; errors carry their messages.
 """
 
 from importlib.util import find_spec as _find_spec
@@ -20,6 +21,7 @@ from ._tth import (
     SupervisedTrainer,
     Tth,
     TthError,
+    sequence_data,
 )
 
 __all__ = [
@@ -33,6 +35,7 @@ __all__ = [
     "SupervisedTrainer",
     "Tth",
     "TthError",
+    "sequence_data",
 ]
 
 # With Gymnasium installed, `import tth` is enough for `gymnasium.make("tth.gym.PathTask-v0")`.

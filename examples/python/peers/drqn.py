@@ -1,0 +1,336 @@
+"""A recurrent Q-network peer (GRU or LSTM) on the project's Gymnasium environments, beside
+tth's learners in the same run and on the same environments.
+
+Tasks (``TASK``):
+
+- ``fig1``: ``tth.gym.PathTask-v0``, the paper's Fig. 1, from scratch: trials until the greedy
+  policy earns the reward (``stop`` at the goal).
+- ``fig5``: Fig. 1 from scratch as above, then the changed goal of Fig. 5
+  (``data/tasks/fig5.json``) with the same network: trials on Fig. 5 until its greedy policy
+  earns the reward.
+- ``khepera``: ``tth.gym.KheperaMaze-v0``, the simulated robot in the Fig. 1 maze, from
+  scratch (greedy checks on a fixed noise seed per check).
+- ``tmaze``: ``tth.gym.TMaze-v0`` (``--length N``), Bakker's T-maze: environment steps until
+  the greedy policy is optimal from both starts (``N`` moves east and the right turn). tth's
+  Q-learner is run by ``tth bench-rl tmaze`` in the same command.
+
+The peer: the observation and the previous action (one-hot, zero at the start) into a
+one-layer GRU or LSTM of ``--hidden`` units (16) and a linear read-out of one utility per
+action. Epsilon-greedy with a fixed ``--epsilon`` (0.1). Whole-episode replay: every episode
+is stored (the last ``--capacity``, 1,000), and after each one ``--batch`` (16) stored episodes
+are replayed whole from the reset state (Adam, ``--lr`` 0.001, Huber loss, one step) towards
+``r + gamma max_a Q_target`` (no bootstrap after a terminal step, a bootstrap after a truncated
+one); the target network is copied every ``--target-every`` (20) episodes. Gamma is the task's:
+0.91 for the paper's tasks, 0.98 for the T-maze (``tth bench-rl``'s). None of these constants
+was tuned on the seeds reported. Trials (episodes) and environment steps of learning are both
+reported; the greedy checks after every trial learn nothing and are not counted.
+
+``--trial-rule RULE`` is handed to the environment as ``trial_rule=RULE`` when its constructor
+takes it (an environment without the keyword is refused rather than silently run on another
+rule).
+
+    nice -n 10 python examples/python/peers/drqn.py fig1 --runs 5
+    nice -n 10 python examples/python/peers/drqn.py tmaze --length 10 --runs 3
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import inspect
+import json
+import sys
+import time
+from pathlib import Path
+
+import gymnasium
+import numpy as np
+import torch
+from torch import nn
+
+import tth
+
+from fastcell import FastCell
+from common import REPO, fmt, median, one_thread, provenance, run_tth_json, seeds_of
+
+ENV_IDS = {
+    "fig1": "tth.gym.PathTask-v0",
+    "fig5": "tth.gym.PathTask-v0",
+    "khepera": "tth.gym.KheperaMaze-v0",
+    "tmaze": "tth.gym.TMaze-v0",
+}
+FIG5_TASK = REPO / "data" / "tasks" / "fig5.json"
+# The network of tth's learners from scratch (as examples/python/sb3_vs_tth.py).
+UTILITIES = {"inputs": 4, "outputs": 4, "growth": {"rule": {"difference": {"theta": 0.01}}}}
+CELLS = {"gru": nn.GRU, "lstm": nn.LSTM}
+
+
+def make_env(task: str, args, **extra):
+    """The task's Gymnasium environment, with the trial rule when one was asked for."""
+    env_id = ENV_IDS[task]
+    if env_id not in gymnasium.registry:
+        sys.exit(f"error: {env_id} is not registered by this tth package")
+    kwargs = dict(extra)
+    if task == "tmaze":
+        kwargs["length"] = args.length
+    if args.trial_rule is not None:
+        entry = gymnasium.registry[env_id].entry_point
+        params = inspect.signature(entry).parameters if callable(entry) else {}
+        if "trial_rule" not in params:
+            sys.exit(f"error: --trial-rule: {env_id} takes no trial_rule keyword in this build")
+        kwargs["trial_rule"] = args.trial_rule
+    return gymnasium.make(env_id, **kwargs)
+
+
+def episode_cap(env, default: int) -> int:
+    spec = env.spec
+    return spec.max_episode_steps if spec and spec.max_episode_steps else default
+
+
+class QNet(nn.Module):
+    def __init__(self, cell: str, observations: int, actions: int, hidden: int):
+        super().__init__()
+        self.rnn = CELLS[cell](observations + actions, hidden, batch_first=True)
+        self.out = nn.Linear(hidden, actions)
+
+    def forward(self, x, state=None):
+        y, state = self.rnn(x, state)
+        return self.out(y), state
+
+
+class Drqn:
+    """The recurrent Q-network learner with whole-episode replay."""
+
+    def __init__(self, cell, observations, actions, args, gamma, seed):
+        torch.manual_seed(seed)
+        self.rng = np.random.Generator(np.random.PCG64(seed))
+        self.net = QNet(cell, observations, actions, args.hidden)
+        self.target = copy.deepcopy(self.net)
+        self.opt = torch.optim.Adam(self.net.parameters(), lr=args.lr)
+        self.actions, self.obs_size = actions, observations
+        self.args, self.gamma = args, gamma
+        self.fast = FastCell(self.net.rnn, self.net.out)
+        self.memory: list[tuple[np.ndarray, np.ndarray, np.ndarray, bool]] = []
+        self.episodes = 0
+
+    def row(self, obs, prev_action):
+        x = np.zeros(self.obs_size + self.actions, dtype=np.float32)
+        x[: self.obs_size] = obs
+        if prev_action is not None:
+            x[self.obs_size + prev_action] = 1.0
+        return x
+
+    def run(self, env, explore: bool, seed: int, start: int, cap: int):
+        """One episode; returns (reward sum, steps, rows, actions, rewards, terminated)."""
+        obs, _ = env.reset(seed=seed, options={"start": start})
+        state = self.fast.initial()
+        rows, actions, rewards = [self.row(obs, None)], [], []
+        terminated = False
+        for _ in range(cap):
+            q, state = self.fast.step(rows[-1].astype(np.float64), state)
+            if explore and self.rng.random() < self.args.epsilon:
+                a = int(self.rng.integers(self.actions))
+            else:
+                a = int(q.argmax())
+            obs, r, terminated, truncated, _ = env.step(a)
+            actions.append(a)
+            rewards.append(float(r))
+            rows.append(self.row(obs, a))
+            if terminated or truncated:
+                break
+        return sum(rewards), len(actions), np.stack(rows), np.array(actions), np.array(rewards, dtype=np.float32), terminated
+
+    def remember_and_learn(self, rows, actions, rewards, terminated):
+        self.memory.append((rows, actions, rewards, terminated))
+        if len(self.memory) > self.args.capacity:
+            self.memory.pop(0)
+        self.episodes += 1
+        picks = self.rng.integers(len(self.memory), size=min(self.args.batch, len(self.memory)))
+        batch = [self.memory[int(i)] for i in picks]
+        longest = max(len(b[1]) for b in batch)
+        x = torch.zeros(len(batch), longest + 1, self.obs_size + self.actions)
+        a = torch.zeros(len(batch), longest, dtype=torch.long)
+        r = torch.zeros(len(batch), longest)
+        mask = torch.zeros(len(batch), longest)
+        cont = torch.zeros(len(batch), longest)
+        for i, (rw, ac, rew, term) in enumerate(batch):
+            n = len(ac)
+            x[i, : n + 1] = torch.from_numpy(rw)
+            a[i, :n] = torch.from_numpy(ac)
+            r[i, :n] = torch.from_numpy(rew)
+            mask[i, :n] = 1.0
+            cont[i, :n] = 1.0
+            if term:
+                cont[i, n - 1] = 0.0
+        q, _ = self.net(x)
+        with torch.no_grad():
+            q_next, _ = self.target(x)
+            y = r + self.gamma * cont * q_next[:, 1:].max(dim=2).values
+        chosen = q[:, :-1].gather(2, a.unsqueeze(2)).squeeze(2)
+        loss = (nn.functional.smooth_l1_loss(chosen, y, reduction="none") * mask).sum() / mask.sum()
+        self.opt.zero_grad()
+        loss.backward()
+        self.opt.step()
+        if not torch.isfinite(loss):
+            raise FloatingPointError("the recurrent Q-network diverged (loss not finite)")
+        self.fast = FastCell(self.net.rnn, self.net.out)
+        if self.episodes % self.args.target_every == 0:
+            self.target.load_state_dict(self.net.state_dict())
+
+
+def greedy_solves(learner: Drqn, env, task: str, args, check: int) -> bool:
+    cap = episode_cap(env, args.max_decisions)
+    if task == "tmaze":
+        for start in (0, 1):
+            ret, steps, *_ = learner.run(env, False, check, start, cap)
+            if not (ret == 4.0 and steps == args.length + 1):
+                return False
+        return True
+    ret, *_ = learner.run(env, False, check, 0, cap)
+    return ret > 0
+
+
+def peer_phase(learner: Drqn, env, task, args, seed, trial_budget, step_budget):
+    """Trials until the greedy policy solves `env`: (trials or None, steps spent)."""
+    cap = episode_cap(env, args.max_decisions)
+    starts = 2 if task == "tmaze" else 1
+    trials = steps = 0
+    # Checked before the first trial too: after Fig. 1 the network may already take Fig. 5.
+    if greedy_solves(learner, env, task, args, seed * 7_919):
+        return 0, 0
+    while trials < trial_budget and steps < step_budget:
+        start = int(learner.rng.integers(starts))
+        _, n, rows, actions, rewards, term = learner.run(env, True, seed * 1_000_003 + trials, start, cap)
+        trials += 1
+        steps += n
+        learner.remember_and_learn(rows, actions, rewards, term)
+        if greedy_solves(learner, env, task, args, seed * 7_919 + trials):
+            return trials, steps
+    return None, steps
+
+
+def peer_run(cell, task, args, seed):
+    env = make_env("fig1" if task == "fig5" else task, args)
+    gamma = 0.98 if task == "tmaze" else 0.91
+    learner = Drqn(cell, env.observation_space.shape[0], env.action_space.n, args, gamma, seed)
+    t0 = time.perf_counter()
+    trials, steps = peer_phase(learner, env, task, args, seed, args.max_trials, args.max_steps)
+    out = {"seed": seed, "trials": trials, "steps": steps}
+    if task == "fig5":
+        out = {"seed": seed, "fig1_trials": trials, "fig1_steps": steps, "trials": None, "steps": 0}
+        if trials is not None:
+            env5 = make_env("fig5", args, task=str(FIG5_TASK))
+            t5, s5 = peer_phase(learner, env5, "fig5", args, seed + 500_000, args.max_trials, args.max_steps)
+            out.update(trials=t5, steps=s5)
+    out["seconds"] = time.perf_counter() - t0
+    return out
+
+
+def tth_phase(learner, env, continual: bool, budget: int):
+    """Trials of a tth learner until its greedy path solves `env`: (trials or None, steps)."""
+    trials = steps = 0
+    solved = learner.greedy(env)["solved"]
+    while not solved and trials < budget:
+        trials += 1
+        record = learner.trial(env, number=trials, seed=trials)
+        steps += record["step_count"]
+        # LTM changes only when a rewarded trial is replayed into it: judge it then.
+        if not continual or record["solved"]:
+            solved = learner.greedy(env)["solved"]
+    return (trials if solved else None), steps
+
+
+def tth_run(kind, task, args, seed):
+    env = make_env("fig1" if task == "fig5" else task, args)
+    net = tth.Tth(UTILITIES)
+    learner = tth.ContinualLearner(net, seed=seed) if kind == "continual" else tth.QLearner(net, seed=seed)
+    t0 = time.perf_counter()
+    trials, steps = tth_phase(learner, env, kind == "continual", args.max_trials)
+    out = {"seed": seed, "trials": trials, "steps": steps}
+    if task == "fig5":
+        out = {"seed": seed, "fig1_trials": trials, "fig1_steps": steps, "trials": None, "steps": 0}
+        if trials is not None:
+            env5 = make_env("fig5", args, task=str(FIG5_TASK))
+            t5, s5 = tth_phase(learner, env5, kind == "continual", args.max_trials)
+            out.update(trials=t5, steps=s5)
+    out["seconds"] = time.perf_counter() - t0
+    return out
+
+
+def tmaze_tth(args, seeds):
+    """`tth bench-rl tmaze` with the same seeds and budget: its TTH Q-learner's runs."""
+    report = run_tth_json(["bench-rl", "tmaze", "--length", str(args.length), "--seed", str(seeds[0]),
+                           "--runs", str(len(seeds)), "--budget", str(args.max_steps)])
+    out = {}
+    for learner in report["learners"]:
+        out[f"tth {learner['learner']}"] = [
+            {"seed": r["seed"], "trials": r.get("trials") if r["solved"] else None,
+             "steps": r["steps"], "units": r.get("units"), "height": r.get("height")}
+            for r in learner["runs"]
+        ]
+    return out
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("task", choices=list(ENV_IDS))
+    p.add_argument("--length", type=int, help="the T-maze's corridor (tmaze)")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--runs", type=int, default=5)
+    p.add_argument("--cells", nargs="+", default=["gru", "lstm"], choices=list(CELLS))
+    p.add_argument("--hidden", type=int, default=16)
+    p.add_argument("--epsilon", type=float, default=0.1)
+    p.add_argument("--lr", type=float, default=1e-3)
+    p.add_argument("--batch", type=int, default=16)
+    p.add_argument("--capacity", type=int, default=1000)
+    p.add_argument("--target-every", type=int, default=20)
+    p.add_argument("--max-trials", type=int, default=5000, help="trials per phase (path tasks)")
+    p.add_argument("--max-steps", type=int, help="environment steps per phase (T-maze: 500,000)")
+    p.add_argument("--max-decisions", type=int, default=100,
+                   help="decisions per episode when the environment sets no limit")
+    p.add_argument("--trial-rule", help="passed to the environment as trial_rule=")
+    p.add_argument("--no-tth", action="store_true", help="run the peer alone")
+    p.add_argument("--json", help="write every run's record here")
+    args = p.parse_args(argv)
+    if (args.task == "tmaze") != (args.length is not None):
+        p.error("--length is for the T-maze, and the T-maze needs it")
+    if args.max_steps is None:
+        args.max_steps = 500_000 if args.task == "tmaze" else 10**12
+    if args.task == "tmaze":
+        args.max_trials = 10**12
+    one_thread()
+    seeds = seeds_of(args.seed, args.runs)
+    report = {"provenance": provenance(), "task": args.task, "seeds": seeds, "models": {},
+              "trial_rule": args.trial_rule, "settings": {k: v for k, v in vars(args).items() if k != "json"}}
+    if not args.no_tth:
+        if args.task == "tmaze":
+            report["models"].update(tmaze_tth(args, seeds))
+        else:
+            for kind in ("continual", "q"):
+                report["models"][f"tth {kind}"] = [tth_run(kind, args.task, args, s) for s in seeds]
+    for cell in args.cells:
+        runs = []
+        for s in seeds:
+            runs.append(peer_run(cell, args.task, args, s))
+            print(f"{cell} seed {s}: {runs[-1]}", file=sys.stderr, flush=True)
+        report["models"][f"{cell.upper()}-{args.hidden} recurrent Q-network"] = runs
+
+    what = {"fig1": "Fig. 1 from scratch", "fig5": "Fig. 5 after Fig. 1 (Fig. 5's trials)",
+            "khepera": "the simulated maze (Fig. 1) from scratch", "tmaze": f"T-maze N = {args.length}"}
+    budget = f"{args.max_steps:,} steps" if args.task == "tmaze" else f"{args.max_trials:,} trials"
+    print(f"\n{what[args.task]}, seeds {seeds[0]}-{seeds[-1]}, budget {budget} per phase, trial rule "
+          f"{args.trial_rule or 'the environment default'}, torch {torch.__version__}, one thread\n")
+    print("| learner | solved | median trials | median steps | most steps |")
+    print("|---|---|---|---|---|")
+    for name, runs in report["models"].items():
+        ok = [r for r in runs if r["trials"] is not None]
+        most = max((r["steps"] for r in ok), default=None)
+        print(f"| {name} | {len(ok)} of {len(runs)} | {fmt(median([r['trials'] for r in ok]), 0)} | "
+              f"{fmt(median([r['steps'] for r in ok]), 0)} | {fmt(most, 0)} |")
+    if args.json:
+        Path(args.json).write_text(json.dumps(report, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
