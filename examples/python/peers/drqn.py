@@ -212,7 +212,7 @@ def peer_phase(learner: Drqn, env, task, args, seed, trial_budget, step_budget):
 def peer_run(cell, task, args, seed):
     env = make_env("fig1" if task == "fig5" else task, args)
     gamma = 0.98 if task == "tmaze" else 0.91
-    learner = Drqn(cell, env.observation_space.shape[0], env.action_space.n, args, gamma, seed)
+    learner = Drqn(cell, int(env.observation_space.shape[0]), int(env.action_space.n), args, gamma, seed)
     t0 = time.perf_counter()
     trials, steps = peer_phase(learner, env, task, args, seed, args.max_trials, args.max_steps)
     out = {"seed": seed, "trials": trials, "steps": steps}
