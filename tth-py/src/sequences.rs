@@ -6,10 +6,10 @@
 use crate::errors;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use tth_adapters::sequences::{LabelledSequence, SymbolSet};
 use tth_adapters::sequences::benchmark::{embedded_reber_sets, reber_strings};
 use tth_adapters::sequences::gap::{GapTask, MAX_GAP};
 use tth_adapters::sequences::reber::SYMBOLS;
+use tth_adapters::sequences::{LabelledSequence, SymbolSet};
 
 /// The most strings one call hands out: far beyond any run's budget, small enough that a typo
 /// cannot fill the memory.
@@ -22,7 +22,11 @@ fn sequence_dict<'py>(py: Python<'py>, seq: &LabelledSequence) -> PyResult<Bound
     let legal: Vec<Vec<usize>> = seq
         .legal
         .iter()
-        .map(|set| (0..SymbolSet::CAPACITY).filter(|&s| set.contains(s)).collect())
+        .map(|set| {
+            (0..SymbolSet::CAPACITY)
+                .filter(|&s| set.contains(s))
+                .collect()
+        })
         .collect();
     d.set_item("symbols", seq.symbols.clone())?;
     d.set_item("next", seq.next.clone())?;

@@ -173,7 +173,9 @@ pub fn reber_strings(
         (0..train)
             .map(|_| reber::stream_string(&mut train_rng))
             .collect(),
-        (0..test).map(|_| reber::stream_string(&mut test_rng)).collect(),
+        (0..test)
+            .map(|_| reber::stream_string(&mut test_rng))
+            .collect(),
     )
 }
 
