@@ -65,13 +65,13 @@ UTILITIES = {"inputs": 4, "outputs": 4, "growth": {"rule": {"difference": {"thet
 CELLS = {"gru": nn.GRU, "lstm": nn.LSTM}
 
 
-def make_env(task: str, args, **extra):
-    """The task's Gymnasium environment, with the trial rule when one was asked for."""
-    env_id = ENV_IDS[task]
+def make_env(name: str, args, **extra):
+    """The Gymnasium environment of task `name`, with the trial rule when one was asked for."""
+    env_id = ENV_IDS[name]
     if env_id not in gymnasium.registry:
         sys.exit(f"error: {env_id} is not registered by this tth package")
     kwargs = dict(extra)
-    if task == "tmaze":
+    if name == "tmaze":
         kwargs["length"] = args.length
     if args.trial_rule is not None:
         entry = gymnasium.registry[env_id].entry_point
