@@ -7,6 +7,8 @@ environments ``tth.gym.PathTask-v0``, ``tth.gym.KheperaMaze-v0``, ``tth.gym.Chee
 the Rust crates; errors carry their messages, and every error the package raises is a
 :class:`TthError` (:class:`ArgumentError`, for an argument of the wrong type, is a
 ``TypeError`` too).
+``sequence_data`` hands out the strings of ``tth sequences`` for a seed, for learners written
+in Python.
 """
 
 from importlib.util import find_spec as _find_spec
@@ -25,6 +27,7 @@ from ._tth import (
     Tth,
     TthError,
     read_input,
+    sequence_data,
 )
 
 __all__ = [
@@ -40,6 +43,7 @@ __all__ = [
     "Tth",
     "TthError",
     "read_input",
+    "sequence_data",
 ]
 
 # With Gymnasium installed, `import tth` is enough for `gymnasium.make("tth.gym.PathTask-v0")`.

@@ -40,6 +40,13 @@ class EnvError(TthError): ...
 class ArgumentError(TthError, TypeError): ...
 
 def read_input(path: _Path) -> bytes: ...
+def sequence_data(
+    task: str,
+    seed: int = 1,
+    strings: int = 0,
+    test_strings: int = 128,
+    gap: Optional[int] = None,
+) -> _Dict: ...
 
 @final
 class Tth:
