@@ -174,7 +174,7 @@ fn sequences_of_six_tasks_change_in_turn_and_never_repeat_a_task() {
     for kind in Kind::ALL {
         for n in [4, 8, 12, 16] {
             for seed in 1..=3 {
-                let seq = generate_sequence(kind, n, seed, 6).unwrap();
+                let seq = generate_sequence(kind, n, seed, 6, false).unwrap();
                 assert_eq!(seq.mazes.len(), 6);
                 assert_eq!(seq.changes.len(), 5);
                 let family = generate_family(kind, n, seed).unwrap();
@@ -199,7 +199,7 @@ fn sequences_of_six_tasks_change_in_turn_and_never_repeat_a_task() {
                             .ends_with(&format!("{}-moved", c.name()))
                     );
                 }
-                assert_eq!(generate_sequence(kind, n, seed, 6).unwrap(), seq);
+                assert_eq!(generate_sequence(kind, n, seed, 6, false).unwrap(), seq);
             }
         }
     }

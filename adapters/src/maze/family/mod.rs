@@ -25,6 +25,7 @@ mod change;
 mod junction;
 mod kind;
 mod lamps;
+mod observable;
 mod route;
 mod sequence;
 mod sketch;
@@ -40,7 +41,7 @@ use kind::Recipe;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
-use sketch::{Frame, Sketch};
+use sketch::{At, Frame, Sketch};
 
 /// The fewest significant events a generated maze can have: the start, two decisions, the
 /// goal. With one decision a maze of corners has no side corridor and no room on its route
@@ -148,14 +149,26 @@ pub fn generate(spec: &GenSpec) -> Result<Maze, GenError> {
 /// The sensations and actions of the optimal path of a sound sketch (every cell beside at
 /// most one lamp, the start facing an open way); `None` if unsound or unsolvable.
 fn judge(sketch: &Sketch) -> Option<Vec<(Sensation, Action)>> {
-    let maze = sketch.render("", Frame::around([sketch]));
+    Some(
+        judge_at(sketch)?
+            .into_iter()
+            .map(|(_, s, a)| (s, a))
+            .collect(),
+    )
+}
+
+/// [`judge`] with the cell of the sketch where each event happens.
+fn judge_at(sketch: &Sketch) -> Option<Vec<(At, Sensation, Action)>> {
+    let frame = Frame::around([sketch]);
+    let maze = sketch.render("", frame);
     if !maze.open(maze.start, maze.heading) || !ambiguous_cells(&maze).is_empty() {
         return None;
     }
+    let back = |(r, c): (usize, usize)| (r as i32 + frame.top, c as i32 + frame.left);
     Some(
         plan(&maze)?
             .iter()
-            .map(|e| (e.sensation, e.action))
+            .map(|e| (back(e.pos), e.sensation, e.action))
             .collect(),
     )
 }
