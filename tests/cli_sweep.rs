@@ -103,17 +103,29 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
     assert_eq!(wrong.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&wrong.stderr).contains("holds shard 0/3, not shard 1/3"));
     let report = ok(&tth(&["sweep", "report", merged.to_str().unwrap()]));
+    let mut classes_seen = std::collections::BTreeSet::new();
     for learner in ["continual", "q", "scratch", "tabular"] {
-        // Pairs and the lifelong sequence of five tasks, never pooled.
-        for tasks in [2, 5] {
+        // Pairs and the lifelong sequence of five tasks, solvable and aliased: never pooled.
+        for (tasks, class) in [2, 5]
+            .into_iter()
+            .flat_map(|t| ["solvable", "aliased"].map(|c| (t, c)))
+        {
             let mine: Vec<&RunRecord> = reference
                 .values()
-                .filter(|r| r.entry.learner.name == learner && r.entry.tasks.len() == tasks)
+                .filter(|r| {
+                    r.entry.learner.name == learner
+                        && r.entry.tasks.len() == tasks
+                        && r.solvability() == class
+                })
                 .collect();
+            let n = mine.len();
+            if n == 0 {
+                continue;
+            }
+            classes_seen.insert(class);
             let k = mine.iter().filter(|r| r.success()).count();
             let learned = mine.iter().filter(|r| r.learned_all()).count();
-            let n = mine.len();
-            let all_row = format!("| {learner} | {tasks} | all | {n} | {k}/{n} = ");
+            let all_row = format!("| {learner} | {tasks} | {class} | all | {n} | {k}/{n} = ");
             assert!(report.contains(&all_row), "{all_row} in\n{report}");
             let kept = format!("| {k}/{learned} = ");
             let row = report.lines().find(|l| l.starts_with(&all_row)).unwrap();
@@ -127,25 +139,33 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
                     still += usize::from(at(r, i, i) && at(r, tasks - 1, i));
                 }
             }
-            let kept = format!("| {learner} | {tasks} | {n} | {still}/{solved} = ");
+            let kept = format!("| {learner} | {tasks} | {class} | {n} | {still}/{solved} = ");
             assert!(solved == 0 || report.contains(&kept), "{kept} in\n{report}");
         }
     }
+    // Every record carries its verdict, and the plan holds both classes.
+    assert!(reference.values().all(|r| r.aliasing.is_some()));
+    assert_eq!(classes_seen.len(), 2, "{classes_seen:?}");
     // The paper's two mazes: the continual learner adapts and keeps Fig. 1 in every seed.
     assert!(
-        report.contains("| continual | 2 | file | 3 | 3/3 = 100 % (44-100 %)"),
+        report.contains("| continual | 2 | solvable | file | 3 | 3/3 = 100 % (44-100 %)"),
         "{report}"
     );
     for file in [
         "report.md",
         "report.json",
-        "success-by-events-2-tasks.svg",
-        "success-by-events-5-tasks.svg",
+        "success-by-events-2-tasks-solvable.svg",
+        "success-by-events-2-tasks-aliased.svg",
+        "success-by-events-5-tasks-solvable.svg",
         "trials-by-learner.svg",
     ] {
         assert!(merged.join(file).exists(), "{file}");
     }
-    assert!(merged.join("transfer-continual-5-tasks.svg").exists());
+    assert!(
+        merged
+            .join("transfer-continual-5-tasks-solvable.svg")
+            .exists()
+    );
 }
 
 #[test]

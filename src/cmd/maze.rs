@@ -1,6 +1,7 @@
 //! `tth maze`: generated maze files (`generate`, a kind, a number of events, a seed and
-//! optionally a change) and the facts of any maze file (`check`: size, start, goal, lamps, and
-//! the significant events of the optimal path the teacher drives).
+//! optionally a change, or a lifelong sequence of changes) and the facts of any maze file
+//! (`check`: size, start, goal, lamps, and the significant events of the optimal path the
+//! teacher drives); of several files, whether one network on the events can solve them all.
 
 use super::CliError;
 use crate::fsio::{Files, read_input, write_atomic};
@@ -9,8 +10,9 @@ use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Subcommand};
 use std::path::{Path, PathBuf};
 use tth_adapters::input::{self, Limits};
-use tth_adapters::maze::family::{Change, GenError, GenSpec, Kind, generate};
-use tth_adapters::maze::{Maze, MazeFacts, facts};
+use tth_adapters::maze::family::{Change, GenError, GenSpec, Kind, generate, generate_sequence};
+use tth_adapters::maze::{Aliasing, Maze, MazeFacts, PathEvent, facts, path_events};
+use tth_sweep::plan::load::MAX_LIFELONG;
 
 #[derive(Debug, Args)]
 pub struct MazeArgs {
@@ -22,7 +24,8 @@ pub struct MazeArgs {
 enum MazeCommand {
     /// Writes a generated maze whose optimal path has the number of events asked for.
     Generate(GenerateArgs),
-    /// Prints a maze file's basic facts and the significant events of its optimal path.
+    /// Prints a maze file's basic facts and the significant events of its optimal path; of
+    /// several files, whether one network that sees the events can solve every one.
     Check(CheckArgs),
 }
 
@@ -43,16 +46,30 @@ struct GenerateArgs {
     #[arg(long, value_parser = PossibleValuesParser::new(Change::ALL.map(Change::name))
         .map(|s| Change::from_name(&s).expect("a listed change")))]
     changed: Option<Change>,
-    /// Writes the maze to this file instead of standard output.
-    #[arg(long, value_name = "FILE")]
+    /// A lifelong sequence of this many tasks instead (the original, then the goal, a wall,
+    /// the start moved in turn, each change made to the maze before it), written into the
+    /// directory `--out` as `<name>.maze`, one file per task.
+    #[arg(long, value_name = "K", conflicts_with = "changed")]
+    lifelong: Option<usize>,
+    /// With `--lifelong`: every pair of tasks solvable by one network on the events (a lamp
+    /// changed where two paths part). `false`: the changes as they are drawn, aliased or not.
+    #[arg(long, value_name = "BOOL", default_value_t = true, action = clap::ArgAction::Set,
+        requires = "lifelong")]
+    observable: bool,
+    /// Writes the maze to this file instead of standard output (with `--lifelong`: the
+    /// directory the sequence's files go into, created if missing).
+    #[arg(long, value_name = "PATH")]
     out: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]
 struct CheckArgs {
-    /// The maze file.
-    file: PathBuf,
-    /// Writes the facts and events as JSON to this file.
+    /// The maze files (several: also whether one network on the events can solve them all,
+    /// and if not the first decision two of them take otherwise after the same events).
+    #[arg(required = true, num_args = 1..)]
+    files: Vec<PathBuf>,
+    /// Writes the facts and events as JSON to this file (several files: `{"mazes": [facts
+    /// ...], "files": [...], "aliasing": {...}}`).
     #[arg(long, value_name = "FILE")]
     json: Option<PathBuf>,
     #[command(flatten)]
@@ -67,16 +84,16 @@ pub fn run(args: MazeArgs) -> Result<(), CliError> {
 }
 
 fn run_generate(args: &GenerateArgs) -> Result<(), CliError> {
+    if let Some(tasks) = args.lifelong {
+        return run_lifelong(args, tasks);
+    }
     let spec = GenSpec {
         kind: args.kind,
         events: args.events,
         seed: args.seed,
         change: args.changed,
     };
-    let maze = generate(&spec).map_err(|e| match e {
-        GenError::EventsOutOfRange(_) => CliError::BadInput(format!("--events: {e}")),
-        GenError::NoLayout { .. } => CliError::Failure(e.to_string()),
-    })?;
+    let maze = generate(&spec).map_err(gen_error)?;
     let changed = args
         .changed
         .map_or(String::new(), |c| format!(" --changed {}", c.name()));
@@ -96,6 +113,70 @@ fn run_generate(args: &GenerateArgs) -> Result<(), CliError> {
     }
 }
 
+fn gen_error(e: GenError) -> CliError {
+    match e {
+        GenError::EventsOutOfRange(_) => CliError::BadInput(format!("--events: {e}")),
+        GenError::NoLayout { .. } => CliError::Failure(e.to_string()),
+    }
+}
+
+/// `--lifelong K`: every task generated and checked before the first file is written.
+fn run_lifelong(args: &GenerateArgs, tasks: usize) -> Result<(), CliError> {
+    if !(2..=MAX_LIFELONG).contains(&tasks) {
+        return Err(CliError::BadInput(format!(
+            "--lifelong: a lifelong sequence has from 2 to {MAX_LIFELONG} tasks, not {tasks}"
+        )));
+    }
+    let Some(dir) = &args.out else {
+        return Err(CliError::BadInput(
+            "--lifelong writes one file per task: give the directory with --out DIR".into(),
+        ));
+    };
+    if dir.is_file() {
+        return Err(CliError::BadInput(format!(
+            "--out {}: a file; --lifelong needs a directory",
+            dir.display()
+        )));
+    }
+    let seq = generate_sequence(args.kind, args.events, args.seed, tasks, args.observable)
+        .map_err(gen_error)?;
+    let names: Vec<String> = seq
+        .mazes
+        .iter()
+        .map(|m| format!("{}.maze", m.name))
+        .collect();
+    Files::default()
+        .write_in("--out", Some(dir), &names)
+        .check()?;
+    std::fs::create_dir_all(dir).map_err(|e| {
+        CliError::Failure(format!(
+            "{}: cannot create the directory: {e}",
+            dir.display()
+        ))
+    })?;
+    let observable = if args.observable {
+        ""
+    } else {
+        " --observable false"
+    };
+    for (k, (maze, name)) in seq.mazes.iter().zip(&names).enumerate() {
+        let made = match k {
+            0 => "the original".to_string(),
+            _ => format!("task {k}, the {} moved", seq.changes[k - 1].name()),
+        };
+        let text = format!(
+            "; generated by `tth maze generate --kind {} --events {} --seed {} --lifelong {tasks}{observable}`: {made}\n{}",
+            args.kind,
+            args.events,
+            args.seed,
+            maze.to_text()
+        );
+        write_atomic(&dir.join(name), text.as_bytes())?;
+        outln!("{}", dir.join(name).display());
+    }
+    Ok(())
+}
+
 /// Reads a maze file through the one maze loader; errors read `FILE:LINE:COL: what is
 /// wrong`.
 fn read_maze(path: &Path, limits: &Limits) -> Result<Maze, CliError> {
@@ -106,15 +187,51 @@ fn read_maze(path: &Path, limits: &Limits) -> Result<Maze, CliError> {
 }
 
 fn run_check(args: &CheckArgs) -> Result<(), CliError> {
-    Files::default()
-        .read("FILE", Some(&args.file))
-        .write("--json", args.json.as_deref())
-        .check()?;
-    let maze = read_maze(&args.file, &args.limits.limits())?;
-    let f = facts(&maze);
-    // The loader refuses a maze without a way to a goal, so the events are there.
+    let mut files = Files::default();
+    for f in &args.files {
+        files = files.read("FILE", Some(f));
+    }
+    files.write("--json", args.json.as_deref()).check()?;
+    let limits = args.limits.limits();
+    let mazes = args
+        .files
+        .iter()
+        .map(|f| read_maze(f, &limits))
+        .collect::<Result<Vec<Maze>, CliError>>()?;
+    let all: Vec<MazeFacts> = mazes.iter().map(facts).collect();
+    for (i, f) in all.iter().enumerate() {
+        if i > 0 {
+            outln!("");
+        }
+        print_facts(f);
+    }
+    // The loader refuses a maze without a way to a goal, so every path is there.
+    let paths: Vec<Vec<PathEvent>> = mazes.iter().filter_map(path_events).collect();
+    let aliasing = Aliasing::of_paths(&paths);
+    if mazes.len() > 1 {
+        outln!("");
+        print_aliasing(&aliasing, &args.files);
+    }
+    if let Some(path) = &args.json {
+        let json = if mazes.len() == 1 {
+            serde_json::to_string_pretty(&all[0])
+        } else {
+            let files: Vec<String> = args.files.iter().map(|f| f.display().to_string()).collect();
+            serde_json::to_string_pretty(&serde_json::json!({
+                "mazes": all,
+                "files": files,
+                "aliasing": aliasing,
+            }))
+        }
+        .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;
+        write_atomic(path, json.as_bytes())?;
+    }
+    Ok(())
+}
+
+fn print_facts(f: &MazeFacts) {
     let events = f.events.as_deref().unwrap_or_default();
-    out!("{}", facts_text(&f));
+    out!("{}", facts_text(f));
     outln!(
         "optimal path: {} cells, {} significant events",
         f.path_cells.unwrap_or(0),
@@ -129,12 +246,43 @@ fn run_check(args: &CheckArgs) -> Result<(), CliError> {
             e.action.name()
         );
     }
-    if let Some(path) = &args.json {
-        let json = serde_json::to_string_pretty(&f)
-            .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;
-        write_atomic(path, json.as_bytes())?;
+}
+
+/// The verdict on several mazes, and the first conflict with the events that lead to it.
+fn print_aliasing(v: &Aliasing, files: &[PathBuf]) {
+    let Some(c) = &v.conflict else {
+        outln!(
+            "solvable: one network that sees the events can solve all {} tasks ({} pairs, none \
+             aliased)",
+            files.len(),
+            v.pairs
+        );
+        return;
+    };
+    outln!(
+        "aliased: no network that sees the events can solve all {} tasks ({} of {} pairs alias)",
+        files.len(),
+        v.aliased_pairs,
+        v.pairs
+    );
+    let (a, b) = (files[c.first].display(), files[c.second].display());
+    outln!(
+        "first conflict: {a} and {b} show the same {} events, then the same sensation at event \
+         {} and need different actions",
+        c.history.len(),
+        c.decision + 1
+    );
+    outln!("  t  sensation    action");
+    for (t, (s, act)) in c.history.iter().enumerate() {
+        outln!("{:>3}  {:<12} {}", t + 1, s.name(), act.name());
     }
-    Ok(())
+    outln!(
+        "{:>3}  {:<12} {} in {a}, {} in {b}",
+        c.decision + 1,
+        c.sensation.name(),
+        c.actions[0].name(),
+        c.actions[1].name()
+    );
 }
 
 /// The facts before the events, with a warning line for anything a robot would trip over.

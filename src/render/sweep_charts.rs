@@ -20,17 +20,26 @@ const BOTTOM: f64 = 56.0;
 /// Every picture of `report`: file name and SVG text.
 pub fn pictures(report: &Report) -> Vec<(String, String)> {
     let mut out = Vec::new();
-    let lengths: std::collections::BTreeSet<usize> =
-        report.by_events.iter().map(|b| b.tasks).collect();
-    for tasks in lengths {
-        let name = format!("success-by-events-{tasks}-tasks.svg");
-        out.push((name, success_by_events(report, tasks)));
+    // Solvable and aliased sequences apart, as in every table of the report.
+    let lengths: std::collections::BTreeSet<(usize, &str)> = report
+        .by_events
+        .iter()
+        .map(|b| (b.tasks, b.solvable.as_str()))
+        .collect();
+    for (tasks, class) in lengths {
+        let name = format!("success-by-events-{tasks}-tasks-{class}.svg");
+        out.push((name, success_by_events(report, tasks, class)));
     }
     if !report.later_trials.is_empty() {
         out.push(("trials-by-learner.svg".into(), trials_by_learner(report)));
     }
     for l in &report.lifelong {
-        let name = format!("transfer-{}-{}-tasks.svg", file_safe(&l.learner), l.tasks);
+        let name = format!(
+            "transfer-{}-{}-tasks-{}.svg",
+            file_safe(&l.learner),
+            l.tasks,
+            l.solvable
+        );
         out.push((name, heat_map(l)));
     }
     out
@@ -68,13 +77,13 @@ fn legend(svg: &mut String, k: usize, colour: &str, label: &str) {
     );
 }
 
-/// Success share against events on sequences of `tasks` tasks, one line per learner, Wilson
-/// intervals as bars.
-fn success_by_events(report: &Report, tasks: usize) -> String {
+/// Success share against events on sequences of `tasks` tasks of one class (`solvable`,
+/// `aliased`, `unknown`), one line per learner, Wilson intervals as bars.
+fn success_by_events(report: &Report, tasks: usize, class: &str) -> String {
     let by_events: Vec<&tth_sweep::report::ByEvents> = report
         .by_events
         .iter()
-        .filter(|b| b.tasks == tasks)
+        .filter(|b| b.tasks == tasks && b.solvable == class)
         .collect();
     let mut learners: Vec<&str> = Vec::new();
     for b in &by_events {
@@ -94,8 +103,10 @@ fn success_by_events(report: &Report, tasks: usize) -> String {
     let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * w;
     let py = |y: f64| TOP + h - y * h;
     let mut svg = String::new();
-    let title =
-        format!("Success against the number of events, {tasks} tasks (95 % Wilson intervals)");
+    let title = format!(
+        "Success against the number of events, {tasks} tasks, {class} sequences (95 % Wilson \
+         intervals)"
+    );
     open_svg(&mut svg, WIDTH, HEIGHT, LEFT + w / 2.0, &title);
     for k in 0..=5 {
         let y = k as f64 / 5.0;
@@ -231,8 +242,8 @@ fn heat_map(l: &Lifelong) -> String {
     let height = top + cell * (l.tasks + 1) as f64 + 24.0;
     let mut svg = String::new();
     let title = format!(
-        "{}: task solved after learning each task ({} runs)",
-        l.learner, l.runs
+        "{}: task solved after learning each task ({} {} runs)",
+        l.learner, l.runs, l.solvable
     );
     open_svg(&mut svg, width, height, width / 2.0, &title);
     let rows = std::iter::once(("nothing".to_string(), &l.baseline)).chain(

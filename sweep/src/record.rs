@@ -3,6 +3,7 @@
 
 use crate::plan::RunEntry;
 use serde::{Deserialize, Serialize};
+use tth_adapters::maze::Aliasing;
 
 /// The version of the record format; a reader refuses records of a newer one.
 pub const RECORD_FORMAT: u32 = 1;
@@ -149,6 +150,12 @@ pub struct RunRecord {
     /// itself goes on, the copy being thrown away.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub relearn_errors: Vec<String>,
+    /// Whether one network that sees the events can solve every task of the sequence (the
+    /// grid's optimal paths, `tth maze check A B ...`), and the first conflict if not; the
+    /// report never pools solvable and aliased sequences. `None`: a record from before it was
+    /// kept, or a maze without a way to its goal.
+    #[serde(default)]
+    pub aliasing: Option<Aliasing>,
     /// Why the run stopped before its last task (numerical trouble, a lost teacher), if it did.
     pub error: Option<String>,
     /// Wall-clock seconds of the whole run.
@@ -170,6 +177,16 @@ impl RunRecord {
     pub fn retained_all(&self) -> bool {
         self.stages.len() == self.entry.tasks.len()
             && self.solved.last().is_some_and(|row| row.iter().all(|&s| s))
+    }
+
+    /// Which of the report's classes the run's sequence is in: `solvable`, `aliased`, or
+    /// `unknown` (no verdict recorded).
+    pub fn solvability(&self) -> &'static str {
+        match &self.aliasing {
+            Some(a) if a.solvable => "solvable",
+            Some(_) => "aliased",
+            None => "unknown",
+        }
     }
 
     /// The record with every wall-clock time set to zero: what two runs of the same entry

@@ -12,7 +12,7 @@ use std::time::Instant;
 use tth_adapters::khepera::paper::{KheperaSetup, environment, follow_teacher};
 use tth_adapters::khepera::senses::{Senses, SensesReport};
 use tth_adapters::khepera::training::senses_for;
-use tth_adapters::maze::{Maze, parse_maze};
+use tth_adapters::maze::{Aliasing, Maze, parse_maze};
 use tth_adapters::path::{PathEnv, PathTask};
 use tth_rl::{Demonstration, Environment};
 
@@ -79,6 +79,17 @@ fn demonstration(spec: &RunSpec, ctx: &Context, maze: &Maze) -> Result<Demonstra
     }
 }
 
+/// Whether one network on the events can solve every task of the run (the grids' optimal
+/// paths; in the simulator too, where the learner perceives them through its senses).
+fn aliasing(spec: &RunSpec) -> Option<Aliasing> {
+    let mazes: Vec<Maze> = spec
+        .mazes
+        .iter()
+        .map(|m| parse_maze(&m.text).ok())
+        .collect::<Option<_>>()?;
+    Aliasing::of_mazes(&mazes).ok()
+}
+
 /// Runs `spec` to its end (or its first error, recorded) and returns its record.
 pub fn run(spec: &RunSpec, plan_hash: &str, ctx: &Context) -> RunRecord {
     let started = Instant::now();
@@ -93,6 +104,7 @@ pub fn run(spec: &RunSpec, plan_hash: &str, ctx: &Context) -> RunRecord {
         solved: Vec::new(),
         relearn: entry.relearn.then(Vec::new),
         relearn_errors: Vec::new(),
+        aliasing: aliasing(spec),
         error: None,
         seconds: 0.0,
     };

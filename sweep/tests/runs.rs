@@ -7,6 +7,7 @@
 use std::collections::BTreeSet;
 use std::path::Path;
 use tth_adapters::input::Limits;
+use tth_adapters::maze::{Aliasing, Maze, parse_maze};
 use tth_adapters::path::PathTask;
 use tth_adapters::path::paper::run_paper;
 use tth_rl::PhasesConfig;
@@ -127,6 +128,13 @@ fn a_lifelong_runs_matrix_agrees_with_its_stages() {
         let r = run(spec, "test", &ctx);
         assert_eq!(r.entry.tasks.len(), 5);
         assert_eq!(r.initial, vec![false; 5], "nothing solved before learning");
+        // Lifelong sequences are observable by default: the record says solvable, as the
+        // check of its mazes does.
+        let mazes: Vec<Maze> = spec.mazes.iter().map(|m| parse_maze(&m.text).unwrap()).collect();
+        let verdict = Aliasing::of_mazes(&mazes).unwrap();
+        assert!(verdict.solvable && verdict.pairs == 10);
+        assert_eq!(r.aliasing.as_ref(), Some(&verdict));
+        assert_eq!(r.solvability(), "solvable");
         for (j, stage) in r.stages.iter().enumerate() {
             assert_eq!(
                 r.solved[j][j], stage.learned,
@@ -186,6 +194,51 @@ fn a_relearning_that_diverges_on_its_copy_does_not_stop_the_run() {
     assert!(
         troubled > 0,
         "no relearning ran into trouble: the test tests nothing"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A plan's lifelong sequences are observable unless `observable = false` says otherwise;
+/// `observable` beside `changes` is refused at its place in the file.
+#[test]
+fn a_plans_lifelong_sequences_are_observable_unless_it_says_otherwise() {
+    let dir = std::env::temp_dir().join(format!("tth-sweep-observable-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("plan.toml");
+    let verdicts = |observable: &str| -> Vec<bool> {
+        std::fs::write(
+            &path,
+            format!(
+                "name = \"o\"\nseeds = [1]\n[[generated]]\nkinds = [\"corners\", \"mixed\"]\n\
+                 events = [6]\nseeds = 3\nlifelong = 6\n{observable}[[learners]]\n\
+                 name = \"continual\"\n"
+            ),
+        )
+        .unwrap();
+        let plan = load_plan(&path, &Limits::DEFAULT).unwrap();
+        plan.sequences
+            .iter()
+            .map(|s| {
+                let mazes: Vec<Maze> = s.tasks.iter().map(|m| parse_maze(&m.text).unwrap()).collect();
+                Aliasing::of_mazes(&mazes).unwrap().solvable
+            })
+            .collect()
+    };
+    assert_eq!(verdicts(""), vec![true; 6]);
+    assert_eq!(verdicts("observable = true\n"), vec![true; 6]);
+    let drawn = verdicts("observable = false\n");
+    assert_eq!(drawn.len(), 6);
+    assert!(drawn.iter().any(|s| !s), "{drawn:?}");
+    std::fs::write(
+        &path,
+        "name = \"o\"\nseeds = [1]\n[[generated]]\nevents = [6]\nseeds = 1\n\
+         changes = [\"goal\"]\nobservable = true\n[[learners]]\nname = \"continual\"\n",
+    )
+    .unwrap();
+    let e = load_plan(&path, &Limits::DEFAULT).unwrap_err().to_string();
+    assert!(
+        e.contains(":7:") && e.contains("`observable` is an option of `lifelong`"),
+        "{e}"
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -60,6 +60,9 @@ struct GeneratedFile {
     seeds: Seeds,
     changes: Option<Vec<Change>>,
     lifelong: Option<Spanned<usize>>,
+    /// Lifelong sequences whose tasks one network on the events can all solve (a lamp changed
+    /// where two paths part): on unless `false`.
+    observable: Option<Spanned<bool>>,
     /// Only these learners run on these mazes.
     learners: Option<Vec<Spanned<String>>>,
 }
@@ -318,7 +321,7 @@ enum Sequences {
     /// alone).
     Changes(Vec<Change>),
     /// One sequence of this many tasks, changes in turn.
-    Lifelong(usize),
+    Lifelong(usize, bool),
 }
 
 fn generated_source(
@@ -368,9 +371,14 @@ fn generated_source(
                     format!("a lifelong sequence has from 2 to {MAX_LIFELONG} tasks, not {n}"),
                 ));
             }
-            Sequences::Lifelong(n)
+            Sequences::Lifelong(n, g.observable.as_ref().is_none_or(|o| *o.get_ref()))
         }
-        (changes, None) => Sequences::Changes(changes.clone().unwrap_or(Change::ALL.to_vec())),
+        (changes, None) => {
+            if let Some(o) = &g.observable {
+                return Err(placer.at(o.span(), "`observable` is an option of `lifelong`"));
+            }
+            Sequences::Changes(changes.clone().unwrap_or(Change::ALL.to_vec()))
+        }
     };
     let families = kinds.len() * events.len() * g.seeds.0.len();
     if families > MAX_RUNS {
@@ -397,8 +405,9 @@ fn generated_source(
                     sequence,
                 };
                 match &sequences {
-                    Sequences::Lifelong(tasks) => {
-                        let lifelong = generate_sequence(kind, n, seed, *tasks).map_err(fail)?;
+                    Sequences::Lifelong(tasks, observable) => {
+                        let lifelong =
+                            generate_sequence(kind, n, seed, *tasks, *observable).map_err(fail)?;
                         out.push(TaskSequence {
                             learners: only.clone(),
                             info: info("lifelong".into()),

@@ -21,6 +21,7 @@
 //! events = [6]
 //! seeds = 2
 //! lifelong = 6
+//! observable = true         # the default: no two tasks alias (false: drawn as they come)
 //!
 //! [[learners]]
 //! name = "continual"        # the preset of that name, unless `learner` names another

@@ -66,19 +66,23 @@ impl Report {
         let _ = writeln!(
             s,
             "Success: every task of the sequence learned in its turn (the greedy policy solves \
-             it) and every task still solved after the last one.\n"
+             it) and every task still solved after the last one. Sequences: solvable (one \
+             network that sees the events can solve every task), aliased (two tasks show the \
+             same events up to a decision that needs different actions: no learner on the \
+             events can keep both), or unknown (records without the verdict); never pooled.\n"
         );
         let _ = writeln!(
             s,
-            "| learner | tasks | maze kind | runs | success | learned every task | kept every task | kept, of those that learned every task | trials, first task | trials, each later task | units at the end |"
+            "| learner | tasks | sequences | maze kind | runs | success | learned every task | kept every task | kept, of those that learned every task | trials, first task | trials, each later task | units at the end |"
         );
-        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|");
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|");
         for g in &self.groups {
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
                 g.learner,
                 g.tasks,
+                g.solvable,
                 g.kind,
                 g.runs,
                 rate_text(&g.success),
@@ -94,22 +98,34 @@ impl Report {
         if events.len() > 1 {
             let _ = writeln!(s, "\n## Success against the number of events\n");
             let head: Vec<String> = events.iter().map(|e| format!("{e} events")).collect();
-            let _ = writeln!(s, "| learner | tasks | {} |", head.join(" | "));
-            let _ = writeln!(s, "|---|---|{}", "---|".repeat(events.len()));
+            let _ = writeln!(s, "| learner | tasks | sequences | {} |", head.join(" | "));
+            let _ = writeln!(s, "|---|---|---|{}", "---|".repeat(events.len()));
             let lengths: BTreeSet<usize> = self.by_events.iter().map(|b| b.tasks).collect();
+            let classes = ordered(self.by_events.iter().map(|b| b.solvable.as_str()));
             for t in lengths {
-                for learner in ordered(self.by_events.iter().map(|b| b.learner.as_str())) {
-                    let cells: Vec<String> = events
-                        .iter()
-                        .map(|e| {
-                            self.by_events
-                                .iter()
-                                .find(|b| b.learner == learner && b.tasks == t && b.events == *e)
-                                .map_or("-".into(), |b| rate_text(&b.success))
-                        })
-                        .collect();
-                    if cells.iter().any(|c| c != "-") {
-                        let _ = writeln!(s, "| {learner} | {t} | {} |", cells.join(" | "));
+                for class in &classes {
+                    for learner in ordered(self.by_events.iter().map(|b| b.learner.as_str())) {
+                        let cells: Vec<String> = events
+                            .iter()
+                            .map(|e| {
+                                self.by_events
+                                    .iter()
+                                    .find(|b| {
+                                        b.learner == learner
+                                            && b.tasks == t
+                                            && &b.solvable == class
+                                            && b.events == *e
+                                    })
+                                    .map_or("-".into(), |b| rate_text(&b.success))
+                            })
+                            .collect();
+                        if cells.iter().any(|c| c != "-") {
+                            let _ = writeln!(
+                                s,
+                                "| {learner} | {t} | {class} | {} |",
+                                cells.join(" | ")
+                            );
+                        }
                     }
                 }
             }
@@ -143,7 +159,7 @@ impl Report {
         );
         let _ = writeln!(
             s,
-            "| learner | tasks | seed | per task | all kept |\n|---|---|---|---|---|"
+            "| learner | tasks | sequence | seed | per task | all kept |\n|---|---|---|---|---|---|"
         );
         for l in &self.run_lines {
             let stages: Vec<String> = l
@@ -167,9 +183,10 @@ impl Report {
             };
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {} | {kept} |",
+                "| {} | {} | {} | {} | {} | {kept} |",
                 l.learner,
                 l.tasks.join(" -> "),
+                l.solvable,
                 l.seed,
                 stages.join("; ")
             );
@@ -193,14 +210,15 @@ impl Report {
         );
         let _ = writeln!(
             s,
-            "| learner | tasks | runs | kept | ACC | BWT | FWT | forgetting |\n|---|---|---|---|---|---|---|---|"
+            "| learner | tasks | sequences | runs | kept | ACC | BWT | FWT | forgetting |\n|---|---|---|---|---|---|---|---|---|"
         );
         for l in &self.lifelong {
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {} | {} | {} | {} | {} |",
+                "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
                 l.learner,
                 l.tasks,
+                l.solvable,
                 l.runs,
                 rate_text(&l.kept),
                 mean_text(&l.acc),
@@ -212,8 +230,9 @@ impl Report {
         for l in &self.lifelong {
             let _ = writeln!(
                 s,
-                "\n### {}: after learning task i (rows), task j solved (columns), {} runs\n",
-                l.learner, l.runs
+                "\n### {}, {} sequences: after learning task i (rows), task j solved (columns), {} \
+                 runs\n",
+                l.learner, l.solvable, l.runs
             );
             let head: Vec<String> = (1..=l.tasks).map(|j| format!("task {j}")).collect();
             let _ = writeln!(s, "| after | {} |", head.join(" | "));

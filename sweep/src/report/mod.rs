@@ -2,7 +2,9 @@
 //! intervals and trials and units by quartiles, per learner and maze kind and per number of
 //! events; for sequences of two or more tasks the accuracy matrix, its relearning trials, and
 //! the transfer measures of [`crate::stats`]. Sequences of different lengths (pairs, lifelong
-//! sequences) are never pooled. [`Report::markdown`] ([`markdown`]) is the summary a paper can
+//! sequences) are never pooled, and neither are solvable and aliased sequences (one network on
+//! the events can, or cannot, solve every task: [`RunRecord::aliasing`]): every table is split
+//! by that class, `unknown` for records that carry no verdict. [`Report::markdown`] ([`markdown`]) is the summary a paper can
 //! cite; the `tth` binary draws the pictures from the same values.
 
 pub mod markdown;
@@ -44,6 +46,8 @@ pub struct Group {
     pub learner: String,
     pub kind: String,
     pub tasks: usize,
+    /// `solvable`, `aliased` or `unknown` ([`RunRecord::solvability`]).
+    pub solvable: String,
     pub runs: usize,
     /// Every task learned in its turn and every task still solved at the end.
     pub success: Rate,
@@ -67,6 +71,7 @@ pub struct Group {
 pub struct ByEvents {
     pub learner: String,
     pub tasks: usize,
+    pub solvable: String,
     pub events: usize,
     pub success: Rate,
 }
@@ -76,6 +81,7 @@ pub struct ByEvents {
 pub struct Lifelong {
     pub learner: String,
     pub tasks: usize,
+    pub solvable: String,
     pub runs: usize,
     /// `accuracy[j][i]`: share of runs whose greedy policy solves task `i` after task `j`.
     pub accuracy: Vec<Vec<f64>>,
@@ -107,7 +113,8 @@ pub struct Report {
     pub groups: Vec<Group>,
     pub by_events: Vec<ByEvents>,
     pub lifelong: Vec<Lifelong>,
-    /// Trials to learn each later task, per learner (for the distributions' picture).
+    /// Trials to learn each later task, per learner and class (`learner (solvable)`: for the
+    /// distributions' picture).
     pub later_trials: Vec<(String, Vec<f64>)>,
     /// Errors by kind (the message with its numbers as `#`), most common first: runs stopped
     /// by one, and relearnings (on a copy) that counted as not relearned.
@@ -125,6 +132,8 @@ pub struct RunLine {
     pub learner: String,
     pub tasks: Vec<String>,
     pub seed: u64,
+    /// `solvable`, `aliased` or `unknown`.
+    pub solvable: String,
     /// Per task: what it took and left.
     pub stages: Vec<StageLine>,
     /// Every task still solved at the end.
@@ -163,6 +172,7 @@ fn run_line(r: &RunRecord) -> RunLine {
         learner: r.entry.learner.name.clone(),
         tasks: r.entry.tasks.iter().map(|t| t.name.clone()).collect(),
         seed: r.entry.seed,
+        solvable: r.solvability().into(),
         stages: r
             .stages
             .iter()
@@ -206,7 +216,7 @@ pub(crate) fn ordered<'a>(values: impl Iterator<Item = &'a str>) -> Vec<String> 
     out
 }
 
-fn group(learner: &str, kind: &str, tasks: usize, runs: &[&RunRecord]) -> Group {
+fn group(learner: &str, kind: &str, class: &str, tasks: usize, runs: &[&RunRecord]) -> Group {
     let n = runs.len();
     let count = |f: &dyn Fn(&RunRecord) -> bool| runs.iter().filter(|r| f(r)).count();
     let first: Vec<f64> = runs.iter().map(|r| first_trials(r)).collect();
@@ -221,6 +231,7 @@ fn group(learner: &str, kind: &str, tasks: usize, runs: &[&RunRecord]) -> Group 
         learner: learner.into(),
         kind: kind.into(),
         tasks,
+        solvable: class.into(),
         runs: n,
         success: Rate::of(success, n),
         learned: Rate::of(learned, n),
@@ -248,7 +259,7 @@ fn matrix(r: &RunRecord, tasks: usize) -> Vec<Vec<f64>> {
         .collect()
 }
 
-fn lifelong(learner: &str, tasks: usize, runs: &[&RunRecord]) -> Option<Lifelong> {
+fn lifelong(learner: &str, class: &str, tasks: usize, runs: &[&RunRecord]) -> Option<Lifelong> {
     let n = runs.len();
     if n == 0 {
         return None;
@@ -300,6 +311,7 @@ fn lifelong(learner: &str, tasks: usize, runs: &[&RunRecord]) -> Option<Lifelong
     Some(Lifelong {
         learner: learner.into(),
         tasks,
+        solvable: class.into(),
         runs: n,
         of_mean: transfer(&accuracy, &baseline)?,
         kept: Rate::of(kept, learned),
@@ -318,6 +330,11 @@ impl Report {
     pub fn new(name: &str, plan: &str, records: &[RunRecord]) -> Report {
         let learners = ordered(records.iter().map(|r| r.entry.learner.name.as_str()));
         let kinds = ordered(records.iter().map(|r| r.entry.source.kind.as_str()));
+        let classes: Vec<String> = ["solvable", "aliased", "unknown"]
+            .into_iter()
+            .filter(|c| records.iter().any(|r| r.solvability() == *c))
+            .map(String::from)
+            .collect();
         let of = |learner: &str| -> Vec<&RunRecord> {
             records
                 .iter()
@@ -332,43 +349,56 @@ impl Report {
             let mine = of(learner);
             let lengths: BTreeSet<usize> = mine.iter().map(|r| r.entry.tasks.len()).collect();
             for &t in &lengths {
-                let long: Vec<&RunRecord> = mine
-                    .iter()
-                    .copied()
-                    .filter(|r| r.entry.tasks.len() == t)
-                    .collect();
-                for kind in &kinds {
-                    let runs: Vec<&RunRecord> = long
+                for class in &classes {
+                    let long: Vec<&RunRecord> = mine
                         .iter()
                         .copied()
-                        .filter(|r| &r.entry.source.kind == kind)
+                        .filter(|r| r.entry.tasks.len() == t && r.solvability() == class)
                         .collect();
-                    if !runs.is_empty() {
-                        groups.push(group(learner, kind, t, &runs));
+                    if long.is_empty() {
+                        continue;
+                    }
+                    for kind in &kinds {
+                        let runs: Vec<&RunRecord> = long
+                            .iter()
+                            .copied()
+                            .filter(|r| &r.entry.source.kind == kind)
+                            .collect();
+                        if !runs.is_empty() {
+                            groups.push(group(learner, kind, class, t, &runs));
+                        }
+                    }
+                    if kinds.len() > 1 {
+                        groups.push(group(learner, "all", class, t, &long));
+                    }
+                    let events: BTreeSet<usize> =
+                        long.iter().map(|r| r.entry.source.events).collect();
+                    for e in events {
+                        let at: Vec<&&RunRecord> =
+                            long.iter().filter(|r| r.entry.source.events == e).collect();
+                        let k = at.iter().filter(|r| r.success()).count();
+                        by_events.push(ByEvents {
+                            learner: learner.clone(),
+                            tasks: t,
+                            solvable: class.clone(),
+                            events: e,
+                            success: Rate::of(k, at.len()),
+                        });
+                    }
+                    if t >= 2 {
+                        lifelongs.extend(lifelong(learner, class, t, &long));
                     }
                 }
-                if kinds.len() > 1 {
-                    groups.push(group(learner, "all", t, &long));
-                }
-                let events: BTreeSet<usize> = long.iter().map(|r| r.entry.source.events).collect();
-                for e in events {
-                    let at: Vec<&&RunRecord> =
-                        long.iter().filter(|r| r.entry.source.events == e).collect();
-                    let k = at.iter().filter(|r| r.success()).count();
-                    by_events.push(ByEvents {
-                        learner: learner.clone(),
-                        tasks: t,
-                        events: e,
-                        success: Rate::of(k, at.len()),
-                    });
-                }
-                if t >= 2 {
-                    lifelongs.extend(lifelong(learner, t, &long));
-                }
             }
-            let values: Vec<f64> = mine.iter().flat_map(|r| later_trials(r)).collect();
-            if !values.is_empty() {
-                later.push((learner.clone(), values));
+            for class in &classes {
+                let values: Vec<f64> = mine
+                    .iter()
+                    .filter(|r| r.solvability() == class)
+                    .flat_map(|r| later_trials(r))
+                    .collect();
+                if !values.is_empty() {
+                    later.push((format!("{learner} ({class})"), values));
+                }
             }
         }
         let mut errors: Vec<(String, usize)> = Vec::new();
