@@ -130,7 +130,11 @@ fn a_lifelong_runs_matrix_agrees_with_its_stages() {
         assert_eq!(r.initial, vec![false; 5], "nothing solved before learning");
         // Lifelong sequences are observable by default: the record says solvable, as the
         // check of its mazes does.
-        let mazes: Vec<Maze> = spec.mazes.iter().map(|m| parse_maze(&m.text).unwrap()).collect();
+        let mazes: Vec<Maze> = spec
+            .mazes
+            .iter()
+            .map(|m| parse_maze(&m.text).unwrap())
+            .collect();
         let verdict = Aliasing::of_mazes(&mazes).unwrap();
         assert!(verdict.solvable && verdict.pairs == 10);
         assert_eq!(r.aliasing.as_ref(), Some(&verdict));
@@ -219,7 +223,11 @@ fn a_plans_lifelong_sequences_are_observable_unless_it_says_otherwise() {
         plan.sequences
             .iter()
             .map(|s| {
-                let mazes: Vec<Maze> = s.tasks.iter().map(|m| parse_maze(&m.text).unwrap()).collect();
+                let mazes: Vec<Maze> = s
+                    .tasks
+                    .iter()
+                    .map(|m| parse_maze(&m.text).unwrap())
+                    .collect();
                 Aliasing::of_mazes(&mazes).unwrap().solvable
             })
             .collect()
