@@ -1,6 +1,7 @@
 //! Line charts as SVG text: learning curves (reward and units against trials) for the paper's
 //! phases. Written directly, with no plotting crate, so that no system font library is needed.
 
+use super::labels::text_width;
 use std::fmt::Write;
 
 /// One line of a chart.
@@ -63,18 +64,31 @@ pub(crate) struct Area {
     pub h: f64,
 }
 
-/// Opens an SVG document of `width` x `height` on white with `title` centred on `title_x`.
+/// Opens an SVG document of `width` x `height` on white with `title` centred on `title_x`, or
+/// as near it as keeps the title inside the document (smaller than 15 only when it is wider
+/// than the document).
 pub(crate) fn open_svg(svg: &mut String, width: f64, height: f64, title_x: f64, title: &str) {
     let _ = writeln!(
         svg,
         r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" font-family="sans-serif" font-size="12">"#
     );
     let _ = writeln!(svg, r#"<rect width="100%" height="100%" fill="white"/>"#);
+    let chars = title.chars().count().max(1);
+    let size = ((width - 20.0) / text_width(chars, 1.0)).clamp(8.0, 15.0);
+    let half = text_width(chars, size) / 2.0;
+    let x = title_x.min(width - 10.0 - half).max(10.0 + half);
     let _ = writeln!(
         svg,
-        r#"<text x="{title_x}" y="22" text-anchor="middle" font-size="15">{}</text>"#,
+        r#"<text x="{x:.1}" y="22" text-anchor="middle" font-size="{size:.1}">{}</text>"#,
         escape(title)
     );
+}
+
+/// The room a legend of `labels` needs right of the plot: a 20-unit line sample, the text at
+/// 12 units, margins.
+pub(crate) fn legend_room<'a>(labels: impl Iterator<Item = &'a str>, least: f64) -> f64 {
+    let longest = labels.map(|l| l.chars().count()).max().unwrap_or(0);
+    least.max(14.0 + 26.0 + text_width(longest, 12.0) + 10.0)
 }
 
 /// A horizontal grid line across `area` at `y` (document units) with its label on the left.
@@ -135,7 +149,8 @@ impl Chart {
         }
         let (xs, ys) = (tick_step(x1 - x0), tick_step(y1 - y0));
         let y1 = (y1 / ys).ceil() * ys;
-        let plot_w = WIDTH - LEFT - RIGHT;
+        let right = legend_room(self.series.iter().map(|s| s.label.as_str()), RIGHT);
+        let plot_w = WIDTH - LEFT - right;
         let plot_h = HEIGHT - TOP - BOTTOM;
         let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * plot_w;
         let py = |y: f64| TOP + plot_h - (y - y0) / (y1 - y0) * plot_h;
@@ -190,7 +205,7 @@ impl Chart {
                 );
             }
             let ly = TOP + 14.0 + 20.0 * k as f64;
-            let lx = WIDTH - RIGHT + 14.0;
+            let lx = WIDTH - right + 14.0;
             let _ = writeln!(
                 svg,
                 r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{}" stroke-width="3"/><text x="{}" y="{}">{}</text>"#,

@@ -2,7 +2,8 @@
 //! intervals), the distribution of trials per learner (box plots on a log scale), and each
 //! accuracy matrix as a heat map.
 
-use super::charts::{Area, escape, frame, open_svg, tick_step, trim, y_tick};
+use super::charts::{Area, escape, frame, legend_room, open_svg, tick_step, trim, y_tick};
+use super::labels::text_width;
 use std::fmt::Write;
 use tth_sweep::report::{Lifelong, Report};
 use tth_sweep::stats::Quartiles;
@@ -48,16 +49,19 @@ fn file_safe(name: &str) -> String {
         .collect()
 }
 
-/// The plot area of the two charts.
-const AREA: Area = Area {
-    left: LEFT,
-    top: TOP,
-    w: WIDTH - LEFT - RIGHT,
-    h: HEIGHT - TOP - BOTTOM,
-};
+/// The plot area of a chart of `height` with `right` units of room on its right.
+fn area(right: f64, height: f64) -> Area {
+    Area {
+        left: LEFT,
+        top: TOP,
+        w: WIDTH - LEFT - right,
+        h: height - TOP - BOTTOM,
+    }
+}
 
-fn legend(svg: &mut String, k: usize, colour: &str, label: &str) {
-    let (lx, ly) = (WIDTH - RIGHT + 14.0, TOP + 14.0 + 20.0 * k as f64);
+/// The `k`-th entry of the legend right of the plot, `right` units wide.
+fn legend(svg: &mut String, right: f64, k: usize, colour: &str, label: &str) {
+    let (lx, ly) = (WIDTH - right + 14.0, TOP + 14.0 + 20.0 * k as f64);
     let _ = writeln!(
         svg,
         r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{colour}" stroke-width="3"/><text x="{}" y="{}">{}</text>"#,
@@ -90,7 +94,9 @@ fn success_by_events(report: &Report, tasks: usize) -> String {
     } else {
         (x0 - 1.0, x0 + 1.0)
     };
-    let (w, h) = (WIDTH - LEFT - RIGHT, HEIGHT - TOP - BOTTOM);
+    let right = legend_room(learners.iter().copied(), RIGHT);
+    let plot = area(right, HEIGHT);
+    let (w, h) = (plot.w, plot.h);
     let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * w;
     let py = |y: f64| TOP + h - y * h;
     let mut svg = String::new();
@@ -99,7 +105,7 @@ fn success_by_events(report: &Report, tasks: usize) -> String {
     open_svg(&mut svg, WIDTH, HEIGHT, LEFT + w / 2.0, &title);
     for k in 0..=5 {
         let y = k as f64 / 5.0;
-        y_tick(&mut svg, AREA, py(y), &trim(y));
+        y_tick(&mut svg, plot, py(y), &trim(y));
     }
     let step = tick_step(x1 - x0).max(1.0);
     let mut x = (x0 / step).ceil() * step;
@@ -115,7 +121,7 @@ fn success_by_events(report: &Report, tasks: usize) -> String {
     }
     frame(
         &mut svg,
-        AREA,
+        plot,
         HEIGHT,
         "significant events on the first task's optimal path",
         "share of runs that succeeded",
@@ -148,7 +154,7 @@ fn success_by_events(report: &Report, tasks: usize) -> String {
                 py(r.share())
             );
         }
-        legend(&mut svg, k, colour, learner);
+        legend(&mut svg, right, k, colour, learner);
     }
     svg.push_str("</svg>\n");
     svg
@@ -165,25 +171,29 @@ fn trials_by_learner(report: &Report) -> String {
         .collect();
     let top = finite.iter().copied().fold(1.0f64, f64::max);
     let decades = (top + 1.0).log10().ceil().max(1.0);
-    let (w, h) = (WIDTH - LEFT - RIGHT, HEIGHT - TOP - BOTTOM);
+    let slot = (WIDTH - LEFT - RIGHT) / n as f64;
+    let rows = label_rows(report, slot);
+    // Each row of learners' labels below the plot takes two lines.
+    let height = HEIGHT + 30.0 * (rows - 1) as f64;
+    let plot = area(RIGHT, HEIGHT);
+    let h = plot.h;
     let py = |t: f64| TOP + h - (t + 1.0).log10() / decades * h;
-    let slot = w / n as f64;
     let mut svg = String::new();
     open_svg(
         &mut svg,
         WIDTH,
-        HEIGHT,
-        LEFT + w / 2.0,
+        height,
+        LEFT + plot.w / 2.0,
         "Trials to learn each task after the first",
     );
     let ticks = std::iter::once(0.0).chain((0..decades as i32).map(|d| 10f64.powi(d)));
     for t in ticks {
-        y_tick(&mut svg, AREA, py(t), &trim(t));
+        y_tick(&mut svg, plot, py(t), &trim(t));
     }
     frame(
         &mut svg,
-        AREA,
-        HEIGHT,
+        plot,
+        height,
         "learner (under each: runs that never learned the task)",
         "trials (log scale of trials + 1)",
     );
@@ -211,16 +221,33 @@ fn trials_by_learner(report: &Report) -> String {
                 py(q.median)
             );
         }
+        let below = TOP + h + 30.0 * (k % rows) as f64;
         let _ = writeln!(
             svg,
-            r##"<text x="{cx:.1}" y="{:.1}" text-anchor="middle">{}</text><text x="{cx:.1}" y="{:.1}" text-anchor="middle" fill="#555">{never} never</text>"##,
-            TOP + h + 16.0,
+            r##"<text x="{cx:.1}" y="{:.1}" text-anchor="middle" fill="{colour}">{}</text><text x="{cx:.1}" y="{:.1}" text-anchor="middle" fill="#555">{never} never</text>"##,
+            below + 16.0,
             escape(learner),
-            TOP + h + 30.0
+            below + 30.0
         );
     }
     svg.push_str("</svg>\n");
     svg
+}
+
+/// How many rows the learners' labels under the box plots need so that neighbours in a row,
+/// `rows` slots apart, do not touch: one while every label fits its slot.
+fn label_rows(report: &Report, slot: f64) -> usize {
+    let widest = report
+        .later_trials
+        .iter()
+        .map(|(learner, values)| {
+            let never = format!("{} never", values.len());
+            learner.chars().count().max(never.chars().count())
+        })
+        .max()
+        .unwrap_or(0);
+    let need = text_width(widest, 12.0) + 6.0;
+    ((need / slot).ceil() as usize).max(1)
 }
 
 /// The accuracy matrix as a heat map: white 0, dark blue 1, the share written in each cell.

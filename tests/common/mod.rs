@@ -2,6 +2,8 @@
 // Each test crate uses its own subset.
 #![allow(dead_code)]
 
+pub mod legible;
+
 use std::io::Read;
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};

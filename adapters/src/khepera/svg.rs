@@ -20,13 +20,21 @@ pub fn maze_svg(maze: &Maze, tracks: &[Track<'_>]) -> String {
         maze.rows as f64 * maze.cell_mm,
     );
     let fy = |y: f64| h - y;
+    // As wide as the maze, or as its longest label where that is wider.
+    let longest = tracks
+        .iter()
+        .map(|t| legend_width(t.label))
+        .fold(0.0, f64::max);
+    let view_w = w.max(longest + 40.0);
+    let legend = legend_places(tracks, view_w);
+    let rows = legend.iter().map(|&(_, row)| row + 1).max().unwrap_or(1);
+    let full = h + LEGEND_ROW * rows as f64 + 15.0;
     let mut s = String::new();
     let _ = writeln!(
         s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{:.0}" height="{:.0}" viewBox="0 0 {w} {}">"#,
-        w * scale,
-        (h + 60.0) * scale,
-        h + 60.0
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{:.0}" height="{:.0}" viewBox="0 0 {view_w} {full}">"#,
+        view_w * scale,
+        full * scale,
     );
     let _ = writeln!(s, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
     let c = maze.cell_mm;
@@ -89,17 +97,43 @@ pub fn maze_svg(maze: &Maze, tracks: &[Track<'_>]) -> String {
                 t.colour
             );
         }
+        let (x, row) = legend[k];
         let _ = writeln!(
             s,
-            r#"<text x="{}" y="{}" font-size="40" fill="{}">{}</text>"#,
-            20.0 + k as f64 * 400.0,
-            h + 45.0,
+            r#"<text x="{x}" y="{}" font-size="{LEGEND_SIZE}" fill="{}">{}</text>"#,
+            h + 45.0 + LEGEND_ROW * row as f64,
             t.colour,
             escape(t.label)
         );
     }
     s.push_str("</svg>\n");
     s
+}
+
+/// The legend's font size and the height of one of its rows, in millimetres of the maze.
+const LEGEND_SIZE: f64 = 40.0;
+const LEGEND_ROW: f64 = 50.0;
+
+/// Where each track's label goes below a picture `w` wide: `(x, row)`, side by side while
+/// they fit (a character taken as 0.6 of the font size, the widest common glyphs), else on the
+/// next row, so that no label runs past the picture's edge or onto another.
+fn legend_places(tracks: &[Track<'_>], w: f64) -> Vec<(f64, usize)> {
+    let mut places = Vec::new();
+    let (mut x, mut row) = (20.0, 0);
+    for t in tracks {
+        let width = legend_width(t.label);
+        if x > 20.0 && x + width > w - 20.0 {
+            (x, row) = (20.0, row + 1);
+        }
+        places.push((x, row));
+        x += width + 60.0;
+    }
+    places
+}
+
+/// A label's width in the legend.
+fn legend_width(label: &str) -> f64 {
+    label.chars().count() as f64 * 0.6 * LEGEND_SIZE
 }
 
 fn escape(t: &str) -> String {
