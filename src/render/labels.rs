@@ -104,7 +104,7 @@ pub fn crossing(a: Point, b: Point, c: Point, d: Point) -> Option<Point> {
     let t = (qx * s.1 - qy * s.0) / denom;
     let u = (qx * r.1 - qy * r.0) / denom;
     let inside = |v: f64| v > 1e-9 && v < 1.0 - 1e-9;
-    (inside(t) && inside(u)).then(|| (a.0 + t * r.0, a.1 + t * r.1))
+    (inside(t) && inside(u)).then_some((a.0 + t * r.0, a.1 + t * r.1))
 }
 
 /// A drawn segment and the element it belongs to (a text may sit on its own element's line).

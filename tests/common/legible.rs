@@ -49,13 +49,16 @@ pub struct Label {
     pub at: Boxed,
 }
 
+/// A drawn line segment: its two ends and the index of the element it belongs to.
+pub type Segment = ((f64, f64), (f64, f64), usize);
+
 /// What a picture draws, as far as legibility goes.
 #[derive(Debug, Default)]
 pub struct Drawing {
     pub view: Option<Boxed>,
     pub labels: Vec<Label>,
     /// Line segments, each with the index of the element it belongs to.
-    pub segments: Vec<((f64, f64), (f64, f64), usize)>,
+    pub segments: Vec<Segment>,
     /// Opaque discs (centre, radius, element index): what they cover of lines drawn before
     /// them is not seen.
     pub discs: Vec<((f64, f64), f64, usize)>,
@@ -251,7 +254,7 @@ pub fn crossing(a: (f64, f64), b: (f64, f64), c: (f64, f64), d: (f64, f64)) -> O
     let t = (qp0 * s.1 - qp1 * s.0) / denom;
     let u = (qp0 * r.1 - qp1 * r.0) / denom;
     let inside = |v: f64| v > 1e-9 && v < 1.0 - 1e-9;
-    (inside(t) && inside(u)).then(|| (a.0 + t * r.0, a.1 + t * r.1))
+    (inside(t) && inside(u)).then_some((a.0 + t * r.0, a.1 + t * r.1))
 }
 
 /// Every point where two drawn segments of different elements cross and can be seen (not

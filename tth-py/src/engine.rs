@@ -50,7 +50,6 @@ impl PyTth {
 /// A vector argument, or an `ArgumentError` naming `what`.
 fn vector<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Vector<'py>> {
     obj.extract::<Vector<'py>>().map_err(|e| {
-        let e: PyErr = e.into();
         errors::wrong_type(
             obj.py(),
             format!("{what}: must be a vector of numbers (a list or a numpy array): {e}"),
@@ -137,7 +136,6 @@ impl PyTth {
         let partial = targets.is_instance_of::<PyList>() || targets.is_instance_of::<PyTuple>();
         let outcome = if partial && targets.try_iter()?.any(|t| t.is_ok_and(|t| t.is_none())) {
             let t = targets.extract::<Vec<Option<f64>>>().map_err(|e| {
-                let e: PyErr = e.into();
                 errors::wrong_type(targets.py(), format!("targets: numbers or None: {e}"))
             })?;
             self.net.learn_partial_targets(&t)
