@@ -248,7 +248,7 @@ fn a_paper_checkpoint_whose_parts_disagree_is_damaged() {
         (
             "bad-config",
             |r| r.run.config.continual.min_probability = 0.9,
-            "its continual learner's configuration: invalid parameter `min_probability`",
+            "its configuration: invalid parameter `continual`: min_probability",
         ),
         (
             "demo",

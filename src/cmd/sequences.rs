@@ -74,9 +74,9 @@ pub struct SequencesArgs {
     /// symbol that came), `legal-set` (a different, easier task: targets 1 on every legal
     /// successor, which carry the grammar's hidden state), or one of the combinations named
     /// as `targets/criterion/units/test/initial`, for example `set/threshold-0.3/one/theta-1/zero`
-    /// (docs/sequences.md lists them).
-    #[arg(long, default_value = "ring-stated")]
-    reading: String,
+    /// (docs/sequences.md lists them). `ring-stated` when not given.
+    #[arg(long)]
+    reading: Option<String>,
     /// The TTH's output layer on the Reber grammar: `linear` (Ring's, squared error) or
     /// `softmax` (a variant of the engine: a softmax with cross-entropy, at its own learning
     /// rate).
@@ -125,19 +125,17 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
             "--gap: only the gap task takes a gap".into(),
         ));
     }
-    let reading = if args.published_parameters {
-        ReberReading::ring_stated()
-    } else {
-        ReberReading::from_name(&args.reading).ok_or_else(|| {
+    let reading = match &args.reading {
+        Some(name) => ReberReading::from_name(name).ok_or_else(|| {
             CliError::BadInput(format!(
-                "--reading {}: not a reading of Ring's protocol (try ring-stated or legal-set)",
-                args.reading
+                "--reading {name}: not a reading of Ring's protocol (try ring-stated or legal-set)"
             ))
-        })?
+        })?,
+        None => ReberReading::ring_stated(),
     };
-    if args.task != Task::Reber
-        && (args.published_parameters || reading != ReberReading::ring_stated())
-    {
+    // Any reading named on another task is refused, the default's name too: only the Reber
+    // grammar has readings of Ring's protocol.
+    if args.task != Task::Reber && (args.published_parameters || args.reading.is_some()) {
         return Err(CliError::BadInput(
             "--reading: only the Reber grammar has readings of Ring's protocol".into(),
         ));

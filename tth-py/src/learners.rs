@@ -94,6 +94,10 @@ impl PyQLearner {
             Some(e) => serde_json::from_value(to_json(e, "exploration")?)
                 .map_err(|e| errors::config("exploration", e))?,
         };
+        // The library's own check of the setting, the one plans and `tth paper` use.
+        exploration
+            .validate(net.net.outputs())
+            .map_err(errors::rl)?;
         let q: QConfig = from_fields(None, config, "q")?;
         let rng = stream(seed, streams::BOOTSTRAP);
         let learner = QLearner::new(net.net.clone(), q, exploration, rng).map_err(errors::rl)?;

@@ -179,3 +179,18 @@ def test_a_saved_network_reads_back(tmp_path):
 def test_a_step_input_of_the_wrong_type_is_an_argument_error(x):
     with pytest.raises(tth.ArgumentError, match="input"):
         tth.Tth().step(x)
+
+
+@pytest.mark.parametrize(
+    "exploration",
+    [
+        {"epsilon_greedy": {"epsilon": float("nan")}},
+        {"epsilon_greedy": {"epsilon": 1.5}},
+        {"utility_proportional": {"min_probability": float("inf")}},
+    ],
+)
+def test_an_exploration_setting_out_of_range_is_refused_by_the_librarys_check(exploration):
+    # The same check plans and `tth paper` make: a NaN epsilon was taken before.
+    net = tth.Tth(inputs=4, outputs=4)
+    with pytest.raises(tth.TthError):
+        tth.QLearner(net, exploration=exploration)
