@@ -8,7 +8,7 @@
 //! `FILE: damaged: what is inconsistent`. Reading the file is the caller's (so the loaders can
 //! be fed any bytes by the tests and the fuzz campaign); [`text`] is the one place that turns
 //! bytes into text (UTF-8, a byte-order mark accepted and skipped) and makes messages safe to
-//! print. [`file`] reads a file from disk for them: regular files only, within the size limit.
+//! print. [`mod@file`] reads a file from disk for them: regular files only, within the size limit.
 
 pub mod checkpoint;
 pub mod config;

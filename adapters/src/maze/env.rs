@@ -1,5 +1,5 @@
 //! The grid-level environment: the robot as a cell and a heading on the maze grid, the four
-//! behaviours as moves to the next decision point (the planner's [`grid_step`]), the
+//! behaviours as moves to the next decision point (the planner's [`grid_step`](super::grid_step)), the
 //! observation the lamp beside the cell ([`sensation_at`]), under a [`TrialRule`]. What
 //! `tth paper --env abstract` and the decision-level sweeps run on a maze: the simulator's
 //! trials without the simulator (where perception is right they are the same decisions,

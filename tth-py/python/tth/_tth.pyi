@@ -23,6 +23,7 @@ __all__ = [
     "TthError",
     "VERSION",
     "read_input",
+    "sequence_data",
 ]
 
 VERSION: str

@@ -106,7 +106,7 @@ pub struct Lifelong {
 ///
 /// `observable` (the default of `tth maze generate --lifelong` and of plans): every pair of
 /// the sequence can be solved by one network on the events. A candidate whose path aliases an
-/// earlier task's gets a lamp changed where the paths part ([`tell_apart`]); candidates where
+/// earlier task's gets a lamp changed where the paths part (`tell_apart`); candidates where
 /// that fails are passed over like those that repeat a task. Off, the changes are drawn as
 /// they come, aliased or not.
 pub fn generate_sequence(
