@@ -137,6 +137,14 @@ impl TrialEnding {
     pub fn truncated(self) -> bool {
         matches!(self, TrialEnding::DecisionBudget | TrialEnding::TimeBudget)
     }
+
+    /// Gymnasium's `(terminated, truncated)` for a step that ended this way, or went on.
+    pub fn flags(ending: Option<TrialEnding>) -> (bool, bool) {
+        match ending {
+            None => (false, false),
+            Some(e) => (!e.truncated(), e.truncated()),
+        }
+    }
 }
 
 #[cfg(test)]

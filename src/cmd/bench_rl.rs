@@ -65,16 +65,7 @@ fn task(args: &BenchRlArgs) -> Result<Task, CliError> {
             args.runs
         )));
     }
-    // The seeds are seed, seed+1, ..., seed+runs-1: past the largest seed the range would
-    // wrap to nothing and report 0 of 0 runs.
-    if args.seed.checked_add(args.runs - 1).is_none() {
-        return Err(CliError::BadInput(format!(
-            "--seed {} with --runs {}: the last run's seed would pass {} (the largest seed)",
-            args.seed,
-            args.runs,
-            u64::MAX
-        )));
-    }
+    super::check_seed_range(args.seed, args.runs)?;
     if args.budget == Some(0) {
         return bad("--budget: must be at least 1");
     }

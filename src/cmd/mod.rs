@@ -40,3 +40,15 @@ impl fmt::Display for CliError {
 }
 
 impl std::error::Error for CliError {}
+
+/// Runs use the seeds `seed, seed + 1, ..., seed + runs - 1` (`runs` at least 1): past the
+/// largest seed the range would wrap and report 0 of 0 runs, so it is refused.
+pub(crate) fn check_seed_range(seed: u64, runs: u64) -> Result<(), CliError> {
+    if seed.checked_add(runs.saturating_sub(1)).is_none() {
+        return Err(CliError::BadInput(format!(
+            "--seed {seed} with --runs {runs}: the last run's seed would pass {} (the largest seed)",
+            u64::MAX
+        )));
+    }
+    Ok(())
+}

@@ -107,14 +107,7 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
     if args.runs == 0 {
         return Err(CliError::BadInput("--runs: must be at least 1".into()));
     }
-    if args.seed.checked_add(args.runs - 1).is_none() {
-        return Err(CliError::BadInput(format!(
-            "--seed {} with --runs {}: the last run's seed would pass {} (the largest seed)",
-            args.seed,
-            args.runs,
-            u64::MAX
-        )));
-    }
+    super::check_seed_range(args.seed, args.runs)?;
     if args.elman_budget == 0 {
         return Err(CliError::BadInput(
             "--elman-budget: must be at least 1".into(),

@@ -241,8 +241,7 @@ impl Environment for KheperaEnv {
         } else {
             None
         };
-        let terminated = self.ending.is_some_and(|e| !e.truncated());
-        let truncated = self.ending.is_some_and(TrialEnding::truncated);
+        let (terminated, truncated) = TrialEnding::flags(self.ending);
         self.over = terminated || truncated;
         Ok(Outcome {
             reward: 0.0,

@@ -173,8 +173,7 @@ impl Environment for GridEnv {
         } else {
             None
         };
-        let terminated = self.ending.is_some_and(|e| !e.truncated());
-        let truncated = self.ending.is_some_and(TrialEnding::truncated);
+        let (terminated, truncated) = TrialEnding::flags(self.ending);
         self.at = if terminated || truncated {
             None
         } else {
