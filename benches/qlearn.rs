@@ -4,13 +4,13 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use tth_adapters::hidden::agent::Agent;
-use tth_adapters::hidden::run::train;
-use tth_adapters::hidden::{LearnerSpec, Task};
 use tth_core::{GrowthConfig, GrowthRule};
+use tth_hidden::agent::Agent;
+use tth_hidden::run::train;
+use tth_hidden::{LearnerSpec, Task};
 use tth_rl::{Episode, Trial};
 
-fn learned() -> (Task, tth_adapters::hidden::task::Oracle, Agent) {
+fn learned() -> (Task, tth_hidden::task::Oracle, Agent) {
     let task = Task::Cheese;
     let oracle = task.oracle().expect("the exact optimum");
     let (record, mut agent) = train(&task, &oracle, &LearnerSpec::tth_for(&task), 1, 100_000)

@@ -6,11 +6,11 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
-use tth_adapters::sequences::reading::{GrowthTest, ReberReading};
-use tth_adapters::sequences::reber;
-use tth_adapters::sequences::stream::present;
-use tth_adapters::sequences::{SequenceLearner, TthLearner};
 use tth_core::OutputLayer;
+use tth_sequences::reading::{GrowthTest, ReberReading};
+use tth_sequences::reber;
+use tth_sequences::stream::present;
+use tth_sequences::{SequenceLearner, TthLearner};
 
 /// Symbols of the stream each benchmark iteration feeds.
 const STREAM: usize = 10_000;

@@ -5,9 +5,9 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use tth_adapters::path::{PathEnv, PathTask};
 use tth_benches::paper_network;
 use tth_core::rng::stream;
+use tth_path::{PathEnv, PathTask};
 use tth_rl::replay::{PassRule, ReplayOrder, replay_pass};
 use tth_rl::{ExplorationConfig, Learner, QConfig, QLearner, StoredTrial, Trial};
 

@@ -3,8 +3,8 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use tth_adapters::khepera::{SimConfig, World};
-use tth_adapters::maze::parse_maze;
+use tth_khepera::{SimConfig, World};
+use tth_maze::parse_maze;
 
 const FIG1: &str = include_str!("../mazes/fig1.maze");
 

@@ -23,15 +23,15 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use tth_adapters::khepera::follower::Event as Perceived;
-use tth_adapters::khepera::paper::{
+use tth_khepera::follower::Event as Perceived;
+use tth_khepera::paper::{
     Apprenticeship, KheperaSetup, MazeText, PaperError, PaperRun, Trails, follow_teacher,
 };
-use tth_adapters::khepera::senses::{Senses, SensesReport};
-use tth_adapters::khepera::training::train_senses;
-use tth_adapters::maze::family::{Change, Kind, generate_family};
-use tth_adapters::maze::{Maze, plan};
-use tth_adapters::path::{PathEnv, PathTask};
+use tth_khepera::senses::{Senses, SensesReport};
+use tth_khepera::training::train_senses;
+use tth_maze::family::{Change, Kind, generate_family};
+use tth_maze::{Maze, plan};
+use tth_path::{PathEnv, PathTask};
 use tth_rl::{PhasedRun, Preset};
 
 #[derive(Debug, Parser)]

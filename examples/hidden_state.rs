@@ -7,9 +7,9 @@
 //! `-- --seeds 101` for the seeds the settings were chosen on, `-- --lengths 2,4` for other
 //! T-maze lengths). Takes about ten minutes on one core, most of it the long T-mazes.
 
-use tth_adapters::hidden::report::{LearnerReport, Summary};
-use tth_adapters::hidden::run::run_with;
-use tth_adapters::hidden::{LearnerSpec, Task};
+use tth_hidden::report::{LearnerReport, Summary};
+use tth_hidden::run::run_with;
+use tth_hidden::{LearnerSpec, Task};
 
 const RUNS: u64 = 10;
 

@@ -8,9 +8,9 @@
 //! Run: `cargo run --release --example hidden_state_search` (about an hour on one core; add
 //! `-- cheese`, `-- tmaze` or `-- tiger` for one task).
 
-use tth_adapters::hidden::report::Summary;
-use tth_adapters::hidden::run::run_with;
-use tth_adapters::hidden::{LearnerSpec, Task, TthSettings};
+use tth_hidden::report::Summary;
+use tth_hidden::run::run_with;
+use tth_hidden::{LearnerSpec, Task, TthSettings};
 
 const SEEDS: std::ops::Range<u64> = 101..111;
 

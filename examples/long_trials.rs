@@ -2,9 +2,9 @@
 //!
 //!     cargo run --release --example long_trials
 
-use tth_adapters::khepera::env::EnvConfig;
-use tth_adapters::khepera::paper::{KheperaSetup, MazeText, PaperError, PaperRun};
-use tth_adapters::khepera::senses::SavedSenses;
+use tth_khepera::env::EnvConfig;
+use tth_khepera::paper::{KheperaSetup, MazeText, PaperError, PaperRun};
+use tth_khepera::senses::SavedSenses;
 use tth_rl::PhasesConfig;
 
 const SENSES: &str = include_str!("../data/perception/ksim-seed1.json");

@@ -11,13 +11,13 @@
 
 use clap::Parser;
 use std::collections::BTreeMap;
-use tth_adapters::khepera::SimConfig;
-use tth_adapters::khepera::families::follow_families;
-use tth_adapters::khepera::imitation::{ImitationConfig, ImitationRun, Sensing, run_imitation};
-use tth_adapters::khepera::senses::{SavedSenses, Senses};
-use tth_adapters::khepera::training::{match_detections, train_saved};
-use tth_adapters::maze::family::Kind;
-use tth_adapters::maze::{Maze, parse_maze};
+use tth_khepera::SimConfig;
+use tth_khepera::families::follow_families;
+use tth_khepera::imitation::{ImitationConfig, ImitationRun, Sensing, run_imitation};
+use tth_khepera::senses::{SavedSenses, Senses};
+use tth_khepera::training::{match_detections, train_saved};
+use tth_maze::family::Kind;
+use tth_maze::{Maze, parse_maze};
 
 #[derive(Debug, Parser)]
 struct Args {

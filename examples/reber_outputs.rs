@@ -9,10 +9,10 @@
 //! selection and report the default settings).
 
 use std::time::Instant;
-use tth_adapters::sequences::benchmark::{self, TthSetup};
-use tth_adapters::sequences::reading::{GrowthTest, ReberReading};
-use tth_adapters::sequences::report::Summary;
-use tth_adapters::sequences::{SequenceError, SequenceLearner, TthLearner};
+use tth_sequences::benchmark::{self, TthSetup};
+use tth_sequences::reading::{GrowthTest, ReberReading};
+use tth_sequences::report::Summary;
+use tth_sequences::{SequenceError, SequenceLearner, TthLearner};
 
 /// Strings a run may take before it counts as failed.
 const BUDGET: u64 = 20_000;

@@ -1,4 +1,4 @@
-//! Every reading of Ring's Reber protocol (`tth_adapters::sequences::reading`), each over the
+//! Every reading of Ring's Reber protocol (`tth_sequences::reading`), each over the
 //! same seeds: 101-110 to choose by, 1-10 to report. Prints a Markdown table:
 //! strings to the criterion counting the 100-string streak and without it, runs that reached
 //! it, fresh strings right, units.
@@ -7,9 +7,9 @@
 //! readings that differ from Ring's stated one, the default, or from `legal-set`, a different
 //! task, in one answer).
 
-use tth_adapters::sequences::benchmark::{self, RunRecord};
-use tth_adapters::sequences::reading::ReberReading;
-use tth_adapters::sequences::report::Summary;
+use tth_sequences::benchmark::{self, RunRecord};
+use tth_sequences::reading::ReberReading;
+use tth_sequences::report::Summary;
 
 /// Strings a run may take before it counts as failed.
 const BUDGET: u64 = 5_000;

@@ -1,4 +1,4 @@
-//! The two trial rules of the simulated maze (`tth_adapters::TrialRule`), side by side, with
+//! The two trial rules of the simulated maze (`tth_maze::TrialRule`), side by side, with
 //! the existing continual learner: the paper's (a wrong turn that faces a wall is the next
 //! decision; a trial ends with `stop`, a collision or its budget) and `no-progress` (not the
 //! paper's: a behaviour that makes no progress ends the trial, as in the decision-level task).
@@ -13,11 +13,11 @@
 //! reason.
 
 use std::collections::BTreeMap;
-use tth_adapters::TrialRule;
-use tth_adapters::khepera::env::EnvConfig;
-use tth_adapters::khepera::paper::{KheperaSetup, MazeText, PaperError, PaperRun};
-use tth_adapters::khepera::senses::SavedSenses;
-use tth_adapters::maze::family::{Change, Kind, generate_family};
+use tth_khepera::env::EnvConfig;
+use tth_khepera::paper::{KheperaSetup, MazeText, PaperError, PaperRun};
+use tth_khepera::senses::SavedSenses;
+use tth_maze::TrialRule;
+use tth_maze::family::{Change, Kind, generate_family};
 use tth_rl::PhasesConfig;
 
 const SENSES: &str = include_str!("../data/perception/ksim-seed1.json");
@@ -190,7 +190,7 @@ fn main() {
             for events in [4, 8, 12, 16] {
                 for seed in 1..=3 {
                     let family = generate_family(kind, events, seed).expect("the generator works");
-                    let text = |m: &tth_adapters::maze::Maze| MazeText::new(&m.name, m.to_text());
+                    let text = |m: &tth_maze::Maze| MazeText::new(&m.name, m.to_text());
                     for change in Change::ALL {
                         let changed = family.get(Some(change));
                         outcomes.push(run(text(&family.original), text(changed), &setup, seed));

@@ -5,8 +5,8 @@
 use crate::cmd::CliError;
 use crate::fsio::{read_input, write_atomic};
 use std::path::Path;
-use tth_adapters::input::{Limits, checkpoint};
 use tth_core::{Checkpoint, TrainerConfig, Tth};
+use tth_input::{Limits, checkpoint};
 
 /// Reads and checks a checkpoint, or says which file is wrong and how.
 pub fn load_checkpoint(path: &Path, limits: &Limits) -> Result<Checkpoint, CliError> {

@@ -34,9 +34,9 @@ impl From<LockError> for CliError {
 
 /// Reads a whole input file of at most `limit` bytes, or says which file could not be read:
 /// regular files only (a FIFO, a device or a directory is refused by name), the size checked
-/// before and while reading (`tth_adapters::input::file`, the one reader of users' files).
+/// before and while reading (`tth_input::file`, the one reader of users' files).
 pub fn read_input(path: &Path, limit: u64) -> Result<Vec<u8>, CliError> {
-    tth_adapters::input::file::read_file(path, limit).map_err(|e| CliError::BadInput(e.to_string()))
+    tth_input::file::read_file(path, limit).map_err(|e| CliError::BadInput(e.to_string()))
 }
 
 /// Writes `bytes` to `path` atomically (the engine's [`tth_core::io::write_atomic`]).

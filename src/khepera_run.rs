@@ -1,13 +1,14 @@
 //! The files of a simulated paper run: the built-in default mazes and senses, and a checkpoint after each
 //! phase so that `--resume DIR` continues from the last one finished and ends exactly as an
-//! uninterrupted run would. The run itself is `tth_adapters::khepera::paper::PaperRun`.
+//! uninterrupted run would. The run itself is `tth_khepera::paper::PaperRun`.
 
 use crate::cmd::CliError;
 use crate::fsio::{read_input, write_atomic};
 use std::path::{Path, PathBuf};
-use tth_adapters::input::{Limits, paper_run, senses};
-use tth_adapters::khepera::paper::{PaperError, PaperRun};
-use tth_adapters::khepera::senses::SavedSenses;
+use tth_input::Limits;
+use tth_khepera::input::{paper_run, senses};
+use tth_khepera::paper::{PaperError, PaperRun};
+use tth_khepera::senses::SavedSenses;
 use tth_rl::Phase;
 
 /// The shipped mazes, built in so that `tth paper` runs from any directory.
@@ -16,7 +17,7 @@ pub const FIG5_MAZE: &str = include_str!("../mazes/fig5.maze");
 
 /// The learner's senses trained with seed 1, built in so that no run waits for training:
 /// `tth perception --seed 1 --out data/perception/ksim-seed1.json` makes this file again.
-pub const SHIPPED_SENSES: &str = tth_adapters::khepera::training::BUILT_IN_SEED_1;
+pub const SHIPPED_SENSES: &str = tth_khepera::training::BUILT_IN_SEED_1;
 
 /// The senses in the file the user named, or the built-in ones.
 pub fn load_senses(path: Option<&Path>, limits: &Limits) -> Result<SavedSenses, CliError> {

@@ -1,8 +1,8 @@
 //! The limits every command takes on what its input files may ask for (see
-//! `tth_adapters::input::Limits`): they protect by default and can be raised.
+//! `tth_input::Limits`): they protect by default and can be raised.
 
 use clap::Args;
-use tth_adapters::input::Limits;
+use tth_input::Limits;
 
 const DEFAULT: Limits = Limits::DEFAULT;
 

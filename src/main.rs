@@ -1,7 +1,7 @@
 //! `tth`: temporal transition hierarchies for continual robot learning.
 //!
 //! The command line only parses flags, calls the libraries and writes what they return; every
-//! piece of substance lives in `tth-core`, `tth-rl` or `tth-adapters`.
+//! piece of substance lives in `tth-core`, `tth-rl` or the task crates of `adapters/`.
 
 // Standard output goes through `out!`/`outln!` (console.rs): a plain `print!` panics when the
 // reader closes the pipe early (`tth ... | head -1`).
@@ -78,7 +78,7 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
             // Messages quote file names and contents: control characters are escaped.
-            let message = tth_adapters::input::text::escape_controls(&err.to_string());
+            let message = tth_input::text::escape_controls(&err.to_string());
             let _ = writeln!(std::io::stderr(), "tth: {message}");
             ExitCode::from(err.exit_code())
         }

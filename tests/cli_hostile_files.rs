@@ -212,12 +212,12 @@ fn a_task_file_s_invalid_event_is_placed() {
     );
 }
 
-#[path = "../adapters/tests/support/paper_fixture.rs"]
+#[path = "support/paper_fixture.rs"]
 mod paper_fixture;
 
 #[test]
 fn a_paper_checkpoint_whose_parts_disagree_is_damaged() {
-    use tth_adapters::khepera::paper::PaperRun;
+    use tth_khepera::paper::PaperRun;
     let dir = scratch("hostile-paper-parts");
     let complete = paper_fixture::paper_runs().pop().unwrap();
     let resume = |name: &str, run: &PaperRun| {

@@ -6,7 +6,7 @@ mod common;
 
 use common::{succeeded, tth};
 use std::path::{Path, PathBuf};
-use tth_adapters::maze::{Aliasing, Maze, parse_maze};
+use tth_maze::{Aliasing, Maze, parse_maze};
 
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("tth-cli-aliasing-{}", std::process::id()));

@@ -11,8 +11,8 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
-use tth_adapters::khepera::paper::{KheperaSetup, MazeText, PaperError, PaperRun};
-use tth_adapters::khepera::senses::SavedSenses;
+use tth_khepera::paper::{KheperaSetup, MazeText, PaperError, PaperRun};
+use tth_khepera::senses::SavedSenses;
 use tth_rl::report::PaperReport;
 
 const FIG3: [f64; 7] = [0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.00];
@@ -106,7 +106,7 @@ fn failures(run: &PaperRun) -> Vec<String> {
 /// figures do not move when the default rule does.
 fn no_progress_setup() -> KheperaSetup {
     KheperaSetup {
-        env: tth_adapters::khepera::env::EnvConfig::for_rule(tth_adapters::TrialRule::NoProgress),
+        env: tth_khepera::env::EnvConfig::for_rule(tth_maze::TrialRule::NoProgress),
         ..KheperaSetup::default()
     }
 }
@@ -211,7 +211,7 @@ fn the_pipeline_learns_and_adapts_on_the_variant_mazes() {
                 &outcome,
                 &run.run.demo,
                 "khepera",
-                &tth_adapters::path::paper::vocabulary(),
+                &tth_path::paper::vocabulary(),
             );
             assert!(
                 run.apprenticeship.events_match_truth(),
@@ -334,7 +334,7 @@ fn off_geometric(got: &[f64]) -> f64 {
 #[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
 fn under_the_papers_trial_rule_no_run_diverges_and_fig3_holds_at_0_01() {
     let setup = KheperaSetup {
-        env: tth_adapters::khepera::env::EnvConfig::physical(),
+        env: tth_khepera::env::EnvConfig::physical(),
         ..KheperaSetup::default()
     };
     let mut short_adaptations = 0;

@@ -8,10 +8,10 @@ use crate::fsio::write_atomic;
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
-use tth_adapters::hidden::report::{BenchReport, LearnerReport};
-use tth_adapters::hidden::task::TIGER_DEPTH;
-use tth_adapters::hidden::{LearnerSpec, Task, run::run_with};
-use tth_adapters::tmaze;
+use tth_hidden::report::{BenchReport, LearnerReport};
+use tth_hidden::task::TIGER_DEPTH;
+use tth_hidden::tmaze;
+use tth_hidden::{LearnerSpec, Task, run::run_with};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum TaskName {

@@ -11,13 +11,13 @@ use crate::render::network_svg::network_svg;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
-use tth_adapters::input::{self, Limits};
-use tth_adapters::{Action, Sensation};
 use tth_core::prune::replay_of;
 use tth_core::{
     Checkpoint, CreatedUnit, Dataset, EpochRecord, PruneReport, PruneRule, StreamMode,
     SupervisedTrainer, TrainReport, TrainState, TrainerConfig, Tth, TthError, UpdateMode,
 };
+use tth_input::Limits;
+use tth_maze::{Action, Sensation};
 
 #[derive(Debug, Args)]
 pub struct FitArgs {
@@ -144,7 +144,7 @@ pub fn run(args: FitArgs) -> Result<(), CliError> {
                 )),
                 None => None,
             };
-            let config = input::config::load(
+            let config = tth_input::config::load(
                 file.as_ref()
                     .map(|(name, bytes)| (name.as_str(), bytes.as_slice())),
                 &limits,
@@ -237,7 +237,7 @@ pub fn run(args: FitArgs) -> Result<(), CliError> {
 /// Reads and checks a data file.
 pub fn load_dataset(path: &Path, limits: &Limits) -> Result<Dataset, CliError> {
     let bytes = read_input(path, limits.max_file_bytes)?;
-    input::data::load(&path.display().to_string(), &bytes, limits)
+    tth_input::data::load(&path.display().to_string(), &bytes, limits)
         .map_err(|e| CliError::BadInput(e.to_string()))
 }
 
@@ -255,7 +255,7 @@ fn resumed(
         .network
         .set_growth(growth)
         .map_err(|e| CliError::BadInput(format!("{}: {e}", path.display())))?;
-    input::data::check_fits(
+    tth_input::data::check_fits(
         &data_path.display().to_string(),
         data,
         &path.display().to_string(),

@@ -9,9 +9,9 @@ use crate::limits::LimitArgs;
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Subcommand};
 use std::path::{Path, PathBuf};
-use tth_adapters::input::{self, Limits};
-use tth_adapters::maze::family::{Change, GenError, GenSpec, Kind, generate, generate_sequence};
-use tth_adapters::maze::{Aliasing, Maze, MazeFacts, PathEvent, facts, path_events};
+use tth_input::Limits;
+use tth_maze::family::{Change, GenError, GenSpec, Kind, generate, generate_sequence};
+use tth_maze::{Aliasing, Maze, MazeFacts, PathEvent, facts, path_events};
 use tth_sweep::plan::load::MAX_LIFELONG;
 
 #[derive(Debug, Args)]
@@ -181,7 +181,7 @@ fn run_lifelong(args: &GenerateArgs, tasks: usize) -> Result<(), CliError> {
 /// wrong`.
 fn read_maze(path: &Path, limits: &Limits) -> Result<Maze, CliError> {
     let bytes = read_input(path, limits.max_file_bytes)?;
-    input::maze::load(&path.display().to_string(), &bytes, limits)
+    tth_maze::input::load(&path.display().to_string(), &bytes, limits)
         .map(|(maze, _)| maze)
         .map_err(|e| CliError::BadInput(e.to_string()))
 }

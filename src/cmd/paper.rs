@@ -17,16 +17,16 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use tth_adapters::TrialRule;
-use tth_adapters::input::{self, Limits};
-use tth_adapters::khepera::env::EnvConfig;
-use tth_adapters::khepera::paper::{KheperaSetup, MazeText, PaperRun};
-use tth_adapters::khepera::run::grid_timing;
-use tth_adapters::maze::Maze;
-use tth_adapters::path::PathTask;
-use tth_adapters::path::paper::vocabulary;
-use tth_adapters::path::paper::{run_paper, run_paper_on_grid};
-use tth_adapters::vocab::{Action, Sensation};
+use tth_input::Limits;
+use tth_khepera::env::EnvConfig;
+use tth_khepera::paper::{KheperaSetup, MazeText, PaperRun};
+use tth_khepera::run::grid_timing;
+use tth_maze::Maze;
+use tth_maze::TrialRule;
+use tth_maze::vocab::{Action, Sensation};
+use tth_path::PathTask;
+use tth_path::paper::vocabulary;
+use tth_path::paper::{run_paper, run_paper_on_grid};
 use tth_rl::Phase;
 use tth_rl::phases::{PhasesConfig, Preset};
 use tth_rl::report::NamedEvent;
@@ -74,7 +74,7 @@ impl PresetArg {
     }
 }
 
-/// How a trial ends (`tth_adapters::TrialRule`).
+/// How a trial ends (`tth_maze::TrialRule`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum TrialRuleArg {
     /// The paper's: a trial ends at `stop`, on a collision, or when its decision or time
@@ -125,7 +125,7 @@ pub struct PaperArgs {
     /// How a trial ends: `paper` (at `stop`, a collision or a budget, as the paper's Fig. 4;
     /// with --env abstract it needs maze grids, not task files) or `no-progress` (not the
     /// paper's: a behaviour that makes no progress ends the trial) [default: the library's,
-    /// `tth_adapters::TrialRule::DEFAULT`]. Not with --resume, which goes on with the run's own.
+    /// `tth_maze::TrialRule::DEFAULT`]. Not with --resume, which goes on with the run's own.
     #[arg(long, value_enum, conflicts_with = "resume")]
     trial_rule: Option<TrialRuleArg>,
     /// Seeds every random choice [default: 1, or with --resume the run's own].
@@ -155,7 +155,7 @@ pub struct PaperArgs {
 /// whose optimal path's significant events make the task.
 fn read_task(path: &Path, limits: &Limits) -> Result<(PathTask, Option<Maze>), CliError> {
     let bytes = read_input(path, limits.max_file_bytes)?;
-    input::task::load_with_maze(&path.display().to_string(), &bytes, limits)
+    tth_path::input::load_with_maze(&path.display().to_string(), &bytes, limits)
         .map_err(|e| CliError::BadInput(e.to_string()))
 }
 
@@ -177,7 +177,7 @@ fn read_grid(
                 p.display()
             ))),
         },
-        None => input::maze::parse(name, builtin).map_err(|e| CliError::Failure(e.to_string())),
+        None => tth_maze::input::parse(name, builtin).map_err(|e| CliError::Failure(e.to_string())),
     }
 }
 
@@ -330,7 +330,7 @@ struct KheperaReport<'a> {
     paper: &'a PaperReport,
     maze: &'a str,
     changed: &'a str,
-    perception: &'a tth_adapters::khepera::senses::SensesReport,
+    perception: &'a tth_khepera::senses::SensesReport,
     follow_error_mm: FollowError,
     /// The events the learner perceived equal the teacher's true actions.
     events_match_teacher: bool,
@@ -444,7 +444,7 @@ fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
     report.trial_rule = Some(run_rule.map_or("custom", TrialRule::name).to_string());
     note_unit_cap(&report, &limits);
     let a = &state.apprenticeship;
-    let names = |events: &[tth_adapters::khepera::follower::Event]| -> Vec<NamedEvent> {
+    let names = |events: &[tth_khepera::follower::Event]| -> Vec<NamedEvent> {
         events
             .iter()
             .map(|e| NamedEvent {
@@ -513,7 +513,7 @@ fn maze_text(
         Some(p) => {
             let shown = p.display().to_string();
             let bytes = read_input(p, limits.max_file_bytes)?;
-            let (_, text) = input::maze::load(&shown, &bytes, limits)
+            let (_, text) = tth_maze::input::load(&shown, &bytes, limits)
                 .map_err(|e| CliError::BadInput(e.to_string()))?;
             MazeText::new(shown, text)
         }

@@ -7,8 +7,8 @@ use super::CliError;
 use crate::fsio::write_atomic;
 use clap::Args;
 use std::path::PathBuf;
-use tth_adapters::khepera::SimConfig;
-use tth_adapters::khepera::training::train_saved;
+use tth_khepera::SimConfig;
+use tth_khepera::training::train_saved;
 
 #[derive(Debug, Args)]
 pub struct PerceptionArgs {

@@ -51,7 +51,7 @@ pub fn run(args: PredictArgs) -> Result<(), CliError> {
     let (net, trainer) = load_model(&args.model, &limits)?;
     let data = load_dataset(&args.data, &limits)?;
     let net = &net;
-    tth_adapters::input::data::check_fits(
+    tth_input::data::check_fits(
         &args.data.display().to_string(),
         &data,
         &args.model.display().to_string(),

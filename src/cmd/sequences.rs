@@ -7,14 +7,14 @@ use crate::limits::LimitArgs;
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
-use tth_adapters::sequences::benchmark::{self, RunRecord, TthSetup};
-use tth_adapters::sequences::elman::ElmanConfig;
-use tth_adapters::sequences::epochs::EpochProtocol;
-use tth_adapters::sequences::gap::{GapTask, MAX_GAP};
-use tth_adapters::sequences::reading::ReberReading;
-use tth_adapters::sequences::reber::SYMBOLS;
-use tth_adapters::sequences::report::{self, ModelReport, Published, TaskReport};
-use tth_adapters::sequences::{Criterion, SequenceError};
+use tth_sequences::benchmark::{self, RunRecord, TthSetup};
+use tth_sequences::elman::ElmanConfig;
+use tth_sequences::epochs::EpochProtocol;
+use tth_sequences::gap::{GapTask, MAX_GAP};
+use tth_sequences::reading::ReberReading;
+use tth_sequences::reber::SYMBOLS;
+use tth_sequences::report::{self, ModelReport, Published, TaskReport};
+use tth_sequences::{Criterion, SequenceError};
 
 /// Training strings a TTH run may take on the Reber grammar before it counts as failed.
 const TTH_REBER_BUDGET: u64 = 20_000;

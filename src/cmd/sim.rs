@@ -7,10 +7,10 @@ use crate::khepera_run::load_senses;
 use crate::limits::LimitArgs;
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
-use tth_adapters::khepera::SimConfig;
-use tth_adapters::khepera::follower::Event;
-use tth_adapters::khepera::imitation::{ImitationConfig, Sensing, run_imitation};
-use tth_adapters::khepera::svg::{Track, maze_svg};
+use tth_khepera::SimConfig;
+use tth_khepera::follower::Event;
+use tth_khepera::imitation::{ImitationConfig, Sensing, run_imitation};
+use tth_khepera::svg::{Track, maze_svg};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Switch {
@@ -64,7 +64,7 @@ pub fn run(args: SimArgs) -> Result<(), CliError> {
     let limits = args.limits.limits();
     let shown = args.maze.display().to_string();
     let bytes = read_input(&args.maze, limits.max_file_bytes)?;
-    let (maze, _) = tth_adapters::input::maze::load(&shown, &bytes, &limits)
+    let (maze, _) = tth_maze::input::load(&shown, &bytes, &limits)
         .map_err(|e| CliError::BadInput(e.to_string()))?;
     let sim = SimConfig::with_noise(args.noise == Switch::On);
     let saved = load_senses(args.perception.as_deref(), &limits)?;

@@ -190,7 +190,7 @@ fn sweep(
 /// plan loads in milliseconds and shows none).
 fn load_with_progress(
     path: &Path,
-    limits: &tth_adapters::input::Limits,
+    limits: &tth_input::Limits,
 ) -> Result<tth_sweep::plan::Plan, CliError> {
     let started = std::time::Instant::now();
     let bar: std::cell::OnceCell<ProgressBar> = std::cell::OnceCell::new();

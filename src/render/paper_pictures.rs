@@ -3,11 +3,11 @@
 
 use super::charts::{Chart, Series};
 use super::network_svg::network_svg;
-use tth_adapters::khepera::paper::PaperRun;
-use tth_adapters::khepera::svg::{Track, maze_svg};
-use tth_adapters::maze::Maze;
-use tth_adapters::{Action, Sensation};
 use tth_core::Tth;
+use tth_khepera::paper::PaperRun;
+use tth_khepera::svg::{Track, maze_svg};
+use tth_maze::Maze;
+use tth_maze::{Action, Sensation};
 
 const TEACHER: &str = "#1f5fbf";
 const LEARNER: &str = "#d62728";

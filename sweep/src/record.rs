@@ -3,8 +3,8 @@
 
 use crate::plan::RunEntry;
 use serde::{Deserialize, Serialize};
-use tth_adapters::TrialRule;
-use tth_adapters::maze::Aliasing;
+use tth_maze::Aliasing;
+use tth_maze::TrialRule;
 
 /// The version of the record format; a reader refuses records of a newer one.
 pub const RECORD_FORMAT: u32 = 1;

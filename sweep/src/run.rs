@@ -9,14 +9,14 @@ use crate::record::{RunRecord, Versions};
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
-use tth_adapters::TrialRule;
-use tth_adapters::khepera::env::EnvConfig;
-use tth_adapters::khepera::paper::{KheperaSetup, environment, follow_teacher};
-use tth_adapters::khepera::run::grid_timing;
-use tth_adapters::khepera::senses::{Senses, SensesReport};
-use tth_adapters::khepera::training::senses_for;
-use tth_adapters::maze::{Aliasing, GridEnv, Maze, parse_maze};
-use tth_adapters::path::{PathEnv, PathTask};
+use tth_khepera::env::EnvConfig;
+use tth_khepera::paper::{KheperaSetup, environment, follow_teacher};
+use tth_khepera::run::grid_timing;
+use tth_khepera::senses::{Senses, SensesReport};
+use tth_khepera::training::senses_for;
+use tth_maze::TrialRule;
+use tth_maze::{Aliasing, GridEnv, Maze, parse_maze};
+use tth_path::{PathEnv, PathTask};
 use tth_rl::{Demonstration, Environment};
 
 /// What runs share: the simulator's set-up and the trained senses.

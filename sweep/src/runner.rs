@@ -95,8 +95,8 @@ pub fn report_of_plan(
     threads: usize,
 ) -> Result<crate::report::Report, String> {
     let threads = threads.clamp(1, MAX_THREADS);
-    let plan = crate::plan::load_plan(path, &tth_adapters::input::Limits::DEFAULT)
-        .map_err(|e| e.to_string())?;
+    let plan =
+        crate::plan::load_plan(path, &tth_input::Limits::DEFAULT).map_err(|e| e.to_string())?;
     let runs = crate::plan::expand(&plan);
     let hash = crate::plan::expand::plan_hash(&runs);
     let records = Mutex::new(Vec::new());

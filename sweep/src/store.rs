@@ -99,7 +99,7 @@ fn read_in(path: &Path, limit: u64) -> Result<Option<Vec<u8>>, StoreError> {
         Err(e) => return Err(io(path, e)),
         Ok(_) => {}
     }
-    tth_adapters::input::file::read_file(path, limit)
+    tth_input::file::read_file(path, limit)
         .map(Some)
         .map_err(|e| StoreError::Mismatch(e.to_string()))
 }
@@ -152,7 +152,7 @@ pub fn parse_records(path: &Path, bytes: &[u8]) -> Result<Records, StoreError> {
                     "{}:{line_no}:{}: not a run record: {}; line skipped (its run runs again)",
                     path.display(),
                     e.column(),
-                    tth_adapters::input::text::escape_controls(&e.to_string())
+                    tth_input::text::escape_controls(&e.to_string())
                 ));
                 offset += end + 1;
             }
@@ -224,7 +224,7 @@ pub fn parse_meta(path: &Path, bytes: &[u8]) -> Result<PlanMeta, StoreError> {
             path.display(),
             e.line(),
             e.column(),
-            tth_adapters::input::text::escape_controls(&e.to_string())
+            tth_input::text::escape_controls(&e.to_string())
         ))
     })
 }

@@ -6,10 +6,10 @@
 
 use std::collections::BTreeSet;
 use std::path::Path;
-use tth_adapters::input::Limits;
-use tth_adapters::maze::{Aliasing, Maze, parse_maze};
-use tth_adapters::path::PathTask;
-use tth_adapters::path::paper::run_paper;
+use tth_input::Limits;
+use tth_maze::{Aliasing, Maze, parse_maze};
+use tth_path::PathTask;
+use tth_path::paper::run_paper;
 use tth_rl::PhasesConfig;
 use tth_sweep::learner::LearnerSpec;
 use tth_sweep::plan::expand::{plan_hash, shard};
@@ -204,11 +204,11 @@ fn a_relearning_that_diverges_on_its_copy_does_not_stop_the_run() {
 
 #[test]
 fn under_the_papers_rule_a_continual_run_is_tth_papers_grid_run_and_records_its_endings() {
-    use tth_adapters::TrialRule;
-    use tth_adapters::khepera::SimConfig;
-    use tth_adapters::khepera::run::grid_timing;
-    use tth_adapters::maze::parse_maze;
-    use tth_adapters::path::paper::run_paper_on_grid;
+    use tth_khepera::SimConfig;
+    use tth_khepera::run::grid_timing;
+    use tth_maze::TrialRule;
+    use tth_maze::parse_maze;
+    use tth_path::paper::run_paper_on_grid;
     let mut plan = small();
     let before = expand(&plan);
     plan.trial_rule = TrialRule::Paper;
@@ -262,7 +262,7 @@ fn under_the_papers_rule_a_continual_run_is_tth_papers_grid_run_and_records_its_
     assert_eq!(second.trials.endings.values().sum::<usize>(), ends.len());
     assert!(
         ends.iter()
-            .all(|e| tth_adapters::TrialEnding::from_name(e).is_some())
+            .all(|e| tth_maze::TrialEnding::from_name(e).is_some())
     );
 }
 

@@ -6,10 +6,10 @@
 
 use rand::RngExt;
 use std::path::Path;
-use tth_adapters::input::Limits;
-use tth_adapters::maze::parse_maze;
-use tth_adapters::path::{PathEnv, PathTask};
 use tth_core::rng::stream;
+use tth_input::Limits;
+use tth_maze::parse_maze;
+use tth_path::{PathEnv, PathTask};
 use tth_rl::phases::streams;
 use tth_rl::windowed::{WindowedConfig, WindowedQ};
 use tth_rl::{Environment, Episode, Learner, Trial};

@@ -1,13 +1,13 @@
 //! The limits the bindings hold a network's settings to, the command line's own
-//! (`tth_adapters::input::Limits::DEFAULT`): at most 1,024 inputs and 1,024 outputs, checked
+//! (`tth_input::Limits::DEFAULT`): at most 1,024 inputs and 1,024 outputs, checked
 //! before anything is allocated (so `Tth(inputs=1048576, outputs=1048576)` is refused, not a
 //! panic allocating terabytes), and a unit cap of 1,000 high-level units unless the
 //! configuration sets a lower one (as `tth fit --max-units`).
 
 use crate::errors;
 use pyo3::prelude::*;
-use tth_adapters::input::Limits;
 use tth_core::{GrowthConfig, Tth, TthConfig};
+use tth_input::Limits;
 
 /// The limits of the command line.
 const LIMITS: Limits = Limits::DEFAULT;

@@ -14,19 +14,19 @@ use crate::convert::{array1, array2};
 use crate::errors;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
-use tth_adapters::TrialRule;
-use tth_adapters::cheese::CheeseMaze;
-use tth_adapters::hidden::task::Task;
-use tth_adapters::input::{self, InputError, Limits};
-use tth_adapters::khepera::SimConfig;
-use tth_adapters::khepera::env::{EnvConfig, KheperaEnv};
-use tth_adapters::khepera::run::grid_timing;
-use tth_adapters::khepera::senses::SavedSenses;
-use tth_adapters::maze::GridEnv;
-use tth_adapters::path::{PathEnv, PathTask};
-use tth_adapters::tiger::{self, Tiger};
-use tth_adapters::tmaze::{self, TMaze};
-use tth_adapters::vocab::Sensation;
+use tth_hidden::cheese::CheeseMaze;
+use tth_hidden::task::Task;
+use tth_hidden::tiger::{self, Tiger};
+use tth_hidden::tmaze::{self, TMaze};
+use tth_input::{InputError, Limits};
+use tth_khepera::SimConfig;
+use tth_khepera::env::{EnvConfig, KheperaEnv};
+use tth_khepera::run::grid_timing;
+use tth_khepera::senses::SavedSenses;
+use tth_maze::GridEnv;
+use tth_maze::TrialRule;
+use tth_maze::vocab::Sensation;
+use tth_path::{PathEnv, PathTask};
 use tth_rl::{DeterministicPomdp, Environment, Episode};
 
 /// An environment of the package, with its observation buffers.
@@ -177,11 +177,11 @@ impl PyEnv {
         let rule = self::trial_rule(trial_rule)?;
         let (task, maze) = match data {
             None => {
-                let maze = input::maze::parse("fig1.maze", FIG1_MAZE).map_err(bad_input)?;
+                let maze = tth_maze::input::parse("fig1.maze", FIG1_MAZE).map_err(bad_input)?;
                 (PathTask::fig1(), Some(maze))
             }
             Some(bytes) => {
-                input::task::load_with_maze(name.unwrap_or("task"), bytes, &Limits::default())
+                tth_path::input::load_with_maze(name.unwrap_or("task"), bytes, &Limits::default())
                     .map_err(bad_input)?
             }
         };
@@ -237,14 +237,17 @@ impl PyEnv {
             Some(bytes) => (name.unwrap_or("maze"), bytes),
             None => ("fig1.maze", FIG1_MAZE.as_bytes()),
         };
-        let (maze, _) = input::maze::load(file, bytes, &Limits::default()).map_err(bad_input)?;
+        let (maze, _) =
+            tth_maze::input::load(file, bytes, &Limits::default()).map_err(bad_input)?;
         let max_decisions = at_least_one("max_decisions", max_decisions)?;
         let sim = SimConfig::with_noise(noise);
         let saved = match senses {
-            Some(bytes) => {
-                input::senses::load(senses_name.unwrap_or("senses"), bytes, &Limits::default())
-                    .map_err(bad_input)?
-            }
+            Some(bytes) => tth_khepera::input::senses::load(
+                senses_name.unwrap_or("senses"),
+                bytes,
+                &Limits::default(),
+            )
+            .map_err(bad_input)?,
             None => SavedSenses::from_json(SHIPPED_SENSES).map_err(|e| {
                 errors::TthError::new_err(format!("the built-in senses are damaged: {e}"))
             })?,

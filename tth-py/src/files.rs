@@ -9,7 +9,7 @@ use pyo3::types::PyBytes;
 use std::fs;
 use std::io::Read;
 use std::path::Path;
-use tth_adapters::input::Limits;
+use tth_input::Limits;
 
 /// The largest file read, in bytes (the command line's default, `--max-file-mib 64`).
 pub const MAX_FILE_BYTES: u64 = Limits::DEFAULT.max_file_bytes;

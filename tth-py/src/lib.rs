@@ -11,8 +11,9 @@
 //! - [`files`]: the user's files, regular and at most 64 MiB;
 //! - [`checks`]: a network's widths and unit cap held to the command line's limits.
 //!
-//! Nothing in the workspace depends on this crate; it depends on `tth-core`, `tth-rl` and
-//! `tth-adapters` only through their public APIs.
+//! Nothing in the workspace depends on this crate; it depends on `tth-core`, `tth-rl` and the
+//! task crates (`tth-input`, `tth-maze`, `tth-path`, `tth-khepera`, `tth-sequences`,
+//! `tth-hidden`) only through their public APIs.
 
 pub mod checks;
 pub mod convert;

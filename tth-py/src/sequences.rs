@@ -6,10 +6,10 @@
 use crate::errors;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use tth_adapters::sequences::benchmark::{embedded_reber_sets, reber_strings};
-use tth_adapters::sequences::gap::{GapTask, MAX_GAP};
-use tth_adapters::sequences::reber::SYMBOLS;
-use tth_adapters::sequences::{LabelledSequence, SymbolSet};
+use tth_sequences::benchmark::{embedded_reber_sets, reber_strings};
+use tth_sequences::gap::{GapTask, MAX_GAP};
+use tth_sequences::reber::SYMBOLS;
+use tth_sequences::{LabelledSequence, SymbolSet};
 
 /// The most strings one call hands out: far beyond any run's budget, small enough that a typo
 /// cannot fill the memory.

@@ -5,7 +5,7 @@ The data are the engine's own: `tth.sequence_data` hands out, for a seed, exactl
 streams), and the peers are judged by the project's criterion (the k most active outputs are
 exactly the k legal successors, a tie at the boundary wrong).
 
-Tasks and protocols (the project's, see `adapters/src/sequences/`):
+Tasks and protocols (the project's, see `adapters/sequences/src/`):
 
 - ``reber``: Ring's continuous stream, never reset. Every prediction of a string is judged as
   it is made, before the string is learned from; training stops after 100 strings in a row
@@ -187,7 +187,7 @@ class Learner:
 
 
 def reber_peer(name, seed, args, legal_set) -> PeerRun:
-    """Ring's stream protocol, as `adapters/src/sequences/stream.rs` runs it."""
+    """Ring's stream protocol, as `adapters/sequences/src/stream.rs` runs it."""
     data = tth.sequence_data("reber", seed=seed, strings=args.budget, test_strings=128)
     learner = Learner(name, len(data["alphabet"]), args.hidden, args.lr, seed)
     start = time.perf_counter()
@@ -206,7 +206,7 @@ def reber_peer(name, seed, args, legal_set) -> PeerRun:
 
 
 def epoch_peer(name, seed, args, task) -> PeerRun:
-    """The epoch protocol, as `adapters/src/sequences/epochs.rs` runs it."""
+    """The epoch protocol, as `adapters/sequences/src/epochs.rs` runs it."""
     data = tth.sequence_data(task, seed=seed, gap=args.gap)
     learner = Learner(name, len(data["alphabet"]), args.hidden, args.lr, seed)
     order = np.random.Generator(np.random.PCG64(seed))

@@ -99,8 +99,8 @@ fn no_replay(replay: &ReplayConfig) -> bool {
 
 /// The maze task's observations (the paper's four sensations) and actions (its four
 /// behaviours): every network of a plan has these widths.
-const OBSERVATIONS: usize = tth_adapters::vocab::Sensation::ALL.len();
-const ACTIONS: usize = tth_adapters::vocab::Action::ALL.len();
+const OBSERVATIONS: usize = tth_maze::vocab::Sensation::ALL.len();
+const ACTIONS: usize = tth_maze::vocab::Action::ALL.len();
 
 /// The names of the presets.
 pub const PRESETS: [&str; 8] = [

@@ -8,8 +8,8 @@ use super::{EnvKind, MazeFile, Plan};
 use crate::learner::LearnerSpec;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
-use tth_adapters::TrialRule;
 use tth_core::envelope::fnv1a64;
+use tth_maze::TrialRule;
 
 /// Where a run's task sequence came from, for the report's groups.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]

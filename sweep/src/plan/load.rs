@@ -1,4 +1,4 @@
-//! Reading a plan file (the plan loader beside `tth_adapters::input`'s, to the same
+//! Reading a plan file (the plan loader beside `tth_input`'s, to the same
 //! standards): TOML as [`super`] shows it, every mistake reported once as
 //! `FILE:LINE:COL: what is wrong` (the plan's place, or the maze file's own), within the
 //! input limits and limits of its own that keep a typo from asking for billions of runs.
@@ -10,12 +10,10 @@ use serde::Deserialize;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
-use tth_adapters::TrialRule;
-use tth_adapters::input::{self, InputError, Limits, text};
-use tth_adapters::maze::family::{
-    Change, Kind, MAX_EVENTS, MIN_EVENTS, generate_family, generate_sequence,
-};
-use tth_adapters::maze::{Maze, parse_maze, plan};
+use tth_input::{InputError, Limits, text};
+use tth_maze::TrialRule;
+use tth_maze::family::{Change, Kind, MAX_EVENTS, MIN_EVENTS, generate_family, generate_sequence};
+use tth_maze::{Maze, parse_maze, plan};
 use tth_rl::{ExplorationConfig, PhasesConfig, ReplayConfig};
 
 /// The most tasks of a lifelong sequence.
@@ -111,7 +109,7 @@ impl Placer<'_> {
 /// The bytes of a regular file within the size limit (FIFOs, devices and directories refused
 /// by name).
 fn read(path: &Path, limits: &Limits) -> Result<Vec<u8>, PlanError> {
-    input::file::read_file(path, limits.max_file_bytes)
+    tth_input::file::read_file(path, limits.max_file_bytes)
 }
 
 /// Reads the plan at `path`, and every maze file it names (relative to the plan's folder).
@@ -307,7 +305,7 @@ fn maze_file(
     placer: &Placer,
 ) -> Result<MazeFile, PlanError> {
     let bytes = read(path, limits).map_err(|e| placer.at(pattern.span(), e.to_string()))?;
-    let (_, text) = input::maze::load(&path.display().to_string(), &bytes, limits)?;
+    let (_, text) = tth_maze::input::load(&path.display().to_string(), &bytes, limits)?;
     let name = path
         .file_stem()
         .map_or("maze".into(), |s| s.to_string_lossy().into_owned());
@@ -485,7 +483,7 @@ fn generated_source(
     for &kind in &kinds {
         for &n in &events {
             for &seed in &g.seeds.0 {
-                let fail = |e: tth_adapters::maze::family::GenError| {
+                let fail = |e: tth_maze::family::GenError| {
                     placer.at(entry.span(), format!("the maze generator failed: {e}"))
                 };
                 let info = |sequence: String| SourceInfo {

@@ -42,7 +42,7 @@ pub use seeds::Seeds;
 
 use crate::learner::LearnerSpec;
 use serde::{Deserialize, Serialize};
-use tth_adapters::TrialRule;
+use tth_maze::TrialRule;
 
 /// Which world the runs act in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

@@ -6,7 +6,7 @@
 //! `tests/hostile_fuzz.rs` (a few hundred inputs) and `examples/hostile_campaign.rs` (10^5).
 #![allow(dead_code)]
 
-#[path = "../../../adapters/tests/support/counting.rs"]
+#[path = "../../../tests/support/counting.rs"]
 mod counting;
 
 pub use counting::peak_during;
@@ -14,7 +14,7 @@ pub use counting::peak_during;
 use rand::{Rng, RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::path::{Path, PathBuf};
-use tth_adapters::input::Limits;
+use tth_input::Limits;
 use tth_sweep::plan::load::parse_plan;
 use tth_sweep::plan::{expand, expand::plan_hash};
 use tth_sweep::report::Report;

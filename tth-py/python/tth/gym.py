@@ -32,7 +32,7 @@ chooses ``stop``, rewarded only inside the goal area, on a collision, or when it
 time budget runs out, which is a truncation; a wrong turn is lived through; the path task then
 runs on the maze's grid and needs a maze, not a task file) or ``"no-progress"`` (not the
 paper's: a behaviour that makes no progress ends the trial; the path task as above). The
-default is the library's (``tth_adapters::TrialRule::DEFAULT``); ``env.unwrapped.trial_rule``
+default is the library's (``tth_maze::TrialRule::DEFAULT``); ``env.unwrapped.trial_rule``
 says which, ``max_time_steps`` the time budget in control steps of 100 ms. At the end of an
 episode ``info["ending"]`` says how it ended (``stop_rewarded``, ``stop_outside_goal``,
 ``collision``, ``decision_budget``, ``time_budget``, ``no_progress``; the path task under

@@ -1,0 +1,278 @@
+//! The grid-level environment: the robot as a cell and a heading on the maze grid, the four
+//! behaviours as moves to the next decision point (the planner's [`grid_step`](super::grid_step)), the
+//! observation the lamp beside the cell ([`sensation_at`]), under a [`TrialRule`]. What
+//! `tth paper --env abstract` and the decision-level sweeps run on a maze: the simulator's
+//! trials without the simulator (where perception is right they are the same decisions,
+//! rewards and endings; `adapters/khepera/tests/grid_env.rs` checks it).
+//!
+//! Time is modelled, not simulated: each behaviour costs its nominal control steps
+//! ([`Timing`]), so that the time budget binds as it would in the simulator, to within the
+//! simulator's slowing down near walls and openings.
+
+use super::grid::{Heading, Maze, Pos};
+use super::plan::{sensation_at, turned};
+use crate::rule::{TrialEnding, TrialRule};
+use crate::vocab::{Action, Sensation};
+use tth_rl::env::{EnvError, Environment, Episode, Outcome, Space, check_start};
+
+/// The nominal control steps a behaviour takes: a cell's travel and a quarter turn on the
+/// spot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Timing {
+    /// Control steps to cross one cell at cruising speed.
+    pub steps_per_cell: f64,
+    /// Control steps of a quarter turn on the spot.
+    pub steps_per_turn: f64,
+}
+
+/// A maze as a decision-level environment on its grid.
+#[derive(Debug, Clone)]
+pub struct GridEnv {
+    maze: Maze,
+    rule: TrialRule,
+    /// Decisions after which the trial is truncated (the rule's by default).
+    pub max_decisions: usize,
+    /// Modelled control steps after which the trial is truncated (the rule's by default).
+    pub max_steps: usize,
+    timing: Timing,
+    /// Where the robot is and which way it faces; `None` before `reset` and after the end.
+    at: Option<(Pos, Heading)>,
+    /// Where it was when the trial ended (the observation `stop` leaves).
+    last: Sensation,
+    decisions: usize,
+    steps: f64,
+    ending: Option<TrialEnding>,
+}
+
+impl GridEnv {
+    /// `maze` under `rule`, its behaviours timed by `timing`.
+    pub fn new(maze: Maze, rule: TrialRule, timing: Timing) -> Self {
+        GridEnv {
+            maze,
+            rule,
+            max_decisions: rule.max_decisions(),
+            max_steps: rule.max_steps(),
+            timing,
+            at: None,
+            last: Sensation::NoLight,
+            decisions: 0,
+            steps: 0.0,
+            ending: None,
+        }
+    }
+
+    pub fn maze(&self) -> &Maze {
+        &self.maze
+    }
+
+    pub fn rule(&self) -> TrialRule {
+        self.rule
+    }
+
+    /// The robot's cell and heading (after `reset`, while the trial runs).
+    pub fn position(&self) -> Option<(Pos, Heading)> {
+        self.at
+    }
+
+    /// The modelled control steps of the running (or last) trial.
+    pub fn steps(&self) -> f64 {
+        self.steps
+    }
+
+    /// How the trial ended, once it has.
+    pub fn trial_ending(&self) -> Option<TrialEnding> {
+        self.ending
+    }
+
+    fn observe(&mut self, p: Pos, h: Heading, observation: &mut [f64]) {
+        self.last = sensation_at(&self.maze, p, h);
+        observation.copy_from_slice(&self.last.one_hot());
+    }
+
+    /// Where `action` from `p` facing `h` leads: the next decision point and the cells
+    /// travelled. A turn is made in place before the way is tried; a way blocked at once
+    /// leaves the robot in `p` (turned), as the simulator's behaviours do.
+    fn drive(&self, p: Pos, h: Heading, action: Action) -> (Pos, Heading, usize) {
+        let h2 = turned(h, action);
+        let mut q = p;
+        let mut cells = 0;
+        while self.maze.open(q, h2) {
+            // `open` guarantees the neighbour exists.
+            let Some(n) = self.maze.neighbour(q, h2) else {
+                break;
+            };
+            q = n;
+            cells += 1;
+            if self.maze.is_decision(q, h2) {
+                break;
+            }
+        }
+        (q, h2, cells)
+    }
+}
+
+impl Environment for GridEnv {
+    fn observation_space(&self) -> Space {
+        Space::unit_box(Sensation::ALL.len())
+    }
+
+    fn action_space(&self) -> Space {
+        Space::Discrete {
+            n: Action::ALL.len(),
+        }
+    }
+
+    fn action_names(&self) -> Vec<String> {
+        Action::ALL.iter().map(|a| a.name().to_string()).collect()
+    }
+
+    fn reset(&mut self, episode: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
+        check_start(episode, 1)?;
+        let (p, h) = (self.maze.start, self.maze.heading);
+        self.at = Some((p, h));
+        self.decisions = 0;
+        self.steps = 0.0;
+        self.ending = None;
+        self.observe(p, h, observation);
+        Ok(())
+    }
+
+    fn step(&mut self, action: usize, observation: &mut [f64]) -> Result<Outcome, EnvError> {
+        let Some(a) = Action::from_index(action) else {
+            return Err(EnvError::InvalidAction {
+                action,
+                actions: Action::ALL.len(),
+            });
+        };
+        let (p, h) = self.at.ok_or(EnvError::EpisodeOver)?;
+        self.decisions += 1;
+        if a == Action::Stop {
+            self.at = None;
+            let goal = self.maze.is_goal(p);
+            self.ending = Some(if goal {
+                TrialEnding::StopRewarded
+            } else {
+                TrialEnding::StopOutsideGoal
+            });
+            observation.copy_from_slice(&self.last.one_hot());
+            return Ok(Outcome::new(if goal { 1.0 } else { 0.0 }, true));
+        }
+        let (q, h2, cells) = self.drive(p, h, a);
+        let turns = usize::from(h2 != h);
+        self.steps +=
+            cells as f64 * self.timing.steps_per_cell + turns as f64 * self.timing.steps_per_turn;
+        self.observe(q, h2, observation);
+        // The grid has no collisions: a robot on it drives corridor middles and stops half a
+        // cell before a wall, as the simulator's behaviours do.
+        self.ending = if cells == 0 && self.rule.ends_on_no_progress() {
+            Some(TrialEnding::NoProgress)
+        } else if self.steps > self.max_steps as f64 {
+            Some(TrialEnding::TimeBudget)
+        } else if self.decisions >= self.max_decisions {
+            Some(TrialEnding::DecisionBudget)
+        } else {
+            None
+        };
+        let (terminated, truncated) = TrialEnding::flags(self.ending);
+        self.at = if terminated || truncated {
+            None
+        } else {
+            Some((q, h2))
+        };
+        Ok(Outcome {
+            reward: 0.0,
+            terminated,
+            truncated,
+        })
+    }
+
+    fn ending(&self) -> Option<&'static str> {
+        self.ending.map(TrialEnding::name)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::parse_maze;
+    use tth_rl::env_suite::check_environment;
+
+    const TIMING: Timing = Timing {
+        steps_per_cell: 30.0,
+        steps_per_turn: 10.0,
+    };
+
+    /// A T: the start at the bottom facing north, the goal to the left of the junction.
+    fn tee() -> Maze {
+        parse_maze("heading = north\n---\n#####\n#G..#\n##.##\n##S##\n#####\n").unwrap()
+    }
+
+    fn run(env: &mut GridEnv, actions: &[Action]) -> Vec<(Sensation, Outcome)> {
+        let mut obs = [0.0; 4];
+        env.reset(Episode::default(), &mut obs).unwrap();
+        actions
+            .iter()
+            .map(|a| {
+                let o = env.step(a.index(), &mut obs).unwrap();
+                let s = Sensation::ALL[tth_rl::explore::argmax(&obs)];
+                (s, o)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn passes_the_environment_suite() {
+        for rule in TrialRule::ALL {
+            check_environment(|| GridEnv::new(tee(), rule, TIMING), &[0, 3]);
+        }
+    }
+
+    #[test]
+    fn the_plan_is_rewarded_and_a_wrong_turn_is_lived_through_under_the_papers_rule() {
+        use Action::*;
+        let mut env = GridEnv::new(tee(), TrialRule::Paper, TIMING);
+        let out = run(&mut env, &[MoveForward, TurnLeft, Stop]);
+        assert_eq!(out[2].1, Outcome::new(1.0, true));
+        assert_eq!(env.trial_ending(), Some(TrialEnding::StopRewarded));
+        assert_eq!(env.steps(), 2.0 * 30.0 + 30.0 + 10.0);
+        // Right at the junction: the corridor is driven to its end; turning round is two
+        // turns; back past the junction to the goal.
+        let out = run(
+            &mut env,
+            &[
+                MoveForward,
+                TurnRight,
+                TurnLeft,
+                TurnLeft,
+                MoveForward,
+                Stop,
+            ],
+        );
+        assert!(out[..5].iter().all(|(_, o)| !o.ended()));
+        assert_eq!(env.position(), None);
+        assert_eq!(out[5].1, Outcome::new(1.0, true));
+        // Facing the wall, a move goes nowhere and is the next decision.
+        let out = run(&mut env, &[TurnLeft, MoveForward, Stop]);
+        assert!(!out[1].1.ended());
+        assert_eq!(out[2].1, Outcome::new(0.0, true));
+        assert_eq!(env.trial_ending(), Some(TrialEnding::StopOutsideGoal));
+    }
+
+    #[test]
+    fn no_progress_ends_the_trial_under_that_rule_and_budgets_truncate() {
+        use Action::*;
+        let mut env = GridEnv::new(tee(), TrialRule::NoProgress, TIMING);
+        let out = run(&mut env, &[TurnLeft]);
+        assert_eq!(out[0].1, Outcome::new(0.0, true));
+        assert_eq!(env.trial_ending(), Some(TrialEnding::NoProgress));
+        let mut env = GridEnv::new(tee(), TrialRule::Paper, TIMING);
+        env.max_decisions = 3;
+        let out = run(&mut env, &[TurnLeft, TurnLeft, TurnLeft]);
+        assert!(out[2].1.truncated && !out[2].1.terminated);
+        assert_eq!(env.trial_ending(), Some(TrialEnding::DecisionBudget));
+        env.max_steps = 25;
+        let out = run(&mut env, &[TurnLeft, TurnLeft, TurnLeft]);
+        assert!(!out[1].1.ended() && out[2].1.truncated);
+        assert_eq!(env.trial_ending(), Some(TrialEnding::TimeBudget));
+    }
+}
