@@ -1,27 +1,71 @@
 //! Many independent streams through one network at once. The weights are shared; each stream
-//! has its own activations. The state is kept with the streams contiguous (a matrix of streams
-//! by units), so the dense part of the pass is one faer product `N^T = I^T W^T` and each
-//! high-level unit's correction `N_x += I_y L(t-1)` is one vectorisable loop over the streams.
+//! has its own activations and input history.
+//!
+//! Every per-unit quantity is a row of `streams` contiguous values (a units x streams matrix
+//! stored row by row), so that all the work besides the matrix product is contiguous:
+//! - the dense part of the pass is one faer product `N = W I`, written in place into the
+//!   activations (no copy in, no copy out);
+//! - each high-level unit's correction `N_x += I_y L(t-1)` is one loop over the streams, run
+//!   with the machine's vector instructions (pulp's run-time dispatch, as faer itself does);
+//! - when the outputs are the first rows and linear (the usual case) they are read in place.
+//!
+//! The correction is a multiplication then an addition, never a fused one, in the modifiers'
+//! order: stream by stream exactly the arithmetic of [`Tth::step`], so a batch agrees with
+//! the streams run one by one to the bit (with the loop kernel every operation is the same;
+//! faer's product sums in its own order).
+//!
+//! [`Tth::learn_batch_targets`] learns from every stream at once: the mean over the streams of
+//! each stream's change under Ring's rule, all from the same pre-update weights. The changes
+//! of the units of one height come from the inputs of that many steps ago, so they are one
+//! faer product of those units' errors by those inputs; the errors are kept grouped by height
+//! for it.
 
+use crate::config::StepSize;
 use crate::error::{Result, TthError};
+use crate::growth::StatisticsMode;
+use crate::learn::{LearnOutcome, flushed};
 use crate::matrix::Matrix;
-use crate::network::Tth;
+use crate::network::{Modifier, Tth};
 use crate::output::{OutputLayer, softmax_in_place};
-use faer::{Accum, MatRef, Par};
+use faer::traits::pulp::{Arch, Simd, WithSimd};
+use faer::{Accum, MatMut, MatRef, Par};
 
-/// The per-stream state of a batch: activations at `t` and `t-1` for every stream.
+/// The per-stream state of a batch: inputs of the last steps, activations at `t` and `t-1`,
+/// and the scratch of a batched learn step, sized with the network so that neither a step nor
+/// a learn step allocates (until growth adds units).
 #[derive(Debug, Clone, PartialEq)]
 pub struct BatchState {
     streams: usize,
-    /// Streams by inputs (bias last), streams by units, streams by outputs.
-    input: Matrix,
-    act: Matrix,
-    prev: Matrix,
-    out: Matrix,
-    /// One stream's vectors, for the small-network path that must agree with `step` bit for bit.
-    scratch_act: Vec<f64>,
-    /// One stream's outputs, for the softmax of [`OutputLayer::Softmax`].
+    /// Input width (bias included), non-input units and outputs of the network it fits.
+    width: usize,
+    units: usize,
+    outputs: usize,
+    /// `slots` input blocks of `width x streams` (row `j` is input `j` of every stream); block
+    /// `head` holds the newest. One more slot than the highest unit needs, so that a step
+    /// writes its inputs into the oldest one and can still refuse them without losing a thing.
+    history: Vec<f64>,
+    slots: usize,
+    head: usize,
+    /// Activations at `t` and `t-1`, `units x streams`.
+    act: Vec<f64>,
+    prev: Vec<f64>,
+    /// Outputs when they must be gathered (a softmax, or outputs that are not the first rows).
+    out: Vec<f64>,
+    outputs_in_act: bool,
+    /// One stream's outputs, for the softmax.
     scratch_out: Vec<f64>,
+    /// Learning: each unit's errors, `units x streams`, in the order of `position` (units
+    /// grouped by height); where each height's group starts (and a cursor to fill them).
+    delta: Vec<f64>,
+    position: Vec<usize>,
+    group_start: Vec<usize>,
+    cursor: Vec<usize>,
+    /// The summed raw changes, `units x width`, rows in `position` order.
+    grad: Matrix,
+    /// Whether input `j` of the block `h` steps old is non-zero in some stream (`h * width +
+    /// j`), and whether unit `i` has an error in some stream: the growth statistics' tests.
+    active: Vec<bool>,
+    has_error: Vec<bool>,
 }
 
 impl BatchState {
@@ -32,7 +76,12 @@ impl BatchState {
 
     /// The outputs of the last step: one column per stream.
     pub fn outputs(&self) -> MatRef<'_, f64> {
-        self.out.0.as_ref().transpose()
+        let values = if self.outputs_in_act {
+            &self.act[..self.outputs * self.streams]
+        } else {
+            &self.out[..]
+        };
+        MatRef::from_row_major_slice(values, self.outputs, self.streams)
     }
 
     /// Starts every stream afresh.
@@ -40,128 +89,425 @@ impl BatchState {
         self.act.fill(0.0);
         self.prev.fill(0.0);
         self.out.fill(0.0);
+        self.history.fill(0.0);
+        self.outputs_in_act = false;
+        self.head = 0;
+    }
+
+    /// The input block `age` steps old.
+    fn block(&self, age: usize) -> &[f64] {
+        let s = (self.head + self.slots - age) % self.slots;
+        let size = self.width * self.streams;
+        &self.history[s * size..(s + 1) * size]
+    }
+
+    /// Makes room for the units and heights the network has grown to (new units start at 0).
+    fn fit(&mut self, net: &Tth) {
+        let (m, b) = (net.node_count(), self.streams);
+        self.units = m;
+        for v in [&mut self.act, &mut self.prev, &mut self.delta] {
+            v.resize(m * b, 0.0);
+        }
+        self.position.resize(m, 0);
+        self.has_error.resize(m, false);
+        self.grad.resize(m, self.width, 0.0);
+        let slots = net.max_height() + 2;
+        if slots > self.slots {
+            // Keep every age: in the new ring the newest block is slot 0, older ones below it.
+            let size = self.width * b;
+            let mut history = vec![0.0; slots * size];
+            for age in 0..self.slots {
+                let s = (slots - age) % slots;
+                history[s * size..(s + 1) * size].copy_from_slice(self.block(age));
+            }
+            self.history = history;
+            self.slots = slots;
+            self.head = 0;
+            self.active.resize(slots * self.width, false);
+            self.group_start.resize(slots + 1, 0);
+            self.cursor.resize(slots, 0);
+        }
+    }
+}
+
+/// `act[to] += x[from] * prev[row]` over the streams, for every high-level unit in order.
+struct Corrections<'a> {
+    modifiers: &'a [Modifier],
+    x: &'a [f64],
+    prev: &'a [f64],
+    act: &'a mut [f64],
+    streams: usize,
+}
+
+impl WithSimd for Corrections<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, _simd: S) {
+        let b = self.streams;
+        for md in self.modifiers {
+            let (to, from, row) = (md.to as usize, md.from as usize, md.row as usize);
+            let x = &self.x[from * b..(from + 1) * b];
+            let l = &self.prev[row * b..(row + 1) * b];
+            let a = &mut self.act[to * b..(to + 1) * b];
+            for ((a, &x), &l) in a.iter_mut().zip(x).zip(l) {
+                *a += x * l;
+            }
+        }
+    }
+}
+
+/// `act = W x` unit by unit, summing the inputs in order: the loop kernel of [`Tth::step`]
+/// over all streams at once (adding a zero product, which that kernel skips, changes no bit).
+struct Dense<'a> {
+    weights: &'a Matrix,
+    x: &'a [f64],
+    act: &'a mut [f64],
+    streams: usize,
+}
+
+impl WithSimd for Dense<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, _simd: S) {
+        let b = self.streams;
+        for (i, a) in self.act.chunks_exact_mut(b).enumerate() {
+            a.fill(0.0);
+            for (j, x) in self.x.chunks_exact(b).enumerate() {
+                let w = self.weights.get(i, j);
+                for (a, &x) in a.iter_mut().zip(x) {
+                    *a += x * w;
+                }
+            }
+        }
+    }
+}
+
+/// A high-level unit's errors from those of the unit it feeds: `d_row = flush(x * d_to)`.
+struct Backward<'a> {
+    x: &'a [f64],
+    to: &'a [f64],
+    row: &'a mut [f64],
+}
+
+impl WithSimd for Backward<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, _simd: S) {
+        for ((d, &x), &e) in self.row.iter_mut().zip(self.x).zip(self.to) {
+            *d = flushed(x * e);
+        }
     }
 }
 
 impl Tth {
     /// A batch state of `streams` fresh streams for this network.
     pub fn batch_state(&self, streams: usize) -> BatchState {
-        let m = self.node_count();
+        let (m, n, o) = (self.node_count(), self.input_width(), self.outputs());
+        let slots = self.max_height() + 2;
         BatchState {
             streams,
-            input: Matrix::zeros(streams, self.input_width()),
-            act: Matrix::zeros(streams, m),
-            prev: Matrix::zeros(streams, m),
-            out: Matrix::zeros(streams, self.outputs()),
-            scratch_act: vec![0.0; m],
-            scratch_out: vec![0.0; self.outputs()],
+            width: n,
+            units: m,
+            outputs: o,
+            history: vec![0.0; slots * n * streams],
+            slots,
+            head: 0,
+            act: vec![0.0; m * streams],
+            prev: vec![0.0; m * streams],
+            out: vec![0.0; o * streams],
+            outputs_in_act: false,
+            scratch_out: vec![0.0; o],
+            delta: vec![0.0; m * streams],
+            position: vec![0; m],
+            group_start: vec![0; slots + 1],
+            cursor: vec![0; slots],
+            grad: Matrix::zeros(m, n),
+            active: vec![false; slots * n],
+            has_error: vec![false; m],
         }
     }
 
+    fn check_batch(&self, state: &BatchState) -> Result<()> {
+        if state.streams == 0 {
+            return Err(TthError::StateShape("a batch of no streams".into()));
+        }
+        if state.units != self.node_count()
+            || state.width != self.input_width()
+            || state.outputs != self.outputs()
+            || state.slots < self.max_height() + 2
+        {
+            return Err(TthError::StateShape(format!(
+                "state for {} units and {} inputs, network has {} and {}",
+                state.units,
+                state.width,
+                self.node_count(),
+                self.input_width()
+            )));
+        }
+        Ok(())
+    }
+
     /// One step of every stream: `inputs` holds one column per stream (`inputs` rows). Returns
-    /// the outputs, one column per stream. Forward only: learning is per stream.
+    /// the outputs, one column per stream. Fastest when each input's row is contiguous
+    /// (a row-major matrix, as `MatRef::from_row_major_slice` makes): the state keeps them so.
     ///
-    /// Errors if the state was made for a network of another shape (the network grew since),
-    /// or an input is not finite (then no stream has moved).
+    /// Allocates nothing. Errors if the state was made for a network of another shape (the
+    /// network grew since), or an input is not finite (then no stream has moved).
     pub fn step_batch<'s>(
         &self,
         state: &'s mut BatchState,
         inputs: MatRef<'_, f64>,
     ) -> Result<MatRef<'s, f64>> {
-        let (m, n, b) = (self.node_count(), self.input_width(), state.streams);
-        if state.act.ncols() != m || state.input.ncols() != n || state.out.ncols() != self.outputs()
-        {
+        self.check_batch(state)?;
+        let (n, b, ni) = (self.input_width(), state.streams, self.inputs());
+        if inputs.nrows() != ni || inputs.ncols() != b {
             return Err(TthError::StateShape(format!(
-                "state for {} units and {} inputs, network has {m} and {n}",
-                state.act.ncols(),
-                state.input.ncols()
-            )));
-        }
-        if inputs.nrows() != self.inputs() || inputs.ncols() != b {
-            return Err(TthError::StateShape(format!(
-                "inputs are {}x{}, expected {}x{b}",
+                "inputs are {}x{}, expected {ni}x{b}",
                 inputs.nrows(),
                 inputs.ncols(),
-                self.inputs(),
             )));
         }
-        state
-            .input
-            .0
-            .as_mut()
-            .subcols_mut(0, self.inputs())
-            .copy_from(inputs.transpose());
-        // Checked after the copy, on contiguous columns; the activations are not touched yet.
-        for j in 0..self.inputs() {
-            if let Some(k) = state.input.col(j).iter().position(|v| !v.is_finite()) {
-                return Err(TthError::NonFinite {
-                    what: "batch input",
-                    index: j,
-                    value: state.input.get(k, j),
-                });
-            }
+        // Into the oldest block, which no learn step needs any more; the head moves only once
+        // the inputs are known to be finite.
+        let next = if state.head + 1 == state.slots {
+            0
+        } else {
+            state.head + 1
+        };
+        let block = &mut state.history[next * n * b..(next + 1) * n * b];
+        MatMut::from_row_major_slice_mut(&mut block[..ni * b], ni, b).copy_from(inputs);
+        let given = &block[..ni * b];
+        if !given.iter().fold(true, |ok, v| ok & v.is_finite()) {
+            let at = given.iter().position(|v| !v.is_finite()).unwrap_or(0);
+            return Err(TthError::NonFinite {
+                what: "batch input",
+                index: at / b,
+                value: given[at],
+            });
         }
         if let Some(bias) = self.config.bias {
-            state.input.col_mut(n - 1).fill(bias);
+            block[ni * b..].fill(bias);
         }
+        state.head = next;
         std::mem::swap(&mut state.act, &mut state.prev);
+        let x = &state.history[next * n * b..(next + 1) * n * b];
+        let arch = Arch::new();
         if self.use_faer() {
             faer::linalg::matmul::matmul(
-                state.act.0.as_mut(),
+                MatMut::from_row_major_slice_mut(&mut state.act, self.node_count(), b),
                 Accum::Replace,
-                state.input.0.as_ref(),
-                self.weights.0.as_ref().transpose(),
+                self.weights.0.as_ref(),
+                MatRef::from_row_major_slice(x, n, b),
                 1.0,
                 Par::Seq,
             );
-            for md in &self.modifiers {
-                let (to, from, row) = (md.to as usize, md.from as usize, md.row as usize);
-                let x = state.input.col(from);
-                let l = state.prev.col(row);
-                for ((a, &x), &l) in state.act.col_mut(to).iter_mut().zip(x).zip(l) {
-                    *a += x * l;
-                }
-            }
         } else {
-            // Small networks: stream by stream, in exactly the order of `step`, so that the
-            // results agree to the bit.
-            for k in 0..b {
-                let act = &mut state.scratch_act;
-                act.fill(0.0);
-                for j in 0..n {
-                    let x = state.input.get(k, j);
-                    if x != 0.0 {
-                        for (a, &w) in act.iter_mut().zip(self.weights.col(j)) {
-                            *a += x * w;
-                        }
+            arch.dispatch(Dense {
+                weights: &self.weights,
+                x,
+                act: &mut state.act,
+                streams: b,
+            });
+        }
+        arch.dispatch(Corrections {
+            modifiers: &self.modifiers,
+            x,
+            prev: &state.prev,
+            act: &mut state.act,
+            streams: b,
+        });
+        state.outputs_in_act = self.config.output == OutputLayer::Linear
+            && self
+                .output_rows
+                .iter()
+                .enumerate()
+                .all(|(k, &row)| row as usize == k);
+        if !state.outputs_in_act {
+            for (o, &row) in self.output_rows.iter().enumerate() {
+                let row = row as usize;
+                state.out[o * b..(o + 1) * b].copy_from_slice(&state.act[row * b..(row + 1) * b]);
+            }
+            if self.config.output == OutputLayer::Softmax {
+                // Stream by stream: a stream's outputs are a column, `b` apart.
+                let o = self.outputs();
+                for k in 0..b {
+                    let scratch = &mut state.scratch_out;
+                    for (c, v) in scratch.iter_mut().enumerate() {
+                        *v = state.out[c * b + k];
+                    }
+                    softmax_in_place(scratch);
+                    for (c, &v) in scratch[..o].iter().enumerate() {
+                        state.out[c * b + k] = v;
                     }
                 }
-                for md in &self.modifiers {
-                    act[md.to as usize] +=
-                        state.input.get(k, md.from as usize) * state.prev.get(k, md.row as usize);
-                }
-                for (i, &a) in act.iter().enumerate() {
-                    *state.act.get_mut(k, i) = a;
-                }
             }
         }
-        for (o, &row) in self.output_rows.iter().enumerate() {
-            let (act, out) = (&state.act, &mut state.out);
-            out.col_mut(o).copy_from_slice(act.col(row as usize));
+        Ok(state.outputs())
+    }
+
+    /// Learns the last batched step's outputs towards `targets` (one column per stream, one
+    /// row per output): every weight moves by the mean over the streams of the change Ring's
+    /// rule gives that stream, all computed from the weights before the step, and the growth
+    /// statistics see that mean change. With one stream this is exactly
+    /// [`learn_targets`](Tth::learn_targets). If growth adds units, the state grows with the
+    /// network (that step allocates); otherwise nothing is allocated.
+    ///
+    /// Errors if the state does not fit the network, a target is not finite (nothing moves),
+    /// normalised steps are configured (they are per stream), or a weight diverges.
+    pub fn learn_batch_targets(
+        &mut self,
+        state: &mut BatchState,
+        targets: MatRef<'_, f64>,
+    ) -> Result<LearnOutcome> {
+        self.check_batch(state)?;
+        let (m, n, b, o) = (
+            self.node_count(),
+            self.input_width(),
+            state.streams,
+            self.outputs(),
+        );
+        if targets.nrows() != o || targets.ncols() != b {
+            return Err(TthError::StateShape(format!(
+                "targets are {}x{}, expected {o}x{b}",
+                targets.nrows(),
+                targets.ncols(),
+            )));
         }
-        if self.config.output == OutputLayer::Softmax {
-            // Stream by stream: the columns of `out` are outputs, a stream is a row.
+        for c in 0..o {
             for k in 0..b {
-                let out = &mut state.scratch_out;
-                for (o, v) in out.iter_mut().enumerate() {
-                    *v = state.out.get(k, o);
-                }
-                softmax_in_place(out);
-                for (o, &v) in out.iter().enumerate() {
-                    *state.out.get_mut(k, o) = v;
+                let v = targets[(c, k)];
+                if !v.is_finite() {
+                    return Err(TthError::NonFinite {
+                        what: "batch targets",
+                        index: c,
+                        value: v,
+                    });
                 }
             }
         }
-        Ok(state.out.0.as_ref().transpose())
+        if self.config.step_size == StepSize::Normalised {
+            return Err(TthError::InvalidConfig {
+                field: "step_size".into(),
+                reason: "is normalised, which is per stream: batched learning takes fixed steps"
+                    .into(),
+            });
+        }
+        // Units grouped by height (a counting sort: heights are small), stable in row order.
+        let heights = self.max_height() + 1;
+        let st = &mut *state;
+        st.group_start[..=heights].fill(0);
+        for node in &self.nodes {
+            st.group_start[node.height as usize + 1] += 1;
+        }
+        for h in 0..heights {
+            st.group_start[h + 1] += st.group_start[h];
+        }
+        st.cursor[..heights].copy_from_slice(&st.group_start[..heights]);
+        for (p, node) in st.position.iter_mut().zip(&self.nodes) {
+            let h = node.height as usize;
+            *p = st.cursor[h];
+            st.cursor[h] += 1;
+        }
+        // The errors: outputs first, then each high-level unit from the unit it feeds.
+        let outputs = if st.outputs_in_act {
+            &st.act[..o * b]
+        } else {
+            &st.out[..]
+        };
+        for (c, &row) in self.output_rows.iter().enumerate() {
+            let p = st.position[row as usize];
+            let d = &mut st.delta[p * b..(p + 1) * b];
+            for (k, (d, &out)) in d.iter_mut().zip(&outputs[c * b..(c + 1) * b]).enumerate() {
+                *d = flushed(targets[(c, k)] - out);
+            }
+        }
+        let arch = Arch::new();
+        let size = n * b;
+        for md in &self.modifiers {
+            let age = self.nodes[md.to as usize].height as usize;
+            let s = (st.head + st.slots - age) % st.slots;
+            let from = md.from as usize;
+            let x = &st.history[s * size + from * b..s * size + (from + 1) * b];
+            let (pt, pr) = (st.position[md.to as usize], st.position[md.row as usize]);
+            // A unit sits higher than the unit it feeds, so its group comes later.
+            let (low, high) = st.delta.split_at_mut(pr * b);
+            arch.dispatch(Backward {
+                x,
+                to: &low[pt * b..(pt + 1) * b],
+                row: &mut high[..b],
+            });
+        }
+        // Each height's changes: its units' errors times the inputs of that many steps ago.
+        for h in 0..heights {
+            let (start, end) = (st.group_start[h], st.group_start[h + 1]);
+            let s = (st.head + st.slots - h) % st.slots;
+            let x = &st.history[s * size..(s + 1) * size];
+            for (j, row) in x.chunks_exact(b).enumerate() {
+                st.active[h * n + j] = row.iter().any(|&v| v != 0.0);
+            }
+            if start == end {
+                continue;
+            }
+            faer::linalg::matmul::matmul(
+                st.grad.0.as_mut().subrows_mut(start, end - start),
+                Accum::Replace,
+                MatRef::from_row_major_slice(&st.delta[start * b..end * b], end - start, b),
+                MatRef::from_row_major_slice(x, n, b).transpose(),
+                1.0,
+                Par::Seq,
+            );
+        }
+        for (e, &p) in st.has_error.iter_mut().zip(&st.position) {
+            *e = st.delta[p * b..(p + 1) * b].iter().any(|&d| d != 0.0);
+        }
+        let finite = self.update_weights_batch(st, 1.0 / b as f64);
+        let outcome = self.finish_learn(finite, None)?;
+        if outcome.created > 0 {
+            state.fit(self);
+        }
+        debug_assert_eq!(state.units, m + outcome.created);
+        Ok(outcome)
+    }
+
+    /// `w += eta * dw` with `dw` the summed changes times `scale`, and the growth statistics of
+    /// `dw`, as the per-stream rule does with fixed steps (the same expressions, so that one
+    /// stream gives its very bits). Returns whether every weight is still finite.
+    fn update_weights_batch(&mut self, st: &BatchState, scale: f64) -> bool {
+        let eta = self.config.learning_rate;
+        let sigma = self.config.growth.sigma;
+        let keep = 1.0 - sigma;
+        let statistics = self.config.growth.statistics;
+        let every_step = statistics == StatisticsMode::EveryStep;
+        let on_change = statistics == StatisticsMode::OnChange;
+        let n = self.weights.ncols();
+        let mut finite = true;
+        for j in 0..n {
+            let mean = self.mean.col_mut(j);
+            let mabs = self.mabs.col_mut(j);
+            let target = match &mut self.pending {
+                Some(p) => p.col_mut(j),
+                None => self.weights.col_mut(j),
+            };
+            let g = st.grad.col(j);
+            let rows = mean
+                .iter_mut()
+                .zip(mabs.iter_mut())
+                .zip(target.iter_mut())
+                .zip(self.nodes.iter().zip(&st.position).zip(&st.has_error));
+            for (((m, a), w), ((node, &p), &has_error)) in rows {
+                let dw = g[p] * scale;
+                let active = st.active[node.height as usize * n + j];
+                if every_step || (active && (has_error || !on_change)) {
+                    *m = sigma * dw + keep * *m;
+                    *a = sigma * dw.abs() + keep * *a;
+                }
+                *w += eta * dw;
+                finite &= w.is_finite();
+            }
+        }
+        finite
     }
 }

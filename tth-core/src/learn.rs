@@ -29,7 +29,7 @@ const FLUSH: f64 = 1e-150;
 const FLUSH_EVERY: u64 = 256;
 
 #[inline]
-fn flushed(x: f64) -> f64 {
+pub(crate) fn flushed(x: f64) -> f64 {
     if x.abs() < FLUSH { 0.0 } else { x }
 }
 
@@ -156,6 +156,16 @@ impl Tth {
         } else {
             self.update_weights::<false>(statistics)
         };
+        self.finish_learn(finite, policy)
+    }
+
+    /// What every learn step does once the weights have moved (per stream or batched): counts
+    /// it, sweeps tiny statistics now and then, reports divergence, and runs the growth test.
+    pub(crate) fn finish_learn(
+        &mut self,
+        finite: bool,
+        policy: Option<&dyn GrowthPolicy>,
+    ) -> Result<LearnOutcome> {
         self.learn_steps += 1;
         if self.learn_steps.is_multiple_of(FLUSH_EVERY) {
             for stats in [&mut self.mean, &mut self.mabs] {

@@ -1,6 +1,6 @@
 //! The engine's step allocates nothing: a counting allocator watches forward and learn steps,
 //! and forward steps on a separate state, of the paper's network and of a large one (once
-//! growth has stopped).
+//! growth has stopped), and batched forward and learn steps of many streams.
 
 mod counting;
 
@@ -73,5 +73,55 @@ fn steps_allocate_nothing() {
             count, 0,
             "{inputs}x{outputs} with {units} units, {kernel:?}, {step_size:?}, {output:?}"
         );
+    }
+}
+
+#[test]
+fn batched_steps_allocate_nothing() {
+    use faer::Mat;
+    for (inputs, units, kernel, output) in [
+        (4, 3, KernelChoice::Auto, OutputLayer::Linear),
+        (7, 40, KernelChoice::Auto, OutputLayer::Softmax),
+        (16, 200, KernelChoice::Faer, OutputLayer::Linear),
+        (16, 200, KernelChoice::Loop, OutputLayer::Softmax),
+    ] {
+        let config = TthConfig {
+            kernel,
+            output,
+            ..TthConfig::new(inputs, inputs).with_growth(GrowthConfig {
+                rule: GrowthRule::Never,
+                ..GrowthConfig::default()
+            })
+        };
+        let mut net = config.build().unwrap();
+        let mut made = 0;
+        'outer: for to in 0.. {
+            for from in 0..inputs as u32 {
+                if made == units {
+                    break 'outer;
+                }
+                net.add_unit(Link {
+                    to: NodeId(to),
+                    from: InputId(from),
+                })
+                .unwrap();
+                made += 1;
+            }
+        }
+        let streams = 64;
+        let x = Mat::from_fn(inputs, streams, |i, k| ((i + k) % 3) as f64 * 0.5);
+        let target = Mat::from_fn(inputs, streams, |i, k| ((i + k) % 2) as f64);
+        let mut state = net.batch_state(streams);
+        for _ in 0..4 {
+            net.step_batch(&mut state, x.as_ref()).unwrap();
+            net.learn_batch_targets(&mut state, target.as_ref()).unwrap();
+        }
+        let count = allocations_during(|| {
+            for _ in 0..20 {
+                net.step_batch(&mut state, x.as_ref()).unwrap();
+                net.learn_batch_targets(&mut state, target.as_ref()).unwrap();
+            }
+        });
+        assert_eq!(count, 0, "{inputs} inputs, {units} units, {kernel:?}, {output:?}");
     }
 }

@@ -114,13 +114,11 @@ proptest! {
             let out = net.step_batch(&mut state, inputs.as_ref()).unwrap();
             for (k, expected) in per_stream.iter().enumerate() {
                 for (o, &e) in expected[t].iter().enumerate() {
+                    // To the bit with either kernel: the loop kernel does the very same
+                    // operations, and faer's product sums each stream's column in the order
+                    // of its matrix-vector product.
                     let got = out[(o, k)];
-                    if faer_kernel {
-                        // faer's product may sum in another order than its vector product.
-                        prop_assert!((got - e).abs() <= 1e-12 * (1.0 + e.abs()), "{got} vs {e}");
-                    } else {
-                        prop_assert_eq!(got.to_bits(), e.to_bits(), "{} vs {}", got, e);
-                    }
+                    prop_assert_eq!(got.to_bits(), e.to_bits(), "{} vs {}", got, e);
                 }
             }
         }
