@@ -7,6 +7,7 @@
 //!   activations (no copy in, no copy out);
 //! - each high-level unit's correction `N_x += I_y L(t-1)` is one loop over the streams, run
 //!   with the machine's vector instructions (pulp's run-time dispatch, as faer itself does);
+//!   the check that the inputs are finite is one such loop too;
 //! - when the outputs are the first rows and linear (the usual case) they are read in place.
 //!
 //! The correction is a multiplication then an addition, never a fused one, in the modifiers'
@@ -110,6 +111,7 @@ impl BatchState {
         }
         self.position.resize(m, 0);
         self.has_error.resize(m, false);
+
         self.grad.resize(m, self.width, 0.0);
         let slots = net.max_height() + 2;
         if slots > self.slots {
@@ -154,6 +156,30 @@ impl WithSimd for Corrections<'_> {
                 *a += x * l;
             }
         }
+    }
+}
+
+/// Independent sums of the finiteness check (two vectors of four on x86-64 v3).
+const LANES: usize = 8;
+
+/// Whether every value is finite: `v * 0` is zero for a finite `v` and NaN otherwise, and a
+/// sum holding one NaN is NaN (eight independent sums, so that the loop is vectorised).
+struct AllFinite<'a>(&'a [f64]);
+
+impl WithSimd for AllFinite<'_> {
+    type Output = bool;
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, _simd: S) -> bool {
+        let mut acc = [0.0f64; LANES];
+        let chunks = self.0.chunks_exact(LANES);
+        let rest = chunks.remainder();
+        for c in chunks {
+            for (acc, &v) in acc.iter_mut().zip(c) {
+                *acc += v * 0.0;
+            }
+        }
+        acc.iter().chain(rest).all(|v| v.is_finite())
     }
 }
 
@@ -278,9 +304,17 @@ impl Tth {
             state.head + 1
         };
         let block = &mut state.history[next * n * b..(next + 1) * n * b];
-        MatMut::from_row_major_slice_mut(&mut block[..ni * b], ni, b).copy_from(inputs);
+        match inputs.try_as_row_major() {
+            Some(rows) => {
+                for (j, dst) in block[..ni * b].chunks_exact_mut(b).enumerate() {
+                    dst.copy_from_slice(rows.row(j).as_slice());
+                }
+            }
+            None => MatMut::from_row_major_slice_mut(&mut block[..ni * b], ni, b).copy_from(inputs),
+        }
+        let arch = Arch::new();
         let given = &block[..ni * b];
-        if !given.iter().fold(true, |ok, v| ok & v.is_finite()) {
+        if !arch.dispatch(AllFinite(given)) {
             let at = given.iter().position(|v| !v.is_finite()).unwrap_or(0);
             return Err(TthError::NonFinite {
                 what: "batch input",
@@ -294,7 +328,6 @@ impl Tth {
         state.head = next;
         std::mem::swap(&mut state.act, &mut state.prev);
         let x = &state.history[next * n * b..(next + 1) * n * b];
-        let arch = Arch::new();
         if self.use_faer() {
             faer::linalg::matmul::matmul(
                 MatMut::from_row_major_slice_mut(&mut state.act, self.node_count(), b),
