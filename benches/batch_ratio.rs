@@ -16,7 +16,11 @@ const ROUNDS: usize = 3_000;
 fn summary(name: &str, mut ns: Vec<f64>) -> (f64, f64) {
     ns.sort_by(f64::total_cmp);
     let (min, median) = (ns[0], ns[ns.len() / 2]);
-    println!("{name:<58} fastest {:>8.1} us   median {:>8.1} us", min / 1e3, median / 1e3);
+    println!(
+        "{name:<58} fastest {:>8.1} us   median {:>8.1} us",
+        min / 1e3,
+        median / 1e3
+    );
     (min, median)
 }
 
@@ -70,7 +74,10 @@ fn main() {
         });
         let l = time(&mut || {
             net.step_batch(&mut state, inputs).unwrap();
-            black_box(net.learn_batch_targets(&mut state, targets.as_ref()).unwrap());
+            black_box(
+                net.learn_batch_targets(&mut state, targets.as_ref())
+                    .unwrap(),
+            );
         });
         // The first rounds warm the caches and faer's buffers.
         if round >= 100 {

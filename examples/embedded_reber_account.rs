@@ -117,7 +117,10 @@ fn main() {
                 );
             }
             if solved {
-                println!("{seed} | solved after {} strings", pass * train.len() as u64);
+                println!(
+                    "{seed} | solved after {} strings",
+                    pass * train.len() as u64
+                );
                 break;
             }
         }

@@ -9,7 +9,12 @@ use tth_core::prelude::*;
 use tth_core::rng::{Rng, stream as rng_stream};
 use tth_core::{GrowthConfig, KernelChoice, StatisticsMode};
 
-fn config(inputs: usize, outputs: usize, statistics: StatisticsMode, kernel: KernelChoice) -> TthConfig {
+fn config(
+    inputs: usize,
+    outputs: usize,
+    statistics: StatisticsMode,
+    kernel: KernelChoice,
+) -> TthConfig {
     TthConfig {
         learning_rate: 0.2,
         kernel,
@@ -27,7 +32,13 @@ fn stream(rng: &mut Rng, inputs: usize, outputs: usize, steps: usize) -> Vec<(Ve
     (0..steps)
         .map(|_| {
             let x = (0..inputs)
-                .map(|_| if rng.random_bool(0.5) { 0.0 } else { rng.random_range(-1.0..1.0) })
+                .map(|_| {
+                    if rng.random_bool(0.5) {
+                        0.0
+                    } else {
+                        rng.random_range(-1.0..1.0)
+                    }
+                })
                 .collect();
             let t = (0..outputs).map(|_| rng.random_range(-1.0..1.0)).collect();
             (x, t)
@@ -48,7 +59,9 @@ fn one_stream_learns_exactly_as_learn_targets() {
     ] {
         let mut rng = rng_stream(seed, 0);
         let data = stream(&mut rng, 4, 3, 400);
-        let mut alone = config(4, 3, statistics, KernelChoice::Loop).build().unwrap();
+        let mut alone = config(4, 3, statistics, KernelChoice::Loop)
+            .build()
+            .unwrap();
         let mut batched = alone.clone();
         let mut state = batched.batch_state(1);
         for (t, (x, target)) in data.iter().enumerate() {
@@ -63,7 +76,11 @@ fn one_stream_learns_exactly_as_learn_targets() {
                 .unwrap();
             assert_eq!(a, b, "step {t}");
         }
-        assert!(alone.high_level_units() >= 5 && alone.max_height() >= 2, "{statistics:?}: {} units", alone.high_level_units());
+        assert!(
+            alone.high_level_units() >= 5 && alone.max_height() >= 2,
+            "{statistics:?}: {} units",
+            alone.high_level_units()
+        );
         // Weights, growth statistics, growth log and counters: all that learning changes.
         assert_eq!(alone.weights(), batched.weights(), "{statistics:?}");
         assert_eq!(alone.growth_log(), batched.growth_log());
@@ -71,9 +88,18 @@ fn one_stream_learns_exactly_as_learn_targets() {
         assert_eq!(alone.refused_growth(), batched.refused_growth());
         for to in 0..alone.node_count() as u32 {
             for from in 0..alone.input_width() as u32 {
-                let link = Link { to: NodeId(to), from: InputId(from) };
-                let (a, b) = (alone.growth_statistics(link), batched.growth_statistics(link));
-                assert_eq!((a.0.to_bits(), a.1.to_bits()), (b.0.to_bits(), b.1.to_bits()));
+                let link = Link {
+                    to: NodeId(to),
+                    from: InputId(from),
+                };
+                let (a, b) = (
+                    alone.growth_statistics(link),
+                    batched.growth_statistics(link),
+                );
+                assert_eq!(
+                    (a.0.to_bits(), a.1.to_bits()),
+                    (b.0.to_bits(), b.1.to_bits())
+                );
             }
         }
     }
@@ -84,26 +110,40 @@ fn many_streams_move_the_weights_by_the_mean_change() {
     let (inputs, outputs, b, steps) = (5, 3, 7, 6);
     let mut rng = rng_stream(11, 0);
     // A network with some stacked units and non-zero weights: grown on one stream first.
-    let mut net = config(inputs, outputs, StatisticsMode::EveryStep, KernelChoice::Loop)
-        .build()
-        .unwrap();
+    let mut net = config(
+        inputs,
+        outputs,
+        StatisticsMode::EveryStep,
+        KernelChoice::Loop,
+    )
+    .build()
+    .unwrap();
     for (x, t) in stream(&mut rng, inputs, outputs, 300) {
         net.step(&x).unwrap();
         net.learn_targets(&t).unwrap();
     }
     assert!(net.max_height() >= 2, "height {}", net.max_height());
-    net.set_growth(GrowthConfig { rule: GrowthRule::Never, ..net.config().growth.clone() })
-        .unwrap();
+    net.set_growth(GrowthConfig {
+        rule: GrowthRule::Never,
+        ..net.config().growth.clone()
+    })
+    .unwrap();
     net.reset();
-    let streams: Vec<_> = (0..b).map(|_| stream(&mut rng, inputs, outputs, steps)).collect();
+    let streams: Vec<_> = (0..b)
+        .map(|_| stream(&mut rng, inputs, outputs, steps))
+        .collect();
     let mut batched = net.clone();
     let mut state = batched.batch_state(b);
+    // `t` is a time step of every stream, not an index into one list.
+    #[allow(clippy::needless_range_loop)]
     for t in 0..steps {
         let x = Mat::from_fn(inputs, b, |i, k| streams[k][t].0[i]);
         batched.step_batch(&mut state, x.as_ref()).unwrap();
     }
     let targets = Mat::from_fn(outputs, b, |o, k| streams[k][steps - 1].1[o]);
-    batched.learn_batch_targets(&mut state, targets.as_ref()).unwrap();
+    batched
+        .learn_batch_targets(&mut state, targets.as_ref())
+        .unwrap();
     // Each stream alone from the same weights: its change is what a deferred learn collects.
     let mut sum = vec![0.0; net.node_count() * net.input_width()];
     for s in &streams {
@@ -117,7 +157,10 @@ fn many_streams_move_the_weights_by_the_mean_change() {
         alone.learn_online().unwrap();
         for to in 0..net.node_count() as u32 {
             for from in 0..net.input_width() as u32 {
-                let link = Link { to: NodeId(to), from: InputId(from) };
+                let link = Link {
+                    to: NodeId(to),
+                    from: InputId(from),
+                };
                 sum[to as usize * net.input_width() + from as usize] +=
                     alone.weight(link) - before.weight(link);
             }
@@ -126,10 +169,17 @@ fn many_streams_move_the_weights_by_the_mean_change() {
     let mut moved = 0;
     for to in 0..net.node_count() as u32 {
         for from in 0..net.input_width() as u32 {
-            let link = Link { to: NodeId(to), from: InputId(from) };
-            let expected = net.weight(link) + sum[to as usize * net.input_width() + from as usize] / b as f64;
+            let link = Link {
+                to: NodeId(to),
+                from: InputId(from),
+            };
+            let expected =
+                net.weight(link) + sum[to as usize * net.input_width() + from as usize] / b as f64;
             let got = batched.weight(link);
-            assert!((got - expected).abs() <= 1e-12 * (1.0 + expected.abs()), "{link:?}: {got} vs {expected}");
+            assert!(
+                (got - expected).abs() <= 1e-12 * (1.0 + expected.abs()),
+                "{link:?}: {got} vs {expected}"
+            );
             moved += usize::from(got != net.weight(link));
         }
     }
@@ -141,18 +191,27 @@ fn many_streams_move_the_weights_by_the_mean_change() {
 fn a_large_batch_gives_its_streams_outputs() {
     let (inputs, b) = (16, 37);
     let mut rng = rng_stream(5, 0);
-    let mut net = config(inputs, inputs, StatisticsMode::EveryStep, KernelChoice::Faer)
-        .build()
-        .unwrap();
+    let mut net = config(
+        inputs,
+        inputs,
+        StatisticsMode::EveryStep,
+        KernelChoice::Faer,
+    )
+    .build()
+    .unwrap();
     for (x, t) in stream(&mut rng, inputs, inputs, 200) {
         net.step(&x).unwrap();
         net.learn_targets(&t).unwrap();
     }
     assert!(net.high_level_units() >= 10);
     net.reset();
-    let streams: Vec<_> = (0..b).map(|_| stream(&mut rng, inputs, inputs, 8)).collect();
+    let streams: Vec<_> = (0..b)
+        .map(|_| stream(&mut rng, inputs, inputs, 8))
+        .collect();
     let mut state = net.batch_state(b);
     let mut alone: Vec<Tth> = (0..b).map(|_| net.clone()).collect();
+    // `t` is a time step of every stream, not an index into one list.
+    #[allow(clippy::needless_range_loop)]
     for t in 0..8 {
         let x = Mat::from_fn(inputs, b, |i, k| streams[k][t].0[i]);
         let out = net.step_batch(&mut state, x.as_ref()).unwrap();
@@ -167,7 +226,9 @@ fn a_large_batch_gives_its_streams_outputs() {
 
 #[test]
 fn bad_batches_are_refused_and_move_nothing() {
-    let net = config(3, 2, StatisticsMode::EveryStep, KernelChoice::Loop).build().unwrap();
+    let net = config(3, 2, StatisticsMode::EveryStep, KernelChoice::Loop)
+        .build()
+        .unwrap();
     let mut state = net.batch_state(2);
     let good = Mat::from_fn(3, 2, |i, k| (i + k) as f64);
     net.step_batch(&mut state, good.as_ref()).unwrap();
@@ -178,18 +239,32 @@ fn bad_batches_are_refused_and_move_nothing() {
     // Nothing moved: the outputs, and every later step, are those of the state before.
     assert_eq!(state.outputs(), before.outputs());
     for _ in 0..3 {
-        let a = net.step_batch(&mut state, good.as_ref()).unwrap().to_owned();
-        let b = net.step_batch(&mut before, good.as_ref()).unwrap().to_owned();
+        let a = net
+            .step_batch(&mut state, good.as_ref())
+            .unwrap()
+            .to_owned();
+        let b = net
+            .step_batch(&mut before, good.as_ref())
+            .unwrap()
+            .to_owned();
         assert_eq!(a, b);
     }
-    let e = net.step_batch(&mut state, Mat::<f64>::zeros(2, 2).as_ref()).unwrap_err();
+    let e = net
+        .step_batch(&mut state, Mat::<f64>::zeros(2, 2).as_ref())
+        .unwrap_err();
     assert!(matches!(e, TthError::StateShape(_)), "{e}");
     let mut learner = net.clone();
     let e = learner
-        .learn_batch_targets(&mut state, Mat::from_fn(2, 2, |_, _| f64::INFINITY).as_ref())
+        .learn_batch_targets(
+            &mut state,
+            Mat::from_fn(2, 2, |_, _| f64::INFINITY).as_ref(),
+        )
         .unwrap_err();
     assert!(matches!(e, TthError::NonFinite { .. }), "{e}");
     assert_eq!(learner, net);
     let mut none = net.batch_state(0);
-    assert!(net.step_batch(&mut none, Mat::<f64>::zeros(3, 0).as_ref()).is_err());
+    assert!(
+        net.step_batch(&mut none, Mat::<f64>::zeros(3, 0).as_ref())
+            .is_err()
+    );
 }

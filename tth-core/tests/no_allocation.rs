@@ -114,14 +114,19 @@ fn batched_steps_allocate_nothing() {
         let mut state = net.batch_state(streams);
         for _ in 0..4 {
             net.step_batch(&mut state, x.as_ref()).unwrap();
-            net.learn_batch_targets(&mut state, target.as_ref()).unwrap();
+            net.learn_batch_targets(&mut state, target.as_ref())
+                .unwrap();
         }
         let count = allocations_during(|| {
             for _ in 0..20 {
                 net.step_batch(&mut state, x.as_ref()).unwrap();
-                net.learn_batch_targets(&mut state, target.as_ref()).unwrap();
+                net.learn_batch_targets(&mut state, target.as_ref())
+                    .unwrap();
             }
         });
-        assert_eq!(count, 0, "{inputs} inputs, {units} units, {kernel:?}, {output:?}");
+        assert_eq!(
+            count, 0,
+            "{inputs} inputs, {units} units, {kernel:?}, {output:?}"
+        );
     }
 }
