@@ -79,9 +79,10 @@ fn main() {
             );
             for rep in a.learner.replays() {
                 print!(
-                    "\n   replay trial {} {:?} decisions {} repeats {} sweeps {} restarts {} rate {} err {:.3e} peak {:.3e} grown {} units {}",
+                    "\n   replay trial {} {:?} erased {} decisions {} repeats {} sweeps {} restarts {} rate {} err {:.3e} peak {:.3e} grown {} units {}",
                     rep.trial,
                     rep.end,
+                    rep.erased,
                     rep.decisions,
                     rep.most_repeats,
                     rep.sweeps,

@@ -12,8 +12,11 @@ use serde::de::DeserializeOwned;
 /// steps it took (the `tth paper` checkpoints carry them). Version 3: a network's
 /// configuration has its step size (fixed or normalised), and the network its step scales.
 /// Version 4: a Q-learner carries its utility bound, and the continual learner its search
-/// memory, kept successes and bounded replays (`tth paper` checkpoints).
-pub(crate) const FORMAT_VERSION: u32 = 4;
+/// memory, kept successes and bounded replays (`tth paper` checkpoints). Version 5: trial
+/// records say in the task's words how a trial ended, a paper run names its environment,
+/// replay reports carry their sizes and the loops erased, and the continual learner's
+/// configuration whether it erases loops.
+pub(crate) const FORMAT_VERSION: u32 = 5;
 
 fn config() -> bincode::config::Configuration {
     bincode::config::standard()

@@ -101,6 +101,11 @@ pub struct ContinualConfig {
     /// The systematic search, or `None` (the paper's: only the minimum probability tries an
     /// action no memory favours).
     pub search: Option<SearchConfig>,
+    /// Replay a success with its loops erased ([`crate::loops`]): the decisions after which
+    /// the robot, by its own odometry, came back to where it had decided before, facing the
+    /// same way and seeing the same, are not part of the successful action sequence. Only
+    /// where the task reports odometry ([`Environment::odometry`]).
+    pub erase_loops: bool,
 }
 
 /// The systematic search's memory.
@@ -141,6 +146,7 @@ impl Default for ContinualConfig {
             replay_order: ReplayOrder::Forward,
             successes_kept: 1,
             search: None,
+            erase_loops: true,
         }
     }
 }
@@ -297,6 +303,8 @@ pub struct ReplayReport {
     pub peak_error: f64,
     /// High-level units the replay's attempts grew, all together (kept or not).
     pub units_grown: usize,
+    /// Decisions of the trial erased as loops before the replay ([`crate::loops`]).
+    pub erased: usize,
 }
 
 /// How a replay of successes into LTM ended.
@@ -486,6 +494,8 @@ impl ContinualLearner {
         self.ltm.reset();
         self.stm.reset();
         let mut memory: Vec<Experience> = Vec::new();
+        // The robot's odometry at each decision, while the task reports it.
+        let mut poses = Vec::new();
         if let Some(search) = &mut self.search {
             search.start();
         }
@@ -498,6 +508,9 @@ impl ContinualLearner {
         for step in 0..cfg.q.max_steps {
             if step > 0 && cfg.choice == NetworkChoice::PerDecision {
                 from_ltm = self.rng.random_bool(cfg.ltm_probability);
+            }
+            if let Some(pose) = env.odometry().filter(|_| cfg.erase_loops) {
+                poses.push(pose);
             }
             let deciding = if from_ltm { &ltm_out } else { &stm_out };
             let action = match &mut self.search {
@@ -553,7 +566,13 @@ impl ContinualLearner {
             }
             let rewarded = outcome.reward > 0.0;
             if rewarded {
-                self.learn_success(std::mem::take(&mut memory), trial.number)?;
+                let mut steps = std::mem::take(&mut memory);
+                let erased = if poses.len() == steps.len() {
+                    crate::loops::erase_loops(&mut steps, &poses)
+                } else {
+                    0
+                };
+                self.learn_success(steps, trial.number, erased)?;
                 self.copy_ltm_to_stm()?;
                 if let Some(search) = &mut self.search {
                     search.clear();
@@ -608,7 +627,12 @@ impl ContinualLearner {
     /// Keeps the successful trial in `memory` (a contradicted older success goes, and the
     /// oldest beyond `successes_kept`) and replays the successes into LTM; if the replay is
     /// abandoned, the successes are as they were.
-    fn learn_success(&mut self, memory: Vec<Experience>, trial: usize) -> Result<()> {
+    fn learn_success(
+        &mut self,
+        memory: Vec<Experience>,
+        trial: usize,
+        erased: usize,
+    ) -> Result<()> {
         let success = StoredTrial {
             steps: memory,
             last_observation: None,
@@ -621,7 +645,7 @@ impl ContinualLearner {
             .len()
             .saturating_sub(self.config.successes_kept);
         self.successes.drain(..excess);
-        if self.replay(trial)? == ReplayEnd::Abandoned {
+        if self.replay(trial, erased)? == ReplayEnd::Abandoned {
             self.successes = kept;
         }
         Ok(())
@@ -632,7 +656,7 @@ impl ContinualLearner {
     /// the rate, at most `replay_restarts` times; after that the replay is abandoned and LTM
     /// stays as it was (reported, never an error: a success LTM cannot take in is not worth
     /// a learner).
-    fn replay(&mut self, trial: usize) -> Result<ReplayEnd> {
+    fn replay(&mut self, trial: usize, erased: usize) -> Result<ReplayEnd> {
         let cfg = self.config;
         let before = self.ltm.clone();
         let rate = before.config().learning_rate;
@@ -650,6 +674,7 @@ impl ContinualLearner {
             most_repeats: most_repeats(&self.successes),
             peak_error: 0.0,
             units_grown: 0,
+            erased,
         };
         loop {
             let attempt = self.sweep_until_converged(&mut report);

@@ -183,6 +183,41 @@ pub trait Environment {
     fn ending(&self) -> Option<&'static str> {
         None
     }
+
+    /// Where the robot believes it is, by its own dead reckoning since the episode's reset
+    /// (wheel encoders in a simulator; the moves made, on a grid), after `reset` and after
+    /// each `step`; `None` from a task without odometry (the default). Never the task's
+    /// ground truth: the continual learner compares two of these to find the loops of a
+    /// successful trial ([`crate::loops`]).
+    fn odometry(&self) -> Option<Odometry> {
+        None
+    }
+}
+
+/// A pose by dead reckoning, relative to where the episode started, and how precisely two
+/// poses can be told apart.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Odometry {
+    /// Travelled along the start heading (any unit, the same as `resolution`).
+    pub x: f64,
+    /// Travelled to the left of the start heading.
+    pub y: f64,
+    /// Turned since the start, radians, counter-clockwise.
+    pub heading: f64,
+    /// Two poses nearer than this, facing within an eighth of a turn of each other, are the
+    /// same place (half a cell in a maze: decision points are a cell apart at least).
+    pub resolution: f64,
+}
+
+impl Odometry {
+    /// Whether `self` and `other` are the same place, facing the same way.
+    pub fn same_place(&self, other: &Odometry) -> bool {
+        let tolerance = self.resolution.min(other.resolution);
+        let turn = std::f64::consts::TAU;
+        let dh = (self.heading - other.heading).rem_euclid(turn);
+        let dh = dh.min(turn - dh);
+        (self.x - other.x).hypot(self.y - other.y) < tolerance && dh < std::f64::consts::FRAC_PI_4
+    }
 }
 
 /// The [`EnvError::InvalidStart`] check, for implementations: `Ok` if `episode.start` is

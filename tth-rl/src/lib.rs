@@ -84,6 +84,7 @@ pub mod env_suite;
 pub mod error;
 pub mod explore;
 pub mod imitation;
+pub mod loops;
 pub mod phases;
 pub mod policy;
 pub mod pomdp;

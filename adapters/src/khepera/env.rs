@@ -10,7 +10,7 @@ use crate::maze::{Heading, Maze, Pos, plan};
 use crate::rule::{TrialEnding, TrialRule};
 use crate::vocab::{Action, Sensation};
 use serde::{Deserialize, Serialize};
-use tth_rl::env::{EnvError, Environment, Episode, Outcome, Space, check_start};
+use tth_rl::env::{EnvError, Environment, Episode, Odometry, Outcome, Space, check_start};
 
 /// How a trial ends: a [`TrialRule`]'s budgets and endings, as fields a caller may change
 /// one at a time ([`EnvConfig::for_rule`] gives a rule's; the `Default` is the default
@@ -252,6 +252,19 @@ impl Environment for KheperaEnv {
 
     fn ending(&self) -> Option<&'static str> {
         self.ending.map(TrialEnding::name)
+    }
+
+    /// The robot's wheel-encoder dead reckoning (it sees the commands, not the slip), with
+    /// half a cell as the distance below which two poses are one place.
+    fn odometry(&self) -> Option<Odometry> {
+        let world = self.world.as_ref().filter(|_| !self.over)?;
+        let r = &world.robots[0];
+        Some(Odometry {
+            x: r.odo_x,
+            y: r.odo_y,
+            heading: r.odo_theta,
+            resolution: world.maze.cell_mm / 2.0,
+        })
     }
 }
 

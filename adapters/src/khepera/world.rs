@@ -59,6 +59,10 @@ pub struct Robot {
     /// Odometry from the wheel encoders: distance travelled (mm) and heading turned (rad).
     pub odo_dist: f64,
     pub odo_theta: f64,
+    /// Dead reckoning from the same encoders: where the robot believes it is, in mm from
+    /// where it was put down, x along its heading then and y to the left of it.
+    pub odo_x: f64,
+    pub odo_y: f64,
     /// The true pose once per control step, when `record` is on.
     pub trail: Vec<(f64, f64)>,
     pub record: bool,
@@ -223,6 +227,8 @@ impl World {
             bumped: false,
             odo_dist: 0.0,
             odo_theta: 0.0,
+            odo_x: 0.0,
+            odo_y: 0.0,
             trail: vec![(x, y)],
             record: false,
             motor_rng: ChaCha8Rng::seed_from_u64(seed.wrapping_mul(2).wrapping_add(1)),
@@ -269,6 +275,9 @@ impl World {
             let dt = self.config.control_dt;
             let (v, w) = wheel_motion(p, r.left, r.right);
             r.odo_dist += v * dt;
+            let mid = r.odo_theta + 0.5 * w * dt;
+            r.odo_x += v * dt * mid.cos();
+            r.odo_y += v * dt * mid.sin();
             r.odo_theta += w * dt;
         }
         let dt = self.config.control_dt / self.config.substeps.max(1) as f64;

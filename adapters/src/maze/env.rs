@@ -13,7 +13,7 @@ use super::grid::{Heading, Maze, Pos};
 use super::plan::{sensation_at, turned};
 use crate::rule::{TrialEnding, TrialRule};
 use crate::vocab::{Action, Sensation};
-use tth_rl::env::{EnvError, Environment, Episode, Outcome, Space, check_start};
+use tth_rl::env::{EnvError, Environment, Episode, Odometry, Outcome, Space, check_start};
 
 /// The nominal control steps a behaviour takes: a cell's travel and a quarter turn on the
 /// spot.
@@ -42,6 +42,9 @@ pub struct GridEnv {
     decisions: usize,
     steps: f64,
     ending: Option<TrialEnding>,
+    /// The robot's dead reckoning since the reset, from its own moves: cells along and to
+    /// the left of the start heading, and the quarter turns made (never the cell it is in).
+    odo: (f64, f64, i32),
 }
 
 impl GridEnv {
@@ -58,6 +61,7 @@ impl GridEnv {
             decisions: 0,
             steps: 0.0,
             ending: None,
+            odo: (0.0, 0.0, 0),
         }
     }
 
@@ -133,6 +137,7 @@ impl Environment for GridEnv {
         self.decisions = 0;
         self.steps = 0.0;
         self.ending = None;
+        self.odo = (0.0, 0.0, 0);
         self.observe(p, h, observation);
         Ok(())
     }
@@ -159,6 +164,14 @@ impl Environment for GridEnv {
         }
         let (q, h2, cells) = self.drive(p, h, a);
         let turns = usize::from(h2 != h);
+        self.odo.2 += match a {
+            Action::TurnLeft => 1,
+            Action::TurnRight => -1,
+            _ => 0,
+        };
+        let facing = f64::from(self.odo.2) * std::f64::consts::FRAC_PI_2;
+        self.odo.0 += cells as f64 * facing.cos().round();
+        self.odo.1 += cells as f64 * facing.sin().round();
         self.steps +=
             cells as f64 * self.timing.steps_per_cell + turns as f64 * self.timing.steps_per_turn;
         self.observe(q, h2, observation);
@@ -188,6 +201,18 @@ impl Environment for GridEnv {
 
     fn ending(&self) -> Option<&'static str> {
         self.ending.map(TrialEnding::name)
+    }
+
+    /// Dead reckoning from the moves made (the grid's odometry is exact, as its perception
+    /// is), in cells, with half a cell as the distance below which two poses are one place.
+    fn odometry(&self) -> Option<Odometry> {
+        self.at?;
+        Some(Odometry {
+            x: self.odo.0,
+            y: self.odo.1,
+            heading: f64::from(self.odo.2) * std::f64::consts::FRAC_PI_2,
+            resolution: 0.5,
+        })
     }
 }
 
