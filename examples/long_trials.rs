@@ -56,7 +56,7 @@ fn main() {
         if let Some((net, b)) = &r.bootstrap {
             let u = b.rollout.chosen_utilities();
             print!(
-                " boot at {:?} units {} dev {:.4} steps {:?};",
+                " boot at {:?} units {} dev {:.4} decisions {:?};",
                 b.converged_at,
                 net.high_level_units(),
                 deviation(&u, 0.91),
@@ -64,6 +64,14 @@ fn main() {
                     .trials
                     .iter()
                     .map(|t| t.step_count)
+                    .collect::<Vec<_>>()
+            );
+            print!(
+                " boot largest errors {:?};",
+                b.log
+                    .trials
+                    .iter()
+                    .map(|t| format!("{:.4}", t.largest_error))
                     .collect::<Vec<_>>()
             );
         }

@@ -325,26 +325,29 @@ fn off_geometric(got: &[f64]) -> f64 {
 }
 
 /// The paper's own trial rule (a trial ends at `stop`, a collision or its budget; wrong turns
-/// are lived through) on the default mazes, run seeds 1-10, the default preset. Successes
-/// that come back to the same sensation many times made LTM's replay feed on itself (errors
-/// up to 1.8e3, dozens of units grown, then "learning diverged" on seeds 1 and 6); replay now
-/// stops such an attempt and, after its restarts, abandons it, so no run diverges. Measured
-/// by `cargo run --release --example long_trials`.
+/// are lived through) on the default mazes, run seeds 1-10, the default preset: Fig. 2, Fig. 3
+/// and Fig. 6 at 0.01 in every seed. Successes that lived through wrong turns used to be
+/// replayed whole: LTM diverged on them (seeds 1 and 6) or learned the detour as the way
+/// (seeds 1, 3-7 and 10, 12-17 decisions). Replay now abandons an attempt that does not
+/// contract, and replays a success with its loops erased (`tth_rl::loops`). Measured by
+/// `cargo run --release --example long_trials`.
 #[test]
 #[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
-fn under_the_papers_trial_rule_no_run_diverges_and_fig3_holds_at_0_01() {
+fn under_the_papers_trial_rule_figs_2_3_and_6_hold_at_0_01_in_ten_of_ten_seeds() {
     let setup = KheperaSetup {
         env: tth_adapters::khepera::env::EnvConfig::physical(),
         ..KheperaSetup::default()
     };
-    let mut short_adaptations = 0;
+    let mut erased = 0;
     for seed in 1..=10 {
         let run = run_paper(maze("fig1"), maze("fig5"), &setup, seed)
             .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
         let outcome = run.run.outcome().expect("all phases ran");
+        // Fig. 2: the seven events, imitated with three units.
         assert!(run.apprenticeship.events_match_truth(), "seed {seed}");
         let imit = &outcome.imitation.train;
         assert!(imit.converged && imit.high_level_units == 3, "seed {seed}");
+        // Fig. 3: two more units, the utilities 0.91^(T-t) within 0.01.
         let (boot_net, _) = run.run.bootstrap.as_ref().unwrap();
         let boot = outcome.bootstrap.rollout.chosen_utilities();
         assert_eq!(boot_net.high_level_units(), 5, "seed {seed}");
@@ -356,19 +359,26 @@ fn under_the_papers_trial_rule_no_run_diverges_and_fig3_holds_at_0_01() {
             outcome.bootstrap.converged_at.is_some_and(|t| t <= 15),
             "seed {seed}"
         );
+        // Fig. 6: no new unit, the eight decisions of the paper, within 0.01, and Fig. 1 still
+        // solved.
         let adaptation = &outcome.adaptation;
         assert!(adaptation.solved_at.is_some(), "seed {seed}: not adapted");
         assert_eq!(adaptation.solves_earlier, [true], "seed {seed}");
-        // Every replay ended, none in an error; those LTM could not take in left it as it was.
+        assert_eq!(
+            adaptation.learner.ltm().high_level_units(),
+            5,
+            "seed {seed}: units grown in adaptation"
+        );
+        let adapt = adaptation.rollout.chosen_utilities();
+        assert!(
+            adapt.len() == 8 && off_geometric(&adapt) <= 0.01 && within(&adapt, &FIG6, 0.01),
+            "seed {seed}: adaptation {adapt:?}"
+        );
         for replay in adaptation.learner.replays() {
             assert!(replay.largest_error.is_finite(), "seed {seed}: {replay:?}");
-        }
-        let adapt = adaptation.rollout.chosen_utilities();
-        if adapt.len() == 8 && off_geometric(&adapt) <= 0.01 {
-            short_adaptations += 1;
+            erased += replay.erased;
         }
     }
-    // Fig. 6 at the paper's length (8 decisions) and precision: seeds whose first success
-    // was a clean one. The others learned a longer way (see docs/long-trials.md).
-    assert!(short_adaptations >= 1, "{short_adaptations}");
+    // The successes did live through wrong turns: loop erasure is what this measures.
+    assert!(erased > 0);
 }
