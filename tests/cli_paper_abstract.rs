@@ -112,9 +112,8 @@ fn check_trial_list(report: &serde_json::Value) -> usize {
 #[test]
 fn the_papers_rule_runs_on_the_maze_grids_and_lists_every_trial() {
     let json = scratch("paper-rule.json");
-    // The robust preset: with the paper's preset, the long-term network of today's continual
-    // learner can diverge in the replay of long successful trials under this rule (seed 1
-    // does), which is the learner's matter, not the rule's; this test is about the trials.
+    // The robust preset (the paper's preset under this rule is tests/paper_khepera.rs's and
+    // docs/long-trials.md's matter); this test is about the trials.
     let out = tth(&[
         "paper",
         "--env",

@@ -233,8 +233,8 @@ fn under_the_papers_rule_a_continual_run_is_tth_papers_grid_run_and_records_its_
         .into_iter()
         .find(|r| r.entry.source.kind == "file" && r.entry.learner.name == "continual")
         .unwrap();
-    // The robust preset: under this rule the paper preset's long-term network can diverge in
-    // the replay of long successful trials (the learner's matter; this test is the rule's).
+    // The robust preset (the paper preset under this rule is docs/long-trials.md's matter;
+    // this test is the rule's).
     spec.entry.learner = LearnerSpec::preset("continual-robust", "continual-robust").unwrap();
     let record = run(&spec, "test", &ctx);
     assert_eq!(record.error, None);

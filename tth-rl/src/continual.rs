@@ -36,6 +36,13 @@
 //!   sensation many times with other actions; replaying such a trial can feed on itself
 //!   (see `docs/long-trials.md`), and it must not end the learner.
 //!
+//! - "the successful action sequence" LTM is trained on is the trial with its loops erased
+//!   ([`crate::loops`], `erase_loops`, where the task reports odometry): under the paper's
+//!   trial rule a success can live through wrong turns that, by the robot's own odometry,
+//!   brought it back where it had decided before; replayed whole they were learned as the
+//!   way (on the default mazes, a way of 12-17 decisions in 7 of 10 seeds, against 8 in 10 of
+//!   10 with the loops erased: `docs/long-trials.md`).
+//!
 //! Beyond the paper, for long paths and changes that need several new decisions
 //! ([`ContinualConfig::robust`]; all off in the paper's default):
 //! - a systematic search ([`crate::search`]): STM's memory of the trial histories after which
