@@ -13,6 +13,11 @@ Tasks (``TASK``):
 - ``tmaze``: ``tth.gym.TMaze-v0`` (``--length N``), Bakker's T-maze: environment steps until
   the greedy policy is optimal from both starts (``N`` moves east and the right turn). tth's
   Q-learner is run by ``tth bench-rl tmaze`` in the same command.
+- ``side-by-side``: Fig. 1 from scratch, then Fig. 5 after Fig. 1, under one trial rule
+  (``--trial-rule``, the paper's unless told), on the same seeds: tth's four trial learners
+  (``continual``, ``continual-robust``, ``q``, ``q-replay``, each from a zero network) through
+  the sweep plan ``plans/peers_side_by_side.toml`` run by ``tth sweep``, and the GRU and the
+  LSTM peers on ``tth.gym.PathTask-v0`` over the same maze files; one table per phase.
 
 The peer: the observation and the previous action (one-hot, zero at the start) into a
 one-layer GRU or LSTM of ``--hidden`` units (16) and a linear read-out of one utility per
@@ -31,14 +36,16 @@ rule).
 
     nice -n 10 python examples/python/peers/drqn.py fig1 --runs 5
     nice -n 10 python examples/python/peers/drqn.py tmaze --length 10 --runs 3
+    nice -n 10 python examples/python/peers/drqn.py side-by-side --runs 20 --trial-rule paper
 """
 
 from __future__ import annotations
 
 import argparse
 import copy
-import inspect
 import json
+import math
+import multiprocessing
 import sys
 import time
 from pathlib import Path
@@ -52,6 +59,7 @@ import tth
 
 from fastcell import FastCell
 from common import REPO, fmt, median, one_thread, provenance, run_tth_json, seeds_of
+import tth_sweep
 
 ENV_IDS = {
     "fig1": "tth.gym.PathTask-v0",
@@ -59,14 +67,17 @@ ENV_IDS = {
     "khepera": "tth.gym.KheperaMaze-v0",
     "tmaze": "tth.gym.TMaze-v0",
 }
-FIG5_TASK = REPO / "data" / "tasks" / "fig5.json"
+# Maze files, not task files: under the paper's rule the path task runs on the maze's grid.
+FIG1_MAZE = REPO / "mazes" / "fig1.maze"
+FIG5_MAZE = REPO / "mazes" / "fig5.maze"
 # The network of tth's learners from scratch (as examples/python/sb3_vs_tth.py).
 UTILITIES = {"inputs": 4, "outputs": 4, "growth": {"rule": {"difference": {"theta": 0.01}}}}
 CELLS = {"gru": nn.GRU, "lstm": nn.LSTM}
 
 
 def make_env(name: str, args, **extra):
-    """The Gymnasium environment of task `name`, with the trial rule when one was asked for."""
+    """The Gymnasium environment of task `name`, with the trial rule when one was asked for
+    (checked on the environment made: one that ignored or refused it is not run)."""
     env_id = ENV_IDS[name]
     if env_id not in gymnasium.registry:
         sys.exit(f"error: {env_id} is not registered by this tth package")
@@ -74,12 +85,15 @@ def make_env(name: str, args, **extra):
     if name == "tmaze":
         kwargs["length"] = args.length
     if args.trial_rule is not None:
-        entry = gymnasium.registry[env_id].entry_point
-        params = inspect.signature(entry).parameters if callable(entry) else {}
-        if "trial_rule" not in params:
-            sys.exit(f"error: --trial-rule: {env_id} takes no trial_rule keyword in this build")
         kwargs["trial_rule"] = args.trial_rule
-    return gymnasium.make(env_id, **kwargs)
+    try:
+        env = gymnasium.make(env_id, **kwargs)
+    except TypeError as e:
+        sys.exit(f"error: {env_id} with {sorted(kwargs)}: {e}")
+    if args.trial_rule is not None and getattr(env.unwrapped, "trial_rule", None) != args.trial_rule:
+        sys.exit(f"error: --trial-rule {args.trial_rule}: {env_id} runs under "
+                 f"{getattr(env.unwrapped, 'trial_rule', None)}")
+    return env
 
 
 def episode_cap(env, default: int) -> int:
@@ -219,7 +233,7 @@ def peer_run(cell, task, args, seed):
     if task == "fig5":
         out = {"seed": seed, "fig1_trials": trials, "fig1_steps": steps, "trials": None, "steps": 0}
         if trials is not None:
-            env5 = make_env("fig5", args, task=str(FIG5_TASK))
+            env5 = make_env("fig5", args, task=str(FIG5_MAZE))
             t5, s5 = peer_phase(learner, env5, "fig5", args, seed + 500_000, args.max_trials, args.max_steps)
             out.update(trials=t5, steps=s5)
     out["seconds"] = time.perf_counter() - t0
@@ -250,7 +264,7 @@ def tth_run(kind, task, args, seed):
     if task == "fig5":
         out = {"seed": seed, "fig1_trials": trials, "fig1_steps": steps, "trials": None, "steps": 0}
         if trials is not None:
-            env5 = make_env("fig5", args, task=str(FIG5_TASK))
+            env5 = make_env("fig5", args, task=str(FIG5_MAZE))
             t5, s5 = tth_phase(learner, env5, kind == "continual", args.max_trials)
             out.update(trials=t5, steps=s5)
     out["seconds"] = time.perf_counter() - t0
@@ -271,9 +285,125 @@ def tmaze_tth(args, seeds):
     return out
 
 
+def side_by_side_peer(job) -> dict:
+    """One peer run of the side-by-side comparison: Fig. 1 from scratch, then (if solved)
+    Fig. 5 with the same network, optimiser and replay memory (a worker process's job)."""
+    cell, args, seed = job
+    one_thread()
+    env1 = make_env("fig1", args, task=str(FIG1_MAZE))
+    obs, actions = int(env1.observation_space.shape[0]), int(env1.action_space.n)
+    learner = Drqn(cell, obs, actions, args, 0.91, seed)
+    t0 = time.perf_counter()
+    t1, s1 = peer_phase(learner, env1, "fig1", args, seed, args.max_trials, args.max_steps)
+    fig5 = {"trials": None, "steps": 0, "reached": False}
+    if t1 is not None:
+        env5 = make_env("fig5", args, task=str(FIG5_MAZE))
+        t5, s5 = peer_phase(learner, env5, "fig5", args, seed + 500_000, args.max_trials, args.max_steps)
+        fig5 = {"trials": t5, "steps": s5, "reached": True}
+    return {"seed": seed, "fig1": {"trials": t1, "steps": s1, "reached": True}, "fig5": fig5,
+            "seconds": time.perf_counter() - t0}
+
+
+def nearest_rank(values: list[float], q: float) -> float | None:
+    """The q-quantile by nearest rank (a value some run took, never an interpolation)."""
+    if not values:
+        return None
+    v = sorted(values)
+    return v[max(0, math.ceil(q * len(v)) - 1)]
+
+
+def phase_summary(runs: list[dict], phase: str) -> dict:
+    ok = [r[phase] for r in runs if r[phase]["trials"] is not None]
+    trials = [p["trials"] for p in ok]
+    steps = [p["steps"] for p in ok]
+    return {"solved": len(ok), "runs": len(runs), "median_trials": median(trials),
+            "p90_trials": nearest_rank(trials, 0.9), "most_trials": max(trials, default=None),
+            "median_steps": median(steps), "most_steps": max(steps, default=None)}
+
+
+def best_of(summaries: dict[str, dict]) -> tuple[str, dict] | None:
+    """The learner that solved the most runs, then the lowest median of trials."""
+    ranked = sorted(summaries.items(), key=lambda kv: (-kv[1]["solved"], kv[1]["median_trials"] or 0))
+    return ranked[0] if ranked and ranked[0][1]["solved"] else None
+
+
+def verdict(tth_sums: dict[str, dict], peer_sums: dict[str, dict], budget: int) -> dict:
+    """Whether a tth learner solves every run with a median at least 10 times below the best
+    peer's (the peer's median over the runs it solved: its unsolved runs would only raise it)."""
+    peer = best_of(peer_sums)
+    complete = {k: v for k, v in tth_sums.items() if v["solved"] == v["runs"]}
+    best = best_of(complete) or best_of(tth_sums)
+    out = {"best_tth": best and best[0], "best_peer": peer and peer[0], "ratio_trials": None,
+           "ratio_steps": None, "met": False}
+    if best is None:
+        out["note"] = "no tth learner solved a run"
+        return out
+    tth_med, tth_steps = best[1]["median_trials"], best[1]["median_steps"]
+    if peer is None:
+        out["note"] = f"no peer solved a run within {budget:,} trials"
+        out["met"] = best[1]["solved"] == best[1]["runs"] and 10 * tth_med <= budget
+        return out
+    peer_med, peer_steps = peer[1]["median_trials"], peer[1]["median_steps"]
+    out["ratio_trials"] = peer_med / tth_med if tth_med else None
+    out["ratio_steps"] = peer_steps / tth_steps if tth_steps else None
+    out["met"] = best[1]["solved"] == best[1]["runs"] and 10 * tth_med <= peer_med
+    return out
+
+
+PHASES = {"fig1": "Fig. 1 from scratch", "fig5": "Fig. 5 after Fig. 1 (Fig. 5's trials)"}
+
+
+def side_by_side(args, seeds) -> dict:
+    """Runs tth's four learners (one `tth sweep`) and the peers on the same seeds and rule,
+    prints one table per phase and the verdicts; returns the report kept by `--json`."""
+    plan = tth_sweep.side_by_side_plan(seeds, args.max_trials, args.trial_rule)
+    models: dict[str, list[dict]] = {}
+    if not args.no_tth:
+        for name, runs in tth_sweep.phases_by_learner(tth_sweep.run_plan(plan, args.workers)).items():
+            models[f"tth {name}"] = runs
+    ctx = multiprocessing.get_context("spawn")
+    for cell in args.cells:
+        jobs = [(cell, args, s) for s in seeds]
+        runs = []
+        with ctx.Pool(args.workers) as pool:
+            for run in pool.imap(side_by_side_peer, jobs):
+                runs.append(run)
+                print(f"{cell} seed {run['seed']}: Fig. 1 {run['fig1']['trials']} trials "
+                      f"({run['fig1']['steps']} steps), Fig. 5 {run['fig5']['trials']} trials "
+                      f"({run['fig5']['steps']} steps), {run['seconds']:.0f} s", file=sys.stderr, flush=True)
+        models[f"{cell.upper()}-{args.hidden} recurrent Q-network"] = runs
+    report = {"plan": tth_sweep.plan_text(plan), "models": models, "summaries": {}, "verdicts": {}}
+    print(f"\nSeeds {seeds[0]}-{seeds[-1]}, trial rule `{args.trial_rule}`, budget {args.max_trials:,} "
+          f"trials per phase (Fig. 5 only after Fig. 1 solved), torch {torch.__version__}, one thread. "
+          "Trials and steps (decisions taken while learning; greedy checks not counted) over the "
+          "solved runs; p90 by nearest rank.")
+    for phase, title in PHASES.items():
+        sums = {name: phase_summary(runs, phase) for name, runs in models.items()}
+        report["summaries"][phase] = sums
+        print(f"\n{title}\n")
+        print("| learner | solved | median trials | p90 trials | most trials | median steps | most steps |")
+        print("|---|---|---|---|---|---|---|")
+        for name, v in sums.items():
+            print(f"| {name} | {v['solved']} of {v['runs']} | {fmt(v['median_trials'], 0)} | "
+                  f"{fmt(v['p90_trials'], 0)} | {fmt(v['most_trials'], 0)} | "
+                  f"{fmt(v['median_steps'], 0)} | {fmt(v['most_steps'], 0)} |")
+        tth_sums = {k: v for k, v in sums.items() if k.startswith("tth ")}
+        peer_sums = {k: v for k, v in sums.items() if not k.startswith("tth ")}
+        if tth_sums and peer_sums:
+            v = verdict(tth_sums, peer_sums, args.max_trials)
+            report["verdicts"][phase] = v
+            ratio = "-" if v["ratio_trials"] is None else f"{v['ratio_trials']:.1f}"
+            ratio_s = "-" if v["ratio_steps"] is None else f"{v['ratio_steps']:.1f}"
+            print(f"\nbest tth learner {v['best_tth']}, best peer {v['best_peer']}: the peer's median "
+                  f"over the tth learner's {ratio} in trials, {ratio_s} in steps; target (every run "
+                  f"solved, at least 10 times fewer trials): {'met' if v['met'] else 'NOT met'}"
+                  + (f" ({v['note']})" if "note" in v else ""))
+    return report
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("task", choices=list(ENV_IDS))
+    p.add_argument("task", choices=[*ENV_IDS, "side-by-side"])
     p.add_argument("--length", type=int, help="the T-maze's corridor (tmaze)")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--runs", type=int, default=5)
@@ -290,6 +420,8 @@ def main(argv=None) -> int:
                    help="decisions per episode when the environment sets no limit")
     p.add_argument("--trial-rule", help="passed to the environment as trial_rule=")
     p.add_argument("--no-tth", action="store_true", help="run the peer alone")
+    p.add_argument("--workers", type=int, default=1,
+                   help="side-by-side: processes for the peers' runs and threads for tth sweep")
     p.add_argument("--json", help="write every run's record here")
     args = p.parse_args(argv)
     if (args.task == "tmaze") != (args.length is not None):
@@ -300,6 +432,17 @@ def main(argv=None) -> int:
         args.max_trials = 10**12
     one_thread()
     seeds = seeds_of(args.seed, args.runs)
+    if args.task == "side-by-side":
+        if args.workers < 1:
+            p.error("--workers must be at least 1")
+        args.trial_rule = args.trial_rule or "paper"
+        report = {"provenance": provenance(), "task": args.task, "seeds": seeds,
+                  "trial_rule": args.trial_rule,
+                  "settings": {k: v for k, v in vars(args).items() if k != "json"}}
+        report.update(side_by_side(args, seeds))
+        if args.json:
+            Path(args.json).write_text(json.dumps(report, indent=1))
+        return 0
     report = {"provenance": provenance(), "task": args.task, "seeds": seeds, "models": {},
               "trial_rule": args.trial_rule, "settings": {k: v for k, v in vars(args).items() if k != "json"}}
     if not args.no_tth:

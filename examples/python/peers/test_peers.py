@@ -46,3 +46,66 @@ def test_targets_and_losses():
     t, learns = targets(seq, 7, legal_set=False)
     assert loss_of(scores, t, learns, "ce").item() == pytest.approx(np.log(7))
     assert loss_of(scores, t, learns, "mse").item() == pytest.approx(0.25 * 6 + 0.25)
+
+
+def test_the_side_by_side_plan_is_the_shipped_one_with_the_run_s_seeds_budget_and_rule():
+    import tomllib
+    from pathlib import Path
+
+    import tth_sweep
+
+    plan = tth_sweep.side_by_side_plan([3, 4, 5], 700, "paper")
+    assert plan["seeds"] == [3, 4, 5] and plan["trial_rule"] == "paper"
+    assert [l["name"] for l in plan["learners"]] == ["continual", "continual-robust", "q", "q-replay"]
+    assert all(l["max_trials"] == 700 and l["start"] == "scratch" and not l["bootstrap"]
+               for l in plan["learners"])
+    tasks = plan["files"][0]["tasks"]
+    assert [Path(t).name for t in tasks] == ["fig1.maze", "fig5.maze"]
+    assert all(Path(t).is_absolute() and Path(t).is_file() for t in tasks)
+    assert tomllib.loads(tth_sweep.plan_text(plan)) == plan
+    shipped = tomllib.loads(tth_sweep.PLAN.read_text())
+    assert shipped["trial_rule"] == "paper", "the rule is said in the plan, not left to a default"
+
+
+def _record(name, seed, stages):
+    return {"entry": {"learner": {"name": name}, "seed": seed}, "stages": stages,
+            "trial_rule": "paper", "seconds": 0.0}
+
+
+def _stage(solved_at, count, decisions):
+    return {"solved_at": solved_at, "units": 2,
+            "trials": {"count": count, "decisions": decisions, "endings": {"stop_rewarded": 1}}}
+
+
+def test_the_sweep_s_records_become_phases_and_fig5_counts_only_after_fig1():
+    import tth_sweep
+
+    records = [
+        _record("q", 2, [_stage(None, 50, 900), _stage(3, 3, 40)]),
+        _record("q", 1, [_stage(10, 10, 120), _stage(0, 0, 0)]),
+    ]
+    runs = tth_sweep.phases_by_learner(records)["q"]
+    assert [r["seed"] for r in runs] == [1, 2]
+    assert runs[0]["fig1"]["trials"] == 10 and runs[0]["fig1"]["steps"] == 120
+    assert runs[0]["fig5"]["trials"] == 0 and runs[0]["fig5"]["reached"]
+    assert runs[1]["fig1"]["trials"] is None and runs[1]["fig1"]["steps"] == 900
+    assert runs[1]["fig5"]["trials"] is None and not runs[1]["fig5"]["reached"]
+
+
+def test_the_table_s_statistics_and_the_verdict():
+    from drqn import nearest_rank, phase_summary, verdict
+
+    assert nearest_rank([5, 1, 4, 2, 3, 6, 7, 8, 9, 10], 0.9) == 9
+    assert nearest_rank([3], 0.9) == 3 and nearest_rank([], 0.9) is None
+    runs = [{"fig1": {"trials": t, "steps": 10 * (t or 0)}} for t in (4, 2, None, 8)]
+    s = phase_summary(runs, "fig1")
+    assert (s["solved"], s["runs"], s["median_trials"], s["most_trials"]) == (3, 4, 4, 8)
+    assert s["median_steps"] == 40
+    full = {"solved": 4, "runs": 4, "median_trials": 10, "median_steps": 100}
+    peer = {"solved": 4, "runs": 4, "median_trials": 100, "median_steps": 900}
+    v = verdict({"tth a": full}, {"GRU": peer}, 5000)
+    assert v["met"] and v["ratio_trials"] == 10 and v["ratio_steps"] == 9
+    v = verdict({"tth a": full}, {"GRU": dict(peer, median_trials=99)}, 5000)
+    assert not v["met"], "9.9 times is below the target"
+    v = verdict({"tth a": dict(full, solved=3)}, {"GRU": peer}, 5000)
+    assert not v["met"], "a tth learner must solve every run"
