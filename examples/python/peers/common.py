@@ -26,7 +26,9 @@ REPO = Path(__file__).resolve().parents[3]
 def one_thread() -> None:
     """PyTorch on one CPU thread: the machine is shared, and per-call cost dominates anyway."""
     torch.set_num_threads(1)
-    torch.set_num_interop_threads(1)
+    # Settable once per process only (a pool's worker calls this before each of its jobs).
+    if torch.get_num_interop_threads() != 1:
+        torch.set_num_interop_threads(1)
 
 
 def tth_binary() -> str:

@@ -353,33 +353,17 @@ def verdict(tth_sums: dict[str, dict], peer_sums: dict[str, dict], budget: int) 
 PHASES = {"fig1": "Fig. 1 from scratch", "fig5": "Fig. 5 after Fig. 1 (Fig. 5's trials)"}
 
 
-def side_by_side(args, seeds) -> dict:
-    """Runs tth's four learners (one `tth sweep`) and the peers on the same seeds and rule,
-    prints one table per phase and the verdicts; returns the report kept by `--json`."""
-    plan = tth_sweep.side_by_side_plan(seeds, args.max_trials, args.trial_rule)
-    models: dict[str, list[dict]] = {}
-    if not args.no_tth:
-        for name, runs in tth_sweep.phases_by_learner(tth_sweep.run_plan(plan, args.workers)).items():
-            models[f"tth {name}"] = runs
-    ctx = multiprocessing.get_context("spawn")
-    for cell in args.cells:
-        jobs = [(cell, args, s) for s in seeds]
-        runs = []
-        with ctx.Pool(args.workers) as pool:
-            for run in pool.imap(side_by_side_peer, jobs):
-                runs.append(run)
-                print(f"{cell} seed {run['seed']}: Fig. 1 {run['fig1']['trials']} trials "
-                      f"({run['fig1']['steps']} steps), Fig. 5 {run['fig5']['trials']} trials "
-                      f"({run['fig5']['steps']} steps), {run['seconds']:.0f} s", file=sys.stderr, flush=True)
-        models[f"{cell.upper()}-{args.hidden} recurrent Q-network"] = runs
-    report = {"plan": tth_sweep.plan_text(plan), "models": models, "summaries": {}, "verdicts": {}}
+def tables(models: dict[str, list[dict]], args) -> dict:
+    """Prints one table per phase and the verdicts; returns the summaries and verdicts."""
+    out = {"summaries": {}, "verdicts": {}}
+    seeds = sorted({r["seed"] for runs in models.values() for r in runs})
     print(f"\nSeeds {seeds[0]}-{seeds[-1]}, trial rule `{args.trial_rule}`, budget {args.max_trials:,} "
           f"trials per phase (Fig. 5 only after Fig. 1 solved), torch {torch.__version__}, one thread. "
           "Trials and steps (decisions taken while learning; greedy checks not counted) over the "
           "solved runs; p90 by nearest rank.")
     for phase, title in PHASES.items():
-        sums = {name: phase_summary(runs, phase) for name, runs in models.items()}
-        report["summaries"][phase] = sums
+        sums = {name: phase_summary(runs, phase) for name, runs in models.items() if runs}
+        out["summaries"][phase] = sums
         print(f"\n{title}\n")
         print("| learner | solved | median trials | p90 trials | most trials | median steps | most steps |")
         print("|---|---|---|---|---|---|---|")
@@ -391,13 +375,41 @@ def side_by_side(args, seeds) -> dict:
         peer_sums = {k: v for k, v in sums.items() if not k.startswith("tth ")}
         if tth_sums and peer_sums:
             v = verdict(tth_sums, peer_sums, args.max_trials)
-            report["verdicts"][phase] = v
+            out["verdicts"][phase] = v
             ratio = "-" if v["ratio_trials"] is None else f"{v['ratio_trials']:.1f}"
             ratio_s = "-" if v["ratio_steps"] is None else f"{v['ratio_steps']:.1f}"
             print(f"\nbest tth learner {v['best_tth']}, best peer {v['best_peer']}: the peer's median "
                   f"over the tth learner's {ratio} in trials, {ratio_s} in steps; target (every run "
                   f"solved, at least 10 times fewer trials): {'met' if v['met'] else 'NOT met'}"
                   + (f" ({v['note']})" if "note" in v else ""))
+    return out
+
+
+def side_by_side(args, seeds, progress=None) -> dict:
+    """Runs tth's four learners (one `tth sweep`) and the peers on the same seeds and rule,
+    prints one table per phase and the verdicts; returns the report kept by `--json`."""
+    plan = tth_sweep.side_by_side_plan(seeds, args.max_trials, args.trial_rule)
+    models: dict[str, list[dict]] = {}
+    if not args.no_tth:
+        for name, runs in tth_sweep.phases_by_learner(tth_sweep.run_plan(plan, args.workers, args.sweep_out)).items():
+            models[f"tth {name}"] = runs
+    # Seed by seed, both cells of a seed before the next seed: a run stopped part-way has the
+    # same seeds for every peer. With `--json`, the runs so far are written after each one.
+    jobs = [(cell, args, s) for s in seeds for cell in args.cells]
+    peers = {cell: f"{cell.upper()}-{args.hidden} recurrent Q-network" for cell in args.cells}
+    for name in peers.values():
+        models[name] = []
+    ctx = multiprocessing.get_context("spawn")
+    with ctx.Pool(args.workers) as pool:
+        for (cell, _, _), run in zip(jobs, pool.imap(side_by_side_peer, jobs)):
+            models[peers[cell]].append(run)
+            print(f"{cell} seed {run['seed']}: Fig. 1 {run['fig1']['trials']} trials "
+                  f"({run['fig1']['steps']} steps), Fig. 5 {run['fig5']['trials']} trials "
+                  f"({run['fig5']['steps']} steps), {run['seconds']:.0f} s", file=sys.stderr, flush=True)
+            if progress is not None:
+                progress({"plan": tth_sweep.plan_text(plan), "models": models, "complete": False})
+    report = {"plan": tth_sweep.plan_text(plan), "models": models, "complete": True}
+    report.update(tables(models, args))
     return report
 
 
@@ -423,6 +435,11 @@ def main(argv=None) -> int:
     p.add_argument("--workers", type=int, default=1,
                    help="side-by-side: processes for the peers' runs and threads for tth sweep")
     p.add_argument("--json", help="write every run's record here")
+    p.add_argument("--sweep-out", type=Path, metavar="DIR",
+                   help="side-by-side: keep tth sweep's folder here (a rerun skips its recorded runs)")
+    p.add_argument("--table", metavar="FILE",
+                   help="side-by-side: print the tables of a report written by --json (a run "
+                        "stopped part-way included: its peers over the seeds they finished)")
     args = p.parse_args(argv)
     if (args.task == "tmaze") != (args.length is not None):
         p.error("--length is for the T-maze, and the T-maze needs it")
@@ -436,10 +453,19 @@ def main(argv=None) -> int:
         if args.workers < 1:
             p.error("--workers must be at least 1")
         args.trial_rule = args.trial_rule or "paper"
+        if args.table:
+            saved = json.loads(Path(args.table).read_text())
+            args.trial_rule, args.max_trials = saved["trial_rule"], saved["settings"]["max_trials"]
+            tables(saved["models"], args)
+            return 0
         report = {"provenance": provenance(), "task": args.task, "seeds": seeds,
                   "trial_rule": args.trial_rule,
-                  "settings": {k: v for k, v in vars(args).items() if k != "json"}}
-        report.update(side_by_side(args, seeds))
+                  "settings": {k: str(v) if isinstance(v, Path) else v
+                               for k, v in vars(args).items() if k != "json"}}
+        def save(part):
+            Path(args.json).write_text(json.dumps({**report, **part}, indent=1))
+
+        report.update(side_by_side(args, seeds, save if args.json else None))
         if args.json:
             Path(args.json).write_text(json.dumps(report, indent=1))
         return 0

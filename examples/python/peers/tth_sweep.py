@@ -63,19 +63,21 @@ def side_by_side_plan(seeds: list[int], max_trials: int, trial_rule: str) -> dic
     return plan
 
 
-def run_plan(plan: dict[str, Any], threads: int) -> list[dict[str, Any]]:
-    """Runs the plan with `tth sweep` and returns its records (one per learner and seed)."""
+def run_plan(plan: dict[str, Any], threads: int, keep: Path | None = None) -> list[dict[str, Any]]:
+    """Runs the plan with `tth sweep` and returns its records (one per learner and seed).
+    `keep`: the sweep's output folder, kept (a rerun into it skips the runs recorded there,
+    as `tth sweep` does); else a scratch folder."""
     text = plan_text(plan)
     if tomllib.loads(text) != plan:
         raise AssertionError("the plan written is not the plan meant")
     with tempfile.TemporaryDirectory() as scratch:
         path = Path(scratch) / "plan.toml"
         path.write_text(text)
-        out = Path(scratch) / "runs"
+        out = keep if keep is not None else Path(scratch) / "runs"
         command = [tth_binary(), "sweep", str(path), "--out", str(out), "--threads", str(threads)]
         print(f"$ tth sweep {PLAN.relative_to(REPO)} (seeds {plan['seeds'][0]}-{plan['seeds'][-1]}, "
               f"{plan['learners'][0]['max_trials']} trials per task, rule {plan['trial_rule']}) "
-              f"--out DIR --threads {threads}", file=sys.stderr, flush=True)
+              f"--out {out if keep is not None else 'DIR'} --threads {threads}", file=sys.stderr, flush=True)
         done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         if done.returncode != 0:
             sys.exit(f"error: tth sweep exited with {done.returncode}:\n{done.stderr}")
