@@ -346,7 +346,8 @@ def verdict(tth_sums: dict[str, dict], peer_sums: dict[str, dict], budget: int) 
     peer_med, peer_steps = peer[1]["median_trials"], peer[1]["median_steps"]
     out["ratio_trials"] = peer_med / tth_med if tth_med else None
     out["ratio_steps"] = peer_steps / tth_steps if tth_steps else None
-    out["met"] = best[1]["solved"] == best[1]["runs"] and 10 * tth_med <= peer_med
+    # Both at 0 trials (each network already takes the new goal) is a tie, not 10 times below.
+    out["met"] = best[1]["solved"] == best[1]["runs"] and 10 * tth_med <= peer_med and tth_med < peer_med
     return out
 
 

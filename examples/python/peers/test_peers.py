@@ -109,3 +109,6 @@ def test_the_table_s_statistics_and_the_verdict():
     assert not v["met"], "9.9 times is below the target"
     v = verdict({"tth a": dict(full, solved=3)}, {"GRU": peer}, 5000)
     assert not v["met"], "a tth learner must solve every run"
+    zero = dict(full, median_trials=0, median_steps=0)
+    assert not verdict({"tth a": zero}, {"GRU": dict(peer, median_trials=0)}, 5000)["met"], "a tie"
+    assert verdict({"tth a": zero}, {"GRU": dict(peer, median_trials=1)}, 5000)["met"]
