@@ -30,7 +30,11 @@ fn the_plan_is_four_learners_from_scratch_under_the_papers_rule() {
     for l in &plan.learners {
         assert_eq!(l.start, Start::Scratch, "{}", l.name);
         assert!(!l.bootstrap, "{}", l.name);
-        assert_eq!(l.max_trials, 5_000, "{}: one budget for every learner", l.name);
+        assert_eq!(
+            l.max_trials, 5_000,
+            "{}: one budget for every learner",
+            l.name
+        );
     }
     assert_eq!(plan.sequences.len(), 1);
     let tasks: Vec<&str> = plan.sequences[0]
@@ -60,10 +64,18 @@ fn a_run_counts_the_decisions_of_its_trials() {
     for stage in &record.stages {
         let t = &stage.trials;
         if let Some(solved_at) = stage.solved_at {
-            assert_eq!(t.count, solved_at, "the trials stop when the task is solved");
+            assert_eq!(
+                t.count, solved_at,
+                "the trials stop when the task is solved"
+            );
         }
         // Every trial takes at least one decision; each ending is counted once.
-        assert!(t.decisions >= t.count, "{} decisions, {} trials", t.decisions, t.count);
+        assert!(
+            t.decisions >= t.count,
+            "{} decisions, {} trials",
+            t.decisions,
+            t.count
+        );
         assert_eq!(t.endings.values().sum::<usize>(), t.count);
     }
 }

@@ -354,24 +354,42 @@ def verdict(tth_sums: dict[str, dict], peer_sums: dict[str, dict], budget: int) 
 PHASES = {"fig1": "Fig. 1 from scratch", "fig5": "Fig. 5 after Fig. 1 (Fig. 5's trials)"}
 
 
+def phase_table(title: str, models: dict[str, list[dict]], phase: str) -> dict[str, dict]:
+    """Prints one phase's table; returns its summaries."""
+    sums = {name: phase_summary(runs, phase) for name, runs in models.items() if runs}
+    print(f"\n{title}\n")
+    print("| learner | solved | median trials | p90 trials | most trials | median steps | most steps |")
+    print("|---|---|---|---|---|---|---|")
+    for name, v in sums.items():
+        print(f"| {name} | {v['solved']} of {v['runs']} | {count(v['median_trials'])} | "
+              f"{count(v['p90_trials'])} | {count(v['most_trials'])} | "
+              f"{count(v['median_steps'])} | {count(v['most_steps'])} |")
+    return sums
+
+
+def count(x: float | None) -> str:
+    """A count, or a median halfway between two (never rounded to a count no run took)."""
+    return fmt(x, 0 if x is None or float(x).is_integer() else 1)
+
+
 def tables(models: dict[str, list[dict]], args) -> dict:
-    """Prints one table per phase and the verdicts; returns the summaries and verdicts."""
-    out = {"summaries": {}, "verdicts": {}}
-    seeds = sorted({r["seed"] for runs in models.values() for r in runs})
-    print(f"\nSeeds {seeds[0]}-{seeds[-1]}, trial rule `{args.trial_rule}`, budget {args.max_trials:,} "
-          f"trials per phase (Fig. 5 only after Fig. 1 solved), torch {torch.__version__}, one thread. "
-          "Trials and steps (decisions taken while learning; greedy checks not counted) over the "
-          "solved runs; p90 by nearest rank.")
+    """Prints one table per phase and the verdicts; returns the summaries and verdicts. The
+    verdicts are on the seeds every learner finished (all of them, unless a run was stopped
+    part-way); the learners that finished more are then shown on all of theirs too."""
+    out = {"summaries": {}, "verdicts": {}, "all_seeds": {}}
+    seeds_of_model = {name: {r["seed"] for r in runs} for name, runs in models.items() if runs}
+    common = sorted(set.intersection(*seeds_of_model.values()))
+    if not common:
+        sys.exit("error: no seed was finished by every learner")
+    on_common = {n: [r for r in runs if r["seed"] in common] for n, runs in models.items() if runs}
+    longer = {n: runs for n, runs in models.items() if runs and len(runs) > len(common)}
+    print(f"\nSeeds {common[0]}-{common[-1]} ({len(common)}), trial rule `{args.trial_rule}`, budget "
+          f"{args.max_trials:,} trials per phase (Fig. 5 only after Fig. 1 solved), torch "
+          f"{torch.__version__}, one thread. Trials and steps (decisions taken while learning; greedy "
+          "checks not counted) over the solved runs; p90 by nearest rank.")
     for phase, title in PHASES.items():
-        sums = {name: phase_summary(runs, phase) for name, runs in models.items() if runs}
+        sums = phase_table(title, on_common, phase)
         out["summaries"][phase] = sums
-        print(f"\n{title}\n")
-        print("| learner | solved | median trials | p90 trials | most trials | median steps | most steps |")
-        print("|---|---|---|---|---|---|---|")
-        for name, v in sums.items():
-            print(f"| {name} | {v['solved']} of {v['runs']} | {fmt(v['median_trials'], 0)} | "
-                  f"{fmt(v['p90_trials'], 0)} | {fmt(v['most_trials'], 0)} | "
-                  f"{fmt(v['median_steps'], 0)} | {fmt(v['most_steps'], 0)} |")
         tth_sums = {k: v for k, v in sums.items() if k.startswith("tth ")}
         peer_sums = {k: v for k, v in sums.items() if not k.startswith("tth ")}
         if tth_sums and peer_sums:
@@ -383,6 +401,8 @@ def tables(models: dict[str, list[dict]], args) -> dict:
                   f"over the tth learner's {ratio} in trials, {ratio_s} in steps; target (every run "
                   f"solved, at least 10 times fewer trials): {'met' if v['met'] else 'NOT met'}"
                   + (f" ({v['note']})" if "note" in v else ""))
+        if longer:
+            out["all_seeds"][phase] = phase_table(f"{title}, every seed these learners finished", longer, phase)
     return out
 
 
