@@ -108,7 +108,7 @@ fn engine_class(e: &CoreError) -> Raise {
 fn rl_class(e: &RlError) -> Raise {
     match e {
         RlError::Engine(inner) => engine_class(inner),
-        RlError::Trial(trial) => rl_class(&trial.error),
+        RlError::Trial { error, .. } => rl_class(error),
         RlError::Env(_) => EnvError::new_err,
         RlError::NonFinite { .. } | RlError::Diverged { .. } => DivergenceError::new_err,
         RlError::InvalidConfig { .. } => ConfigError::new_err,

@@ -10,7 +10,7 @@
 //! learner read back is bounded exactly as it was.
 
 use crate::error::{Result, RlError, check_utilities};
-use crate::qlearn::QConfig;
+use crate::qrule::QConfig;
 use serde::{Deserialize, Serialize};
 
 /// How many times the largest possible return a utility may reach before learning counts as

@@ -56,7 +56,7 @@
 use crate::env::{Environment, Episode};
 use crate::error::{Result, RlError, check_utilities};
 use crate::explore::{Exploration, UtilityProportional, draw_weights};
-use crate::qlearn::{QConfig, check_fit, q_target};
+use crate::qrule::{QConfig, check_fit, q_target};
 use crate::record::{StepRecord, TrialEnd, TrialRecord};
 use crate::replay::{Experience, PassRule, ReplayOrder, StoredTrial, is_divergence, replay_pass};
 use crate::rollout::{Rollout, greedy_rollout};
@@ -204,20 +204,20 @@ impl ContinualConfig {
                 format!("must be a positive number, got {eta}"),
             );
         }
-        if self.max_replay_sweeps == 0 || self.max_replay_sweeps > crate::phases::MAX_TRIALS {
+        if self.max_replay_sweeps == 0 || self.max_replay_sweeps > crate::limits::MAX_TRIALS {
             return bad(
                 "max_replay_sweeps",
                 format!(
                     "must be from 1 to {}, got {}",
-                    crate::phases::MAX_TRIALS,
+                    crate::limits::MAX_TRIALS,
                     self.max_replay_sweeps
                 ),
             );
         }
-        if self.replay_restarts > crate::phases::MAX_RESTARTS {
+        if self.replay_restarts > crate::limits::MAX_RESTARTS {
             return bad(
                 "replay_restarts",
-                format!("must be at most {}", crate::phases::MAX_RESTARTS),
+                format!("must be at most {}", crate::limits::MAX_RESTARTS),
             );
         }
         if let Some(search) = self.search

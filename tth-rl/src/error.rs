@@ -1,10 +1,14 @@
 //! The one error type of the reinforcement layer: the engine's and the environment's errors,
 //! plus what can go wrong between them. A trial that fails returns a
-//! [`TrialError`] (the error with the trial, the step and the record);
+//! [`TrialError`](crate::TrialError) (the error with the trial, the step and the record);
 //! it converts into [`RlError::Trial`] so `?` keeps all of that.
+//!
+//! The dependency goes one way: a `TrialError` holds its cause, an `RlError`; an `RlError`
+//! holds no `TrialError`, only the same facts in its `Trial` variant (so this module needs
+//! nothing of [`crate::trial`], and the conversion lives there).
 
 use crate::env::EnvError;
-use crate::trial::TrialError;
+use crate::record::TrialRecord;
 use tth_core::{TrainFailure, TthError};
 
 /// Everything that can go wrong in `tth-rl`.
@@ -19,9 +23,19 @@ pub enum RlError {
     /// The environment refused an action or failed.
     #[error(transparent)]
     Env(#[from] EnvError),
-    /// A trial failed: which trial, after how many steps, and its record.
-    #[error(transparent)]
-    Trial(Box<TrialError>),
+    /// A trial failed: which trial, after how many steps, what went wrong, and its record
+    /// up to there (its `end` is [`TrialEnd::Failed`](crate::TrialEnd::Failed)).
+    #[error("trial {trial}, after {step} steps: {error}")]
+    Trial {
+        /// The trial's number.
+        trial: usize,
+        /// Decisions completed before the failure (0: at the reset or the first forward step).
+        step: usize,
+        /// What went wrong.
+        error: Box<RlError>,
+        /// The record of the trial up to the failure.
+        record: Box<TrialRecord>,
+    },
     /// The network and the environment do not fit together.
     #[error("the network has {network} {what}, the environment {env}")]
     Mismatch {
@@ -81,12 +95,6 @@ pub enum RlError {
         /// The bound.
         bound: f64,
     },
-}
-
-impl From<TrialError> for RlError {
-    fn from(error: TrialError) -> Self {
-        RlError::Trial(Box::new(error))
-    }
 }
 
 impl From<TrainFailure> for RlError {

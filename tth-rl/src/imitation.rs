@@ -203,10 +203,10 @@ impl ImitationConfig {
                 reason: format!("must be at most {}", tth_core::TthConfig::MAX_COUNT),
             });
         }
-        if self.restarts > crate::phases::MAX_RESTARTS {
+        if self.restarts > crate::limits::MAX_RESTARTS {
             return Err(RlError::InvalidConfig {
                 field: "restarts",
-                reason: format!("must be at most {}", crate::phases::MAX_RESTARTS),
+                reason: format!("must be at most {}", crate::limits::MAX_RESTARTS),
             });
         }
         Ok(())

@@ -6,6 +6,8 @@
 //!   [`env_suite`]: the tests every implementation runs.
 //! - [`trial`]: one trial of any learner ([`Trial`], the per-step hook, [`TrialError`]) and the
 //!   [`Learner`] trait.
+//! - [`qrule`]: what every Q-learner shares ([`QConfig`], the target, the fit check);
+//!   [`limits`]: the ranges every setting is checked against.
 //! - [`qlearn`]: Lin's connectionist Q-learning on a TTH ([`QLearner`]), online with the
 //!   delayed learn; the learning-rate guidance is there.
 //! - [`continual`]: the LTM/STM learner of the paper's Fig. 4 ([`ContinualLearner`]).
@@ -84,12 +86,14 @@ pub mod env_suite;
 pub mod error;
 pub mod explore;
 pub mod imitation;
+pub mod limits;
 pub mod phases;
 pub mod policy;
 pub mod pomdp;
 pub mod pomdp_env;
 pub mod progress;
 pub mod qlearn;
+pub mod qrule;
 pub mod record;
 pub mod replay;
 pub mod report;
@@ -124,7 +128,8 @@ pub use policy::{GreedyPolicy, TthPolicy};
 pub use pomdp::{DeterministicPomdp, PomdpStep};
 pub use pomdp_env::PomdpEnv;
 pub use progress::{Phase, PhasedRun};
-pub use qlearn::{QConfig, QLearner};
+pub use qlearn::QLearner;
+pub use qrule::QConfig;
 pub use record::{StepRecord, TrialEnd, TrialLog, TrialRecord, median_trials};
 pub use replay::{ReplayConfig, ReplayOrder, StoredTrial};
 pub use rollout::{Rollout, TableRow, greedy_rollout};

@@ -24,7 +24,8 @@ use crate::env::{Environment, Episode};
 use crate::error::{Result, RlError};
 use crate::explore::ExplorationConfig;
 use crate::imitation::{Demonstration, ImitationAttempt, ImitationConfig, imitate_with_control};
-use crate::qlearn::{QConfig, QLearner};
+use crate::qlearn::QLearner;
+use crate::qrule::QConfig;
 use crate::record::TrialLog;
 use crate::replay::{ReplayConfig, ReplayOrder, StoredTrial, is_divergence};
 use crate::rollout::{Rollout, greedy_rollout};
@@ -148,12 +149,7 @@ impl PhasesConfig {
     }
 }
 
-/// The most trials (or decisions, or replay sweeps) any count of the settings may name.
-pub const MAX_TRIALS: usize = 10_000_000;
-
-/// The most restarts at a smaller rate any part may take (each halves the rate: 60 halvings
-/// take any rate below the smallest step that still changes a weight).
-pub const MAX_RESTARTS: usize = 60;
+pub use crate::limits::{MAX_RESTARTS, MAX_TRIALS};
 
 /// An error of part `field`: a part's own field named inside the reason.
 fn invalid(field: &'static str, e: impl Into<Nested>) -> RlError {

@@ -14,7 +14,7 @@
 
 use crate::error::{Result, RlError, check_utilities};
 use crate::imitation::{Demonstration, first_conflict};
-use crate::qlearn::q_target;
+use crate::qrule::q_target;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 use tth_core::Tth;
@@ -169,7 +169,7 @@ pub fn is_divergence(error: &RlError) -> bool {
             e,
             TthError::Diverged { .. } | TthError::Divergence { .. } | TthError::NonFinite { .. }
         ),
-        RlError::Trial(t) => is_divergence(&t.error),
+        RlError::Trial { error, .. } => is_divergence(error),
         _ => false,
     }
 }
@@ -282,14 +282,14 @@ impl ReplayConfig {
     pub const MAX: usize = 10_000;
 
     /// Checks that every count is at most [`ReplayConfig::MAX`].
-    pub fn validate(&self) -> crate::Result<()> {
+    pub fn validate(&self) -> Result<()> {
         for (field, n) in [
             ("trials", self.trials),
             ("passes", self.passes),
             ("lesson_passes", self.lesson_passes),
         ] {
             if n > Self::MAX {
-                return Err(crate::RlError::InvalidConfig {
+                return Err(RlError::InvalidConfig {
                     field,
                     reason: format!("must be at most {}, got {n}", Self::MAX),
                 });

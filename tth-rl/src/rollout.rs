@@ -131,7 +131,7 @@ pub fn greedy_rollout(
     episode: Episode,
     max_steps: usize,
 ) -> Result<Rollout> {
-    crate::qlearn::check_fit(net, env)?;
+    crate::qrule::check_fit(net, env)?;
     let mut state = net.forward_state();
     rollout_with(env, episode, max_steps, |observation, _| {
         let outputs = net.step_forward(&mut state, observation)?;

@@ -9,7 +9,7 @@ use crate::env::{Environment, Episode};
 use crate::error::Result;
 use crate::explore::Exploration;
 use crate::policy::{GreedyPolicy, unique_argmax};
-use crate::qlearn::{QConfig, q_target};
+use crate::qrule::{QConfig, q_target};
 use crate::record::{StepRecord, TrialEnd, TrialRecord};
 use crate::rollout::{Rollout, rollout_with};
 use crate::trial::{Flow, Learner, StepView, Trial, TrialError, recorded_trial};

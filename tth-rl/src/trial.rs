@@ -139,6 +139,17 @@ pub struct TrialError {
     pub record: Box<TrialRecord>,
 }
 
+impl From<TrialError> for RlError {
+    fn from(failure: TrialError) -> Self {
+        RlError::Trial {
+            trial: failure.trial,
+            step: failure.step,
+            error: Box::new(failure.error),
+            record: failure.record,
+        }
+    }
+}
+
 impl TrialError {
     /// Wraps `error` with the trial it ended, marking the record failed.
     pub(crate) fn new(error: RlError, mut record: TrialRecord) -> Self {

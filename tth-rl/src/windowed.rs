@@ -8,7 +8,7 @@
 
 use crate::error::{Result, RlError};
 use crate::explore::Exploration;
-use crate::qlearn::QConfig;
+use crate::qrule::QConfig;
 use crate::tabular::{Context, TableQ};
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
