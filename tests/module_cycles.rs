@@ -58,7 +58,10 @@ fn no_module_imports_another_that_imports_it() {
     assert!(
         new.is_empty(),
         "import circles (modules that reach each other by their uses):\n{}",
-        new.iter().map(|c| c.as_str()).collect::<Vec<_>>().join("\n")
+        new.iter()
+            .map(|c| c.as_str())
+            .collect::<Vec<_>>()
+            .join("\n")
     );
     assert!(
         gone.is_empty(),
@@ -76,13 +79,37 @@ fn the_checker_finds_a_circle_and_only_a_circle() {
         let path = path.iter().map(|s| s.to_string()).collect();
         modules.insert(path, blank_comments_and_strings(text));
     };
-    add(&mut modules, &[], "mod a; mod b; pub mod c; pub use a::Thing;");
-    add(&mut modules, &["a"], "use crate::{c::{self, Other}, b::X}; pub struct Thing;");
-    add(&mut modules, &["b"], "// use crate::a::Thing;\nconst S: &str = \"crate::a\";");
-    add(&mut modules, &["c"], "pub struct Other; mod tests { use super::*; }");
+    add(
+        &mut modules,
+        &[],
+        "mod a; mod b; pub mod c; pub use a::Thing;",
+    );
+    add(
+        &mut modules,
+        &["a"],
+        "use crate::{c::{self, Other}, b::X}; pub struct Thing;",
+    );
+    add(
+        &mut modules,
+        &["b"],
+        "// use crate::a::Thing;\nconst S: &str = \"crate::a\";",
+    );
+    add(
+        &mut modules,
+        &["c"],
+        "pub struct Other; mod tests { use super::*; }",
+    );
     assert_eq!(find_cycle(&graph(&modules)), None);
-    add(&mut modules, &["c", "d"], "fn f() -> super::super::Thing { todo!() }");
-    add(&mut modules, &["c"], "mod d; pub use d::f; pub struct Other;");
+    add(
+        &mut modules,
+        &["c", "d"],
+        "fn f() -> super::super::Thing { todo!() }",
+    );
+    add(
+        &mut modules,
+        &["c"],
+        "mod d; pub use d::f; pub struct Other;",
+    );
     let cycle = find_cycle(&graph(&modules)).expect("a -> c -> c::d -> a");
     let names: Vec<String> = cycle.iter().map(|m| module_name(m)).collect();
     assert_eq!(names, ["a", "c", "c::d", "a"]);
@@ -142,7 +169,10 @@ fn module_path(src: &Path, file: &Path) -> Vec<String> {
         .components()
         .map(|c| c.as_os_str().to_string_lossy().into_owned())
         .collect();
-    if matches!(parts.last().map(String::as_str), Some("mod" | "lib" | "main")) {
+    if matches!(
+        parts.last().map(String::as_str),
+        Some("mod" | "lib" | "main")
+    ) {
         parts.pop();
     }
     parts

@@ -53,15 +53,16 @@
 //!   converges can leave another action tied with the right one, and a greedy path that
 //!   breaks the tie the wrong way fails however often the trial is replayed.
 
-use crate::env::{Environment, Episode};
+use crate::driver::{Steps, drive, recorded_trial};
+use crate::env::{Environment, Episode, Outcome};
 use crate::error::{Result, RlError, check_utilities};
 use crate::explore::{Exploration, UtilityProportional, draw_weights};
 use crate::qrule::{QConfig, check_fit, q_target};
-use crate::record::{StepRecord, TrialEnd, TrialRecord};
+use crate::record::{TrialEnd, TrialRecord};
 use crate::replay::{Experience, PassRule, ReplayOrder, StoredTrial, is_divergence, replay_pass};
 use crate::rollout::{Rollout, greedy_rollout};
 use crate::search::{MAX_ACTIONS, SearchMemory};
-use crate::trial::{Flow, Learner, StepView, Trial, TrialError, recorded_trial};
+use crate::trial::{Flow, Learner, StepView, Trial, TrialError};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
@@ -479,123 +480,36 @@ impl ContinualLearner {
         record: &mut TrialRecord,
     ) -> Result<()> {
         check_fit(&self.ltm, env)?;
-        let cfg = self.config;
         let choose = UtilityProportional {
-            min_probability: cfg.min_probability,
+            min_probability: self.config.min_probability,
         };
         self.ltm.reset();
         self.stm.reset();
-        let mut memory: Vec<Experience> = Vec::new();
         if let Some(search) = &mut self.search {
             search.start();
         }
         let mut observation = vec![0.0; self.ltm.inputs()];
         let mut next_observation = observation.clone();
-        env.reset(trial.episode, &mut observation)?;
-        let mut ltm_out = utilities(&mut self.ltm, &observation, "LTM")?;
-        let mut stm_out = utilities(&mut self.stm, &observation, "STM")?;
-        let mut from_ltm = self.rng.random_bool(cfg.ltm_probability);
-        for step in 0..cfg.q.max_steps {
-            if step > 0 && cfg.choice == NetworkChoice::PerDecision {
-                from_ltm = self.rng.random_bool(cfg.ltm_probability);
-            }
-            let deciding = if from_ltm { &ltm_out } else { &stm_out };
-            let action = match &mut self.search {
-                None => choose.choose(deciding, &mut self.rng),
-                Some(search) => {
-                    search.observe(&observation);
-                    let mut weights = choose.probabilities(deciding);
-                    search.restrict(&mut weights);
-                    draw_weights(&weights, &mut self.rng)
-                }
-            };
-            let outcome = env.step(action, &mut next_observation)?;
-            if let Some(search) = &mut self.search {
-                search.acted(action, !outcome.ended());
-            }
-            record.reward += outcome.reward;
-            memory.push(Experience {
-                observation: observation.clone(),
-                action,
-                reward: outcome.reward,
-                terminal: outcome.terminated,
-            });
-            let next = if outcome.terminated {
-                None
-            } else {
-                let l = utilities(&mut self.ltm, &next_observation, "LTM")?;
-                let s = utilities(&mut self.stm, &next_observation, "STM")?;
-                Some((l, s))
-            };
-            let target = q_target(
-                outcome.reward,
-                cfg.q.gamma,
-                next.as_ref().map(|n| n.1.as_slice()),
-            );
-            let survived = next.is_some() || outcome.reward > 0.0;
-            let dominate = match cfg.dominance {
-                Dominance::Never => false,
-                Dominance::WhenTrialGoesOn => survived,
-                Dominance::Always => true,
-            };
-            let errors = step_errors(&stm_out, action, target, dominate);
-            record.largest_error = record.largest_error.max(errors[action].abs());
-            self.stm
-                .learn_errors(&errors, usize::from(next.is_some()))?;
-            record.step_count += 1;
-            if trial.keep_steps {
-                record.steps.push(StepRecord {
-                    observation: observation.clone(),
-                    outputs: deciding.clone(),
-                    action,
-                    reward: outcome.reward,
-                });
-            }
-            let rewarded = outcome.reward > 0.0;
-            if rewarded {
-                self.learn_success(std::mem::take(&mut memory), trial.number)?;
-                self.copy_ltm_to_stm()?;
-                if let Some(search) = &mut self.search {
-                    search.clear();
-                }
-            }
-            let flow = hook(&StepView {
-                trial: trial.number,
-                step: record.step_count,
-                observation: &observation,
-                utilities: deciding,
-                action,
-                outcome,
-                error: errors[action],
-                network: Some(&self.ltm),
-            });
-            let end = if outcome.terminated {
-                Some(TrialEnd::Terminated)
-            } else if outcome.truncated {
-                Some(TrialEnd::Truncated)
-            } else if rewarded {
-                Some(TrialEnd::Rewarded)
-            } else if flow == Flow::Stop {
-                Some(TrialEnd::Stopped)
-            } else {
-                None
-            };
-            match (end, next) {
-                (None, Some((l, s))) => {
-                    std::mem::swap(&mut observation, &mut next_observation);
-                    ltm_out = l;
-                    stm_out = s;
-                }
-                (end, _) => {
-                    record.end = end.unwrap_or(TrialEnd::Terminated);
-                    self.search_failed(rewarded);
-                    return Ok(());
-                }
-            }
-        }
-        record.end = TrialEnd::StepLimit;
-        self.search_failed(false);
-        Ok(())
+        let mut steps = ContinualSteps {
+            learner: self,
+            trial: trial.number,
+            choose,
+            memory: Vec::new(),
+            ltm_out: Vec::new(),
+            stm_out: Vec::new(),
+            from_ltm: false,
+            next: None,
+            errors: Vec::new(),
+        };
+        drive(
+            &mut steps,
+            env,
+            trial,
+            hook,
+            record,
+            &mut observation,
+            &mut next_observation,
+        )
     }
 
     /// A trial without reward tells the search that its last action failed.
@@ -779,5 +693,137 @@ impl Learner for ContinualLearner {
         max_steps: usize,
     ) -> Result<Rollout> {
         greedy_rollout(&self.ltm, env, episode, max_steps)
+    }
+}
+
+/// The continual learner's part of a trial: the trial so far (kept for replay if it
+/// succeeds), both memories' utilities, and which of them decides.
+struct ContinualSteps<'a> {
+    learner: &'a mut ContinualLearner,
+    trial: usize,
+    choose: UtilityProportional,
+    memory: Vec<Experience>,
+    ltm_out: Vec<f64>,
+    stm_out: Vec<f64>,
+    from_ltm: bool,
+    /// LTM's and STM's utilities of the next observation (none after a terminal step).
+    next: Option<(Vec<f64>, Vec<f64>)>,
+    errors: Vec<f64>,
+}
+
+impl Steps for ContinualSteps<'_> {
+    const ENDS_ON_REWARD: bool = true;
+
+    fn max_steps(&self) -> usize {
+        self.learner.config.q.max_steps
+    }
+
+    fn start(&mut self, observation: &[f64]) -> Result<()> {
+        let l = &mut *self.learner;
+        self.ltm_out = utilities(&mut l.ltm, observation, "LTM")?;
+        self.stm_out = utilities(&mut l.stm, observation, "STM")?;
+        self.from_ltm = l.rng.random_bool(l.config.ltm_probability);
+        Ok(())
+    }
+
+    fn choose(&mut self, step: usize, observation: &[f64]) -> usize {
+        let l = &mut *self.learner;
+        if step > 0 && l.config.choice == NetworkChoice::PerDecision {
+            self.from_ltm = l.rng.random_bool(l.config.ltm_probability);
+        }
+        let deciding = if self.from_ltm {
+            &self.ltm_out
+        } else {
+            &self.stm_out
+        };
+        match &mut l.search {
+            None => self.choose.choose(deciding, &mut l.rng),
+            Some(search) => {
+                search.observe(observation);
+                let mut weights = self.choose.probabilities(deciding);
+                search.restrict(&mut weights);
+                draw_weights(&weights, &mut l.rng)
+            }
+        }
+    }
+
+    fn utilities(&self) -> &[f64] {
+        if self.from_ltm {
+            &self.ltm_out
+        } else {
+            &self.stm_out
+        }
+    }
+
+    fn error(
+        &mut self,
+        observation: &[f64],
+        action: usize,
+        outcome: Outcome,
+        next: &[f64],
+    ) -> Result<f64> {
+        let l = &mut *self.learner;
+        if let Some(search) = &mut l.search {
+            search.acted(action, !outcome.ended());
+        }
+        self.memory.push(Experience {
+            observation: observation.to_vec(),
+            action,
+            reward: outcome.reward,
+            terminal: outcome.terminated,
+        });
+        self.next = if outcome.terminated {
+            None
+        } else {
+            let n = utilities(&mut l.ltm, next, "LTM")?;
+            Some((n, utilities(&mut l.stm, next, "STM")?))
+        };
+        let next_stm = self.next.as_ref().map(|n| n.1.as_slice());
+        let target = q_target(outcome.reward, l.config.q.gamma, next_stm);
+        let survived = self.next.is_some() || outcome.reward > 0.0;
+        let dominate = match l.config.dominance {
+            Dominance::Never => false,
+            Dominance::WhenTrialGoesOn => survived,
+            Dominance::Always => true,
+        };
+        self.errors = step_errors(&self.stm_out, action, target, dominate);
+        Ok(self.errors[action])
+    }
+
+    fn learn(&mut self, _: &[f64], _: usize, _: Outcome) -> Result<()> {
+        let lag = usize::from(self.next.is_some());
+        self.learner.stm.learn_errors(&self.errors, lag)?;
+        Ok(())
+    }
+
+    fn units(&self) -> usize {
+        self.learner.ltm.high_level_units()
+    }
+
+    fn recorded(&mut self, outcome: Outcome) -> Result<()> {
+        if outcome.reward > 0.0 {
+            let l = &mut *self.learner;
+            l.learn_success(std::mem::take(&mut self.memory), self.trial)?;
+            l.copy_ltm_to_stm()?;
+            if let Some(search) = &mut l.search {
+                search.clear();
+            }
+        }
+        Ok(())
+    }
+
+    fn network(&self) -> Option<&Tth> {
+        Some(&self.learner.ltm)
+    }
+
+    fn advance(&mut self) {
+        if let Some((l, s)) = self.next.take() {
+            self.ltm_out = l;
+            self.stm_out = s;
+        }
+    }
+
+    fn end(&mut self, _end: TrialEnd, rewarded: bool, _last: &[f64]) {
+        self.learner.search_failed(rewarded);
     }
 }

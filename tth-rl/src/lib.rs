@@ -81,6 +81,7 @@
 
 pub mod bound;
 pub mod continual;
+mod driver;
 pub mod env;
 pub mod env_suite;
 pub mod error;

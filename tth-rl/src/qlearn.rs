@@ -19,14 +19,15 @@
 //! return the rewards allow; see [`crate::bound`]).
 
 use crate::bound::UtilityBound;
-use crate::env::{Environment, Episode};
+use crate::driver::{Steps, drive, recorded_trial};
+use crate::env::{Environment, Episode, Outcome};
 use crate::error::Result;
 use crate::explore::Exploration;
 use crate::imitation::Demonstration;
-use crate::record::{StepRecord, TrialEnd, TrialRecord};
+use crate::record::{TrialEnd, TrialRecord};
 use crate::replay::{ReplayConfig, Replayer};
 use crate::rollout::{Rollout, greedy_rollout};
-use crate::trial::{Flow, Learner, StepView, Trial, TrialError, recorded_trial};
+use crate::trial::{Flow, Learner, StepView, Trial, TrialError};
 use serde::{Deserialize, Serialize};
 use tth_core::{Rng, Tth};
 
@@ -134,75 +135,113 @@ impl<X: Exploration> QLearner<X> {
         record: &mut TrialRecord,
     ) -> Result<()> {
         check_fit(&self.net, env)?;
-        let gamma = self.config.gamma;
         let b = &mut self.buffers;
         b.fit(self.net.inputs(), self.net.outputs());
         self.net.reset();
         self.replay.start();
-        env.reset(trial.episode, &mut b.observation)?;
-        let out = self.net.step(&b.observation)?;
+        let mut steps = QSteps {
+            net: &mut self.net,
+            config: self.config,
+            exploration: &self.exploration,
+            rng: &mut self.rng,
+            replay: &mut self.replay,
+            bound: &mut self.bound,
+            outputs: &mut b.outputs,
+            next_outputs: &mut b.next_outputs,
+            errors: &mut b.errors,
+            bootstrapped: false,
+        };
+        drive(
+            &mut steps,
+            env,
+            trial,
+            hook,
+            record,
+            &mut b.observation,
+            &mut b.next,
+        )
+    }
+}
+
+/// A Q-learner's part of a trial: the network, its buffers, and what it learns with.
+struct QSteps<'a, X> {
+    net: &'a mut Tth,
+    config: QConfig,
+    exploration: &'a X,
+    rng: &'a mut Rng,
+    replay: &'a mut Replayer,
+    bound: &'a mut UtilityBound,
+    outputs: &'a mut Vec<f64>,
+    next_outputs: &'a mut Vec<f64>,
+    errors: &'a mut Vec<f64>,
+    /// The last target was bootstrapped from the next observation's utilities.
+    bootstrapped: bool,
+}
+
+impl<X: Exploration> Steps for QSteps<'_, X> {
+    fn max_steps(&self) -> usize {
+        self.config.max_steps
+    }
+
+    fn start(&mut self, observation: &[f64]) -> Result<()> {
+        let out = self.net.step(observation)?;
         self.bound.check(out, "Q-learning", &self.config)?;
-        b.outputs.copy_from_slice(out);
-        for _ in 0..self.config.max_steps {
-            let action = self.exploration.choose(&b.outputs, &mut self.rng);
-            let outcome = env.step(action, &mut b.next)?;
-            record.reward += outcome.reward;
-            self.bound.see(outcome.reward);
-            let next = if outcome.terminated {
-                None
-            } else {
-                let out = self.net.step(&b.next)?;
-                self.bound.check(out, "Q-learning", &self.config)?;
-                b.next_outputs.copy_from_slice(out);
-                Some(b.next_outputs.as_slice())
-            };
-            let error = q_target(outcome.reward, gamma, next) - b.outputs[action];
-            b.errors.fill(0.0);
-            b.errors[action] = error;
-            record.largest_error = record.largest_error.max(error.abs());
-            // A terminal step is learned at once; otherwise the next step has been taken.
-            self.net
-                .learn_errors(&b.errors, usize::from(next.is_some()))?;
-            self.replay
-                .record(&b.observation, action, outcome.reward, outcome.terminated);
-            record.step_count += 1;
-            if trial.keep_steps {
-                record.steps.push(StepRecord {
-                    observation: b.observation.clone(),
-                    outputs: b.outputs.clone(),
-                    action,
-                    reward: outcome.reward,
-                });
-            }
-            let flow = hook(&StepView {
-                trial: trial.number,
-                step: record.step_count,
-                observation: &b.observation,
-                utilities: &b.outputs,
-                action,
-                outcome,
-                error,
-                network: Some(&self.net),
-            });
-            if outcome.terminated {
-                record.end = TrialEnd::Terminated;
-                return Ok(());
-            }
-            if outcome.truncated || flow == Flow::Stop {
-                record.end = if outcome.truncated {
-                    TrialEnd::Truncated
-                } else {
-                    TrialEnd::Stopped
-                };
-                self.replay.cut_short(&b.next);
-                return Ok(());
-            }
-            std::mem::swap(&mut b.observation, &mut b.next);
-            std::mem::swap(&mut b.outputs, &mut b.next_outputs);
-        }
-        record.end = TrialEnd::StepLimit;
-        self.replay.cut_short(&b.observation);
+        self.outputs.copy_from_slice(out);
         Ok(())
+    }
+
+    fn choose(&mut self, _step: usize, _observation: &[f64]) -> usize {
+        self.exploration
+            .choose(self.outputs.as_slice(), &mut *self.rng)
+    }
+
+    fn utilities(&self) -> &[f64] {
+        self.outputs
+    }
+
+    fn error(&mut self, _: &[f64], action: usize, outcome: Outcome, next: &[f64]) -> Result<f64> {
+        self.bound.see(outcome.reward);
+        let next = if outcome.terminated {
+            None
+        } else {
+            let out = self.net.step(next)?;
+            self.bound.check(out, "Q-learning", &self.config)?;
+            self.next_outputs.copy_from_slice(out);
+            Some(self.next_outputs.as_slice())
+        };
+        self.bootstrapped = next.is_some();
+        let error = q_target(outcome.reward, self.config.gamma, next) - self.outputs[action];
+        self.errors.fill(0.0);
+        self.errors[action] = error;
+        Ok(error)
+    }
+
+    fn learn(&mut self, observation: &[f64], action: usize, outcome: Outcome) -> Result<()> {
+        // A terminal step is learned at once; otherwise the next step has been taken.
+        self.net
+            .learn_errors(self.errors.as_slice(), usize::from(self.bootstrapped))?;
+        self.replay
+            .record(observation, action, outcome.reward, outcome.terminated);
+        Ok(())
+    }
+
+    fn units(&self) -> usize {
+        self.net.high_level_units()
+    }
+
+    fn network(&self) -> Option<&Tth> {
+        Some(self.net)
+    }
+
+    fn advance(&mut self) {
+        std::mem::swap(self.outputs, self.next_outputs);
+    }
+
+    fn end(&mut self, end: TrialEnd, _rewarded: bool, last: &[f64]) {
+        // A trial the environment did not end is stored as cut short after `last`.
+        if end != TrialEnd::Terminated {
+            self.replay.cut_short(last);
+        }
     }
 }
 

@@ -43,11 +43,7 @@ impl QConfig {
         if self.max_steps == 0 || self.max_steps > MAX_TRIALS {
             return Err(RlError::InvalidConfig {
                 field: "max_steps",
-                reason: format!(
-                    "must be from 1 to {}, got {}",
-                    MAX_TRIALS,
-                    self.max_steps
-                ),
+                reason: format!("must be from 1 to {}, got {}", MAX_TRIALS, self.max_steps),
             });
         }
         Ok(())

@@ -5,16 +5,17 @@
 //! policy that solves it). [`WindowedQ`](crate::windowed::WindowedQ) keys on the last `k`
 //! observations and actions: a fixed memory. Both run the same learning loop.
 
-use crate::env::{Environment, Episode};
+use crate::driver::{Steps, drive, recorded_trial};
+use crate::env::{Environment, Episode, Outcome};
 use crate::error::Result;
 use crate::explore::Exploration;
 use crate::policy::{GreedyPolicy, unique_argmax};
 use crate::qrule::{QConfig, q_target};
-use crate::record::{StepRecord, TrialEnd, TrialRecord};
+use crate::record::{TrialEnd, TrialRecord};
 use crate::rollout::{Rollout, rollout_with};
-use crate::trial::{Flow, Learner, StepView, Trial, TrialError, recorded_trial};
+use crate::trial::{Flow, Learner, StepView, Trial, TrialError};
 use std::collections::BTreeMap;
-use tth_core::Rng;
+use tth_core::{Rng, Tth};
 
 /// What a table's key is made of: it hears every observation and every action of an episode,
 /// in order, and makes the key of the decision at hand.
@@ -150,61 +151,94 @@ impl<X: Exploration, C: Context> TableQ<X, C> {
     ) -> Result<()> {
         let mut observation = vec![0.0; env.observation_space().size()];
         let mut next = observation.clone();
-        env.reset(trial.episode, &mut observation)?;
-        let mut context = self.context.clone();
-        context.observe(&observation);
-        let mut key = context.key();
-        for _ in 0..self.config.max_steps {
-            let outputs = self.utilities_of(&key);
-            let action = self.exploration.choose(&outputs, &mut self.rng);
-            let outcome = env.step(action, &mut next)?;
-            record.reward += outcome.reward;
-            context.act(action);
-            context.observe(&next);
-            let next_key = context.key();
-            let next_utilities = (!outcome.terminated).then(|| self.utilities_of(&next_key));
-            let error = q_target(outcome.reward, self.config.gamma, next_utilities.as_deref())
-                - outputs[action];
-            record.largest_error = record.largest_error.max(error.abs());
-            let actions = self.actions;
-            self.table.entry(key).or_insert_with(|| vec![0.0; actions])[action] +=
-                self.learning_rate * error;
-            record.step_count += 1;
-            record.high_level_units = self.table.len();
-            if trial.keep_steps {
-                record.steps.push(StepRecord {
-                    observation: observation.clone(),
-                    outputs: outputs.clone(),
-                    action,
-                    reward: outcome.reward,
-                });
-            }
-            let flow = hook(&StepView {
-                trial: trial.number,
-                step: record.step_count,
-                observation: &observation,
-                utilities: &outputs,
-                action,
-                outcome,
-                error,
-                network: None,
-            });
-            if outcome.ended() || flow == Flow::Stop {
-                record.end = if outcome.terminated {
-                    TrialEnd::Terminated
-                } else if outcome.truncated {
-                    TrialEnd::Truncated
-                } else {
-                    TrialEnd::Stopped
-                };
-                return Ok(());
-            }
-            std::mem::swap(&mut observation, &mut next);
-            key = next_key;
-        }
-        record.end = TrialEnd::StepLimit;
+        let mut steps = TableSteps {
+            context: self.context.clone(),
+            q: self,
+            key: Vec::new(),
+            next_key: Vec::new(),
+            outputs: Vec::new(),
+            error: 0.0,
+        };
+        drive(
+            &mut steps,
+            env,
+            trial,
+            hook,
+            record,
+            &mut observation,
+            &mut next,
+        )
+    }
+}
+
+/// A table's part of a trial: the episode's context, the key of the decision at hand and
+/// of the next one, and the utilities the decision was made from.
+struct TableSteps<'a, X, C> {
+    q: &'a mut TableQ<X, C>,
+    context: C,
+    key: Vec<u64>,
+    next_key: Vec<u64>,
+    outputs: Vec<f64>,
+    /// The chosen action's error at the decision at hand.
+    error: f64,
+}
+
+impl<X: Exploration, C: Context> Steps for TableSteps<'_, X, C> {
+    fn max_steps(&self) -> usize {
+        self.q.config.max_steps
+    }
+
+    fn start(&mut self, observation: &[f64]) -> Result<()> {
+        self.context.observe(observation);
+        self.key = self.context.key();
         Ok(())
     }
+
+    fn choose(&mut self, _step: usize, _observation: &[f64]) -> usize {
+        self.outputs = self.q.utilities_of(&self.key);
+        self.q.exploration.choose(&self.outputs, &mut self.q.rng)
+    }
+
+    fn utilities(&self) -> &[f64] {
+        &self.outputs
+    }
+
+    fn error(&mut self, _: &[f64], action: usize, outcome: Outcome, next: &[f64]) -> Result<f64> {
+        self.context.act(action);
+        self.context.observe(next);
+        self.next_key = self.context.key();
+        let next_utilities = (!outcome.terminated).then(|| self.q.utilities_of(&self.next_key));
+        self.error = q_target(
+            outcome.reward,
+            self.q.config.gamma,
+            next_utilities.as_deref(),
+        ) - self.outputs[action];
+        Ok(self.error)
+    }
+
+    fn learn(&mut self, _: &[f64], action: usize, _: Outcome) -> Result<()> {
+        let (actions, rate) = (self.q.actions, self.q.learning_rate);
+        let key = std::mem::take(&mut self.key);
+        self.q
+            .table
+            .entry(key)
+            .or_insert_with(|| vec![0.0; actions])[action] += rate * self.error;
+        Ok(())
+    }
+
+    fn units(&self) -> usize {
+        self.q.table.len()
+    }
+
+    fn network(&self) -> Option<&Tth> {
+        None
+    }
+
+    fn advance(&mut self) {
+        self.key = std::mem::take(&mut self.next_key);
+    }
+
+    fn end(&mut self, _end: TrialEnd, _rewarded: bool, _last: &[f64]) {}
 }
 
 impl<X: Exploration, C: Context> Learner for TableQ<X, C> {

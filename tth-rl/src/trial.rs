@@ -40,7 +40,6 @@ use crate::error::RlError;
 use crate::record::{TrialEnd, TrialRecord};
 use crate::rollout::Rollout;
 use serde::{Deserialize, Serialize};
-use std::borrow::Cow;
 use tth_core::Tth;
 
 /// How to run one trial: its number (for the record), the episode the environment is reset
@@ -160,31 +159,6 @@ impl TrialError {
             error,
             record: Box::new(record),
         }
-    }
-}
-
-/// Runs one trial's steps (`run`, in `env`) into a fresh record and closes it the same way for
-/// every learner: solved when rewarded, the environment's word on how it ended, and a failure
-/// keeps the record as far as it got.
-pub(crate) fn recorded_trial(
-    trial: Trial,
-    env: &mut dyn Environment,
-    run: impl FnOnce(&mut dyn Environment, &mut TrialRecord) -> crate::error::Result<()>,
-) -> Result<TrialRecord, TrialError> {
-    let mut record = TrialRecord::new(trial.number, trial.episode);
-    let result = run(env, &mut record);
-    record.solved = record.reward > 0.0;
-    // Only an episode the environment ended has its word; one the learner's step limit, a
-    // hook or an error cut is still running there.
-    if matches!(
-        record.end,
-        TrialEnd::Terminated | TrialEnd::Truncated | TrialEnd::Rewarded
-    ) {
-        record.ending = env.ending().map(Cow::Borrowed);
-    }
-    match result {
-        Ok(()) => Ok(record),
-        Err(error) => Err(TrialError::new(error, record)),
     }
 }
 
