@@ -85,7 +85,7 @@ impl Environment for Chain {
         if self.at == 5 {
             (reward, terminated) = (1.0, true);
         }
-        let truncated = !terminated && self.seed % 4 == 0 && self.taken == 8;
+        let truncated = !terminated && self.seed.is_multiple_of(4) && self.taken == 8;
         self.over = terminated || truncated;
         self.observe(observation);
         Ok(Outcome {
@@ -111,7 +111,7 @@ fn digest<L: Learner + std::fmt::Debug>(learner: &mut L) -> u64 {
     let mut ends = std::collections::BTreeSet::new();
     for t in 1..=60 {
         let mut trial = Trial::new(t).seeded(t as u64);
-        if t % 3 == 0 {
+        if t.is_multiple_of(3) {
             trial = trial.keeping_steps();
         }
         let result = learner.trial_with(&mut env, trial, &mut |view| {
@@ -126,7 +126,7 @@ fn digest<L: Learner + std::fmt::Debug>(learner: &mut L) -> u64 {
                 view.error,
                 view.network.map(|n| n.high_level_units()),
             ));
-            if t % 7 == 0 && view.step == 4 {
+            if t.is_multiple_of(7) && view.step == 4 {
                 Flow::Stop
             } else {
                 Flow::Continue
