@@ -15,7 +15,7 @@
 //! paper's seven decisions). With multi-hot observations, rewards much larger than 1, or
 //! stochastic transitions, lower it (0.05 to 0.2): the utilities of a state are then averages
 //! over many visits, and too large a rate oscillates or diverges (an
-//! [`RlError::Diverged`] naming the network and output once a utility is far beyond any
+//! [`RlError::Diverged`](crate::error::RlError::Diverged) naming the network and output once a utility is far beyond any
 //! return the rewards allow; see [`crate::bound`]).
 
 use crate::bound::UtilityBound;
