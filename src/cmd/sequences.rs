@@ -40,6 +40,9 @@ pub enum Output {
     Linear,
     /// A softmax over the outputs, cross-entropy.
     Softmax,
+    /// The softmax, growing only where the symbol that came was a surprise (its own
+    /// parameters).
+    SoftmaxSurprise,
 }
 
 #[derive(Debug, Args)]
@@ -79,7 +82,8 @@ pub struct SequencesArgs {
     reading: Option<String>,
     /// The TTH's output layer on the Reber grammar: `linear` (Ring's, squared error) or
     /// `softmax` (a variant of the engine: a softmax with cross-entropy, at its own learning
-    /// rate).
+    /// rate) or `softmax-surprise` (the softmax, adding units only at steps where the symbol
+    /// that came was not among its two most active outputs, at its own eta, sigma and Theta).
     #[arg(long, value_enum, default_value_t = Output::Linear)]
     output: Output,
     /// The same as `--reading ring-stated` (kept for scripts written before `--reading`).
@@ -154,6 +158,7 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
             tth: match args.output {
                 Output::Linear => reading.setup(args.seed),
                 Output::Softmax => reading.with_softmax(args.seed),
+                Output::SoftmaxSurprise => reading.with_surprise(args.seed),
             },
             reading,
             tth_budget: TTH_REBER_BUDGET,

@@ -6,7 +6,7 @@ use super::epochs::EpochProtocol;
 use super::error::SequenceError;
 use super::gap::{GapTask, TRIGGER_X, TRIGGER_Y};
 use super::labelled::LabelledSequence;
-use super::learner::{SequenceLearner, Targets, TthLearner};
+use super::learner::{GrowthGate, SequenceLearner, Targets, TthLearner};
 use super::reading::ReberReading;
 use super::reber::{self, SYMBOLS};
 use super::stream::StreamProtocol;
@@ -20,6 +20,26 @@ use tth_core::{
 
 /// The learning rate of [`TthSetup::reber_softmax`].
 pub const SOFTMAX_REBER_ETA: f64 = 0.4;
+
+/// The parameters of [`TthSetup::reber_surprise`], chosen together on seeds 101-140 by
+/// `cargo run --release --example reber_surprise` (the lowest mean strings with all 40 runs
+/// solved and 128 of 128 fresh strings in every run): the learning rate, sigma, the ratio
+/// test's Theta (epsilon stays Ring's 0.1) and the gate's rank.
+pub const SURPRISE_REBER: SurpriseParameters = SurpriseParameters {
+    eta: 0.4,
+    sigma: 0.16,
+    theta: 0.6,
+    rank: 2,
+};
+
+/// The parameters of a softmax TTH whose growth is gated by its own surprise.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurpriseParameters {
+    pub eta: f64,
+    pub sigma: f64,
+    pub theta: f64,
+    pub rank: usize,
+}
 
 /// The random streams of one seed: each component draws from its own.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -61,6 +81,8 @@ pub struct TthSetup {
     pub update: UpdateMode,
     /// What the outputs learn towards.
     pub targets: Targets,
+    /// When the learner may add units ([`GrowthGate::Always`]: whenever the test passes).
+    pub gate: GrowthGate,
 }
 
 impl TthSetup {
@@ -81,6 +103,30 @@ impl TthSetup {
         setup
     }
 
+    /// A variant on Ring's stated reading: softmax outputs (cross-entropy) and growth only at
+    /// steps where the symbol that came was outside the learner's `rank` most active outputs
+    /// ([`GrowthGate::Surprised`]), with the learning rate and growth thresholds of `p`
+    /// (softmax errors are not the linear outputs' for which Ring chose his). The same task,
+    /// criterion and cap; no legal set is consulted in training.
+    pub fn reber_surprise_with(p: SurpriseParameters) -> TthSetup {
+        let mut setup = TthSetup::reber_softmax();
+        setup.config.learning_rate = p.eta;
+        setup.config.growth.sigma = p.sigma;
+        if let GrowthRule::Ratio { epsilon, .. } = setup.config.growth.rule {
+            setup.config.growth.rule = GrowthRule::Ratio {
+                theta: p.theta,
+                epsilon,
+            };
+        }
+        setup.gate = GrowthGate::Surprised { rank: p.rank };
+        setup
+    }
+
+    /// [`TthSetup::reber_surprise_with`] at the chosen [`SURPRISE_REBER`].
+    pub fn reber_surprise() -> TthSetup {
+        TthSetup::reber_surprise_with(SURPRISE_REBER)
+    }
+
     /// Ring's Reber parameters exactly as published ([`Preset::Reber`], online), learning
     /// towards the symbol that came.
     pub fn reber_published() -> TthSetup {
@@ -88,6 +134,7 @@ impl TthSetup {
             config: Preset::Reber.config(SYMBOLS.len(), SYMBOLS.len()),
             update: UpdateMode::Online,
             targets: Targets::Observed,
+            gate: GrowthGate::Always,
         }
     }
 
@@ -101,6 +148,7 @@ impl TthSetup {
             config: Preset::Gap.config(task.alphabet(), task.alphabet()),
             update: UpdateMode::PerSequenceMean,
             targets: Targets::Observed,
+            gate: GrowthGate::Always,
         }
     }
 
@@ -113,6 +161,7 @@ impl TthSetup {
             config,
             update: UpdateMode::Online,
             targets: Targets::Observed,
+            gate: GrowthGate::Always,
         }
     }
 
@@ -159,19 +208,24 @@ impl TthSetup {
             OutputLayer::Linear => "linear outputs (squared error)",
             OutputLayer::Softmax => "softmax outputs (cross-entropy)",
         };
+        let gate = match self.gate {
+            GrowthGate::Always => String::new(),
+            GrowthGate::Surprised { rank } => format!(
+                ", growth only when the symbol that came was not among the {rank} most active outputs"
+            ),
+        };
         format!(
             "eta {}, sigma {}, {rule}, {cap}, {per_step}, {stats}, {update}, {output}, {targets}, \
-             {initial}",
+             {initial}{gate}",
             c.learning_rate, g.sigma
         )
     }
 
     fn learner(&self) -> Result<TthLearner, SequenceError> {
-        Ok(TthLearner::with_targets(
-            self.config.build()?,
-            self.update,
-            self.targets,
-        ))
+        Ok(
+            TthLearner::with_targets(self.config.build()?, self.update, self.targets)
+                .with_gate(self.gate),
+        )
     }
 }
 

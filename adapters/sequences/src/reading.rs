@@ -197,6 +197,18 @@ impl ReberReading {
         setup
     }
 
+    /// As [`setup`](ReberReading::setup), with the softmax outputs and surprise-gated growth
+    /// of [`TthSetup::reber_surprise`]: its eta, sigma and ratio test replace the reading's
+    /// growth test; the targets, criterion, units per step and initial weights stay the
+    /// reading's.
+    pub fn with_surprise(&self, seed: u64) -> TthSetup {
+        let mut setup = TthSetup::reber_surprise();
+        setup.config.growth.units_per_step = self.units_per_step;
+        setup.config.initial_weights = self.initial_weights(seed);
+        setup.targets = self.targets;
+        setup
+    }
+
     /// The initial weights of a run with `seed`.
     pub fn initial_weights(&self, seed: u64) -> InitialWeights {
         match self.initial {

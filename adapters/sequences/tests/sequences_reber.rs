@@ -96,6 +96,27 @@ fn ring_stated_reading_with_softmax_outputs() {
     assert_eq!(mean_to_a_tenth(&second), 275.8);
 }
 
+/// Softmax outputs whose growth waits for a surprise (the symbol that came outside the two most
+/// active outputs), at eta 0.4, sigma 0.16, Theta 0.6 (chosen with the rank on seeds 101-140 by
+/// `examples/reber_surprise.rs`): on the held-out seeds 1-10 and 11-20 every run solves and
+/// predicts 128 of 128 fresh strings, in 177.4 and 182.0 strings, under Ring's 206.3, within
+/// his 40-unit cap. The same task as the default: no legal set reaches the learner.
+#[test]
+#[cfg_attr(debug_assertions, ignore = "twenty full runs: release only")]
+fn ring_stated_reading_with_surprise_gated_softmax() {
+    let reading = ReberReading::ring_stated();
+    let setup = reading.with_surprise(0);
+    assert_eq!(setup, TthSetup::reber_surprise());
+    assert_eq!(setup.targets, tth_sequences::Targets::Observed);
+    let first = runs(|seed| reading.with_surprise(seed), &reading, 1..=10);
+    assert_all_solved_and_generalise(&first);
+    assert_eq!(mean_to_a_tenth(&first), 177.4);
+    let second = runs(|seed| reading.with_surprise(seed), &reading, 11..=20);
+    assert_all_solved_and_generalise(&second);
+    assert_eq!(mean_to_a_tenth(&second), 182.0);
+    assert!(mean_to_a_tenth(&first) <= 206.3 && mean_to_a_tenth(&second) <= 206.3);
+}
+
 /// The same seed gives the same run, string for string and unit for unit.
 #[test]
 fn a_seed_decides_the_run() {
