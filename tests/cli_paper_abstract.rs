@@ -225,3 +225,43 @@ fn out_dir_gets_the_report_and_the_tables() {
     ]);
     assert_eq!(resume.status.code(), Some(2));
 }
+
+/// `tth paper --env abstract` with nothing else: the paper's trial rule (the default) on the
+/// shipped Fig. 1 and Fig. 5 grids, the default preset, seed 1: Fig. 3's and Fig. 6's
+/// utilities within 0.01 of 0.91^(T-t), no unit grown in adaptation, Fig. 1 still solved.
+#[test]
+fn the_default_abstract_run_is_the_papers_rule_on_the_shipped_grids() {
+    let json = scratch("default-rule.json");
+    let out = tth(&["paper", "--env", "abstract", "--json", json.to_str().unwrap()]);
+    common::succeeded(&out);
+    let text = String::from_utf8(out.stdout).unwrap();
+    // Only a rule that is not the paper's is announced above the tables.
+    assert!(!text.contains("Trial rule:"), "{text}");
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(report["trial_rule"], "paper");
+    assert_eq!(report["env"], "abstract");
+    assert!(check_trial_list(&report) >= 2);
+    let off_geometric = |phase: &str| {
+        let got: Vec<f64> = report[phase]["chosen_utilities"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        let t = got.len();
+        let off = got
+            .iter()
+            .enumerate()
+            .map(|(i, g)| (g - 0.91f64.powi((t - 1 - i) as i32)).abs())
+            .fold(0.0, f64::max);
+        (t, off)
+    };
+    let (boot_len, boot_off) = off_geometric("bootstrap");
+    assert!(boot_len == 7 && boot_off <= 0.01, "{boot_len} {boot_off}");
+    let (adapt_len, adapt_off) = off_geometric("adaptation");
+    assert!(adapt_len == 8 && adapt_off <= 0.01, "{adapt_len} {adapt_off}");
+    assert_eq!(report["bootstrap"]["high_level_units"], 5);
+    assert_eq!(report["adaptation"]["high_level_units"], 5);
+    assert_eq!(report["adaptation"]["solves_original"], true);
+}

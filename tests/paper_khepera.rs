@@ -114,10 +114,11 @@ fn no_progress_setup() -> KheperaSetup {
 #[test]
 #[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
 fn the_default_run_reproduces_the_papers_tables_through_the_binary() {
+    // The default run: the paper's trial rule (the default), seed 1, the default preset.
     let dir = scratch("default");
     let json = dir.join("report.json");
     let out = Command::new(env!("CARGO_BIN_EXE_tth"))
-        .args(["paper", "--trial-rule", "no-progress", "--json"])
+        .args(["paper", "--json"])
         .arg(&json)
         .output()
         .unwrap();
@@ -138,6 +139,9 @@ fn the_default_run_reproduces_the_papers_tables_through_the_binary() {
     };
     assert_eq!(r["env"], "khepera");
     assert_eq!(r["seed"], 1);
+    assert_eq!(r["trial_rule"], "paper");
+    // Only a rule that is not the paper's is announced above the tables.
+    assert!(!text.contains("Trial rule:"), "{text}");
     assert_eq!(r["events_match_teacher"], true);
     let events: Vec<(String, String)> = r["imitation"]["events"]
         .as_array()
@@ -159,11 +163,34 @@ fn the_default_run_reproduces_the_papers_tables_through_the_binary() {
     assert_eq!(r["imitation"]["high_level_units"], 3);
     assert_eq!(r["bootstrap"]["high_level_units"], 5);
     let boot = numbers(&r["bootstrap"]["chosen_utilities"]);
-    assert!(within(&boot, &FIG3, 0.03), "bootstrap utilities {boot:?}");
+    assert!(
+        within(&boot, &FIG3, 0.03) && off_geometric(&boot) <= 0.01,
+        "bootstrap utilities {boot:?}"
+    );
     let adapt = numbers(&r["adaptation"]["chosen_utilities"]);
     assert!(
-        within(&adapt, &FIG6, 0.03),
+        within(&adapt, &FIG6, 0.01) && off_geometric(&adapt) <= 0.01,
         "adaptation utilities {adapt:?}"
+    );
+    // Every trial says how it ended: each phase's last trial is the rewarded `stop`, and an
+    // adaptation trial lived through a wrong turn (the paper's rule ends a trial at `stop`).
+    for phase in ["bootstrap", "adaptation"] {
+        let trials = r[phase]["trial_list"].as_array().unwrap();
+        assert!(!trials.is_empty(), "{phase}");
+        assert!(
+            trials
+                .iter()
+                .all(|t| t["end"].is_string() && t["decisions"].as_u64().unwrap() >= 1),
+            "{phase}: {trials:?}"
+        );
+        assert_eq!(trials.last().unwrap()["end"], "stop_rewarded", "{phase}");
+    }
+    let adaptation = r["adaptation"]["trial_list"].as_array().unwrap();
+    assert!(
+        adaptation
+            .iter()
+            .any(|t| t["end"] == "stop_rewarded" && t["decisions"].as_u64().unwrap() > 8),
+        "no rewarded adaptation trial with a detour: {adaptation:?}"
     );
     assert_eq!(r["adaptation"]["solves_original"], true);
     assert_eq!(r["adaptation"]["events"].as_array().unwrap().len(), 8);
@@ -249,6 +276,14 @@ fn a_run_killed_after_its_first_phase_resumes_to_the_same_report() {
     let out = paper(&["--out", whole.to_str().unwrap()]);
     common::succeeded(&out);
     let expected = std::fs::read_to_string(whole.join("report.json")).unwrap();
+    // Under the default (the paper's) rule the run draws a rewarded adaptation trial that
+    // lived through a wrong turn.
+    let detour = std::fs::read_to_string(whole.join("maze-3-adaptation-detour.svg"))
+        .expect("the default run draws an adaptation trial with a detour");
+    assert!(
+        detour.starts_with("<svg") && detour.contains("a rewarded adaptation trial with a detour"),
+        "{detour}"
+    );
 
     let cut = scratch("cut");
     let mut child = Command::new(env!("CARGO_BIN_EXE_tth"))

@@ -61,7 +61,10 @@ fn ids_do_not_depend_on_the_plans_order_and_shards_partition_the_plan() {
 
 #[test]
 fn the_continual_learner_on_the_papers_mazes_is_tth_papers_run() {
-    let plan = small();
+    // The decision-level task (`run_paper` on `PathTask`) is `--env abstract` under
+    // `no-progress`; the paper's rule's grid run is the test below.
+    let mut plan = small();
+    plan.trial_rule = tth_maze::TrialRule::NoProgress;
     let ctx = Context::default();
     let continual = expand(&plan)
         .into_iter()
@@ -209,19 +212,8 @@ fn under_the_papers_rule_a_continual_run_is_tth_papers_grid_run_and_records_its_
     use tth_maze::TrialRule;
     use tth_maze::parse_maze;
     use tth_path::paper::run_paper_on_grid;
-    let mut plan = small();
-    let before = expand(&plan);
-    plan.trial_rule = TrialRule::Paper;
+    let plan = small();
     let after = expand(&plan);
-    // The rule is part of a run's id only when it is not `no-progress`, the rule of every run
-    // recorded before plans had the field.
-    assert!(before.iter().all(|r| r.entry.trial_rule.is_none()));
-    assert!(
-        after
-            .iter()
-            .all(|r| r.entry.trial_rule == Some(TrialRule::Paper))
-    );
-    assert!(ids(&before).is_disjoint(&ids(&after)));
     let ctx = Context::default();
     let maze = |name: &str| {
         let path = format!("{}/../mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"));
@@ -342,5 +334,79 @@ fn a_plans_lifelong_sequences_are_observable_unless_it_says_otherwise() {
         e.contains(":7:") && e.contains("`observable` is an option of `lifelong`"),
         "{e}"
     );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A plan without `trial_rule` is the paper's now; a folder of runs recorded before the field
+/// (all `no-progress`'s, their entries without it) keeps its ids: a plan naming `no-progress`
+/// resumes it, the same plan without the field is refused there as another plan, so that one
+/// folder never mixes the two rules.
+#[test]
+fn a_plan_without_a_rule_is_the_papers_and_an_old_folder_is_never_mixed_with_it() {
+    use std::collections::HashSet;
+    use tth_maze::TrialRule;
+    use tth_sweep::plan::expand::RunEntry;
+    use tth_sweep::record::RunRecord;
+    use tth_sweep::store::{OutDir, PLAN, PlanMeta, RUNS, StoreError};
+    let paper_plan = small();
+    assert_eq!(paper_plan.trial_rule, TrialRule::Paper);
+    assert_eq!(TrialRule::DEFAULT, TrialRule::Paper);
+    let paper = expand(&paper_plan);
+    let mut old_plan = paper_plan.clone();
+    old_plan.trial_rule = TrialRule::NoProgress;
+    let old = expand(&old_plan);
+    // Every entry spells its rule; the two rules' runs never share an id.
+    assert!(paper.iter().all(|r| r.entry.trial_rule == Some(TrialRule::Paper)));
+    assert!(old.iter().all(|r| r.entry.trial_rule == Some(TrialRule::NoProgress)));
+    assert!(ids(&paper).is_disjoint(&ids(&old)));
+    assert_ne!(plan_hash(&paper), plan_hash(&old));
+    // A record written before the field: its entry (and the record) without `trial_rule`.
+    let spec = old
+        .iter()
+        .find(|r| r.entry.learner.name == "q" && r.entry.source.kind == "file")
+        .unwrap();
+    let hash = plan_hash(&old);
+    let record = run(spec, &hash, &Context::default());
+    assert_eq!(record.error, None);
+    let mut value = serde_json::to_value(&record).unwrap();
+    value.as_object_mut().unwrap().remove("trial_rule");
+    value["entry"].as_object_mut().unwrap().remove("trial_rule");
+    let line = serde_json::to_string(&value).unwrap() + "\n";
+    let read: RunRecord = serde_json::from_str(&line).unwrap();
+    assert_eq!(read.trial_rule, TrialRule::NoProgress);
+    assert_eq!(read.entry.trial_rule, None);
+    assert_eq!(read.entry.rule(), TrialRule::NoProgress);
+    assert_eq!(read.entry.id(), spec.id, "the old entry keeps its id");
+    let entry: RunEntry = read.entry.clone();
+    assert_ne!(entry.id(), paper[spec.index].id);
+    // The old folder.
+    let dir = std::env::temp_dir().join(format!("tth-old-folder-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let meta = |plan: &Plan, runs: &[RunSpec]| PlanMeta {
+        format: 1,
+        plan: plan_hash(runs),
+        name: plan.name.clone(),
+        runs: runs.len(),
+        shard: None,
+        earlier: Vec::new(),
+    };
+    std::fs::write(
+        dir.join(PLAN),
+        serde_json::to_vec_pretty(&meta(&old_plan, &old)).unwrap(),
+    )
+    .unwrap();
+    std::fs::write(dir.join(RUNS), &line).unwrap();
+    let id_set = |runs: &[RunSpec]| runs.iter().map(|r| r.id.clone()).collect::<HashSet<_>>();
+    let lock = tth_core::DirLock::acquire(&dir).unwrap();
+    match OutDir::open(lock, &meta(&paper_plan, &paper), &id_set(&paper)) {
+        Err(StoreError::Mismatch(why)) => assert!(why.contains("another plan"), "{why}"),
+        other => panic!("the paper's plan took over an old folder: {other:?}"),
+    }
+    let lock = tth_core::DirLock::acquire(&dir).unwrap();
+    let out = OutDir::open(lock, &meta(&old_plan, &old), &id_set(&old)).unwrap();
+    assert_eq!(out.done, HashSet::from([spec.id.clone()]));
+    assert!(out.grown.is_none());
+    drop(out);
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -15,7 +15,7 @@ COMPASS = ("north", "east", "south", "west")
 #: Each environment's observation size, actions, start states and registered episode limit.
 SHAPES = {
     "tth.gym.PathTask-v0": (4, ACTIONS, 7, 100),  # Fig. 1: seven decision points
-    "tth.gym.KheperaMaze-v0": (4, ACTIONS, 7, 20),
+    "tth.gym.KheperaMaze-v0": (4, ACTIONS, 7, 100),  # the paper rule's 100 decisions
     "tth.gym.CheeseMaze-v0": (7, COMPASS, 10, 100),
     "tth.gym.TMaze-v0": (4, COMPASS, 2, 44),
     "tth.gym.Tiger-v0": (3, ("listen", "open-left", "open-right"), 2, 50),

@@ -31,7 +31,7 @@ impl Default for TrialRule {
 impl TrialRule {
     /// The one place the default rule is chosen: every `Default`, flag and plan field takes
     /// it from here.
-    pub const DEFAULT: TrialRule = TrialRule::NoProgress;
+    pub const DEFAULT: TrialRule = TrialRule::Paper;
 
     /// Both rules, the paper's first.
     pub const ALL: [TrialRule; 2] = [TrialRule::Paper, TrialRule::NoProgress];

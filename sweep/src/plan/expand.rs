@@ -48,14 +48,14 @@ pub struct RunEntry {
     pub relearn: bool,
     /// The record keeps every trial's row (else a summary of each stage's trials).
     pub keep_trials: bool,
-    /// How trials end; left out for `no-progress`, the rule of every run before plans had the
-    /// field, so that their ids (hashes of this entry) stay what they were.
+    /// How trials end. Every entry made now spells it; an entry without it was recorded
+    /// before plans had the field, when every run was `no-progress`'s.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub trial_rule: Option<TrialRule>,
 }
 
 impl RunEntry {
-    /// How this run's trials end.
+    /// How this run's trials end (`no-progress` for an entry recorded before the field).
     pub fn rule(&self) -> TrialRule {
         self.trial_rule.unwrap_or(TrialRule::NoProgress)
     }
@@ -76,9 +76,16 @@ fn hex(bytes: &[u8]) -> String {
 }
 
 impl RunEntry {
-    /// The run's stable id.
+    /// The run's stable id: the hash of the entry with a `no-progress` rule left out, as the
+    /// entries recorded before the field were (so that an old folder's runs keep their ids and
+    /// a plan naming `no-progress` resumes them, while a plan without the field, now the
+    /// paper's rule, has other ids and is refused there as another plan).
     pub fn id(&self) -> String {
-        hex(&serde_json::to_vec(self).expect("a run entry serialises"))
+        let mut canonical = self.clone();
+        if canonical.rule() == TrialRule::NoProgress {
+            canonical.trial_rule = None;
+        }
+        hex(&serde_json::to_vec(&canonical).expect("a run entry serialises"))
     }
 }
 
@@ -115,8 +122,7 @@ pub fn expand(plan: &Plan) -> Vec<RunSpec> {
                     seed,
                     relearn: plan.relearn,
                     keep_trials: plan.keep_trials,
-                    trial_rule: (plan.trial_rule != TrialRule::NoProgress)
-                        .then_some(plan.trial_rule),
+                    trial_rule: Some(plan.trial_rule),
                 };
                 let id = entry.id();
                 if !seen.insert(id.clone()) {
