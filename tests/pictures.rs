@@ -94,7 +94,15 @@ fn the_paper_runs_pictures_can_be_read() {
     let out = dir.join("run");
     succeeded(&tth(&["paper", "--out", out.to_str().unwrap()]));
     let pictures = svgs(&out);
-    assert_eq!(pictures.len(), 8, "{pictures:?}");
+    // Every phase's maze and network, the learning curves, and (the default trial rule being
+    // the paper's) the rewarded adaptation trial that lived through wrong decisions.
+    assert_eq!(pictures.len(), 9, "{pictures:?}");
+    assert!(
+        pictures
+            .iter()
+            .any(|p| p.ends_with("maze-3-adaptation-detour.svg")),
+        "{pictures:?}"
+    );
     assert_legible(&pictures);
     let robust = dir.join("robust");
     succeeded(&tth(&[
