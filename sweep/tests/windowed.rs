@@ -2,7 +2,8 @@
 //! the plan gives and the sweep's random streams, each maze learned trial for trial as the
 //! table learns it outside the sweep. (On these mazes every window learns in the same trials:
 //! a decision-level trial ends at the first wrong turn, so the table only ever sees the one
-//! path, whose sensations do not repeat.)
+//! path, whose sensations do not repeat.) The decision-level task is the `no-progress` rule's,
+//! which the plan names.
 
 use rand::RngExt;
 use std::path::Path;
@@ -57,7 +58,7 @@ fn a_plan_naming_windowed_runs_tth_rls_windowed_table() {
     let plan_file = dir.join("windowed.toml");
     std::fs::write(
         &plan_file,
-        "name = \"windowed\"\nseeds = 2\n\
+        "name = \"windowed\"\nseeds = 2\ntrial_rule = \"no-progress\"\n\
          [[generated]]\nkinds = [\"corners\", \"side-lamps\"]\nevents = [4]\nseeds = 1\nchanges = [\"goal\"]\n\
          [[learners]]\nname = \"windowed\"\nmax_trials = 3000\n\
          [[learners]]\nname = \"window-3\"\nlearner = \"windowed\"\nwindow = 3\nmax_trials = 3000\n",

@@ -1,5 +1,6 @@
-"""The learners through Python: the paper's three phases on the path task, driven from Python
-with the bindings, give the numbers `tth paper --env abstract` prints."""
+"""The learners through Python: the paper's three phases on the decision-level path task (the
+`no-progress` rule's, named), driven from Python with the bindings, give the numbers
+`tth paper --env abstract --trial-rule no-progress` prints."""
 
 import numpy as np
 import gymnasium
@@ -11,8 +12,8 @@ UTILITIES_GROWTH = {"rule": {"difference": {"theta": 0.01}}}  # the paper's (Pre
 
 
 def phases_in_python(seed, changed_task):
-    fig1 = gymnasium.make("tth.gym.PathTask-v0")
-    fig5 = gymnasium.make("tth.gym.PathTask-v0", task=changed_task)
+    fig1 = gymnasium.make("tth.gym.PathTask-v0", trial_rule="no-progress")
+    fig5 = gymnasium.make("tth.gym.PathTask-v0", task=changed_task, trial_rule="no-progress")
     # Imitation: the teacher's events through the supervised trainer (at most 30 epochs).
     net = tth.Tth()
     inputs, targets = fig1.unwrapped.demonstration()
@@ -36,7 +37,9 @@ def phases_in_python(seed, changed_task):
 
 def test_three_phases_equal_tth_paper_abstract(root, run_tth, tmp_path):
     for seed in (1, 2):
-        paper = run_tth(["paper", "--env", "abstract", "--seed", seed], tmp_path)
+        paper = run_tth(
+            ["paper", "--env", "abstract", "--trial-rule", "no-progress", "--seed", seed], tmp_path
+        )
         imitation, boot, boot_path, adapt, adapt_path, original = phases_in_python(seed, root / "data" / "tasks" / "fig5.json")
         assert imitation["epochs"] == paper["imitation"]["epochs"]
         assert imitation["high_level_units"] == paper["imitation"]["high_level_units"]

@@ -1,10 +1,12 @@
 """Gymnasium environments over the Rust tasks, registered on import.
 
-- ``tth.gym.PathTask-v0``: the decision-level task (the maze reduced to its decision points;
-  the right action goes on, any other ends the episode without reward, ``stop`` at the goal
-  earns 1). Options: ``task`` (a task JSON file or a maze file) or ``task_text`` (its text);
-  the paper's Fig. 1 task by default. Nothing in it is random: ``reset(seed=...)`` is accepted
-  and changes nothing.
+- ``tth.gym.PathTask-v0``: the maze without the simulator. Under the paper's trial rule (the
+  default) it is the maze's grid: each behaviour a move to the next decision point, a wrong
+  turn lived through, ``stop`` in the goal earning 1. Under ``"no-progress"`` it is the
+  decision-level task (the maze reduced to its decision points; the right action goes on, any
+  other ends the episode without reward). Options: ``task`` (a maze file; under
+  ``no-progress`` a task JSON file too) or ``task_text`` (its text); the paper's Fig. 1 by
+  default. Nothing in it is random: ``reset(seed=...)`` is accepted and changes nothing.
 - ``tth.gym.KheperaMaze-v0``: the simulated Khepera robot; an action is one of the four
   behaviours run to the next decision point. Options: ``maze`` (a maze file) or ``maze_text``;
   ``noise`` (motor and sensor noise, on), ``senses`` (a senses file of ``tth perception
@@ -192,7 +194,8 @@ class _TthEnv(gymnasium.Env):
 
 
 class PathTask(_TthEnv):
-    """The decision-level path task (``tth.gym.PathTask-v0``)."""
+    """The path task (``tth.gym.PathTask-v0``): the maze's grid under the paper's trial rule,
+    the decision-level task under ``no-progress``."""
 
     def __init__(
         self,
