@@ -58,6 +58,8 @@ fn compare(maze: &Maze, rule: TrialRule, actions: &[Action], seed: u64, tally: &
     let mut k = KheperaEnv::new(maze.clone(), sim.clone(), light(), config);
     let mut g = GridEnv::new(maze.clone(), rule, grid_timing(&sim, maze.cell_mm));
     g.max_steps = usize::MAX / 2;
+    // The same start states: each decision point of the optimal path.
+    assert_eq!(k.start_states(), g.start_states(), "{}", maze.name);
     let (mut ok, mut og) = ([0.0; 4], [0.0; 4]);
     k.reset(Episode::seeded(seed), &mut ok).unwrap();
     g.reset(Episode::seeded(seed), &mut og).unwrap();

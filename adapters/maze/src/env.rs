@@ -10,7 +10,7 @@
 //! simulator's slowing down near walls and openings.
 
 use super::grid::{Heading, Maze, Pos};
-use super::plan::{sensation_at, turned};
+use super::plan::{plan, sensation_at, turned};
 use crate::rule::{TrialEnding, TrialRule};
 use crate::vocab::{Action, Sensation};
 use tth_rl::env::{EnvError, Environment, Episode, Odometry, Outcome, Space, check_start};
@@ -35,6 +35,9 @@ pub struct GridEnv {
     /// Modelled control steps after which the trial is truncated (the rule's by default).
     pub max_steps: usize,
     timing: Timing,
+    /// Where a trial may start: each decision point of the optimal path, in order (the
+    /// simulator's `KheperaEnv` has the same), or the maze's start alone if there is none.
+    starts: Vec<(Pos, Heading)>,
     /// Where the robot is and which way it faces; `None` before `reset` and after the end.
     at: Option<(Pos, Heading)>,
     /// Where it was when the trial ended (the observation `stop` leaves).
@@ -50,7 +53,12 @@ pub struct GridEnv {
 impl GridEnv {
     /// `maze` under `rule`, its behaviours timed by `timing`.
     pub fn new(maze: Maze, rule: TrialRule, timing: Timing) -> Self {
+        let starts = match plan(&maze) {
+            Some(events) => events.iter().map(|e| (e.pos, e.heading)).collect(),
+            None => vec![(maze.start, maze.heading)],
+        };
         GridEnv {
+            starts,
             maze,
             rule,
             max_decisions: rule.max_decisions(),
@@ -130,9 +138,13 @@ impl Environment for GridEnv {
         Action::ALL.iter().map(|a| a.name().to_string()).collect()
     }
 
+    fn start_states(&self) -> usize {
+        self.starts.len()
+    }
+
     fn reset(&mut self, episode: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
-        check_start(episode, 1)?;
-        let (p, h) = (self.maze.start, self.maze.heading);
+        check_start(episode, self.starts.len())?;
+        let (p, h) = self.starts[episode.start];
         self.at = Some((p, h));
         self.decisions = 0;
         self.steps = 0.0;
@@ -249,6 +261,25 @@ mod tests {
     fn passes_the_environment_suite() {
         for rule in TrialRule::ALL {
             check_environment(|| GridEnv::new(tee(), rule, TIMING), &[0, 3]);
+        }
+    }
+
+    #[test]
+    fn a_trial_starts_at_any_decision_point_of_the_optimal_path() {
+        let maze = tee();
+        let events = plan(&maze).unwrap();
+        for rule in TrialRule::ALL {
+            let mut env = GridEnv::new(maze.clone(), rule, TIMING);
+            assert_eq!(env.start_states(), events.len());
+            let mut obs = [0.0; 4];
+            for (k, e) in events.iter().enumerate() {
+                env.reset(Episode::default().from_start(k), &mut obs).unwrap();
+                assert_eq!(env.position(), Some((e.pos, e.heading)), "start {k}");
+                assert_eq!(Sensation::ALL[tth_rl::explore::argmax(&obs)], e.sensation);
+            }
+            assert_eq!(events[0].pos, maze.start);
+            let past = Episode::default().from_start(events.len());
+            assert!(env.reset(past, &mut obs).is_err());
         }
     }
 
