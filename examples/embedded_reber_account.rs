@@ -10,8 +10,9 @@
 //! that branch, split into strings whose inner string fits in the window and those whose does
 //! not, beside every other judged prediction.
 //!
-//! `cargo run --release --example embedded_reber_account -- [FIRST_SEED LAST_SEED [PASSES]]`
-//! (default seeds 1-5, 200 passes).
+//! `cargo run --release --example embedded_reber_account -- [FIRST_SEED LAST_SEED [PASSES]]
+//! [--surprise]` (default seeds 1-5, 200 passes; `--surprise` runs the surprise-gated softmax
+//! of the Reber benchmark instead of Ring's linear outputs and growth, without the unit cap).
 
 use rand::SeedableRng;
 use rand::seq::SliceRandom;
@@ -62,8 +63,13 @@ fn measure(learner: &mut TthLearner, test: &[LabelledSequence]) -> Branches {
 }
 
 fn main() {
+    // `--surprise`: the surprise-gated softmax of Ring's stated Reber reading
+    // (`TthSetup::reber_surprise`, without the unit cap), to see whether growth that waits for
+    // a surprise reaches the long dependency where Ring's growth does not.
+    let surprise = std::env::args().any(|a| a == "--surprise");
     let args: Vec<u64> = std::env::args()
         .skip(1)
+        .filter(|a| a != "--surprise")
         .map(|a| {
             a.parse().unwrap_or_else(|_| {
                 eprintln!("embedded_reber_account: `{a}` is not a whole number");
@@ -75,7 +81,7 @@ fn main() {
         [] => (1, 5),
         [a, b] | [a, b, _] if a <= b => (a, b),
         _ => {
-            eprintln!("usage: embedded_reber_account [FIRST_SEED LAST_SEED [PASSES]]");
+            eprintln!("usage: embedded_reber_account [FIRST_SEED LAST_SEED [PASSES]] [--surprise]");
             std::process::exit(2)
         }
     };
@@ -87,9 +93,16 @@ fn main() {
     println!("---|---|---|---|---|---|---|---");
     for seed in first..=last {
         let (train, test) = embedded_reber_sets(seed);
-        let setup = TthSetup::embedded_reber();
+        let setup = if surprise {
+            let mut s = TthSetup::reber_surprise();
+            s.config.growth.max_units = TthSetup::embedded_reber().config.growth.max_units;
+            s
+        } else {
+            TthSetup::embedded_reber()
+        };
         let net = setup.config.build().expect("valid preset");
-        let mut learner = TthLearner::with_targets(net, setup.update, setup.targets);
+        let mut learner =
+            TthLearner::with_targets(net, setup.update, setup.targets).with_gate(setup.gate);
         // The benchmark's order stream (stream 3 of the seed).
         let mut order_rng = ChaCha8Rng::seed_from_u64(seed);
         order_rng.set_stream(3);

@@ -7,7 +7,9 @@
 //! searched over the same grid as the control. Then Ring's linear outputs, the softmax of
 //! `reber_outputs`, the best ungated control and the chosen gated softmax are reported on seeds 1-10 and 11-20, with the
 //! engine's cost per step (observe + learn, the protocol's time divided by its steps) and where
-//! the strings go (the string of the last unit created; the streak is the last 100).
+//! the strings go (the string of the last unit created; the streak is the last 100). Every
+//! output is reported on the selection seeds too: the lowest mean there is the default output
+//! of `tth sequences reber` on the stated reading.
 //!
 //! Run: `cargo run --release --example reber_surprise` (add `--report-only` to skip the
 //! selection and report the library's [`SURPRISE_REBER`]).
@@ -232,8 +234,10 @@ fn main() {
             TthSetup::reber_surprise_with(chosen),
         ),
     ];
+    // The selection seeds first: the default output of `tth sequences reber` on Ring's stated
+    // reading is the lowest mean there; the held-out seeds follow.
     for (name, setup) in rows {
-        for seeds in [1..=10, 11..=20] {
+        for seeds in [SELECTION, 1..=10, 11..=20] {
             let label = format!("{}-{}", seeds.start(), seeds.end());
             let m = measure(&setup, seeds, BUDGET);
             println!(

@@ -23,6 +23,19 @@ const TTH_GAP_BUDGET: u64 = 1_000;
 /// Passes over the 256 training strings of the embedded grammar (51,200 presentations).
 const EMBEDDED_PASSES: u64 = 200;
 
+/// The output layer of `tth sequences reber` when `--output` is not given: on Ring's stated
+/// reading the lowest mean strings to the criterion of the three on the selection seeds
+/// 101-140 (`cargo run --release --example reber_surprise`); on every other reading Ring's
+/// linear outputs, since those readings answer open points of his network (its growth test
+/// among them, which the surprise-gated softmax replaces by its own).
+fn default_output(reading: &ReberReading) -> Output {
+    if *reading == ReberReading::ring_stated() {
+        Output::SoftmaxSurprise
+    } else {
+        Output::Linear
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Task {
     /// The Reber grammar, Ring's continuous-stream protocol.
@@ -80,12 +93,15 @@ pub struct SequencesArgs {
     /// (docs/sequences.md lists them). `ring-stated` when not given.
     #[arg(long)]
     reading: Option<String>,
-    /// The TTH's output layer on the Reber grammar: `linear` (Ring's, squared error) or
-    /// `softmax` (a variant of the engine: a softmax with cross-entropy, at its own learning
-    /// rate) or `softmax-surprise` (the softmax, adding units only at steps where the symbol
-    /// that came was not among its two most active outputs, at its own eta, sigma and Theta).
-    #[arg(long, value_enum, default_value_t = Output::Linear)]
-    output: Output,
+    /// The TTH's output layer on the Reber grammar: `softmax-surprise` (a softmax with
+    /// cross-entropy, adding units only at steps where the symbol that came was not among its
+    /// two most active outputs, at its own eta, sigma and Theta; the default on Ring's stated
+    /// reading, chosen there on seeds 101-140 as the lowest mean of the three), `linear`
+    /// (Ring's, squared error, his parameters; the default of every other reading, whose growth
+    /// tests are answers for his network) or `softmax` (the softmax with Ring's growth, at its
+    /// own learning rate).
+    #[arg(long, value_enum)]
+    output: Option<Output>,
     /// The same as `--reading ring-stated` (kept for scripts written before `--reading`).
     #[arg(long, hide = true)]
     published_parameters: bool,
@@ -137,9 +153,9 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
             "--reading: only the Reber grammar has readings of Ring's protocol".into(),
         ));
     }
-    if args.task != Task::Reber && args.output != Output::Linear {
+    if args.task != Task::Reber && args.output.is_some() {
         return Err(CliError::BadInput(
-            "--output: only the Reber grammar has a softmax variant (chosen for it)".into(),
+            "--output: only the Reber grammar has a choice of output layer (chosen for it)".into(),
         ));
     }
     let elman = if args.elman_copy_back {
@@ -155,7 +171,7 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
                     entirely correct, then 128 fresh strings"
                 .into(),
             gap: None,
-            tth: match args.output {
+            tth: match args.output.unwrap_or_else(|| default_output(&reading)) {
                 Output::Linear => reading.setup(args.seed),
                 Output::Softmax => reading.with_softmax(args.seed),
                 Output::SoftmaxSurprise => reading.with_surprise(args.seed),
