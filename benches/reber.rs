@@ -1,12 +1,14 @@
 //! The Reber stream through a TTH grown under Ring's protocol (40 units): engine steps per
 //! second, learning online (step + learn, what training costs) and predicting only, with Ring's
-//! linear outputs and with the softmax output layer.
+//! linear outputs, with the softmax output layer, and with the surprise-gated softmax (the
+//! default of `tth sequences reber`).
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
 use tth_core::OutputLayer;
+use tth_sequences::benchmark::TthSetup;
 use tth_sequences::reading::{GrowthTest, ReberReading};
 use tth_sequences::reber;
 use tth_sequences::stream::present;
@@ -32,6 +34,19 @@ fn grown_learner(output: OutputLayer) -> TthLearner {
     learner
 }
 
+/// The default of `tth sequences reber`: the surprise-gated softmax (`TthSetup::reber_surprise`)
+/// grown on the same stream; it fills the 40-unit cap within about 40 strings.
+fn grown_surprise_learner() -> TthLearner {
+    let setup = TthSetup::reber_surprise();
+    let net = setup.config.build().expect("valid parameters");
+    let mut learner = TthLearner::with_targets(net, setup.update, setup.targets).with_gate(setup.gate);
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    for _ in 0..400 {
+        present(&mut learner, &reber::stream_string(&mut rng), true).expect("stable");
+    }
+    learner
+}
+
 fn stream_symbols() -> Vec<usize> {
     let mut rng = ChaCha8Rng::seed_from_u64(2);
     let mut symbols = Vec::with_capacity(STREAM + 1);
@@ -45,9 +60,13 @@ fn reber_stream(c: &mut Criterion) {
     let symbols = stream_symbols();
     let mut group = c.benchmark_group("reber_stream");
     group.throughput(Throughput::Elements(STREAM as u64));
-    for output in [OutputLayer::Linear, OutputLayer::Softmax] {
-        let learner = grown_learner(output);
-        let name = |what: &str| format!("{what}_{}_{}_units", output.name(), learner.units());
+    let learners = [
+        ("linear", grown_learner(OutputLayer::Linear)),
+        ("softmax", grown_learner(OutputLayer::Softmax)),
+        ("softmax_surprise", grown_surprise_learner()),
+    ];
+    for (output, learner) in learners {
+        let name = |what: &str| format!("{what}_{output}_{}_units", learner.units());
         group.bench_function(name("learn_online"), |b| {
             let mut net = learner.clone();
             b.iter(|| {

@@ -113,22 +113,34 @@ fn a_reading_is_chosen_by_name() {
     let legal = report(&["--reading", "legal-set"], "legal.json");
     let old_flag = report(&["--published-parameters"], "old-flag.json");
     let default = report(&[], "default.json");
+    let linear = report(&["--output", "linear"], "linear.json");
     let softmax = report(&["--output", "softmax"], "softmax.json");
+    let surprise = report(&["--output", "softmax-surprise"], "surprise.json");
     let parameters = |v: &serde_json::Value| v["parameters"].as_str().unwrap().to_string();
-    // Ring's stated reading is the default, with his linear outputs.
+    // Ring's stated reading is the default, with the surprise-gated softmax (chosen on seeds
+    // 101-140); the other readings keep Ring's linear outputs unless told.
     assert!(parameters(&default).contains("reading ring-stated"));
-    assert!(parameters(&default).contains("linear outputs"));
+    assert!(parameters(&default).contains("softmax outputs"));
+    assert!(parameters(&default).contains("growth only when the symbol that came"));
+    assert_eq!(parameters(&default), parameters(&surprise));
+    assert!(parameters(&linear).contains("linear outputs"));
     assert!(parameters(&legal).contains("reading legal-set"));
+    assert!(parameters(&legal).contains("linear outputs"));
     assert!(parameters(&softmax).contains("reading ring-stated"));
     assert!(parameters(&softmax).contains("softmax outputs"));
+    assert!(!parameters(&softmax).contains("growth only when"));
     assert_eq!(
         default["runs"][0]["presentations"],
         old_flag["runs"][0]["presentations"]
     );
     let strings = |v: &serde_json::Value| v["runs"][0]["presentations"].as_u64().unwrap();
-    // The easier task, and the softmax on the stated one, both take fewer strings (seed 1).
-    assert!(strings(&legal) < strings(&default));
-    assert!(strings(&softmax) < strings(&default));
+    assert_eq!(strings(&default), strings(&surprise));
+    // The easier task, the softmax and the surprise-gated softmax on the stated one all take
+    // fewer strings than Ring's linear outputs on the stated one (seed 1: 173, 212 and 212
+    // against 335).
+    assert!(strings(&legal) < strings(&linear));
+    assert!(strings(&softmax) < strings(&linear));
+    assert!(strings(&surprise) < strings(&linear));
 }
 
 #[test]

@@ -65,7 +65,7 @@ fn the_legal_set_task_takes_fewer_strings() {
 }
 
 /// Ring's stated reading (targets on the symbol that came), the default, with his linear
-/// outputs: every run solves and generalises, in 347.6 strings on seeds 1-10 and 331.6 on
+/// outputs (`--output linear`): every run solves and generalises, in 347.6 strings on seeds 1-10 and 331.6 on
 /// seeds 11-20, against Ring's 206.3; the net wants units up to the cap, as his did.
 #[test]
 #[cfg_attr(debug_assertions, ignore = "twenty full runs: release only")]
@@ -100,7 +100,8 @@ fn ring_stated_reading_with_softmax_outputs() {
 /// active outputs), at eta 0.4, sigma 0.16, Theta 0.6 (chosen with the rank on seeds 101-140 by
 /// `examples/reber_surprise.rs`): on the held-out seeds 1-10 and 11-20 every run solves and
 /// predicts 128 of 128 fresh strings, in 177.4 and 182.0 strings, under Ring's 206.3, within
-/// his 40-unit cap. The same task as the default: no legal set reaches the learner.
+/// his 40-unit cap. The default output of `tth sequences reber` on the stated reading; the same
+/// task as Ring's: no legal set reaches the learner.
 #[test]
 #[cfg_attr(debug_assertions, ignore = "twenty full runs: release only")]
 fn ring_stated_reading_with_surprise_gated_softmax() {
@@ -115,6 +116,26 @@ fn ring_stated_reading_with_surprise_gated_softmax() {
     assert_all_solved_and_generalise(&second);
     assert_eq!(mean_to_a_tenth(&second), 182.0);
     assert!(mean_to_a_tenth(&first) <= 206.3 && mean_to_a_tenth(&second) <= 206.3);
+}
+
+/// The choice of the default output of `tth sequences reber` on Ring's stated reading, made on
+/// the selection seeds 101-140 (`examples/reber_surprise.rs` prints the same table): every
+/// output solves all 40 runs with 128 of 128 fresh strings, and the surprise-gated softmax
+/// takes the fewest strings (182.4, against the softmax's 286.1 and Ring's linear outputs'
+/// 360.1).
+#[test]
+#[cfg_attr(debug_assertions, ignore = "120 full runs: release only")]
+fn the_surprise_gated_softmax_wins_on_the_selection_seeds() {
+    let reading = ReberReading::ring_stated();
+    let linear = runs(|seed| reading.setup(seed), &reading, 101..=140);
+    let softmax = runs(|seed| reading.with_softmax(seed), &reading, 101..=140);
+    let surprise = runs(|seed| reading.with_surprise(seed), &reading, 101..=140);
+    for outputs in [&linear, &softmax, &surprise] {
+        assert_all_solved_and_generalise(outputs);
+    }
+    assert_eq!(mean_to_a_tenth(&linear), 360.1);
+    assert_eq!(mean_to_a_tenth(&softmax), 286.1);
+    assert_eq!(mean_to_a_tenth(&surprise), 182.4);
 }
 
 /// The same seed gives the same run, string for string and unit for unit.

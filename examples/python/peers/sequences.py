@@ -234,6 +234,8 @@ def tth_args(args) -> list[str]:
     out += ["--no-baseline"]
     if args.task == "reber":
         out += ["--reading", args.reading]
+        if args.tth_output:
+            out += ["--output", args.tth_output]
     if args.task == "gap":
         out += ["--gap", str(args.gap)]
     return out
@@ -255,6 +257,11 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("task", choices=["reber", "embedded-reber", "gap"])
     p.add_argument("--reading", choices=["ring-stated", "legal-set"], default="ring-stated")
+    p.add_argument(
+        "--tth-output",
+        choices=["linear", "softmax", "softmax-surprise"],
+        help="tth's output layer on the Reber grammar (as tth --output; tth's default if not given)",
+    )
     p.add_argument("--gap", type=int, help="symbols between the triggers (gap task)")
     p.add_argument("--seed", type=int, default=1, help="first seed (as tth --seed)")
     p.add_argument("--runs", type=int, default=5, help="seeds seed, seed+1, ...")
@@ -269,6 +276,8 @@ def main(argv=None) -> int:
         p.error("the gap task needs --gap N")
     if args.task != "gap" and args.gap is not None:
         p.error("--gap is for the gap task")
+    if args.task != "reber" and args.tth_output is not None:
+        p.error("--tth-output is for the Reber grammar")
     key = (args.task, args.reading if args.task == "reber" else None)
     peers = args.peers or DEFAULT_PEERS[key]
     for name in peers:
