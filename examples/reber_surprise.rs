@@ -6,7 +6,8 @@
 //! with all 40 runs solved and 128 of 128 fresh strings in every run); the ungated softmax is
 //! searched over the same grid as the control. Then Ring's linear outputs, the softmax of
 //! `reber_outputs`, the best ungated control and the chosen gated softmax are reported on seeds 1-10 and 11-20, with the
-//! engine's cost per step (observe + learn, the protocol's time divided by its steps) and where
+//! engine's cost per step (observe + learn, the protocol's CPU time divided by its steps: the
+//! thread's own time where Linux gives it, so other processes do not count) and where
 //! the strings go (the string of the last unit created; the streak is the last 100). Every
 //! output is reported on the selection seeds too: the lowest mean there is the default output
 //! of `tth sequences reber` on the stated reading.
@@ -79,6 +80,27 @@ impl SequenceLearner for Traced {
     }
 }
 
+/// The CPU time this thread has run, in seconds, where Linux tells it
+/// (`/proc/thread-self/schedstat`, nanoseconds on the CPU): on a shared machine a wall clock
+/// counts the other processes' turns too.
+fn thread_cpu_seconds() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
+
+/// Seconds by the thread's CPU time if it can be read, else by the wall clock.
+fn clock() -> (Instant, Option<f64>) {
+    (Instant::now(), thread_cpu_seconds())
+}
+
+fn since((wall, cpu): (Instant, Option<f64>)) -> f64 {
+    match (cpu, thread_cpu_seconds()) {
+        (Some(a), Some(b)) => b - a,
+        _ => wall.elapsed().as_secs_f64(),
+    }
+}
+
 struct Measured {
     summary: Summary,
     all_fresh: bool,
@@ -106,10 +128,10 @@ fn measure(setup: &TthSetup, seeds: std::ops::RangeInclusive<u64>, budget: u64) 
             units: 0,
             last_unit: 0,
         };
-        let start = Instant::now();
+        let start = clock();
         let r = benchmark::reber_run(&mut learner, seed, &reading.protocol(budget), &mut |_| {})
             .expect("a Reber run does not diverge");
-        seconds += start.elapsed().as_secs_f64();
+        seconds += since(start);
         steps += learner.steps;
         last += learner.last_unit as f64;
         records.push(r);
@@ -219,7 +241,7 @@ fn main() {
         println!("ungated control {control:?} (this example's UNGATED is {UNGATED:?})\n");
     }
     println!(
-        "| output | seeds | strings to criterion, mean | units | height | string of the last unit | ns per step |"
+        "| output | seeds | strings to criterion, mean | units | height | string of the last unit | ns of CPU per step |"
     );
     println!("|---|---|---|---|---|---|---|");
     let rows = [

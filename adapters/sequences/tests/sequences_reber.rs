@@ -121,8 +121,8 @@ fn ring_stated_reading_with_surprise_gated_softmax() {
 /// The choice of the default output of `tth sequences reber` on Ring's stated reading, made on
 /// the selection seeds 101-140 (`examples/reber_surprise.rs` prints the same table): every
 /// output solves all 40 runs with 128 of 128 fresh strings, and the surprise-gated softmax
-/// takes the fewest strings (182.4, against the softmax's 286.1 and Ring's linear outputs'
-/// 360.1).
+/// takes the fewest strings (182.45, printed 182.4, against the softmax's 286.1 and Ring's
+/// linear outputs' 360.1).
 #[test]
 #[cfg_attr(debug_assertions, ignore = "120 full runs: release only")]
 fn the_surprise_gated_softmax_wins_on_the_selection_seeds() {
@@ -135,7 +135,9 @@ fn the_surprise_gated_softmax_wins_on_the_selection_seeds() {
     }
     assert_eq!(mean_to_a_tenth(&linear), 360.1);
     assert_eq!(mean_to_a_tenth(&softmax), 286.1);
-    assert_eq!(mean_to_a_tenth(&surprise), 182.4);
+    // 7,298 strings over 40 runs: 182.45, which the example prints as 182.4 (the nearest
+    // double lies below the half) and rounding here would make 182.5; asserted exactly.
+    assert_eq!(Summary::of(&surprise).mean_presentations, Some(182.45));
 }
 
 /// The same seed gives the same run, string for string and unit for unit.
