@@ -39,7 +39,8 @@ fn grown_learner(output: OutputLayer) -> TthLearner {
 fn grown_surprise_learner() -> TthLearner {
     let setup = TthSetup::reber_surprise();
     let net = setup.config.build().expect("valid parameters");
-    let mut learner = TthLearner::with_targets(net, setup.update, setup.targets).with_gate(setup.gate);
+    let mut learner =
+        TthLearner::with_targets(net, setup.update, setup.targets).with_gate(setup.gate);
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     for _ in 0..400 {
         present(&mut learner, &reber::stream_string(&mut rng), true).expect("stable");
