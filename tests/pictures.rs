@@ -73,16 +73,16 @@ fn the_checker_finds_overlaps_crossings_and_texts_outside() {
     assert!(faults(&rotated).is_empty(), "{:?}", faults(&rotated));
 }
 
-/// The pictures under `docs/` but the validation's, which `tth sweep report` drew with an
-/// older renderer from records that take 35 minutes to run again (and that `report.json`
+/// The pictures under `docs/` but the windowed baselines', which `tth sweep report` drew with
+/// an older renderer from records that take 14 minutes to run again (and that `report.json`
 /// cannot give back: it writes the runs that never learned as `null`); the same charts fresh
 /// from today's renderer are `a_sweep_reports_pictures_can_be_read`'s.
 #[test]
 fn the_pictures_in_docs_can_be_read() {
-    let validation = root().join("docs/validation");
+    let windowed = root().join("docs/validation/windowed");
     let pictures: Vec<PathBuf> = svgs(&root().join("docs"))
         .into_iter()
-        .filter(|p| !p.starts_with(&validation))
+        .filter(|p| !p.starts_with(&windowed))
         .collect();
     assert_legible(&pictures);
 }
