@@ -257,6 +257,13 @@ impl Tth {
     }
 
     fn check_batch(&self, state: &BatchState) -> Result<()> {
+        if self.config.clock != crate::clock::Clock::EveryStep {
+            // Each stream would hold its clock at its own steps: not batched (yet).
+            return Err(TthError::InvalidConfig {
+                field: "clock".into(),
+                reason: "must be every_step for batched streams".into(),
+            });
+        }
         if state.streams == 0 {
             return Err(TthError::StateShape("a batch of no streams".into()));
         }

@@ -3,6 +3,7 @@
 //! [`TthConfig::build`] (next to the network, in `network.rs`, so that this module knows
 //! nothing of it) makes a [`Tth`](crate::Tth) that is always valid.
 
+use crate::clock::Clock;
 use crate::error::{Result, TthError};
 use crate::growth::{GrowthConfig, GrowthRule};
 use crate::output::OutputLayer;
@@ -101,6 +102,9 @@ pub struct TthConfig {
     pub kernel: KernelChoice,
     /// Linear outputs with squared error (Ring's) or a softmax with cross-entropy.
     pub output: OutputLayer,
+    /// When the hierarchy's memory moves a step: every step (Ring's), or only when the input
+    /// changes (see [`Clock`]).
+    pub clock: Clock,
 }
 
 impl Default for TthConfig {
@@ -118,6 +122,7 @@ impl Default for TthConfig {
             initial_weights: InitialWeights::Zero,
             kernel: KernelChoice::Auto,
             output: OutputLayer::Linear,
+            clock: Clock::EveryStep,
         }
     }
 }
@@ -209,6 +214,11 @@ impl TthConfig {
         TthConfig { max_lag, ..self }
     }
 
+    /// The same configuration with another clock (see [`Clock`]).
+    pub fn with_clock(self, clock: Clock) -> Self {
+        TthConfig { clock, ..self }
+    }
+
     /// Parses a TOML configuration; missing keys take their defaults, unknown keys are errors.
     pub fn from_toml_str(text: &str) -> Result<Self> {
         let config: TthConfig =
@@ -291,6 +301,16 @@ impl TthConfig {
         }
         if self.max_lag > 1024 {
             return Err(invalid("max_lag", "must be at most 1024"));
+        }
+        if self.clock == Clock::InputChanges && self.max_lag > Clock::MAX_LAG_ON_CHANGES {
+            return Err(invalid(
+                "max_lag",
+                format!(
+                    "must be at most {} with clock = input_changes, got {}",
+                    Clock::MAX_LAG_ON_CHANGES,
+                    self.max_lag
+                ),
+            ));
         }
         if let InitialWeights::Uniform { range, .. } = self.initial_weights
             && !(range.is_finite() && (0.0..=Self::MAX_INITIAL_RANGE).contains(&range))

@@ -136,6 +136,9 @@ impl Tth {
         for d in &mut self.delta {
             *d = flushed(*d);
         }
+        // The delay in steps of the hierarchy's clock (`lag` itself unless the clock holds on
+        // repeated inputs).
+        let lag = self.clock.age(self.config.clock, lag);
         for md in &self.modifiers {
             let to = md.to as usize;
             let age = lag + self.nodes[to].height as usize;

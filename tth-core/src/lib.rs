@@ -50,6 +50,7 @@
 
 pub mod batch;
 pub mod checkpoint;
+pub mod clock;
 mod codec;
 pub mod config;
 pub mod data;
@@ -81,6 +82,7 @@ pub use rand_chacha;
 
 pub use batch::BatchState;
 pub use checkpoint::{Checkpoint, CheckpointError, RngStream};
+pub use clock::Clock;
 pub use config::{InitialWeights, KernelChoice, StepSize, TthConfig};
 pub use data::{Dataset, Step};
 pub use envelope::EnvelopeError;

@@ -4,6 +4,7 @@
 //! only, so one pass computes the whole network: `N = W I(t)` plus, for every high-level unit
 //! `L_xy`, the correction `N_x += I_y(t) L_xy(t-1)`.
 
+use crate::clock::{Clock, ClockState};
 use crate::config::{InitialWeights, KernelChoice, TthConfig};
 use crate::error::{Result, TthError, check_finite, check_len};
 use crate::growth::GrowthEvent;
@@ -61,6 +62,9 @@ pub struct Tth {
     /// Outputs at `t`, gathered from `act`.
     pub(crate) out: Vec<f64>,
     pub(crate) history: InputHistory,
+    /// Which recent steps moved the hierarchy's clock (read only with
+    /// [`Clock::InputChanges`]).
+    pub(crate) clock: ClockState,
     /// Running average of each weight's raw change, and of its magnitude.
     pub(crate) mean: Matrix,
     pub(crate) mabs: Matrix,
@@ -100,11 +104,14 @@ pub struct ForwardState {
     act: Vec<f64>,
     prev: Vec<f64>,
     out: Vec<f64>,
+    /// No step since the last reset (the next one moves a [`Clock::InputChanges`] clock).
+    fresh: bool,
 }
 
 impl ForwardState {
     /// Forgets the past, as [`Tth::reset`] does for the network's own state.
     pub fn reset(&mut self) {
+        self.fresh = true;
         self.act.fill(0.0);
         self.prev.fill(0.0);
         self.out.fill(0.0);
@@ -149,6 +156,7 @@ impl Tth {
             prev: vec![0.0; m],
             out: vec![0.0; m],
             history: InputHistory::new(width, depth),
+            clock: ClockState::new(),
             mean: Matrix::zeros(m, width),
             mabs: Matrix::zeros(m, width),
             pending: None,
@@ -304,6 +312,7 @@ impl Tth {
         self.prev.fill(0.0);
         self.out.fill(0.0);
         self.history.clear();
+        self.clock.reset();
     }
 
     /// One time step: takes the input at `t` and returns the outputs at `t`.
@@ -313,12 +322,23 @@ impl Tth {
     pub fn step(&mut self, input: &[f64]) -> Result<&[f64]> {
         check_len("input", input, self.config.inputs)?;
         check_finite("input", input)?;
-        let slot = self.history.advance();
-        slot[..input.len()].copy_from_slice(input);
-        if let Some(b) = self.config.bias {
-            slot[input.len()] = b;
+        let clock = self.config.clock;
+        let moves = self
+            .clock
+            .moves(clock, &self.history.get(0)[..input.len()], input);
+        if clock != Clock::EveryStep {
+            self.clock.record(moves);
         }
-        std::mem::swap(&mut self.act, &mut self.prev);
+        // A held step (the input repeats under `Clock::InputChanges`) keeps the newest input
+        // and the previous activations: the activations are recomputed from the same past.
+        if moves {
+            let slot = self.history.advance();
+            slot[..input.len()].copy_from_slice(input);
+            if let Some(b) = self.config.bias {
+                slot[input.len()] = b;
+            }
+            std::mem::swap(&mut self.act, &mut self.prev);
+        }
         let wiring = Wiring {
             weights: &self.weights,
             modifiers: &self.modifiers,
@@ -345,6 +365,7 @@ impl Tth {
             act: vec![0.0; m],
             prev: vec![0.0; m],
             out: vec![0.0; self.outputs()],
+            fresh: true,
         }
     }
 
@@ -370,11 +391,18 @@ impl Tth {
                 self.input_width()
             )));
         }
-        state.input[..input.len()].copy_from_slice(input);
-        if let Some(b) = self.config.bias {
-            state.input[input.len()] = b;
+        let moves = match self.config.clock {
+            Clock::EveryStep => true,
+            Clock::InputChanges => state.fresh || state.input[..input.len()] != *input,
+        };
+        state.fresh = false;
+        if moves {
+            state.input[..input.len()].copy_from_slice(input);
+            if let Some(b) = self.config.bias {
+                state.input[input.len()] = b;
+            }
+            std::mem::swap(&mut state.act, &mut state.prev);
         }
-        std::mem::swap(&mut state.act, &mut state.prev);
         self.wiring()
             .forward(&state.input, &state.prev, &mut state.act, &mut state.out);
         Ok(&state.out)

@@ -8,6 +8,7 @@
 
 use crate::config::{InitialWeights, KernelChoice, StepSize, TthConfig};
 use crate::growth::{GrowthConfig, GrowthEvent, GrowthRule, StatisticsMode, UnitsPerStep};
+use crate::clock::{Clock, ClockState};
 use crate::history::InputHistory;
 use crate::matrix::Matrix;
 use crate::network::{Modifier, Tth};
@@ -106,6 +107,7 @@ struct ConfigImage {
     max_lag: usize,
     initial_weights: InitialImage,
     kernel: KernelChoice,
+    clock: Clock,
 }
 
 /// Every field of a [`Tth`], in plain shapes.
@@ -121,6 +123,7 @@ pub(crate) struct NetworkImage {
     prev: Vec<f64>,
     out: Vec<f64>,
     history: InputHistory,
+    clock_state: ClockState,
     mean: Matrix,
     mabs: Matrix,
     pending: Option<Matrix>,
@@ -163,6 +166,7 @@ impl From<&TthConfig> for ConfigImage {
                 InitialWeights::Uniform { range, seed } => InitialImage::Uniform { range, seed },
             },
             kernel: c.kernel,
+            clock: c.clock,
         }
     }
 }
@@ -193,6 +197,7 @@ impl From<ConfigImage> for TthConfig {
             },
             kernel: c.kernel,
             output,
+            clock: c.clock,
         }
     }
 }
@@ -210,6 +215,7 @@ impl From<&Tth> for NetworkImage {
             prev: n.prev.clone(),
             out: n.out.clone(),
             history: n.history.clone(),
+            clock_state: n.clock,
             mean: n.mean.clone(),
             mabs: n.mabs.clone(),
             pending: n.pending.clone(),
@@ -255,6 +261,7 @@ impl NetworkImage {
             prev: self.prev,
             out: self.out,
             history: self.history,
+            clock: self.clock_state,
             mean: self.mean,
             mabs: self.mabs,
             pending: self.pending,
