@@ -74,7 +74,11 @@ impl ClockState {
         match clock {
             Clock::EveryStep => lag,
             Clock::InputChanges => {
-                let mask = if lag >= 64 { u64::MAX } else { (1u64 << lag) - 1 };
+                let mask = if lag >= 64 {
+                    u64::MAX
+                } else {
+                    (1u64 << lag) - 1
+                };
                 (self.moved & mask).count_ones() as usize
             }
         }

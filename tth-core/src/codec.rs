@@ -15,9 +15,10 @@ use serde::de::DeserializeOwned;
 /// memory, kept successes and bounded replays (`tth paper` checkpoints). Version 5: trial
 /// records say in the task's words how a trial ended, a paper run names its environment,
 /// replay reports carry their sizes and the loops erased, and the continual learner's
-/// configuration whether it erases loops. Version 6: a network's configuration has its clock
-/// (every step, or on input changes) and the network which recent steps moved it.
-pub(crate) const FORMAT_VERSION: u32 = 6;
+/// configuration whether it erases loops. Version 7: a network's configuration has its clock
+/// (every step, or on input changes) and the network which recent steps moved it (6 was
+/// taken by a change made alongside).
+pub(crate) const FORMAT_VERSION: u32 = 7;
 
 fn config() -> bincode::config::Configuration {
     bincode::config::standard()

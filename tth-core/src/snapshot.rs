@@ -6,9 +6,9 @@
 //! the state field by field with plain serde shapes; building a `Tth` from it names every field,
 //! so a field added to the network fails to compile here instead of being silently dropped.
 
+use crate::clock::{Clock, ClockState};
 use crate::config::{InitialWeights, KernelChoice, StepSize, TthConfig};
 use crate::growth::{GrowthConfig, GrowthEvent, GrowthRule, StatisticsMode, UnitsPerStep};
-use crate::clock::{Clock, ClockState};
 use crate::history::InputHistory;
 use crate::matrix::Matrix;
 use crate::network::{Modifier, Tth};

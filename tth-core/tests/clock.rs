@@ -205,11 +205,19 @@ fn a_cue_crosses_any_number_of_repeats_with_two_units() {
     let mut net = cue_network(Clock::InputChanges);
     assert_eq!(net.max_height(), 2);
     let mut saved = Tth::from_bytes(&net.to_bytes().unwrap()).unwrap();
-    assert_eq!(saved.config().clock, Clock::InputChanges, "the clock is saved");
+    assert_eq!(
+        saved.config().clock,
+        Clock::InputChanges,
+        "the clock is saved"
+    );
     for length in [1, 5, 40, 1000] {
         for (cue, want) in [(0, 1.0), (1, -1.0)] {
             assert_eq!(at_junction(&mut net, cue, length), want, "length {length}");
-            assert_eq!(at_junction(&mut saved, cue, length), want, "length {length}");
+            assert_eq!(
+                at_junction(&mut saved, cue, length),
+                want,
+                "length {length}"
+            );
         }
     }
     // Ring's clock carries the cue across one corridor step only.
