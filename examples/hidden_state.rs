@@ -5,11 +5,13 @@
 //!
 //! Run: `cargo run --release --example hidden_state` (seeds 1-10, the reported ones; add
 //! `-- --seeds 101` for the seeds the settings were chosen on, `-- --lengths 2,4` for other
-//! T-maze lengths). Takes about ten minutes on one core, most of it the long T-mazes.
+//! T-maze lengths). The T-maze table has the chosen TTH learner (clock on input changes, ties
+//! per trial) and the same settings with Ring's clock and ties beside it. Takes about ten
+//! minutes on one core, most of it Ring's clock on the long T-mazes.
 
 use tth_hidden::report::{LearnerReport, Summary};
 use tth_hidden::run::run_with;
-use tth_hidden::{LearnerSpec, Task};
+use tth_hidden::{LearnerSpec, Task, TthSettings};
 
 const RUNS: u64 = 10;
 
@@ -74,13 +76,19 @@ fn task_table(task: &Task, first_seed: u64) {
 fn tmaze_table(lengths: &[usize], first_seed: u64) {
     println!("\nT-maze by corridor length (gamma 0.98, budget 500000 steps a run):\n");
     println!(
-        "| N | TTH optimal | TTH steps: median (range) | TTH units: median (range) | TTH height: median | window-1 | window-2 | window-3 |"
+        "| N | TTH optimal | TTH steps: median (range) | TTH units: median (range) | TTH height: median | TTH, Ring's clock and ties: optimal, steps, units | window-1 | window-2 | window-3 |"
     );
-    println!("|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|");
     for &length in lengths {
         let task = Task::TMaze { length };
         let r = reports(&task, first_seed);
         let tth = &r[0];
+        let oracle = task.oracle().expect("the exact optimum");
+        let ring = TthSettings::ring_tmaze().spec();
+        let ring: Vec<_> = (first_seed..first_seed + RUNS)
+            .map(|seed| run_with(&task, &oracle, &ring, seed, task.budget()).expect("a run"))
+            .collect();
+        let ring = Summary::of(&ring);
         let mut heights: Vec<usize> = tth.runs.iter().map(|r| r.height).collect();
         heights.sort();
         let window = |k: usize| {
@@ -88,12 +96,15 @@ fn tmaze_table(lengths: &[usize], first_seed: u64) {
             format!("{}, {}", solved(s), s.steps_cell(task.budget()))
         };
         println!(
-            "| {length} | {}{} | {} | {} | {} | {} | {} | {} |",
+            "| {length} | {}{} | {} | {} | {} | {}, {}, {} | {} | {} | {} |",
             solved(&tth.summary),
             failures(tth),
             tth.summary.steps_cell(task.budget()),
             units(&tth.summary),
             heights[(heights.len() - 1) / 2],
+            solved(&ring),
+            ring.steps_cell(task.budget()),
+            units(&ring),
             window(1),
             window(2),
             window(3)
@@ -109,12 +120,11 @@ fn main() {
             .and_then(|i| args.get(i + 1))
     };
     let first_seed = value("--seeds").map_or(1, |s| s.parse().expect("--seeds N"));
-    let lengths: Vec<usize> =
-        value("--lengths").map_or(vec![2, 4, 6, 8, 10, 15, 20, 30, 40], |s| {
-            s.split(',')
-                .map(|n| n.parse().expect("--lengths N,M"))
-                .collect()
-        });
+    let lengths: Vec<usize> = value("--lengths").map_or(vec![2, 10, 20, 40, 70, 100], |s| {
+        s.split(',')
+            .map(|n| n.parse().expect("--lengths N,M"))
+            .collect()
+    });
     println!("Seeds {first_seed}-{}.", first_seed + RUNS - 1);
     task_table(&Task::Cheese, first_seed);
     tmaze_table(&lengths, first_seed);

@@ -3,13 +3,16 @@
 //! is, among the settings whose ten runs all reached the optimum and whose learning rate
 //! diverged for no other setting of the grid, the one whose slowest run took the fewest
 //! steps. For the T-maze a setting must pass at every length searched (2, 8, 16) and is
-//! judged by its slowest run over all of them.
+//! judged by its slowest run over all of them; each setting is tried with Ring's clock and
+//! ties broken at every step, and with the clock on input changes and ties broken per trial.
 //!
 //! Run: `cargo run --release --example hidden_state_search` (about an hour on one core; add
 //! `-- cheese`, `-- tmaze` or `-- tiger` for one task).
 
+use tth_core::Clock;
 use tth_hidden::report::Summary;
 use tth_hidden::run::run_with;
+use tth_hidden::ties::Ties;
 use tth_hidden::{LearnerSpec, Task, TthSettings};
 
 const SEEDS: std::ops::Range<u64> = 101..111;
@@ -105,9 +108,17 @@ fn tth_row(s: TthSettings) -> (String, Option<f64>, LearnerSpec) {
     } else {
         "every step"
     };
+    let clock = match s.clock {
+        Clock::EveryStep => "",
+        Clock::InputChanges => ", clock on input changes",
+    };
+    let ties = match s.ties {
+        Ties::EachStep => "",
+        Ties::EachTrial => ", ties per trial",
+    };
     (
         format!(
-            "eta {} Theta {} sigma {} {stats} epsilon {}",
+            "eta {} Theta {} sigma {} {stats} epsilon {}{clock}{ties}",
             s.eta, s.theta, s.sigma, s.epsilon
         ),
         Some(s.eta),
@@ -163,7 +174,20 @@ fn tmaze() {
         TthSettings::new(0.02, 0.06, 0.05, true, 0.1),
         TthSettings::new(0.05, 0.03, 0.1, true, 0.1),
     ];
-    let rows = candidates.into_iter().map(tth_row).collect();
+    // Each setting with Ring's clock and ties broken at every step (the engine's), and with
+    // the clock on input changes and ties broken per trial (the variant); the first setting
+    // with one of the two changes alone, to see what each does.
+    let both = |s: TthSettings| s.with_clock(Clock::InputChanges).with_ties(Ties::EachTrial);
+    let alone = [
+        candidates[5].with_clock(Clock::InputChanges),
+        candidates[5].with_ties(Ties::EachTrial),
+    ];
+    let rows = candidates
+        .into_iter()
+        .chain(candidates.map(both))
+        .chain(alone)
+        .map(tth_row)
+        .collect();
     grid("T-maze, TTH", &lengths, 500_000, rows);
     // A window of k remembers k - 1 moves: only length 2 is within reach of window 3.
     for rows in windowed_rows(&[3], &[0.1, 0.2], &[0.3, 1.0]) {

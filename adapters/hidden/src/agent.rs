@@ -2,8 +2,9 @@
 //! Lin's Q-learning, and the windowed tabular baseline.
 
 use super::task::Task;
+use super::ties::{TieOrder, Ties};
 use serde::{Deserialize, Serialize};
-use tth_core::{GrowthRule, Preset, StatisticsMode, TthConfig};
+use tth_core::{Clock, GrowthRule, Preset, StatisticsMode, TthConfig};
 use tth_rl::tabular::TableGreedy;
 use tth_rl::windowed::Window;
 use tth_rl::{
@@ -19,6 +20,9 @@ pub enum LearnerSpec {
     Tth {
         network: TthConfig,
         exploration: ExplorationConfig,
+        /// How ties between equally good actions are broken.
+        #[serde(default)]
+        ties: Ties,
     },
     /// Tabular Q-learning on the last `window` observations and actions.
     Windowed {
@@ -41,6 +45,13 @@ pub struct TthSettings {
     pub active_only: bool,
     /// The probability of a random action.
     pub epsilon: f64,
+    /// When the hierarchy's memory moves: every step (Ring's), or only when the observation
+    /// changes.
+    #[serde(default)]
+    pub clock: Clock,
+    /// Ties broken at every step (the engine's exploration) or by one order per trial.
+    #[serde(default)]
+    pub ties: Ties,
 }
 
 impl TthSettings {
@@ -52,7 +63,19 @@ impl TthSettings {
             sigma,
             active_only,
             epsilon,
+            clock: Clock::EveryStep,
+            ties: Ties::EachStep,
         }
+    }
+
+    /// The same settings with ties broken as `ties` says.
+    pub const fn with_ties(self, ties: Ties) -> Self {
+        TthSettings { ties, ..self }
+    }
+
+    /// The same settings with another clock.
+    pub const fn with_clock(self, clock: Clock) -> Self {
+        TthSettings { clock, ..self }
     }
 
     /// The learner.
@@ -64,11 +87,13 @@ impl TthSettings {
         if self.active_only {
             network.growth.statistics = StatisticsMode::ActiveOnly;
         }
+        network.clock = self.clock;
         LearnerSpec::Tth {
             network,
             exploration: ExplorationConfig::EpsilonGreedy {
                 epsilon: self.epsilon,
             },
+            ties: self.ties,
         }
     }
 }
@@ -77,14 +102,26 @@ impl TthSettings {
     /// The settings chosen for `task` on seeds 101-110: the cheese maze with eta 0.3, Theta
     /// 0.01, sigma 0.3, epsilon 0.2; the T-maze, whose signal must cross the corridor, with
     /// statistics only when a weight's input is active, slow averages (sigma 0.05), eta 0.02,
-    /// Theta 0.03, epsilon 0.1 (larger rates diverge along the chain of units); the Tiger
-    /// problem with eta 0.3, Theta 0.2, sigma 0.3, epsilon 0.2.
+    /// Theta 0.03, epsilon 0.1, the hierarchy's clock moving only when the observation changes
+    /// (so the corridor is one step of memory, not `N`) and ties broken by one order per trial
+    /// (so that before any reward the learner does not random-walk the corridor): see
+    /// [`TthSettings::ring_tmaze`] for the same with Ring's clock; the Tiger problem with eta
+    /// 0.3, Theta 0.2, sigma 0.3, epsilon 0.2.
     pub fn chosen(task: &Task) -> TthSettings {
         match task {
             Task::Cheese => TthSettings::new(0.3, 0.01, 0.3, false, 0.2),
-            Task::TMaze { .. } => TthSettings::new(0.02, 0.03, 0.05, true, 0.1),
+            Task::TMaze { .. } => TthSettings::ring_tmaze()
+                .with_clock(Clock::InputChanges)
+                .with_ties(Ties::EachTrial),
             Task::Tiger { .. } => TthSettings::new(0.3, 0.2, 0.3, false, 0.2),
         }
+    }
+
+    /// The T-maze's settings with Ring's clock and ties broken at every step (the engine's
+    /// rules as published; chosen on seeds 101-110 among those rules alone): a chain of units,
+    /// one per move of corridor, carries the signal (larger rates diverge along it).
+    pub const fn ring_tmaze() -> TthSettings {
+        TthSettings::new(0.02, 0.03, 0.05, true, 0.1)
     }
 }
 
@@ -128,20 +165,23 @@ impl LearnerSpec {
     }
 
     /// A fresh learner for a task of `observations` and `actions`, with the discount and the
-    /// step limit of `config`, drawing from `rng`.
+    /// step limit of `config`, exploring from `rng` (and drawing the TTH's per-trial tie
+    /// orders, if any, from `orders`).
     pub fn build(
         &self,
         observations: usize,
         actions: usize,
         config: QConfig,
         rng: Rng,
+        orders: Rng,
     ) -> Result<Agent> {
         Ok(match self {
             LearnerSpec::Tth {
                 network,
                 exploration,
+                ties,
             } => {
-                exploration.validate(actions)?;
+                let exploration = TieOrder::new(*exploration, *ties, actions, orders)?;
                 let network = TthConfig {
                     inputs: observations,
                     outputs: actions,
@@ -150,7 +190,7 @@ impl LearnerSpec {
                 Agent::Tth(Box::new(QLearner::new(
                     network.build()?,
                     config,
-                    *exploration,
+                    exploration,
                     rng,
                 )?))
             }
@@ -174,7 +214,7 @@ impl LearnerSpec {
 /// A learner in the middle of its life (boxed: a network or a table is large, the handle small).
 #[derive(Debug, Clone)]
 pub enum Agent {
-    Tth(Box<QLearner<ExplorationConfig>>),
+    Tth(Box<QLearner<TieOrder>>),
     Windowed(Box<WindowedQ<ExplorationConfig>>),
 }
 
@@ -182,7 +222,10 @@ impl Agent {
     /// One learning trial; returns the environment steps it took.
     pub fn trial(&mut self, env: &mut dyn Environment, trial: Trial) -> Result<usize> {
         let record = match self {
-            Agent::Tth(q) => q.trial(env, trial),
+            Agent::Tth(q) => {
+                q.exploration.start_trial();
+                q.trial(env, trial)
+            }
             Agent::Windowed(q) => q.trial(env, trial),
         };
         record.map(|r| r.step_count).map_err(|e| e.error)

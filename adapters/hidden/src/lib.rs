@@ -7,7 +7,7 @@
 //!   (McCallum's cheese maze and Bakker's T-maze as deterministic POMDPs; the Tiger problem
 //!   with its belief-optimal policy).
 //! - [`task`]: the tasks, their discounts and their exact tests.
-//! - [`agent`]: the learners behind one interface.
+//! - [`agent`]: the learners behind one interface; [`ties`]: how the TTH learner breaks ties.
 //! - [`mod@run`]: one seeded run.
 //! - [`report`]: summaries over runs, the `tth bench-rl --json` report.
 
@@ -16,6 +16,7 @@ pub mod cheese;
 pub mod report;
 pub mod run;
 pub mod task;
+pub mod ties;
 pub mod tiger;
 pub mod tmaze;
 

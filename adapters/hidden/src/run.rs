@@ -13,6 +13,8 @@ use tth_rl::{Episode, QConfig, Result, RlError, Trial};
 /// own noise).
 const EXPLORATION_STREAM: u64 = 1;
 const EPISODE_STREAM: u64 = 2;
+/// The TTH learner's per-trial tie orders, when it breaks ties so.
+const TIE_STREAM: u64 = 3;
 
 /// What one run gave.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -78,6 +80,7 @@ pub fn train(
         actions,
         config,
         stream(seed, EXPLORATION_STREAM),
+        stream(seed, TIE_STREAM),
     )?;
     let mut env = task.env();
     let mut episodes = stream(seed, EPISODE_STREAM);

@@ -2,9 +2,11 @@
 //! TTH learner, what the T-maze asks of memory (a unit as high as the corridor is long; a
 //! window of k reaches k - 1 moves back and no further), and the Tiger problem at depth 2.
 
+use tth_core::Clock;
 use tth_hidden::report::Summary;
 use tth_hidden::run::run_with;
-use tth_hidden::{LearnerSpec, RunRecord, Task};
+use tth_hidden::ties::Ties;
+use tth_hidden::{LearnerSpec, RunRecord, Task, TthSettings};
 
 fn runs(
     task: &Task,
@@ -43,17 +45,51 @@ fn cheese_maze_a_window_of_one_is_not_enough() {
     assert!(r.iter().all(|r| !r.solved), "{r:?}");
 }
 
-/// The TTH remembers the signal through a chain of units: every optimal run at length 4 has a
-/// unit of height at least 4 (the junction's choice depends on the input 4 steps back).
+/// With Ring's clock the TTH remembers the signal through a chain of units: every optimal run
+/// at length 4 has a unit of height at least 4 (the junction's choice depends on the input 4
+/// steps back).
 #[test]
 #[cfg_attr(debug_assertions, ignore = "ten runs: release only")]
-fn t_maze_needs_a_unit_as_high_as_the_corridor() {
+fn t_maze_needs_a_unit_as_high_as_the_corridor_on_rings_clock() {
     let task = Task::TMaze { length: 4 };
-    let r = runs(&task, &LearnerSpec::tth_for(&task), 1..11, task.budget());
+    let r = runs(
+        &task,
+        &TthSettings::ring_tmaze().spec(),
+        1..11,
+        task.budget(),
+    );
     assert_eq!(Summary::of(&r).solved_runs, 10, "{r:?}");
     for run in &r {
         assert!(run.height >= 4, "seed {}: height {}", run.seed, run.height);
     }
+}
+
+/// The T-maze counts of docs/hidden-state-benchmarks.md, seeds 1-10, budget 500,000 steps:
+/// with the clock on input changes and ties broken per trial (the chosen settings) every run
+/// is optimal at N = 40 and at N = 70 (Bakker's longest), with a handful of units of height at
+/// most 5, not a chain as long as the corridor. Each change alone falls short: Ring's clock
+/// with ties per trial solves none at N = 40 (the chain), the clock alone none at N = 70 (no
+/// trial reaches the junction).
+#[test]
+#[cfg_attr(debug_assertions, ignore = "forty runs: release only")]
+fn t_maze_forty_and_seventy_ten_of_ten() {
+    for length in [40, 70] {
+        let task = Task::TMaze { length };
+        let r = runs(&task, &LearnerSpec::tth_for(&task), 1..11, 500_000);
+        let s = Summary::of(&r);
+        assert_eq!(s.solved_runs, 10, "N = {length}: {r:?}");
+        assert!(s.max_units <= 20, "N = {length}: {r:?}");
+        assert!(r.iter().all(|r| r.height <= 5), "N = {length}: {r:?}");
+    }
+    let chosen = TthSettings::chosen(&Task::TMaze { length: 70 });
+    let clock_alone = chosen.with_ties(Ties::EachStep);
+    let task = Task::TMaze { length: 70 };
+    let r = runs(&task, &clock_alone.spec(), 1..4, 500_000);
+    assert!(r.iter().all(|r| !r.solved && r.units == 0), "{r:?}");
+    let ties_alone = chosen.with_clock(Clock::EveryStep);
+    let task = Task::TMaze { length: 40 };
+    let r = runs(&task, &ties_alone.spec(), 1..2, 500_000);
+    assert!(r.iter().all(|r| !r.solved), "{r:?}");
 }
 
 /// A window of 3 sees the start from the junction of a corridor of 2 and learns it; at 3 the
