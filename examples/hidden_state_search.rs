@@ -163,7 +163,7 @@ fn cheese() {
 }
 
 fn tmaze() {
-    let lengths = [2, 8, 16].map(|length| Task::TMaze { length });
+    let lengths = [2, 8, 16, 40, 70].map(|length| Task::TMaze { length });
     let candidates = [
         TthSettings::new(0.01, 0.02, 0.3, false, 0.2),
         TthSettings::new(0.03, 0.02, 0.3, false, 0.2),

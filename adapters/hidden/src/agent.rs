@@ -101,25 +101,26 @@ impl TthSettings {
 impl TthSettings {
     /// The settings chosen for `task` on seeds 101-110: the cheese maze with eta 0.3, Theta
     /// 0.01, sigma 0.3, epsilon 0.2; the T-maze, whose signal must cross the corridor, with
-    /// statistics only when a weight's input is active, slow averages (sigma 0.05), eta 0.02,
-    /// Theta 0.03, epsilon 0.1, the hierarchy's clock moving only when the observation changes
-    /// (so the corridor is one step of memory, not `N`) and ties broken by one order per trial
-    /// (so that before any reward the learner does not random-walk the corridor): see
-    /// [`TthSettings::ring_tmaze`] for the same with Ring's clock; the Tiger problem with eta
-    /// 0.3, Theta 0.2, sigma 0.3, epsilon 0.2.
+    /// the hierarchy's clock moving only when the observation changes (so the corridor is one
+    /// step of memory, not `N`), ties broken by one order per trial (so that before any reward
+    /// the learner does not random-walk the corridor), statistics only when a weight's input
+    /// is active, eta 0.02, Theta 0.03, sigma 0.1, epsilon 0.1 (see [`TthSettings::ring_tmaze`]
+    /// for the setting chosen under Ring's clock and ties); the Tiger problem with eta 0.3,
+    /// Theta 0.2, sigma 0.3, epsilon 0.2.
     pub fn chosen(task: &Task) -> TthSettings {
         match task {
             Task::Cheese => TthSettings::new(0.3, 0.01, 0.3, false, 0.2),
-            Task::TMaze { .. } => TthSettings::ring_tmaze()
+            Task::TMaze { .. } => TthSettings::new(0.02, 0.03, 0.1, true, 0.1)
                 .with_clock(Clock::InputChanges)
                 .with_ties(Ties::EachTrial),
             Task::Tiger { .. } => TthSettings::new(0.3, 0.2, 0.3, false, 0.2),
         }
     }
 
-    /// The T-maze's settings with Ring's clock and ties broken at every step (the engine's
-    /// rules as published; chosen on seeds 101-110 among those rules alone): a chain of units,
-    /// one per move of corridor, carries the signal (larger rates diverge along it).
+    /// The T-maze's settings chosen on seeds 101-110 among those with Ring's clock and ties
+    /// broken at every step (the engine's rules as published), judged at N = 2, 8 and 16 (none
+    /// of them passes at 40): a chain of units, one per move of corridor, carries the signal
+    /// (larger rates diverge along it).
     pub const fn ring_tmaze() -> TthSettings {
         TthSettings::new(0.02, 0.03, 0.05, true, 0.1)
     }

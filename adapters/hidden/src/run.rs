@@ -5,7 +5,6 @@ use super::agent::{Agent, LearnerSpec};
 use super::task::{Oracle, Task};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
-use tth_core::TthError;
 use tth_rl::rng::stream;
 use tth_rl::{Episode, QConfig, Result, RlError, Trial};
 
@@ -35,13 +34,10 @@ pub struct RunRecord {
 }
 
 /// Whether an error is numerical trouble of the learner (which ends a run as failed and is
-/// reported), rather than a fault of the program or the task.
+/// reported), rather than a fault of the program or the task: tth-rl's own test, so that a
+/// utility beyond the Q-learner's bound counts as well as a diverged network.
 fn numerical(e: &RlError) -> bool {
-    matches!(
-        e,
-        RlError::NonFinite { .. }
-            | RlError::Engine(TthError::Diverged { .. } | TthError::NonFinite { .. })
-    )
+    tth_rl::replay::is_divergence(e)
 }
 
 /// Runs `learner` on `task` with `seed` until its greedy policy is optimal or `budget`
