@@ -23,15 +23,20 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use tth_khepera::env::EnvConfig;
 use tth_khepera::follower::Event as Perceived;
 use tth_khepera::paper::{
     Apprenticeship, KheperaSetup, MazeText, PaperError, PaperRun, Trails, follow_teacher,
 };
+use tth_khepera::run::grid_timing;
 use tth_khepera::senses::{Senses, SensesReport};
 use tth_khepera::training::train_senses;
+use tth_khepera::world::SimConfig;
+use tth_maze::GridEnv;
 use tth_maze::family::{Change, Kind, generate_family};
+use tth_maze::rule::TrialRule;
 use tth_maze::{Maze, plan};
-use tth_path::{PathEnv, PathTask};
+use tth_path::PathTask;
 use tth_rl::{PhasedRun, Preset};
 
 #[derive(Debug, Parser)]
@@ -60,6 +65,15 @@ struct Args {
     /// The learners' parameters: `paper` (the paper's) or `robust`.
     #[arg(long, default_value = "paper", value_parser = parse_preset)]
     preset: Preset,
+    /// How a trial ends, on the grid and in the simulator: `paper` (at `stop`, a collision or
+    /// the budget) or `no-progress` (not the paper's).
+    #[arg(long, default_value = TrialRule::DEFAULT.name(), value_parser = parse_rule)]
+    trial_rule: TrialRule,
+}
+
+fn parse_rule(name: &str) -> Result<TrialRule, String> {
+    TrialRule::from_name(name)
+        .ok_or_else(|| format!("no trial rule `{name}` (paper or no-progress)"))
 }
 
 fn parse_preset(name: &str) -> Result<Preset, String> {
@@ -84,6 +98,8 @@ struct Run {
     imitation_epochs: Option<u64>,
     bootstrap_trials: Option<usize>,
     adaptation_trials: Option<usize>,
+    /// High-level units after imitation, after bootstrapping and after adaptation (LTM's).
+    units: [Option<usize>; 3],
     /// Whether one network can solve the original and the changed maze at all: their grids'
     /// decisions do not decide the same history differently (abstract and khepera only).
     both_solvable: Option<bool>,
@@ -168,6 +184,14 @@ fn record(
         .and_then(|r| r.bootstrap.as_ref())
         .map(|(_, o)| o.log.len());
     let adaptation_trials = run.and_then(|r| r.adaptation.as_ref()).map(|o| o.log.len());
+    let units = [
+        run.and_then(|r| r.imitation.as_ref())
+            .map(|(n, _)| n.high_level_units()),
+        run.and_then(|r| r.bootstrap.as_ref())
+            .map(|(n, _)| n.high_level_units()),
+        run.and_then(|r| r.adaptation.as_ref())
+            .map(|o| o.learner.ltm().high_level_units()),
+    ];
     Run {
         stage,
         passed: verdict.0.is_none(),
@@ -176,21 +200,25 @@ fn record(
         imitation_epochs,
         bootstrap_trials,
         adaptation_trials,
+        units,
         ..base.clone()
     }
 }
 
-/// The paper on the decision-level tasks of two grids.
+/// The paper on the grids themselves under `rule` (as `tth paper --env abstract`), each
+/// behaviour timed as the simulated robot's.
 fn abstract_run(
     original: &Maze,
     changed: &Maze,
     seed: u64,
     preset: Preset,
+    rule: TrialRule,
+    sim: &SimConfig,
 ) -> (PhasedRun, Option<(&'static str, String)>) {
-    let task = |m: &Maze| PathTask::from_maze(m).expect("generated mazes are solvable");
-    let first = task(original);
+    let first = PathTask::from_maze(original).expect("generated mazes are solvable");
     let mut run = PhasedRun::new(first.demonstration(), preset.config(), seed);
-    let (mut a, mut b) = (PathEnv::new(first), PathEnv::new(task(changed)));
+    let env = |m: &Maze| GridEnv::new(m.clone(), rule, grid_timing(sim, m.cell_mm));
+    let (mut a, mut b) = (env(original), env(changed));
     while let Some(phase) = run.next_phase() {
         if let Err(e) = run.advance(&mut a, &mut b) {
             return (run, Some((phase.name(), e.to_string())));
@@ -240,6 +268,7 @@ fn family_runs(
     senses: Option<&(Senses, SensesReport)>,
     setup: &KheperaSetup,
     preset: Preset,
+    rule: TrialRule,
 ) -> Vec<Run> {
     let on = |s: &str| stages.iter().any(|x| x == s);
     let fam = match generate_family(kind, events, seed) {
@@ -259,6 +288,7 @@ fn family_runs(
         imitation_epochs: None,
         bootstrap_trials: None,
         adaptation_trials: None,
+        units: [None; 3],
         both_solvable: None,
     };
     let demo = |m: &Maze| {
@@ -300,7 +330,7 @@ fn family_runs(
             ..base(maze, change)
         };
         if on("abstract") {
-            let (run, error) = abstract_run(&fam.original, changed, seed, preset);
+            let (run, error) = abstract_run(&fam.original, changed, seed, preset, rule, &setup.sim);
             runs.push(record(
                 "abstract",
                 &base(changed, Some(change)),
@@ -472,6 +502,41 @@ fn print_tables(runs: &[Run], stages: &[&'static str], adaptation_budget: usize)
             let most = these.iter().filter_map(|r| r.adaptation_trials).max();
             format!("{}, {}", share(quick, these.len(), pct), most.unwrap_or(0))
         });
+        println!(
+            "{stage}: adaptation trials of the completed runs where one network can solve both \
+             mazes (median, 90th percentile, most), and high-level units grown in bootstrapping \
+             and in adaptation (means):\n"
+        );
+        show(&|these, _| {
+            let done: Vec<&&Run> = these
+                .iter()
+                .filter(|r| r.passed && r.both_solvable == Some(true))
+                .collect();
+            let mut trials: Vec<usize> = done.iter().filter_map(|r| r.adaptation_trials).collect();
+            trials.sort_unstable();
+            let grown = |i: usize| {
+                let d: Vec<f64> = done
+                    .iter()
+                    .filter_map(|r| Some(r.units[i + 1]? as f64 - r.units[i]? as f64))
+                    .collect();
+                if d.is_empty() {
+                    0.0
+                } else {
+                    d.iter().sum::<f64>() / d.len() as f64
+                }
+            };
+            match trials.len() {
+                0 => "-".into(),
+                n => format!(
+                    "{}/{}/{}; +{:.1} +{:.1}",
+                    trials[(n - 1) / 2],
+                    trials[((n as f64 * 0.9).ceil() as usize).clamp(1, n) - 1],
+                    trials[n - 1],
+                    grown(0),
+                    grown(1)
+                ),
+            }
+        });
     }
     let all: Vec<&Run> = runs.iter().collect();
     for s in stages {
@@ -538,7 +603,10 @@ fn main() {
         .filter(|s| args.stages.iter().any(|x| x == s))
         .collect();
     let started = std::time::Instant::now();
-    let setup = KheperaSetup::default();
+    let setup = KheperaSetup {
+        env: EnvConfig::for_rule(args.trial_rule),
+        ..KheperaSetup::default()
+    };
     let needs_senses = stages.iter().any(|s| *s != "abstract");
     let senses = needs_senses.then(|| train_senses(args.training_seed, &setup.sim));
     let mut jobs: Vec<(Kind, usize, u64)> = Vec::new();
@@ -573,6 +641,7 @@ fn main() {
                         senses.as_ref(),
                         &setup,
                         args.preset,
+                        args.trial_rule,
                     );
                     done.lock().expect("no worker panicked").push((i, runs));
                     bar.inc(1);
@@ -581,7 +650,11 @@ fn main() {
         }
     });
     bar.finish_and_clear();
-    println!("preset: {}\n", args.preset.name());
+    println!(
+        "preset: {}, trial rule: {}\n",
+        args.preset.name(),
+        args.trial_rule.name()
+    );
     let mut done = done.into_inner().expect("no worker panicked");
     done.sort_by_key(|(i, _)| *i);
     let runs: Vec<Run> = done.into_iter().flat_map(|(_, r)| r).collect();

@@ -501,7 +501,7 @@ impl ContinualLearner {
         self.ltm.reset();
         self.stm.reset();
         if let Some(search) = &mut self.search {
-            search.start();
+            search.start_from(trial.episode.start);
         }
         let mut observation = vec![0.0; self.ltm.inputs()];
         let mut next_observation = observation.clone();
@@ -511,6 +511,7 @@ impl ContinualLearner {
             choose,
             memory: Vec::new(),
             poses: Vec::new(),
+            pose: None,
             ltm_out: Vec::new(),
             stm_out: Vec::new(),
             from_ltm: false,
@@ -528,10 +529,11 @@ impl ContinualLearner {
         )
     }
 
-    /// A trial without reward tells the search that its last action failed.
-    fn search_failed(&mut self, rewarded: bool) {
+    /// A trial without reward tells the search that its last action failed (at its place
+    /// too, when the task ended the trial rather than a budget).
+    fn search_failed(&mut self, rewarded: bool, end: TrialEnd) {
         if let Some(search) = self.search.as_mut().filter(|_| !rewarded) {
-            search.failed();
+            search.failed_by(end == TrialEnd::Terminated);
         }
     }
 
@@ -728,6 +730,8 @@ struct ContinualSteps<'a> {
     /// The robot's odometry at each decision, while the task reports it and loops are
     /// erased.
     poses: Vec<Odometry>,
+    /// The odometry of the decision being made, for the search (where the task reports it).
+    pose: Option<Odometry>,
     ltm_out: Vec<f64>,
     stm_out: Vec<f64>,
     from_ltm: bool,
@@ -752,6 +756,7 @@ impl Steps for ContinualSteps<'_> {
     }
 
     fn pose(&mut self, odometry: Odometry) {
+        self.pose = Some(odometry);
         if self.learner.config.erase_loops {
             self.poses.push(odometry);
         }
@@ -770,7 +775,7 @@ impl Steps for ContinualSteps<'_> {
         match &mut l.search {
             None => self.choose.choose(deciding, &mut l.rng),
             Some(search) => {
-                search.observe(observation);
+                search.observe_at(observation, self.pose.take());
                 let mut weights = self.choose.probabilities(deciding);
                 search.restrict(&mut weights);
                 draw_weights(&weights, &mut l.rng)
@@ -860,7 +865,7 @@ impl Steps for ContinualSteps<'_> {
         }
     }
 
-    fn end(&mut self, _end: TrialEnd, rewarded: bool, _last: &[f64]) {
-        self.learner.search_failed(rewarded);
+    fn end(&mut self, end: TrialEnd, rewarded: bool, _last: &[f64]) {
+        self.learner.search_failed(rewarded, end);
     }
 }

@@ -14,11 +14,32 @@
 //! - when every action after a history has failed, the action that led to that history
 //!   failed too.
 //!
+//! Where the task reports the robot's odometry, a history is what the robot can know at the
+//! decision: the trial's history with its loops erased. Under the paper's trial rule a wrong
+//! turn does not end the trial, so two trials almost never share their whole history, and a
+//! memory keyed by it never meets a failure again. A decision made where an earlier decision of
+//! the kept history was made (the same place by odometry, facing the same way, seeing the same:
+//! [`Odometry::same_place`], as [`crate::loops`] erases a success's loops) closes a loop: the
+//! action that closed it led back to an ancestor, so no simple way to the goal takes it after
+//! that history, and it counts as failed there (with everything that led only to failures
+//! since the ancestor); the history is then the ancestor's again. The search becomes a depth
+//! first search over the robot's loop-free ways, and a failure after a way is remembered for
+//! every trial that comes that way, however it wandered before.
+//!
+//! What ended a trial by the task's own logic (a `stop` outside the goal, a collision) is a
+//! fact of the place, not of the way there: in a maze that stays as it is, the same action at
+//! the same place, facing the same way and seeing the same, ends the same. Where the task
+//! reports odometry, such an ending is remembered for the place as well ([`Spot`]), so that
+//! every way that comes there knows it; a way that wandered before is no longer a new
+//! history for it. A budget running out is not such a fact (the wandering before it made it),
+//! so it is remembered for the history only.
+//!
 //! A success clears the memory (the learner's long-term memory has then learned from it, and
 //! the short-term one starts again as its copy). Histories are kept as 64-bit hashes of the
 //! observations' bits and the actions, and the memory holds at most `capacity` of them: when
 //! it is full it starts again empty, so a long search is bounded in memory, not in length.
 
+use crate::env::Odometry;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -34,8 +55,28 @@ struct Known {
     went_on: u64,
 }
 
+/// Where a decision of the running trial was made: the history's hash before its
+/// observation, the observation's own hash, and the robot's odometry.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Place {
+    before: u64,
+    seen: u64,
+    pose: Odometry,
+}
+
+/// A place of a trial (by odometry, relative to the start the trial was reset to) and the
+/// actions that ended a trial there by the task's own logic without reward.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Spot {
+    /// The start state of the trials it was met in (odometry is relative to it).
+    frame: usize,
+    seen: u64,
+    pose: Odometry,
+    failed: u64,
+}
+
 /// The search memory of one learner.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SearchMemory {
     actions: usize,
     capacity: usize,
@@ -44,6 +85,17 @@ pub struct SearchMemory {
     /// and action.
     history: u64,
     path: Vec<(u64, usize)>,
+    /// The places of the decisions in `path` (and of the one being made), while the task
+    /// reports odometry. Only within a trial (a trial starts with none), so not saved: a
+    /// checkpoint is taken between trials.
+    #[serde(skip)]
+    places: Vec<Place>,
+    /// Places where actions ended a trial without reward, whatever the way there.
+    spots: Vec<Spot>,
+    /// The running trial's start state, and the spot of the decision being made.
+    frame: usize,
+    #[serde(skip)]
+    spot: Option<usize>,
 }
 
 /// Mixes `value` into the running hash `h` (the finaliser of SplitMix64 after an add).
@@ -68,6 +120,10 @@ impl SearchMemory {
             known: BTreeMap::new(),
             history: 0,
             path: Vec::new(),
+            places: Vec::new(),
+            spots: Vec::new(),
+            frame: 0,
+            spot: None,
         }
     }
 
@@ -79,34 +135,91 @@ impl SearchMemory {
         }
     }
 
-    /// Histories with something known.
+    /// Histories and places with something known.
     pub fn len(&self) -> usize {
-        self.known.len()
+        self.known.len() + self.spots.len()
     }
 
     /// Whether nothing is known.
     pub fn is_empty(&self) -> bool {
-        self.known.is_empty()
+        self.known.is_empty() && self.spots.is_empty()
     }
 
     /// Forgets everything (after a success).
     pub fn clear(&mut self) {
         self.known.clear();
-        self.path.clear();
-        self.history = 0;
+        self.spots.clear();
+        self.start();
     }
 
     /// A trial starts: its history is empty.
     pub fn start(&mut self) {
         self.history = 0;
         self.path.clear();
+        self.places.clear();
+        self.spot = None;
     }
 
-    /// The observation the next decision is made on.
+    /// A trial starts from the task's start state `start` (the places a task's odometry
+    /// gives are relative to it).
+    pub fn start_from(&mut self, start: usize) {
+        self.start();
+        self.frame = start;
+    }
+
+    /// The observation the next decision is made on (in a task without odometry).
     pub fn observe(&mut self, observation: &[f64]) {
-        for v in observation {
-            // +0.0 and -0.0 are one observation.
-            self.history = mix(self.history, (v + 0.0).to_bits());
+        self.observe_at(observation, None);
+    }
+
+    /// The observation the next decision is made on, and where the robot is by its own
+    /// odometry (`None` where the task has none). A decision at the place of an earlier
+    /// decision of the kept history, seeing the same, closes a loop: the action that closed
+    /// it has failed after its history, and the history is the earlier decision's again.
+    pub fn observe_at(&mut self, observation: &[f64], pose: Option<Odometry>) {
+        // +0.0 and -0.0 are one observation.
+        let bits = || observation.iter().map(|v| (v + 0.0).to_bits());
+        if let Some(pose) = pose.filter(|_| self.places.len() == self.path.len()) {
+            let seen = bits().fold(0, mix);
+            let earlier = self
+                .places
+                .iter()
+                .position(|p| p.seen == seen && p.pose.same_place(&pose));
+            if let Some(at) = earlier {
+                self.fail_back_to(at);
+                self.history = self.places[at].before;
+                self.path.truncate(at);
+                self.places.truncate(at);
+            }
+            self.places.push(Place {
+                before: self.history,
+                seen,
+                pose,
+            });
+            let frame = self.frame;
+            self.spot = self
+                .spots
+                .iter()
+                .position(|s| s.frame == frame && s.seen == seen && s.pose.same_place(&pose));
+        } else {
+            // A decision without a pose: loops and places can no longer be told.
+            self.places.clear();
+            self.spot = None;
+        }
+        self.history = bits().fold(self.history, mix);
+    }
+
+    /// The last decision led back to the place of decision `at`: its action failed, and so
+    /// does every action since `at` that led only to failures.
+    fn fail_back_to(&mut self, at: usize) {
+        let all = self.all();
+        for k in (at..self.path.len()).rev() {
+            let (history, action) = self.path[k];
+            let known = self.entry(history);
+            known.failed |= 1 << action;
+            if known.failed & all != all {
+                break;
+            }
         }
     }
 
@@ -116,10 +229,9 @@ impl SearchMemory {
     /// gets the smallest positive weight there is, so that restricting never leaves nothing
     /// to choose. If every action has failed, the weights are left as they are.
     pub fn restrict(&self, weights: &mut [f64]) {
-        let Some(known) = self.known.get(&self.history) else {
-            return;
-        };
-        let open = self.all() & !known.failed;
+        let known = self.known.get(&self.history).copied().unwrap_or_default();
+        let at_spot = self.spot.map_or(0, |i| self.spots[i].failed);
+        let open = self.all() & !(known.failed | at_spot);
         if open == 0 {
             return;
         }
@@ -150,11 +262,47 @@ impl SearchMemory {
         }
         self.path.push((self.history, action));
         self.history = mix(self.history, u64::MAX - action as u64);
+        if self.places.len() != self.path.len() {
+            self.places.clear();
+        }
     }
 
     /// The trial ended without reward: its last action failed, and so does every action that
     /// led only to failures.
     pub fn failed(&mut self) {
+        self.failed_by(false);
+    }
+
+    /// [`SearchMemory::failed`], and if the task's own logic ended the trial (`terminated`:
+    /// a `stop` outside the goal, a collision, not a budget), the last action failed at its
+    /// place as well, for every way that comes there.
+    pub fn failed_by(&mut self, terminated: bool) {
+        if terminated
+            && let (Some(&(_, action)), Some(place)) = (self.path.last(), self.places.last())
+            && self.places.len() == self.path.len()
+        {
+            let (frame, seen, pose) = (self.frame, place.seen, place.pose);
+            let found = self
+                .spots
+                .iter()
+                .position(|s| s.frame == frame && s.seen == seen && s.pose.same_place(&pose));
+            let i = match found {
+                Some(i) => i,
+                None => {
+                    if self.spots.len() >= self.capacity {
+                        self.spots.clear();
+                    }
+                    self.spots.push(Spot {
+                        frame,
+                        seen,
+                        pose,
+                        failed: 0,
+                    });
+                    self.spots.len() - 1
+                }
+            };
+            self.spots[i].failed |= 1 << action;
+        }
         let all = self.all();
         while let Some((history, action)) = self.path.pop() {
             let known = self.entry(history);
@@ -163,6 +311,7 @@ impl SearchMemory {
                 break;
             }
         }
+        self.places.truncate(self.path.len());
     }
 
     fn entry(&mut self, history: u64) -> &mut Known {
