@@ -122,6 +122,10 @@ pub struct ContinualConfig {
 pub struct SearchConfig {
     /// The most trial histories remembered (the memory starts again empty when full).
     pub capacity: usize,
+    /// Where the task reports odometry, know a decision by its place (facing the same way,
+    /// seeing the same) rather than by the trial's loop-erased history: the search is then a
+    /// depth first search of the maze's places ([`crate::search`]).
+    pub by_place: bool,
 }
 
 /// The most successes LTM may keep (each is a stored trial replayed after every success).
@@ -133,7 +137,10 @@ pub const MAX_SEARCH_CAPACITY: usize = 1 << 24;
 impl Default for SearchConfig {
     /// 65,536 histories.
     fn default() -> Self {
-        SearchConfig { capacity: 1 << 16 }
+        SearchConfig {
+            capacity: 1 << 16,
+            by_place: true,
+        }
     }
 }
 
@@ -428,7 +435,7 @@ impl ContinualLearner {
             stm: ltm.clone(),
             search: config
                 .search
-                .map(|s| SearchMemory::new(ltm.outputs(), s.capacity)),
+                .map(|s| SearchMemory::new(ltm.outputs(), s.capacity).by_place(s.by_place)),
             ltm,
             rng,
             replays: VecDeque::new(),

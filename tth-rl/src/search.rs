@@ -96,7 +96,13 @@ pub struct SearchMemory {
     frame: usize,
     #[serde(skip)]
     spot: Option<usize>,
+    /// Key decisions by their place (where the task reports odometry) rather than by the
+    /// loop-erased history.
+    by_place: bool,
 }
+
+/// Mixed with a spot's index to make its key (so that place keys and history hashes differ).
+const PLACE_TAG: u64 = 0x504C_4143_4500_0000;
 
 /// Mixes `value` into the running hash `h` (the finaliser of SplitMix64 after an add).
 fn mix(h: u64, value: u64) -> u64 {
@@ -124,7 +130,15 @@ impl SearchMemory {
             spots: Vec::new(),
             frame: 0,
             spot: None,
+            by_place: false,
         }
+    }
+
+    /// The same memory keying decisions by their place where the task reports odometry
+    /// ([`SearchConfig::by_place`](crate::continual::SearchConfig::by_place)).
+    pub fn by_place(mut self, by_place: bool) -> Self {
+        self.by_place = by_place;
+        self
     }
 
     fn all(&self) -> u64 {
@@ -196,17 +210,42 @@ impl SearchMemory {
                 seen,
                 pose,
             });
-            let frame = self.frame;
-            self.spot = self
-                .spots
-                .iter()
-                .position(|s| s.frame == frame && s.seen == seen && s.pose.same_place(&pose));
+            self.spot = Some(self.spot_of(seen, pose));
+            if self.by_place {
+                // The decision is known by its place alone: the history is the place's.
+                self.history = mix(PLACE_TAG, self.spot.unwrap_or(0) as u64);
+                return;
+            }
         } else {
             // A decision without a pose: loops and places can no longer be told.
             self.places.clear();
             self.spot = None;
         }
         self.history = bits().fold(self.history, mix);
+    }
+
+    /// The spot of the place `pose` seeing `seen` in this trial's frame (a new one if it is
+    /// not known yet; all are forgotten when `capacity` are known).
+    fn spot_of(&mut self, seen: u64, pose: Odometry) -> usize {
+        let frame = self.frame;
+        let found = self
+            .spots
+            .iter()
+            .position(|s| s.frame == frame && s.seen == seen && s.pose.same_place(&pose));
+        found.unwrap_or_else(|| {
+            if self.spots.len() >= self.capacity {
+                // Place keys name spots by index: both go together.
+                self.spots.clear();
+                self.known.clear();
+            }
+            self.spots.push(Spot {
+                frame,
+                seen,
+                pose,
+                failed: 0,
+            });
+            self.spots.len() - 1
+        })
     }
 
     /// The last decision led back to the place of decision `at`: its action failed, and so
@@ -278,30 +317,17 @@ impl SearchMemory {
     /// place as well, for every way that comes there.
     pub fn failed_by(&mut self, terminated: bool) {
         if terminated
-            && let (Some(&(_, action)), Some(place)) = (self.path.last(), self.places.last())
-            && self.places.len() == self.path.len()
+            && !self.by_place
+            && let (Some(&(_, action)), Some(&spot)) = (self.path.last(), self.spot.as_ref())
         {
-            let (frame, seen, pose) = (self.frame, place.seen, place.pose);
-            let found = self
-                .spots
-                .iter()
-                .position(|s| s.frame == frame && s.seen == seen && s.pose.same_place(&pose));
-            let i = match found {
-                Some(i) => i,
-                None => {
-                    if self.spots.len() >= self.capacity {
-                        self.spots.clear();
-                    }
-                    self.spots.push(Spot {
-                        frame,
-                        seen,
-                        pose,
-                        failed: 0,
-                    });
-                    self.spots.len() - 1
-                }
-            };
-            self.spots[i].failed |= 1 << action;
+            self.spots[spot].failed |= 1 << action;
+        }
+        if self.by_place && !terminated && self.spot.is_some() {
+            // A budget ran out: no action of the way is to blame (the loops on it are
+            // failed already), and the places it reached stay open.
+            self.path.clear();
+            self.places.clear();
+            return;
         }
         let all = self.all();
         while let Some((history, action)) = self.path.pop() {
