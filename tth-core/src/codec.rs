@@ -15,9 +15,9 @@ use serde::de::DeserializeOwned;
 /// memory, kept successes and bounded replays (`tth paper` checkpoints). Version 5: trial
 /// records say in the task's words how a trial ended, a paper run names its environment,
 /// replay reports carry their sizes and the loops erased, and the continual learner's
-/// configuration whether it erases loops. Version 6: the continual learner's search memory
+/// configuration whether it erases loops. Version 7: the continual learner's search memory
 /// keeps the places where an action ended a trial (and the start its trials are reset to).
-pub(crate) const FORMAT_VERSION: u32 = 6;
+pub(crate) const FORMAT_VERSION: u32 = 7;
 
 fn config() -> bincode::config::Configuration {
     bincode::config::standard()

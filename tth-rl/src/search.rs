@@ -428,6 +428,91 @@ mod tests {
         assert_eq!(w, vec![0.4, 0.6]);
     }
 
+    fn at(x: f64, quarter_turns: i32) -> Option<Odometry> {
+        Some(Odometry {
+            x,
+            y: 0.0,
+            heading: f64::from(quarter_turns) * std::f64::consts::FRAC_PI_2,
+            resolution: 0.5,
+        })
+    }
+
+    fn weights_at(m: &SearchMemory) -> Vec<f64> {
+        let mut w = vec![0.25; 4];
+        m.restrict(&mut w);
+        w
+    }
+
+    #[test]
+    fn by_place_a_failure_is_known_on_every_way_there_and_loops_fail_what_closed_them() {
+        let mut m = SearchMemory::new(4, 100).by_place(true);
+        // Trial 1: at A (x 0) action 0 goes on to B (x 1), where action 3 (`stop`) ends the
+        // trial without reward.
+        m.start_from(0);
+        m.observe_at(&[1.0], at(0.0, 0));
+        m.acted(0, true);
+        m.observe_at(&[2.0], at(1.0, 0));
+        m.acted(3, false);
+        m.failed_by(true);
+        // Trial 2 comes to B another way: at A action 1 turns (a new heading), action 2
+        // turns back (A again: a loop, so action 2 after the turn fails), then action 0 to B.
+        m.start_from(0);
+        m.observe_at(&[1.0], at(0.0, 0));
+        assert_eq!(
+            weights_at(&m),
+            [0.25, 0.0, 0.0, 0.0],
+            "the way on is preferred"
+        );
+        m.acted(1, true);
+        m.observe_at(&[3.0], at(0.0, 1));
+        m.acted(2, true);
+        m.observe_at(&[1.0], at(0.0, 0));
+        m.acted(0, true);
+        m.observe_at(&[2.0], at(1.0, 0));
+        // `stop` failed at B, whatever the way there was.
+        assert_eq!(weights_at(&m), [0.25, 0.25, 0.25, 0.0]);
+        // The budget runs out: no action is to blame.
+        m.acted(0, true);
+        m.failed_by(false);
+        m.start_from(0);
+        m.observe_at(&[3.0], at(0.0, 1));
+        // After the turn at A, turning back (which closed a loop) is out.
+        assert_eq!(weights_at(&m), [0.25, 0.25, 0.0, 0.25]);
+        // Another start state is another frame: nothing is known there yet.
+        m.start_from(1);
+        m.observe_at(&[2.0], at(1.0, 0));
+        assert_eq!(weights_at(&m), [0.25; 4]);
+        // Without odometry, histories are the whole trial's, as before.
+        m.start_from(0);
+        m.observe(&[2.0]);
+        assert_eq!(weights_at(&m), [0.25; 4]);
+    }
+
+    #[test]
+    fn by_history_loops_are_erased_and_task_endings_are_known_by_place() {
+        let mut m = SearchMemory::new(4, 100);
+        m.start_from(0);
+        m.observe_at(&[1.0], at(0.0, 0));
+        m.acted(1, true);
+        m.observe_at(&[3.0], at(0.0, 1));
+        m.acted(2, true);
+        // Back at the first place: the history is the first decision's again, and the turn
+        // back after the turn failed.
+        m.observe_at(&[1.0], at(0.0, 0));
+        assert_eq!(weights_at(&m), [0.0, 0.25, 0.0, 0.0]);
+        m.acted(1, true);
+        m.observe_at(&[3.0], at(0.0, 1));
+        assert_eq!(weights_at(&m), [0.25, 0.25, 0.0, 0.25]);
+        m.acted(3, false);
+        m.failed_by(true);
+        // `stop` after the turn is out at that place, reached by another history too.
+        m.start_from(0);
+        m.observe_at(&[5.0], at(2.0, 0));
+        m.acted(0, true);
+        m.observe_at(&[3.0], at(0.0, 1));
+        assert_eq!(weights_at(&m), [0.25, 0.25, 0.25, 0.0]);
+    }
+
     #[test]
     fn the_memory_is_bounded_and_cleared() {
         let mut m = SearchMemory::new(4, 3);

@@ -32,7 +32,10 @@ fn every_setting_the_plan_check_skipped_is_refused() {
             c.continual.stm_learning_rate = Some(f64::NAN)
         }),
         ("continual", |c| {
-            c.continual.search = Some(tth_rl::continual::SearchConfig { capacity: 0 })
+            c.continual.search = Some(tth_rl::continual::SearchConfig {
+                capacity: 0,
+                ..Default::default()
+            })
         }),
         ("utilities_growth", |c| c.utilities_growth.sigma = f64::NAN),
         ("imitation", |c| {
