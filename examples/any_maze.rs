@@ -36,7 +36,8 @@ use tth_maze::GridEnv;
 use tth_maze::family::{Change, Kind, generate_family};
 use tth_maze::rule::TrialRule;
 use tth_maze::{Maze, plan};
-use tth_path::PathTask;
+use tth_path::{PathEnv, PathTask};
+use tth_rl::Environment;
 use tth_rl::{PhasedRun, Preset};
 
 #[derive(Debug, Parser)]
@@ -205,8 +206,9 @@ fn record(
     }
 }
 
-/// The paper on the grids themselves under `rule` (as `tth paper --env abstract`), each
-/// behaviour timed as the simulated robot's.
+/// The paper as `tth paper --env abstract` runs it under `rule`: on the grids themselves
+/// under the paper's rule, each behaviour timed as the simulated robot's; on the
+/// decision-level tasks of the grids under `no-progress`.
 fn abstract_run(
     original: &Maze,
     changed: &Maze,
@@ -215,12 +217,18 @@ fn abstract_run(
     rule: TrialRule,
     sim: &SimConfig,
 ) -> (PhasedRun, Option<(&'static str, String)>) {
-    let first = PathTask::from_maze(original).expect("generated mazes are solvable");
+    let task = |m: &Maze| PathTask::from_maze(m).expect("generated mazes are solvable");
+    let first = task(original);
     let mut run = PhasedRun::new(first.demonstration(), preset.config(), seed);
-    let env = |m: &Maze| GridEnv::new(m.clone(), rule, grid_timing(sim, m.cell_mm));
+    let env = |m: &Maze| -> Box<dyn Environment> {
+        match rule {
+            TrialRule::NoProgress => Box::new(PathEnv::new(task(m))),
+            _ => Box::new(GridEnv::new(m.clone(), rule, grid_timing(sim, m.cell_mm))),
+        }
+    };
     let (mut a, mut b) = (env(original), env(changed));
     while let Some(phase) = run.next_phase() {
-        if let Err(e) = run.advance(&mut a, &mut b) {
+        if let Err(e) = run.advance(a.as_mut(), b.as_mut()) {
             return (run, Some((phase.name(), e.to_string())));
         }
     }
@@ -267,8 +275,7 @@ fn family_runs(
     stages: &[String],
     senses: Option<&(Senses, SensesReport)>,
     setup: &KheperaSetup,
-    preset: Preset,
-    rule: TrialRule,
+    (preset, rule): (Preset, TrialRule),
 ) -> Vec<Run> {
     let on = |s: &str| stages.iter().any(|x| x == s);
     let fam = match generate_family(kind, events, seed) {
@@ -640,8 +647,7 @@ fn main() {
                         &args.stages,
                         senses.as_ref(),
                         &setup,
-                        args.preset,
-                        args.trial_rule,
+                        (args.preset, args.trial_rule),
                     );
                     done.lock().expect("no worker panicked").push((i, runs));
                     bar.inc(1);
