@@ -9,7 +9,9 @@
 //! mean bit-for-bit equal runs. The continual learner's two digests were taken again when
 //! its settings gained `erase_loops` and its replay reports `erased` (this chain has no
 //! odometry, so nothing is erased): with those two fields left out of the text, the digests
-//! are the ones the separate loops gave.
+//! are the ones the separate loops gave. The robust digest was taken again when the search
+//! memory gained its places (`spots`, `frame`, `by_place` in the learner's text; without
+//! odometry the search keys decisions by their history as before).
 
 use tth_rl::prelude::*;
 use tth_rl::windowed::{WindowedConfig, WindowedQ};
@@ -194,7 +196,7 @@ fn the_continual_learner_runs_as_before() {
         ..ContinualConfig::robust()
     };
     let second = digest(&mut ContinualLearner::new(net(), robust, stream(4, 2)).unwrap());
-    assert_eq!([first, second], [2896932906060184417, 6223086645961613452]);
+    assert_eq!([first, second], [2896932906060184417, 2527227805458355602]);
 }
 
 #[test]
