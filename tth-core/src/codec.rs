@@ -16,8 +16,9 @@ use serde::de::DeserializeOwned;
 /// records say in the task's words how a trial ended, a paper run names its environment,
 /// replay reports carry their sizes and the loops erased, and the continual learner's
 /// configuration whether it erases loops. Version 7: a network's configuration has its clock
-/// (every step, or on input changes) and the network which recent steps moved it (6 was
-/// taken by a change made alongside).
+/// (every step, or on input changes) and the network which recent steps moved it, and the
+/// continual learner's search memory keeps the places where an action ended a trial (and the
+/// start its trials are reset to); 6 was never released.
 pub(crate) const FORMAT_VERSION: u32 = 7;
 
 fn config() -> bincode::config::Configuration {
