@@ -8,8 +8,9 @@
 //!
 //! Bootstrapping explores greedily by default: after imitation the net already follows the
 //! teacher's path, and the paper's Fig. 3 shows the utilities of that path only; any
-//! [`ExplorationConfig`] can be chosen instead. It stops at the first solved trial whose
-//! largest chosen-action error is below `tolerance`. A trial that diverges is taken back (the
+//! [`ExplorationConfig`] can be chosen instead. It stops after the first trial after which
+//! the greedy path solves the task with every chosen utility within `tolerance` of its
+//! Q-learning target (judged without learning, so no trial is run only to check). A trial that diverges is taken back (the
 //! network as it was before it) and bootstrapping goes on at half the rate, at most
 //! `rate_restarts` times, each reported.
 //!
@@ -295,7 +296,9 @@ pub struct BootstrapConfig {
     pub exploration: ExplorationConfig,
     /// The most trials.
     pub max_trials: usize,
-    /// Converged: a solved trial whose chosen actions' errors are all below this.
+    /// Converged: after a trial, the greedy path solves the task and every action it takes
+    /// is within this of its Q-learning target ([`Rollout::td_error`]), judged without
+    /// learning.
     pub tolerance: f64,
     /// Experience replay and lesson replay after each trial (none in the paper).
     pub replay: ReplayConfig,
@@ -352,7 +355,8 @@ impl ImitationOutcome {
 pub struct BootstrapOutcome {
     /// Every trial.
     pub log: TrialLog,
-    /// The trial after which the utilities had converged.
+    /// The trial after which the utilities had converged (the last trial run): the trials
+    /// bootstrapping needed, none of them a check.
     pub converged_at: Option<usize>,
     /// Diverging trials taken back (each halved the rate).
     pub rate_restarts: usize,
@@ -473,9 +477,11 @@ pub fn bootstrap_phase(
             }
             Err(e) => return Err(e.into()),
         };
-        let done = record.solved && record.largest_error < config.tolerance;
         log.push(record);
-        if done {
+        // Judged on the greedy path after the trial, without learning: running one more trial
+        // to see its errors small would count a trial that only checks.
+        let path = learner.greedy(env, Episode::default(), config.q.max_steps)?;
+        if path.solved && path.td_error(config.q.gamma) < config.tolerance {
             converged_at = Some(trial);
             break;
         }

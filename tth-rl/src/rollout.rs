@@ -53,6 +53,23 @@ impl Rollout {
         self.rows.iter().map(|r| r.outputs[r.action]).collect()
     }
 
+    /// The largest temporal-difference error of the actions taken, each against its reward
+    /// plus `gamma` times the best utility of the next decision (its reward alone at the last):
+    /// how far the path's utilities are from being their own Q-learning targets, judged
+    /// without learning. A path cut short before its end is judged as if it ended there.
+    pub fn td_error(&self, gamma: f64) -> f64 {
+        let rows = &self.rows;
+        rows.iter()
+            .enumerate()
+            .map(|(t, r)| {
+                let next = rows.get(t + 1).map_or(0.0, |n| {
+                    n.outputs.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+                });
+                (r.reward + gamma * next - r.outputs[r.action]).abs()
+            })
+            .fold(0.0, f64::max)
+    }
+
     /// The outputs at each decision.
     pub fn outputs(&self) -> Vec<Vec<f64>> {
         self.rows.iter().map(|r| r.outputs.clone()).collect()

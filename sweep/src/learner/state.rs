@@ -61,20 +61,6 @@ fn row(t: &TrialRecord) -> TrialRow {
     TrialRow(t.step_count, t.reward, t.high_level_units, t.largest_error)
 }
 
-/// The largest TD error along a greedy path, judged without learning.
-fn greedy_td_error(rollout: &Rollout, gamma: f64) -> f64 {
-    let rows = &rollout.rows;
-    rows.iter()
-        .enumerate()
-        .map(|(t, r)| {
-            let next = rows.get(t + 1).map_or(0.0, |n| {
-                n.outputs.iter().copied().fold(f64::NEG_INFINITY, f64::max)
-            });
-            (r.reward + gamma * next - r.outputs[r.action]).abs()
-        })
-        .fold(0.0, f64::max)
-}
-
 /// Errors of the learners, as text for the record.
 fn text(e: impl std::fmt::Display) -> String {
     e.to_string()
@@ -162,7 +148,7 @@ impl LearnerState {
         let gamma = self.spec.phases.bootstrap.q.gamma;
         let converged = path.solved
             && (matches!(self.body, Body::Table(_) | Body::Window(_))
-                || greedy_td_error(&path, gamma) < tolerance);
+                || path.td_error(gamma) < tolerance);
         Ok((path.solved, converged))
     }
 

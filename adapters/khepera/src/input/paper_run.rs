@@ -183,10 +183,9 @@ impl Check<'_> {
             )?;
             self.units("bootstrapping", &outcome.log, units, net)?;
             self.ensure(
-                outcome.converged_at.is_none_or(|t| {
-                    (1..=n).contains(&t) && outcome.log.trials[t - 1].largest_error < boot.tolerance
-                }),
-                || "bootstrapping converged at a trial that did not converge".into(),
+                // The phase stops after the trial its utilities converged after.
+                outcome.converged_at.is_none_or(|t| t == n),
+                || "bootstrapping converged at a trial that is not its last".into(),
             )?;
             self.rollout("bootstrapping", &outcome.rollout, net, boot.q.max_steps)?;
             units = net.high_level_units();
