@@ -46,7 +46,8 @@ fn abstract_run_prints_the_tables_and_writes_the_report() {
     assert_eq!(report["imitation"]["events"][1]["action"], "turn_right");
     assert_eq!(report["imitation"]["outputs"].as_array().unwrap().len(), 7);
     assert_eq!(report["bootstrap"]["high_level_units"], 5);
-    assert!(report["bootstrap"]["trials"].as_u64().unwrap() <= 15);
+    // "in less than 15 trials".
+    assert!(report["bootstrap"]["trials"].as_u64().unwrap() < 15);
     assert_eq!(report["bootstrap"]["outputs"].as_array().unwrap().len(), 7);
     let adaptation = &report["adaptation"];
     assert_eq!(adaptation["solves_original"], true);
@@ -262,6 +263,13 @@ fn the_default_abstract_run_is_the_papers_rule_on_the_shipped_grids() {
     let (adapt_len, adapt_off) = off_geometric("adaptation");
     assert!(adapt_len == 8 && adapt_off <= 0.01, "{adapt_len} {adapt_off}");
     assert_eq!(report["bootstrap"]["high_level_units"], 5);
+    // "in less than 15 trials", every trial counted a learning trial.
+    let boot_trials = report["bootstrap"]["trials"].as_u64().unwrap();
+    assert!(boot_trials < 15, "{boot_trials} bootstrapping trials");
+    assert_eq!(
+        report["bootstrap"]["trial_list"].as_array().unwrap().len() as u64,
+        boot_trials
+    );
     assert_eq!(report["adaptation"]["high_level_units"], 5);
     assert_eq!(report["adaptation"]["solves_original"], true);
 }

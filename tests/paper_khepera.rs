@@ -162,6 +162,13 @@ fn the_default_run_reproduces_the_papers_tables_through_the_binary() {
     assert!(r["imitation"]["epochs"].as_u64().unwrap() < 30);
     assert_eq!(r["imitation"]["high_level_units"], 3);
     assert_eq!(r["bootstrap"]["high_level_units"], 5);
+    // Fig. 3 "in less than 15 trials": the count is every trial run, none only a check.
+    let boot_trials = r["bootstrap"]["trials"].as_u64().unwrap();
+    assert!(boot_trials < 15, "{boot_trials} bootstrapping trials");
+    assert_eq!(
+        r["bootstrap"]["trial_list"].as_array().unwrap().len() as u64,
+        boot_trials
+    );
     let boot = numbers(&r["bootstrap"]["chosen_utilities"]);
     assert!(
         within(&boot, &FIG3, 0.03) && off_geometric(&boot) <= 0.01,
@@ -391,8 +398,10 @@ fn under_the_papers_trial_rule_figs_2_3_and_6_hold_at_0_01_in_ten_of_ten_seeds()
             "seed {seed}: bootstrap {boot:?}"
         );
         assert!(
-            outcome.bootstrap.converged_at.is_some_and(|t| t <= 15),
-            "seed {seed}"
+            // "in less than 15 trials", every one of them a learning trial.
+            outcome.bootstrap.converged_at.is_some_and(|t| t < 15),
+            "seed {seed}: {:?}",
+            outcome.bootstrap.converged_at
         );
         // Fig. 6: no new unit, the eight decisions of the paper, within 0.01, and Fig. 1 still
         // solved.

@@ -47,7 +47,8 @@ fn bootstrapping_reproduces_fig3() {
     let (outcome, report) = run_paper(&PathTask::fig1(), &PathTask::fig5(), &config, 1).unwrap();
     let boot = &outcome.bootstrap;
     let trials = boot.converged_at.expect("Q-learning converged");
-    assert!(trials <= 15, "{trials} trials");
+    // The paper: "converges very quickly in less than 15 trials".
+    assert!(trials < 15, "{trials} trials");
     assert_eq!(
         boot.log.units().first(),
         Some(&3),
@@ -190,10 +191,10 @@ fn golden_seed_1() {
     )
     .unwrap();
     assert_eq!(report.imitation.epochs, 13);
-    assert_eq!(report.bootstrap.trials, 15);
+    assert_eq!(report.bootstrap.trials, 14);
     assert_eq!(
         report.bootstrap.units,
-        [3, 3, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5]
+        [3, 3, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5]
     );
     assert_eq!(report.adaptation.trials, 9);
     assert_eq!(
@@ -208,7 +209,7 @@ fn golden_seed_1() {
     };
     assert_eq!(
         round(&report.bootstrap.chosen_utilities),
-        [0.57, 0.63, 0.68, 0.76, 0.83, 0.91, 1.0]
+        [0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.0]
     );
     assert_eq!(
         round(&report.adaptation.chosen_utilities),
