@@ -117,11 +117,15 @@ fn main() {
         );
     }
     let old = first(&fig1_trace, |t| t.solved && t.online_error < tolerance);
-    let new = first(&fig1_trace, |t| t.greedy_solved && t.greedy_error < tolerance);
+    let new = first(&fig1_trace, |t| {
+        t.greedy_solved && t.greedy_error < tolerance
+    });
     println!("counted on a trial's own errors: {old:?}; on the greedy path after a trial: {new:?}");
 
     println!("\nGenerated originals, every kind, family seeds 1-5, run seed 1:");
-    println!("events  mazes  own errors (median, range)  greedy after (median, range)  dev<=0.01  units added (median, range)");
+    println!(
+        "events  mazes  own errors (median, range)  greedy after (median, range)  dev<=0.01  units added (median, range)"
+    );
     for events in [4, 6, 8, 10, 12, 14, 16] {
         let (mut olds, mut news, mut added) = (Vec::new(), Vec::new(), Vec::new());
         let (mut mazes, mut close) = (0, 0);
