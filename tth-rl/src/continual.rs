@@ -461,6 +461,22 @@ impl ContinualLearner {
         Ok(())
     }
 
+    /// Applies one structure change to both memories alike (a unit added in mid-life,
+    /// [`crate::midlife`]) and starts the search's memory again for the new actions (its
+    /// histories are of the old action set).
+    pub(crate) fn change_structure(
+        &mut self,
+        change: impl Fn(&mut Tth) -> Result<()>,
+    ) -> Result<()> {
+        change(&mut self.ltm)?;
+        change(&mut self.stm)?;
+        self.search = self
+            .config
+            .search
+            .map(|s| SearchMemory::new(self.ltm.outputs(), s.capacity));
+        Ok(())
+    }
+
     /// The long-term memory: the network that has learned from successes only.
     pub fn ltm(&self) -> &Tth {
         &self.ltm

@@ -28,6 +28,8 @@
 //! - [`record`]: trial records (summaries, per-step records on request) and measures.
 //! - [`rollout`]: the greedy path (the network untouched) and the paper's table layout.
 //! - [`phases`]: the three phases (imitation, bootstrapping, adaptation) as one runner.
+//! - [`midlife`]: a new action in mid-life, and the check that every learned greedy path
+//!   is unchanged by it.
 //! - [`progress`]: the same phases one at a time, resumable after any of them.
 //! - [`report`]: the `tth paper --json` report.
 //! - [`error`]: the crate's error type.
@@ -89,6 +91,7 @@ pub mod explore;
 pub mod imitation;
 pub mod limits;
 pub mod loops;
+pub mod midlife;
 pub mod phases;
 pub mod policy;
 pub mod pomdp;

@@ -11,6 +11,7 @@
 
 use super::grid::{Heading, Maze, Pos};
 use super::plan::{sensation_at, turned};
+use crate::added::AddedAction;
 use crate::rule::{TrialEnding, TrialRule};
 use crate::vocab::{Action, Sensation};
 use tth_rl::env::{EnvError, Environment, Episode, Odometry, Outcome, Space, check_start};
@@ -45,6 +46,8 @@ pub struct GridEnv {
     /// The robot's dead reckoning since the reset, from its own moves: cells along and to
     /// the left of the start heading, and the quarter turns made (never the cell it is in).
     odo: (f64, f64, i32),
+    /// Behaviours gained in mid-life ([`GridEnv::add_action`]), action indices 4 on.
+    added: Vec<AddedAction>,
 }
 
 impl GridEnv {
@@ -62,7 +65,40 @@ impl GridEnv {
             steps: 0.0,
             ending: None,
             odo: (0.0, 0.0, 0),
+            added: Vec::new(),
         }
+    }
+
+    /// Gives the robot a new behaviour in mid-life and returns its action index (after the
+    /// paper's four and any added before). The paper's actions keep their indices and their
+    /// effects, so a network that learned here keeps its meaning with one output more. An
+    /// action already added keeps its index.
+    pub fn add_action(&mut self, action: AddedAction) -> usize {
+        let k = match self.added.iter().position(|&a| a == action) {
+            Some(k) => k,
+            None => {
+                self.added.push(action);
+                self.added.len() - 1
+            }
+        };
+        Action::ALL.len() + k
+    }
+
+    /// `self` with `actions` added, in order.
+    pub fn with_actions(mut self, actions: &[AddedAction]) -> Self {
+        for &a in actions {
+            self.add_action(a);
+        }
+        self
+    }
+
+    /// The behaviours added in mid-life, in action-index order.
+    pub fn added_actions(&self) -> &[AddedAction] {
+        &self.added
+    }
+
+    fn actions(&self) -> usize {
+        Action::ALL.len() + self.added.len()
     }
 
     pub fn maze(&self) -> &Maze {
@@ -96,8 +132,7 @@ impl GridEnv {
     /// Where `action` from `p` facing `h` leads: the next decision point and the cells
     /// travelled. A turn is made in place before the way is tried; a way blocked at once
     /// leaves the robot in `p` (turned), as the simulator's behaviours do.
-    fn drive(&self, p: Pos, h: Heading, action: Action) -> (Pos, Heading, usize) {
-        let h2 = turned(h, action);
+    fn drive(&self, p: Pos, h2: Heading) -> (Pos, Heading, usize) {
         let mut q = p;
         let mut cells = 0;
         while self.maze.open(q, h2) {
@@ -121,13 +156,13 @@ impl Environment for GridEnv {
     }
 
     fn action_space(&self) -> Space {
-        Space::Discrete {
-            n: Action::ALL.len(),
-        }
+        Space::Discrete { n: self.actions() }
     }
 
     fn action_names(&self) -> Vec<String> {
-        Action::ALL.iter().map(|a| a.name().to_string()).collect()
+        let paper = Action::ALL.iter().map(|a| a.name());
+        let added = self.added.iter().map(|a| a.name());
+        paper.chain(added).map(str::to_string).collect()
     }
 
     fn reset(&mut self, episode: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
@@ -143,15 +178,22 @@ impl Environment for GridEnv {
     }
 
     fn step(&mut self, action: usize, observation: &mut [f64]) -> Result<Outcome, EnvError> {
-        let Some(a) = Action::from_index(action) else {
-            return Err(EnvError::InvalidAction {
-                action,
-                actions: Action::ALL.len(),
-            });
+        // A paper's action, or (`Err`) an added one.
+        let a = match Action::from_index(action) {
+            Some(a) => Ok(a),
+            None => match self.added.get(action - Action::ALL.len()) {
+                Some(&added) => Err(added),
+                None => {
+                    return Err(EnvError::InvalidAction {
+                        action,
+                        actions: self.actions(),
+                    });
+                }
+            },
         };
         let (p, h) = self.at.ok_or(EnvError::EpisodeOver)?;
         self.decisions += 1;
-        if a == Action::Stop {
+        if a == Ok(Action::Stop) {
             self.at = None;
             let goal = self.maze.is_goal(p);
             self.ending = Some(if goal {
@@ -162,13 +204,20 @@ impl Environment for GridEnv {
             observation.copy_from_slice(&self.last.one_hot());
             return Ok(Outcome::new(if goal { 1.0 } else { 0.0 }, true));
         }
-        let (q, h2, cells) = self.drive(p, h, a);
-        let turns = usize::from(h2 != h);
-        self.odo.2 += match a {
-            Action::TurnLeft => 1,
-            Action::TurnRight => -1,
-            _ => 0,
+        let (h2, quarter) = match a {
+            Ok(a) => (
+                turned(h, a),
+                match a {
+                    Action::TurnLeft => 1,
+                    Action::TurnRight => -1,
+                    _ => 0,
+                },
+            ),
+            Err(added) => (added.heading(h), added.quarter_turns()),
         };
+        let (q, h2, cells) = self.drive(p, h2);
+        let turns = quarter.unsigned_abs() as usize;
+        self.odo.2 += quarter;
         let facing = f64::from(self.odo.2) * std::f64::consts::FRAC_PI_2;
         self.odo.0 += cells as f64 * facing.cos().round();
         self.odo.1 += cells as f64 * facing.sin().round();
@@ -299,5 +348,49 @@ mod tests {
         let out = run(&mut env, &[TurnLeft, TurnLeft, TurnLeft]);
         assert!(!out[1].1.ended() && out[2].1.truncated);
         assert_eq!(env.trial_ending(), Some(TrialEnding::TimeBudget));
+    }
+
+    #[test]
+    fn turn_back_is_a_fifth_action_that_two_turns_cannot_replace_under_no_progress() {
+        use Action::*;
+        // The start faces the dead end: the way to the goal is behind.
+        let maze = parse_maze("heading = south\n---\n#####\n#G..#\n##.##\n##S##\n#####\n").unwrap();
+        let mut env = GridEnv::new(maze.clone(), TrialRule::NoProgress, TIMING);
+        let mut obs = [0.0; 4];
+        env.reset(Episode::default(), &mut obs).unwrap();
+        assert!(matches!(
+            env.step(4, &mut obs),
+            Err(EnvError::InvalidAction { actions: 4, .. })
+        ));
+        // A quarter turn in the corridor faces a wall: no progress ends the trial.
+        run(&mut env, &[TurnLeft]);
+        assert_eq!(env.trial_ending(), Some(TrialEnding::NoProgress));
+        assert_eq!(env.add_action(AddedAction::TurnBack), 4);
+        assert_eq!(env.add_action(AddedAction::TurnBack), 4, "added once");
+        assert_eq!(env.action_space(), Space::Discrete { n: 5 });
+        assert_eq!(env.action_names()[4], "turn_back");
+        check_environment(|| env.clone(), &[0, 4]);
+        env.reset(Episode::default(), &mut obs).unwrap();
+        let o = env.step(4, &mut obs).unwrap();
+        assert!(!o.ended());
+        assert_eq!(env.position(), Some(((1, 2), Heading::North)));
+        let odo = env.odometry().unwrap();
+        assert_eq!(
+            (odo.x, odo.y),
+            (-2.0, 0.0),
+            "two cells back along the start heading"
+        );
+        assert_eq!(
+            env.steps(),
+            2.0 * 30.0 + 2.0 * 10.0,
+            "two quarter turns' time"
+        );
+        env.step(TurnLeft.index(), &mut obs).unwrap();
+        let o = env.step(Stop.index(), &mut obs).unwrap();
+        assert_eq!(o, Outcome::new(1.0, true));
+        assert!(matches!(
+            env.step(5, &mut obs),
+            Err(EnvError::InvalidAction { actions: 5, .. })
+        ));
     }
 }

@@ -1,7 +1,8 @@
 //! The paper's maze world, which the decision-level path task and the simulated robot both
 //! build on:
 //!
-//! - [`vocab`]: the paper's sensations and actions, in the order of the network's units.
+//! - [`vocab`]: the paper's sensations and actions, in the order of the network's units;
+//!   [`added`]: behaviours the robot gains in mid-life, after those.
 //! - [`rule`]: how a trial in a maze ends (the paper's rule or `no-progress`) and the names of
 //!   its endings.
 //! - the grid ([`grid`]), the file format ([`parse`], errors with line and column) and its
@@ -12,6 +13,7 @@
 //!   and a number of events with their changed versions ([`family`]; perception trains on them
 //!   too).
 
+pub mod added;
 pub mod aliasing;
 pub mod env;
 pub mod facts;
@@ -23,6 +25,7 @@ pub mod plan;
 pub mod rule;
 pub mod vocab;
 
+pub use added::AddedAction;
 pub use aliasing::{Aliasing, Conflict, PathEvent, path_events};
 pub use env::{GridEnv, Timing};
 pub use facts::{MazeFacts, facts};
