@@ -21,9 +21,9 @@ use tth_input::Limits;
 use tth_khepera::env::EnvConfig;
 use tth_khepera::paper::{KheperaSetup, MazeText, PaperRun};
 use tth_khepera::run::grid_timing;
-use tth_maze::Maze;
 use tth_maze::TrialRule;
 use tth_maze::vocab::{Action, Sensation};
+use tth_maze::{AddedAction, Maze};
 use tth_path::PathTask;
 use tth_path::paper::vocabulary;
 use tth_path::paper::{run_paper, run_paper_on_grid};
@@ -105,6 +105,24 @@ fn rule_header(rule: TrialRule) -> String {
     }
 }
 
+/// A behaviour added in mid-life (`tth_maze::AddedAction`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum AddedActionArg {
+    /// A half turn on the spot, then on to the next decision point.
+    TurnBack,
+}
+
+impl AddedActionArg {
+    fn action(self) -> AddedAction {
+        match self {
+            AddedActionArg::TurnBack => AddedAction::TurnBack,
+        }
+    }
+}
+
+/// The built-in maze learned after `--add-action`.
+const FIG1_BACK_MAZE: &str = include_str!("../../mazes/fig1-back.maze");
+
 #[derive(Debug, Args)]
 pub struct PaperArgs {
     /// The original maze (a grid, as mazes/fig1.maze; with --env abstract also a task file,
@@ -143,6 +161,16 @@ pub struct PaperArgs {
     /// of its files there.
     #[arg(long, value_name = "DIR")]
     resume: Option<PathBuf>,
+    /// A behaviour added in mid-life, after adaptation (--env abstract, on the maze grids):
+    /// `turn-back`, one behaviour for the two turns of turning round. It joins the network as
+    /// a new output; the greedy paths learned on both mazes are checked unchanged to the bit,
+    /// then the maze of --then is learned with it.
+    #[arg(long, value_enum, value_name = "ACTION", conflicts_with = "resume")]
+    add_action: Option<AddedActionArg>,
+    /// The maze learned after --add-action [default: the built-in mazes/fig1-back.maze, fig1
+    /// started facing its dead end, which under the no-progress rule only turn_back solves].
+    #[arg(long, value_name = "FILE", requires = "add_action")]
+    then: Option<PathBuf>,
     /// The learner's trained senses (written by `tth perception`; default: the built-in ones,
     /// trained with seed 1).
     #[arg(long, value_name = "FILE")]
@@ -219,6 +247,7 @@ fn files(args: &PaperArgs) -> Files {
     let mut files = Files::default()
         .read("--maze", args.maze.as_deref())
         .read("--changed", args.changed.as_deref())
+        .read("--then", args.then.as_deref())
         .read("--perception", args.perception.as_deref())
         .read_in("--resume", args.resume.as_deref(), &checkpoints)
         .write("--json", args.json.as_deref())
@@ -243,6 +272,9 @@ fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
         .map_or(TrialRule::DEFAULT, TrialRuleArg::rule);
     let config = phases_config(args.preset, &limits)?;
     let seed = args.seed.unwrap_or(DEFAULT_SEED);
+    if let Some(action) = args.add_action {
+        return run_added_action(args, action.action(), rule, &config, seed, &limits);
+    }
     // The inputs are read and checked before the directory is taken and the run starts.
     enum Inputs {
         Tasks(PathTask, PathTask),
@@ -303,6 +335,92 @@ fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
     Ok(())
 }
 
+/// A maze grid for `--add-action` (which runs on the grids under either rule): the file's,
+/// or the built-in one; a task file is refused.
+fn read_grid_for_added(
+    path: Option<&Path>,
+    flag: &str,
+    name: &str,
+    builtin: &str,
+    limits: &Limits,
+) -> Result<Maze, CliError> {
+    match path {
+        Some(p) => match read_task(p, limits)? {
+            (_, Some(maze)) => Ok(maze),
+            (_, None) => Err(CliError::BadInput(format!(
+                "{}: {flag} is a task file; --add-action runs on the maze grids (a new behaviour \
+                 changes where the robot goes), so it needs a maze file",
+                p.display()
+            ))),
+        },
+        None => tth_maze::input::parse(name, builtin).map_err(|e| CliError::Failure(e.to_string())),
+    }
+}
+
+/// The paper's report with the mid-life stage's.
+#[derive(Debug, Serialize)]
+struct AddedRunReport<'a> {
+    #[serde(flatten)]
+    paper: &'a PaperReport,
+    added_action: &'a tth_path::added::AddedActionReport,
+}
+
+/// `--add-action`: the paper's run on the grids, then the behaviour added and `--then`
+/// learned with it.
+fn run_added_action(
+    args: &PaperArgs,
+    action: AddedAction,
+    rule: TrialRule,
+    config: &PhasesConfig,
+    seed: u64,
+    limits: &Limits,
+) -> Result<(), CliError> {
+    let grid = |path: Option<&PathBuf>, flag, name, builtin| {
+        read_grid_for_added(path.map(PathBuf::as_path), flag, name, builtin, limits)
+    };
+    let original = grid(args.maze.as_ref(), "--maze", "mazes/fig1.maze", FIG1_MAZE)?;
+    let changed = grid(
+        args.changed.as_ref(),
+        "--changed",
+        "mazes/fig5.maze",
+        FIG5_MAZE,
+    )?;
+    let then = grid(
+        args.then.as_ref(),
+        "--then",
+        "mazes/fig1-back.maze",
+        FIG1_BACK_MAZE,
+    )?;
+    let _lock = args.out.as_deref().map(lock_dir).transpose()?;
+    let timing = grid_timing(&KheperaSetup::default().sim, original.cell_mm);
+    let (outcome, mut report, added, summary) = tth_path::added::run_paper_then_add_action(
+        &original, &changed, &then, action, rule, timing, config, seed,
+    )
+    .map_err(|e| CliError::Failure(format!("the run failed: {e}")))?
+    .ok_or_else(|| CliError::BadInput("the maze has no way from the start to a goal".into()))?;
+    report.trial_rule = Some(rule.name().to_string());
+    note_unit_cap(&report, limits);
+    report.preset = Some(args.preset.name().to_string());
+    let text = rule_header(rule)
+        + &args.preset.header()
+        + &PaperReport::text(&outcome, &report)
+        + &summary.text(&added.rollout);
+    let full = AddedRunReport {
+        paper: &report,
+        added_action: &summary,
+    };
+    let json = serde_json::to_string_pretty(&full)
+        .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;
+    if let Some(dir) = &args.out {
+        write_reports(dir, &json, &text)?;
+    }
+    if let Some(path) = &args.json {
+        write_atomic(path, json.as_bytes())?;
+    }
+    out!("{text}");
+    Ok(())
+}
+
 /// The report and the tables, into the run's directory.
 fn write_reports(dir: &Path, json: &str, text: &str) -> Result<(), CliError> {
     let [report, tables] = REPORTS;
@@ -344,6 +462,12 @@ struct FollowError {
 }
 
 fn run_khepera(args: &PaperArgs) -> Result<(), CliError> {
+    if args.add_action.is_some() {
+        return Err(CliError::BadInput(
+            "--add-action needs --env abstract: the simulator has no turn_back behaviour yet"
+                .into(),
+        ));
+    }
     let started = Instant::now();
     // A new run's trials end by the rule asked for; a resumed run's by its own
     // (`PaperRun::env`, which `worlds` uses).
