@@ -201,7 +201,8 @@ fn read_grid(
             (_, Some(maze)) => Ok(maze),
             (_, None) => Err(CliError::BadInput(format!(
                 "{}: {flag} is a task file, which has only the right path's decisions; the \
-                 paper's trial rule needs the maze grid (or use --trial-rule no-progress)",
+                 paper's trial rule and --add-action need the maze grid (or use --trial-rule \
+                 no-progress without --add-action)",
                 p.display()
             ))),
         },
@@ -266,15 +267,15 @@ fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
                 .into(),
         ));
     }
-    let limits = args.limits.limits();
     let rule = args
         .trial_rule
         .map_or(TrialRule::DEFAULT, TrialRuleArg::rule);
+    if let Some(action) = args.add_action {
+        return run_added_action(args, action.action(), rule);
+    }
+    let limits = args.limits.limits();
     let config = phases_config(args.preset, &limits)?;
     let seed = args.seed.unwrap_or(DEFAULT_SEED);
-    if let Some(action) = args.add_action {
-        return run_added_action(args, action.action(), rule, &config, seed, &limits);
-    }
     // The inputs are read and checked before the directory is taken and the run starts.
     enum Inputs {
         Tasks(PathTask, PathTask),
@@ -335,81 +336,30 @@ fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-/// A maze grid for `--add-action` (which runs on the grids under either rule): the file's,
-/// or the built-in one; a task file is refused.
-fn read_grid_for_added(
-    path: Option<&Path>,
-    flag: &str,
-    name: &str,
-    builtin: &str,
-    limits: &Limits,
-) -> Result<Maze, CliError> {
-    match path {
-        Some(p) => match read_task(p, limits)? {
-            (_, Some(maze)) => Ok(maze),
-            (_, None) => Err(CliError::BadInput(format!(
-                "{}: {flag} is a task file; --add-action runs on the maze grids (a new behaviour \
-                 changes where the robot goes), so it needs a maze file",
-                p.display()
-            ))),
-        },
-        None => tth_maze::input::parse(name, builtin).map_err(|e| CliError::Failure(e.to_string())),
-    }
-}
-
-/// The paper's report with the mid-life stage's.
-#[derive(Debug, Serialize)]
-struct AddedRunReport<'a> {
-    #[serde(flatten)]
-    paper: &'a PaperReport,
-    added_action: &'a tth_path::added::AddedActionReport,
-}
-
-/// `--add-action`: the paper's run on the grids, then the behaviour added and `--then`
-/// learned with it.
-fn run_added_action(
-    args: &PaperArgs,
-    action: AddedAction,
-    rule: TrialRule,
-    config: &PhasesConfig,
-    seed: u64,
-    limits: &Limits,
-) -> Result<(), CliError> {
-    let grid = |path: Option<&PathBuf>, flag, name, builtin| {
-        read_grid_for_added(path.map(PathBuf::as_path), flag, name, builtin, limits)
+/// `--add-action`: the paper's run on the grids under either rule (`tth_path::added`), then
+/// the behaviour added and `--then` learned with it.
+fn run_added_action(args: &PaperArgs, action: AddedAction, rule: TrialRule) -> Result<(), CliError> {
+    let limits = args.limits.limits();
+    let config = phases_config(args.preset, &limits)?;
+    let grid = |path: &Option<PathBuf>, flag, name, builtin| {
+        read_grid(path.as_deref(), flag, name, builtin, &limits)
     };
-    let original = grid(args.maze.as_ref(), "--maze", "mazes/fig1.maze", FIG1_MAZE)?;
-    let changed = grid(
-        args.changed.as_ref(),
-        "--changed",
-        "mazes/fig5.maze",
-        FIG5_MAZE,
-    )?;
-    let then = grid(
-        args.then.as_ref(),
-        "--then",
-        "mazes/fig1-back.maze",
-        FIG1_BACK_MAZE,
-    )?;
+    let original = grid(&args.maze, "--maze", "mazes/fig1.maze", FIG1_MAZE)?;
+    let changed = grid(&args.changed, "--changed", "mazes/fig5.maze", FIG5_MAZE)?;
+    let then = grid(&args.then, "--then", "mazes/fig1-back.maze", FIG1_BACK_MAZE)?;
     let _lock = args.out.as_deref().map(lock_dir).transpose()?;
     let timing = grid_timing(&KheperaSetup::default().sim, original.cell_mm);
-    let (outcome, mut report, added, summary) = tth_path::added::run_paper_then_add_action(
-        &original, &changed, &then, action, rule, timing, config, seed,
+    let seed = args.seed.unwrap_or(DEFAULT_SEED);
+    let mut run = tth_path::added::run_paper_then_add_action(
+        &original, &changed, &then, action, rule, timing, &config, seed,
     )
     .map_err(|e| CliError::Failure(format!("the run failed: {e}")))?
     .ok_or_else(|| CliError::BadInput("the maze has no way from the start to a goal".into()))?;
-    report.trial_rule = Some(rule.name().to_string());
-    note_unit_cap(&report, limits);
-    report.preset = Some(args.preset.name().to_string());
-    let text = rule_header(rule)
-        + &args.preset.header()
-        + &PaperReport::text(&outcome, &report)
-        + &summary.text(&added.rollout);
-    let full = AddedRunReport {
-        paper: &report,
-        added_action: &summary,
-    };
-    let json = serde_json::to_string_pretty(&full)
+    note_unit_cap(&run.report, &limits);
+    run.report.preset = Some(args.preset.name().to_string());
+    let text = rule_header(rule) + &args.preset.header() + &run.text();
+    let json = run
+        .json()
         .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;
     if let Some(dir) = &args.out {
         write_reports(dir, &json, &text)?;

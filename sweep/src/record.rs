@@ -3,8 +3,8 @@
 
 use crate::plan::RunEntry;
 use serde::{Deserialize, Serialize};
-use tth_maze::Aliasing;
 use tth_maze::TrialRule;
+use tth_maze::{AddedAction, Aliasing};
 
 /// The version of the record format; a reader refuses records of a newer one.
 pub const RECORD_FORMAT: u32 = 1;
@@ -178,10 +178,31 @@ pub struct RunRecord {
     /// kept, or a maze without a way to its goal.
     #[serde(default)]
     pub aliasing: Option<Aliasing>,
+    /// The behaviour gained in mid-life, if the plan asked for one: the check that it kept
+    /// every earlier path, and how the paths at the end use it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub added_action: Option<AddedActionRecord>,
     /// Why the run stopped before its last task (numerical trouble, a lost teacher), if it did.
     pub error: Option<String>,
     /// Wall-clock seconds of the whole run.
     pub seconds: f64,
+}
+
+/// What gaining a behaviour in mid-life did to a run. A path that changed is the run's error
+/// (`error`), so a record with this object and no error kept every earlier path to the bit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AddedActionRecord {
+    pub action: AddedAction,
+    /// The task it joined before (0-based).
+    pub before: usize,
+    /// Its output index (0-based; the paper's four are 0-3).
+    pub output: usize,
+    /// The greedy paths of tasks `0..before` compared before and after it joined: every
+    /// decision, reward and old utility the same to the bit, its utility below the chosen one.
+    pub paths_checked: usize,
+    pub decisions_checked: usize,
+    /// Per task, the decisions of the greedy path after the last task that take it.
+    pub uses: Vec<usize>,
 }
 
 impl RunRecord {

@@ -4,8 +4,8 @@
 //! perceives with senses trained once per perception seed and shared by every run.
 
 use crate::learner::LearnerState;
-use crate::plan::{EnvKind, RunSpec};
-use crate::record::{RunRecord, Versions};
+use crate::plan::{EnvKind, MidlifeAction, RunSpec};
+use crate::record::{AddedActionRecord, RunRecord, Versions};
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
@@ -15,7 +15,7 @@ use tth_khepera::run::grid_timing;
 use tth_khepera::senses::{Senses, SensesReport};
 use tth_khepera::training::senses_for;
 use tth_maze::TrialRule;
-use tth_maze::{Aliasing, GridEnv, Maze, parse_maze};
+use tth_maze::{AddedAction, Aliasing, GridEnv, Maze, parse_maze};
 use tth_path::{PathEnv, PathTask};
 use tth_rl::{Demonstration, Environment};
 
@@ -45,20 +45,22 @@ struct Task {
     env: Box<dyn Environment>,
 }
 
-fn tasks(spec: &RunSpec, ctx: &Context) -> Result<Vec<Task>, String> {
+/// The run's tasks, with `added` behaviours gained in mid-life (on the grids).
+fn tasks(spec: &RunSpec, ctx: &Context, added: &[AddedAction]) -> Result<Vec<Task>, String> {
     let e = &spec.entry;
     spec.mazes
         .iter()
         .map(|m| {
             let maze = parse_maze(&m.text).map_err(|err| format!("{}:{err}", m.name))?;
+            let grid = e.add_action.is_some();
             let env: Box<dyn Environment> = match (e.env, e.rule()) {
                 // The decision-level task, as before the grid: any wrong action ends the trial.
-                (EnvKind::Abstract, TrialRule::NoProgress) => Box::new(PathEnv::new(
+                (EnvKind::Abstract, TrialRule::NoProgress) if !grid => Box::new(PathEnv::new(
                     PathTask::from_maze(&maze).ok_or(format!("{}: no way to the goal", m.name))?,
                 )),
                 (EnvKind::Abstract, rule) => {
                     let timing = grid_timing(&ctx.setup.sim, maze.cell_mm);
-                    Box::new(GridEnv::new(maze.clone(), rule, timing))
+                    Box::new(GridEnv::new(maze.clone(), rule, timing).with_actions(added))
                 }
                 (EnvKind::Khepera, rule) => {
                     let senses = ctx.senses(e.perception_seed.unwrap_or(1));
@@ -118,6 +120,7 @@ pub fn run(spec: &RunSpec, plan_hash: &str, ctx: &Context) -> RunRecord {
         relearn: entry.relearn.then(Vec::new),
         relearn_errors: Vec::new(),
         aliasing: aliasing(spec),
+        added_action: None,
         error: None,
         seconds: 0.0,
     };
@@ -128,8 +131,42 @@ pub fn run(spec: &RunSpec, plan_hash: &str, ctx: &Context) -> RunRecord {
     record
 }
 
+/// Gives `learner` the behaviour `add` asks for, the tasks with it, and checks every earlier
+/// task's greedy path unchanged (`tth_rl::midlife::unchanged`); a change is the run's error.
+fn add_action(
+    spec: &RunSpec,
+    ctx: &Context,
+    learner: &mut LearnerState,
+    tasks: &mut Vec<Task>,
+    add: MidlifeAction,
+) -> Result<AddedActionRecord, String> {
+    let earlier = &mut tasks[..add.before];
+    let before = earlier
+        .iter_mut()
+        .map(|t| learner.path(t.env.as_mut()))
+        .collect::<Result<Vec<_>, _>>()?;
+    let output = learner.add_action()?;
+    *tasks = self::tasks(spec, ctx, &[add.action])?;
+    let mut decisions_checked = 0;
+    for (i, (old, t)) in before.iter().zip(tasks.iter_mut()).enumerate() {
+        let now = learner.path(t.env.as_mut())?;
+        tth_rl::midlife::unchanged(old, &now).map_err(|why| {
+            format!("{} added before task {}: task {i}'s greedy path changed: {why}", add.action, add.before)
+        })?;
+        decisions_checked += now.rows.len();
+    }
+    Ok(AddedActionRecord {
+        action: add.action,
+        before: add.before,
+        output,
+        paths_checked: before.len(),
+        decisions_checked,
+        uses: Vec::new(),
+    })
+}
+
 fn go(spec: &RunSpec, ctx: &Context, record: &mut RunRecord) -> Result<(), String> {
-    let mut tasks = tasks(spec, ctx)?;
+    let mut tasks = tasks(spec, ctx, &[])?;
     let e = &spec.entry;
     let mut learner = LearnerState::new(&e.learner, e.seed, e.keep_trials)?;
     for t in tasks.iter_mut() {
@@ -137,6 +174,9 @@ fn go(spec: &RunSpec, ctx: &Context, record: &mut RunRecord) -> Result<(), Strin
     }
     let name = &spec.entry.learner.name;
     for j in 0..tasks.len() {
+        if let Some(add) = e.add_action.filter(|a| a.before == j) {
+            record.added_action = Some(add_action(spec, ctx, &mut learner, &mut tasks, add)?);
+        }
         let started = Instant::now();
         let maze = tasks[j].maze.clone();
         let demo = || demonstration(spec, ctx, &maze);
@@ -167,6 +207,14 @@ fn go(spec: &RunSpec, ctx: &Context, record: &mut RunRecord) -> Result<(), Strin
                 );
             }
             relearn.push(trials);
+        }
+    }
+    if let Some(added) = record.added_action.as_mut() {
+        for t in tasks.iter_mut() {
+            let path = learner.path(t.env.as_mut())?;
+            added
+                .uses
+                .push(path.rows.iter().filter(|r| r.action == added.output).count());
         }
     }
     Ok(())

@@ -41,6 +41,40 @@ pub struct AddedActionReport {
     pub solves_earlier: Vec<bool>,
 }
 
+/// The paper's run on the grids, then the mid-life stage: what `tth paper --add-action` prints
+/// ([`PaperThenAdded::text`]) and writes ([`PaperThenAdded::json`]).
+#[derive(Debug, Clone)]
+pub struct PaperThenAdded {
+    pub outcome: PhasesOutcome,
+    /// The paper's report (the caller may name the preset and the rule in it).
+    pub report: PaperReport,
+    pub added: AddedActionOutcome,
+    pub summary: AddedActionReport,
+}
+
+/// The JSON of [`PaperThenAdded`]: the paper's report with an `added_action` object.
+#[derive(Debug, Serialize)]
+struct PaperThenAddedJson<'a> {
+    #[serde(flatten)]
+    paper: &'a PaperReport,
+    added_action: &'a AddedActionReport,
+}
+
+impl PaperThenAdded {
+    /// The paper's tables, then the mid-life stage's section and its greedy path's table.
+    pub fn text(&self) -> String {
+        PaperReport::text(&self.outcome, &self.report) + &self.summary.text(&self.added.rollout)
+    }
+
+    /// The report as `--json` writes it.
+    pub fn json(&self) -> serde_json::Result<String> {
+        serde_json::to_string_pretty(&PaperThenAddedJson {
+            paper: &self.report,
+            added_action: &self.summary,
+        })
+    }
+}
+
 /// The paper's run on `original` and `changed` under `rule`, then `action` added and `then`
 /// learned with it (at most the adaptation phase's trials). `None` if the original has no
 /// way to a goal.
@@ -54,14 +88,7 @@ pub fn run_paper_then_add_action(
     timing: Timing,
     config: &PhasesConfig,
     seed: u64,
-) -> tth_rl::Result<
-    Option<(
-        PhasesOutcome,
-        PaperReport,
-        AddedActionOutcome,
-        AddedActionReport,
-    )>,
-> {
+) -> tth_rl::Result<Option<PaperThenAdded>> {
     let Some((outcome, report)) = run_paper_on_grid(original, changed, rule, timing, config, seed)?
     else {
         return Ok(None);
@@ -75,7 +102,6 @@ pub fn run_paper_then_add_action(
         .collect::<tth_rl::Result<Vec<Rollout>>>()?;
     let [mut a, mut b] = envs.map(|env| env.with_actions(&[action]));
     let mut next = GridEnv::new(then.clone(), rule, timing).with_actions(&[action]);
-    let names = next.action_names();
     let added = add_action_phase(
         learner,
         &before,
@@ -85,32 +111,44 @@ pub fn run_paper_then_add_action(
         max_steps,
         seed,
     )?;
-    let summary = AddedActionReport {
-        action: action.name().to_string(),
-        output: added.action,
-        paths_checked: added.paths_checked,
-        decisions_checked: added.decisions_checked,
-        maze: then.name.clone(),
-        trials: added.solved_at.unwrap_or(added.log.len()),
-        solved: added.solved_at.is_some(),
-        uses_added: added.uses_added,
-        events: added
-            .rollout
-            .rows
-            .iter()
-            .map(|r| NamedEvent {
-                sensation: sensation_name(&r.input),
-                action: names
-                    .get(r.action)
-                    .cloned()
-                    .unwrap_or_else(|| format!("action {}", r.action)),
-            })
-            .collect(),
-        outputs: added.rollout.outputs(),
-        high_level_units: added.learner.ltm().high_level_units(),
-        solves_earlier: added.solves_earlier.clone(),
-    };
-    Ok(Some((outcome, report, added, summary)))
+    let summary = AddedActionReport::new(&added, action, then, &next.action_names());
+    Ok(Some(PaperThenAdded {
+        outcome,
+        report,
+        added,
+        summary,
+    }))
+}
+
+impl AddedActionReport {
+    /// The report of `added` (`action` added, then `then` learned; `names` its actions).
+    fn new(added: &AddedActionOutcome, action: AddedAction, then: &Maze, names: &[String]) -> Self {
+        AddedActionReport {
+            action: action.name().to_string(),
+            output: added.action,
+            paths_checked: added.paths_checked,
+            decisions_checked: added.decisions_checked,
+            maze: then.name.clone(),
+            trials: added.solved_at.unwrap_or(added.log.len()),
+            solved: added.solved_at.is_some(),
+            uses_added: added.uses_added,
+            events: added
+                .rollout
+                .rows
+                .iter()
+                .map(|r| NamedEvent {
+                    sensation: sensation_name(&r.input),
+                    action: names
+                        .get(r.action)
+                        .cloned()
+                        .unwrap_or_else(|| format!("action {}", r.action)),
+                })
+                .collect(),
+            outputs: added.rollout.outputs(),
+            high_level_units: added.learner.ltm().high_level_units(),
+            solves_earlier: added.solves_earlier.clone(),
+        }
+    }
 }
 
 impl AddedActionReport {

@@ -140,6 +140,32 @@ impl LearnerState {
         .map_err(text)
     }
 
+    /// The greedy path in `env` (what the mid-life check compares).
+    pub fn path(&self, env: &mut dyn Environment) -> Result<Rollout, String> {
+        self.greedy(env)
+    }
+
+    /// Gives the learner a new action in mid-life and returns its output index: a new output
+    /// unit of every network it decides with ([`tth_rl::midlife::add_output_unit`], both
+    /// memories of the continual learner), whose utility starts below every learned one.
+    /// A table has no network to keep unchanged, so tabular learners are refused.
+    pub fn add_action(&mut self) -> Result<usize, String> {
+        let start = tth_rl::midlife::ADDED_START_UTILITY;
+        let add = tth_rl::midlife::add_output_unit;
+        match &mut self.body {
+            Body::Continual(c) => c.add_action(start),
+            Body::Net(net) => add(net, start),
+            Body::Q(q) => add(q.network_mut(), start),
+            Body::Table(_) | Body::Window(_) => {
+                return Err(format!(
+                    "the {} learner cannot gain an action in mid-life (a table, not a network)",
+                    self.spec.name
+                ));
+            }
+        }
+        .map_err(text)
+    }
+
     /// Whether the greedy policy solves `env`.
     pub fn solves(&self, env: &mut dyn Environment) -> Result<bool, String> {
         Ok(self.greedy(env)?.solved)

@@ -4,7 +4,7 @@
 //! sharding, and a record stays attached to the run that made it. The plan's hash is the hash
 //! of its sorted run ids: two plans with the same runs are the same plan.
 
-use super::{EnvKind, MazeFile, Plan};
+use super::{EnvKind, MazeFile, MidlifeAction, Plan};
 use crate::learner::LearnerSpec;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -52,6 +52,10 @@ pub struct RunEntry {
     /// before plans had the field, when every run was `no-progress`'s.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub trial_rule: Option<TrialRule>,
+    /// A behaviour gained in mid-life (absent from entries without one, whose ids it leaves
+    /// as they were).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub add_action: Option<MidlifeAction>,
 }
 
 impl RunEntry {
@@ -123,6 +127,7 @@ pub fn expand(plan: &Plan) -> Vec<RunSpec> {
                     relearn: plan.relearn,
                     keep_trials: plan.keep_trials,
                     trial_rule: Some(plan.trial_rule),
+                    add_action: sequence.add_action,
                 };
                 let id = entry.id();
                 if !seen.insert(id.clone()) {

@@ -4,7 +4,7 @@
 //! input limits and limits of its own that keep a typo from asking for billions of runs.
 
 use super::seeds::Seeds;
-use super::{EnvKind, MazeFile, Plan, SourceInfo, TaskSequence};
+use super::{EnvKind, MazeFile, MidlifeAction, Plan, SourceInfo, TaskSequence};
 use crate::learner::{LearnerSpec, PRESETS, Start, Until};
 use serde::Deserialize;
 use std::ops::Range;
@@ -54,6 +54,8 @@ struct FilesFile {
     each: Option<Vec<Spanned<String>>>,
     /// Only these learners run on these mazes.
     learners: Option<Vec<Spanned<String>>>,
+    /// A behaviour the learner gains before one of the tasks.
+    add_action: Option<Spanned<MidlifeAction>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -178,6 +180,12 @@ pub fn parse_plan(
     }
     let mut sequences = Vec::new();
     for entry in &raw.files {
+        if let (Some(EnvKind::Khepera), Some(add)) = (raw.env, &entry.get_ref().add_action) {
+            return Err(placer.at(
+                add.span(),
+                "add_action needs env = \"abstract\": the simulator has no turn_back behaviour",
+            ));
+        }
         sequences.extend(files_source(entry, &folder, &placer, limits)?);
     }
     let families: usize = raw.generated.iter().map(|g| families_of(g.get_ref())).sum();
@@ -340,6 +348,7 @@ fn files_source(
         .map(|v| v.iter().map(|n| n.get_ref().clone()).collect());
     let sequence = |tasks: Vec<MazeFile>, name: &str| TaskSequence {
         learners: Clone::clone(&only),
+        add_action: entry.add_action.as_ref().map(|a| *a.get_ref()),
         info: SourceInfo {
             kind: "file".into(),
             events: events_of(&tasks[0].text),
@@ -360,9 +369,16 @@ fn files_source(
     match (&entry.tasks, &entry.each) {
         (Some(tasks), None) if !tasks.is_empty() => {
             let tasks = read_all(tasks)?;
+            if let Some(add) = &entry.add_action {
+                (add.get_ref().check(tasks.len())).map_err(|e| placer.at(add.span(), e))?;
+            }
             let name = if tasks.len() == 1 { "single" } else { "files" };
             Ok(vec![sequence(tasks, name)])
         }
+        (None, Some(_)) if entry.add_action.is_some() => Err(placer.at(
+            spanned.span(),
+            "add_action needs a sequence of tasks (`tasks`), not one task per file (`each`)",
+        )),
         (None, Some(each)) if !each.is_empty() => Ok(read_all(each)?
             .into_iter()
             .map(|m| sequence(vec![m], "single"))
@@ -498,6 +514,7 @@ fn generated_source(
                             generate_sequence(kind, n, seed, *tasks, *observable).map_err(fail)?;
                         out.push(TaskSequence {
                             learners: only.clone(),
+                            add_action: None,
                             info: info("lifelong".into()),
                             tasks: lifelong.mazes.iter().map(generated).collect(),
                         });
@@ -508,6 +525,7 @@ fn generated_source(
                         if changes.is_empty() {
                             out.push(TaskSequence {
                                 learners: only.clone(),
+                            add_action: None,
                                 info: info("single".into()),
                                 tasks: vec![original.clone()],
                             });
@@ -515,6 +533,7 @@ fn generated_source(
                         for &c in changes {
                             out.push(TaskSequence {
                                 learners: only.clone(),
+                            add_action: None,
                                 info: info(c.name().into()),
                                 tasks: vec![original.clone(), generated(family.get(Some(c)))],
                             });

@@ -10,6 +10,10 @@
 //! [[files]]                 # one sequence of tasks, learned in this order
 //! tasks = ["../mazes/fig1.maze", "../mazes/fig5.maze"]
 //!
+//! [[files]]                 # a behaviour gained in mid-life, before task 2 (0-based)
+//! tasks = ["../mazes/fig1.maze", "../mazes/fig5.maze", "../mazes/fig1-back.maze"]
+//! add_action = { action = "turn_back", before = 2 }
+//!
 //! [[generated]]             # generated families: one sequence per change...
 //! kinds = ["corners", "tjunction"]
 //! events = [4, 6]
@@ -34,10 +38,12 @@
 
 pub mod expand;
 pub mod load;
+pub mod midlife;
 pub mod seeds;
 
 pub use expand::{RunEntry, RunSpec, SourceInfo, TaskRef, expand};
 pub use load::{PlanError, load_plan};
+pub use midlife::MidlifeAction;
 pub use seeds::Seeds;
 
 use crate::learner::LearnerSpec;
@@ -80,7 +86,10 @@ pub struct TaskSequence {
     pub tasks: Vec<MazeFile>,
     /// The learners that run on it (`None`: every learner of the plan).
     pub learners: Option<Vec<String>>,
+    /// A behaviour the learner gains in mid-life, if any.
+    pub add_action: Option<MidlifeAction>,
 }
+
 
 /// A maze, named, with its text.
 #[derive(Debug, Clone, PartialEq, Eq)]
