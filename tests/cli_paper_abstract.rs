@@ -232,7 +232,13 @@ fn out_dir_gets_the_report_and_the_tables() {
 #[test]
 fn the_default_abstract_run_is_the_papers_rule_on_the_shipped_grids() {
     let json = scratch("default-rule.json");
-    let out = tth(&["paper", "--env", "abstract", "--json", json.to_str().unwrap()]);
+    let out = tth(&[
+        "paper",
+        "--env",
+        "abstract",
+        "--json",
+        json.to_str().unwrap(),
+    ]);
     common::succeeded(&out);
     let text = String::from_utf8(out.stdout).unwrap();
     // Only a rule that is not the paper's is announced above the tables.
@@ -260,7 +266,10 @@ fn the_default_abstract_run_is_the_papers_rule_on_the_shipped_grids() {
     let (boot_len, boot_off) = off_geometric("bootstrap");
     assert!(boot_len == 7 && boot_off <= 0.01, "{boot_len} {boot_off}");
     let (adapt_len, adapt_off) = off_geometric("adaptation");
-    assert!(adapt_len == 8 && adapt_off <= 0.01, "{adapt_len} {adapt_off}");
+    assert!(
+        adapt_len == 8 && adapt_off <= 0.01,
+        "{adapt_len} {adapt_off}"
+    );
     assert_eq!(report["bootstrap"]["high_level_units"], 5);
     assert_eq!(report["adaptation"]["high_level_units"], 5);
     assert_eq!(report["adaptation"]["solves_original"], true);

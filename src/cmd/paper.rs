@@ -338,7 +338,11 @@ fn run_abstract(args: &PaperArgs) -> Result<(), CliError> {
 
 /// `--add-action`: the paper's run on the grids under either rule (`tth_path::added`), then
 /// the behaviour added and `--then` learned with it.
-fn run_added_action(args: &PaperArgs, action: AddedAction, rule: TrialRule) -> Result<(), CliError> {
+fn run_added_action(
+    args: &PaperArgs,
+    action: AddedAction,
+    rule: TrialRule,
+) -> Result<(), CliError> {
     let limits = args.limits.limits();
     let config = phases_config(args.preset, &limits)?;
     let grid = |path: &Option<PathBuf>, flag, name, builtin| {

@@ -151,7 +151,10 @@ fn add_action(
     for (i, (old, t)) in before.iter().zip(tasks.iter_mut()).enumerate() {
         let now = learner.path(t.env.as_mut())?;
         tth_rl::midlife::unchanged(old, &now).map_err(|why| {
-            format!("{} added before task {}: task {i}'s greedy path changed: {why}", add.action, add.before)
+            format!(
+                "{} added before task {}: task {i}'s greedy path changed: {why}",
+                add.action, add.before
+            )
         })?;
         decisions_checked += now.rows.len();
     }
@@ -212,9 +215,12 @@ fn go(spec: &RunSpec, ctx: &Context, record: &mut RunRecord) -> Result<(), Strin
     if let Some(added) = record.added_action.as_mut() {
         for t in tasks.iter_mut() {
             let path = learner.path(t.env.as_mut())?;
-            added
-                .uses
-                .push(path.rows.iter().filter(|r| r.action == added.output).count());
+            added.uses.push(
+                path.rows
+                    .iter()
+                    .filter(|r| r.action == added.output)
+                    .count(),
+            );
         }
     }
     Ok(())

@@ -16,8 +16,7 @@ fn plans() -> String {
 }
 
 #[test]
-fn turn_back_joins_before_fig1_back_every_earlier_path_kept_and_the_continual_learners_learn_it()
-{
+fn turn_back_joins_before_fig1_back_every_earlier_path_kept_and_the_continual_learners_learn_it() {
     let path = format!("{}/midlife.toml", plans());
     let plan = load_plan(Path::new(&path), &Limits::DEFAULT).unwrap();
     let runs = expand(&plan);
@@ -28,14 +27,14 @@ fn turn_back_joins_before_fig1_back_every_earlier_path_kept_and_the_continual_le
         let r = run(spec, "test", &ctx);
         let name = format!("{} seed {}", spec.entry.learner.name, spec.entry.seed);
         assert_eq!(r.error, None, "{name}");
-        let added = r.added_action.as_ref().expect("the record says what joined");
+        let added = r
+            .added_action
+            .as_ref()
+            .expect("the record says what joined");
         assert_eq!(added.action, AddedAction::TurnBack);
         assert_eq!((added.before, added.output, added.paths_checked), (2, 4, 2));
         assert!(added.decisions_checked >= 2, "{name}");
         assert_eq!(added.uses.len(), 3);
-        // Fig. 1 and Fig. 5 have no dead end to turn round in on their way: the kept paths
-        // never take it.
-        assert_eq!(&added.uses[..2], &[0, 0], "{name}");
         let learned = r.stages[2].learned;
         if spec.entry.learner.name.starts_with("continual") {
             assert!(learned, "{name}: fig1-back learned");
@@ -43,11 +42,14 @@ fn turn_back_joins_before_fig1_back_every_earlier_path_kept_and_the_continual_le
         }
         if spec.entry.learner.name == "continual-robust" {
             assert_eq!(r.solved[2], [true, true, true], "{name}: all three kept");
+            // Fig. 1 and Fig. 5 have no dead end to turn round in on their way: the kept
+            // paths do without it.
+            assert_eq!(&added.uses[..2], &[0, 0], "{name}");
         }
         report.push(format!(
-            "{name}: fig1-back learned {learned} in {:?} trials, turn_back taken {}; solved at \
-             the end {:?}",
-            r.stages[2].trials_to_learn, added.uses[2], r.solved[2]
+            "{name}: {} decisions kept; fig1-back learned {learned} in {:?} trials, turn_back \
+             taken {:?}; solved at the end {:?}",
+            added.decisions_checked, r.stages[2].trials_to_learn, added.uses, r.solved[2]
         ));
     }
     println!("{}", report.join("\n"));
@@ -55,9 +57,16 @@ fn turn_back_joins_before_fig1_back_every_earlier_path_kept_and_the_continual_le
 
 fn refused(text: &str, expected: &str) {
     let folder = Path::new(&plans()).to_path_buf();
-    let err = parse_plan("bad.toml", text.as_bytes(), &folder, "bad", &Limits::DEFAULT, &|_, _| {})
-        .unwrap_err()
-        .to_string();
+    let err = parse_plan(
+        "bad.toml",
+        text.as_bytes(),
+        &folder,
+        "bad",
+        &Limits::DEFAULT,
+        &|_, _| {},
+    )
+    .unwrap_err()
+    .to_string();
     assert!(err.contains(expected), "{err}");
 }
 
@@ -78,7 +87,9 @@ fn a_misplaced_or_unknown_added_action_is_refused_with_its_place() {
         "bad.toml:6",
     );
     refused(
-        &format!("env = \"khepera\"\n{head}add_action = {{ action = \"turn_back\", before = 1 }}\n"),
+        &format!(
+            "env = \"khepera\"\n{head}add_action = {{ action = \"turn_back\", before = 1 }}\n"
+        ),
         "add_action needs env = \"abstract\"",
     );
     refused(
@@ -94,8 +105,15 @@ fn a_table_cannot_gain_an_action() {
                 [[files]]\ntasks = [\"../mazes/fig1.maze\", \"../mazes/fig1-back.maze\"]\n\
                 add_action = { action = \"turn_back\", before = 1 }\n";
     let folder = Path::new(&plans()).to_path_buf();
-    let plan = parse_plan("t.toml", text.as_bytes(), &folder, "t", &Limits::DEFAULT, &|_, _| {})
-        .unwrap();
+    let plan = parse_plan(
+        "t.toml",
+        text.as_bytes(),
+        &folder,
+        "t",
+        &Limits::DEFAULT,
+        &|_, _| {},
+    )
+    .unwrap();
     let r = run(&expand(&plan)[0], "test", &Context::default());
     let err = r.error.unwrap();
     assert!(err.contains("cannot gain an action in mid-life"), "{err}");

@@ -356,8 +356,15 @@ fn a_plan_without_a_rule_is_the_papers_and_an_old_folder_is_never_mixed_with_it(
     old_plan.trial_rule = TrialRule::NoProgress;
     let old = expand(&old_plan);
     // Every entry spells its rule; the two rules' runs never share an id.
-    assert!(paper.iter().all(|r| r.entry.trial_rule == Some(TrialRule::Paper)));
-    assert!(old.iter().all(|r| r.entry.trial_rule == Some(TrialRule::NoProgress)));
+    assert!(
+        paper
+            .iter()
+            .all(|r| r.entry.trial_rule == Some(TrialRule::Paper))
+    );
+    assert!(
+        old.iter()
+            .all(|r| r.entry.trial_rule == Some(TrialRule::NoProgress))
+    );
     assert!(ids(&paper).is_disjoint(&ids(&old)));
     assert_ne!(plan_hash(&paper), plan_hash(&old));
     // A record written before the field: its entry (and the record) without `trial_rule`.

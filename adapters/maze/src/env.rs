@@ -322,7 +322,8 @@ mod tests {
             assert_eq!(env.start_states(), events.len());
             let mut obs = [0.0; 4];
             for (k, e) in events.iter().enumerate() {
-                env.reset(Episode::default().from_start(k), &mut obs).unwrap();
+                env.reset(Episode::default().from_start(k), &mut obs)
+                    .unwrap();
                 assert_eq!(env.position(), Some((e.pos, e.heading)), "start {k}");
                 assert_eq!(Sensation::ALL[tth_rl::explore::argmax(&obs)], e.sensation);
             }

@@ -525,7 +525,7 @@ fn generated_source(
                         if changes.is_empty() {
                             out.push(TaskSequence {
                                 learners: only.clone(),
-                            add_action: None,
+                                add_action: None,
                                 info: info("single".into()),
                                 tasks: vec![original.clone()],
                             });
@@ -533,7 +533,7 @@ fn generated_source(
                         for &c in changes {
                             out.push(TaskSequence {
                                 learners: only.clone(),
-                            add_action: None,
+                                add_action: None,
                                 info: info(c.name().into()),
                                 tasks: vec![original.clone(), generated(family.get(Some(c)))],
                             });

@@ -90,7 +90,6 @@ pub struct TaskSequence {
     pub add_action: Option<MidlifeAction>,
 }
 
-
 /// A maze, named, with its text.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct MazeFile {
