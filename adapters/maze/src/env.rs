@@ -385,8 +385,9 @@ mod tests {
     #[test]
     fn turn_back_is_a_fifth_action_that_two_turns_cannot_replace_under_no_progress() {
         use Action::*;
-        // The start faces the dead end: the way to the goal is behind.
-        let maze = parse_maze("heading = south\n---\n#####\n#G..#\n##.##\n##S##\n#####\n").unwrap();
+        // The start faces a dead end one cell on: the way to the goal is behind.
+        let maze =
+            parse_maze("heading = south\n---\n#####\n#G..#\n##.##\n##S##\n##.##\n#####\n").unwrap();
         let mut env = GridEnv::new(maze.clone(), TrialRule::NoProgress, TIMING);
         let mut obs = [0.0; 4];
         env.reset(Episode::default(), &mut obs).unwrap();
