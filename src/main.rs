@@ -15,6 +15,7 @@ mod flags;
 mod fsio;
 mod khepera_run;
 mod limits;
+mod progress;
 mod render;
 
 use clap::{Parser, Subcommand};

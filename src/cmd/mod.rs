@@ -1,5 +1,8 @@
-//! One file per subcommand; this module holds what they share: the error that decides the exit
-//! code.
+//! One folder per subcommand (one file for the smallest): its flags make a typed request
+//! (`request.rs`), a function runs the request and returns an outcome (`run.rs`), and the
+//! outcome is rendered as text, JSON or SVG (`render.rs`); the command's `mod.rs` joins them,
+//! writes the files and prints. This module holds what they share: the error that decides the
+//! exit code (the one mapping, [`CliError::exit_code`]) and the formats a rendering takes.
 
 pub mod bench_rl;
 pub mod fit;
@@ -12,6 +15,17 @@ pub mod sim;
 pub mod sweep;
 
 use std::fmt;
+
+/// What a command's outcome is rendered as.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    /// For the person at the terminal (standard output, `tables.txt`).
+    Text,
+    /// For programs (`--json` and the reports docs/reference/reports.md describes).
+    Json,
+    /// A picture.
+    Svg,
+}
 
 /// Why a command failed, and so which exit code it ends with.
 #[derive(Debug)]

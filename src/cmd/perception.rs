@@ -1,13 +1,15 @@
 //! `tth perception`: trains the learner's senses (light classifier, distance estimator, turn
 //! detector) on simulated readings from generated mazes and saves them. The senses built into
 //! `tth sim` and `tth paper` are `data/perception/ksim-seed1.json`, made by
-//! `tth perception --seed 1 --out data/perception/ksim-seed1.json`.
+//! `tth perception --seed 1 --out data/perception/ksim-seed1.json`. Small enough for one file:
+//! the request, [`run_perception`] and [`render_perception`].
 
-use super::CliError;
+use super::{CliError, Format};
 use crate::fsio::write_atomic;
 use clap::Args;
 use std::path::PathBuf;
 use tth_khepera::SimConfig;
+use tth_khepera::senses::SavedSenses;
 use tth_khepera::training::train_saved;
 
 #[derive(Debug, Args)]
@@ -20,21 +22,38 @@ pub struct PerceptionArgs {
     pub out: PathBuf,
 }
 
-pub fn run(args: PerceptionArgs) -> Result<(), CliError> {
-    let saved = train_saved(args.seed, &SimConfig::with_noise(true));
-    write_atomic(&args.out, saved.to_json().as_bytes())?;
+/// The senses to train: the seed, and where they go. Every flag is valid as clap parses it.
+type PerceptionRequest = PerceptionArgs;
+
+/// Trains the senses (with the simulator's noise, as the robot will meet it).
+fn run_perception(request: &PerceptionRequest) -> SavedSenses {
+    train_saved(request.seed, &SimConfig::with_noise(true))
+}
+
+/// The trained senses as the saved file (JSON), or their scores on held-out data (text).
+fn render_perception(saved: &SavedSenses, format: Format) -> Result<String, CliError> {
     let r = &saved.report;
-    outln!(
-        "senses trained with seed {} ({} preset), on held-out data: light {:.1} %, distance \
-         error mean {:.1} mm (max {:.1}), turns {} of {} detected, {} false",
-        saved.seed,
-        saved.preset,
-        100.0 * r.light_accuracy,
-        r.distance_mean_error_mm,
-        r.distance_max_error_mm,
-        (r.turn_recall * r.departures as f64).round(),
-        r.departures,
-        r.false_detections
-    );
+    match format {
+        Format::Json => Ok(saved.to_json()),
+        Format::Text => Ok(format!(
+            "senses trained with seed {} ({} preset), on held-out data: light {:.1} %, distance \
+             error mean {:.1} mm (max {:.1}), turns {} of {} detected, {} false\n",
+            saved.seed,
+            saved.preset,
+            100.0 * r.light_accuracy,
+            r.distance_mean_error_mm,
+            r.distance_max_error_mm,
+            (r.turn_recall * r.departures as f64).round(),
+            r.departures,
+            r.false_detections
+        )),
+        Format::Svg => Err(CliError::Failure("senses have no picture".into())),
+    }
+}
+
+pub fn run(args: PerceptionArgs) -> Result<(), CliError> {
+    let saved = run_perception(&args);
+    write_atomic(&args.out, render_perception(&saved, Format::Json)?.as_bytes())?;
+    out!("{}", render_perception(&saved, Format::Text)?);
     Ok(())
 }

@@ -127,94 +127,128 @@ pub(crate) fn frame(svg: &mut String, area: Area, height: f64, x_label: &str, y_
     );
 }
 
+/// The data's range, widened to a drawable one: (x0, x1, y0, y1), y from 0 or below.
+fn bounds(series: &[Series]) -> (f64, f64, f64, f64) {
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, 0.0f64, f64::MIN);
+    for &(x, y) in series.iter().flat_map(|s| s.points.iter()) {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
+    }
+    if x0 > x1 {
+        (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
+    }
+    if x1 - x0 < 1e-9 {
+        x1 = x0 + 1.0;
+    }
+    if y1 - y0 < 1e-9 {
+        y1 = y0 + 1.0;
+    }
+    (x0, x1, y0, y1)
+}
+
+/// Where a chart's data lands: its range and the plot area it is drawn in.
+struct Scale {
+    x0: f64,
+    x1: f64,
+    y0: f64,
+    y1: f64,
+    area: Area,
+}
+
+impl Scale {
+    fn px(&self, x: f64) -> f64 {
+        self.area.left + (x - self.x0) / (self.x1 - self.x0) * self.area.w
+    }
+
+    fn py(&self, y: f64) -> f64 {
+        self.area.top + self.area.h - (y - self.y0) / (self.y1 - self.y0) * self.area.h
+    }
+}
+
+/// The grid lines and tick labels of both axes.
+fn grid(svg: &mut String, s: &Scale, xs: f64, ys: f64) {
+    let mut y = (s.y0 / ys).ceil() * ys;
+    while y <= s.y1 + 1e-9 {
+        y_tick(svg, s.area, s.py(y), &trim(y));
+        y += ys;
+    }
+    let bottom = s.area.top + s.area.h;
+    let mut x = (s.x0 / xs).ceil() * xs;
+    while x <= s.x1 + 1e-9 {
+        let _ = writeln!(
+            svg,
+            r##"<line x1="{0:.1}" y1="{TOP}" x2="{0:.1}" y2="{1:.1}" stroke="#eee"/><text x="{0:.1}" y="{2:.1}" text-anchor="middle">{3}</text>"##,
+            s.px(x),
+            bottom,
+            bottom + 16.0,
+            trim(x)
+        );
+        x += xs;
+    }
+}
+
+/// One series: its line, its markers and its legend entry (the `k`th, at `lx`).
+fn draw_series(svg: &mut String, s: &Scale, series: &Series, k: usize, lx: f64) {
+    let path: Vec<String> = series
+        .points
+        .iter()
+        .map(|&(x, y)| format!("{:.1},{:.1}", s.px(x), s.py(y)))
+        .collect();
+    let _ = writeln!(
+        svg,
+        r#"<polyline points="{}" fill="none" stroke="{}" stroke-width="2"/>"#,
+        path.join(" "),
+        series.colour
+    );
+    for &(x, y) in &series.points {
+        let _ = writeln!(
+            svg,
+            r#"<circle cx="{:.1}" cy="{:.1}" r="2.5" fill="{}"/>"#,
+            s.px(x),
+            s.py(y),
+            series.colour
+        );
+    }
+    let ly = TOP + 14.0 + 20.0 * k as f64;
+    let _ = writeln!(
+        svg,
+        r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{}" stroke-width="3"/><text x="{}" y="{}">{}</text>"#,
+        lx + 20.0,
+        series.colour,
+        lx + 26.0,
+        ly + 4.0,
+        escape(&series.label)
+    );
+}
+
 impl Chart {
     /// The chart as a complete SVG document.
     pub fn to_svg(&self) -> String {
-        let points = || self.series.iter().flat_map(|s| s.points.iter());
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, 0.0f64, f64::MIN);
-        for &(x, y) in points() {
-            x0 = x0.min(x);
-            x1 = x1.max(x);
-            y0 = y0.min(y);
-            y1 = y1.max(y);
-        }
-        if x0 > x1 {
-            (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
-        }
-        if x1 - x0 < 1e-9 {
-            x1 = x0 + 1.0;
-        }
-        if y1 - y0 < 1e-9 {
-            y1 = y0 + 1.0;
-        }
+        let (x0, x1, y0, y1) = bounds(&self.series);
         let (xs, ys) = (tick_step(x1 - x0), tick_step(y1 - y0));
         let y1 = (y1 / ys).ceil() * ys;
         let right = legend_room(self.series.iter().map(|s| s.label.as_str()), RIGHT);
-        let plot_w = WIDTH - LEFT - right;
-        let plot_h = HEIGHT - TOP - BOTTOM;
-        let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * plot_w;
-        let py = |y: f64| TOP + plot_h - (y - y0) / (y1 - y0) * plot_h;
-
         let area = Area {
             left: LEFT,
             top: TOP,
-            w: plot_w,
-            h: plot_h,
+            w: WIDTH - LEFT - right,
+            h: HEIGHT - TOP - BOTTOM,
+        };
+        let scale = Scale {
+            x0,
+            x1,
+            y0,
+            y1,
+            area,
         };
         let mut svg = String::new();
-        open_svg(&mut svg, WIDTH, HEIGHT, LEFT + plot_w / 2.0, &self.title);
-        // Grid and ticks.
-        let mut y = (y0 / ys).ceil() * ys;
-        while y <= y1 + 1e-9 {
-            y_tick(&mut svg, area, py(y), &trim(y));
-            y += ys;
-        }
-        let mut x = (x0 / xs).ceil() * xs;
-        while x <= x1 + 1e-9 {
-            let _ = writeln!(
-                svg,
-                r##"<line x1="{0:.1}" y1="{TOP}" x2="{0:.1}" y2="{1:.1}" stroke="#eee"/><text x="{0:.1}" y="{2:.1}" text-anchor="middle">{3}</text>"##,
-                px(x),
-                TOP + plot_h,
-                TOP + plot_h + 16.0,
-                trim(x)
-            );
-            x += xs;
-        }
+        open_svg(&mut svg, WIDTH, HEIGHT, LEFT + area.w / 2.0, &self.title);
+        grid(&mut svg, &scale, xs, ys);
         frame(&mut svg, area, HEIGHT, &self.x_label, &self.y_label);
-        // Lines, markers and the legend.
         for (k, s) in self.series.iter().enumerate() {
-            let path: Vec<String> = s
-                .points
-                .iter()
-                .map(|&(x, y)| format!("{:.1},{:.1}", px(x), py(y)))
-                .collect();
-            let _ = writeln!(
-                svg,
-                r#"<polyline points="{}" fill="none" stroke="{}" stroke-width="2"/>"#,
-                path.join(" "),
-                s.colour
-            );
-            for &(x, y) in &s.points {
-                let _ = writeln!(
-                    svg,
-                    r#"<circle cx="{:.1}" cy="{:.1}" r="2.5" fill="{}"/>"#,
-                    px(x),
-                    py(y),
-                    s.colour
-                );
-            }
-            let ly = TOP + 14.0 + 20.0 * k as f64;
-            let lx = WIDTH - right + 14.0;
-            let _ = writeln!(
-                svg,
-                r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{}" stroke-width="3"/><text x="{}" y="{}">{}</text>"#,
-                lx + 20.0,
-                s.colour,
-                lx + 26.0,
-                ly + 4.0,
-                escape(&s.label)
-            );
+            draw_series(&mut svg, &scale, s, k, WIDTH - right + 14.0);
         }
         svg.push_str("</svg>\n");
         svg

@@ -37,84 +37,41 @@ pub const NAMES: [&str; 9] = [
 
 /// Every picture of the run as (file name, SVG text); phases not yet run are left out.
 pub fn paper_pictures(state: &PaperRun, original: &Maze, changed: &Maze) -> Vec<(String, String)> {
-    let mut pictures = Vec::new();
     let a = &state.apprenticeship;
-    pictures.push((
-        MAZE_IMITATION.to_string(),
-        maze_svg(
-            original,
-            &[
-                Track {
-                    label: "teacher",
-                    colour: TEACHER,
-                    points: &a.teacher_trail,
-                },
-                Track {
-                    label: "learner following",
-                    colour: LEARNER,
-                    points: &a.learner_trail,
-                },
-            ],
-        ),
-    ));
+    let following = [
+        Track {
+            label: "teacher",
+            colour: TEACHER,
+            points: &a.teacher_trail,
+        },
+        Track {
+            label: "learner following",
+            colour: LEARNER,
+            points: &a.learner_trail,
+        },
+    ];
+    let mut pictures = vec![(MAZE_IMITATION.to_string(), maze_svg(original, &following))];
     let run = &state.run;
     let t = &state.trails;
     if let Some((net, _)) = &run.imitation {
         pictures.push((NETWORK_IMITATION.into(), diagram(net)));
     }
     if let Some((net, _)) = &run.bootstrap {
-        pictures.push((
-            MAZE_BOOTSTRAP.into(),
-            maze_svg(
-                original,
-                &[Track {
-                    label: "learner alone, greedy",
-                    colour: LEARNER,
-                    points: &t.after_bootstrap,
-                }],
-            ),
-        ));
+        let label = "learner alone, greedy";
+        pictures.push(learner_in(MAZE_BOOTSTRAP, original, label, &t.after_bootstrap));
         pictures.push((NETWORK_BOOTSTRAP.into(), diagram(net)));
     }
     if let Some(adaptation) = &run.adaptation {
-        pictures.push((
-            MAZE_ADAPTATION.into(),
-            maze_svg(
-                changed,
-                &[Track {
-                    label: "learner, long-term memory",
-                    colour: LEARNER,
-                    points: &t.after_adaptation,
-                }],
-            ),
-        ));
-        pictures.push((
-            MAZE_ORIGINAL_CHECK.into(),
-            maze_svg(
-                original,
-                &[Track {
-                    label: "learner back in the original maze",
-                    colour: LEARNER,
-                    points: &t.original_check,
-                }],
-            ),
-        ));
+        let ltm = "learner, long-term memory";
+        pictures.push(learner_in(MAZE_ADAPTATION, changed, ltm, &t.after_adaptation));
+        let back = "learner back in the original maze";
+        pictures.push(learner_in(MAZE_ORIGINAL_CHECK, original, back, &t.original_check));
         if !t.adaptation_detour.is_empty() {
             let label = format!(
                 "a rewarded adaptation trial with a detour ({} decisions)",
                 t.detour_decisions
             );
-            pictures.push((
-                MAZE_DETOUR.into(),
-                maze_svg(
-                    changed,
-                    &[Track {
-                        label: &label,
-                        colour: LEARNER,
-                        points: &t.adaptation_detour,
-                    }],
-                ),
-            ));
+            pictures.push(learner_in(MAZE_DETOUR, changed, &label, &t.adaptation_detour));
         }
         pictures.push((NETWORK_ADAPTATION.into(), diagram(adaptation.learner.ltm())));
     }
@@ -122,6 +79,16 @@ pub fn paper_pictures(state: &PaperRun, original: &Maze, changed: &Maze) -> Vec<
         pictures.push((LEARNING_CURVES.into(), chart.to_svg()));
     }
     pictures
+}
+
+/// The picture `name`: the learner's one trajectory through `maze`.
+fn learner_in(name: &str, maze: &Maze, label: &str, points: &[(f64, f64)]) -> (String, String) {
+    let track = Track {
+        label,
+        colour: LEARNER,
+        points,
+    };
+    (name.to_string(), maze_svg(maze, &[track]))
 }
 
 /// The network in the paper's style, with the paper's unit names.

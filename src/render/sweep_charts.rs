@@ -118,18 +118,7 @@ fn success_by_events(report: &Report, tasks: usize, class: &str) -> String {
         let y = k as f64 / 5.0;
         y_tick(&mut svg, plot, py(y), &trim(y));
     }
-    let step = tick_step(x1 - x0).max(1.0);
-    let mut x = (x0 / step).ceil() * step;
-    while x <= x1 {
-        let _ = writeln!(
-            svg,
-            r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"#,
-            px(x),
-            TOP + h + 16.0,
-            trim(x)
-        );
-        x += step;
-    }
+    event_ticks(&mut svg, (x0, x1), &px, TOP + h + 16.0);
     frame(
         &mut svg,
         plot,
@@ -146,29 +135,57 @@ fn success_by_events(report: &Report, tasks: usize, class: &str) -> String {
             .filter(|b| b.learner == *learner)
             .map(|b| (b.events as f64 + dx, &b.success))
             .collect();
-        let line: Vec<String> = points
-            .iter()
-            .map(|(x, r)| format!("{:.1},{:.1}", px(*x), py(r.share())))
-            .collect();
-        let _ = writeln!(
-            svg,
-            r#"<polyline points="{}" fill="none" stroke="{colour}" stroke-width="2"/>"#,
-            line.join(" ")
-        );
-        for (x, r) in &points {
-            let _ = writeln!(
-                svg,
-                r#"<line x1="{0:.1}" y1="{1:.1}" x2="{0:.1}" y2="{2:.1}" stroke="{colour}"/><circle cx="{0:.1}" cy="{3:.1}" r="3" fill="{colour}"/>"#,
-                px(*x),
-                py(r.low),
-                py(r.high),
-                py(r.share())
-            );
-        }
+        let at = |x: f64, y: f64| (px(x), py(y));
+        rates_line(&mut svg, &points, colour, &at);
         legend(&mut svg, right, k, colour, learner);
     }
     svg.push_str("</svg>\n");
     svg
+}
+
+/// The x axis' labels of event counts from `x0` to `x1`, at the height `y`.
+fn event_ticks(svg: &mut String, (x0, x1): (f64, f64), px: &dyn Fn(f64) -> f64, y: f64) {
+    let step = tick_step(x1 - x0).max(1.0);
+    let mut x = (x0 / step).ceil() * step;
+    while x <= x1 {
+        let _ = writeln!(
+            svg,
+            r#"<text x="{:.1}" y="{y:.1}" text-anchor="middle">{}</text>"#,
+            px(x),
+            trim(x)
+        );
+        x += step;
+    }
+}
+
+/// One learner's success shares as a line, each with its interval as a bar; `at` places a
+/// point (events, share) in the document.
+fn rates_line(
+    svg: &mut String,
+    points: &[(f64, &tth_sweep::report::Rate)],
+    colour: &str,
+    at: &dyn Fn(f64, f64) -> (f64, f64),
+) {
+    let line: Vec<String> = points
+        .iter()
+        .map(|(x, r)| {
+            let (px, py) = at(*x, r.share());
+            format!("{px:.1},{py:.1}")
+        })
+        .collect();
+    let _ = writeln!(
+        svg,
+        r#"<polyline points="{}" fill="none" stroke="{colour}" stroke-width="2"/>"#,
+        line.join(" ")
+    );
+    for (x, r) in points {
+        let (px, share) = at(*x, r.share());
+        let (low, high) = (at(*x, r.low).1, at(*x, r.high).1);
+        let _ = writeln!(
+            svg,
+            r#"<line x1="{px:.1}" y1="{low:.1}" x2="{px:.1}" y2="{high:.1}" stroke="{colour}"/><circle cx="{px:.1}" cy="{share:.1}" r="3" fill="{colour}"/>"#,
+        );
+    }
 }
 
 /// Box plots of trials to learn each later task, log scale; runs that never got there are

@@ -1,0 +1,138 @@
+//! `tth paper`'s outcome for people (the paper's tables, and before them what perception and
+//! following did and any variant of the paper's set-up), for programs (the JSON report) and as
+//! pictures (the simulated run's mazes, networks and learning curves).
+
+use super::abstract_run::AbstractOutcome;
+use super::khepera::KheperaOutcome;
+use super::request::PresetArg;
+use crate::cmd::CliError;
+use crate::render::paper_pictures::paper_pictures;
+use serde::Serialize;
+use tth_maze::TrialRule;
+use tth_rl::report::{NamedEvent, PaperReport};
+
+/// A line before the tables naming a preset other than the paper's (whose output stays the
+/// paper's tables alone).
+fn preset_header(preset: PresetArg) -> String {
+    match preset {
+        PresetArg::Paper => String::new(),
+        PresetArg::Robust => "Parameters: the robust preset (not the paper's)\n\n".into(),
+    }
+}
+
+/// A line before the tables naming a rule other than the paper's.
+fn rule_header(rule: TrialRule) -> String {
+    if rule.is_papers() {
+        String::new()
+    } else {
+        format!(
+            "Trial rule: {} (not the paper's: a behaviour that makes no progress ends the trial)\n\n",
+            rule.name()
+        )
+    }
+}
+
+/// The abstract run's text: the variant's headers and the paper's tables.
+pub fn abstract_text(o: &AbstractOutcome) -> String {
+    rule_header(o.rule) + &preset_header(o.preset) + &PaperReport::text(&o.outcome, &o.report)
+}
+
+/// The abstract run's JSON report.
+pub fn abstract_json(o: &AbstractOutcome) -> Result<String, CliError> {
+    encode(&o.report)
+}
+
+/// Says when the unit cap refused growth (the report's `adaptation.refused_growth` counts the
+/// refusals over the network's whole life).
+pub fn unit_cap_note(report: &PaperReport, max_units: usize) -> Option<String> {
+    let refused = report.adaptation.refused_growth;
+    (refused > 0).then(|| {
+        format!(
+            "the unit cap of {max_units} units was reached and refused {refused} creations; \
+             the network may be too small (raise it with --max-units)"
+        )
+    })
+}
+
+/// The simulated report: the abstract report's fields, and what perception and following did.
+#[derive(Debug, Serialize)]
+struct KheperaReport<'a> {
+    #[serde(flatten)]
+    paper: &'a PaperReport,
+    maze: &'a str,
+    changed: &'a str,
+    perception: &'a tth_khepera::senses::SensesReport,
+    follow_error_mm: FollowError,
+    /// The events the learner perceived equal the teacher's true actions.
+    events_match_teacher: bool,
+    teacher_events: Vec<NamedEvent>,
+}
+
+#[derive(Debug, Serialize)]
+struct FollowError {
+    mean: f64,
+    max: f64,
+}
+
+/// The simulated run's JSON report.
+pub fn khepera_json(o: &KheperaOutcome) -> Result<String, CliError> {
+    let (state, a) = (&o.state, &o.state.apprenticeship);
+    let teacher_events = a
+        .truth
+        .iter()
+        .map(|e| NamedEvent {
+            sensation: e.sensation.name().to_string(),
+            action: e.action.name().to_string(),
+        })
+        .collect();
+    encode(&KheperaReport {
+        paper: &o.report,
+        maze: &state.maze.name,
+        changed: &state.changed.name,
+        perception: &a.senses_report,
+        follow_error_mm: FollowError {
+            mean: a.follow_error_mm.0,
+            max: a.follow_error_mm.1,
+        },
+        events_match_teacher: a.events_match_truth(),
+        teacher_events,
+    })
+}
+
+/// The simulated run's text: following and perception, the variant's headers, the tables.
+pub fn khepera_text(o: &KheperaOutcome) -> String {
+    let (state, a) = (&o.state, &o.state.apprenticeship);
+    let mut text = format!(
+        "The learner followed the teacher through {} and recorded {} events ({} the teacher's \
+         true actions)\nperception on held-out readings: light {:.1} %, turn recall {:.1} % \
+         ({} false); following error mean {:.1} mm\n\n",
+        state.maze.name,
+        a.events.len(),
+        if a.events_match_truth() {
+            "equal to"
+        } else {
+            "NOT equal to"
+        },
+        100.0 * a.senses_report.light_accuracy,
+        100.0 * a.senses_report.turn_recall,
+        a.senses_report.false_detections,
+        a.follow_error_mm.0
+    );
+    text.push_str(&o.rule.map_or(String::new(), rule_header));
+    text.push_str(&o.preset.map_or(String::new(), preset_header));
+    text.push_str(&PaperReport::text(&o.outcome, &o.report));
+    text
+}
+
+/// The simulated run's pictures as (file name, SVG text).
+pub fn khepera_pictures(o: &KheperaOutcome) -> Result<Vec<(String, String)>, CliError> {
+    let cli = crate::khepera_run::cli_error;
+    let original = o.state.maze.parse().map_err(cli)?;
+    let changed = o.state.changed.parse().map_err(cli)?;
+    Ok(paper_pictures(&o.state, &original, &changed))
+}
+
+fn encode(value: &impl Serialize) -> Result<String, CliError> {
+    serde_json::to_string_pretty(value)
+        .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))
+}

@@ -1,0 +1,194 @@
+//! The flags of `tth paper` and the request they make.
+
+use crate::cmd::CliError;
+use crate::fsio::Files;
+use crate::khepera_run::checkpoint_names;
+use crate::limits::LimitArgs;
+use crate::render::paper_pictures;
+use clap::{Args, ValueEnum};
+use std::path::PathBuf;
+use tth_input::Limits;
+use tth_maze::TrialRule;
+use tth_rl::phases::Preset;
+
+/// The report and the tables a run writes into its directory.
+pub const REPORTS: [&str; 2] = ["report.json", "tables.txt"];
+
+/// Where the learner lives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum EnvKind {
+    /// The simulated Khepera robot in a maze.
+    Khepera,
+    /// The decision-level task: the maze reduced to its decision points.
+    Abstract,
+}
+
+/// The named parameter sets of the three phases.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PresetArg {
+    /// The paper's parameters (reproduces Figs. 2, 3 and 6).
+    Paper,
+    /// The robust setting.
+    Robust,
+}
+
+impl PresetArg {
+    pub fn preset(self) -> Preset {
+        match self {
+            PresetArg::Paper => Preset::Paper,
+            PresetArg::Robust => Preset::Robust,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        self.preset().name()
+    }
+}
+
+/// How a trial ends (`tth_maze::TrialRule`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TrialRuleArg {
+    /// The paper's: a trial ends at `stop`, on a collision, or when its decision or time
+    /// budget runs out; a wrong turn is lived through.
+    Paper,
+    /// Not the paper's: a behaviour that makes no progress ends the trial.
+    NoProgress,
+}
+
+impl TrialRuleArg {
+    fn rule(self) -> TrialRule {
+        match self {
+            TrialRuleArg::Paper => TrialRule::Paper,
+            TrialRuleArg::NoProgress => TrialRule::NoProgress,
+        }
+    }
+}
+
+#[derive(Debug, Args)]
+pub struct PaperArgs {
+    /// The original maze (a grid, as mazes/fig1.maze; with --env abstract also a task file,
+    /// as data/tasks/fig1.json).
+    #[arg(long, value_name = "FILE")]
+    maze: Option<PathBuf>,
+    /// The changed task adapted to in the last phase (default: the paper's Fig. 5).
+    #[arg(long, value_name = "FILE")]
+    changed: Option<PathBuf>,
+    /// The simulator or the decision-level abstraction.
+    #[arg(long, value_enum, default_value = "khepera")]
+    env: EnvKind,
+    /// The learners' parameters: the paper's, or the robust setting for long paths and
+    /// changed mazes (normalised steps, lesson replay, the continual learner's systematic
+    /// search). Not with --resume, which goes on with the run's own.
+    #[arg(long, value_enum, default_value = "paper", conflicts_with = "resume")]
+    preset: PresetArg,
+    /// How a trial ends: `paper` (at `stop`, a collision or a budget, as the paper's Fig. 4;
+    /// with --env abstract it needs maze grids, not task files) or `no-progress` (not the
+    /// paper's: a behaviour that makes no progress ends the trial) [default: the library's,
+    /// `tth_maze::TrialRule::DEFAULT`]. Not with --resume, which goes on with the run's own.
+    #[arg(long, value_enum, conflicts_with = "resume")]
+    trial_rule: Option<TrialRuleArg>,
+    /// Seeds every random choice [default: 1, or with --resume the run's own].
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Writes report.json and tables.txt into this directory (and, with the simulator, the
+    /// pictures and a checkpoint after each phase), holding it against a second run while it
+    /// works (DIR/tth.lock). Not with --resume, which writes into the directory it resumes.
+    #[arg(long, value_name = "DIR", conflicts_with = "resume")]
+    out: Option<PathBuf>,
+    /// Writes the JSON report to this file.
+    #[arg(long, value_name = "FILE")]
+    json: Option<PathBuf>,
+    /// Resumes a run from its checkpoints, with its own seed and mazes, and writes the rest
+    /// of its files there.
+    #[arg(long, value_name = "DIR")]
+    resume: Option<PathBuf>,
+    /// The learner's trained senses (written by `tth perception`; default: the built-in ones,
+    /// trained with seed 1).
+    #[arg(long, value_name = "FILE")]
+    perception: Option<PathBuf>,
+    #[command(flatten)]
+    limits: LimitArgs,
+}
+
+/// A paper run to make: where, on which mazes (or which run to resume), with which
+/// parameters and trial rule, and what to write.
+#[derive(Debug)]
+pub struct PaperRequest {
+    pub maze: Option<PathBuf>,
+    pub changed: Option<PathBuf>,
+    pub env: EnvKind,
+    pub preset: PresetArg,
+    /// The rule of a new run (a resumed one goes on with its own).
+    pub rule: TrialRule,
+    pub seed: Option<u64>,
+    pub out: Option<PathBuf>,
+    pub json: Option<PathBuf>,
+    pub resume: Option<PathBuf>,
+    pub perception: Option<PathBuf>,
+    pub limits: Limits,
+}
+
+impl PaperRequest {
+    /// The request of the flags: its files checked (no output on an input), and the
+    /// combinations the run cannot take refused.
+    pub fn new(args: PaperArgs) -> Result<Self, CliError> {
+        let request = PaperRequest {
+            rule: args
+                .trial_rule
+                .map_or(TrialRule::DEFAULT, TrialRuleArg::rule),
+            limits: args.limits.limits(),
+            maze: args.maze,
+            changed: args.changed,
+            env: args.env,
+            preset: args.preset,
+            seed: args.seed,
+            out: args.out,
+            json: args.json,
+            resume: args.resume,
+            perception: args.perception,
+        };
+        request.files().check()?;
+        if request.resume.is_some() {
+            if request.env == EnvKind::Abstract {
+                return Err(CliError::BadInput(
+                    "--resume is not supported with --env abstract (a run takes well under a \
+                     second)"
+                        .into(),
+                ));
+            }
+            if request.maze.is_some() || request.changed.is_some() || request.perception.is_some()
+            {
+                return Err(CliError::BadInput(
+                    "--resume continues a run with its own mazes and senses: leave out --maze, \
+                     --changed and --perception"
+                        .into(),
+                ));
+            }
+        }
+        Ok(request)
+    }
+
+    /// What a run reads and writes: the mazes (or the checkpoints it resumes), and the files
+    /// of its directory and `--json`.
+    fn files(&self) -> Files {
+        let owned = |names: &[&str]| names.iter().map(|n| n.to_string()).collect::<Vec<_>>();
+        let mut written = owned(&REPORTS);
+        written.push(tth_core::DirLock::FILE_NAME.to_string());
+        if self.env == EnvKind::Khepera {
+            written.extend(owned(&paper_pictures::NAMES));
+        }
+        let checkpoints = checkpoint_names();
+        let mut files = Files::default()
+            .read("--maze", self.maze.as_deref())
+            .read("--changed", self.changed.as_deref())
+            .read("--perception", self.perception.as_deref())
+            .read_in("--resume", self.resume.as_deref(), &checkpoints)
+            .write("--json", self.json.as_deref())
+            .write_in("--out", self.out.as_deref(), &written)
+            .write_in("--resume", self.resume.as_deref(), &written);
+        if self.env == EnvKind::Khepera {
+            files = files.write_in("--out", self.out.as_deref(), &checkpoints);
+        }
+        files
+    }
+}

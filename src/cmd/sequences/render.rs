@@ -1,0 +1,133 @@
+//! `tth sequences`' report for people (each model's runs and summary, then the published
+//! figures) and for programs (the JSON report).
+
+use super::request::Task;
+use crate::cmd::{CliError, Format};
+use std::fmt::Write;
+use tth_sequences::Criterion;
+use tth_sequences::report::{ModelReport, TaskReport};
+
+/// The report in `format` (text or JSON; it has no picture).
+pub fn render_sequences(
+    report: &TaskReport,
+    title: &str,
+    task: Task,
+    format: Format,
+) -> Result<String, CliError> {
+    match format {
+        Format::Json => serde_json::to_string_pretty(report)
+            .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}"))),
+        Format::Text => Ok(text(report, title, task)),
+        Format::Svg => Err(CliError::Failure(
+            "a sequences report has no picture".into(),
+        )),
+    }
+}
+
+/// Says which models' runs the unit cap stopped growing.
+pub fn notes(report: &TaskReport) -> Vec<String> {
+    std::iter::once(&report.tth)
+        .chain(&report.baselines)
+        .filter_map(|m| {
+            let capped = m.runs.iter().filter(|r| r.refused_units > 0).count();
+            (capped > 0).then(|| {
+                format!(
+                    "{}: the unit cap was reached in {capped} of {} runs (`refused_units` in \
+                     the JSON report)",
+                    m.model,
+                    m.runs.len()
+                )
+            })
+        })
+        .collect()
+}
+
+fn text(report: &TaskReport, title: &str, task: Task) -> String {
+    let unit = if task == Task::Gap { "epochs" } else { "strings" };
+    let mut s = format!("{title}\n");
+    runs_text(&mut s, &report.tth, unit);
+    for b in &report.baselines {
+        runs_text(&mut s, b, unit);
+    }
+    s.push_str("\nPublished:\n");
+    for p in &report.published {
+        let _ = writeln!(
+            s,
+            "  {:<32} {:<30} {:<45} {}",
+            p.source, p.model, p.presentations, p.units
+        );
+    }
+    s
+}
+
+fn runs_text(s: &mut String, report: &ModelReport, unit: &str) {
+    let _ = writeln!(s, "\n{}: {}", report.model, report.parameters);
+    let _ = writeln!(
+        s,
+        "  {:>6} {:>7} {:>10} {:>6} {:>7} {:>9} {:>9}",
+        "seed",
+        "solved",
+        unit,
+        "units",
+        "height",
+        "test",
+        "seconds"
+    );
+    let capped = report.runs.iter().filter(|r| r.refused_units > 0).count();
+    for r in &report.runs {
+        let _ = writeln!(
+        s,
+            "  {:>6} {:>7} {:>10} {:>6} {:>7} {:>8.1}% {:>9.3}",
+            r.seed,
+            if r.solved { "yes" } else { "no" },
+            r.presentations,
+            r.high_level_units,
+            r.max_height,
+            100.0 * r.test_accuracy,
+            r.seconds
+        );
+    }
+    let sum = &report.summary;
+    let _ = match (
+        sum.mean_presentations,
+        sum.sd_presentations,
+        sum.best_presentations,
+    ) {
+        (Some(m), Some(sd), Some(best)) => writeln!(
+        s,
+            "  {}/{} solved; {unit}: mean {m:.1} (sd {sd:.1}), best {best}; units {:.1}; \
+             test {:.1}%; {:.3} s a run",
+            sum.solved_runs,
+            report.runs.len(),
+            sum.mean_units,
+            100.0 * sum.mean_test_accuracy,
+            sum.mean_seconds
+        ),
+        _ => writeln!(
+        s,
+            "  0/{} solved within {} {unit}; units {:.1}; test {:.1}%; {:.3} s a run",
+            report.runs.len(),
+            report.budget,
+            sum.mean_units,
+            100.0 * sum.mean_test_accuracy,
+            sum.mean_seconds
+        ),
+    };
+    if capped > 0 {
+        let _ = writeln!(
+        s,
+            "  the unit cap refused new units in {capped} of {} runs",
+            report.runs.len()
+        );
+    }
+}
+
+/// How the reading judges a prediction, in words.
+pub fn criterion_words(c: Criterion) -> String {
+    match c {
+        Criterion::TopK => "right when the k most active outputs are the k legal successors".into(),
+        Criterion::MostActiveLegal => "right when the most active output is legal".into(),
+        Criterion::Threshold(t) => format!("right when exactly the legal outputs exceed {t}"),
+    }
+}
+

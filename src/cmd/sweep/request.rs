@@ -1,0 +1,123 @@
+//! The flags of `tth sweep` (a plan, `merge`, `report`) and the request they make.
+
+use crate::cmd::CliError;
+use crate::fsio::Files;
+use crate::limits::LimitArgs;
+use clap::{Args, Subcommand};
+use std::path::PathBuf;
+use tth_input::Limits;
+use tth_sweep::runner::MAX_THREADS;
+use tth_sweep::store;
+
+#[derive(Debug, Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct SweepArgs {
+    #[command(subcommand)]
+    command: Option<SweepCommand>,
+    /// The plan file (TOML).
+    #[arg(required = true)]
+    plan: Option<PathBuf>,
+    /// The output folder: `plan.json` and `runs.jsonl`; rerunning into it skips recorded runs.
+    #[arg(long, value_name = "DIR", required = true)]
+    out: Option<PathBuf>,
+    /// Threads, from 1 to 256 (default: every core).
+    #[arg(long, value_parser = clap::value_parser!(u16).range(1..=MAX_THREADS as i64))]
+    threads: Option<u16>,
+    /// Runs only slice I (0-based) of N disjoint slices, e.g. `--shard 0/3`.
+    #[arg(long, value_name = "I/N", value_parser = parse_shard)]
+    shard: Option<(usize, usize)>,
+    /// Runs only the first N runs of the plan (or of the slice), in plan order.
+    #[arg(long, value_name = "N")]
+    limit: Option<usize>,
+    #[command(flatten)]
+    limits: LimitArgs,
+}
+
+#[derive(Debug, Subcommand)]
+enum SweepCommand {
+    /// Joins the records of shard folders of one plan into one folder.
+    Merge {
+        /// The folders to join.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// The merged folder.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
+    /// The report of a folder's records: Markdown, JSON and SVG pictures.
+    Report {
+        /// The folder of records.
+        dir: PathBuf,
+        /// Where the report goes (default: DIR itself).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+}
+
+fn parse_shard(text: &str) -> Result<(usize, usize), String> {
+    let bad = || format!("`{text}` is not I/N with 0 <= I < N (e.g. 0/3)");
+    let (i, n) = text.split_once('/').ok_or_else(bad)?;
+    let (i, n): (usize, usize) = (i.parse().map_err(|_| bad())?, n.parse().map_err(|_| bad())?);
+    if n == 0 || i >= n {
+        return Err(bad());
+    }
+    Ok((i, n))
+}
+
+/// A plan's runs to make into a folder: which slice, how many, on how many threads.
+#[derive(Debug)]
+pub struct RunRequest {
+    pub plan: PathBuf,
+    pub out: PathBuf,
+    pub threads: usize,
+    pub shard: Option<(usize, usize)>,
+    pub limit: Option<usize>,
+    pub limits: Limits,
+}
+
+/// What `tth sweep` is asked to do.
+#[derive(Debug)]
+pub enum SweepRequest {
+    Run(RunRequest),
+    Merge { dirs: Vec<PathBuf>, out: PathBuf },
+    Report { dir: PathBuf, out: PathBuf },
+}
+
+impl SweepRequest {
+    /// The request of the flags; a plan's files checked (its folder's records are not the
+    /// plan).
+    pub fn new(args: SweepArgs) -> Result<Self, CliError> {
+        Ok(match args.command {
+            Some(SweepCommand::Merge { dirs, out }) => SweepRequest::Merge { dirs, out },
+            Some(SweepCommand::Report { dir, out }) => SweepRequest::Report {
+                out: out.unwrap_or_else(|| dir.clone()),
+                dir,
+            },
+            None => {
+                let request = RunRequest {
+                    plan: args.plan.expect("clap requires it"),
+                    out: args.out.expect("clap requires it"),
+                    threads: args.threads.map_or_else(every_core, usize::from),
+                    shard: args.shard,
+                    limit: args.limit,
+                    limits: args.limits.limits(),
+                };
+                Files::default()
+                    .read("PLAN", Some(&request.plan))
+                    .write_in(
+                        "--out",
+                        Some(&request.out),
+                        &[store::PLAN.into(), store::RUNS.into()],
+                    )
+                    .check()?;
+                SweepRequest::Run(request)
+            }
+        })
+    }
+}
+
+fn every_core() -> usize {
+    std::thread::available_parallelism()
+        .map_or(1, std::num::NonZeroUsize::get)
+        .min(MAX_THREADS)
+}

@@ -1,0 +1,239 @@
+//! No function of the binary (`src/`) is longer than 80 lines.
+//!
+//! The binary's commands are split into a typed request, a run and a rendering; a function
+//! that grows past a screen is the sign that two of those have merged again. A small scanner
+//! rather than a lint: every `fn` item in `src/**/*.rs` is measured from the line of its `fn`
+//! to the line of its closing brace (its doc comment not counted), after comments, string and
+//! character literals are blanked so that their braces do not count.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+/// The longest a function of `src/` may be, in lines.
+const MAX_LINES: usize = 80;
+
+#[test]
+fn no_function_in_src_is_longer_than_80_lines() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files = Vec::new();
+    rust_files(&src, &mut files);
+    assert!(files.len() > 20, "only {} files found in src/", files.len());
+    let mut measured = 0;
+    let mut long = Vec::new();
+    for file in &files {
+        let text = fs::read_to_string(file).expect("a readable source file");
+        for f in functions(&text) {
+            measured += 1;
+            if f.lines > MAX_LINES {
+                let shown = file.strip_prefix(&src).unwrap_or(file).display();
+                long.push(format!(
+                    "src/{shown}:{}: fn {} has {} lines",
+                    f.line, f.name, f.lines
+                ));
+            }
+        }
+    }
+    assert!(measured > 100, "only {measured} functions found in src/");
+    assert!(
+        long.is_empty(),
+        "functions over {MAX_LINES} lines (split them):\n{}",
+        long.join("\n")
+    );
+}
+
+/// The scanner measures what it is for: signatures with braces and semicolons in their
+/// types, braces inside strings, raw strings, characters and comments, nested functions,
+/// and bodiless trait methods.
+#[test]
+fn the_scanner_measures_functions_and_only_functions() {
+    let text = r###"
+trait T {
+    fn bodiless(&self) -> [u8; 2];
+}
+/// fn not_this() {
+fn one(x: [u8; 4]) -> impl Fn() {
+    let s = "}}}";
+    let r = r#"{ "quoted" }"#;
+    let c = '}';
+    let l: &'static str = "";
+    // }
+    /* { */
+    fn inner() {
+    }
+    move || ()
+}
+fn two<'a>(x: &'a str) where 'a: 'a {}
+"###;
+    let found = functions(text);
+    let got: Vec<(&str, usize, usize)> = found
+        .iter()
+        .map(|f| (f.name.as_str(), f.line, f.lines))
+        .collect();
+    assert_eq!(got, vec![("one", 6, 11), ("inner", 13, 2), ("two", 17, 1)]);
+}
+
+/// One function: its name, the line its `fn` is on (from 1) and its length in lines.
+struct Function {
+    name: String,
+    line: usize,
+    lines: usize,
+}
+
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    let mut entries: Vec<PathBuf> = fs::read_dir(dir)
+        .expect("a readable directory")
+        .map(|e| e.expect("a directory entry").path())
+        .collect();
+    entries.sort();
+    for path in entries {
+        if path.is_dir() {
+            rust_files(&path, out);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            out.push(path);
+        }
+    }
+}
+
+/// Every function with a body in `text`, in the order their `fn` appears.
+fn functions(text: &str) -> Vec<Function> {
+    let code: Vec<char> = blank(text).chars().collect();
+    let line_of = |at: usize| 1 + code[..at].iter().filter(|&&c| c == '\n').count();
+    let mut found = Vec::new();
+    let mut i = 0;
+    while i + 2 < code.len() {
+        let keyword = code[i] == 'f'
+            && code[i + 1] == 'n'
+            && code[i + 2].is_whitespace()
+            && (i == 0 || !is_ident(code[i - 1]));
+        if !keyword {
+            i += 1;
+            continue;
+        }
+        let name: String = code[i + 2..]
+            .iter()
+            .skip_while(|c| c.is_whitespace())
+            .take_while(|&&c| is_ident(c))
+            .collect();
+        if let Some(open) = body_start(&code, i + 2) {
+            let close = matching_brace(&code, open);
+            let line = line_of(i);
+            found.push(Function {
+                name,
+                line,
+                lines: line_of(close) - line + 1,
+            });
+        }
+        i += 2;
+    }
+    found
+}
+
+/// The `{` opening the body of the function whose signature starts at `from`, or none for a
+/// declaration (`;` outside brackets: `[u8; 4]` is a type, not the end).
+fn body_start(code: &[char], from: usize) -> Option<usize> {
+    let mut depth = 0i32;
+    for (j, &c) in code.iter().enumerate().skip(from) {
+        match c {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            '{' if depth == 0 => return Some(j),
+            ';' if depth == 0 => return None,
+            _ => {}
+        }
+    }
+    None
+}
+
+/// The `}` that closes the `{` at `open` (the end of the text if none does).
+fn matching_brace(code: &[char], open: usize) -> usize {
+    let mut depth = 0;
+    for (j, &c) in code.iter().enumerate().skip(open) {
+        match c {
+            '{' => depth += 1,
+            '}' => {
+                depth -= 1;
+                if depth == 0 {
+                    return j;
+                }
+            }
+            _ => {}
+        }
+    }
+    code.len() - 1
+}
+
+fn is_ident(c: char) -> bool {
+    c.is_alphanumeric() || c == '_'
+}
+
+/// `text` with comments and the insides of string and character literals replaced by spaces
+/// (newlines kept, so line numbers stay true).
+fn blank(text: &str) -> String {
+    let c: Vec<char> = text.chars().collect();
+    let mut out = String::with_capacity(text.len());
+    let keep = |out: &mut String, ch: char| out.push(if ch == '\n' { '\n' } else { ' ' });
+    let mut i = 0;
+    while i < c.len() {
+        let next = c.get(i + 1).copied();
+        if c[i] == '/' && next == Some('/') {
+            while i < c.len() && c[i] != '\n' {
+                i += 1;
+            }
+        } else if c[i] == '/' && next == Some('*') {
+            let mut depth = 0;
+            while i < c.len() {
+                if c[i] == '/' && c.get(i + 1) == Some(&'*') {
+                    depth += 1;
+                    i += 1;
+                } else if c[i] == '*' && c.get(i + 1) == Some(&'/') {
+                    depth -= 1;
+                    i += 1;
+                    if depth == 0 {
+                        i += 1;
+                        break;
+                    }
+                }
+                keep(&mut out, c[i]);
+                i += 1;
+            }
+        } else if c[i] == 'r'
+            && matches!(next, Some('#') | Some('"'))
+            && !out.chars().last().is_some_and(is_ident)
+        {
+            // A raw string: r"..." or r#"..."#, closed by a quote and as many hashes.
+            let hashes = c[i + 1..].iter().take_while(|&&h| h == '#').count();
+            let mut j = i + 1 + hashes + 1;
+            while j < c.len() {
+                if c[j] == '"' && c[j + 1..].iter().take(hashes).filter(|&&h| h == '#').count() == hashes {
+                    break;
+                }
+                keep(&mut out, c[j]);
+                j += 1;
+            }
+            i = j + 1 + hashes;
+        } else if c[i] == '"' {
+            i += 1;
+            while i < c.len() && c[i] != '"' {
+                if c[i] == '\\' {
+                    keep(&mut out, c[i]);
+                    i += 1;
+                }
+                keep(&mut out, c[i]);
+                i += 1;
+            }
+            i += 1;
+        } else if c[i] == '\'' && next == Some('\\') {
+            let mut j = i + 2;
+            while j < c.len() && c[j] != '\'' {
+                j += 1;
+            }
+            i = j + 1;
+        } else if c[i] == '\'' && c.get(i + 2) == Some(&'\'') {
+            i += 3;
+        } else {
+            out.push(c[i]);
+            i += 1;
+        }
+    }
+    out
+}
