@@ -204,7 +204,14 @@ fn blank(text: &str) -> String {
             let hashes = c[i + 1..].iter().take_while(|&&h| h == '#').count();
             let mut j = i + 1 + hashes + 1;
             while j < c.len() {
-                if c[j] == '"' && c[j + 1..].iter().take(hashes).filter(|&&h| h == '#').count() == hashes {
+                if c[j] == '"'
+                    && c[j + 1..]
+                        .iter()
+                        .take(hashes)
+                        .filter(|&&h| h == '#')
+                        .count()
+                        == hashes
+                {
                     break;
                 }
                 keep(&mut out, c[j]);

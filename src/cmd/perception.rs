@@ -53,7 +53,10 @@ fn render_perception(saved: &SavedSenses, format: Format) -> Result<String, CliE
 
 pub fn run(args: PerceptionArgs) -> Result<(), CliError> {
     let saved = run_perception(&args);
-    write_atomic(&args.out, render_perception(&saved, Format::Json)?.as_bytes())?;
+    write_atomic(
+        &args.out,
+        render_perception(&saved, Format::Json)?.as_bytes(),
+    )?;
     out!("{}", render_perception(&saved, Format::Text)?);
     Ok(())
 }

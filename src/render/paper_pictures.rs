@@ -58,20 +58,40 @@ pub fn paper_pictures(state: &PaperRun, original: &Maze, changed: &Maze) -> Vec<
     }
     if let Some((net, _)) = &run.bootstrap {
         let label = "learner alone, greedy";
-        pictures.push(learner_in(MAZE_BOOTSTRAP, original, label, &t.after_bootstrap));
+        pictures.push(learner_in(
+            MAZE_BOOTSTRAP,
+            original,
+            label,
+            &t.after_bootstrap,
+        ));
         pictures.push((NETWORK_BOOTSTRAP.into(), diagram(net)));
     }
     if let Some(adaptation) = &run.adaptation {
         let ltm = "learner, long-term memory";
-        pictures.push(learner_in(MAZE_ADAPTATION, changed, ltm, &t.after_adaptation));
+        pictures.push(learner_in(
+            MAZE_ADAPTATION,
+            changed,
+            ltm,
+            &t.after_adaptation,
+        ));
         let back = "learner back in the original maze";
-        pictures.push(learner_in(MAZE_ORIGINAL_CHECK, original, back, &t.original_check));
+        pictures.push(learner_in(
+            MAZE_ORIGINAL_CHECK,
+            original,
+            back,
+            &t.original_check,
+        ));
         if !t.adaptation_detour.is_empty() {
             let label = format!(
                 "a rewarded adaptation trial with a detour ({} decisions)",
                 t.detour_decisions
             );
-            pictures.push(learner_in(MAZE_DETOUR, changed, &label, &t.adaptation_detour));
+            pictures.push(learner_in(
+                MAZE_DETOUR,
+                changed,
+                &label,
+                &t.adaptation_detour,
+            ));
         }
         pictures.push((NETWORK_ADAPTATION.into(), diagram(adaptation.learner.ltm())));
     }

@@ -21,7 +21,10 @@ pub fn run(args: BenchRlArgs) -> Result<(), CliError> {
     drop(bar);
     out!("{}", render::render_bench(&report, Format::Text)?);
     if let Some(path) = &request.json {
-        write_atomic(path, render::render_bench(&report, Format::Json)?.as_bytes())?;
+        write_atomic(
+            path,
+            render::render_bench(&report, Format::Json)?.as_bytes(),
+        )?;
     }
     render::verdict(&report)
 }

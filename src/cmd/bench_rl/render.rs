@@ -22,7 +22,9 @@ pub fn render_bench(report: &BenchReport, format: Format) -> Result<String, CliE
         }
         Format::Json => serde_json::to_string_pretty(report)
             .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}"))),
-        Format::Svg => Err(CliError::Failure("a benchmark report has no picture".into())),
+        Format::Svg => Err(CliError::Failure(
+            "a benchmark report has no picture".into(),
+        )),
     }
 }
 
@@ -55,16 +57,11 @@ fn learner_text(s: &mut String, report: &LearnerReport, budget: u64) {
     let _ = writeln!(
         s,
         "  {:>6} {:>7} {:>9} {:>7} {:>6} {:>7}",
-        "seed",
-        "optimal",
-        "steps",
-        "trials",
-        "units",
-        "height"
+        "seed", "optimal", "steps", "trials", "units", "height"
     );
     for r in &report.runs {
         let _ = writeln!(
-        s,
+            s,
             "  {:>6} {:>7} {:>9} {:>7} {:>6} {:>7}{}",
             r.seed,
             if r.solved { "yes" } else { "no" },
@@ -89,4 +86,3 @@ fn learner_text(s: &mut String, report: &LearnerReport, budget: u64) {
         sum.max_units
     );
 }
-

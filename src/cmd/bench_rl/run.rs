@@ -27,7 +27,11 @@ pub fn run_bench(
         let mut runs = Vec::new();
         // The request checked that the last seed does not wrap.
         for seed in request.seed..=request.seed + (request.runs - 1) {
-            progress(Progress::new(done, total, format!("{}, seed {seed}", spec.name())));
+            progress(Progress::new(
+                done,
+                total,
+                format!("{}, seed {seed}", spec.name()),
+            ));
             let record = run_with(&task, &oracle, &spec, seed, budget).map_err(|e| {
                 CliError::Failure(format!(
                     "{}, {}, seed {seed}: {e}",

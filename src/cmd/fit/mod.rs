@@ -20,7 +20,10 @@ pub fn run(args: FitArgs) -> Result<(), CliError> {
     let request = request::FitRequest::new(args)?;
     let outcome = run::run_fit(&request, &mut |_| {})?;
     let paper_names = request.paper_names;
-    out!("{}", render::render_fit(&outcome, Format::Text, paper_names)?);
+    out!(
+        "{}",
+        render::render_fit(&outcome, Format::Text, paper_names)?
+    );
     for note in render::notes(&outcome) {
         note!("{note}");
     }

@@ -55,7 +55,10 @@ pub fn run(args: MazeArgs) -> Result<(), CliError> {
             let outcome = run::run_check(&files, &limits)?;
             out!("{}", render::render_check(&outcome, Format::Text)?);
             if let Some(path) = &json {
-                write_atomic(path, render::render_check(&outcome, Format::Json)?.as_bytes())?;
+                write_atomic(
+                    path,
+                    render::render_check(&outcome, Format::Json)?.as_bytes(),
+                )?;
             }
             Ok(())
         }

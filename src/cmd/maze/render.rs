@@ -94,7 +94,7 @@ fn facts(s: &mut String, f: &MazeFacts) {
     let _ = writeln!(s, "  t  sensation    action");
     for (t, e) in events.iter().enumerate() {
         let _ = writeln!(
-        s,
+            s,
             "{:>3}  {:<12} {}",
             t + 1,
             e.sensation.name(),
@@ -107,7 +107,7 @@ fn facts(s: &mut String, f: &MazeFacts) {
 fn aliasing(s: &mut String, v: &Aliasing, files: &[PathBuf]) {
     let Some(c) = &v.conflict else {
         let _ = writeln!(
-        s,
+            s,
             "solvable: one network that sees the events can solve all {} tasks ({} pairs, none \
              aliased)",
             files.len(),

@@ -75,9 +75,7 @@ pub struct CheckArgs {
 /// What `tth maze` is asked to do.
 pub enum MazeRequest {
     /// One maze (or its changed version) of a kind and a number of events.
-    Generate {
-        args: GenerateArgs,
-    },
+    Generate { args: GenerateArgs },
     /// A lifelong sequence of `tasks` tasks, one file each into `dir`.
     Lifelong {
         args: GenerateArgs,

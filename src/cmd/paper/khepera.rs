@@ -130,7 +130,12 @@ fn started(
     progress: &mut dyn FnMut(Progress),
 ) -> Result<Started, CliError> {
     let limits = &request.limits;
-    let maze = maze_text(request.maze.as_deref(), "mazes/fig1.maze", FIG1_MAZE, limits)?;
+    let maze = maze_text(
+        request.maze.as_deref(),
+        "mazes/fig1.maze",
+        FIG1_MAZE,
+        limits,
+    )?;
     let changed = request.changed.as_deref();
     let changed = maze_text(changed, "mazes/fig5.maze", FIG5_MAZE, limits)?;
     let saved = load_senses(request.perception.as_deref(), limits)?;
@@ -138,6 +143,7 @@ fn started(
     progress(Progress::new(0, 3, "following the teacher"));
     let seed = request.seed.unwrap_or(super::DEFAULT_SEED);
     let config = phases_config(request.preset, limits)?;
-    let state = PaperRun::with_senses(maze, changed, setup, config, saved, seed).map_err(cli_error)?;
+    let state =
+        PaperRun::with_senses(maze, changed, setup, config, saved, seed).map_err(cli_error)?;
     Ok((state, request.out.clone(), lock))
 }

@@ -156,8 +156,7 @@ impl PaperRequest {
                         .into(),
                 ));
             }
-            if request.maze.is_some() || request.changed.is_some() || request.perception.is_some()
-            {
+            if request.maze.is_some() || request.changed.is_some() || request.perception.is_some() {
                 return Err(CliError::BadInput(
                     "--resume continues a run with its own mazes and senses: leave out --maze, \
                      --changed and --perception"

@@ -43,7 +43,11 @@ pub fn notes(report: &TaskReport) -> Vec<String> {
 }
 
 fn text(report: &TaskReport, title: &str, task: Task) -> String {
-    let unit = if task == Task::Gap { "epochs" } else { "strings" };
+    let unit = if task == Task::Gap {
+        "epochs"
+    } else {
+        "strings"
+    };
     let mut s = format!("{title}\n");
     runs_text(&mut s, &report.tth, unit);
     for b in &report.baselines {
@@ -65,18 +69,12 @@ fn runs_text(s: &mut String, report: &ModelReport, unit: &str) {
     let _ = writeln!(
         s,
         "  {:>6} {:>7} {:>10} {:>6} {:>7} {:>9} {:>9}",
-        "seed",
-        "solved",
-        unit,
-        "units",
-        "height",
-        "test",
-        "seconds"
+        "seed", "solved", unit, "units", "height", "test", "seconds"
     );
     let capped = report.runs.iter().filter(|r| r.refused_units > 0).count();
     for r in &report.runs {
         let _ = writeln!(
-        s,
+            s,
             "  {:>6} {:>7} {:>10} {:>6} {:>7} {:>8.1}% {:>9.3}",
             r.seed,
             if r.solved { "yes" } else { "no" },
@@ -94,7 +92,7 @@ fn runs_text(s: &mut String, report: &ModelReport, unit: &str) {
         sum.best_presentations,
     ) {
         (Some(m), Some(sd), Some(best)) => writeln!(
-        s,
+            s,
             "  {}/{} solved; {unit}: mean {m:.1} (sd {sd:.1}), best {best}; units {:.1}; \
              test {:.1}%; {:.3} s a run",
             sum.solved_runs,
@@ -104,7 +102,7 @@ fn runs_text(s: &mut String, report: &ModelReport, unit: &str) {
             sum.mean_seconds
         ),
         _ => writeln!(
-        s,
+            s,
             "  0/{} solved within {} {unit}; units {:.1}; test {:.1}%; {:.3} s a run",
             report.runs.len(),
             report.budget,
@@ -115,7 +113,7 @@ fn runs_text(s: &mut String, report: &ModelReport, unit: &str) {
     };
     if capped > 0 {
         let _ = writeln!(
-        s,
+            s,
             "  the unit cap refused new units in {capped} of {} runs",
             report.runs.len()
         );
@@ -130,4 +128,3 @@ pub fn criterion_words(c: Criterion) -> String {
         Criterion::Threshold(t) => format!("right when exactly the legal outputs exceed {t}"),
     }
 }
-

@@ -105,13 +105,21 @@ fn run_model(
         let mut last_shown = 0;
         let record = run_one(request, model, budget, seed, &mut |n| {
             if n >= last_shown + 100 || n < 100 {
-                (at.progress)(Progress::new(done, total, format!("{name}, seed {seed}: {n}")));
+                (at.progress)(Progress::new(
+                    done,
+                    total,
+                    format!("{name}, seed {seed}: {n}"),
+                ));
                 last_shown = n;
             }
         })
         .map_err(|e| CliError::Failure(format!("{name}, seed {seed}: {e}")))?;
         at.done += 1;
-        (at.progress)(Progress::new(at.done, total, format!("{name}, seed {seed}")));
+        (at.progress)(Progress::new(
+            at.done,
+            total,
+            format!("{name}, seed {seed}"),
+        ));
         runs.push(record);
     }
     Ok(runs)

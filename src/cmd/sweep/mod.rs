@@ -38,7 +38,10 @@ fn sweep(request: &RunRequest) -> Result<(), CliError> {
     let outcome = run::run_sweep(opened, request.threads, &|p| bar.show(p));
     drop(bar);
     let outcome = outcome?;
-    out!("{}", render::sweep_text(&outcome, &request.out, request.shard));
+    out!(
+        "{}",
+        render::sweep_text(&outcome, &request.out, request.shard)
+    );
     Ok(())
 }
 

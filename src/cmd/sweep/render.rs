@@ -22,7 +22,10 @@ pub fn sweep_text(o: &SweepOutcome, out: &Path, shard: Option<(usize, usize)>) -
         opened.runs,
         opened.hash,
         if o.failed > 0 {
-            format!("; {} runs stopped by an error (recorded; see the report)", o.failed)
+            format!(
+                "; {} runs stopped by an error (recorded; see the report)",
+                o.failed
+            )
         } else {
             String::new()
         }
