@@ -40,6 +40,7 @@ pub fn run_bench(
                 ))
             })?;
             done += 1;
+            progress(Progress::new(done, total, spec.name()));
             runs.push(record);
         }
         reports.push(LearnerReport::new(spec, runs));
