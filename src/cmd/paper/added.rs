@@ -1,0 +1,67 @@
+//! `tth paper --env abstract --add-action`: the paper's three phases on the maze grids, then
+//! a behaviour added in mid-life (`tth_path::added`) and the maze of `--then` learned with it.
+
+use super::inputs::{phases_config, read_grid};
+use super::request::{AddedActionArg, PaperRequest, PresetArg};
+use crate::cmd::CliError;
+use crate::fsio::lock_dir;
+use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE};
+use tth_core::DirLock;
+use tth_khepera::paper::KheperaSetup;
+use tth_khepera::run::grid_timing;
+use tth_maze::TrialRule;
+use tth_path::added::PaperThenAdded;
+
+/// The built-in maze learned after `--add-action`: Fig. 1 started facing its dead end.
+const FIG1_BACK_MAZE: &str = include_str!("../../../mazes/fig1-back.maze");
+
+/// A finished run with a behaviour added: the paper's outcome and the mid-life part, the rule
+/// and preset it ran under, and the output directory it holds until its files are written.
+pub struct AddedOutcome {
+    pub run: PaperThenAdded,
+    pub rule: TrialRule,
+    pub preset: PresetArg,
+    pub lock: Option<DirLock>,
+}
+
+/// Runs the paper on the grids under the request's rule, adds `action` and learns `--then`.
+pub fn run_added_action(
+    request: &PaperRequest,
+    action: AddedActionArg,
+) -> Result<AddedOutcome, CliError> {
+    let limits = &request.limits;
+    let config = phases_config(request.preset, limits)?;
+    let grid = |path: &Option<std::path::PathBuf>, flag, name, builtin| {
+        read_grid(path.as_deref(), flag, name, builtin, limits)
+    };
+    let original = grid(&request.maze, "--maze", "mazes/fig1.maze", FIG1_MAZE)?;
+    let changed = grid(&request.changed, "--changed", "mazes/fig5.maze", FIG5_MAZE)?;
+    let then = grid(
+        &request.then,
+        "--then",
+        "mazes/fig1-back.maze",
+        FIG1_BACK_MAZE,
+    )?;
+    let lock = request.out.as_deref().map(lock_dir).transpose()?;
+    let timing = grid_timing(&KheperaSetup::default().sim, original.cell_mm);
+    let seed = request.seed.unwrap_or(super::DEFAULT_SEED);
+    let mut run = tth_path::added::run_paper_then_add_action(
+        &original,
+        &changed,
+        &then,
+        action.action(),
+        request.rule,
+        timing,
+        &config,
+        seed,
+    )
+    .map_err(|e| CliError::Failure(format!("the run failed: {e}")))?
+    .ok_or_else(|| CliError::BadInput("the maze has no way from the start to a goal".into()))?;
+    run.report.preset = Some(request.preset.name().to_string());
+    Ok(AddedOutcome {
+        run,
+        rule: request.rule,
+        preset: request.preset,
+        lock,
+    })
+}
