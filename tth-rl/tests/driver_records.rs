@@ -11,7 +11,10 @@
 //! odometry, so nothing is erased): with those two fields left out of the text, the digests
 //! are the ones the separate loops gave. The robust digest was taken again when the search
 //! memory gained its places (`spots`, `frame`, `by_place` in the learner's text; without
-//! odometry the search keys decisions by their history as before).
+//! odometry the search keys decisions by their history as before). Every network digest was
+//! taken again when the network gained its clock (`clock: EveryStep` in its configuration, a
+//! `ClockState` and `fresh` in its text): the texts before and after differ in those fields
+//! and the search's new ones only, every record and float the same.
 
 use tth_rl::prelude::*;
 use tth_rl::windowed::{WindowedConfig, WindowedQ};
@@ -166,7 +169,7 @@ fn epsilon() -> ExplorationConfig {
 #[test]
 fn q_learning_runs_as_before() {
     let mut learner = QLearner::new(net(), config(), epsilon(), stream(3, 1)).unwrap();
-    assert_eq!(digest(&mut learner), 6246163803299331814);
+    assert_eq!(digest(&mut learner), 4867248161021749007);
 }
 
 #[test]
@@ -180,7 +183,7 @@ fn q_learning_with_replay_runs_as_before() {
     let mut learner = QLearner::new(net(), config(), epsilon(), stream(3, 2))
         .unwrap()
         .with_replay(replay, Vec::new());
-    assert_eq!(digest(&mut learner), 8484198947984579984);
+    assert_eq!(digest(&mut learner), 3642890308521101813);
 }
 
 #[test]
@@ -196,7 +199,7 @@ fn the_continual_learner_runs_as_before() {
         ..ContinualConfig::robust()
     };
     let second = digest(&mut ContinualLearner::new(net(), robust, stream(4, 2)).unwrap());
-    assert_eq!([first, second], [2896932906060184417, 2527227805458355602]);
+    assert_eq!([first, second], [16542675001617227449, 3534531837632560342]);
 }
 
 #[test]
