@@ -1,0 +1,216 @@
+//! Why plain Q-learning on the paper's network diverges under the paper's trial rule: the
+//! `scratch` learner of the sweeps (a zero network, the paper's preset, utility-proportional
+//! choice) on generated mazes on the grid, each decision's update measured.
+//!
+//!     cargo run --release --example q_divergence -- --seeds 1-3
+//!
+//! For every learn step it measures the *effective step* `k`: how far the update moved the
+//! chosen utility at that very step, as a fraction of its error (the step is replayed from the
+//! trial's start on the network after the update; 1 is "all the way to the target", above 2
+//! overshoots by more than the error was). It also measures the *self-amplification* `a`: the
+//! step's TD error after the update divided by the one before (the target moves too, because
+//! the next decision's utilities share the weights). An update with `|a| > 1` makes its own
+//! error larger. Per run it prints the trial the utilities diverged in (or the budget), and
+//! per trial the decisions, the largest `k`, the largest `|a|`, the largest TD error, the
+//! largest utility and the units.
+
+use clap::Parser;
+use tth_khepera::paper::KheperaSetup;
+use tth_khepera::run::grid_timing;
+use tth_maze::family::{Kind, generate_family};
+use tth_maze::{GridEnv, TrialRule};
+use tth_rl::explore::Exploration;
+use tth_rl::prelude::*;
+use tth_rl::qlearn::q_target;
+use tth_rl::{Environment, Episode, PhasesConfig};
+
+/// The stream this example's exploration draws from (a stream of its own, so that the
+/// numbers do not depend on any learner's).
+const EXPLORE_STREAM: u64 = 0x51_d1;
+
+#[derive(Debug, Parser)]
+struct Args {
+    /// Family seeds, `a-b`.
+    #[arg(long, default_value = "1-3")]
+    seeds: String,
+    /// Events on the optimal path.
+    #[arg(long, default_value_t = 6)]
+    events: usize,
+    /// Trials per run at most.
+    #[arg(long, default_value_t = 300)]
+    trials: usize,
+    /// Learn with normalised steps (the robust preset's), the rest as the paper's preset.
+    #[arg(long)]
+    normalised: bool,
+    /// Print every trial, not only the last ten before the end.
+    #[arg(long)]
+    all: bool,
+}
+
+/// What one trial's updates did.
+#[derive(Debug, Default, Clone)]
+struct TrialStats {
+    decisions: usize,
+    max_k: f64,
+    max_a: f64,
+    /// The largest `|Q_now - Q_used| / |error|`: how much of a step's error the previous
+    /// update had already removed (or added) without the error knowing.
+    max_stale: f64,
+    max_error: f64,
+    max_utility: f64,
+    units: usize,
+    /// Decisions made on the observation seen most often in the trial.
+    most_repeats: usize,
+}
+
+/// The chosen utility at step `t` of `observations`, replayed from the trial's start on `net`.
+fn replayed(net: &Tth, observations: &[Vec<f64>], t: usize, action: usize) -> f64 {
+    let mut state = net.forward_state();
+    let mut out = 0.0;
+    for o in &observations[..=t] {
+        out = net.step_forward(&mut state, o).expect("a valid input")[action];
+    }
+    out
+}
+
+/// One trial of online Q-learning, as `QLearner` runs it (the target after the next step,
+/// learned with lag 1), with every update measured.
+fn trial(
+    net: &mut Tth,
+    env: &mut GridEnv,
+    config: &PhasesConfig,
+    rng: &mut tth_rl::Rng,
+    number: usize,
+) -> Result<TrialStats, String> {
+    let q = config.bootstrap.q;
+    let exploration = ExplorationConfig::UtilityProportional {
+        min_probability: config.continual.min_probability,
+    };
+    let mut obs = vec![0.0; net.inputs()];
+    env.reset(Episode::seeded(number as u64), &mut obs)
+        .map_err(|e| e.to_string())?;
+    net.reset();
+    let mut observations = vec![obs.clone()];
+    let mut outputs = net.step(&obs).map_err(|e| e.to_string())?.to_vec();
+    let mut stats = TrialStats::default();
+    let mut counts = std::collections::HashMap::<Vec<u64>, usize>::new();
+    for t in 0..q.max_steps {
+        let action = exploration.choose(&outputs, rng);
+        let key: Vec<u64> = obs.iter().map(|x| x.to_bits()).collect();
+        *counts.entry(key).or_default() += 1;
+        let mut next = vec![0.0; obs.len()];
+        let outcome = env.step(action, &mut next).map_err(|e| e.to_string())?;
+        let next_out = if outcome.terminated {
+            None
+        } else {
+            Some(net.step(&next).map_err(|e| e.to_string())?.to_vec())
+        };
+        let target = q_target(outcome.reward, q.gamma, next_out.as_deref());
+        let error = target - outputs[action];
+        let mut errors = vec![0.0; outputs.len()];
+        errors[action] = error;
+        // The chosen utility as the weights stand just before this update: it differs from
+        // `outputs[action]` by what the previous update (learned after this step's forward
+        // pass, lag 1) did to it.
+        let before = replayed(net, &observations, t, action);
+        net.learn_errors(&errors, usize::from(next_out.is_some()))
+            .map_err(|e| format!("trial {number}, decision {}: {e}", t + 1))?;
+        stats.decisions = t + 1;
+        stats.max_error = stats.max_error.max(error.abs());
+        let peak = outputs.iter().fold(0.0_f64, |m, u| m.max(u.abs()));
+        stats.max_utility = stats.max_utility.max(peak);
+        if error.abs() > 1e-9 {
+            let after = replayed(net, &observations, t, action);
+            stats.max_k = stats.max_k.max((after - before) / error);
+            stats.max_stale = stats
+                .max_stale
+                .max(((before - outputs[action]) / error).abs());
+            let after_target = match &next_out {
+                None => outcome.reward,
+                Some(_) => {
+                    let mut with_next = observations.clone();
+                    with_next.push(next.clone());
+                    let best = (0..outputs.len())
+                        .map(|b| replayed(net, &with_next, t + 1, b))
+                        .fold(f64::NEG_INFINITY, f64::max);
+                    q_target(outcome.reward, q.gamma, Some(&[best]))
+                }
+            };
+            stats.max_a = stats.max_a.max(((after_target - after) / error).abs());
+        }
+        if !peak.is_finite() || peak > 1e6 {
+            return Err(format!("trial {number}: a utility reached {peak:.3e}"));
+        }
+        match next_out {
+            None => break,
+            Some(o) if !outcome.truncated => outputs = o,
+            Some(_) => break,
+        }
+        observations.push(next.clone());
+        obs = next;
+    }
+    stats.units = net.high_level_units();
+    stats.most_repeats = counts.values().copied().max().unwrap_or(0);
+    Ok(stats)
+}
+
+fn main() {
+    let args = Args::parse();
+    let (a, b) = args
+        .seeds
+        .split_once('-')
+        .and_then(|(a, b)| Some((a.parse::<u64>().ok()?, b.parse::<u64>().ok()?)))
+        .unwrap_or_else(|| {
+            eprintln!("q_divergence: --seeds wants `a-b`, got `{}`", args.seeds);
+            std::process::exit(2)
+        });
+    let mut config = PhasesConfig::paper();
+    if args.normalised {
+        config.network.step_size = tth_core::StepSize::Normalised;
+    }
+    let sim = KheperaSetup::default().sim;
+    for kind in Kind::ALL {
+        for seed in a..=b {
+            let family = generate_family(kind, args.events, seed).expect("a family");
+            let maze = family.original.clone();
+            let timing = grid_timing(&sim, maze.cell_mm);
+            let mut env = GridEnv::new(maze, TrialRule::DEFAULT, timing);
+            let mut net_config = config.network.clone();
+            net_config.growth = config.utilities_growth.clone();
+            let mut net = net_config.build().expect("the preset builds");
+            let mut rng = stream(seed, EXPLORE_STREAM);
+            let mut history = Vec::new();
+            let mut end = format!("{} trials, no divergence", args.trials);
+            for number in 1..=args.trials {
+                match trial(&mut net, &mut env, &config, &mut rng, number) {
+                    Ok(s) => history.push(s),
+                    Err(e) => {
+                        end = format!("diverged: {e}");
+                        break;
+                    }
+                }
+            }
+            println!("{} {} events seed {seed}: {end}", kind.name(), args.events);
+            let from = if args.all {
+                0
+            } else {
+                history.len().saturating_sub(10)
+            };
+            println!("  trial decisions most_repeats max_k stale max_|a| max_|err| max_|Q| units");
+            for (i, s) in history.iter().enumerate().skip(from) {
+                println!(
+                    "  {:>5} {:>9} {:>12} {:>5.2} {:>5.2} {:>7.2} {:>9.3} {:>7.3} {:>5}",
+                    i + 1,
+                    s.decisions,
+                    s.most_repeats,
+                    s.max_k,
+                    s.max_stale,
+                    s.max_a,
+                    s.max_error,
+                    s.max_utility,
+                    s.units
+                );
+            }
+        }
+    }
+}
