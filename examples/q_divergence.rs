@@ -61,6 +61,8 @@ struct TrialStats {
     units: usize,
     /// Decisions made on the observation seen most often in the trial.
     most_repeats: usize,
+    /// The trial ended rewarded.
+    rewarded: bool,
 }
 
 /// The chosen utility at step `t` of `observations`, replayed from the trial's start on `net`.
@@ -141,6 +143,7 @@ fn trial(
         if !peak.is_finite() || peak > 1e6 {
             return Err(format!("trial {number}: a utility reached {peak:.3e}"));
         }
+        stats.rewarded |= outcome.reward > 0.0;
         match next_out {
             None => break,
             Some(o) if !outcome.truncated => outputs = o,
@@ -190,7 +193,37 @@ fn main() {
                     }
                 }
             }
-            println!("{} {} events seed {seed}: {end}", kind.name(), args.events);
+            let rewarded = history.iter().filter(|s| s.rewarded).count();
+            // The first trial whose largest effective step passed each bound: 1 (a state
+            // learned at two decisions in a row, its second error stale by the first update)
+            // and 2 (a single update).
+            let first = |bound: f64| {
+                history
+                    .iter()
+                    .position(|s| s.max_k > bound)
+                    .map_or("-".to_string(), |i| (i + 1).to_string())
+            };
+            let first_reward = history
+                .iter()
+                .position(|s| s.rewarded)
+                .map_or("-".to_string(), |i| (i + 1).to_string());
+            println!(
+                "  first rewarded trial {first_reward}; first trial with k > 1: {}, k > 2: {}",
+                first(1.0 + 1e-9),
+                first(2.0 + 1e-9)
+            );
+            let solved = greedy_rollout(
+                &net,
+                &mut env,
+                Episode::default(),
+                config.bootstrap.q.max_steps,
+            )
+            .is_ok_and(|r| r.solved);
+            println!(
+                "{} {} events seed {seed}: {end}; {rewarded} rewarded trials, greedy solves: {solved}",
+                kind.name(),
+                args.events
+            );
             let from = if args.all {
                 0
             } else {
