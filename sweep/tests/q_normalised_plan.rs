@@ -62,3 +62,39 @@ fn normalised_steps_never_diverge_where_fixed_steps_mostly_do() {
     .collect();
     assert_eq!(counts, expected);
 }
+
+#[test]
+fn the_continual_learner_with_normalised_steps_has_no_runaway_stm() {
+    let path = format!(
+        "{}/../plans/continual_normalised.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let plan = load_plan(Path::new(&path), &Limits::DEFAULT).unwrap();
+    let runs = expand(&plan);
+    assert_eq!(runs.len(), 1260);
+    // Per learner and pair verdict (solvable or not): runs, runs stopped by the STM's
+    // utilities running away.
+    let mut counts: BTreeMap<(String, bool), [usize; 2]> = BTreeMap::new();
+    for spec in &runs {
+        let record = run(spec, "test", &Context::default());
+        let solvable = record.aliasing.as_ref().is_some_and(|a| a.solvable);
+        let c = counts
+            .entry((spec.entry.learner.name.clone(), solvable))
+            .or_default();
+        c[0] += 1;
+        if let Some(e) = &record.error {
+            assert!(e.contains("(STM, output"), "{e}");
+            c[1] += 1;
+        }
+    }
+    let expected: BTreeMap<(String, bool), [usize; 2]> = [
+        (("continual", false), [409, 21]),
+        (("continual", true), [221, 14]),
+        (("continual-normalised", false), [409, 0]),
+        (("continual-normalised", true), [221, 0]),
+    ]
+    .into_iter()
+    .map(|((n, s), c)| ((n.to_string(), s), c))
+    .collect();
+    assert_eq!(counts, expected);
+}
