@@ -7,7 +7,8 @@
 //! with it; so the next write of the same file removes every temporary of that file that
 //! nobody holds, and leaves those of writers still at work alone.
 
-use super::{FileAction, FileError, parent_dir, still_at};
+use super::error::{FileAction, FileError};
+use super::identity::{parent_dir, still_at};
 use std::ffi::OsStr;
 use std::fs::{self, File, OpenOptions};
 use std::io::{self, Write};
@@ -95,7 +96,7 @@ fn remove_abandoned(dir: &Path, name: &OsStr) {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{read, tests::scratch};
+    use super::super::{read::read, scratch::scratch};
     use super::*;
 
     #[test]

@@ -7,7 +7,8 @@
 //! dead run's process id, for a note to the user. A run still at work keeps its lock, and a
 //! second one is refused with a [`LockError::Held`] naming it.
 
-use super::{FileAction, FileError, still_at};
+use super::error::{FileAction, FileError};
+use super::identity::still_at;
 use std::fs::{self, File, OpenOptions, TryLockError};
 use std::io::{self, Read, Seek, Write};
 use std::path::{Path, PathBuf};
@@ -135,7 +136,7 @@ fn owner(file: &mut File) -> Option<u32> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::tests::scratch;
+    use super::super::scratch::scratch;
     use super::*;
 
     #[test]

@@ -3,146 +3,20 @@
 //! keeps two runs out of one output directory, and [`same_file`] tells whether two paths name
 //! one file (so that a command can refuse to write over its own input). Errors name the file
 //! and what could not be done with it.
+//!
+//! Each part is its own module and the parts import only the leaves (`error`, `identity`),
+//! never this one, so the module graph has no circle.
 
 mod atomic;
+mod error;
+mod identity;
 mod lock;
+mod read;
+#[cfg(test)]
+mod scratch;
 
 pub use atomic::write_atomic;
+pub use error::{FileAction, FileError};
+pub use identity::same_file;
 pub use lock::{DirLock, LockError};
-
-use std::fs;
-use std::io;
-use std::path::{Path, PathBuf};
-
-/// What was being done with a file when it failed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum FileAction {
-    /// Reading it.
-    Read,
-    /// Writing it (the temporary file, or the rename over the target).
-    Write,
-}
-
-/// A file that could not be read or written.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{}: cannot {}: {message}", path.display(), match action { FileAction::Read => "read", FileAction::Write => "write" })]
-pub struct FileError {
-    /// The file.
-    pub path: PathBuf,
-    /// Reading or writing.
-    pub action: FileAction,
-    /// The kind of failure (`NotFound`, `PermissionDenied`, `InvalidInput` for a path that
-    /// names no file).
-    pub kind: io::ErrorKind,
-    /// The operating system's message.
-    pub message: String,
-}
-
-impl FileError {
-    fn new(path: &Path, action: FileAction, error: &io::Error) -> Self {
-        FileError {
-            path: path.to_path_buf(),
-            action,
-            kind: error.kind(),
-            message: error.to_string(),
-        }
-    }
-}
-
-/// Reads a whole file.
-pub fn read(path: impl AsRef<Path>) -> Result<Vec<u8>, FileError> {
-    let path = path.as_ref();
-    fs::read(path).map_err(|e| FileError::new(path, FileAction::Read, &e))
-}
-
-/// Whether `a` and `b` name the same file: the same canonical path (symbolic links and `..`
-/// resolved; a path that does not exist yet through its canonical parent directory) or, on
-/// Unix, the same device and inode (hard links). Paths that cannot be resolved at all (their
-/// directory does not exist) are compared as written.
-pub fn same_file(a: &Path, b: &Path) -> bool {
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::MetadataExt;
-        if let (Ok(x), Ok(y)) = (fs::metadata(a), fs::metadata(b)) {
-            return (x.dev(), x.ino()) == (y.dev(), y.ino());
-        }
-    }
-    match (resolved(a), resolved(b)) {
-        (Some(x), Some(y)) => x == y,
-        _ => a == b,
-    }
-}
-
-/// The canonical form of `path`, or for a path that does not exist yet, its canonical parent
-/// joined with its name.
-fn resolved(path: &Path) -> Option<PathBuf> {
-    if let Ok(canonical) = fs::canonicalize(path) {
-        return Some(canonical);
-    }
-    let name = path.file_name()?;
-    fs::canonicalize(parent_dir(path))
-        .ok()
-        .map(|p| p.join(name))
-}
-
-/// The directory `path` is in (`.` for a bare name).
-fn parent_dir(path: &Path) -> &Path {
-    path.parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."))
-}
-
-/// Whether the open `file` is still the file at `path` (another process may have removed or
-/// replaced it since it was opened).
-fn still_at(file: &fs::File, path: &Path) -> bool {
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::MetadataExt;
-        match (file.metadata(), fs::metadata(path)) {
-            (Ok(x), Ok(y)) => (x.dev(), x.ino()) == (y.dev(), y.ino()),
-            _ => false,
-        }
-    }
-    #[cfg(not(unix))]
-    {
-        // Elsewhere an open file cannot be removed from under its reader.
-        let _ = file;
-        path.exists()
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// A fresh directory for one test.
-    pub(super) fn scratch(name: &str) -> PathBuf {
-        let dir = std::env::temp_dir().join(format!("tth-io-{name}-{}", std::process::id()));
-        let _ = fs::remove_dir_all(&dir);
-        fs::create_dir_all(&dir).unwrap();
-        dir
-    }
-
-    #[test]
-    fn same_file_sees_through_links_and_missing_files() {
-        let dir = scratch("same");
-        let file = dir.join("data.json");
-        fs::write(&file, b"{}").unwrap();
-        let sub = dir.join("sub");
-        fs::create_dir(&sub).unwrap();
-        assert!(same_file(&file, &sub.join("..").join("data.json")));
-        assert!(!same_file(&file, &dir.join("other.json")));
-        // Not there yet: through the canonical parent.
-        let later = dir.join("later.json");
-        assert!(same_file(&later, &sub.join("../later.json")));
-        assert!(!same_file(&later, &file));
-        #[cfg(unix)]
-        {
-            std::os::unix::fs::symlink(&file, dir.join("link.json")).unwrap();
-            assert!(same_file(&file, &dir.join("link.json")));
-            fs::hard_link(&file, dir.join("hard.json")).unwrap();
-            assert!(same_file(&dir.join("hard.json"), &file));
-        }
-        fs::remove_dir_all(&dir).unwrap();
-    }
-}
+pub use read::read;
