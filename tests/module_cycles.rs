@@ -21,7 +21,6 @@ type Modules = BTreeMap<Vec<String>, String>;
 /// shrinks and stays true.
 const NOT_YET_UNTANGLED: &[&str] = &[
     "adapters/maze: family, family::observable, family::sequence",
-    "adapters/sequences: benchmark, reading",
     "sweep: learner, learner::state, plan, plan::expand, plan::load, record",
     "sweep: report, report::markdown",
 ];

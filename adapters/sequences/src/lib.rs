@@ -8,6 +8,7 @@
 //! - [`learner`]: the predictor interface the protocols drive, and the TTH behind it.
 //! - [`stream`]: Ring's continuous-stream protocol (the Reber grammar).
 //! - [`reading`]: the readings of Ring's Reber experiment where his text is open.
+//! - [`setup`]: a TTH and how it learns, per benchmark and per reading.
 //! - [`epochs`]: the epoch protocol (the gap tasks, the embedded Reber grammar).
 //! - [`elman`]: the Elman network trained by back-propagation through time.
 //! - [`benchmark`]: the published experiments, run per seed.
@@ -24,6 +25,7 @@ pub mod learner;
 pub mod reading;
 pub mod reber;
 pub mod report;
+pub mod setup;
 pub mod stream;
 
 pub use error::SequenceError;

@@ -5,7 +5,6 @@
 //! and the initial weights. A [`ReberReading`] fixes one answer to each; [`ReberReading::all`]
 //! is every combination, so that each can be measured over the same seeds.
 
-use super::benchmark::TthSetup;
 use super::labelled::Criterion;
 use super::learner::Targets;
 use super::stream::StreamProtocol;
@@ -174,39 +173,6 @@ impl ReberReading {
     /// The reading called `name` (see [`name`](ReberReading::name)).
     pub fn from_name(name: &str) -> Option<ReberReading> {
         ReberReading::all().into_iter().find(|r| r.name() == name)
-    }
-
-    /// The TTH of a run with `seed` (the seed draws the random initial weights, if any).
-    pub fn setup(&self, seed: u64) -> TthSetup {
-        let mut setup = TthSetup::reber_published();
-        let config = &mut setup.config;
-        config.growth.rule = self.test.rule();
-        config.growth.units_per_step = self.units_per_step;
-        config.initial_weights = self.initial_weights(seed);
-        setup.targets = self.targets;
-        setup
-    }
-
-    /// As [`setup`](ReberReading::setup), with the engine's softmax output layer (cross-entropy)
-    /// at its own learning rate ([`TthSetup::reber_softmax`]).
-    pub fn with_softmax(&self, seed: u64) -> TthSetup {
-        let mut setup = self.setup(seed);
-        let softmax = TthSetup::reber_softmax().config;
-        setup.config.output = softmax.output;
-        setup.config.learning_rate = softmax.learning_rate;
-        setup
-    }
-
-    /// As [`setup`](ReberReading::setup), with the softmax outputs and surprise-gated growth
-    /// of [`TthSetup::reber_surprise`]: its eta, sigma and ratio test replace the reading's
-    /// growth test; the targets, criterion, units per step and initial weights stay the
-    /// reading's.
-    pub fn with_surprise(&self, seed: u64) -> TthSetup {
-        let mut setup = TthSetup::reber_surprise();
-        setup.config.growth.units_per_step = self.units_per_step;
-        setup.config.initial_weights = self.initial_weights(seed);
-        setup.targets = self.targets;
-        setup
     }
 
     /// The initial weights of a run with `seed`.
