@@ -22,7 +22,6 @@ type Modules = BTreeMap<Vec<String>, String>;
 const NOT_YET_UNTANGLED: &[&str] = &[
     "adapters/maze: family, family::observable, family::sequence",
     "sweep: learner, learner::state, plan, plan::expand, plan::load, record",
-    "sweep: report, report::markdown",
 ];
 
 #[test]

@@ -7,9 +7,9 @@
 //! by that class, `unknown` for records that carry no verdict. [`Report::markdown`] ([`markdown`]) is the summary a paper can
 //! cite; the `tth` binary draws the pictures from the same values.
 
+// `Report::markdown` and its helpers (`markdown::rate_text`, ..): they build on this module,
+// never the other way.
 pub mod markdown;
-
-pub use markdown::{quartiles_text, rate_text};
 
 use crate::record::RunRecord;
 use crate::stats::{Mean, Quartiles, Transfer, quantile, transfer, wilson};
