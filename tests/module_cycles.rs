@@ -20,7 +20,6 @@ type Modules = BTreeMap<Vec<String>, String>;
 /// exactly: a new circle fails, and so does a listed one that is gone, so the list only
 /// shrinks and stays true.
 const NOT_YET_UNTANGLED: &[&str] = &[
-    "adapters/maze: family, family::observable, family::sequence",
     "sweep: learner, learner::state, plan, plan::expand, plan::load, record",
 ];
 

@@ -6,8 +6,8 @@
 //! differs from the earlier one's before the decision that changes. Lamps are walls, so the
 //! path itself stays as the change made it; only what the robot perceives on it changes.
 
+use super::judge::{judge, judge_at};
 use super::sketch::{Sketch, step};
-use super::{judge, judge_at};
 use crate::aliasing::{PathEvent, path_conflict};
 use crate::{Cell, Heading};
 

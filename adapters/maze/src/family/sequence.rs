@@ -5,11 +5,13 @@
 //! two tasks alias, so one network on the events can keep them all.
 
 use super::change::{goal_moved, start_moved, wall_moved};
+use super::generate::{Change, GenError, GenSpec, generate_family};
+use super::judge::judge;
 use super::kind::GoalLamp;
+use super::kind::Kind;
 use super::observable::tell_apart;
 use super::route::retrace;
 use super::sketch::{Frame, Sketch, step};
-use super::{Change, GenError, GenSpec, Kind, generate_family, judge};
 use crate::{Cell, Maze};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
