@@ -15,13 +15,10 @@ use std::path::{Path, PathBuf};
 /// One crate's modules: their source (comments and strings blanked) by module path.
 type Modules = BTreeMap<Vec<String>, String>;
 
-/// Circles outside `tth-rl` that this check found when it was written, each still to be
-/// taken apart (the adapters' two now inside their task crates, named by their folders). Listed
-/// exactly: a new circle fails, and so does a listed one that is gone, so the list only
-/// shrinks and stays true.
-const NOT_YET_UNTANGLED: &[&str] = &[
-    "sweep: learner, learner::state, plan, plan::expand, plan::load, record",
-];
+/// Circles still to be taken apart, listed exactly: a new circle fails, and so does a listed
+/// one that is gone, so the list only shrinks and stays true. Every circle this check found
+/// when it was written has been untangled; the list is empty and stays so.
+const NOT_YET_UNTANGLED: &[&str] = &[];
 
 #[test]
 fn no_module_imports_another_that_imports_it() {

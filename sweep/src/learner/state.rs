@@ -7,7 +7,7 @@
 //! `ADAPTATION`; every later trial's environment seed `ADAPTATION_ENV`. On the paper's two
 //! tasks the continual learner's run is exactly `tth paper`'s.
 
-use super::{LearnerSpec, Method, Start, Until};
+use super::spec::{LearnerSpec, Method, Start, Until};
 use crate::record::{BootstrapRecord, ImitationRecord, StageRecord, TrialRow, Trials};
 use rand::RngExt;
 use tth_core::Tth;

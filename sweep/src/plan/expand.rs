@@ -4,26 +4,13 @@
 //! sharding, and a record stays attached to the run that made it. The plan's hash is the hash
 //! of its sorted run ids: two plans with the same runs are the same plan.
 
-use super::{EnvKind, MazeFile, MidlifeAction, Plan};
+use super::midlife::MidlifeAction;
+use super::spec::{EnvKind, MazeFile, Plan, SourceInfo};
 use crate::learner::LearnerSpec;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 use tth_core::envelope::fnv1a64;
 use tth_maze::TrialRule;
-
-/// Where a run's task sequence came from, for the report's groups.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-pub struct SourceInfo {
-    /// The generated maze kind, or `file`.
-    pub kind: String,
-    /// Significant events on the first task's optimal path.
-    pub events: usize,
-    /// The generated family's seed.
-    pub family_seed: Option<u64>,
-    /// `goal`, `wall` or `start` (the original, then that change), `lifelong`, `single` (one
-    /// task) or `files` (a sequence of files).
-    pub sequence: String,
-}
 
 /// A task of a run: the maze's name and a hash of its text.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]

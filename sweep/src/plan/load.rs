@@ -3,8 +3,9 @@
 //! `FILE:LINE:COL: what is wrong` (the plan's place, or the maze file's own), within the
 //! input limits and limits of its own that keep a typo from asking for billions of runs.
 
+use super::midlife::MidlifeAction;
 use super::seeds::Seeds;
-use super::{EnvKind, MazeFile, MidlifeAction, Plan, SourceInfo, TaskSequence};
+use super::spec::{EnvKind, MazeFile, Plan, SourceInfo, TaskSequence};
 use crate::learner::{LearnerSpec, PRESETS, Start, Until};
 use serde::Deserialize;
 use std::ops::Range;

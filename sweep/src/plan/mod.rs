@@ -40,60 +40,12 @@ pub mod expand;
 pub mod load;
 pub mod midlife;
 pub mod seeds;
+pub mod spec;
 
-pub use expand::{RunEntry, RunSpec, SourceInfo, TaskRef, expand};
+// The parts import the leaves (`spec`, `midlife`, `seeds`), never this module: it only
+// re-exports.
+pub use expand::{RunEntry, RunSpec, TaskRef, expand};
 pub use load::{PlanError, load_plan};
 pub use midlife::MidlifeAction;
 pub use seeds::Seeds;
-
-use crate::learner::LearnerSpec;
-use serde::{Deserialize, Serialize};
-use tth_maze::TrialRule;
-
-/// Which world the runs act in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum EnvKind {
-    /// The decision-level task of each maze's grid (`tth paper --env abstract`).
-    Abstract,
-    /// The simulated Khepera robot in each maze, perceiving with trained senses.
-    Khepera,
-}
-
-/// A checked plan: every maze read or generated.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Plan {
-    pub name: String,
-    pub env: EnvKind,
-    pub seeds: Vec<u64>,
-    /// The seed the simulator's perception is trained with (the simulator only).
-    pub perception_seed: u64,
-    /// After each task, relearn every earlier task that is no longer solved (on a copy of the
-    /// learner) and count the trials.
-    pub relearn: bool,
-    /// Records keep every trial's row (else each stage's summary only).
-    pub keep_trials: bool,
-    /// How trials end (`trial_rule = "paper"` or `"no-progress"`; the library's default).
-    pub trial_rule: TrialRule,
-    pub sequences: Vec<TaskSequence>,
-    pub learners: Vec<LearnerSpec>,
-}
-
-/// Tasks learned one after another, and where they came from.
-#[derive(Debug, Clone, PartialEq)]
-pub struct TaskSequence {
-    pub info: SourceInfo,
-    pub tasks: Vec<MazeFile>,
-    /// The learners that run on it (`None`: every learner of the plan).
-    pub learners: Option<Vec<String>>,
-    /// A behaviour the learner gains in mid-life, if any.
-    pub add_action: Option<MidlifeAction>,
-}
-
-/// A maze, named, with its text.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct MazeFile {
-    /// The file's name without directory and extension, or the generated maze's name.
-    pub name: String,
-    pub text: String,
-}
+pub use spec::{EnvKind, MazeFile, Plan, SourceInfo, TaskSequence};
