@@ -29,7 +29,7 @@
 //! What ended a trial by the task's own logic (a `stop` outside the goal, a collision) is a
 //! fact of the place, not of the way there: in a maze that stays as it is, the same action at
 //! the same place, facing the same way and seeing the same, ends the same. Where the task
-//! reports odometry, such an ending is remembered for the place as well ([`Spot`]), so that
+//! reports odometry, such an ending is remembered for the place as well (`Spot`), so that
 //! every way that comes there knows it; a way that wandered before is no longer a new
 //! history for it. A budget running out is not such a fact (the wandering before it made it),
 //! so it is remembered for the history only.

@@ -2,7 +2,7 @@
 //! optionally a change, or a lifelong sequence of changes) and the facts of any maze file
 //! (`check`: size, start, goal, lamps, and the significant events of the optimal path the
 //! teacher drives); of several files, whether one network on the events can solve them all.
-//! The flags make a [`request::MazeRequest`]; [`run`] generates or reads; [`render`] writes
+//! The flags make a [`request::MazeRequest`]; [`run`](mod@run) generates or reads; [`render`] writes
 //! the files and the facts.
 
 mod render;

@@ -1,6 +1,6 @@
 //! `tth sweep PLAN --out DIR`: a plan of runs across the machine's cores, resumable and
 //! shardable; `tth sweep merge DIR... --out DIR` joins shard folders; `tth sweep report DIR`
-//! computes the report from the records. The flags make a [`request::SweepRequest`]; [`run`]
+//! computes the report from the records. The flags make a [`request::SweepRequest`]; [`run`](mod@run)
 //! does the work (the substance is in `tth-sweep`); [`render`] shows it.
 
 mod render;
