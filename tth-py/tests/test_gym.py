@@ -118,10 +118,19 @@ def test_khepera_robot_follows_the_teachers_path_to_the_goal(root):
             seen.append(info["sensation"])
         assert (reward, terminated, truncated) == (1.0, True, False), seed
         assert seen[:-1] == sensations, seed
-    # A wrong reaction at the first corner does not reach the goal.
+    # A wrong reaction at the first corner (turn left into the lamp's wall): under the paper's
+    # rule, the default, it is lived through and the next decision is taken facing the wall;
+    # under `no-progress` it ends the trial unrewarded.
     env.reset(seed=0)
     env.step(0)
-    _, reward, terminated, truncated, _ = env.step(1)  # turn left into the lamp's wall
+    _, reward, terminated, truncated, _ = env.step(1)
+    assert (reward, terminated, truncated) == (0.0, False, False)
+    old_rule = gymnasium.make(
+        "tth.gym.KheperaMaze-v0", maze=root / "mazes" / "fig1.maze", trial_rule="no-progress"
+    )
+    old_rule.reset(seed=0)
+    old_rule.step(0)
+    _, reward, terminated, truncated, _ = old_rule.step(1)
     assert reward == 0.0 and (terminated or truncated)
 
 

@@ -11,6 +11,20 @@ TOL = 1e-12
 UTILITIES_GROWTH = {"rule": {"difference": {"theta": 0.01}}}  # the paper's (Preset::PaperUtilities)
 
 
+GAMMA = 0.91  # the paper's discount (QConfig's default)
+
+
+def td_error(path, gamma):
+    """The largest temporal-difference error of a greedy path's chosen actions: each against its
+    reward plus gamma times the best utility of the next decision (its reward alone at the last)."""
+    rows = path["rows"]
+    worst = 0.0
+    for t, row in enumerate(rows):
+        following = max(rows[t + 1]["outputs"]) if t + 1 < len(rows) else 0.0
+        worst = max(worst, abs(row["reward"] + gamma * following - row["outputs"][row["action"]]))
+    return worst
+
+
 def phases_in_python(seed, changed_task):
     fig1 = gymnasium.make("tth.gym.PathTask-v0", trial_rule="no-progress")
     fig5 = gymnasium.make("tth.gym.PathTask-v0", task=changed_task, trial_rule="no-progress")
@@ -19,11 +33,13 @@ def phases_in_python(seed, changed_task):
     inputs, targets = fig1.unwrapped.demonstration()
     imitation = tth.SupervisedTrainer(max_epochs=30).train(net, [inputs], [targets])
     net.set_growth(UTILITIES_GROWTH)
-    # Bootstrapping: greedy Q-learning until a solved trial's errors are below 0.01.
+    # Bootstrapping: greedy Q-learning until the greedy path after a trial solves the task with
+    # every chosen utility within 0.01 of its Q-learning target (judged without learning).
     q = tth.QLearner(net, seed=seed, exploration="greedy")
     for bootstrap in range(1, 101):
-        r = q.trial(fig1, number=bootstrap)
-        if r["solved"] and r["largest_error"] < 0.01:
+        q.trial(fig1, number=bootstrap)
+        path = q.greedy(fig1)
+        if path["solved"] and td_error(path, GAMMA) < 0.01:
             break
     after_bootstrap = q.greedy(fig1)
     # Adaptation to Fig. 5 by the continual learner.
