@@ -19,9 +19,10 @@ pub use request::PaperArgs;
 use crate::cmd::CliError;
 use crate::fsio::write_atomic;
 use crate::progress::Bar;
-use request::{AddedActionArg, EnvKind, PaperRequest, REPORTS};
+use request::{EnvKind, PaperRequest, REPORTS};
 use std::path::Path;
 use std::time::Instant;
+use tth_rl::report::PaperReport;
 
 /// The seed of a new run when none is given.
 const DEFAULT_SEED: u64 = 1;
@@ -36,41 +37,41 @@ pub fn run(args: PaperArgs) -> Result<(), CliError> {
 
 fn abstract_paper(request: &PaperRequest) -> Result<(), CliError> {
     if let Some(action) = request.add_action {
-        return added_paper(request, action);
+        let outcome = added::run_added_action(request, action)?;
+        let (text, json) = (render::added_text(&outcome), render::added_json(&outcome)?);
+        publish(request, &outcome.run.report, &text, &json)?;
+        drop(outcome.lock);
+        return Ok(());
     }
     let outcome = abstract_run::run_abstract(request)?;
-    if let Some(note) = render::unit_cap_note(&outcome.report, request.limits.max_units) {
-        note!("{note}");
-    }
-    let text = render::abstract_text(&outcome);
-    let json = render::abstract_json(&outcome)?;
-    if let Some(dir) = &request.out {
-        write_reports(dir, &json, &text)?;
-    }
-    if let Some(path) = &request.json {
-        write_atomic(path, json.as_bytes())?;
-    }
-    out!("{text}");
+    let (text, json) = (
+        render::abstract_text(&outcome),
+        render::abstract_json(&outcome)?,
+    );
+    publish(request, &outcome.report, &text, &json)?;
+    // The output directory stays held until its files are written.
     drop(outcome.lock);
     Ok(())
 }
 
-/// `--add-action`: the paper on the grids, then the behaviour added and `--then` learned.
-fn added_paper(request: &PaperRequest, action: AddedActionArg) -> Result<(), CliError> {
-    let outcome = added::run_added_action(request, action)?;
-    if let Some(note) = render::unit_cap_note(&outcome.run.report, request.limits.max_units) {
+/// An abstract run's note on the unit cap, its report and tables into `--out` and `--json`,
+/// and its text on standard output.
+fn publish(
+    request: &PaperRequest,
+    report: &PaperReport,
+    text: &str,
+    json: &str,
+) -> Result<(), CliError> {
+    if let Some(note) = render::unit_cap_note(report, request.limits.max_units) {
         note!("{note}");
     }
-    let text = render::added_text(&outcome);
-    let json = render::added_json(&outcome)?;
     if let Some(dir) = &request.out {
-        write_reports(dir, &json, &text)?;
+        write_reports(dir, json, text)?;
     }
     if let Some(path) = &request.json {
         write_atomic(path, json.as_bytes())?;
     }
     out!("{text}");
-    drop(outcome.lock);
     Ok(())
 }
 
