@@ -1,0 +1,163 @@
+//! The continual learner itself: its two memories, its random stream, the successes LTM
+//! keeps and the latest reports of their replays. A success is kept here and replayed by
+//! `ltm_replay`; the trial that finds it is `trial`'s.
+
+use super::config::ContinualConfig;
+use super::ltm_replay::{ReplayEnd, ReplayReport, replay_successes};
+use crate::error::Result;
+use crate::record::TrialEnd;
+use crate::replay::{Experience, StoredTrial};
+use crate::search::SearchMemory;
+use serde::{Deserialize, Serialize};
+use std::collections::VecDeque;
+use tth_core::{Rng, Tth};
+
+/// The replays a learner keeps: the latest, so that a learner living for millions of trials
+/// does not grow with them (its trial records say which trials earned reward).
+pub const KEPT_REPLAYS: usize = 1000;
+
+/// The Fig. 4 learner: its two networks, its random stream and its latest replays. Driven
+/// one trial at a time through [`Learner`](crate::Learner); a greedy evaluation uses LTM.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ContinualLearner {
+    /// The learner's parameters.
+    pub config: ContinualConfig,
+    pub(super) ltm: Tth,
+    pub(super) stm: Tth,
+    pub(super) rng: Rng,
+    replays: VecDeque<ReplayReport>,
+    /// The successes LTM replays, oldest first.
+    successes: Vec<StoredTrial>,
+    pub(super) search: Option<SearchMemory>,
+}
+
+impl ContinualLearner {
+    /// Starts from a trained network: LTM is it, STM a copy (the paper's step 1); every
+    /// random choice comes from `rng`.
+    pub fn new(ltm: Tth, config: ContinualConfig, rng: Rng) -> Result<Self> {
+        config.validate(ltm.outputs())?;
+        let mut learner = ContinualLearner {
+            config,
+            stm: ltm.clone(),
+            search: config
+                .search
+                .map(|s| SearchMemory::new(ltm.outputs(), s.capacity).by_place(s.by_place)),
+            ltm,
+            rng,
+            replays: VecDeque::new(),
+            successes: Vec::new(),
+        };
+        learner.copy_ltm_to_stm()?;
+        Ok(learner)
+    }
+
+    /// Gives LTM a success to keep and replay with its own (the imitation lesson, Lin's
+    /// teaching), as the oldest; kept only when `successes_kept` is more than 1.
+    pub fn with_lesson(mut self, lesson: StoredTrial) -> Self {
+        if self.config.successes_kept > 1 {
+            self.successes.insert(0, lesson);
+        }
+        self
+    }
+
+    /// The successes LTM keeps, oldest first.
+    pub fn successes(&self) -> &[StoredTrial] {
+        &self.successes
+    }
+
+    /// STM = a fresh copy of LTM, with STM's learning rate.
+    pub(super) fn copy_ltm_to_stm(&mut self) -> Result<()> {
+        self.stm = self.ltm.clone();
+        if let Some(eta) = self.config.stm_learning_rate {
+            self.stm.set_learning_rate(eta)?;
+        }
+        Ok(())
+    }
+
+    /// Applies one structure change to both memories alike (a unit added in mid-life,
+    /// [`crate::midlife`]) and starts the search's memory again for the new actions (its
+    /// histories are of the old action set).
+    pub(crate) fn change_structure(
+        &mut self,
+        change: impl Fn(&mut Tth) -> Result<()>,
+    ) -> Result<()> {
+        change(&mut self.ltm)?;
+        change(&mut self.stm)?;
+        self.search = self
+            .config
+            .search
+            .map(|s| SearchMemory::new(self.ltm.outputs(), s.capacity));
+        Ok(())
+    }
+
+    /// The long-term memory: the network that has learned from successes only.
+    pub fn ltm(&self) -> &Tth {
+        &self.ltm
+    }
+
+    /// The short-term memory: the copy of LTM that takes the search's updates.
+    pub fn stm(&self) -> &Tth {
+        &self.stm
+    }
+
+    /// LTM, giving up the learner.
+    pub fn into_ltm(self) -> Tth {
+        self.ltm
+    }
+
+    /// The latest replays, oldest first: every one, up to [`KEPT_REPLAYS`].
+    pub fn replays(&self) -> &VecDeque<ReplayReport> {
+        &self.replays
+    }
+
+    /// The random stream, at its current position.
+    pub fn rng(&self) -> &Rng {
+        &self.rng
+    }
+
+    /// A trial without reward tells the search that its last action failed (at its place
+    /// too, when the task ended the trial rather than a budget).
+    pub(super) fn search_failed(&mut self, rewarded: bool, end: TrialEnd) {
+        if let Some(search) = self.search.as_mut().filter(|_| !rewarded) {
+            search.failed_by(end == TrialEnd::Terminated);
+        }
+    }
+
+    /// Keeps the successful trial in `memory` (a contradicted older success goes, and the
+    /// oldest beyond `successes_kept`) and replays the successes into LTM; if the replay is
+    /// abandoned, the successes are as they were.
+    pub(super) fn learn_success(
+        &mut self,
+        memory: Vec<Experience>,
+        trial: usize,
+        erased: usize,
+    ) -> Result<()> {
+        let success = StoredTrial {
+            steps: memory,
+            last_observation: None,
+        };
+        let kept = self.successes.clone();
+        self.successes.retain(|old| !old.contradicts(&success));
+        self.successes.push(success);
+        let excess = self
+            .successes
+            .len()
+            .saturating_sub(self.config.successes_kept);
+        self.successes.drain(..excess);
+        if self.replay(trial, erased)? == ReplayEnd::Abandoned {
+            self.successes = kept;
+        }
+        Ok(())
+    }
+
+    /// Replays the kept successes into LTM (the latest reports kept, up to [`KEPT_REPLAYS`]).
+    fn replay(&mut self, trial: usize, erased: usize) -> Result<ReplayEnd> {
+        let report = replay_successes(&mut self.ltm, &self.successes, self.config, trial, erased)?;
+        let end = report.end;
+        if self.replays.len() == KEPT_REPLAYS {
+            self.replays.pop_front();
+        }
+        self.replays.push_back(report);
+        Ok(end)
+    }
+}

@@ -1,0 +1,237 @@
+//! The replay of the kept successes into LTM (the paper's step 6) and its report: sweeps
+//! until the outputs converge, an attempt that stops contracting started again at half the
+//! rate, and after the last restart LTM left as it was.
+
+use super::config::ContinualConfig;
+use crate::error::Result;
+use crate::replay::{PassRule, StoredTrial, is_divergence, replay_pass};
+use serde::{Deserialize, Serialize};
+use tth_core::Tth;
+
+/// One replay of a successful trial into LTM.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ReplayReport {
+    /// The trial replayed.
+    pub trial: usize,
+    /// Successes replayed together (the trial's and those kept from before).
+    pub successes: usize,
+    /// Sweeps over the stored successes (of the attempt that ended the replay).
+    pub sweeps: usize,
+    /// Attempts given up because they diverged; each restart halved the rate.
+    pub restarts: usize,
+    /// The learning rate of the attempt that ended the replay.
+    pub learning_rate: f64,
+    /// The last sweep's largest error was below the tolerance.
+    pub converged: bool,
+    /// The largest error of the last sweep.
+    pub largest_error: f64,
+    /// LTM's high-level units after the replay.
+    pub high_level_units: usize,
+    /// How the replay ended.
+    pub end: ReplayEnd,
+    /// Decisions in the successes replayed (the trial's length, when it is replayed alone).
+    pub decisions: usize,
+    /// The most decisions one success makes on the same observation: a trial that lives
+    /// through wrong turns comes back to the same sensation again and again, and each time
+    /// replay pulls the same weights towards another target.
+    pub most_repeats: usize,
+    /// The largest sweep error of any attempt (the first sweep's, when replay contracts).
+    pub peak_error: f64,
+    /// High-level units the replay's attempts grew, all together (kept or not).
+    pub units_grown: usize,
+    /// Decisions of the trial erased as loops before the replay ([`crate::loops`]).
+    pub erased: usize,
+}
+
+/// How a replay of successes into LTM ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ReplayEnd {
+    /// A sweep's largest error went below the tolerance.
+    Converged,
+    /// The sweeps ran out while the error was still going down.
+    SweepLimit,
+    /// Every attempt stopped contracting or diverged: LTM was left as it was before the
+    /// replay and the new success was not kept. The learner goes on searching.
+    Abandoned,
+}
+
+/// Why an attempt at a replay stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Attempt {
+    Converged,
+    SweepLimit,
+    /// The sweep error grew beyond any a utility can have, or went `patience` sweeps
+    /// without a new smallest value.
+    NotContracting,
+}
+
+/// The most decisions one of `successes` makes on the same observation.
+fn most_repeats(successes: &[StoredTrial]) -> usize {
+    successes
+        .iter()
+        .map(|s| {
+            s.steps
+                .iter()
+                .map(|e| {
+                    s.steps
+                        .iter()
+                        .filter(|o| o.observation == e.observation)
+                        .count()
+                })
+                .max()
+                .unwrap_or(0)
+        })
+        .max()
+        .unwrap_or(0)
+}
+
+/// The largest error a contracting replay can meet: utilities and their targets both lie
+/// within the largest return the successes' rewards allow, `r_max / (1 - gamma)` (`r_max`
+/// at least 1), so no error between them is more than twice that. An error beyond it is
+/// learning that feeds on itself (bootstrapped targets chasing the utilities they are made
+/// of), however long before it reaches [`crate::replay::DIVERGED_ERROR`].
+fn expansion_limit(successes: &[StoredTrial], gamma: f64) -> f64 {
+    let largest = successes
+        .iter()
+        .flat_map(|s| &s.steps)
+        .map(|e| e.reward.abs())
+        .fold(1.0, f64::max);
+    let horizon = if gamma < 1.0 {
+        1.0 / (1.0 - gamma)
+    } else {
+        successes.iter().map(|s| s.steps.len()).max().unwrap_or(1) as f64
+    };
+    2.0 * largest * horizon
+}
+
+/// Replays the kept successes into LTM until its outputs converge (the paper's step 6).
+/// An attempt that stops contracting or diverges starts again from LTM as it was at half
+/// the rate, at most `replay_restarts` times; after that the replay is abandoned and LTM
+/// stays as it was (reported, never an error: a success LTM cannot take in is not worth
+/// a learner).
+pub(super) fn replay_successes(
+    ltm: &mut Tth,
+    successes: &[StoredTrial],
+    cfg: ContinualConfig,
+    trial: usize,
+    erased: usize,
+) -> Result<ReplayReport> {
+    let before = ltm.clone();
+    let rate = before.config().learning_rate;
+    let mut report = ReplayReport {
+        trial,
+        successes: successes.len(),
+        sweeps: 0,
+        restarts: 0,
+        learning_rate: rate,
+        converged: false,
+        largest_error: f64::INFINITY,
+        high_level_units: 0,
+        end: ReplayEnd::Abandoned,
+        decisions: successes.iter().map(|s| s.steps.len()).sum(),
+        most_repeats: most_repeats(successes),
+        peak_error: 0.0,
+        units_grown: 0,
+        erased,
+    };
+    loop {
+        let attempt = sweep_until_converged(ltm, successes, cfg, &mut report);
+        report.units_grown += ltm
+            .high_level_units()
+            .saturating_sub(before.high_level_units());
+        let failed = match attempt {
+            Ok(Attempt::Converged) => {
+                report.end = ReplayEnd::Converged;
+                false
+            }
+            Ok(Attempt::SweepLimit) => {
+                report.end = ReplayEnd::SweepLimit;
+                false
+            }
+            Ok(Attempt::NotContracting) => true,
+            Err(e) if is_divergence(&e) => {
+                // The sweep that diverged counts, with the error it met.
+                report.sweeps += 1;
+                report.largest_error = crate::replay::DIVERGED_ERROR;
+                report.peak_error = report.peak_error.max(report.largest_error);
+                true
+            }
+            Err(e) => return Err(e),
+        };
+        if !failed {
+            break;
+        }
+        *ltm = before.clone();
+        if report.restarts == cfg.replay_restarts {
+            report.end = ReplayEnd::Abandoned;
+            report.converged = false;
+            break;
+        }
+        report.restarts += 1;
+        report.learning_rate *= 0.5;
+        ltm.set_learning_rate(report.learning_rate)?;
+    }
+    ltm.set_learning_rate(rate)?;
+    report.high_level_units = ltm.high_level_units();
+    Ok(report)
+}
+
+/// Sweeps over the kept successes, each from where it parts from every newer one, until
+/// a sweep's largest error is below the tolerance, the sweeps run out, or the sweeps stop
+/// contracting. Replay of a deterministic success is value iteration along it: once the
+/// reward has travelled back (one decision per forward sweep, so at most `max_steps`
+/// sweeps), each sweep shrinks the error by about `gamma`. A sweep error beyond
+/// [`expansion_limit`], or `max_steps` sweeps without a new smallest error, is learning
+/// that does not contract, and more sweeps only grow units and weights.
+fn sweep_until_converged(
+    ltm: &mut Tth,
+    successes: &[StoredTrial],
+    cfg: ContinualConfig,
+    report: &mut ReplayReport,
+) -> Result<Attempt> {
+    let rule = PassRule {
+        gamma: cfg.q.gamma,
+        dominance_margin: Some(cfg.replay_margin),
+    };
+    let starts: Vec<usize> = (0..successes.len())
+        .map(|i| {
+            successes[i + 1..]
+                .iter()
+                .map(|newer| successes[i].shared_decisions(newer))
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let limit = expansion_limit(successes, cfg.q.gamma);
+    let patience = cfg.q.max_steps;
+    let (mut best, mut since_best) = (f64::INFINITY, 0);
+    report.sweeps = 0;
+    report.converged = false;
+    while report.sweeps < cfg.max_replay_sweeps {
+        let mut sweep_error: f64 = 0.0;
+        for (success, &from) in successes.iter().zip(&starts) {
+            let error = replay_pass(ltm, success, cfg.replay_order, &rule, from, "LTM")?;
+            sweep_error = sweep_error.max(error);
+        }
+        report.sweeps += 1;
+        report.largest_error = sweep_error;
+        report.peak_error = report.peak_error.max(sweep_error);
+        if sweep_error < cfg.replay_tolerance {
+            report.converged = true;
+            return Ok(Attempt::Converged);
+        }
+        if sweep_error > limit {
+            return Ok(Attempt::NotContracting);
+        }
+        if sweep_error < best {
+            (best, since_best) = (sweep_error, 0);
+        } else {
+            since_best += 1;
+            if since_best >= patience {
+                return Ok(Attempt::NotContracting);
+            }
+        }
+    }
+    Ok(Attempt::SweepLimit)
+}
