@@ -37,8 +37,12 @@
 //! ```
 
 pub mod expand;
+mod files;
+mod generated;
+mod limits;
 pub mod load;
 pub mod midlife;
+mod place;
 pub mod seeds;
 pub mod spec;
 
