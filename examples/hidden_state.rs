@@ -9,11 +9,12 @@
 //! per trial) and the same settings with Ring's clock and ties beside it. Takes about ten
 //! minutes on one core, most of it Ring's clock on the long T-mazes.
 
-use tth_hidden::report::{LearnerReport, Summary};
-use tth_hidden::run::run_with;
-use tth_hidden::{LearnerSpec, Task, TthSettings};
+#[path = "support/hidden.rs"]
+mod hidden;
 
-const RUNS: u64 = 10;
+use hidden::{Flags, flags, seed_runs};
+use tth_hidden::report::{LearnerReport, Summary};
+use tth_hidden::{LearnerSpec, Task, TthSettings};
 
 fn learners(task: &Task) -> Vec<LearnerSpec> {
     std::iter::once(LearnerSpec::tth_for(task))
@@ -26,20 +27,10 @@ fn reports(task: &Task, first_seed: u64) -> Vec<LearnerReport> {
     learners(task)
         .into_iter()
         .map(|spec| {
-            let runs = (first_seed..first_seed + RUNS)
-                .map(|seed| run_with(task, &oracle, &spec, seed, task.budget()).expect("a run"))
-                .collect();
+            let runs = seed_runs(task, &oracle, &spec, first_seed, task.budget());
             LearnerReport::new(spec, runs)
         })
         .collect()
-}
-
-fn solved(s: &Summary) -> String {
-    format!("{}/{}", s.solved_runs, s.runs)
-}
-
-fn units(s: &Summary) -> String {
-    format!("{} ({}-{})", s.median_units, s.min_units, s.max_units)
 }
 
 fn failures(r: &LearnerReport) -> String {
@@ -65,10 +56,10 @@ fn task_table(task: &Task, first_seed: u64) {
         println!(
             "| {} | {}{} | {} | {} |",
             r.learner,
-            solved(s),
+            s.solved_cell(),
             failures(&r),
             s.steps_cell(task.budget()),
-            units(s)
+            s.units_cell()
         );
     }
 }
@@ -85,26 +76,23 @@ fn tmaze_table(lengths: &[usize], first_seed: u64) {
         let tth = &r[0];
         let oracle = task.oracle().expect("the exact optimum");
         let ring = TthSettings::ring_tmaze().spec();
-        let ring: Vec<_> = (first_seed..first_seed + RUNS)
-            .map(|seed| run_with(&task, &oracle, &ring, seed, task.budget()).expect("a run"))
-            .collect();
-        let ring = Summary::of(&ring);
+        let ring = Summary::of(&seed_runs(&task, &oracle, &ring, first_seed, task.budget()));
         let mut heights: Vec<usize> = tth.runs.iter().map(|r| r.height).collect();
         heights.sort();
         let window = |k: usize| {
             let s = &r[k].summary;
-            format!("{}, {}", solved(s), s.steps_cell(task.budget()))
+            format!("{}, {}", s.solved_cell(), s.steps_cell(task.budget()))
         };
         println!(
             "| {length} | {}{} | {} | {} | {} | {}, {}, {} | {} | {} | {} |",
-            solved(&tth.summary),
+            tth.summary.solved_cell(),
             failures(tth),
             tth.summary.steps_cell(task.budget()),
-            units(&tth.summary),
+            tth.summary.units_cell(),
             heights[(heights.len() - 1) / 2],
-            solved(&ring),
+            ring.solved_cell(),
             ring.steps_cell(task.budget()),
-            units(&ring),
+            ring.units_cell(),
             window(1),
             window(2),
             window(3)
@@ -113,19 +101,11 @@ fn tmaze_table(lengths: &[usize], first_seed: u64) {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args().collect();
-    let value = |flag: &str| {
-        args.iter()
-            .position(|a| a == flag)
-            .and_then(|i| args.get(i + 1))
-    };
-    let first_seed = value("--seeds").map_or(1, |s| s.parse().expect("--seeds N"));
-    let lengths: Vec<usize> = value("--lengths").map_or(vec![2, 10, 20, 40, 70, 100], |s| {
-        s.split(',')
-            .map(|n| n.parse().expect("--lengths N,M"))
-            .collect()
-    });
-    println!("Seeds {first_seed}-{}.", first_seed + RUNS - 1);
+    let Flags {
+        first_seed,
+        lengths,
+    } = flags("hidden_state", &[2, 10, 20, 40, 70, 100]);
+    println!("Seeds {first_seed}-{}.", first_seed + hidden::RUNS - 1);
     task_table(&Task::Cheese, first_seed);
     tmaze_table(&lengths, first_seed);
     for depth in [2, 4] {

@@ -9,13 +9,15 @@
 //! corridors; 40 and 70 by default). Most of its time is Ring's clock, whose chain of units
 //! grows with the corridor.
 
+#[path = "support/hidden.rs"]
+mod hidden;
+
+use hidden::{Flags, RUNS, flags, seed_runs};
 use tth_core::Clock;
 use tth_hidden::report::Summary;
-use tth_hidden::run::run_with;
 use tth_hidden::ties::Ties;
 use tth_hidden::{Task, TthSettings};
 
-const RUNS: u64 = 10;
 const BUDGET: u64 = 500_000;
 
 /// The four learners of the table, named.
@@ -38,18 +40,10 @@ fn variants(chosen: TthSettings) -> [(&'static str, TthSettings); 4] {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args().collect();
-    let value = |flag: &str| {
-        args.iter()
-            .position(|a| a == flag)
-            .and_then(|i| args.get(i + 1))
-    };
-    let first_seed: u64 = value("--seeds").map_or(1, |s| s.parse().expect("--seeds N"));
-    let lengths: Vec<usize> = value("--lengths").map_or(vec![40, 70], |s| {
-        s.split(',')
-            .map(|n| n.parse().expect("--lengths N,M"))
-            .collect()
-    });
+    let Flags {
+        first_seed,
+        lengths,
+    } = flags("tmaze_ablation", &[40, 70]);
     println!(
         "T-maze, seeds {first_seed}-{}, budget {BUDGET} steps a run.\n",
         first_seed + RUNS - 1
@@ -63,18 +57,13 @@ fn main() {
         let oracle = task.oracle().expect("the exact optimum");
         for (name, settings) in variants(TthSettings::chosen(&task)) {
             let spec = settings.spec();
-            let runs: Vec<_> = (first_seed..first_seed + RUNS)
-                .map(|seed| run_with(&task, &oracle, &spec, seed, BUDGET).expect("a run"))
-                .collect();
+            let runs = seed_runs(&task, &oracle, &spec, first_seed, BUDGET);
             let s = Summary::of(&runs);
             println!(
-                "| {length} | {name} | {}/{} | {} | {} ({}-{}) | {} | {} |",
-                s.solved_runs,
-                s.runs,
+                "| {length} | {name} | {} | {} | {} | {} | {} |",
+                s.solved_cell(),
                 s.steps_cell(BUDGET),
-                s.median_units,
-                s.min_units,
-                s.max_units,
+                s.units_cell(),
                 runs.iter().map(|r| r.height).max().unwrap_or(0),
                 s.failed_runs
             );

@@ -63,6 +63,19 @@ impl Summary {
         };
         format!("{m} ({}-{max})", self.min_steps.unwrap_or(m))
     }
+
+    /// `solved/runs`: the runs whose greedy policy became optimal.
+    pub fn solved_cell(&self) -> String {
+        format!("{}/{}", self.solved_runs, self.runs)
+    }
+
+    /// `median (min-max)` of the units (or table entries) grown.
+    pub fn units_cell(&self) -> String {
+        format!(
+            "{} ({}-{})",
+            self.median_units, self.min_units, self.max_units
+        )
+    }
 }
 
 /// One learner's runs.

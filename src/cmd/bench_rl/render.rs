@@ -77,12 +77,9 @@ fn learner_text(s: &mut String, report: &LearnerReport, budget: u64) {
     let sum = &report.summary;
     let _ = writeln!(
         s,
-        "  {}/{} optimal; steps: median {}; units: median {} ({}-{})",
-        sum.solved_runs,
-        sum.runs,
+        "  {} optimal; steps: median {}; units: median {}",
+        sum.solved_cell(),
         sum.steps_cell(budget),
-        sum.median_units,
-        sum.min_units,
-        sum.max_units
+        sum.units_cell()
     );
 }
