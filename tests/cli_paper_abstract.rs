@@ -3,31 +3,11 @@
 
 mod common;
 
-use common::tth;
-use std::path::PathBuf;
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("tth-cli-paper-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
+use common::{abstract_paper, scratch, tth};
 
 #[test]
 fn abstract_run_prints_the_tables_and_writes_the_report() {
-    let json = scratch("report.json");
-    let out = tth(&[
-        "paper",
-        "--env",
-        "abstract",
-        "--trial-rule",
-        "no-progress",
-        "--seed",
-        "1",
-        "--json",
-        json.to_str().unwrap(),
-    ]);
-    common::succeeded(&out);
-    let text = String::from_utf8(out.stdout).unwrap();
+    let (text, report) = abstract_paper("report", &["--trial-rule", "no-progress", "--seed", "1"]);
     assert!(
         text.contains("t=1:\tIn\t 1.00  0.00  0.00  0.00\nr=0\tOut\t 0.57"),
         "{text}"
@@ -36,8 +16,6 @@ fn abstract_run_prints_the_tables_and_writes_the_report() {
         text.contains("t=8:\tIn\t 0.00  0.00  0.00  1.00\nr=1\tOut\t"),
         "{text}"
     );
-    let report: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(report["seed"], 1);
     assert_eq!(report["env"], "abstract");
     assert_eq!(report["imitation"]["epochs"], 13);
@@ -112,23 +90,12 @@ fn check_trial_list(report: &serde_json::Value) -> usize {
 
 #[test]
 fn the_papers_rule_runs_on_the_maze_grids_and_lists_every_trial() {
-    let json = scratch("paper-rule.json");
     // The robust preset (the paper's preset under this rule is tests/paper_khepera.rs's and
     // docs/long-trials.md's matter); this test is about the trials.
-    let out = tth(&[
-        "paper",
-        "--env",
-        "abstract",
-        "--trial-rule",
-        "paper",
-        "--preset",
-        "robust",
-        "--json",
-        json.to_str().unwrap(),
-    ]);
-    common::succeeded(&out);
-    let report: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let (_, report) = abstract_paper(
+        "paper-rule",
+        &["--trial-rule", "paper", "--preset", "robust"],
+    );
     assert_eq!(report["trial_rule"], "paper");
     assert_eq!(report["env"], "abstract");
     assert!(check_trial_list(&report) >= 2);
@@ -176,13 +143,14 @@ fn same_seed_same_report() {
 
 #[test]
 fn a_bad_task_file_is_bad_input_naming_file_and_place() {
-    let bad = scratch("bad-task.json");
+    let dir = scratch("bad-task");
+    let bad = dir.join("bad-task.json");
     std::fs::write(
         &bad,
         "{\"name\": \"x\",\n \"events\": [{\"sensation\": \"dusk\", \"action\": \"stop\"}]}",
     )
     .unwrap();
-    let json = scratch("never-written.json");
+    let json = dir.join("never-written.json");
     let out = tth(&[
         "paper",
         "--env",
@@ -209,7 +177,7 @@ fn a_bad_task_file_is_bad_input_naming_file_and_place() {
 
 #[test]
 fn out_dir_gets_the_report_and_the_tables() {
-    let dir = scratch("out");
+    let dir = scratch("out").join("run");
     let out = tth(&["paper", "--env", "abstract", "--out", dir.to_str().unwrap()]);
     common::succeeded(&out);
     let tables = std::fs::read_to_string(dir.join("tables.txt")).unwrap();
@@ -232,20 +200,9 @@ fn out_dir_gets_the_report_and_the_tables() {
 /// utilities within 0.01 of 0.91^(T-t), no unit grown in adaptation, Fig. 1 still solved.
 #[test]
 fn the_default_abstract_run_is_the_papers_rule_on_the_shipped_grids() {
-    let json = scratch("default-rule.json");
-    let out = tth(&[
-        "paper",
-        "--env",
-        "abstract",
-        "--json",
-        json.to_str().unwrap(),
-    ]);
-    common::succeeded(&out);
-    let text = String::from_utf8(out.stdout).unwrap();
+    let (text, report) = abstract_paper("default-rule", &[]);
     // Only a rule that is not the paper's is announced above the tables.
     assert!(!text.contains("Trial rule:"), "{text}");
-    let report: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(report["trial_rule"], "paper");
     assert_eq!(report["env"], "abstract");
     assert!(check_trial_list(&report) >= 2);

@@ -5,33 +5,25 @@
 
 mod common;
 
-use common::{refused, scratch, succeeded, tth};
+use common::{abstract_paper, refused, scratch, tth};
 
 #[test]
 fn turn_back_is_added_after_adaptation_and_the_maze_behind_is_learned_with_it() {
-    let dir = scratch("added-action");
-    let json = dir.join("report.json");
-    let out = tth(&[
-        "paper",
-        "--env",
-        "abstract",
-        "--trial-rule",
-        "no-progress",
-        "--preset",
-        "robust",
-        "--add-action",
-        "turn-back",
-        "--json",
-        json.to_str().unwrap(),
-    ]);
-    succeeded(&out);
-    let text = String::from_utf8(out.stdout).unwrap();
+    let (text, report) = abstract_paper(
+        "added-action",
+        &[
+            "--trial-rule",
+            "no-progress",
+            "--preset",
+            "robust",
+            "--add-action",
+            "turn-back",
+        ],
+    );
     assert!(
         text.contains("2 learned greedy paths (15 decisions) unchanged to the bit"),
         "{text}"
     );
-    let report: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let added = &report["added_action"];
     assert_eq!(added["action"], "turn_back");
     assert_eq!(added["output"], 4);

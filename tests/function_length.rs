@@ -6,8 +6,12 @@
 //! to the line of its closing brace (its doc comment not counted), after comments, string and
 //! character literals are blanked so that their braces do not count.
 
+#[path = "support/source.rs"]
+mod source;
+
+use source::{blank, is_ident, rust_files};
 use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// The longest a function of `src/` may be, in lines.
 const MAX_LINES: usize = 80;
@@ -15,8 +19,7 @@ const MAX_LINES: usize = 80;
 #[test]
 fn no_function_in_src_is_longer_than_80_lines() {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    let mut files = Vec::new();
-    rust_files(&src, &mut files);
+    let files = rust_files(&src);
     assert!(files.len() > 20, "only {} files found in src/", files.len());
     let mut measured = 0;
     let mut long = Vec::new();
@@ -77,21 +80,6 @@ struct Function {
     name: String,
     line: usize,
     lines: usize,
-}
-
-fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    let mut entries: Vec<PathBuf> = fs::read_dir(dir)
-        .expect("a readable directory")
-        .map(|e| e.expect("a directory entry").path())
-        .collect();
-    entries.sort();
-    for path in entries {
-        if path.is_dir() {
-            rust_files(&path, out);
-        } else if path.extension().is_some_and(|e| e == "rs") {
-            out.push(path);
-        }
-    }
 }
 
 /// Every function with a body in `text`, in the order their `fn` appears.
@@ -160,87 +148,4 @@ fn matching_brace(code: &[char], open: usize) -> usize {
         }
     }
     code.len() - 1
-}
-
-fn is_ident(c: char) -> bool {
-    c.is_alphanumeric() || c == '_'
-}
-
-/// `text` with comments and the insides of string and character literals replaced by spaces
-/// (newlines kept, so line numbers stay true).
-fn blank(text: &str) -> String {
-    let c: Vec<char> = text.chars().collect();
-    let mut out = String::with_capacity(text.len());
-    let keep = |out: &mut String, ch: char| out.push(if ch == '\n' { '\n' } else { ' ' });
-    let mut i = 0;
-    while i < c.len() {
-        let next = c.get(i + 1).copied();
-        if c[i] == '/' && next == Some('/') {
-            while i < c.len() && c[i] != '\n' {
-                i += 1;
-            }
-        } else if c[i] == '/' && next == Some('*') {
-            let mut depth = 0;
-            while i < c.len() {
-                if c[i] == '/' && c.get(i + 1) == Some(&'*') {
-                    depth += 1;
-                    i += 1;
-                } else if c[i] == '*' && c.get(i + 1) == Some(&'/') {
-                    depth -= 1;
-                    i += 1;
-                    if depth == 0 {
-                        i += 1;
-                        break;
-                    }
-                }
-                keep(&mut out, c[i]);
-                i += 1;
-            }
-        } else if c[i] == 'r'
-            && matches!(next, Some('#') | Some('"'))
-            && !out.chars().last().is_some_and(is_ident)
-        {
-            // A raw string: r"..." or r#"..."#, closed by a quote and as many hashes.
-            let hashes = c[i + 1..].iter().take_while(|&&h| h == '#').count();
-            let mut j = i + 1 + hashes + 1;
-            while j < c.len() {
-                if c[j] == '"'
-                    && c[j + 1..]
-                        .iter()
-                        .take(hashes)
-                        .filter(|&&h| h == '#')
-                        .count()
-                        == hashes
-                {
-                    break;
-                }
-                keep(&mut out, c[j]);
-                j += 1;
-            }
-            i = j + 1 + hashes;
-        } else if c[i] == '"' {
-            i += 1;
-            while i < c.len() && c[i] != '"' {
-                if c[i] == '\\' {
-                    keep(&mut out, c[i]);
-                    i += 1;
-                }
-                keep(&mut out, c[i]);
-                i += 1;
-            }
-            i += 1;
-        } else if c[i] == '\'' && next == Some('\\') {
-            let mut j = i + 2;
-            while j < c.len() && c[j] != '\'' {
-                j += 1;
-            }
-            i = j + 1;
-        } else if c[i] == '\'' && c.get(i + 2) == Some(&'\'') {
-            i += 3;
-        } else {
-            out.push(c[i]);
-            i += 1;
-        }
-    }
-    out
 }

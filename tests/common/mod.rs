@@ -71,6 +71,20 @@ pub fn scratch(name: &str) -> std::path::PathBuf {
     dir
 }
 
+/// `tth paper --env abstract ARGS --json FILE`, the report in a fresh scratch directory
+/// `name`: the run must succeed; its standard output and its JSON report.
+pub fn abstract_paper(name: &str, args: &[&str]) -> (String, serde_json::Value) {
+    let json = scratch(name).join("report.json");
+    let mut all = vec!["paper", "--env", "abstract"];
+    all.extend_from_slice(args);
+    all.extend(["--json", json.to_str().unwrap()]);
+    let out = tth(&all);
+    succeeded(&out);
+    let text = String::from_utf8(out.stdout).unwrap();
+    let report = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    (text, report)
+}
+
 /// A checkpoint's bytes with `payload` in place of its payload, framed and checksummed anew
 /// (so only the content is wrong, as a producer bug or a hand edit would make it).
 pub fn reframed(original: &[u8], payload: &[u8]) -> Vec<u8> {
