@@ -50,3 +50,14 @@ fn q_learning_on_a_tth_finds_a_shortest_path_from_every_start() {
         );
     }
 }
+
+/// The adapter stays small enough to read as an example: under 150 lines, everything an
+/// outside task needs to plug in.
+#[test]
+fn the_adapter_is_under_150_lines() {
+    let lines = include_str!("../src/lib.rs").lines().count();
+    assert!(
+        lines < 150,
+        "examples/gridworld/src/lib.rs has {lines} lines"
+    );
+}

@@ -79,7 +79,39 @@ pub(super) fn generated_source(
     progress: &mut dyn FnMut(usize),
 ) -> Result<Vec<TaskSequence>, PlanError> {
     let g = entry.get_ref();
-    let kinds = match &g.kinds {
+    let kinds = kinds_of(g, placer)?;
+    let events = events_of(g, placer)?;
+    let sequences = sequences_of(g, placer)?;
+    let families = kinds.len() * events.len() * g.seeds.0.len();
+    if families > MAX_RUNS {
+        return Err(placer.at(
+            entry.span(),
+            format!("{families} families, over {MAX_RUNS}"),
+        ));
+    }
+    let only: Option<Vec<String>> = g
+        .learners
+        .as_ref()
+        .map(|v| v.iter().map(|n| n.get_ref().clone()).collect());
+    let mut out = Vec::new();
+    for &kind in &kinds {
+        for &n in &events {
+            for &seed in &g.seeds.0 {
+                let fail = |e: tth_maze::family::GenError| {
+                    placer.at(entry.span(), format!("the maze generator failed: {e}"))
+                };
+                let family = (kind, n, seed);
+                out.extend(family_sequences(family, &sequences, &only).map_err(fail)?);
+                progress(1);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The maze kinds a table names (every kind if it names none), a name unknown placed.
+fn kinds_of(g: &GeneratedFile, placer: &Placer) -> Result<Vec<Kind>, PlanError> {
+    Ok(match &g.kinds {
         None => Kind::ALL.to_vec(),
         Some(names) => names
             .iter()
@@ -97,7 +129,11 @@ pub(super) fn generated_source(
                 })
             })
             .collect::<Result<_, _>>()?,
-    };
+    })
+}
+
+/// The event counts a table asks for, each within the generator's range.
+fn events_of(g: &GeneratedFile, placer: &Placer) -> Result<Vec<usize>, PlanError> {
     let events = g.events.get_ref().clone();
     if events.is_empty()
         || events
@@ -109,7 +145,12 @@ pub(super) fn generated_source(
             format!("events must be a list of numbers from {MIN_EVENTS} to {MAX_EVENTS}"),
         ));
     }
-    let sequences = match (&g.changes, &g.lifelong) {
+    Ok(events)
+}
+
+/// Which sequences each family of a table gives: one per change, or one lifelong sequence.
+fn sequences_of(g: &GeneratedFile, placer: &Placer) -> Result<Sequences, PlanError> {
+    Ok(match (&g.changes, &g.lifelong) {
         (Some(_), Some(l)) => {
             return Err(placer.at(l.span(), "`changes` and `lifelong` exclude each other"));
         }
@@ -129,64 +170,50 @@ pub(super) fn generated_source(
             }
             Sequences::Changes(changes.clone().unwrap_or(Change::ALL.to_vec()))
         }
+    })
+}
+
+/// The sequences of one family (`kind`, events, seed), run by the learners `only` names.
+fn family_sequences(
+    (kind, n, seed): (Kind, usize, u64),
+    sequences: &Sequences,
+    only: &Option<Vec<String>>,
+) -> Result<Vec<TaskSequence>, tth_maze::family::GenError> {
+    let info = |sequence: String| SourceInfo {
+        kind: kind.name().into(),
+        events: n,
+        family_seed: Some(seed),
+        sequence,
     };
-    let families = kinds.len() * events.len() * g.seeds.0.len();
-    if families > MAX_RUNS {
-        return Err(placer.at(
-            entry.span(),
-            format!("{families} families, over {MAX_RUNS}"),
-        ));
-    }
-    let only: Option<Vec<String>> = g
-        .learners
-        .as_ref()
-        .map(|v| v.iter().map(|n| n.get_ref().clone()).collect());
     let mut out = Vec::new();
-    for &kind in &kinds {
-        for &n in &events {
-            for &seed in &g.seeds.0 {
-                let fail = |e: tth_maze::family::GenError| {
-                    placer.at(entry.span(), format!("the maze generator failed: {e}"))
-                };
-                let info = |sequence: String| SourceInfo {
-                    kind: kind.name().into(),
-                    events: n,
-                    family_seed: Some(seed),
-                    sequence,
-                };
-                match &sequences {
-                    Sequences::Lifelong(tasks, observable) => {
-                        let lifelong =
-                            generate_sequence(kind, n, seed, *tasks, *observable).map_err(fail)?;
-                        out.push(TaskSequence {
-                            learners: only.clone(),
-                            add_action: None,
-                            info: info("lifelong".into()),
-                            tasks: lifelong.mazes.iter().map(generated).collect(),
-                        });
-                    }
-                    Sequences::Changes(changes) => {
-                        let family = generate_family(kind, n, seed).map_err(fail)?;
-                        let original = generated(&family.original);
-                        if changes.is_empty() {
-                            out.push(TaskSequence {
-                                learners: only.clone(),
-                                add_action: None,
-                                info: info("single".into()),
-                                tasks: vec![original.clone()],
-                            });
-                        }
-                        for &c in changes {
-                            out.push(TaskSequence {
-                                learners: only.clone(),
-                                add_action: None,
-                                info: info(c.name().into()),
-                                tasks: vec![original.clone(), generated(family.get(Some(c)))],
-                            });
-                        }
-                    }
-                }
-                progress(1);
+    match sequences {
+        Sequences::Lifelong(tasks, observable) => {
+            let lifelong = generate_sequence(kind, n, seed, *tasks, *observable)?;
+            out.push(TaskSequence {
+                learners: only.clone(),
+                add_action: None,
+                info: info("lifelong".into()),
+                tasks: lifelong.mazes.iter().map(generated).collect(),
+            });
+        }
+        Sequences::Changes(changes) => {
+            let family = generate_family(kind, n, seed)?;
+            let original = generated(&family.original);
+            if changes.is_empty() {
+                out.push(TaskSequence {
+                    learners: only.clone(),
+                    add_action: None,
+                    info: info("single".into()),
+                    tasks: vec![original.clone()],
+                });
+            }
+            for &c in changes {
+                out.push(TaskSequence {
+                    learners: only.clone(),
+                    add_action: None,
+                    info: info(c.name().into()),
+                    tasks: vec![original.clone(), generated(family.get(Some(c)))],
+                });
             }
         }
     }
