@@ -1,0 +1,82 @@
+//! Probe: the paper on the default mazes in the simulator under the paper's trial rule, with
+//! the learners' step rule (`normalised`, the default) or the paper's literal one (`fixed`).
+//!
+//!     cargo run --release --example step_rules -- fixed
+//!     cargo run --release --example step_rules -- normalised
+
+use tth_core::StepSize;
+use tth_khepera::env::EnvConfig;
+use tth_khepera::paper::{KheperaSetup, MazeText, PaperRun};
+use tth_khepera::senses::SavedSenses;
+use tth_rl::PhasesConfig;
+
+const SENSES: &str = include_str!("../data/perception/ksim-seed1.json");
+const FIG6: [f64; 8] = [0.52, 0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.00];
+
+fn shipped(name: &str) -> MazeText {
+    let path = format!("{}/mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"));
+    MazeText::new(name, std::fs::read_to_string(path).expect("shipped maze"))
+}
+
+/// The largest distance of the utilities from `0.91^(T-t)`.
+fn off_geometric(got: &[f64]) -> f64 {
+    let t = got.len();
+    got.iter()
+        .enumerate()
+        .map(|(i, g)| (g - 0.91f64.powi((t - 1 - i) as i32)).abs())
+        .fold(0.0, f64::max)
+}
+
+fn main() {
+    let step = match std::env::args().nth(1).as_deref() {
+        Some("fixed") => StepSize::Fixed,
+        _ => StepSize::Normalised,
+    };
+    let setup = KheperaSetup {
+        env: EnvConfig::physical(),
+        ..KheperaSetup::default()
+    };
+    let config = PhasesConfig::default().with_step_size(step);
+    for seed in 1..=10 {
+        let saved = SavedSenses::from_json(SENSES).expect("built-in senses");
+        let run = PaperRun::with_senses(
+            shipped("fig1"),
+            shipped("fig5"),
+            &setup,
+            config.clone(),
+            saved,
+            seed,
+        )
+        .and_then(|r| r.finish(&setup));
+        let run = match run {
+            Ok(run) => run,
+            Err(e) => {
+                println!("seed {seed}: {e}");
+                continue;
+            }
+        };
+        let Some(o) = run.run.outcome() else {
+            println!("seed {seed}: unfinished");
+            continue;
+        };
+        let boot = o.bootstrap.rollout.chosen_utilities();
+        let adapt = o.adaptation.rollout.chosen_utilities();
+        let fig6 = adapt.len() == 8
+            && adapt.iter().zip(FIG6).all(|(g, w)| (g - w).abs() <= 0.01);
+        println!(
+            "seed {seed}: imitation {} epochs {} units; bootstrap at {:?}, {} units, off {:.4}; \
+             adaptation at {:?}, {} decisions, {} units, off {:.4}, Fig. 6 at 0.01 {fig6}, \
+             original solved {:?}",
+            o.imitation.train.epochs,
+            o.imitation.train.high_level_units,
+            o.bootstrap.converged_at,
+            run.run.bootstrap.as_ref().map_or(0, |(n, _)| n.high_level_units()),
+            off_geometric(&boot),
+            o.adaptation.solved_at,
+            adapt.len(),
+            o.adaptation.learner.ltm().high_level_units(),
+            off_geometric(&adapt),
+            o.adaptation.solves_earlier,
+        );
+    }
+}
