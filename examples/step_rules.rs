@@ -1,8 +1,13 @@
-//! Probe: the paper on the default mazes in the simulator under the paper's trial rule, with
-//! the learners' step rule (`normalised`, the default) or the paper's literal one (`fixed`).
+//! Probe: the paper on the default mazes in the simulator under the paper's trial rule, run
+//! seeds 1-10, the built-in senses, the default preset with the paper's fixed steps (the
+//! default) or with normalised steps (`StepSize::Normalised`, a variant), optionally at
+//! another learning rate. Per seed: Fig. 2's epochs and units, Fig. 3's trials, units and
+//! distance from `0.91^(T-t)`, Fig. 6's trials, decisions, units and distance.
 //!
 //!     cargo run --release --example step_rules -- fixed
 //!     cargo run --release --example step_rules -- normalised
+//!     cargo run --release --example step_rules -- normalised 0.5 lesson
+//!     cargo run --release --example step_rules -- normalised 0.75   # another learning rate
 
 use tth_core::StepSize;
 use tth_khepera::env::EnvConfig;
@@ -29,14 +34,30 @@ fn off_geometric(got: &[f64]) -> f64 {
 
 fn main() {
     let step = match std::env::args().nth(1).as_deref() {
-        Some("fixed") => StepSize::Fixed,
-        _ => StepSize::Normalised,
+        Some("normalised") => StepSize::Normalised,
+        None | Some("fixed") => StepSize::Fixed,
+        Some(other) => {
+            eprintln!("step rule `{other}`: expected `fixed` or `normalised`");
+            std::process::exit(2);
+        }
     };
     let setup = KheperaSetup {
         env: EnvConfig::physical(),
         ..KheperaSetup::default()
     };
-    let config = PhasesConfig::default().with_step_size(step);
+    let mut config = PhasesConfig::default().with_step_size(step);
+    if let Some(eta) = std::env::args().nth(2) {
+        let Ok(eta) = eta.parse() else {
+            eprintln!("learning rate `{eta}`: expected a number");
+            std::process::exit(2);
+        };
+        config.network.learning_rate = eta;
+    }
+    if std::env::args().nth(3).as_deref() == Some("lesson") {
+        // The robust preset's bootstrapping: the imitation lesson replayed once, backwards,
+        // after every trial.
+        config.bootstrap.replay = PhasesConfig::robust().bootstrap.replay;
+    }
     for seed in 1..=10 {
         let saved = SavedSenses::from_json(SENSES).expect("built-in senses");
         let run = PaperRun::with_senses(
@@ -61,8 +82,7 @@ fn main() {
         };
         let boot = o.bootstrap.rollout.chosen_utilities();
         let adapt = o.adaptation.rollout.chosen_utilities();
-        let fig6 = adapt.len() == 8
-            && adapt.iter().zip(FIG6).all(|(g, w)| (g - w).abs() <= 0.01);
+        let fig6 = adapt.len() == 8 && adapt.iter().zip(FIG6).all(|(g, w)| (g - w).abs() <= 0.01);
         println!(
             "seed {seed}: imitation {} epochs {} units; bootstrap at {:?}, {} units, off {:.4}; \
              adaptation at {:?}, {} decisions, {} units, off {:.4}, Fig. 6 at 0.01 {fig6}, \
@@ -70,7 +90,10 @@ fn main() {
             o.imitation.train.epochs,
             o.imitation.train.high_level_units,
             o.bootstrap.converged_at,
-            run.run.bootstrap.as_ref().map_or(0, |(n, _)| n.high_level_units()),
+            run.run
+                .bootstrap
+                .as_ref()
+                .map_or(0, |(n, _)| n.high_level_units()),
             off_geometric(&boot),
             o.adaptation.solved_at,
             adapt.len(),

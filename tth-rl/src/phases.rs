@@ -40,11 +40,7 @@ use tth_core::{GrowthConfig, StatisticsMode, StepSize, TrainReport, Tth, TthConf
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct PhasesConfig {
-    /// The network before imitation (the paper's: eta 0.5, sigma 0.3, Theta 0.05; normalised
-    /// steps, [`learner_network`]). A partial table fills the fields it leaves out from
-    /// [`learner_network`], not from `TthConfig::default()`, so that a plan changing the
-    /// learning rate keeps the learners' step rule.
-    #[serde(deserialize_with = "network_over_learners")]
+    /// The network before imitation (the paper's: eta 0.5, sigma 0.3, Theta 0.05).
     pub network: TthConfig,
     /// The imitation phase: its trainer, its budget and its restarts.
     pub imitation: ImitationConfig,
@@ -107,14 +103,9 @@ impl PhasesConfig {
     /// bootstrapping, the continual learner's paper defaults, 500 adaptation trials. Imitation
     /// gets a budget that grows with the events and restarts at half the rate
     /// ([`ImitationConfig::default`]), which leaves Fig. 2 as it is.
-    ///
-    /// One departure from the paper's text: the network takes normalised steps
-    /// ([`learner_network`]), not Ring's fixed ones, so that no update can pass the stability
-    /// bound however many units grow. [`PhasesConfig::with_step_size`] with
-    /// [`StepSize::Fixed`] gives the paper's literal rule.
     pub fn paper() -> Self {
         PhasesConfig {
-            network: learner_network(),
+            network: TthConfig::default(),
             imitation: ImitationConfig::default(),
             utilities_growth: tth_core::Preset::PaperUtilities.config(4, 4).growth,
             bootstrap: BootstrapConfig::default(),
@@ -161,50 +152,13 @@ impl PhasesConfig {
 
 impl PhasesConfig {
     /// These parameters with every network of the phases (imitation, utilities, LTM and
-    /// STM, plain Q-learning) taking `step` steps: [`StepSize::Fixed`] is the paper's literal
-    /// rule (`step_size = "fixed"` in a plan's `phases.network`, `tth paper --step-size
-    /// fixed`).
+    /// STM, plain Q-learning) taking `step` steps. [`StepSize::Fixed`] is the paper's rule
+    /// (and the default); [`StepSize::Normalised`] keeps an update's effective step at `eta`
+    /// however many units are active (docs/long-trials.md measures what that does to the
+    /// paper's figures: a variant, not the paper's).
     pub fn with_step_size(mut self, step: StepSize) -> Self {
         self.network.step_size = step;
         self
-    }
-}
-
-/// Reads a network's settings over [`learner_network`]: the fields given replace its own.
-fn network_over_learners<'de, D: serde::Deserializer<'de>>(
-    deserializer: D,
-) -> std::result::Result<TthConfig, D::Error> {
-    use serde::de::Error;
-    let given = serde_json::Value::deserialize(deserializer)?;
-    let serde_json::Value::Object(given) = given else {
-        return Err(D::Error::custom("network: expected a table of settings"));
-    };
-    let serde_json::Value::Object(mut merged) =
-        serde_json::to_value(learner_network()).map_err(D::Error::custom)?
-    else {
-        return Err(D::Error::custom("network: the defaults are not a table"));
-    };
-    merged.extend(given);
-    serde_json::from_value(serde_json::Value::Object(merged)).map_err(D::Error::custom)
-}
-
-/// The learners' network before imitation: the paper's (Fig. 2: four sensations, four
-/// actions, eta 0.5, sigma 0.3, the difference test with Theta 0.05, zero weights) with
-/// normalised steps.
-///
-/// Why not the paper's fixed steps: with one-hot sensations an update moves the chosen
-/// utility by `k = eta * (1 + the units active in its output's tree)` of its error. Online
-/// Q-learning learns with lag 1, so a sensation learned at two decisions in a row (a wall
-/// faced and turned from, a corridor driven to its end, which the paper's trial rule lives
-/// through) is the delayed iteration `Q' = Q + k (target - Q before the last update)`,
-/// stable only for `k < 1`; with `eta = 0.5` one active unit reaches the bound and two pass
-/// it (docs/long-trials.md measures it). Normalised steps divide an output's step by its
-/// gradient's squared length when that is above 1, so `k <= eta = 0.5` at any depth; with
-/// no unit active nothing changes.
-pub fn learner_network() -> TthConfig {
-    TthConfig {
-        step_size: StepSize::Normalised,
-        ..TthConfig::default()
     }
 }
 
