@@ -150,6 +150,18 @@ impl PhasesConfig {
     }
 }
 
+impl PhasesConfig {
+    /// These parameters with every network of the phases (imitation, utilities, LTM and
+    /// STM, plain Q-learning) taking `step` steps. [`StepSize::Fixed`] is the paper's rule
+    /// (and the default); [`StepSize::Normalised`] keeps an update's effective step at `eta`
+    /// however many units are active (docs/long-trials.md measures what that does to the
+    /// paper's figures: a variant, not the paper's).
+    pub fn with_step_size(mut self, step: StepSize) -> Self {
+        self.network.step_size = step;
+        self
+    }
+}
+
 pub use crate::limits::{MAX_RESTARTS, MAX_TRIALS};
 
 /// An error of part `field`: a part's own field named inside the reason.
