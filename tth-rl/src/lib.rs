@@ -23,6 +23,8 @@
 //!   policy from every start state; [`pomdp_env`]: any of them as an environment.
 //! - [`explore`]: exploration strategies (utility-proportional, epsilon-greedy, Boltzmann,
 //!   greedy; ties broken at random from the seeded stream).
+//! - [`fewest`]: the fewest units a network needs for a task (its exact utilities fitted by
+//!   supervised training with growth; an upper bound on the true minimum).
 //! - [`imitation`]: demonstrations to supervised sequences, and training on them (within a
 //!   budget that grows with the events, restarting at a smaller rate when it diverges).
 //! - [`record`]: trial records (summaries, per-step records on request) and measures.
@@ -88,6 +90,7 @@ pub mod env;
 pub mod env_suite;
 pub mod error;
 pub mod explore;
+pub mod fewest;
 pub mod imitation;
 pub mod limits;
 pub mod loops;

@@ -9,7 +9,8 @@
 //!   loader ([`input`]), the grid planner ([`plan`](mod@plan): the optimal path's significant
 //!   events), the grid-level environment ([`env`](mod@env), a [`tth_rl::Environment`]), the
 //!   basic facts of a maze ([`facts`](mod@facts)), whether several mazes can be solved by one
-//!   network on the events ([`aliasing`]), and the seeded generator of maze families of a kind
+//!   network on the events ([`aliasing`]), the fewest units such a network needs for them
+//!   ([`fewest`](mod@fewest)), and the seeded generator of maze families of a kind
 //!   and a number of events with their changed versions ([`family`]; perception trains on them
 //!   too).
 
@@ -18,6 +19,7 @@ pub mod aliasing;
 pub mod env;
 pub mod facts;
 pub mod family;
+pub mod fewest;
 pub mod grid;
 pub mod input;
 pub mod parse;
@@ -29,6 +31,7 @@ pub use added::AddedAction;
 pub use aliasing::{Aliasing, Conflict, PathEvent, path_events};
 pub use env::{GridEnv, Timing};
 pub use facts::{MazeFacts, facts};
+pub use fewest::fewest_for_mazes;
 pub use grid::{Cell, Heading, Maze, Pos};
 pub use parse::{MazeError, parse_maze};
 pub use plan::{GridEvent, grid_step, plan, sensation_at};

@@ -216,3 +216,30 @@ fn golden_seed_1() {
         [0.52, 0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.0]
     );
 }
+
+/// The fewest units for the paper's tasks (`tth_rl::fewest`, its default search): Fig. 1's
+/// exact utilities (Fig. 3) fit with 4 high-level units, one fewer than the paper's network
+/// ends bootstrapping with (5); Fig. 1 and Fig. 5 together (Fig. 6, Fig. 5's utilities along
+/// the stretch both share) with 4 too, so the paper's adaptation adds none over a network one
+/// unit larger than needed. No capped attempt at 3 fitted: 4 is the smallest found, an upper
+/// bound on the true minimum.
+#[test]
+fn the_fewest_units_for_fig1_and_fig5() {
+    use tth_rl::fewest::{FewestConfig, fewest_units, sequence_utilities};
+    let config = FewestConfig::default();
+    let (fig1, fig5) = (
+        PathTask::fig1().demonstration(),
+        PathTask::fig5().demonstration(),
+    );
+    let alone = fewest_units(std::slice::from_ref(&fig1), &config);
+    assert_eq!((alone.units, alone.fitted), (Some(4), true), "{alone:?}");
+    let both = fewest_units(&[fig1.clone(), fig5.clone()], &config);
+    assert_eq!((both.units, both.fitted), (Some(4), true), "{both:?}");
+    // Fig. 6's utilities are what the pair is fitted to on Fig. 5, and Fig. 1 keeps its own
+    // after the corridors part (its stop at light_ahead is worth 1).
+    let u = sequence_utilities(&[fig1, fig5], config.gamma);
+    let fig5_u: Vec<f64> = u[1].iter().map(|s| s.utility).collect();
+    assert_close(&fig5_u, &FIG6, "Fig. 6's targets");
+    assert_eq!(u[0][6].utility, 1.0);
+    assert!((u[0][5].utility - 0.91f64.powi(2)).abs() < 1e-12);
+}
