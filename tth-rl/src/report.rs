@@ -3,6 +3,7 @@
 //! actions come from the caller, so any environment's vocabulary fits.
 
 use crate::continual::ReplayReport;
+use crate::fewest::{FewestConfig, FewestUnits, fewest_units};
 use crate::imitation::{Demonstration, ImitationAttempt};
 use crate::phases::PhasesOutcome;
 use crate::record::{TrialLog, TrialRecord};
@@ -147,6 +148,59 @@ pub struct PaperReport {
     pub bootstrap: BootstrapReport,
     /// Phase 3.
     pub adaptation: AdaptationReport,
+    /// The fewest units a network needs for the tasks (absent where the caller did not
+    /// search, and in reports written before it was added).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fewest: Option<PaperFewest>,
+}
+
+/// The fewest units found ([`crate::fewest`]) for the run's tasks: the original alone (what
+/// Figs. 2 and 3 are on), and the original then the changed task (what Fig. 6's network
+/// holds).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct PaperFewest {
+    /// The original task alone.
+    pub original: FewestUnits,
+    /// The original, then the changed task, in one network.
+    pub both: FewestUnits,
+}
+
+impl PaperFewest {
+    /// The search's defaults ([`FewestConfig::default`]) on the two tasks' taught paths.
+    pub fn of(original: &Demonstration, changed: &Demonstration) -> PaperFewest {
+        let config = FewestConfig::default();
+        PaperFewest {
+            original: fewest_units(std::slice::from_ref(original), &config),
+            both: fewest_units(&[original.clone(), changed.clone()], &config),
+        }
+    }
+
+    /// The text's lines: each figure's units beside the fewest for its tasks.
+    fn text(&self, report: &PaperReport) -> String {
+        let fewest = |f: &FewestUnits| f.units.map_or("none fitted".into(), |u| u.to_string());
+        let excess = |units: usize, f: &FewestUnits| {
+            f.units.map_or(String::new(), |u| {
+                format!(" ({:+})", units as i64 - u as i64)
+            })
+        };
+        let (imit, boot) = (
+            report.imitation.high_level_units,
+            report.bootstrap.high_level_units,
+        );
+        let adapt = report.adaptation.high_level_units;
+        format!(
+            "\nUnits against the fewest found (exact utilities fitted by supervised training \
+             with growth; an upper bound on the true minimum)\n\
+             original task alone: fewest {}; imitation (Fig. 2) {imit}{}, bootstrapping \
+             (Fig. 3) {boot}{}\noriginal and changed task together: fewest {}; adaptation \
+             (Fig. 6) {adapt}{}\n",
+            fewest(&self.original),
+            excess(imit, &self.original),
+            excess(boot, &self.original),
+            fewest(&self.both),
+            excess(adapt, &self.both),
+        )
+    }
 }
 
 /// How to name observations and actions.
@@ -230,6 +284,7 @@ impl PaperReport {
                 units: adapt.log.units(),
                 trial_list: TrialSummary::list(&adapt.log),
             },
+            fewest: None,
         }
     }
 
@@ -271,6 +326,9 @@ impl PaperReport {
             adapt.high_level_units,
             fmt(&adapt.chosen_utilities),
         ));
+        if let Some(fewest) = &report.fewest {
+            s.push_str(&fewest.text(report));
+        }
         s
     }
 }

@@ -10,11 +10,13 @@ use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE};
 use tth_core::DirLock;
 use tth_khepera::paper::KheperaSetup;
 use tth_khepera::run::grid_timing;
+use tth_maze::fewest::demonstration;
+use tth_maze::path_events;
 use tth_maze::{Maze, TrialRule};
 use tth_path::PathTask;
 use tth_path::paper::{run_paper, run_paper_on_grid};
 use tth_rl::phases::PhasesOutcome;
-use tth_rl::report::PaperReport;
+use tth_rl::report::{PaperFewest, PaperReport};
 
 /// A finished abstract run: its outcome and report, the rule and preset it ran under, and the
 /// output directory it holds until its files are written.
@@ -54,6 +56,18 @@ fn inputs(request: &PaperRequest) -> Result<Inputs, CliError> {
     Ok(Inputs::Grids(original, changed))
 }
 
+/// The fewest units for the two tasks' taught paths (the grids' planner paths: a grid without a
+/// way to a goal has stopped the run before).
+fn fewest(inputs: &Inputs) -> PaperFewest {
+    let demos = match inputs {
+        Inputs::Tasks(original, changed) => [original.demonstration(), changed.demonstration()],
+        Inputs::Grids(original, changed) => {
+            [original, changed].map(|m| demonstration(&path_events(m).unwrap_or_default()))
+        }
+    };
+    PaperFewest::of(&demos[0], &demos[1])
+}
+
 /// Runs the three phases on the decision-level tasks.
 pub fn run_abstract(request: &PaperRequest) -> Result<AbstractOutcome, CliError> {
     let rule = request.rule;
@@ -73,6 +87,7 @@ pub fn run_abstract(request: &PaperRequest) -> Result<AbstractOutcome, CliError>
         .ok_or_else(|| CliError::BadInput("the maze has no way from the start to a goal".into()))?;
     report.trial_rule = Some(rule.name().to_string());
     report.preset = Some(request.preset.name().to_string());
+    report.fewest = Some(fewest(&inputs));
     Ok(AbstractOutcome {
         outcome,
         report,

@@ -12,10 +12,12 @@ use tth_core::DirLock;
 use tth_khepera::env::EnvConfig;
 use tth_khepera::paper::{KheperaSetup, PaperRun};
 use tth_maze::TrialRule;
+use tth_maze::fewest::demonstration;
+use tth_maze::path_events;
 use tth_path::paper::vocabulary;
 use tth_rl::Phase;
 use tth_rl::phases::PhasesOutcome;
-use tth_rl::report::PaperReport;
+use tth_rl::report::{PaperFewest, PaperReport};
 
 /// A finished simulated run: the run with everything it saw, its outcome and report, the
 /// preset and rule it ran under (none if they are neither of the named ones), and the
@@ -64,6 +66,17 @@ pub fn run_khepera(
     finished(request, state, dir, lock)
 }
 
+/// The fewest units for the run's tasks: the events the learner perceived on the original
+/// (what it was taught), the grid planner's path on the changed maze (a maze that cannot be
+/// read or solved counts as an empty task: the run has refused it before).
+fn fewest(state: &PaperRun) -> PaperFewest {
+    let changed = state.changed.parse().ok().and_then(|m| path_events(&m));
+    PaperFewest::of(
+        &state.run.demo,
+        &demonstration(&changed.unwrap_or_default()),
+    )
+}
+
 /// The outcome of a run whose phases are done, and its report.
 fn finished(
     request: &PaperRequest,
@@ -87,6 +100,7 @@ fn finished(
     report.preset = preset.map(|p| p.name().to_string());
     let rule = state.env.rule();
     report.trial_rule = Some(rule.map_or("custom", TrialRule::name).to_string());
+    report.fewest = Some(fewest(&state));
     Ok(KheperaOutcome {
         state,
         outcome,
