@@ -178,6 +178,12 @@ pub struct RunRecord {
     /// kept, or a maze without a way to its goal.
     #[serde(default)]
     pub aliasing: Option<Aliasing>,
+    /// `fewest_units[j]`: the fewest high-level units found for one network that fits the
+    /// exact utilities of tasks `0..=j` learned in turn (`tth_maze::fewest_for_mazes` on the
+    /// grids' optimal paths; an upper bound on the true minimum), `null` where none fitted
+    /// (an aliased set among them). Absent in records from before it was kept.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fewest_units: Option<Vec<Option<usize>>>,
     /// The behaviour gained in mid-life, if the plan asked for one: the check that it kept
     /// every earlier path, and how the paths at the end use it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -258,6 +264,19 @@ impl RunRecord {
                     .map_err(|e| format!("run {}: its record would not read back: {e}", self.id))
             }
         }
+    }
+
+    /// The units at the end of the last stage less the fewest found for all its tasks, if the
+    /// run finished every stage and a fewest was found.
+    pub fn units_excess(&self) -> Option<i64> {
+        if self.stages.len() != self.entry.tasks.len() {
+            return None;
+        }
+        let fewest = (*self
+            .fewest_units
+            .as_ref()?
+            .get(self.stages.len().checked_sub(1)?)?)?;
+        Some(self.stages.last()?.units as i64 - fewest as i64)
     }
 
     /// Which of the report's classes the run's sequence is in: `solvable`, `aliased`, or

@@ -15,7 +15,7 @@ use tth_khepera::run::grid_timing;
 use tth_khepera::senses::{Senses, SensesReport};
 use tth_khepera::training::senses_for;
 use tth_maze::TrialRule;
-use tth_maze::{AddedAction, Aliasing, GridEnv, Maze, parse_maze};
+use tth_maze::{AddedAction, Aliasing, GridEnv, Maze, fewest_for_mazes, parse_maze};
 use tth_path::{PathEnv, PathTask};
 use tth_rl::{Demonstration, Environment};
 
@@ -24,6 +24,9 @@ use tth_rl::{Demonstration, Environment};
 pub struct Context {
     pub setup: KheperaSetup,
     senses: Mutex<HashMap<u64, Arc<(Senses, SensesReport)>>>,
+    /// The fewest units found per list of maze texts (a sequence's prefix), so each pair or
+    /// sequence is fitted once however many learners and seeds run it.
+    fewest: Mutex<HashMap<Vec<String>, Option<usize>>>,
 }
 
 impl Context {
@@ -36,6 +39,32 @@ impl Context {
                 .entry(seed)
                 .or_insert_with(|| Arc::new(senses_for(seed, &self.setup.sim))),
         )
+    }
+}
+
+impl Context {
+    /// `fewest_units[j]` for the run's mazes: the fewest units for tasks `0..=j`, each prefix
+    /// fitted once per context (the search runs outside the lock: two threads may fit the same
+    /// prefix, with the same result). `None` if a maze cannot be read or has no way to a goal.
+    pub fn fewest_units(&self, spec: &RunSpec) -> Option<Vec<Option<usize>>> {
+        let mazes: Vec<Maze> = spec
+            .mazes
+            .iter()
+            .map(|m| parse_maze(&m.text).ok())
+            .collect::<Option<_>>()?;
+        let texts: Vec<String> = spec.mazes.iter().map(|m| m.text.clone()).collect();
+        (1..=mazes.len())
+            .map(|n| {
+                let key = texts[..n].to_vec();
+                let lock = || self.fewest.lock().unwrap_or_else(|e| e.into_inner());
+                if let Some(&found) = lock().get(&key) {
+                    return Some(found);
+                }
+                let found = fewest_for_mazes(&mazes[..n]).ok()?.units;
+                lock().insert(key, found);
+                Some(found)
+            })
+            .collect()
     }
 }
 
@@ -120,6 +149,7 @@ pub fn run(spec: &RunSpec, plan_hash: &str, ctx: &Context) -> RunRecord {
         relearn: entry.relearn.then(Vec::new),
         relearn_errors: Vec::new(),
         aliasing: aliasing(spec),
+        fewest_units: ctx.fewest_units(spec),
         added_action: None,
         error: None,
         seconds: 0.0,

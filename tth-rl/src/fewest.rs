@@ -56,6 +56,9 @@ pub struct FewestConfig {
     pub seed: u64,
     /// The most epochs of one attempt.
     pub max_epochs: u64,
+    /// An attempt whose taught utilities' squared error has not fallen by 1 % for this many
+    /// epochs is abandoned.
+    pub patience: u64,
 }
 
 impl Default for FewestConfig {
@@ -63,7 +66,7 @@ impl Default for FewestConfig {
     /// and on-change statistics ([`robust_network`]: fixed steps diverge along the deep chains
     /// long paths need; the step rule changes how a network is found, not what it can hold),
     /// the paper's discount, tolerance 0.01, three restarts of weights within 0.05, seed 1,
-    /// 2,000 epochs an attempt.
+    /// 2,000 epochs an attempt, abandoned after 100 epochs without progress.
     fn default() -> Self {
         FewestConfig {
             network: robust_network(Preset::PaperUtilities.config(4, 4)),
@@ -73,6 +76,7 @@ impl Default for FewestConfig {
             init_range: 0.05,
             seed: 1,
             max_epochs: 2000,
+            patience: 100,
         }
     }
 }
@@ -195,13 +199,16 @@ fn attempt(
     };
     let margin = 2.0 * config.tolerance;
     let mut wanted = vec![None; net.outputs()];
+    let mut best = (f64::INFINITY, 0);
     for epoch in 1..=config.max_epochs {
+        let mut sse = 0.0;
         for task in tasks {
             net.reset();
             for step in task {
                 let Ok(out) = net.step(&step.observation) else {
                     return (None, epoch);
                 };
+                sse += (out[step.action] - step.utility).powi(2);
                 targets(step, out, margin, &mut wanted);
                 if net.learn_partial_targets(&wanted).is_err() {
                     return (None, epoch);
@@ -210,6 +217,13 @@ fn attempt(
         }
         if fits(&net, tasks, config.tolerance) {
             return (Some(net.high_level_units()), epoch);
+        }
+        // An attempt that has stopped getting better (a capped network that cannot hold the
+        // contexts, mostly) is abandoned: most of a search's cost is its last, failing round.
+        if sse < 0.99 * best.0 {
+            best = (sse, epoch);
+        } else if epoch - best.1 > config.patience {
+            return (None, epoch);
         }
     }
     (None, config.max_epochs)

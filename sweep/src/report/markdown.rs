@@ -130,6 +130,9 @@ impl Report {
                 }
             }
         }
+        if self.by_events.iter().any(|b| b.vs_fewest.is_some()) {
+            self.fewest_markdown(&mut s);
+        }
         if !self.lifelong.is_empty() {
             self.transfer_markdown(&mut s);
         }
@@ -148,6 +151,41 @@ impl Report {
             }
         }
         s
+    }
+
+    /// Units at the end against the fewest found for the run's tasks, by events.
+    fn fewest_markdown(&self, s: &mut String) {
+        let _ = writeln!(
+            s,
+            "\n## Units against the fewest, by events\n\nHigh-level units at the end of each \
+             run that finished every stage, less the fewest found for one network that fits \
+             the exact utilities of all its tasks (an upper bound on the true minimum, so the \
+             excess is a lower bound): median excess [quartiles] (median units / median \
+             fewest, runs).\n"
+        );
+        let _ = writeln!(
+            s,
+            "| learner | tasks | sequences | events | excess | units / fewest |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|");
+        for b in &self.by_events {
+            if let Some(v) = &b.vs_fewest {
+                let _ = writeln!(
+                    s,
+                    "| {} | {} | {} | {} | {:+} [{:+}, {:+}] | {} / {} ({}) |",
+                    b.learner,
+                    b.tasks,
+                    b.solvable,
+                    b.events,
+                    v.excess.median,
+                    v.excess.q1,
+                    v.excess.q3,
+                    v.units,
+                    v.fewest,
+                    v.n
+                );
+            }
+        }
     }
 
     fn runs_markdown(&self, s: &mut String) {

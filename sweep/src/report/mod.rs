@@ -74,6 +74,42 @@ pub struct ByEvents {
     pub solvable: String,
     pub events: usize,
     pub success: Rate,
+    /// Units against the fewest ([`RunRecord::units_excess`]), over the runs that finished
+    /// every stage and have a fewest (absent in reports from before it was kept).
+    #[serde(default)]
+    pub vs_fewest: Option<VsFewest>,
+}
+
+/// High-level units at the end of a run against the fewest found for all its tasks: medians
+/// over `n` runs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct VsFewest {
+    pub n: usize,
+    pub units: f64,
+    pub fewest: f64,
+    /// The median of each run's units less its fewest, and its quartiles.
+    pub excess: Quartiles,
+}
+
+impl VsFewest {
+    /// Of `runs`, those that have an excess; `None` if none has.
+    pub fn of(runs: &[&&RunRecord]) -> Option<VsFewest> {
+        let with: Vec<(f64, f64)> = runs
+            .iter()
+            .filter_map(|r| {
+                let excess = r.units_excess()? as f64;
+                let units = r.stages.last()?.units as f64;
+                Some((units, units - excess))
+            })
+            .collect();
+        let median = |v: Vec<f64>| quantile(&v, 0.5);
+        Some(VsFewest {
+            n: with.len(),
+            units: median(with.iter().map(|w| w.0).collect())?,
+            fewest: median(with.iter().map(|w| w.1).collect())?,
+            excess: Quartiles::of(&with.iter().map(|w| w.0 - w.1).collect::<Vec<_>>())?,
+        })
+    }
 }
 
 /// The accuracy matrix of one learner over sequences of `tasks` tasks.
@@ -383,6 +419,7 @@ impl Report {
                             solvable: class.clone(),
                             events: e,
                             success: Rate::of(k, at.len()),
+                            vs_fewest: VsFewest::of(&at),
                         });
                     }
                     if t >= 2 {
