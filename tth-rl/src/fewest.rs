@@ -131,10 +131,12 @@ pub fn sequence_utilities(demos: &[Demonstration], gamma: f64) -> Vec<Vec<Utilit
     let mut tasks: Vec<Vec<UtilityStep>> =
         demos.iter().map(|d| exact_utilities(d, gamma)).collect();
     for i in 0..tasks.len() {
-        for j in i + 1..tasks.len() {
-            let shared = shared_prefix(&tasks[i], &tasks[j]);
-            for t in 0..shared {
-                tasks[i][t].utility = tasks[j][t].utility;
+        let (earlier, later) = tasks.split_at_mut(i + 1);
+        let task = &mut earlier[i];
+        for other in later.iter() {
+            let shared = shared_prefix(task, other);
+            for (step, theirs) in task.iter_mut().zip(other).take(shared) {
+                step.utility = theirs.utility;
             }
         }
     }
@@ -264,7 +266,7 @@ pub fn fewest_units(demos: &[Demonstration], config: &FewestConfig) -> FewestUni
     loop {
         let mut best: Option<usize> = None;
         for init in &inits {
-            let (units, epochs) = attempt(config, &tasks, init.clone(), cap);
+            let (units, epochs) = attempt(config, &tasks, *init, cap);
             found.attempts += 1;
             found.epochs += epochs;
             best = match (best, units) {
