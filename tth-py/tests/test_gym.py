@@ -245,3 +245,50 @@ def test_tmaze_length_is_checked():
         gymnasium.make("tth.gym.TMaze-v0", length=0)
     with pytest.raises(tth.ArgumentError):
         gymnasium.make("tth.gym.TMaze-v0", length="10")
+
+
+@pytest.mark.parametrize(
+    "env_id, kwargs",
+    [
+        ("tth.gym.TMaze-v0", {"length": 1}),
+        ("tth.gym.TMaze-v0", {"length": 40}),
+        ("tth.gym.TMaze-v0", {"length": 70}),
+        ("tth.gym.TMaze-v0", {"length": 1000}),
+        ("tth.gym.TMaze-v0", {"length": 40, "max_steps": 60}),
+        ("tth.gym.CheeseMaze-v0", {"max_steps": 7}),
+        ("tth.gym.Tiger-v0", {"max_steps": 3}),
+        ("tth.gym.PathTask-v0", {"trial_rule": "paper"}),
+        ("tth.gym.PathTask-v0", {"trial_rule": "no-progress"}),
+    ],
+)
+def test_check_env_passes_with_the_keywords_the_peers_use(env_id, kwargs):
+    # What the registrations are used with (the T-maze of length N, the budgets, the rules),
+    # not only their defaults, passes Gymnasium's own checker.
+    env = gymnasium.make(env_id, **kwargs)
+    check_env(env.unwrapped, skip_render_check=True)
+    for key, value in kwargs.items():
+        assert env.spec.kwargs[key] == value
+
+
+@pytest.mark.parametrize("length", [40, 70])
+def test_the_tmaze_of_length_n_is_n_moves_east_then_the_signal_s_turn(length):
+    env = gymnasium.make("tth.gym.TMaze-v0", length=length)
+    assert env.spec.max_episode_steps == 4 * (length + 1)
+    first = []
+    for start, turn in ((0, 0), (1, 2)):  # the signal up: north; down: south
+        obs, info = env.reset(seed=start, options={"start": start})
+        first.append(obs.tolist())
+        for step in range(length):
+            obs, reward, terminated, truncated, info = env.step(1)
+            assert not (terminated or truncated), (start, step)
+        assert info["sensation"] == "junction"
+        _, reward, terminated, _, info = env.step(turn)
+        assert (reward, terminated, info["is_success"]) == (4.0, True, True)
+        assert info["decisions"] == length + 1
+    assert first[0] != first[1], "the two starts show different signals"
+    # One step short of the junction, a turn is a bump, not the end.
+    env.reset(seed=0, options={"start": 0})
+    for _ in range(length - 1):
+        env.step(1)
+    _, _, terminated, _, info = env.step(0)
+    assert not terminated and info["sensation"] != "junction"

@@ -406,6 +406,17 @@ def tables(models: dict[str, list[dict]], args) -> dict:
     return out
 
 
+def peer_runs(args, seeds, cells):
+    """Yields (cell, run) of the side-by-side peers, seed by seed and both cells of a seed
+    before the next seed, so that a run stopped part-way has the same seeds for every peer;
+    `args.workers` processes."""
+    jobs = [(cell, args, s) for s in seeds for cell in cells]
+    ctx = multiprocessing.get_context("spawn")
+    with ctx.Pool(args.workers) as pool:
+        for (cell, _, _), run in zip(jobs, pool.imap(side_by_side_peer, jobs)):
+            yield cell, run
+
+
 def side_by_side(args, seeds, progress=None) -> dict:
     """Runs tth's four learners (one `tth sweep`) and the peers on the same seeds and rule,
     prints one table per phase and the verdicts; returns the report kept by `--json`."""
@@ -414,27 +425,24 @@ def side_by_side(args, seeds, progress=None) -> dict:
     if not args.no_tth:
         for name, runs in tth_sweep.phases_by_learner(tth_sweep.run_plan(plan, args.workers, args.sweep_out)).items():
             models[f"tth {name}"] = runs
-    # Seed by seed, both cells of a seed before the next seed: a run stopped part-way has the
-    # same seeds for every peer. With `--json`, the runs so far are written after each one.
-    jobs = [(cell, args, s) for s in seeds for cell in args.cells]
+    # With `--json`, the runs so far are written after each one.
     peers = {cell: f"{cell.upper()}-{args.hidden} recurrent Q-network" for cell in args.cells}
     for name in peers.values():
         models[name] = []
-    ctx = multiprocessing.get_context("spawn")
-    with ctx.Pool(args.workers) as pool:
-        for (cell, _, _), run in zip(jobs, pool.imap(side_by_side_peer, jobs)):
-            models[peers[cell]].append(run)
-            print(f"{cell} seed {run['seed']}: Fig. 1 {run['fig1']['trials']} trials "
-                  f"({run['fig1']['steps']} steps), Fig. 5 {run['fig5']['trials']} trials "
-                  f"({run['fig5']['steps']} steps), {run['seconds']:.0f} s", file=sys.stderr, flush=True)
-            if progress is not None:
-                progress({"plan": tth_sweep.plan_text(plan), "models": models, "complete": False})
+    for cell, run in peer_runs(args, seeds, args.cells):
+        models[peers[cell]].append(run)
+        print(f"{cell} seed {run['seed']}: Fig. 1 {run['fig1']['trials']} trials "
+              f"({run['fig1']['steps']} steps), Fig. 5 {run['fig5']['trials']} trials "
+              f"({run['fig5']['steps']} steps), {run['seconds']:.0f} s", file=sys.stderr, flush=True)
+        if progress is not None:
+            progress({"plan": tth_sweep.plan_text(plan), "models": models, "complete": False})
     report = {"plan": tth_sweep.plan_text(plan), "models": models, "complete": True}
     report.update(tables(models, args))
     return report
 
 
-def main(argv=None) -> int:
+def parser() -> argparse.ArgumentParser:
+    """The command line (from_scratch.py takes its defaults from here too)."""
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("task", choices=[*ENV_IDS, "side-by-side"])
     p.add_argument("--length", type=int, help="the T-maze's corridor (tmaze)")
@@ -461,6 +469,11 @@ def main(argv=None) -> int:
     p.add_argument("--table", metavar="FILE",
                    help="side-by-side: print the tables of a report written by --json (a run "
                         "stopped part-way included: its peers over the seeds they finished)")
+    return p
+
+
+def main(argv=None) -> int:
+    p = parser()
     args = p.parse_args(argv)
     if (args.task == "tmaze") != (args.length is not None):
         p.error("--length is for the T-maze, and the T-maze needs it")

@@ -112,3 +112,45 @@ def test_the_table_s_statistics_and_the_verdict():
     zero = dict(full, median_trials=0, median_steps=0)
     assert not verdict({"tth a": zero}, {"GRU": dict(peer, median_trials=0)}, 5000)["met"], "a tie"
     assert verdict({"tth a": zero}, {"GRU": dict(peer, median_trials=1)}, 5000)["met"]
+
+
+def test_from_scratch_reads_seed_ranges_and_refuses_others():
+    import argparse
+
+    from from_scratch import seed_range
+
+    assert seed_range("1-20") == list(range(1, 21))
+    assert seed_range("7") == [7]
+    for bad in ("20-1", "a-3", "-3", "1-"):
+        with pytest.raises(argparse.ArgumentTypeError):
+            seed_range(bad)
+
+
+def test_from_scratch_s_peers_are_drqn_s_defaults_with_the_run_s_budget():
+    import argparse
+
+    from from_scratch import peer_args
+
+    s = peer_args(argparse.Namespace(max_trials=700, workers=2))
+    assert (s.trial_rule, s.max_trials, s.hidden, s.workers) == ("paper", 700, 16, 2)
+    assert (s.epsilon, s.lr, s.batch, s.capacity, s.target_every) == (0.1, 1e-3, 16, 1000, 20)
+
+
+def test_from_scratch_s_table_is_on_the_seeds_every_learner_finished(capsys):
+    from from_scratch import print_table
+
+    def run(seed, t1, t5):
+        return {"seed": seed, "fig1": {"trials": t1, "steps": 10 * (t1 or 0)},
+                "fig5": {"trials": t5, "steps": 10 * (t5 or 0)}}
+
+    report = {"max_trials": 5000, "provenance": {"torch": "x"}, "models": {
+        "tth a": [run(1, 2, 0), run(2, 4, 1), run(3, 3, 0)],
+        "GRU-16 recurrent Q-network": [run(1, 40, 0), run(2, 60, None)],
+    }}
+    v = print_table(report)
+    out = capsys.readouterr().out
+    assert "Seeds 1-2 (2 seeds every learner finished)" in out
+    assert "| tth a | 2 of 2 | 3 | 30 | 2 of 2 | 0.5 | 5 |" in out
+    assert "| GRU-16 recurrent Q-network | 2 of 2 | 50 | 500 | 1 of 2 | 0 | 0 |" in out
+    assert v["fig1"]["met"] and v["fig1"]["ratio_trials"] == 50 / 3
+    assert not v["fig5"]["met"]
