@@ -277,7 +277,8 @@ def tmaze_tth(args, seeds):
                            "--runs", str(len(seeds)), "--budget", str(args.max_steps)])
     out = {}
     for learner in report["learners"]:
-        out[f"tth {learner['learner']}"] = [
+        name = learner["learner"]
+        out["tth" if name == "tth" else f"tth {name}"] = [
             {"seed": r["seed"], "trials": r.get("trials") if r["solved"] else None,
              "steps": r["steps"], "units": r.get("units"), "height": r.get("height")}
             for r in learner["runs"]
@@ -441,6 +442,29 @@ def side_by_side(args, seeds, progress=None) -> dict:
     return report
 
 
+def print_runs(report: dict, args) -> None:
+    """The table of a single-task report (fig1, fig5, khepera, tmaze): solved runs, trials and
+    steps, and the units and height tth's learners grew (where the records have them)."""
+    seeds = report["seeds"]
+    what = {"fig1": "Fig. 1 from scratch", "fig5": "Fig. 5 after Fig. 1 (Fig. 5's trials)",
+            "khepera": "the simulated maze (Fig. 1) from scratch", "tmaze": f"T-maze N = {args.length}"}
+    budget = f"{args.max_steps:,} steps" if args.task == "tmaze" else f"{args.max_trials:,} trials"
+    print(f"\n{what[args.task]}, seeds {seeds[0]}-{seeds[-1]}, budget {budget} per phase, trial rule "
+          f"{args.trial_rule or 'the environment default'}, torch {report['provenance']['torch']}, "
+          "one thread\n")
+    print("| learner | solved | median trials | median steps | steps of each run | units (median, range) | height (most) |")
+    print("|---|---|---|---|---|---|---|")
+    for name, runs in report["models"].items():
+        ok = [r for r in runs if r["trials"] is not None]
+        each = ", ".join(fmt(r["steps"], 0) + ("" if r["trials"] is not None else " (not solved)") for r in runs)
+        units = [r["units"] for r in runs if r.get("units") is not None]
+        heights = [r["height"] for r in runs if r.get("height") is not None]
+        grown = f"{fmt(median(units), 0)} ({min(units)}-{max(units)})" if units else "-"
+        print(f"| {name} | {len(ok)} of {len(runs)} | {fmt(median([r['trials'] for r in ok]), 0)} | "
+              f"{fmt(median([r['steps'] for r in ok]), 0)} | {each} | {grown} | "
+              f"{max(heights) if heights else '-'} |")
+
+
 def parser() -> argparse.ArgumentParser:
     """The command line (from_scratch.py takes its defaults from here too)."""
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -467,15 +491,15 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--sweep-out", type=Path, metavar="DIR",
                    help="side-by-side: keep tth sweep's folder here (a rerun skips its recorded runs)")
     p.add_argument("--table", metavar="FILE",
-                   help="side-by-side: print the tables of a report written by --json (a run "
-                        "stopped part-way included: its peers over the seeds they finished)")
+                   help="print the tables of a report written by --json (side-by-side: a run "
+                        "stopped part-way included, its peers over the seeds they finished)")
     return p
 
 
 def main(argv=None) -> int:
     p = parser()
     args = p.parse_args(argv)
-    if (args.task == "tmaze") != (args.length is not None):
+    if not args.table and (args.task == "tmaze") != (args.length is not None):
         p.error("--length is for the T-maze, and the T-maze needs it")
     if args.max_steps is None:
         args.max_steps = 500_000 if args.task == "tmaze" else 10**12
@@ -483,6 +507,14 @@ def main(argv=None) -> int:
         args.max_trials = 10**12
     one_thread()
     seeds = seeds_of(args.seed, args.runs)
+    if args.table and args.task != "side-by-side":
+        saved = json.loads(Path(args.table).read_text())
+        for key in ("length", "max_steps", "max_trials", "trial_rule"):
+            setattr(args, key, saved["settings"][key])
+        # Reports written before bench-rl's own learner was named plain "tth".
+        saved["models"] = {("tth" if k == "tth tth" else k): v for k, v in saved["models"].items()}
+        print_runs(saved, args)
+        return 0
     if args.task == "side-by-side":
         if args.workers < 1:
             p.error("--workers must be at least 1")
@@ -518,18 +550,7 @@ def main(argv=None) -> int:
             print(f"{cell} seed {s}: {runs[-1]}", file=sys.stderr, flush=True)
         report["models"][f"{cell.upper()}-{args.hidden} recurrent Q-network"] = runs
 
-    what = {"fig1": "Fig. 1 from scratch", "fig5": "Fig. 5 after Fig. 1 (Fig. 5's trials)",
-            "khepera": "the simulated maze (Fig. 1) from scratch", "tmaze": f"T-maze N = {args.length}"}
-    budget = f"{args.max_steps:,} steps" if args.task == "tmaze" else f"{args.max_trials:,} trials"
-    print(f"\n{what[args.task]}, seeds {seeds[0]}-{seeds[-1]}, budget {budget} per phase, trial rule "
-          f"{args.trial_rule or 'the environment default'}, torch {torch.__version__}, one thread\n")
-    print("| learner | solved | median trials | median steps | most steps |")
-    print("|---|---|---|---|---|")
-    for name, runs in report["models"].items():
-        ok = [r for r in runs if r["trials"] is not None]
-        most = max((r["steps"] for r in ok), default=None)
-        print(f"| {name} | {len(ok)} of {len(runs)} | {fmt(median([r['trials'] for r in ok]), 0)} | "
-              f"{fmt(median([r['steps'] for r in ok]), 0)} | {fmt(most, 0)} |")
+    print_runs(report, args)
     if args.json:
         Path(args.json).write_text(json.dumps(report, indent=1))
     return 0
