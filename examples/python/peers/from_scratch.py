@@ -79,29 +79,27 @@ def run_peers(args, seeds, report, save) -> dict[str, list[dict]]:
     return models
 
 
-def summaries(models: dict[str, list[dict]]) -> tuple[list[int], dict[str, dict]]:
-    """The seeds every learner finished, and each learner's summary of both phases on them."""
+def common_seeds(models: dict[str, list[dict]]) -> list[int]:
+    """The seeds every learner finished."""
     finished = [{r["seed"] for r in runs} for runs in models.values() if runs]
     if not finished:
         sys.exit("error: no learner finished a seed")
     common = sorted(set.intersection(*finished))
     if not common:
         sys.exit("error: no seed was finished by every learner")
+    return common
+
+
+def summaries(models: dict[str, list[dict]], seeds: list[int]) -> dict[str, dict]:
+    """Each learner's summary of both phases on `seeds`."""
     out = {}
     for name, runs in models.items():
-        on = [r for r in runs if r["seed"] in common]
+        on = [r for r in runs if r["seed"] in seeds]
         out[name] = {phase: drqn.phase_summary(on, phase) for phase in drqn.PHASES}
-    return common, out
+    return out
 
 
-def print_table(report: dict) -> dict:
-    """The one table (both phases, every learner) and the verdicts; returns the verdicts."""
-    common, sums = summaries(report["models"])
-    print(f"\nFrom scratch under the paper's trial rule: Fig. 1, then Fig. 5 after Fig. 1. Seeds "
-          f"{common[0]}-{common[-1]} ({len(common)} seeds every learner finished), budget "
-          f"{report['max_trials']:,} trials per phase, torch {report['provenance']['torch']}, "
-          f"one thread. Medians over the solved runs; steps are the decisions of the learning "
-          f"trials.\n")
+def rows(sums: dict[str, dict]) -> None:
     print("| learner | Fig. 1 solved | median trials | median steps | Fig. 5 after Fig. 1 solved "
           "| median trials | median steps |")
     print("|---|---|---|---|---|---|---|")
@@ -112,6 +110,26 @@ def print_table(report: dict) -> dict:
             cells += [f"{v['solved']} of {v['runs']}", drqn.count(v["median_trials"]),
                       drqn.count(v["median_steps"])]
         print(f"| {name} | " + " | ".join(cells) + " |")
+
+
+def print_table(report: dict) -> dict:
+    """The one table (both phases, every learner) on the seeds every learner finished and the
+    verdicts on them, then the learners that finished more seeds on all of theirs; returns
+    the verdicts."""
+    models = report["models"]
+    common = common_seeds(models)
+    sums = summaries(models, common)
+    print(f"\nFrom scratch under the paper's trial rule: Fig. 1, then Fig. 5 after Fig. 1. Seeds "
+          f"{common[0]}-{common[-1]} ({len(common)} seeds every learner finished), budget "
+          f"{report['max_trials']:,} trials per phase, torch {report['provenance']['torch']}, "
+          f"one thread. Medians over the solved runs; steps are the decisions of the learning "
+          f"trials.\n")
+    rows(sums)
+    longer = {n: runs for n, runs in models.items() if len(runs) > len(common)}
+    if longer:
+        seeds = sorted({r["seed"] for runs in longer.values() for r in runs})
+        print(f"\nThe learners that finished more seeds, on all of theirs ({seeds[0]}-{seeds[-1]}):\n")
+        rows(summaries(longer, seeds))
     verdicts = {}
     for phase, title in drqn.PHASES.items():
         tth_sums = {k: v[phase] for k, v in sums.items() if k.startswith("tth ")}
