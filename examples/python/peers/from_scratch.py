@@ -19,7 +19,8 @@ can be run apart and joined: ``--no-peers`` runs tth alone (a few minutes for ``
 on a shared 2-core machine), ``--peers-from FILE`` takes the peers' runs from a report kept by
 ``--json`` instead of running them again (the peers do not use tth's learners: a change to
 those leaves their runs valid), ``--peer-seeds`` runs the peers on fewer seeds than tth, and
-``--table FILE`` prints a kept report's table again. A report written part-way (``--json`` is
+``--table FILE...`` prints kept reports' table again (several joined: the peers' seeds can be
+split between two commands run at once). A report written part-way (``--json`` is
 rewritten after every peer run) is read as what ran.
 
 The target (issue of the side-by-side comparison): a tth learner solves every seed with a
@@ -79,6 +80,18 @@ def run_peers(args, seeds, report, save) -> dict[str, list[dict]]:
     return models
 
 
+def seed_text(seeds: list[int]) -> str:
+    """Seeds as ranges: ``1-13, 15-16``."""
+    parts, start = [], None
+    for i, s in enumerate(seeds):
+        if start is None:
+            start = s
+        if i + 1 == len(seeds) or seeds[i + 1] != s + 1:
+            parts.append(str(s) if s == start else f"{start}-{s}")
+            start = None
+    return ", ".join(parts)
+
+
 def common_seeds(models: dict[str, list[dict]]) -> list[int]:
     """The seeds every learner finished."""
     finished = [{r["seed"] for r in runs} for runs in models.values() if runs]
@@ -120,7 +133,7 @@ def print_table(report: dict) -> dict:
     common = common_seeds(models)
     sums = summaries(models, common)
     print(f"\nFrom scratch under the paper's trial rule: Fig. 1, then Fig. 5 after Fig. 1. Seeds "
-          f"{common[0]}-{common[-1]} ({len(common)} seeds every learner finished), budget "
+          f"{seed_text(common)} ({len(common)} seeds every learner finished), budget "
           f"{report['max_trials']:,} trials per phase, torch {report['provenance']['torch']}, "
           f"one thread. Medians over the solved runs; steps are the decisions of the learning "
           f"trials.\n")
@@ -128,7 +141,7 @@ def print_table(report: dict) -> dict:
     longer = {n: runs for n, runs in models.items() if len(runs) > len(common)}
     if longer:
         seeds = sorted({r["seed"] for runs in longer.values() for r in runs})
-        print(f"\nThe learners that finished more seeds, on all of theirs ({seeds[0]}-{seeds[-1]}):\n")
+        print(f"\nThe learners that finished more seeds, on all of theirs ({seed_text(seeds)}):\n")
         rows(summaries(longer, seeds))
     verdicts = {}
     for phase, title in drqn.PHASES.items():
@@ -147,6 +160,24 @@ def print_table(report: dict) -> dict:
     return verdicts
 
 
+def joined(reports: list[dict]) -> dict:
+    """Kept reports as one: per learner, the runs of every seed (a seed in two reports is taken
+    from the first; the same seed gives the same run); refused unless they ran with the same
+    budget."""
+    budgets = {r["max_trials"] for r in reports}
+    if len(budgets) != 1:
+        sys.exit(f"error: --table: the reports ran with different budgets {sorted(budgets)}")
+    out = {**reports[0], "models": {}}
+    for report in reports:
+        for name, runs in report["models"].items():
+            have = out["models"].setdefault(name, [])
+            seen = {r["seed"] for r in have}
+            have += [r for r in runs if r["seed"] not in seen]
+    for runs in out["models"].values():
+        runs.sort(key=lambda r: r["seed"])
+    return out
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--seeds", type=seed_range, default=seed_range("1-20"),
@@ -163,10 +194,12 @@ def main(argv=None) -> int:
     p.add_argument("--sweep-out", type=Path, metavar="DIR",
                    help="keep tth sweep's folder here (a rerun skips its recorded runs)")
     p.add_argument("--json", type=Path, metavar="FILE", help="keep the report (rewritten as it grows)")
-    p.add_argument("--table", type=Path, metavar="FILE", help="print a kept report's table again")
+    p.add_argument("--table", type=Path, nargs="+", metavar="FILE",
+                   help="print the table of kept reports again, joined (runs of other seeds "
+                        "side by side, e.g. of two commands run at once on two halves of the seeds)")
     args = p.parse_args(argv)
     if args.table:
-        print_table(json.loads(args.table.read_text()))
+        print_table(joined([json.loads(path.read_text()) for path in args.table]))
         return 0
     if args.max_trials < 1 or args.workers < 1:
         p.error("--max-trials and --workers must be at least 1")

@@ -121,6 +121,9 @@ def test_from_scratch_reads_seed_ranges_and_refuses_others():
 
     assert seed_range("1-20") == list(range(1, 21))
     assert seed_range("7") == [7]
+    from from_scratch import seed_text
+
+    assert seed_text([1, 2, 3, 5, 7, 8]) == "1-3, 5, 7-8" and seed_text([4]) == "4"
     for bad in ("20-1", "a-3", "-3", "1-"):
         with pytest.raises(argparse.ArgumentTypeError):
             seed_range(bad)
@@ -154,3 +157,15 @@ def test_from_scratch_s_table_is_on_the_seeds_every_learner_finished(capsys):
     assert "| GRU-16 recurrent Q-network | 2 of 2 | 50 | 500 | 1 of 2 | 0 | 0 |" in out
     assert v["fig1"]["met"] and v["fig1"]["ratio_trials"] == 50 / 3
     assert not v["fig5"]["met"]
+
+
+def test_from_scratch_joins_reports_by_seed():
+    from from_scratch import joined
+
+    a = {"max_trials": 5000, "models": {"tth a": [{"seed": 1}, {"seed": 2}], "GRU": [{"seed": 1}]}}
+    b = {"max_trials": 5000, "models": {"tth a": [{"seed": 2, "other": 1}], "GRU": [{"seed": 3}, {"seed": 2}]}}
+    j = joined([a, b])
+    assert j["models"]["tth a"] == [{"seed": 1}, {"seed": 2}], "a seed in both is the first's"
+    assert [r["seed"] for r in j["models"]["GRU"]] == [1, 2, 3]
+    with pytest.raises(SystemExit):
+        joined([a, dict(b, max_trials=10)])
