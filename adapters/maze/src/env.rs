@@ -13,6 +13,7 @@ use super::grid::{Heading, Maze, Pos};
 use super::plan::{plan, sensation_at, turned};
 use crate::added::AddedAction;
 use crate::rule::{TrialEnding, TrialRule};
+use crate::sense::AddedSense;
 use crate::vocab::{Action, Sensation};
 use tth_rl::env::{EnvError, Environment, Episode, Odometry, Outcome, Space, check_start};
 
@@ -51,6 +52,10 @@ pub struct GridEnv {
     odo: (f64, f64, i32),
     /// Behaviours gained in mid-life ([`GridEnv::add_action`]), action indices 4 on.
     added: Vec<AddedAction>,
+    /// Sensations gained in mid-life ([`GridEnv::add_sense`]), observation columns 4 on.
+    senses: Vec<AddedSense>,
+    /// Cells driven by the move that ended at the current decision (0 at the start).
+    last_cells: usize,
 }
 
 impl GridEnv {
@@ -74,7 +79,38 @@ impl GridEnv {
             ending: None,
             odo: (0.0, 0.0, 0),
             added: Vec::new(),
+            senses: Vec::new(),
+            last_cells: 0,
         }
+    }
+
+    /// Gives the robot a new sensation in mid-life and returns its first observation column
+    /// (after the four sensations and any sense added before). The sensations keep their
+    /// columns, so a network that learned here keeps its meaning with inputs more. A sense
+    /// already added keeps its columns.
+    pub fn add_sense(&mut self, sense: AddedSense) -> usize {
+        if !self.senses.contains(&sense) {
+            self.senses.push(sense);
+        }
+        let before = self.senses.iter().take_while(|&&s| s != sense);
+        Sensation::ALL.len() + before.map(|s| s.columns()).sum::<usize>()
+    }
+
+    /// `self` with `senses` added, in order.
+    pub fn with_senses(mut self, senses: &[AddedSense]) -> Self {
+        for &s in senses {
+            self.add_sense(s);
+        }
+        self
+    }
+
+    /// The sensations added in mid-life, in column order.
+    pub fn added_senses(&self) -> &[AddedSense] {
+        &self.senses
+    }
+
+    fn observation_width(&self) -> usize {
+        Sensation::ALL.len() + self.senses.iter().map(|s| s.columns()).sum::<usize>()
     }
 
     /// Gives the robot a new behaviour in mid-life and returns its action index (after the
@@ -132,9 +168,21 @@ impl GridEnv {
         self.ending
     }
 
-    fn observe(&mut self, p: Pos, h: Heading, observation: &mut [f64]) {
+    fn observe(&mut self, p: Pos, h: Heading, cells: usize, observation: &mut [f64]) {
         self.last = sensation_at(&self.maze, p, h);
-        observation.copy_from_slice(&self.last.one_hot());
+        self.last_cells = cells;
+        self.write_last(observation);
+    }
+
+    /// The last decision's observation: its lamp, then each added sense's columns.
+    fn write_last(&self, observation: &mut [f64]) {
+        let n = Sensation::ALL.len();
+        observation[..n].copy_from_slice(&self.last.one_hot());
+        let mut at = n;
+        for s in &self.senses {
+            s.encode(self.last_cells, &mut observation[at..at + s.columns()]);
+            at += s.columns();
+        }
     }
 
     /// Where `action` from `p` facing `h` leads: the next decision point and the cells
@@ -160,7 +208,7 @@ impl GridEnv {
 
 impl Environment for GridEnv {
     fn observation_space(&self) -> Space {
-        Space::unit_box(Sensation::ALL.len())
+        Space::unit_box(self.observation_width())
     }
 
     fn action_space(&self) -> Space {
@@ -185,7 +233,7 @@ impl Environment for GridEnv {
         self.steps = 0.0;
         self.ending = None;
         self.odo = (0.0, 0.0, 0);
-        self.observe(p, h, observation);
+        self.observe(p, h, 0, observation);
         Ok(())
     }
 
@@ -213,7 +261,7 @@ impl Environment for GridEnv {
             } else {
                 TrialEnding::StopOutsideGoal
             });
-            observation.copy_from_slice(&self.last.one_hot());
+            self.write_last(observation);
             return Ok(Outcome::new(if goal { 1.0 } else { 0.0 }, true));
         }
         let (h2, quarter) = match a {
@@ -235,7 +283,7 @@ impl Environment for GridEnv {
         self.odo.1 += cells as f64 * facing.sin().round();
         self.steps +=
             cells as f64 * self.timing.steps_per_cell + turns as f64 * self.timing.steps_per_turn;
-        self.observe(q, h2, observation);
+        self.observe(q, h2, cells, observation);
         // The grid has no collisions: a robot on it drives corridor middles and stops half a
         // cell before a wall, as the simulator's behaviours do.
         self.ending = if cells == 0 && self.rule.ends_on_no_progress() {
@@ -281,6 +329,7 @@ impl Environment for GridEnv {
 mod tests {
     use super::*;
     use crate::parse_maze;
+    use crate::sense::LONG_CORRIDOR_CELLS as LONG;
     use tth_rl::env_suite::check_environment;
 
     const TIMING: Timing = Timing {
@@ -425,5 +474,30 @@ mod tests {
             env.step(5, &mut obs),
             Err(EnvError::InvalidAction { actions: 5, .. })
         ));
+    }
+
+    #[test]
+    fn an_added_sense_is_two_columns_after_the_lamp_as_the_checker_perceives_the_plan() {
+        use crate::family::{Change, Kind, generate_family};
+        use crate::sense::sensed_path;
+        for kind in Kind::ALL {
+            let family = generate_family(kind, 8, 2).unwrap();
+            for c in [None, Some(Change::Wall), Some(Change::Start)] {
+                let maze = family.get(c).clone();
+                let mut env = GridEnv::new(maze.clone(), TrialRule::Paper, TIMING);
+                assert_eq!(env.add_sense(AddedSense::CorridorLength), 4);
+                assert_eq!(env.add_sense(AddedSense::CorridorLength), 4, "added once");
+                assert_eq!(env.observation_space(), Space::unit_box(6));
+                let path = sensed_path(&maze, &[AddedSense::CorridorLength], LONG).unwrap();
+                let mut obs = [0.0; 6];
+                env.reset(Episode::default(), &mut obs).unwrap();
+                for (k, (o, a)) in path.iter().enumerate() {
+                    assert_eq!(&obs[..], &o[..], "{kind:?} {c:?} event {k}");
+                    env.step(*a, &mut obs).unwrap();
+                }
+                assert_eq!(env.trial_ending(), Some(TrialEnding::StopRewarded));
+                check_environment(|| env.clone(), &[0, 3]);
+            }
+        }
     }
 }

@@ -2,7 +2,8 @@
 //! build on:
 //!
 //! - [`vocab`]: the paper's sensations and actions, in the order of the network's units;
-//!   [`added`]: behaviours the robot gains in mid-life, after those.
+//!   [`added`]: behaviours the robot gains in mid-life, after those; [`sense`]: sensations it
+//!   gains, after the lamp's.
 //! - [`rule`]: how a trial in a maze ends (the paper's rule or `no-progress`) and the names of
 //!   its endings.
 //! - the grid ([`grid`]), the file format ([`parse`], errors with line and column) and its
@@ -23,6 +24,7 @@ pub mod input;
 pub mod parse;
 pub mod plan;
 pub mod rule;
+pub mod sense;
 pub mod vocab;
 
 pub use added::AddedAction;
@@ -33,4 +35,5 @@ pub use grid::{Cell, Heading, Maze, Pos};
 pub use parse::{MazeError, parse_maze};
 pub use plan::{GridEvent, grid_step, plan, sensation_at};
 pub use rule::{TrialEnding, TrialRule};
+pub use sense::AddedSense;
 pub use vocab::{Action, Sensation};
