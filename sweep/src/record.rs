@@ -4,7 +4,7 @@
 use crate::plan::RunEntry;
 use serde::{Deserialize, Serialize};
 use tth_maze::TrialRule;
-use tth_maze::{AddedAction, Aliasing};
+use tth_maze::{AddedAction, AddedSense, Aliasing};
 
 /// The version of the record format; a reader refuses records of a newer one.
 pub const RECORD_FORMAT: u32 = 1;
@@ -182,6 +182,11 @@ pub struct RunRecord {
     /// every earlier path, and how the paths at the end use it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub added_action: Option<AddedActionRecord>,
+    /// The sensation gained in mid-life at the first conflict, if the plan asked for one and
+    /// a task conflicted: the check that it kept every earlier path, and whether the tasks are
+    /// solvable with it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub added_sense: Option<AddedSenseRecord>,
     /// Why the run stopped before its last task (numerical trouble, a lost teacher), if it did.
     pub error: Option<String>,
     /// Wall-clock seconds of the whole run.
@@ -203,6 +208,30 @@ pub struct AddedActionRecord {
     pub decisions_checked: usize,
     /// Per task, the decisions of the greedy path after the last task that take it.
     pub uses: Vec<usize>,
+}
+
+/// What gaining a sensation in mid-life did to a run. A path that changed is the run's error
+/// (`error`), so a record with this object and no error kept every earlier path to the bit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AddedSenseRecord {
+    pub sense: AddedSense,
+    /// The task it joined before (0-based): the first whose demonstration conflicts with an
+    /// earlier task's.
+    pub before: usize,
+    /// That earlier task, and the decision of the conflict (0-based).
+    pub conflict_with: usize,
+    pub decision: usize,
+    /// Its first input column (0-based; the paper's four sensations are 0-3) and its columns.
+    pub first_column: usize,
+    pub columns: usize,
+    /// The earlier tasks' greedy paths checked unchanged, their decisions, and the solved
+    /// ones kept as the successes LTM replays.
+    pub paths_checked: usize,
+    pub decisions_checked: usize,
+    pub paths_kept: usize,
+    /// Whether one network perceiving with the sense can solve every task of the sequence
+    /// (the grid checker on the optimal paths with the sense's columns).
+    pub solvable_with_sense: bool,
 }
 
 impl RunRecord {

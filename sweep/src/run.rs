@@ -5,7 +5,7 @@
 
 use crate::learner::LearnerState;
 use crate::plan::{EnvKind, MidlifeAction, RunSpec};
-use crate::record::{AddedActionRecord, RunRecord, Versions};
+use crate::record::{AddedActionRecord, AddedSenseRecord, RunRecord, Versions};
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
@@ -15,7 +15,7 @@ use tth_khepera::run::grid_timing;
 use tth_khepera::senses::{Senses, SensesReport};
 use tth_khepera::training::senses_for;
 use tth_maze::TrialRule;
-use tth_maze::{AddedAction, Aliasing, GridEnv, Maze, parse_maze};
+use tth_maze::{AddedAction, AddedSense, Aliasing, GridEnv, Maze, parse_maze};
 use tth_path::{PathEnv, PathTask};
 use tth_rl::{Demonstration, Environment};
 
@@ -45,14 +45,19 @@ struct Task {
     env: Box<dyn Environment>,
 }
 
-/// The run's tasks, with `added` behaviours gained in mid-life (on the grids).
-fn tasks(spec: &RunSpec, ctx: &Context, added: &[AddedAction]) -> Result<Vec<Task>, String> {
+/// The run's tasks, with `added` behaviours and `senses` gained in mid-life (on the grids).
+fn tasks(
+    spec: &RunSpec,
+    ctx: &Context,
+    added: &[AddedAction],
+    senses: &[AddedSense],
+) -> Result<Vec<Task>, String> {
     let e = &spec.entry;
     spec.mazes
         .iter()
         .map(|m| {
             let maze = parse_maze(&m.text).map_err(|err| format!("{}:{err}", m.name))?;
-            let grid = e.add_action.is_some();
+            let grid = e.add_action.is_some() || e.add_sense.is_some();
             let env: Box<dyn Environment> = match (e.env, e.rule()) {
                 // The decision-level task, as before the grid: any wrong action ends the trial.
                 (EnvKind::Abstract, TrialRule::NoProgress) if !grid => Box::new(PathEnv::new(
@@ -60,7 +65,8 @@ fn tasks(spec: &RunSpec, ctx: &Context, added: &[AddedAction]) -> Result<Vec<Tas
                 )),
                 (EnvKind::Abstract, rule) => {
                     let timing = grid_timing(&ctx.setup.sim, maze.cell_mm);
-                    Box::new(GridEnv::new(maze.clone(), rule, timing).with_actions(added))
+                    let env = GridEnv::new(maze.clone(), rule, timing).with_actions(added);
+                    Box::new(env.with_senses(senses))
                 }
                 (EnvKind::Khepera, rule) => {
                     let senses = ctx.senses(e.perception_seed.unwrap_or(1));
@@ -121,6 +127,7 @@ pub fn run(spec: &RunSpec, plan_hash: &str, ctx: &Context) -> RunRecord {
         relearn_errors: Vec::new(),
         aliasing: aliasing(spec),
         added_action: None,
+        added_sense: None,
         error: None,
         seconds: 0.0,
     };
@@ -139,6 +146,7 @@ fn add_action(
     learner: &mut LearnerState,
     tasks: &mut Vec<Task>,
     add: MidlifeAction,
+    senses: &[AddedSense],
 ) -> Result<AddedActionRecord, String> {
     let earlier = &mut tasks[..add.before];
     let before = earlier
@@ -146,7 +154,7 @@ fn add_action(
         .map(|t| learner.path(t.env.as_mut()))
         .collect::<Result<Vec<_>, _>>()?;
     let output = learner.add_action()?;
-    *tasks = self::tasks(spec, ctx, &[add.action])?;
+    *tasks = self::tasks(spec, ctx, &[add.action], senses)?;
     let mut decisions_checked = 0;
     for (i, (old, t)) in before.iter().zip(tasks.iter_mut()).enumerate() {
         let now = learner.path(t.env.as_mut())?;
@@ -168,8 +176,71 @@ fn add_action(
     })
 }
 
+/// The first earlier task whose demonstration conflicts with task `j`'s, and the decision.
+fn first_conflict_before(
+    spec: &RunSpec,
+    ctx: &Context,
+    tasks: &[Task],
+    j: usize,
+) -> Result<Option<(usize, usize)>, String> {
+    let demo = demonstration(spec, ctx, &tasks[j].maze)?;
+    for (i, t) in tasks[..j].iter().enumerate() {
+        if let Some(k) = demonstration(spec, ctx, &t.maze)?.conflict_with(&demo) {
+            return Ok(Some((i, k)));
+        }
+    }
+    Ok(None)
+}
+
+/// Gives `learner` the sensation `sense` before task `before`, which conflicts with task
+/// `conflict.0` at decision `conflict.1`, and the tasks with it; checks every earlier task's
+/// greedy path unchanged (`tth_rl::sensation::unchanged_inputs`, a change is the run's error)
+/// and keeps the solved ones, as now perceived, as the learner's successes.
+fn add_sense(
+    spec: &RunSpec,
+    ctx: &Context,
+    learner: &mut LearnerState,
+    tasks: &mut Vec<Task>,
+    (sense, before): (AddedSense, usize),
+    conflict: (usize, usize),
+    actions: &[AddedAction],
+) -> Result<AddedSenseRecord, String> {
+    let old = tasks[..before]
+        .iter_mut()
+        .map(|t| learner.path(t.env.as_mut()))
+        .collect::<Result<Vec<_>, _>>()?;
+    let first_column = learner.add_inputs(sense.columns())?;
+    *tasks = self::tasks(spec, ctx, actions, &[sense])?;
+    let (mut decisions_checked, mut kept) = (0, Vec::new());
+    for (i, (old, t)) in old.iter().zip(tasks.iter_mut()).enumerate() {
+        let now = learner.path(t.env.as_mut())?;
+        tth_rl::sensation::unchanged_inputs(old, &now).map_err(|why| {
+            format!("{sense} added before task {before}: task {i}'s greedy path changed: {why}")
+        })?;
+        decisions_checked += now.rows.len();
+        if now.solved {
+            kept.push(tth_rl::sensation::stored_path(&now));
+        }
+    }
+    let paths_kept = learner.keep_paths(kept);
+    let mazes: Vec<Maze> = tasks.iter().map(|t| t.maze.clone()).collect();
+    Ok(AddedSenseRecord {
+        sense,
+        before,
+        conflict_with: conflict.0,
+        decision: conflict.1,
+        first_column,
+        columns: sense.columns(),
+        paths_checked: old.len(),
+        decisions_checked,
+        paths_kept,
+        solvable_with_sense: tth_maze::sense::solvable_with(&mazes, &[sense]) == Ok(true),
+    })
+}
+
 fn go(spec: &RunSpec, ctx: &Context, record: &mut RunRecord) -> Result<(), String> {
-    let mut tasks = tasks(spec, ctx, &[])?;
+    let mut tasks = tasks(spec, ctx, &[], &[])?;
+    let (mut actions, mut senses) = (Vec::new(), Vec::new());
     let e = &spec.entry;
     let mut learner = LearnerState::new(&e.learner, e.seed, e.keep_trials)?;
     for t in tasks.iter_mut() {
@@ -178,7 +249,17 @@ fn go(spec: &RunSpec, ctx: &Context, record: &mut RunRecord) -> Result<(), Strin
     let name = &spec.entry.learner.name;
     for j in 0..tasks.len() {
         if let Some(add) = e.add_action.filter(|a| a.before == j) {
-            record.added_action = Some(add_action(spec, ctx, &mut learner, &mut tasks, add)?);
+            let added = add_action(spec, ctx, &mut learner, &mut tasks, add, &senses)?;
+            record.added_action = Some(added);
+            actions.push(add.action);
+        }
+        if let Some(sense) = e.add_sense.filter(|_| senses.is_empty() && j > 0)
+            && let Some(conflict) = first_conflict_before(spec, ctx, &tasks, j)?
+        {
+            let added = (sense, j);
+            let added = add_sense(spec, ctx, &mut learner, &mut tasks, added, conflict, &actions)?;
+            record.added_sense = Some(added);
+            senses.push(sense);
         }
         let started = Instant::now();
         let maze = tasks[j].maze.clone();

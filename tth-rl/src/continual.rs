@@ -459,6 +459,12 @@ impl ContinualLearner {
         &self.successes
     }
 
+    /// The kept successes, for a change of the observations in mid-life
+    /// ([`crate::sensation`]).
+    pub(crate) fn successes_mut(&mut self) -> &mut Vec<StoredTrial> {
+        &mut self.successes
+    }
+
     /// STM = a fresh copy of LTM, with STM's learning rate.
     fn copy_ltm_to_stm(&mut self) -> Result<()> {
         self.stm = self.ltm.clone();

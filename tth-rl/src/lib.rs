@@ -29,7 +29,7 @@
 //! - [`rollout`]: the greedy path (the network untouched) and the paper's table layout.
 //! - [`phases`]: the three phases (imitation, bootstrapping, adaptation) as one runner.
 //! - [`midlife`]: a new action in mid-life, and the check that every learned greedy path
-//!   is unchanged by it.
+//!   is unchanged by it; [`sensation`]: a new sensation (input columns) the same way.
 //! - [`progress`]: the same phases one at a time, resumable after any of them.
 //! - [`report`]: the `tth paper --json` report.
 //! - [`error`]: the crate's error type.
@@ -104,6 +104,7 @@ pub mod replay;
 pub mod report;
 pub mod rollout;
 pub mod search;
+pub mod sensation;
 pub mod tabular;
 pub mod trial;
 pub mod windowed;

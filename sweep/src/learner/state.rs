@@ -152,6 +152,53 @@ impl LearnerState {
         .map_err(text)
     }
 
+    /// Gives the learner `columns` new inputs in mid-life (a sensation) and returns the first:
+    /// new input columns of every network it decides with, their weights zero
+    /// ([`tth_rl::sensation`], both memories of the continual learner). Only the continual
+    /// learner and a network no trial learner holds yet: the others keep trials of the old
+    /// observations (Q-learning's replay) or a table keyed by them.
+    pub fn add_inputs(&mut self, columns: usize) -> Result<usize, String> {
+        match &mut self.body {
+            Body::Continual(c) => c.add_inputs(columns).map_err(text),
+            Body::Net(net) => {
+                let first = tth_rl::sensation::add_input_columns(net, columns);
+                if let Some(lesson) = &mut self.lesson {
+                    for e in &mut lesson.steps {
+                        e.observation.resize(first + columns, 0.0);
+                    }
+                }
+                Ok(first)
+            }
+            _ => Err(format!(
+                "the {} learner cannot gain a sensation in mid-life (only the continual \
+                 learner's memories and a network before its trials can)",
+                self.spec.name
+            )),
+        }
+    }
+
+    /// Keeps `paths` (the earlier tasks' solved greedy paths as perceived after a new
+    /// sensation, oldest first) as the successes the learner replays; returns how many it
+    /// keeps (the continual learner's `successes_kept` newest; a network before its trials
+    /// keeps the newest as its lesson, which its continual learner will take).
+    pub fn keep_paths(&mut self, paths: Vec<StoredTrial>) -> usize {
+        if paths.is_empty() {
+            return 0;
+        }
+        match &mut self.body {
+            Body::Continual(c) => {
+                let n = paths.len().min(c.config.successes_kept);
+                c.keep_paths(paths);
+                n
+            }
+            Body::Net(_) => {
+                self.lesson = paths.into_iter().last();
+                1
+            }
+            _ => 0,
+        }
+    }
+
     /// Whether the greedy policy solves `env`.
     pub fn solves(&self, env: &mut dyn Environment) -> Result<bool, String> {
         Ok(self.greedy(env)?.solved)

@@ -10,7 +10,7 @@ use crate::learner::LearnerSpec;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 use tth_core::envelope::fnv1a64;
-use tth_maze::TrialRule;
+use tth_maze::{AddedSense, TrialRule};
 
 /// A task of a run: the maze's name and a hash of its text.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
@@ -43,6 +43,10 @@ pub struct RunEntry {
     /// as they were).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub add_action: Option<MidlifeAction>,
+    /// A sensation gained in mid-life at the first conflict (absent from entries without
+    /// one, whose ids it leaves as they were).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub add_sense: Option<AddedSense>,
 }
 
 impl RunEntry {
@@ -115,6 +119,7 @@ pub fn expand(plan: &Plan) -> Vec<RunSpec> {
                     keep_trials: plan.keep_trials,
                     trial_rule: Some(plan.trial_rule),
                     add_action: sequence.add_action,
+                    add_sense: plan.add_sense,
                 };
                 let id = entry.id();
                 if !seen.insert(id.clone()) {

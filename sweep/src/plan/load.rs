@@ -12,6 +12,7 @@ use std::ops::Range;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
 use tth_input::{InputError, Limits, text};
+use tth_maze::AddedSense;
 use tth_maze::TrialRule;
 use tth_maze::family::{Change, Kind, MAX_EVENTS, MIN_EVENTS, generate_family, generate_sequence};
 use tth_maze::{Maze, parse_maze, plan};
@@ -39,6 +40,8 @@ struct PlanFile {
     relearn: Option<bool>,
     keep_trials: Option<bool>,
     trial_rule: Option<TrialRule>,
+    /// A sensation the learner gains in mid-life when a task conflicts with an earlier one.
+    add_sense: Option<Spanned<AddedSense>>,
     #[serde(default)]
     files: Vec<Spanned<FilesFile>>,
     #[serde(default)]
@@ -179,6 +182,12 @@ pub fn parse_plan(
             ));
         }
     }
+    if let (Some(EnvKind::Khepera), Some(add)) = (raw.env, &raw.add_sense) {
+        return Err(placer.at(
+            add.span(),
+            "add_sense needs env = \"abstract\": the simulator has no corridor_length sense",
+        ));
+    }
     let mut sequences = Vec::new();
     for entry in &raw.files {
         if let (Some(EnvKind::Khepera), Some(add)) = (raw.env, &entry.get_ref().add_action) {
@@ -225,6 +234,7 @@ pub fn parse_plan(
         relearn: raw.relearn.unwrap_or(false),
         keep_trials: raw.keep_trials.unwrap_or(true),
         trial_rule: raw.trial_rule.unwrap_or_default(),
+        add_sense: raw.add_sense.map(|s| s.into_inner()),
         sequences,
         learners,
     };

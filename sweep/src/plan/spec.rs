@@ -3,7 +3,7 @@
 use super::midlife::MidlifeAction;
 use crate::learner::LearnerSpec;
 use serde::{Deserialize, Serialize};
-use tth_maze::TrialRule;
+use tth_maze::{AddedSense, TrialRule};
 
 /// Which world the runs act in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -30,6 +30,9 @@ pub struct Plan {
     pub keep_trials: bool,
     /// How trials end (`trial_rule = "paper"` or `"no-progress"`; the library's default).
     pub trial_rule: TrialRule,
+    /// A sensation every run gains in mid-life, before the first task whose demonstration
+    /// conflicts with an earlier task's (`add_sense = "corridor_length"`; the grids only).
+    pub add_sense: Option<AddedSense>,
     pub sequences: Vec<TaskSequence>,
     pub learners: Vec<LearnerSpec>,
 }

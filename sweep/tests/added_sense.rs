@@ -1,0 +1,133 @@
+//! A sensation gained in mid-life from a plan (`add_sense = "corridor_length"`,
+//! `plans/switch_back_sense.toml`): before a task whose demonstration conflicts with an
+//! earlier task's, the sense joins the learner's networks, every earlier greedy path checked
+//! unchanged to the bit (a change would be the run's error); a pair the sense makes solvable
+//! is then learned and both kept by the robust continual learner; the plan's mistakes are
+//! refused with their place.
+
+use std::path::Path;
+use tth_input::Limits;
+use tth_maze::AddedSense;
+use tth_sweep::plan::load::parse_plan;
+use tth_sweep::plan::{expand, load_plan};
+use tth_sweep::run::{Context, run};
+
+fn plans() -> String {
+    format!("{}/../plans", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The held-out start change of the plan (crossings, 6 events, family seed 21 and on) whose
+/// pair the sense makes solvable: found by the checker, not by a learner.
+#[test]
+fn the_sense_joins_at_the_conflict_keeps_the_original_path_and_both_tasks_are_learned() {
+    let path = format!("{}/switch_back_sense.toml", plans());
+    let plan = load_plan(Path::new(&path), &Limits::DEFAULT).unwrap();
+    assert_eq!(plan.add_sense, Some(AddedSense::CorridorLength));
+    let runs = expand(&plan);
+    assert_eq!(runs.len(), 360);
+    let ctx = Context::default();
+    let (mut joined, mut parted, mut kept) = (0, 0, 0);
+    // Every run of the robust learner on a start change: quick, and where the sense parts
+    // most pairs (13 of 28 on these seeds, `examples/sense_aliasing`).
+    for spec in runs.iter().filter(|s| {
+        s.entry.learner.name == "continual-robust" && s.entry.source.sequence == "start"
+    }) {
+        let r = run(spec, "test", &ctx);
+        let name = &spec.id;
+        assert_eq!(r.error, None, "{name}");
+        let aliased = r.aliasing.as_ref().is_some_and(|a| !a.solvable);
+        let Some(added) = r.added_sense.as_ref() else {
+            assert!(!aliased, "{name}: an aliased pair conflicts on its demonstrations");
+            continue;
+        };
+        joined += 1;
+        assert_eq!(added.sense, AddedSense::CorridorLength);
+        assert_eq!((added.before, added.conflict_with), (1, 0), "{name}");
+        assert_eq!((added.first_column, added.columns), (4, 2));
+        assert_eq!(added.paths_checked, 1);
+        assert!(added.decisions_checked >= 2, "{name}");
+        if added.solvable_with_sense {
+            parted += 1;
+            kept += usize::from(r.solved[1] == [true, true]);
+        }
+    }
+    println!("start changes: the sense joined {joined}, parted {parted}, both kept {kept}");
+    assert_eq!(joined, 28, "the sense joins on every aliased start change");
+    assert_eq!(parted, 13, "the checker's count (examples/sense_aliasing)");
+    assert!(kept >= 11, "both kept on {kept} of {parted}");
+}
+
+#[test]
+fn add_sense_in_the_simulator_is_refused_with_its_place() {
+    let folder = Path::new(&plans()).to_path_buf();
+    let text = "env = \"khepera\"\nseeds = [1]\nadd_sense = \"corridor_length\"\n\
+                [[files]]\ntasks = [\"../mazes/fig1.maze\", \"../mazes/fig5.maze\"]\n\
+                [[learners]]\nname = \"continual\"\n";
+    let err = parse_plan("p.toml", text.as_bytes(), &folder, "p", &Limits::DEFAULT, &|_, _| {})
+        .unwrap_err()
+        .to_string();
+    assert!(err.starts_with("p.toml:3:"), "{err}");
+    assert!(err.contains("add_sense needs env = \"abstract\""), "{err}");
+    let text = text.replace("khepera", "abstract").replace("corridor_length", "smell");
+    let err = parse_plan("p.toml", text.as_bytes(), &folder, "p", &Limits::DEFAULT, &|_, _| {})
+        .unwrap_err()
+        .to_string();
+    assert!(err.starts_with("p.toml:3:"), "{err}");
+}
+
+/// The paper's run (Fig. 1, then Fig. 5, the paper's rule), then corridor_length added: both
+/// learned paths keep their decisions and utilities to the bit; the check is not vacuous, a
+/// new column with one weight off zero changes the utilities and `unchanged_inputs` says
+/// where.
+#[test]
+fn the_sense_keeps_the_papers_paths_to_the_bit_and_a_perturbed_addition_is_caught() {
+    use tth_core::{InputId, Link, NodeId};
+    use tth_maze::{GridEnv, Timing, TrialRule, parse_maze};
+    use tth_path::paper::run_paper_on_grid;
+    use tth_rl::sensation::{add_input_columns, add_sense_phase, unchanged_inputs};
+    use tth_rl::{Episode, Learner, PhasesConfig, greedy_rollout};
+    let timing = Timing {
+        steps_per_cell: 30.0,
+        steps_per_turn: 10.0,
+    };
+    let rule = TrialRule::Paper;
+    let maze = |t: &str| parse_maze(t).unwrap();
+    let fig1 = maze(include_str!("../../mazes/fig1.maze"));
+    let fig5 = maze(include_str!("../../mazes/fig5.maze"));
+    let sense = [AddedSense::CorridorLength];
+    for config in [PhasesConfig::paper(), PhasesConfig::robust()] {
+        let max_steps = config.continual.q.max_steps;
+        for seed in 1..=3u64 {
+            let (outcome, _) = run_paper_on_grid(&fig1, &fig5, rule, timing, &config, seed)
+                .unwrap()
+                .unwrap();
+            let mut learner = outcome.adaptation.learner;
+            let mut envs = [&fig1, &fig5].map(|m| GridEnv::new(m.clone(), rule, timing));
+            let before: Vec<_> = envs
+                .iter_mut()
+                .map(|e| learner.greedy(e, Episode::default(), max_steps).unwrap())
+                .collect();
+            let ltm = learner.ltm().clone();
+            let [mut a, mut b] = envs.map(|e| e.with_senses(&sense));
+            let out = add_sense_phase(&mut learner, 2, &before, &mut [&mut a, &mut b], max_steps)
+                .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+            let decisions: usize = before.iter().map(|r| r.rows.len()).sum();
+            assert_eq!((out.first_column, out.columns), (4, 2));
+            assert_eq!((out.paths_checked, out.decisions_checked), (2, decisions));
+            assert_eq!((learner.ltm().inputs(), learner.stm().inputs()), (6, 6));
+            let solved = before.iter().filter(|r| r.solved).count();
+            assert_eq!(out.paths_kept, solved.min(config.continual.successes_kept));
+            // One weight from the "short" column (the start's move is none) off zero.
+            let mut off = ltm;
+            add_input_columns(&mut off, 2);
+            let link = Link {
+                to: NodeId(0),
+                from: InputId(4),
+            };
+            off.set_weight(link, 1e-9).unwrap();
+            let after = greedy_rollout(&off, &mut a, Episode::default(), max_steps).unwrap();
+            let why = unchanged_inputs(&before[0], &after).unwrap_err();
+            assert_eq!(why, "t=1: the utilities changed", "seed {seed}");
+        }
+    }
+}
