@@ -257,7 +257,15 @@ fn go(spec: &RunSpec, ctx: &Context, record: &mut RunRecord) -> Result<(), Strin
             && let Some(conflict) = first_conflict_before(spec, ctx, &tasks, j)?
         {
             let added = (sense, j);
-            let added = add_sense(spec, ctx, &mut learner, &mut tasks, added, conflict, &actions)?;
+            let added = add_sense(
+                spec,
+                ctx,
+                &mut learner,
+                &mut tasks,
+                added,
+                conflict,
+                &actions,
+            )?;
             record.added_sense = Some(added);
             senses.push(sense);
         }

@@ -24,7 +24,7 @@ fn the_sense_joins_at_the_conflict_keeps_the_original_path_and_both_tasks_are_le
     let plan = load_plan(Path::new(&path), &Limits::DEFAULT).unwrap();
     assert_eq!(plan.add_sense, Some(AddedSense::CorridorLength));
     let runs = expand(&plan);
-    assert_eq!(runs.len(), 360);
+    assert_eq!(runs.len(), 180);
     let ctx = Context::default();
     let (mut joined, mut parted, mut kept) = (0, 0, 0);
     // Every run of the robust learner on a start change: quick, and where the sense parts
@@ -37,13 +37,16 @@ fn the_sense_joins_at_the_conflict_keeps_the_original_path_and_both_tasks_are_le
         assert_eq!(r.error, None, "{name}");
         let aliased = r.aliasing.as_ref().is_some_and(|a| !a.solvable);
         let Some(added) = r.added_sense.as_ref() else {
-            assert!(!aliased, "{name}: an aliased pair conflicts on its demonstrations");
+            assert!(
+                !aliased,
+                "{name}: an aliased pair conflicts on its demonstrations"
+            );
             continue;
         };
         joined += 1;
         assert_eq!(added.sense, AddedSense::CorridorLength);
         assert_eq!((added.before, added.conflict_with), (1, 0), "{name}");
-        assert_eq!((added.first_column, added.columns), (4, 2));
+        assert_eq!((added.first_column, added.columns), (4, 1));
         assert_eq!(added.paths_checked, 1);
         assert!(added.decisions_checked >= 2, "{name}");
         if added.solvable_with_sense {
@@ -63,15 +66,31 @@ fn add_sense_in_the_simulator_is_refused_with_its_place() {
     let text = "env = \"khepera\"\nseeds = [1]\nadd_sense = \"corridor_length\"\n\
                 [[files]]\ntasks = [\"../mazes/fig1.maze\", \"../mazes/fig5.maze\"]\n\
                 [[learners]]\nname = \"continual\"\n";
-    let err = parse_plan("p.toml", text.as_bytes(), &folder, "p", &Limits::DEFAULT, &|_, _| {})
-        .unwrap_err()
-        .to_string();
+    let err = parse_plan(
+        "p.toml",
+        text.as_bytes(),
+        &folder,
+        "p",
+        &Limits::DEFAULT,
+        &|_, _| {},
+    )
+    .unwrap_err()
+    .to_string();
     assert!(err.starts_with("p.toml:3:"), "{err}");
     assert!(err.contains("add_sense needs env = \"abstract\""), "{err}");
-    let text = text.replace("khepera", "abstract").replace("corridor_length", "smell");
-    let err = parse_plan("p.toml", text.as_bytes(), &folder, "p", &Limits::DEFAULT, &|_, _| {})
-        .unwrap_err()
-        .to_string();
+    let text = text
+        .replace("khepera", "abstract")
+        .replace("corridor_length", "smell");
+    let err = parse_plan(
+        "p.toml",
+        text.as_bytes(),
+        &folder,
+        "p",
+        &Limits::DEFAULT,
+        &|_, _| {},
+    )
+    .unwrap_err()
+    .to_string();
     assert!(err.starts_with("p.toml:3:"), "{err}");
 }
 
@@ -109,25 +128,35 @@ fn the_sense_keeps_the_papers_paths_to_the_bit_and_a_perturbed_addition_is_caugh
                 .collect();
             let ltm = learner.ltm().clone();
             let [mut a, mut b] = envs.map(|e| e.with_senses(&sense));
-            let out = add_sense_phase(&mut learner, 2, &before, &mut [&mut a, &mut b], max_steps)
+            let out = add_sense_phase(&mut learner, 1, &before, &mut [&mut a, &mut b], max_steps)
                 .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
             let decisions: usize = before.iter().map(|r| r.rows.len()).sum();
-            assert_eq!((out.first_column, out.columns), (4, 2));
+            assert_eq!((out.first_column, out.columns), (4, 1));
             assert_eq!((out.paths_checked, out.decisions_checked), (2, decisions));
-            assert_eq!((learner.ltm().inputs(), learner.stm().inputs()), (6, 6));
+            assert_eq!((learner.ltm().inputs(), learner.stm().inputs()), (5, 5));
             let solved = before.iter().filter(|r| r.solved).count();
             assert_eq!(out.paths_kept, solved.min(config.continual.successes_kept));
-            // One weight from the "short" column (the start's move is none) off zero.
+            // One weight from the new column off zero: the first decision after a long
+            // corridor changes its utilities.
             let mut off = ltm;
-            add_input_columns(&mut off, 2);
+            add_input_columns(&mut off, 1);
             let link = Link {
                 to: NodeId(0),
                 from: InputId(4),
             };
             off.set_weight(link, 1e-9).unwrap();
-            let after = greedy_rollout(&off, &mut a, Episode::default(), max_steps).unwrap();
-            let why = unchanged_inputs(&before[0], &after).unwrap_err();
-            assert_eq!(why, "t=1: the utilities changed", "seed {seed}");
+            let mut caught = 0;
+            for (old, env) in before.iter().zip([&mut a, &mut b]) {
+                let after = greedy_rollout(&off, env, Episode::default(), max_steps).unwrap();
+                let Some(t) = after.rows.iter().position(|r| r.input[4] == 1.0) else {
+                    unchanged_inputs(old, &after).unwrap();
+                    continue;
+                };
+                let why = unchanged_inputs(old, &after).unwrap_err();
+                assert_eq!(why, format!("t={}: the utilities changed", t + 1), "seed {seed}");
+                caught += 1;
+            }
+            assert!(caught >= 1, "seed {seed}: a learned path meets a long corridor");
         }
     }
 }

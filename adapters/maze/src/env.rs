@@ -477,7 +477,7 @@ mod tests {
     }
 
     #[test]
-    fn an_added_sense_is_two_columns_after_the_lamp_as_the_checker_perceives_the_plan() {
+    fn an_added_sense_is_a_column_after_the_lamp_as_the_checker_perceives_the_plan() {
         use crate::family::{Change, Kind, generate_family};
         use crate::sense::sensed_path;
         for kind in Kind::ALL {
@@ -487,9 +487,9 @@ mod tests {
                 let mut env = GridEnv::new(maze.clone(), TrialRule::Paper, TIMING);
                 assert_eq!(env.add_sense(AddedSense::CorridorLength), 4);
                 assert_eq!(env.add_sense(AddedSense::CorridorLength), 4, "added once");
-                assert_eq!(env.observation_space(), Space::unit_box(6));
+                assert_eq!(env.observation_space(), Space::unit_box(5));
                 let path = sensed_path(&maze, &[AddedSense::CorridorLength], LONG).unwrap();
-                let mut obs = [0.0; 6];
+                let mut obs = [0.0; 5];
                 env.reset(Episode::default(), &mut obs).unwrap();
                 for (k, (o, a)) in path.iter().enumerate() {
                     assert_eq!(&obs[..], &o[..], "{kind:?} {c:?} event {k}");

@@ -1,10 +1,10 @@
-//! Sensations added during the robot's life, after the lamp the paper's robot sees: each is a
-//! pair of observation columns after the four one-hot sensations ([`Sensation::ALL`]), so a
-//! network that learned on the four keeps its input columns and gains two
+//! Sensations added during the robot's life, after the lamp the paper's robot sees: each is
+//! observation columns after the four one-hot sensations ([`Sensation::ALL`]), so a network
+//! that learned on the four keeps its input columns and gains more
 //! ([`GridEnv::add_sense`](crate::env::GridEnv::add_sense)).
 //!
 //! [`AddedSense::CorridorLength`]: how far the robot drove since its last decision, short or
-//! long (one column each, the other zero). On the grid it is the cells of the move that ended
+//! long (one column: 1 after a long corridor, 0 after a short one). On the grid it is the cells of the move that ended
 //! at the decision (the grid's odometry is exact); a robot reads it from its own odometry,
 //! and a threshold half a cell away from any corridor's length is far from the wheels'
 //! drift over a few cells. It tells apart mazes whose lamps are the same along the way but
@@ -12,8 +12,11 @@
 //! cannot tell apart a moved goal, whose maze is the same as the original's up to the place
 //! where the paths part.
 //!
-//! The two columns rather than one: with a single "long" column, a short corridor is the
-//! absence of input, and a weight can learn from a long corridor only.
+//! One column rather than one each for short and long: a "short" column is on at most
+//! decisions, like a second bias, and its weights, pulled every way by every decision, drew
+//! high-level unit after unit in the robust learner's replays (measured 2026-12-24 on
+//! `plans/switch_back_sense.toml` with two columns: 170 units after one pair, runs that
+//! did not end); a column that is on after long corridors only is as sparse as the lamps.
 //!
 //! [`Sensation::ALL`]: crate::vocab::Sensation::ALL
 
@@ -64,7 +67,7 @@ impl AddedSense {
 
     /// Observation columns it takes.
     pub fn columns(self) -> usize {
-        2
+        1
     }
 
     /// Writes its columns for a move of `cells` cells into `out` (`columns()` long).
@@ -74,9 +77,7 @@ impl AddedSense {
 
     /// [`encode`](Self::encode) with another threshold (for its selection).
     pub fn encode_with(self, cells: usize, long_from: usize, out: &mut [f64]) {
-        let long = cells >= long_from;
-        out[0] = if long { 0.0 } else { 1.0 };
-        out[1] = if long { 1.0 } else { 0.0 };
+        out[0] = if cells >= long_from { 1.0 } else { 0.0 };
     }
 }
 
@@ -157,17 +158,17 @@ mod tests {
     use crate::family::{Change, Kind, generate_family};
 
     #[test]
-    fn names_read_back_and_the_columns_say_short_or_long() {
+    fn names_read_back_and_the_column_says_long() {
         for s in AddedSense::ALL {
             assert_eq!(AddedSense::from_name(s.name()), Some(s));
             assert_eq!(AddedSense::from_name(s.flag_name()), Some(s));
         }
         assert_eq!(AddedSense::from_name("odometry"), None);
-        let mut o = [9.0; 2];
+        let mut o = [9.0; 1];
         AddedSense::CorridorLength.encode(LONG_CORRIDOR_CELLS - 1, &mut o);
-        assert_eq!(o, [1.0, 0.0]);
+        assert_eq!(o, [0.0]);
         AddedSense::CorridorLength.encode(LONG_CORRIDOR_CELLS, &mut o);
-        assert_eq!(o, [0.0, 1.0]);
+        assert_eq!(o, [1.0]);
     }
 
     #[test]
@@ -184,8 +185,7 @@ mod tests {
                 let plain = sensed_conflict(&family.original, b, &[], 3).unwrap();
                 assert_eq!(plain, path_conflict(&pa, &pb), "{kind:?} {c:?}");
                 let sensed =
-                    sensed_conflict(&family.original, b, &[AddedSense::CorridorLength], 3)
-                        .unwrap();
+                    sensed_conflict(&family.original, b, &[AddedSense::CorridorLength], 3).unwrap();
                 // More columns can only part two histories sooner.
                 if let Some(k) = sensed {
                     assert_eq!(plain, Some(k), "{kind:?} {c:?}");
