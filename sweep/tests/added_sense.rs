@@ -16,8 +16,9 @@ fn plans() -> String {
     format!("{}/../plans", env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The held-out start change of the plan (crossings, 6 events, family seed 21 and on) whose
-/// pair the sense makes solvable: found by the checker, not by a learner.
+/// The plan's start changes (every kind, 6 and 10 events, family seeds 21-25), the robust
+/// learner: the sense joins on every aliased pair, and every pair it makes solvable (the
+/// checker's 13) is learned and both kept.
 #[test]
 fn the_sense_joins_at_the_conflict_keeps_the_original_path_and_both_tasks_are_learned() {
     let path = format!("{}/switch_back_sense.toml", plans());
@@ -57,7 +58,9 @@ fn the_sense_joins_at_the_conflict_keeps_the_original_path_and_both_tasks_are_le
     println!("start changes: the sense joined {joined}, parted {parted}, both kept {kept}");
     assert_eq!(joined, 28, "the sense joins on every aliased start change");
     assert_eq!(parted, 13, "the checker's count (examples/sense_aliasing)");
-    assert!(kept >= 11, "both kept on {kept} of {parted}");
+    // docs/continual.md: all 19 pairs the sense parts are learned and both kept (13 start
+    // changes, 6 wall changes).
+    assert_eq!(kept, parted, "both kept on {kept} of {parted}");
 }
 
 #[test]
@@ -153,10 +156,17 @@ fn the_sense_keeps_the_papers_paths_to_the_bit_and_a_perturbed_addition_is_caugh
                     continue;
                 };
                 let why = unchanged_inputs(old, &after).unwrap_err();
-                assert_eq!(why, format!("t={}: the utilities changed", t + 1), "seed {seed}");
+                assert_eq!(
+                    why,
+                    format!("t={}: the utilities changed", t + 1),
+                    "seed {seed}"
+                );
                 caught += 1;
             }
-            assert!(caught >= 1, "seed {seed}: a learned path meets a long corridor");
+            assert!(
+                caught >= 1,
+                "seed {seed}: a learned path meets a long corridor"
+            );
         }
     }
 }
