@@ -2,18 +2,20 @@
 //! has its own activations and input history.
 //!
 //! Every per-unit quantity is a row of `streams` contiguous values (a units x streams matrix
-//! stored row by row), so that all the work besides the matrix product is contiguous:
+//! stored row by row, its first value on a cache line), so that all the work besides the
+//! matrix product is contiguous:
 //! - the dense part of the pass is one faer product `N = W I`, written in place into the
 //!   activations (no copy in, no copy out);
-//! - each high-level unit's correction `N_x += I_y L(t-1)` is one loop over the streams, run
-//!   with the machine's vector instructions (pulp's run-time dispatch, as faer itself does);
-//!   the check that the inputs are finite is one such loop too;
+//! - the corrections `N_x += I_y L(t-1)` of the high-level units go over the streams a block
+//!   at a time, summing each unit's consecutive corrections in registers, with the machine's
+//!   vector instructions (see `batch_kernels`); the check that the inputs are finite is one
+//!   such loop too;
 //! - when the outputs are the first rows and linear (the usual case) they are read in place.
 //!
 //! The correction is a multiplication then an addition, never a fused one, in the modifiers'
 //! order: stream by stream exactly the arithmetic of [`Tth::step`], so a batch agrees with
 //! the streams run one by one to the bit (with the loop kernel every operation is the same;
-//! faer's product sums in its own order).
+//! faer's product sums each stream's column in the order of its matrix-vector product).
 //!
 //! [`Tth::learn_batch_targets`] learns from every stream at once: the mean over the streams of
 //! each stream's change under Ring's rule, all from the same pre-update weights. The changes
@@ -21,14 +23,16 @@
 //! faer product of those units' errors by those inputs; the errors are kept grouped by height
 //! for it.
 
+use crate::aligned::AlignedBuf;
+use crate::batch_kernels::{AllFinite, Backward, Corrections, Dense};
 use crate::config::StepSize;
 use crate::error::{Result, TthError};
 use crate::growth::StatisticsMode;
 use crate::learn::{LearnOutcome, flushed};
 use crate::matrix::Matrix;
-use crate::network::{Modifier, Tth};
+use crate::network::Tth;
 use crate::output::{OutputLayer, softmax_in_place};
-use faer::traits::pulp::{Arch, Simd, WithSimd};
+use faer::traits::pulp::Arch;
 use faer::{Accum, MatMut, MatRef, Par};
 
 /// The per-stream state of a batch: inputs of the last steps, activations at `t` and `t-1`,
@@ -44,12 +48,12 @@ pub struct BatchState {
     /// `slots` input blocks of `width x streams` (row `j` is input `j` of every stream); block
     /// `head` holds the newest. One more slot than the highest unit needs, so that a step
     /// writes its inputs into the oldest one and can still refuse them without losing a thing.
-    history: Vec<f64>,
+    history: AlignedBuf,
     slots: usize,
     head: usize,
     /// Activations at `t` and `t-1`, `units x streams`.
-    act: Vec<f64>,
-    prev: Vec<f64>,
+    act: AlignedBuf,
+    prev: AlignedBuf,
     /// Outputs when they must be gathered (a softmax, or outputs that are not the first rows).
     out: Vec<f64>,
     outputs_in_act: bool,
@@ -57,7 +61,7 @@ pub struct BatchState {
     scratch_out: Vec<f64>,
     /// Learning: each unit's errors, `units x streams`, in the order of `position` (units
     /// grouped by height); where each height's group starts (and a cursor to fill them).
-    delta: Vec<f64>,
+    delta: AlignedBuf,
     position: Vec<usize>,
     group_start: Vec<usize>,
     cursor: Vec<usize>,
@@ -107,7 +111,7 @@ impl BatchState {
         let (m, b) = (net.node_count(), self.streams);
         self.units = m;
         for v in [&mut self.act, &mut self.prev, &mut self.delta] {
-            v.resize(m * b, 0.0);
+            v.resize(m * b);
         }
         self.position.resize(m, 0);
         self.has_error.resize(m, false);
@@ -117,7 +121,7 @@ impl BatchState {
         if slots > self.slots {
             // Keep every age: in the new ring the newest block is slot 0, older ones below it.
             let size = self.width * b;
-            let mut history = vec![0.0; slots * size];
+            let mut history = AlignedBuf::zeros(slots * size);
             for age in 0..self.slots {
                 let s = (slots - age) % slots;
                 history[s * size..(s + 1) * size].copy_from_slice(self.block(age));
@@ -132,102 +136,6 @@ impl BatchState {
     }
 }
 
-/// `act[to] += x[from] * prev[row]` over the streams, for every high-level unit in order.
-struct Corrections<'a> {
-    modifiers: &'a [Modifier],
-    x: &'a [f64],
-    prev: &'a [f64],
-    act: &'a mut [f64],
-    streams: usize,
-}
-
-impl WithSimd for Corrections<'_> {
-    type Output = ();
-
-    #[inline(always)]
-    fn with_simd<S: Simd>(self, _simd: S) {
-        let b = self.streams;
-        for md in self.modifiers {
-            let (to, from, row) = (md.to as usize, md.from as usize, md.row as usize);
-            let x = &self.x[from * b..(from + 1) * b];
-            let l = &self.prev[row * b..(row + 1) * b];
-            let a = &mut self.act[to * b..(to + 1) * b];
-            for ((a, &x), &l) in a.iter_mut().zip(x).zip(l) {
-                *a += x * l;
-            }
-        }
-    }
-}
-
-/// Independent sums of the finiteness check (two vectors of four on x86-64 v3).
-const LANES: usize = 8;
-
-/// Whether every value is finite: `v * 0` is zero for a finite `v` and NaN otherwise, and a
-/// sum holding one NaN is NaN (eight independent sums, so that the loop is vectorised).
-struct AllFinite<'a>(&'a [f64]);
-
-impl WithSimd for AllFinite<'_> {
-    type Output = bool;
-
-    #[inline(always)]
-    fn with_simd<S: Simd>(self, _simd: S) -> bool {
-        let mut acc = [0.0f64; LANES];
-        let chunks = self.0.chunks_exact(LANES);
-        let rest = chunks.remainder();
-        for c in chunks {
-            for (acc, &v) in acc.iter_mut().zip(c) {
-                *acc += v * 0.0;
-            }
-        }
-        acc.iter().chain(rest).all(|v| v.is_finite())
-    }
-}
-
-/// `act = W x` unit by unit, summing the inputs in order: the loop kernel of [`Tth::step`]
-/// over all streams at once (adding a zero product, which that kernel skips, changes no bit).
-struct Dense<'a> {
-    weights: &'a Matrix,
-    x: &'a [f64],
-    act: &'a mut [f64],
-    streams: usize,
-}
-
-impl WithSimd for Dense<'_> {
-    type Output = ();
-
-    #[inline(always)]
-    fn with_simd<S: Simd>(self, _simd: S) {
-        let b = self.streams;
-        for (i, a) in self.act.chunks_exact_mut(b).enumerate() {
-            a.fill(0.0);
-            for (j, x) in self.x.chunks_exact(b).enumerate() {
-                let w = self.weights.get(i, j);
-                for (a, &x) in a.iter_mut().zip(x) {
-                    *a += x * w;
-                }
-            }
-        }
-    }
-}
-
-/// A high-level unit's errors from those of the unit it feeds: `d_row = flush(x * d_to)`.
-struct Backward<'a> {
-    x: &'a [f64],
-    to: &'a [f64],
-    row: &'a mut [f64],
-}
-
-impl WithSimd for Backward<'_> {
-    type Output = ();
-
-    #[inline(always)]
-    fn with_simd<S: Simd>(self, _simd: S) {
-        for ((d, &x), &e) in self.row.iter_mut().zip(self.x).zip(self.to) {
-            *d = flushed(x * e);
-        }
-    }
-}
-
 impl Tth {
     /// A batch state of `streams` fresh streams for this network.
     pub fn batch_state(&self, streams: usize) -> BatchState {
@@ -238,15 +146,15 @@ impl Tth {
             width: n,
             units: m,
             outputs: o,
-            history: vec![0.0; slots * n * streams],
+            history: AlignedBuf::zeros(slots * n * streams),
             slots,
             head: 0,
-            act: vec![0.0; m * streams],
-            prev: vec![0.0; m * streams],
+            act: AlignedBuf::zeros(m * streams),
+            prev: AlignedBuf::zeros(m * streams),
             out: vec![0.0; o * streams],
             outputs_in_act: false,
             scratch_out: vec![0.0; o],
-            delta: vec![0.0; m * streams],
+            delta: AlignedBuf::zeros(m * streams),
             position: vec![0; m],
             group_start: vec![0; slots + 1],
             cursor: vec![0; slots],

@@ -48,7 +48,9 @@
 
 #![warn(missing_docs)]
 
+mod aligned;
 pub mod batch;
+mod batch_kernels;
 pub mod checkpoint;
 pub mod clock;
 mod codec;

@@ -7,7 +7,7 @@ use faer::Mat;
 use rand::RngExt;
 use tth_core::prelude::*;
 use tth_core::rng::{Rng, stream as rng_stream};
-use tth_core::{GrowthConfig, KernelChoice, StatisticsMode};
+use tth_core::{GrowthConfig, InputId, KernelChoice, Link, NodeId, StatisticsMode};
 
 fn config(
     inputs: usize,
@@ -187,9 +187,32 @@ fn many_streams_move_the_weights_by_the_mean_change() {
     assert!(moved > 3 * net.input_width(), "{moved} weights moved");
 }
 
+/// Runs `b` fresh streams of `steps` random steps through `net` batched and one by one, and
+/// asserts that every output of every stream is the same to the bit.
+fn assert_batch_is_its_streams(net: &Tth, b: usize, steps: usize, rng: &mut Rng) {
+    let inputs = net.config().inputs;
+    let streams: Vec<_> = (0..b).map(|_| stream(rng, inputs, 1, steps)).collect();
+    let mut state = net.batch_state(b);
+    let mut alone: Vec<Tth> = (0..b).map(|_| net.clone()).collect();
+    for t in 0..steps {
+        let x = Mat::from_fn(inputs, b, |i, k| streams[k][t].0[i]);
+        let out = net.step_batch(&mut state, x.as_ref()).unwrap();
+        for (k, a) in alone.iter_mut().enumerate() {
+            for (o, &e) in a.step(&streams[k][t].0).unwrap().iter().enumerate() {
+                let got = out[(o, k)];
+                assert_eq!(
+                    got.to_bits(),
+                    e.to_bits(),
+                    "stream {k} of {b}, step {t}: {got} vs {e}"
+                );
+            }
+        }
+    }
+}
+
 #[test]
 fn a_large_batch_gives_its_streams_outputs() {
-    let (inputs, b) = (16, 37);
+    let inputs = 16;
     let mut rng = rng_stream(5, 0);
     let mut net = config(
         inputs,
@@ -205,21 +228,45 @@ fn a_large_batch_gives_its_streams_outputs() {
     }
     assert!(net.high_level_units() >= 10);
     net.reset();
-    let streams: Vec<_> = (0..b)
-        .map(|_| stream(&mut rng, inputs, inputs, 8))
-        .collect();
-    let mut state = net.batch_state(b);
-    let mut alone: Vec<Tth> = (0..b).map(|_| net.clone()).collect();
-    // `t` is a time step of every stream, not an index into one list.
-    #[allow(clippy::needless_range_loop)]
-    for t in 0..8 {
-        let x = Mat::from_fn(inputs, b, |i, k| streams[k][t].0[i]);
-        let out = net.step_batch(&mut state, x.as_ref()).unwrap();
-        for (k, a) in alone.iter_mut().enumerate() {
-            for (o, &e) in a.step(&streams[k][t].0).unwrap().iter().enumerate() {
-                let got = out[(o, k)];
-                assert_eq!(got.to_bits(), e.to_bits(), "{got} vs {e}");
+    // Fewer streams than a register block of the corrections, whole blocks, blocks and a tail.
+    for b in [37, 64, 130, 256] {
+        assert_batch_is_its_streams(&net, b, 6, &mut rng);
+    }
+}
+
+/// Runs of modifiers of one unit (summed in registers by the batch), a unit whose modifiers
+/// come in two runs apart, and units on high-level units, with either kernel.
+#[test]
+fn runs_of_one_units_modifiers_give_the_streams_outputs() {
+    let (inputs, outputs) = (8, 3);
+    let mut rng = rng_stream(6, 0);
+    for kernel in [KernelChoice::Loop, KernelChoice::Faer] {
+        let mut net = config(inputs, outputs, StatisticsMode::EveryStep, kernel)
+            .build()
+            .unwrap();
+        let link = |to: u32, from: u32| Link {
+            to: NodeId(to),
+            from: InputId(from),
+        };
+        let mut added = vec![];
+        for (to, froms) in [(0, 0..4), (1, 0..5), (0, 4..8), (2, 3..4)] {
+            for from in froms {
+                added.push(net.add_unit(link(to, from)).unwrap());
             }
+        }
+        // Second and third heights, two on one high-level unit.
+        let high = net.add_unit(link(added[0].0, 1)).unwrap();
+        net.add_unit(link(added[0].0, 6)).unwrap();
+        net.add_unit(link(high.0, 2)).unwrap();
+        for to in 0..net.node_count() as u32 {
+            for from in 0..net.input_width() as u32 {
+                net.set_weight(link(to, from), rng.random_range(-0.5..0.5))
+                    .unwrap();
+            }
+        }
+        assert_eq!(net.max_height(), 3);
+        for b in [5, 64, 100] {
+            assert_batch_is_its_streams(&net, b, 8, &mut rng);
         }
     }
 }
