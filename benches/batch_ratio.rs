@@ -4,6 +4,8 @@
 //! `--bench engine`, move with the machine's load). Also the batched forward + learn step.
 //!
 //! `cargo bench --workspace --bench batch_ratio` (one thread; 256 streams, 16 inputs, 200 units).
+//! `cargo bench --workspace --bench batch_ratio -- forward N` (or `product`, `learn`) runs only
+//! N calls of that one, so that whole processes can be timed against each other from outside.
 
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 use std::hint::black_box;
@@ -30,6 +32,18 @@ fn time(f: &mut impl FnMut()) -> f64 {
     start.elapsed().as_nanos() as f64
 }
 
+/// `forward N`, `product N` or `learn N` among the arguments (cargo adds `--bench`).
+fn only() -> Option<(String, usize)> {
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with("--"))
+        .collect();
+    match args.as_slice() {
+        [what, n] => Some((what.clone(), n.parse().expect("a number of calls"))),
+        _ => None,
+    }
+}
+
 fn main() {
     let mut net = large_network(16, 200, KernelChoice::Faer);
     let streams = 256;
@@ -45,6 +59,35 @@ fn main() {
     let mut out = Mat::<f64>::zeros(net.node_count(), streams);
     let mut rows = vec![0.0; net.node_count() * streams];
     let units = net.node_count();
+    if let Some((what, calls)) = only() {
+        for _ in 0..calls {
+            match what.as_str() {
+                "forward" => {
+                    black_box(net.step_batch(&mut state, inputs).unwrap()[(0, 0)]);
+                }
+                "product" => {
+                    faer::linalg::matmul::matmul(
+                        out.as_mut(),
+                        Accum::Replace,
+                        weights.as_ref(),
+                        columns.as_ref(),
+                        1.0,
+                        Par::Seq,
+                    );
+                    black_box(out[(0, 0)]);
+                }
+                "learn" => {
+                    net.step_batch(&mut state, inputs).unwrap();
+                    black_box(
+                        net.learn_batch_targets(&mut state, targets.as_ref())
+                            .unwrap(),
+                    );
+                }
+                other => panic!("forward, product or learn, not {other}"),
+            }
+        }
+        return;
+    }
     let (mut forward, mut learn, mut bare, mut bare_rows) = (vec![], vec![], vec![], vec![]);
     for round in 0..ROUNDS + 100 {
         let f = time(&mut || {
