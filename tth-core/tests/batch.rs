@@ -194,6 +194,8 @@ fn assert_batch_is_its_streams(net: &Tth, b: usize, steps: usize, rng: &mut Rng)
     let streams: Vec<_> = (0..b).map(|_| stream(rng, inputs, 1, steps)).collect();
     let mut state = net.batch_state(b);
     let mut alone: Vec<Tth> = (0..b).map(|_| net.clone()).collect();
+    // `t` is a time step of every stream, not an index into one list.
+    #[allow(clippy::needless_range_loop)]
     for t in 0..steps {
         let x = Mat::from_fn(inputs, b, |i, k| streams[k][t].0[i]);
         let out = net.step_batch(&mut state, x.as_ref()).unwrap();
