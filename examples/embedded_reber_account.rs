@@ -14,10 +14,8 @@
 //! [--surprise]` (default seeds 1-5, 200 passes; `--surprise` runs the surprise-gated softmax
 //! of the Reber benchmark instead of Ring's linear outputs and growth, without the unit cap).
 
-use rand::SeedableRng;
 use rand::seq::SliceRandom;
-use rand_chacha::ChaCha8Rng;
-use tth_sequences::benchmark::{TthSetup, embedded_reber_sets};
+use tth_sequences::benchmark::{TthSetup, embedded_reber_sets, streams};
 use tth_sequences::epochs::accuracy;
 use tth_sequences::stream::present;
 use tth_sequences::{Criterion, LabelledSequence, SequenceLearner, TthLearner};
@@ -103,9 +101,8 @@ fn main() {
         let net = setup.config.build().expect("valid preset");
         let mut learner =
             TthLearner::with_targets(net, setup.update, setup.targets).with_gate(setup.gate);
-        // The benchmark's order stream (stream 3 of the seed).
-        let mut order_rng = ChaCha8Rng::seed_from_u64(seed);
-        order_rng.set_stream(3);
+        // The benchmark's own order stream, so these passes are the benchmark's.
+        let mut order_rng = tth_core::rng::stream(seed, streams::ORDER);
         let mut order: Vec<usize> = (0..train.len()).collect();
         for pass in 1..=passes {
             order.shuffle(&mut order_rng);

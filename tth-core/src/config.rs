@@ -15,7 +15,8 @@ use serde::{Deserialize, Serialize};
 pub enum InitialWeights {
     /// All zero: fully deterministic, the paper's choice.
     Zero,
-    /// Uniform in `[-range, range]`, drawn from a ChaCha8 stream seeded with `seed`.
+    /// Uniform in `[-range, range]`, drawn from stream
+    /// [`crate::rng::INITIAL_WEIGHTS_STREAM`] of `seed`.
     Uniform {
         /// The largest magnitude of an initial weight.
         range: f64,

@@ -11,10 +11,10 @@ use crate::growth::GrowthEvent;
 use crate::history::InputHistory;
 use crate::matrix::Matrix;
 use crate::output::OutputLayer;
-use crate::rng::Rng;
+use crate::rng::{INITIAL_WEIGHTS_STREAM, stream};
 use crate::unit::{InputId, Link, Node, NodeId, NodeKind};
 use faer::{Accum, MatMut, MatRef, Par};
-use rand::{RngExt, SeedableRng};
+use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
 /// Marks a weight without a high-level unit in the modifier table.
@@ -132,7 +132,7 @@ impl Tth {
         let m = config.outputs;
         let mut weights = Matrix::zeros(m, width);
         if let InitialWeights::Uniform { range, seed } = config.initial_weights {
-            let mut rng = Rng::seed_from_u64(seed);
+            let mut rng = stream(seed, INITIAL_WEIGHTS_STREAM);
             for j in 0..width {
                 for w in weights.col_mut(j) {
                     *w = rng.random_range(-range..=range);

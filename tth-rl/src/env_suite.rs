@@ -60,6 +60,7 @@ fn play(env: &mut dyn Environment, episode: Episode, actions_seed: u64) -> Run {
         "reset({episode:?}) gave {observation:?}, outside {space:?}"
     );
     let first = observation.clone();
+    // The action sequence's own seed: its stream 0 draws the actions.
     let mut rng = tth_core::rng::stream(actions_seed, 0);
     let mut steps = Vec::new();
     for step in 0..SUITE_MAX_STEPS {

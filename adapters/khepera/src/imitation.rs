@@ -12,8 +12,10 @@ use super::follower::{Event, FollowConfig, Follower, FollowerState, Percept};
 use super::light::LightPose;
 use super::run::driver_for;
 use super::senses::{FAR_MM, Senses, distance_features, estimate_distance};
+use super::streams::IMITATION_ROBOTS;
 use super::teacher::{Departure, Teacher, TeacherState};
 use super::world::{SimConfig, World};
+use rand::RngExt;
 use tth_maze::vocab::{Action, Sensation};
 use tth_maze::{Maze, plan};
 use tth_nets::Mlp;
@@ -137,8 +139,11 @@ pub fn run_imitation(
     let th = maze.heading.angle();
     let half = cfg.follow.set_distance / 2.0;
     let (c, s) = (th.cos(), th.sin());
-    let t = world.add_robot(cx + half * c, cy + half * s, th, seed.wrapping_mul(4));
-    let l = world.add_robot(cx - half * c, cy - half * s, th, seed.wrapping_mul(4) + 1);
+    let mut robot_seeds = tth_core::rng::stream(seed, IMITATION_ROBOTS);
+    let teacher_seed: u64 = robot_seeds.random();
+    let learner_seed: u64 = robot_seeds.random();
+    let t = world.add_robot(cx + half * c, cy + half * s, th, teacher_seed);
+    let l = world.add_robot(cx - half * c, cy - half * s, th, learner_seed);
     world.robots[t].record = true;
     world.robots[l].record = true;
     let mut teacher = Teacher::new(

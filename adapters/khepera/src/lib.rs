@@ -17,6 +17,7 @@ pub mod preset;
 pub mod run;
 pub mod senses;
 pub mod sensors;
+pub mod streams;
 pub mod svg;
 pub mod teacher;
 pub mod training;

@@ -4,9 +4,9 @@
 //! the start's and the goal's middle, where it stood behind the teacher.
 
 use super::sensors::Readings;
+use super::streams::LIGHT_DRAWS;
 use super::world::{SimConfig, World};
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use rand::RngExt;
 use serde::{Deserialize, Serialize};
 use tth_maze::Maze;
 use tth_maze::vocab::Sensation;
@@ -45,7 +45,7 @@ const JITTER_MM: f64 = 5.0;
 const JITTER_DEG: f64 = 3.0;
 
 /// `per_class` labelled noisy readings (features, sensation index) of each sensation, from
-/// stream `seed`: each about a pose, drawn at random among those of its sensation, of the
+/// stream [`LIGHT_DRAWS`] of `seed`: each about a pose, drawn at random among those of its sensation, of the
 /// mazes in `sources`. A sensation no pose has is left out.
 pub fn light_samples(
     sources: &[(Maze, Vec<LightPose>)],
@@ -53,7 +53,7 @@ pub fn light_samples(
     seed: u64,
     config: &SimConfig,
 ) -> Vec<(Vec<f64>, usize)> {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut rng = tth_core::rng::stream(seed, LIGHT_DRAWS);
     let mut worlds: Vec<World> = Vec::with_capacity(sources.len());
     let mut by_class: [Vec<(usize, LightPose)>; 4] = Default::default();
     for (m, poses) in sources {

@@ -7,10 +7,11 @@ use super::detector::{TURN_CLASSES, TURN_INPUTS, TurnDetector, departure_class};
 use super::imitation::{ImitationConfig, ImitationRun, LabelledSequence, Sensing, run_imitation};
 use super::light::{LightClassifier, LightPose, light_samples};
 use super::senses::{SavedSenses, Senses, SensesReport};
+use super::streams::training as streams;
 use super::teacher::Departure;
 use super::world::SimConfig;
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
+use rand::RngExt;
+use tth_core::rng::{seeds, stream};
 use tth_maze::Maze;
 use tth_maze::family::{Kind, generate_family};
 use tth_maze::vocab::Action;
@@ -29,22 +30,22 @@ pub enum MazeSet {
 /// The generated mazes of `set` for training seed `seed`: families of every kind (two of each
 /// for training, one for validation and test), 4 to 12 events, with their changed versions
 /// (the validation set: the original and the moved start).
-/// Their family seeds start at a million, so they are never the figures' (1-5), never the
-/// shipped mazes, and never another set's or another training seed's.
+/// Their family seeds are drawn from the set's own stream of the training seed, so they are
+/// neither another set's nor another training seed's, and (64-bit draws) not the figures' small
+/// family seeds: a generated family of seed 1-10 is drawn with odds of 10 in 2^64.
 pub fn perception_mazes(set: MazeSet, seed: u64) -> Vec<Maze> {
-    let (base, per_kind) = match set {
-        MazeSet::Training => (1_000_000, 2),
-        MazeSet::Validation => (2_000_000, 1),
-        MazeSet::Test => (3_000_000, 1),
+    let (stream_id, per_kind) = match set {
+        MazeSet::Training => (streams::TRAINING_MAZES, 2),
+        MazeSet::Validation => (streams::VALIDATION_MAZES, 1),
+        MazeSet::Test => (streams::TEST_MAZES, 1),
     };
     let mut out = Vec::new();
     let kinds = Kind::ALL
         .into_iter()
         .cycle()
         .take(per_kind * Kind::ALL.len());
-    for (i, kind) in kinds.enumerate() {
+    for ((i, kind), family_seed) in kinds.enumerate().zip(seeds(seed, stream_id)) {
         let events = 4 + (3 * i + seed as usize) % 9;
-        let family_seed = base + 1_000 * seed + i as u64;
         let Ok(f) = generate_family(kind, events, family_seed) else {
             continue;
         };
@@ -79,36 +80,48 @@ pub fn train_light(
     seed: u64,
     sim: &SimConfig,
 ) -> (LightClassifier, f64) {
-    let train = light_samples(train, 1000, seed.wrapping_mul(3).wrapping_add(11), sim);
-    let test = light_samples(test, 500, seed.wrapping_mul(3).wrapping_add(12), sim);
-    let mut net = Mlp::new(&[8, 12, 4], seed.wrapping_add(13));
+    let train = light_samples(
+        train,
+        1000,
+        part(seed, streams::LIGHT_TRAINING_SAMPLES),
+        sim,
+    );
+    let test = light_samples(test, 500, part(seed, streams::LIGHT_TEST_SAMPLES), sim);
+    let net_seed = part(seed, streams::LIGHT_NET);
+    let mut net = Mlp::new(&[8, 12, 4], net_seed);
     net.train_classifier(
         &train,
         TrainConfig {
             epochs: 30,
             lr: 0.05,
-            seed: seed.wrapping_add(14),
+            seed: net_seed,
         },
     );
     let accuracy = net.accuracy(&test);
     (LightClassifier { net }, accuracy)
 }
 
+/// The seed of one part of the training: the first draw of its stream of the training seed.
+fn part(seed: u64, stream_id: u64) -> u64 {
+    stream(seed, stream_id).random()
+}
+
 /// Runs the oracle follower through `mazes` (with the trained distance estimator, when
-/// given) and keeps what each run recorded for training.
+/// given), each run's seed drawn from stream `runs` of the training seed, and keeps what each
+/// run recorded for training.
 fn oracle_runs(
     mazes: &[Maze],
     distance: Option<&Mlp>,
     sim: &SimConfig,
     cfg: &ImitationConfig,
-    seed: u64,
+    (seed, runs): (u64, u64),
 ) -> Vec<(Maze, ImitationRun)> {
     mazes
         .iter()
-        .enumerate()
-        .filter_map(|(k, m)| {
+        .zip(seeds(seed, runs))
+        .filter_map(|(m, run_seed)| {
             let oracle = Sensing::Oracle { distance };
-            run_imitation(m, sim, cfg, oracle, seed ^ (k as u64 + 77), true).map(|r| (m.clone(), r))
+            run_imitation(m, sim, cfg, oracle, run_seed, true).map(|r| (m.clone(), r))
         })
         .collect()
 }
@@ -117,18 +130,20 @@ fn oracle_runs(
 pub fn collect_follow_data(seed: u64, sim: &SimConfig, cfg: &ImitationConfig) -> FollowData {
     let mazes = perception_mazes(MazeSet::Training, seed);
     // Stage 1: an oracle follower (true distance, true actions) collects distance data.
-    let dist_data: Vec<(Vec<f64>, Vec<f64>)> = oracle_runs(&mazes, None, sim, cfg, seed)
-        .into_iter()
-        .flat_map(|(_, run)| run.distance_samples)
-        .map(|(x, d)| (x, vec![d / 100.0]))
-        .collect();
-    let mut distance = Mlp::new(&[8, 10, 1], seed.wrapping_add(21));
+    let dist_data: Vec<(Vec<f64>, Vec<f64>)> =
+        oracle_runs(&mazes, None, sim, cfg, (seed, streams::DISTANCE_RUNS))
+            .into_iter()
+            .flat_map(|(_, run)| run.distance_samples)
+            .map(|(x, d)| (x, vec![d / 100.0]))
+            .collect();
+    let net_seed = part(seed, streams::DISTANCE_NET);
+    let mut distance = Mlp::new(&[8, 10, 1], net_seed);
     distance.train_regressor(
         &dist_data,
         TrainConfig {
             epochs: 60,
             lr: 0.02,
-            seed: seed + 22,
+            seed: net_seed,
         },
     );
     // Stage 2: the follower keeps its distance with the trained estimator (true actions
@@ -136,7 +151,8 @@ pub fn collect_follow_data(seed: u64, sim: &SimConfig, cfg: &ImitationConfig) ->
     // where it perceived the light at its decision points the light classifier.
     let mut sequences = Vec::new();
     let mut light = Vec::new();
-    for (m, run) in oracle_runs(&mazes, Some(&distance), sim, cfg, seed.wrapping_add(100)) {
+    let follow = (seed, streams::FOLLOW_RUNS);
+    for (m, run) in oracle_runs(&mazes, Some(&distance), sim, cfg, follow) {
         sequences.extend(run.turn_sequences);
         light.push((m, run.light_poses));
     }
@@ -186,7 +202,7 @@ pub fn train_senses(seed: u64, sim: &SimConfig) -> (Senses, SensesReport) {
         Some(&distance),
         sim,
         &cfg,
-        seed.wrapping_add(200),
+        (seed, streams::TEST_POSE_RUNS),
     )
     .into_iter()
     .map(|(m, run)| (m, run.light_poses))
@@ -204,15 +220,9 @@ pub fn train_senses(seed: u64, sim: &SimConfig) -> (Senses, SensesReport) {
     };
     // Held-out: other generated mazes, the trained learner following.
     let (mut errs, mut hits, mut falses, mut deps) = (Vec::new(), 0usize, 0usize, 0usize);
-    for (k, m) in test_mazes.iter().enumerate() {
-        let Some(run) = run_imitation(
-            m,
-            sim,
-            &cfg,
-            Sensing::Trained(&senses),
-            seed ^ (k as u64 + 99),
-            false,
-        ) else {
+    for (m, run_seed) in test_mazes.iter().zip(seeds(seed, streams::HELD_OUT_RUNS)) {
+        let Some(run) = run_imitation(m, sim, &cfg, Sensing::Trained(&senses), run_seed, false)
+        else {
             continue;
         };
         errs.extend(
@@ -235,8 +245,15 @@ pub fn train_senses(seed: u64, sim: &SimConfig) -> (Senses, SensesReport) {
 }
 
 /// Candidate networks trained for the turn detector, and how many of them it keeps.
-const DETECTOR_CANDIDATES: u64 = 5;
+const DETECTOR_CANDIDATES: usize = 5;
 const DETECTOR_NETS: usize = 3;
+
+/// The network seeds of the turn detector's candidates of training seed `seed`.
+pub fn detector_seeds(seed: u64) -> Vec<u64> {
+    seeds(seed, streams::DETECTOR_CANDIDATES)
+        .take(DETECTOR_CANDIDATES)
+        .collect()
+}
 
 /// The turn detector: a few Elman networks trained from different initial weights (one
 /// training run varies a lot with its seed), in parallel; the ones that detect best on the
@@ -253,19 +270,22 @@ fn train_detector(
         hidden: 12,
         outputs: TURN_CLASSES,
     };
-    let train_one = |c: u64| {
-        let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_add(23 + 10 * c));
+    // Each candidate its own network seed: its weights and its training order are that seed's
+    // streams, so no candidate of one training seed is another's of a nearby seed.
+    let train_one = |net_seed: u64| {
+        let mut rng = stream(net_seed, tth_nets::streams::INIT);
         let mut net = Elman::new(shape, 0.2, &mut rng);
         let tc = TrainConfig {
             epochs: 40,
             lr: 0.02,
-            seed: seed.wrapping_add(24 + 10 * c),
+            seed: net_seed,
         };
         net.train_classifier(train, &[1.0, 4.0, 4.0, 4.0], tc);
         net
     };
     let nets: Vec<Elman> = std::thread::scope(|scope| {
-        let handles: Vec<_> = (0..DETECTOR_CANDIDATES)
+        let handles: Vec<_> = detector_seeds(seed)
+            .into_iter()
             .map(|c| scope.spawn(move || train_one(c)))
             .collect();
         handles
@@ -278,7 +298,7 @@ fn train_detector(
         Some(distance),
         sim,
         cfg,
-        seed.wrapping_add(300),
+        (seed, streams::VALIDATION_RUNS),
     )
     .into_iter()
     .flat_map(|(_, run)| run.turn_sequences)

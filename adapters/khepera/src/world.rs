@@ -2,12 +2,14 @@
 //! kinematics, motor noise and collisions. Sensors are in `sensors.rs`.
 
 use super::preset::{MotorNoise, Preset};
+use super::streams::{ROBOT_MOTOR, ROBOT_SENSOR};
 use parry2d::math::{Point, Real};
 use parry2d::query::PointQuery;
 use parry2d::shape::Polyline;
-use rand::{RngExt, SeedableRng};
+use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use std::collections::HashMap;
+use tth_core::rng::stream;
 use tth_maze::{Cell, Heading, Maze};
 
 /// Timing and noise switches.
@@ -215,7 +217,8 @@ impl World {
         }
     }
 
-    /// Adds a robot at `(x, y)` facing `theta`; `seed` seeds its motor and sensor streams.
+    /// Adds a robot at `(x, y)` facing `theta`; its motor and sensor noise are the streams
+    /// [`ROBOT_MOTOR`] and [`ROBOT_SENSOR`] of `seed` (two robots of one world need two seeds).
     /// Returns its index.
     pub fn add_robot(&mut self, x: f64, y: f64, theta: f64, seed: u64) -> usize {
         self.robots.push(Robot {
@@ -231,8 +234,8 @@ impl World {
             odo_y: 0.0,
             trail: vec![(x, y)],
             record: false,
-            motor_rng: ChaCha8Rng::seed_from_u64(seed.wrapping_mul(2).wrapping_add(1)),
-            sensor_rng: ChaCha8Rng::seed_from_u64(seed.wrapping_mul(2).wrapping_add(2)),
+            motor_rng: stream(seed, ROBOT_MOTOR),
+            sensor_rng: stream(seed, ROBOT_SENSOR),
             factors: (1.0, 1.0),
             clear: 0.0,
         });

@@ -7,9 +7,11 @@
 //! index ([`Input::Symbol`]) so that a step costs one weight per hidden unit, not a column.
 
 use super::mlp::{TrainConfig, argmax, shuffle};
-use rand::{RngExt, SeedableRng};
+use crate::streams;
+use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
+use tth_core::rng::stream;
 
 /// The sizes of a network.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -287,7 +289,7 @@ impl Elman {
         weights: &[f64],
         cfg: TrainConfig,
     ) {
-        let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+        let mut rng = stream(cfg.seed, streams::SHUFFLE);
         let mut order: Vec<usize> = (0..data.len()).collect();
         let mut trace = Trace::default();
         let mut grad = vec![0.0; self.params.len()];
@@ -362,7 +364,7 @@ mod tests {
             .map(|(s, c)| (Input::Symbol(*s), c, 1.0))
             .collect();
         for steps in [dense, onehot] {
-            let mut net = Elman::new(shape, 0.8, &mut ChaCha8Rng::seed_from_u64(9));
+            let mut net = Elman::new(shape, 0.8, &mut stream(9, streams::INIT));
             let mut st = net.start();
             let mut trace = Trace::default();
             for (t, (x, c, w)) in steps.iter().enumerate() {

@@ -1,9 +1,11 @@
 //! A small feed-forward network: tanh hidden layers, linear outputs; trained by stochastic
 //! backpropagation, as a softmax classifier (cross-entropy) or a regressor (squared error).
 
-use rand::{RngExt, SeedableRng};
+use crate::streams;
+use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
+use tth_core::rng::stream;
 
 /// One dense layer: `out x (inp + 1)` weights, the last column the bias.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -62,13 +64,15 @@ pub struct Mlp {
 pub struct TrainConfig {
     pub epochs: usize,
     pub lr: f64,
+    /// The network's seed: the samples' order is drawn from its stream [`streams::SHUFFLE`].
     pub seed: u64,
 }
 
 impl Mlp {
-    /// Layer sizes `[inputs, hidden..., outputs]`, weights from `seed`.
+    /// Layer sizes `[inputs, hidden..., outputs]`, weights from stream [`streams::INIT`] of
+    /// `seed`.
     pub fn new(sizes: &[usize], seed: u64) -> Mlp {
-        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut rng = stream(seed, streams::INIT);
         Mlp {
             layers: sizes
                 .windows(2)
@@ -125,7 +129,7 @@ impl Mlp {
         cfg: TrainConfig,
         grad: impl Fn(&[f64], &T) -> Vec<f64>,
     ) {
-        let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+        let mut rng = stream(cfg.seed, streams::SHUFFLE);
         let mut order: Vec<usize> = (0..data.len()).collect();
         for epoch in 0..cfg.epochs {
             shuffle(&mut order, &mut rng);

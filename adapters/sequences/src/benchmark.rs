@@ -9,7 +9,6 @@ use super::labelled::LabelledSequence;
 use super::learner::SequenceLearner;
 use super::reber;
 use super::stream::StreamProtocol;
-use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
@@ -17,20 +16,21 @@ use std::time::Instant;
 // The setups are their own module; their public paths here stay as they were.
 pub use super::setup::{SOFTMAX_REBER_ETA, SURPRISE_REBER, SurpriseParameters, TthSetup};
 
-/// The random streams of one seed: each component draws from its own.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[repr(u64)]
-enum Stream {
-    Training = 1,
-    Test = 2,
-    Order = 3,
-    Weights = 4,
+/// The random streams of one run's seed ([`tth_core::rng::stream`]): each component draws
+/// from its own.
+pub mod streams {
+    /// The training strings (Reber) or sequences (gap tasks).
+    pub const TRAINING: u64 = 1;
+    /// The fresh test strings.
+    pub const TEST: u64 = 2;
+    /// The order the training set is presented in, pass after pass.
+    pub const ORDER: u64 = 3;
+    /// The baseline network's initial weights.
+    pub const WEIGHTS: u64 = 4;
 }
 
-fn rng(seed: u64, stream: Stream) -> ChaCha8Rng {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    rng.set_stream(stream as u64);
-    rng
+fn rng(seed: u64, stream: u64) -> ChaCha8Rng {
+    tth_core::rng::stream(seed, stream)
 }
 
 /// One run, as reported.
@@ -53,7 +53,7 @@ pub struct RunRecord {
 /// The two random streams of a Reber run of `seed`: the training strings' and the fresh test
 /// strings'. Every Reber run, and [`reber_strings`], draws from these two alone.
 pub fn reber_rngs(seed: u64) -> (ChaCha8Rng, ChaCha8Rng) {
-    (rng(seed, Stream::Training), rng(seed, Stream::Test))
+    (rng(seed, streams::TRAINING), rng(seed, streams::TEST))
 }
 
 /// The first `train` training strings and the first `test` fresh test strings that a Reber run
@@ -117,7 +117,7 @@ fn epoch_run<L: SequenceLearner + ?Sized>(
         learner,
         train,
         test,
-        &mut rng(seed, Stream::Order),
+        &mut rng(seed, streams::ORDER),
         progress,
     )?;
     Ok(RunRecord {
@@ -149,7 +149,7 @@ pub fn reber_elman(
     protocol: &StreamProtocol,
     progress: &mut dyn FnMut(u64),
 ) -> Result<RunRecord, SequenceError> {
-    let mut net = ElmanNet::new(config, &mut rng(seed, Stream::Weights))?;
+    let mut net = ElmanNet::new(config, &mut rng(seed, streams::WEIGHTS))?;
     reber_run(&mut net, seed, protocol, progress)
 }
 
@@ -182,7 +182,7 @@ pub fn gap_elman(
     progress: &mut dyn FnMut(u64),
 ) -> Result<RunRecord, SequenceError> {
     let epoch = task.epoch();
-    let mut net = ElmanNet::new(config, &mut rng(seed, Stream::Weights))?;
+    let mut net = ElmanNet::new(config, &mut rng(seed, streams::WEIGHTS))?;
     epoch_run(&mut net, seed, protocol, &epoch, &epoch, progress)
 }
 
@@ -202,8 +202,8 @@ pub fn random_gap_tth(
             .map(|t| task.random_sequence(t, rng))
             .collect()
     };
-    let train = draw(&mut rng(seed, Stream::Training));
-    let test = draw(&mut rng(seed, Stream::Test));
+    let train = draw(&mut rng(seed, streams::TRAINING));
+    let test = draw(&mut rng(seed, streams::TEST));
     epoch_run(
         &mut setup.learner()?,
         seed,
@@ -218,8 +218,8 @@ pub fn random_gap_tth(
 pub fn embedded_reber_sets(seed: u64) -> (Vec<LabelledSequence>, Vec<LabelledSequence>) {
     let draw = |mut rng: ChaCha8Rng| (0..256).map(|_| reber::embedded_string(&mut rng)).collect();
     (
-        draw(rng(seed, Stream::Training)),
-        draw(rng(seed, Stream::Test)),
+        draw(rng(seed, streams::TRAINING)),
+        draw(rng(seed, streams::TEST)),
     )
 }
 
@@ -249,7 +249,7 @@ pub fn embedded_reber_elman(
     progress: &mut dyn FnMut(u64),
 ) -> Result<RunRecord, SequenceError> {
     let (train, test) = embedded_reber_sets(seed);
-    let mut net = ElmanNet::new(config, &mut rng(seed, Stream::Weights))?;
+    let mut net = ElmanNet::new(config, &mut rng(seed, streams::WEIGHTS))?;
     epoch_run(&mut net, seed, protocol, &train, &test, progress)
 }
 

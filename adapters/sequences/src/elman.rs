@@ -193,12 +193,11 @@ impl SequenceLearner for ElmanNet {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rand::SeedableRng;
 
     #[test]
     fn an_unlearned_step_breaks_the_chain() {
         let config = ElmanConfig::reber(7);
-        let mut net = ElmanNet::new(&config, &mut ChaCha8Rng::seed_from_u64(1)).unwrap();
+        let mut net = ElmanNet::new(&config, &mut tth_core::rng::stream(1, 0)).unwrap();
         net.observe(0).unwrap();
         net.learn(1).unwrap();
         net.observe(1).unwrap();

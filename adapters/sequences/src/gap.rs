@@ -96,7 +96,6 @@ impl GapTask {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rand::SeedableRng;
 
     #[test]
     fn the_trigger_comes_back_after_the_gap() {
@@ -121,7 +120,7 @@ mod tests {
     #[test]
     fn the_random_variant_judges_only_what_can_be_known() {
         let task = GapTask::new(4).unwrap();
-        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let mut rng = tth_core::rng::stream(1, 0);
         let a = task.random_sequence(TRIGGER_Y, &mut rng);
         let b = task.random_sequence(TRIGGER_Y, &mut rng);
         assert_ne!(a.symbols, b.symbols);

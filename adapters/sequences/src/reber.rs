@@ -124,11 +124,10 @@ pub fn to_text(symbols: &[usize]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rand::SeedableRng;
 
     #[test]
     fn generated_strings_belong_to_the_grammar() {
-        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut rng = tth_core::rng::stream(3, 0);
         let mut lengths = 0;
         for _ in 0..500 {
             let s = stream_string(&mut rng);
@@ -151,7 +150,7 @@ mod tests {
 
     #[test]
     fn embedded_strings_remember_their_second_symbol() {
-        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        let mut rng = tth_core::rng::stream(4, 0);
         for _ in 0..200 {
             let s = embedded_string(&mut rng);
             let n = s.len();

@@ -46,6 +46,10 @@ pub struct Tiger {
     episode: Option<(bool, usize, Rng)>,
 }
 
+/// The stream of an episode's seed the noisy hearing is drawn from (the episode seed's
+/// stream 0; `tth_rl::rollout::TIE_STREAM` is another of the same seed).
+const OBSERVATION_STREAM: u64 = 0;
+
 impl Tiger {
     /// The problem with episodes cut short after `max_steps` decisions.
     pub fn new(max_steps: usize) -> Self {
@@ -82,7 +86,11 @@ impl Environment for Tiger {
 
     fn reset(&mut self, episode: Episode, out: &mut [f64]) -> Result<(), EnvError> {
         check_start(episode, 2)?;
-        self.episode = Some((episode.start == 0, 0, rng::stream(episode.seed, 0)));
+        self.episode = Some((
+            episode.start == 0,
+            0,
+            rng::stream(episode.seed, OBSERVATION_STREAM),
+        ));
         out.copy_from_slice(&observation(START));
         Ok(())
     }

@@ -4,10 +4,9 @@
 use super::judge::judge;
 use super::kind::{Kind, Recipe};
 use super::sketch::{Frame, Sketch};
+use super::streams;
 use super::{change, lamps, route};
 use crate::grid::Maze;
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 /// The fewest significant events a generated maze can have: the start, two decisions, the
@@ -119,9 +118,7 @@ pub fn generate_family(kind: Kind, events: usize, seed: u64) -> Result<Family, G
         return Err(GenError::EventsOutOfRange(events));
     }
     let decisions = events - 2;
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let kind_index = Kind::ALL.iter().position(|k| *k == kind).unwrap_or(0);
-    rng.set_stream((kind_index * 256 + events) as u64);
+    let mut rng = tth_rl::rng::stream(seed, streams::family(kind, events));
     // A square with room for the route, its side corridors and space between.
     let square = (7.0 * decisions as f64 + 6.0).sqrt().ceil() as i32;
     for attempt in 0..ATTEMPTS {

@@ -156,7 +156,7 @@ mod tests {
         for k in Kind::ALL {
             assert_eq!(Kind::from_name(k.name()), Some(k));
         }
-        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let mut rng = tth_rl::rng::stream(1, 0);
         let r = Recipe::draw(Kind::Crossing, 7, &mut rng);
         let crossings = r.shapes.iter().filter(|s| **s == Shape::Crossing).count();
         assert_eq!((r.shapes.len(), crossings), (7, 5));

@@ -31,6 +31,7 @@ mod observable;
 mod route;
 mod sequence;
 mod sketch;
+pub mod streams;
 
 // The parts import each other and the leaves, never this module: it only re-exports.
 pub use generate::{

@@ -256,7 +256,7 @@ mod tests {
     #[test]
     fn a_route_has_the_decisions_asked_for_and_a_dead_end_at_each_end() {
         let shapes = [Shape::Corner, Shape::PassT, Shape::Crossing, Shape::StemT];
-        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut rng = tth_rl::rng::stream(3, 0);
         let route = lay_route(&shapes, 6, 10_000, &mut rng).expect("room enough");
         let s = &route.sketch;
         assert_eq!(route.decisions.len(), 4);

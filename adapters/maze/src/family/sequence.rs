@@ -12,8 +12,8 @@ use super::kind::Kind;
 use super::observable::tell_apart;
 use super::route::retrace;
 use super::sketch::{Frame, Sketch, step};
+use super::streams;
 use crate::{Cell, Maze};
-use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::cell::RefCell;
 
@@ -120,15 +120,13 @@ pub fn generate_sequence(
 ) -> Result<Lifelong, GenError> {
     let family = generate_family(kind, events, seed)?;
     let failed = GenError::NoLayout { kind, events, seed };
-    let kind_index = Kind::ALL.iter().position(|k| *k == kind).unwrap_or(0);
-    // Streams apart from the family's own (kind * 256 + events, below 2^11); a sequence that
-    // finds no keepable change draws its changes again from the next stream (observable only:
-    // as drawn, the first stream gives the sequence or nothing).
+    // Streams apart from the family's own; a sequence that finds no keepable change draws its
+    // changes again from the next stream (observable only: as drawn, the first stream gives the
+    // sequence or nothing).
     let attempts = if observable { SEQUENCE_ATTEMPTS } else { 1 };
     let (sketches, changes) = (0..attempts)
         .find_map(|attempt| {
-            let mut rng = ChaCha8Rng::seed_from_u64(seed);
-            rng.set_stream((1 << 20) + (kind_index * 256 + events) as u64 + (attempt << 32));
+            let mut rng = tth_rl::rng::stream(seed, streams::sequence(kind, events, attempt));
             changes_from(&family.original, tasks, observable, &mut rng)
         })
         .ok_or(failed)?;

@@ -1,0 +1,74 @@
+//! The named random streams of the simulator and of perception training, each of the seed it
+//! belongs to ([`tth_core::rng::stream`]; the whole tree is described there). No seed here is
+//! made from another by arithmetic: a part that needs its own seed draws it from a named stream
+//! ([`tth_core::rng::seeds`]), so two parts never meet by accident.
+
+/// Of a robot's seed (an episode's seed in the environment): the motor noise.
+pub const ROBOT_MOTOR: u64 = 1;
+/// Of a robot's seed: the sensor noise.
+pub const ROBOT_SENSOR: u64 = 2;
+
+/// Of an imitation run's seed: the seeds of its two robots, the teacher's first.
+pub const IMITATION_ROBOTS: u64 = 1;
+
+/// Of a light-sample seed: which pose, how far off it, and the robot's seed.
+pub const LIGHT_DRAWS: u64 = 0;
+
+/// The streams of a perception training seed, one per part of the training.
+pub mod training {
+    /// The family seeds of the generated training mazes.
+    pub const TRAINING_MAZES: u64 = 1;
+    /// The family seeds of the generated validation mazes.
+    pub const VALIDATION_MAZES: u64 = 2;
+    /// The family seeds of the generated test mazes.
+    pub const TEST_MAZES: u64 = 3;
+    /// The oracle follower's run seeds, one per maze, while it collects distance data.
+    pub const DISTANCE_RUNS: u64 = 4;
+    /// The run seeds, one per maze, while the follower collects turn and light data.
+    pub const FOLLOW_RUNS: u64 = 5;
+    /// The run seeds on the test mazes that collect the light test poses.
+    pub const TEST_POSE_RUNS: u64 = 6;
+    /// The run seeds on the validation mazes that rank the turn detector's candidates.
+    pub const VALIDATION_RUNS: u64 = 7;
+    /// The run seeds of the held-out measurement of the trained senses.
+    pub const HELD_OUT_RUNS: u64 = 8;
+    /// The seed of the light classifier's training samples.
+    pub const LIGHT_TRAINING_SAMPLES: u64 = 9;
+    /// The seed of the light classifier's test samples.
+    pub const LIGHT_TEST_SAMPLES: u64 = 10;
+    /// The light classifier's network seed.
+    pub const LIGHT_NET: u64 = 11;
+    /// The distance estimator's network seed.
+    pub const DISTANCE_NET: u64 = 12;
+    /// The network seeds of the turn detector's candidates, one per candidate.
+    pub const DETECTOR_CANDIDATES: u64 = 13;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::training::*;
+
+    #[test]
+    fn the_training_streams_are_distinct() {
+        let mut ids = vec![
+            TRAINING_MAZES,
+            VALIDATION_MAZES,
+            TEST_MAZES,
+            DISTANCE_RUNS,
+            FOLLOW_RUNS,
+            TEST_POSE_RUNS,
+            VALIDATION_RUNS,
+            HELD_OUT_RUNS,
+            LIGHT_TRAINING_SAMPLES,
+            LIGHT_TEST_SAMPLES,
+            LIGHT_NET,
+            DISTANCE_NET,
+            DETECTOR_CANDIDATES,
+        ];
+        let n = ids.len();
+        ids.sort_unstable();
+        ids.dedup();
+        assert_eq!(ids.len(), n);
+        assert_ne!(super::ROBOT_MOTOR, super::ROBOT_SENSOR);
+    }
+}
