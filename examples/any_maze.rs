@@ -12,9 +12,9 @@
 //!
 //!     cargo run --release --example any_maze -- --json any-maze.json
 //!
-//! Perception is trained once for `--training-seed` (on other generated families, family seeds
-//! from a million up, never these) and shared by every run. Each run's own seed is the
-//! family's seed. Prints the table by kind and event count, and the failures by stage with
+//! Perception is trained once for `--training-seed` (on other generated families, their family
+//! seeds drawn from the training seed's streams, never these) and shared by every run. Each
+//! run's own seed is the family's seed. Prints the table by kind and event count, and the failures by stage with
 //! their messages.
 
 use clap::Parser;
