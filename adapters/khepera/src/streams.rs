@@ -47,6 +47,7 @@ pub mod training {
 #[cfg(test)]
 mod tests {
     use super::training::*;
+    use super::{ROBOT_MOTOR as ROBOT_MOTOR_ID, ROBOT_SENSOR as ROBOT_SENSOR_ID};
 
     #[test]
     fn the_training_streams_are_distinct() {
@@ -70,5 +71,34 @@ mod tests {
         ids.dedup();
         assert_eq!(ids.len(), n);
         assert_ne!(super::ROBOT_MOTOR, super::ROBOT_SENSOR);
+    }
+
+    #[test]
+    fn nearby_training_seeds_share_no_detector_candidate() {
+        // The arithmetic this replaced seeded candidate c of training seed s with s + 23 + 10c:
+        // seed 1's candidate 1 was seed 11's candidate 0, the same weights and order.
+        use crate::training::detector_seeds;
+        assert_ne!(detector_seeds(1)[1], detector_seeds(11)[0]);
+        let mut all: Vec<u64> = (1..=30).flat_map(detector_seeds).collect();
+        let n = all.len();
+        all.sort_unstable();
+        all.dedup();
+        assert_eq!(all.len(), n, "two candidates of seeds 1-30 share a seed");
+    }
+
+    #[test]
+    fn a_robots_motor_and_sensor_noise_are_not_another_robots() {
+        // The arithmetic this replaced seeded robot s's motor noise with 2s + 1, which was also
+        // another part's seed (robot 5's motor noise drew what training seed 0's light samples,
+        // 3s + 11, drew). Now each is a named stream of the robot's own seed.
+        use rand::RngExt;
+        use tth_core::rng::stream;
+        let mut firsts: Vec<u64> = (0..50u64)
+            .flat_map(|s| [ROBOT_MOTOR_ID, ROBOT_SENSOR_ID].map(|id| stream(s, id).random()))
+            .collect();
+        let n = firsts.len();
+        firsts.sort_unstable();
+        firsts.dedup();
+        assert_eq!(firsts.len(), n);
     }
 }
