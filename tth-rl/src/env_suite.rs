@@ -47,9 +47,13 @@ fn action_count(env: &dyn Environment) -> usize {
 /// What one episode showed: the first observation, then each step's observation and outcome.
 type Run = (Vec<f64>, Vec<(Vec<f64>, Outcome)>);
 
-/// Plays one episode with random actions from `actions_seed`, checking spaces and invalid
-/// actions on the way.
-fn play(env: &mut dyn Environment, episode: Episode, actions_seed: u64) -> Run {
+/// The stream of an episode's seed the suite draws its actions from: an id no environment
+/// of the workspace uses for its own draws, so the actions are not the environment's noise.
+const SUITE_ACTIONS_STREAM: u64 = 0x5eed;
+
+/// Plays one episode with random actions from [`SUITE_ACTIONS_STREAM`] of its seed, checking
+/// spaces and invalid actions on the way.
+fn play(env: &mut dyn Environment, episode: Episode) -> Run {
     let n = action_count(env);
     let space = env.observation_space();
     let mut observation = vec![f64::NAN; space.size()];
@@ -60,8 +64,7 @@ fn play(env: &mut dyn Environment, episode: Episode, actions_seed: u64) -> Run {
         "reset({episode:?}) gave {observation:?}, outside {space:?}"
     );
     let first = observation.clone();
-    // The action sequence's own seed: its stream 0 draws the actions.
-    let mut rng = tth_core::rng::stream(actions_seed, 0);
+    let mut rng = tth_core::rng::stream(episode.seed, SUITE_ACTIONS_STREAM);
     let mut steps = Vec::new();
     for step in 0..SUITE_MAX_STEPS {
         for bad in [n, n + 7] {
@@ -126,14 +129,14 @@ pub fn check_environment<E: Environment>(factory: impl Fn() -> E, seeds: &[u64])
             let episode = Episode { seed, start };
             let mut a = factory();
             let mut b = factory();
-            let run_a = play(&mut a, episode, seed ^ 0x5eed);
-            let run_b = play(&mut b, episode, seed ^ 0x5eed);
+            let run_a = play(&mut a, episode);
+            let run_b = play(&mut b, episode);
             assert_eq!(
                 run_a, run_b,
                 "{episode:?}: two runs with the same episode differ"
             );
             // The same instance, reset again, must replay the episode too.
-            let again = play(&mut a, episode, seed ^ 0x5eed);
+            let again = play(&mut a, episode);
             assert_eq!(
                 run_a, again,
                 "{episode:?}: a reset with the same episode does not replay"
