@@ -29,9 +29,14 @@
 //! | a run's seed | `tth_rl::phases::streams` (1-4), `tth_rl::midlife` (5) | `tth-rl` |
 //! | an episode's seed | `tth_rl::rollout::TIE_STREAM`, the environments' own | `tth-rl`, adapters |
 //! | a maze family's seed | `tth_maze::family::streams` | `tth-maze` |
-//! | a simulated robot's seed, a perception training seed | `tth_khepera::streams` | `tth-khepera` |
+//! | a simulated robot's seed, a perception training seed | `tth_khepera::streams` (`0x4b0000` up) | `tth-khepera` |
 //! | a small network's seed | `tth_nets::streams` | `tth-nets` |
 //! | a sequence run's seed | `tth_sequences::benchmark::streams` | `tth-sequences` |
+//!
+//! One seed may feed several of these (a paper run's seed trains its perception, runs its
+//! imitation and its phases; an episode's seed drives a robot and breaks the rollout's ties):
+//! the ids of such streams are apart (`tth-khepera`'s test
+//! `no_id_is_another_crates_for_the_same_seed` checks its own against the others).
 //!
 //! Stream 0 of a seed draws exactly what a generator seeded with that seed alone draws, so a
 //! stream the user's seed feeds directly keeps its draws when it is named stream 0.

@@ -29,9 +29,9 @@ fn the_shipped_senses_meet_their_held_out_figures() {
     let r = SavedSenses::from_json(SHIPPED).unwrap().report;
     assert!(r.light_accuracy >= 0.99, "{r:?}");
     assert!((100.0 * r.light_accuracy - 100.0).abs() < 0.05, "{r:?}");
-    assert!((r.distance_mean_error_mm - 1.4).abs() < 0.05, "{r:?}");
-    assert!((r.distance_max_error_mm - 31.0).abs() < 0.05, "{r:?}");
-    assert_eq!((r.departures, r.false_detections), (153, 0), "{r:?}");
+    assert!((r.distance_mean_error_mm - 1.3).abs() < 0.05, "{r:?}");
+    assert!((r.distance_max_error_mm - 28.4).abs() < 0.05, "{r:?}");
+    assert_eq!((r.departures, r.false_detections), (137, 0), "{r:?}");
     assert!(
         r.turn_recall >= 0.98 && (r.turn_recall - 1.0).abs() < 1e-12,
         "{r:?}"

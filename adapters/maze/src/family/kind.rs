@@ -149,7 +149,6 @@ impl Recipe {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rand::SeedableRng;
 
     #[test]
     fn names_round_trip_and_crossing_mazes_are_mostly_crossings() {

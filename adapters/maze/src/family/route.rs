@@ -251,7 +251,6 @@ pub fn retrace(sketch: &Sketch) -> Option<Route> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rand::SeedableRng;
 
     #[test]
     fn a_route_has_the_decisions_asked_for_and_a_dead_end_at_each_end() {
