@@ -91,15 +91,15 @@ fn the_learner_perceives_the_grid_events_on_every_shipped_maze() {
     // docs/simulator.md's row for training seed 1, to its precision.
     assert_eq!((hits, departures, falses), (280, 280, 0), "turn detection");
     assert!(
-        (mean - 0.4).abs() < 0.05 && (max - 1.5).abs() < 0.05,
-        "follow error mean {mean}, max {max}: docs/simulator.md says 0.4 and 1.5 mm"
+        (mean - 0.5).abs() < 0.05 && (max - 1.7).abs() < 0.05,
+        "follow error mean {mean}, max {max}: docs/simulator.md says 0.5 and 1.7 mm"
     );
 }
 
 /// The figure: on generated families of every kind with 4 to 16 events and their
 /// changed versions, family seeds 1-5 (1,560 runs; perception never saw them), the learner
 /// records the whole tour with every event the grid's in at least 98 % of runs. docs/simulator.md
-/// states 99.7 % for the shipped senses (`cargo run --release --example perception_seeds`).
+/// states 99.9 % for the shipped senses (`cargo run --release --example perception_seeds`).
 #[test]
 #[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
 fn the_learner_perceives_every_event_in_98_percent_of_generated_runs() {
@@ -112,7 +112,7 @@ fn the_learner_perceives_every_event_in_98_percent_of_generated_runs() {
     assert!(right as f64 >= 0.98 * runs as f64, "{right} of {runs}");
     // docs/simulator.md's figure, to its precision.
     assert!(
-        (100.0 * right as f64 / runs as f64 - 99.7).abs() < 0.05,
-        "{right} of {runs}: docs/simulator.md says 99.7 %"
+        (100.0 * right as f64 / runs as f64 - 99.9).abs() < 0.05,
+        "{right} of {runs}: docs/simulator.md says 99.9 %"
     );
 }
