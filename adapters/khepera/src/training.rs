@@ -7,7 +7,7 @@ use super::detector::{TURN_CLASSES, TURN_INPUTS, TurnDetector, departure_class};
 use super::imitation::{ImitationConfig, ImitationRun, LabelledSequence, Sensing, run_imitation};
 use super::light::{LightClassifier, LightPose, light_samples};
 use super::senses::{SavedSenses, Senses, SensesReport};
-use super::streams::training as streams;
+use super::streams::perception as streams;
 use super::teacher::Departure;
 use super::world::SimConfig;
 use rand::RngExt;

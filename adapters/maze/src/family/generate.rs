@@ -159,3 +159,26 @@ pub fn generate_family(kind: Kind, events: usize, seed: u64) -> Result<Family, G
     }
     Err(GenError::NoLayout { kind, events, seed })
 }
+
+// The streams' test lives here, with the family sizes it ranges over: `streams` stays a leaf
+// that imports nothing of this module.
+#[cfg(test)]
+mod tests {
+    use super::super::streams::{family, sequence};
+    use super::{Kind, MAX_EVENTS, MIN_EVENTS};
+
+    #[test]
+    fn every_family_and_sequence_stream_is_its_own() {
+        let mut ids = Vec::new();
+        for kind in Kind::ALL {
+            for events in MIN_EVENTS..=MAX_EVENTS {
+                ids.push(family(kind, events));
+                ids.extend((0..8).map(|a| sequence(kind, events, a)));
+            }
+        }
+        let n = ids.len();
+        ids.sort_unstable();
+        ids.dedup();
+        assert_eq!(ids.len(), n);
+    }
+}

@@ -26,24 +26,3 @@ pub fn family(kind: Kind, events: usize) -> u64 {
 pub fn sequence(kind: Kind, events: usize, attempt: u64) -> u64 {
     SEQUENCE_BASE + kind_and_size(kind, events) + attempt * ATTEMPT_STRIDE
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::family::generate::{MAX_EVENTS, MIN_EVENTS};
-
-    #[test]
-    fn every_family_and_sequence_stream_is_its_own() {
-        let mut ids = Vec::new();
-        for kind in Kind::ALL {
-            for events in MIN_EVENTS..=MAX_EVENTS {
-                ids.push(family(kind, events));
-                ids.extend((0..8).map(|a| sequence(kind, events, a)));
-            }
-        }
-        let n = ids.len();
-        ids.sort_unstable();
-        ids.dedup();
-        assert_eq!(ids.len(), n);
-    }
-}
