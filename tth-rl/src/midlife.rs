@@ -81,9 +81,6 @@ pub fn unchanged(before: &Rollout, after: &Rollout) -> std::result::Result<(), S
                 b.action, a.action
             ));
         }
-        let same_bits = |x: &[f64], y: &[f64]| {
-            x.len() == y.len() && x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits())
-        };
         if !same_bits(&b.input, &a.input) {
             return Err(format!("t={at}: another observation"));
         }
@@ -102,6 +99,20 @@ pub fn unchanged(before: &Rollout, after: &Rollout) -> std::result::Result<(), S
             return Err(format!("t={at}: another reward"));
         }
     }
+    same_length_and_end(before, after)
+}
+
+/// Whether two float slices are the same to the bit (a mid-life addition's check).
+pub(crate) fn same_bits(x: &[f64], y: &[f64]) -> bool {
+    x.len() == y.len() && x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits())
+}
+
+/// The part of a mid-life addition's check after the decisions: as many of them, and the
+/// path ending the same way.
+pub(crate) fn same_length_and_end(
+    before: &Rollout,
+    after: &Rollout,
+) -> std::result::Result<(), String> {
     if before.rows.len() != after.rows.len() {
         return Err(format!(
             "{} decisions before, {} after",

@@ -20,6 +20,7 @@
 use crate::continual::ContinualLearner;
 use crate::env::{Environment, Episode};
 use crate::error::{Result, RlError};
+use crate::midlife::{same_bits, same_length_and_end};
 use crate::record::TrialEnd;
 use crate::replay::{Experience, StoredTrial};
 use crate::rollout::Rollout;
@@ -93,9 +94,6 @@ pub fn stored_path(path: &Rollout) -> StoredTrial {
 /// observation) makes the decisions of `before`, with the old columns and every utility the
 /// same to the bit; `Err` names the first difference.
 pub fn unchanged_inputs(before: &Rollout, after: &Rollout) -> std::result::Result<(), String> {
-    let same_bits = |x: &[f64], y: &[f64]| {
-        x.len() == y.len() && x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits())
-    };
     for (t, (b, a)) in before.rows.iter().zip(&after.rows).enumerate() {
         let at = t + 1;
         if b.action != a.action {
@@ -115,17 +113,7 @@ pub fn unchanged_inputs(before: &Rollout, after: &Rollout) -> std::result::Resul
             return Err(format!("t={at}: another reward"));
         }
     }
-    if before.rows.len() != after.rows.len() {
-        return Err(format!(
-            "{} decisions before, {} after",
-            before.rows.len(),
-            after.rows.len()
-        ));
-    }
-    if before.solved != after.solved || before.end != after.end {
-        return Err("the path ends otherwise".into());
-    }
-    Ok(())
+    same_length_and_end(before, after)
 }
 
 /// What adding a sensation in mid-life did.

@@ -6,23 +6,26 @@ use tth_khepera::streams::{
     self as ids, ROBOT_MOTOR as ROBOT_MOTOR_ID, ROBOT_SENSOR as ROBOT_SENSOR_ID,
 };
 
+/// Every stream of a perception training seed.
+const PERCEPTION: [u64; 13] = [
+    TRAINING_MAZES,
+    VALIDATION_MAZES,
+    TEST_MAZES,
+    DISTANCE_RUNS,
+    FOLLOW_RUNS,
+    TEST_POSE_RUNS,
+    VALIDATION_RUNS,
+    HELD_OUT_RUNS,
+    LIGHT_TRAINING_SAMPLES,
+    LIGHT_TEST_SAMPLES,
+    LIGHT_NET,
+    DISTANCE_NET,
+    DETECTOR_CANDIDATES,
+];
+
 #[test]
 fn the_training_streams_are_distinct() {
-    let mut ids = vec![
-        TRAINING_MAZES,
-        VALIDATION_MAZES,
-        TEST_MAZES,
-        DISTANCE_RUNS,
-        FOLLOW_RUNS,
-        TEST_POSE_RUNS,
-        VALIDATION_RUNS,
-        HELD_OUT_RUNS,
-        LIGHT_TRAINING_SAMPLES,
-        LIGHT_TEST_SAMPLES,
-        LIGHT_NET,
-        DISTANCE_NET,
-        DETECTOR_CANDIDATES,
-    ];
+    let mut ids = PERCEPTION.to_vec();
     let n = ids.len();
     ids.sort_unstable();
     ids.dedup();
@@ -49,24 +52,8 @@ fn no_id_is_another_crates_for_the_same_seed() {
             theirs.extend((0..8).map(|a| maze::sequence(kind, events, a)));
         }
     }
-    let ours = [
-        ids::ROBOT_MOTOR,
-        ids::ROBOT_SENSOR,
-        ids::IMITATION_ROBOTS,
-        TRAINING_MAZES,
-        VALIDATION_MAZES,
-        TEST_MAZES,
-        DISTANCE_RUNS,
-        FOLLOW_RUNS,
-        TEST_POSE_RUNS,
-        VALIDATION_RUNS,
-        HELD_OUT_RUNS,
-        LIGHT_TRAINING_SAMPLES,
-        LIGHT_TEST_SAMPLES,
-        LIGHT_NET,
-        DISTANCE_NET,
-        DETECTOR_CANDIDATES,
-    ];
+    let mut ours = vec![ids::ROBOT_MOTOR, ids::ROBOT_SENSOR, ids::IMITATION_ROBOTS];
+    ours.extend(PERCEPTION);
     for id in ours {
         assert!(
             !theirs.contains(&id),
