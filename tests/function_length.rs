@@ -1,10 +1,13 @@
-//! No function of the binary (`src/`) is longer than 80 lines.
+//! No function in the `src/` of any workspace crate (the binary's and every library's) is
+//! longer than 80 lines.
 //!
-//! The binary's commands are split into a typed request, a run and a rendering; a function
-//! that grows past a screen is the sign that two of those have merged again. A small scanner
-//! rather than a lint: every `fn` item in `src/**/*.rs` is measured from the line of its `fn`
-//! to the line of its closing brace (its doc comment not counted), after comments, string and
-//! character literals are blanked so that their braces do not count.
+//! The binary's commands are split into a typed request, a run and a rendering, and the
+//! libraries' long procedures into named steps; a function that grows past a screen is the
+//! sign that two of those have merged again. A small scanner rather than a lint: every `fn`
+//! item in `src/**/*.rs` is measured from the line of its `fn` to the line of its closing
+//! brace (its doc comment not counted), after comments, string and character literals are
+//! blanked so that their braces do not count. Tests, examples and benchmarks outside `src/`
+//! (the benchmarks' package has none) are not measured.
 
 #[path = "support/source.rs"]
 mod source;
@@ -17,31 +20,55 @@ use std::path::Path;
 const MAX_LINES: usize = 80;
 
 #[test]
-fn no_function_in_src_is_longer_than_80_lines() {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    let files = rust_files(&src);
-    assert!(files.len() > 20, "only {} files found in src/", files.len());
+fn no_function_in_any_src_is_longer_than_80_lines() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut crates = vec![".".to_string()];
+    crates.extend(members(root));
+    let mut files_seen = 0;
     let mut measured = 0;
     let mut long = Vec::new();
-    for file in &files {
-        let text = fs::read_to_string(file).expect("a readable source file");
-        for f in functions(&text) {
-            measured += 1;
-            if f.lines > MAX_LINES {
-                let shown = file.strip_prefix(&src).unwrap_or(file).display();
-                long.push(format!(
-                    "src/{shown}:{}: fn {} has {} lines",
-                    f.line, f.name, f.lines
-                ));
+    for name in &crates {
+        let src = root.join(name).join("src");
+        if !src.is_dir() {
+            // The benchmarks' package keeps its fixtures beside the benches, not in a src/.
+            continue;
+        }
+        let files = rust_files(&src);
+        files_seen += files.len();
+        for file in &files {
+            let text = fs::read_to_string(file).expect("a readable source file");
+            for f in functions(&text) {
+                measured += 1;
+                if f.lines > MAX_LINES {
+                    let shown = file.strip_prefix(root).unwrap_or(file).display();
+                    long.push(format!(
+                        "{shown}:{}: fn {} has {} lines",
+                        f.line, f.name, f.lines
+                    ));
+                }
             }
         }
     }
-    assert!(measured > 100, "only {measured} functions found in src/");
+    assert!(crates.len() > 10, "only {} crates found", crates.len());
+    assert!(files_seen > 200, "only {files_seen} files found");
+    assert!(measured > 1000, "only {measured} functions found");
     assert!(
         long.is_empty(),
         "functions over {MAX_LINES} lines (split them):\n{}",
         long.join("\n")
     );
+}
+
+/// The workspace's members, from the root manifest's `members = [...]`.
+fn members(root: &Path) -> Vec<String> {
+    let manifest = fs::read_to_string(root.join("Cargo.toml")).expect("the root manifest");
+    let start = manifest.find("members").expect("a workspace");
+    let list = &manifest[start..];
+    let list = &list[list.find('[').unwrap() + 1..list.find(']').unwrap()];
+    list.split(',')
+        .map(|m| m.trim().trim_matches('"').to_string())
+        .filter(|m| !m.is_empty())
+        .collect()
 }
 
 /// The scanner measures what it is for: signatures with braces and semicolons in their

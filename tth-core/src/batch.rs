@@ -203,6 +203,18 @@ impl Tth {
         inputs: MatRef<'_, f64>,
     ) -> Result<MatRef<'s, f64>> {
         self.check_batch(state)?;
+        let next = self.load_batch_inputs(state, inputs)?;
+        state.head = next;
+        std::mem::swap(&mut state.act, &mut state.prev);
+        self.batch_forward(state);
+        self.batch_outputs(state);
+        Ok(state.outputs())
+    }
+
+    /// Writes `inputs` (and the bias) into the history's oldest block, which no learn step
+    /// needs any more, and returns that block's slot; the head is left where it is, so that
+    /// on an error (a shape, an input not finite) no stream has moved.
+    fn load_batch_inputs(&self, state: &mut BatchState, inputs: MatRef<'_, f64>) -> Result<usize> {
         let (n, b, ni) = (self.input_width(), state.streams, self.inputs());
         if inputs.nrows() != ni || inputs.ncols() != b {
             return Err(TthError::StateShape(format!(
@@ -211,8 +223,6 @@ impl Tth {
                 inputs.ncols(),
             )));
         }
-        // Into the oldest block, which no learn step needs any more; the head moves only once
-        // the inputs are known to be finite.
         let next = if state.head + 1 == state.slots {
             0
         } else {
@@ -227,9 +237,8 @@ impl Tth {
             }
             None => MatMut::from_row_major_slice_mut(&mut block[..ni * b], ni, b).copy_from(inputs),
         }
-        let arch = Arch::new();
         let given = &block[..ni * b];
-        if !arch.dispatch(AllFinite(given)) {
+        if !Arch::new().dispatch(AllFinite(given)) {
             let at = given.iter().position(|v| !v.is_finite()).unwrap_or(0);
             return Err(TthError::NonFinite {
                 what: "batch input",
@@ -240,9 +249,15 @@ impl Tth {
         if let Some(bias) = self.config.bias {
             block[ni * b..].fill(bias);
         }
-        state.head = next;
-        std::mem::swap(&mut state.act, &mut state.prev);
-        let x = &state.history[next * n * b..(next + 1) * n * b];
+        Ok(next)
+    }
+
+    /// The units' activations of every stream from the inputs at the head: the dense part
+    /// (faer's product for large networks), then the high-level units' corrections.
+    fn batch_forward(&self, state: &mut BatchState) {
+        let (n, b, head) = (self.input_width(), state.streams, state.head);
+        let arch = Arch::new();
+        let x = &state.history[head * n * b..(head + 1) * n * b];
         if self.use_faer() {
             faer::linalg::matmul::matmul(
                 MatMut::from_row_major_slice_mut(&mut state.act, self.node_count(), b),
@@ -267,33 +282,39 @@ impl Tth {
             act: &mut state.act,
             streams: b,
         });
+    }
+
+    /// The outputs of every stream: read in place from the activations when the output units
+    /// are the first rows and linear, else copied out (and through the softmax).
+    fn batch_outputs(&self, state: &mut BatchState) {
+        let b = state.streams;
         state.outputs_in_act = self.config.output == OutputLayer::Linear
             && self
                 .output_rows
                 .iter()
                 .enumerate()
                 .all(|(k, &row)| row as usize == k);
-        if !state.outputs_in_act {
-            for (o, &row) in self.output_rows.iter().enumerate() {
-                let row = row as usize;
-                state.out[o * b..(o + 1) * b].copy_from_slice(&state.act[row * b..(row + 1) * b]);
-            }
-            if self.config.output == OutputLayer::Softmax {
-                // Stream by stream: a stream's outputs are a column, `b` apart.
-                let o = self.outputs();
-                for k in 0..b {
-                    let scratch = &mut state.scratch_out;
-                    for (c, v) in scratch.iter_mut().enumerate() {
-                        *v = state.out[c * b + k];
-                    }
-                    softmax_in_place(scratch);
-                    for (c, &v) in scratch[..o].iter().enumerate() {
-                        state.out[c * b + k] = v;
-                    }
+        if state.outputs_in_act {
+            return;
+        }
+        for (o, &row) in self.output_rows.iter().enumerate() {
+            let row = row as usize;
+            state.out[o * b..(o + 1) * b].copy_from_slice(&state.act[row * b..(row + 1) * b]);
+        }
+        if self.config.output == OutputLayer::Softmax {
+            // Stream by stream: a stream's outputs are a column, `b` apart.
+            let o = self.outputs();
+            for k in 0..b {
+                let scratch = &mut state.scratch_out;
+                for (c, v) in scratch.iter_mut().enumerate() {
+                    *v = state.out[c * b + k];
+                }
+                softmax_in_place(scratch);
+                for (c, &v) in scratch[..o].iter().enumerate() {
+                    state.out[c * b + k] = v;
                 }
             }
         }
-        Ok(state.outputs())
     }
 
     /// Learns the last batched step's outputs towards `targets` (one column per stream, one
@@ -311,12 +332,24 @@ impl Tth {
         targets: MatRef<'_, f64>,
     ) -> Result<LearnOutcome> {
         self.check_batch(state)?;
-        let (m, n, b, o) = (
-            self.node_count(),
-            self.input_width(),
-            state.streams,
-            self.outputs(),
-        );
+        let (m, b) = (self.node_count(), state.streams);
+        self.check_batch_targets(targets, b)?;
+        let heights = self.group_by_height(state);
+        self.batch_errors(state, targets);
+        self.batch_changes(state, heights);
+        let finite = self.update_weights_batch(state, 1.0 / b as f64);
+        let outcome = self.finish_learn(finite, None)?;
+        if outcome.created > 0 {
+            state.fit(self);
+        }
+        debug_assert_eq!(state.units, m + outcome.created);
+        Ok(outcome)
+    }
+
+    /// Refuses targets of the wrong shape or not finite, and normalised steps (they are per
+    /// stream), before anything moves.
+    fn check_batch_targets(&self, targets: MatRef<'_, f64>, b: usize) -> Result<()> {
+        let o = self.outputs();
         if targets.nrows() != o || targets.ncols() != b {
             return Err(TthError::StateShape(format!(
                 "targets are {}x{}, expected {o}x{b}",
@@ -343,9 +376,13 @@ impl Tth {
                     .into(),
             });
         }
-        // Units grouped by height (a counting sort: heights are small), stable in row order.
+        Ok(())
+    }
+
+    /// Units grouped by height (a counting sort: heights are small), stable in row order:
+    /// each unit's position in the error rows. Returns the number of heights.
+    fn group_by_height(&self, st: &mut BatchState) -> usize {
         let heights = self.max_height() + 1;
-        let st = &mut *state;
         st.group_start[..=heights].fill(0);
         for node in &self.nodes {
             st.group_start[node.height as usize + 1] += 1;
@@ -359,7 +396,13 @@ impl Tth {
             *p = st.cursor[h];
             st.cursor[h] += 1;
         }
-        // The errors: outputs first, then each high-level unit from the unit it feeds.
+        heights
+    }
+
+    /// The errors of every stream: outputs first, then each high-level unit from the unit it
+    /// feeds.
+    fn batch_errors(&self, st: &mut BatchState, targets: MatRef<'_, f64>) {
+        let (n, b, o) = (self.input_width(), st.streams, self.outputs());
         let outputs = if st.outputs_in_act {
             &st.act[..o * b]
         } else {
@@ -388,7 +431,13 @@ impl Tth {
                 row: &mut high[..b],
             });
         }
-        // Each height's changes: its units' errors times the inputs of that many steps ago.
+    }
+
+    /// Each height's changes: its units' errors times the inputs of that many steps ago
+    /// (which inputs were active, and which units have an error, for the update).
+    fn batch_changes(&self, st: &mut BatchState, heights: usize) {
+        let (n, b) = (self.input_width(), st.streams);
+        let size = n * b;
         for h in 0..heights {
             let (start, end) = (st.group_start[h], st.group_start[h + 1]);
             let s = (st.head + st.slots - h) % st.slots;
@@ -411,13 +460,6 @@ impl Tth {
         for (e, &p) in st.has_error.iter_mut().zip(&st.position) {
             *e = st.delta[p * b..(p + 1) * b].iter().any(|&d| d != 0.0);
         }
-        let finite = self.update_weights_batch(st, 1.0 / b as f64);
-        let outcome = self.finish_learn(finite, None)?;
-        if outcome.created > 0 {
-            state.fit(self);
-        }
-        debug_assert_eq!(state.units, m + outcome.created);
-        Ok(outcome)
     }
 
     /// `w += eta * dw` with `dw` the summed changes times `scale`, and the growth statistics of

@@ -228,8 +228,16 @@ impl TthConfig {
         Ok(config)
     }
 
-    /// Checks every parameter's range.
+    /// Checks every parameter's range (in this order: the shape and step, the growth, the
+    /// memory and the initial weights; the first one wrong is the error).
     pub fn validate(&self) -> Result<()> {
+        self.validate_shape()?;
+        self.validate_growth()?;
+        self.validate_memory()
+    }
+
+    /// The widths, the weights they make, the bias and the learning rate.
+    fn validate_shape(&self) -> Result<()> {
         for (field, width) in [("inputs", self.inputs), ("outputs", self.outputs)] {
             if width == 0 {
                 return Err(invalid(field, "must be at least 1"));
@@ -259,7 +267,11 @@ impl TthConfig {
         {
             return Err(invalid("bias", format!("must be finite, got {b}")));
         }
-        positive_finite("learning_rate", self.learning_rate)?;
+        positive_finite("learning_rate", self.learning_rate)
+    }
+
+    /// The growth's smoothing, its rule's thresholds and its caps.
+    fn validate_growth(&self) -> Result<()> {
         let g = &self.growth;
         if !(g.sigma.is_finite() && g.sigma > 0.0 && g.sigma <= 1.0) {
             return Err(invalid(
@@ -300,6 +312,11 @@ impl TthConfig {
                 format!("must be at most {}", Self::MAX_UNITS),
             ));
         }
+        Ok(())
+    }
+
+    /// The longest lag (with the clock that moves the memory) and the initial weights' range.
+    fn validate_memory(&self) -> Result<()> {
         if self.max_lag > 1024 {
             return Err(invalid("max_lag", "must be at most 1024"));
         }

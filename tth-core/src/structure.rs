@@ -108,10 +108,17 @@ impl Tth {
     fn rebuild(&mut self, rows: Vec<RowSource>, new_col: Option<usize>) {
         let old_width = self.input_width();
         let width = old_width + usize::from(new_col.is_some());
-        let col_of = |j: u32| match new_col {
-            Some(c) if j as usize >= c => j + 1,
-            _ => j,
-        };
+        let (nodes, new_outputs) = self.moved_nodes(&rows, new_col);
+        self.carry_tables(&rows, old_width, width, new_col);
+        self.nodes = nodes;
+        self.index_units(width, new_outputs);
+        self.reset_step_tables(new_col);
+    }
+
+    /// The units of the new rows (an old unit's link pointing at its parent's new row and
+    /// its input's new column; a new output numbered after the others), and the new number
+    /// of outputs.
+    fn moved_nodes(&self, rows: &[RowSource], new_col: Option<usize>) -> (Vec<Node>, u32) {
         let mut row_of = vec![NO_UNIT; self.nodes.len()];
         for (new, src) in rows.iter().enumerate() {
             if let RowSource::Old(old) = *src {
@@ -127,7 +134,7 @@ impl Tth {
                     let mut node = self.nodes[old];
                     if let NodeKind::HighLevel { link } = &mut node.kind {
                         link.to = NodeId(row_of[link.to.0 as usize]);
-                        link.from = InputId(col_of(link.from.0));
+                        link.from = InputId(shifted(link.from.0, new_col));
                         debug_assert!(link.to.0 != NO_UNIT, "a unit kept without its parent");
                     }
                     node
@@ -143,12 +150,24 @@ impl Tth {
                 }
             })
             .collect();
+        (nodes, new_outputs)
+    }
+
+    /// The weights, their statistics, the pending changes and the activations carried to the
+    /// new rows and columns (zero where new).
+    fn carry_tables(
+        &mut self,
+        rows: &[RowSource],
+        old_width: usize,
+        width: usize,
+        new_col: Option<usize>,
+    ) {
         let remap = |m: &Matrix| {
             let mut out = Matrix::zeros(rows.len(), width);
             for (new, src) in rows.iter().enumerate() {
                 if let RowSource::Old(old) = *src {
                     for j in 0..old_width {
-                        *out.get_mut(new, col_of(j as u32) as usize) = m.get(old, j);
+                        *out.get_mut(new, shifted(j as u32, new_col) as usize) = m.get(old, j);
                     }
                 }
             }
@@ -168,7 +187,10 @@ impl Tth {
         };
         self.act = carry(&self.act);
         self.prev = carry(&self.prev);
-        self.nodes = nodes;
+    }
+
+    /// The output rows and the modifier tables, found again from the units.
+    fn index_units(&mut self, width: usize, new_outputs: u32) {
         self.modifiers.clear();
         self.modifier_of = vec![NO_UNIT; self.nodes.len() * width];
         self.output_rows = vec![0; new_outputs as usize];
@@ -186,6 +208,11 @@ impl Tth {
                 }
             }
         }
+    }
+
+    /// The outputs, the per-unit tables of a step and the input history sized for the new
+    /// units (a new input column inserted into the history too).
+    fn reset_step_tables(&mut self, new_col: Option<usize>) {
         self.out = self
             .output_rows
             .iter()
@@ -206,6 +233,14 @@ impl Tth {
     /// and changed through its methods always passes; a decoded checkpoint is checked with this
     /// before use, so a damaged one is refused instead of panicking later.
     pub(crate) fn check_shape(&self) -> std::result::Result<(), String> {
+        self.check_table_sizes()?;
+        self.check_units()?;
+        self.check_finite_state()
+    }
+
+    /// Every table has as many entries as there are units, columns and outputs, and the
+    /// history is deep enough for the units.
+    fn check_table_sizes(&self) -> std::result::Result<(), String> {
         let (rows, width) = (self.nodes.len(), self.config.input_width());
         let same = |what: &str, got: usize, want: usize| {
             if got == want {
@@ -252,6 +287,20 @@ impl Tth {
                 self.history.depth()
             ));
         }
+        Ok(())
+    }
+
+    /// The output rows point at outputs, every high-level unit sits one above the unit it
+    /// feeds on a weight that exists, and the modifier tables list each exactly once.
+    fn check_units(&self) -> std::result::Result<(), String> {
+        let (rows, width) = (self.nodes.len(), self.config.input_width());
+        let same = |what: &str, got: usize, want: usize| {
+            if got == want {
+                Ok(())
+            } else {
+                Err(format!("{what} has {got} entries, expected {want}"))
+            }
+        };
         for (k, &r) in self.output_rows.iter().enumerate() {
             match self.nodes.get(r as usize).map(|n| n.kind) {
                 Some(NodeKind::Output { index }) if index as usize == k => {}
@@ -291,8 +340,7 @@ impl Tth {
         same("modifiers", self.modifiers.len(), seen)?;
         same("output units", rows - seen, self.config.outputs)?;
         let marked = self.modifier_of.iter().filter(|&&m| m != NO_UNIT).count();
-        same("marked weights", marked, seen)?;
-        self.check_finite_state()
+        same("marked weights", marked, seen)
     }
 
     /// Every number of the state is finite: a NaN or infinite weight, statistic or activation
@@ -322,6 +370,14 @@ impl Tth {
             }
         }
         Ok(())
+    }
+}
+
+/// Where input column `j` lands when a column is inserted at `new_col`.
+fn shifted(j: u32, new_col: Option<usize>) -> u32 {
+    match new_col {
+        Some(c) if j as usize >= c => j + 1,
+        _ => j,
     }
 }
 

@@ -3,7 +3,7 @@
 //! between calls (epochs done, when units were made) lives in a [`TrainState`] the caller owns,
 //! so a run can be checkpointed and resumed.
 
-use crate::data::Dataset;
+use crate::data::{Dataset, Step};
 use crate::error::{Result, TthError};
 use crate::growth::GrowthEvent;
 use crate::network::Tth;
@@ -414,35 +414,7 @@ impl SupervisedTrainer {
             let mut training_sse = 0.0;
             for (s, seq) in data.sequences.iter().enumerate() {
                 at.sequence = s;
-                if self.config.stream == StreamMode::ResetPerSequence {
-                    net.reset();
-                }
-                let mut learned = 0usize;
-                for (t, step) in seq.iter().enumerate() {
-                    at.step = t;
-                    let here = || place(Some(epoch), s, t);
-                    let out = net.step(&step.input)?;
-                    check_bounded(out, step.target.as_deref(), bound, here)?;
-                    if let Some(target) = &step.target {
-                        training_sse += out
-                            .iter()
-                            .zip(target)
-                            .map(|(o, t)| (t - o).powi(2))
-                            .sum::<f64>();
-                        net.learn_targets(target).map_err(|e| locate(e, here))?;
-                        learned += 1;
-                    }
-                }
-                let here = || place(Some(epoch), s, seq.len().saturating_sub(1));
-                match self.config.update {
-                    UpdateMode::Online => {}
-                    UpdateMode::PerSequence => {
-                        net.apply_deferred(1.0).map_err(|e| locate(e, here))?
-                    }
-                    UpdateMode::PerSequenceMean => net
-                        .apply_deferred(1.0 / learned.max(1) as f64)
-                        .map_err(|e| locate(e, here))?,
-                }
+                self.train_sequence(net, seq, (epoch, s), bound, at, &mut training_sse)?;
             }
             if deferred {
                 net.learn_online()?;
@@ -468,6 +440,48 @@ impl SupervisedTrainer {
             };
             on_epoch(&record);
             state.history.push(record);
+        }
+        Ok(())
+    }
+
+    /// One epoch's presentation of sequence `s` (`at` follows the step), its squared errors
+    /// added to `training_sse` step by step, and its deferred changes applied as the update
+    /// mode says.
+    fn train_sequence(
+        &self,
+        net: &mut Tth,
+        seq: &[Step],
+        (epoch, s): (u64, usize),
+        bound: f64,
+        at: &mut Position,
+        training_sse: &mut f64,
+    ) -> Result<()> {
+        if self.config.stream == StreamMode::ResetPerSequence {
+            net.reset();
+        }
+        let mut learned = 0usize;
+        for (t, step) in seq.iter().enumerate() {
+            at.step = t;
+            let here = || place(Some(epoch), s, t);
+            let out = net.step(&step.input)?;
+            check_bounded(out, step.target.as_deref(), bound, here)?;
+            if let Some(target) = &step.target {
+                *training_sse += out
+                    .iter()
+                    .zip(target)
+                    .map(|(o, t)| (t - o).powi(2))
+                    .sum::<f64>();
+                net.learn_targets(target).map_err(|e| locate(e, here))?;
+                learned += 1;
+            }
+        }
+        let here = || place(Some(epoch), s, seq.len().saturating_sub(1));
+        match self.config.update {
+            UpdateMode::Online => {}
+            UpdateMode::PerSequence => net.apply_deferred(1.0).map_err(|e| locate(e, here))?,
+            UpdateMode::PerSequenceMean => net
+                .apply_deferred(1.0 / learned.max(1) as f64)
+                .map_err(|e| locate(e, here))?,
         }
         Ok(())
     }
