@@ -7,7 +7,7 @@
 //! The learner's senses are either trained networks ([`Senses`]) or, to collect training
 //! data on generated mazes, an oracle that reads the ground truth.
 
-use super::detector::{TurnFeatures, departure_class};
+use super::detector::{TurnFeatures, Watch, departure_class};
 use super::follower::{Event, FollowConfig, Follower, FollowerState, Percept};
 use super::light::LightPose;
 use super::run::driver_for;
@@ -134,76 +134,126 @@ pub fn run_imitation(
             .collect(),
         ..ImitationRun::default()
     };
-    let mut world = World::new(maze.clone(), sim.clone());
-    let (cx, cy) = maze.centre(maze.start);
-    let th = maze.heading.angle();
-    let half = cfg.follow.set_distance / 2.0;
-    let (c, s) = (th.cos(), th.sin());
-    let mut robot_seeds = tth_core::rng::stream(seed, IMITATION_ROBOTS);
-    let teacher_seed: u64 = robot_seeds.random();
-    let learner_seed: u64 = robot_seeds.random();
-    let t = world.add_robot(cx + half * c, cy + half * s, th, teacher_seed);
-    let l = world.add_robot(cx - half * c, cy - half * s, th, learner_seed);
-    world.robots[t].record = true;
-    world.robots[l].record = true;
-    let mut teacher = Teacher::new(
-        events.iter().map(|e| e.action).collect(),
-        driver_for(&world),
-        &sim.preset,
-        cfg.wait_radius,
-        cfg.pause_steps,
-    );
-    let mut learner = Follower::new(cfg.follow, driver_for(&world));
-    let mut watch = None;
-    let mut segment: LabelledSequence = Vec::new();
-    let dt = sim.control_dt;
-    let far = cfg.follow.far;
-    let mut features = TurnFeatures::default();
-    let mut stop_behind_teacher = false;
+    let mut tour = Tour::new(maze, sim, cfg, &events, seed);
     for step in 0..cfg.max_steps {
         out.steps = step;
-        let tr = world.read(t);
-        let (wl, wr) = teacher.tick(step, &world.robots[t], &tr, &sim.preset, dt);
-        world.set_wheels(t, wl, wr);
-        // Ground truth, for the record only.
-        let (tx, ty) = (world.robots[t].x, world.robots[t].y);
-        let (dx, dy) = (tx - world.robots[l].x, ty - world.robots[l].y);
-        let true_d = (dx * dx + dy * dy).sqrt();
-        let bearing = super::world::wrap(dy.atan2(dx) - world.robots[l].theta);
-        let in_sight = true_d < far && bearing.abs() < 25f64.to_radians();
-        let truth_d = if in_sight { true_d } else { far };
+        if tour.step(step, sensing, record, &mut out) {
+            break;
+        }
+    }
+    Some(tour.finish(record, out))
+}
+
+/// One imitation run under way: the two robots in their world, and what the loop keeps from
+/// one control step to the next.
+struct Tour<'a> {
+    maze: &'a Maze,
+    sim: &'a SimConfig,
+    cfg: &'a ImitationConfig,
+    world: World,
+    /// The teacher's and the learner's robots in the world.
+    t: usize,
+    l: usize,
+    teacher: Teacher,
+    learner: Follower,
+    watch: Option<Watch>,
+    /// The turn features of the stretch under way, with their labels (with `record`).
+    segment: LabelledSequence,
+    features: TurnFeatures,
+    stop_behind_teacher: bool,
+}
+
+/// The ground truth of one step, for the record only: where the teacher is, how far from
+/// the learner, and whether the learner could see it.
+struct Truth {
+    tx: f64,
+    ty: f64,
+    true_d: f64,
+    in_sight: bool,
+    /// The true distance while in sight, `far` otherwise.
+    truth_d: f64,
+}
+
+impl<'a> Tour<'a> {
+    /// The teacher half the set distance ahead of the start cell's centre and the learner
+    /// half behind, both facing the maze's heading, each seeded from the run's seed.
+    fn new(
+        maze: &'a Maze,
+        sim: &'a SimConfig,
+        cfg: &'a ImitationConfig,
+        events: &[tth_maze::GridEvent],
+        seed: u64,
+    ) -> Self {
+        let mut world = World::new(maze.clone(), sim.clone());
+        let (cx, cy) = maze.centre(maze.start);
+        let th = maze.heading.angle();
+        let half = cfg.follow.set_distance / 2.0;
+        let (c, s) = (th.cos(), th.sin());
+        let mut robot_seeds = tth_core::rng::stream(seed, IMITATION_ROBOTS);
+        let teacher_seed: u64 = robot_seeds.random();
+        let learner_seed: u64 = robot_seeds.random();
+        let t = world.add_robot(cx + half * c, cy + half * s, th, teacher_seed);
+        let l = world.add_robot(cx - half * c, cy - half * s, th, learner_seed);
+        world.robots[t].record = true;
+        world.robots[l].record = true;
+        let teacher = Teacher::new(
+            events.iter().map(|e| e.action).collect(),
+            driver_for(&world),
+            &sim.preset,
+            cfg.wait_radius,
+            cfg.pause_steps,
+        );
+        let learner = Follower::new(cfg.follow, driver_for(&world));
+        Tour {
+            maze,
+            sim,
+            cfg,
+            world,
+            t,
+            l,
+            teacher,
+            learner,
+            watch: None,
+            segment: Vec::new(),
+            features: TurnFeatures::default(),
+            stop_behind_teacher: false,
+        }
+    }
+
+    /// One control step of both robots (the training data recorded with `record`); true
+    /// once the learner is done behind a stopped teacher.
+    fn step(
+        &mut self,
+        step: usize,
+        sensing: Sensing<'_>,
+        record: bool,
+        out: &mut ImitationRun,
+    ) -> bool {
+        let (sim, cfg, t, l) = (self.sim, self.cfg, self.t, self.l);
+        let dt = sim.control_dt;
+        let tr = self.world.read(t);
+        let (wl, wr) = self
+            .teacher
+            .tick(step, &self.world.robots[t], &tr, &sim.preset, dt);
+        self.world.set_wheels(t, wl, wr);
+        let truth = self.truth();
         // What the learner perceives.
-        let readings = world.read(l);
-        let feats = features.next(&readings);
+        let readings = self.world.read(l);
+        let feats = self.features.next(&readings);
         if record {
-            segment.push((feats.clone(), departure_label(&teacher.departures, step)));
-            if learner.teacher_ahead() {
+            self.segment.push((
+                feats.clone(),
+                departure_label(&self.teacher.departures, step),
+            ));
+            if self.learner.teacher_ahead() {
                 out.distance_samples
-                    .push((distance_features(&readings), truth_d));
+                    .push((distance_features(&readings), truth.truth_d));
             }
         }
-        let (distance, departure, light) = match sensing {
-            Sensing::Trained(s) => {
-                let w = watch.get_or_insert_with(|| s.turns.watch());
-                (
-                    s.distance_mm(&readings),
-                    s.turns.observe(w, step, &feats),
-                    s.light.classify(&readings),
-                )
-            }
-            Sensing::Oracle { distance } => {
-                // The departure as the teacher made it, seen six steps after it moved off.
-                let d = teacher
-                    .departures
-                    .iter()
-                    .find(|d| d.visible == Some(step.wrapping_sub(6)))
-                    .map(|d| d.action);
-                let est = distance.map_or(truth_d, |net| estimate_distance(net, &readings));
-                (est, d, Sensation::NoLight)
-            }
-        };
-        if in_sight {
-            out.distance_pairs.push((distance, true_d));
+        let (distance, departure, light) =
+            self.perceive(sensing, step, &readings, &feats, truth.truth_d);
+        if truth.in_sight {
+            out.distance_pairs.push((distance, truth.true_d));
         }
         let seen = Percept {
             readings: &readings,
@@ -211,15 +261,93 @@ pub fn run_imitation(
             departure,
             light,
         };
-        let was_done = learner.state == FollowerState::Done;
-        let recorded = learner.events.len();
-        let ((wl, wr), fs) = learner.tick(step, &world.robots[l], seen, &sim.preset, dt);
-        world.set_wheels(l, wl, wr);
-        if record
-            && learner.events.len() > recorded
+        let was_done = self.learner.state == FollowerState::Done;
+        let recorded = self.learner.events.len();
+        let ((wl, wr), fs) = self
+            .learner
+            .tick(step, &self.world.robots[l], seen, &sim.preset, dt);
+        self.world.set_wheels(l, wl, wr);
+        if record {
+            self.record_light_pose(recorded, out);
+        }
+        if fs.standing_behind && self.teacher.state != TeacherState::Driving {
+            out.follow_errors
+                .push((truth.true_d - cfg.follow.set_distance).abs());
+        }
+        if !was_done && self.learner.state == FollowerState::Done {
+            self.stop_behind_teacher = self.stopped_behind_teacher(&truth);
+        }
+        if fs.new_stretch {
+            if record && !self.segment.is_empty() {
+                out.turn_sequences.push(std::mem::take(&mut self.segment));
+            }
+            if let (Sensing::Trained(s), Some(w)) = (sensing, self.watch.as_mut()) {
+                s.turns.restart(w);
+            }
+        }
+        self.world.step();
+        self.learner.state == FollowerState::Done && self.teacher.state == TeacherState::Stopped
+    }
+
+    /// Where the teacher is and how far from the learner (ground truth).
+    fn truth(&self) -> Truth {
+        let far = self.cfg.follow.far;
+        let (teacher, learner) = (&self.world.robots[self.t], &self.world.robots[self.l]);
+        let (tx, ty) = (teacher.x, teacher.y);
+        let (dx, dy) = (tx - learner.x, ty - learner.y);
+        let true_d = (dx * dx + dy * dy).sqrt();
+        let bearing = super::world::wrap(dy.atan2(dx) - learner.theta);
+        let in_sight = true_d < far && bearing.abs() < 25f64.to_radians();
+        let truth_d = if in_sight { true_d } else { far };
+        Truth {
+            tx,
+            ty,
+            true_d,
+            in_sight,
+            truth_d,
+        }
+    }
+
+    /// What the learner's senses make of this step's readings: the distance to the teacher,
+    /// a departure the teacher made, and the light configuration.
+    fn perceive(
+        &mut self,
+        sensing: Sensing<'_>,
+        step: usize,
+        readings: &super::sensors::Readings,
+        feats: &[f64],
+        truth_d: f64,
+    ) -> (f64, Option<Action>, Sensation) {
+        match sensing {
+            Sensing::Trained(s) => {
+                let w = self.watch.get_or_insert_with(|| s.turns.watch());
+                (
+                    s.distance_mm(readings),
+                    s.turns.observe(w, step, feats),
+                    s.light.classify(readings),
+                )
+            }
+            Sensing::Oracle { distance } => {
+                // The departure as the teacher made it, seen six steps after it moved off.
+                let d = self
+                    .teacher
+                    .departures
+                    .iter()
+                    .find(|d| d.visible == Some(step.wrapping_sub(6)))
+                    .map(|d| d.action);
+                let est = distance.map_or(truth_d, |net| estimate_distance(net, readings));
+                (est, d, Sensation::NoLight)
+            }
+        }
+    }
+
+    /// Where the learner stood when it recorded an event this step, with the grid's
+    /// sensation of that event (training data for the light classifier).
+    fn record_light_pose(&self, recorded: usize, out: &mut ImitationRun) {
+        if self.learner.events.len() > recorded
             && let Some(e) = out.truth.get(recorded)
         {
-            let r = &world.robots[l];
+            let r = &self.world.robots[self.l];
             out.light_poses.push(LightPose {
                 x: r.x,
                 y: r.y,
@@ -227,41 +355,36 @@ pub fn run_imitation(
                 sensation: e.sensation,
             });
         }
-        if fs.standing_behind && teacher.state != TeacherState::Driving {
-            out.follow_errors
-                .push((true_d - cfg.follow.set_distance).abs());
-        }
-        if !was_done && learner.state == FollowerState::Done {
-            let in_goal = maze.cell_at(tx, ty).is_some_and(|c| maze.is_goal(c));
-            stop_behind_teacher = teacher.state == TeacherState::Stopped
-                && in_goal
-                && true_d < 2.0 * cfg.follow.set_distance
-                && learner
-                    .events
-                    .last()
-                    .is_some_and(|e| e.action == Action::Stop);
-        }
-        if fs.new_stretch {
-            if record && !segment.is_empty() {
-                out.turn_sequences.push(std::mem::take(&mut segment));
-            }
-            if let (Sensing::Trained(s), Some(w)) = (sensing, watch.as_mut()) {
-                s.turns.restart(w);
-            }
-        }
-        world.step();
-        if learner.state == FollowerState::Done && teacher.state == TeacherState::Stopped {
-            break;
-        }
     }
-    if record && !segment.is_empty() {
-        out.turn_sequences.push(segment);
+
+    /// The learner's `stop` was recorded while the teacher stood stopped in the goal area,
+    /// close ahead of it.
+    fn stopped_behind_teacher(&self, truth: &Truth) -> bool {
+        let maze = self.maze;
+        let in_goal = maze
+            .cell_at(truth.tx, truth.ty)
+            .is_some_and(|c| maze.is_goal(c));
+        self.teacher.state == TeacherState::Stopped
+            && in_goal
+            && truth.true_d < 2.0 * self.cfg.follow.set_distance
+            && self
+                .learner
+                .events
+                .last()
+                .is_some_and(|e| e.action == Action::Stop)
     }
-    out.reached_goal = stop_behind_teacher;
-    out.events = learner.events;
-    out.detections = learner.detections;
-    out.departures = teacher.departures;
-    out.teacher_trail = std::mem::take(&mut world.robots[t].trail);
-    out.learner_trail = std::mem::take(&mut world.robots[l].trail);
-    Some(out)
+
+    /// The run's record completed with what the robots kept.
+    fn finish(mut self, record: bool, mut out: ImitationRun) -> ImitationRun {
+        if record && !self.segment.is_empty() {
+            out.turn_sequences.push(self.segment);
+        }
+        out.reached_goal = self.stop_behind_teacher;
+        out.events = self.learner.events;
+        out.detections = self.learner.detections;
+        out.departures = self.teacher.departures;
+        out.teacher_trail = std::mem::take(&mut self.world.robots[self.t].trail);
+        out.learner_trail = std::mem::take(&mut self.world.robots[self.l].trail);
+        out
+    }
 }

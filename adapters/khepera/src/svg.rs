@@ -19,7 +19,6 @@ pub fn maze_svg(maze: &Maze, tracks: &[Track<'_>]) -> String {
         maze.cols as f64 * maze.cell_mm,
         maze.rows as f64 * maze.cell_mm,
     );
-    let fy = |y: f64| h - y;
     // As wide as the maze, or as its longest label where that is wider.
     let longest = tracks
         .iter()
@@ -37,6 +36,19 @@ pub fn maze_svg(maze: &Maze, tracks: &[Track<'_>]) -> String {
         full * scale,
     );
     let _ = writeln!(s, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
+    draw_cells(&mut s, maze);
+    draw_goals_and_start(&mut s, maze, h);
+    for (k, t) in tracks.iter().enumerate() {
+        if !t.points.is_empty() {
+            draw_track(&mut s, t, legend[k], h);
+        }
+    }
+    s.push_str("</svg>\n");
+    s
+}
+
+/// The walls and the lamps, cell by cell.
+fn draw_cells(s: &mut String, maze: &Maze) {
     let c = maze.cell_mm;
     for r in 0..maze.rows {
         for col in 0..maze.cols {
@@ -61,6 +73,12 @@ pub fn maze_svg(maze: &Maze, tracks: &[Track<'_>]) -> String {
             }
         }
     }
+}
+
+/// The goal cells, and a ring at the start (`h` the maze's height, for the flip of y).
+fn draw_goals_and_start(s: &mut String, maze: &Maze, h: f64) {
+    let c = maze.cell_mm;
+    let fy = |y: f64| h - y;
     for &(gr, gc) in &maze.goals {
         let _ = writeln!(
             s,
@@ -76,38 +94,36 @@ pub fn maze_svg(maze: &Maze, tracks: &[Track<'_>]) -> String {
         fy(sy),
         c / 3.0
     );
-    for (k, t) in tracks.iter().enumerate() {
-        if t.points.is_empty() {
-            continue;
-        }
-        let mut d = String::new();
-        for (i, (x, y)) in t.points.iter().enumerate() {
-            let _ = write!(d, "{}{x:.1},{:.1} ", if i == 0 { "M" } else { "L" }, fy(*y));
-        }
+}
+
+/// One trajectory (not empty), its end marked, its label at `place` (x, legend row).
+fn draw_track(s: &mut String, t: &Track<'_>, place: (f64, usize), h: f64) {
+    let fy = |y: f64| h - y;
+    let mut d = String::new();
+    for (i, (x, y)) in t.points.iter().enumerate() {
+        let _ = write!(d, "{}{x:.1},{:.1} ", if i == 0 { "M" } else { "L" }, fy(*y));
+    }
+    let _ = writeln!(
+        s,
+        r#"<path d="{d}" fill="none" stroke="{}" stroke-width="5" stroke-opacity="0.8"/>"#,
+        t.colour
+    );
+    if let Some((x, y)) = t.points.last() {
         let _ = writeln!(
             s,
-            r#"<path d="{d}" fill="none" stroke="{}" stroke-width="5" stroke-opacity="0.8"/>"#,
+            r#"<circle cx="{x:.1}" cy="{:.1}" r="27.5" fill="{}" fill-opacity="0.5"/>"#,
+            fy(*y),
             t.colour
         );
-        if let Some((x, y)) = t.points.last() {
-            let _ = writeln!(
-                s,
-                r#"<circle cx="{x:.1}" cy="{:.1}" r="27.5" fill="{}" fill-opacity="0.5"/>"#,
-                fy(*y),
-                t.colour
-            );
-        }
-        let (x, row) = legend[k];
-        let _ = writeln!(
-            s,
-            r#"<text x="{x}" y="{}" font-size="{LEGEND_SIZE}" fill="{}">{}</text>"#,
-            h + 45.0 + LEGEND_ROW * row as f64,
-            t.colour,
-            escape(t.label)
-        );
     }
-    s.push_str("</svg>\n");
-    s
+    let (x, row) = place;
+    let _ = writeln!(
+        s,
+        r#"<text x="{x}" y="{}" font-size="{LEGEND_SIZE}" fill="{}">{}</text>"#,
+        h + 45.0 + LEGEND_ROW * row as f64,
+        t.colour,
+        escape(t.label)
+    );
 }
 
 /// The legend's font size and the height of one of its rows, in millimetres of the maze.

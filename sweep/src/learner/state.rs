@@ -12,7 +12,7 @@ use crate::record::{BootstrapRecord, ImitationRecord, StageRecord, TrialRow, Tri
 use rand::RngExt;
 use tth_core::Tth;
 use tth_core::rng::{Rng, stream};
-use tth_rl::phases::{bootstrap_phase, imitation_phase, streams};
+use tth_rl::phases::{PhasesConfig, bootstrap_phase, imitation_phase, streams};
 use tth_rl::report::TrialSummary;
 use tth_rl::rollout::{Rollout, greedy_rollout};
 use tth_rl::tabular::TabularQ;
@@ -349,45 +349,10 @@ impl LearnerState {
         let mut trained = false;
         let demo = if imitates { Some(demo()?) } else { None };
         if let Some(demo) = &demo {
-            let train = if task == 0 {
-                let (net, outcome) = imitation_phase(env, demo, &p).map_err(text)?;
-                self.body = Body::Net(Box::new(net));
-                self.taught = Some(demo.clone());
-                outcome.train
-            } else {
-                let demos = [demo.clone()];
-                let trainer = p.imitation.trainer_for(&demos);
-                imitate(self.network_mut()?, &demos, &trainer).map_err(text)?
-            };
-            stage.imitation = Some(ImitationRecord {
-                epochs: train.epochs,
-                converged: train.converged,
-                units: train.high_level_units,
-            });
-            if self.spec.method == Method::Imitation {
-                stage.trials_to_learn = Some(0);
-                trained = true;
-            } else {
-                self.network_mut()?
-                    .set_growth(p.utilities_growth.clone())
-                    .map_err(text)?;
-            }
+            trained = self.imitation_stage(task, env, demo, &p, &mut stage)?;
         }
         if let Some(demo) = demo.as_ref().filter(|_| task == 0 && self.spec.bootstrap) {
-            let net = self.take_network()?;
-            let (net, outcome) =
-                bootstrap_phase(net, env, demo, &p.bootstrap, self.seed).map_err(text)?;
-            self.body = Body::Net(Box::new(net));
-            self.lesson = outcome.lesson(demo);
-            let mut trials = Trials::new(self.keep_trials);
-            for t in &outcome.log.trials {
-                trials.push(row(t), &TrialSummary::of(t).end);
-            }
-            stage.bootstrap = Some(BootstrapRecord {
-                trials,
-                converged_at: outcome.converged_at,
-            });
-            stage.trials_to_learn = outcome.converged_at;
+            self.bootstrap_stage(env, demo, &p, &mut stage)?;
             trained = true;
         }
         if !trained {
@@ -406,6 +371,67 @@ impl LearnerState {
         stage.units = self.units();
         stage.replays = self.replays() - replays_before;
         Ok(stage)
+    }
+
+    /// Imitation of task `task`'s demonstration: the first task's from a new network, a
+    /// later one's by the network there is; whether that was the whole of the learning (the
+    /// imitation method), else the network set to grow as the utilities need.
+    fn imitation_stage(
+        &mut self,
+        task: usize,
+        env: &mut dyn Environment,
+        demo: &Demonstration,
+        p: &PhasesConfig,
+        stage: &mut StageRecord,
+    ) -> Result<bool, String> {
+        let train = if task == 0 {
+            let (net, outcome) = imitation_phase(env, demo, p).map_err(text)?;
+            self.body = Body::Net(Box::new(net));
+            self.taught = Some(demo.clone());
+            outcome.train
+        } else {
+            let demos = [demo.clone()];
+            let trainer = p.imitation.trainer_for(&demos);
+            imitate(self.network_mut()?, &demos, &trainer).map_err(text)?
+        };
+        stage.imitation = Some(ImitationRecord {
+            epochs: train.epochs,
+            converged: train.converged,
+            units: train.high_level_units,
+        });
+        if self.spec.method == Method::Imitation {
+            stage.trials_to_learn = Some(0);
+            return Ok(true);
+        }
+        self.network_mut()?
+            .set_growth(p.utilities_growth.clone())
+            .map_err(text)?;
+        Ok(false)
+    }
+
+    /// Bootstrapping from the demonstration (the first task only), its trials recorded.
+    fn bootstrap_stage(
+        &mut self,
+        env: &mut dyn Environment,
+        demo: &Demonstration,
+        p: &PhasesConfig,
+        stage: &mut StageRecord,
+    ) -> Result<(), String> {
+        let net = self.take_network()?;
+        let (net, outcome) =
+            bootstrap_phase(net, env, demo, &p.bootstrap, self.seed).map_err(text)?;
+        self.body = Body::Net(Box::new(net));
+        self.lesson = outcome.lesson(demo);
+        let mut trials = Trials::new(self.keep_trials);
+        for t in &outcome.log.trials {
+            trials.push(row(t), &TrialSummary::of(t).end);
+        }
+        stage.bootstrap = Some(BootstrapRecord {
+            trials,
+            converged_at: outcome.converged_at,
+        });
+        stage.trials_to_learn = outcome.converged_at;
+        Ok(())
     }
 
     /// Trials a copy of the learner needs to solve `env` again (0 if it still does), by its

@@ -9,7 +9,7 @@ use super::files::{FilesFile, files_source};
 use super::generated::{GeneratedFile, families_of, generated_source, generated_tasks};
 use super::place::{Placer, read};
 use super::seeds::Seeds;
-use super::spec::{EnvKind, Plan};
+use super::spec::{EnvKind, Plan, TaskSequence};
 use crate::learner::{LearnerSpec, PRESETS, Start, Until};
 use serde::Deserialize;
 use std::path::Path;
@@ -104,66 +104,10 @@ pub fn parse_plan(
             None => placer.file(message),
         }
     })?;
-    let folder = folder.to_path_buf();
-    // Counted before anything is generated: a plan within the run limit can still ask for
-    // millions of mazes.
-    let mut tasks = 0usize;
-    for entry in &raw.generated {
-        tasks = tasks.saturating_add(generated_tasks(entry, &placer)?);
-        if tasks > MAX_TASKS {
-            return Err(placer.at(
-                entry.span(),
-                format!(
-                    "the plan's generated families hold {tasks} mazes or more, over the limit \
-                     of {MAX_TASKS}: fewer kinds, events, seeds or tasks per sequence"
-                ),
-            ));
-        }
-    }
-    if let (Some(EnvKind::Khepera), Some(add)) = (raw.env, &raw.add_sense) {
-        return Err(placer.at(
-            add.span(),
-            "add_sense needs env = \"abstract\": the simulator has no corridor_length sense",
-        ));
-    }
-    let mut sequences = Vec::new();
-    for entry in &raw.files {
-        if let (Some(EnvKind::Khepera), Some(add)) = (raw.env, &entry.get_ref().add_action) {
-            return Err(placer.at(
-                add.span(),
-                "add_action needs env = \"abstract\": the simulator has no turn_back behaviour",
-            ));
-        }
-        sequences.extend(files_source(entry, &folder, &placer, limits)?);
-    }
-    let families: usize = raw.generated.iter().map(|g| families_of(g.get_ref())).sum();
-    let mut done = 0;
-    for entry in &raw.generated {
-        sequences.extend(generated_source(entry, &placer, &mut |n| {
-            done += n;
-            progress(done, families);
-        })?);
-    }
-    if sequences.is_empty() {
-        return Err(placer.at(
-            0..0,
-            "the plan names no mazes: add a [[files]] or a [[generated]] table",
-        ));
-    }
+    check_generated_size(&raw, &placer)?;
+    let sequences = sequences(&raw, folder, &placer, limits, progress)?;
     let learners = learners(&raw.learners, &placer)?;
-    let filters = raw
-        .files
-        .iter()
-        .map(|f| &f.get_ref().learners)
-        .chain(raw.generated.iter().map(|g| &g.get_ref().learners));
-    for names in filters.flatten().flatten() {
-        if !learners.iter().any(|l| &l.name == names.get_ref()) {
-            return Err(placer.at(
-                names.span(),
-                format!("no learner is named `{}`", names.get_ref()),
-            ));
-        }
-    }
+    check_learner_filters(&raw, &learners, &placer)?;
     let plan = Plan {
         name: raw.name.unwrap_or_else(|| stem.to_string()),
         env: raw.env.unwrap_or(EnvKind::Abstract),
@@ -184,6 +128,91 @@ pub fn parse_plan(
         ));
     }
     Ok(plan)
+}
+
+/// Counted before anything is generated: a plan within the run limit can still ask for
+/// millions of mazes.
+fn check_generated_size(raw: &PlanFile, placer: &Placer) -> Result<(), PlanError> {
+    let mut tasks = 0usize;
+    for entry in &raw.generated {
+        tasks = tasks.saturating_add(generated_tasks(entry, placer)?);
+        if tasks > MAX_TASKS {
+            return Err(placer.at(
+                entry.span(),
+                format!(
+                    "the plan's generated families hold {tasks} mazes or more, over the limit \
+                     of {MAX_TASKS}: fewer kinds, events, seeds or tasks per sequence"
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The task sequences of the plan's `[[files]]` and `[[generated]]` tables (at least one),
+/// `progress` hearing of the generated families; the abstract-only senses and actions
+/// refused for the simulator first.
+fn sequences(
+    raw: &PlanFile,
+    folder: &Path,
+    placer: &Placer,
+    limits: &Limits,
+    progress: &dyn Fn(usize, usize),
+) -> Result<Vec<TaskSequence>, PlanError> {
+    let folder = folder.to_path_buf();
+    if let (Some(EnvKind::Khepera), Some(add)) = (raw.env, &raw.add_sense) {
+        return Err(placer.at(
+            add.span(),
+            "add_sense needs env = \"abstract\": the simulator has no corridor_length sense",
+        ));
+    }
+    let mut sequences = Vec::new();
+    for entry in &raw.files {
+        if let (Some(EnvKind::Khepera), Some(add)) = (raw.env, &entry.get_ref().add_action) {
+            return Err(placer.at(
+                add.span(),
+                "add_action needs env = \"abstract\": the simulator has no turn_back behaviour",
+            ));
+        }
+        sequences.extend(files_source(entry, &folder, placer, limits)?);
+    }
+    let families: usize = raw.generated.iter().map(|g| families_of(g.get_ref())).sum();
+    let mut done = 0;
+    for entry in &raw.generated {
+        sequences.extend(generated_source(entry, placer, &mut |n| {
+            done += n;
+            progress(done, families);
+        })?);
+    }
+    if sequences.is_empty() {
+        return Err(placer.at(
+            0..0,
+            "the plan names no mazes: add a [[files]] or a [[generated]] table",
+        ));
+    }
+    Ok(sequences)
+}
+
+/// Every learner a `[[files]]` or `[[generated]]` table names is one of the plan's.
+fn check_learner_filters(
+    raw: &PlanFile,
+    learners: &[LearnerSpec],
+    placer: &Placer,
+) -> Result<(), PlanError> {
+    let filters = raw
+        .files
+        .iter()
+        .map(|f| &f.get_ref().learners)
+        .chain(raw.generated.iter().map(|g| &g.get_ref().learners));
+    for names in filters.flatten().flatten() {
+        if !learners.iter().any(|l| &l.name == names.get_ref()) {
+            return Err(placer.at(
+                names.span(),
+                format!("no learner is named `{}`", names.get_ref()),
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn learners(

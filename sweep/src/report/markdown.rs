@@ -62,6 +62,23 @@ impl Report {
              the runs beyond that quantile did not get there.\n",
             self.runs, self.plan, self.core_hours
         );
+        self.groups_markdown(&mut s);
+        self.events_markdown(&mut s);
+        if self.by_events.iter().any(|b| b.vs_fewest.is_some()) {
+            self.fewest_markdown(&mut s);
+        }
+        if !self.lifelong.is_empty() {
+            self.transfer_markdown(&mut s);
+        }
+        if !self.run_lines.is_empty() {
+            self.runs_markdown(&mut s);
+        }
+        self.errors_markdown(&mut s);
+        s
+    }
+
+    /// Success by learner and maze kind: one row a group.
+    fn groups_markdown(&self, s: &mut String) {
         let _ = writeln!(s, "## Success by learner and maze kind\n");
         let _ = writeln!(
             s,
@@ -94,6 +111,10 @@ impl Report {
                 quartiles_text(&g.units)
             );
         }
+    }
+
+    /// Success against the number of events, where the runs have more than one.
+    fn events_markdown(&self, s: &mut String) {
         let events: BTreeSet<usize> = self.by_events.iter().map(|b| b.events).collect();
         if events.len() > 1 {
             let _ = writeln!(s, "\n## Success against the number of events\n");
@@ -130,15 +151,10 @@ impl Report {
                 }
             }
         }
-        if self.by_events.iter().any(|b| b.vs_fewest.is_some()) {
-            self.fewest_markdown(&mut s);
-        }
-        if !self.lifelong.is_empty() {
-            self.transfer_markdown(&mut s);
-        }
-        if !self.run_lines.is_empty() {
-            self.runs_markdown(&mut s);
-        }
+    }
+
+    /// The runs stopped by numerical trouble and the relearnings that were, by kind.
+    fn errors_markdown(&self, s: &mut String) {
         if !self.errors.is_empty() {
             let _ = writeln!(
                 s,
@@ -150,7 +166,6 @@ impl Report {
                 let _ = writeln!(s, "- {n} x {m}");
             }
         }
-        s
     }
 
     /// Units at the end against the fewest found for the run's tasks, by events.

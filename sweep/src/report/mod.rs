@@ -377,10 +377,7 @@ impl Report {
                 .filter(|r| r.entry.learner.name == learner)
                 .collect()
         };
-        let mut groups = Vec::new();
-        let mut by_events = Vec::new();
-        let mut lifelongs = Vec::new();
-        let mut later = Vec::new();
+        let mut tables = Tables::default();
         for learner in &learners {
             let mine = of(learner);
             let lengths: BTreeSet<usize> = mine.iter().map(|r| r.entry.tasks.len()).collect();
@@ -391,39 +388,8 @@ impl Report {
                         .copied()
                         .filter(|r| r.entry.tasks.len() == t && r.solvability() == class)
                         .collect();
-                    if long.is_empty() {
-                        continue;
-                    }
-                    for kind in &kinds {
-                        let runs: Vec<&RunRecord> = long
-                            .iter()
-                            .copied()
-                            .filter(|r| &r.entry.source.kind == kind)
-                            .collect();
-                        if !runs.is_empty() {
-                            groups.push(group(learner, kind, class, t, &runs));
-                        }
-                    }
-                    if kinds.len() > 1 {
-                        groups.push(group(learner, "all", class, t, &long));
-                    }
-                    let events: BTreeSet<usize> =
-                        long.iter().map(|r| r.entry.source.events).collect();
-                    for e in events {
-                        let at: Vec<&&RunRecord> =
-                            long.iter().filter(|r| r.entry.source.events == e).collect();
-                        let k = at.iter().filter(|r| r.success()).count();
-                        by_events.push(ByEvents {
-                            learner: learner.clone(),
-                            tasks: t,
-                            solvable: class.clone(),
-                            events: e,
-                            success: Rate::of(k, at.len()),
-                            vs_fewest: VsFewest::of(&at),
-                        });
-                    }
-                    if t >= 2 {
-                        lifelongs.extend(lifelong(learner, class, t, &long));
+                    if !long.is_empty() {
+                        tables.add_runs(learner, class, t, &long, &kinds);
                     }
                 }
             }
@@ -434,27 +400,17 @@ impl Report {
                     .flat_map(|r| later_trials(r))
                     .collect();
                 if !values.is_empty() {
-                    later.push((format!("{learner} ({class})"), values));
+                    tables.later.push((format!("{learner} ({class})"), values));
                 }
             }
         }
-        let mut errors: Vec<(String, usize)> = Vec::new();
-        let messages = records.iter().flat_map(|r| {
-            let stopped = r.error.iter().map(|e| format!("stopped: {e}"));
-            stopped.chain(
-                r.relearn_errors
-                    .iter()
-                    .map(|e| format!("not relearned: {e}")),
-            )
-        });
-        for e in messages {
-            let gist = gist(&e);
-            match errors.iter_mut().find(|(m, _)| *m == gist) {
-                Some((_, n)) => *n += 1,
-                None => errors.push((gist, 1)),
-            }
-        }
-        errors.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
+        let Tables {
+            groups,
+            by_events,
+            lifelong: lifelongs,
+            later,
+        } = tables;
+        let errors = error_kinds(records);
         Report {
             name: name.into(),
             plan: plan.into(),
@@ -472,6 +428,82 @@ impl Report {
             },
         }
     }
+}
+
+/// The tables of a report, filled learner by learner.
+#[derive(Default)]
+struct Tables {
+    groups: Vec<Group>,
+    by_events: Vec<ByEvents>,
+    lifelong: Vec<Lifelong>,
+    later: Vec<(String, Vec<f64>)>,
+}
+
+impl Tables {
+    /// The rows of one learner's runs (`long`, not empty) on sequences of `t` tasks of one
+    /// solvability `class`: a group per maze kind (and all kinds together where there are
+    /// several), success by events, and the lifelong measures from two tasks up.
+    fn add_runs(
+        &mut self,
+        learner: &str,
+        class: &str,
+        t: usize,
+        long: &[&RunRecord],
+        kinds: &[String],
+    ) {
+        for kind in kinds {
+            let runs: Vec<&RunRecord> = long
+                .iter()
+                .copied()
+                .filter(|r| &r.entry.source.kind == kind)
+                .collect();
+            if !runs.is_empty() {
+                self.groups.push(group(learner, kind, class, t, &runs));
+            }
+        }
+        if kinds.len() > 1 {
+            self.groups.push(group(learner, "all", class, t, long));
+        }
+        let events: BTreeSet<usize> = long.iter().map(|r| r.entry.source.events).collect();
+        for e in events {
+            let at: Vec<&&RunRecord> = long.iter().filter(|r| r.entry.source.events == e).collect();
+            let k = at.iter().filter(|r| r.success()).count();
+            self.by_events.push(ByEvents {
+                learner: learner.into(),
+                tasks: t,
+                solvable: class.into(),
+                events: e,
+                success: Rate::of(k, at.len()),
+                vs_fewest: VsFewest::of(&at),
+            });
+        }
+        if t >= 2 {
+            self.lifelong.extend(lifelong(learner, class, t, long));
+        }
+    }
+}
+
+/// The runs' errors (stopped runs and failed relearnings) by kind ([`gist`]), the most
+/// frequent first.
+fn error_kinds(records: &[RunRecord]) -> Vec<(String, usize)> {
+    let mut errors: Vec<(String, usize)> = Vec::new();
+    let messages = records.iter().flat_map(|r| {
+        let stopped = r.error.iter().map(|e| format!("stopped: {e}"));
+        stopped.chain(
+            r.relearn_errors
+                .iter()
+                .map(|e| format!("not relearned: {e}")),
+        )
+    });
+    for e in messages {
+        let gist = gist(&e);
+        match errors.iter_mut().find(|(m, _)| *m == gist) {
+            Some((_, n)) => *n += 1,
+            None => errors.push((gist, 1)),
+        }
+    }
+    errors.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
+    errors
 }
 
 /// A message without the run's own numbers (every word with a digit in it becomes `#`), so

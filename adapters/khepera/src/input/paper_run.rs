@@ -140,12 +140,20 @@ impl Check<'_> {
     /// The phases in order, each against the configuration and the one before.
     fn phases(&self, run: &PaperRun) -> Result<(), InputError> {
         let phases = &run.run;
-        let config = &phases.config;
         self.ensure(
             (phases.bootstrap.is_none() || phases.imitation.is_some())
                 && (phases.adaptation.is_none() || phases.bootstrap.is_some()),
             || "a phase is saved without the phase before it".into(),
         )?;
+        let units = self.imitation_phase(run)?;
+        let units = self.bootstrap_phase(run, units)?;
+        self.adaptation_phase(run, units)
+    }
+
+    /// Imitation's network, report and rollout, if saved; the high-level units it left.
+    fn imitation_phase(&self, run: &PaperRun) -> Result<usize, InputError> {
+        let phases = &run.run;
+        let config = &phases.config;
         let mut units = 0;
         if let Some((net, outcome)) = &phases.imitation {
             self.network("imitation", net, config, units)?;
@@ -171,6 +179,14 @@ impl Check<'_> {
             )?;
             units = net.high_level_units();
         }
+        Ok(units)
+    }
+
+    /// Bootstrapping's network, trials and rollout, if saved, after imitation's `units`; the
+    /// high-level units it left.
+    fn bootstrap_phase(&self, run: &PaperRun, mut units: usize) -> Result<usize, InputError> {
+        let phases = &run.run;
+        let config = &phases.config;
         if let Some((net, outcome)) = &phases.bootstrap {
             self.network("bootstrapping", net, config, units)?;
             let boot = &config.bootstrap;
@@ -190,6 +206,14 @@ impl Check<'_> {
             self.rollout("bootstrapping", &outcome.rollout, net, boot.q.max_steps)?;
             units = net.high_level_units();
         }
+        Ok(units)
+    }
+
+    /// Adaptation's learner, trials, replays and rollout, if saved, after bootstrapping's
+    /// `units`.
+    fn adaptation_phase(&self, run: &PaperRun, units: usize) -> Result<(), InputError> {
+        let phases = &run.run;
+        let config = &phases.config;
         if let Some(outcome) = &phases.adaptation {
             let learner = &outcome.learner;
             self.learner(learner, config, units)?;
