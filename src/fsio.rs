@@ -1,32 +1,31 @@
 //! The files of a run: reading the user's inputs with errors that name them, writing outputs
 //! so that a crash never leaves a half-written file (the engine's
-//! [`tth_core::io::write_atomic`]), refusing before anything runs a command whose outputs would
-//! land on its own inputs ([`Files`]), and holding an output directory against a second run
-//! ([`lock_dir`]).
+//! [`tth_core::io::write_atomic`]), and refusing before anything runs a command whose outputs
+//! would land on its own inputs ([`Files`]). (Holding an output directory against a second run
+//! is the binary's `out_dir::lock_dir`, which tells the terminal of a lock it took over.)
 
-use crate::cmd::CliError;
-use std::fs;
+use crate::error::RunError;
 use std::io::ErrorKind;
 use std::path::{Path, PathBuf};
-use tth_core::io::{DirLock, FileAction, FileError, LockError, same_file};
+use tth_core::io::{FileAction, FileError, LockError, same_file};
 
-/// A file error as the binary reports it: a file the user named that cannot be read, or a
+/// A file error as a run reports it: a file the user named that cannot be read, or a
 /// path that names no file, is bad input; a write that fails is a failure.
-impl From<FileError> for CliError {
+impl From<FileError> for RunError {
     fn from(e: FileError) -> Self {
         if e.action == FileAction::Read || e.kind == ErrorKind::InvalidInput {
-            CliError::BadInput(e.to_string())
+            RunError::BadInput(e.to_string())
         } else {
-            CliError::Failure(e.to_string())
+            RunError::Failure(e.to_string())
         }
     }
 }
 
 /// A directory another run holds is the user's to choose again: bad input.
-impl From<LockError> for CliError {
+impl From<LockError> for RunError {
     fn from(e: LockError) -> Self {
         match e {
-            LockError::Held { .. } => CliError::BadInput(e.to_string()),
+            LockError::Held { .. } => RunError::BadInput(e.to_string()),
             LockError::File(file) => file.into(),
         }
     }
@@ -35,34 +34,13 @@ impl From<LockError> for CliError {
 /// Reads a whole input file of at most `limit` bytes, or says which file could not be read:
 /// regular files only (a FIFO, a device or a directory is refused by name), the size checked
 /// before and while reading (`tth_input::file`, the one reader of users' files).
-pub fn read_input(path: &Path, limit: u64) -> Result<Vec<u8>, CliError> {
-    tth_input::file::read_file(path, limit).map_err(|e| CliError::BadInput(e.to_string()))
+pub fn read_input(path: &Path, limit: u64) -> Result<Vec<u8>, RunError> {
+    tth_input::file::read_file(path, limit).map_err(|e| RunError::BadInput(e.to_string()))
 }
 
 /// Writes `bytes` to `path` atomically (the engine's [`tth_core::io::write_atomic`]).
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RunError> {
     Ok(tth_core::io::write_atomic(path, bytes)?)
-}
-
-/// Creates the output directory `dir` and holds it for this run (`DIR/tth.lock`, released
-/// when the returned lock is dropped): a second run into the same directory is refused, and
-/// the lock of a run that was killed is taken over with a note.
-pub fn lock_dir(dir: &Path) -> Result<DirLock, CliError> {
-    fs::create_dir_all(dir).map_err(|e| {
-        CliError::Failure(format!(
-            "{}: cannot create the directory: {e}",
-            dir.display()
-        ))
-    })?;
-    let lock = DirLock::acquire(dir)?;
-    if let Some(pid) = lock.took_over() {
-        note!(
-            "{}: took over the lock of process {pid}, which is no longer running (a run that \
-             was killed)",
-            lock.path().display()
-        );
-    }
-    Ok(lock)
 }
 
 /// The files a command reads and writes, each with the flag that named it, checked before
@@ -121,7 +99,7 @@ impl Files {
     }
 
     /// Refuses an output that is an input or another output.
-    pub fn check(&self) -> Result<(), CliError> {
+    pub fn check(&self) -> Result<(), RunError> {
         let shown = |(flag, path): &(String, PathBuf)| format!("{flag} ({})", path.display());
         for (i, out) in self.outputs.iter().enumerate() {
             for input in &self.inputs {
@@ -132,7 +110,7 @@ impl Files {
                     continue;
                 }
                 if same_file(&out.1, &input.1) {
-                    return Err(CliError::BadInput(format!(
+                    return Err(RunError::BadInput(format!(
                         "{} is the same file as {}: a run never writes over its own input (give \
                          another path)",
                         shown(out),
@@ -142,7 +120,7 @@ impl Files {
             }
             for other in &self.outputs[..i] {
                 if same_file(&out.1, &other.1) {
-                    return Err(CliError::BadInput(format!(
+                    return Err(RunError::BadInput(format!(
                         "{} is the same file as {}: one output would overwrite the other (give \
                          another path)",
                         shown(out),

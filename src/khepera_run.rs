@@ -2,7 +2,7 @@
 //! phase so that `--resume DIR` continues from the last one finished and ends exactly as an
 //! uninterrupted run would. The run itself is `tth_khepera::paper::PaperRun`.
 
-use crate::cmd::CliError;
+use crate::error::RunError;
 use crate::fsio::{read_input, write_atomic};
 use std::path::{Path, PathBuf};
 use tth_input::Limits;
@@ -20,23 +20,23 @@ pub const FIG5_MAZE: &str = include_str!("../mazes/fig5.maze");
 pub const SHIPPED_SENSES: &str = tth_khepera::training::BUILT_IN_SEED_1;
 
 /// The senses in the file the user named, or the built-in ones.
-pub fn load_senses(path: Option<&Path>, limits: &Limits) -> Result<SavedSenses, CliError> {
+pub fn load_senses(path: Option<&Path>, limits: &Limits) -> Result<SavedSenses, RunError> {
     match path {
         Some(p) => {
             let bytes = read_input(p, limits.max_file_bytes)?;
             senses::load(&p.display().to_string(), &bytes, limits)
-                .map_err(|e| CliError::BadInput(e.to_string()))
+                .map_err(|e| RunError::BadInput(e.to_string()))
         }
         None => SavedSenses::from_json(SHIPPED_SENSES)
-            .map_err(|e| CliError::Failure(format!("the built-in senses are damaged: {e}"))),
+            .map_err(|e| RunError::Failure(format!("the built-in senses are damaged: {e}"))),
     }
 }
 
 /// A run's error as the command reports it: mazes and saved runs are the user's input.
-pub fn cli_error(e: PaperError) -> CliError {
+pub fn cli_error(e: PaperError) -> RunError {
     match e {
-        PaperError::Maze(_) => CliError::BadInput(e.to_string()),
-        other => CliError::Failure(other.to_string()),
+        PaperError::Maze(_) => RunError::BadInput(e.to_string()),
+        other => RunError::Failure(other.to_string()),
     }
 }
 
@@ -56,25 +56,25 @@ pub fn checkpoint_names() -> Vec<String> {
 }
 
 /// Reads the checkpoint of the latest phase finished in `dir`.
-pub fn load_latest(dir: &Path, limits: &Limits) -> Result<PaperRun, CliError> {
+pub fn load_latest(dir: &Path, limits: &Limits) -> Result<PaperRun, RunError> {
     for phase in Phase::ALL.iter().rev() {
         let path = checkpoint_path(dir, *phase);
         if path.exists() {
             let bytes = read_input(&path, limits.max_file_bytes)?;
             return paper_run::load(&path.display().to_string(), &bytes, limits)
-                .map_err(|e| CliError::BadInput(e.to_string()));
+                .map_err(|e| RunError::BadInput(e.to_string()));
         }
     }
-    Err(CliError::BadInput(format!(
+    Err(RunError::BadInput(format!(
         "{}: no checkpoint to resume from (checkpoint-N-PHASE.bin, written by --out)",
         dir.display()
     )))
 }
 
 /// Saves the run after `phase`.
-pub fn save(dir: &Path, phase: Phase, run: &PaperRun) -> Result<(), CliError> {
+pub fn save(dir: &Path, phase: Phase, run: &PaperRun) -> Result<(), RunError> {
     let bytes = run
         .to_bytes()
-        .map_err(|e| CliError::Failure(format!("cannot encode the checkpoint: {e}")))?;
+        .map_err(|e| RunError::Failure(format!("cannot encode the checkpoint: {e}")))?;
     write_atomic(&checkpoint_path(dir, phase), &bytes)
 }

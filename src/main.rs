@@ -1,7 +1,8 @@
 //! `tth`: temporal transition hierarchies for continual robot learning.
 //!
-//! The command line only parses flags, calls the libraries and writes what they return; every
-//! piece of substance lives in `tth-core`, `tth-rl` or the task crates of `adapters/`.
+//! The command line only parses flags, calls the libraries (this package's own `tth` library
+//! for the runs of the subcommands, `src/lib.rs`) and writes what they return; every piece of
+//! substance lives in `tth-core`, `tth-rl` or the task crates of `adapters/`.
 
 // Standard output goes through `out!`/`outln!` (console.rs): a plain `print!` panics when the
 // reader closes the pipe early (`tth ... | head -1`).
@@ -9,13 +10,11 @@
 
 #[macro_use]
 mod console;
-mod ckptfile;
+mod bar;
 mod cmd;
 mod flags;
-mod fsio;
-mod khepera_run;
 mod limits;
-mod progress;
+mod out_dir;
 mod render;
 
 use clap::{Parser, Subcommand};
@@ -81,7 +80,7 @@ fn main() -> ExitCode {
             // Messages quote file names and contents: control characters are escaped.
             let message = tth_input::text::escape_controls(&err.to_string());
             let _ = writeln!(std::io::stderr(), "tth: {message}");
-            ExitCode::from(err.exit_code())
+            ExitCode::from(cmd::exit_code(&err))
         }
     }
 }

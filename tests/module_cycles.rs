@@ -131,8 +131,9 @@ fn members(root: &Path) -> Vec<String> {
         .collect()
 }
 
-/// Every module file under `src`, by module path (`lib.rs`/`main.rs` the root, `a/mod.rs`
-/// and `a.rs` both `a`, a `#[path]` module where its declaration puts it).
+/// Every module file under `src`, by module path (`lib.rs`/`main.rs` the root, both joined
+/// where a package has both, `a/mod.rs` and `a.rs` both `a`, a `#[path]` module where its
+/// declaration puts it).
 fn modules_of(src: &Path) -> Modules {
     let files = rust_files(src);
     let mut modules = Modules::new();
@@ -145,7 +146,15 @@ fn modules_of(src: &Path) -> Modules {
             at.push(name);
             placed.insert(file.parent().unwrap().join(target), at);
         }
-        modules.insert(module, text);
+        // A package with a library and a binary (the root: `lib.rs` and `main.rs`) has two
+        // roots; both are read as the one root module, so that the modules either declares
+        // are found (the binary reaches the library's by `tth::`, which is no edge here).
+        match modules.get_mut(&module) {
+            Some(root) if module.is_empty() => root.push_str(&text),
+            _ => {
+                modules.insert(module, text);
+            }
+        }
     }
     for (file, at) in placed {
         if let Some(text) = modules.remove(&module_path(src, &file)) {

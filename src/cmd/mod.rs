@@ -1,8 +1,9 @@
 //! One folder per subcommand (one file for the smallest): its flags make a typed request
-//! (`request.rs`), a function runs the request and returns an outcome (`run.rs`), and the
-//! outcome is rendered as text, JSON or SVG (`render.rs`); the command's `mod.rs` joins them,
-//! writes the files and prints. This module holds what they share: the error that decides the
-//! exit code (the one mapping, [`CliError::exit_code`]) and the formats a rendering takes.
+//! (`request.rs`), a function runs the request and returns an outcome (the library's
+//! `tth::run::*` for `bench-rl`, `fit`, `sequences` and `sim`; `run.rs` here for the others),
+//! and the outcome is rendered as text, JSON or SVG (`render.rs`); the command's `mod.rs`
+//! joins them, writes the files and prints. This module holds what they share: the error that
+//! decides the exit code (the one mapping, [`exit_code`]) and the formats a rendering takes.
 
 pub mod bench_rl;
 pub mod fit;
@@ -13,8 +14,6 @@ pub mod predict;
 pub mod sequences;
 pub mod sim;
 pub mod sweep;
-
-use std::fmt;
 
 /// What a command's outcome is rendered as.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -27,33 +26,18 @@ pub enum Format {
     Svg,
 }
 
-/// Why a command failed, and so which exit code it ends with.
-#[derive(Debug)]
-pub enum CliError {
-    /// The user gave something unusable: a file, a flag, a parameter. Exit code 2.
-    BadInput(String),
-    /// Anything else went wrong (numerical trouble, an I/O failure while writing). Exit code 1.
-    Failure(String),
-}
+/// Why a command failed, and so which exit code it ends with: the library's [`RunError`]
+/// (bad input or another failure), which the binary's commands return too.
+pub use tth::RunError as CliError;
 
-impl CliError {
-    pub fn exit_code(&self) -> u8 {
-        match self {
-            CliError::BadInput(_) => 2,
-            CliError::Failure(_) => 1,
-        }
+/// The exit code of a failure: 2 for bad input (a file, a flag, a parameter), 1 for anything
+/// else. The one mapping from errors to exit codes.
+pub fn exit_code(err: &CliError) -> u8 {
+    match err {
+        CliError::BadInput(_) => 2,
+        CliError::Failure(_) => 1,
     }
 }
-
-impl fmt::Display for CliError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            CliError::BadInput(m) | CliError::Failure(m) => f.write_str(m),
-        }
-    }
-}
-
-impl std::error::Error for CliError {}
 
 /// Runs use the seeds `seed, seed + 1, ..., seed + runs - 1` (`runs` at least 1): past the
 /// largest seed the range would wrap and report 0 of 0 runs, so it is refused.

@@ -5,9 +5,9 @@
 //! the request, [`run_perception`] and [`render_perception`].
 
 use super::{CliError, Format};
-use crate::fsio::write_atomic;
 use clap::Args;
 use std::path::PathBuf;
+use tth::fsio::write_atomic;
 use tth_khepera::SimConfig;
 use tth_khepera::senses::SavedSenses;
 use tth_khepera::training::train_saved;

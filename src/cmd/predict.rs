@@ -3,15 +3,15 @@
 //! Targets in the data are optional; where present the outputs are judged as `tth fit` does.
 //! Small enough for one file: [`PredictRequest`], [`run_predict`] and [`render_predict`].
 
-use super::fit::load_dataset;
 use super::{CliError, Format};
-use crate::ckptfile::load_model;
-use crate::fsio::{Files, write_atomic};
 use crate::limits::LimitArgs;
 use clap::Args;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
+use tth::ckptfile::load_model;
+use tth::fsio::{Files, write_atomic};
+use tth::run::fit::load_dataset;
 use tth_core::{Dataset, Evaluation, SupervisedTrainer, TrainerConfig};
 use tth_input::Limits;
 

@@ -83,3 +83,38 @@ fn learner_text(s: &mut String, report: &LearnerReport, budget: u64) {
         sum.units_cell()
     );
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use tth::run::bench_rl::{BenchRequest, run_bench};
+    use tth_hidden::Task;
+
+    /// The run needs no terminal: it reports every run through its callback, from none done
+    /// to all, and the outcome renders to the same text and JSON however often it is asked
+    /// (the library's outcome against the command's `--json`: `tests/library_runs.rs`).
+    #[test]
+    fn the_run_reports_every_run_and_its_outcome_renders_apart() {
+        let request = BenchRequest {
+            task: Task::Cheese,
+            budget: 2_000,
+            seed: 3,
+            runs: 2,
+        };
+        let mut heard = Vec::new();
+        let report = run_bench(&request, &mut |p| heard.push((p.done, p.total))).unwrap();
+        // Four learners of two runs each: a report before and after every run.
+        assert_eq!(heard.len(), 16);
+        assert_eq!(heard.first(), Some(&(0, 8)));
+        assert_eq!(heard.last(), Some(&(8, 8)));
+        assert!(heard.windows(2).all(|w| w[0].0 <= w[1].0));
+        let text = render_bench(&report, Format::Text).unwrap();
+        assert!(text.starts_with("cheese: gamma 0.9,"), "{text}");
+        assert_eq!(text, render_bench(&report, Format::Text).unwrap());
+        let json: serde_json::Value =
+            serde_json::from_str(&render_bench(&report, Format::Json).unwrap()).unwrap();
+        assert_eq!(json["budget"], 2_000);
+        assert_eq!(json["learners"].as_array().map(Vec::len), Some(4));
+        assert!(render_bench(&report, Format::Svg).is_err());
+    }
+}

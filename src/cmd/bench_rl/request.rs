@@ -3,6 +3,7 @@
 use crate::cmd::CliError;
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
+use tth::run::bench_rl::BenchRequest;
 use tth_hidden::Task;
 use tth_hidden::task::TIGER_DEPTH;
 use tth_hidden::tmaze;
@@ -84,24 +85,15 @@ fn task(args: &BenchRlArgs) -> Result<Task, CliError> {
     })
 }
 
-/// The runs to make: the benchmark, its budget, the seeds, and where the JSON goes.
-pub struct BenchRequest {
-    pub task: Task,
-    pub budget: u64,
-    pub seed: u64,
-    pub runs: u64,
-    pub json: Option<PathBuf>,
-}
-
-impl BenchRequest {
-    pub fn new(args: BenchRlArgs) -> Result<Self, CliError> {
-        let task = task(&args)?;
-        Ok(BenchRequest {
-            budget: args.budget.unwrap_or_else(|| task.budget()),
-            task,
-            seed: args.seed,
-            runs: args.runs,
-            json: args.json,
-        })
-    }
+/// The request of the flags, every flag checked against the benchmark, and where the JSON
+/// goes.
+pub fn request(args: BenchRlArgs) -> Result<(BenchRequest, Option<PathBuf>), CliError> {
+    let task = task(&args)?;
+    let request = BenchRequest {
+        budget: args.budget.unwrap_or_else(|| task.budget()),
+        task,
+        seed: args.seed,
+        runs: args.runs,
+    };
+    Ok((request, args.json))
 }

@@ -2,23 +2,22 @@
 //! `--save`/`--resume` checkpoint the whole run, so that training k epochs, saving, resuming
 //! and training N-k more gives the same network and report as N epochs straight; `--prune`
 //! removes negligible units after training; `--export-json` and `--svg` describe the network.
-//! The flags make a [`request::FitRequest`], [`run::run_fit`] trains, [`render::render_fit`]
-//! shows the outcome.
+//! The flags make a [`tth::run::fit::FitRequest`], the library's [`run_fit`] trains,
+//! [`render::render_fit`] shows the outcome.
 
 mod render;
 mod request;
-mod run;
 
 pub use request::FitArgs;
-pub use run::load_dataset;
 
-use crate::ckptfile::save_checkpoint;
 use crate::cmd::{CliError, Format};
-use crate::fsio::write_atomic;
+use tth::ckptfile::save_checkpoint;
+use tth::fsio::write_atomic;
+use tth::run::fit::run_fit;
 
 pub fn run(args: FitArgs) -> Result<(), CliError> {
-    let request = request::FitRequest::new(args)?;
-    let outcome = run::run_fit(&request, &mut |_| {})?;
+    let (request, outputs) = request::request(args)?;
+    let outcome = run_fit(&request, &mut |_| {})?;
     let paper_names = request.paper_names;
     out!(
         "{}",
@@ -27,17 +26,17 @@ pub fn run(args: FitArgs) -> Result<(), CliError> {
     for note in render::notes(&outcome) {
         note!("{note}");
     }
-    if let Some(path) = &request.save {
+    if let Some(path) = &outputs.save {
         save_checkpoint(path, &outcome.checkpoint)?;
     }
-    if let Some(path) = &request.export_json {
+    if let Some(path) = &outputs.export_json {
         write_atomic(path, render::network_json(&outcome)?.as_bytes())?;
     }
-    if let Some(path) = &request.svg {
+    if let Some(path) = &outputs.svg {
         let svg = render::render_fit(&outcome, Format::Svg, paper_names)?;
         write_atomic(path, svg.as_bytes())?;
     }
-    if let Some(path) = &request.json {
+    if let Some(path) = &outputs.json {
         let json = render::render_fit(&outcome, Format::Json, paper_names)?;
         write_atomic(path, json.as_bytes())?;
     }

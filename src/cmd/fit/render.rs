@@ -1,11 +1,11 @@
 //! `tth fit`'s outcome for people (the report and the outputs per step), for programs (the
 //! `--json` report, the network's record) and as a picture (the network diagram).
 
-use super::run::{FitOutcome, Pruning};
 use crate::cmd::{CliError, Format};
 use crate::render::network_svg::network_svg;
 use serde::Serialize;
 use std::fmt::Write;
+use tth::run::fit::{FitOutcome, Pruning};
 use tth_core::{CreatedUnit, EpochRecord};
 use tth_maze::{Action, Sensation};
 

@@ -1,12 +1,12 @@
 //! The flags of `tth fit` and the request they make.
 
 use crate::cmd::CliError;
-use crate::fsio::Files;
 use crate::limits::LimitArgs;
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
+use tth::fsio::Files;
+use tth::run::fit::FitRequest;
 use tth_core::{StreamMode, UpdateMode};
-use tth_input::Limits;
 
 #[derive(Debug, Args)]
 pub struct FitArgs {
@@ -74,62 +74,52 @@ pub enum Update {
     PerSequenceMean,
 }
 
-/// A training run to make: where it starts (a configuration or a checkpoint), the trainer's
-/// settings that override the checkpoint's, pruning, and the files to write.
+/// The files `tth fit` writes.
 #[derive(Debug)]
-pub struct FitRequest {
-    pub data: PathBuf,
-    pub epochs: u64,
-    pub config: Option<PathBuf>,
-    pub resume: Option<PathBuf>,
-    pub tolerance: Option<f64>,
-    pub stream: Option<StreamMode>,
-    pub update: Option<UpdateMode>,
-    pub prune: Option<f64>,
-    pub paper_names: bool,
+pub struct FitOutputs {
     pub json: Option<PathBuf>,
     pub save: Option<PathBuf>,
     pub export_json: Option<PathBuf>,
     pub svg: Option<PathBuf>,
-    pub limits: Limits,
 }
 
-impl FitRequest {
-    /// The request of the flags, its files checked (no output on an input; `--save` may
-    /// continue the `--resume` checkpoint in place).
-    pub fn new(args: FitArgs) -> Result<Self, CliError> {
-        Files::default()
-            .read("--data", Some(&args.data))
-            .read("--config", args.config.as_deref())
-            .read("--resume", args.resume.as_deref())
-            .write("--json", args.json.as_deref())
-            .write("--save", args.save.as_deref())
-            .write("--export-json", args.export_json.as_deref())
-            .write("--svg", args.svg.as_deref())
-            .may_replace("--save", "--resume")
-            .check()?;
-        Ok(FitRequest {
-            limits: args.limits.limits(),
-            stream: args.stream.map(|s| match s {
-                Stream::Reset => StreamMode::ResetPerSequence,
-                Stream::Continuous => StreamMode::Continuous,
-            }),
-            update: args.update.map(|u| match u {
-                Update::Online => UpdateMode::Online,
-                Update::PerSequence => UpdateMode::PerSequence,
-                Update::PerSequenceMean => UpdateMode::PerSequenceMean,
-            }),
-            data: args.data,
-            epochs: args.epochs,
-            config: args.config,
-            resume: args.resume,
-            tolerance: args.tolerance,
-            prune: args.prune,
-            paper_names: args.paper_names,
-            json: args.json,
-            save: args.save,
-            export_json: args.export_json,
-            svg: args.svg,
-        })
-    }
+/// The request of the flags and the files to write, checked (no output on an input;
+/// `--save` may continue the `--resume` checkpoint in place).
+pub fn request(args: FitArgs) -> Result<(FitRequest, FitOutputs), CliError> {
+    Files::default()
+        .read("--data", Some(&args.data))
+        .read("--config", args.config.as_deref())
+        .read("--resume", args.resume.as_deref())
+        .write("--json", args.json.as_deref())
+        .write("--save", args.save.as_deref())
+        .write("--export-json", args.export_json.as_deref())
+        .write("--svg", args.svg.as_deref())
+        .may_replace("--save", "--resume")
+        .check()?;
+    let request = FitRequest {
+        limits: args.limits.limits(),
+        stream: args.stream.map(|s| match s {
+            Stream::Reset => StreamMode::ResetPerSequence,
+            Stream::Continuous => StreamMode::Continuous,
+        }),
+        update: args.update.map(|u| match u {
+            Update::Online => UpdateMode::Online,
+            Update::PerSequence => UpdateMode::PerSequence,
+            Update::PerSequenceMean => UpdateMode::PerSequenceMean,
+        }),
+        data: args.data,
+        epochs: args.epochs,
+        config: args.config,
+        resume: args.resume,
+        tolerance: args.tolerance,
+        prune: args.prune,
+        paper_names: args.paper_names,
+    };
+    let outputs = FitOutputs {
+        json: args.json,
+        save: args.save,
+        export_json: args.export_json,
+        svg: args.svg,
+    };
+    Ok((request, outputs))
 }

@@ -12,8 +12,8 @@ mod run;
 pub use request::MazeArgs;
 
 use crate::cmd::{CliError, Format};
-use crate::fsio::{Files, write_atomic};
 use request::MazeRequest;
+use tth::fsio::{Files, write_atomic};
 
 pub fn run(args: MazeArgs) -> Result<(), CliError> {
     match MazeRequest::new(args)? {

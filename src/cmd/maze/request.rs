@@ -1,11 +1,11 @@
 //! The flags of `tth maze` (`generate`, `check`) and the requests they make.
 
 use crate::cmd::CliError;
-use crate::fsio::Files;
 use crate::limits::LimitArgs;
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
+use tth::fsio::Files;
 use tth_input::Limits;
 use tth_maze::family::{Change, Kind};
 use tth_sweep::plan::load::MAX_LIFELONG;

@@ -2,8 +2,8 @@
 //! facts and aliasing found.
 
 use crate::cmd::CliError;
-use crate::fsio::read_input;
 use std::path::{Path, PathBuf};
+use tth::fsio::read_input;
 use tth_input::Limits;
 use tth_maze::family::{GenError, GenSpec, Lifelong, generate, generate_sequence};
 use tth_maze::{Aliasing, Maze, MazeFacts, PathEvent, facts, path_events};

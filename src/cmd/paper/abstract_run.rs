@@ -5,8 +5,8 @@
 use super::inputs::{phases_config, read_grid, read_task};
 use super::request::{PaperRequest, PresetArg};
 use crate::cmd::CliError;
-use crate::fsio::lock_dir;
-use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE};
+use crate::out_dir::lock_dir;
+use tth::khepera_run::{FIG1_MAZE, FIG5_MAZE};
 use tth_core::DirLock;
 use tth_khepera::paper::KheperaSetup;
 use tth_khepera::run::grid_timing;

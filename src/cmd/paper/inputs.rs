@@ -3,8 +3,8 @@
 
 use super::request::PresetArg;
 use crate::cmd::CliError;
-use crate::fsio::read_input;
 use std::path::Path;
+use tth::fsio::read_input;
 use tth_input::Limits;
 use tth_khepera::paper::MazeText;
 use tth_maze::Maze;

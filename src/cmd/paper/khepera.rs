@@ -4,10 +4,10 @@
 use super::inputs::{maze_text, phases_config};
 use super::request::{PaperRequest, PresetArg};
 use crate::cmd::CliError;
-use crate::fsio::lock_dir;
-use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_latest, load_senses, save};
-use crate::progress::Progress;
+use crate::out_dir::lock_dir;
 use std::path::{Path, PathBuf};
+use tth::Progress;
+use tth::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_latest, load_senses, save};
 use tth_core::DirLock;
 use tth_khepera::env::EnvConfig;
 use tth_khepera::paper::{KheperaSetup, PaperRun};

@@ -16,12 +16,12 @@ mod request;
 
 pub use request::PaperArgs;
 
+use crate::bar::Bar;
 use crate::cmd::CliError;
-use crate::fsio::write_atomic;
-use crate::progress::Bar;
 use request::{EnvKind, PaperRequest, REPORTS};
 use std::path::Path;
 use std::time::Instant;
+use tth::fsio::write_atomic;
 use tth_rl::report::PaperReport;
 
 /// The seed of a new run when none is given.

@@ -140,7 +140,7 @@ pub fn khepera_text(o: &KheperaOutcome) -> String {
 
 /// The simulated run's pictures as (file name, SVG text).
 pub fn khepera_pictures(o: &KheperaOutcome) -> Result<Vec<(String, String)>, CliError> {
-    let cli = crate::khepera_run::cli_error;
+    let cli = tth::khepera_run::cli_error;
     let original = o.state.maze.parse().map_err(cli)?;
     let changed = o.state.changed.parse().map_err(cli)?;
     Ok(paper_pictures(&o.state, &original, &changed))

@@ -1,12 +1,12 @@
 //! The flags of `tth paper` and the request they make.
 
 use crate::cmd::CliError;
-use crate::fsio::Files;
-use crate::khepera_run::checkpoint_names;
 use crate::limits::LimitArgs;
 use crate::render::paper_pictures;
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
+use tth::fsio::Files;
+use tth::khepera_run::checkpoint_names;
 use tth_input::Limits;
 use tth_maze::{AddedAction, TrialRule};
 use tth_rl::phases::Preset;

@@ -1,10 +1,9 @@
 //! `tth sequences`' report for people (each model's runs and summary, then the published
 //! figures) and for programs (the JSON report).
 
-use super::request::Task;
 use crate::cmd::{CliError, Format};
 use std::fmt::Write;
-use tth_sequences::Criterion;
+use tth::run::sequences::Task;
 use tth_sequences::report::{ModelReport, TaskReport};
 
 /// The report in `format` (text or JSON; it has no picture).
@@ -117,14 +116,5 @@ fn runs_text(s: &mut String, report: &ModelReport, unit: &str) {
             "  the unit cap refused new units in {capped} of {} runs",
             report.runs.len()
         );
-    }
-}
-
-/// How the reading judges a prediction, in words.
-pub fn criterion_words(c: Criterion) -> String {
-    match c {
-        Criterion::TopK => "right when the k most active outputs are the k legal successors".into(),
-        Criterion::MostActiveLegal => "right when the most active output is legal".into(),
-        Criterion::Threshold(t) => format!("right when exactly the legal outputs exceed {t}"),
     }
 }

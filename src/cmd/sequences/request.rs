@@ -5,12 +5,13 @@ use crate::cmd::CliError;
 use crate::limits::LimitArgs;
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
+use tth::run::sequences::{Plan, SequencesRequest, Task};
 use tth_sequences::benchmark::TthSetup;
 use tth_sequences::elman::ElmanConfig;
 use tth_sequences::gap::{GapTask, MAX_GAP};
 use tth_sequences::reading::ReberReading;
 use tth_sequences::reber::SYMBOLS;
-use tth_sequences::report::{self, Published};
+use tth_sequences::report;
 
 /// Training strings a TTH run may take on the Reber grammar before it counts as failed.
 const TTH_REBER_BUDGET: u64 = 20_000;
@@ -33,13 +34,23 @@ fn default_output(reading: &ReberReading) -> Output {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Task {
+pub enum TaskName {
     /// The Reber grammar, Ring's continuous-stream protocol.
     Reber,
     /// The embedded Reber grammar, Hochreiter and Schmidhuber's protocol.
     EmbeddedReber,
     /// Mozer's variable-gap task (give the gap with --gap).
     Gap,
+}
+
+impl TaskName {
+    fn task(self) -> Task {
+        match self {
+            TaskName::Reber => Task::Reber,
+            TaskName::EmbeddedReber => Task::EmbeddedReber,
+            TaskName::Gap => Task::Gap,
+        }
+    }
 }
 
 /// The output layers `--output` names.
@@ -58,7 +69,7 @@ pub enum Output {
 pub struct SequencesArgs {
     /// The benchmark.
     #[arg(value_enum)]
-    task: Task,
+    task: TaskName,
     /// Symbols between the two triggers (gap task only).
     #[arg(long)]
     gap: Option<usize>,
@@ -105,45 +116,19 @@ pub struct SequencesArgs {
     limits: LimitArgs,
 }
 
-/// One experiment: how to run a seed of each model, and what to print.
-pub struct Plan {
-    pub task: &'static str,
-    pub protocol: &'static str,
-    pub title: String,
-    pub gap: Option<usize>,
-    pub tth: TthSetup,
-    /// The Reber grammar's reading of Ring's protocol (its initial weights are drawn per seed).
-    pub reading: ReberReading,
-    pub tth_budget: u64,
-    pub elman: ElmanConfig,
-    pub published: Vec<Published>,
-}
-
-/// The experiment and its runs: seeds `seed..seed + runs`, the baseline unless left out.
-pub struct SequencesRequest {
-    pub task: Task,
-    pub plan: Plan,
-    pub runs: u64,
-    pub seed: u64,
-    pub elman_budget: u64,
-    pub baseline: bool,
-    pub json: Option<PathBuf>,
-}
-
-impl SequencesRequest {
-    /// The request of the flags; a flag the task does not take, or out of range, is refused.
-    pub fn new(args: SequencesArgs) -> Result<Self, CliError> {
-        let plan = plan(&args)?;
-        Ok(SequencesRequest {
-            task: args.task,
-            plan,
-            runs: args.runs,
-            seed: args.seed,
-            elman_budget: args.elman_budget,
-            baseline: !args.no_baseline,
-            json: args.json,
-        })
-    }
+/// The request of the flags, and where the JSON goes; a flag the task does not take, or out
+/// of range, is refused.
+pub fn request(args: SequencesArgs) -> Result<(SequencesRequest, Option<PathBuf>), CliError> {
+    let plan = plan(&args)?;
+    let request = SequencesRequest {
+        task: args.task.task(),
+        plan,
+        runs: args.runs,
+        seed: args.seed,
+        elman_budget: args.elman_budget,
+        baseline: !args.no_baseline,
+    };
+    Ok((request, args.json))
 }
 
 /// The flags' ranges, and the flags only one task takes.
@@ -157,7 +142,7 @@ fn check_flags(args: &SequencesArgs) -> Result<(), CliError> {
             "--elman-budget: must be at least 1".into(),
         ));
     }
-    if args.gap.is_some() && args.task != Task::Gap {
+    if args.gap.is_some() && args.task != TaskName::Gap {
         return Err(CliError::BadInput(
             "--gap: only the gap task takes a gap".into(),
         ));
@@ -177,12 +162,12 @@ fn reading(args: &SequencesArgs) -> Result<ReberReading, CliError> {
     };
     // Any reading named on another task is refused, the default's name too: only the Reber
     // grammar has readings of Ring's protocol.
-    if args.task != Task::Reber && (args.published_parameters || args.reading.is_some()) {
+    if args.task != TaskName::Reber && (args.published_parameters || args.reading.is_some()) {
         return Err(CliError::BadInput(
             "--reading: only the Reber grammar has readings of Ring's protocol".into(),
         ));
     }
-    if args.task != Task::Reber && args.output.is_some() {
+    if args.task != TaskName::Reber && args.output.is_some() {
         return Err(CliError::BadInput(
             "--output: only the Reber grammar has a choice of output layer (chosen for it)".into(),
         ));
@@ -199,7 +184,7 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
         ElmanConfig::reber(SYMBOLS.len())
     };
     let mut plan = match args.task {
-        Task::Reber => Plan {
+        TaskName::Reber => Plan {
             task: "reber",
             protocol: "ring1993",
             title: "Reber grammar: one continuous stream, online; until 100 strings in a row are \
@@ -216,7 +201,7 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
             elman,
             published: report::published_reber(),
         },
-        Task::EmbeddedReber => Plan {
+        TaskName::EmbeddedReber => Plan {
             task: "embedded-reber",
             protocol: "hochreiter1997",
             title: "Embedded Reber grammar: 256 training and 256 test strings, reset after each; \
@@ -229,7 +214,7 @@ fn plan(args: &SequencesArgs) -> Result<Plan, CliError> {
             elman,
             published: report::published_embedded_reber(),
         },
-        Task::Gap => gap_plan(args.gap, reading, elman)?,
+        TaskName::Gap => gap_plan(args.gap, reading, elman)?,
     };
     plan.tth.config.growth = args.limits.limits().cap_growth(plan.tth.config.growth);
     Ok(plan)

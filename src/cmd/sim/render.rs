@@ -1,8 +1,8 @@
 //! `tth sim`'s outcome for people (text), for programs (JSON) and as a picture (SVG).
 
-use super::run::SimOutcome;
 use crate::cmd::{CliError, Format};
 use std::fmt::Write;
+use tth::run::sim::SimOutcome;
 use tth_khepera::follower::Event;
 use tth_khepera::svg::{Track, maze_svg};
 

@@ -1,11 +1,11 @@
 //! The flags of `tth sim` and the request they make.
 
 use crate::cmd::CliError;
-use crate::fsio::Files;
 use crate::limits::LimitArgs;
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
-use tth_input::Limits;
+use tth::fsio::Files;
+use tth::run::sim::SimRequest;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Switch {
@@ -38,36 +38,31 @@ pub struct SimArgs {
     pub limits: LimitArgs,
 }
 
-/// One imitation run to make: the maze, the senses, the seed and noise, and what to write.
+/// The files `tth sim` writes.
 #[derive(Debug)]
-pub struct SimRequest {
-    pub maze: PathBuf,
-    pub perception: Option<PathBuf>,
-    pub seed: u64,
-    pub noise: bool,
+pub struct SimOutputs {
     pub json: Option<PathBuf>,
     pub svg: Option<PathBuf>,
-    pub limits: Limits,
 }
 
-impl SimRequest {
-    /// The request of the flags, its files checked (no output on an input).
-    pub fn new(args: SimArgs) -> Result<Self, CliError> {
-        let request = SimRequest {
-            limits: args.limits.limits(),
-            noise: args.noise == Switch::On,
-            maze: args.maze,
-            perception: args.perception,
-            seed: args.seed,
-            json: args.json,
-            svg: args.svg,
-        };
-        Files::default()
-            .read("--maze", Some(&request.maze))
-            .read("--perception", request.perception.as_deref())
-            .write("--json", request.json.as_deref())
-            .write("--svg", request.svg.as_deref())
-            .check()?;
-        Ok(request)
-    }
+/// The request of the flags and the files to write, checked (no output on an input).
+pub fn request(args: SimArgs) -> Result<(SimRequest, SimOutputs), CliError> {
+    let request = SimRequest {
+        limits: args.limits.limits(),
+        noise: args.noise == Switch::On,
+        maze: args.maze,
+        perception: args.perception,
+        seed: args.seed,
+    };
+    let outputs = SimOutputs {
+        json: args.json,
+        svg: args.svg,
+    };
+    Files::default()
+        .read("--maze", Some(&request.maze))
+        .read("--perception", request.perception.as_deref())
+        .write("--json", outputs.json.as_deref())
+        .write("--svg", outputs.svg.as_deref())
+        .check()?;
+    Ok((request, outputs))
 }

@@ -9,12 +9,13 @@ mod run;
 
 pub use request::SweepArgs;
 
+use crate::bar::Bar;
 use crate::cmd::{CliError, Format};
-use crate::progress::{Bar, Progress};
 use request::{RunRequest, SweepRequest};
 use std::cell::OnceCell;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
+use tth::Progress;
 use tth_sweep::store;
 
 pub fn run(args: SweepArgs) -> Result<(), CliError> {

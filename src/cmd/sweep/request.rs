@@ -1,10 +1,10 @@
 //! The flags of `tth sweep` (a plan, `merge`, `report`) and the request they make.
 
 use crate::cmd::CliError;
-use crate::fsio::Files;
 use crate::limits::LimitArgs;
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
+use tth::fsio::Files;
 use tth_input::Limits;
 use tth_sweep::runner::MAX_THREADS;
 use tth_sweep::store;

@@ -4,10 +4,10 @@
 
 use super::request::RunRequest;
 use crate::cmd::CliError;
-use crate::fsio::lock_dir;
-use crate::progress::Progress;
+use crate::out_dir::lock_dir;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
+use tth::Progress;
 use tth_core::DirLock;
 use tth_sweep::plan::expand::plan_hash;
 use tth_sweep::plan::load::load_plan_with;

@@ -1,19 +1,39 @@
 //! `tth fit`'s work: the network from a configuration or a checkpoint, trained on the data,
 //! pruned if asked, with the whole run kept so that it can be saved and continued.
 
-use super::request::FitRequest;
 use crate::ckptfile::load_checkpoint;
-use crate::cmd::CliError;
+use crate::error::RunError;
 use crate::fsio::read_input;
 use crate::progress::Progress;
 use serde::Serialize;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use tth_core::prune::replay_of;
 use tth_core::{
-    Checkpoint, Dataset, PruneReport, PruneRule, SupervisedTrainer, TrainReport, TrainState,
-    TrainerConfig, Tth, TthError,
+    Checkpoint, Dataset, PruneReport, PruneRule, StreamMode, SupervisedTrainer, TrainReport,
+    TrainState, TrainerConfig, Tth, TthError, UpdateMode,
 };
 use tth_input::Limits;
+
+/// A training run to make: the data, where it starts (a configuration file, the default
+/// network, or a checkpoint to continue), the trainer's settings that override the
+/// checkpoint's, pruning, and the limits the files are read under.
+#[derive(Debug, Clone)]
+pub struct FitRequest {
+    pub data: PathBuf,
+    /// The most epochs to run (on a resumed run: the most to add).
+    pub epochs: u64,
+    pub config: Option<PathBuf>,
+    pub resume: Option<PathBuf>,
+    pub tolerance: Option<f64>,
+    pub stream: Option<StreamMode>,
+    pub update: Option<UpdateMode>,
+    /// Remove the high-level units that move no output by more than this after training.
+    pub prune: Option<f64>,
+    /// The outcome is to be shown with the paper's sensations and actions: the run refuses a
+    /// network that has not four inputs and four outputs.
+    pub paper_names: bool,
+    pub limits: Limits,
+}
 
 /// What `--prune` did, and the network's behaviour on the data before and after.
 #[derive(Debug, Serialize)]
@@ -28,6 +48,7 @@ pub struct Pruning {
 
 /// A finished training run: the data, the trained (and perhaps pruned) network, the trainer
 /// that trained it and its state, and the report.
+#[derive(Debug)]
 pub struct FitOutcome {
     pub data: Dataset,
     /// The whole run as `--save` writes it.
@@ -47,7 +68,7 @@ impl FitOutcome {
 pub fn run_fit(
     request: &FitRequest,
     progress: &mut dyn FnMut(Progress),
-) -> Result<FitOutcome, CliError> {
+) -> Result<FitOutcome, RunError> {
     let limits = &request.limits;
     let data = load_dataset(&request.data, limits)?;
     let mut start = match &request.resume {
@@ -56,7 +77,7 @@ pub fn run_fit(
     };
     let net = &start.network;
     if request.paper_names && (net.inputs() != 4 || net.outputs() != 4) {
-        return Err(CliError::BadInput(format!(
+        return Err(RunError::BadInput(format!(
             "--paper-names needs 4 inputs and 4 outputs; the network has {} and {}",
             net.inputs(),
             net.outputs()
@@ -71,9 +92,9 @@ pub fn run_fit(
         })
         .map_err(|e| match e.error {
             TthError::Diverged { .. } | TthError::Divergence { .. } => {
-                CliError::Failure(format!("{shown}: {e}"))
+                RunError::Failure(format!("{shown}: {e}"))
             }
-            other => CliError::BadInput(format!("{shown}: {other}")),
+            other => RunError::BadInput(format!("{shown}: {other}")),
         })?;
     let pruned = match request.prune {
         Some(tolerance) => Some(prune(
@@ -106,14 +127,14 @@ fn trainer_config(request: &FitRequest, saved: &TrainerConfig) -> TrainerConfig 
 }
 
 /// Reads and checks a data file.
-pub fn load_dataset(path: &Path, limits: &Limits) -> Result<Dataset, CliError> {
+pub fn load_dataset(path: &Path, limits: &Limits) -> Result<Dataset, RunError> {
     let bytes = read_input(path, limits.max_file_bytes)?;
     tth_input::data::load(&path.display().to_string(), &bytes, limits)
-        .map_err(|e| CliError::BadInput(e.to_string()))
+        .map_err(|e| RunError::BadInput(e.to_string()))
 }
 
 /// A new run: the network of the configuration file (or the default one) for the data.
-fn fresh(config: Option<&Path>, data: &Dataset, limits: &Limits) -> Result<Checkpoint, CliError> {
+fn fresh(config: Option<&Path>, data: &Dataset, limits: &Limits) -> Result<Checkpoint, RunError> {
     let file = match config {
         Some(path) => Some((
             path.display().to_string(),
@@ -127,10 +148,10 @@ fn fresh(config: Option<&Path>, data: &Dataset, limits: &Limits) -> Result<Check
         limits,
         (data.inputs, data.outputs),
     )
-    .map_err(|e| CliError::BadInput(e.to_string()))?;
+    .map_err(|e| RunError::BadInput(e.to_string()))?;
     let network = config
         .build()
-        .map_err(|e| CliError::BadInput(e.to_string()))?;
+        .map_err(|e| RunError::BadInput(e.to_string()))?;
     Ok(Checkpoint {
         network,
         trainer: TrainerConfig::default(),
@@ -146,20 +167,20 @@ fn resumed(
     data_path: &Path,
     data: &Dataset,
     limits: &Limits,
-) -> Result<Checkpoint, CliError> {
+) -> Result<Checkpoint, RunError> {
     let mut checkpoint = load_checkpoint(path, limits)?;
     let growth = limits.cap_growth(checkpoint.network.config().growth.clone());
     checkpoint
         .network
         .set_growth(growth)
-        .map_err(|e| CliError::BadInput(format!("{}: {e}", path.display())))?;
+        .map_err(|e| RunError::BadInput(format!("{}: {e}", path.display())))?;
     tth_input::data::check_fits(
         &data_path.display().to_string(),
         data,
         &path.display().to_string(),
         &checkpoint.network,
     )
-    .map_err(|e| CliError::BadInput(e.to_string()))?;
+    .map_err(|e| RunError::BadInput(e.to_string()))?;
     Ok(checkpoint)
 }
 
@@ -171,16 +192,16 @@ fn prune(
     data: &Dataset,
     tolerance: f64,
     report: &mut TrainReport,
-) -> Result<Pruning, CliError> {
+) -> Result<Pruning, RunError> {
     let rule = PruneRule::OutputEffect { tolerance };
     let pruned = net
         .prune(&rule, &replay_of(data))
-        .map_err(|e| CliError::Failure(format!("pruning failed: {e}")))?;
+        .map_err(|e| RunError::Failure(format!("pruning failed: {e}")))?;
     let before = std::mem::replace(
         &mut report.final_evaluation,
         trainer
             .evaluate(net, data)
-            .map_err(|e| CliError::Failure(e.to_string()))?,
+            .map_err(|e| RunError::Failure(e.to_string()))?,
     );
     report.converged = report.final_evaluation.converged;
     report.high_level_units = net.high_level_units();

@@ -1,14 +1,53 @@
 //! `tth sequences`' work: every seed of the TTH, then of the Elman baseline, under the plan's
 //! protocol, gathered into the task's report.
 
-use super::request::{SequencesRequest, Task};
-use crate::cmd::CliError;
+use crate::error::RunError;
 use crate::progress::Progress;
-use tth_sequences::SequenceError;
-use tth_sequences::benchmark::{self, RunRecord};
+use tth_sequences::benchmark::{self, RunRecord, TthSetup};
+use tth_sequences::elman::ElmanConfig;
 use tth_sequences::epochs::EpochProtocol;
 use tth_sequences::gap::GapTask;
-use tth_sequences::report::{ModelReport, TaskReport};
+use tth_sequences::reading::ReberReading;
+use tth_sequences::report::{ModelReport, Published, TaskReport};
+use tth_sequences::{Criterion, SequenceError};
+
+/// Ring's benchmark sequences.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Task {
+    /// The Reber grammar, Ring's continuous-stream protocol.
+    Reber,
+    /// The embedded Reber grammar, Hochreiter and Schmidhuber's protocol.
+    EmbeddedReber,
+    /// Mozer's variable-gap task (its gap in the plan).
+    Gap,
+}
+
+/// One experiment: how to run a seed of each model, and what to print.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    pub task: &'static str,
+    pub protocol: &'static str,
+    pub title: String,
+    pub gap: Option<usize>,
+    pub tth: TthSetup,
+    /// The Reber grammar's reading of Ring's protocol (its initial weights are drawn per seed).
+    pub reading: ReberReading,
+    pub tth_budget: u64,
+    pub elman: ElmanConfig,
+    pub published: Vec<Published>,
+}
+
+/// The experiment and its runs: seeds `seed..seed + runs` (`runs` at least 1, the last seed
+/// not past `u64::MAX`), the baseline unless left out.
+#[derive(Debug, Clone)]
+pub struct SequencesRequest {
+    pub task: Task,
+    pub plan: Plan,
+    pub runs: u64,
+    pub seed: u64,
+    pub elman_budget: u64,
+    pub baseline: bool,
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Model {
@@ -30,7 +69,7 @@ impl Model {
 pub fn run_sequences(
     request: &SequencesRequest,
     progress: &mut dyn FnMut(Progress),
-) -> Result<TaskReport, CliError> {
+) -> Result<TaskReport, RunError> {
     let plan = &request.plan;
     let total = request.runs * if request.baseline { 2 } else { 1 };
     let mut at = Counter {
@@ -69,7 +108,7 @@ pub fn run_sequences(
             "reading {}: {}, judged {}",
             plan.reading.name(),
             plan.tth.describe(),
-            super::render::criterion_words(plan.reading.criterion)
+            criterion_words(plan.reading.criterion)
         ),
         _ => plan.tth.describe(),
     };
@@ -95,7 +134,7 @@ fn run_model(
     model: Model,
     budget: u64,
     at: &mut Counter,
-) -> Result<Vec<RunRecord>, CliError> {
+) -> Result<Vec<RunRecord>, RunError> {
     let name = model.name();
     let mut runs = Vec::new();
     // The request checked that the last seed does not wrap.
@@ -113,7 +152,7 @@ fn run_model(
                 last_shown = n;
             }
         })
-        .map_err(|e| CliError::Failure(format!("{name}, seed {seed}: {e}")))?;
+        .map_err(|e| RunError::Failure(format!("{name}, seed {seed}: {e}")))?;
         at.done += 1;
         (at.progress)(Progress::new(
             at.done,
@@ -163,5 +202,14 @@ fn run_one(
                 Model::Elman => benchmark::gap_elman(&plan.elman, task, seed, &protocol, progress),
             }
         }
+    }
+}
+
+/// How the reading judges a prediction, in words.
+pub fn criterion_words(c: Criterion) -> String {
+    match c {
+        Criterion::TopK => "right when the k most active outputs are the k legal successors".into(),
+        Criterion::MostActiveLegal => "right when the most active output is legal".into(),
+        Criterion::Threshold(t) => format!("right when exactly the legal outputs exceed {t}"),
     }
 }
