@@ -3,5 +3,6 @@
 
 pub mod bench_rl;
 pub mod fit;
+pub mod maze;
 pub mod sequences;
 pub mod sim;

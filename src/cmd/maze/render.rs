@@ -1,16 +1,15 @@
 //! `tth maze`'s outcomes: a generated maze file (with the command that makes it again), and
 //! a check's facts for people (text) and programs (JSON).
 
-use super::request::GenerateArgs;
-use super::run::CheckOutcome;
 use crate::cmd::{CliError, Format};
 use std::fmt::Write;
 use std::path::PathBuf;
+use tth::run::maze::{CheckOutcome, GenerateRequest};
 use tth_maze::family::Lifelong;
 use tth_maze::{Aliasing, Maze, MazeFacts};
 
 /// A generated maze's file: the command that makes it again, then the maze.
-pub fn maze_file(args: &GenerateArgs, maze: &Maze) -> String {
+pub fn maze_file(args: &GenerateRequest, maze: &Maze) -> String {
     let changed = args
         .changed
         .map_or(String::new(), |c| format!(" --changed {}", c.name()));
@@ -24,7 +23,11 @@ pub fn maze_file(args: &GenerateArgs, maze: &Maze) -> String {
 }
 
 /// A lifelong sequence's files as (file name, text), in order.
-pub fn lifelong_files(args: &GenerateArgs, tasks: usize, seq: &Lifelong) -> Vec<(String, String)> {
+pub fn lifelong_files(
+    args: &GenerateRequest,
+    tasks: usize,
+    seq: &Lifelong,
+) -> Vec<(String, String)> {
     let observable = if args.observable {
         ""
     } else {

@@ -6,7 +6,7 @@ use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
 use tth::fsio::Files;
-use tth_input::Limits;
+use tth::run::maze::{CheckRequest, GenerateRequest};
 use tth_maze::family::{Change, Kind};
 use tth_sweep::plan::load::MAX_LIFELONG;
 
@@ -74,43 +74,60 @@ pub struct CheckArgs {
 
 /// What `tth maze` is asked to do.
 pub enum MazeRequest {
-    /// One maze (or its changed version) of a kind and a number of events.
-    Generate { args: GenerateArgs },
+    /// One maze (or its changed version) of a kind and a number of events, into `out` or
+    /// onto standard output.
+    Generate {
+        request: GenerateRequest,
+        out: Option<PathBuf>,
+    },
     /// A lifelong sequence of `tasks` tasks, one file each into `dir`.
     Lifelong {
-        args: GenerateArgs,
+        request: GenerateRequest,
         tasks: usize,
         dir: PathBuf,
     },
     /// The facts of maze files.
     Check {
-        files: Vec<PathBuf>,
+        request: CheckRequest,
         json: Option<PathBuf>,
-        limits: Limits,
     },
 }
 
-impl MazeRequest {
-    /// The request of the flags: a lifelong sequence's length and folder checked, a check's
-    /// files (no output on an input).
-    pub fn new(args: MazeArgs) -> Result<Self, CliError> {
-        match args.command {
-            MazeCommand::Generate(args) => match args.lifelong {
-                Some(tasks) => lifelong(args, tasks),
-                None => Ok(MazeRequest::Generate { args }),
-            },
-            MazeCommand::Check(args) => {
-                let mut files = Files::default();
-                for f in &args.files {
-                    files = files.read("FILE", Some(f));
-                }
-                files.write("--json", args.json.as_deref()).check()?;
-                Ok(MazeRequest::Check {
+/// The generation the flags ask for.
+fn generate_request(args: &GenerateArgs) -> GenerateRequest {
+    GenerateRequest {
+        kind: args.kind,
+        events: args.events,
+        seed: args.seed,
+        changed: args.changed,
+        observable: args.observable,
+    }
+}
+
+/// The request of the flags: a lifelong sequence's length and folder checked, a check's
+/// files (no output on an input).
+pub fn request(args: MazeArgs) -> Result<MazeRequest, CliError> {
+    match args.command {
+        MazeCommand::Generate(args) => match args.lifelong {
+            Some(tasks) => lifelong(args, tasks),
+            None => Ok(MazeRequest::Generate {
+                request: generate_request(&args),
+                out: args.out,
+            }),
+        },
+        MazeCommand::Check(args) => {
+            let mut files = Files::default();
+            for f in &args.files {
+                files = files.read("FILE", Some(f));
+            }
+            files.write("--json", args.json.as_deref()).check()?;
+            Ok(MazeRequest::Check {
+                request: CheckRequest {
                     limits: args.limits.limits(),
                     files: args.files,
-                    json: args.json,
-                })
-            }
+                },
+                json: args.json,
+            })
         }
     }
 }
@@ -133,5 +150,9 @@ fn lifelong(args: GenerateArgs, tasks: usize) -> Result<MazeRequest, CliError> {
             dir.display()
         )));
     }
-    Ok(MazeRequest::Lifelong { args, tasks, dir })
+    Ok(MazeRequest::Lifelong {
+        request: generate_request(&args),
+        tasks,
+        dir,
+    })
 }
