@@ -84,7 +84,7 @@ fn run_predict(request: &PredictRequest) -> Result<PredictOutcome, CliError> {
     let (net, trainer) = load_model(&request.model, limits)?;
     let data = load_dataset(&request.data, limits)?;
     let (model, shown) = (request.model.display(), request.data.display());
-    tth_input::data::check_fits(&shown.to_string(), &data, &model.to_string(), &net)
+    tth_core::input::data::check_fits(&shown.to_string(), &data, &model.to_string(), &net)
         .map_err(|e| CliError::BadInput(e.to_string()))?;
     let judge = SupervisedTrainer::new(TrainerConfig {
         tolerance: request.tolerance.unwrap_or(trainer.tolerance),

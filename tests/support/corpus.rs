@@ -64,7 +64,7 @@ pub fn corpus(loader: Loader) -> Vec<Vec<u8>> {
 
 /// The Fig. 2 network after 5 epochs, with its trainer.
 fn trained_checkpoint() -> Checkpoint {
-    let data = tth_input::data::load(
+    let data = tth_core::input::data::load(
         "fig2.json",
         &read("examples/data/fig2.json"),
         &Limits::DEFAULT,

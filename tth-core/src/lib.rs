@@ -61,6 +61,7 @@ pub mod error;
 pub mod export;
 pub mod growth;
 mod history;
+pub mod input;
 pub mod io;
 pub mod learn;
 pub mod matrix;

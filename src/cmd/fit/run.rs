@@ -108,7 +108,7 @@ fn trainer_config(request: &FitRequest, saved: &TrainerConfig) -> TrainerConfig 
 /// Reads and checks a data file.
 pub fn load_dataset(path: &Path, limits: &Limits) -> Result<Dataset, CliError> {
     let bytes = read_input(path, limits.max_file_bytes)?;
-    tth_input::data::load(&path.display().to_string(), &bytes, limits)
+    tth_core::input::data::load(&path.display().to_string(), &bytes, limits)
         .map_err(|e| CliError::BadInput(e.to_string()))
 }
 
@@ -121,7 +121,7 @@ fn fresh(config: Option<&Path>, data: &Dataset, limits: &Limits) -> Result<Check
         )),
         None => None,
     };
-    let config = tth_input::config::load(
+    let config = tth_core::input::config::load(
         file.as_ref()
             .map(|(name, bytes)| (name.as_str(), bytes.as_slice())),
         limits,
@@ -153,7 +153,7 @@ fn resumed(
         .network
         .set_growth(growth)
         .map_err(|e| CliError::BadInput(format!("{}: {e}", path.display())))?;
-    tth_input::data::check_fits(
+    tth_core::input::data::check_fits(
         &data_path.display().to_string(),
         data,
         &path.display().to_string(),

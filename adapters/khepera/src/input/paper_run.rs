@@ -12,7 +12,7 @@
 
 use crate::paper::PaperRun;
 use tth_core::Tth;
-use tth_input::checkpoint::{check_network, damaged};
+use tth_core::input::checkpoint::{check_network, damaged};
 use tth_input::{InputError, Limits};
 use tth_rl::continual::KEPT_REPLAYS;
 use tth_rl::phases::PhasesConfig;

@@ -4,7 +4,7 @@
 
 use super::{InputError, Limits, text};
 use toml::de::{DeTable, DeValue};
-use tth_core::{TthConfig, TthError};
+use crate::{TthConfig, TthError};
 
 /// The configuration for data of `widths` (inputs, outputs): the file's if given as
 /// `(name, bytes)`, else the default (the paper's imitation parameters); the unit cap of

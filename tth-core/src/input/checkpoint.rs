@@ -8,7 +8,7 @@
 //! [`damaged`] from here.
 
 use super::{InputError, Limits};
-use tth_core::{Checkpoint, CheckpointError, EnvelopeError, TrainerConfig, Tth};
+use crate::{Checkpoint, CheckpointError, EnvelopeError, TrainerConfig, Tth};
 
 /// A training checkpoint (`tth fit --save`).
 pub fn load_training(file: &str, bytes: &[u8], limits: &Limits) -> Result<Checkpoint, InputError> {

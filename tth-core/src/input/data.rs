@@ -4,7 +4,7 @@
 
 use super::json::{locate_element, locate_key, syntax_error};
 use super::{InputError, Limits, text};
-use tth_core::{Dataset, Tth, TthError};
+use crate::{Dataset, Tth, TthError};
 
 /// Decodes and checks a data file.
 pub fn load(file: &str, bytes: &[u8], limits: &Limits) -> Result<Dataset, InputError> {
