@@ -37,9 +37,9 @@ fn main() {
         "time (s)"
     );
     let mut findings = 0;
-    for (k, loader) in Loader::ALL.into_iter().enumerate() {
+    for loader in Loader::ALL {
         let files = corpus(loader);
-        let mut rng = fuzz::generator(seed.wrapping_mul(4).wrapping_add(k as u64));
+        let mut rng = fuzz::loader_generator(seed, loader);
         let started = Instant::now();
         let (mut accepted, mut panics, mut over) = (0u64, 0u64, 0u64);
         let mut slowest = Duration::ZERO;

@@ -43,7 +43,7 @@ fn main() {
         if only.as_deref().is_some_and(|name| name != surface.name()) {
             continue;
         }
-        let mut rng = generator(seed.wrapping_mul(8).wrapping_add(surface as u64));
+        let mut rng = generator(seed, surface);
         let started = Instant::now();
         let (mut accepted, mut panics) = (0u64, 0u64);
         let mut slowest = Duration::ZERO;

@@ -11,6 +11,9 @@ use hostile::{Corpus, Surface, feed, generator, next_input};
 /// Inputs per surface: a few seconds in all, in release.
 const CASES: u64 = 400;
 
+/// The test's seed (each surface draws from its own stream of it).
+const SEED: u64 = 22;
+
 /// The most a surface may allocate for an input of `len` bytes (a plan's mazes are read from
 /// disk, a few kilobytes each, beside the input).
 fn bound(len: usize) -> usize {
@@ -28,7 +31,7 @@ fn no_plan_or_folder_input_panics_or_allocates_out_of_bounds() {
                 surface.name()
             );
         }
-        let mut rng = generator(22 + surface as u64);
+        let mut rng = generator(SEED, surface);
         for _ in 0..CASES {
             let input = next_input(&mut rng, corpus.of(surface));
             let (_, peak) = feed(surface, &input, &corpus);

@@ -15,8 +15,8 @@ mod paper_fixture;
 pub use corpus::corpus;
 pub use counting::peak_during;
 
-use rand::{Rng, RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use rand::{Rng, RngExt};
+use tth_core::rng::Rng as ChaCha8Rng;
 use tth_core::{Checkpoint, Dataset, SupervisedTrainer, TrainState, TrainerConfig, Tth};
 use tth_input::Limits;
 use tth_khepera::paper::PaperRun;
@@ -68,6 +68,21 @@ impl Loader {
             Loader::Model => "network alone",
             Loader::Paper => "paper run",
             Loader::Senses => "senses",
+        }
+    }
+
+    /// The loader's stream of a campaign's seed (its own, so that another loader's inputs,
+    /// or a loader added, never shift its draws).
+    pub fn stream_id(self) -> u64 {
+        match self {
+            Loader::Maze => streams::MAZE,
+            Loader::Data => streams::DATA,
+            Loader::Config => streams::CONFIG,
+            Loader::Task => streams::TASK,
+            Loader::Checkpoint => streams::CHECKPOINT,
+            Loader::Model => streams::MODEL,
+            Loader::Paper => streams::PAPER,
+            Loader::Senses => streams::SENSES,
         }
     }
 
@@ -284,19 +299,19 @@ pub fn load(loader: Loader, input: &[u8]) -> (Option<Loaded>, usize) {
         Loader::Maze => tth_maze::input::load("m.maze", input, &limits)
             .ok()
             .map(|_| Loaded::Maze),
-        Loader::Data => tth_input::data::load("d.json", input, &limits)
+        Loader::Data => tth_core::input::data::load("d.json", input, &limits)
             .ok()
             .map(Loaded::Data),
-        Loader::Config => tth_input::config::load(Some(("c.toml", input)), &limits, (4, 4))
+        Loader::Config => tth_core::input::config::load(Some(("c.toml", input)), &limits, (4, 4))
             .ok()
             .map(Loaded::Config),
         Loader::Task => tth_path::input::load("t.json", input, &limits)
             .ok()
             .map(Loaded::Task),
-        Loader::Checkpoint => tth_input::checkpoint::load_training("c.ckpt", input, &limits)
+        Loader::Checkpoint => tth_core::input::checkpoint::load_training("c.ckpt", input, &limits)
             .ok()
             .map(|c| Loaded::Checkpoint(Box::new(c))),
-        Loader::Model => tth_input::checkpoint::load_model("n.bin", input, &limits)
+        Loader::Model => tth_core::input::checkpoint::load_model("n.bin", input, &limits)
             .ok()
             .map(|(net, _)| Loaded::Model(Box::new(net))),
         Loader::Paper => {
@@ -388,7 +403,30 @@ fn exercise_network(mut net: Tth) {
     let _ = net.export();
 }
 
-/// A fresh generator for a campaign or test seed.
+/// The named streams of the fuzzing seeds (`tth_core::rng::stream`): one for a test case's
+/// seed, one per loader of a campaign's seed. A leaf: it imports nothing.
+pub mod streams {
+    /// Of a test case's seed (proptest draws a seed per case): the case's input.
+    pub const CASE: u64 = 0;
+    /// Of a campaign's seed, each loader's inputs.
+    pub const MAZE: u64 = 1;
+    pub const DATA: u64 = 2;
+    pub const CONFIG: u64 = 3;
+    pub const TASK: u64 = 4;
+    pub const CHECKPOINT: u64 = 5;
+    pub const MODEL: u64 = 6;
+    pub const PAPER: u64 = 7;
+    pub const SENSES: u64 = 8;
+}
+
+/// The generator of a test case's seed.
 pub fn generator(seed: u64) -> ChaCha8Rng {
-    ChaCha8Rng::seed_from_u64(seed)
+    tth_core::rng::stream(seed, streams::CASE)
+}
+
+/// The generator of one loader's inputs in a campaign of seed `seed` (its own stream of the
+/// seed: never another seed's by arithmetic, as `4 * seed + loader` once made seed 1's
+/// checkpoint inputs seed 2's maze inputs).
+pub fn loader_generator(seed: u64, loader: Loader) -> ChaCha8Rng {
+    tth_core::rng::stream(seed, loader.stream_id())
 }

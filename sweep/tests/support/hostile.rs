@@ -11,8 +11,8 @@ mod counting;
 
 pub use counting::peak_during;
 
-use rand::{Rng, RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use rand::{Rng, RngExt};
+use tth_core::rng::Rng as ChaCha8Rng;
 use std::path::{Path, PathBuf};
 use tth_input::Limits;
 use tth_sweep::plan::load::parse_plan;
@@ -39,6 +39,24 @@ impl Surface {
             Surface::Meta => "plan.json",
         }
     }
+
+    /// The surface's stream of a campaign's or test's seed (its own, so that another
+    /// surface's inputs never shift its draws).
+    pub fn stream_id(self) -> u64 {
+        match self {
+            Surface::Plan => streams::PLAN,
+            Surface::Runs => streams::RUNS,
+            Surface::Meta => streams::META,
+        }
+    }
+}
+
+/// The named streams of a campaign's or test's seed (`tth_core::rng::stream`), one per
+/// surface. A leaf: it imports nothing.
+pub mod streams {
+    pub const PLAN: u64 = 1;
+    pub const RUNS: u64 = 2;
+    pub const META: u64 = 3;
 }
 
 /// Where the sweep tests' plans live (their maze paths are relative to it).
@@ -289,9 +307,10 @@ pub fn next_input(rng: &mut ChaCha8Rng, corpus: &[Vec<u8>]) -> Vec<u8> {
     input
 }
 
-/// A generator for a campaign or test seed.
-pub fn generator(seed: u64) -> ChaCha8Rng {
-    ChaCha8Rng::seed_from_u64(seed)
+/// The generator of one surface's inputs for seed `seed` (its own stream of the seed: never
+/// another seed's by arithmetic, as `8 * seed + surface` once was).
+pub fn generator(seed: u64, surface: Surface) -> ChaCha8Rng {
+    tth_core::rng::stream(seed, surface.stream_id())
 }
 
 /// Feeds `input` to `surface` and uses what is accepted: whether it was, and the most bytes
