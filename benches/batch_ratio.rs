@@ -7,11 +7,8 @@
 //! `cargo bench --workspace --bench batch_ratio -- forward N` (or `product`, `learn`) runs only
 //! N calls of that one, so that whole processes can be timed against each other from outside.
 
-use faer::{Accum, Mat, MatMut, MatRef, Par};
-use std::hint::black_box;
 use std::time::Instant;
-use tth_benches::large_network;
-use tth_core::KernelChoice;
+use tth_benches::BatchWork;
 
 const ROUNDS: usize = 3_000;
 
@@ -45,83 +42,25 @@ fn only() -> Option<(String, usize)> {
 }
 
 fn main() {
-    let mut net = large_network(16, 200, KernelChoice::Faer);
-    let streams = 256;
-    // The inputs as the state keeps them: each input's row of streams contiguous.
-    let values: Vec<f64> = (0..16 * streams)
-        .map(|v| ((v / streams + v % streams) % 5) as f64 * 0.25)
-        .collect();
-    let inputs = MatRef::from_row_major_slice(&values, 16, streams);
-    let targets = Mat::from_fn(16, streams, |i, k| ((i + k) % 2) as f64);
-    let mut state = net.batch_state(streams);
-    let weights = net.weights().0.clone();
-    let columns = Mat::from_fn(16, streams, |i, k| inputs[(i, k)]);
-    let mut out = Mat::<f64>::zeros(net.node_count(), streams);
-    let mut rows = vec![0.0; net.node_count() * streams];
-    let units = net.node_count();
+    let mut work = BatchWork::new(256);
     if let Some((what, calls)) = only() {
+        let call = match what.as_str() {
+            "forward" => BatchWork::forward,
+            "product" => BatchWork::product,
+            "learn" => BatchWork::forward_learn,
+            other => panic!("forward, product or learn, not {other}"),
+        };
         for _ in 0..calls {
-            match what.as_str() {
-                "forward" => {
-                    black_box(net.step_batch(&mut state, inputs).unwrap()[(0, 0)]);
-                }
-                "product" => {
-                    faer::linalg::matmul::matmul(
-                        out.as_mut(),
-                        Accum::Replace,
-                        weights.as_ref(),
-                        columns.as_ref(),
-                        1.0,
-                        Par::Seq,
-                    );
-                    black_box(out[(0, 0)]);
-                }
-                "learn" => {
-                    net.step_batch(&mut state, inputs).unwrap();
-                    black_box(
-                        net.learn_batch_targets(&mut state, targets.as_ref())
-                            .unwrap(),
-                    );
-                }
-                other => panic!("forward, product or learn, not {other}"),
-            }
+            call(&mut work);
         }
         return;
     }
     let (mut forward, mut learn, mut bare, mut bare_rows) = (vec![], vec![], vec![], vec![]);
     for round in 0..ROUNDS + 100 {
-        let f = time(&mut || {
-            black_box(net.step_batch(&mut state, inputs).unwrap()[(0, 0)]);
-        });
-        let b = time(&mut || {
-            faer::linalg::matmul::matmul(
-                out.as_mut(),
-                Accum::Replace,
-                weights.as_ref(),
-                columns.as_ref(),
-                1.0,
-                Par::Seq,
-            );
-            black_box(out[(0, 0)]);
-        });
-        let r = time(&mut || {
-            faer::linalg::matmul::matmul(
-                MatMut::from_row_major_slice_mut(&mut rows, units, streams),
-                Accum::Replace,
-                weights.as_ref(),
-                inputs,
-                1.0,
-                Par::Seq,
-            );
-            black_box(rows[0]);
-        });
-        let l = time(&mut || {
-            net.step_batch(&mut state, inputs).unwrap();
-            black_box(
-                net.learn_batch_targets(&mut state, targets.as_ref())
-                    .unwrap(),
-            );
-        });
+        let f = time(&mut || work.forward());
+        let b = time(&mut || work.product());
+        let r = time(&mut || work.product_rows());
+        let l = time(&mut || work.forward_learn());
         // The first rounds warm the caches and faer's buffers.
         if round >= 100 {
             forward.push(f);

@@ -2,9 +2,8 @@
 //! faer's bare matrix product for the same shapes.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use faer::{Accum, Mat, MatMut, MatRef, Par};
 use std::hint::black_box;
-use tth_benches::{large_network, paper_network};
+use tth_benches::{BatchWork, large_network, paper_network};
 use tth_core::KernelChoice;
 
 fn paper_step(c: &mut Criterion) {
@@ -60,61 +59,21 @@ fn large_step_with(c: &mut Criterion, kernel_name: &str, kernel: KernelChoice) {
 }
 
 fn batch_step(c: &mut Criterion) {
-    let mut net = large_network(16, 200, KernelChoice::Faer);
-    let streams = 256;
-    // The inputs as the state keeps them: each input's row of streams contiguous.
-    let values: Vec<f64> = (0..16 * streams)
-        .map(|v| ((v / streams + v % streams) % 5) as f64 * 0.25)
-        .collect();
-    let inputs = MatRef::from_row_major_slice(&values, 16, streams);
-    let targets = Mat::from_fn(16, streams, |i, k| ((i + k) % 2) as f64);
-    let mut state = net.batch_state(streams);
+    let mut work = BatchWork::new(256);
     c.bench_function("batch of 256 streams, 16 inputs, 200 units: forward", |b| {
-        b.iter(|| black_box(net.step_batch(&mut state, inputs).unwrap()[(0, 0)]))
+        b.iter(|| work.forward())
     });
     c.bench_function(
         "batch of 256 streams, 16 inputs, 200 units: forward + learn",
-        |b| {
-            b.iter(|| {
-                net.step_batch(&mut state, inputs).unwrap();
-                black_box(
-                    net.learn_batch_targets(&mut state, targets.as_ref())
-                        .unwrap(),
-                )
-            })
-        },
+        |b| b.iter(|| work.forward_learn()),
     );
     // The bare product of the same shapes: what the batch path is measured against, with
     // faer's own column-major layout and with the batch's (one row per unit).
-    let weights = net.weights().0.clone();
-    let input_width = Mat::from_fn(net.input_width(), streams, |i, k| inputs[(i, k)]);
-    let mut out = Mat::<f64>::zeros(net.node_count(), streams);
     c.bench_function("faer matmul 216x16 by 16x256", |b| {
-        b.iter(|| {
-            faer::linalg::matmul::matmul(
-                out.as_mut(),
-                Accum::Replace,
-                weights.as_ref(),
-                input_width.as_ref(),
-                1.0,
-                Par::Seq,
-            );
-            black_box(out[(0, 0)])
-        })
+        b.iter(|| work.product())
     });
-    let mut rows = vec![0.0; net.node_count() * streams];
     c.bench_function("faer matmul 216x16 by 16x256, row-major", |b| {
-        b.iter(|| {
-            faer::linalg::matmul::matmul(
-                MatMut::from_row_major_slice_mut(&mut rows, 216, streams),
-                Accum::Replace,
-                weights.as_ref(),
-                inputs,
-                1.0,
-                Par::Seq,
-            );
-            black_box(rows[0])
-        })
+        b.iter(|| work.product_rows())
     });
 }
 

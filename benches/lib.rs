@@ -1,6 +1,10 @@
 //! Fixtures shared by the benchmarks: networks of the sizes docs/benchmarks.md's figures quote.
 
-use tth_core::{GrowthConfig, GrowthRule, InputId, KernelChoice, Link, NodeId, Tth, TthConfig};
+use faer::{Accum, Mat, MatMut, MatRef, Par};
+use std::hint::black_box;
+use tth_core::{
+    BatchState, GrowthConfig, GrowthRule, InputId, KernelChoice, Link, NodeId, Tth, TthConfig,
+};
 
 /// The paper's imitation network after learning Fig. 2 (4 inputs, 4 outputs, 3 units).
 pub fn paper_network() -> Tth {
@@ -74,4 +78,87 @@ pub fn large_network(inputs: usize, units: usize, kernel: KernelChoice) -> Tth {
         }
     }
     net
+}
+
+/// The batched benchmarks' work, one call each, shared by `--bench engine` (criterion) and
+/// `--bench batch_ratio` (alternating calls): the 200-unit network of 16 inputs on a batch of
+/// streams, and faer's bare product of the same shapes it is measured against, in faer's own
+/// column-major layout and in the batch's (one row per unit).
+#[derive(Debug)]
+pub struct BatchWork {
+    pub net: Tth,
+    pub streams: usize,
+    state: BatchState,
+    /// The inputs as the state keeps them: each input's row of streams contiguous.
+    values: Vec<f64>,
+    targets: Mat<f64>,
+    weights: Mat<f64>,
+    columns: Mat<f64>,
+    out: Mat<f64>,
+    rows: Vec<f64>,
+}
+
+impl BatchWork {
+    pub fn new(streams: usize) -> BatchWork {
+        let net = large_network(16, 200, KernelChoice::Faer);
+        let values: Vec<f64> = (0..16 * streams)
+            .map(|v| ((v / streams + v % streams) % 5) as f64 * 0.25)
+            .collect();
+        let columns = Mat::from_fn(16, streams, |i, k| values[i * streams + k]);
+        BatchWork {
+            state: net.batch_state(streams),
+            targets: Mat::from_fn(16, streams, |i, k| ((i + k) % 2) as f64),
+            weights: net.weights().0.clone(),
+            out: Mat::zeros(net.node_count(), streams),
+            rows: vec![0.0; net.node_count() * streams],
+            net,
+            streams,
+            values,
+            columns,
+        }
+    }
+
+    /// The batched forward pass.
+    pub fn forward(&mut self) {
+        let inputs = MatRef::from_row_major_slice(&self.values, 16, self.streams);
+        black_box(self.net.step_batch(&mut self.state, inputs).unwrap()[(0, 0)]);
+    }
+
+    /// The batched forward pass and learning step.
+    pub fn forward_learn(&mut self) {
+        self.forward();
+        black_box(
+            self.net
+                .learn_batch_targets(&mut self.state, self.targets.as_ref())
+                .unwrap(),
+        );
+    }
+
+    /// faer's product of the weights by the inputs, column-major.
+    pub fn product(&mut self) {
+        faer::linalg::matmul::matmul(
+            self.out.as_mut(),
+            Accum::Replace,
+            self.weights.as_ref(),
+            self.columns.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+        black_box(self.out[(0, 0)]);
+    }
+
+    /// The same product in the batch's layout (row-major).
+    pub fn product_rows(&mut self) {
+        let units = self.net.node_count();
+        let inputs = MatRef::from_row_major_slice(&self.values, 16, self.streams);
+        faer::linalg::matmul::matmul(
+            MatMut::from_row_major_slice_mut(&mut self.rows, units, self.streams),
+            Accum::Replace,
+            self.weights.as_ref(),
+            inputs,
+            1.0,
+            Par::Seq,
+        );
+        black_box(self.rows[0]);
+    }
 }

@@ -4,8 +4,6 @@
 //! default of `tth sequences reber`).
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
 use tth_core::OutputLayer;
 use tth_sequences::benchmark::TthSetup;
@@ -13,6 +11,10 @@ use tth_sequences::reading::{GrowthTest, ReberReading};
 use tth_sequences::reber;
 use tth_sequences::stream::present;
 use tth_sequences::{SequenceLearner, TthLearner};
+
+/// The random draws here: stream 0 of each seed (`tth_core::rng::stream`), the draws of the
+/// seed alone.
+const DRAWS: u64 = 0;
 
 /// Symbols of the stream each benchmark iteration feeds.
 const STREAM: usize = 10_000;
@@ -27,7 +29,7 @@ fn grown_learner(output: OutputLayer) -> TthLearner {
     let mut setup = reading.setup(0);
     setup.config.output = output;
     let mut learner = TthLearner::new(setup.config.build().expect("valid preset"), setup.update);
-    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let mut rng = tth_core::rng::stream(1, DRAWS);
     for _ in 0..400 {
         present(&mut learner, &reber::stream_string(&mut rng), true).expect("stable");
     }
@@ -41,7 +43,7 @@ fn grown_surprise_learner() -> TthLearner {
     let net = setup.config.build().expect("valid parameters");
     let mut learner =
         TthLearner::with_targets(net, setup.update, setup.targets).with_gate(setup.gate);
-    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let mut rng = tth_core::rng::stream(1, DRAWS);
     for _ in 0..400 {
         present(&mut learner, &reber::stream_string(&mut rng), true).expect("stable");
     }
@@ -49,7 +51,7 @@ fn grown_surprise_learner() -> TthLearner {
 }
 
 fn stream_symbols() -> Vec<usize> {
-    let mut rng = ChaCha8Rng::seed_from_u64(2);
+    let mut rng = tth_core::rng::stream(2, DRAWS);
     let mut symbols = Vec::with_capacity(STREAM + 1);
     while symbols.len() <= STREAM {
         symbols.extend(reber::stream_string(&mut rng).symbols);

@@ -10,6 +10,7 @@ pub mod maze;
 pub mod paper;
 pub mod perception;
 pub mod predict;
+mod runs_table;
 pub mod sequences;
 pub mod sim;
 pub mod sweep;

@@ -63,13 +63,10 @@ fn the_sense_joins_at_the_conflict_keeps_the_original_path_and_both_tasks_are_le
     assert_eq!(kept, parted, "both kept on {kept} of {parted}");
 }
 
-#[test]
-fn add_sense_in_the_simulator_is_refused_with_its_place() {
+/// The error of a plan `p.toml` in the shipped plans' folder that must be refused.
+fn refusal(text: &str) -> String {
     let folder = Path::new(&plans()).to_path_buf();
-    let text = "env = \"khepera\"\nseeds = [1]\nadd_sense = \"corridor_length\"\n\
-                [[files]]\ntasks = [\"../mazes/fig1.maze\", \"../mazes/fig5.maze\"]\n\
-                [[learners]]\nname = \"continual\"\n";
-    let err = parse_plan(
+    parse_plan(
         "p.toml",
         text.as_bytes(),
         &folder,
@@ -78,22 +75,21 @@ fn add_sense_in_the_simulator_is_refused_with_its_place() {
         &|_, _| {},
     )
     .unwrap_err()
-    .to_string();
+    .to_string()
+}
+
+#[test]
+fn add_sense_in_the_simulator_is_refused_with_its_place() {
+    let text = "env = \"khepera\"\nseeds = [1]\nadd_sense = \"corridor_length\"\n\
+                [[files]]\ntasks = [\"../mazes/fig1.maze\", \"../mazes/fig5.maze\"]\n\
+                [[learners]]\nname = \"continual\"\n";
+    let err = refusal(text);
     assert!(err.starts_with("p.toml:3:"), "{err}");
     assert!(err.contains("add_sense needs env = \"abstract\""), "{err}");
     let text = text
         .replace("khepera", "abstract")
         .replace("corridor_length", "smell");
-    let err = parse_plan(
-        "p.toml",
-        text.as_bytes(),
-        &folder,
-        "p",
-        &Limits::DEFAULT,
-        &|_, _| {},
-    )
-    .unwrap_err()
-    .to_string();
+    let err = refusal(&text);
     assert!(err.starts_with("p.toml:3:"), "{err}");
 }
 

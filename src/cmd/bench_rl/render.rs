@@ -1,6 +1,7 @@
 //! `tth bench-rl`'s report for people (every learner's runs and summary) and for programs
 //! (the JSON report), and the verdict on it: a run whose learning diverged fails the command.
 
+use crate::cmd::runs_table::{cells, runs_table};
 use crate::cmd::{CliError, Format};
 use std::fmt::Write;
 use tth_hidden::report::{BenchReport, LearnerReport};
@@ -53,27 +54,17 @@ pub fn verdict(report: &BenchReport) -> Result<(), CliError> {
 }
 
 fn learner_text(s: &mut String, report: &LearnerReport, budget: u64) {
-    let _ = writeln!(s, "\n{}", report.learner);
-    let _ = writeln!(
-        s,
-        "  {:>6} {:>7} {:>9} {:>7} {:>6} {:>7}",
-        "seed", "optimal", "steps", "trials", "units", "height"
-    );
-    for r in &report.runs {
-        let _ = writeln!(
-            s,
-            "  {:>6} {:>7} {:>9} {:>7} {:>6} {:>7}{}",
-            r.seed,
-            if r.solved { "yes" } else { "no" },
-            r.steps,
-            r.trials,
-            r.units,
-            r.height,
-            r.failure
-                .as_ref()
-                .map_or(String::new(), |f| format!("  failed: {f}"))
-        );
-    }
+    let rows = report.runs.iter().map(|r| {
+        let solved = if r.solved { "yes" } else { "no" };
+        let row = cells(&[&r.seed, &solved, &r.steps, &r.trials, &r.units, &r.height]);
+        let note = r
+            .failure
+            .as_ref()
+            .map_or(String::new(), |f| format!("  failed: {f}"));
+        (row, note)
+    });
+    let names = ["seed", "optimal", "steps", "trials", "units", "height"];
+    runs_table(s, &report.learner, (&names, &[6, 7, 9, 7, 6, 7]), rows);
     let sum = &report.summary;
     let _ = writeln!(
         s,

@@ -2,6 +2,7 @@
 //! figures) and for programs (the JSON report).
 
 use super::request::Task;
+use crate::cmd::runs_table::{cells, runs_table};
 use crate::cmd::{CliError, Format};
 use std::fmt::Write;
 use tth_sequences::Criterion;
@@ -65,26 +66,18 @@ fn text(report: &TaskReport, title: &str, task: Task) -> String {
 }
 
 fn runs_text(s: &mut String, report: &ModelReport, unit: &str) {
-    let _ = writeln!(s, "\n{}: {}", report.model, report.parameters);
-    let _ = writeln!(
-        s,
-        "  {:>6} {:>7} {:>10} {:>6} {:>7} {:>9} {:>9}",
-        "seed", "solved", unit, "units", "height", "test", "seconds"
-    );
     let capped = report.runs.iter().filter(|r| r.refused_units > 0).count();
-    for r in &report.runs {
-        let _ = writeln!(
-            s,
-            "  {:>6} {:>7} {:>10} {:>6} {:>7} {:>8.1}% {:>9.3}",
-            r.seed,
-            if r.solved { "yes" } else { "no" },
-            r.presentations,
-            r.high_level_units,
-            r.max_height,
-            100.0 * r.test_accuracy,
-            r.seconds
-        );
-    }
+    let rows = report.runs.iter().map(|r| {
+        let solved = if r.solved { "yes" } else { "no" };
+        let test = format!("{:.1}%", 100.0 * r.test_accuracy);
+        let seconds = format!("{:.3}", r.seconds);
+        let (units, height) = (r.high_level_units, r.max_height);
+        let row = cells(&[&r.seed, &solved, &r.presentations, &units, &height, &test, &seconds]);
+        (row, String::new())
+    });
+    let names = ["seed", "solved", unit, "units", "height", "test", "seconds"];
+    let title = format!("{}: {}", report.model, report.parameters);
+    runs_table(s, &title, (&names, &[6, 7, 10, 6, 7, 9, 9]), rows);
     let sum = &report.summary;
     let _ = match (
         sum.mean_presentations,
