@@ -3,9 +3,13 @@
 //! `-dE/dw` for `E = sum_t 1/2 |T(t) - O(t)|^2`, for every weight, at every height. With the
 //! softmax output layer they equal `-dE/dw` for the cross-entropy `E = -sum_t sum_k T_k ln O_k`.
 
-use rand::{RngExt, SeedableRng};
+use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use tth_core::prelude::*;
+
+/// The random draws here: stream 0 of each seed (`tth_core::rng::stream`), the draws of the
+/// seed alone.
+const DRAWS: u64 = 0;
 
 const INPUTS: usize = 3;
 const OUTPUTS: usize = 2;
@@ -91,7 +95,7 @@ fn softmax_changes_equal_finite_differences_of_the_cross_entropy() {
 }
 
 fn changes_equal_finite_differences(output: OutputLayer) {
-    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let mut rng = tth_core::rng::stream(11, DRAWS);
     let net = stacked_network(&mut rng, output);
     let seq = sequence(&mut rng, output);
 
@@ -140,7 +144,7 @@ fn changes_equal_finite_differences(output: OutputLayer) {
 fn delayed_learn_equals_learning_at_the_step() {
     // Learning the step-t error one step later (lag 1) gives the same weights as learning it
     // at t, as long as nothing was learned in between.
-    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let mut rng = tth_core::rng::stream(5, DRAWS);
     let net = stacked_network(&mut rng, OutputLayer::Linear);
     let seq = sequence(&mut rng, OutputLayer::Linear);
     let mut now = net.clone();

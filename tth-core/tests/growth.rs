@@ -3,6 +3,10 @@
 use tth_core::prelude::*;
 use tth_core::{GrowthConfig, StatisticsMode, UnitsPerStep};
 
+/// The random draws here: stream 0 of each seed (`tth_core::rng::stream`), the draws of the
+/// seed alone.
+const DRAWS: u64 = 0;
+
 /// A weight pulled both ways: input 0 must give +1 on even steps and -1 on odd ones.
 fn conflicting(net: &mut Tth, steps: usize) -> usize {
     let mut created = 0;
@@ -209,7 +213,7 @@ fn every_weight_growth_adds_all_passing_weights_in_one_step() {
 /// both choices grow the same network.
 #[test]
 fn with_one_hot_inputs_both_choices_grow_the_same_network() {
-    use rand::{RngExt, SeedableRng};
+    use rand::RngExt;
     let run = |units_per_step| {
         let mut net = TthConfig {
             inputs: 4,
@@ -227,7 +231,7 @@ fn with_one_hot_inputs_both_choices_grow_the_same_network() {
         }
         .build()
         .unwrap();
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let mut rng = tth_core::rng::stream(5, DRAWS);
         let mut input = [0.0; 4];
         for _ in 0..2_000 {
             input.fill(0.0);

@@ -4,10 +4,13 @@
 mod common;
 
 use common::fig2_data;
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use rand::RngExt;
 use tth_core::prelude::*;
 use tth_core::{Checkpoint, CheckpointError, EnvelopeError, RngStream, envelope::fnv1a64};
+
+/// The random draws here: stream 0 of each seed (`tth_core::rng::stream`), the draws of the
+/// seed alone.
+const DRAWS: u64 = 0;
 
 fn trainer(epochs: u64) -> SupervisedTrainer {
     SupervisedTrainer::new(TrainerConfig {
@@ -26,7 +29,7 @@ fn checkpoint_mid_run() -> Checkpoint {
         .unwrap();
     assert!(state.converged_at.is_none());
     assert!(net.high_level_units() >= 1);
-    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let mut rng = tth_core::rng::stream(7, DRAWS);
     for _ in 0..5 {
         let _: f64 = rng.random();
     }

@@ -10,14 +10,17 @@
 mod common;
 
 use common::{EVENTS, fig2_data, one_hot};
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use rand::RngExt;
 use tth_core::prelude::*;
 use tth_core::prune::{replay_of, replay_outputs};
 use tth_core::{PruneReason, PruneRule};
 
+/// The random draws here: stream 0 of each seed (`tth_core::rng::stream`), the draws of the
+/// seed alone.
+const DRAWS: u64 = 0;
+
 fn noisy(seed: u64, copies: usize, amplitude: f64) -> Dataset {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut rng = tth_core::rng::stream(seed, DRAWS);
     let mut jitter = |v: Vec<f64>| -> Vec<f64> {
         v.into_iter()
             .map(|x| x + rng.random_range(-amplitude..=amplitude))

@@ -3,7 +3,7 @@
 //! same decisions with the same observations, rewards and endings, trial for trial, wherever
 //! the simulated robot perceives right; and the grid's modelled time follows the simulator's.
 
-use rand::{RngExt, SeedableRng};
+use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use tth_khepera::SimConfig;
 use tth_khepera::env::{EnvConfig, KheperaEnv};
@@ -14,6 +14,10 @@ use tth_maze::family::{Change, Kind, generate_family};
 use tth_maze::{Action, TrialRule};
 use tth_maze::{GridEnv, Heading, Maze, plan, sensation_at};
 use tth_rl::env::{Environment, Episode};
+
+/// The random draws here: stream 0 of each seed (`tth_core::rng::stream`), the draws of the
+/// seed alone.
+const DRAWS: u64 = 0;
 
 fn light() -> LightClassifier {
     let text = include_str!("../../../data/perception/ksim-seed1.json");
@@ -139,7 +143,7 @@ fn random_actions(rng: &mut ChaCha8Rng, n: usize, stop_in: u32) -> Vec<Action> {
 #[test]
 fn grid_and_simulator_make_the_same_decisions() {
     let mut tally = Tally::default();
-    let mut rng = ChaCha8Rng::seed_from_u64(18);
+    let mut rng = tth_core::rng::stream(18, DRAWS);
     for (m, maze) in mazes().iter().enumerate() {
         let greedy: Vec<Action> = plan(maze).unwrap().iter().map(|e| e.action).collect();
         for rule in TrialRule::ALL {

@@ -19,8 +19,10 @@ proptest! {
         let m = fig1();
         let mut w = World::new(m.clone(), SimConfig::with_noise(true));
         let (x, y) = m.centre((5, 6));
-        let a = w.add_robot(x, y, 0.0, seed);
-        let b = w.add_robot(x + 60.0, y, std::f64::consts::PI, seed + 1);
+        // The two robots' seeds as an imitation run draws them: never one made from the other.
+        let mut robots = tth_core::rng::seeds(seed, tth_khepera::streams::IMITATION_ROBOTS);
+        let a = w.add_robot(x, y, 0.0, robots.next().unwrap());
+        let b = w.add_robot(x + 60.0, y, std::f64::consts::PI, robots.next().unwrap());
         let radius = w.config.preset.radius_mm;
         for (l1, r1, l2, r2) in cmds {
             w.set_wheels(a, l1, r1);

@@ -2,16 +2,18 @@
 //! at rank 2 it holds growth back where the symbol that came was predicted. (Here rather than
 //! beside the learner so that the learner's module does not reach the benchmark's setups.)
 
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use tth_sequences::benchmark::TthSetup;
 use tth_sequences::learner::{GrowthGate, SequenceLearner, TthLearner};
 use tth_sequences::reber::{self, SYMBOLS};
 
+/// The random draws here: stream 0 of each seed (`tth_core::rng::stream`), the draws of the
+/// seed alone.
+const DRAWS: u64 = 0;
+
 /// Presents `strings` Reber strings of seed 5 to `learner`, online; returns every output
 /// it gave, in order.
 fn feed(learner: &mut TthLearner, strings: usize) -> Vec<f64> {
-    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let mut rng = tth_core::rng::stream(5, DRAWS);
     let mut seen = Vec::new();
     for _ in 0..strings {
         let s = reber::stream_string(&mut rng);

@@ -4,13 +4,15 @@
 //! from the last `h + 1` symbols only, so it cannot carry the second symbol across an inner
 //! string longer than that.
 
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use std::collections::HashMap;
 use tth_sequences::benchmark::{TthSetup, embedded_reber_sets};
 use tth_sequences::epochs::{EpochProtocol, accuracy};
 use tth_sequences::reber::{self, P, T};
 use tth_sequences::{SequenceLearner, TthLearner};
+
+/// The random draws here: stream 0 of each seed (`tth_core::rng::stream`), the draws of the
+/// seed alone.
+const DRAWS: u64 = 0;
 
 #[test]
 fn a_tth_sees_a_window_as_deep_as_its_height() {
@@ -22,7 +24,7 @@ fn a_tth_sees_a_window_as_deep_as_its_height() {
             &mut learner,
             &train,
             &test,
-            &mut ChaCha8Rng::seed_from_u64(1),
+            &mut tth_core::rng::stream(1, DRAWS),
             &mut |_| {},
         )
         .unwrap();
@@ -31,7 +33,7 @@ fn a_tth_sees_a_window_as_deep_as_its_height() {
     assert!(h >= 1, "units were grown");
 
     // The prediction after the inner string's E, grouped by the last h + 1 symbols seen.
-    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let mut rng = tth_core::rng::stream(7, DRAWS);
     let mut by_window: HashMap<Vec<usize>, Vec<(usize, Vec<f64>)>> = HashMap::new();
     for _ in 0..2_000 {
         let s = reber::embedded_string(&mut rng);

@@ -1,14 +1,16 @@
 //! Ring's Reber experiment (NIPS 5, 1993): the TTH against his table, and the Elman baseline
 //! under the same protocol.
 
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use tth_sequences::benchmark::{self, TthSetup};
 use tth_sequences::elman::{ElmanConfig, ElmanNet};
 use tth_sequences::reading::ReberReading;
 use tth_sequences::reber::{self, SYMBOLS};
 use tth_sequences::report::Summary;
 use tth_sequences::stream::{self, StreamProtocol};
+
+/// The random draws here: stream 0 of each seed (`tth_core::rng::stream`), the draws of the
+/// seed alone.
+const DRAWS: u64 = 0;
 
 fn runs(
     setup_of: impl Fn(u64) -> TthSetup,
@@ -171,8 +173,8 @@ fn without_growth_the_criterion_is_out_of_reach() {
 #[test]
 fn elman_learns_the_grammar_measurably() {
     let config = ElmanConfig::reber(SYMBOLS.len());
-    let mut net = ElmanNet::new(&config, &mut ChaCha8Rng::seed_from_u64(1)).unwrap();
-    let mut rng = ChaCha8Rng::seed_from_u64(2);
+    let mut net = ElmanNet::new(&config, &mut tth_core::rng::stream(1, DRAWS)).unwrap();
+    let mut rng = tth_core::rng::stream(2, DRAWS);
     let fresh: Vec<_> = (0..100).map(|_| reber::stream_string(&mut rng)).collect();
     let before = stream::step_accuracy(&mut net, &fresh).unwrap();
     for _ in 0..300 {
