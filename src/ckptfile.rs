@@ -5,8 +5,8 @@
 use crate::cmd::CliError;
 use crate::fsio::{read_input, write_atomic};
 use std::path::Path;
-use tth_core::{Checkpoint, TrainerConfig, Tth};
 use tth_core::input::checkpoint;
+use tth_core::{Checkpoint, TrainerConfig, Tth};
 use tth_input::Limits;
 
 /// Reads and checks a checkpoint, or says which file is wrong and how.

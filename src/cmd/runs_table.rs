@@ -23,7 +23,11 @@ pub fn runs_table(
     line(s, names, "");
     for (cells, note) in rows {
         s.push(' ');
-        line(s, &cells.iter().map(String::as_str).collect::<Vec<_>>(), &note);
+        line(
+            s,
+            &cells.iter().map(String::as_str).collect::<Vec<_>>(),
+            &note,
+        );
     }
 }
 
@@ -57,8 +61,16 @@ mod tests {
         assert_eq!(s, old);
         let mut s = String::new();
         let row = cells(&[&format!("{:.1}%", 99.25), &format!("{:.3}", 0.5)]);
-        runs_table(&mut s, "m", (&["test", "seconds"], &[9, 9]), [(row, String::new())]);
-        let old = format!("\nm\n  {:>9} {:>9}\n  {:>8.1}% {:>9.3}\n", "test", "seconds", 99.25, 0.5);
+        runs_table(
+            &mut s,
+            "m",
+            (&["test", "seconds"], &[9, 9]),
+            [(row, String::new())],
+        );
+        let old = format!(
+            "\nm\n  {:>9} {:>9}\n  {:>8.1}% {:>9.3}\n",
+            "test", "seconds", 99.25, 0.5
+        );
         assert_eq!(s, old);
     }
 }

@@ -72,7 +72,15 @@ fn runs_text(s: &mut String, report: &ModelReport, unit: &str) {
         let test = format!("{:.1}%", 100.0 * r.test_accuracy);
         let seconds = format!("{:.3}", r.seconds);
         let (units, height) = (r.high_level_units, r.max_height);
-        let row = cells(&[&r.seed, &solved, &r.presentations, &units, &height, &test, &seconds]);
+        let row = cells(&[
+            &r.seed,
+            &solved,
+            &r.presentations,
+            &units,
+            &height,
+            &test,
+            &seconds,
+        ]);
         (row, String::new())
     });
     let names = ["seed", "solved", unit, "units", "height", "test", "seconds"];

@@ -12,8 +12,8 @@ mod counting;
 pub use counting::peak_during;
 
 use rand::{Rng, RngExt};
-use tth_core::rng::Rng as ChaCha8Rng;
 use std::path::{Path, PathBuf};
+use tth_core::rng::Rng as ChaCha8Rng;
 use tth_input::Limits;
 use tth_sweep::plan::load::parse_plan;
 use tth_sweep::plan::{expand, expand::plan_hash};

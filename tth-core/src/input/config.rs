@@ -3,8 +3,8 @@
 //! silently overridden. Every error, of syntax or of validation, is placed at its key.
 
 use super::{InputError, Limits, text};
-use toml::de::{DeTable, DeValue};
 use crate::{TthConfig, TthError};
+use toml::de::{DeTable, DeValue};
 
 /// The configuration for data of `widths` (inputs, outputs): the file's if given as
 /// `(name, bytes)`, else the default (the paper's imitation parameters); the unit cap of
