@@ -40,8 +40,12 @@ struct Args {
     #[arg(long, default_value_t = 300)]
     trials: usize,
     /// Learn with normalised steps (the robust preset's), the rest as the paper's preset.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "bounded")]
     normalised: bool,
+    /// Learn with bounded steps (`StepSize::Bounded`: the paper's step, cut only where the
+    /// effective step would pass 1), the rest as the paper's preset.
+    #[arg(long)]
+    bounded: bool,
     /// Print every trial, not only the last ten before the end.
     #[arg(long)]
     all: bool,
@@ -171,6 +175,10 @@ fn main() {
     if args.normalised {
         config.network.step_size = tth_core::StepSize::Normalised;
     }
+    if args.bounded {
+        config.network.step_size = tth_core::StepSize::Bounded;
+    }
+    let (mut diverged, mut solved_runs, mut runs, mut largest_k) = (0, 0, 0, 0.0_f64);
     let sim = KheperaSetup::default().sim;
     for kind in Kind::ALL {
         for seed in a..=b {
@@ -219,6 +227,10 @@ fn main() {
                 config.bootstrap.q.max_steps,
             )
             .is_ok_and(|r| r.solved);
+            runs += 1;
+            diverged += usize::from(end.starts_with("diverged"));
+            solved_runs += usize::from(solved);
+            largest_k = history.iter().fold(largest_k, |k, s| k.max(s.max_k));
             println!(
                 "{} {} events seed {seed}: {end}; {rewarded} rewarded trials, greedy solves: {solved}",
                 kind.name(),
@@ -246,4 +258,7 @@ fn main() {
             }
         }
     }
+    println!(
+        "{runs} runs: {diverged} diverged, greedy solves {solved_runs}, largest k {largest_k:.3}"
+    );
 }

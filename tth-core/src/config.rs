@@ -50,6 +50,16 @@ pub enum StepSize {
     /// at a fixed step and overshoots once that passes 2; normalised, it moves by `eta` times
     /// the error whatever the depth. With one-hot inputs and no units `G` is 1: nothing changes.
     Normalised,
+    /// The fixed step wherever it is stable, cut only where it is not: an output's step is
+    /// `min(eta, 1 / G)`, so that the effective step `k = eta * G` (how far one update moves
+    /// the output, as a fraction of its error) never exceeds 1. One update alone is stable
+    /// for `k < 2`; a sensation learned at two decisions in a row with the lag-1 error of
+    /// Q-learning (computed before the previous update) is the delayed iteration
+    /// `e' = e - k * e_before`, whose error shrinks only for `k < 1` (its roots have
+    /// modulus `sqrt(k)`). With the paper's `eta = 0.5` and one-hot inputs this leaves every
+    /// update with at most one active unit exactly as a fixed step (`k` is 0.5 or 1) and
+    /// holds deeper trees at `k = 1`.
+    Bounded,
 }
 
 /// Every parameter of the engine.
@@ -91,7 +101,7 @@ pub struct TthConfig {
     pub bias: Option<f64>,
     /// The learning rate `eta`.
     pub learning_rate: f64,
-    /// Fixed or normalised steps.
+    /// Fixed, normalised or bounded steps.
     pub step_size: StepSize,
     /// When and how units are added.
     pub growth: GrowthConfig,

@@ -149,12 +149,13 @@ impl Tth {
         for (offset, node) in self.source_slot.iter_mut().zip(&self.nodes) {
             *offset = self.history.slot(lag + node.height as usize) * width;
         }
-        let normalised = self.config.step_size == StepSize::Normalised;
-        if normalised {
+        // Normalised and bounded steps both scale each output's step by its gradient.
+        let scaled = self.config.step_size != StepSize::Fixed;
+        if scaled {
             self.set_step_scales();
         }
         let statistics = self.config.growth.statistics;
-        let finite = if normalised {
+        let finite = if scaled {
             self.update_weights::<true>(statistics)
         } else {
             self.update_weights::<false>(statistics)
@@ -193,7 +194,8 @@ impl Tth {
     }
 
     /// `w += eta * dw` for every weight (into the pending changes when deferring), and the
-    /// growth statistics of `dw`; with `NORMALISED` each unit's `eta` is its step scale.
+    /// growth statistics of `dw`; with `NORMALISED` (normalised or bounded steps) each unit's
+    /// `eta` is its step scale.
     /// Returns whether every weight is still finite.
     fn update_weights<const NORMALISED: bool>(&mut self, statistics: StatisticsMode) -> bool {
         let eta = self.config.learning_rate;
@@ -231,7 +233,8 @@ impl Tth {
         finite
     }
 
-    /// Each unit's step with normalised steps: `eta / max(1, G)`, where `G` is the
+    /// Each unit's step with normalised steps, `eta / max(1, G)`, or with bounded steps,
+    /// `min(eta, 1 / G)` (the effective step `eta * G` held at 1 at most), where `G` is the
     /// squared length of the gradient of the unit's output with respect to every weight of
     /// that output's tree. A unit's delta is its output's error times the product of the link
     /// inputs on its way down, so `G * e^2` is the sum over the tree of `delta^2 |I|^2`, with
@@ -256,7 +259,11 @@ impl Tth {
         for &row in &self.output_rows {
             let (d, total) = (self.delta[row as usize], self.step_scale[row as usize]);
             let length = if d == 0.0 { 0.0 } else { total / (d * d) };
-            self.step_scale[row as usize] = if length > 1.0 { eta / length } else { eta };
+            self.step_scale[row as usize] = match self.config.step_size {
+                StepSize::Bounded if eta * length > 1.0 => 1.0 / length,
+                StepSize::Normalised if length > 1.0 => eta / length,
+                _ => eta,
+            };
         }
         for md in &self.modifiers {
             self.step_scale[md.row as usize] = self.step_scale[md.to as usize];

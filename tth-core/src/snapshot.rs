@@ -65,6 +65,8 @@ enum StepImage {
     Fixed,
     Normalised,
     Softmax(StepSize),
+    /// Bounded steps came after the softmax: appended, so every earlier file reads as before.
+    Bounded,
 }
 
 impl StepImage {
@@ -73,6 +75,7 @@ impl StepImage {
             (OutputLayer::Softmax, step) => StepImage::Softmax(step),
             (OutputLayer::Linear, StepSize::Fixed) => StepImage::Fixed,
             (OutputLayer::Linear, StepSize::Normalised) => StepImage::Normalised,
+            (OutputLayer::Linear, StepSize::Bounded) => StepImage::Bounded,
         }
     }
 
@@ -81,6 +84,7 @@ impl StepImage {
             StepImage::Fixed => (StepSize::Fixed, OutputLayer::Linear),
             StepImage::Normalised => (StepSize::Normalised, OutputLayer::Linear),
             StepImage::Softmax(step) => (step, OutputLayer::Softmax),
+            StepImage::Bounded => (StepSize::Bounded, OutputLayer::Linear),
         }
     }
 }
@@ -326,6 +330,13 @@ mod tests {
             let read: StepImage = crate::codec::decode(&old).unwrap();
             assert_eq!(read.parts(), (step, OutputLayer::Linear));
         }
+        let bounded = TthConfig {
+            step_size: StepSize::Bounded,
+            ..TthConfig::default()
+        };
+        let read: StepImage =
+            crate::codec::decode(&crate::codec::encode(&StepImage::of(&bounded)).unwrap()).unwrap();
+        assert_eq!(read.parts(), (StepSize::Bounded, OutputLayer::Linear));
         let softmax = StepImage::Softmax(StepSize::Normalised);
         let read: StepImage =
             crate::codec::decode(&crate::codec::encode(&softmax).unwrap()).unwrap();
