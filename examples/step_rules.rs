@@ -1,12 +1,13 @@
 //! Probe: the paper on the default mazes in the simulator under the paper's trial rule, run
 //! seeds 1-10, the built-in senses, the default preset with the paper's fixed steps (the
-//! default) or with normalised steps (`StepSize::Normalised`, a variant), optionally at
-//! another learning rate. Per seed: Fig. 2's epochs and units, Fig. 3's trials, units and
+//! default), with normalised steps (`StepSize::Normalised`, a variant) or with bounded steps
+//! (`StepSize::Bounded`, a variant), optionally at another learning rate. Per seed: Fig. 2's epochs and units, Fig. 3's trials, units and
 //! distance from `0.91^(T-t)`, Fig. 6's trials, decisions, units and distance.
 //!
 //!     cargo run --release --example step_rules -- fixed
 //!     cargo run --release --example step_rules -- normalised
 //!     cargo run --release --example step_rules -- normalised 0.5 lesson
+//!     cargo run --release --example step_rules -- bounded
 //!     cargo run --release --example step_rules -- normalised 0.75   # another learning rate
 
 use tth_core::StepSize;
@@ -35,9 +36,10 @@ fn off_geometric(got: &[f64]) -> f64 {
 fn main() {
     let step = match std::env::args().nth(1).as_deref() {
         Some("normalised") => StepSize::Normalised,
+        Some("bounded") => StepSize::Bounded,
         None | Some("fixed") => StepSize::Fixed,
         Some(other) => {
-            eprintln!("step rule `{other}`: expected `fixed` or `normalised`");
+            eprintln!("step rule `{other}`: expected `fixed`, `normalised` or `bounded`");
             std::process::exit(2);
         }
     };
