@@ -1,61 +1,54 @@
 //! The plan that sets plain Q-learning with normalised steps against the paper's fixed steps
 //! (`plans/q_normalised.toml`, docs/long-trials.md): each `-normalised` learner differs from
-//! its preset in the network's step size alone, and a run of the whole plan (1,080 runs on
-//! the grid under the paper's rule, seconds in a release build) gives the figures the chapter
-//! states: no run with normalised steps diverges, while most with fixed steps do.
+//! its preset in the network's step size alone, as each `-bounded` one does, and a run of the
+//! whole plan (1,620 runs on the grid under the paper's rule, a minute or two in a release
+//! build) gives the figures the chapter states: no run with normalised steps diverges, most
+//! with fixed steps do, and with bounded steps about half as many as with fixed ones.
+
+#[path = "support/step_plans.rs"]
+mod step_plans;
 
 use std::collections::BTreeMap;
-use std::path::Path;
+use step_plans::{by_learner, plan, tally};
 use tth_core::StepSize;
-use tth_input::Limits;
 use tth_maze::TrialRule;
-use tth_sweep::plan::{expand, load_plan};
-use tth_sweep::run::{Context, run};
-
-fn plan() -> tth_sweep::plan::Plan {
-    let path = format!("{}/../plans/q_normalised.toml", env!("CARGO_MANIFEST_DIR"));
-    load_plan(Path::new(&path), &Limits::DEFAULT).unwrap()
-}
+use tth_sweep::plan::expand;
 
 #[test]
 fn each_variant_differs_from_its_preset_in_the_step_size_alone() {
-    let plan = plan();
+    let plan = plan("q_normalised.toml");
     assert_eq!(plan.trial_rule, TrialRule::Paper);
     let by_name: BTreeMap<&str, _> = plan.learners.iter().map(|l| (l.name.as_str(), l)).collect();
     for base in ["q", "scratch"] {
         let fixed = by_name[base];
-        let mut normalised = by_name[format!("{base}-normalised").as_str()].clone();
         assert_eq!(fixed.phases.network.step_size, StepSize::Fixed);
-        assert_eq!(normalised.phases.network.step_size, StepSize::Normalised);
-        normalised.phases.network.step_size = StepSize::Fixed;
-        normalised.name = base.to_string();
-        assert_eq!(&normalised, fixed, "{base}");
+        for (suffix, step) in [
+            ("normalised", StepSize::Normalised),
+            ("bounded", StepSize::Bounded),
+        ] {
+            let mut variant = by_name[format!("{base}-{suffix}").as_str()].clone();
+            assert_eq!(variant.phases.network.step_size, step);
+            variant.phases.network.step_size = StepSize::Fixed;
+            variant.name = base.to_string();
+            assert_eq!(&variant, fixed, "{base}-{suffix}");
+        }
     }
 }
 
 #[test]
-fn normalised_steps_never_diverge_where_fixed_steps_mostly_do() {
-    let plan = plan();
-    let runs = expand(&plan);
-    assert_eq!(runs.len(), 1080);
-    // Per learner: runs, runs stopped by diverging utilities, runs whose greedy policy solves
-    // every task after the last.
-    let mut counts: BTreeMap<String, [usize; 3]> = BTreeMap::new();
-    for spec in &runs {
-        let record = run(spec, "test", &Context::default());
-        let c = counts.entry(spec.entry.learner.name.clone()).or_default();
-        c[0] += 1;
-        if let Some(e) = &record.error {
-            assert!(e.contains("diverged"), "{}: {e}", spec.entry.learner.name);
-            c[1] += 1;
-        }
-        c[2] += usize::from(record.solved.last().is_some_and(|s| s.iter().all(|&x| x)));
-    }
-    let expected: BTreeMap<String, [usize; 3]> = [
-        ("q", [270, 141, 85]),
-        ("q-normalised", [270, 0, 161]),
-        ("scratch", [270, 190, 53]),
-        ("scratch-normalised", [270, 0, 138]),
+fn normalised_steps_never_diverge_where_fixed_steps_mostly_do_and_bounded_ones_half_as_often() {
+    let plan = plan("q_normalised.toml");
+    assert_eq!(expand(&plan).len(), 1620);
+    // Per learner: runs, runs stopped by diverging utilities, runs that learned every task in
+    // its turn, successes, runs whose greedy policy solves every task after the last.
+    let counts = by_learner(&tally(&plan, "diverged"));
+    let expected: BTreeMap<String, [usize; 5]> = [
+        ("q", [270, 141, 116, 83, 85]),
+        ("q-bounded", [270, 78, 185, 124, 124]),
+        ("q-normalised", [270, 0, 265, 161, 161]),
+        ("scratch", [270, 190, 61, 51, 53]),
+        ("scratch-bounded", [270, 95, 138, 100, 103]),
+        ("scratch-normalised", [270, 0, 211, 132, 138]),
     ]
     .into_iter()
     .map(|(n, c)| (n.to_string(), c))
@@ -65,28 +58,14 @@ fn normalised_steps_never_diverge_where_fixed_steps_mostly_do() {
 
 #[test]
 fn the_continual_learner_with_normalised_steps_has_no_runaway_stm() {
-    let path = format!(
-        "{}/../plans/continual_normalised.toml",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let plan = load_plan(Path::new(&path), &Limits::DEFAULT).unwrap();
-    let runs = expand(&plan);
-    assert_eq!(runs.len(), 1260);
+    let plan = plan("continual_normalised.toml");
+    assert_eq!(expand(&plan).len(), 1260);
     // Per learner and pair verdict (solvable or not): runs, runs stopped by the STM's
     // utilities running away.
-    let mut counts: BTreeMap<(String, bool), [usize; 2]> = BTreeMap::new();
-    for spec in &runs {
-        let record = run(spec, "test", &Context::default());
-        let solvable = record.aliasing.as_ref().is_some_and(|a| a.solvable);
-        let c = counts
-            .entry((spec.entry.learner.name.clone(), solvable))
-            .or_default();
-        c[0] += 1;
-        if let Some(e) = &record.error {
-            assert!(e.contains("(STM, output"), "{e}");
-            c[1] += 1;
-        }
-    }
+    let counts: BTreeMap<(String, bool), [usize; 2]> = tally(&plan, "(STM, output")
+        .into_iter()
+        .map(|(k, c)| (k, [c[0], c[1]]))
+        .collect();
     let expected: BTreeMap<(String, bool), [usize; 2]> = [
         (("continual", false), [409, 21]),
         (("continual", true), [221, 14]),

@@ -1,26 +1,22 @@
 //! The plan that sets the default continual learner (the paper's fixed steps) against
-//! normalised steps, with and without bootstrapping's lesson replay
+//! normalised steps, with and without bootstrapping's lesson replay, and bounded steps
 //! (`plans/step_rules.toml`, docs/long-trials.md): the variants differ from the preset in
-//! those fields alone, and a run of the whole plan (1,890 runs on the grid under the paper's
+//! those fields alone, and a run of the whole plan (2,520 runs on the grid under the paper's
 //! rule, seconds in a release build) gives the figures the chapter states.
 
+#[path = "support/step_plans.rs"]
+mod step_plans;
+
 use std::collections::BTreeMap;
-use std::path::Path;
+use step_plans::{plan, tally};
 use tth_core::StepSize;
-use tth_input::Limits;
 use tth_maze::TrialRule;
 use tth_rl::PhasesConfig;
-use tth_sweep::plan::{expand, load_plan};
-use tth_sweep::run::{Context, run};
-
-fn plan() -> tth_sweep::plan::Plan {
-    let path = format!("{}/../plans/step_rules.toml", env!("CARGO_MANIFEST_DIR"));
-    load_plan(Path::new(&path), &Limits::DEFAULT).unwrap()
-}
+use tth_sweep::plan::expand;
 
 #[test]
 fn each_variant_differs_from_the_default_in_its_step_rule_and_replay_alone() {
-    let plan = plan();
+    let plan = plan("step_rules.toml");
     assert_eq!(plan.trial_rule, TrialRule::Paper);
     let by_name: BTreeMap<&str, _> = plan.learners.iter().map(|l| (l.name.as_str(), l)).collect();
     let fixed = by_name["continual"];
@@ -34,33 +30,29 @@ fn each_variant_differs_from_the_default_in_its_step_rule_and_replay_alone() {
     expected.phases.bootstrap.replay = PhasesConfig::robust().bootstrap.replay;
     expected.name = lesson.name.clone();
     assert_eq!(lesson, &expected);
+    let bounded = by_name["continual-bounded"];
+    expected = fixed.clone();
+    expected.phases = PhasesConfig::paper().with_step_size(StepSize::Bounded);
+    expected.name = bounded.name.clone();
+    assert_eq!(bounded, &expected);
 }
 
 #[test]
-fn normalised_steps_never_run_away_and_complete_more_solvable_pairs() {
-    let runs = expand(&plan());
-    assert_eq!(runs.len(), 1890);
+fn normalised_and_bounded_steps_never_run_away_and_complete_more_solvable_pairs() {
+    let plan = plan("step_rules.toml");
+    assert_eq!(expand(&plan).len(), 2520);
     // Per learner and pair verdict (solvable or not): runs, runs stopped by the STM's
     // utilities running away, runs that learned every task in its turn, successes (every
     // task learned in its turn and still solved at the end).
-    let mut counts: BTreeMap<(String, bool), [usize; 4]> = BTreeMap::new();
-    for spec in &runs {
-        let record = run(spec, "test", &Context::default());
-        let solvable = record.aliasing.as_ref().is_some_and(|a| a.solvable);
-        let c = counts
-            .entry((spec.entry.learner.name.clone(), solvable))
-            .or_default();
-        c[0] += 1;
-        if let Some(e) = &record.error {
-            assert!(e.contains("(STM, output"), "{e}");
-            c[1] += 1;
-        }
-        c[2] += usize::from(record.learned_all());
-        c[3] += usize::from(record.success());
-    }
+    let counts: BTreeMap<(String, bool), [usize; 4]> = tally(&plan, "(STM, output")
+        .into_iter()
+        .map(|(k, c)| (k, [c[0], c[1], c[2], c[3]]))
+        .collect();
     let expected: BTreeMap<(String, bool), [usize; 4]> = [
         (("continual", false), [409, 21, 240, 93]),
         (("continual", true), [221, 14, 142, 133]),
+        (("continual-bounded", false), [409, 0, 357, 116]),
+        (("continual-bounded", true), [221, 0, 205, 186]),
         (("continual-normalised", false), [409, 0, 369, 121]),
         (("continual-normalised", true), [221, 0, 209, 189]),
         (("continual-normalised-lesson", false), [409, 0, 368, 122]),
