@@ -8,11 +8,12 @@
 mod step_plans;
 
 use std::collections::BTreeMap;
-use step_plans::{plan, tally};
+use step_plans::{by_learner, plan, tally};
 use tth_core::StepSize;
 use tth_maze::TrialRule;
 use tth_rl::PhasesConfig;
 use tth_sweep::plan::expand;
+use tth_sweep::run::{Context, run};
 
 #[test]
 fn each_variant_differs_from_the_default_in_its_step_rule_and_replay_alone() {
@@ -62,4 +63,38 @@ fn normalised_and_bounded_steps_never_run_away_and_complete_more_solvable_pairs(
     .map(|((n, s), c)| ((n.to_string(), s), c))
     .collect();
     assert_eq!(counts, expected);
+}
+
+/// `plans/side_by_side_bounded.toml`: the from-scratch side by side's fixed-step learners (Fig.
+/// 1, then Fig. 5 after Fig. 1, seeds 1-20) beside their bounded variants.
+#[test]
+fn from_scratch_bounded_q_learns_fig_1_in_20_of_20_where_fixed_q_diverges_in_17() {
+    let plan = plan("side_by_side_bounded.toml");
+    assert_eq!(plan.trial_rule, TrialRule::Paper);
+    assert_eq!(expand(&plan).len(), 80);
+    // Per learner: runs, runs stopped by diverging utilities, runs that learned both tasks in
+    // their turn, successes, runs whose greedy policy solves both at the end.
+    let counts = by_learner(&tally(&plan, "diverged"));
+    let expected: BTreeMap<String, [usize; 5]> = [
+        ("continual", [20, 0, 20, 20, 20]),
+        ("continual-bounded", [20, 0, 20, 20, 20]),
+        ("q", [20, 17, 3, 3, 3]),
+        ("q-bounded", [20, 0, 20, 19, 19]),
+    ]
+    .into_iter()
+    .map(|(n, c)| (n.to_string(), c))
+    .collect();
+    assert_eq!(counts, expected);
+    // The median of the trials `q-bounded` took to learn Fig. 1 (docs/long-trials.md: 583.5).
+    let mut trials: Vec<usize> = expand(&plan)
+        .iter()
+        .filter(|r| r.entry.learner.name == "q-bounded")
+        .map(|r| {
+            run(r, "test", &Context::default()).stages[0]
+                .trials_to_learn
+                .unwrap()
+        })
+        .collect();
+    trials.sort_unstable();
+    assert_eq!(trials[9] + trials[10], 2 * 583 + 1, "{trials:?}");
 }

@@ -14,6 +14,7 @@ fn steps_allocate_nothing() {
     for (inputs, outputs, units, kernel, step_size, output) in [
         (4, 4, 3, KernelChoice::Auto, StepSize::Fixed, Linear),
         (4, 4, 3, KernelChoice::Auto, StepSize::Normalised, Linear),
+        (4, 4, 3, KernelChoice::Auto, StepSize::Bounded, Linear),
         (7, 7, 40, KernelChoice::Auto, StepSize::Fixed, Softmax),
         (16, 16, 200, KernelChoice::Auto, StepSize::Fixed, Linear),
         (
