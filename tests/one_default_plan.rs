@@ -1,0 +1,126 @@
+//! `plans/one_default.toml` is an ablation of the two presets: every learner must be what its
+//! name says, the paper's preset with one of the robust preset's switches turned on
+//! (`paper+...`) or the robust preset with one turned off (`robust-...`). A plan's `phases`
+//! replaces the preset's whole, so each learner writes every setting out; this checks them
+//! against the presets themselves, so that the tables of docs/one-default.md measure what
+//! they name.
+
+use std::path::Path;
+use tth_rl::PhasesConfig;
+use tth_sweep::learner::{LearnerSpec, Method, Start};
+use tth_sweep::plan::load_plan;
+
+/// A learner's settings: its phases and its trials per task.
+type Setting = (PhasesConfig, usize);
+
+fn preset(name: &str) -> Setting {
+    let spec = LearnerSpec::preset(name, name).unwrap();
+    (spec.phases, spec.max_trials)
+}
+
+/// `to` with the part `switch` taken from `from`.
+fn take(to: &mut Setting, from: &Setting, switch: &str) {
+    let (t, f) = (&mut to.0, &from.0);
+    match switch {
+        "steps" => t.network.step_size = f.network.step_size,
+        "imitation-statistics" => t.network.growth.statistics = f.network.growth.statistics,
+        "utilities-statistics" => t.utilities_growth.statistics = f.utilities_growth.statistics,
+        "statistics" => {
+            take(to, from, "imitation-statistics");
+            take(to, from, "utilities-statistics");
+        }
+        "lesson" => t.bootstrap.replay = f.bootstrap.replay,
+        "search" => t.continual.search = f.continual.search,
+        "min" => t.continual.min_probability = f.continual.min_probability,
+        "tolerance" => t.continual.replay_tolerance = f.continual.replay_tolerance,
+        "margin" => t.continual.replay_margin = f.continual.replay_margin,
+        "kept" => t.continual.successes_kept = f.continual.successes_kept,
+        "trials" => {
+            t.adaptation_max_trials = f.adaptation_max_trials;
+            to.1 = from.1;
+        }
+        other => panic!("no switch {other}"),
+    }
+}
+
+/// The setting a learner of the plan must have, from its name.
+fn expected(name: &str) -> Setting {
+    let (paper, robust) = (preset("continual"), preset("continual-robust"));
+    let on = [
+        ("normalised", "steps"),
+        ("on-change", "statistics"),
+        ("lesson", "lesson"),
+        ("search", "search"),
+        ("min-0", "min"),
+        ("tolerance-0.01", "tolerance"),
+        ("margin-0.1", "margin"),
+        ("kept-4", "kept"),
+        ("100-trials", "trials"),
+    ];
+    let off = [
+        ("fixed-steps", "steps"),
+        ("every-step-imitation", "imitation-statistics"),
+        ("every-step-utilities", "utilities-statistics"),
+        ("every-step", "statistics"),
+        ("no-lesson", "lesson"),
+        ("no-search", "search"),
+        ("min-0.02", "min"),
+        ("tolerance-0.001", "tolerance"),
+        ("margin-0", "margin"),
+        ("kept-1", "kept"),
+        ("500-trials", "trials"),
+    ];
+    if let Some(rest) = name.strip_prefix("paper+") {
+        let mut s = paper;
+        let (_, switch) = on.iter().find(|(n, _)| *n == rest).expect(name);
+        take(&mut s, &robust, switch);
+        return s;
+    }
+    let mut rest = name.strip_prefix("robust-").expect(name);
+    let mut s = robust;
+    // A combination names its switches in turn, the longest name first.
+    while !rest.is_empty() {
+        let (n, switch) = off
+            .iter()
+            .find(|(n, _)| rest == *n || rest.starts_with(&format!("{n}-")))
+            .unwrap_or_else(|| panic!("{name}: `{rest}` names no switch"));
+        take(&mut s, &paper, switch);
+        rest = rest[n.len()..].trim_start_matches('-');
+    }
+    s
+}
+
+#[test]
+fn every_learner_is_a_preset_with_the_switches_its_name_says() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("plans/one_default.toml");
+    let plan = load_plan(&path, &Default::default()).unwrap();
+    assert_eq!(
+        plan.sequences.len(),
+        630,
+        "the pairs of plans/default_grid.toml"
+    );
+    let mut variants = 0;
+    for spec in &plan.learners {
+        assert_eq!(
+            (spec.method, spec.start, spec.bootstrap),
+            (Method::Continual, Start::Imitation, true),
+            "{}",
+            spec.name
+        );
+        let got = (spec.phases.clone(), spec.max_trials);
+        let want = match spec.name.as_str() {
+            "continual" | "continual-robust" => preset(&spec.name),
+            name => {
+                variants += 1;
+                // A variant differs from both presets: every switch it names does something.
+                assert!(
+                    got != preset("continual") && got != preset("continual-robust"),
+                    "{name} is a preset"
+                );
+                expected(name)
+            }
+        };
+        assert_eq!(got, want, "{}", spec.name);
+    }
+    assert_eq!(variants, 22);
+}
