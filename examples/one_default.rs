@@ -3,8 +3,9 @@
 //! paper's trial rule, the built-in senses, run seeds 1-10, so that the plan that measures
 //! the generated pairs (`tth sweep`) also names what is measured on Figs. 2, 3 and 6.
 //! Per learner: Fig. 2 (epochs, units), Fig. 3 (trials, units, the largest distance from
-//! `0.91^(T-t)`), Fig. 6 (the seeds at the paper's eight decisions within 0.01 with no new
-//! unit, units, trials), and the seeds that still solve Fig. 1.
+//! `0.91^(T-t)`), Fig. 6 (the seeds at the paper's eight decisions within 0.01 of its table
+//! with no new unit; units, decisions, the largest distance from the table, trials), and the
+//! seeds that still solve Fig. 1.
 //!
 //!     cargo run --release --example one_default                        # plans/one_default.toml
 //!     cargo run --release --example one_default -- PLAN.toml [LEARNER ...]
@@ -45,6 +46,9 @@ struct Seed {
     boot_off: f64,
     adapt_trials: Option<usize>,
     adapt_units: usize,
+    adapt_decisions: usize,
+    /// The largest distance from Fig. 6's table (infinite at another length).
+    adapt_off: f64,
     fig6: bool,
     original_solved: bool,
 }
@@ -82,6 +86,16 @@ fn run_seed(config: &PhasesConfig, setup: &KheperaSetup, seed: u64) -> Result<Se
         },
         adapt_trials: o.adaptation.solved_at,
         adapt_units,
+        adapt_decisions: adapt.len(),
+        adapt_off: if adapt.len() == 8 {
+            adapt
+                .iter()
+                .zip(FIG6)
+                .map(|(g, w)| (g - w).abs())
+                .fold(0.0, f64::max)
+        } else {
+            f64::INFINITY
+        },
         fig6: adapt.len() == 8
             && adapt_units == boot_units
             && adapt.iter().zip(FIG6).all(|(g, w)| (g - w).abs() <= 0.01),
@@ -106,15 +120,18 @@ fn report(name: &str, seeds: &[Seed], errors: &[String]) {
         .filter(|s| s.boot_trials.is_some_and(|t| t < 15) && s.boot_off <= 0.01)
         .count();
     let off = seeds.iter().map(|s| s.boot_off).fold(0.0, f64::max);
+    let adapt_off = seeds.iter().map(|s| s.adapt_off).fold(0.0, f64::max);
     println!(
         "| {name} | {} epochs, {} units | trial {}, {} units, off {off:.4}; {boot_ok}/{n} \
-         under 15 trials within 0.01 | {}/{n}: {} units, trials {} | {}/{n} |{}",
+         under 15 trials within 0.01 | {}/{n}: {} units, {} decisions, off {adapt_off:.4}, \
+         trials {} | {}/{n} |{}",
         span(seeds.iter().map(|s| s.epochs)),
         span(seeds.iter().map(|s| s.imitation_units)),
         span(seeds.iter().filter_map(|s| s.boot_trials)),
         span(seeds.iter().map(|s| s.boot_units)),
         seeds.iter().filter(|s| s.fig6).count(),
         span(seeds.iter().map(|s| s.adapt_units)),
+        span(seeds.iter().map(|s| s.adapt_decisions)),
         span(seeds.iter().filter_map(|s| s.adapt_trials)),
         seeds.iter().filter(|s| s.original_solved).count(),
         if errors.is_empty() {

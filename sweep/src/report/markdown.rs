@@ -130,6 +130,9 @@ impl Report {
                 }
             }
         }
+        if self.groups.iter().any(|g| g.vs_fewest.is_some()) {
+            self.fewest_by_learner_markdown(&mut s);
+        }
         if self.by_events.iter().any(|b| b.vs_fewest.is_some()) {
             self.fewest_markdown(&mut s);
         }
@@ -151,6 +154,49 @@ impl Report {
             }
         }
         s
+    }
+
+    /// Units against the fewest by stage, every number of events and kind pooled (the kind
+    /// `all`, or the one kind of a plan that has one).
+    fn fewest_by_learner_markdown(&self, s: &mut String) {
+        let _ = writeln!(
+            s,
+            "\n## Units against the fewest, by learner\n\nOver the runs that finished every \
+             stage and have a fewest (every kind and number of events): median [quartiles] of \
+             the high-level units after the first task less the fewest for that task alone, of \
+             the units the later tasks added, and of the units at the end less the fewest for \
+             all the tasks (each fewest an upper bound on the true minimum).\n"
+        );
+        let _ = writeln!(
+            s,
+            "| learner | tasks | sequences | runs | after the first task | added by later tasks | at the end | units / fewest |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|");
+        let pooled = self.groups.iter().any(|g| g.kind == "all");
+        let q = |q: &Option<crate::stats::Quartiles>| {
+            q.as_ref().map_or("-".into(), |q| {
+                format!("{:+} [{:+}, {:+}]", q.median, q.q1, q.q3)
+            })
+        };
+        for g in &self.groups {
+            let Some(v) = &g.vs_fewest else { continue };
+            if pooled && g.kind != "all" {
+                continue;
+            }
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} | {} | {} | {} | {} / {} |",
+                g.learner,
+                g.tasks,
+                g.solvable,
+                v.n,
+                q(&v.first_excess),
+                q(&v.added),
+                q(&Some(v.excess)),
+                v.units,
+                v.fewest
+            );
+        }
     }
 
     /// Units at the end against the fewest found for the run's tasks, by events.

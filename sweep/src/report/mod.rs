@@ -64,6 +64,9 @@ pub struct Group {
     pub units: Option<Quartiles>,
     /// Runs stopped by an error.
     pub errors: usize,
+    /// Units against the fewest, by stage (absent in reports from before it was kept).
+    #[serde(default)]
+    pub vs_fewest: Option<VsFewest>,
 }
 
 /// Success of one learner at one number of events, sequences of `tasks` tasks.
@@ -81,7 +84,9 @@ pub struct ByEvents {
 }
 
 /// High-level units at the end of a run against the fewest found for all its tasks: medians
-/// over `n` runs.
+/// over `n` runs. With it, by stage: the units after the first task against the fewest for
+/// that task alone (for a learner that imitates and bootstraps, the paper's Fig. 3), and the
+/// units the later tasks added (none, in the paper's Fig. 6).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct VsFewest {
     pub n: usize,
@@ -89,25 +94,50 @@ pub struct VsFewest {
     pub fewest: f64,
     /// The median of each run's units less its fewest, and its quartiles.
     pub excess: Quartiles,
+    /// Each run's units after its first task less the fewest for that task alone (absent in
+    /// reports from before it was kept).
+    #[serde(default)]
+    pub first_excess: Option<Quartiles>,
+    /// Each run's units at the end less its units after the first task (absent for one-task
+    /// sequences and in reports from before it was kept).
+    #[serde(default)]
+    pub added: Option<Quartiles>,
 }
 
 impl VsFewest {
     /// Of `runs`, those that have an excess; `None` if none has.
-    pub fn of(runs: &[&&RunRecord]) -> Option<VsFewest> {
-        let with: Vec<(f64, f64)> = runs
+    pub fn of<'a>(runs: impl IntoIterator<Item = &'a RunRecord>) -> Option<VsFewest> {
+        let with: Vec<&RunRecord> = runs
+            .into_iter()
+            .filter(|r| r.units_excess().is_some())
+            .collect();
+        let end = |r: &RunRecord| r.stages.last().map_or(0, |s| s.units) as f64;
+        let first_units = |r: &RunRecord| r.stages.first().map_or(0, |s| s.units) as f64;
+        let first_excess: Vec<f64> = with
             .iter()
             .filter_map(|r| {
-                let excess = r.units_excess()? as f64;
-                let units = r.stages.last()?.units as f64;
-                Some((units, units - excess))
+                let fewest = r.fewest_units.as_ref()?.first().copied().flatten()?;
+                Some(first_units(r) - fewest as f64)
             })
+            .collect();
+        let added: Vec<f64> = with
+            .iter()
+            .filter(|r| r.stages.len() >= 2)
+            .map(|r| end(r) - first_units(r))
+            .collect();
+        let excess: Vec<f64> = with
+            .iter()
+            .filter_map(|r| r.units_excess())
+            .map(|e| e as f64)
             .collect();
         let median = |v: Vec<f64>| quantile(&v, 0.5);
         Some(VsFewest {
             n: with.len(),
-            units: median(with.iter().map(|w| w.0).collect())?,
-            fewest: median(with.iter().map(|w| w.1).collect())?,
-            excess: Quartiles::of(&with.iter().map(|w| w.0 - w.1).collect::<Vec<_>>())?,
+            units: median(with.iter().map(|r| end(r)).collect())?,
+            fewest: median(with.iter().zip(&excess).map(|(r, e)| end(r) - e).collect())?,
+            excess: Quartiles::of(&excess)?,
+            first_excess: Quartiles::of(&first_excess),
+            added: Quartiles::of(&added),
         })
     }
 }
@@ -277,6 +307,7 @@ fn group(learner: &str, kind: &str, class: &str, tasks: usize, runs: &[&RunRecor
         later_trials: Quartiles::of(&later),
         units: Quartiles::of(&units),
         errors: count(&|r| r.error.is_some()),
+        vs_fewest: VsFewest::of(runs.iter().copied()),
     }
 }
 
@@ -419,7 +450,7 @@ impl Report {
                             solvable: class.clone(),
                             events: e,
                             success: Rate::of(k, at.len()),
-                            vs_fewest: VsFewest::of(&at),
+                            vs_fewest: VsFewest::of(at.iter().map(|r| **r)),
                         });
                     }
                     if t >= 2 {
