@@ -12,6 +12,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 use tth_sweep::record::RunRecord;
+use tth_sweep::stats::quantile;
 use tth_sweep::store::read_records;
 
 fn scratch(name: &str) -> PathBuf {
@@ -143,6 +144,37 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
             assert!(solved == 0 || report.contains(&kept), "{kept} in\n{report}");
         }
     }
+    // Units against the fewest by stage: the report's medians are the records'.
+    let pairs: Vec<&RunRecord> = reference
+        .values()
+        .filter(|r| {
+            r.entry.learner.name == "continual"
+                && r.entry.tasks.len() == 2
+                && r.solvability() == "solvable"
+                && r.units_excess().is_some()
+        })
+        .collect();
+    let median = |v: Vec<f64>| quantile(&v, 0.5).unwrap();
+    let units = |r: &RunRecord, i: usize| r.stages[i].units as f64;
+    let first = median(
+        pairs
+            .iter()
+            .map(|r| units(r, 0) - r.fewest_units.as_ref().unwrap()[0].unwrap() as f64)
+            .collect(),
+    );
+    let added = median(pairs.iter().map(|r| units(r, 1) - units(r, 0)).collect());
+    let end = median(
+        pairs
+            .iter()
+            .map(|r| r.units_excess().unwrap() as f64)
+            .collect(),
+    );
+    let row = format!("| continual | 2 | solvable | {} | {first:+} [", pairs.len());
+    let line = report.lines().find(|l| l.starts_with(&row));
+    let line = line.unwrap_or_else(|| panic!("{row} in\n{report}"));
+    let cells: Vec<&str> = line.split(" | ").collect();
+    assert!(cells[5].starts_with(&format!("{added:+} [")), "{line}");
+    assert!(cells[6].starts_with(&format!("{end:+} [")), "{line}");
     // Every record carries its verdict, and the plan holds both classes.
     assert!(reference.values().all(|r| r.aliasing.is_some()));
     assert_eq!(classes_seen.len(), 2, "{classes_seen:?}");
