@@ -240,18 +240,36 @@ def peer_run(cell, task, args, seed):
     return out
 
 
-def tth_phase(learner, env, continual: bool, budget: int):
-    """Trials of a tth learner until its greedy path solves `env`: (trials or None, steps)."""
-    trials = steps = 0
-    solved = learner.greedy(env)["solved"]
+def tth_phase(learner, env, continual: bool, budget: int, seed: int):
+    """Trials of a tth learner until its greedy path solves `env`: (trials or None, steps,
+    the trial at which its utilities diverged or None, the greedy checks that reached the goal
+    only through tied utilities). The environment's seeds (the simulator's noise) are the
+    peer's: trial k of run `seed` on `seed * 1_000_003 + k`, the greedy check after it on
+    `seed * 7_919 + k`. A greedy path breaks ties at random: under the paper's rule a path
+    that reaches the goal through tied decisions is a lucky walk, not a learned one, so it
+    does not count as solving (the peer's utilities are never tied)."""
+    trials = steps = lucky = 0
+
+    def solves(check: int) -> bool:
+        nonlocal lucky
+        path = learner.greedy(env, seed=check)
+        lucky += int(path["solved"] and path["tied_decisions"] > 0)
+        return path["solved"] and path["tied_decisions"] == 0
+
+    solved = solves(seed * 7_919)
     while not solved and trials < budget:
         trials += 1
-        record = learner.trial(env, number=trials, seed=trials)
+        try:
+            record = learner.trial(env, number=trials, seed=seed * 1_000_003 + trials)
+        except tth.DivergenceError as e:
+            # A run whose utilities left the bound is stopped there, not solved.
+            print(f"diverged: {e}", file=sys.stderr, flush=True)
+            return None, steps, trials, lucky
         steps += record["step_count"]
         # LTM changes only when a rewarded trial is replayed into it: judge it then.
         if not continual or record["solved"]:
-            solved = learner.greedy(env)["solved"]
-    return (trials if solved else None), steps
+            solved = solves(seed * 7_919 + trials)
+    return (trials if solved else None), steps, None, lucky
 
 
 def tth_run(kind, task, args, seed):
@@ -259,14 +277,16 @@ def tth_run(kind, task, args, seed):
     net = tth.Tth(UTILITIES)
     learner = tth.ContinualLearner(net, seed=seed) if kind == "continual" else tth.QLearner(net, seed=seed)
     t0 = time.perf_counter()
-    trials, steps = tth_phase(learner, env, kind == "continual", args.max_trials)
-    out = {"seed": seed, "trials": trials, "steps": steps}
+    trials, steps, diverged, lucky = tth_phase(learner, env, kind == "continual", args.max_trials, seed)
+    out = {"seed": seed, "trials": trials, "steps": steps, "diverged_at": diverged, "lucky_checks": lucky}
     if task == "fig5":
-        out = {"seed": seed, "fig1_trials": trials, "fig1_steps": steps, "trials": None, "steps": 0}
+        out = {"seed": seed, "fig1_trials": trials, "fig1_steps": steps, "fig1_diverged_at": diverged,
+               "trials": None, "steps": 0, "diverged_at": None}
+        lucky1 = lucky
         if trials is not None:
             env5 = make_env("fig5", args, task=str(FIG5_MAZE))
-            t5, s5 = tth_phase(learner, env5, kind == "continual", args.max_trials)
-            out.update(trials=t5, steps=s5)
+            t5, s5, d5, lucky = tth_phase(learner, env5, kind == "continual", args.max_trials, seed + 500_000)
+            out.update(trials=t5, steps=s5, diverged_at=d5, fig1_lucky_checks=lucky1, lucky_checks=lucky)
     out["seconds"] = time.perf_counter() - t0
     return out
 
@@ -291,14 +311,16 @@ def side_by_side_peer(job) -> dict:
     Fig. 5 with the same network, optimiser and replay memory (a worker process's job)."""
     cell, args, seed = job
     one_thread()
-    env1 = make_env("fig1", args, task=str(FIG1_MAZE))
+    # The plan's two maze files (from_scratch.py --plan); Fig. 1 and Fig. 5 unless told.
+    first, second = getattr(args, "mazes", None) or (FIG1_MAZE, FIG5_MAZE)
+    env1 = make_env("fig1", args, task=str(first))
     obs, actions = int(env1.observation_space.shape[0]), int(env1.action_space.n)
     learner = Drqn(cell, obs, actions, args, 0.91, seed)
     t0 = time.perf_counter()
     t1, s1 = peer_phase(learner, env1, "fig1", args, seed, args.max_trials, args.max_steps)
     fig5 = {"trials": None, "steps": 0, "reached": False}
     if t1 is not None:
-        env5 = make_env("fig5", args, task=str(FIG5_MAZE))
+        env5 = make_env("fig5", args, task=str(second))
         t5, s5 = peer_phase(learner, env5, "fig5", args, seed + 500_000, args.max_trials, args.max_steps)
         fig5 = {"trials": t5, "steps": s5, "reached": True}
     return {"seed": seed, "fig1": {"trials": t1, "steps": s1, "reached": True}, "fig5": fig5,
@@ -442,6 +464,15 @@ def side_by_side(args, seeds, progress=None) -> dict:
     return report
 
 
+def run_note(run: dict) -> str:
+    """What the table says after a run's steps: nothing for a solved run."""
+    if run["trials"] is not None:
+        return ""
+    if run.get("diverged_at") is not None:
+        return f" (diverged at trial {run['diverged_at']:,})"
+    return " (not solved)"
+
+
 def print_runs(report: dict, args) -> None:
     """The table of a single-task report (fig1, fig5, khepera, tmaze): solved runs, trials and
     steps, and the units and height tth's learners grew (where the records have them)."""
@@ -456,7 +487,7 @@ def print_runs(report: dict, args) -> None:
     print("|---|---|---|---|---|---|---|")
     for name, runs in report["models"].items():
         ok = [r for r in runs if r["trials"] is not None]
-        each = ", ".join(fmt(r["steps"], 0) + ("" if r["trials"] is not None else " (not solved)") for r in runs)
+        each = ", ".join(fmt(r["steps"], 0) + run_note(r) for r in runs)
         units = [r["units"] for r in runs if r.get("units") is not None]
         heights = [r["height"] for r in runs if r.get("height") is not None]
         grown = f"{fmt(median(units), 0)} ({min(units)}-{max(units)})" if units else "-"
@@ -537,22 +568,31 @@ def main(argv=None) -> int:
         return 0
     report = {"provenance": provenance(), "task": args.task, "seeds": seeds, "models": {},
               "trial_rule": args.trial_rule, "settings": {k: v for k, v in vars(args).items() if k != "json"}}
+    def save():
+        # After every run: a run stopped part-way keeps what it finished (`--table` reads it).
+        if args.json:
+            Path(args.json).write_text(json.dumps(report, indent=1))
+
     if not args.no_tth:
         if args.task == "tmaze":
             report["models"].update(tmaze_tth(args, seeds))
         else:
             for kind in ("continual", "q"):
-                report["models"][f"tth {kind}"] = [tth_run(kind, args.task, args, s) for s in seeds]
+                runs = report["models"][f"tth {kind}"] = []
+                for s in seeds:
+                    runs.append(tth_run(kind, args.task, args, s))
+                    print(f"tth {kind} seed {s}: {runs[-1]}", file=sys.stderr, flush=True)
+                    save()
     for cell in args.cells:
-        runs = []
+        runs = report["models"][f"{cell.upper()}-{args.hidden} recurrent Q-network"] = []
         for s in seeds:
             runs.append(peer_run(cell, args.task, args, s))
             print(f"{cell} seed {s}: {runs[-1]}", file=sys.stderr, flush=True)
-        report["models"][f"{cell.upper()}-{args.hidden} recurrent Q-network"] = runs
+            save()
 
+    report["complete"] = True
+    save()
     print_runs(report, args)
-    if args.json:
-        Path(args.json).write_text(json.dumps(report, indent=1))
     return 0
 
 

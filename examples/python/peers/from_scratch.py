@@ -23,6 +23,13 @@ those leaves their runs valid), ``--peer-seeds`` runs the peers on fewer seeds t
 split between two commands run at once). A report written part-way (``--json`` is
 rewritten after every peer run) is read as what ran.
 
+``--plan FILE`` runs another pair of tasks the same way: a plan like the shipped one with one
+``[[files]]`` pair or one ``[[generated]]`` table (one kind, event count, seed and change: the
+peers get the same pair from ``tth maze generate``). ``plans/peers_relearning.toml`` is the
+generated pair whose change needs relearning (``relearning_pair.py`` says by which rule):
+
+    nice -n 10 python examples/python/peers/from_scratch.py --plan plans/peers_relearning.toml --seeds 1-20 --json relearning.json
+
 The target (issue of the side-by-side comparison): a tth learner solves every seed with a
 median of trials at least 10 times below the best peer's; the verdict is printed per phase, on
 the seeds every learner shown finished.
@@ -33,6 +40,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import tempfile
 from pathlib import Path
 
 import torch
@@ -67,9 +75,11 @@ def peer_args(args) -> argparse.Namespace:
     return settings
 
 
-def run_peers(args, seeds, report, save) -> dict[str, list[dict]]:
-    """The GRU and LSTM peers on `seeds` (both cells of a seed before the next seed)."""
+def run_peers(args, seeds, report, save, mazes) -> dict[str, list[dict]]:
+    """The GRU and LSTM peers on `seeds` (both cells of a seed before the next seed), on the
+    two maze files `mazes` in turn."""
     settings = peer_args(args)
+    settings.mazes = tuple(str(m) for m in mazes)
     models = {PEER_NAMES[c]: [] for c in args.cells}
     for cell, run in drqn.peer_runs(settings, seeds, args.cells):
         models[PEER_NAMES[cell]].append(run)
@@ -112,9 +122,38 @@ def summaries(models: dict[str, list[dict]], seeds: list[int]) -> dict[str, dict
     return out
 
 
-def rows(sums: dict[str, dict]) -> None:
-    print("| learner | Fig. 1 solved | median trials | median steps | Fig. 5 after Fig. 1 solved "
-          "| median trials | median steps |")
+# The shipped mazes as the paper names them (a report written before reports named their
+# tasks ran these).
+FIGURES = {"fig1": "Fig. 1", "fig5": "Fig. 5"}
+
+
+def task_names(report: dict) -> tuple[str, str]:
+    """The two tasks' names."""
+    first, second = (FIGURES.get(t, t) for t in report.get("tasks") or ("fig1", "fig5"))
+    return first, second
+
+
+def maze_name(path: Path) -> str:
+    """The `name = ...` of a maze file's header."""
+    for line in path.read_text().splitlines():
+        if line.startswith(";"):
+            continue
+        key, _, value = line.partition("=")
+        if key.strip() == "name":
+            return value.strip()
+    sys.exit(f"error: {path}: no name in its header")
+
+
+def titles(report: dict) -> dict[str, str]:
+    """Each phase's title: the first task from scratch, the second after it."""
+    first, second = task_names(report)
+    return {"fig1": f"{first} from scratch", "fig5": f"{second} after {first} ({second}'s trials)"}
+
+
+def rows(sums: dict[str, dict], names: tuple[str, str]) -> None:
+    first, second = names
+    print(f"| learner | {first} solved | median trials | median steps | {second} after {first} "
+          "solved | median trials | median steps |")
     print("|---|---|---|---|---|---|---|")
     for name, s in sums.items():
         cells = []
@@ -132,19 +171,21 @@ def print_table(report: dict) -> dict:
     models = report["models"]
     common = common_seeds(models)
     sums = summaries(models, common)
-    print(f"\nFrom scratch under the paper's trial rule: Fig. 1, then Fig. 5 after Fig. 1. Seeds "
+    names = task_names(report)
+    print(f"\nFrom scratch under the paper's trial rule: {names[0]}, then {names[1]} after "
+          f"{names[0]}. Seeds "
           f"{seed_text(common)} ({len(common)} seeds every learner finished), budget "
           f"{report['max_trials']:,} trials per phase, torch {report['provenance']['torch']}, "
           f"one thread. Medians over the solved runs; steps are the decisions of the learning "
           f"trials.\n")
-    rows(sums)
+    rows(sums, names)
     longer = {n: runs for n, runs in models.items() if len(runs) > len(common)}
     if longer:
         seeds = sorted({r["seed"] for runs in longer.values() for r in runs})
         print(f"\nThe learners that finished more seeds, on all of theirs ({seed_text(seeds)}):\n")
-        rows(summaries(longer, seeds))
+        rows(summaries(longer, seeds), names)
     verdicts = {}
-    for phase, title in drqn.PHASES.items():
+    for phase, title in titles(report).items():
         tth_sums = {k: v[phase] for k, v in sums.items() if k.startswith("tth ")}
         peer_sums = {k: v[phase] for k, v in sums.items() if not k.startswith("tth ")}
         if not (tth_sums and peer_sums):
@@ -167,6 +208,9 @@ def joined(reports: list[dict]) -> dict:
     budgets = {r["max_trials"] for r in reports}
     if len(budgets) != 1:
         sys.exit(f"error: --table: the reports ran with different budgets {sorted(budgets)}")
+    pairs = {tuple(task_names(r)) for r in reports}
+    if len(pairs) != 1:
+        sys.exit(f"error: --table: the reports ran on different tasks {sorted(pairs)}")
     out = {**reports[0], "models": {}}
     for report in reports:
         for name, runs in report["models"].items():
@@ -180,6 +224,9 @@ def joined(reports: list[dict]) -> dict:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--plan", type=Path, default=tth_sweep.PLAN, metavar="FILE",
+                   help="the sweep plan of tth's learners and the pair of tasks (the shipped "
+                        "plans/peers_side_by_side.toml: Fig. 1, then Fig. 5)")
     p.add_argument("--seeds", type=seed_range, default=seed_range("1-20"),
                    help="A-B: the seeds of every learner (1-20)")
     p.add_argument("--peer-seeds", type=seed_range,
@@ -213,9 +260,17 @@ def main(argv=None) -> int:
         if args.json:
             args.json.write_text(json.dumps(part, indent=1))
 
-    plan = tth_sweep.side_by_side_plan(args.seeds, args.max_trials, "paper")
+    if not args.plan.is_file():
+        p.error(f"--plan {args.plan}: no such file")
+    plan = tth_sweep.side_by_side_plan(args.seeds, args.max_trials, "paper", args.plan)
     report["plan"] = tth_sweep.plan_text(plan)
+    scratch = tempfile.TemporaryDirectory()
+    mazes = tth_sweep.task_files(plan, Path(scratch.name))
     records = tth_sweep.run_plan(plan, args.workers, args.sweep_out)
+    report["tasks"] = tth_sweep.task_names(records)
+    if [maze_name(m) for m in mazes] != report["tasks"]:
+        sys.exit(f"error: the peers' mazes {[maze_name(m) for m in mazes]} are not the sweep's "
+                 f"{report['tasks']}")
     for name, runs in tth_sweep.phases_by_learner(records).items():
         report["models"][f"tth {name}"] = runs
     save(report)
@@ -223,10 +278,12 @@ def main(argv=None) -> int:
         kept = json.loads(args.peers_from.read_text())
         if kept.get("max_trials", kept.get("settings", {}).get("max_trials")) != args.max_trials:
             sys.exit(f"error: {args.peers_from}: its peers ran with another budget of trials")
+        if task_names(kept) != task_names(report):
+            sys.exit(f"error: {args.peers_from}: its peers ran on other tasks {task_names(kept)}")
         report["peers_from"] = str(args.peers_from)
         report["models"].update({k: v for k, v in kept["models"].items() if not k.startswith("tth ")})
     elif not args.no_peers:
-        report["models"].update(run_peers(args, args.peer_seeds or args.seeds, report, save))
+        report["models"].update(run_peers(args, args.peer_seeds or args.seeds, report, save, mazes))
     report["complete"] = True
     report["verdicts"] = print_table(report)
     save(report)

@@ -51,16 +51,44 @@ def plan_text(plan: dict[str, Any]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def side_by_side_plan(seeds: list[int], max_trials: int, trial_rule: str) -> dict[str, Any]:
-    """The shipped plan with these seeds, this budget per task and this rule."""
-    plan = tomllib.loads(PLAN.read_text())
+def side_by_side_plan(seeds: list[int], max_trials: int, trial_rule: str,
+                      source: Path = PLAN) -> dict[str, Any]:
+    """The shipped plan `source` with these seeds, this budget per task and this rule."""
+    plan = tomllib.loads(source.read_text())
     plan["seeds"] = list(seeds)
     plan["trial_rule"] = trial_rule
-    for files in plan["files"]:
-        files["tasks"] = [str((PLAN.parent / t).resolve()) for t in files["tasks"]]
+    for files in plan.get("files", []):
+        files["tasks"] = [str((source.parent / t).resolve()) for t in files["tasks"]]
     for learner in plan["learners"]:
         learner["max_trials"] = max_trials
     return plan
+
+
+def task_files(plan: dict[str, Any], scratch: Path) -> list[Path]:
+    """The plan's two tasks as maze files, for the peers: its one `[[files]]` pair, or the
+    pair of its one `[[generated]]` table written by `tth maze generate` (the generator the
+    sweep runs: the same kind, events, seed and change give the same maze)."""
+    files, generated = plan.get("files", []), plan.get("generated", [])
+    if len(files) + len(generated) != 1:
+        sys.exit("error: a side-by-side plan has one [[files]] or one [[generated]] table")
+    if files:
+        tasks = [Path(t) for t in files[0]["tasks"]]
+        if len(tasks) != 2:
+            sys.exit(f"error: a side-by-side plan's [[files]] has two tasks, not {len(tasks)}")
+        return tasks
+    g = generated[0]
+    one = {k: g.get(k) for k in ("kinds", "events", "seeds", "changes")}
+    if any(not isinstance(v, list) or len(v) != 1 for v in one.values()):
+        sys.exit("error: a side-by-side plan's [[generated]] names one kind, one event count, "
+                 f"one seed and one change, not {one}")
+    kind, events, seed, change = (v[0] for v in one.values())
+    out = []
+    for name, extra in (("original", []), ("changed", ["--changed", change])):
+        path = scratch / f"{name}.maze"
+        subprocess.run([tth_binary(), "maze", "generate", "--kind", kind, "--events", str(events),
+                        "--seed", str(seed), "--out", str(path), *extra], check=True)
+        out.append(path)
+    return out
 
 
 def run_plan(plan: dict[str, Any], threads: int, keep: Path | None = None) -> list[dict[str, Any]]:
@@ -75,7 +103,7 @@ def run_plan(plan: dict[str, Any], threads: int, keep: Path | None = None) -> li
         path.write_text(text)
         out = keep if keep is not None else Path(scratch) / "runs"
         command = [tth_binary(), "sweep", str(path), "--out", str(out), "--threads", str(threads)]
-        print(f"$ tth sweep {PLAN.relative_to(REPO)} (seeds {plan['seeds'][0]}-{plan['seeds'][-1]}, "
+        print(f"$ tth sweep {plan['name']} (seeds {plan['seeds'][0]}-{plan['seeds'][-1]}, "
               f"{plan['learners'][0]['max_trials']} trials per task, rule {plan['trial_rule']}) "
               f"--out {out if keep is not None else 'DIR'} --threads {threads}", file=sys.stderr, flush=True)
         done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
@@ -117,3 +145,12 @@ def phases_by_learner(records: list[dict[str, Any]]) -> dict[str, list[dict[str,
     for runs in out.values():
         runs.sort(key=lambda run: run["seed"])
     return out
+
+
+def task_names(records: list[dict[str, Any]]) -> list[str]:
+    """The names of the two tasks the records ran (every record of a side-by-side plan runs
+    the same pair)."""
+    pairs = {tuple(t["name"] for t in r["entry"]["tasks"]) for r in records}
+    if len(pairs) != 1:
+        sys.exit(f"error: a side-by-side plan runs one pair of tasks, these records ran {sorted(pairs)}")
+    return list(pairs.pop())
