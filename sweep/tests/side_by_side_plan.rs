@@ -79,3 +79,54 @@ fn a_run_counts_the_decisions_of_its_trials() {
         assert_eq!(t.endings.values().sum::<usize>(), t.count);
     }
 }
+
+fn shipped(name: &str) -> tth_sweep::plan::Plan {
+    let path = format!("{}/../plans/{name}", env!("CARGO_MANIFEST_DIR"));
+    load_plan(Path::new(&path), &Limits::DEFAULT).unwrap()
+}
+
+/// The four learners from a zero network with one budget, under the paper's rule.
+fn four_from_scratch(plan: &tth_sweep::plan::Plan) {
+    assert_eq!(plan.trial_rule, TrialRule::Paper);
+    let names: Vec<&str> = plan.learners.iter().map(|l| l.name.as_str()).collect();
+    assert_eq!(names, ["continual", "continual-robust", "q", "q-replay"]);
+    for l in &plan.learners {
+        assert_eq!(l.start, Start::Scratch, "{}", l.name);
+        assert!(!l.bootstrap, "{}", l.name);
+        assert_eq!(l.max_trials, 5_000, "{}", l.name);
+    }
+}
+
+#[test]
+fn the_relearning_plan_is_the_generated_pair_its_rule_picked() {
+    // `examples/python/peers/relearning_pair.py` picks corners, 4 events, family seed 1, the
+    // wall moved: the peers run on the same pair from `tth maze generate`.
+    let plan = shipped("peers_relearning.toml");
+    four_from_scratch(&plan);
+    assert_eq!(plan.env, EnvKind::Abstract);
+    assert_eq!(plan.seeds, (1..=20).collect::<Vec<u64>>());
+    assert_eq!(plan.sequences.len(), 1);
+    let tasks: Vec<&str> = plan.sequences[0]
+        .tasks
+        .iter()
+        .map(|m| m.name.as_str())
+        .collect();
+    assert_eq!(tasks, ["corners-4e-s1", "corners-4e-s1-wall-moved"]);
+    assert_eq!(expand(&plan).len(), 80);
+}
+
+#[test]
+fn the_simulator_plan_is_fig1_from_scratch_with_the_gymnasium_senses() {
+    let plan = shipped("peers_khepera.toml");
+    four_from_scratch(&plan);
+    assert_eq!(plan.env, EnvKind::Khepera);
+    // The senses `tth.gym.KheperaMaze-v0` perceives with by default: perception seed 1's.
+    assert_eq!(plan.perception_seed, 1);
+    assert_eq!(plan.seeds, (1..=10).collect::<Vec<u64>>());
+    let tasks: Vec<&str> = plan.sequences[0]
+        .tasks
+        .iter()
+        .map(|m| m.name.as_str())
+        .collect();
+    assert_eq!(tasks, ["fig1"]);
+}

@@ -9,7 +9,9 @@ Tasks (``TASK``):
   (``data/tasks/fig5.json``) with the same network: trials on Fig. 5 until its greedy policy
   earns the reward.
 - ``khepera``: ``tth.gym.KheperaMaze-v0``, the simulated robot in the Fig. 1 maze, from
-  scratch (greedy checks on a fixed noise seed per check).
+  scratch (each greedy check on a noise seed of its own). tth's four trial learners are run
+  in the simulator by ``tth sweep`` with the plan ``plans/peers_khepera.toml`` in the same
+  command.
 - ``tmaze``: ``tth.gym.TMaze-v0`` (``--length N``), Bakker's T-maze: environment steps until
   the greedy policy is optimal from both starts (``N`` moves east and the right turn). tth's
   Q-learner is run by ``tth bench-rl tmaze`` in the same command.
@@ -70,6 +72,8 @@ ENV_IDS = {
 # Maze files, not task files: under the paper's rule the path task runs on the maze's grid.
 FIG1_MAZE = REPO / "mazes" / "fig1.maze"
 FIG5_MAZE = REPO / "mazes" / "fig5.maze"
+# tth's learners in the simulator (the khepera task).
+KHEPERA_PLAN = REPO / "plans" / "peers_khepera.toml"
 # The network of tth's learners from scratch (as examples/python/sb3_vs_tth.py).
 UTILITIES = {"inputs": 4, "outputs": 4, "growth": {"rule": {"difference": {"theta": 0.01}}}}
 CELLS = {"gru": nn.GRU, "lstm": nn.LSTM}
@@ -306,6 +310,29 @@ def tmaze_tth(args, seeds):
     return out
 
 
+def khepera_tth(args, seeds):
+    """tth's four trial learners from scratch in the simulator (`tth sweep` with the plan
+    `plans/peers_khepera.toml`, this run's seeds, budget and rule): their runs on Fig. 1."""
+    plan = tth_sweep.side_by_side_plan(seeds, args.max_trials, args.trial_rule or "paper", KHEPERA_PLAN)
+    out = {}
+    for name, runs in tth_sweep.phases_by_learner(tth_sweep.run_plan(plan, 1)).items():
+        out[f"tth {name}"] = [
+            {"seed": r["seed"], "trials": r["fig1"]["trials"], "steps": r["fig1"]["steps"],
+             "units": r["fig1"].get("units"), "endings": r["fig1"].get("endings"),
+             "error": r["error"], "diverged_at": diverged_at(r["error"])}
+            for r in runs
+        ]
+    return out
+
+
+def diverged_at(error: str | None) -> int | None:
+    """The trial a sweep record's error says the utilities diverged at (`trial N, ...`)."""
+    if not error or "diverged" not in error or "trial " not in error:
+        return None
+    digits = error.split("trial ", 1)[1].split(",", 1)[0]
+    return int(digits) if digits.isdigit() else None
+
+
 def side_by_side_peer(job) -> dict:
     """One peer run of the side-by-side comparison: Fig. 1 from scratch, then (if solved)
     Fig. 5 with the same network, optimiser and replay memory (a worker process's job)."""
@@ -464,13 +491,15 @@ def side_by_side(args, seeds, progress=None) -> dict:
     return report
 
 
-def run_note(run: dict) -> str:
-    """What the table says after a run's steps: nothing for a solved run."""
+def run_steps(run: dict) -> str:
+    """A run's steps in the table, and how it ended when it did not solve the task (a sweep
+    record of a run that diverged keeps no steps)."""
     if run["trials"] is not None:
-        return ""
+        return fmt(run["steps"], 0)
     if run.get("diverged_at") is not None:
-        return f" (diverged at trial {run['diverged_at']:,})"
-    return " (not solved)"
+        steps = f"{fmt(run['steps'], 0)} " if run["steps"] else ""
+        return f"{steps}(diverged at trial {run['diverged_at']:,})"
+    return f"{fmt(run['steps'], 0)} (not solved)"
 
 
 def print_runs(report: dict, args) -> None:
@@ -487,7 +516,7 @@ def print_runs(report: dict, args) -> None:
     print("|---|---|---|---|---|---|---|")
     for name, runs in report["models"].items():
         ok = [r for r in runs if r["trials"] is not None]
-        each = ", ".join(fmt(r["steps"], 0) + run_note(r) for r in runs)
+        each = ", ".join(run_steps(r) for r in runs)
         units = [r["units"] for r in runs if r.get("units") is not None]
         heights = [r["height"] for r in runs if r.get("height") is not None]
         grown = f"{fmt(median(units), 0)} ({min(units)}-{max(units)})" if units else "-"
@@ -576,6 +605,9 @@ def main(argv=None) -> int:
     if not args.no_tth:
         if args.task == "tmaze":
             report["models"].update(tmaze_tth(args, seeds))
+        elif args.task == "khepera":
+            report["models"].update(khepera_tth(args, seeds))
+            save()
         else:
             for kind in ("continual", "q"):
                 runs = report["models"][f"tth {kind}"] = []

@@ -169,3 +169,94 @@ def test_from_scratch_joins_reports_by_seed():
     assert [r["seed"] for r in j["models"]["GRU"]] == [1, 2, 3]
     with pytest.raises(SystemExit):
         joined([a, dict(b, max_trials=10)])
+
+
+def test_the_relearning_rule_wants_an_event_paired_with_a_new_action():
+    from relearning_pair import new_pairings
+
+    def demo(*pairs):
+        return [{"sensation": s, "action": a} for s, a in pairs]
+
+    fig1 = demo(("no_light", "move_forward"), ("light_left", "turn_right"), ("no_light", "turn_right"),
+                ("light_left", "turn_right"), ("light_right", "turn_left"), ("no_light", "turn_left"),
+                ("light_ahead", "stop"))
+    # Fig. 5: one more left turn on no light, which Fig. 1 already makes: nothing new to learn.
+    fig5 = fig1[:6] + demo(("no_light", "turn_left"), ("light_ahead", "stop"))
+    assert new_pairings(fig1, fig5) == []
+    corners = demo(("no_light", "move_forward"), ("light_right", "turn_left"), ("no_light", "turn_right"),
+                   ("light_ahead", "stop"))
+    moved = demo(("no_light", "move_forward"), ("no_light", "turn_left"), ("no_light", "turn_left"),
+                 ("no_light", "turn_right"), ("no_light", "turn_right"), ("light_ahead", "stop"))
+    assert new_pairings(corners, moved) == [("no_light", "turn_left")]
+
+
+def test_the_relearning_plan_is_one_generated_pair_under_the_papers_rule(tmp_path):
+    import tomllib
+
+    import tth_sweep
+    from common import REPO
+
+    source = REPO / "plans" / "peers_relearning.toml"
+    plan = tth_sweep.side_by_side_plan([1, 2], 300, "paper", source)
+    assert plan["trial_rule"] == "paper" and plan["seeds"] == [1, 2]
+    assert plan["generated"] == [{"kinds": ["corners"], "events": [4], "seeds": [1], "changes": ["wall"]}]
+    assert [l["name"] for l in plan["learners"]] == ["continual", "continual-robust", "q", "q-replay"]
+    assert all(l["max_trials"] == 300 for l in plan["learners"])
+    assert tomllib.loads(tth_sweep.plan_text(plan)) == plan
+    with pytest.raises(SystemExit):
+        tth_sweep.task_files({**plan, "generated": [dict(plan["generated"][0], kinds=["corners", "mixed"])]}, tmp_path)
+    with pytest.raises(SystemExit):
+        tth_sweep.task_files({**plan, "files": [{"tasks": ["a.maze", "b.maze"]}]}, tmp_path)
+
+
+def test_the_peers_get_the_sweeps_generated_pair(tmp_path):
+    from common import REPO, tth_binary
+    import tth_sweep
+    from from_scratch import maze_name
+
+    if not (REPO / "target" / "release" / "tth").is_file() and "TTH_BIN" not in __import__("os").environ:
+        pytest.skip("no tth binary built")
+    tth_binary()
+    plan = tth_sweep.side_by_side_plan([1], 10, "paper", REPO / "plans" / "peers_relearning.toml")
+    files = tth_sweep.task_files(plan, tmp_path)
+    assert [maze_name(f) for f in files] == ["corners-4e-s1", "corners-4e-s1-wall-moved"]
+
+
+def test_from_scratch_names_its_tasks_and_joins_only_the_same_pair():
+    from from_scratch import joined, task_names, titles
+
+    assert task_names({}) == ("Fig. 1", "Fig. 5"), "a report from before reports named their tasks"
+    assert task_names({"tasks": ["fig1", "fig5"]}) == ("Fig. 1", "Fig. 5")
+    pair = {"tasks": ["corners-4e-s1", "corners-4e-s1-wall-moved"]}
+    assert titles(pair)["fig5"].startswith("corners-4e-s1-wall-moved after corners-4e-s1")
+    a = {"max_trials": 50, "models": {}}
+    with pytest.raises(SystemExit):
+        joined([a, {**a, **pair}])
+
+
+class _FakeLearner:
+    """Greedy paths and trials from scripts: (solved, tied decisions) per check."""
+
+    def __init__(self, checks, diverge_at=None):
+        self.checks, self.diverge_at, self.trials = list(checks), diverge_at, 0
+
+    def greedy(self, env, seed=0):
+        solved, tied = self.checks.pop(0)
+        return {"solved": solved, "tied_decisions": tied}
+
+    def trial(self, env, number, seed):
+        import tth
+
+        if number == self.diverge_at:
+            raise tth.DivergenceError("diverged")
+        return {"step_count": 3, "solved": False}
+
+
+def test_a_tied_greedy_path_is_luck_not_a_solution_and_divergence_stops_a_run():
+    from drqn import tth_phase
+
+    # Before the first trial, then after trials 1, 2, 3: the first goal reached through ties.
+    learner = _FakeLearner([(False, 0), (True, 2), (False, 1), (True, 0)])
+    assert tth_phase(learner, None, False, 10, 1) == (3, 9, None, 1)
+    learner = _FakeLearner([(False, 0), (True, 1), (False, 0)], diverge_at=3)
+    assert tth_phase(learner, None, False, 10, 1) == (None, 6, 3, 1)
