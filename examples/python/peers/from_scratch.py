@@ -81,10 +81,11 @@ def run_peers(args, seeds, report, save, mazes) -> dict[str, list[dict]]:
     settings = peer_args(args)
     settings.mazes = tuple(str(m) for m in mazes)
     models = {PEER_NAMES[c]: [] for c in args.cells}
+    first, second = task_names(report)
     for cell, run in drqn.peer_runs(settings, seeds, args.cells):
         models[PEER_NAMES[cell]].append(run)
-        print(f"{cell} seed {run['seed']}: Fig. 1 {run['fig1']['trials']} trials "
-              f"({run['fig1']['steps']} steps), Fig. 5 {run['fig5']['trials']} trials "
+        print(f"{cell} seed {run['seed']}: {first} {run['fig1']['trials']} trials "
+              f"({run['fig1']['steps']} steps), {second} {run['fig5']['trials']} trials "
               f"({run['fig5']['steps']} steps), {run['seconds']:.0f} s", file=sys.stderr, flush=True)
         save({**report, "models": {**report["models"], **models}, "complete": False})
     return models
