@@ -251,7 +251,7 @@ def tth_phase(learner, env, continual: bool, budget: int, seed: int):
     peer's: trial k of run `seed` on `seed * 1_000_003 + k`, the greedy check after it on
     `seed * 7_919 + k`. A greedy path breaks ties at random: under the paper's rule a path
     that reaches the goal through tied decisions is a lucky walk, not a learned one, so it
-    does not count as solving (the peer's utilities are never tied)."""
+    does not count as solving."""
     trials = steps = lucky = 0
 
     def solves(check: int) -> bool:
