@@ -18,8 +18,10 @@ use serde::de::DeserializeOwned;
 /// configuration whether it erases loops. Version 7: a network's configuration has its clock
 /// (every step, or on input changes) and the network which recent steps moved it, and the
 /// continual learner's search memory keeps the places where an action ended a trial (and the
-/// start its trials are reset to); 6 was never released.
-pub(crate) const FORMAT_VERSION: u32 = 7;
+/// start its trials are reset to); 6 was never released. Version 8: the continual learner's
+/// configuration has `successes_aside`, and the learner the contradicted successes it set
+/// aside and which of them it has tried.
+pub(crate) const FORMAT_VERSION: u32 = 8;
 
 fn config() -> bincode::config::Configuration {
     bincode::config::standard()

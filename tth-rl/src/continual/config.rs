@@ -38,6 +38,10 @@ pub struct ContinualConfig {
     pub replay_order: ReplayOrder,
     /// Successes LTM keeps and replays together (1: the one just found, the paper's).
     pub successes_kept: usize,
+    /// Kept successes a new one contradicted, set aside rather than dropped (at most this
+    /// many, each a stored trial) and followed, newest first, after a trial without reward
+    /// (0: none, the paper's; `aside`).
+    pub successes_aside: usize,
     /// The systematic search, or `None` (the paper's: only the minimum probability tries an
     /// action no memory favours).
     pub search: Option<SearchConfig>,
@@ -92,6 +96,7 @@ impl Default for ContinualConfig {
             replay_margin: 0.0,
             replay_order: ReplayOrder::Forward,
             successes_kept: 1,
+            successes_aside: 0,
             search: None,
             erase_loops: true,
         }
@@ -111,6 +116,7 @@ impl ContinualConfig {
             replay_tolerance: 0.01,
             replay_margin: 0.1,
             successes_kept: 4,
+            successes_aside: 4,
             search: Some(SearchConfig::default()),
             ..ContinualConfig::default()
         }
@@ -147,6 +153,12 @@ impl ContinualConfig {
             return bad(
                 "successes_kept",
                 format!("must be from 1 to {MAX_KEPT}, got {}", self.successes_kept),
+            );
+        }
+        if self.successes_aside > MAX_KEPT {
+            return bad(
+                "successes_aside",
+                format!("must be at most {MAX_KEPT}, got {}", self.successes_aside),
             );
         }
         if let Some(eta) = self.stm_learning_rate

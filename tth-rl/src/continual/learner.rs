@@ -2,6 +2,7 @@
 //! keeps and the latest reports of their replays. A success is kept here and replayed by
 //! `ltm_replay`; the trial that finds it is `trial`'s.
 
+use super::aside::Aside;
 use super::config::ContinualConfig;
 use super::ltm_replay::{ReplayEnd, ReplayReport, replay_successes};
 use crate::error::Result;
@@ -29,6 +30,8 @@ pub struct ContinualLearner {
     /// The successes LTM replays, oldest first.
     successes: Vec<StoredTrial>,
     pub(super) search: Option<SearchMemory>,
+    /// Contradicted successes set aside, to follow after a failure.
+    pub(super) aside: Aside,
 }
 
 impl ContinualLearner {
@@ -46,6 +49,7 @@ impl ContinualLearner {
             rng,
             replays: VecDeque::new(),
             successes: Vec::new(),
+            aside: Aside::default(),
         };
         learner.copy_ltm_to_stm()?;
         Ok(learner)
@@ -65,9 +69,17 @@ impl ContinualLearner {
         &self.successes
     }
 
+    /// The successes a newer one contradicted, set aside (oldest first, at most
+    /// `successes_aside`).
+    pub fn set_aside(&self) -> &[StoredTrial] {
+        self.aside.successes()
+    }
+
     /// The kept successes, for a change of the observations in mid-life
-    /// ([`crate::sensation`]).
+    /// ([`crate::sensation`]); the ways set aside go (they were perceived otherwise and can
+    /// no longer be followed).
     pub(crate) fn successes_mut(&mut self) -> &mut Vec<StoredTrial> {
+        self.aside.clear();
         &mut self.successes
     }
 
@@ -122,16 +134,21 @@ impl ContinualLearner {
     }
 
     /// A trial without reward tells the search that its last action failed (at its place
-    /// too, when the task ended the trial rather than a budget).
+    /// too, when the task ended the trial rather than a budget), and lets the next trial
+    /// follow a way set aside.
     pub(super) fn search_failed(&mut self, rewarded: bool, end: TrialEnd) {
-        if let Some(search) = self.search.as_mut().filter(|_| !rewarded) {
+        if rewarded {
+            return;
+        }
+        self.aside.failed();
+        if let Some(search) = self.search.as_mut() {
             search.failed_by(end == TrialEnd::Terminated);
         }
     }
 
-    /// Keeps the successful trial in `memory` (a contradicted older success goes, and the
-    /// oldest beyond `successes_kept`) and replays the successes into LTM; if the replay is
-    /// abandoned, the successes are as they were.
+    /// Keeps the successful trial in `memory` (a contradicted older success is set aside, and
+    /// the oldest beyond `successes_kept` goes) and replays the successes into LTM; if the
+    /// replay is abandoned, the successes and the ways aside are as they were.
     pub(super) fn learn_success(
         &mut self,
         memory: Vec<Experience>,
@@ -143,7 +160,10 @@ impl ContinualLearner {
             last_observation: None,
         };
         let kept = self.successes.clone();
-        self.successes.retain(|old| !old.contradicts(&success));
+        let (contradicted, compatible) = std::mem::take(&mut self.successes)
+            .into_iter()
+            .partition(|old| old.contradicts(&success));
+        self.successes = compatible;
         self.successes.push(success);
         let excess = self
             .successes
@@ -152,6 +172,10 @@ impl ContinualLearner {
         self.successes.drain(..excess);
         if self.replay(trial, erased)? == ReplayEnd::Abandoned {
             self.successes = kept;
+        } else if let Some(new) = self.successes.last() {
+            self.aside.succeeded(new);
+            self.aside
+                .set_aside(contradicted, self.config.successes_aside);
         }
         Ok(())
     }

@@ -55,16 +55,21 @@
 //!   its own decisions: the original task is not forgotten where one network can solve both.
 //!   A new success that contradicts an old one (the same observations and actions up to a
 //!   decision made otherwise) replaces it;
+//! - the success it replaces is set aside (at most `successes_aside`, `aside`), and after a
+//!   trial without reward the next trial follows one of them while the robot sees what it
+//!   saw on it: on an aliased pair of mazes the original's way comes back in the trial after
+//!   the first failure there, instead of a search as long as the first learning;
 //! - `replay_margin`: in replay, the other actions are pulled down to `(1 - margin)` times the
 //!   chosen action's target rather than to the target itself. With no margin a replay that
 //!   converges can leave another action tied with the right one, and a greedy path that
 //!   breaks the tie the wrong way fails however often the trial is replayed.
 //!
-//! The learner in four files, each importing only leaves and its siblings below it: its
-//! settings ([`ContinualConfig`], `config`), the learner and the successes it keeps
-//! (`learner`), its part of the one trial driver (`trial`), and the replay of the kept
-//! successes into LTM (`ltm_replay`). This module only re-exports.
+//! The learner in five files, each importing only leaves and its siblings below it: its
+//! settings ([`ContinualConfig`], `config`), the successes set aside (`aside`), the learner
+//! and the successes it keeps (`learner`), its part of the one trial driver (`trial`), and
+//! the replay of the kept successes into LTM (`ltm_replay`). This module only re-exports.
 
+mod aside;
 mod config;
 mod learner;
 mod ltm_replay;

@@ -3,6 +3,7 @@
 //! choice, STM's update after every decision, and at the first reward the success handed
 //! to LTM.
 
+use super::aside::Follow;
 use super::config::{Dominance, NetworkChoice};
 use super::learner::ContinualLearner;
 use crate::driver::{Steps, drive, recorded_trial};
@@ -71,6 +72,7 @@ impl ContinualLearner {
             from_ltm: false,
             next: None,
             errors: Vec::new(),
+            follow: None,
         };
         drive(
             &mut steps,
@@ -128,6 +130,8 @@ struct ContinualSteps<'a> {
     /// LTM's and STM's utilities of the next observation (none after a terminal step).
     next: Option<(Vec<f64>, Vec<f64>)>,
     errors: Vec<f64>,
+    /// A way set aside that this trial follows while the robot sees what it saw on it.
+    follow: Option<Follow>,
 }
 
 impl Steps for ContinualSteps<'_> {
@@ -142,6 +146,7 @@ impl Steps for ContinualSteps<'_> {
         self.ltm_out = utilities(&mut l.ltm, observation, "LTM")?;
         self.stm_out = utilities(&mut l.stm, observation, "STM")?;
         self.from_ltm = l.rng.random_bool(l.config.ltm_probability);
+        self.follow = l.aside.candidate(observation);
         Ok(())
     }
 
@@ -162,6 +167,12 @@ impl Steps for ContinualSteps<'_> {
         } else {
             &self.stm_out
         };
+        if let Some(action) = self.follow.as_mut().and_then(|f| f.action(observation)) {
+            if let Some(search) = &mut l.search {
+                search.observe_at(observation, self.pose.take());
+            }
+            return action;
+        }
         match &mut l.search {
             None => self.choose.choose(deciding, &mut l.rng),
             Some(search) => {
