@@ -34,8 +34,8 @@ pub fn read_grid(
             (_, Some(maze)) => Ok(maze),
             (_, None) => Err(CliError::BadInput(format!(
                 "{}: {flag} is a task file, which has only the right path's decisions; the \
-                 paper's trial rule and --add-action need the maze grid (or use --trial-rule \
-                 no-progress without --add-action)",
+                 paper's trial rule, --add-action and --add-sense need the maze grid (or use \
+                 --trial-rule no-progress without them)",
                 p.display()
             ))),
         },

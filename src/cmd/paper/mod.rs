@@ -13,6 +13,7 @@ mod inputs;
 mod khepera;
 mod render;
 mod request;
+mod sensed;
 
 pub use request::PaperArgs;
 
@@ -42,6 +43,9 @@ fn abstract_paper(request: &PaperRequest) -> Result<(), CliError> {
         publish(request, &outcome.run.report, &text, &json)?;
         drop(outcome.lock);
         return Ok(());
+    }
+    if let Some(sense) = request.add_sense {
+        return sensed::run_and_publish(request, sense);
     }
     let outcome = abstract_run::run_abstract(request)?;
     let (text, json) = (

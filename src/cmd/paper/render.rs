@@ -14,7 +14,7 @@ use tth_rl::report::{NamedEvent, PaperReport};
 
 /// A line before the tables naming a preset other than the paper's (whose output stays the
 /// paper's tables alone).
-fn preset_header(preset: PresetArg) -> String {
+pub(super) fn preset_header(preset: PresetArg) -> String {
     match preset {
         PresetArg::Paper => String::new(),
         PresetArg::Robust => "Parameters: the robust preset (not the paper's)\n\n".into(),
@@ -22,7 +22,7 @@ fn preset_header(preset: PresetArg) -> String {
 }
 
 /// A line before the tables naming a rule other than the paper's.
-fn rule_header(rule: TrialRule) -> String {
+pub(super) fn rule_header(rule: TrialRule) -> String {
     if rule.is_papers() {
         String::new()
     } else {

@@ -8,7 +8,7 @@ use crate::render::paper_pictures;
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 use tth_input::Limits;
-use tth_maze::{AddedAction, TrialRule};
+use tth_maze::{AddedAction, AddedSense, TrialRule};
 use tth_rl::phases::Preset;
 
 /// The report and the tables a run writes into its directory.
@@ -79,6 +79,14 @@ impl AddedActionArg {
     }
 }
 
+/// The sensation of `--add-sense`, by its table or its flag name.
+fn parse_sense(name: &str) -> Result<AddedSense, String> {
+    AddedSense::from_name(name).ok_or_else(|| {
+        let known: Vec<&str> = AddedSense::ALL.iter().map(|s| s.name()).collect();
+        format!("no sense `{name}`; the senses are {}", known.join(", "))
+    })
+}
+
 #[derive(Debug, Args)]
 pub struct PaperArgs {
     /// The original maze (a grid, as mazes/fig1.maze; with --env abstract also a task file,
@@ -127,6 +135,13 @@ pub struct PaperArgs {
     /// started facing its dead end, which under the no-progress rule only turn_back solves].
     #[arg(long, value_name = "FILE", requires = "add_action")]
     then: Option<PathBuf>,
+    /// A sensation added in mid-life where a conflict is found (--env abstract, on the maze
+    /// grids): `corridor_length`, the corridor driven since the last decision, short or long.
+    /// If the changed maze's demonstration conflicts with the original's, it joins the network
+    /// as a new input before adaptation, the original's learned greedy path checked unchanged
+    /// to the bit.
+    #[arg(long, value_name = "SENSE", value_parser = parse_sense, conflicts_with_all = ["resume", "add_action"])]
+    add_sense: Option<AddedSense>,
     /// The learner's trained senses (written by `tth perception`; default: the built-in ones,
     /// trained with seed 1).
     #[arg(long, value_name = "FILE")]
@@ -153,6 +168,8 @@ pub struct PaperRequest {
     /// The behaviour added after adaptation, and the maze learned with it.
     pub add_action: Option<AddedActionArg>,
     pub then: Option<PathBuf>,
+    /// The sensation added where the two mazes' demonstrations conflict.
+    pub add_sense: Option<AddedSense>,
     pub limits: Limits,
 }
 
@@ -176,11 +193,18 @@ impl PaperRequest {
             perception: args.perception,
             add_action: args.add_action,
             then: args.then,
+            add_sense: args.add_sense,
         };
         request.files().check()?;
         if request.add_action.is_some() && request.env == EnvKind::Khepera {
             return Err(CliError::BadInput(
                 "--add-action needs --env abstract: the simulator has no turn_back behaviour yet"
+                    .into(),
+            ));
+        }
+        if request.add_sense.is_some() && request.env == EnvKind::Khepera {
+            return Err(CliError::BadInput(
+                "--add-sense needs --env abstract: the simulator has no corridor_length sense yet"
                     .into(),
             ));
         }
