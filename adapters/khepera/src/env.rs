@@ -1,15 +1,17 @@
 //! The decision-level environment on the simulator: actions are the four behaviours, the
 //! observation at each decision point is the one-hot light configuration the trained
-//! classifier recognises (never the ground truth).
+//! classifier recognises (never the ground truth), then the columns of any sense gained in
+//! mid-life, read from the robot's odometry.
 
 use super::behaviour::Driver;
 use super::light::LightClassifier;
+use super::odometry_sense::write_senses;
 use super::run::{driver_for, run_action};
 use super::world::{SimConfig, World};
 use serde::{Deserialize, Serialize};
 use tth_maze::rule::{TrialEnding, TrialRule};
 use tth_maze::vocab::{Action, Sensation};
-use tth_maze::{Heading, Maze, Pos, plan};
+use tth_maze::{AddedSense, Heading, Maze, Pos, plan};
 use tth_rl::env::{EnvError, Environment, Episode, Odometry, Outcome, Space, check_start};
 
 /// How a trial ends: a [`TrialRule`]'s budgets and endings, as fields a caller may change
@@ -89,6 +91,10 @@ pub struct KheperaEnv {
     detour: Option<(Vec<(f64, f64)>, usize)>,
     /// Record the robot's path (for pictures); off by default for speed.
     pub record: bool,
+    /// Senses gained in mid-life, in column order after the four sensations, and the
+    /// odometry's distance over the last move they read.
+    senses: Vec<AddedSense>,
+    last_mm: f64,
 }
 
 impl KheperaEnv {
@@ -117,7 +123,28 @@ impl KheperaEnv {
             last: Sensation::NoLight,
             ending: None,
             record: false,
+            senses: Vec::new(),
+            last_mm: 0.0,
         }
+    }
+
+    /// Gives the robot a new sensation in mid-life, read from its odometry
+    /// ([`crate::odometry_sense`]), and returns its first observation column (after the four
+    /// sensations and any sense added before), as [`tth_maze::GridEnv::add_sense`] does.
+    pub fn add_sense(&mut self, sense: AddedSense) -> usize {
+        if !self.senses.contains(&sense) {
+            self.senses.push(sense);
+        }
+        let before = self.senses.iter().take_while(|&&s| s != sense);
+        Sensation::ALL.len() + before.map(|s| s.columns()).sum::<usize>()
+    }
+
+    /// `self` with `senses` added, in order.
+    pub fn with_senses(mut self, senses: &[AddedSense]) -> Self {
+        for &s in senses {
+            self.add_sense(s);
+        }
+        self
     }
 
     /// The running trial's world (after `reset`).
@@ -140,14 +167,22 @@ impl KheperaEnv {
 
     fn observe(&mut self, r: &super::sensors::Readings, observation: &mut [f64]) {
         self.last = self.light.classify(r);
-        observation.copy_from_slice(&self.last.one_hot());
+        self.write_last(observation);
+    }
+
+    /// The last decision's observation: its lamp, then each added sense's columns.
+    fn write_last(&self, observation: &mut [f64]) {
+        let n = Sensation::ALL.len();
+        observation[..n].copy_from_slice(&self.last.one_hot());
+        let cell_mm = self.template.maze.cell_mm;
+        write_senses(&self.senses, self.last_mm, cell_mm, &mut observation[n..]);
     }
 }
 
 impl Environment for KheperaEnv {
     fn observation_space(&self) -> Space {
         Space::Box {
-            dim: 4,
+            dim: Sensation::ALL.len() + self.senses.iter().map(|s| s.columns()).sum::<usize>(),
             low: 0.0,
             high: 1.0,
         }
@@ -184,6 +219,7 @@ impl Environment for KheperaEnv {
         self.steps = 0;
         self.over = false;
         self.ending = None;
+        self.last_mm = 0.0;
         self.observe(&r, observation);
         Ok(())
     }
@@ -215,7 +251,7 @@ impl Environment for KheperaEnv {
                 self.detour = trail.map(|t| (t, self.decisions));
             }
             let reward = if goal { 1.0 } else { 0.0 };
-            observation.copy_from_slice(&self.last.one_hot());
+            self.write_last(observation);
             return Ok(Outcome {
                 reward,
                 terminated: true,
@@ -227,7 +263,9 @@ impl Environment for KheperaEnv {
         let out = run_action(world, 0, &mut self.driver, a, budget);
         self.steps += out.steps;
         // By odometry: less than half a cell travelled is no way forward.
-        let stuck = world.robots[0].odo_dist - from < world.maze.cell_mm / 2.0;
+        let travelled = world.robots[0].odo_dist - from;
+        let stuck = travelled < world.maze.cell_mm / 2.0;
+        self.last_mm = travelled;
         self.observe(&out.readings, observation);
         // The task's own endings first, then the budgets.
         self.ending = if out.collided && self.config.end_on_collision {

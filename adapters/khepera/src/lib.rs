@@ -12,6 +12,7 @@ pub mod follower;
 pub mod imitation;
 pub mod input;
 pub mod light;
+pub mod odometry_sense;
 pub mod paper;
 pub mod preset;
 pub mod run;
