@@ -199,7 +199,11 @@ fn the_continual_learner_runs_as_before() {
         ..ContinualConfig::robust()
     };
     let second = digest(&mut ContinualLearner::new(net(), robust, stream(4, 2)).unwrap());
-    assert_eq!([first, second], [16542675001617227449, 3534531837632560342]);
+    // Measured again when the learner began to set contradicted successes aside: the paper's
+    // preset sets none aside and its trials' part of the digest stayed the same (only the
+    // learner's printed state gained the new fields); the robust preset's trials changed
+    // (it follows a way set aside after a failure).
+    assert_eq!([first, second], [3152497747580835938, 9748659356726348465]);
 }
 
 #[test]
