@@ -69,7 +69,20 @@ pub struct LearnerSpec {
     /// off, so that the other learners' run ids stay what they were.
     #[serde(default, skip_serializing_if = "no_replay")]
     pub replay: ReplayConfig,
+    /// The continual learner keeps each task's solved greedy path, up to this many tasks, and
+    /// replays them all at the end of each task ([`tth_rl::continual::TaskMemory`]); 0: none.
+    /// Left out of the record when 0, so that the other learners' run ids stay what they were.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub tasks_kept: usize,
 }
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
+}
+
+/// The tasks `continual-lifelong` keeps a path of: four times the longest sequence the
+/// validation runs (16 tasks).
+pub const TASKS_KEPT: usize = 64;
 
 fn no_replay(replay: &ReplayConfig) -> bool {
     *replay == ReplayConfig::default()
@@ -81,9 +94,10 @@ const OBSERVATIONS: usize = tth_maze::vocab::Sensation::ALL.len();
 const ACTIONS: usize = tth_maze::vocab::Action::ALL.len();
 
 /// The names of the presets.
-pub const PRESETS: [&str; 8] = [
+pub const PRESETS: [&str; 9] = [
     "continual",
     "continual-robust",
+    "continual-lifelong",
     "q",
     "q-replay",
     "scratch",
@@ -99,7 +113,7 @@ impl LearnerSpec {
             // Replay multiplies the updates of fixed steps, which diverge on the paper's
             // network (measured: `q-replay` on it stopped at non-finite utilities in every
             // run of plans/rl_comparison.toml); the robust preset's normalised steps do not.
-            "continual-robust" | "q-replay" => PhasesConfig::robust(),
+            "continual-robust" | "continual-lifelong" | "q-replay" => PhasesConfig::robust(),
             _ => PhasesConfig::paper(),
         };
         let exploration = ExplorationConfig::UtilityProportional {
@@ -107,7 +121,7 @@ impl LearnerSpec {
         };
         let (start, bootstrap, method, max_trials) = match preset {
             "continual" => (Start::Imitation, true, Method::Continual, 500),
-            "continual-robust" => (
+            "continual-robust" | "continual-lifelong" => (
                 Start::Imitation,
                 true,
                 Method::Continual,
@@ -139,6 +153,11 @@ impl LearnerSpec {
                     order: ReplayOrder::Backward,
                 },
                 _ => ReplayConfig::default(),
+            },
+            tasks_kept: if preset == "continual-lifelong" {
+                TASKS_KEPT
+            } else {
+                0
             },
         })
     }
@@ -173,6 +192,18 @@ impl LearnerSpec {
                 return Err(("replay", "only q-replay replays".into()));
             }
             _ => {}
+        }
+        if self.tasks_kept > 0 && self.method != Method::Continual {
+            return Err((
+                "tasks_kept",
+                "only the continual learner keeps a path per task".into(),
+            ));
+        }
+        if self.tasks_kept > tth_rl::continual::MAX_TASKS_KEPT {
+            return Err((
+                "tasks_kept",
+                format!("must be at most {}", tth_rl::continual::MAX_TASKS_KEPT),
+            ));
         }
         if self.method != Method::Imitation && self.max_trials == 0 {
             return Err(("max_trials", "must be at least 1".into()));

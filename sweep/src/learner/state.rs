@@ -12,6 +12,7 @@ use crate::record::{BootstrapRecord, ImitationRecord, StageRecord, TrialRow, Tri
 use rand::RngExt;
 use tth_core::Tth;
 use tth_core::rng::{Rng, stream};
+use tth_rl::continual::TaskMemory;
 use tth_rl::phases::{bootstrap_phase, imitation_phase, streams};
 use tth_rl::report::TrialSummary;
 use tth_rl::rollout::{Rollout, greedy_rollout};
@@ -51,6 +52,8 @@ pub struct LearnerState {
     /// learner keeps it among its successes (if its setting keeps more than one), as
     /// `tth paper` does.
     lesson: Option<StoredTrial>,
+    /// Each task's solved greedy path, when the spec keeps them (`tasks_kept`).
+    tasks: Option<TaskMemory>,
 }
 
 /// What learning one task did, before the runner adds the task's place and time.
@@ -110,6 +113,7 @@ impl LearnerState {
             env_seeds: stream(seed, streams::ADAPTATION_ENV),
             taught: None,
             lesson: None,
+            tasks: (spec.tasks_kept > 0).then(|| TaskMemory::new(spec.tasks_kept)),
         })
     }
 
@@ -159,7 +163,13 @@ impl LearnerState {
     /// observations (Q-learning's replay) or a table keyed by them.
     pub fn add_inputs(&mut self, columns: usize) -> Result<usize, String> {
         match &mut self.body {
-            Body::Continual(c) => c.add_inputs(columns).map_err(text),
+            Body::Continual(c) => {
+                let first = c.add_inputs(columns).map_err(text)?;
+                if let Some(tasks) = &mut self.tasks {
+                    tasks.widen(first + columns);
+                }
+                Ok(first)
+            }
             Body::Net(net) => {
                 let first = tth_rl::sensation::add_input_columns(net, columns);
                 if let Some(lesson) = &mut self.lesson {
@@ -286,6 +296,7 @@ impl LearnerState {
             if trial > 0 {
                 let t = self.trial(env, trial)?;
                 rows.push(row(&t), &TrialSummary::of(&t).end);
+                self.protect_tasks(trial)?;
             }
             let (solved, converged) = self.judge(env)?;
             if solved && solved_at.is_none() {
@@ -400,12 +411,46 @@ impl LearnerState {
                 Until::Converged => converged_at,
             };
         }
-        let path = self.greedy(env)?;
+        let mut path = self.greedy(env)?;
+        if path.solved && self.end_task(&path, stage.trials_to_learn.unwrap_or(0))? {
+            path = self.greedy(env)?;
+        }
         stage.learned = path.solved;
         stage.utilities = path.chosen_utilities();
         stage.units = self.units();
         stage.replays = self.replays() - replays_before;
         Ok(stage)
+    }
+
+    /// After a trial that earned reward (a replay into LTM), the kept tasks' paths replayed
+    /// with the successes that do not contradict them ([`TaskMemory::protect`]).
+    fn protect_tasks(&mut self, trial: usize) -> Result<(), String> {
+        if let (Some(tasks), Body::Continual(c)) = (&self.tasks, &mut self.body)
+            && c.replays().back().is_some_and(|r| r.trial == trial)
+        {
+            tasks.protect(c, trial).map_err(text)?;
+        }
+        Ok(())
+    }
+
+    /// Keeps the solved greedy path of the task just learned, when the spec keeps one per
+    /// task, and replays every kept path into the continual learner's LTM; whether LTM may
+    /// have changed.
+    fn end_task(&mut self, path: &Rollout, trial: usize) -> Result<bool, String> {
+        let Some(tasks) = &mut self.tasks else {
+            return Ok(false);
+        };
+        let stored = tth_rl::sensation::stored_path(path);
+        match &mut self.body {
+            Body::Continual(c) => {
+                tasks.end_task(c, stored, trial).map_err(text)?;
+                Ok(true)
+            }
+            _ => {
+                tasks.keep(stored);
+                Ok(false)
+            }
+        }
     }
 
     /// Trials a copy of the learner needs to solve `env` again (0 if it still does), by its

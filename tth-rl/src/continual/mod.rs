@@ -60,14 +60,19 @@
 //!   converges can leave another action tied with the right one, and a greedy path that
 //!   breaks the tie the wrong way fails however often the trial is replayed.
 //!
-//! The learner in four files, each importing only leaves and its siblings below it: its
+//! Where the driver knows where tasks end (a lifelong sequence), a [`TaskMemory`] keeps each
+//! task's solved greedy path and replays them all at the end of each task (`task_memory`).
+//!
+//! The learner in five files, each importing only leaves and its siblings below it: its
 //! settings ([`ContinualConfig`], `config`), the learner and the successes it keeps
-//! (`learner`), its part of the one trial driver (`trial`), and the replay of the kept
-//! successes into LTM (`ltm_replay`). This module only re-exports.
+//! (`learner`), its part of the one trial driver (`trial`), the replay of the kept
+//! successes into LTM (`ltm_replay`), and the paths kept per task (`task_memory`). This
+//! module only re-exports.
 
 mod config;
 mod learner;
 mod ltm_replay;
+mod task_memory;
 mod trial;
 
 pub use config::{
@@ -75,3 +80,4 @@ pub use config::{
 };
 pub use learner::{ContinualLearner, KEPT_REPLAYS};
 pub use ltm_replay::{ReplayEnd, ReplayReport};
+pub use task_memory::{MAX_TASKS_KEPT, TaskMemory};
