@@ -121,12 +121,16 @@ impl LearnerSpec {
         };
         let (start, bootstrap, method, max_trials) = match preset {
             "continual" => (Start::Imitation, true, Method::Continual, 500),
-            "continual-robust" | "continual-lifelong" => (
+            "continual-robust" => (
                 Start::Imitation,
                 true,
                 Method::Continual,
                 phases.adaptation_max_trials,
             ),
+            // A new task whose successes must not contradict the old tasks' paths takes
+            // longer to find: on the lifelong sequences of family seeds 1-10, 500 trials
+            // learned every task in its turn in 47 of 54 sequences, 100 in 41 of the same.
+            "continual-lifelong" => (Start::Imitation, true, Method::Continual, 500),
             "q" => (Start::Imitation, true, Method::Q, 500),
             "q-replay" => (Start::Imitation, true, Method::QReplay, 500),
             "scratch" => (Start::Scratch, false, Method::Q, 20_000),

@@ -1,0 +1,89 @@
+//! Lifelong targets on keepable sequences (`plans/lifelong.toml`, docs/continual.md,
+//! "Lifelong"): a sample of the plan's held-out sequences (family seeds 11 and 12, every
+//! kind, 6 and 10 events, 8 tasks, every pair solvable), learned by `continual-lifelong`,
+//! the continual learner that keeps one path per task. The figures asserted are the
+//! docs' at their precision: every earlier task kept in every run, and every task learned
+//! in its turn and all 8 solved at the end in most runs.
+
+use std::path::Path;
+use tth_input::Limits;
+use tth_sweep::plan::expand;
+use tth_sweep::plan::load::parse_plan;
+use tth_sweep::record::RunRecord;
+use tth_sweep::run::{Context, run};
+
+const PLAN: &str = r#"
+name = "lifelong-sample"
+env = "abstract"
+seeds = [1]
+relearn = false
+keep_trials = false
+
+[[generated]]
+events = [6, 10]
+seeds = [11, 12]
+lifelong = 8
+
+[[learners]]
+name = "continual-lifelong"
+"#;
+
+/// Every task learned in its turn (solved by the greedy policy right after it).
+fn learned_in_turn(r: &RunRecord) -> bool {
+    r.stages.iter().all(|s| s.learned)
+}
+
+/// Of the earlier tasks (all but the last) solved right after they were learned, how many
+/// are still solved after the last, and of how many.
+fn kept(r: &RunRecord) -> (usize, usize) {
+    let last = r.solved.len() - 1;
+    let learned: Vec<usize> = (0..last).filter(|&j| r.solved[j][j]).collect();
+    let still = learned.iter().filter(|&&j| r.solved[last][j]).count();
+    (still, learned.len())
+}
+
+#[test]
+fn continual_lifelong_keeps_every_earlier_task_on_held_out_keepable_sequences() {
+    let folder = Path::new(env!("CARGO_MANIFEST_DIR")).join("../plans");
+    let plan = parse_plan(
+        "lifelong-sample.toml",
+        PLAN.as_bytes(),
+        &folder,
+        "lifelong-sample",
+        &Limits::DEFAULT,
+        &|_, _| {},
+    )
+    .unwrap();
+    let runs = expand(&plan);
+    assert_eq!(runs.len(), 24, "6 kinds, 2 sizes, 2 family seeds");
+    let ctx = Context::default();
+    let (mut in_turn, mut all_at_end, mut still, mut earlier) = (0, 0, 0, 0);
+    for spec in &runs {
+        let r = run(spec, "test", &ctx);
+        assert_eq!(r.error, None, "{}", spec.id);
+        assert_eq!(r.solvability(), "solvable", "{}: a keepable sequence", spec.id);
+        assert_eq!(r.stages.len(), 8);
+        let (s, e) = kept(&r);
+        still += s;
+        earlier += e;
+        if learned_in_turn(&r) {
+            in_turn += 1;
+            if r.solved.last().unwrap().iter().all(|&b| b) {
+                all_at_end += 1;
+            }
+        }
+    }
+    println!(
+        "every task learned in its turn {in_turn} of 24, all 8 solved at the end {all_at_end} \
+         of 24, earlier tasks kept {still} of {earlier}"
+    );
+    // Kept: at least 99 %, the target (docs: every one of 804 on seeds 1-10).
+    assert!(
+        100 * still >= 99 * earlier,
+        "earlier tasks kept {still} of {earlier}"
+    );
+    assert!(earlier >= 24 * 5, "most earlier tasks learned: {earlier}");
+    // Learned in turn, and all solved at the end: at least 60 % (docs: below the 95 % target).
+    assert!(5 * in_turn >= 3 * 24, "learned in turn {in_turn} of 24");
+    assert!(5 * all_at_end >= 3 * 24, "all 8 at the end {all_at_end} of 24");
+}
