@@ -2,8 +2,8 @@
 //! "Lifelong"): a sample of the plan's held-out sequences (family seeds 11 and 12, every
 //! kind, 6 and 10 events, 8 tasks, every pair solvable), learned by `continual-lifelong`,
 //! the continual learner that keeps one path per task. The figures asserted are the
-//! docs' at their precision: every earlier task kept in every run, and every task learned
-//! in its turn and all 8 solved at the end in most runs.
+//! docs' at their precision: earlier tasks kept at least 99 %, every task learned in its
+//! turn and all 8 solved at the end in at least 20 of the 24 runs.
 
 use std::path::Path;
 use tth_input::Limits;
@@ -61,7 +61,12 @@ fn continual_lifelong_keeps_every_earlier_task_on_held_out_keepable_sequences() 
     for spec in &runs {
         let r = run(spec, "test", &ctx);
         assert_eq!(r.error, None, "{}", spec.id);
-        assert_eq!(r.solvability(), "solvable", "{}: a keepable sequence", spec.id);
+        assert_eq!(
+            r.solvability(),
+            "solvable",
+            "{}: a keepable sequence",
+            spec.id
+        );
         assert_eq!(r.stages.len(), 8);
         let (s, e) = kept(&r);
         still += s;
@@ -83,7 +88,8 @@ fn continual_lifelong_keeps_every_earlier_task_on_held_out_keepable_sequences() 
         "earlier tasks kept {still} of {earlier}"
     );
     assert!(earlier >= 24 * 5, "most earlier tasks learned: {earlier}");
-    // Learned in turn, and all solved at the end: at least 60 % (docs: below the 95 % target).
-    assert!(5 * in_turn >= 3 * 24, "learned in turn {in_turn} of 24");
-    assert!(5 * all_at_end >= 3 * 24, "all 8 at the end {all_at_end} of 24");
+    // Learned in turn, and all 8 solved at the end: at least 20 of 24 (docs: 92-93 % on the
+    // 120 held-out sequences, 86-97 % their intervals; the 95 % target is not met).
+    assert!(in_turn >= 20, "learned in turn {in_turn} of 24");
+    assert!(all_at_end >= 20, "all 8 at the end {all_at_end} of 24");
 }
