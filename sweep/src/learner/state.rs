@@ -411,10 +411,7 @@ impl LearnerState {
                 Until::Converged => converged_at,
             };
         }
-        let mut path = self.greedy(env)?;
-        if path.solved && self.end_task(&path, stage.trials_to_learn.unwrap_or(0))? {
-            path = self.greedy(env)?;
-        }
+        let path = self.final_path(env, stage.trials_to_learn.unwrap_or(0))?;
         stage.learned = path.solved;
         stage.utilities = path.chosen_utilities();
         stage.units = self.units();
@@ -431,6 +428,16 @@ impl LearnerState {
             tasks.protect(c, trial).map_err(text)?;
         }
         Ok(())
+    }
+
+    /// The greedy path at a task's end, after the task memory (if the spec keeps one) has
+    /// taken it in.
+    fn final_path(&mut self, env: &mut dyn Environment, trial: usize) -> Result<Rollout, String> {
+        let path = self.greedy(env)?;
+        if path.solved && self.end_task(&path, trial)? {
+            return self.greedy(env);
+        }
+        Ok(path)
     }
 
     /// Keeps the solved greedy path of the task just learned, when the spec keeps one per
