@@ -21,7 +21,8 @@ use tth_maze::{GridEnv, Maze, TrialRule, parse_maze};
 use tth_path::PathTask;
 use tth_rl::phases::{imitation_phase, streams};
 use tth_rl::rng::stream;
-use tth_rl::{Episode, Learner, PhasesConfig, QLearner, Rollout, Trial};
+use tth_rl::rollout::deviation;
+use tth_rl::{Episode, Learner, PhasesConfig, QLearner, Trial};
 
 /// One trial of bootstrapping, and the greedy path after it.
 struct TrialTrace {
@@ -31,16 +32,6 @@ struct TrialTrace {
     greedy_error: f64,
     dev: f64,
     units: usize,
-}
-
-/// Largest distance of the path's chosen utilities from gamma^(T-t).
-fn dev(path: &Rollout, gamma: f64) -> f64 {
-    let u = path.chosen_utilities();
-    let n = u.len();
-    u.iter()
-        .enumerate()
-        .map(|(t, v)| (v - gamma.powi((n - 1 - t) as i32)).abs())
-        .fold(0.0, f64::max)
 }
 
 /// Imitation, then `trials` trials of the paper's bootstrapping on `maze`, run seed `seed`.
@@ -78,7 +69,7 @@ fn trace(maze: &Maze, trials: usize, seed: u64) -> Option<(usize, Vec<TrialTrace
             solved: record.solved,
             greedy_solved: path.solved,
             greedy_error: path.td_error(boot.q.gamma),
-            dev: dev(&path, boot.q.gamma),
+            dev: deviation(&path.chosen_utilities(), boot.q.gamma).unwrap_or(0.0),
             units: learner.network().high_level_units(),
         });
     }

@@ -6,20 +6,13 @@ use tth_khepera::env::EnvConfig;
 use tth_khepera::paper::{KheperaSetup, MazeText, PaperError, PaperRun};
 use tth_khepera::senses::SavedSenses;
 use tth_rl::PhasesConfig;
+use tth_rl::rollout::deviation;
 
 const SENSES: &str = include_str!("../data/perception/ksim-seed1.json");
 
 fn shipped(name: &str) -> MazeText {
     let path = format!("{}/mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"));
     MazeText::new(name, std::fs::read_to_string(path).expect("shipped maze"))
-}
-
-fn deviation(got: &[f64], gamma: f64) -> f64 {
-    let t = got.len();
-    got.iter()
-        .enumerate()
-        .map(|(i, g)| (g - gamma.powi((t - 1 - i) as i32)).abs())
-        .fold(0.0, f64::max)
 }
 
 fn main() {
@@ -59,7 +52,7 @@ fn main() {
                 " boot at {:?} units {} dev {:.4} decisions {:?};",
                 b.converged_at,
                 net.high_level_units(),
-                deviation(&u, 0.91),
+                deviation(&u, 0.91).unwrap_or(0.0),
                 b.log
                     .trials
                     .iter()
@@ -81,7 +74,7 @@ fn main() {
                 " adapt at {:?} units {} dev {:.4} len {} earlier {:?};",
                 a.solved_at,
                 a.learner.ltm().high_level_units(),
-                deviation(&u, 0.91),
+                deviation(&u, 0.91).unwrap_or(0.0),
                 u.len(),
                 a.solves_earlier
             );

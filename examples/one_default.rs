@@ -15,6 +15,7 @@ use tth_khepera::env::EnvConfig;
 use tth_khepera::paper::{KheperaSetup, MazeText, PaperRun};
 use tth_khepera::senses::SavedSenses;
 use tth_rl::PhasesConfig;
+use tth_rl::rollout::deviation;
 use tth_sweep::learner::Method;
 use tth_sweep::plan::load_plan;
 
@@ -25,15 +26,6 @@ const SEEDS: std::ops::RangeInclusive<u64> = 1..=10;
 fn shipped(name: &str) -> MazeText {
     let path = format!("{}/mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"));
     MazeText::new(name, std::fs::read_to_string(path).expect("shipped maze"))
-}
-
-/// The largest distance of the utilities from `0.91^(T-t)` along their own length.
-fn off_geometric(got: &[f64]) -> f64 {
-    let t = got.len();
-    got.iter()
-        .enumerate()
-        .map(|(i, g)| (g - 0.91f64.powi((t - 1 - i) as i32)).abs())
-        .fold(0.0, f64::max)
 }
 
 /// One seed's figures.
@@ -80,7 +72,7 @@ fn run_seed(config: &PhasesConfig, setup: &KheperaSetup, seed: u64) -> Result<Se
         boot_trials: o.bootstrap.converged_at,
         boot_units,
         boot_off: if boot.len() == 7 {
-            off_geometric(&boot)
+            deviation(&boot, 0.91).unwrap_or(0.0)
         } else {
             f64::INFINITY
         },

@@ -15,6 +15,7 @@ use tth_khepera::env::EnvConfig;
 use tth_khepera::paper::{KheperaSetup, MazeText, PaperRun};
 use tth_khepera::senses::SavedSenses;
 use tth_rl::PhasesConfig;
+use tth_rl::rollout::deviation;
 
 const SENSES: &str = include_str!("../data/perception/ksim-seed1.json");
 const FIG6: [f64; 8] = [0.52, 0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.00];
@@ -22,15 +23,6 @@ const FIG6: [f64; 8] = [0.52, 0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.00];
 fn shipped(name: &str) -> MazeText {
     let path = format!("{}/mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"));
     MazeText::new(name, std::fs::read_to_string(path).expect("shipped maze"))
-}
-
-/// The largest distance of the utilities from `0.91^(T-t)`.
-fn off_geometric(got: &[f64]) -> f64 {
-    let t = got.len();
-    got.iter()
-        .enumerate()
-        .map(|(i, g)| (g - 0.91f64.powi((t - 1 - i) as i32)).abs())
-        .fold(0.0, f64::max)
 }
 
 fn main() {
@@ -96,11 +88,11 @@ fn main() {
                 .bootstrap
                 .as_ref()
                 .map_or(0, |(n, _)| n.high_level_units()),
-            off_geometric(&boot),
+            deviation(&boot, 0.91).unwrap_or(0.0),
             o.adaptation.solved_at,
             adapt.len(),
             o.adaptation.learner.ltm().high_level_units(),
-            off_geometric(&adapt),
+            deviation(&adapt, 0.91).unwrap_or(0.0),
             o.adaptation.solves_earlier,
         );
     }

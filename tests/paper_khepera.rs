@@ -14,6 +14,7 @@ use std::time::{Duration, Instant};
 use tth_khepera::paper::{KheperaSetup, MazeText, PaperError, PaperRun};
 use tth_khepera::senses::SavedSenses;
 use tth_rl::report::PaperReport;
+use tth_rl::rollout::deviation;
 
 const FIG3: [f64; 7] = [0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.00];
 const FIG6: [f64; 8] = [0.52, 0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.00];
@@ -171,12 +172,12 @@ fn the_default_run_reproduces_the_papers_tables_through_the_binary() {
     );
     let boot = numbers(&r["bootstrap"]["chosen_utilities"]);
     assert!(
-        within(&boot, &FIG3, 0.03) && off_geometric(&boot) <= 0.01,
+        within(&boot, &FIG3, 0.03) && deviation(&boot, 0.91).unwrap_or(0.0) <= 0.01,
         "bootstrap utilities {boot:?}"
     );
     let adapt = numbers(&r["adaptation"]["chosen_utilities"]);
     assert!(
-        within(&adapt, &FIG6, 0.01) && off_geometric(&adapt) <= 0.01,
+        within(&adapt, &FIG6, 0.01) && deviation(&adapt, 0.91).unwrap_or(0.0) <= 0.01,
         "adaptation utilities {adapt:?}"
     );
     // Every trial says how it ended: each phase's last trial is the rewarded `stop`, and an
@@ -357,15 +358,6 @@ fn bad_mazes_and_resume_dirs_are_refused_with_exit_code_2() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// The deviation of `got` from the paper's utilities `0.91^(T-t)` along its own length `T`.
-fn off_geometric(got: &[f64]) -> f64 {
-    let t = got.len();
-    got.iter()
-        .enumerate()
-        .map(|(i, g)| (g - 0.91f64.powi((t - 1 - i) as i32)).abs())
-        .fold(0.0, f64::max)
-}
-
 /// The paper's own trial rule (a trial ends at `stop`, a collision or its budget; wrong turns
 /// are lived through) on the default mazes, run seeds 1-10, the default preset: Fig. 2, Fig. 3
 /// and Fig. 6 at 0.01 in every seed. Successes that lived through wrong turns used to be
@@ -394,7 +386,7 @@ fn under_the_papers_trial_rule_figs_2_3_and_6_hold_at_0_01_in_ten_of_ten_seeds()
         let boot = outcome.bootstrap.rollout.chosen_utilities();
         assert_eq!(boot_net.high_level_units(), 5, "seed {seed}");
         assert!(
-            boot.len() == 7 && off_geometric(&boot) <= 0.01,
+            boot.len() == 7 && deviation(&boot, 0.91).unwrap_or(0.0) <= 0.01,
             "seed {seed}: bootstrap {boot:?}"
         );
         assert!(
@@ -415,7 +407,9 @@ fn under_the_papers_trial_rule_figs_2_3_and_6_hold_at_0_01_in_ten_of_ten_seeds()
         );
         let adapt = adaptation.rollout.chosen_utilities();
         assert!(
-            adapt.len() == 8 && off_geometric(&adapt) <= 0.01 && within(&adapt, &FIG6, 0.01),
+            adapt.len() == 8
+                && deviation(&adapt, 0.91).unwrap_or(0.0) <= 0.01
+                && within(&adapt, &FIG6, 0.01),
             "seed {seed}: adaptation {adapt:?}"
         );
         for replay in adaptation.learner.replays() {

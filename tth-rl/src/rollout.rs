@@ -92,6 +92,20 @@ impl Rollout {
     }
 }
 
+/// The largest distance of a path's chosen utilities from `gamma^(T-t)`, what Q-learning
+/// converges to on a path of `T` decisions ending in reward 1 (the paper's Figs. 3 and 6);
+/// `None` for an empty path.
+pub fn deviation(utilities: &[f64], gamma: f64) -> Option<f64> {
+    let n = utilities.len();
+    (n > 0).then(|| {
+        utilities
+            .iter()
+            .enumerate()
+            .map(|(t, u)| (u - gamma.powi((n - 1 - t) as i32)).abs())
+            .fold(0.0, f64::max)
+    })
+}
+
 /// Runs any policy greedily through `env`: `utilities` maps an observation, and the action
 /// taken before it (`None` at the first decision), to one utility per action (it is called
 /// once per decision, in order, from the episode's start).

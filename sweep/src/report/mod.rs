@@ -219,18 +219,9 @@ pub struct StageLine {
     pub deviation: Option<f64>,
 }
 
-/// The largest distance of a greedy path's chosen utilities from `gamma^(T-t)`, what
-/// Q-learning converges to on a path of `T` decisions (the paper's Figs. 3 and 6).
-pub fn deviation(utilities: &[f64], gamma: f64) -> Option<f64> {
-    let n = utilities.len();
-    (n > 0).then(|| {
-        utilities
-            .iter()
-            .enumerate()
-            .map(|(t, u)| (u - gamma.powi((n - 1 - t) as i32)).abs())
-            .fold(0.0, f64::max)
-    })
-}
+/// The largest distance of a greedy path's chosen utilities from `gamma^(T-t)` (the paper's
+/// Figs. 3 and 6), as `tth_rl` measures it.
+pub use tth_rl::rollout::deviation;
 
 fn run_line(r: &RunRecord) -> RunLine {
     let gamma = r.entry.learner.phases.bootstrap.q.gamma;
