@@ -2,18 +2,13 @@
 //!
 //!     cargo run --release --example long_trials
 
+use tth::khepera_run::{FIG1_MAZE, FIG5_MAZE};
 use tth_khepera::env::EnvConfig;
 use tth_khepera::paper::{KheperaSetup, MazeText, PaperError, PaperRun};
 use tth_khepera::senses::SavedSenses;
+use tth_khepera::training::BUILT_IN_SEED_1;
 use tth_rl::PhasesConfig;
 use tth_rl::rollout::deviation;
-
-const SENSES: &str = include_str!("../data/perception/ksim-seed1.json");
-
-fn shipped(name: &str) -> MazeText {
-    let path = format!("{}/mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"));
-    MazeText::new(name, std::fs::read_to_string(path).expect("shipped maze"))
-}
 
 fn main() {
     let setup = KheperaSetup {
@@ -21,10 +16,10 @@ fn main() {
         ..KheperaSetup::default()
     };
     for seed in 1..=10 {
-        let saved = SavedSenses::from_json(SENSES).unwrap();
+        let saved = SavedSenses::from_json(BUILT_IN_SEED_1).unwrap();
         let mut run = PaperRun::with_senses(
-            shipped("fig1"),
-            shipped("fig5"),
+            MazeText::new("fig1", FIG1_MAZE),
+            MazeText::new("fig5", FIG5_MAZE),
             &setup,
             PhasesConfig::default(),
             saved,

@@ -11,22 +11,18 @@
 //!     cargo run --release --example one_default -- PLAN.toml [LEARNER ...]
 
 use std::path::PathBuf;
+use tth::khepera_run::{FIG1_MAZE, FIG5_MAZE};
 use tth_khepera::env::EnvConfig;
 use tth_khepera::paper::{KheperaSetup, MazeText, PaperRun};
 use tth_khepera::senses::SavedSenses;
+use tth_khepera::training::BUILT_IN_SEED_1;
 use tth_rl::PhasesConfig;
 use tth_rl::rollout::deviation;
 use tth_sweep::learner::Method;
 use tth_sweep::plan::load_plan;
 
-const SENSES: &str = include_str!("../data/perception/ksim-seed1.json");
 const FIG6: [f64; 8] = [0.52, 0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.00];
 const SEEDS: std::ops::RangeInclusive<u64> = 1..=10;
-
-fn shipped(name: &str) -> MazeText {
-    let path = format!("{}/mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"));
-    MazeText::new(name, std::fs::read_to_string(path).expect("shipped maze"))
-}
 
 /// One seed's figures.
 #[derive(Debug, Default)]
@@ -46,10 +42,10 @@ struct Seed {
 }
 
 fn run_seed(config: &PhasesConfig, setup: &KheperaSetup, seed: u64) -> Result<Seed, String> {
-    let saved = SavedSenses::from_json(SENSES).map_err(|e| e.to_string())?;
+    let saved = SavedSenses::from_json(BUILT_IN_SEED_1).map_err(|e| e.to_string())?;
     let run = PaperRun::with_senses(
-        shipped("fig1"),
-        shipped("fig5"),
+        MazeText::new("fig1", FIG1_MAZE),
+        MazeText::new("fig5", FIG5_MAZE),
         setup,
         config.clone(),
         saved,

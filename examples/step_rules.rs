@@ -10,20 +10,16 @@
 //!     cargo run --release --example step_rules -- bounded
 //!     cargo run --release --example step_rules -- normalised 0.75   # another learning rate
 
+use tth::khepera_run::{FIG1_MAZE, FIG5_MAZE};
 use tth_core::StepSize;
 use tth_khepera::env::EnvConfig;
 use tth_khepera::paper::{KheperaSetup, MazeText, PaperRun};
 use tth_khepera::senses::SavedSenses;
+use tth_khepera::training::BUILT_IN_SEED_1;
 use tth_rl::PhasesConfig;
 use tth_rl::rollout::deviation;
 
-const SENSES: &str = include_str!("../data/perception/ksim-seed1.json");
 const FIG6: [f64; 8] = [0.52, 0.57, 0.62, 0.69, 0.75, 0.83, 0.91, 1.00];
-
-fn shipped(name: &str) -> MazeText {
-    let path = format!("{}/mazes/{name}.maze", env!("CARGO_MANIFEST_DIR"));
-    MazeText::new(name, std::fs::read_to_string(path).expect("shipped maze"))
-}
 
 fn main() {
     let step = match std::env::args().nth(1).as_deref() {
@@ -53,10 +49,10 @@ fn main() {
         config.bootstrap.replay = PhasesConfig::robust().bootstrap.replay;
     }
     for seed in 1..=10 {
-        let saved = SavedSenses::from_json(SENSES).expect("built-in senses");
+        let saved = SavedSenses::from_json(BUILT_IN_SEED_1).expect("built-in senses");
         let run = PaperRun::with_senses(
-            shipped("fig1"),
-            shipped("fig5"),
+            MazeText::new("fig1", FIG1_MAZE),
+            MazeText::new("fig5", FIG5_MAZE),
             &setup,
             config.clone(),
             saved,
