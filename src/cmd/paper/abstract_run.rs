@@ -2,11 +2,10 @@
 //! or maze grids reduced to their optimal path's events (the paper's Fig. 1 and Fig. 5 tasks
 //! by default).
 
-use super::inputs::{phases_config, read_grid, read_task};
+use super::inputs::{paper_grids, phases_config, read_task};
 use super::request::{PaperRequest, PresetArg};
 use crate::cmd::CliError;
 use crate::out_dir::lock_dir;
-use tth::khepera_run::{FIG1_MAZE, FIG5_MAZE};
 use tth_core::DirLock;
 use tth_khepera::paper::KheperaSetup;
 use tth_khepera::run::grid_timing;
@@ -49,10 +48,7 @@ fn inputs(request: &PaperRequest) -> Result<Inputs, CliError> {
         };
         return Ok(Inputs::Tasks(original, changed));
     }
-    let maze = request.maze.as_deref();
-    let original = read_grid(maze, "--maze", "mazes/fig1.maze", FIG1_MAZE, limits)?;
-    let changed = request.changed.as_deref();
-    let changed = read_grid(changed, "--changed", "mazes/fig5.maze", FIG5_MAZE, limits)?;
+    let (original, changed) = paper_grids(request)?;
     Ok(Inputs::Grids(original, changed))
 }
 

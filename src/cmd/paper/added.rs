@@ -1,11 +1,10 @@
 //! `tth paper --env abstract --add-action`: the paper's three phases on the maze grids, then
 //! a behaviour added in mid-life (`tth_path::added`) and the maze of `--then` learned with it.
 
-use super::inputs::{phases_config, read_grid};
+use super::inputs::{paper_grids, phases_config, read_grid};
 use super::request::{AddedActionArg, PaperRequest, PresetArg};
 use crate::cmd::CliError;
 use crate::out_dir::lock_dir;
-use tth::khepera_run::{FIG1_MAZE, FIG5_MAZE};
 use tth_core::DirLock;
 use tth_khepera::paper::KheperaSetup;
 use tth_khepera::run::grid_timing;
@@ -31,16 +30,13 @@ pub fn run_added_action(
 ) -> Result<AddedOutcome, CliError> {
     let limits = &request.limits;
     let config = phases_config(request.preset, limits)?;
-    let grid = |path: &Option<std::path::PathBuf>, flag, name, builtin| {
-        read_grid(path.as_deref(), flag, name, builtin, limits)
-    };
-    let original = grid(&request.maze, "--maze", "mazes/fig1.maze", FIG1_MAZE)?;
-    let changed = grid(&request.changed, "--changed", "mazes/fig5.maze", FIG5_MAZE)?;
-    let then = grid(
-        &request.then,
+    let (original, changed) = paper_grids(request)?;
+    let then = read_grid(
+        request.then.as_deref(),
         "--then",
         "mazes/fig1-back.maze",
         FIG1_BACK_MAZE,
+        limits,
     )?;
     let lock = request.out.as_deref().map(lock_dir).transpose()?;
     let timing = grid_timing(&KheperaSetup::default().sim, original.cell_mm);

@@ -1,10 +1,11 @@
 //! What a paper run reads: the mazes or task files (checked before the long work starts), or
 //! the built-in ones, and the preset's parameters under the limit flags.
 
-use super::request::PresetArg;
+use super::request::{PaperRequest, PresetArg};
 use crate::cmd::CliError;
 use std::path::Path;
 use tth::fsio::read_input;
+use tth::khepera_run::{FIG1_MAZE, FIG5_MAZE};
 use tth_input::Limits;
 use tth_khepera::paper::MazeText;
 use tth_maze::Maze;
@@ -41,6 +42,16 @@ pub fn read_grid(
         },
         None => tth_maze::input::parse(name, builtin).map_err(|e| CliError::Failure(e.to_string())),
     }
+}
+
+/// The grids of `--maze` and `--changed`, or the shipped Figs. 1 and 5.
+pub fn paper_grids(request: &PaperRequest) -> Result<(Maze, Maze), CliError> {
+    let limits = &request.limits;
+    let maze = request.maze.as_deref();
+    let original = read_grid(maze, "--maze", "mazes/fig1.maze", FIG1_MAZE, limits)?;
+    let changed = request.changed.as_deref();
+    let changed = read_grid(changed, "--changed", "mazes/fig5.maze", FIG5_MAZE, limits)?;
+    Ok((original, changed))
 }
 
 /// The maze file the user named (checked), or the built-in one.

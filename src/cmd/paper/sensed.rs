@@ -2,12 +2,11 @@
 //! sensation added before adaptation where the two mazes' demonstrations conflict
 //! (`tth_path::sensed`).
 
-use super::inputs::{phases_config, read_grid};
+use super::inputs::{paper_grids, phases_config};
 use super::render::{preset_header, rule_header};
 use super::request::PaperRequest;
 use crate::cmd::CliError;
 use crate::out_dir::lock_dir;
-use tth::khepera_run::{FIG1_MAZE, FIG5_MAZE};
 use tth_khepera::paper::KheperaSetup;
 use tth_khepera::run::grid_timing;
 use tth_maze::AddedSense;
@@ -16,11 +15,7 @@ use tth_maze::AddedSense;
 pub fn run_and_publish(request: &PaperRequest, sense: AddedSense) -> Result<(), CliError> {
     let limits = &request.limits;
     let config = phases_config(request.preset, limits)?;
-    let grid = |path: &Option<std::path::PathBuf>, flag, name, builtin| {
-        read_grid(path.as_deref(), flag, name, builtin, limits)
-    };
-    let original = grid(&request.maze, "--maze", "mazes/fig1.maze", FIG1_MAZE)?;
-    let changed = grid(&request.changed, "--changed", "mazes/fig5.maze", FIG5_MAZE)?;
+    let (original, changed) = paper_grids(request)?;
     let lock = request.out.as_deref().map(lock_dir).transpose()?;
     let timing = grid_timing(&KheperaSetup::default().sim, original.cell_mm);
     let seed = request.seed.unwrap_or(super::DEFAULT_SEED);
