@@ -19,6 +19,7 @@
 
 mod runs;
 mod tables;
+mod trace;
 
 use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -63,6 +64,10 @@ struct Args {
     /// the budget) or `no-progress` (not the paper's).
     #[arg(long, default_value = TrialRule::DEFAULT.name(), value_parser = parse_rule)]
     trial_rule: TrialRule,
+    /// Traces one pair, KIND,EVENTS,SEED,CHANGE (goal, wall or start), trial for trial on
+    /// the grid and in the simulator under the paper's rule, instead of the tables.
+    #[arg(long)]
+    trace: Option<String>,
 }
 
 fn parse_rule(name: &str) -> Result<TrialRule, String> {
@@ -93,8 +98,15 @@ fn main() {
         env: EnvConfig::for_rule(args.trial_rule),
         ..KheperaSetup::default()
     };
-    let needs_senses = stages.iter().any(|s| *s != "abstract");
+    let needs_senses = stages.iter().any(|s| *s != "abstract") || args.trace.is_some();
     let senses = needs_senses.then(|| train_senses(args.training_seed, &setup.sim));
+    if let (Some(spec), Some(senses)) = (&args.trace, &senses) {
+        if let Err(e) = trace::trace(spec, senses, &setup, args.preset) {
+            eprintln!("error: {e}");
+            std::process::exit(2);
+        }
+        return;
+    }
     let mut jobs: Vec<(Kind, usize, u64)> = Vec::new();
     for &k in &kinds {
         for &e in &args.events {

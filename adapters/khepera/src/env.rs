@@ -4,6 +4,7 @@
 //! mid-life, read from the robot's odometry.
 
 use super::behaviour::Driver;
+use super::corridor_odometry::{CorridorOdometry, Raw};
 use super::light::LightClassifier;
 use super::odometry_sense::write_senses;
 use super::run::{driver_for, run_action};
@@ -95,6 +96,13 @@ pub struct KheperaEnv {
     /// odometry's distance over the last move they read.
     senses: Vec<AddedSense>,
     last_mm: f64,
+    /// Where the robot believes it is at its decision points ([`crate::corridor_odometry`]).
+    reckoning: CorridorOdometry,
+}
+
+fn raw(world: &World) -> Raw {
+    let r = &world.robots[0];
+    (r.odo_x, r.odo_y, r.odo_theta)
 }
 
 impl KheperaEnv {
@@ -125,6 +133,7 @@ impl KheperaEnv {
             record: false,
             senses: Vec::new(),
             last_mm: 0.0,
+            reckoning: CorridorOdometry::default(),
         }
     }
 
@@ -214,6 +223,7 @@ impl Environment for KheperaEnv {
         let i = w.add_robot(x, y, th, seed);
         w.robots[i].record = self.record;
         let r = w.read(i);
+        self.reckoning = CorridorOdometry::start(raw(&w));
         self.world = Some(w);
         self.decisions = 0;
         self.steps = 0;
@@ -262,6 +272,7 @@ impl Environment for KheperaEnv {
         let budget = self.config.max_steps.saturating_sub(self.steps);
         let out = run_action(world, 0, &mut self.driver, a, budget);
         self.steps += out.steps;
+        self.reckoning.decided(raw(world));
         // By odometry: less than half a cell travelled is no way forward.
         let travelled = world.robots[0].odo_dist - from;
         let stuck = travelled < world.maze.cell_mm / 2.0;
@@ -292,17 +303,13 @@ impl Environment for KheperaEnv {
         self.ending.map(TrialEnding::name)
     }
 
-    /// The robot's wheel-encoder dead reckoning (it sees the commands, not the slip), with
-    /// half a cell as the distance below which two poses are one place.
+    /// The robot's wheel-encoder dead reckoning (it sees the commands, not the slip), its
+    /// heading re-aligned to a quarter turn at every decision point
+    /// ([`crate::corridor_odometry`]), with half a cell as the distance below which two poses
+    /// are one place.
     fn odometry(&self) -> Option<Odometry> {
         let world = self.world.as_ref().filter(|_| !self.over)?;
-        let r = &world.robots[0];
-        Some(Odometry {
-            x: r.odo_x,
-            y: r.odo_y,
-            heading: r.odo_theta,
-            resolution: world.maze.cell_mm / 2.0,
-        })
+        Some(self.reckoning.pose(world.maze.cell_mm / 2.0))
     }
 }
 

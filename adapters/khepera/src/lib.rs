@@ -5,6 +5,7 @@
 //! ([`input`]: trained senses, `tth paper` phase checkpoints).
 
 pub mod behaviour;
+pub mod corridor_odometry;
 pub mod detector;
 pub mod env;
 pub mod families;
