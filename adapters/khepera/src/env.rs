@@ -223,7 +223,7 @@ impl Environment for KheperaEnv {
         let i = w.add_robot(x, y, th, seed);
         w.robots[i].record = self.record;
         let r = w.read(i);
-        self.reckoning = CorridorOdometry::start(raw(&w));
+        self.reckoning = CorridorOdometry::start(raw(&w), w.maze.cell_mm);
         self.world = Some(w);
         self.decisions = 0;
         self.steps = 0;
@@ -303,9 +303,9 @@ impl Environment for KheperaEnv {
         self.ending.map(TrialEnding::name)
     }
 
-    /// The robot's wheel-encoder dead reckoning (it sees the commands, not the slip), its
-    /// heading re-aligned to a quarter turn at every decision point
-    /// ([`crate::corridor_odometry`]), with half a cell as the distance below which two poses
+    /// The robot's wheel-encoder dead reckoning (it sees the commands, not the slip), each
+    /// corridor driven laid along the maze's nearest axis and the encoders' drift that shows
+    /// taken off ([`crate::corridor_odometry`]), with half a cell as the distance below which two poses
     /// are one place.
     fn odometry(&self) -> Option<Odometry> {
         let world = self.world.as_ref().filter(|_| !self.over)?;

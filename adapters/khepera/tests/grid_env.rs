@@ -1,7 +1,9 @@
 //! The grid environment against the simulator: on generated mazes of every kind (each
 //! original and its three changes), with random and greedy action sequences, both make the
 //! same decisions with the same observations, rewards and endings, trial for trial, wherever
-//! the simulated robot perceives right; and the grid's modelled time follows the simulator's.
+//! the simulated robot perceives right; the grid's modelled time follows the simulator's;
+//! and the simulated robot's odometry tells the decision points of a trial apart as the
+//! grid's exact one does.
 
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
@@ -13,7 +15,7 @@ use tth_khepera::senses::SavedSenses;
 use tth_maze::family::{Change, Kind, generate_family};
 use tth_maze::{Action, TrialRule};
 use tth_maze::{GridEnv, Heading, Maze, plan, sensation_at};
-use tth_rl::env::{Environment, Episode};
+use tth_rl::env::{Environment, Episode, Odometry};
 
 /// The random draws here: stream 0 of each seed (`tth_core::rng::stream`), the draws of the
 /// seed alone.
@@ -47,6 +49,37 @@ struct Tally {
     sim_steps: f64,
     grid_steps: f64,
     endings: std::collections::BTreeMap<&'static str, usize>,
+    /// Pairs of decisions of one trial, and those of them the simulated robot's odometry
+    /// ([`Environment::odometry`]) and its raw wheel encoders (without the heading
+    /// re-aligned at decision points) judge otherwise than the grid does: one place or two.
+    place_pairs: usize,
+    places_wrong: usize,
+    places_wrong_raw: usize,
+}
+
+/// The raw encoders' pose of the simulated robot, as a place.
+fn raw_pose(k: &KheperaEnv) -> Odometry {
+    let w = k.world().unwrap();
+    let r = &w.robots[0];
+    Odometry {
+        x: r.odo_x,
+        y: r.odo_y,
+        heading: r.odo_theta,
+        resolution: w.maze.cell_mm / 2.0,
+    }
+}
+
+/// Counts the pairs of a trial's decisions `poses` (the grid's, the simulator's, the raw
+/// encoders') that the simulator's judge otherwise than the grid's.
+fn tally_places(poses: &[(Odometry, Odometry, Odometry)], tally: &mut Tally) {
+    for (i, a) in poses.iter().enumerate() {
+        for b in &poses[i + 1..] {
+            let grid = a.0.same_place(&b.0);
+            tally.place_pairs += 1;
+            tally.places_wrong += usize::from(a.1.same_place(&b.1) != grid);
+            tally.places_wrong_raw += usize::from(a.2.same_place(&b.2) != grid);
+        }
+    }
 }
 
 /// Runs `actions` (as far as the trial goes) in both; panics at the first disagreement that
@@ -78,7 +111,12 @@ fn compare(maze: &Maze, rule: TrialRule, actions: &[Action], seed: u64, tally: &
         tally.misperceived += 1;
         return;
     }
+    let pose = |k: &KheperaEnv, g: &GridEnv| (g.odometry(), k.odometry(), raw_pose(k));
+    let mut poses = Vec::new();
     for (i, a) in actions.iter().enumerate() {
+        if let (Some(g), Some(s), raw) = pose(&k, &g) {
+            poses.push((g, s, raw));
+        }
         let where_ = format!(
             "{name} {rule} seed {seed} decision {} ({})",
             i + 1,
@@ -108,6 +146,7 @@ fn compare(maze: &Maze, rule: TrialRule, actions: &[Action], seed: u64, tally: &
             break;
         }
     }
+    tally_places(&poses, tally);
     tally.sim_steps += k.steps() as f64;
     tally.grid_steps += g.steps();
 }
@@ -152,6 +191,11 @@ fn grid_and_simulator_make_the_same_decisions() {
                 let actions = random_actions(&mut rng, rule.max_decisions() + 5, 12);
                 compare(maze, rule, &actions, 100 + 2 * m as u64 + r, &mut tally);
             }
+            if rule == TrialRule::Paper {
+                // A long walk that never stops: where the encoders' drift shows.
+                let actions = random_actions(&mut rng, rule.max_decisions(), u32::MAX);
+                compare(maze, rule, &actions, 1000 + m as u64, &mut tally);
+            }
         }
     }
     eprintln!("{tally:?}");
@@ -163,6 +207,13 @@ fn grid_and_simulator_make_the_same_decisions() {
             "{end}: {tally:?}"
         );
     }
+    // The simulated robot's odometry judges one place or two as the grid does in all but
+    // one pair of decisions in a thousand, where its raw encoders do not.
+    assert!(
+        tally.places_wrong * 1000 <= tally.place_pairs
+            && tally.places_wrong < tally.places_wrong_raw,
+        "places: {tally:?}"
+    );
     // The grid's nominal time is the simulator's to within a tenth over the compared trials.
     let ratio = tally.grid_steps / tally.sim_steps;
     assert!(
