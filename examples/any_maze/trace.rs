@@ -165,6 +165,39 @@ fn first_difference(grid: &[Seen], sim: &[Seen], cell_mm: f64) -> Option<String>
     ))
 }
 
+/// Each maze's trials on the grid and in the simulator, side by side, and the first
+/// difference.
+fn print_comparison<E: Environment>(g: &Pair<E>, s: &Pair<KheperaEnv>, cell_mm: f64) {
+    for (name, grid, sim) in [
+        ("original", &g.0.trials, &s.0.trials),
+        ("changed", &g.1.trials, &s.1.trials),
+    ] {
+        println!("{name} maze: grid {} trials, sim {}", grid.len(), sim.len());
+        let mut differed = false;
+        for (i, (gt, st)) in grid.iter().zip(sim.iter()).enumerate() {
+            let mark = if gt.1.len() == st.1.len()
+                && gt.1.iter().zip(&st.1).all(|(a, b)| a.action == b.action)
+            {
+                " "
+            } else {
+                "*"
+            };
+            println!(
+                "  {i:>3} {:<10} grid {} | sim {} {mark} odometry off by {:.2} cells, heading {:.0} deg off a quarter turn",
+                gt.0,
+                summary(&gt.1),
+                summary(&st.1),
+                pose_error(&gt.1, &st.1, cell_mm),
+                heading_drift(&st.1)
+            );
+            if !differed && let Some(d) = first_difference(&gt.1, &st.1, cell_mm) {
+                println!("      first difference, {d}");
+                differed = true;
+            }
+        }
+    }
+}
+
 /// Traces one pair and prints the comparison.
 pub fn trace(
     spec: &str,
@@ -221,33 +254,6 @@ pub fn trace(
         grid_error.as_deref().unwrap_or("ran"),
         sim_error.as_deref().unwrap_or("ran")
     );
-    for (name, grid, sim) in [
-        ("original", &g.0.trials, &s.0.trials),
-        ("changed", &g.1.trials, &s.1.trials),
-    ] {
-        println!("{name} maze: grid {} trials, sim {}", grid.len(), sim.len());
-        let mut differed = false;
-        for (i, (gt, st)) in grid.iter().zip(sim.iter()).enumerate() {
-            let mark = if gt.1.len() == st.1.len()
-                && gt.1.iter().zip(&st.1).all(|(a, b)| a.action == b.action)
-            {
-                " "
-            } else {
-                "*"
-            };
-            println!(
-                "  {i:>3} {:<10} grid {} | sim {} {mark} odometry off by {:.2} cells, heading {:.0} deg off a quarter turn",
-                gt.0,
-                summary(&gt.1),
-                summary(&st.1),
-                pose_error(&gt.1, &st.1, cell_mm),
-                heading_drift(&st.1)
-            );
-            if !differed && let Some(d) = first_difference(&gt.1, &st.1, cell_mm) {
-                println!("      first difference, {d}");
-                differed = true;
-            }
-        }
-    }
+    print_comparison(&g, &s, cell_mm);
     Ok(())
 }
