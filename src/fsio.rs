@@ -2,7 +2,7 @@
 //! so that a crash never leaves a half-written file (the engine's
 //! [`tth_core::io::write_atomic`]), and refusing before anything runs a command whose outputs
 //! would land on its own inputs ([`Files`]). (Holding an output directory against a second run
-//! is the binary's `out_dir::lock_dir`, which tells the terminal of a lock it took over.)
+//! is `out_dir::lock_dir`, which returns a note when it takes over a killed run's lock.)
 
 use crate::error::RunError;
 use std::io::ErrorKind;

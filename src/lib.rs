@@ -14,6 +14,7 @@ pub mod ckptfile;
 pub mod error;
 pub mod fsio;
 pub mod khepera_run;
+pub mod out_dir;
 pub mod progress;
 pub mod run;
 

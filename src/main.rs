@@ -14,7 +14,6 @@ mod bar;
 mod cmd;
 mod flags;
 mod limits;
-mod out_dir;
 mod render;
 
 use clap::{Parser, Subcommand};

@@ -3,11 +3,16 @@
 
 mod common;
 
-use common::{scratch, succeeded, tth};
+use common::{abstract_paper, scratch, succeeded, tth};
+use std::path::Path;
 use tth::Progress;
 use tth::run::bench_rl::{BenchRequest, run_bench};
+use tth::run::fit::{FitRequest, run_fit};
+use tth::run::paper::{EnvKind, Finished, PaperRequest, run_paper};
+use tth::run::predict::{PredictRequest, run_predict};
 use tth::run::sim::{SimRequest, run_sim};
 use tth_hidden::Task;
+use tth_input::Limits;
 
 /// `run_bench` on the cheese maze, two seeds of every learner: the callback hears of every
 /// run from none done to all, and the outcome, encoded, is the JSON of `tth bench-rl cheese`
@@ -89,5 +94,115 @@ fn sim_as_a_library_gives_the_commands_events() {
     }
     assert_eq!(command["control_steps"], outcome.run.steps);
     assert_eq!(command["reached_goal"], outcome.run.reached_goal);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `run_paper` in the abstract environment with seed 2: the callback hears of the start and
+/// the end, no note is given, and the report is the JSON of `tth paper --env abstract --seed
+/// 2`, field for field (the preset, the rule and the fewest units included).
+#[test]
+fn paper_as_a_library_gives_the_commands_json() {
+    let request = PaperRequest {
+        seed: Some(2),
+        ..PaperRequest::new(EnvKind::Abstract)
+    };
+    let mut heard = Vec::new();
+    let outcome = run_paper(&request, &mut |p| heard.push((p.done, p.total))).expect("it runs");
+    assert_eq!(heard, [(0, 1), (1, 1)]);
+    assert!(outcome.notes.is_empty(), "{:?}", outcome.notes);
+    let Finished::Abstract(run) = &outcome.run else {
+        panic!("not the abstract run: {:?}", outcome.run)
+    };
+    assert_eq!(run.outcome.seed, 2);
+    let (_, command) = abstract_paper("library-paper", &["--seed", "2"]);
+    assert_eq!(serde_json::to_value(outcome.run.report()).unwrap(), command);
+    assert_eq!(command["preset"], "paper");
+}
+
+/// A killed run's lock in the run's directory: the library takes it over and says so in the
+/// outcome's notes (the command prints that note; the library prints nothing), and releases
+/// the directory when the outcome is dropped.
+#[test]
+fn paper_as_a_library_returns_the_note_of_a_lock_taken_over() {
+    let dir = scratch("library-paper-lock");
+    let mut dead = std::process::Command::new(common::binary())
+        .arg("--version")
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    dead.wait().unwrap();
+    std::fs::write(dir.join("tth.lock"), format!("{}\n", dead.id())).unwrap();
+    let request = PaperRequest {
+        out: Some(dir.clone()),
+        ..PaperRequest::new(EnvKind::Abstract)
+    };
+    let outcome = run_paper(&request, &mut |_| {}).expect("it runs");
+    let taken = format!(
+        "tth.lock: took over the lock of process {}, which is no longer running",
+        dead.id()
+    );
+    assert_eq!(outcome.notes.len(), 1, "{:?}", outcome.notes);
+    assert!(outcome.notes[0].contains(&taken), "{:?}", outcome.notes);
+    assert!(
+        dir.join("tth.lock").exists(),
+        "held while the outcome lives"
+    );
+    drop(outcome);
+    assert!(!dir.join("tth.lock").exists(), "released with the outcome");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `run_predict` on a network trained and saved through the library (`run_fit`, then
+/// `save_checkpoint`), over the paper's seven events: the callback hears of the start and the
+/// end, and the outcome is what `tth predict --json` reports on the same files, every output
+/// to the bit.
+#[test]
+fn predict_as_a_library_gives_the_commands_json() {
+    let dir = scratch("library-predict");
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/data/fig2.json");
+    let fit = FitRequest {
+        data: data.clone(),
+        epochs: 200,
+        config: None,
+        resume: None,
+        tolerance: None,
+        stream: None,
+        update: None,
+        prune: None,
+        paper_names: false,
+        limits: Limits::DEFAULT,
+    };
+    let trained = run_fit(&fit, &mut |_| {}).expect("it trains");
+    let model = dir.join("fig2.ckpt");
+    tth::ckptfile::save_checkpoint(&model, &trained.checkpoint).unwrap();
+    let request = PredictRequest {
+        model: model.clone(),
+        data: data.clone(),
+        tolerance: None,
+        limits: Limits::DEFAULT,
+    };
+    let mut heard = Vec::new();
+    let outcome =
+        run_predict(&request, &mut |p| heard.push((p.done, p.total))).expect("it predicts");
+    assert_eq!(heard, [(0, 1), (1, 1)]);
+    assert_eq!(outcome.targeted_steps(), 7);
+
+    let json = dir.join("predict.json");
+    succeeded(&tth(&[
+        "predict",
+        "--model",
+        model.to_str().unwrap(),
+        "--data",
+        data.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+    ]));
+    let command: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    assert_eq!(command["outputs"], serde_json::json!(outcome.eval.outputs));
+    assert_eq!(command["targeted_steps"], outcome.targeted_steps());
+    assert_eq!(command["wrong_steps"], outcome.eval.wrong_steps);
+    assert_eq!(command["sse"], outcome.eval.sse);
+    assert_eq!(command["high_level_units"], outcome.high_level_units);
     let _ = std::fs::remove_dir_all(&dir);
 }

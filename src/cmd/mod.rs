@@ -1,9 +1,7 @@
 //! One folder per subcommand (one file for the smallest): its flags make a typed request
-//! (`request.rs`), a function runs the request and returns an outcome (the library's
-//! `tth::run::*` for `bench-rl`, `fit`, `maze`, `sequences` and `sim`; `run.rs` or the command's
-//! own files here for the others),
-//! and the outcome is rendered as text, JSON or SVG (`render.rs`); the command's `mod.rs`
-//! joins them, writes the files and prints. This module holds what they share: the error that
+//! (`request.rs`), the library's `tth::run::*` runs the request and returns an outcome, and
+//! the outcome is rendered as text, JSON or SVG (`render.rs`); the command's `mod.rs` joins
+//! them, prints the outcome's notes, writes the files and prints. This module holds what they share: the error that
 //! decides the exit code (the one mapping, [`exit_code`]) and the formats a rendering takes.
 
 pub mod bench_rl;

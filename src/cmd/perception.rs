@@ -1,16 +1,16 @@
 //! `tth perception`: trains the learner's senses (light classifier, distance estimator, turn
 //! detector) on simulated readings from generated mazes and saves them. The senses built into
 //! `tth sim` and `tth paper` are `data/perception/ksim-seed1.json`, made by
-//! `tth perception --seed 1 --out data/perception/ksim-seed1.json`. Small enough for one file:
-//! the request, [`run_perception`] and [`render_perception`].
+//! `tth perception --seed 1 --out data/perception/ksim-seed1.json`. The flags make a
+//! [`PerceptionRequest`] (every flag is valid as clap parses it), the library's
+//! [`run_perception`] does the work, [`render_perception`] shows it.
 
 use super::{CliError, Format};
 use clap::Args;
 use std::path::PathBuf;
 use tth::fsio::write_atomic;
-use tth_khepera::SimConfig;
+use tth::run::perception::{PerceptionRequest, run_perception};
 use tth_khepera::senses::SavedSenses;
-use tth_khepera::training::train_saved;
 
 #[derive(Debug, Args)]
 pub struct PerceptionArgs {
@@ -20,14 +20,6 @@ pub struct PerceptionArgs {
     /// Writes the trained senses (JSON) to this file.
     #[arg(long, value_name = "FILE")]
     pub out: PathBuf,
-}
-
-/// The senses to train: the seed, and where they go. Every flag is valid as clap parses it.
-type PerceptionRequest = PerceptionArgs;
-
-/// Trains the senses (with the simulator's noise, as the robot will meet it).
-fn run_perception(request: &PerceptionRequest) -> SavedSenses {
-    train_saved(request.seed, &SimConfig::with_noise(true))
 }
 
 /// The trained senses as the saved file (JSON), or their scores on held-out data (text).
@@ -52,7 +44,8 @@ fn render_perception(saved: &SavedSenses, format: Format) -> Result<String, CliE
 }
 
 pub fn run(args: PerceptionArgs) -> Result<(), CliError> {
-    let saved = run_perception(&args);
+    let request = PerceptionRequest { seed: args.seed };
+    let saved = run_perception(&request, &mut |_| {})?;
     write_atomic(
         &args.out,
         render_perception(&saved, Format::Json)?.as_bytes(),

@@ -1,7 +1,8 @@
 //! `tth predict --model FILE --data FILE`: runs a saved network over sequences (each from reset
 //! activations, or as one stream if the model was trained so) and prints its outputs per step.
 //! Targets in the data are optional; where present the outputs are judged as `tth fit` does.
-//! Small enough for one file: [`PredictRequest`], [`run_predict`] and [`render_predict`].
+//! The flags make a [`PredictRequest`], the library's [`run_predict`] does the work,
+//! [`render_predict`] shows it.
 
 use super::{CliError, Format};
 use crate::limits::LimitArgs;
@@ -9,11 +10,8 @@ use clap::Args;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
-use tth::ckptfile::load_model;
 use tth::fsio::{Files, write_atomic};
-use tth::run::fit::load_dataset;
-use tth_core::{Dataset, Evaluation, SupervisedTrainer, TrainerConfig};
-use tth_input::Limits;
+use tth::run::predict::{PredictOutcome, PredictRequest, run_predict};
 
 #[derive(Debug, Args)]
 pub struct PredictArgs {
@@ -33,38 +31,20 @@ pub struct PredictArgs {
     pub limits: LimitArgs,
 }
 
-/// A model to run over data, judged with a tolerance (or its own).
-struct PredictRequest {
-    model: PathBuf,
-    data: PathBuf,
-    tolerance: Option<f64>,
-    json: Option<PathBuf>,
-    limits: Limits,
-}
-
-impl PredictRequest {
-    fn new(args: PredictArgs) -> Result<Self, CliError> {
-        Files::default()
-            .read("--model", Some(&args.model))
-            .read("--data", Some(&args.data))
-            .write("--json", args.json.as_deref())
-            .check()?;
-        Ok(PredictRequest {
-            limits: args.limits.limits(),
-            model: args.model,
-            data: args.data,
-            tolerance: args.tolerance,
-            json: args.json,
-        })
-    }
-}
-
-/// The outputs of every step, judged where the data has targets.
-struct PredictOutcome {
-    data: Dataset,
-    eval: Evaluation,
-    tolerance: f64,
-    high_level_units: usize,
+/// The request of the flags and the JSON file to write, checked (no output on an input).
+fn request(args: PredictArgs) -> Result<(PredictRequest, Option<PathBuf>), CliError> {
+    Files::default()
+        .read("--model", Some(&args.model))
+        .read("--data", Some(&args.data))
+        .write("--json", args.json.as_deref())
+        .check()?;
+    let request = PredictRequest {
+        limits: args.limits.limits(),
+        model: args.model,
+        data: args.data,
+        tolerance: args.tolerance,
+    };
+    Ok((request, args.json))
 }
 
 /// The `--json` report: the outputs of every step of every sequence, and the verdict on the
@@ -78,41 +58,9 @@ struct PredictReport<'a> {
     high_level_units: usize,
 }
 
-/// Loads the model and the data (checked to fit each other) and runs one over the other.
-fn run_predict(request: &PredictRequest) -> Result<PredictOutcome, CliError> {
-    let limits = &request.limits;
-    let (net, trainer) = load_model(&request.model, limits)?;
-    let data = load_dataset(&request.data, limits)?;
-    let (model, shown) = (request.model.display(), request.data.display());
-    tth_core::input::data::check_fits(&shown.to_string(), &data, &model.to_string(), &net)
-        .map_err(|e| CliError::BadInput(e.to_string()))?;
-    let judge = SupervisedTrainer::new(TrainerConfig {
-        tolerance: request.tolerance.unwrap_or(trainer.tolerance),
-        ..trainer
-    });
-    let eval = judge.evaluate(&net, &data).map_err(|e| match e {
-        tth_core::TthError::Divergence { .. } => {
-            CliError::Failure(format!("{model} on {shown}: {e}"))
-        }
-        other => CliError::BadInput(format!("{shown}: {other}")),
-    })?;
-    Ok(PredictOutcome {
-        data,
-        eval,
-        tolerance: judge.config.tolerance,
-        high_level_units: net.high_level_units(),
-    })
-}
-
 /// The outputs per step and the verdict (text), or the `--json` report.
 fn render_predict(o: &PredictOutcome, format: Format) -> Result<String, CliError> {
-    let targeted_steps = o
-        .data
-        .sequences
-        .iter()
-        .flatten()
-        .filter(|s| s.target.is_some())
-        .count();
+    let targeted_steps = o.targeted_steps();
     match format {
         Format::Text => Ok(text(o, targeted_steps)),
         Format::Json => {
@@ -158,10 +106,10 @@ fn text(o: &PredictOutcome, targeted_steps: usize) -> String {
 }
 
 pub fn run(args: PredictArgs) -> Result<(), CliError> {
-    let request = PredictRequest::new(args)?;
-    let outcome = run_predict(&request)?;
+    let (request, json) = request(args)?;
+    let outcome = run_predict(&request, &mut |_| {})?;
     out!("{}", render_predict(&outcome, Format::Text)?);
-    if let Some(path) = &request.json {
+    if let Some(path) = &json {
         write_atomic(path, render_predict(&outcome, Format::Json)?.as_bytes())?;
     }
     Ok(())

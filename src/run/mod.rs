@@ -4,5 +4,9 @@
 pub mod bench_rl;
 pub mod fit;
 pub mod maze;
+pub mod paper;
+pub mod perception;
+pub mod predict;
 pub mod sequences;
 pub mod sim;
+pub mod sweep;

@@ -4,107 +4,71 @@
 //! `--env abstract` runs them on the decision-level path tasks: task files
 //! (`data/tasks/*.json`) or maze grids reduced to their optimal path's events, the paper's
 //! Fig. 1 and Fig. 5 tasks by default; `--env khepera` needs the simulator. The flags make a
-//! [`request::PaperRequest`]; [`abstract_run::run_abstract`] or [`khepera::run_khepera`] does
-//! the work; [`render`] shows it.
+//! [`tth::run::paper::PaperRequest`] (`request.rs`); the library's [`run_paper`] does the
+//! work; [`render`] shows it.
 
-mod abstract_run;
-mod added;
-mod inputs;
-mod khepera;
 mod render;
 mod request;
-mod sensed;
 
 pub use request::PaperArgs;
 
 use crate::bar::Bar;
 use crate::cmd::CliError;
-use request::{EnvKind, PaperRequest, REPORTS};
+use request::REPORTS;
 use std::path::Path;
 use std::time::Instant;
 use tth::fsio::write_atomic;
-use tth_rl::report::PaperReport;
-
-/// The seed of a new run when none is given.
-const DEFAULT_SEED: u64 = 1;
+use tth::run::paper::{EnvKind, Finished, run_paper};
 
 pub fn run(args: PaperArgs) -> Result<(), CliError> {
-    let request = PaperRequest::new(args)?;
-    match request.env {
-        EnvKind::Khepera => khepera(&request),
-        EnvKind::Abstract => abstract_paper(&request),
-    }
-}
-
-fn abstract_paper(request: &PaperRequest) -> Result<(), CliError> {
-    if let Some(action) = request.add_action {
-        let outcome = added::run_added_action(request, action)?;
-        let (text, json) = (render::added_text(&outcome), render::added_json(&outcome)?);
-        publish(request, &outcome.run.report, &text, &json)?;
-        drop(outcome.lock);
-        return Ok(());
-    }
-    if let Some(sense) = request.add_sense {
-        return sensed::run_and_publish(request, sense);
-    }
-    let outcome = abstract_run::run_abstract(request)?;
-    let (text, json) = (
-        render::abstract_text(&outcome),
-        render::abstract_json(&outcome)?,
-    );
-    publish(request, &outcome.report, &text, &json)?;
-    // The output directory stays held until its files are written.
-    drop(outcome.lock);
-    Ok(())
-}
-
-/// An abstract run's note on the unit cap, its report and tables into `--out` and `--json`,
-/// and its text on standard output.
-fn publish(
-    request: &PaperRequest,
-    report: &PaperReport,
-    text: &str,
-    json: &str,
-) -> Result<(), CliError> {
-    if let Some(note) = render::unit_cap_note(report, request.limits.max_units) {
-        note!("{note}");
-    }
-    if let Some(dir) = &request.out {
-        write_reports(dir, json, text)?;
-    }
-    if let Some(path) = &request.json {
-        write_atomic(path, json.as_bytes())?;
-    }
-    out!("{text}");
-    Ok(())
-}
-
-fn khepera(request: &PaperRequest) -> Result<(), CliError> {
+    let (request, json) = request::request(args)?;
     let started = Instant::now();
-    let bar = Bar::new(
-        "{spinner} phase {pos}/{len} [{bar:20}] {msg} ({elapsed})",
-        true,
-    );
-    let outcome = khepera::run_khepera(request, &mut |p| bar.show(p))?;
+    // The simulated run takes minutes; the abstract one well under a second shows no bar.
+    let bar = (request.env == EnvKind::Khepera).then(|| {
+        Bar::new(
+            "{spinner} phase {pos}/{len} [{bar:20}] {msg} ({elapsed})",
+            true,
+        )
+    });
+    let outcome = run_paper(&request, &mut |p| {
+        if let Some(bar) = &bar {
+            bar.show(p);
+        }
+    });
     drop(bar);
-    if let Some(note) = render::unit_cap_note(&outcome.report, request.limits.max_units) {
+    let outcome = outcome?;
+    for note in &outcome.notes {
         note!("{note}");
     }
-    let text = render::khepera_text(&outcome);
-    let json = render::khepera_json(&outcome)?;
-    if let Some(dir) = &outcome.dir {
-        write_reports(dir, &json, &text)?;
-        for (name, svg) in render::khepera_pictures(&outcome)? {
-            write_atomic(&dir.join(name), svg.as_bytes())?;
+    let text = render::paper_text(&outcome.run);
+    let report = render::paper_json(&outcome.run)?;
+    if let Some(dir) = out_dir(&outcome.run, request.out.as_deref()) {
+        write_reports(dir, &report, &text)?;
+        if let Finished::Khepera(o) = &outcome.run {
+            for (name, svg) in render::khepera_pictures(o)? {
+                write_atomic(&dir.join(name), svg.as_bytes())?;
+            }
         }
     }
-    if let Some(path) = &request.json {
-        write_atomic(path, json.as_bytes())?;
+    if let Some(path) = &json {
+        write_atomic(path, report.as_bytes())?;
     }
     out!("{text}");
-    outln!("\n(took {:.1} s)", started.elapsed().as_secs_f64());
-    drop(outcome.lock);
+    if let Finished::Khepera(_) = &outcome.run {
+        outln!("\n(took {:.1} s)", started.elapsed().as_secs_f64());
+    }
+    // The output directory stays held until its files are written.
+    drop(outcome);
     Ok(())
+}
+
+/// The directory the reports go into: `--out`, or the simulated run's own (the one it
+/// resumed).
+fn out_dir<'a>(run: &'a Finished, out: Option<&'a Path>) -> Option<&'a Path> {
+    match run {
+        Finished::Khepera(o) => o.dir.as_deref(),
+        _ => out,
+    }
 }
 
 /// The report and the tables, into the run's directory.

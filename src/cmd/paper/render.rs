@@ -2,27 +2,46 @@
 //! following did and any variant of the paper's set-up), for programs (the JSON report) and as
 //! pictures (the simulated run's mazes, networks and learning curves).
 
-use super::abstract_run::AbstractOutcome;
-use super::added::AddedOutcome;
-use super::khepera::KheperaOutcome;
-use super::request::PresetArg;
 use crate::cmd::CliError;
 use crate::render::paper_pictures::paper_pictures;
 use serde::Serialize;
+use tth::run::paper::{AbstractOutcome, AddedOutcome, Finished, KheperaOutcome, SensedOutcome};
 use tth_maze::TrialRule;
+use tth_rl::phases::Preset;
 use tth_rl::report::{NamedEvent, PaperReport};
+
+/// The run's text: the variant's headers and the paper's tables (with what perception and
+/// following did, before them, for the simulated run).
+pub fn paper_text(run: &Finished) -> String {
+    match run {
+        Finished::Abstract(o) => abstract_text(o),
+        Finished::Added(o) => added_text(o),
+        Finished::Sensed(o) => sensed_text(o),
+        Finished::Khepera(o) => khepera_text(o),
+    }
+}
+
+/// The run's JSON report.
+pub fn paper_json(run: &Finished) -> Result<String, CliError> {
+    match run {
+        Finished::Abstract(o) => abstract_json(o),
+        Finished::Added(o) => added_json(o),
+        Finished::Sensed(o) => sensed_json(o),
+        Finished::Khepera(o) => khepera_json(o),
+    }
+}
 
 /// A line before the tables naming a preset other than the paper's (whose output stays the
 /// paper's tables alone).
-pub(super) fn preset_header(preset: PresetArg) -> String {
+fn preset_header(preset: Preset) -> String {
     match preset {
-        PresetArg::Paper => String::new(),
-        PresetArg::Robust => "Parameters: the robust preset (not the paper's)\n\n".into(),
+        Preset::Paper => String::new(),
+        Preset::Robust => "Parameters: the robust preset (not the paper's)\n\n".into(),
     }
 }
 
 /// A line before the tables naming a rule other than the paper's.
-pub(super) fn rule_header(rule: TrialRule) -> String {
+fn rule_header(rule: TrialRule) -> String {
     if rule.is_papers() {
         String::new()
     } else {
@@ -34,38 +53,39 @@ pub(super) fn rule_header(rule: TrialRule) -> String {
 }
 
 /// The abstract run's text: the variant's headers and the paper's tables.
-pub fn abstract_text(o: &AbstractOutcome) -> String {
+fn abstract_text(o: &AbstractOutcome) -> String {
     rule_header(o.rule) + &preset_header(o.preset) + &PaperReport::text(&o.outcome, &o.report)
 }
 
 /// The text of a run with a behaviour added: the variant's headers, the paper's tables and
 /// the mid-life section.
-pub fn added_text(o: &AddedOutcome) -> String {
+fn added_text(o: &AddedOutcome) -> String {
     rule_header(o.rule) + &preset_header(o.preset) + &o.run.text()
 }
 
 /// The JSON report of a run with a behaviour added (the paper's, with `added_action`).
-pub fn added_json(o: &AddedOutcome) -> Result<String, CliError> {
+fn added_json(o: &AddedOutcome) -> Result<String, CliError> {
+    o.run
+        .json()
+        .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))
+}
+
+/// The text of a run with a sensation added: the variant's headers, the paper's tables and
+/// the sense's section.
+fn sensed_text(o: &SensedOutcome) -> String {
+    rule_header(o.rule) + &preset_header(o.preset) + &o.run.text()
+}
+
+/// The JSON report of a run with a sensation added (the paper's, with the sense's part).
+fn sensed_json(o: &SensedOutcome) -> Result<String, CliError> {
     o.run
         .json()
         .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))
 }
 
 /// The abstract run's JSON report.
-pub fn abstract_json(o: &AbstractOutcome) -> Result<String, CliError> {
+fn abstract_json(o: &AbstractOutcome) -> Result<String, CliError> {
     encode(&o.report)
-}
-
-/// Says when the unit cap refused growth (the report's `adaptation.refused_growth` counts the
-/// refusals over the network's whole life).
-pub fn unit_cap_note(report: &PaperReport, max_units: usize) -> Option<String> {
-    let refused = report.adaptation.refused_growth;
-    (refused > 0).then(|| {
-        format!(
-            "the unit cap of {max_units} units was reached and refused {refused} creations; \
-             the network may be too small (raise it with --max-units)"
-        )
-    })
 }
 
 /// The simulated report: the abstract report's fields, and what perception and following did.
@@ -89,7 +109,7 @@ struct FollowError {
 }
 
 /// The simulated run's JSON report.
-pub fn khepera_json(o: &KheperaOutcome) -> Result<String, CliError> {
+fn khepera_json(o: &KheperaOutcome) -> Result<String, CliError> {
     let (state, a) = (&o.state, &o.state.apprenticeship);
     let teacher_events = a
         .truth
@@ -114,7 +134,7 @@ pub fn khepera_json(o: &KheperaOutcome) -> Result<String, CliError> {
 }
 
 /// The simulated run's text: following and perception, the variant's headers, the tables.
-pub fn khepera_text(o: &KheperaOutcome) -> String {
+fn khepera_text(o: &KheperaOutcome) -> String {
     let (state, a) = (&o.state, &o.state.apprenticeship);
     let mut text = format!(
         "The learner followed the teacher through {} and recorded {} events ({} the teacher's \

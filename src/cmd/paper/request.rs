@@ -4,10 +4,10 @@ use crate::cmd::CliError;
 use crate::limits::LimitArgs;
 use crate::render::paper_pictures;
 use clap::{Args, ValueEnum};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use tth::fsio::Files;
 use tth::khepera_run::checkpoint_names;
-use tth_input::Limits;
+use tth::run::paper::{EnvKind, PaperRequest};
 use tth_maze::{AddedAction, AddedSense, TrialRule};
 use tth_rl::phases::Preset;
 
@@ -16,11 +16,20 @@ pub const REPORTS: [&str; 2] = ["report.json", "tables.txt"];
 
 /// Where the learner lives.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum EnvKind {
+pub enum EnvArg {
     /// The simulated Khepera robot in a maze.
     Khepera,
     /// The decision-level task: the maze reduced to its decision points.
     Abstract,
+}
+
+impl EnvArg {
+    fn kind(self) -> EnvKind {
+        match self {
+            EnvArg::Khepera => EnvKind::Khepera,
+            EnvArg::Abstract => EnvKind::Abstract,
+        }
+    }
 }
 
 /// The named parameter sets of the three phases.
@@ -33,15 +42,11 @@ pub enum PresetArg {
 }
 
 impl PresetArg {
-    pub fn preset(self) -> Preset {
+    fn preset(self) -> Preset {
         match self {
             PresetArg::Paper => Preset::Paper,
             PresetArg::Robust => Preset::Robust,
         }
-    }
-
-    pub fn name(self) -> &'static str {
-        self.preset().name()
     }
 }
 
@@ -72,7 +77,7 @@ pub enum AddedActionArg {
 }
 
 impl AddedActionArg {
-    pub fn action(self) -> AddedAction {
+    fn action(self) -> AddedAction {
         match self {
             AddedActionArg::TurnBack => AddedAction::TurnBack,
         }
@@ -98,7 +103,7 @@ pub struct PaperArgs {
     changed: Option<PathBuf>,
     /// The simulator or the decision-level abstraction.
     #[arg(long, value_enum, default_value = "khepera")]
-    env: EnvKind,
+    env: EnvArg,
     /// The learners' parameters: the paper's, or the robust setting for long paths and
     /// changed mazes (normalised steps, lesson replay, the continual learner's systematic
     /// search). Not with --resume, which goes on with the run's own.
@@ -150,105 +155,52 @@ pub struct PaperArgs {
     limits: LimitArgs,
 }
 
-/// A paper run to make: where, on which mazes (or which run to resume), with which
-/// parameters and trial rule, and what to write.
-#[derive(Debug)]
-pub struct PaperRequest {
-    pub maze: Option<PathBuf>,
-    pub changed: Option<PathBuf>,
-    pub env: EnvKind,
-    pub preset: PresetArg,
-    /// The rule of a new run (a resumed one goes on with its own).
-    pub rule: TrialRule,
-    pub seed: Option<u64>,
-    pub out: Option<PathBuf>,
-    pub json: Option<PathBuf>,
-    pub resume: Option<PathBuf>,
-    pub perception: Option<PathBuf>,
-    /// The behaviour added after adaptation, and the maze learned with it.
-    pub add_action: Option<AddedActionArg>,
-    pub then: Option<PathBuf>,
-    /// The sensation added where the two mazes' demonstrations conflict.
-    pub add_sense: Option<AddedSense>,
-    pub limits: Limits,
+/// The request of the flags and the JSON file to write: its files checked (no output on an
+/// input), and the combinations the run cannot take refused.
+pub fn request(args: PaperArgs) -> Result<(PaperRequest, Option<PathBuf>), CliError> {
+    let request = PaperRequest {
+        rule: args
+            .trial_rule
+            .map_or(TrialRule::DEFAULT, TrialRuleArg::rule),
+        limits: args.limits.limits(),
+        maze: args.maze,
+        changed: args.changed,
+        env: args.env.kind(),
+        preset: args.preset.preset(),
+        seed: args.seed,
+        out: args.out,
+        resume: args.resume,
+        perception: args.perception,
+        add_action: args.add_action.map(AddedActionArg::action),
+        then: args.then,
+        add_sense: args.add_sense,
+    };
+    files(&request, args.json.as_deref()).check()?;
+    request.check()?;
+    Ok((request, args.json))
 }
 
-impl PaperRequest {
-    /// The request of the flags: its files checked (no output on an input), and the
-    /// combinations the run cannot take refused.
-    pub fn new(args: PaperArgs) -> Result<Self, CliError> {
-        let request = PaperRequest {
-            rule: args
-                .trial_rule
-                .map_or(TrialRule::DEFAULT, TrialRuleArg::rule),
-            limits: args.limits.limits(),
-            maze: args.maze,
-            changed: args.changed,
-            env: args.env,
-            preset: args.preset,
-            seed: args.seed,
-            out: args.out,
-            json: args.json,
-            resume: args.resume,
-            perception: args.perception,
-            add_action: args.add_action,
-            then: args.then,
-            add_sense: args.add_sense,
-        };
-        request.files().check()?;
-        if request.add_action.is_some() && request.env == EnvKind::Khepera {
-            return Err(CliError::BadInput(
-                "--add-action needs --env abstract: the simulator has no turn_back behaviour yet"
-                    .into(),
-            ));
-        }
-        if request.add_sense.is_some() && request.env == EnvKind::Khepera {
-            return Err(CliError::BadInput(
-                "--add-sense needs --env abstract: the simulator has no corridor_length sense yet"
-                    .into(),
-            ));
-        }
-        if request.resume.is_some() {
-            if request.env == EnvKind::Abstract {
-                return Err(CliError::BadInput(
-                    "--resume is not supported with --env abstract (a run takes well under a \
-                     second)"
-                        .into(),
-                ));
-            }
-            if request.maze.is_some() || request.changed.is_some() || request.perception.is_some() {
-                return Err(CliError::BadInput(
-                    "--resume continues a run with its own mazes and senses: leave out --maze, \
-                     --changed and --perception"
-                        .into(),
-                ));
-            }
-        }
-        Ok(request)
+/// What a run reads and writes: the mazes (or the checkpoints it resumes), and the files of
+/// its directory and `--json`.
+fn files(request: &PaperRequest, json: Option<&Path>) -> Files {
+    let owned = |names: &[&str]| names.iter().map(|n| n.to_string()).collect::<Vec<_>>();
+    let mut written = owned(&REPORTS);
+    written.push(tth_core::DirLock::FILE_NAME.to_string());
+    if request.env == EnvKind::Khepera {
+        written.extend(owned(&paper_pictures::NAMES));
     }
-
-    /// What a run reads and writes: the mazes (or the checkpoints it resumes), and the files
-    /// of its directory and `--json`.
-    fn files(&self) -> Files {
-        let owned = |names: &[&str]| names.iter().map(|n| n.to_string()).collect::<Vec<_>>();
-        let mut written = owned(&REPORTS);
-        written.push(tth_core::DirLock::FILE_NAME.to_string());
-        if self.env == EnvKind::Khepera {
-            written.extend(owned(&paper_pictures::NAMES));
-        }
-        let checkpoints = checkpoint_names();
-        let mut files = Files::default()
-            .read("--maze", self.maze.as_deref())
-            .read("--changed", self.changed.as_deref())
-            .read("--then", self.then.as_deref())
-            .read("--perception", self.perception.as_deref())
-            .read_in("--resume", self.resume.as_deref(), &checkpoints)
-            .write("--json", self.json.as_deref())
-            .write_in("--out", self.out.as_deref(), &written)
-            .write_in("--resume", self.resume.as_deref(), &written);
-        if self.env == EnvKind::Khepera {
-            files = files.write_in("--out", self.out.as_deref(), &checkpoints);
-        }
-        files
+    let checkpoints = checkpoint_names();
+    let mut files = Files::default()
+        .read("--maze", request.maze.as_deref())
+        .read("--changed", request.changed.as_deref())
+        .read("--then", request.then.as_deref())
+        .read("--perception", request.perception.as_deref())
+        .read_in("--resume", request.resume.as_deref(), &checkpoints)
+        .write("--json", json)
+        .write_in("--out", request.out.as_deref(), &written)
+        .write_in("--resume", request.resume.as_deref(), &written);
+    if request.env == EnvKind::Khepera {
+        files = files.write_in("--out", request.out.as_deref(), &checkpoints);
     }
+    files
 }

@@ -1,10 +1,10 @@
 //! `tth sweep`'s outcomes for people (what a sweep did, what a merge joined) and a report's
 //! files: Markdown, JSON and the SVG pictures.
 
-use super::run::SweepOutcome;
 use crate::cmd::{CliError, Format};
 use crate::render::sweep_charts;
 use std::path::Path;
+use tth::run::sweep::SweepOutcome;
 use tth_sweep::report::Report;
 
 /// The line a sweep ends with: runs done now and before, of which slice of which plan.

@@ -5,7 +5,7 @@ use crate::limits::LimitArgs;
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
 use tth::fsio::Files;
-use tth_input::Limits;
+use tth::run::sweep::{MergeRequest, ReportRequest, SweepRequest};
 use tth_sweep::runner::MAX_THREADS;
 use tth_sweep::store;
 
@@ -64,37 +64,26 @@ fn parse_shard(text: &str) -> Result<(usize, usize), String> {
     Ok((i, n))
 }
 
-/// A plan's runs to make into a folder: which slice, how many, on how many threads.
-#[derive(Debug)]
-pub struct RunRequest {
-    pub plan: PathBuf,
-    pub out: PathBuf,
-    pub threads: usize,
-    pub shard: Option<(usize, usize)>,
-    pub limit: Option<usize>,
-    pub limits: Limits,
-}
-
 /// What `tth sweep` is asked to do.
 #[derive(Debug)]
-pub enum SweepRequest {
-    Run(RunRequest),
-    Merge { dirs: Vec<PathBuf>, out: PathBuf },
-    Report { dir: PathBuf, out: PathBuf },
+pub enum Request {
+    Run(SweepRequest),
+    Merge(MergeRequest),
+    Report(ReportRequest),
 }
 
-impl SweepRequest {
+impl Request {
     /// The request of the flags; a plan's files checked (its folder's records are not the
     /// plan).
     pub fn new(args: SweepArgs) -> Result<Self, CliError> {
         Ok(match args.command {
-            Some(SweepCommand::Merge { dirs, out }) => SweepRequest::Merge { dirs, out },
-            Some(SweepCommand::Report { dir, out }) => SweepRequest::Report {
+            Some(SweepCommand::Merge { dirs, out }) => Request::Merge(MergeRequest { dirs, out }),
+            Some(SweepCommand::Report { dir, out }) => Request::Report(ReportRequest {
                 out: out.unwrap_or_else(|| dir.clone()),
                 dir,
-            },
+            }),
             None => {
-                let request = RunRequest {
+                let request = SweepRequest {
                     plan: args.plan.expect("clap requires it"),
                     out: args.out.expect("clap requires it"),
                     threads: args.threads.map_or_else(every_core, usize::from),
@@ -110,7 +99,7 @@ impl SweepRequest {
                         &[store::PLAN.into(), store::RUNS.into()],
                     )
                     .check()?;
-                SweepRequest::Run(request)
+                Request::Run(request)
             }
         })
     }

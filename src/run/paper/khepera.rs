@@ -2,13 +2,12 @@
 //! from its checkpoints, with a checkpoint written after each phase into the run's directory.
 
 use super::inputs::{maze_text, phases_config};
-use super::request::{PaperRequest, PresetArg};
-use crate::cmd::CliError;
-use crate::out_dir::lock_dir;
+use super::request::{DEFAULT_SEED, PaperRequest};
+use crate::error::RunError;
+use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_latest, load_senses, save};
+use crate::out_dir::{HeldDir, lock_dir};
+use crate::progress::Progress;
 use std::path::{Path, PathBuf};
-use tth::Progress;
-use tth::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_latest, load_senses, save};
-use tth_core::DirLock;
 use tth_khepera::env::EnvConfig;
 use tth_khepera::paper::{KheperaSetup, PaperRun};
 use tth_maze::TrialRule;
@@ -16,27 +15,28 @@ use tth_maze::fewest::demonstration;
 use tth_maze::path_events;
 use tth_path::paper::vocabulary;
 use tth_rl::Phase;
-use tth_rl::phases::PhasesOutcome;
+use tth_rl::phases::{PhasesOutcome, Preset};
 use tth_rl::report::{PaperFewest, PaperReport};
 
 /// A finished simulated run: the run with everything it saw, its outcome and report, the
 /// preset and rule it ran under (none if they are neither of the named ones), and the
 /// directory its files go into, held until they are written.
+#[derive(Debug)]
 pub struct KheperaOutcome {
     pub state: PaperRun,
     pub outcome: PhasesOutcome,
     pub report: PaperReport,
-    pub preset: Option<PresetArg>,
+    pub preset: Option<Preset>,
     pub rule: Option<TrialRule>,
     pub dir: Option<PathBuf>,
-    pub lock: Option<DirLock>,
+    pub lock: Option<HeldDir>,
 }
 
 /// Runs (or resumes) the simulated paper; `progress` hears of every phase.
 pub fn run_khepera(
     request: &PaperRequest,
     progress: &mut dyn FnMut(Progress),
-) -> Result<KheperaOutcome, CliError> {
+) -> Result<KheperaOutcome, RunError> {
     // A new run's trials end by the rule asked for; a resumed run's by its own
     // (`PaperRun::env`, which `worlds` uses).
     let setup = KheperaSetup {
@@ -82,18 +82,18 @@ fn finished(
     request: &PaperRequest,
     state: PaperRun,
     dir: Option<PathBuf>,
-    lock: Option<DirLock>,
-) -> Result<KheperaOutcome, CliError> {
+    lock: Option<HeldDir>,
+) -> Result<KheperaOutcome, RunError> {
     let outcome = state
         .run
         .outcome()
-        .ok_or_else(|| CliError::Failure("the run ended before its last phase".into()))?;
+        .ok_or_else(|| RunError::Failure("the run ended before its last phase".into()))?;
     let mut report = PaperReport::new(&outcome, &state.run.demo, "khepera", &vocabulary());
     // A resumed run goes on with the parameters it was started with: its preset is the one
     // they are (none if they are neither, as when resumed under other limits).
     let preset = match request.resume {
         None => Some(request.preset),
-        Some(_) => [PresetArg::Paper, PresetArg::Robust]
+        Some(_) => Preset::ALL
             .into_iter()
             .find(|&p| phases_config(p, &request.limits).is_ok_and(|c| c == state.run.config)),
     };
@@ -112,12 +112,12 @@ fn finished(
     })
 }
 
-type Started = (PaperRun, Option<PathBuf>, Option<DirLock>);
+type Started = (PaperRun, Option<PathBuf>, Option<HeldDir>);
 
 /// The run saved in `dir`, its directory held.
-fn resumed(request: &PaperRequest, dir: &Path) -> Result<Started, CliError> {
+fn resumed(request: &PaperRequest, dir: &Path) -> Result<Started, RunError> {
     if !dir.is_dir() {
-        return Err(CliError::BadInput(format!(
+        return Err(RunError::BadInput(format!(
             "{}: no checkpoint to resume from (there is no such directory)",
             dir.display()
         )));
@@ -127,7 +127,7 @@ fn resumed(request: &PaperRequest, dir: &Path) -> Result<Started, CliError> {
     if let Some(seed) = request.seed
         && seed != state.run.seed
     {
-        return Err(CliError::BadInput(format!(
+        return Err(RunError::BadInput(format!(
             "{}: the run there has seed {}, not {seed} (leave out --seed to continue it)",
             dir.display(),
             state.run.seed,
@@ -142,7 +142,7 @@ fn started(
     request: &PaperRequest,
     setup: &KheperaSetup,
     progress: &mut dyn FnMut(Progress),
-) -> Result<Started, CliError> {
+) -> Result<Started, RunError> {
     let limits = &request.limits;
     let maze = maze_text(
         request.maze.as_deref(),
@@ -155,7 +155,7 @@ fn started(
     let saved = load_senses(request.perception.as_deref(), limits)?;
     let lock = request.out.as_deref().map(lock_dir).transpose()?;
     progress(Progress::new(0, 3, "following the teacher"));
-    let seed = request.seed.unwrap_or(super::DEFAULT_SEED);
+    let seed = request.seed.unwrap_or(DEFAULT_SEED);
     let config = phases_config(request.preset, limits)?;
     let state =
         PaperRun::with_senses(maze, changed, setup, config, saved, seed).map_err(cli_error)?;

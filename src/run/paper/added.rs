@@ -2,32 +2,33 @@
 //! a behaviour added in mid-life (`tth_path::added`) and the maze of `--then` learned with it.
 
 use super::inputs::{paper_grids, phases_config, read_grid};
-use super::request::{AddedActionArg, PaperRequest, PresetArg};
-use crate::cmd::CliError;
-use crate::out_dir::lock_dir;
-use tth_core::DirLock;
+use super::request::{DEFAULT_SEED, PaperRequest};
+use crate::error::RunError;
+use crate::out_dir::{HeldDir, lock_dir};
 use tth_khepera::paper::KheperaSetup;
 use tth_khepera::run::grid_timing;
-use tth_maze::TrialRule;
+use tth_maze::{AddedAction, TrialRule};
 use tth_path::added::PaperThenAdded;
+use tth_rl::phases::Preset;
 
 /// The built-in maze learned after `--add-action`: Fig. 1 started facing its dead end.
 const FIG1_BACK_MAZE: &str = include_str!("../../../mazes/fig1-back.maze");
 
 /// A finished run with a behaviour added: the paper's outcome and the mid-life part, the rule
 /// and preset it ran under, and the output directory it holds until its files are written.
+#[derive(Debug)]
 pub struct AddedOutcome {
     pub run: PaperThenAdded,
     pub rule: TrialRule,
-    pub preset: PresetArg,
-    pub lock: Option<DirLock>,
+    pub preset: Preset,
+    pub lock: Option<HeldDir>,
 }
 
 /// Runs the paper on the grids under the request's rule, adds `action` and learns `--then`.
 pub fn run_added_action(
     request: &PaperRequest,
-    action: AddedActionArg,
-) -> Result<AddedOutcome, CliError> {
+    action: AddedAction,
+) -> Result<AddedOutcome, RunError> {
     let limits = &request.limits;
     let config = phases_config(request.preset, limits)?;
     let (original, changed) = paper_grids(request)?;
@@ -40,19 +41,19 @@ pub fn run_added_action(
     )?;
     let lock = request.out.as_deref().map(lock_dir).transpose()?;
     let timing = grid_timing(&KheperaSetup::default().sim, original.cell_mm);
-    let seed = request.seed.unwrap_or(super::DEFAULT_SEED);
+    let seed = request.seed.unwrap_or(DEFAULT_SEED);
     let mut run = tth_path::added::run_paper_then_add_action(
         &original,
         &changed,
         &then,
-        action.action(),
+        action,
         request.rule,
         timing,
         &config,
         seed,
     )
-    .map_err(|e| CliError::Failure(format!("the run failed: {e}")))?
-    .ok_or_else(|| CliError::BadInput("the maze has no way from the start to a goal".into()))?;
+    .map_err(|e| RunError::Failure(format!("the run failed: {e}")))?
+    .ok_or_else(|| RunError::BadInput("the maze has no way from the start to a goal".into()))?;
     run.report.preset = Some(request.preset.name().to_string());
     Ok(AddedOutcome {
         run,

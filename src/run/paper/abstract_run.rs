@@ -3,10 +3,9 @@
 //! by default).
 
 use super::inputs::{paper_grids, phases_config, read_task};
-use super::request::{PaperRequest, PresetArg};
-use crate::cmd::CliError;
-use crate::out_dir::lock_dir;
-use tth_core::DirLock;
+use super::request::{DEFAULT_SEED, PaperRequest};
+use crate::error::RunError;
+use crate::out_dir::{HeldDir, lock_dir};
 use tth_khepera::paper::KheperaSetup;
 use tth_khepera::run::grid_timing;
 use tth_maze::fewest::demonstration;
@@ -14,17 +13,18 @@ use tth_maze::path_events;
 use tth_maze::{Maze, TrialRule};
 use tth_path::PathTask;
 use tth_path::paper::{run_paper, run_paper_on_grid};
-use tth_rl::phases::PhasesOutcome;
+use tth_rl::phases::{PhasesOutcome, Preset};
 use tth_rl::report::{PaperFewest, PaperReport};
 
 /// A finished abstract run: its outcome and report, the rule and preset it ran under, and the
 /// output directory it holds until its files are written.
+#[derive(Debug)]
 pub struct AbstractOutcome {
     pub outcome: PhasesOutcome,
     pub report: PaperReport,
     pub rule: TrialRule,
-    pub preset: PresetArg,
-    pub lock: Option<DirLock>,
+    pub preset: Preset,
+    pub lock: Option<HeldDir>,
 }
 
 /// The two tasks of a run: task files for the rule without progress, grids for the paper's.
@@ -34,7 +34,7 @@ enum Inputs {
 }
 
 /// The tasks the request names (or the paper's), read and checked before the run starts.
-fn inputs(request: &PaperRequest) -> Result<Inputs, CliError> {
+fn inputs(request: &PaperRequest) -> Result<Inputs, RunError> {
     let limits = &request.limits;
     if request.rule == TrialRule::NoProgress {
         // The decision-level task, as before the grid: any wrong action ends the trial.
@@ -65,10 +65,10 @@ fn fewest(inputs: &Inputs) -> PaperFewest {
 }
 
 /// Runs the three phases on the decision-level tasks.
-pub fn run_abstract(request: &PaperRequest) -> Result<AbstractOutcome, CliError> {
+pub fn run_abstract(request: &PaperRequest) -> Result<AbstractOutcome, RunError> {
     let rule = request.rule;
     let config = phases_config(request.preset, &request.limits)?;
-    let seed = request.seed.unwrap_or(super::DEFAULT_SEED);
+    let seed = request.seed.unwrap_or(DEFAULT_SEED);
     let inputs = inputs(request)?;
     let lock = request.out.as_deref().map(lock_dir).transpose()?;
     let run = match &inputs {
@@ -79,8 +79,8 @@ pub fn run_abstract(request: &PaperRequest) -> Result<AbstractOutcome, CliError>
         }
     };
     let (outcome, mut report) = run
-        .map_err(|e| CliError::Failure(format!("the run failed: {e}")))?
-        .ok_or_else(|| CliError::BadInput("the maze has no way from the start to a goal".into()))?;
+        .map_err(|e| RunError::Failure(format!("the run failed: {e}")))?
+        .ok_or_else(|| RunError::BadInput("the maze has no way from the start to a goal".into()))?;
     report.trial_rule = Some(rule.name().to_string());
     report.preset = Some(request.preset.name().to_string());
     report.fewest = Some(fewest(&inputs));
