@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{abstract_paper, scratch, succeeded, tth};
+use common::{abstract_paper, scratch, succeeded, sweep_records, tth};
 use std::path::Path;
 use tth::Progress;
 use tth::run::bench_rl::{BenchRequest, run_bench};
@@ -11,6 +11,7 @@ use tth::run::fit::{FitRequest, run_fit};
 use tth::run::paper::{EnvKind, Finished, PaperRequest, run_paper};
 use tth::run::predict::{PredictRequest, run_predict};
 use tth::run::sim::{SimRequest, run_sim};
+use tth::run::sweep::{SweepRequest, run_sweep};
 use tth_hidden::Task;
 use tth_input::Limits;
 
@@ -204,5 +205,63 @@ fn predict_as_a_library_gives_the_commands_json() {
     assert_eq!(command["wrong_steps"], outcome.eval.wrong_steps);
     assert_eq!(command["sse"], outcome.eval.sse);
     assert_eq!(command["high_level_units"], outcome.high_level_units);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `run_sweep` on the first 8 runs of the sweep tests' small plan, on 2 threads: the callback
+/// hears of every run finished (from the worker threads), and the folder it fills holds the
+/// records `tth sweep --limit 8` writes, run for run (wall times aside), with as many stopped
+/// by an error.
+#[test]
+fn sweep_as_a_library_writes_the_commands_records() {
+    let dir = scratch("library-sweep");
+    let plan = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/sweep/small.toml");
+    let request = SweepRequest {
+        plan: plan.clone(),
+        out: dir.join("library"),
+        threads: 2,
+        shard: None,
+        limit: Some(8),
+        limits: Limits::DEFAULT,
+    };
+    let heard = std::sync::Mutex::new(Vec::new());
+    let outcome =
+        run_sweep(&request, &|p| heard.lock().unwrap().push((p.done, p.total))).expect("it runs");
+    let mut runs: Vec<(u64, u64)> = heard.into_inner().unwrap();
+    runs.retain(|&(_, total)| total == 8);
+    runs.sort();
+    assert_eq!(runs, (1..=8).map(|k| (k, 8)).collect::<Vec<_>>());
+    assert_eq!((outcome.opened.todo.len(), outcome.opened.runs), (8, 72));
+    assert!(
+        outcome.opened.notes.is_empty(),
+        "{:?}",
+        outcome.opened.notes
+    );
+
+    let command = dir.join("command");
+    let out = tth(&[
+        "sweep",
+        plan.to_str().unwrap(),
+        "--out",
+        command.to_str().unwrap(),
+        "--threads",
+        "2",
+        "--limit",
+        "8",
+    ]);
+    succeeded(&out);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains(&format!("hash {}", outcome.opened.hash)),
+        "{text}"
+    );
+    let library = sweep_records(&request.out);
+    assert_eq!(library.len(), 8);
+    let recorded = sweep_records(&command);
+    assert_eq!(library, recorded);
+    // The runs stopped by an error (one of these eight: scratch Q-learning diverges) count
+    // alike.
+    let stopped = recorded.values().filter(|r| r.error.is_some()).count();
+    assert_eq!(outcome.failed, stopped);
     let _ = std::fs::remove_dir_all(&dir);
 }
