@@ -98,19 +98,14 @@ pub fn run_paper(
 }
 
 fn abstract_paper(request: &PaperRequest) -> Result<Finished, RunError> {
-    if let Some(action) = request.add_action {
-        return Ok(Finished::Added(Box::new(added::run_added_action(
-            request, action,
-        )?)));
-    }
-    if let Some(sense) = request.add_sense {
-        return Ok(Finished::Sensed(Box::new(sensed::run_sensed(
-            request, sense,
-        )?)));
-    }
-    Ok(Finished::Abstract(Box::new(abstract_run::run_abstract(
-        request,
-    )?)))
+    Ok(match (request.add_action, request.add_sense) {
+        (Some(action), _) => {
+            let run = added::run_added_action(request, action)?;
+            Finished::Added(Box::new(run))
+        }
+        (None, Some(sense)) => Finished::Sensed(Box::new(sensed::run_sensed(request, sense)?)),
+        (None, None) => Finished::Abstract(Box::new(abstract_run::run_abstract(request)?)),
+    })
 }
 
 /// Says when the unit cap refused growth (the report's `adaptation.refused_growth` counts the
