@@ -118,6 +118,8 @@ fn paper_as_a_library_gives_the_commands_json() {
     let (_, command) = abstract_paper("library-paper", &["--seed", "2"]);
     assert_eq!(serde_json::to_value(outcome.run.report()).unwrap(), command);
     assert_eq!(command["preset"], "paper");
+    // `abstract_paper` leaves its scratch folder; emptied and removed here.
+    let _ = std::fs::remove_dir_all(scratch("library-paper"));
 }
 
 /// A killed run's lock in the run's directory: the library takes it over and says so in the
