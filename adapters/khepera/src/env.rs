@@ -10,6 +10,7 @@ use super::run::{driver_for, run_action};
 use super::world::{SimConfig, World};
 use serde::{Deserialize, Serialize};
 use tth_maze::rule::{TrialEnding, TrialRule};
+use tth_maze::sense::SenseColumns;
 use tth_maze::vocab::{Action, Sensation};
 use tth_maze::{AddedSense, Heading, Maze, Pos, plan};
 use tth_rl::env::{EnvError, Environment, Episode, Odometry, Outcome, Space, check_start};
@@ -93,7 +94,7 @@ pub struct KheperaEnv {
     pub record: bool,
     /// Senses gained in mid-life, in column order after the four sensations, and the
     /// odometry's distance over the last move they read.
-    senses: Vec<AddedSense>,
+    senses: SenseColumns,
     last_mm: f64,
 }
 
@@ -123,7 +124,7 @@ impl KheperaEnv {
             last: Sensation::NoLight,
             ending: None,
             record: false,
-            senses: Vec::new(),
+            senses: SenseColumns::default(),
             last_mm: 0.0,
         }
     }
@@ -132,11 +133,7 @@ impl KheperaEnv {
     /// ([`crate::odometry_sense`]), and returns its first observation column (after the four
     /// sensations and any sense added before), as [`tth_maze::GridEnv::add_sense`] does.
     pub fn add_sense(&mut self, sense: AddedSense) -> usize {
-        if !self.senses.contains(&sense) {
-            self.senses.push(sense);
-        }
-        let before = self.senses.iter().take_while(|&&s| s != sense);
-        Sensation::ALL.len() + before.map(|s| s.columns()).sum::<usize>()
+        self.senses.add(sense)
     }
 
     /// `self` with `senses` added, in order.
@@ -175,14 +172,15 @@ impl KheperaEnv {
         let n = Sensation::ALL.len();
         observation[..n].copy_from_slice(&self.last.one_hot());
         let cell_mm = self.template.maze.cell_mm;
-        write_senses(&self.senses, self.last_mm, cell_mm, &mut observation[n..]);
+        let senses = self.senses.senses();
+        write_senses(senses, self.last_mm, cell_mm, &mut observation[n..]);
     }
 }
 
 impl Environment for KheperaEnv {
     fn observation_space(&self) -> Space {
         Space::Box {
-            dim: Sensation::ALL.len() + self.senses.iter().map(|s| s.columns()).sum::<usize>(),
+            dim: self.senses.observation_width(),
             low: 0.0,
             high: 1.0,
         }

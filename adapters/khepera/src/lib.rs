@@ -1,7 +1,8 @@
 //! The simulated Khepera robot in a maze (khepera.md): world (parry2d walls, lamps, robots),
 //! kinematics and collisions, IR sensors, behaviours, the teacher and the follower
 //! (imitation), perception and its training, the decision-level [`tth_rl::Environment`], SVG
-//! pictures, the paper's three phases in the simulator, and the loaders of its files
+//! pictures, the paper's three phases in the simulator (with a sense gained in mid-life:
+//! [`sensed`]), and the loaders of its files
 //! ([`input`]: trained senses, `tth paper` phase checkpoints).
 
 pub mod behaviour;
@@ -16,6 +17,7 @@ pub mod odometry_sense;
 pub mod paper;
 pub mod preset;
 pub mod run;
+pub mod sensed;
 pub mod senses;
 pub mod sensors;
 pub mod streams;

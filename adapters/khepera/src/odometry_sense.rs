@@ -5,6 +5,7 @@
 //! cell from any corridor's length leaves the encoders' slip over a few cells far inside it.
 
 use tth_maze::AddedSense;
+use tth_maze::sense::{LONG_CORRIDOR_CELLS, write_columns};
 
 /// Cells driven for `travelled_mm` of odometry in a maze of `cell_mm` cells, the nearest whole
 /// number.
@@ -15,11 +16,7 @@ pub fn corridor_cells(travelled_mm: f64, cell_mm: f64) -> usize {
 /// Writes `senses`' columns, in order, for a move of `travelled_mm` into `out`.
 pub fn write_senses(senses: &[AddedSense], travelled_mm: f64, cell_mm: f64, out: &mut [f64]) {
     let cells = corridor_cells(travelled_mm, cell_mm);
-    let mut at = 0;
-    for s in senses {
-        s.encode(cells, &mut out[at..at + s.columns()]);
-        at += s.columns();
-    }
+    write_columns(senses, cells, LONG_CORRIDOR_CELLS, out);
 }
 
 #[cfg(test)]

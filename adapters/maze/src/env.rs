@@ -13,7 +13,7 @@ use super::grid::{Heading, Maze, Pos};
 use super::plan::{plan, sensation_at, turned};
 use crate::added::AddedAction;
 use crate::rule::{TrialEnding, TrialRule};
-use crate::sense::AddedSense;
+use crate::sense::{AddedSense, SenseColumns};
 use crate::vocab::{Action, Sensation};
 use tth_rl::env::{EnvError, Environment, Episode, Odometry, Outcome, Space, check_start};
 
@@ -53,7 +53,7 @@ pub struct GridEnv {
     /// Behaviours gained in mid-life ([`GridEnv::add_action`]), action indices 4 on.
     added: Vec<AddedAction>,
     /// Sensations gained in mid-life ([`GridEnv::add_sense`]), observation columns 4 on.
-    senses: Vec<AddedSense>,
+    senses: SenseColumns,
     /// Cells driven by the move that ended at the current decision (0 at the start).
     last_cells: usize,
 }
@@ -79,7 +79,7 @@ impl GridEnv {
             ending: None,
             odo: (0.0, 0.0, 0),
             added: Vec::new(),
-            senses: Vec::new(),
+            senses: SenseColumns::default(),
             last_cells: 0,
         }
     }
@@ -89,11 +89,7 @@ impl GridEnv {
     /// columns, so a network that learned here keeps its meaning with inputs more. A sense
     /// already added keeps its columns.
     pub fn add_sense(&mut self, sense: AddedSense) -> usize {
-        if !self.senses.contains(&sense) {
-            self.senses.push(sense);
-        }
-        let before = self.senses.iter().take_while(|&&s| s != sense);
-        Sensation::ALL.len() + before.map(|s| s.columns()).sum::<usize>()
+        self.senses.add(sense)
     }
 
     /// `self` with `senses` added, in order.
@@ -106,11 +102,7 @@ impl GridEnv {
 
     /// The sensations added in mid-life, in column order.
     pub fn added_senses(&self) -> &[AddedSense] {
-        &self.senses
-    }
-
-    fn observation_width(&self) -> usize {
-        Sensation::ALL.len() + self.senses.iter().map(|s| s.columns()).sum::<usize>()
+        self.senses.senses()
     }
 
     /// Gives the robot a new behaviour in mid-life and returns its action index (after the
@@ -178,11 +170,7 @@ impl GridEnv {
     fn write_last(&self, observation: &mut [f64]) {
         let n = Sensation::ALL.len();
         observation[..n].copy_from_slice(&self.last.one_hot());
-        let mut at = n;
-        for s in &self.senses {
-            s.encode(self.last_cells, &mut observation[at..at + s.columns()]);
-            at += s.columns();
-        }
+        self.senses.write(self.last_cells, &mut observation[n..]);
     }
 
     /// Where `action` from `p` facing `h` leads: the next decision point and the cells
@@ -208,7 +196,7 @@ impl GridEnv {
 
 impl Environment for GridEnv {
     fn observation_space(&self) -> Space {
-        Space::unit_box(self.observation_width())
+        Space::unit_box(self.senses.observation_width())
     }
 
     fn action_space(&self) -> Space {

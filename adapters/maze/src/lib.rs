@@ -3,7 +3,8 @@
 //!
 //! - [`vocab`]: the paper's sensations and actions, in the order of the network's units;
 //!   [`added`]: behaviours the robot gains in mid-life, after those; [`sense`]: sensations it
-//!   gains, after the lamp's.
+//!   gains, after the lamp's; [`sensed_phases`]: the paper's phases with one joined where a
+//!   conflict is found, on the grid or in the simulator.
 //! - [`rule`]: how a trial in a maze ends (the paper's rule or `no-progress`) and the names of
 //!   its endings.
 //! - the grid ([`grid`]), the file format ([`parse`], errors with line and column) and its
@@ -27,6 +28,7 @@ pub mod parse;
 pub mod plan;
 pub mod rule;
 pub mod sense;
+pub mod sensed_phases;
 pub mod vocab;
 
 pub use added::AddedAction;

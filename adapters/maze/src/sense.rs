@@ -22,6 +22,7 @@
 
 use crate::grid::Maze;
 use crate::plan::plan;
+use crate::vocab::Sensation;
 use serde::{Deserialize, Serialize};
 use tth_rl::imitation::first_conflict;
 
@@ -81,6 +82,60 @@ impl AddedSense {
     }
 }
 
+/// The senses a world has gained, in the order they joined: where each one's columns sit in
+/// the observation (after the four sensations, each sense after the ones before it) and how
+/// wide the observation is. One place for it, so that the grid ([`GridEnv`]) and the
+/// simulator (`tth_khepera::env::KheperaEnv`) give a network the same columns.
+///
+/// [`GridEnv`]: crate::env::GridEnv
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct SenseColumns {
+    senses: Vec<AddedSense>,
+}
+
+impl SenseColumns {
+    /// Adds `sense` (once: a sense already there keeps its columns) and returns its first
+    /// observation column.
+    pub fn add(&mut self, sense: AddedSense) -> usize {
+        if !self.senses.contains(&sense) {
+            self.senses.push(sense);
+        }
+        let before = self.senses.iter().take_while(|&&s| s != sense);
+        Sensation::ALL.len() + before.map(|s| s.columns()).sum::<usize>()
+    }
+
+    /// The senses, in column order.
+    pub fn senses(&self) -> &[AddedSense] {
+        &self.senses
+    }
+
+    /// The observation's width: the four sensations and every sense's columns.
+    pub fn observation_width(&self) -> usize {
+        Sensation::ALL.len() + self.senses.iter().map(|s| s.columns()).sum::<usize>()
+    }
+
+    /// Writes every sense's columns, in order, for a move of `cells` cells into `out` (the
+    /// observation after its four sensations).
+    pub fn write(&self, cells: usize, out: &mut [f64]) {
+        self.write_with(cells, LONG_CORRIDOR_CELLS, out);
+    }
+
+    /// [`write`](Self::write) with another corridor threshold (for its selection).
+    pub fn write_with(&self, cells: usize, long_from: usize, out: &mut [f64]) {
+        write_columns(&self.senses, cells, long_from, out);
+    }
+}
+
+/// Writes `senses`' columns, in order, for a move of `cells` cells into `out`, `long_from`
+/// the corridor threshold.
+pub fn write_columns(senses: &[AddedSense], cells: usize, long_from: usize, out: &mut [f64]) {
+    let mut at = 0;
+    for s in senses {
+        s.encode_with(cells, long_from, &mut out[at..at + s.columns()]);
+        at += s.columns();
+    }
+}
+
 impl std::fmt::Display for AddedSense {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.name())
@@ -107,11 +162,7 @@ pub fn sensed_path(
                 last = e.pos;
                 let mut o = e.sensation.one_hot().to_vec();
                 o.resize(o.len() + width, 0.0);
-                let mut at = 4;
-                for s in senses {
-                    s.encode_with(cells, long_from, &mut o[at..at + s.columns()]);
-                    at += s.columns();
-                }
+                write_columns(senses, cells, long_from, &mut o[Sensation::ALL.len()..]);
                 (o, e.action.index())
             })
             .collect(),

@@ -1,93 +1,17 @@
 //! The paper's run on the maze grids with a sensation added in mid-life when a conflict is
-//! found: what `tth paper --env abstract --add-sense corridor_length` runs. After
-//! bootstrapping on the original maze, the original's and the changed maze's demonstrations
-//! are compared (`Demonstration::conflict_with`, the checker's rule); where they conflict (the
-//! same events up to a decision made otherwise), the sense joins the network as a new input
-//! ([`tth_rl::sensation`]) before adaptation, the original's learned greedy path is checked
-//! unchanged to the bit, and the lesson LTM keeps is that path as the robot now perceives it.
-//! Where they do not conflict, nothing is added and the run is the paper's.
+//! found: what `tth paper --env abstract --add-sense corridor_length` runs. The runner is
+//! the grid's and the simulator's one ([`tth_maze::sensed_phases`]); here its worlds are the
+//! grids and both demonstrations the grid planner's optimal paths.
 
 use super::paper::vocabulary;
 use super::task::PathTask;
-use serde::Serialize;
 use tth_maze::rule::TrialRule;
+use tth_maze::sensed_phases::{SensedStart, phases_with_sense};
 use tth_maze::{AddedSense, GridEnv, Maze, Timing};
-use tth_rl::env::Episode;
-use tth_rl::phases::{
-    PhasesConfig, PhasesOutcome, adaptation_phase, bootstrap_phase, imitation_phase,
-};
+use tth_rl::phases::PhasesConfig;
 use tth_rl::report::PaperReport;
-use tth_rl::rollout::greedy_rollout;
-use tth_rl::sensation::{add_input_columns, stored_path, unchanged_inputs};
-use tth_rl::{RlError, Rollout};
 
-/// The report of the sense's part (the `added_sense` object of `tth paper`'s JSON).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct AddedSenseReport {
-    /// The sense (`corridor_length`).
-    pub sense: String,
-    /// The first decision (1-based) at which the changed maze's demonstration parts from the
-    /// original's after the same events, if they conflict.
-    pub conflict_at: Option<usize>,
-    /// Whether the sense joined (only at a conflict).
-    pub added: bool,
-    /// Its first input column (0-based; the paper's four sensations are 0-3) and its columns.
-    pub first_column: Option<usize>,
-    pub columns: usize,
-    /// The learned greedy paths checked unchanged to the bit (the original's), and their
-    /// decisions.
-    pub paths_checked: usize,
-    pub decisions_checked: usize,
-    /// Whether one network that sees the events and the sense can solve both mazes (the
-    /// checker, `tth_maze::sense::solvable_with`).
-    pub solvable_with_sense: bool,
-    /// Whether both mazes are solved at the end (the changed one, then the original).
-    pub changed_solved: bool,
-    pub original_solved: bool,
-}
-
-/// The paper's run with the sense: what `tth paper --add-sense` prints
-/// ([`PaperWithSense::text`]) and writes ([`PaperWithSense::json`]).
-#[derive(Debug, Clone)]
-pub struct PaperWithSense {
-    pub outcome: PhasesOutcome,
-    /// The paper's report (the caller may name the preset in it).
-    pub report: PaperReport,
-    pub summary: AddedSenseReport,
-}
-
-#[derive(Debug, Serialize)]
-struct PaperWithSenseJson<'a> {
-    #[serde(flatten)]
-    paper: &'a PaperReport,
-    added_sense: &'a AddedSenseReport,
-}
-
-impl PaperWithSense {
-    /// The paper's tables, then the sense's section.
-    pub fn text(&self) -> String {
-        PaperReport::text(&self.outcome, &self.report) + &self.summary.text()
-    }
-
-    /// The report as `--json` writes it.
-    pub fn json(&self) -> serde_json::Result<String> {
-        serde_json::to_string_pretty(&PaperWithSenseJson {
-            paper: &self.report,
-            added_sense: &self.summary,
-        })
-    }
-}
-
-/// The original's greedy path before and after the sense joined `net`, checked the same to the
-/// bit: the path with the sense, or an error naming the first difference.
-fn checked_path(before: &Rollout, after: Rollout, sense: AddedSense) -> tth_rl::Result<Rollout> {
-    unchanged_inputs(before, &after).map_err(|why| {
-        RlError::NotConverged(format!(
-            "adding {sense} changed the original's learned greedy path: {why}"
-        ))
-    })?;
-    Ok(after)
-}
+pub use tth_maze::sensed_phases::{AddedSenseReport, PaperWithSense};
 
 /// The paper's three phases on `original` and `changed` under `rule`, with `sense` added
 /// before adaptation if their demonstrations conflict. `None` if a maze has no way to a goal.
@@ -105,53 +29,14 @@ pub fn run_paper_with_sense(
         return Ok(None);
     };
     let demo = task.demonstration();
-    let conflict = demo.conflict_with(&changed_task.demonstration());
-    let mut a = GridEnv::new(original.clone(), rule, timing);
-    let (mut net, imitation) = imitation_phase(&mut a, &demo, config)?;
-    imitation.require_converged()?;
-    net.set_growth(config.utilities_growth.clone())?;
-    let (mut net, bootstrap) = bootstrap_phase(net, &mut a, &demo, &config.bootstrap, seed)?;
-    let mut lesson = bootstrap.lesson(&demo);
-    let max_steps = config.continual.q.max_steps;
-    let senses: &[AddedSense] = if conflict.is_some() { &[sense] } else { &[] };
-    let mut summary = AddedSenseReport {
-        sense: sense.name().to_string(),
-        conflict_at: conflict.map(|k| k + 1),
-        added: conflict.is_some(),
-        first_column: None,
-        columns: sense.columns(),
-        paths_checked: 0,
-        decisions_checked: 0,
-        solvable_with_sense: tth_maze::sense::solvable_with(
-            &[original.clone(), changed.clone()],
-            &[sense],
-        ) == Ok(true),
-        changed_solved: false,
-        original_solved: false,
+    let start = SensedStart {
+        original: GridEnv::new(original.clone(), rule, timing),
+        changed: GridEnv::new(changed.clone(), rule, timing),
+        demo: &demo,
+        changed_demo: &changed_task.demonstration(),
+        mazes: (original, changed),
     };
-    if conflict.is_some() {
-        let before = greedy_rollout(&net, &mut a, Episode::default(), max_steps)?;
-        summary.first_column = Some(add_input_columns(&mut net, sense.columns()));
-        a = a.with_senses(senses);
-        let now = greedy_rollout(&net, &mut a, Episode::default(), max_steps)?;
-        let now = checked_path(&before, now, sense)?;
-        (summary.paths_checked, summary.decisions_checked) = (1, now.rows.len());
-        // The lesson was perceived without the sense: LTM keeps the same decisions as the
-        // robot now perceives them.
-        if lesson.is_some() && now.solved {
-            lesson = Some(stored_path(&now));
-        }
-    }
-    let mut b = GridEnv::new(changed.clone(), rule, timing).with_senses(senses);
-    let adaptation = adaptation_phase(net, &mut b, &mut [&mut a], lesson, config, seed)?;
-    summary.changed_solved = adaptation.rollout.solved;
-    summary.original_solved = adaptation.solves_earlier.first() == Some(&true);
-    let outcome = PhasesOutcome {
-        seed,
-        imitation,
-        bootstrap,
-        adaptation,
-    };
+    let (outcome, summary) = phases_with_sense(start, sense, config, seed).map_err(|(_, e)| e)?;
     let mut report = PaperReport::new(&outcome, &demo, "abstract", &vocabulary());
     report.trial_rule = Some(rule.name().to_string());
     Ok(Some(PaperWithSense {
@@ -159,30 +44,4 @@ pub fn run_paper_with_sense(
         report,
         summary,
     }))
-}
-
-impl AddedSenseReport {
-    /// The section `tth paper` prints after the paper's tables.
-    pub fn text(&self) -> String {
-        let yes = |b: bool| if b { "yes" } else { "NO" };
-        let Some(k) = self.conflict_at else {
-            return format!(
-                "\nMid-life: {} not added: the changed maze's demonstration does not conflict \
-                 with the original's (one network on the events can solve both)\n",
-                self.sense
-            );
-        };
-        format!(
-            "\nMid-life: the demonstrations conflict at decision {k}; {} added before adaptation \
-             (input {}, weights 0); {} learned greedy path ({} decisions) unchanged to the bit\n\
-             solvable with it (the checker): {}; changed solved: {}, original still solved: {}\n",
-            self.sense,
-            self.first_column.map_or(0, |c| c + 1),
-            self.paths_checked,
-            self.decisions_checked,
-            yes(self.solvable_with_sense),
-            yes(self.changed_solved),
-            yes(self.original_solved),
-        )
-    }
 }

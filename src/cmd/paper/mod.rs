@@ -80,6 +80,9 @@ fn publish(
 }
 
 fn khepera(request: &PaperRequest) -> Result<(), CliError> {
+    if let Some(sense) = request.add_sense {
+        return sensed::run_and_publish(request, sense);
+    }
     let started = Instant::now();
     let bar = Bar::new(
         "{spinner} phase {pos}/{len} [{bar:20}] {msg} ({elapsed})",

@@ -135,11 +135,12 @@ pub struct PaperArgs {
     /// started facing its dead end, which under the no-progress rule only turn_back solves].
     #[arg(long, value_name = "FILE", requires = "add_action")]
     then: Option<PathBuf>,
-    /// A sensation added in mid-life where a conflict is found (--env abstract, on the maze
-    /// grids): `corridor_length`, the corridor driven since the last decision, short or long.
-    /// If the changed maze's demonstration conflicts with the original's, it joins the network
-    /// as a new input before adaptation, the original's learned greedy path checked unchanged
-    /// to the bit.
+    /// A sensation added in mid-life where a conflict is found: `corridor_length`, the
+    /// corridor driven since the last decision, short or long (on the grids its cells; in the
+    /// simulator the wheel encoders' distance). If the changed maze's demonstration conflicts
+    /// with the original's, it joins the network as a new input before adaptation, the
+    /// original's learned greedy path checked unchanged to the bit. A simulated run with it
+    /// writes no checkpoints.
     #[arg(long, value_name = "SENSE", value_parser = parse_sense, conflicts_with_all = ["resume", "add_action"])]
     add_sense: Option<AddedSense>,
     /// The learner's trained senses (written by `tth perception`; default: the built-in ones,
@@ -199,12 +200,6 @@ impl PaperRequest {
         if request.add_action.is_some() && request.env == EnvKind::Khepera {
             return Err(CliError::BadInput(
                 "--add-action needs --env abstract: the simulator has no turn_back behaviour yet"
-                    .into(),
-            ));
-        }
-        if request.add_sense.is_some() && request.env == EnvKind::Khepera {
-            return Err(CliError::BadInput(
-                "--add-sense needs --env abstract: the simulator has no corridor_length sense yet"
                     .into(),
             ));
         }

@@ -1,25 +1,48 @@
-//! `tth paper --env abstract --add-sense`: the paper's three phases on the maze grids, with a
-//! sensation added before adaptation where the two mazes' demonstrations conflict
-//! (`tth_path::sensed`).
+//! `tth paper --add-sense`: the paper's three phases with a sensation added before adaptation
+//! where the two mazes' demonstrations conflict, on the maze grids (`--env abstract`,
+//! `tth_path::sensed`) or in the simulator (`--env khepera`, `tth_khepera::sensed`, read from
+//! the robot's odometry; not resumable, no checkpoints).
 
-use super::inputs::{paper_grids, phases_config};
+use super::inputs::{maze_text, paper_grids, phases_config};
 use super::render::{preset_header, rule_header};
-use super::request::PaperRequest;
+use super::request::{EnvKind, PaperRequest};
 use crate::cmd::CliError;
 use crate::out_dir::lock_dir;
+use tth::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_senses};
+use tth_core::DirLock;
+use tth_khepera::env::EnvConfig;
 use tth_khepera::paper::KheperaSetup;
 use tth_khepera::run::grid_timing;
 use tth_maze::AddedSense;
+use tth_path::sensed::PaperWithSense;
 
-/// Runs the paper on the grids with `sense` added at a conflict, and prints and writes it.
+/// Runs the paper with `sense` added at a conflict, and prints and writes it.
 pub fn run_and_publish(request: &PaperRequest, sense: AddedSense) -> Result<(), CliError> {
-    let limits = &request.limits;
-    let config = phases_config(request.preset, limits)?;
+    let (mut run, lock) = match request.env {
+        EnvKind::Abstract => on_grids(request, sense)?,
+        EnvKind::Khepera => simulated(request, sense)?,
+    };
+    run.report.preset = Some(request.preset.name().to_string());
+    let text = rule_header(request.rule) + &preset_header(request.preset) + &run.text();
+    let json = run
+        .json()
+        .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;
+    super::publish(request, &run.report, &text, &json)?;
+    // The output directory is held from before the run until its files are written.
+    drop(lock);
+    Ok(())
+}
+
+/// The run and the output directory, held once the inputs are read and before the run.
+type Held = (PaperWithSense, Option<DirLock>);
+
+fn on_grids(request: &PaperRequest, sense: AddedSense) -> Result<Held, CliError> {
+    let config = phases_config(request.preset, &request.limits)?;
     let (original, changed) = paper_grids(request)?;
     let lock = request.out.as_deref().map(lock_dir).transpose()?;
     let timing = grid_timing(&KheperaSetup::default().sim, original.cell_mm);
     let seed = request.seed.unwrap_or(super::DEFAULT_SEED);
-    let mut run = tth_path::sensed::run_paper_with_sense(
+    let run = tth_path::sensed::run_paper_with_sense(
         &original,
         &changed,
         sense,
@@ -29,12 +52,37 @@ pub fn run_and_publish(request: &PaperRequest, sense: AddedSense) -> Result<(), 
     )
     .map_err(|e| CliError::Failure(format!("the run failed: {e}")))?
     .ok_or_else(|| CliError::BadInput("a maze has no way from the start to a goal".into()))?;
-    run.report.preset = Some(request.preset.name().to_string());
-    let text = rule_header(request.rule) + &preset_header(request.preset) + &run.text();
-    let json = run
-        .json()
-        .map_err(|e| CliError::Failure(format!("cannot encode the report: {e}")))?;
-    super::publish(request, &run.report, &text, &json)?;
-    drop(lock);
-    Ok(())
+    Ok((run, lock))
+}
+
+fn simulated(request: &PaperRequest, sense: AddedSense) -> Result<Held, CliError> {
+    let limits = &request.limits;
+    let config = phases_config(request.preset, limits)?;
+    let maze = maze_text(
+        request.maze.as_deref(),
+        "mazes/fig1.maze",
+        FIG1_MAZE,
+        limits,
+    )?;
+    let changed = request.changed.as_deref();
+    let changed = maze_text(changed, "mazes/fig5.maze", FIG5_MAZE, limits)?;
+    let saved = load_senses(request.perception.as_deref(), limits)?;
+    let lock = request.out.as_deref().map(lock_dir).transpose()?;
+    let setup = KheperaSetup {
+        env: EnvConfig::for_rule(request.rule),
+        ..KheperaSetup::default()
+    };
+    let seed = request.seed.unwrap_or(super::DEFAULT_SEED);
+    let names = tth_path::paper::vocabulary();
+    let mazes = (&maze, &changed);
+    let run = tth_khepera::sensed::run_paper_with_sense(
+        mazes,
+        &setup,
+        &config,
+        (saved, sense),
+        &names,
+        seed,
+    )
+    .map_err(cli_error)?;
+    Ok((run, lock))
 }
