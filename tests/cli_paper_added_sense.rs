@@ -1,14 +1,15 @@
-//! `tth paper --env abstract --add-sense corridor_length` end to end: on an aliased pair of
-//! generated mazes (corners, 6 events, family seed 24, the start moved: the same events up to
-//! the second decision, turned otherwise) the sense joins before adaptation, the original's
+//! `tth paper --add-sense corridor_length` end to end, on the grids (`--env abstract`) and in
+//! the simulator (`--env khepera`, the sense read from the wheel odometry): on an aliased pair
+//! of generated mazes (corners, 6 events, family seed 24, the start moved: the same events up
+//! to the second decision, turned otherwise) the sense joins before adaptation, the original's
 //! learned greedy path checked unchanged to the bit, and both mazes are solved at the end,
 //! where without it the paper's preset loses the original; on the paper's Fig. 1 and Fig. 5,
-//! which do not conflict, nothing is added; the JSON's `added_sense` object; the errors for bad
-//! values.
+//! which do not conflict, nothing is added (in the simulator the run is the paper's, report
+//! for report); the JSON's `added_sense` object; the errors for bad values.
 
 mod common;
 
-use common::{abstract_paper, refused, scratch, tth};
+use common::{abstract_paper, refused, scratch, succeeded, tth};
 
 /// The aliased pair, written by `tth maze generate` into a scratch directory.
 fn aliased_pair() -> (String, String) {
@@ -100,8 +101,25 @@ fn bad_values_and_combinations_are_refused() {
         err.contains("no sense `odometry`; the senses are corridor_length"),
         "{err}"
     );
-    let out = tth(&["paper", "--add-sense", "corridor_length"]);
-    refused(&out, "--add-sense needs --env abstract", "simulator");
+    // The simulator (the default --env) takes the same values and refuses the same.
+    let out = tth(&["paper", "--add-sense", "odometry"]);
+    assert_eq!(out.status.code(), Some(2));
+    let sim = [
+        "paper",
+        "--env",
+        "khepera",
+        "--add-sense",
+        "corridor_length",
+    ];
+    let out = tth(&[&sim[..], &["--add-action", "turn-back"]].concat());
+    assert_eq!(out.status.code(), Some(2));
+    let resume = scratch("added-sense-resume");
+    let out = tth(&[&sim[..], &["--resume", resume.to_str().unwrap()]].concat());
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "a sensed run writes no checkpoints"
+    );
     let both = [
         "paper",
         "--env",
@@ -120,4 +138,77 @@ fn bad_values_and_combinations_are_refused() {
     .unwrap();
     let out = tth(&[&both[..], &["--maze", task.to_str().unwrap()]].concat());
     refused(&out, "", "--maze is a task file");
+}
+
+/// `tth paper --env khepera ARGS --json FILE` in a fresh scratch directory `name`: its
+/// standard output and its JSON report.
+fn simulated_paper(name: &str, args: &[&str]) -> (String, serde_json::Value) {
+    let json = scratch(name).join("report.json");
+    let all = [
+        &["paper", "--env", "khepera"][..],
+        args,
+        &["--json", json.to_str().unwrap()],
+    ];
+    let out = tth(&all.concat());
+    succeeded(&out);
+    let text = String::from_utf8(out.stdout).unwrap();
+    let report = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    (text, report)
+}
+
+/// In the simulator, the same pair: the sense joins at the second decision, the original's
+/// path driven in the simulator is unchanged to the bit, and both mazes are kept, the changed
+/// one learned in 7 trials (the paper's preset) and 1 (robust) as on the grids
+/// (docs/continual.md); without the sense the paper's preset loses the original.
+#[test]
+fn in_the_simulator_the_sense_joins_at_the_conflict_and_both_mazes_are_kept() {
+    let (a, b) = aliased_pair();
+    for (preset, trials) in [("paper", 7), ("robust", 1)] {
+        let args = ["--maze", &a, "--changed", &b, "--preset", preset];
+        let (text, report) = simulated_paper(
+            &format!("sim-added-sense-{preset}"),
+            &[&args[..], &["--add-sense", "corridor_length"]].concat(),
+        );
+        assert!(
+            text.contains(
+                "the demonstrations conflict at decision 2; corridor_length added before \
+                 adaptation (input 5, weights 0); 1 learned greedy path (6 decisions) \
+                 unchanged to the bit"
+            ),
+            "{preset}: {text}"
+        );
+        assert_eq!(report["env"], "khepera");
+        let added = &report["added_sense"];
+        assert_eq!(added["first_column"], 4);
+        assert_eq!(added["solvable_with_sense"], true);
+        assert_eq!(added["changed_solved"], true, "{preset}");
+        assert_eq!(added["original_solved"], true, "{preset}");
+        assert_eq!(report["adaptation"]["trials"], trials, "{preset}");
+    }
+    let (_, report) = simulated_paper("sim-no-sense", &["--maze", &a, "--changed", &b]);
+    assert_eq!(report["adaptation"]["solved"], true);
+    assert_eq!(report["adaptation"]["solves_original"], false);
+    assert!(report.get("added_sense").is_none());
+}
+
+/// On Fig. 1 and Fig. 5 in the simulator nothing is added and every part of the report the
+/// two share is the paper's run's (`tth paper` without the flag).
+#[test]
+fn in_the_simulator_on_the_papers_mazes_nothing_is_added_and_the_run_is_the_papers() {
+    let (text, mut sensed) =
+        simulated_paper("sim-added-sense-fig", &["--add-sense", "corridor_length"]);
+    assert!(text.contains("corridor_length not added"), "{text}");
+    let added = sensed
+        .as_object_mut()
+        .unwrap()
+        .remove("added_sense")
+        .unwrap();
+    assert_eq!(
+        (added["added"].clone(), added["paths_checked"].clone()),
+        (false.into(), 0.into())
+    );
+    let (_, paper) = simulated_paper("sim-paper-fig", &[]);
+    for (key, value) in sensed.as_object().unwrap() {
+        assert_eq!(Some(value), paper.get(key), "{key}");
+    }
 }

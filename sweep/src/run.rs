@@ -74,7 +74,8 @@ struct Task {
     env: Box<dyn Environment>,
 }
 
-/// The run's tasks, with `added` behaviours and `senses` gained in mid-life (on the grids).
+/// The run's tasks, with `added` behaviours (on the grids) and `senses` gained in mid-life
+/// (on the grids and in the simulator, read there from the robot's odometry).
 fn tasks(
     spec: &RunSpec,
     ctx: &Context,
@@ -98,12 +99,12 @@ fn tasks(
                     Box::new(env.with_senses(senses))
                 }
                 (EnvKind::Khepera, rule) => {
-                    let senses = ctx.senses(e.perception_seed.unwrap_or(1));
+                    let trained = ctx.senses(e.perception_seed.unwrap_or(1));
                     let setup = KheperaSetup {
                         env: EnvConfig::for_rule(rule),
                         ..ctx.setup.clone()
                     };
-                    Box::new(environment(&maze, &setup, &senses.0))
+                    Box::new(environment(&maze, &setup, &trained.0).with_senses(senses))
                 }
             };
             Ok(Task { maze, env })

@@ -2,8 +2,9 @@
 //! `plans/switch_back_sense.toml`): before a task whose demonstration conflicts with an
 //! earlier task's, the sense joins the learner's networks, every earlier greedy path checked
 //! unchanged to the bit (a change would be the run's error); a pair the sense makes solvable
-//! is then learned and both kept by the robust continual learner; the plan's mistakes are
-//! refused with their place.
+//! is then learned and both kept by the robust continual learner, on the grids and in the
+//! simulator (the sense read from the robot's odometry); the plan's mistakes are refused with
+//! their place.
 
 use std::path::Path;
 use tth_input::Limits;
@@ -78,19 +79,44 @@ fn refusal(text: &str) -> String {
     .to_string()
 }
 
+/// A simulated plan with the sense, one aliased pair (corners, 6 events, family seed 24, the
+/// start moved), the robust learner: the sense joins before the changed maze, read from the
+/// robot's odometry; the original's greedy path in the simulator is checked unchanged to the
+/// bit (a change would be the run's error) and both mazes are kept. A sense the plan does not
+/// know is refused with its place, in the simulator as on the grids.
 #[test]
-fn add_sense_in_the_simulator_is_refused_with_its_place() {
+fn add_sense_in_the_simulator_joins_at_the_conflict_and_both_tasks_are_kept() {
     let text = "env = \"khepera\"\nseeds = [1]\nadd_sense = \"corridor_length\"\n\
-                [[files]]\ntasks = [\"../mazes/fig1.maze\", \"../mazes/fig5.maze\"]\n\
-                [[learners]]\nname = \"continual\"\n";
-    let err = refusal(text);
-    assert!(err.starts_with("p.toml:3:"), "{err}");
-    assert!(err.contains("add_sense needs env = \"abstract\""), "{err}");
-    let text = text
-        .replace("khepera", "abstract")
-        .replace("corridor_length", "smell");
-    let err = refusal(&text);
-    assert!(err.starts_with("p.toml:3:"), "{err}");
+                [[generated]]\nkinds = [\"corners\"]\nevents = [6]\nseeds = [24]\n\
+                changes = [\"start\"]\n[[learners]]\nname = \"continual-robust\"\n";
+    let folder = Path::new(&plans()).to_path_buf();
+    let plan = parse_plan(
+        "p.toml",
+        text.as_bytes(),
+        &folder,
+        "p",
+        &Limits::DEFAULT,
+        &|_, _| {},
+    )
+    .unwrap();
+    let runs = expand(&plan);
+    assert_eq!(runs.len(), 1);
+    let r = run(&runs[0], "test", &Context::default());
+    assert_eq!(r.error, None);
+    assert!(r.aliasing.as_ref().is_some_and(|a| !a.solvable));
+    let added = r
+        .added_sense
+        .as_ref()
+        .expect("the sense joins at the conflict");
+    assert_eq!((added.before, added.conflict_with), (1, 0));
+    assert_eq!((added.first_column, added.columns), (4, 1));
+    assert_eq!((added.paths_checked, added.decisions_checked), (1, 6));
+    assert!(added.solvable_with_sense);
+    assert_eq!(r.solved[1], [true, true], "both kept");
+    for sense in ["\"smell\"", "1"] {
+        let err = refusal(&text.replace("\"corridor_length\"", sense));
+        assert!(err.starts_with("p.toml:3:"), "{err}");
+    }
 }
 
 /// The paper's run (Fig. 1, then Fig. 5, the paper's rule), then corridor_length added: both
@@ -99,11 +125,9 @@ fn add_sense_in_the_simulator_is_refused_with_its_place() {
 /// where.
 #[test]
 fn the_sense_keeps_the_papers_paths_to_the_bit_and_a_perturbed_addition_is_caught() {
-    use tth_core::{InputId, Link, NodeId};
     use tth_maze::{GridEnv, Timing, TrialRule, parse_maze};
     use tth_path::paper::run_paper_on_grid;
-    use tth_rl::sensation::{add_input_columns, add_sense_phase, unchanged_inputs};
-    use tth_rl::{Episode, Learner, PhasesConfig, greedy_rollout};
+    use tth_rl::PhasesConfig;
     let timing = Timing {
         steps_per_cell: 30.0,
         steps_per_turn: 10.0,
@@ -112,57 +136,126 @@ fn the_sense_keeps_the_papers_paths_to_the_bit_and_a_perturbed_addition_is_caugh
     let maze = |t: &str| parse_maze(t).unwrap();
     let fig1 = maze(include_str!("../../mazes/fig1.maze"));
     let fig5 = maze(include_str!("../../mazes/fig5.maze"));
-    let sense = [AddedSense::CorridorLength];
     for config in [PhasesConfig::paper(), PhasesConfig::robust()] {
-        let max_steps = config.continual.q.max_steps;
         for seed in 1..=3u64 {
             let (outcome, _) = run_paper_on_grid(&fig1, &fig5, rule, timing, &config, seed)
                 .unwrap()
                 .unwrap();
-            let mut learner = outcome.adaptation.learner;
-            let mut envs = [&fig1, &fig5].map(|m| GridEnv::new(m.clone(), rule, timing));
-            let before: Vec<_> = envs
-                .iter_mut()
-                .map(|e| learner.greedy(e, Episode::default(), max_steps).unwrap())
-                .collect();
-            let ltm = learner.ltm().clone();
-            let [mut a, mut b] = envs.map(|e| e.with_senses(&sense));
-            let out = add_sense_phase(&mut learner, 1, &before, &mut [&mut a, &mut b], max_steps)
-                .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
-            let decisions: usize = before.iter().map(|r| r.rows.len()).sum();
-            assert_eq!((out.first_column, out.columns), (4, 1));
-            assert_eq!((out.paths_checked, out.decisions_checked), (2, decisions));
-            assert_eq!((learner.ltm().inputs(), learner.stm().inputs()), (5, 5));
-            let solved = before.iter().filter(|r| r.solved).count();
-            assert_eq!(out.paths_kept, solved.min(config.continual.successes_kept));
-            // One weight from the new column off zero: the first decision after a long
-            // corridor changes its utilities.
-            let mut off = ltm;
-            add_input_columns(&mut off, 1);
-            let link = Link {
-                to: NodeId(0),
-                from: InputId(4),
-            };
-            off.set_weight(link, 1e-9).unwrap();
-            let mut caught = 0;
-            for (old, env) in before.iter().zip([&mut a, &mut b]) {
-                let after = greedy_rollout(&off, env, Episode::default(), max_steps).unwrap();
-                let Some(t) = after.rows.iter().position(|r| r.input[4] == 1.0) else {
-                    unchanged_inputs(old, &after).unwrap();
-                    continue;
-                };
-                let why = unchanged_inputs(old, &after).unwrap_err();
-                assert_eq!(
-                    why,
-                    format!("t={}: the utilities changed", t + 1),
-                    "seed {seed}"
-                );
-                caught += 1;
-            }
-            assert!(
-                caught >= 1,
-                "seed {seed}: a learned path meets a long corridor"
+            let envs = [&fig1, &fig5].map(|m| GridEnv::new(m.clone(), rule, timing));
+            let sense = [AddedSense::CorridorLength];
+            let learner = outcome.adaptation.learner;
+            paths_kept_and_a_perturbed_addition_caught(
+                learner,
+                envs,
+                |e| e.with_senses(&sense),
+                &config,
+                seed,
             );
         }
     }
+}
+
+/// The same in the simulator: the paper's simulated run (Fig. 1, then Fig. 5, the built-in
+/// senses, the default rule), then corridor_length added, read from the robot's odometry: both
+/// learned paths, driven in the simulator, keep their decisions and utilities to the bit, and
+/// one weight off zero on the new column is caught at the first decision after a long
+/// corridor.
+#[test]
+fn in_the_simulator_the_sense_keeps_the_papers_paths_to_the_bit_and_a_perturbed_addition_is_caught()
+{
+    use tth_khepera::paper::{KheperaSetup, MazeText, PaperRun};
+    use tth_khepera::senses::SavedSenses;
+    use tth_rl::PhasesConfig;
+    let text = include_str!("../../data/perception/ksim-seed1.json");
+    let saved = SavedSenses::from_json(text).unwrap();
+    let setup = KheperaSetup::default();
+    let maze = |name: &str| {
+        let text = std::fs::read_to_string(format!("{}/../mazes/{name}.maze", plans())).unwrap();
+        MazeText::new(name, text)
+    };
+    for config in [PhasesConfig::paper(), PhasesConfig::robust()] {
+        for seed in 1..=3u64 {
+            let mazes = (maze("fig1"), maze("fig5"));
+            let run = PaperRun::with_senses(
+                mazes.0,
+                mazes.1,
+                &setup,
+                config.clone(),
+                saved.clone(),
+                seed,
+            )
+            .and_then(|r| r.finish(&setup))
+            .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+            let worlds = run.worlds(&setup).unwrap();
+            let learner = run.run.adaptation.unwrap().learner;
+            let sense = [AddedSense::CorridorLength];
+            let envs = [worlds.original, worlds.changed];
+            paths_kept_and_a_perturbed_addition_caught(
+                learner,
+                envs,
+                |e| e.with_senses(&sense),
+                &config,
+                seed,
+            );
+        }
+    }
+}
+
+/// Adds corridor_length to `learner` after its paper run (`add_sense_phase`, the worlds
+/// `envs` without the sense, `sensed` gives them it): both paths checked to the bit and kept;
+/// then one weight of 1e-9 from the new column into LTM's first unit changes the utilities at
+/// the first decision after a long corridor, which some learned path meets.
+fn paths_kept_and_a_perturbed_addition_caught<E: tth_rl::Environment + 'static>(
+    mut learner: tth_rl::ContinualLearner,
+    mut envs: [E; 2],
+    sensed: impl Fn(E) -> E,
+    config: &tth_rl::PhasesConfig,
+    seed: u64,
+) {
+    use tth_core::{InputId, Link, NodeId};
+    use tth_rl::sensation::{add_input_columns, add_sense_phase, unchanged_inputs};
+    use tth_rl::{Episode, Learner, greedy_rollout};
+    let max_steps = config.continual.q.max_steps;
+    let before: Vec<_> = envs
+        .iter_mut()
+        .map(|e| learner.greedy(e, Episode::default(), max_steps).unwrap())
+        .collect();
+    let ltm = learner.ltm().clone();
+    let [mut a, mut b] = envs.map(sensed);
+    let out = add_sense_phase(&mut learner, 1, &before, &mut [&mut a, &mut b], max_steps)
+        .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+    let decisions: usize = before.iter().map(|r| r.rows.len()).sum();
+    assert_eq!((out.first_column, out.columns), (4, 1));
+    assert_eq!((out.paths_checked, out.decisions_checked), (2, decisions));
+    assert_eq!((learner.ltm().inputs(), learner.stm().inputs()), (5, 5));
+    let solved = before.iter().filter(|r| r.solved).count();
+    assert_eq!(out.paths_kept, solved.min(config.continual.successes_kept));
+    // One weight from the new column off zero: the first decision after a long corridor
+    // changes its utilities.
+    let mut off = ltm;
+    add_input_columns(&mut off, 1);
+    let link = Link {
+        to: NodeId(0),
+        from: InputId(4),
+    };
+    off.set_weight(link, 1e-9).unwrap();
+    let mut caught = 0;
+    for (old, env) in before.iter().zip([&mut a, &mut b]) {
+        let after = greedy_rollout(&off, env, Episode::default(), max_steps).unwrap();
+        let Some(t) = after.rows.iter().position(|r| r.input[4] == 1.0) else {
+            unchanged_inputs(old, &after).unwrap();
+            continue;
+        };
+        let why = unchanged_inputs(old, &after).unwrap_err();
+        assert_eq!(
+            why,
+            format!("t={}: the utilities changed", t + 1),
+            "seed {seed}"
+        );
+        caught += 1;
+    }
+    assert!(
+        caught >= 1,
+        "seed {seed}: a learned path meets a long corridor"
+    );
 }

@@ -150,8 +150,8 @@ fn check_generated_size(raw: &PlanFile, placer: &Placer) -> Result<(), PlanError
 }
 
 /// The task sequences of the plan's `[[files]]` and `[[generated]]` tables (at least one),
-/// `progress` hearing of the generated families; the abstract-only senses and actions
-/// refused for the simulator first.
+/// `progress` hearing of the generated families; the abstract-only action refused for the
+/// simulator.
 fn sequences(
     raw: &PlanFile,
     folder: &Path,
@@ -160,12 +160,6 @@ fn sequences(
     progress: &dyn Fn(usize, usize),
 ) -> Result<Vec<TaskSequence>, PlanError> {
     let folder = folder.to_path_buf();
-    if let (Some(EnvKind::Khepera), Some(add)) = (raw.env, &raw.add_sense) {
-        return Err(placer.at(
-            add.span(),
-            "add_sense needs env = \"abstract\": the simulator has no corridor_length sense",
-        ));
-    }
     let mut sequences = Vec::new();
     for entry in &raw.files {
         if let (Some(EnvKind::Khepera), Some(add)) = (raw.env, &entry.get_ref().add_action) {

@@ -31,7 +31,8 @@ pub struct Plan {
     /// How trials end (`trial_rule = "paper"` or `"no-progress"`; the library's default).
     pub trial_rule: TrialRule,
     /// A sensation every run gains in mid-life, before the first task whose demonstration
-    /// conflicts with an earlier task's (`add_sense = "corridor_length"`; the grids only).
+    /// conflicts with an earlier task's (`add_sense = "corridor_length"`; in the simulator
+    /// read from the robot's odometry).
     pub add_sense: Option<AddedSense>,
     pub sequences: Vec<TaskSequence>,
     pub learners: Vec<LearnerSpec>,
