@@ -11,9 +11,10 @@ mod common;
 
 use common::{abstract_paper, refused, scratch, succeeded, tth};
 
-/// The aliased pair, written by `tth maze generate` into a scratch directory.
-fn aliased_pair() -> (String, String) {
-    let dir = scratch("added-sense-mazes");
+/// The aliased pair, written by `tth maze generate` into the scratch directory `name` (one
+/// per test: tests run at once).
+fn aliased_pair(name: &str) -> (String, String) {
+    let dir = scratch(name);
     let (a, b) = (dir.join("c6.maze"), dir.join("c6-start.maze"));
     let make = [
         "maze", "generate", "--kind", "corners", "--events", "6", "--seed", "24",
@@ -31,7 +32,7 @@ fn aliased_pair() -> (String, String) {
 
 #[test]
 fn the_sense_joins_at_the_conflict_and_both_mazes_are_kept() {
-    let (a, b) = aliased_pair();
+    let (a, b) = aliased_pair("added-sense-mazes");
     for preset in ["paper", "robust"] {
         let args = ["--maze", &a, "--changed", &b, "--preset", preset];
         let (text, report) = abstract_paper(
@@ -162,7 +163,7 @@ fn simulated_paper(name: &str, args: &[&str]) -> (String, serde_json::Value) {
 /// (docs/continual.md); without the sense the paper's preset loses the original.
 #[test]
 fn in_the_simulator_the_sense_joins_at_the_conflict_and_both_mazes_are_kept() {
-    let (a, b) = aliased_pair();
+    let (a, b) = aliased_pair("sim-added-sense-mazes");
     for (preset, trials) in [("paper", 7), ("robust", 1)] {
         let args = ["--maze", &a, "--changed", &b, "--preset", preset];
         let (text, report) = simulated_paper(
