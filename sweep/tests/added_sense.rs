@@ -64,6 +64,35 @@ fn the_sense_joins_at_the_conflict_keeps_the_original_path_and_both_tasks_are_le
     assert_eq!(kept, parted, "both kept on {kept} of {parted}");
 }
 
+/// The simulated plan's start changes, as the grid's above: the sense joins on every aliased
+/// pair (the demonstrations the learner perceived conflict where the grids' do), and every
+/// pair it makes solvable is learned and both kept (docs/continual.md: 18 of the 19 over all
+/// changes, the one not kept a wall change).
+#[test]
+fn in_the_simulator_the_start_changes_the_sense_parts_are_all_kept() {
+    let path = format!("{}/switch_back_sense_khepera.toml", plans());
+    let plan = load_plan(Path::new(&path), &Limits::DEFAULT).unwrap();
+    let ctx = Context::default();
+    let (mut joined, mut parted, mut kept) = (0, 0, 0);
+    for spec in expand(&plan)
+        .iter()
+        .filter(|s| s.entry.source.sequence == "start")
+    {
+        let r = run(spec, "test", &ctx);
+        assert_eq!(r.error, None, "{}", spec.id);
+        let aliased = r.aliasing.as_ref().is_some_and(|a| !a.solvable);
+        assert_eq!(r.added_sense.is_some(), aliased, "{}", spec.id);
+        if let Some(added) = &r.added_sense {
+            joined += 1;
+            if added.solvable_with_sense {
+                parted += 1;
+                kept += usize::from(r.solved[1] == [true, true]);
+            }
+        }
+    }
+    assert_eq!((joined, parted, kept), (28, 13, 13));
+}
+
 /// The error of a plan `p.toml` in the shipped plans' folder that must be refused.
 fn refusal(text: &str) -> String {
     let folder = Path::new(&plans()).to_path_buf();
@@ -113,9 +142,14 @@ fn add_sense_in_the_simulator_joins_at_the_conflict_and_both_tasks_are_kept() {
     assert_eq!((added.paths_checked, added.decisions_checked), (1, 6));
     assert!(added.solvable_with_sense);
     assert_eq!(r.solved[1], [true, true], "both kept");
-    for sense in ["\"smell\"", "1"] {
+    for (env, sense) in [
+        ("khepera", "\"smell\""),
+        ("khepera", "1"),
+        ("abstract", "\"smell\""),
+    ] {
+        let text = text.replace("khepera", env);
         let err = refusal(&text.replace("\"corridor_length\"", sense));
-        assert!(err.starts_with("p.toml:3:"), "{err}");
+        assert!(err.starts_with("p.toml:3:"), "{env} {sense}: {err}");
     }
 }
 
@@ -125,9 +159,11 @@ fn add_sense_in_the_simulator_joins_at_the_conflict_and_both_tasks_are_kept() {
 /// where.
 #[test]
 fn the_sense_keeps_the_papers_paths_to_the_bit_and_a_perturbed_addition_is_caught() {
+    use tth_core::{InputId, Link, NodeId};
     use tth_maze::{GridEnv, Timing, TrialRule, parse_maze};
     use tth_path::paper::run_paper_on_grid;
-    use tth_rl::PhasesConfig;
+    use tth_rl::sensation::{add_input_columns, add_sense_phase, unchanged_inputs};
+    use tth_rl::{Episode, Learner, PhasesConfig, greedy_rollout};
     let timing = Timing {
         steps_per_cell: 30.0,
         steps_per_turn: 10.0,
@@ -136,30 +172,66 @@ fn the_sense_keeps_the_papers_paths_to_the_bit_and_a_perturbed_addition_is_caugh
     let maze = |t: &str| parse_maze(t).unwrap();
     let fig1 = maze(include_str!("../../mazes/fig1.maze"));
     let fig5 = maze(include_str!("../../mazes/fig5.maze"));
+    let sense = [AddedSense::CorridorLength];
     for config in [PhasesConfig::paper(), PhasesConfig::robust()] {
+        let max_steps = config.continual.q.max_steps;
         for seed in 1..=3u64 {
             let (outcome, _) = run_paper_on_grid(&fig1, &fig5, rule, timing, &config, seed)
                 .unwrap()
                 .unwrap();
-            let envs = [&fig1, &fig5].map(|m| GridEnv::new(m.clone(), rule, timing));
-            let sense = [AddedSense::CorridorLength];
-            let learner = outcome.adaptation.learner;
-            paths_kept_and_a_perturbed_addition_caught(
-                learner,
-                envs,
-                |e| e.with_senses(&sense),
-                &config,
-                seed,
+            let mut learner = outcome.adaptation.learner;
+            let mut envs = [&fig1, &fig5].map(|m| GridEnv::new(m.clone(), rule, timing));
+            let before: Vec<_> = envs
+                .iter_mut()
+                .map(|e| learner.greedy(e, Episode::default(), max_steps).unwrap())
+                .collect();
+            let ltm = learner.ltm().clone();
+            let [mut a, mut b] = envs.map(|e| e.with_senses(&sense));
+            let out = add_sense_phase(&mut learner, 1, &before, &mut [&mut a, &mut b], max_steps)
+                .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+            let decisions: usize = before.iter().map(|r| r.rows.len()).sum();
+            assert_eq!((out.first_column, out.columns), (4, 1));
+            assert_eq!((out.paths_checked, out.decisions_checked), (2, decisions));
+            assert_eq!((learner.ltm().inputs(), learner.stm().inputs()), (5, 5));
+            let solved = before.iter().filter(|r| r.solved).count();
+            assert_eq!(out.paths_kept, solved.min(config.continual.successes_kept));
+            // One weight from the new column off zero: the first decision after a long
+            // corridor changes its utilities.
+            let mut off = ltm;
+            add_input_columns(&mut off, 1);
+            let link = Link {
+                to: NodeId(0),
+                from: InputId(4),
+            };
+            off.set_weight(link, 1e-9).unwrap();
+            let mut caught = 0;
+            for (old, env) in before.iter().zip([&mut a, &mut b]) {
+                let after = greedy_rollout(&off, env, Episode::default(), max_steps).unwrap();
+                let Some(t) = after.rows.iter().position(|r| r.input[4] == 1.0) else {
+                    unchanged_inputs(old, &after).unwrap();
+                    continue;
+                };
+                let why = unchanged_inputs(old, &after).unwrap_err();
+                assert_eq!(
+                    why,
+                    format!("t={}: the utilities changed", t + 1),
+                    "seed {seed}"
+                );
+                caught += 1;
+            }
+            assert!(
+                caught >= 1,
+                "seed {seed}: a learned path meets a long corridor"
             );
         }
     }
 }
 
-/// The same in the simulator: the paper's simulated run (Fig. 1, then Fig. 5, the built-in
-/// senses, the default rule), then corridor_length added, read from the robot's odometry: both
-/// learned paths, driven in the simulator, keep their decisions and utilities to the bit, and
-/// one weight off zero on the new column is caught at the first decision after a long
-/// corridor.
+/// The check above in the simulator: the paper's simulated run (Fig. 1, then Fig. 5, the
+/// built-in senses, the default rule), then corridor_length added, read from the robot's
+/// odometry: both learned paths, driven in the simulator, keep their decisions and utilities
+/// to the bit, and one weight off zero on the new column is caught at the first decision after
+/// a long corridor.
 #[test]
 fn in_the_simulator_the_sense_keeps_the_papers_paths_to_the_bit_and_a_perturbed_addition_is_caught()
 {
