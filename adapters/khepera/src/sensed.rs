@@ -16,7 +16,7 @@ use tth_maze::fewest::demonstration;
 use tth_maze::path_events;
 use tth_maze::sensed_phases::{GainsSense, PaperWithSense, SensedStart, phases_with_sense};
 use tth_rl::phases::PhasesConfig;
-use tth_rl::report::{PaperReport, Vocabulary};
+use tth_rl::report::{PaperFewest, PaperReport, Vocabulary};
 
 impl GainsSense for KheperaEnv {
     fn gain_sense(&mut self, sense: AddedSense) -> usize {
@@ -41,11 +41,12 @@ pub fn run_paper_with_sense(
     ))?;
     let taught = follow_teacher(&grid, setup, senses.senses, senses.report, seed)?;
     let demo = taught.demonstration();
+    let changed_demo = demonstration(&planned);
     let start = SensedStart {
         original: environment(&grid, setup, &taught.senses),
         changed: environment(&changed_grid, setup, &taught.senses),
         demo: &demo,
-        changed_demo: &demonstration(&planned),
+        changed_demo: &changed_demo,
         mazes: (&grid, &changed_grid),
     };
     let (outcome, summary) =
@@ -55,6 +56,8 @@ pub fn run_paper_with_sense(
         })?;
     let mut report = PaperReport::new(&outcome, &demo, "khepera", names);
     report.trial_rule = Some(setup.env.rule().map_or("custom", |r| r.name()).to_string());
+    // Units against the fewest a network needs, as `tth paper --env khepera` reports them.
+    report.fewest = Some(PaperFewest::of(&demo, &changed_demo));
     Ok(PaperWithSense {
         outcome,
         report,
