@@ -23,8 +23,10 @@ use tth::run::paper::{EnvKind, Finished, run_paper};
 pub fn run(args: PaperArgs) -> Result<(), CliError> {
     let (request, json) = request::request(args)?;
     let started = Instant::now();
-    // The simulated run takes minutes; the abstract one well under a second shows no bar.
-    let bar = (request.env == EnvKind::Khepera).then(|| {
+    // The simulated run takes minutes; the abstract one, and the simulated one with a sense
+    // added (about a second, no phases reported), show no bar.
+    let simulated = request.env == EnvKind::Khepera && request.add_sense.is_none();
+    let bar = simulated.then(|| {
         Bar::new(
             "{spinner} phase {pos}/{len} [{bar:20}] {msg} ({elapsed})",
             true,

@@ -4,8 +4,8 @@
 //! The abstract environment runs them on the decision-level path tasks (task files or maze
 //! grids reduced to their optimal path's events, the paper's Fig. 1 and Fig. 5 by default;
 //! `abstract_run.rs`), with a behaviour added in mid-life (`added.rs`) or a sensation added
-//! at a conflict (`sensed.rs`); the simulator runs them with the robot, new or resumed from
-//! its checkpoints (`khepera.rs`). What they read is `inputs.rs`'s; the request is
+//! at a conflict (`sensed.rs`, which runs in the simulator too); the simulator runs them with
+//! the robot, new or resumed from its checkpoints (`khepera.rs`). What they read is `inputs.rs`'s; the request is
 //! `request.rs`'s. [`run_paper`] picks the one the request asks for.
 
 mod abstract_run;
@@ -34,7 +34,7 @@ pub enum Finished {
     Abstract(Box<AbstractOutcome>),
     /// The abstract run on the grids with a behaviour added in mid-life.
     Added(Box<AddedOutcome>),
-    /// The abstract run on the grids with a sensation added at a conflict.
+    /// The run on the grids or in the simulator with a sensation added at a conflict.
     Sensed(Box<SensedOutcome>),
     /// The run in the simulator.
     Khepera(Box<KheperaOutcome>),
@@ -73,14 +73,18 @@ pub struct PaperOutcome {
 
 /// Runs the paper as the request asks: in the simulator (`progress` hears of every phase) or
 /// on the decision-level tasks, with a behaviour or a sensation added (`progress` hears of
-/// the start and the end: the run takes well under a second).
+/// the start and the end: the run takes well under a second; the simulated run with a
+/// sensation added, about a second, hears nothing).
 pub fn run_paper(
     request: &PaperRequest,
     progress: &mut dyn FnMut(Progress),
 ) -> Result<PaperOutcome, RunError> {
     request.check()?;
     let run = match request.env {
-        EnvKind::Khepera => Finished::Khepera(Box::new(khepera::run_khepera(request, progress)?)),
+        EnvKind::Khepera => match request.add_sense {
+            Some(sense) => Finished::Sensed(Box::new(sensed::run_sensed(request, sense)?)),
+            None => Finished::Khepera(Box::new(khepera::run_khepera(request, progress)?)),
+        },
         EnvKind::Abstract => {
             progress(Progress::new(0, 1, "the three phases"));
             let run = abstract_paper(request)?;

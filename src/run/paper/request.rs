@@ -90,12 +90,6 @@ impl PaperRequest {
                     .into(),
             ));
         }
-        if self.add_sense.is_some() && self.env == EnvKind::Khepera {
-            return Err(RunError::BadInput(
-                "--add-sense needs --env abstract: the simulator has no corridor_length sense yet"
-                    .into(),
-            ));
-        }
         if self.resume.is_some() {
             if self.env == EnvKind::Abstract {
                 return Err(RunError::BadInput(

@@ -1,11 +1,14 @@
-//! `tth paper --env abstract --add-sense`: the paper's three phases on the maze grids, with a
-//! sensation added before adaptation where the two mazes' demonstrations conflict
-//! (`tth_path::sensed`).
+//! `tth paper --add-sense`: the paper's three phases with a sensation added before adaptation
+//! where the two mazes' demonstrations conflict, on the maze grids (`--env abstract`,
+//! `tth_path::sensed`) or in the simulator (`--env khepera`, `tth_khepera::sensed`, read from
+//! the robot's odometry; not resumable, no checkpoints).
 
-use super::inputs::{paper_grids, phases_config};
-use super::request::{DEFAULT_SEED, PaperRequest};
+use super::inputs::{maze_text, paper_grids, phases_config};
+use super::request::{DEFAULT_SEED, EnvKind, PaperRequest};
 use crate::error::RunError;
+use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_senses};
 use crate::out_dir::{HeldDir, lock_dir};
+use tth_khepera::env::EnvConfig;
 use tth_khepera::paper::KheperaSetup;
 use tth_khepera::run::grid_timing;
 use tth_maze::{AddedSense, TrialRule};
@@ -22,15 +25,32 @@ pub struct SensedOutcome {
     pub lock: Option<HeldDir>,
 }
 
-/// Runs the paper on the grids with `sense` added at a conflict.
+/// Runs the paper with `sense` added at a conflict, on the grids or in the simulator as the
+/// request asks.
 pub fn run_sensed(request: &PaperRequest, sense: AddedSense) -> Result<SensedOutcome, RunError> {
-    let limits = &request.limits;
-    let config = phases_config(request.preset, limits)?;
+    let (mut run, lock) = match request.env {
+        EnvKind::Abstract => on_grids(request, sense)?,
+        EnvKind::Khepera => simulated(request, sense)?,
+    };
+    run.report.preset = Some(request.preset.name().to_string());
+    Ok(SensedOutcome {
+        run,
+        rule: request.rule,
+        preset: request.preset,
+        lock,
+    })
+}
+
+/// The run and the output directory, held once the inputs are read and before the run.
+type Held = (PaperWithSense, Option<HeldDir>);
+
+fn on_grids(request: &PaperRequest, sense: AddedSense) -> Result<Held, RunError> {
+    let config = phases_config(request.preset, &request.limits)?;
     let (original, changed) = paper_grids(request)?;
     let lock = request.out.as_deref().map(lock_dir).transpose()?;
     let timing = grid_timing(&KheperaSetup::default().sim, original.cell_mm);
     let seed = request.seed.unwrap_or(DEFAULT_SEED);
-    let mut run = tth_path::sensed::run_paper_with_sense(
+    let run = tth_path::sensed::run_paper_with_sense(
         &original,
         &changed,
         sense,
@@ -40,11 +60,37 @@ pub fn run_sensed(request: &PaperRequest, sense: AddedSense) -> Result<SensedOut
     )
     .map_err(|e| RunError::Failure(format!("the run failed: {e}")))?
     .ok_or_else(|| RunError::BadInput("a maze has no way from the start to a goal".into()))?;
-    run.report.preset = Some(request.preset.name().to_string());
-    Ok(SensedOutcome {
-        run,
-        rule: request.rule,
-        preset: request.preset,
-        lock,
-    })
+    Ok((run, lock))
+}
+
+fn simulated(request: &PaperRequest, sense: AddedSense) -> Result<Held, RunError> {
+    let limits = &request.limits;
+    let config = phases_config(request.preset, limits)?;
+    let maze = maze_text(
+        request.maze.as_deref(),
+        "mazes/fig1.maze",
+        FIG1_MAZE,
+        limits,
+    )?;
+    let changed = request.changed.as_deref();
+    let changed = maze_text(changed, "mazes/fig5.maze", FIG5_MAZE, limits)?;
+    let saved = load_senses(request.perception.as_deref(), limits)?;
+    let lock = request.out.as_deref().map(lock_dir).transpose()?;
+    let setup = KheperaSetup {
+        env: EnvConfig::for_rule(request.rule),
+        ..KheperaSetup::default()
+    };
+    let seed = request.seed.unwrap_or(DEFAULT_SEED);
+    let names = tth_path::paper::vocabulary();
+    let mazes = (&maze, &changed);
+    let run = tth_khepera::sensed::run_paper_with_sense(
+        mazes,
+        &setup,
+        &config,
+        (saved, sense),
+        &names,
+        seed,
+    )
+    .map_err(cli_error)?;
+    Ok((run, lock))
 }
