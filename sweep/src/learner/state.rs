@@ -167,7 +167,6 @@ impl LearnerState {
                 let first = c.add_inputs(columns).map_err(text)?;
                 if let Some(tasks) = &mut self.tasks {
                     tasks.widen(first + columns);
-                    tasks.guard(c);
                 }
                 Ok(first)
             }
@@ -262,9 +261,6 @@ impl LearnerState {
                     .map_err(text)?;
                     if let Some(lesson) = self.lesson.clone() {
                         learner = learner.with_lesson(lesson);
-                    }
-                    if let Some(tasks) = &self.tasks {
-                        tasks.guard(&mut learner);
                     }
                     Body::Continual(Box::new(learner))
                 }
@@ -464,7 +460,7 @@ impl LearnerState {
     /// taken it in.
     fn final_path(&mut self, env: &mut dyn Environment, trial: usize) -> Result<Rollout, String> {
         let path = self.greedy(env)?;
-        if path.solved && self.end_task(&path, env, trial)? {
+        if path.solved && self.end_task(&path, trial)? {
             return self.greedy(env);
         }
         Ok(path)
@@ -473,16 +469,11 @@ impl LearnerState {
     /// Keeps the solved greedy path of the task just learned, when the spec keeps one per
     /// task, and replays every kept path into the continual learner's LTM; whether LTM may
     /// have changed.
-    fn end_task(
-        &mut self,
-        path: &Rollout,
-        env: &mut dyn Environment,
-        trial: usize,
-    ) -> Result<bool, String> {
+    fn end_task(&mut self, path: &Rollout, trial: usize) -> Result<bool, String> {
         let Some(tasks) = &mut self.tasks else {
             return Ok(false);
         };
-        let stored = tth_rl::continual::kept_path(path, env, Episode::default()).map_err(text)?;
+        let stored = tth_rl::sensation::stored_path(path);
         match &mut self.body {
             Body::Continual(c) => {
                 tasks.end_task(c, stored, trial).map_err(text)?;

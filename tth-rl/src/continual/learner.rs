@@ -32,11 +32,6 @@ pub struct ContinualLearner {
     pub(super) search: Option<SearchMemory>,
     /// Contradicted successes set aside, to follow after a failure.
     pub(super) aside: Aside,
-    /// The kept tasks' paths a trial follows where its history is theirs (`guard`); set by
-    /// a [`TaskMemory`](super::TaskMemory), none otherwise (and then not saved, so that a
-    /// checkpoint of any other learner is what it was).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub(super) guarded: Vec<StoredTrial>,
 }
 
 impl ContinualLearner {
@@ -55,7 +50,6 @@ impl ContinualLearner {
             replays: VecDeque::new(),
             successes: Vec::new(),
             aside: Aside::default(),
-            guarded: Vec::new(),
         };
         learner.copy_ltm_to_stm()?;
         Ok(learner)

@@ -75,7 +75,6 @@
 
 mod aside;
 mod config;
-mod guard;
 mod learner;
 mod ltm_replay;
 mod task_memory;
@@ -86,4 +85,4 @@ pub use config::{
 };
 pub use learner::{ContinualLearner, KEPT_REPLAYS};
 pub use ltm_replay::{ReplayEnd, ReplayReport};
-pub use task_memory::{MAX_TASKS_KEPT, TaskMemory, kept_path};
+pub use task_memory::{MAX_TASKS_KEPT, TaskMemory};

@@ -19,10 +19,8 @@
 
 use super::learner::ContinualLearner;
 use super::ltm_replay::{ReplayReport, replay_successes};
-use crate::env::{Environment, Episode};
 use crate::error::Result;
 use crate::replay::StoredTrial;
-use crate::rollout::Rollout;
 use serde::{Deserialize, Serialize};
 
 /// The most tasks a [`TaskMemory`] may keep.
@@ -33,37 +31,6 @@ pub const MAX_TASKS_KEPT: usize = 1024;
 pub struct TaskMemory {
     capacity: usize,
     paths: Vec<StoredTrial>,
-}
-
-/// The path to keep of a task solved by the greedy `path` in `env` from `episode`: its
-/// decisions with their loops erased ([`crate::loops::erase_loops`], where `env` reports
-/// odometry; the path is driven again to read it), as a success is before LTM replays it.
-///
-/// Why: a greedy path often lives through detours (a turn that faces a wall and the turn
-/// back, a corridor to a dead end and back). Kept as it is, a later task must repeat the
-/// detour up to where it first sees something else, or contradict it: on the lifelong
-/// sequences of family seeds 1-10, a task's greedy path of 16 decisions where the planner's
-/// has 5 left the next task only successes that departed in its first loop, every one
-/// dropped. Erased, the kept path is the way itself, and replaying it takes the detour out
-/// of LTM's greedy path too.
-pub fn kept_path(
-    path: &Rollout,
-    env: &mut dyn Environment,
-    episode: Episode,
-) -> Result<StoredTrial> {
-    let mut kept = crate::sensation::stored_path(path);
-    let mut observation = vec![0.0; env.observation_space().size()];
-    env.reset(episode, &mut observation)?;
-    let mut poses = Vec::with_capacity(path.rows.len());
-    for row in &path.rows {
-        let Some(pose) = env.odometry() else {
-            return Ok(kept);
-        };
-        poses.push(pose);
-        env.step(row.action, &mut observation)?;
-    }
-    crate::loops::erase_loops(&mut kept.steps, &poses);
-    Ok(kept)
 }
 
 impl TaskMemory {
@@ -103,13 +70,6 @@ impl TaskMemory {
         self.paths.drain(..excess);
     }
 
-    /// Hands the kept paths to `learner`, whose trials then take a kept path's action where
-    /// their history is that path's (`guard`): a new task's search parts from an old task's
-    /// way only where the robot sees something that way did not.
-    pub fn guard(&self, learner: &mut ContinualLearner) {
-        learner.guarded.clone_from(&self.paths);
-    }
-
     /// After a success within a task: the successes the learner keeps that contradict a kept
     /// task's path go (on a solvable sequence they took a wrong turn on an old way and came
     /// back), and LTM replays every kept path with the successes left, so that what the
@@ -131,7 +91,6 @@ impl TaskMemory {
         let config = learner.config;
         let report = replay_successes(&mut learner.ltm, &all, config, trial, 0)?;
         learner.copy_ltm_to_stm()?;
-        self.guard(learner);
         Ok(Some(report))
     }
 
@@ -152,7 +111,6 @@ impl TaskMemory {
             self.paths = kept;
         }
         learner.copy_ltm_to_stm()?;
-        self.guard(learner);
         Ok(report)
     }
 }

@@ -5,7 +5,6 @@
 
 use super::aside::Follow;
 use super::config::{Dominance, NetworkChoice};
-use super::guard::Guard;
 use super::learner::ContinualLearner;
 use crate::driver::{Steps, drive, recorded_trial};
 use crate::env::{Environment, Episode, Odometry, Outcome};
@@ -61,7 +60,6 @@ impl ContinualLearner {
         }
         let mut observation = vec![0.0; self.ltm.inputs()];
         let mut next_observation = observation.clone();
-        let guard = Guard::new(&self.guarded);
         let mut steps = ContinualSteps {
             learner: self,
             trial: trial.number,
@@ -75,7 +73,6 @@ impl ContinualLearner {
             next: None,
             errors: Vec::new(),
             follow: None,
-            guard,
         };
         drive(
             &mut steps,
@@ -135,8 +132,6 @@ struct ContinualSteps<'a> {
     errors: Vec<f64>,
     /// A way set aside that this trial follows while the robot sees what it saw on it.
     follow: Option<Follow>,
-    /// The kept tasks' ways, taken where the trial's history is theirs.
-    guard: Option<Guard>,
 }
 
 impl Steps for ContinualSteps<'_> {
@@ -163,28 +158,30 @@ impl Steps for ContinualSteps<'_> {
     }
 
     fn choose(&mut self, step: usize, observation: &[f64]) -> usize {
-        let pose = self.pose;
-        let guarded = self
-            .guard
-            .as_mut()
-            .and_then(|g| g.action(observation, pose));
-        if guarded.is_some() {
-            // What the other memories of the choice track goes on as if they had chosen.
-            if let Some(f) = &mut self.follow {
-                f.action(observation);
-            }
-            if let Some(search) = &mut self.learner.search {
+        let l = &mut *self.learner;
+        if step > 0 && l.config.choice == NetworkChoice::PerDecision {
+            self.from_ltm = l.rng.random_bool(l.config.ltm_probability);
+        }
+        let deciding = if self.from_ltm {
+            &self.ltm_out
+        } else {
+            &self.stm_out
+        };
+        if let Some(action) = self.follow.as_mut().and_then(|f| f.action(observation)) {
+            if let Some(search) = &mut l.search {
                 search.observe_at(observation, self.pose.take());
             }
+            return action;
         }
-        let action = match guarded {
-            Some(action) => action,
-            None => self.choose_free(step, observation),
-        };
-        if let Some(g) = &mut self.guard {
-            g.decided(observation, pose, action, guarded.is_some());
+        match &mut l.search {
+            None => self.choose.choose(deciding, &mut l.rng),
+            Some(search) => {
+                search.observe_at(observation, self.pose.take());
+                let mut weights = self.choose.probabilities(deciding);
+                search.restrict(&mut weights);
+                draw_weights(&weights, &mut l.rng)
+            }
         }
-        action
     }
 
     fn utilities(&self) -> &[f64] {
@@ -271,36 +268,5 @@ impl Steps for ContinualSteps<'_> {
 
     fn end(&mut self, end: TrialEnd, rewarded: bool, _last: &[f64]) {
         self.learner.search_failed(rewarded, end);
-    }
-}
-
-impl ContinualSteps<'_> {
-    /// The choice where no kept way decides: a way set aside, or the search's restriction
-    /// of the deciding memory's utilities.
-    fn choose_free(&mut self, step: usize, observation: &[f64]) -> usize {
-        let l = &mut *self.learner;
-        if step > 0 && l.config.choice == NetworkChoice::PerDecision {
-            self.from_ltm = l.rng.random_bool(l.config.ltm_probability);
-        }
-        let deciding = if self.from_ltm {
-            &self.ltm_out
-        } else {
-            &self.stm_out
-        };
-        if let Some(action) = self.follow.as_mut().and_then(|f| f.action(observation)) {
-            if let Some(search) = &mut l.search {
-                search.observe_at(observation, self.pose.take());
-            }
-            return action;
-        }
-        match &mut l.search {
-            None => self.choose.choose(deciding, &mut l.rng),
-            Some(search) => {
-                search.observe_at(observation, self.pose.take());
-                let mut weights = self.choose.probabilities(deciding);
-                search.restrict(&mut weights);
-                draw_weights(&weights, &mut l.rng)
-            }
-        }
     }
 }
