@@ -8,8 +8,8 @@
 //!   activations (no copy in, no copy out);
 //! - the corrections `N_x += I_y L(t-1)` of the high-level units go over the streams a block
 //!   at a time, summing each unit's consecutive corrections in registers, with the machine's
-//!   vector instructions (see `batch_kernels`); the check that the inputs are finite is one
-//!   such loop too;
+//!   widest vector instructions the machine has (see `batch_kernels`); the inputs are checked
+//!   finite in the pass that copies them into the history;
 //! - when the outputs are the first rows and linear (the usual case) they are read in place.
 //!
 //! The correction is a multiplication then an addition, never a fused one, in the modifiers'
@@ -24,7 +24,7 @@
 //! for it.
 
 use crate::aligned::AlignedBuf;
-use crate::batch_kernels::{AllFinite, Backward, Corrections, Dense};
+use crate::batch_kernels::{AllFinite, Backward, CopyFinite, Corrections, Dense};
 use crate::config::StepSize;
 use crate::error::{Result, TthError};
 use crate::growth::StatisticsMode;
@@ -32,8 +32,8 @@ use crate::learn::{LearnOutcome, flushed};
 use crate::matrix::Matrix;
 use crate::network::Tth;
 use crate::output::{OutputLayer, softmax_in_place};
-use faer::traits::pulp::Arch;
 use faer::{Accum, MatMut, MatRef, Par};
+use pulp::Arch;
 
 /// The per-stream state of a batch: inputs of the last steps, activations at `t` and `t-1`,
 /// and the scratch of a batched learn step, sized with the network so that neither a step nor
@@ -229,16 +229,25 @@ impl Tth {
             state.head + 1
         };
         let block = &mut state.history[next * n * b..(next + 1) * n * b];
-        match inputs.try_as_row_major() {
+        let arch = Arch::new();
+        let finite = match inputs.try_as_row_major() {
+            // The usual layout: each row copied and checked in the one pass.
             Some(rows) => {
-                for (j, dst) in block[..ni * b].chunks_exact_mut(b).enumerate() {
-                    dst.copy_from_slice(rows.row(j).as_slice());
-                }
+                block[..ni * b]
+                    .chunks_exact_mut(b)
+                    .enumerate()
+                    .fold(true, |finite, (j, to)| {
+                        let from = rows.row(j).as_slice();
+                        arch.dispatch(CopyFinite { from, to }) && finite
+                    })
             }
-            None => MatMut::from_row_major_slice_mut(&mut block[..ni * b], ni, b).copy_from(inputs),
-        }
+            None => {
+                MatMut::from_row_major_slice_mut(&mut block[..ni * b], ni, b).copy_from(inputs);
+                arch.dispatch(AllFinite(&block[..ni * b]))
+            }
+        };
         let given = &block[..ni * b];
-        if !Arch::new().dispatch(AllFinite(given)) {
+        if !finite {
             let at = given.iter().position(|v| !v.is_finite()).unwrap_or(0);
             return Err(TthError::NonFinite {
                 what: "batch input",

@@ -1,16 +1,20 @@
 //! The loops of the batched path over rows of streams, each run with the machine's vector
-//! instructions through pulp's run-time dispatch (as faer itself does). Every one does, stream
-//! by stream, exactly the arithmetic of the one-stream step: a multiplication then an addition,
-//! never a fused one, in the same order, so that a batch agrees with its streams to the bit.
+//! instructions through pulp's run-time dispatch (as faer itself does; its AVX-512 level is on,
+//! see the workspace's `Cargo.toml`). Every one does, stream by stream, exactly the arithmetic
+//! of the one-stream step: a multiplication then an addition, never a fused one, in the same
+//! order, so that a batch agrees with its streams to the bit. The lane width changes how many
+//! streams one instruction covers, never what a stream computes.
 
 use crate::learn::flushed;
 use crate::matrix::Matrix;
 use crate::network::Modifier;
-use faer::traits::pulp::{Simd, WithSimd};
+use pulp::{Simd, WithSimd};
 
-/// Streams summed in registers at a time by [`Corrections`]: 64 values are sixteen vectors of
-/// four (eight of eight), about as many as the registers hold beside the operands.
-const BLOCK: usize = 64;
+/// Streams summed in registers at a time by [`Corrections`]: sixteen vectors (of eight values
+/// with AVX-512, four with AVX2), about as many as the registers hold beside the operands.
+/// The loop is bound by its loads (two per multiplication: the input and the activation),
+/// not by the memory it touches, so the widest vectors are what pays.
+const VECTORS: usize = 16;
 
 /// `act[to] += x[from] * prev[row]` over the streams, for every high-level unit in order.
 ///
@@ -69,21 +73,56 @@ impl WithSimd for Corrections<'_> {
 
     #[inline(always)]
     fn with_simd<S: Simd>(mut self, _simd: S) {
-        let whole = self.streams / BLOCK * BLOCK;
-        for k in (0..whole).step_by(BLOCK) {
-            self.block::<BLOCK>(k);
+        let mut k = 0;
+        if S::F64_LANES >= 8 {
+            while k + VECTORS * 8 <= self.streams {
+                self.block::<{ VECTORS * 8 }>(k);
+                k += VECTORS * 8;
+            }
         }
-        if whole < self.streams {
-            self.tail(whole);
+        while k + VECTORS * 4 <= self.streams {
+            self.block::<{ VECTORS * 4 }>(k);
+            k += VECTORS * 4;
+        }
+        if k < self.streams {
+            self.tail(k);
         }
     }
 }
 
-/// Independent sums of the finiteness check (two vectors of four on x86-64 v3).
+/// Independent sums of the finiteness check (one vector of eight, two of four).
 const LANES: usize = 8;
 
-/// Whether every value is finite: `v * 0` is zero for a finite `v` and NaN otherwise, and a
-/// sum holding one NaN is NaN (eight independent sums, so that the loop is vectorised).
+/// Copies a row of inputs and tells whether every value is finite, in the one pass over them:
+/// `v * 0` is zero for a finite `v` and NaN otherwise, and a sum holding one NaN is NaN (eight
+/// independent sums, so that the loop is vectorised).
+pub(crate) struct CopyFinite<'a> {
+    pub from: &'a [f64],
+    pub to: &'a mut [f64],
+}
+
+impl WithSimd for CopyFinite<'_> {
+    type Output = bool;
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, _simd: S) -> bool {
+        let mut acc = [0.0f64; LANES];
+        let from = self.from.chunks_exact(LANES);
+        let rest = from.remainder();
+        let mut to = self.to.chunks_exact_mut(LANES);
+        for (c, d) in from.zip(&mut to) {
+            for ((acc, &v), d) in acc.iter_mut().zip(c).zip(d) {
+                *d = v;
+                *acc += v * 0.0;
+            }
+        }
+        to.into_remainder().copy_from_slice(rest);
+        acc.iter().chain(rest).all(|v| v.is_finite())
+    }
+}
+
+/// Whether every value is finite (the check of [`CopyFinite`] alone, for inputs that faer
+/// copied because their rows are not contiguous).
 pub(crate) struct AllFinite<'a>(pub &'a [f64]);
 
 impl WithSimd for AllFinite<'_> {

@@ -230,8 +230,9 @@ fn a_large_batch_gives_its_streams_outputs() {
     }
     assert!(net.high_level_units() >= 10);
     net.reset();
-    // Fewer streams than a register block of the corrections, whole blocks, blocks and a tail.
-    for b in [37, 64, 130, 256] {
+    // Fewer streams than a register block of the corrections (64 values, 128 with AVX-512),
+    // whole blocks, blocks and a tail, a block of each width and a tail.
+    for b in [37, 64, 130, 200, 256] {
         assert_batch_is_its_streams(&net, b, 6, &mut rng);
     }
 }
