@@ -132,8 +132,19 @@ pub struct StageRecord {
     /// convergence where bootstrapping was the stage, else `solved_at` or `converged_at`; 0 for
     /// a task learned by imitation alone. `None`: not learned within the budget.
     pub trials_to_learn: Option<usize>,
-    /// The greedy policy solves the task at the end of the stage.
+    /// The greedy policy solves the task at the end of the stage: earns the reward with no
+    /// tie for the best utility broken on the way.
     pub learned: bool,
+    /// The tied decisions of the greedy path at the end of the stage, if it earned the
+    /// reward (0 if it did not): more than 0 with `learned` false is a path that reached the
+    /// goal only through ties broken at random. 0 in records from before it was kept.
+    #[serde(default)]
+    pub tied_decisions: usize,
+    /// The greedy checks of the stage's trials (before the first trial and after each) that
+    /// earned the reward only through a tie, so were not counted as solved (the Python
+    /// peers' `lucky_checks`). 0 in records from before it was kept.
+    #[serde(default)]
+    pub lucky_checks: usize,
     /// High-level units at the end of the stage (LTM's for the continual learner).
     pub units: usize,
     /// The utility of the action chosen at each decision of the greedy path at the end (the
@@ -163,6 +174,12 @@ pub struct RunRecord {
     /// `solved[j][i]`: after learning task `j`, the greedy policy solves task `i` (every task,
     /// later ones included: the accuracy matrix `R_{j,i}` of the report).
     pub solved: Vec<Vec<bool>>,
+    /// `tied[j][i]`: the tied decisions of the greedy path checked for `solved[j][i]`, if it
+    /// earned the reward (0 if it did not); a path through a tie is not solved, so more than
+    /// 0 where `solved[j][i]` is false is a goal reached only through ties. Empty in records
+    /// from before it was kept (whose `solved` counted such a path as solved).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub tied: Vec<Vec<usize>>,
     /// `relearn[j][i]` for `i < j` (when the plan asks): trials a copy of the learner needed
     /// after task `j` to solve task `i` again; 0 if still solved, `null` if not within the
     /// budget.
@@ -276,6 +293,7 @@ impl RunRecord {
                 let mut stripped = RunRecord {
                     stages: Vec::new(),
                     solved: Vec::new(),
+                    tied: Vec::new(),
                     relearn: None,
                     relearn_errors: Vec::new(),
                     error: Some(format!(

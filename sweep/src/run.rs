@@ -152,6 +152,7 @@ pub fn run(spec: &RunSpec, plan_hash: &str, ctx: &Context) -> RunRecord {
         initial: Vec::new(),
         stages: Vec::new(),
         solved: Vec::new(),
+        tied: Vec::new(),
         relearn: entry.relearn.then(Vec::new),
         relearn_errors: Vec::new(),
         aliasing: aliasing(spec),
@@ -248,7 +249,7 @@ fn add_sense(
             format!("{sense} added before task {before}: task {i}'s greedy path changed: {why}")
         })?;
         decisions_checked += now.rows.len();
-        if now.solved {
+        if now.solved_untied() {
             kept.push(tth_rl::sensation::stored_path(&now));
         }
     }
@@ -307,11 +308,14 @@ fn go(spec: &RunSpec, ctx: &Context, record: &mut RunRecord) -> Result<(), Strin
             .map_err(|e| format!("task {j} ({name}): {e}"))?;
         stage.seconds = started.elapsed().as_secs_f64();
         record.stages.push(stage);
-        let mut row = Vec::with_capacity(tasks.len());
+        let (mut row, mut tied) = (Vec::with_capacity(tasks.len()), Vec::new());
         for t in tasks.iter_mut() {
-            row.push(learner.solves(t.env.as_mut())?);
+            let (solved, ties) = learner.check(t.env.as_mut())?;
+            row.push(solved);
+            tied.push(ties);
         }
         record.solved.push(row);
+        record.tied.push(tied);
         if let Some(relearn) = record.relearn.as_mut() {
             let mut trials = Vec::with_capacity(j);
             for (i, earlier) in tasks[..j].iter_mut().enumerate() {

@@ -3,8 +3,8 @@
 //! can keep both mazes, the robust continual learner gets the original back on a copy after
 //! the change within 3 trials (median 2) by following the way the change's success set
 //! aside, against a median of 12 trials to learn the same mazes first; the original is still
-//! solved after the change where it was before the successes were set aside (58 of the 123
-//! aliased pairs). The figures are docs/continual.md's.
+//! solved after the change in 54 of the 123 aliased pairs (a path through a tie for the best
+//! utility not counted as solved). The figures are docs/continual.md's.
 
 use std::path::Path;
 use tth_input::Limits;
@@ -62,13 +62,13 @@ fn the_robust_learner_switches_back_within_three_trials_on_the_aliased_pairs() {
         100.0 * saving
     );
     assert_eq!(aliased, 123);
-    assert_eq!(kept, 58, "the original still solved after the change");
+    assert_eq!(kept, 54, "the original still solved after the change");
     assert_eq!(median(back.clone()), 2.0);
     assert!(back.iter().all(|&t| t <= 3), "{back:?}");
     assert_eq!(median(first), 12.0);
     assert_eq!(
         (100.0 * saving).round(),
-        87.0,
+        88.0,
         "{back_total} against {first_total}"
     );
 }

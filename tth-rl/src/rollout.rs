@@ -48,6 +48,20 @@ pub struct Rollout {
 }
 
 impl Rollout {
+    /// Earned the reward without a tie broken on the way: a path that reaches the goal
+    /// through a tie for the best utility broken at random in the right direction has not
+    /// learned the task (the sweep's test of "solved", and the Python peers').
+    pub fn solved_untied(&self) -> bool {
+        self.solved && self.tied_decisions == 0
+    }
+
+    /// The tied decisions of a path that earned the reward, 0 for one that did not (a path
+    /// that fails is not solved whatever its ties): more than 0 is a path that reached the
+    /// goal only through ties.
+    pub fn rewarded_ties(&self) -> usize {
+        if self.solved { self.tied_decisions } else { 0 }
+    }
+
     /// The utility of the action taken at each decision (the paper's figures' numbers).
     pub fn chosen_utilities(&self) -> Vec<f64> {
         self.rows.iter().map(|r| r.outputs[r.action]).collect()

@@ -34,8 +34,9 @@ enum Body {
     Window(Box<WindowedQ<ExplorationConfig>>),
 }
 
-/// A stage's trials, `solved_at` and `converged_at`.
-type Trained = (Trials, Option<usize>, Option<usize>);
+/// A stage's trials, `solved_at`, `converged_at`, and its greedy checks that earned the
+/// reward only through a tie (not counted as solved).
+type Trained = (Trials, Option<usize>, Option<usize>, usize);
 
 /// A learner part-way through its sequence.
 #[derive(Debug, Clone)]
@@ -209,9 +210,18 @@ impl LearnerState {
         }
     }
 
-    /// Whether the greedy policy solves `env`.
+    /// Whether the greedy policy solves `env`: earns the reward with no tie for the best
+    /// utility on the way ([`Rollout::solved_untied`]; a tie broken at random in the right
+    /// direction is luck, as the Python peers judge it too).
     pub fn solves(&self, env: &mut dyn Environment) -> Result<bool, String> {
-        Ok(self.greedy(env)?.solved)
+        Ok(self.check(env)?.0)
+    }
+
+    /// Whether the greedy policy solves `env` ([`LearnerState::solves`]), and the tied
+    /// decisions of its path if it earned the reward ([`Rollout::rewarded_ties`]).
+    pub fn check(&self, env: &mut dyn Environment) -> Result<(bool, usize), String> {
+        let path = self.greedy(env)?;
+        Ok((path.solved_untied(), path.rewarded_ties()))
     }
 
     /// High-level units of the network that decides (LTM's for the continual learner).
@@ -224,15 +234,17 @@ impl LearnerState {
         }
     }
 
-    /// Whether the greedy path solves `env`, and has converged.
-    fn judge(&self, env: &mut dyn Environment) -> Result<(bool, bool), String> {
+    /// Whether the greedy path solves `env` (no tie on the way), has converged, and earned
+    /// the reward only through a tie.
+    fn judge(&self, env: &mut dyn Environment) -> Result<(bool, bool, bool), String> {
         let path = self.greedy(env)?;
         let tolerance = self.spec.phases.bootstrap.tolerance;
         let gamma = self.spec.phases.bootstrap.q.gamma;
-        let converged = path.solved
+        let solved = path.solved_untied();
+        let converged = solved
             && (matches!(self.body, Body::Table(_) | Body::Window(_))
                 || path.td_error(gamma) < tolerance);
-        Ok((path.solved, converged))
+        Ok((solved, converged, path.rewarded_ties() > 0))
     }
 
     /// A copy of the network of a `Net` body, to hand to a phase or a trial learner (which
@@ -291,14 +303,15 @@ impl LearnerState {
     /// trial too) or `max_trials`: the rows, `solved_at`, `converged_at`.
     fn train(&mut self, env: &mut dyn Environment) -> Result<Trained, String> {
         let mut rows = Trials::new(self.keep_trials);
-        let (mut solved_at, mut converged_at) = (None, None);
+        let (mut solved_at, mut converged_at, mut lucky) = (None, None, 0);
         for trial in 0..=self.spec.max_trials {
             if trial > 0 {
                 let t = self.trial(env, trial)?;
                 rows.push(row(&t), &TrialSummary::of(&t).end);
                 self.protect_tasks(trial)?;
             }
-            let (solved, converged) = self.judge(env)?;
+            let (solved, converged, tied) = self.judge(env)?;
+            lucky += usize::from(tied);
             if solved && solved_at.is_none() {
                 solved_at = Some(trial);
             }
@@ -313,7 +326,7 @@ impl LearnerState {
                 break;
             }
         }
-        Ok((rows, solved_at, converged_at))
+        Ok((rows, solved_at, converged_at, lucky))
     }
 
     fn replays(&self) -> usize {
@@ -350,6 +363,8 @@ impl LearnerState {
             trials_to_learn: None,
             learned: false,
             units: 0,
+            tied_decisions: 0,
+            lucky_checks: 0,
             utilities: Vec::new(),
             replays: 0,
             seconds: 0.0,
@@ -367,8 +382,9 @@ impl LearnerState {
             trained = true;
         }
         if !trained {
-            let (rows, solved_at, converged_at) = self.train(env)?;
+            let (rows, solved_at, converged_at, lucky) = self.train(env)?;
             stage.trials = rows;
+            stage.lucky_checks = lucky;
             stage.solved_at = solved_at;
             stage.converged_at = converged_at;
             stage.trials_to_learn = match self.spec.until {
@@ -377,7 +393,8 @@ impl LearnerState {
             };
         }
         let path = self.final_path(env, stage.trials_to_learn.unwrap_or(0))?;
-        stage.learned = path.solved;
+        stage.learned = path.solved_untied();
+        stage.tied_decisions = path.rewarded_ties();
         stage.utilities = path.chosen_utilities();
         stage.units = self.units();
         stage.replays = self.replays() - replays_before;
@@ -460,7 +477,7 @@ impl LearnerState {
     /// taken it in.
     fn final_path(&mut self, env: &mut dyn Environment, trial: usize) -> Result<Rollout, String> {
         let path = self.greedy(env)?;
-        if path.solved && self.end_task(&path, trial)? {
+        if path.solved_untied() && self.end_task(&path, trial)? {
             return self.greedy(env);
         }
         Ok(path)
@@ -506,7 +523,7 @@ impl LearnerState {
         }
         let until = copy.spec.until;
         copy.spec.until = Until::Solved;
-        let (_, solved_at, _) = copy.train(env)?;
+        let (_, solved_at, _, _) = copy.train(env)?;
         copy.spec.until = until;
         Ok(solved_at)
     }
