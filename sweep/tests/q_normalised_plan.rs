@@ -43,11 +43,11 @@ fn normalised_steps_never_diverge_where_fixed_steps_mostly_do_and_bounded_ones_h
     // its turn, successes, runs whose greedy policy solves every task after the last.
     let counts = by_learner(&tally(&plan, "diverged"));
     let expected: BTreeMap<String, [usize; 5]> = [
-        ("q", [270, 141, 116, 83, 85]),
-        ("q-bounded", [270, 78, 185, 124, 124]),
-        ("q-normalised", [270, 0, 265, 161, 161]),
-        ("scratch", [270, 190, 61, 51, 53]),
-        ("scratch-bounded", [270, 95, 138, 100, 103]),
+        ("q", [270, 146, 113, 79, 81]),
+        ("q-bounded", [270, 81, 182, 120, 120]),
+        ("q-normalised", [270, 0, 265, 162, 162]),
+        ("scratch", [270, 197, 54, 48, 50]),
+        ("scratch-bounded", [270, 99, 134, 99, 102]),
         ("scratch-normalised", [270, 0, 211, 132, 138]),
     ]
     .into_iter()

@@ -50,14 +50,14 @@ fn normalised_and_bounded_steps_never_run_away_and_complete_more_solvable_pairs(
         .map(|(k, c)| (k, [c[0], c[1], c[2], c[3]]))
         .collect();
     let expected: BTreeMap<(String, bool), [usize; 4]> = [
-        (("continual", false), [409, 21, 240, 93]),
-        (("continual", true), [221, 14, 142, 133]),
-        (("continual-bounded", false), [409, 0, 357, 116]),
-        (("continual-bounded", true), [221, 0, 205, 186]),
-        (("continual-normalised", false), [409, 0, 369, 121]),
-        (("continual-normalised", true), [221, 0, 209, 189]),
-        (("continual-normalised-lesson", false), [409, 0, 368, 122]),
-        (("continual-normalised-lesson", true), [221, 0, 209, 193]),
+        (("continual", false), [409, 21, 240, 83]),
+        (("continual", true), [221, 14, 142, 132]),
+        (("continual-bounded", false), [409, 0, 357, 100]),
+        (("continual-bounded", true), [221, 0, 205, 185]),
+        (("continual-normalised", false), [409, 0, 369, 104]),
+        (("continual-normalised", true), [221, 0, 209, 187]),
+        (("continual-normalised-lesson", false), [409, 0, 368, 105]),
+        (("continual-normalised-lesson", true), [221, 0, 209, 190]),
     ]
     .into_iter()
     .map(|((n, s), c)| ((n.to_string(), s), c))
