@@ -28,8 +28,10 @@ pub enum MazeSet {
 }
 
 /// The generated mazes of `set` for training seed `seed`: families of every kind (two of each
-/// for training, one for validation and test), 4 to 12 events, with their changed versions
-/// (the validation set: the original and the moved start).
+/// for training, one for validation and test), with their changed versions (the validation
+/// set: the original and the moved start). The family in kind slot `i` asks for
+/// `4 + (3 i + seed) mod 9` events: one seed sees three event counts, 4 to 12 only over the
+/// seeds (drawing them would change every seed's senses and the built-in ones).
 /// Their family seeds are drawn from the set's own stream of the training seed, so they are
 /// neither another set's nor another training seed's, and (64-bit draws) not the figures' small
 /// family seeds: a generated family of seed 1-10 is drawn with odds of 10 in 2^64.
