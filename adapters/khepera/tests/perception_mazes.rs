@@ -16,7 +16,11 @@ fn original_counts(set: MazeSet, seed: u64) -> Vec<usize> {
     perception_mazes(set, seed)
         .iter()
         .step_by(versions)
-        .map(|m| path_events(m).expect("a generated maze has a way to its goal").len())
+        .map(|m| {
+            path_events(m)
+                .expect("a generated maze has a way to its goal")
+                .len()
+        })
         .collect()
 }
 
