@@ -43,9 +43,10 @@ fn trials_outside_the_sweep(spec: &RunSpec) -> Vec<Option<usize>> {
                 q.trial(env, Trial::new(trial).seeded(env_seeds.random()))
                     .unwrap();
             }
+            // The sweep's check: the reward earned with no tie broken on the way.
             q.greedy(env, Episode::default(), p.bootstrap.q.max_steps)
                 .unwrap()
-                .solved
+                .solved_untied()
         }));
     }
     trials
