@@ -44,11 +44,69 @@ struct Args {
     normalised: bool,
     /// Learn with bounded steps (`StepSize::Bounded`: the paper's step, cut only where the
     /// effective step would pass 1), the rest as the paper's preset.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "stable")]
     bounded: bool,
+    /// Learn with stable steps (`StepSize::Stable`: the paper's step, cut to `k = 1` only where
+    /// the update is coupled to the next decision's value or `k` would reach 2).
+    #[arg(long, conflicts_with = "normalised")]
+    stable: bool,
     /// Print every trial, not only the last ten before the end.
     #[arg(long)]
     all: bool,
+    /// Errors stale as before `Tth::refresh`: the next decision's utilities kept from before
+    /// the update (the learners refresh them after it, as Lin's rule computes them).
+    #[arg(long)]
+    stale: bool,
+    /// Print every update of one run, `KIND:SEED` (the kind's name, the family seed), from
+    /// trial `--trace-from` on.
+    #[arg(long)]
+    trace: Option<String>,
+    /// The first trial `--trace` prints.
+    #[arg(long, default_value_t = 1)]
+    trace_from: usize,
+}
+
+/// The index of the largest input (the sensation, with one-hot observations).
+fn sensation(o: &[f64]) -> usize {
+    (0..o.len())
+        .max_by(|&a, &b| o[a].total_cmp(&o[b]))
+        .unwrap_or(0)
+}
+
+/// Every output replayed from the trial's start on `net`, at step `t`.
+fn replayed_all(net: &Tth, observations: &[Vec<f64>], t: usize) -> Vec<f64> {
+    let mut state = net.forward_state();
+    let mut out = Vec::new();
+    for o in &observations[..=t] {
+        out = net.step_forward(&mut state, o).expect("a valid input").to_vec();
+    }
+    out
+}
+
+/// The `n` largest weights by magnitude, each as `row(height)<-input=value`.
+fn largest_weights(net: &Tth, n: usize) -> String {
+    let w = net.weights();
+    let mut all: Vec<(usize, usize, f64)> = (0..w.nrows())
+        .flat_map(|r| (0..w.ncols()).map(move |j| (r, j, w.get(r, j))))
+        .collect();
+    all.sort_by(|a, b| b.2.abs().total_cmp(&a.2.abs()));
+    all.iter()
+        .take(n)
+        .map(|&(r, j, v)| {
+            let node = net.nodes()[r];
+            let what = match node.kind {
+                tth_core::NodeKind::Output { index } => format!("out{index}"),
+                tth_core::NodeKind::HighLevel { link } => format!(
+                    "L{}[{}<-{}]",
+                    NodeId(r as u32).unit_number(w.ncols()),
+                    link.to.unit_number(w.ncols()),
+                    link.from.0
+                ),
+            };
+            format!("{what}(h{})<-{j}={v:.3e}", node.height)
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 /// What one trial's updates did.
@@ -87,6 +145,8 @@ fn trial(
     config: &PhasesConfig,
     rng: &mut tth_rl::Rng,
     number: usize,
+    stale: bool,
+    trace: bool,
 ) -> Result<TrialStats, String> {
     let q = config.bootstrap.q;
     let exploration = ExplorationConfig::UtilityProportional {
@@ -121,6 +181,33 @@ fn trial(
         let before = replayed(net, &observations, t, action);
         net.learn_errors(&errors, usize::from(next_out.is_some()))
             .map_err(|e| format!("trial {number}, decision {}: {e}", t + 1))?;
+        let moved_target = match &next_out {
+            Some(_) if trace => {
+                let mut with_next = observations.clone();
+                with_next.push(next.clone());
+                let after = replayed_all(net, &with_next, t + 1);
+                let best = |o: &[f64]| o.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                q.gamma * (best(&after) - best(next_out.as_deref().unwrap_or(&[])))
+            }
+            _ => 0.0,
+        };
+        if trace {
+            let after = replayed(net, &observations, t, action);
+            let prev = if t == 0 { 9 } else { sensation(&observations[t - 1]) };
+            println!(
+                "    {number:>4} {:>3} {prev}>{} a{action} {:>10.3e} {:>10.3e} {:>10.3e} {:>10.3e} {:>6.2} {:>6.2} {:>10.3e} {:>3}",
+                t + 1,
+                sensation(&obs),
+                outputs[action],
+                before,
+                target,
+                error,
+                if error.abs() > 1e-12 { (after - before) / error } else { 0.0 },
+                if error.abs() > 1e-12 { (before - outputs[action]) / error } else { 0.0 },
+                moved_target,
+                net.high_level_units()
+            );
+        }
         stats.decisions = t + 1;
         stats.max_error = stats.max_error.max(error.abs());
         let peak = outputs.iter().fold(0.0_f64, |m, u| m.max(u.abs()));
@@ -145,11 +232,16 @@ fn trial(
             stats.max_a = stats.max_a.max(((after_target - after) / error).abs());
         }
         if !peak.is_finite() || peak > 1e6 {
+            if trace {
+                println!("    largest weights: {}", largest_weights(net, 8));
+            }
             return Err(format!("trial {number}: a utility reached {peak:.3e}"));
         }
         stats.rewarded |= outcome.reward > 0.0;
         match next_out {
             None => break,
+            // As the learners do: the next decision's utilities as the weights now stand.
+            Some(_) if !outcome.truncated && !stale => outputs = net.refresh().to_vec(),
             Some(o) if !outcome.truncated => outputs = o,
             Some(_) => break,
         }
@@ -178,6 +270,9 @@ fn main() {
     if args.bounded {
         config.network.step_size = tth_core::StepSize::Bounded;
     }
+    if args.stable {
+        config.network.step_size = tth_core::StepSize::Stable;
+    }
     let (mut diverged, mut solved_runs, mut runs, mut largest_k) = (0, 0, 0, 0.0_f64);
     let sim = KheperaSetup::default().sim;
     for kind in Kind::ALL {
@@ -192,8 +287,15 @@ fn main() {
             let mut rng = stream(seed, EXPLORE_STREAM);
             let mut history = Vec::new();
             let mut end = format!("{} trials, no divergence", args.trials);
+            let traced = args.trace.as_deref() == Some(&format!("{}:{seed}", kind.name()));
+            if traced {
+                println!(
+                    "    trial   t s'>s act   Q_used    Q_now     target     error      k  stale  target_moved units"
+                );
+            }
             for number in 1..=args.trials {
-                match trial(&mut net, &mut env, &config, &mut rng, number) {
+                let trace = traced && number >= args.trace_from;
+                match trial(&mut net, &mut env, &config, &mut rng, number, args.stale, trace) {
                     Ok(s) => history.push(s),
                     Err(e) => {
                         end = format!("diverged: {e}");

@@ -60,6 +60,18 @@ pub enum StepSize {
     /// update with at most one active unit exactly as a fixed step (`k` is 0.5 or 1) and
     /// holds deeper trees at `k = 1`.
     Bounded,
+    /// The fixed step wherever its update is stable, the step to the target (`k = 1`) where
+    /// it is not. An update is *coupled* when it moves its output's value at the newest step
+    /// too (a delayed learn, `lag >= 1`, whose gradient overlaps the output's gradient at the
+    /// newest step: the same weights serve both decisions, as when a sensation repeats). A
+    /// bootstrapped target reads that value, so a coupled update also moves its own target,
+    /// and the next update's prediction: it is held at `k <= 1`, as [`StepSize::Bounded`]
+    /// holds every update. An uncoupled update alone shrinks its error for `k < 2`: it keeps
+    /// the fixed step up to there, and only where `k` would reach 2 takes `k = 1`. With one-hot
+    /// inputs a step is coupled only where the sensation at the newest step is the one
+    /// learned, so a path that never learns one sensation at two decisions in a row is learned
+    /// as with fixed steps while its trees keep `k < 2`.
+    Stable,
 }
 
 /// Every parameter of the engine.
@@ -101,7 +113,7 @@ pub struct TthConfig {
     pub bias: Option<f64>,
     /// The learning rate `eta`.
     pub learning_rate: f64,
-    /// Fixed, normalised or bounded steps.
+    /// Fixed, normalised, bounded or stable steps.
     pub step_size: StepSize,
     /// When and how units are added.
     pub growth: GrowthConfig,

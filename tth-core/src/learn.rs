@@ -138,6 +138,7 @@ impl Tth {
         }
         // The delay in steps of the hierarchy's clock (`lag` itself unless the clock holds on
         // repeated inputs).
+        let delayed = lag > 0;
         let lag = self.clock.age(self.config.clock, lag);
         for md in &self.modifiers {
             let to = md.to as usize;
@@ -152,7 +153,7 @@ impl Tth {
         // Normalised and bounded steps both scale each output's step by its gradient.
         let scaled = self.config.step_size != StepSize::Fixed;
         if scaled {
-            self.set_step_scales();
+            self.set_step_scales(delayed, lag);
         }
         let statistics = self.config.growth.statistics;
         let finite = if scaled {
@@ -240,7 +241,7 @@ impl Tth {
     /// inputs on its way down, so `G * e^2` is the sum over the tree of `delta^2 |I|^2`, with
     /// `I` the input vector the unit's weights see; the sums gather up the tree, the scales
     /// come back down it (a unit is always created after the unit it feeds).
-    fn set_step_scales(&mut self) {
+    fn set_step_scales(&mut self, delayed: bool, lag: usize) {
         let eta = self.config.learning_rate;
         let inputs = self.history.data();
         let width = self.history.width();
@@ -256,18 +257,61 @@ impl Tth {
         for md in self.modifiers.iter().rev() {
             self.step_scale[md.to as usize] += self.step_scale[md.row as usize];
         }
-        for &row in &self.output_rows {
-            let (d, total) = (self.delta[row as usize], self.step_scale[row as usize]);
+        for k in 0..self.output_rows.len() {
+            let row = self.output_rows[k] as usize;
+            let (d, total) = (self.delta[row], self.step_scale[row]);
             let length = if d == 0.0 { 0.0 } else { total / (d * d) };
-            self.step_scale[row as usize] = match self.config.step_size {
+            self.step_scale[row] = match self.config.step_size {
                 StepSize::Bounded if eta * length > 1.0 => 1.0 / length,
                 StepSize::Normalised if length > 1.0 => eta / length,
+                StepSize::Stable if eta * length > 1.0 => {
+                    let coupled = delayed && self.coupling(row, lag) != 0.0;
+                    if coupled || eta * length >= 2.0 {
+                        1.0 / length
+                    } else {
+                        eta
+                    }
+                }
                 _ => eta,
             };
         }
         for md in &self.modifiers {
             self.step_scale[md.row as usize] = self.step_scale[md.to as usize];
         }
+    }
+
+    /// The inner product of output `row`'s gradient at the step being learned (`lag` steps
+    /// ago, scaled by its error: the deltas) with its gradient at the newest step: how far the
+    /// update moves the output's value at the newest step, over `eta`. A unit's gradient at a
+    /// step is the input its weights saw (`height` steps before) times the product of the link
+    /// inputs on its way down to the output; the newest step's product is walked down here (a
+    /// few units deep, and only for an output whose step would pass `k = 1`).
+    fn coupling(&self, row: usize, lag: usize) -> f64 {
+        let width = self.history.width();
+        let mut sum = 0.0;
+        for r in 0..self.nodes.len() {
+            if self.delta[r] == 0.0 {
+                continue;
+            }
+            let (mut down, mut at) = (1.0, r);
+            while let crate::unit::NodeKind::HighLevel { link } = self.nodes[at].kind {
+                let to = link.to.0 as usize;
+                let age = self.nodes[to].height as usize;
+                down *= self.history.at(self.history.slot(age), link.from.0 as usize);
+                at = to;
+            }
+            if at != row || down == 0.0 {
+                continue;
+            }
+            let height = self.nodes[r].height as usize;
+            let (then, now) = (self.history.slot(lag + height), self.history.slot(height));
+            let data = self.history.data();
+            let overlap: f64 = (0..width)
+                .map(|j| data[then * width + j] * data[now * width + j])
+                .sum();
+            sum += self.delta[r] * down * overlap;
+        }
+        sum
     }
 
     /// Adds a unit on the weight of each unit that wants one most (or on every weight that

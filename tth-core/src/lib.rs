@@ -69,6 +69,7 @@ pub mod network;
 pub mod output;
 pub mod preset;
 pub mod prune;
+mod refresh;
 pub mod rng;
 mod snapshot;
 mod structure;

@@ -518,18 +518,18 @@ impl Tth {
 /// The parts of a network the forward pass reads, borrowed apart from the activations it
 /// writes, so that [`Tth::step`] and [`Tth::step_forward`] run the same code on different
 /// states.
-struct Wiring<'a> {
-    weights: &'a Matrix,
-    modifiers: &'a [Modifier],
-    output_rows: &'a [u32],
-    faer: bool,
-    output: OutputLayer,
+pub(crate) struct Wiring<'a> {
+    pub(crate) weights: &'a Matrix,
+    pub(crate) modifiers: &'a [Modifier],
+    pub(crate) output_rows: &'a [u32],
+    pub(crate) faer: bool,
+    pub(crate) output: OutputLayer,
 }
 
 impl Wiring<'_> {
     /// Computes `act` from the input `current` and the previous activations `prev`, and
     /// gathers the outputs into `out`.
-    fn forward(&self, current: &[f64], prev: &[f64], act: &mut [f64], out: &mut [f64]) {
+    pub(crate) fn forward(&self, current: &[f64], prev: &[f64], act: &mut [f64], out: &mut [f64]) {
         let (m, n) = (act.len(), current.len());
         if self.faer {
             faer::linalg::matmul::matmul(

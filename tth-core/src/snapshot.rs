@@ -67,6 +67,8 @@ enum StepImage {
     Softmax(StepSize),
     /// Bounded steps came after the softmax: appended, so every earlier file reads as before.
     Bounded,
+    /// Stable steps came after bounded steps: appended too.
+    Stable,
 }
 
 impl StepImage {
@@ -76,6 +78,7 @@ impl StepImage {
             (OutputLayer::Linear, StepSize::Fixed) => StepImage::Fixed,
             (OutputLayer::Linear, StepSize::Normalised) => StepImage::Normalised,
             (OutputLayer::Linear, StepSize::Bounded) => StepImage::Bounded,
+            (OutputLayer::Linear, StepSize::Stable) => StepImage::Stable,
         }
     }
 
@@ -85,6 +88,7 @@ impl StepImage {
             StepImage::Normalised => (StepSize::Normalised, OutputLayer::Linear),
             StepImage::Softmax(step) => (step, OutputLayer::Softmax),
             StepImage::Bounded => (StepSize::Bounded, OutputLayer::Linear),
+            StepImage::Stable => (StepSize::Stable, OutputLayer::Linear),
         }
     }
 }

@@ -220,6 +220,12 @@ impl<X: Exploration> Steps for QSteps<'_, X> {
         // A terminal step is learned at once; otherwise the next step has been taken.
         self.net
             .learn_errors(self.errors.as_slice(), usize::from(self.bootstrapped))?;
+        if self.bootstrapped {
+            // The next decision's utilities as the weights now stand (Lin's rule computes them
+            // after the update): read from before it, its prediction would be stale by this
+            // update, and by more through the units' delays.
+            self.next_outputs.copy_from_slice(self.net.refresh());
+        }
         self.replay
             .record(observation, action, outcome.reward, outcome.terminated);
         Ok(())
