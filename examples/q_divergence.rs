@@ -53,10 +53,15 @@ struct Args {
     /// Print every trial, not only the last ten before the end.
     #[arg(long)]
     all: bool,
-    /// Errors stale as before `Tth::refresh`: the next decision's utilities kept from before
-    /// the update (the learners refresh them after it, as Lin's rule computes them).
+    /// With `--stable`: errors stale all the same (the next decision's utilities kept from
+    /// before the update, as with the other step rules; with stable steps the learners
+    /// refresh them after it, `Tth::refresh`).
     #[arg(long)]
     stale: bool,
+    /// With any other step rule: refresh the next decision's utilities after each update, as
+    /// the learners do with stable steps.
+    #[arg(long, conflicts_with = "stale")]
+    fresh: bool,
     /// Print every update of one run, `KIND:SEED` (the kind's name, the family seed), from
     /// trial `--trace-from` on.
     #[arg(long)]
@@ -273,6 +278,7 @@ fn main() {
     if args.stable {
         config.network.step_size = tth_core::StepSize::Stable;
     }
+    let refresh = (args.stable && !args.stale) || args.fresh;
     let (mut diverged, mut solved_runs, mut runs, mut largest_k) = (0, 0, 0, 0.0_f64);
     let sim = KheperaSetup::default().sim;
     for kind in Kind::ALL {
@@ -295,7 +301,7 @@ fn main() {
             }
             for number in 1..=args.trials {
                 let trace = traced && number >= args.trace_from;
-                match trial(&mut net, &mut env, &config, &mut rng, number, args.stale, trace) {
+                match trial(&mut net, &mut env, &config, &mut rng, number, !refresh, trace) {
                     Ok(s) => history.push(s),
                     Err(e) => {
                         end = format!("diverged: {e}");

@@ -25,9 +25,10 @@ fn main() {
     let step = match std::env::args().nth(1).as_deref() {
         Some("normalised") => StepSize::Normalised,
         Some("bounded") => StepSize::Bounded,
+        Some("stable") => StepSize::Stable,
         None | Some("fixed") => StepSize::Fixed,
         Some(other) => {
-            eprintln!("step rule `{other}`: expected `fixed`, `normalised` or `bounded`");
+            eprintln!("step rule `{other}`: expected `fixed`, `normalised`, `bounded` or `stable`");
             std::process::exit(2);
         }
     };

@@ -34,6 +34,16 @@ use tth_core::{Rng, Tth};
 /// Kept here too, where they were first (`tth_rl::qlearn::QConfig` and the rest).
 pub use crate::qrule::{QConfig, check_fit, q_target};
 
+/// Whether a learner on `net` reads the next decision's utilities again after each delayed
+/// learn, as the weights then stand (as Lin's rule computes them), rather than from before
+/// the update: with stable steps ([`StepSize::Stable`](tth_core::StepSize)), whose bound on
+/// coupled updates assumes an error that is not stale. Read from before the update, the next
+/// prediction is stale by it, and by more through the units' delays; the paper's fixed steps
+/// keep it so (its figures are measured that way).
+pub fn refreshes(net: &Tth) -> bool {
+    net.config().step_size == tth_core::StepSize::Stable
+}
+
 /// The buffers of a trial, sized once for the environment, so that steps allocate nothing.
 #[derive(Debug, Clone, Default, PartialEq)]
 struct Buffers {
@@ -220,10 +230,7 @@ impl<X: Exploration> Steps for QSteps<'_, X> {
         // A terminal step is learned at once; otherwise the next step has been taken.
         self.net
             .learn_errors(self.errors.as_slice(), usize::from(self.bootstrapped))?;
-        if self.bootstrapped {
-            // The next decision's utilities as the weights now stand (Lin's rule computes them
-            // after the update): read from before it, its prediction would be stale by this
-            // update, and by more through the units' delays.
+        if self.bootstrapped && refreshes(self.net) {
             self.next_outputs.copy_from_slice(self.net.refresh());
         }
         self.replay

@@ -230,9 +230,10 @@ impl Steps for ContinualSteps<'_> {
     fn learn(&mut self, _: &[f64], _: usize, _: Outcome) -> Result<()> {
         let lag = usize::from(self.next.is_some());
         self.learner.stm.learn_errors(&self.errors, lag)?;
-        if let Some((_, stm)) = &mut self.next {
-            // The next decision's STM utilities as the weights now stand (as Q-learning's,
-            // `qlearn.rs`): the next error's prediction is not stale by this update.
+        if let Some((_, stm)) = &mut self.next
+            && crate::qlearn::refreshes(&self.learner.stm)
+        {
+            // The next decision's STM utilities as the weights now stand, as Q-learning's.
             stm.copy_from_slice(self.learner.stm.refresh());
         }
         Ok(())
