@@ -13,6 +13,11 @@
 //! error larger. Per run it prints the trial the utilities diverged in (or the budget), and
 //! per trial the decisions, the largest `k`, the largest `|a|`, the largest TD error, the
 //! largest utility and the units.
+//!
+//! `--trace KIND:SEED` prints every update of that run (`s'>s`: the sensation before and at the
+//! decision, 9 before the first), `--fresh` / `--stale` choose whether the next decision's
+//! utilities are read again after each update (`Tth::refresh`; stable steps do, the other
+//! step rules do not).
 
 use clap::Parser;
 use tth_khepera::paper::KheperaSetup;
@@ -83,7 +88,10 @@ fn replayed_all(net: &Tth, observations: &[Vec<f64>], t: usize) -> Vec<f64> {
     let mut state = net.forward_state();
     let mut out = Vec::new();
     for o in &observations[..=t] {
-        out = net.step_forward(&mut state, o).expect("a valid input").to_vec();
+        out = net
+            .step_forward(&mut state, o)
+            .expect("a valid input")
+            .to_vec();
     }
     out
 }
@@ -198,7 +206,11 @@ fn trial(
         };
         if trace {
             let after = replayed(net, &observations, t, action);
-            let prev = if t == 0 { 9 } else { sensation(&observations[t - 1]) };
+            let prev = if t == 0 {
+                9
+            } else {
+                sensation(&observations[t - 1])
+            };
             println!(
                 "    {number:>4} {:>3} {prev}>{} a{action} {:>10.3e} {:>10.3e} {:>10.3e} {:>10.3e} {:>6.2} {:>6.2} {:>10.3e} {:>3}",
                 t + 1,
@@ -207,8 +219,16 @@ fn trial(
                 before,
                 target,
                 error,
-                if error.abs() > 1e-12 { (after - before) / error } else { 0.0 },
-                if error.abs() > 1e-12 { (before - outputs[action]) / error } else { 0.0 },
+                if error.abs() > 1e-12 {
+                    (after - before) / error
+                } else {
+                    0.0
+                },
+                if error.abs() > 1e-12 {
+                    (before - outputs[action]) / error
+                } else {
+                    0.0
+                },
                 moved_target,
                 net.high_level_units()
             );
@@ -301,7 +321,9 @@ fn main() {
             }
             for number in 1..=args.trials {
                 let trace = traced && number >= args.trace_from;
-                match trial(&mut net, &mut env, &config, &mut rng, number, !refresh, trace) {
+                match trial(
+                    &mut net, &mut env, &config, &mut rng, number, !refresh, trace,
+                ) {
                     Ok(s) => history.push(s),
                     Err(e) => {
                         end = format!("diverged: {e}");

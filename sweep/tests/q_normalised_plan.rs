@@ -1,9 +1,9 @@
 //! The plan that sets plain Q-learning with normalised steps against the paper's fixed steps
 //! (`plans/q_normalised.toml`, docs/long-trials.md): each `-normalised` learner differs from
 //! its preset in the network's step size alone, as each `-bounded` one does, and a run of the
-//! whole plan (1,620 runs on the grid under the paper's rule, a minute or two in a release
+//! whole plan (2,160 runs on the grid under the paper's rule, a minute or two in a release
 //! build) gives the figures the chapter states: no run with normalised steps diverges, most
-//! with fixed steps do, and with bounded steps about half as many as with fixed ones.
+//! with fixed steps do, and with bounded steps about half as many as with fixed ones, with stable steps none.
 
 #[path = "support/step_plans.rs"]
 mod step_plans;
@@ -25,6 +25,7 @@ fn each_variant_differs_from_its_preset_in_the_step_size_alone() {
         for (suffix, step) in [
             ("normalised", StepSize::Normalised),
             ("bounded", StepSize::Bounded),
+            ("stable", StepSize::Stable),
         ] {
             let mut variant = by_name[format!("{base}-{suffix}").as_str()].clone();
             assert_eq!(variant.phases.network.step_size, step);
@@ -36,9 +37,9 @@ fn each_variant_differs_from_its_preset_in_the_step_size_alone() {
 }
 
 #[test]
-fn normalised_steps_never_diverge_where_fixed_steps_mostly_do_and_bounded_ones_half_as_often() {
+fn normalised_and_stable_steps_never_diverge_where_fixed_steps_mostly_do_and_bounded_ones_half_as_often() {
     let plan = plan("q_normalised.toml");
-    assert_eq!(expand(&plan).len(), 1620);
+    assert_eq!(expand(&plan).len(), 2160);
     // Per learner: runs, runs stopped by diverging utilities, runs that learned every task in
     // its turn, successes, runs whose greedy policy solves every task after the last.
     let counts = by_learner(&tally(&plan, "diverged"));
@@ -49,6 +50,8 @@ fn normalised_steps_never_diverge_where_fixed_steps_mostly_do_and_bounded_ones_h
         ("scratch", [270, 190, 61, 51, 53]),
         ("scratch-bounded", [270, 95, 138, 100, 103]),
         ("scratch-normalised", [270, 0, 211, 132, 138]),
+        ("q-stable", [270, 0, 0, 0, 160]),
+        ("scratch-stable", [270, 0, 0, 0, 160]),
     ]
     .into_iter()
     .map(|(n, c)| (n.to_string(), c))

@@ -1,7 +1,7 @@
 //! The plan that sets the default continual learner (the paper's fixed steps) against
-//! normalised steps, with and without bootstrapping's lesson replay, and bounded steps
+//! normalised steps, with and without bootstrapping's lesson replay, bounded and stable steps
 //! (`plans/step_rules.toml`, docs/long-trials.md): the variants differ from the preset in
-//! those fields alone, and a run of the whole plan (2,520 runs on the grid under the paper's
+//! those fields alone, and a run of the whole plan (3,150 runs on the grid under the paper's
 //! rule, seconds in a release build) gives the figures the chapter states.
 
 #[path = "support/step_plans.rs"]
@@ -36,12 +36,17 @@ fn each_variant_differs_from_the_default_in_its_step_rule_and_replay_alone() {
     expected.phases = PhasesConfig::paper().with_step_size(StepSize::Bounded);
     expected.name = bounded.name.clone();
     assert_eq!(bounded, &expected);
+    let stable = by_name["continual-stable"];
+    expected = fixed.clone();
+    expected.phases = PhasesConfig::paper().with_step_size(StepSize::Stable);
+    expected.name = stable.name.clone();
+    assert_eq!(stable, &expected);
 }
 
 #[test]
 fn normalised_and_bounded_steps_never_run_away_and_complete_more_solvable_pairs() {
     let plan = plan("step_rules.toml");
-    assert_eq!(expand(&plan).len(), 2520);
+    assert_eq!(expand(&plan).len(), 3150);
     // Per learner and pair verdict (solvable or not): runs, runs stopped by the STM's
     // utilities running away, runs that learned every task in its turn, successes (every
     // task learned in its turn and still solved at the end).
@@ -58,6 +63,8 @@ fn normalised_and_bounded_steps_never_run_away_and_complete_more_solvable_pairs(
         (("continual-normalised", true), [221, 0, 209, 189]),
         (("continual-normalised-lesson", false), [409, 0, 368, 122]),
         (("continual-normalised-lesson", true), [221, 0, 209, 193]),
+        (("continual-stable", false), [409, 0, 0, 98]),
+        (("continual-stable", true), [221, 0, 0, 152]),
     ]
     .into_iter()
     .map(|((n, s), c)| ((n.to_string(), s), c))
@@ -71,7 +78,7 @@ fn normalised_and_bounded_steps_never_run_away_and_complete_more_solvable_pairs(
 fn from_scratch_bounded_q_learns_fig_1_in_20_of_20_where_fixed_q_diverges_in_17() {
     let plan = plan("side_by_side_bounded.toml");
     assert_eq!(plan.trial_rule, TrialRule::Paper);
-    assert_eq!(expand(&plan).len(), 80);
+    assert_eq!(expand(&plan).len(), 120);
     // Per learner: runs, runs stopped by diverging utilities, runs that learned both tasks in
     // their turn, successes, runs whose greedy policy solves both at the end.
     let counts = by_learner(&tally(&plan, "diverged"));
@@ -80,6 +87,8 @@ fn from_scratch_bounded_q_learns_fig_1_in_20_of_20_where_fixed_q_diverges_in_17(
         ("continual-bounded", [20, 0, 20, 20, 20]),
         ("q", [20, 17, 3, 3, 3]),
         ("q-bounded", [20, 0, 20, 19, 19]),
+        ("continual-stable", [20, 0, 20, 20, 20]),
+        ("q-stable", [20, 0, 20, 20, 20]),
     ]
     .into_iter()
     .map(|(n, c)| (n.to_string(), c))
@@ -97,4 +106,23 @@ fn from_scratch_bounded_q_learns_fig_1_in_20_of_20_where_fixed_q_diverges_in_17(
         .collect();
     trials.sort_unstable();
     assert_eq!(trials[9] + trials[10], 2 * 583 + 1, "{trials:?}");
+}
+
+/// The median of the trials `q-stable` took to learn Fig. 1 from scratch in the same plan
+/// (docs/long-trials.md: 580, none of its 20 runs diverging).
+#[test]
+fn from_scratch_stable_q_learns_fig_1_with_a_median_of_580_trials() {
+    let plan = plan("side_by_side_bounded.toml");
+    let mut trials: Vec<usize> = expand(&plan)
+        .iter()
+        .filter(|r| r.entry.learner.name == "q-stable")
+        .map(|r| {
+            run(r, "test", &Context::default()).stages[0]
+                .trials_to_learn
+                .unwrap()
+        })
+        .collect();
+    trials.sort_unstable();
+    assert_eq!(trials.len(), 20);
+    assert_eq!(trials[9] + trials[10], 2 * 580, "{trials:?}");
 }
