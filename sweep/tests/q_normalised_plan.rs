@@ -37,7 +37,7 @@ fn each_variant_differs_from_its_preset_in_the_step_size_alone() {
 }
 
 #[test]
-fn normalised_and_stable_steps_never_diverge_where_fixed_steps_mostly_do_and_bounded_ones_half_as_often() {
+fn normalised_and_stable_steps_never_diverge_fixed_steps_mostly_do_bounded_half_as_often() {
     let plan = plan("q_normalised.toml");
     assert_eq!(expand(&plan).len(), 2160);
     // Per learner: runs, runs stopped by diverging utilities, runs that learned every task in

@@ -325,7 +325,8 @@ impl Tth {
     /// network (that step allocates); otherwise nothing is allocated.
     ///
     /// Errors if the state does not fit the network, a target is not finite (nothing moves),
-    /// normalised or bounded steps are configured (they are per stream), or a weight diverges.
+    /// normalised, bounded or stable steps are configured (they are per stream), or a weight
+    /// diverges.
     pub fn learn_batch_targets(
         &mut self,
         state: &mut BatchState,
@@ -372,8 +373,8 @@ impl Tth {
         if self.config.step_size != StepSize::Fixed {
             return Err(TthError::InvalidConfig {
                 field: "step_size".into(),
-                reason: "is normalised or bounded, which is per stream: batched learning takes \
-                         fixed steps"
+                reason: "is not fixed (the other step rules are per stream): batched learning \
+                         takes fixed steps"
                     .into(),
             });
         }

@@ -195,7 +195,7 @@ impl Tth {
     }
 
     /// `w += eta * dw` for every weight (into the pending changes when deferring), and the
-    /// growth statistics of `dw`; with `NORMALISED` (normalised or bounded steps) each unit's
+    /// growth statistics of `dw`; with `NORMALISED` (normalised, bounded or stable steps) each unit's
     /// `eta` is its step scale.
     /// Returns whether every weight is still finite.
     fn update_weights<const NORMALISED: bool>(&mut self, statistics: StatisticsMode) -> bool {
@@ -297,7 +297,9 @@ impl Tth {
             while let crate::unit::NodeKind::HighLevel { link } = self.nodes[at].kind {
                 let to = link.to.0 as usize;
                 let age = self.nodes[to].height as usize;
-                down *= self.history.at(self.history.slot(age), link.from.0 as usize);
+                down *= self
+                    .history
+                    .at(self.history.slot(age), link.from.0 as usize);
                 at = to;
             }
             if at != row || down == 0.0 {

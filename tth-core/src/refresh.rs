@@ -45,7 +45,12 @@ impl Tth {
         for age in (0..=oldest).rev() {
             // Older activations than `oldest` reach no output at the newest step: zero is as
             // good as their value.
-            wiring.forward(self.history.get(age), &self.prev, &mut self.act, &mut self.out);
+            wiring.forward(
+                self.history.get(age),
+                &self.prev,
+                &mut self.act,
+                &mut self.out,
+            );
             if age > 0 {
                 std::mem::swap(&mut self.act, &mut self.prev);
             }

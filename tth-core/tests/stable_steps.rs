@@ -81,7 +81,11 @@ fn a_coupled_update_is_held_at_k_1() {
     // The newest input is `A` again: the update moves the newest step's output too (a
     // bootstrapped target reads it). `G = 3`: each weight moves by `error / 3`, so the output
     // moves by exactly the error.
-    assert_all(&learned_late(2, StepSize::Stable, A), 0.1, "stable, coupled");
+    assert_all(
+        &learned_late(2, StepSize::Stable, A),
+        0.1,
+        "stable, coupled",
+    );
     // At `k <= 1` (one unit, `G = 2`, `k = 1`) even a coupled update keeps the fixed step.
     assert_all(&learned_late(1, StepSize::Stable, A), 0.15, "stable, k = 1");
 }
@@ -89,7 +93,11 @@ fn a_coupled_update_is_held_at_k_1() {
 #[test]
 fn an_uncoupled_update_at_k_2_is_held_at_k_1() {
     // Three units: `G = 4`, `k = 2`, where one update alone no longer shrinks its error.
-    assert_all(&learned_late(3, StepSize::Stable, B), 0.3 / 4.0, "stable, k = 2");
+    assert_all(
+        &learned_late(3, StepSize::Stable, B),
+        0.3 / 4.0,
+        "stable, k = 2",
+    );
 }
 
 #[test]
@@ -124,7 +132,10 @@ fn refresh_gives_what_a_replay_on_the_current_weights_gives() {
         for x in &inputs[..=t] {
             replayed = net.step_forward(&mut state, x).unwrap()[0];
         }
-        assert!((refreshed - replayed).abs() < 1e-12, "t {t}: {refreshed} {replayed}");
+        assert!(
+            (refreshed - replayed).abs() < 1e-12,
+            "t {t}: {refreshed} {replayed}"
+        );
         moved += usize::from((stale - replayed).abs() > 1e-9);
     }
     // Not vacuous: some delayed updates did move the newest output (the stale one differs).
