@@ -1,5 +1,5 @@
 //! The engine's step allocates nothing: a counting allocator watches forward and learn steps,
-//! and forward steps on a separate state, of the paper's network and of a large one (once
+//! the refreshed last step, and forward steps on a separate state, of the paper's network and of a large one (once
 //! growth has stopped), and batched forward and learn steps of many streams.
 
 mod counting;
@@ -15,6 +15,8 @@ fn steps_allocate_nothing() {
         (4, 4, 3, KernelChoice::Auto, StepSize::Fixed, Linear),
         (4, 4, 3, KernelChoice::Auto, StepSize::Normalised, Linear),
         (4, 4, 3, KernelChoice::Auto, StepSize::Bounded, Linear),
+        (4, 4, 3, KernelChoice::Auto, StepSize::Stable, Linear),
+        (16, 16, 200, KernelChoice::Auto, StepSize::Stable, Linear),
         (7, 7, 40, KernelChoice::Auto, StepSize::Fixed, Softmax),
         (16, 16, 200, KernelChoice::Auto, StepSize::Fixed, Linear),
         (
@@ -67,6 +69,7 @@ fn steps_allocate_nothing() {
                 net.learn_targets(&target).unwrap();
                 net.step(&input).unwrap();
                 net.learn_errors(&errors, 1).unwrap();
+                net.refresh();
                 net.step_forward(&mut probe, &input).unwrap();
             }
         });
