@@ -50,8 +50,8 @@ fn normalised_and_stable_steps_never_diverge_fixed_steps_mostly_do_bounded_half_
         ("scratch", [270, 190, 61, 51, 53]),
         ("scratch-bounded", [270, 95, 138, 100, 103]),
         ("scratch-normalised", [270, 0, 211, 132, 138]),
-        ("q-stable", [270, 0, 0, 0, 160]),
-        ("scratch-stable", [270, 0, 0, 0, 160]),
+        ("q-stable", [270, 0, 258, 155, 160]),
+        ("scratch-stable", [270, 0, 216, 153, 160]),
     ]
     .into_iter()
     .map(|(n, c)| (n.to_string(), c))

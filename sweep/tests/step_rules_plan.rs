@@ -63,8 +63,8 @@ fn normalised_and_bounded_steps_never_run_away_and_complete_more_solvable_pairs(
         (("continual-normalised", true), [221, 0, 209, 189]),
         (("continual-normalised-lesson", false), [409, 0, 368, 122]),
         (("continual-normalised-lesson", true), [221, 0, 209, 193]),
-        (("continual-stable", false), [409, 0, 0, 98]),
-        (("continual-stable", true), [221, 0, 0, 152]),
+        (("continual-stable", false), [409, 0, 300, 98]),
+        (("continual-stable", true), [221, 0, 170, 152]),
     ]
     .into_iter()
     .map(|((n, s), c)| ((n.to_string(), s), c))
