@@ -44,7 +44,7 @@ fn each_variant_differs_from_the_default_in_its_step_rule_and_replay_alone() {
 }
 
 #[test]
-fn normalised_and_bounded_steps_never_run_away_and_complete_more_solvable_pairs() {
+fn normalised_bounded_and_stable_steps_never_run_away_and_complete_more_solvable_pairs() {
     let plan = plan("step_rules.toml");
     assert_eq!(expand(&plan).len(), 3150);
     // Per learner and pair verdict (solvable or not): runs, runs stopped by the STM's
