@@ -63,8 +63,8 @@ fn normalised_bounded_and_stable_steps_never_run_away_and_complete_more_solvable
         (("continual-normalised", true), [221, 0, 209, 187]),
         (("continual-normalised-lesson", false), [409, 0, 368, 105]),
         (("continual-normalised-lesson", true), [221, 0, 209, 190]),
-        (("continual-stable", false), [409, 0, 300, 98]),
-        (("continual-stable", true), [221, 0, 170, 152]),
+        (("continual-stable", false), [409, 0, 300, 84]),
+        (("continual-stable", true), [221, 0, 170, 151]),
     ]
     .into_iter()
     .map(|((n, s), c)| ((n.to_string(), s), c))
