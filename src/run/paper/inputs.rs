@@ -54,6 +54,17 @@ pub fn paper_grids(request: &PaperRequest) -> Result<(Maze, Maze), RunError> {
     Ok((original, changed))
 }
 
+/// The simulated run's two mazes as text (`--maze` and `--changed`, or the paper's Fig. 1 and
+/// Fig. 5), for a new run in the simulator with or without a sense added.
+pub fn paper_maze_texts(request: &PaperRequest) -> Result<(MazeText, MazeText), RunError> {
+    let limits = &request.limits;
+    let maze = request.maze.as_deref();
+    let original = maze_text(maze, "mazes/fig1.maze", FIG1_MAZE, limits)?;
+    let changed = request.changed.as_deref();
+    let changed = maze_text(changed, "mazes/fig5.maze", FIG5_MAZE, limits)?;
+    Ok((original, changed))
+}
+
 /// The maze file the user named (checked), or the built-in one.
 pub fn maze_text(
     path: Option<&Path>,

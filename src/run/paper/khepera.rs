@@ -1,10 +1,10 @@
 //! `tth paper --env khepera`: the three phases in the simulator, a new run or one resumed
 //! from its checkpoints, with a checkpoint written after each phase into the run's directory.
 
-use super::inputs::{maze_text, phases_config};
+use super::inputs::{paper_maze_texts, phases_config};
 use super::request::{DEFAULT_SEED, PaperRequest};
 use crate::error::RunError;
-use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_latest, load_senses, save};
+use crate::khepera_run::{cli_error, load_latest, load_senses, save};
 use crate::out_dir::{HeldDir, lock_dir};
 use crate::progress::Progress;
 use std::path::{Path, PathBuf};
@@ -144,14 +144,7 @@ fn started(
     progress: &mut dyn FnMut(Progress),
 ) -> Result<Started, RunError> {
     let limits = &request.limits;
-    let maze = maze_text(
-        request.maze.as_deref(),
-        "mazes/fig1.maze",
-        FIG1_MAZE,
-        limits,
-    )?;
-    let changed = request.changed.as_deref();
-    let changed = maze_text(changed, "mazes/fig5.maze", FIG5_MAZE, limits)?;
+    let (maze, changed) = paper_maze_texts(request)?;
     let saved = load_senses(request.perception.as_deref(), limits)?;
     let lock = request.out.as_deref().map(lock_dir).transpose()?;
     progress(Progress::new(0, 3, "following the teacher"));

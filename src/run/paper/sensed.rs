@@ -3,10 +3,10 @@
 //! `tth_path::sensed`) or in the simulator (`--env khepera`, `tth_khepera::sensed`, read from
 //! the robot's odometry; not resumable, no checkpoints).
 
-use super::inputs::{maze_text, paper_grids, phases_config};
+use super::inputs::{paper_grids, paper_maze_texts, phases_config};
 use super::request::{DEFAULT_SEED, EnvKind, PaperRequest};
 use crate::error::RunError;
-use crate::khepera_run::{FIG1_MAZE, FIG5_MAZE, cli_error, load_senses};
+use crate::khepera_run::{cli_error, load_senses};
 use crate::out_dir::{HeldDir, lock_dir};
 use tth_khepera::env::EnvConfig;
 use tth_khepera::paper::KheperaSetup;
@@ -66,14 +66,7 @@ fn on_grids(request: &PaperRequest, sense: AddedSense) -> Result<Held, RunError>
 fn simulated(request: &PaperRequest, sense: AddedSense) -> Result<Held, RunError> {
     let limits = &request.limits;
     let config = phases_config(request.preset, limits)?;
-    let maze = maze_text(
-        request.maze.as_deref(),
-        "mazes/fig1.maze",
-        FIG1_MAZE,
-        limits,
-    )?;
-    let changed = request.changed.as_deref();
-    let changed = maze_text(changed, "mazes/fig5.maze", FIG5_MAZE, limits)?;
+    let (maze, changed) = paper_maze_texts(request)?;
     let saved = load_senses(request.perception.as_deref(), limits)?;
     let lock = request.out.as_deref().map(lock_dir).transpose()?;
     let setup = KheperaSetup {
