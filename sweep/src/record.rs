@@ -145,6 +145,11 @@ pub struct StageRecord {
     /// peers' `lucky_checks`). 0 in records from before it was kept.
     #[serde(default)]
     pub lucky_checks: usize,
+    /// Episodes of the task the learner ran at the stage's end to cut its solved path's
+    /// detours before keeping it (`continual-lifelong`, [`tth_rl::continual::shortest_way`]):
+    /// trials beside `trials`. Left out of the record when 0.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub shortcut_trials: usize,
     /// High-level units at the end of the stage (LTM's for the continual learner).
     pub units: usize,
     /// The utility of the action chosen at each decision of the greedy path at the end (the
@@ -153,6 +158,10 @@ pub struct StageRecord {
     /// Successful trials replayed into LTM during the stage (the continual learner).
     pub replays: usize,
     pub seconds: f64,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 
 /// A finished run.

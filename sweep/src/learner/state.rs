@@ -365,6 +365,7 @@ impl LearnerState {
             units: 0,
             tied_decisions: 0,
             lucky_checks: 0,
+            shortcut_trials: 0,
             utilities: Vec::new(),
             replays: 0,
             seconds: 0.0,
@@ -392,7 +393,8 @@ impl LearnerState {
                 Until::Converged => converged_at,
             };
         }
-        let path = self.final_path(env, stage.trials_to_learn.unwrap_or(0))?;
+        let (path, shortcut_trials) = self.final_path(env, stage.trials_to_learn.unwrap_or(0))?;
+        stage.shortcut_trials = shortcut_trials;
         stage.learned = path.solved_untied();
         stage.tied_decisions = path.rewarded_ties();
         stage.utilities = path.chosen_utilities();
@@ -474,31 +476,45 @@ impl LearnerState {
     }
 
     /// The greedy path at a task's end, after the task memory (if the spec keeps one) has
-    /// taken it in.
-    fn final_path(&mut self, env: &mut dyn Environment, trial: usize) -> Result<Rollout, String> {
+    /// taken it in, and the episodes of the task run to shorten it.
+    fn final_path(
+        &mut self,
+        env: &mut dyn Environment,
+        trial: usize,
+    ) -> Result<(Rollout, usize), String> {
         let path = self.greedy(env)?;
-        if path.solved_untied() && self.end_task(&path, trial)? {
-            return self.greedy(env);
+        if !path.solved_untied() {
+            return Ok((path, 0));
         }
-        Ok(path)
+        let (changed, trials) = self.end_task(env, &path, trial)?;
+        if changed {
+            return Ok((self.greedy(env)?, trials));
+        }
+        Ok((path, trials))
     }
 
-    /// Keeps the solved greedy path of the task just learned, when the spec keeps one per
-    /// task, and replays every kept path into the continual learner's LTM; whether LTM may
-    /// have changed.
-    fn end_task(&mut self, path: &Rollout, trial: usize) -> Result<bool, String> {
+    /// Keeps the solved greedy path of the task just learned, shortened to the task's own
+    /// way by shortcuts tried in `env` ([`tth_rl::continual::shortest_way`]), when the spec
+    /// keeps one per task, and replays every kept path into the continual learner's LTM;
+    /// whether LTM may have changed, and the episodes the shortcuts took.
+    fn end_task(
+        &mut self,
+        env: &mut dyn Environment,
+        path: &Rollout,
+        trial: usize,
+    ) -> Result<(bool, usize), String> {
         let Some(tasks) = &mut self.tasks else {
-            return Ok(false);
+            return Ok((false, 0));
         };
-        let stored = tth_rl::sensation::stored_path(path);
+        let way = tth_rl::continual::shortest_way(env, Episode::default(), path).map_err(text)?;
         match &mut self.body {
             Body::Continual(c) => {
-                tasks.end_task(c, stored, trial).map_err(text)?;
-                Ok(true)
+                tasks.end_task(c, way.path, trial).map_err(text)?;
+                Ok((true, way.trials))
             }
             _ => {
-                tasks.keep(stored);
-                Ok(false)
+                tasks.keep(way.path);
+                Ok((false, way.trials))
             }
         }
     }

@@ -65,18 +65,22 @@
 //!   breaks the tie the wrong way fails however often the trial is replayed.
 //!
 //! Where the driver knows where tasks end (a lifelong sequence), a [`TaskMemory`] keeps each
-//! task's solved greedy path and replays them all at the end of each task (`task_memory`).
+//! task's solved greedy path and replays them all at the end of each task (`task_memory`);
+//! the path kept is the task's own way, its detours cut by shortcuts tried in the task
+//! ([`shortest_way`], `shortcut`).
 //!
-//! The learner in six files, each importing only leaves and its siblings below it: its
+//! The learner in seven files, each importing only leaves and its siblings below it: its
 //! settings ([`ContinualConfig`], `config`), the successes set aside (`aside`), the learner
 //! and the successes it keeps (`learner`), its part of the one trial driver (`trial`), the
-//! replay of the kept successes into LTM (`ltm_replay`), and the paths kept per task
-//! (`task_memory`). This module only re-exports.
+//! replay of the kept successes into LTM (`ltm_replay`), the paths kept per task
+//! (`task_memory`) and the shortcuts that make a kept path the task's way (`shortcut`). This
+//! module only re-exports.
 
 mod aside;
 mod config;
 mod learner;
 mod ltm_replay;
+mod shortcut;
 mod task_memory;
 mod trial;
 
@@ -85,4 +89,5 @@ pub use config::{
 };
 pub use learner::{ContinualLearner, KEPT_REPLAYS};
 pub use ltm_replay::{ReplayEnd, ReplayReport};
+pub use shortcut::{Shortcut, shortest_way};
 pub use task_memory::{MAX_TASKS_KEPT, TaskMemory};
