@@ -22,7 +22,10 @@ fn tee() -> GridEnv {
 fn path(env: &mut dyn Environment, actions: &[Action]) -> Rollout {
     let mut next = actions.iter();
     rollout_with(env, Episode::default(), 100, |_, _| {
-        let a = next.next().expect("the path ends before its actions").index();
+        let a = next
+            .next()
+            .expect("the path ends before its actions")
+            .index();
         let mut utilities = vec![0.0; 4];
         utilities[a] = 1.0;
         Ok(utilities)
@@ -47,7 +50,10 @@ fn a_detour_that_comes_back_facing_another_way_is_cut_to_the_way() {
     // The observations are the ones met on the way, as the learner replays them.
     let planned = path(&mut env, &[F, L, S]);
     let seen: Vec<&Vec<f64>> = way.path.steps.iter().map(|e| &e.observation).collect();
-    assert_eq!(seen, planned.rows.iter().map(|r| &r.input).collect::<Vec<_>>());
+    assert_eq!(
+        seen,
+        planned.rows.iter().map(|r| &r.input).collect::<Vec<_>>()
+    );
 }
 
 #[test]

@@ -69,8 +69,9 @@ pub struct LearnerSpec {
     /// off, so that the other learners' run ids stay what they were.
     #[serde(default, skip_serializing_if = "no_replay")]
     pub replay: ReplayConfig,
-    /// The continual learner keeps each task's solved greedy path, up to this many tasks, and
-    /// replays them all at the end of each task ([`tth_rl::continual::TaskMemory`]); 0: none.
+    /// The continual learner keeps each task's way (its solved greedy path with the detours
+    /// cut, [`tth_rl::continual::shortest_way`]), up to this many tasks, and replays them all
+    /// at the end of each task ([`tth_rl::continual::TaskMemory`]); 0: none.
     /// Left out of the record when 0, so that the other learners' run ids stay what they were.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub tasks_kept: usize,

@@ -1,5 +1,6 @@
 //! One kept way per task, for a learner told where its tasks end (a lifelong sequence): at
-//! the end of each task its solved greedy path is kept, and LTM replays every kept path
+//! the end of each task its way is kept (the driver gives its solved greedy path with the
+//! detours cut, [`shortest_way`](super::shortest_way)), and LTM replays every kept way
 //! together, so that an earlier task the task's own successes made LTM forget comes back.
 //!
 //! Why: the successes the learner keeps while it learns ([`ContinualConfig::successes_kept`])
@@ -7,8 +8,10 @@
 //! generated mazes (family seeds 1-10, 8 tasks, every pair solvable by one network) such a
 //! trial often shares an earlier task's way and then turns otherwise where that way goes on
 //! (a wrong turn it came back from), so it contradicts the earlier success, which is
-//! dropped: LTM keeps nothing of the old task. The greedy path at a task's end has no
-//! detours, and on a solvable sequence the tasks' greedy paths do not contradict one another.
+//! dropped: LTM keeps nothing of the old task. A greedy path can live through detours too,
+//! and a later task's successes then depart from it inside one, at a decision the old task
+//! never needed; the way cut from it has none, and on a solvable sequence the tasks' ways
+//! rarely contradict one another.
 //!
 //! Memory: one stored path per task (its decisions' observations, actions and rewards), at
 //! most `capacity` tasks (the oldest goes beyond). A path contradicted by a newer task's
@@ -60,7 +63,7 @@ impl TaskMemory {
         }
     }
 
-    /// Keeps `path`, the greedy path that solves the task just learned: earlier paths it
+    /// Keeps `path`, the way that solves the task just learned: earlier paths it
     /// contradicts go, and the oldest beyond the capacity. For a task learned before any
     /// trial (imitation and bootstrapping): nothing to replay into yet.
     pub fn keep(&mut self, path: StoredTrial) {
