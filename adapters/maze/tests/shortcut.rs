@@ -40,16 +40,17 @@ fn a_detour_that_comes_back_facing_another_way_is_cut_to_the_way() {
     let detour = path(&mut env, &[F, R, R, R, F, S]);
     assert!(detour.solved, "the detour earns the reward");
     let way = shortest_way(&mut env, Episode::default(), &detour).unwrap();
-    let actions: Vec<usize> = way.path.steps.iter().map(|e| e.action).collect();
+    let kept = way.path.expect("the path replays");
+    let actions: Vec<usize> = kept.steps.iter().map(|e| e.action).collect();
     assert_eq!(actions, [F, L, S].map(Action::index), "the task's own way");
-    assert!(way.path.solved());
-    assert!(way.path.steps.last().unwrap().terminal);
+    assert!(kept.solved());
+    assert!(kept.steps.last().unwrap().terminal);
     // The replay of the path, the shortcut at the junction (left, never seen turning on the
     // path, so the one action of unknown turn), then one scan of the way without any.
     assert_eq!(way.trials, 2);
     // The observations are the ones met on the way, as the learner replays them.
     let planned = path(&mut env, &[F, L, S]);
-    let seen: Vec<&Vec<f64>> = way.path.steps.iter().map(|e| &e.observation).collect();
+    let seen: Vec<&Vec<f64>> = kept.steps.iter().map(|e| &e.observation).collect();
     assert_eq!(
         seen,
         planned.rows.iter().map(|r| &r.input).collect::<Vec<_>>()
@@ -62,6 +63,6 @@ fn a_way_without_detours_is_kept_as_it_is_after_one_replay() {
     let mut env = tee();
     let direct = path(&mut env, &[F, L, S]);
     let way = shortest_way(&mut env, Episode::default(), &direct).unwrap();
-    assert_eq!(way.path, tth_rl::sensation::stored_path(&direct));
+    assert_eq!(way.path, Some(tth_rl::sensation::stored_path(&direct)));
     assert_eq!(way.trials, 1);
 }

@@ -507,13 +507,16 @@ impl LearnerState {
             return Ok((false, 0));
         };
         let way = tth_rl::continual::shortest_way(env, Episode::default(), path).map_err(text)?;
+        let kept = way
+            .path
+            .unwrap_or_else(|| tth_rl::sensation::stored_path(path));
         match &mut self.body {
             Body::Continual(c) => {
-                tasks.end_task(c, way.path, trial).map_err(text)?;
+                tasks.end_task(c, kept, trial).map_err(text)?;
                 Ok((true, way.trials))
             }
             _ => {
-                tasks.keep(way.path);
+                tasks.keep(kept);
                 Ok((false, way.trials))
             }
         }

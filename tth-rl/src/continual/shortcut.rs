@@ -29,8 +29,10 @@ use std::f64::consts::{FRAC_PI_4, TAU};
 /// A task's way, shortened, and the episodes of the task tried to find it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Shortcut {
-    /// The way, as replay needs it (the observations met on it, its actions and rewards).
-    pub path: StoredTrial,
+    /// The way, as replay needs it (the observations met on it, its actions and rewards);
+    /// `None` if the path's own replay did not earn the reward (a task that is not the same
+    /// from one episode to the next): the path is then to be kept as it was.
+    pub path: Option<StoredTrial>,
     /// Episodes of the task run: the replay of the path itself and every shortcut tried.
     pub trials: usize,
 }
@@ -160,8 +162,7 @@ fn first_shortcut(
 
 /// The solved `path` (a greedy path from `episode`) shortened to the task's own way: its
 /// action sequence with every shortcut that still earns the reward taken, as perceived on
-/// the shorter way. A path whose replay does not earn the reward (a task that is not the
-/// same from one episode to the next) is kept as it was.
+/// the shorter way ([`Shortcut::path`]: `None` for a path whose replay does not earn it).
 pub fn shortest_way(
     env: &mut dyn Environment,
     episode: Episode,
@@ -171,10 +172,7 @@ pub fn shortest_way(
     let mut way = replay(env, episode, &actions)?;
     let mut trials = 1;
     if !way.rewarded || way.steps.is_empty() {
-        return Ok(Shortcut {
-            path: crate::sensation::stored_path(path),
-            trials,
-        });
+        return Ok(Shortcut { path: None, trials });
     }
     loop {
         let (shorter, tried) = first_shortcut(env, episode, &way)?;
@@ -185,10 +183,10 @@ pub fn shortest_way(
         }
     }
     Ok(Shortcut {
-        path: StoredTrial {
+        path: Some(StoredTrial {
             steps: way.steps,
             last_observation: None,
-        },
+        }),
         trials,
     })
 }
