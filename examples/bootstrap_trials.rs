@@ -67,7 +67,7 @@ fn trace(maze: &Maze, trials: usize, seed: u64) -> Option<(usize, Vec<TrialTrace
         out.push(TrialTrace {
             online_error: record.largest_error,
             solved: record.solved,
-            greedy_solved: path.solved,
+            greedy_solved: path.solved(),
             greedy_error: path.td_error(boot.q.gamma),
             dev: deviation(&path.chosen_utilities(), boot.q.gamma).unwrap_or(0.0),
             units: learner.network().high_level_units(),

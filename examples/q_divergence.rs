@@ -356,7 +356,7 @@ fn main() {
                 Episode::default(),
                 config.bootstrap.q.max_steps,
             )
-            .is_ok_and(|r| r.solved);
+            .is_ok_and(|r| r.solved());
             runs += 1;
             diverged += usize::from(end.starts_with("diverged"));
             solved_runs += usize::from(solved);

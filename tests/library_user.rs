@@ -174,7 +174,7 @@ fn q_learning_solves_the_cheese_maze_from_every_start_under_a_step_budget() {
         (0..starts).all(|s| {
             greedy_rollout(net, &mut env, Episode::default().from_start(s), 12)
                 .unwrap()
-                .solved
+                .solved()
         })
     };
     let config = Preset::PaperUtilities.config(6, 4).with_learning_rate(0.1);

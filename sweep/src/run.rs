@@ -250,7 +250,7 @@ fn add_sense(
             format!("{sense} added before task {before}: task {i}'s greedy path changed: {why}")
         })?;
         decisions_checked += now.rows.len();
-        if now.solved_untied() {
+        if now.solved() {
             kept.push(tth_rl::sensation::stored_path(&now));
         }
     }

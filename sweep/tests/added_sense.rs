@@ -193,7 +193,7 @@ fn the_sense_keeps_the_papers_paths_to_the_bit_and_a_perturbed_addition_is_caugh
             assert_eq!((out.first_column, out.columns), (4, 1));
             assert_eq!((out.paths_checked, out.decisions_checked), (2, decisions));
             assert_eq!((learner.ltm().inputs(), learner.stm().inputs()), (5, 5));
-            let solved = before.iter().filter(|r| r.solved).count();
+            let solved = before.iter().filter(|r| r.solved()).count();
             assert_eq!(out.paths_kept, solved.min(config.continual.successes_kept));
             // One weight from the new column off zero: the first decision after a long
             // corridor changes its utilities.
@@ -300,7 +300,7 @@ fn paths_kept_and_a_perturbed_addition_caught<E: tth_rl::Environment + 'static>(
     assert_eq!((out.first_column, out.columns), (4, 1));
     assert_eq!((out.paths_checked, out.decisions_checked), (2, decisions));
     assert_eq!((learner.ltm().inputs(), learner.stm().inputs()), (5, 5));
-    let solved = before.iter().filter(|r| r.solved).count();
+    let solved = before.iter().filter(|r| r.solved()).count();
     assert_eq!(out.paths_kept, solved.min(config.continual.successes_kept));
     // One weight from the new column off zero: the first decision after a long corridor
     // changes its utilities.

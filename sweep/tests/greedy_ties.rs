@@ -3,7 +3,7 @@
 //! "kept" as the Python peers do (`drqn.py`'s `lucky_checks`), and its records say how many
 //! decisions were tied. The network here is the scratch learner's zero network, whose four
 //! utilities are equal at every decision; the task rewards exactly the action the greedy
-//! path's tie-breaking stream picks, so the check before this rule (`Rollout::solved`)
+//! path's tie-breaking stream picks, so the check before this rule (`Rollout::rewarded`)
 //! passes it.
 
 use tth_core::rng::stream;
@@ -64,7 +64,7 @@ fn a_goal_reached_only_through_a_tie_is_not_solved_and_the_record_counts_the_tie
     let learner = scratch(0);
     let path = learner.path(&mut lucky).unwrap();
     // What the check before this rule saw: the reward earned.
-    assert!(path.solved, "the tie is broken towards the reward");
+    assert!(path.rewarded, "the tie is broken towards the reward");
     assert_eq!(path.tied_decisions, 1);
     assert!(!learner.solves(&mut lucky).unwrap());
     assert_eq!(learner.check(&mut lucky).unwrap(), (false, 1));

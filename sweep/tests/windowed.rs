@@ -46,7 +46,7 @@ fn trials_outside_the_sweep(spec: &RunSpec) -> Vec<Option<usize>> {
             // The sweep's check: the reward earned with no tie broken on the way.
             q.greedy(env, Episode::default(), p.bootstrap.q.max_steps)
                 .unwrap()
-                .solved_untied()
+                .solved()
         }));
     }
     trials

@@ -42,7 +42,9 @@ fn run_trial<'py>(
     to_python(env.py(), &record)
 }
 
-/// The greedy path of `learner` in `env` (nothing learned); as a dict.
+/// The greedy path of `learner` in `env` (nothing learned); as a dict, with the path's
+/// fields and `solved`, the judgement (the reward earned with no tie broken on the way), so
+/// that a script reads the same verdict the Rust phases judge by.
 fn run_greedy<'py>(
     learner: &dyn Learner,
     env: &Bound<'py, PyAny>,
@@ -53,7 +55,9 @@ fn run_greedy<'py>(
     let rollout = learner
         .greedy(core.env(), episode, max_steps)
         .map_err(errors::rl)?;
-    to_python(env.py(), &rollout)
+    let path = to_python(env.py(), &rollout)?;
+    path.set_item("solved", rollout.solved())?;
+    Ok(path)
 }
 
 fn trial_spec(number: usize, seed: u64, start: usize, keep_steps: bool) -> Trial {
@@ -123,8 +127,9 @@ impl PyQLearner {
     }
 
     /// The greedy path in ``env`` (the best action at every decision, nothing learned):
-    /// ``solved``, ``reward``, ``end``, ``rows`` (``input``, ``outputs``, ``action``,
-    /// ``reward``), ``tied_decisions``.
+    /// ``solved`` (the reward earned with no tie for the best utility broken on the way),
+    /// ``rewarded`` (the reward earned), ``reward``, ``end``, ``rows`` (``input``,
+    /// ``outputs``, ``action``, ``reward``), ``tied_decisions``.
     #[pyo3(signature = (env, seed=0, start=0, max_steps=100))]
     fn greedy<'py>(
         &self,

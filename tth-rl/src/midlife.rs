@@ -120,7 +120,7 @@ pub(crate) fn same_length_and_end(
             after.rows.len()
         ));
     }
-    if before.solved != after.solved || before.end != after.end {
+    if before.rewarded != after.rewarded || before.end != after.end {
         return Err("the path ends otherwise".into());
     }
     Ok(())
@@ -192,7 +192,7 @@ pub fn add_action_phase(
         let record = learner.trial(next, Trial::new(trial).seeded(env_seeds.random()))?;
         let solved = record.solved;
         log.push(record);
-        if solved && learner.greedy(next, start, max_steps)?.solved {
+        if solved && learner.greedy(next, start, max_steps)?.solved() {
             solved_at = Some(trial);
             break;
         }
@@ -201,7 +201,7 @@ pub fn add_action_phase(
     let uses_added = rollout.rows.iter().filter(|r| r.action == action).count();
     let mut solves_earlier = Vec::with_capacity(earlier.len());
     for env in earlier.iter_mut() {
-        solves_earlier.push(learner.greedy(&mut **env, start, max_steps)?.solved);
+        solves_earlier.push(learner.greedy(&mut **env, start, max_steps)?.solved());
     }
     Ok(AddedActionOutcome {
         action,

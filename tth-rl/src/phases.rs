@@ -255,6 +255,13 @@ impl PhasesConfig {
 }
 
 impl BootstrapConfig {
+    /// Bootstrapping's criterion on the greedy path after a trial: the task solved (no tie
+    /// broken on the way, [`Rollout::solved`]) and every chosen utility within `tolerance`
+    /// of its Q-learning target.
+    pub fn converged(&self, path: &Rollout) -> bool {
+        path.solved() && path.td_error(self.q.gamma) < self.tolerance
+    }
+
     /// Checks bootstrapping's settings for `actions` actions.
     pub fn validate(&self, actions: usize) -> Result<()> {
         self.q.validate().map_err(|e| invalid("bootstrap.q", e))?;
@@ -308,9 +315,9 @@ pub struct BootstrapConfig {
     pub exploration: ExplorationConfig,
     /// The most trials.
     pub max_trials: usize,
-    /// Converged: after a trial, the greedy path solves the task and every action it takes
-    /// is within this of its Q-learning target ([`Rollout::td_error`]), judged without
-    /// learning.
+    /// Converged: after a trial, the greedy path solves the task (no tie broken on the way)
+    /// and every action it takes is within this of its Q-learning target
+    /// ([`Rollout::td_error`], [`BootstrapConfig::converged`]), judged without learning.
     pub tolerance: f64,
     /// Experience replay and lesson replay after each trial (none in the paper).
     pub replay: ReplayConfig,
@@ -493,7 +500,7 @@ pub fn bootstrap_phase(
         // Judged on the greedy path after the trial, without learning: running one more trial
         // to see its errors small would count a trial that only checks.
         let path = learner.greedy(env, Episode::default(), config.q.max_steps)?;
-        if path.solved && path.td_error(config.q.gamma) < config.tolerance {
+        if config.converged(&path) {
             converged_at = Some(trial);
             break;
         }
@@ -534,7 +541,7 @@ pub fn adaptation_phase(
         let record = learner.trial(changed, Trial::new(trial).seeded(env_seeds.random()))?;
         let solved = record.solved;
         log.push(record);
-        if solved && learner.greedy(changed, start, max_steps)?.solved {
+        if solved && learner.greedy(changed, start, max_steps)?.solved() {
             solved_at = Some(trial);
             break;
         }
@@ -542,7 +549,7 @@ pub fn adaptation_phase(
     let rollout = learner.greedy(changed, start, max_steps)?;
     let mut solves_earlier = Vec::with_capacity(earlier.len());
     for env in earlier.iter_mut() {
-        solves_earlier.push(learner.greedy(&mut **env, start, max_steps)?.solved);
+        solves_earlier.push(learner.greedy(&mut **env, start, max_steps)?.solved());
     }
     Ok(AdaptationOutcome {
         log,

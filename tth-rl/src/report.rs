@@ -83,7 +83,8 @@ pub struct BootstrapReport {
     pub outputs: Vec<Vec<f64>>,
     /// The utility of the action taken at each decision of the greedy path.
     pub chosen_utilities: Vec<f64>,
-    /// The greedy path solves the task.
+    /// The greedy path solves the task: earns the reward with no tie for the best utility
+    /// broken on the way ([`Rollout::solved`](crate::Rollout::solved)).
     pub solved: bool,
     /// Reward after every trial.
     pub rewards: Vec<f64>,
@@ -101,7 +102,8 @@ pub struct BootstrapReport {
 pub struct AdaptationReport {
     /// Trials until LTM's greedy path solved the changed task (all trials run if it did not).
     pub trials: usize,
-    /// LTM's greedy path solved the changed task.
+    /// LTM's greedy path solved the changed task (after a rewarded trial, with no tie broken
+    /// on the way: [`Rollout::solved`](crate::Rollout::solved)).
     pub solved: bool,
     /// The first trial that earned reward.
     pub first_success: Option<usize>,
@@ -113,7 +115,7 @@ pub struct AdaptationReport {
     pub outputs: Vec<Vec<f64>>,
     /// The utility of the action taken at each decision of that path.
     pub chosen_utilities: Vec<f64>,
-    /// LTM still solves the original task.
+    /// LTM's greedy path still solves the original task (no tie broken on the way).
     pub solves_original: bool,
     /// Every replay into LTM (the latest [`KEPT_REPLAYS`](crate::continual::KEPT_REPLAYS)
     /// of a longer life).
@@ -263,7 +265,7 @@ impl PaperReport {
                 high_level_units: boot.log.units().last().copied().unwrap_or(0),
                 outputs: boot.rollout.outputs(),
                 chosen_utilities: boot.rollout.chosen_utilities(),
-                solved: boot.rollout.solved,
+                solved: boot.rollout.solved(),
                 rewards: boot.log.rewards(),
                 units: boot.log.units(),
                 rate_restarts: boot.rate_restarts,

@@ -7,7 +7,10 @@
 //! the middle of one (from a hook) without disturbing the trial. Ties for the best utility are
 //! broken at random from a stream seeded by the episode ([`TIE_STREAM`]), so a rollout is a
 //! function of the network and the episode; [`Rollout::tied_decisions`] counts them, since a
-//! path that solves a task only through lucky ties has not learned it.
+//! path that reaches the goal only through lucky ties has not learned the task: a path is
+//! [`Rollout::solved`] when it earns the reward ([`Rollout::rewarded`]) with no tie broken on
+//! the way, the one meaning of "solved" every caller (the phases, mid-life additions, the
+//! sweep, the Python peers) judges by.
 
 use crate::env::{Environment, Episode};
 use crate::error::{Result, check_utilities};
@@ -37,8 +40,11 @@ pub struct TableRow {
 pub struct Rollout {
     /// Every decision.
     pub rows: Vec<TableRow>,
-    /// Positive reward was earned.
-    pub solved: bool,
+    /// Positive reward was earned (the goal reached, through ties or not: [`Rollout::solved`]
+    /// is the judgement). Written `solved` before this meaning had its own name: a path saved
+    /// then reads the same here.
+    #[serde(alias = "solved")]
+    pub rewarded: bool,
     /// The sum of the rewards.
     pub reward: f64,
     /// How the path ended ([`TrialEnd::StepLimit`] if `max_steps` cut it).
@@ -48,18 +54,22 @@ pub struct Rollout {
 }
 
 impl Rollout {
-    /// Earned the reward without a tie broken on the way: a path that reaches the goal
-    /// through a tie for the best utility broken at random in the right direction has not
-    /// learned the task (the sweep's test of "solved", and the Python peers').
-    pub fn solved_untied(&self) -> bool {
-        self.solved && self.tied_decisions == 0
+    /// The task solved: the reward earned without a tie broken on the way. A path that
+    /// reaches the goal through a tie for the best utility broken at random in the right
+    /// direction has not learned the task (the Python peers judge the same).
+    pub fn solved(&self) -> bool {
+        self.rewarded && self.tied_decisions == 0
     }
 
     /// The tied decisions of a path that earned the reward, 0 for one that did not (a path
     /// that fails is not solved whatever its ties): more than 0 is a path that reached the
     /// goal only through ties.
     pub fn rewarded_ties(&self) -> usize {
-        if self.solved { self.tied_decisions } else { 0 }
+        if self.rewarded {
+            self.tied_decisions
+        } else {
+            0
+        }
     }
 
     /// The utility of the action taken at each decision (the paper's figures' numbers).
@@ -134,7 +144,7 @@ pub fn rollout_with(
     env.reset(episode, &mut observation)?;
     let mut rollout = Rollout {
         rows: Vec::new(),
-        solved: false,
+        rewarded: false,
         reward: 0.0,
         end: TrialEnd::StepLimit,
         tied_decisions: 0,
@@ -164,7 +174,7 @@ pub fn rollout_with(
             break;
         }
     }
-    rollout.solved = rollout.reward > 0.0;
+    rollout.rewarded = rollout.reward > 0.0;
     Ok(rollout)
 }
 

@@ -164,7 +164,7 @@ pub fn add_sense_phase(
             ))
         })?;
         decisions_checked += now.rows.len();
-        if now.solved {
+        if now.solved() {
             kept.push(stored_path(&now));
         }
     }

@@ -20,7 +20,10 @@ const MAGIC: [u8; 8] = *b"TEST-ASD";
 fn learn(learner: &mut ContinualLearner, env: &mut Corridor, budget: usize) -> Option<usize> {
     (1..=budget).find(|&t| {
         learner.trial(env, Trial::new(t)).unwrap();
-        learner.greedy(env, Episode::default(), 20).unwrap().solved
+        learner
+            .greedy(env, Episode::default(), 20)
+            .unwrap()
+            .solved()
     })
 }
 

@@ -127,7 +127,7 @@ fn trials_report_their_end_and_keep_the_failed_record() {
     while !learner
         .greedy(&mut env, Episode::default(), 5)
         .unwrap()
-        .solved
+        .solved()
     {
         trials += 1;
         assert!(trials < 1000, "the corridor is never learned");
@@ -246,7 +246,7 @@ fn continual_learner_adapts_by_replay_and_copies_ltm_to_stm() {
     for trial in 1..=100 {
         q.trial(&mut old, Trial::new(trial)).unwrap();
     }
-    assert!(q.greedy(&mut old, Episode::default(), 10).unwrap().solved);
+    assert!(q.greedy(&mut old, Episode::default(), 10).unwrap().solved());
     let mut new = Corridor::new(&[0, 1, 2]);
     let config = ContinualConfig::default();
     let mut learner = ContinualLearner::new(q.into_network(), config, stream(2, 2)).unwrap();

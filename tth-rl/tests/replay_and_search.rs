@@ -202,7 +202,11 @@ fn from_scratch(right: &[usize], config: ContinualConfig, seed: u64) -> Option<u
     let mut learner = ContinualLearner::new(net, config, stream(seed, 2)).unwrap();
     (1..=3000).find(|&t| {
         let solved = learner.trial(env, Trial::new(t)).unwrap().solved;
-        solved && learner.greedy(env, Episode::default(), 20).unwrap().solved
+        solved
+            && learner
+                .greedy(env, Episode::default(), 20)
+                .unwrap()
+                .solved()
     })
 }
 
@@ -303,6 +307,6 @@ fn with_a_margin_the_new_action_is_preferred_and_a_diverging_replay_restarts() {
         learner
             .greedy(&mut old, Episode::default(), 20)
             .unwrap()
-            .solved
+            .solved()
     );
 }

@@ -156,14 +156,14 @@ pub fn phases_with_sense<E: GainsSense>(
             (summary.paths_checked, summary.decisions_checked) = (1, now.rows.len());
             // The lesson was perceived without the sense: LTM keeps the same decisions as the
             // robot now perceives them.
-            if lesson.is_some() && now.solved {
+            if lesson.is_some() && now.solved() {
                 lesson = Some(stored_path(&now));
             }
         }
         adaptation_phase(net, &mut b, &mut [&mut a], lesson, config, seed)
     })()
     .map_err(in_phase(Phase::Adaptation))?;
-    summary.changed_solved = adaptation.rollout.solved;
+    summary.changed_solved = adaptation.rollout.solved();
     summary.original_solved = adaptation.solves_earlier.first() == Some(&true);
     let outcome = PhasesOutcome {
         seed,

@@ -32,7 +32,7 @@ fn imitation_reproduces_fig2_in_13_epochs_with_3_units() {
     assert_eq!(imitation.train.epochs, 13);
     assert_eq!(net.high_level_units(), 3);
     assert!(
-        imitation.rollout.solved,
+        imitation.rollout.solved(),
         "the imitated net follows the teacher's path"
     );
 }
@@ -58,7 +58,7 @@ fn bootstrapping_reproduces_fig3() {
         report.bootstrap.high_level_units, 5,
         "exactly 2 units added"
     );
-    assert!(boot.rollout.solved);
+    assert!(boot.rollout.solved());
     assert_close(&boot.rollout.chosen_utilities(), &FIG3, "Fig. 3");
     // Lin's rule leaves the actions not taken alone: move_forward at steps 3 and 6 is negative,
     // as in the paper (-0.43 there).
@@ -139,7 +139,7 @@ fn memoryless_tabular_q_fails_fig1() {
         let r = q.trial(&mut env, Trial::new(trial)).unwrap();
         assert!(r.solved);
     }
-    assert!(!q.greedy(&mut env, Episode::default(), 20).unwrap().solved);
+    assert!(!q.greedy(&mut env, Episode::default(), 20).unwrap().rewarded);
     // It fails where the context matters: no_light gets one action for all three steps.
     let no_light = Sensation::NoLight.one_hot();
     assert_eq!(

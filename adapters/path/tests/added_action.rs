@@ -67,7 +67,7 @@ fn a_new_action_that_starts_too_high_is_caught() {
     let max_steps = config.continual.q.max_steps;
     let mut env = GridEnv::new(fig5, RULE, TIMING);
     let before = greedy_rollout(&ltm, &mut env, Episode::default(), max_steps).unwrap();
-    assert!(before.solved);
+    assert!(before.solved());
     let mut env = env.with_actions(&[AddedAction::TurnBack]);
     let mut high = ltm.clone();
     add_output_unit(&mut high, 2.0).unwrap();
@@ -126,7 +126,7 @@ fn turn_back_added_in_mid_life_keeps_every_learned_path_and_learns_a_maze_that_n
             let solved_at = out
                 .solved_at
                 .unwrap_or_else(|| panic!("{name}: not learned"));
-            assert!(out.rollout.solved);
+            assert!(out.rollout.solved());
             assert!(out.uses_added >= 1, "{name}: the way takes turn_back");
             // The three tasks are solvable by one network (`tth maze check`): the robust
             // preset, which keeps its successes, keeps both earlier tasks too.

@@ -143,7 +143,7 @@ pub fn learn(map: &str, seed: u64, trials: usize) -> Result<usize, Box<dyn std::
     let mut optimal = 0;
     for (start, best) in env.shortest().into_iter().enumerate() {
         let path = learner.greedy(&mut env, Episode::default().from_start(start), 100)?;
-        optimal += usize::from(path.solved && path.rows.len() == best);
+        optimal += usize::from(path.solved() && path.rows.len() == best);
     }
     Ok(optimal)
 }

@@ -211,7 +211,7 @@ impl LearnerState {
     }
 
     /// Whether the greedy policy solves `env`: earns the reward with no tie for the best
-    /// utility on the way ([`Rollout::solved_untied`]; a tie broken at random in the right
+    /// utility on the way ([`Rollout::solved`]; a tie broken at random in the right
     /// direction is luck, as the Python peers judge it too).
     pub fn solves(&self, env: &mut dyn Environment) -> Result<bool, String> {
         Ok(self.check(env)?.0)
@@ -221,7 +221,7 @@ impl LearnerState {
     /// decisions of its path if it earned the reward ([`Rollout::rewarded_ties`]).
     pub fn check(&self, env: &mut dyn Environment) -> Result<(bool, usize), String> {
         let path = self.greedy(env)?;
-        Ok((path.solved_untied(), path.rewarded_ties()))
+        Ok((path.solved(), path.rewarded_ties()))
     }
 
     /// High-level units of the network that decides (LTM's for the continual learner).
@@ -240,7 +240,7 @@ impl LearnerState {
         let path = self.greedy(env)?;
         let tolerance = self.spec.phases.bootstrap.tolerance;
         let gamma = self.spec.phases.bootstrap.q.gamma;
-        let solved = path.solved_untied();
+        let solved = path.solved();
         let converged = solved
             && (matches!(self.body, Body::Table(_) | Body::Window(_))
                 || path.td_error(gamma) < tolerance);
@@ -393,7 +393,7 @@ impl LearnerState {
             };
         }
         let path = self.final_path(env, stage.trials_to_learn.unwrap_or(0))?;
-        stage.learned = path.solved_untied();
+        stage.learned = path.solved();
         stage.tied_decisions = path.rewarded_ties();
         stage.utilities = path.chosen_utilities();
         stage.units = self.units();
@@ -477,7 +477,7 @@ impl LearnerState {
     /// taken it in.
     fn final_path(&mut self, env: &mut dyn Environment, trial: usize) -> Result<Rollout, String> {
         let path = self.greedy(env)?;
-        if path.solved_untied() && self.end_task(&path, trial)? {
+        if path.solved() && self.end_task(&path, trial)? {
             return self.greedy(env);
         }
         Ok(path)
