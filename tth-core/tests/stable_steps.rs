@@ -2,46 +2,16 @@
 //! whole sequence on the current weights gives; `StepSize::Stable` keeps the fixed step
 //! unless the update is coupled to the newest step (then `k = 1`) or `k` would reach 2.
 
+#[path = "common/chain.rs"]
+mod chain_net;
+
+use chain_net::chain_weights;
 use tth_core::StepSize;
 use tth_core::prelude::*;
 
-/// Two inputs, one output, and a chain of `depth` units on the weight from input 0, each
-/// unit's own weight from input 0 again.
+/// Two inputs, one output, and a chain of `depth` units on the weight from input 0.
 fn chain(depth: usize, step_size: StepSize) -> Tth {
-    let mut net = TthConfig {
-        inputs: 2,
-        outputs: 1,
-        step_size,
-        growth: tth_core::GrowthConfig {
-            rule: GrowthRule::Never,
-            ..Default::default()
-        },
-        ..TthConfig::default()
-    }
-    .build()
-    .unwrap();
-    let mut to = net.output_node(0);
-    for _ in 0..depth {
-        to = net
-            .add_unit(Link {
-                to,
-                from: InputId(0),
-            })
-            .unwrap();
-    }
-    net
-}
-
-/// The weight from input 0 of every row (the output, then the chain).
-fn chain_weights(net: &Tth) -> Vec<f64> {
-    (0..net.node_count())
-        .map(|r| {
-            net.weight(Link {
-                to: NodeId(r as u32),
-                from: InputId(0),
-            })
-        })
-        .collect()
+    chain_net::chain(2, depth, step_size)
 }
 
 const A: [f64; 2] = [1.0, 0.0];

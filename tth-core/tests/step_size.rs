@@ -3,44 +3,16 @@
 //! most 1 (one-hot inputs, no units) the step is the fixed one, to the bit. Bounded steps: the
 //! fixed step unless the effective step `eta * G` would pass 1, then `1 / G`.
 
+#[path = "common/chain.rs"]
+mod chain_net;
+
+use chain_net::chain_weights;
 use tth_core::StepSize;
 use tth_core::prelude::*;
 
 /// One input, one output, and a chain of `depth` units stacked on its only weight.
 fn chain(depth: usize, step_size: StepSize) -> Tth {
-    let mut net = TthConfig {
-        inputs: 1,
-        outputs: 1,
-        step_size,
-        growth: tth_core::GrowthConfig {
-            rule: GrowthRule::Never,
-            ..Default::default()
-        },
-        ..TthConfig::default()
-    }
-    .build()
-    .unwrap();
-    let mut to = net.output_node(0);
-    for _ in 0..depth {
-        to = net
-            .add_unit(Link {
-                to,
-                from: InputId(0),
-            })
-            .unwrap();
-    }
-    net
-}
-
-fn weights(net: &Tth) -> Vec<f64> {
-    (0..net.node_count())
-        .map(|r| {
-            net.weight(Link {
-                to: NodeId(r as u32),
-                from: InputId(0),
-            })
-        })
-        .collect()
+    chain_net::chain(1, depth, step_size)
 }
 
 #[test]
@@ -51,7 +23,7 @@ fn a_chain_of_three_units_takes_a_quarter_step_each() {
             net.step(&[1.0]).unwrap();
         }
         net.learn_errors(&[0.4], 0).unwrap();
-        for (r, w) in weights(&net).iter().enumerate() {
+        for (r, w) in chain_weights(&net).iter().enumerate() {
             assert!((w - each).abs() < 1e-15, "{step_size:?}, unit {r}: {w}");
         }
     }

@@ -1,0 +1,45 @@
+//! The chain network the step-rule tests share (`step_size.rs`, `stable_steps.rs`): one
+//! output and a chain of units stacked on its weight from input 0, so that every unit of the
+//! chain is active on an input with component 0 set and the chain's depth sets the gradient.
+
+use tth_core::StepSize;
+use tth_core::prelude::*;
+
+/// `inputs` inputs, one output, no growth, and a chain of `depth` units on the output's
+/// weight from input 0, each unit's own weight from input 0 again.
+pub fn chain(inputs: usize, depth: usize, step_size: StepSize) -> Tth {
+    let mut net = TthConfig {
+        inputs,
+        outputs: 1,
+        step_size,
+        growth: tth_core::GrowthConfig {
+            rule: GrowthRule::Never,
+            ..Default::default()
+        },
+        ..TthConfig::default()
+    }
+    .build()
+    .unwrap();
+    let mut to = net.output_node(0);
+    for _ in 0..depth {
+        to = net
+            .add_unit(Link {
+                to,
+                from: InputId(0),
+            })
+            .unwrap();
+    }
+    net
+}
+
+/// The weight from input 0 of every row (the output, then the chain).
+pub fn chain_weights(net: &Tth) -> Vec<f64> {
+    (0..net.node_count())
+        .map(|r| {
+            net.weight(Link {
+                to: NodeId(r as u32),
+                from: InputId(0),
+            })
+        })
+        .collect()
+}
