@@ -75,7 +75,7 @@
 //!     learner.trial(&mut env, Trial::new(trial))?;
 //! }
 //! let path = learner.greedy(&mut env, Episode::default(), 10)?;
-//! assert!(path.solved && path.tied_decisions == 0);
+//! assert!(path.solved()); // the reward earned, no tie for the best utility broken on the way
 //! let u = path.chosen_utilities(); // gamma^(T-t): 0.91, then 1
 //! assert!((u[0] - 0.91).abs() < 1e-2 && (u[1] - 1.0).abs() < 1e-2);
 //! # Ok::<(), RlError>(())
