@@ -12,7 +12,7 @@ use step_plans::{by_learner, plan, tally};
 use tth_core::StepSize;
 use tth_maze::TrialRule;
 use tth_rl::PhasesConfig;
-use tth_sweep::plan::expand;
+use tth_sweep::plan::{Plan, expand};
 use tth_sweep::run::{Context, run};
 
 #[test]
@@ -95,9 +95,15 @@ fn from_scratch_bounded_q_learns_fig_1_in_20_of_20_where_fixed_q_diverges_in_17(
     .collect();
     assert_eq!(counts, expected);
     // The median of the trials `q-bounded` took to learn Fig. 1 (docs/long-trials.md: 583.5).
-    let mut trials: Vec<usize> = expand(&plan)
+    let trials = trials_to_learn_fig1(&plan, "q-bounded");
+    assert_eq!(trials[9] + trials[10], 2 * 583 + 1, "{trials:?}");
+}
+
+/// The trials each run of `learner` in `plan` took to learn its first task, sorted.
+fn trials_to_learn_fig1(plan: &Plan, learner: &str) -> Vec<usize> {
+    let mut trials: Vec<usize> = expand(plan)
         .iter()
-        .filter(|r| r.entry.learner.name == "q-bounded")
+        .filter(|r| r.entry.learner.name == learner)
         .map(|r| {
             run(r, "test", &Context::default()).stages[0]
                 .trials_to_learn
@@ -105,24 +111,14 @@ fn from_scratch_bounded_q_learns_fig_1_in_20_of_20_where_fixed_q_diverges_in_17(
         })
         .collect();
     trials.sort_unstable();
-    assert_eq!(trials[9] + trials[10], 2 * 583 + 1, "{trials:?}");
+    trials
 }
 
 /// The median of the trials `q-stable` took to learn Fig. 1 from scratch in the same plan
 /// (docs/long-trials.md: 580, none of its 20 runs diverging).
 #[test]
 fn from_scratch_stable_q_learns_fig_1_with_a_median_of_580_trials() {
-    let plan = plan("side_by_side_bounded.toml");
-    let mut trials: Vec<usize> = expand(&plan)
-        .iter()
-        .filter(|r| r.entry.learner.name == "q-stable")
-        .map(|r| {
-            run(r, "test", &Context::default()).stages[0]
-                .trials_to_learn
-                .unwrap()
-        })
-        .collect();
-    trials.sort_unstable();
+    let trials = trials_to_learn_fig1(&plan("side_by_side_bounded.toml"), "q-stable");
     assert_eq!(trials.len(), 20);
     assert_eq!(trials[9] + trials[10], 2 * 580, "{trials:?}");
 }
