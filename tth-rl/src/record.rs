@@ -71,7 +71,10 @@ pub struct TrialRecord {
     pub reward: f64,
     /// How the trial ended.
     pub end: TrialEnd,
-    /// The trial earned a positive reward: the task was solved.
+    /// The trial earned a positive reward (its own path, exploring and learning as it went:
+    /// whether the task is learned is the greedy path's judgement, [`Rollout::solved`]).
+    ///
+    /// [`Rollout::solved`]: crate::Rollout::solved
     pub solved: bool,
     /// The largest temporal-difference error of the chosen actions (how far from converged).
     pub largest_error: f64,
