@@ -129,7 +129,7 @@ impl Environment for GridWorld {
 
 /// Q-learning on a TTH (the paper's utility network and discount) for `trials` trials, the
 /// start states in turn, seeded by `seed`; then the greedy path from every start state. Returns
-/// how many of them it takes to the goal by a shortest path.
+/// how many it takes to the goal by a shortest path, ties or not (several shortest ways tie).
 pub fn learn(map: &str, seed: u64, trials: usize) -> Result<usize, Box<dyn std::error::Error>> {
     let mut env = GridWorld::parse(map)?;
     let net = Preset::PaperUtilities.config(env.cells.len(), 4).build()?;
@@ -143,7 +143,7 @@ pub fn learn(map: &str, seed: u64, trials: usize) -> Result<usize, Box<dyn std::
     let mut optimal = 0;
     for (start, best) in env.shortest().into_iter().enumerate() {
         let path = learner.greedy(&mut env, Episode::default().from_start(start), 100)?;
-        optimal += usize::from(path.solved() && path.rows.len() == best);
+        optimal += usize::from(path.rewarded && path.rows.len() == best);
     }
     Ok(optimal)
 }
