@@ -6,7 +6,7 @@
 #[path = "common/chain.rs"]
 mod chain_net;
 
-use chain_net::chain_weights;
+use chain_net::{chain_weights, no_growth};
 use tth_core::StepSize;
 use tth_core::prelude::*;
 
@@ -58,18 +58,7 @@ fn normalised_steps_keep_a_deep_chain_stable_where_fixed_steps_diverge() {
 #[test]
 fn without_units_and_with_one_hot_inputs_the_steps_are_the_fixed_ones() {
     let mut nets: Vec<Tth> = [StepSize::Fixed, StepSize::Normalised]
-        .map(|step_size| {
-            TthConfig {
-                step_size,
-                growth: tth_core::GrowthConfig {
-                    rule: GrowthRule::Never,
-                    ..Default::default()
-                },
-                ..TthConfig::default()
-            }
-            .build()
-            .unwrap()
-        })
+        .map(|step_size| no_growth(4, 4, step_size))
         .into();
     for t in 0..20 {
         let mut input = [0.0; 4];
@@ -145,18 +134,7 @@ fn bounded_steps_are_the_fixed_ones_up_to_k_1_and_hold_deeper_chains_at_1() {
 fn the_effective_step_is_eta_g_for_fixed_and_min_of_it_and_1_for_bounded() {
     let x = [1.0, 0.6, -0.8];
     let build = |step_size| {
-        let mut net = TthConfig {
-            inputs: 3,
-            outputs: 2,
-            step_size,
-            growth: tth_core::GrowthConfig {
-                rule: GrowthRule::Never,
-                ..Default::default()
-            },
-            ..TthConfig::default()
-        }
-        .build()
-        .unwrap();
+        let mut net = no_growth(3, 2, step_size);
         let out = net.output_node(0);
         let a = net
             .add_unit(Link {
@@ -235,18 +213,7 @@ fn a_stale_lag_1_error_runs_away_at_fixed_steps_and_not_at_bounded_ones() {
     let gamma = 0.91;
     let x = [1.0; 3];
     let run = |step_size| {
-        let mut net = TthConfig {
-            inputs: 3,
-            outputs: 1,
-            step_size,
-            growth: tth_core::GrowthConfig {
-                rule: GrowthRule::Never,
-                ..Default::default()
-            },
-            ..TthConfig::default()
-        }
-        .build()
-        .unwrap();
+        let mut net = no_growth(3, 1, step_size);
         let mut predicted = net.step(&x).unwrap()[0];
         let mut errors = Vec::new();
         for _ in 0..400 {
