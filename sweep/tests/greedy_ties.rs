@@ -6,39 +6,15 @@
 //! path's tie-breaking stream picks, so the check before this rule (`Rollout::rewarded`)
 //! passes it.
 
+#[path = "../../tth-rl/tests/support/one_decision.rs"]
+mod one_decision;
+
+use one_decision::OneDecision;
 use tth_core::rng::stream;
+use tth_rl::Episode;
 use tth_rl::explore::argmax_random_ties;
 use tth_rl::rollout::TIE_STREAM;
-use tth_rl::{EnvError, Environment, Episode, Outcome, Space};
 use tth_sweep::learner::{LearnerSpec, LearnerState};
-
-/// One decision on one observation; `rewarded` earns 1 and every action ends the episode.
-struct OneDecision {
-    rewarded: usize,
-}
-
-impl Environment for OneDecision {
-    fn observation_space(&self) -> Space {
-        Space::unit_box(4)
-    }
-
-    fn action_space(&self) -> Space {
-        Space::Discrete { n: 4 }
-    }
-
-    fn reset(&mut self, _: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
-        observation.copy_from_slice(&[1.0, 0.0, 0.0, 0.0]);
-        Ok(())
-    }
-
-    fn step(&mut self, action: usize, observation: &mut [f64]) -> Result<Outcome, EnvError> {
-        observation.copy_from_slice(&[1.0, 0.0, 0.0, 0.0]);
-        Ok(Outcome::new(
-            f64::from(u8::from(action == self.rewarded)),
-            true,
-        ))
-    }
-}
 
 /// The action a greedy path from the sweep's episode takes on four equal utilities.
 fn tie_pick() -> usize {

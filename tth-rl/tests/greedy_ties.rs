@@ -6,39 +6,15 @@
 //! rewards the one of the two the greedy path's tie-breaking stream picks: the path earns
 //! its reward and every chosen utility is exactly its Q-learning target.
 
+#[path = "support/one_decision.rs"]
+mod one_decision;
+
+use one_decision::OneDecision;
 use tth_core::rng::stream;
 use tth_rl::explore::argmax_random_ties;
 use tth_rl::phases::{BootstrapConfig, PhasesConfig, adaptation_phase};
 use tth_rl::prelude::*;
 use tth_rl::rollout::TIE_STREAM;
-
-/// One decision on one observation; `rewarded` earns 1 and every action ends the episode.
-struct OneDecision {
-    rewarded: usize,
-}
-
-impl Environment for OneDecision {
-    fn observation_space(&self) -> Space {
-        Space::unit_box(4)
-    }
-
-    fn action_space(&self) -> Space {
-        Space::Discrete { n: 4 }
-    }
-
-    fn reset(&mut self, _: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
-        observation.copy_from_slice(&[1.0, 0.0, 0.0, 0.0]);
-        Ok(())
-    }
-
-    fn step(&mut self, action: usize, observation: &mut [f64]) -> Result<Outcome, EnvError> {
-        observation.copy_from_slice(&[1.0, 0.0, 0.0, 0.0]);
-        Ok(Outcome::new(
-            f64::from(u8::from(action == self.rewarded)),
-            true,
-        ))
-    }
-}
 
 /// A network whose utility is 1 for each of `best` at the one observation, 0 for the others.
 fn network(best: &[usize]) -> Tth {
