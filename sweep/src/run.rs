@@ -15,6 +15,7 @@ use tth_khepera::run::grid_timing;
 use tth_khepera::senses::{Senses, SensesReport};
 use tth_khepera::training::senses_for;
 use tth_maze::TrialRule;
+use tth_maze::sensed_phases::GainsSense;
 use tth_maze::{AddedAction, AddedSense, Aliasing, GridEnv, Maze, fewest_for_mazes, parse_maze};
 use tth_path::{PathEnv, PathTask};
 use tth_rl::{Demonstration, Environment};

@@ -9,6 +9,7 @@
 use std::path::Path;
 use tth_input::Limits;
 use tth_maze::AddedSense;
+use tth_maze::sensed_phases::GainsSense;
 use tth_sweep::plan::load::parse_plan;
 use tth_sweep::plan::{expand, load_plan};
 use tth_sweep::run::{Context, run};

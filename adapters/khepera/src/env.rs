@@ -136,14 +136,6 @@ impl KheperaEnv {
         self.senses.add(sense)
     }
 
-    /// `self` with `senses` added, in order.
-    pub fn with_senses(mut self, senses: &[AddedSense]) -> Self {
-        for &s in senses {
-            self.add_sense(s);
-        }
-        self
-    }
-
     /// The running trial's world (after `reset`).
     pub fn world(&self) -> Option<&World> {
         self.world.as_ref()

@@ -11,6 +11,7 @@ use tth_khepera::env::{EnvConfig, KheperaEnv};
 use tth_khepera::light::LightClassifier;
 use tth_khepera::run::grid_timing;
 use tth_khepera::senses::SavedSenses;
+use tth_maze::sensed_phases::GainsSense;
 use tth_maze::{Action, AddedSense, GridEnv, Maze, TrialRule, parse_maze, plan};
 use tth_rl::env::{Environment, Episode};
 

@@ -92,14 +92,6 @@ impl GridEnv {
         self.senses.add(sense)
     }
 
-    /// `self` with `senses` added, in order.
-    pub fn with_senses(mut self, senses: &[AddedSense]) -> Self {
-        for &s in senses {
-            self.add_sense(s);
-        }
-        self
-    }
-
     /// The sensations added in mid-life, in column order.
     pub fn added_senses(&self) -> &[AddedSense] {
         self.senses.senses()

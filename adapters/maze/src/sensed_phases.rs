@@ -26,6 +26,18 @@ use tth_rl::{Phase, RlError, Rollout};
 /// A world that can gain a sensation in mid-life: its first observation column back.
 pub trait GainsSense: Environment {
     fn gain_sense(&mut self, sense: AddedSense) -> usize;
+
+    /// `self` with `senses` added, in order (a world built with its senses, as a plan or a
+    /// test asks for it).
+    fn with_senses(mut self, senses: &[AddedSense]) -> Self
+    where
+        Self: Sized,
+    {
+        for &s in senses {
+            self.gain_sense(s);
+        }
+        self
+    }
 }
 
 impl GainsSense for GridEnv {
