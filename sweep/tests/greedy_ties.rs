@@ -3,42 +3,18 @@
 //! "kept" as the Python peers do (`drqn.py`'s `lucky_checks`), and its records say how many
 //! decisions were tied. The network here is the scratch learner's zero network, whose four
 //! utilities are equal at every decision; the task rewards exactly the action the greedy
-//! path's tie-breaking stream picks, so the check before this rule (`Rollout::solved`)
+//! path's tie-breaking stream picks, so the check before this rule (`Rollout::rewarded`)
 //! passes it.
 
+#[path = "../../tth-rl/tests/support/one_decision.rs"]
+mod one_decision;
+
+use one_decision::OneDecision;
 use tth_core::rng::stream;
+use tth_rl::Episode;
 use tth_rl::explore::argmax_random_ties;
 use tth_rl::rollout::TIE_STREAM;
-use tth_rl::{EnvError, Environment, Episode, Outcome, Space};
 use tth_sweep::learner::{LearnerSpec, LearnerState};
-
-/// One decision on one observation; `rewarded` earns 1 and every action ends the episode.
-struct OneDecision {
-    rewarded: usize,
-}
-
-impl Environment for OneDecision {
-    fn observation_space(&self) -> Space {
-        Space::unit_box(4)
-    }
-
-    fn action_space(&self) -> Space {
-        Space::Discrete { n: 4 }
-    }
-
-    fn reset(&mut self, _: Episode, observation: &mut [f64]) -> Result<(), EnvError> {
-        observation.copy_from_slice(&[1.0, 0.0, 0.0, 0.0]);
-        Ok(())
-    }
-
-    fn step(&mut self, action: usize, observation: &mut [f64]) -> Result<Outcome, EnvError> {
-        observation.copy_from_slice(&[1.0, 0.0, 0.0, 0.0]);
-        Ok(Outcome::new(
-            f64::from(u8::from(action == self.rewarded)),
-            true,
-        ))
-    }
-}
 
 /// The action a greedy path from the sweep's episode takes on four equal utilities.
 fn tie_pick() -> usize {
@@ -64,7 +40,7 @@ fn a_goal_reached_only_through_a_tie_is_not_solved_and_the_record_counts_the_tie
     let learner = scratch(0);
     let path = learner.path(&mut lucky).unwrap();
     // What the check before this rule saw: the reward earned.
-    assert!(path.solved, "the tie is broken towards the reward");
+    assert!(path.rewarded, "the tie is broken towards the reward");
     assert_eq!(path.tied_decisions, 1);
     assert!(!learner.solves(&mut lucky).unwrap());
     assert_eq!(learner.check(&mut lucky).unwrap(), (false, 1));

@@ -3,44 +3,16 @@
 //! most 1 (one-hot inputs, no units) the step is the fixed one, to the bit. Bounded steps: the
 //! fixed step unless the effective step `eta * G` would pass 1, then `1 / G`.
 
+#[path = "common/chain.rs"]
+mod chain_net;
+
+use chain_net::{chain_weights, no_growth};
 use tth_core::StepSize;
 use tth_core::prelude::*;
 
 /// One input, one output, and a chain of `depth` units stacked on its only weight.
 fn chain(depth: usize, step_size: StepSize) -> Tth {
-    let mut net = TthConfig {
-        inputs: 1,
-        outputs: 1,
-        step_size,
-        growth: tth_core::GrowthConfig {
-            rule: GrowthRule::Never,
-            ..Default::default()
-        },
-        ..TthConfig::default()
-    }
-    .build()
-    .unwrap();
-    let mut to = net.output_node(0);
-    for _ in 0..depth {
-        to = net
-            .add_unit(Link {
-                to,
-                from: InputId(0),
-            })
-            .unwrap();
-    }
-    net
-}
-
-fn weights(net: &Tth) -> Vec<f64> {
-    (0..net.node_count())
-        .map(|r| {
-            net.weight(Link {
-                to: NodeId(r as u32),
-                from: InputId(0),
-            })
-        })
-        .collect()
+    chain_net::chain(1, depth, step_size)
 }
 
 #[test]
@@ -51,7 +23,7 @@ fn a_chain_of_three_units_takes_a_quarter_step_each() {
             net.step(&[1.0]).unwrap();
         }
         net.learn_errors(&[0.4], 0).unwrap();
-        for (r, w) in weights(&net).iter().enumerate() {
+        for (r, w) in chain_weights(&net).iter().enumerate() {
             assert!((w - each).abs() < 1e-15, "{step_size:?}, unit {r}: {w}");
         }
     }
@@ -86,18 +58,7 @@ fn normalised_steps_keep_a_deep_chain_stable_where_fixed_steps_diverge() {
 #[test]
 fn without_units_and_with_one_hot_inputs_the_steps_are_the_fixed_ones() {
     let mut nets: Vec<Tth> = [StepSize::Fixed, StepSize::Normalised]
-        .map(|step_size| {
-            TthConfig {
-                step_size,
-                growth: tth_core::GrowthConfig {
-                    rule: GrowthRule::Never,
-                    ..Default::default()
-                },
-                ..TthConfig::default()
-            }
-            .build()
-            .unwrap()
-        })
+        .map(|step_size| no_growth(4, 4, step_size))
         .into();
     for t in 0..20 {
         let mut input = [0.0; 4];
@@ -173,18 +134,7 @@ fn bounded_steps_are_the_fixed_ones_up_to_k_1_and_hold_deeper_chains_at_1() {
 fn the_effective_step_is_eta_g_for_fixed_and_min_of_it_and_1_for_bounded() {
     let x = [1.0, 0.6, -0.8];
     let build = |step_size| {
-        let mut net = TthConfig {
-            inputs: 3,
-            outputs: 2,
-            step_size,
-            growth: tth_core::GrowthConfig {
-                rule: GrowthRule::Never,
-                ..Default::default()
-            },
-            ..TthConfig::default()
-        }
-        .build()
-        .unwrap();
+        let mut net = no_growth(3, 2, step_size);
         let out = net.output_node(0);
         let a = net
             .add_unit(Link {
@@ -263,18 +213,7 @@ fn a_stale_lag_1_error_runs_away_at_fixed_steps_and_not_at_bounded_ones() {
     let gamma = 0.91;
     let x = [1.0; 3];
     let run = |step_size| {
-        let mut net = TthConfig {
-            inputs: 3,
-            outputs: 1,
-            step_size,
-            growth: tth_core::GrowthConfig {
-                rule: GrowthRule::Never,
-                ..Default::default()
-            },
-            ..TthConfig::default()
-        }
-        .build()
-        .unwrap();
+        let mut net = no_growth(3, 1, step_size);
         let mut predicted = net.step(&x).unwrap()[0];
         let mut errors = Vec::new();
         for _ in 0..400 {

@@ -26,6 +26,18 @@ use tth_rl::{Phase, RlError, Rollout};
 /// A world that can gain a sensation in mid-life: its first observation column back.
 pub trait GainsSense: Environment {
     fn gain_sense(&mut self, sense: AddedSense) -> usize;
+
+    /// `self` with `senses` added, in order (a world built with its senses, as a plan or a
+    /// test asks for it).
+    fn with_senses(mut self, senses: &[AddedSense]) -> Self
+    where
+        Self: Sized,
+    {
+        for &s in senses {
+            self.gain_sense(s);
+        }
+        self
+    }
 }
 
 impl GainsSense for GridEnv {
@@ -156,14 +168,14 @@ pub fn phases_with_sense<E: GainsSense>(
             (summary.paths_checked, summary.decisions_checked) = (1, now.rows.len());
             // The lesson was perceived without the sense: LTM keeps the same decisions as the
             // robot now perceives them.
-            if lesson.is_some() && now.solved {
+            if lesson.is_some() && now.solved() {
                 lesson = Some(stored_path(&now));
             }
         }
         adaptation_phase(net, &mut b, &mut [&mut a], lesson, config, seed)
     })()
     .map_err(in_phase(Phase::Adaptation))?;
-    summary.changed_solved = adaptation.rollout.solved;
+    summary.changed_solved = adaptation.rollout.solved();
     summary.original_solved = adaptation.solves_earlier.first() == Some(&true);
     let outcome = PhasesOutcome {
         seed,

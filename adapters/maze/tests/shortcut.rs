@@ -38,7 +38,7 @@ fn a_detour_that_comes_back_facing_another_way_is_cut_to_the_way() {
     use Action::{MoveForward as F, Stop as S, TurnLeft as L, TurnRight as R};
     let mut env = tee();
     let detour = path(&mut env, &[F, R, R, R, F, S]);
-    assert!(detour.solved, "the detour earns the reward");
+    assert!(detour.rewarded, "the detour earns the reward");
     let way = shortest_way(&mut env, Episode::default(), &detour).unwrap();
     let kept = way.path.expect("the path replays");
     let actions: Vec<usize> = kept.steps.iter().map(|e| e.action).collect();
