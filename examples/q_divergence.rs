@@ -67,6 +67,10 @@ struct Args {
     /// the learners do with stable steps.
     #[arg(long, conflicts_with = "stale")]
     fresh: bool,
+    /// With fresh errors: refresh only after an update that moved the next decision's
+    /// utilities (`Tth::moved_newest`).
+    #[arg(long)]
+    coupled_only: bool,
     /// Print every update of one run, `KIND:SEED` (the kind's name, the family seed), from
     /// trial `--trace-from` on.
     #[arg(long)]
@@ -160,6 +164,7 @@ fn trial(
     number: usize,
     stale: bool,
     trace: bool,
+    coupled_only: bool,
 ) -> Result<TrialStats, String> {
     let q = config.bootstrap.q;
     let exploration = ExplorationConfig::UtilityProportional {
@@ -266,7 +271,9 @@ fn trial(
         match next_out {
             None => break,
             // As the learners do: the next decision's utilities as the weights now stand.
-            Some(_) if !outcome.truncated && !stale => outputs = net.refresh().to_vec(),
+            Some(_) if !outcome.truncated && !stale && (!coupled_only || net.moved_newest(1)) => {
+                outputs = net.refresh().to_vec()
+            }
             Some(o) if !outcome.truncated => outputs = o,
             Some(_) => break,
         }
@@ -322,7 +329,7 @@ fn main() {
             for number in 1..=args.trials {
                 let trace = traced && number >= args.trace_from;
                 match trial(
-                    &mut net, &mut env, &config, &mut rng, number, !refresh, trace,
+                    &mut net, &mut env, &config, &mut rng, number, !refresh, trace, args.coupled_only,
                 ) {
                     Ok(s) => history.push(s),
                     Err(e) => {

@@ -37,7 +37,7 @@ fn main() {
         ..KheperaSetup::default()
     };
     let mut config = PhasesConfig::default().with_step_size(step);
-    if let Some(eta) = std::env::args().nth(2) {
+    if let Some(eta) = std::env::args().nth(2).filter(|a| a != "--seeds") {
         let Ok(eta) = eta.parse() else {
             eprintln!("learning rate `{eta}`: expected a number");
             std::process::exit(2);
@@ -49,7 +49,24 @@ fn main() {
         // after every trial.
         config.bootstrap.replay = PhasesConfig::robust().bootstrap.replay;
     }
-    for seed in 1..=10 {
+    // `--seeds a-b` (last): other run seeds than the paper's 1-10, to see a rule on seeds
+    // nobody looked at.
+    let args: Vec<String> = std::env::args().collect();
+    let seeds = match args.iter().position(|a| a == "--seeds") {
+        Some(i) => {
+            let range = args.get(i + 1).and_then(|s| s.split_once('-')).and_then(|(a, b)| {
+                Some((a.parse::<u64>().ok()?, b.parse::<u64>().ok()?))
+            });
+            let Some((a, b)) = range else {
+                eprintln!("--seeds: expected `a-b`");
+                std::process::exit(2);
+            };
+            a..=b
+        }
+        None => 1..=10,
+    };
+    let (mut runs, mut fig6_runs) = (0, 0);
+    for seed in seeds {
         let saved = SavedSenses::from_json(BUILT_IN_SEED_1).expect("built-in senses");
         let run = PaperRun::with_senses(
             MazeText::new("fig1", FIG1_MAZE),
@@ -74,6 +91,8 @@ fn main() {
         let boot = o.bootstrap.rollout.chosen_utilities();
         let adapt = o.adaptation.rollout.chosen_utilities();
         let fig6 = adapt.len() == 8 && adapt.iter().zip(FIG6).all(|(g, w)| (g - w).abs() <= 0.01);
+        runs += 1;
+        fig6_runs += usize::from(fig6);
         println!(
             "seed {seed}: imitation {} epochs {} units; bootstrap at {:?}, {} units, off {:.4}; \
              adaptation at {:?}, {} decisions, {} units, off {:.4}, Fig. 6 at 0.01 {fig6}, \
@@ -93,4 +112,5 @@ fn main() {
             o.adaptation.solves_earlier,
         );
     }
+    println!("{fig6_runs} of {runs} runs: Fig. 6 at 0.01");
 }

@@ -286,7 +286,7 @@ impl Tth {
     /// step is the input its weights saw (`height` steps before) times the product of the link
     /// inputs on its way down to the output; the newest step's product is walked down here (a
     /// few units deep, and only for an output whose step would pass `k = 1`).
-    fn coupling(&self, row: usize, lag: usize) -> f64 {
+    pub(crate) fn coupling(&self, row: usize, lag: usize) -> f64 {
         let width = self.history.width();
         let mut sum = 0.0;
         for r in 0..self.nodes.len() {

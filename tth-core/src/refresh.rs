@@ -58,3 +58,21 @@ impl Tth {
         &self.out
     }
 }
+
+impl Tth {
+    /// Whether the last learn, a delayed one of `lag` steps, moved some output's value at the
+    /// newest step: its gradient overlaps that output's gradient at the newest step (with
+    /// one-hot inputs, the sensation learned is the one now seen, at every height the update
+    /// reached). Only then are the newest outputs [`refresh`](Tth::refresh) would compute
+    /// other than those the network holds. Read from the last learn's errors and the input
+    /// history, so it holds until the next step; `false` for `lag = 0`.
+    pub fn moved_newest(&self, lag: usize) -> bool {
+        if lag == 0 {
+            return false;
+        }
+        let lag = self.clock.age(self.config.clock, lag);
+        self.output_rows
+            .iter()
+            .any(|&row| self.delta[row as usize] != 0.0 && self.coupling(row as usize, lag) != 0.0)
+    }
+}

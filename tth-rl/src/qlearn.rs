@@ -230,7 +230,7 @@ impl<X: Exploration> Steps for QSteps<'_, X> {
         // A terminal step is learned at once; otherwise the next step has been taken.
         self.net
             .learn_errors(self.errors.as_slice(), usize::from(self.bootstrapped))?;
-        if self.bootstrapped && refreshes(self.net) {
+        if self.bootstrapped && refreshes(self.net) && self.net.moved_newest(1) {
             self.next_outputs.copy_from_slice(self.net.refresh());
         }
         self.replay
