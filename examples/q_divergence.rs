@@ -15,9 +15,10 @@
 //! largest utility and the units.
 //!
 //! `--trace KIND:SEED` prints every update of that run (`s'>s`: the sensation before and at the
-//! decision, 9 before the first), `--fresh` / `--stale` choose whether the next decision's
-//! utilities are read again after each update (`Tth::refresh`; stable steps do, the other
-//! step rules do not).
+//! decision, 9 before the first), `--fresh` / `--coupled-only` / `--stale` choose whether the
+//! next decision's utilities are read again after every update, only after an update that
+//! moved them (`Tth::moved_newest`, `Tth::refresh`; what the learners do with stable steps) or
+//! never (the learners with any other step rule).
 
 use clap::Parser;
 use tth_khepera::paper::KheperaSetup;
@@ -60,16 +61,16 @@ struct Args {
     all: bool,
     /// With `--stable`: errors stale all the same (the next decision's utilities kept from
     /// before the update, as with the other step rules; with stable steps the learners
-    /// refresh them after it, `Tth::refresh`).
+    /// refresh them after a coupled update, `Tth::moved_newest` and `Tth::refresh`).
     #[arg(long)]
     stale: bool,
-    /// With any other step rule: refresh the next decision's utilities after each update, as
-    /// the learners do with stable steps.
+    /// Refresh the next decision's utilities after every update (with any step rule; with
+    /// `--stable` what the learners did before they refreshed after coupled updates only).
     #[arg(long, conflicts_with = "stale")]
     fresh: bool,
-    /// With fresh errors: refresh only after an update that moved the next decision's
-    /// utilities (`Tth::moved_newest`).
-    #[arg(long)]
+    /// With any other step rule: refresh only after an update that moved the next decision's
+    /// utilities (`Tth::moved_newest`), as the learners do with stable steps.
+    #[arg(long, conflicts_with_all = ["stale", "fresh"])]
     coupled_only: bool,
     /// Print every update of one run, `KIND:SEED` (the kind's name, the family seed), from
     /// trial `--trace-from` on.
@@ -305,7 +306,9 @@ fn main() {
     if args.stable {
         config.network.step_size = tth_core::StepSize::Stable;
     }
-    let refresh = (args.stable && !args.stale) || args.fresh;
+    let refresh = (args.stable && !args.stale) || args.fresh || args.coupled_only;
+    // As the learners: with stable steps, fresh errors after a coupled update only.
+    let coupled_only = args.coupled_only || (args.stable && !args.fresh);
     let (mut diverged, mut solved_runs, mut runs, mut largest_k) = (0, 0, 0, 0.0_f64);
     let sim = KheperaSetup::default().sim;
     for kind in Kind::ALL {
@@ -329,7 +332,7 @@ fn main() {
             for number in 1..=args.trials {
                 let trace = traced && number >= args.trace_from;
                 match trial(
-                    &mut net, &mut env, &config, &mut rng, number, !refresh, trace, args.coupled_only,
+                    &mut net, &mut env, &config, &mut rng, number, !refresh, trace, coupled_only,
                 ) {
                     Ok(s) => history.push(s),
                     Err(e) => {

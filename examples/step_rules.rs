@@ -111,6 +111,10 @@ fn main() {
             deviation(&adapt, 0.91).unwrap_or(0.0),
             o.adaptation.solves_earlier,
         );
+        if !fig6 {
+            // The way learned instead, in the paper's layout.
+            print!("{}", o.adaptation.rollout.paper_table());
+        }
     }
     println!("{fig6_runs} of {runs} runs: Fig. 6 at 0.01");
 }

@@ -50,8 +50,8 @@ fn normalised_and_stable_steps_never_diverge_fixed_steps_mostly_do_bounded_half_
         ("scratch", [270, 197, 54, 48, 50]),
         ("scratch-bounded", [270, 99, 134, 99, 102]),
         ("scratch-normalised", [270, 0, 211, 132, 138]),
-        ("q-stable", [270, 0, 257, 150, 153]),
-        ("scratch-stable", [270, 0, 216, 141, 146]),
+        ("q-stable", [270, 0, 254, 150, 153]),
+        ("scratch-stable", [270, 0, 224, 143, 148]),
     ]
     .into_iter()
     .map(|(n, c)| (n.to_string(), c))

@@ -63,8 +63,8 @@ fn normalised_bounded_and_stable_steps_never_run_away_and_complete_more_solvable
         (("continual-normalised", true), [221, 0, 209, 187]),
         (("continual-normalised-lesson", false), [409, 0, 368, 105]),
         (("continual-normalised-lesson", true), [221, 0, 209, 190]),
-        (("continual-stable", false), [409, 0, 300, 84]),
-        (("continual-stable", true), [221, 0, 170, 151]),
+        (("continual-stable", false), [409, 0, 305, 81]),
+        (("continual-stable", true), [221, 0, 176, 155]),
     ]
     .into_iter()
     .map(|((n, s), c)| ((n.to_string(), s), c))
@@ -109,9 +109,9 @@ fn from_scratch_bounded_q_learns_fig_1_in_20_of_20_where_fixed_q_diverges_in_17(
 }
 
 /// The median of the trials `q-stable` took to learn Fig. 1 from scratch in the same plan
-/// (docs/long-trials.md: 580, none of its 20 runs diverging).
+/// (docs/long-trials.md: 615, none of its 20 runs diverging).
 #[test]
-fn from_scratch_stable_q_learns_fig_1_with_a_median_of_580_trials() {
+fn from_scratch_stable_q_learns_fig_1_with_a_median_of_615_trials() {
     let plan = plan("side_by_side_bounded.toml");
     let mut trials: Vec<usize> = expand(&plan)
         .iter()
@@ -124,5 +124,5 @@ fn from_scratch_stable_q_learns_fig_1_with_a_median_of_580_trials() {
         .collect();
     trials.sort_unstable();
     assert_eq!(trials.len(), 20);
-    assert_eq!(trials[9] + trials[10], 2 * 580, "{trials:?}");
+    assert_eq!(trials[9] + trials[10], 2 * 615, "{trials:?}");
 }

@@ -70,7 +70,11 @@ pub enum StepSize {
     /// the fixed step up to there, and only where `k` would reach 2 takes `k = 1`. With one-hot
     /// inputs a step is coupled only where the sensation at the newest step is the one
     /// learned, so a path that never learns one sensation at two decisions in a row is learned
-    /// as with fixed steps while its trees keep `k < 2`.
+    /// as with fixed steps while its trees keep `k < 2`. The learners that bootstrap (the
+    /// Q-learner, the continual learner's short-term memory) read the next decision's
+    /// utilities again after a coupled update ([`Tth::moved_newest`](crate::Tth::moved_newest),
+    /// [`Tth::refresh`](crate::Tth::refresh)), so that its bound meets an error that is not
+    /// stale, and keep the paper's errors after any other update.
     Stable,
 }
 

@@ -34,14 +34,17 @@ use tth_core::{Rng, Tth};
 /// Kept here too, where they were first (`tth_rl::qlearn::QConfig` and the rest).
 pub use crate::qrule::{QConfig, check_fit, q_target};
 
-/// Whether a learner on `net` reads the next decision's utilities again after each delayed
-/// learn, as the weights then stand (as Lin's rule computes them), rather than from before
-/// the update: with stable steps ([`StepSize::Stable`](tth_core::StepSize)), whose bound on
-/// coupled updates assumes an error that is not stale. Read from before the update, the next
-/// prediction is stale by it, and by more through the units' delays; the paper's fixed steps
-/// keep it so (its figures are measured that way).
-pub fn refreshes(net: &Tth) -> bool {
-    net.config().step_size == tth_core::StepSize::Stable
+/// Whether a learner on `net` reads the next decision's utilities again, as the weights now
+/// stand (as Lin's rule computes them), after a delayed learn of `lag` steps, rather than
+/// keeping them from before the update: with stable steps ([`StepSize::Stable`](tth_core::StepSize))
+/// and only after an update that moved them ([`Tth::moved_newest`]: a coupled update, whose
+/// bound `k <= 1` assumes an error that is not stale). After any other update the
+/// utilities are kept as the paper's learners keep them: the next step's outputs are then
+/// unchanged, and only the units' activations, which reach the decision after it, would be
+/// read again. Reading those again too slows the paper's bootstrapping on its taught path from
+/// 14 to 36 trials (docs/long-trials.md, "Fresh errors on the taught path").
+pub fn refreshes(net: &Tth, lag: usize) -> bool {
+    net.config().step_size == tth_core::StepSize::Stable && net.moved_newest(lag)
 }
 
 /// The buffers of a trial, sized once for the environment, so that steps allocate nothing.
@@ -230,7 +233,7 @@ impl<X: Exploration> Steps for QSteps<'_, X> {
         // A terminal step is learned at once; otherwise the next step has been taken.
         self.net
             .learn_errors(self.errors.as_slice(), usize::from(self.bootstrapped))?;
-        if self.bootstrapped && refreshes(self.net) && self.net.moved_newest(1) {
+        if self.bootstrapped && refreshes(self.net, 1) {
             self.next_outputs.copy_from_slice(self.net.refresh());
         }
         self.replay

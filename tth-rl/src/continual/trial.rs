@@ -231,8 +231,7 @@ impl Steps for ContinualSteps<'_> {
         let lag = usize::from(self.next.is_some());
         self.learner.stm.learn_errors(&self.errors, lag)?;
         if let Some((_, stm)) = &mut self.next
-            && crate::qlearn::refreshes(&self.learner.stm)
-            && self.learner.stm.moved_newest(lag)
+            && crate::qlearn::refreshes(&self.learner.stm, lag)
         {
             // The next decision's STM utilities as the weights now stand, as Q-learning's.
             stm.copy_from_slice(self.learner.stm.refresh());
