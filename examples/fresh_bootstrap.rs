@@ -16,16 +16,16 @@
 //! (how far the update moved its own utility over the error it used) and how far it moved the
 //! utility of the same step in the greedy path of the next trial's start... (see `row`).
 
+use tth_core::{StepSize, Tth};
 use tth_khepera::paper::KheperaSetup;
 use tth_khepera::run::grid_timing;
 use tth_maze::{GridEnv, TrialRule, parse_maze};
 use tth_path::PathTask;
+use tth_rl::explore::{Exploration, ExplorationConfig};
 use tth_rl::phases::imitation_phase;
 use tth_rl::qlearn::q_target;
 use tth_rl::rollout::{deviation, greedy_rollout};
 use tth_rl::{Environment, Episode, PhasesConfig};
-use tth_core::{StepSize, Tth};
-use tth_rl::explore::{Exploration, ExplorationConfig};
 
 /// The index of the largest input (the sensation: the grid's observations are one-hot).
 fn sensation(o: &[f64]) -> usize {
@@ -39,7 +39,10 @@ fn replayed(net: &Tth, observations: &[Vec<f64>], t: usize) -> Vec<f64> {
     let mut state = net.forward_state();
     let mut out = Vec::new();
     for o in &observations[..=t] {
-        out = net.step_forward(&mut state, o).expect("a valid input").to_vec();
+        out = net
+            .step_forward(&mut state, o)
+            .expect("a valid input")
+            .to_vec();
     }
     out
 }
@@ -101,7 +104,11 @@ fn trial(
         let after = replayed(net, &observations, t)[action];
         rows.push(Row {
             t: t + 1,
-            prev: if t == 0 { 9 } else { sensation(&observations[t - 1]) },
+            prev: if t == 0 {
+                9
+            } else {
+                sensation(&observations[t - 1])
+            },
             now: sensation(&obs),
             action,
             used: outputs[action],
@@ -109,7 +116,11 @@ fn trial(
             target,
             error,
             fresh_error: fresh_target - before,
-            k: if error.abs() > 1e-12 { (after - before) / error } else { 0.0 },
+            k: if error.abs() > 1e-12 {
+                (after - before) / error
+            } else {
+                0.0
+            },
         });
         match next_out {
             Some(_) if !outcome.truncated && fresh => outputs = net.refresh().to_vec(),
@@ -160,24 +171,39 @@ fn main() {
     let timing = grid_timing(&KheperaSetup::default().sim, maze.cell_mm);
     let mut env = GridEnv::new(maze.clone(), TrialRule::Paper, timing);
     let (mut net, _) = imitation_phase(&mut env, &demo, &config).expect("imitation");
-    net.set_growth(config.utilities_growth.clone()).expect("growth");
+    net.set_growth(config.utilities_growth.clone())
+        .expect("growth");
     let mut rng = tth_rl::rng::stream(1, tth_rl::phases::streams::BOOTSTRAP);
     println!("trial  largest error  greedy: solved  TD error  dev     units");
     for number in 1..=60 {
-        let rows = trial(&mut net, &mut env, &mut rng, (boot.q.gamma, boot.q.max_steps), fresh);
+        let rows = trial(
+            &mut net,
+            &mut env,
+            &mut rng,
+            (boot.q.gamma, boot.q.max_steps),
+            fresh,
+        );
         if traced.contains(&number) {
             println!("    t s'>s act  Q_used   Q_now    target   error   fresh_err   k");
             for r in &rows {
                 println!(
                     "  {:>3} {}>{} a{}  {:>7.4} {:>7.4}  {:>7.4} {:>8.4} {:>8.4} {:>6.3}",
-                    r.t, r.prev, r.now, r.action, r.used, r.before, r.target, r.error,
-                    r.fresh_error, r.k
+                    r.t,
+                    r.prev,
+                    r.now,
+                    r.action,
+                    r.used,
+                    r.before,
+                    r.target,
+                    r.error,
+                    r.fresh_error,
+                    r.k
                 );
             }
         }
         let largest = rows.iter().fold(0.0_f64, |m, r| m.max(r.error.abs()));
-        let path = greedy_rollout(&net, &mut env, Episode::default(), boot.q.max_steps)
-            .expect("greedy");
+        let path =
+            greedy_rollout(&net, &mut env, Episode::default(), boot.q.max_steps).expect("greedy");
         let td = path.td_error(boot.q.gamma);
         let dev = deviation(&path.chosen_utilities(), boot.q.gamma).unwrap_or(f64::NAN);
         println!(

@@ -332,7 +332,14 @@ fn main() {
             for number in 1..=args.trials {
                 let trace = traced && number >= args.trace_from;
                 match trial(
-                    &mut net, &mut env, &config, &mut rng, number, !refresh, trace, coupled_only,
+                    &mut net,
+                    &mut env,
+                    &config,
+                    &mut rng,
+                    number,
+                    !refresh,
+                    trace,
+                    coupled_only,
                 ) {
                     Ok(s) => history.push(s),
                     Err(e) => {

@@ -54,9 +54,10 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let seeds = match args.iter().position(|a| a == "--seeds") {
         Some(i) => {
-            let range = args.get(i + 1).and_then(|s| s.split_once('-')).and_then(|(a, b)| {
-                Some((a.parse::<u64>().ok()?, b.parse::<u64>().ok()?))
-            });
+            let range = args
+                .get(i + 1)
+                .and_then(|s| s.split_once('-'))
+                .and_then(|(a, b)| Some((a.parse::<u64>().ok()?, b.parse::<u64>().ok()?)));
             let Some((a, b)) = range else {
                 eprintln!("--seeds: expected `a-b`");
                 std::process::exit(2);
