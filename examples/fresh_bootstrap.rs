@@ -12,9 +12,8 @@
 //! `0.91^(T-t)` after the trial, the units. With `--trace a-b`, per update of those trials:
 //! the sensations before and at the decision, the action, the utility the error used, the
 //! utility as the weights stood just before the update (replayed from the trial's start), the
-//! target, the error used, the error as the weights stood (`fresh`), the effective step `k`
-//! (how far the update moved its own utility over the error it used) and how far it moved the
-//! utility of the same step in the greedy path of the next trial's start... (see `row`).
+//! target, the error used, the error as the weights stood (`fresh`) and the effective step
+//! `k` (how far the update moved its own utility, over the error it used).
 
 use tth_core::{StepSize, Tth};
 use tth_khepera::paper::KheperaSetup;
@@ -159,9 +158,9 @@ fn main() {
                 eprintln!("--trace wants `a-b`");
                 std::process::exit(2);
             };
-            a.parse().unwrap_or(0)..=b.parse().unwrap_or(0)
+            Some(a.parse::<usize>().unwrap_or(0)..=b.parse().unwrap_or(0))
         }
-        None => 1..=0,
+        None => None,
     };
     let config = PhasesConfig::paper().with_step_size(step);
     let boot = config.bootstrap;
@@ -183,7 +182,7 @@ fn main() {
             (boot.q.gamma, boot.q.max_steps),
             fresh,
         );
-        if traced.contains(&number) {
+        if traced.as_ref().is_some_and(|r| r.contains(&number)) {
             println!("    t s'>s act  Q_used   Q_now    target   error   fresh_err   k");
             for r in &rows {
                 println!(

@@ -127,6 +127,27 @@ fn largest_weights(net: &Tth, n: usize) -> String {
         .join(" ")
 }
 
+/// When the next decision's utilities are read again after an update.
+#[derive(Debug, Clone, Copy)]
+enum Refresh {
+    /// Never: the paper's learners, stale errors.
+    Never,
+    /// After an update that moved them (`Tth::moved_newest`): the learners with stable steps.
+    Coupled,
+    /// After every update.
+    Every,
+}
+
+impl Refresh {
+    fn after(self, net: &Tth) -> bool {
+        match self {
+            Refresh::Never => false,
+            Refresh::Coupled => net.moved_newest(1),
+            Refresh::Every => true,
+        }
+    }
+}
+
 /// What one trial's updates did.
 #[derive(Debug, Default, Clone)]
 struct TrialStats {
@@ -163,9 +184,8 @@ fn trial(
     config: &PhasesConfig,
     rng: &mut tth_rl::Rng,
     number: usize,
-    stale: bool,
+    refresh: Refresh,
     trace: bool,
-    coupled_only: bool,
 ) -> Result<TrialStats, String> {
     let q = config.bootstrap.q;
     let exploration = ExplorationConfig::UtilityProportional {
@@ -272,9 +292,7 @@ fn trial(
         match next_out {
             None => break,
             // As the learners do: the next decision's utilities as the weights now stand.
-            Some(_) if !outcome.truncated && !stale && (!coupled_only || net.moved_newest(1)) => {
-                outputs = net.refresh().to_vec()
-            }
+            Some(_) if !outcome.truncated && refresh.after(net) => outputs = net.refresh().to_vec(),
             Some(o) if !outcome.truncated => outputs = o,
             Some(_) => break,
         }
@@ -306,9 +324,14 @@ fn main() {
     if args.stable {
         config.network.step_size = tth_core::StepSize::Stable;
     }
-    let refresh = (args.stable && !args.stale) || args.fresh || args.coupled_only;
     // As the learners: with stable steps, fresh errors after a coupled update only.
-    let coupled_only = args.coupled_only || (args.stable && !args.fresh);
+    let refresh = if args.fresh {
+        Refresh::Every
+    } else if args.coupled_only || (args.stable && !args.stale) {
+        Refresh::Coupled
+    } else {
+        Refresh::Never
+    };
     let (mut diverged, mut solved_runs, mut runs, mut largest_k) = (0, 0, 0, 0.0_f64);
     let sim = KheperaSetup::default().sim;
     for kind in Kind::ALL {
@@ -332,14 +355,7 @@ fn main() {
             for number in 1..=args.trials {
                 let trace = traced && number >= args.trace_from;
                 match trial(
-                    &mut net,
-                    &mut env,
-                    &config,
-                    &mut rng,
-                    number,
-                    !refresh,
-                    trace,
-                    coupled_only,
+                    &mut net, &mut env, &config, &mut rng, number, refresh, trace,
                 ) {
                     Ok(s) => history.push(s),
                     Err(e) => {
