@@ -15,9 +15,10 @@
 //! largest utility and the units.
 //!
 //! `--trace KIND:SEED` prints every update of that run (`s'>s`: the sensation before and at the
-//! decision, 9 before the first), `--fresh` / `--stale` choose whether the next decision's
-//! utilities are read again after each update (`Tth::refresh`; stable steps do, the other
-//! step rules do not).
+//! decision, 9 before the first), `--fresh` / `--coupled-only` / `--stale` choose whether the
+//! next decision's utilities are read again after every update, only after an update that
+//! moved them (`Tth::moved_newest`, `Tth::refresh`; what the learners do with stable steps) or
+//! never (the learners with any other step rule).
 
 use clap::Parser;
 use tth_khepera::paper::KheperaSetup;
@@ -60,13 +61,17 @@ struct Args {
     all: bool,
     /// With `--stable`: errors stale all the same (the next decision's utilities kept from
     /// before the update, as with the other step rules; with stable steps the learners
-    /// refresh them after it, `Tth::refresh`).
+    /// refresh them after a coupled update, `Tth::moved_newest` and `Tth::refresh`).
     #[arg(long)]
     stale: bool,
-    /// With any other step rule: refresh the next decision's utilities after each update, as
-    /// the learners do with stable steps.
+    /// Refresh the next decision's utilities after every update (with any step rule; with
+    /// `--stable` what the learners did before they refreshed after coupled updates only).
     #[arg(long, conflicts_with = "stale")]
     fresh: bool,
+    /// With any other step rule: refresh only after an update that moved the next decision's
+    /// utilities (`Tth::moved_newest`), as the learners do with stable steps.
+    #[arg(long, conflicts_with_all = ["stale", "fresh"])]
+    coupled_only: bool,
     /// Print every update of one run, `KIND:SEED` (the kind's name, the family seed), from
     /// trial `--trace-from` on.
     #[arg(long)]
@@ -122,6 +127,27 @@ fn largest_weights(net: &Tth, n: usize) -> String {
         .join(" ")
 }
 
+/// When the next decision's utilities are read again after an update.
+#[derive(Debug, Clone, Copy)]
+enum Refresh {
+    /// Never: the paper's learners, stale errors.
+    Never,
+    /// After an update that moved them (`Tth::moved_newest`): the learners with stable steps.
+    Coupled,
+    /// After every update.
+    Every,
+}
+
+impl Refresh {
+    fn after(self, net: &Tth) -> bool {
+        match self {
+            Refresh::Never => false,
+            Refresh::Coupled => net.moved_newest(1),
+            Refresh::Every => true,
+        }
+    }
+}
+
 /// What one trial's updates did.
 #[derive(Debug, Default, Clone)]
 struct TrialStats {
@@ -158,7 +184,7 @@ fn trial(
     config: &PhasesConfig,
     rng: &mut tth_rl::Rng,
     number: usize,
-    stale: bool,
+    refresh: Refresh,
     trace: bool,
 ) -> Result<TrialStats, String> {
     let q = config.bootstrap.q;
@@ -266,7 +292,7 @@ fn trial(
         match next_out {
             None => break,
             // As the learners do: the next decision's utilities as the weights now stand.
-            Some(_) if !outcome.truncated && !stale => outputs = net.refresh().to_vec(),
+            Some(_) if !outcome.truncated && refresh.after(net) => outputs = net.refresh().to_vec(),
             Some(o) if !outcome.truncated => outputs = o,
             Some(_) => break,
         }
@@ -298,7 +324,14 @@ fn main() {
     if args.stable {
         config.network.step_size = tth_core::StepSize::Stable;
     }
-    let refresh = (args.stable && !args.stale) || args.fresh;
+    // As the learners: with stable steps, fresh errors after a coupled update only.
+    let refresh = if args.fresh {
+        Refresh::Every
+    } else if args.coupled_only || (args.stable && !args.stale) {
+        Refresh::Coupled
+    } else {
+        Refresh::Never
+    };
     let (mut diverged, mut solved_runs, mut runs, mut largest_k) = (0, 0, 0, 0.0_f64);
     let sim = KheperaSetup::default().sim;
     for kind in Kind::ALL {
@@ -322,7 +355,7 @@ fn main() {
             for number in 1..=args.trials {
                 let trace = traced && number >= args.trace_from;
                 match trial(
-                    &mut net, &mut env, &config, &mut rng, number, !refresh, trace,
+                    &mut net, &mut env, &config, &mut rng, number, refresh, trace,
                 ) {
                     Ok(s) => history.push(s),
                     Err(e) => {
