@@ -12,7 +12,8 @@
 use crate::error::{Result, RlError};
 use serde::{Deserialize, Serialize};
 use tth_core::{
-    Dataset, Step, SupervisedTrainer, TrainReport, TrainState, TrainerConfig, Tth, TthError,
+    Dataset, GrowthConfig, StatisticsMode, Step, SupervisedTrainer, TrainReport, TrainState,
+    TrainerConfig, Tth, TthError,
 };
 
 /// One significant event: what the learner perceived and what the teacher did.
@@ -144,6 +145,13 @@ pub struct ImitationConfig {
     pub restarts: usize,
     /// Each restart's learning rate is the last one's times this.
     pub rate_factor: f64,
+    /// The growth statistics of the restarts (`None`: the network's own, the paper's). An
+    /// attempt that ends without converging is the learner's own evidence that the
+    /// demonstration holds a conflict its units do not resolve; with every-step statistics
+    /// a conflict met once per sequence is diluted by the sequence's other steps until the
+    /// growth test never sees it, and on-change statistics let it through. A demonstration
+    /// learned at the first attempt never meets them.
+    pub retry_statistics: Option<StatisticsMode>,
 }
 
 impl Default for ImitationConfig {
@@ -159,6 +167,7 @@ impl Default for ImitationConfig {
             epochs_per_event: 20,
             restarts: 3,
             rate_factor: 0.5,
+            retry_statistics: None,
         }
     }
 }
@@ -249,9 +258,16 @@ pub fn imitate_with_control(
     let trainer = SupervisedTrainer::new(config.trainer_for(demos));
     let mut attempts = Vec::new();
     let mut rate = fresh.config().learning_rate;
+    let growth = fresh.config().growth.clone();
     loop {
         let mut net = fresh.clone();
         net.set_learning_rate(rate)?;
+        if let Some(statistics) = config.retry_statistics.filter(|_| !attempts.is_empty()) {
+            net.set_growth(GrowthConfig {
+                statistics,
+                ..growth.clone()
+            })?;
+        }
         let mut state = TrainState::default();
         let (end, report) = match trainer.train(&mut net, &data, &mut state, |_| {}) {
             Ok(r) if r.converged => (AttemptEnd::Converged, Some(r)),
@@ -268,7 +284,11 @@ pub fn imitate_with_control(
             end,
         });
         if done {
-            // The network keeps the rate that worked for what follows.
+            // The network keeps the rate that worked for what follows; the restarts'
+            // statistics end with imitation.
+            if net.config().growth != growth {
+                net.set_growth(growth)?;
+            }
             return Ok((net, report, attempts));
         }
         rate *= config.rate_factor;

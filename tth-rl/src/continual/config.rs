@@ -6,6 +6,7 @@ use crate::qrule::QConfig;
 use crate::replay::ReplayOrder;
 use crate::search::MAX_ACTIONS;
 use serde::{Deserialize, Serialize};
+use tth_core::StatisticsMode;
 
 /// The parameters of the continual learner.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -50,6 +51,14 @@ pub struct ContinualConfig {
     /// same way and seeing the same, are not part of the successful action sequence. Only
     /// where the task reports odometry ([`Environment::odometry`](crate::Environment::odometry)).
     pub erase_loops: bool,
+    /// The growth statistics of a replay's restarts, once an attempt has stopped contracting
+    /// or diverged (`None`: the network's own throughout, the paper's). A replay that cannot
+    /// fit the kept successes with the units LTM has is the learner's own evidence that a
+    /// decision of theirs is contradicted; with every-step statistics a conflict met once per
+    /// sweep is diluted by the sweep's other steps until the growth test never sees it, and
+    /// on-change statistics let it through. Only there: a replay that converges never
+    /// changes them, so a task LTM fits with its units grows no more than before.
+    pub retry_statistics: Option<StatisticsMode>,
 }
 
 /// The systematic search's memory.
@@ -99,6 +108,7 @@ impl Default for ContinualConfig {
             successes_aside: 0,
             search: None,
             erase_loops: true,
+            retry_statistics: None,
         }
     }
 }

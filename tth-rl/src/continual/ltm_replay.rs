@@ -6,7 +6,7 @@ use super::config::ContinualConfig;
 use crate::error::Result;
 use crate::replay::{PassRule, StoredTrial, is_divergence, replay_pass};
 use serde::{Deserialize, Serialize};
-use tth_core::Tth;
+use tth_core::{GrowthConfig, Tth};
 
 /// One replay of a successful trial into LTM.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -119,6 +119,7 @@ pub(super) fn replay_successes(
 ) -> Result<ReplayReport> {
     let before = ltm.clone();
     let rate = before.config().learning_rate;
+    let growth = before.config().growth.clone();
     let mut report = ReplayReport {
         trial,
         successes: successes.len(),
@@ -171,8 +172,18 @@ pub(super) fn replay_successes(
         report.restarts += 1;
         report.learning_rate *= 0.5;
         ltm.set_learning_rate(report.learning_rate)?;
+        if let Some(statistics) = cfg.retry_statistics {
+            ltm.set_growth(GrowthConfig {
+                statistics,
+                ..growth.clone()
+            })?;
+        }
     }
     ltm.set_learning_rate(rate)?;
+    // The restarts' statistics end with the replay: the next trials learn as configured.
+    if ltm.config().growth != growth {
+        ltm.set_growth(growth)?;
+    }
     report.high_level_units = ltm.high_level_units();
     Ok(report)
 }
