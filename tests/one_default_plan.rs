@@ -6,6 +6,7 @@
 //! they name.
 
 use std::path::Path;
+use tth_core::StatisticsMode;
 use tth_rl::PhasesConfig;
 use tth_sweep::learner::{LearnerSpec, Method, Start};
 use tth_sweep::plan::load_plan;
@@ -43,6 +44,13 @@ fn take(to: &mut Setting, from: &Setting, switch: &str) {
     }
 }
 
+/// `s` with the growth criterion escalated on the learner's own evidence: an imitation
+/// restart and an LTM replay restart run with on-change statistics (`+retry-on-change`).
+fn retry_on_change(s: &mut Setting) {
+    s.0.imitation.retry_statistics = Some(StatisticsMode::OnChange);
+    s.0.continual.retry_statistics = Some(StatisticsMode::OnChange);
+}
+
 /// The setting a learner of the plan must have, from its name.
 fn expected(name: &str) -> Setting {
     let (paper, robust) = (preset("continual"), preset("continual-robust"));
@@ -76,8 +84,16 @@ fn expected(name: &str) -> Setting {
         take(&mut s, &robust, switch);
         return s;
     }
+    // A switch no preset has, added last.
+    let (name, retry) = match name.strip_suffix("+retry-on-change") {
+        Some(base) => (base, true),
+        None => (name, false),
+    };
     let mut rest = name.strip_prefix("robust-").expect(name);
     let mut s = robust;
+    if retry {
+        retry_on_change(&mut s);
+    }
     // A combination names its switches in turn, the longest name first.
     while !rest.is_empty() {
         let (n, switch) = off
@@ -90,15 +106,10 @@ fn expected(name: &str) -> Setting {
     s
 }
 
-#[test]
-fn every_learner_is_a_preset_with_the_switches_its_name_says() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("plans/one_default.toml");
+/// The learners of plan `file` checked against their names; how many are variants.
+fn check_learners(file: &str) -> usize {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(file);
     let plan = load_plan(&path, &Default::default()).unwrap();
-    assert_eq!(
-        plan.sequences.len(),
-        630,
-        "the pairs of plans/default_grid.toml"
-    );
     let mut variants = 0;
     for spec in &plan.learners {
         assert_eq!(
@@ -122,5 +133,64 @@ fn every_learner_is_a_preset_with_the_switches_its_name_says() {
         };
         assert_eq!(got, want, "{}", spec.name);
     }
-    assert_eq!(variants, 22);
+    variants
+}
+
+#[test]
+fn every_learner_is_a_preset_with_the_switches_its_name_says() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("plans/one_default.toml");
+    let plan = load_plan(&path, &Default::default()).unwrap();
+    assert_eq!(
+        plan.sequences.len(),
+        630,
+        "the pairs of plans/default_grid.toml"
+    );
+    assert_eq!(check_learners("plans/one_default.toml"), 23);
+}
+
+/// The selection, check and held-out plans of the escalated growth criterion: the grid's
+/// kinds, events and changes on family seeds 1-3, 4-5 and 6-10, the same four learners.
+#[test]
+fn the_selection_and_the_held_out_plans_split_the_family_seeds() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let grid = load_plan(&root.join("plans/default_grid.toml"), &Default::default()).unwrap();
+    let mut names = None;
+    for (file, seeds) in [
+        ("plans/one_default_select.toml", 1..=3),
+        ("plans/one_default_check.toml", 4..=5),
+        ("plans/one_default_heldout.toml", 6..=10),
+    ] {
+        let plan = load_plan(&root.join(file), &Default::default()).unwrap();
+        let mut got: Vec<u64> = plan
+            .sequences
+            .iter()
+            .map(|s| s.info.family_seed.unwrap())
+            .collect();
+        got.dedup();
+        got.sort_unstable();
+        got.dedup();
+        assert_eq!(got, seeds.clone().collect::<Vec<_>>(), "{file}");
+        // Per family seed, the grid's sequences: 6 kinds x 7 event counts x 3 changes.
+        for seed in seeds {
+            let of = |p: &tth_sweep::plan::Plan, seed| {
+                let mut v: Vec<(String, usize, String)> = p
+                    .sequences
+                    .iter()
+                    .filter(|s| s.info.family_seed == Some(seed))
+                    .map(|s| (s.info.kind.clone(), s.info.events, s.info.sequence.clone()))
+                    .collect();
+                v.sort();
+                v
+            };
+            assert_eq!(of(&plan, seed).len(), 126, "{file}");
+            assert_eq!(of(&plan, seed), of(&grid, 1), "{file}");
+        }
+        let learners: Vec<String> = plan.learners.iter().map(|l| l.name.clone()).collect();
+        assert!(
+            learners.contains(&"robust-every-step-tolerance-0.001+retry-on-change".to_string()),
+            "{file}"
+        );
+        assert_eq!(*names.get_or_insert(learners.clone()), learners, "{file}");
+        assert_eq!(check_learners(file), 2, "{file}");
+    }
 }

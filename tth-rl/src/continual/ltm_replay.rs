@@ -246,3 +246,62 @@ fn sweep_until_converged(
     }
     Ok(Attempt::SweepLimit)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::imitation::{DemoStep, Demonstration};
+    use tth_core::{GrowthRule, StatisticsMode, StepSize, TthConfig};
+
+    #[test]
+    fn a_replay_that_does_not_contract_restarts_with_on_change_statistics() {
+        // One sensation met four times in one success, with three different actions after
+        // it: a conflict of the history. LTM with the robust preset's steps and the paper's
+        // every-step statistics for the utilities.
+        let one_hot = |i: usize| (0..4).map(|j| f64::from(u8::from(i == j))).collect();
+        let demo = Demonstration {
+            steps: [(0, 2), (0, 3), (0, 1), (1, 3), (0, 3)]
+                .iter()
+                .map(|&(s, a)| DemoStep {
+                    observation: one_hot(s),
+                    action: a,
+                })
+                .collect(),
+        };
+        let success = [StoredTrial::from_demonstration(&demo, 1.0)];
+        let fresh = TthConfig {
+            step_size: StepSize::Normalised,
+            growth: GrowthConfig {
+                rule: GrowthRule::Difference { theta: 0.01 },
+                ..GrowthConfig::default()
+            },
+            ..TthConfig::default()
+        }
+        .build()
+        .unwrap();
+        let cfg = ContinualConfig {
+            replay_tolerance: 0.001,
+            ..ContinualConfig::robust()
+        };
+        // Every-step statistics: the units the attempts grow do not resolve the conflict, no
+        // attempt contracts, and LTM is left as it was (no unit).
+        let mut plain = fresh.clone();
+        let report = replay_successes(&mut plain, &success, cfg, 1, 0).unwrap();
+        assert_eq!(report.end, ReplayEnd::Abandoned);
+        assert_eq!((report.restarts, report.high_level_units), (3, 0));
+        assert!(plain == fresh);
+        // The restart after the first attempt failed grows the units and converges.
+        let retry = ContinualConfig {
+            retry_statistics: Some(StatisticsMode::OnChange),
+            ..cfg
+        };
+        let mut ltm = fresh.clone();
+        let report = replay_successes(&mut ltm, &success, retry, 1, 0).unwrap();
+        assert_eq!(report.end, ReplayEnd::Converged);
+        assert_eq!(report.restarts, 1);
+        assert!(report.largest_error < cfg.replay_tolerance);
+        assert!(ltm.high_level_units() > 0);
+        // The restarts' statistics end with the replay.
+        assert_eq!(ltm.config().growth, fresh.config().growth);
+    }
+}
