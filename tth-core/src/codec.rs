@@ -20,8 +20,9 @@ use serde::de::DeserializeOwned;
 /// continual learner's search memory keeps the places where an action ended a trial (and the
 /// start its trials are reset to); 6 was never released. Version 8: the continual learner's
 /// configuration has `successes_aside`, and the learner the contradicted successes it set
-/// aside and which of them it has tried.
-pub(crate) const FORMAT_VERSION: u32 = 8;
+/// aside and which of them it has tried. Version 9: the imitation's and the continual
+/// learner's configurations have `retry_statistics` (`tth paper` checkpoints).
+pub(crate) const FORMAT_VERSION: u32 = 9;
 
 fn config() -> bincode::config::Configuration {
     bincode::config::standard()
