@@ -202,8 +202,11 @@ fn the_continual_learner_runs_as_before() {
     // Measured again when the learner began to set contradicted successes aside: the paper's
     // preset sets none aside and its trials' part of the digest stayed the same (only the
     // learner's printed state gained the new fields); the robust preset's trials changed
-    // (it follows a way set aside after a failure).
-    assert_eq!([first, second], [3152497747580835938, 9748659356726348465]);
+    // (it follows a way set aside after a failure). Taken again when the settings gained
+    // `retry_statistics` (None in both): with `, retry_statistics: None` left out of the
+    // learner's text the digests were the ones before, 3152497747580835938 and
+    // 9748659356726348465.
+    assert_eq!([first, second], [1270082373923746890, 14529771595412994725]);
 }
 
 #[test]
