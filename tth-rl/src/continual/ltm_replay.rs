@@ -6,7 +6,7 @@ use super::config::ContinualConfig;
 use crate::error::Result;
 use crate::replay::{PassRule, StoredTrial, is_divergence, replay_pass};
 use serde::{Deserialize, Serialize};
-use tth_core::Tth;
+use tth_core::{GrowthConfig, Tth};
 
 /// One replay of a successful trial into LTM.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -119,6 +119,7 @@ pub(super) fn replay_successes(
 ) -> Result<ReplayReport> {
     let before = ltm.clone();
     let rate = before.config().learning_rate;
+    let growth = before.config().growth.clone();
     let mut report = ReplayReport {
         trial,
         successes: successes.len(),
@@ -171,8 +172,18 @@ pub(super) fn replay_successes(
         report.restarts += 1;
         report.learning_rate *= 0.5;
         ltm.set_learning_rate(report.learning_rate)?;
+        if let Some(statistics) = cfg.retry_statistics {
+            ltm.set_growth(GrowthConfig {
+                statistics,
+                ..growth.clone()
+            })?;
+        }
     }
     ltm.set_learning_rate(rate)?;
+    // The restarts' statistics end with the replay: the next trials learn as configured.
+    if ltm.config().growth != growth {
+        ltm.set_growth(growth)?;
+    }
     report.high_level_units = ltm.high_level_units();
     Ok(report)
 }
@@ -234,4 +245,63 @@ fn sweep_until_converged(
         }
     }
     Ok(Attempt::SweepLimit)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::imitation::{DemoStep, Demonstration};
+    use tth_core::{GrowthRule, StatisticsMode, StepSize, TthConfig};
+
+    #[test]
+    fn a_replay_that_does_not_contract_restarts_with_on_change_statistics() {
+        // One sensation met four times in one success, with three different actions after
+        // it: a conflict of the history. LTM with the robust preset's steps and the paper's
+        // every-step statistics for the utilities.
+        let one_hot = |i: usize| (0..4).map(|j| f64::from(u8::from(i == j))).collect();
+        let demo = Demonstration {
+            steps: [(0, 2), (0, 3), (0, 1), (1, 3), (0, 3)]
+                .iter()
+                .map(|&(s, a)| DemoStep {
+                    observation: one_hot(s),
+                    action: a,
+                })
+                .collect(),
+        };
+        let success = [StoredTrial::from_demonstration(&demo, 1.0)];
+        let fresh = TthConfig {
+            step_size: StepSize::Normalised,
+            growth: GrowthConfig {
+                rule: GrowthRule::Difference { theta: 0.01 },
+                ..GrowthConfig::default()
+            },
+            ..TthConfig::default()
+        }
+        .build()
+        .unwrap();
+        let cfg = ContinualConfig {
+            replay_tolerance: 0.001,
+            ..ContinualConfig::robust()
+        };
+        // Every-step statistics: the units the attempts grow do not resolve the conflict, no
+        // attempt contracts, and LTM is left as it was (no unit).
+        let mut plain = fresh.clone();
+        let report = replay_successes(&mut plain, &success, cfg, 1, 0).unwrap();
+        assert_eq!(report.end, ReplayEnd::Abandoned);
+        assert_eq!((report.restarts, report.high_level_units), (3, 0));
+        assert!(plain == fresh);
+        // The restart after the first attempt failed grows the units and converges.
+        let retry = ContinualConfig {
+            retry_statistics: Some(StatisticsMode::OnChange),
+            ..cfg
+        };
+        let mut ltm = fresh.clone();
+        let report = replay_successes(&mut ltm, &success, retry, 1, 0).unwrap();
+        assert_eq!(report.end, ReplayEnd::Converged);
+        assert_eq!(report.restarts, 1);
+        assert!(report.largest_error < cfg.replay_tolerance);
+        assert!(ltm.high_level_units() > 0);
+        // The restarts' statistics end with the replay.
+        assert_eq!(ltm.config().growth, fresh.config().growth);
+    }
 }
