@@ -15,6 +15,10 @@
 //! target, the error used, the error as the weights stood (`fresh`) and the effective step
 //! `k` (how far the update moved its own utility, over the error it used).
 
+#[path = "support/replay.rs"]
+mod replay;
+
+use replay::{best, replayed_all, sensation};
 use tth_core::{StepSize, Tth};
 use tth_khepera::paper::KheperaSetup;
 use tth_khepera::run::grid_timing;
@@ -25,30 +29,6 @@ use tth_rl::phases::imitation_phase;
 use tth_rl::qlearn::q_target;
 use tth_rl::rollout::{deviation, greedy_rollout};
 use tth_rl::{Environment, Episode, PhasesConfig};
-
-/// The index of the largest input (the sensation: the grid's observations are one-hot).
-fn sensation(o: &[f64]) -> usize {
-    (0..o.len())
-        .max_by(|&a, &b| o[a].total_cmp(&o[b]))
-        .unwrap_or(0)
-}
-
-/// Every output at step `t` of `observations`, replayed from the trial's start on `net`.
-fn replayed(net: &Tth, observations: &[Vec<f64>], t: usize) -> Vec<f64> {
-    let mut state = net.forward_state();
-    let mut out = Vec::new();
-    for o in &observations[..=t] {
-        out = net
-            .step_forward(&mut state, o)
-            .expect("a valid input")
-            .to_vec();
-    }
-    out
-}
-
-fn best(o: &[f64]) -> f64 {
-    o.iter().copied().fold(f64::NEG_INFINITY, f64::max)
-}
 
 /// One update, measured.
 struct Row {
@@ -88,19 +68,19 @@ fn trial(
         let target = q_target(outcome.reward, gamma, next_out.as_deref());
         let error = target - outputs[action];
         // The same error as the weights stand just before this update.
-        let before = replayed(net, &observations, t)[action];
+        let before = replayed_all(net, &observations, t)[action];
         let fresh_target = if outcome.terminated {
             outcome.reward
         } else {
             let mut with_next = observations.clone();
             with_next.push(next.clone());
-            outcome.reward + gamma * best(&replayed(net, &with_next, t + 1))
+            outcome.reward + gamma * best(&replayed_all(net, &with_next, t + 1))
         };
         let mut errors = vec![0.0; outputs.len()];
         errors[action] = error;
         net.learn_errors(&errors, usize::from(next_out.is_some()))
             .expect("no divergence");
-        let after = replayed(net, &observations, t)[action];
+        let after = replayed_all(net, &observations, t)[action];
         rows.push(Row {
             t: t + 1,
             prev: if t == 0 {

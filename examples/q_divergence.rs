@@ -20,7 +20,11 @@
 //! moved them (`Tth::moved_newest`, `Tth::refresh`; what the learners do with stable steps) or
 //! never (the learners with any other step rule).
 
+#[path = "support/replay.rs"]
+mod replay;
+
 use clap::Parser;
+use replay::{best, replayed_all, sensation};
 use tth_khepera::paper::KheperaSetup;
 use tth_khepera::run::grid_timing;
 use tth_maze::family::{Kind, generate_family};
@@ -79,26 +83,6 @@ struct Args {
     /// The first trial `--trace` prints.
     #[arg(long, default_value_t = 1)]
     trace_from: usize,
-}
-
-/// The index of the largest input (the sensation, with one-hot observations).
-fn sensation(o: &[f64]) -> usize {
-    (0..o.len())
-        .max_by(|&a, &b| o[a].total_cmp(&o[b]))
-        .unwrap_or(0)
-}
-
-/// Every output replayed from the trial's start on `net`, at step `t`.
-fn replayed_all(net: &Tth, observations: &[Vec<f64>], t: usize) -> Vec<f64> {
-    let mut state = net.forward_state();
-    let mut out = Vec::new();
-    for o in &observations[..=t] {
-        out = net
-            .step_forward(&mut state, o)
-            .expect("a valid input")
-            .to_vec();
-    }
-    out
 }
 
 /// The `n` largest weights by magnitude, each as `row(height)<-input=value`.
@@ -166,16 +150,6 @@ struct TrialStats {
     rewarded: bool,
 }
 
-/// The chosen utility at step `t` of `observations`, replayed from the trial's start on `net`.
-fn replayed(net: &Tth, observations: &[Vec<f64>], t: usize, action: usize) -> f64 {
-    let mut state = net.forward_state();
-    let mut out = 0.0;
-    for o in &observations[..=t] {
-        out = net.step_forward(&mut state, o).expect("a valid input")[action];
-    }
-    out
-}
-
 /// One trial of online Q-learning, as `QLearner` runs it (the target after the next step,
 /// learned with lag 1), with every update measured.
 fn trial(
@@ -217,7 +191,7 @@ fn trial(
         // The chosen utility as the weights stand just before this update: it differs from
         // `outputs[action]` by what the previous update (learned after this step's forward
         // pass, lag 1) did to it.
-        let before = replayed(net, &observations, t, action);
+        let before = replayed_all(net, &observations, t)[action];
         net.learn_errors(&errors, usize::from(next_out.is_some()))
             .map_err(|e| format!("trial {number}, decision {}: {e}", t + 1))?;
         let moved_target = match &next_out {
@@ -225,13 +199,12 @@ fn trial(
                 let mut with_next = observations.clone();
                 with_next.push(next.clone());
                 let after = replayed_all(net, &with_next, t + 1);
-                let best = |o: &[f64]| o.iter().copied().fold(f64::NEG_INFINITY, f64::max);
                 q.gamma * (best(&after) - best(next_out.as_deref().unwrap_or(&[])))
             }
             _ => 0.0,
         };
         if trace {
-            let after = replayed(net, &observations, t, action);
+            let after = replayed_all(net, &observations, t)[action];
             let prev = if t == 0 {
                 9
             } else {
@@ -264,7 +237,7 @@ fn trial(
         let peak = outputs.iter().fold(0.0_f64, |m, u| m.max(u.abs()));
         stats.max_utility = stats.max_utility.max(peak);
         if error.abs() > 1e-9 {
-            let after = replayed(net, &observations, t, action);
+            let after = replayed_all(net, &observations, t)[action];
             stats.max_k = stats.max_k.max((after - before) / error);
             stats.max_stale = stats
                 .max_stale
@@ -274,9 +247,7 @@ fn trial(
                 Some(_) => {
                     let mut with_next = observations.clone();
                     with_next.push(next.clone());
-                    let best = (0..outputs.len())
-                        .map(|b| replayed(net, &with_next, t + 1, b))
-                        .fold(f64::NEG_INFINITY, f64::max);
+                    let best = best(&replayed_all(net, &with_next, t + 1));
                     q_target(outcome.reward, q.gamma, Some(&[best]))
                 }
             };

@@ -30,6 +30,25 @@ fn aliased_pair(name: &str) -> (String, String) {
     (a.display().to_string(), b.display().to_string())
 }
 
+/// What `tth paper --add-sense corridor_length` prints and reports on the aliased pair, on
+/// the grid and in the simulator alike: the sense joins at the conflict (decision 2) as
+/// input 5, the one learned path is unchanged to the bit, and both mazes are solved after.
+fn joined_at_the_conflict_and_both_kept(text: &str, report: &serde_json::Value, preset: &str) {
+    assert!(
+        text.contains(
+            "the demonstrations conflict at decision 2; corridor_length added before \
+             adaptation (input 5, weights 0); 1 learned greedy path (6 decisions) \
+             unchanged to the bit"
+        ),
+        "{preset}: {text}"
+    );
+    let added = &report["added_sense"];
+    assert_eq!(added["first_column"], 4, "{preset}");
+    assert_eq!(added["solvable_with_sense"], true, "{preset}");
+    assert_eq!(added["changed_solved"], true, "{preset}");
+    assert_eq!(added["original_solved"], true, "{preset}");
+}
+
 #[test]
 fn the_sense_joins_at_the_conflict_and_both_mazes_are_kept() {
     let (a, b) = aliased_pair("added-sense-mazes");
@@ -39,14 +58,7 @@ fn the_sense_joins_at_the_conflict_and_both_mazes_are_kept() {
             &format!("added-sense-{preset}"),
             &[&args[..], &["--add-sense", "corridor_length"]].concat(),
         );
-        assert!(
-            text.contains(
-                "the demonstrations conflict at decision 2; corridor_length added before \
-                 adaptation (input 5, weights 0); 1 learned greedy path (6 decisions) \
-                 unchanged to the bit"
-            ),
-            "{preset}: {text}"
-        );
+        joined_at_the_conflict_and_both_kept(&text, &report, preset);
         let added = &report["added_sense"];
         assert_eq!(added["sense"], "corridor_length");
         assert_eq!(added["conflict_at"], 2);
@@ -62,9 +74,6 @@ fn the_sense_joins_at_the_conflict_and_both_mazes_are_kept() {
             ),
             (1.into(), 6.into())
         );
-        assert_eq!(added["solvable_with_sense"], true);
-        assert_eq!(added["changed_solved"], true, "{preset}");
-        assert_eq!(added["original_solved"], true, "{preset}");
         assert_eq!(report["adaptation"]["solves_original"], true);
         let events = report["adaptation"]["events"].as_array().unwrap();
         assert_eq!(events.len(), 9, "{preset}: the changed maze's way");
@@ -170,20 +179,8 @@ fn in_the_simulator_the_sense_joins_at_the_conflict_and_both_mazes_are_kept() {
             &format!("sim-added-sense-{preset}"),
             &[&args[..], &["--add-sense", "corridor_length"]].concat(),
         );
-        assert!(
-            text.contains(
-                "the demonstrations conflict at decision 2; corridor_length added before \
-                 adaptation (input 5, weights 0); 1 learned greedy path (6 decisions) \
-                 unchanged to the bit"
-            ),
-            "{preset}: {text}"
-        );
+        joined_at_the_conflict_and_both_kept(&text, &report, preset);
         assert_eq!(report["env"], "khepera");
-        let added = &report["added_sense"];
-        assert_eq!(added["first_column"], 4);
-        assert_eq!(added["solvable_with_sense"], true);
-        assert_eq!(added["changed_solved"], true, "{preset}");
-        assert_eq!(added["original_solved"], true, "{preset}");
         assert_eq!(report["adaptation"]["trials"], trials, "{preset}");
     }
     let (_, report) = simulated_paper("sim-no-sense", &["--maze", &a, "--changed", &b]);

@@ -171,6 +171,26 @@ fn abstract_run(
     (run, None)
 }
 
+/// The simulated paper run of one pair, from the apprenticeship `a` on the original, before
+/// any phase has run (the grid's run of the same pair starts from the same seed).
+pub fn paper_run(
+    original: &Maze,
+    changed: &Maze,
+    a: &Apprenticeship,
+    setup: &KheperaSetup,
+    seed: u64,
+    preset: Preset,
+) -> PaperRun {
+    PaperRun {
+        maze: MazeText::new(&original.name, original.to_text()),
+        changed: MazeText::new(&changed.name, changed.to_text()),
+        apprenticeship: a.clone(),
+        run: PhasedRun::new(a.demonstration(), preset.config(), seed),
+        trails: Trails::default(),
+        env: setup.env,
+    }
+}
+
 /// The paper in the simulator, from an apprenticeship already recorded.
 fn khepera_run(
     original: &Maze,
@@ -180,14 +200,7 @@ fn khepera_run(
     seed: u64,
     preset: Preset,
 ) -> (PhasedRun, Option<(&'static str, String)>) {
-    let mut run = PaperRun {
-        maze: MazeText::new(&original.name, original.to_text()),
-        changed: MazeText::new(&changed.name, changed.to_text()),
-        apprenticeship: a.clone(),
-        run: PhasedRun::new(a.demonstration(), preset.config(), seed),
-        trails: Trails::default(),
-        env: setup.env,
-    };
+    let mut run = paper_run(original, changed, a, setup, seed, preset);
     let mut worlds = match run.worlds(setup) {
         Ok(w) => w,
         Err(e) => return (run.run, Some(("following", e.to_string()))),

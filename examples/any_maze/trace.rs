@@ -6,7 +6,7 @@
 //! one on the trials both took alike.
 
 use tth_khepera::env::KheperaEnv;
-use tth_khepera::paper::{KheperaSetup, MazeText, PaperRun, Trails, follow_teacher};
+use tth_khepera::paper::{KheperaSetup, follow_teacher};
 use tth_khepera::run::grid_timing;
 use tth_khepera::senses::{Senses, SensesReport};
 use tth_maze::GridEnv;
@@ -231,14 +231,7 @@ pub fn trace(
     let grid_error = run_phases(&mut grid_run, &mut g);
     let a = follow_teacher(original, setup, senses.0.clone(), senses.1, seed)
         .map_err(|e| e.to_string())?;
-    let paper = PaperRun {
-        maze: MazeText::new(&original.name, original.to_text()),
-        changed: MazeText::new(&changed.name, changed.to_text()),
-        apprenticeship: a.clone(),
-        run: PhasedRun::new(a.demonstration(), preset.config(), seed),
-        trails: Trails::default(),
-        env: setup.env,
-    };
+    let paper = crate::runs::paper_run(original, changed, &a, setup, seed, preset);
     let worlds = paper.worlds(setup).map_err(|e| e.to_string())?;
     let mut s: Pair<KheperaEnv> = (
         Recorder::new(worlds.original),

@@ -11,7 +11,7 @@ use tth_input::Limits;
 use tth_maze::AddedSense;
 use tth_maze::sensed_phases::GainsSense;
 use tth_sweep::plan::load::parse_plan;
-use tth_sweep::plan::{expand, load_plan};
+use tth_sweep::plan::{Plan, expand, load_plan};
 use tth_sweep::run::{Context, run};
 
 fn plans() -> String {
@@ -94,8 +94,8 @@ fn in_the_simulator_the_start_changes_the_sense_parts_are_all_kept() {
     assert_eq!((joined, parted, kept), (28, 13, 13));
 }
 
-/// The error of a plan `p.toml` in the shipped plans' folder that must be refused.
-fn refusal(text: &str) -> String {
+/// A plan `p.toml` of `text` in the shipped plans' folder, read.
+fn parsed(text: &str) -> Result<Plan, String> {
     let folder = Path::new(&plans()).to_path_buf();
     parse_plan(
         "p.toml",
@@ -105,8 +105,12 @@ fn refusal(text: &str) -> String {
         &Limits::DEFAULT,
         &|_, _| {},
     )
-    .unwrap_err()
-    .to_string()
+    .map_err(|e| e.to_string())
+}
+
+/// The error of a plan `p.toml` in the shipped plans' folder that must be refused.
+fn refusal(text: &str) -> String {
+    parsed(text).unwrap_err()
 }
 
 /// A simulated plan with the sense, one aliased pair (corners, 6 events, family seed 24, the
@@ -119,16 +123,7 @@ fn add_sense_in_the_simulator_joins_at_the_conflict_and_both_tasks_are_kept() {
     let text = "env = \"khepera\"\nseeds = [1]\nadd_sense = \"corridor_length\"\n\
                 [[generated]]\nkinds = [\"corners\"]\nevents = [6]\nseeds = [24]\n\
                 changes = [\"start\"]\n[[learners]]\nname = \"continual-robust\"\n";
-    let folder = Path::new(&plans()).to_path_buf();
-    let plan = parse_plan(
-        "p.toml",
-        text.as_bytes(),
-        &folder,
-        "p",
-        &Limits::DEFAULT,
-        &|_, _| {},
-    )
-    .unwrap();
+    let plan = parsed(text).unwrap();
     let runs = expand(&plan);
     assert_eq!(runs.len(), 1);
     let r = run(&runs[0], "test", &Context::default());
@@ -160,11 +155,9 @@ fn add_sense_in_the_simulator_joins_at_the_conflict_and_both_tasks_are_kept() {
 /// where.
 #[test]
 fn the_sense_keeps_the_papers_paths_to_the_bit_and_a_perturbed_addition_is_caught() {
-    use tth_core::{InputId, Link, NodeId};
     use tth_maze::{GridEnv, Timing, TrialRule, parse_maze};
     use tth_path::paper::run_paper_on_grid;
-    use tth_rl::sensation::{add_input_columns, add_sense_phase, unchanged_inputs};
-    use tth_rl::{Episode, Learner, PhasesConfig, greedy_rollout};
+    use tth_rl::PhasesConfig;
     let timing = Timing {
         steps_per_cell: 30.0,
         steps_per_turn: 10.0,
@@ -175,54 +168,18 @@ fn the_sense_keeps_the_papers_paths_to_the_bit_and_a_perturbed_addition_is_caugh
     let fig5 = maze(include_str!("../../mazes/fig5.maze"));
     let sense = [AddedSense::CorridorLength];
     for config in [PhasesConfig::paper(), PhasesConfig::robust()] {
-        let max_steps = config.continual.q.max_steps;
         for seed in 1..=3u64 {
             let (outcome, _) = run_paper_on_grid(&fig1, &fig5, rule, timing, &config, seed)
                 .unwrap()
                 .unwrap();
-            let mut learner = outcome.adaptation.learner;
-            let mut envs = [&fig1, &fig5].map(|m| GridEnv::new(m.clone(), rule, timing));
-            let before: Vec<_> = envs
-                .iter_mut()
-                .map(|e| learner.greedy(e, Episode::default(), max_steps).unwrap())
-                .collect();
-            let ltm = learner.ltm().clone();
-            let [mut a, mut b] = envs.map(|e| e.with_senses(&sense));
-            let out = add_sense_phase(&mut learner, 1, &before, &mut [&mut a, &mut b], max_steps)
-                .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
-            let decisions: usize = before.iter().map(|r| r.rows.len()).sum();
-            assert_eq!((out.first_column, out.columns), (4, 1));
-            assert_eq!((out.paths_checked, out.decisions_checked), (2, decisions));
-            assert_eq!((learner.ltm().inputs(), learner.stm().inputs()), (5, 5));
-            let solved = before.iter().filter(|r| r.solved()).count();
-            assert_eq!(out.paths_kept, solved.min(config.continual.successes_kept));
-            // One weight from the new column off zero: the first decision after a long
-            // corridor changes its utilities.
-            let mut off = ltm;
-            add_input_columns(&mut off, 1);
-            let link = Link {
-                to: NodeId(0),
-                from: InputId(4),
-            };
-            off.set_weight(link, 1e-9).unwrap();
-            let mut caught = 0;
-            for (old, env) in before.iter().zip([&mut a, &mut b]) {
-                let after = greedy_rollout(&off, env, Episode::default(), max_steps).unwrap();
-                let Some(t) = after.rows.iter().position(|r| r.input[4] == 1.0) else {
-                    unchanged_inputs(old, &after).unwrap();
-                    continue;
-                };
-                let why = unchanged_inputs(old, &after).unwrap_err();
-                assert_eq!(
-                    why,
-                    format!("t={}: the utilities changed", t + 1),
-                    "seed {seed}"
-                );
-                caught += 1;
-            }
-            assert!(
-                caught >= 1,
-                "seed {seed}: a learned path meets a long corridor"
+            let learner = outcome.adaptation.learner;
+            let envs = [&fig1, &fig5].map(|m| GridEnv::new(m.clone(), rule, timing));
+            paths_kept_and_a_perturbed_addition_caught(
+                learner,
+                envs,
+                |e| e.with_senses(&sense),
+                &config,
+                seed,
             );
         }
     }
