@@ -44,7 +44,6 @@ rule).
 from __future__ import annotations
 
 import argparse
-import copy
 import json
 import math
 import multiprocessing
@@ -55,11 +54,10 @@ from pathlib import Path
 import gymnasium
 import numpy as np
 import torch
-from torch import nn
 
 import tth
 
-from fastcell import FastCell
+from recurrent_q import CELLS, Drqn
 from common import REPO, fmt, median, one_thread, provenance, run_tth_json, seeds_of
 import tth_sweep
 
@@ -76,7 +74,6 @@ FIG5_MAZE = REPO / "mazes" / "fig5.maze"
 KHEPERA_PLAN = REPO / "plans" / "peers_khepera.toml"
 # The network of tth's learners from scratch (as examples/python/sb3_vs_tth.py).
 UTILITIES = {"inputs": 4, "outputs": 4, "growth": {"rule": {"difference": {"theta": 0.01}}}}
-CELLS = {"gru": nn.GRU, "lstm": nn.LSTM}
 
 
 def make_env(name: str, args, **extra):
@@ -105,102 +102,14 @@ def episode_cap(env, default: int) -> int:
     return spec.max_episode_steps if spec and spec.max_episode_steps else default
 
 
-class QNet(nn.Module):
-    def __init__(self, cell: str, observations: int, actions: int, hidden: int):
-        super().__init__()
-        self.rnn = CELLS[cell](observations + actions, hidden, batch_first=True)
-        self.out = nn.Linear(hidden, actions)
-
-    def forward(self, x, state=None):
-        y, state = self.rnn(x, state)
-        return self.out(y), state
-
-
-class Drqn:
-    """The recurrent Q-network learner with whole-episode replay."""
-
-    def __init__(self, cell, observations, actions, args, gamma, seed):
-        torch.manual_seed(seed)
-        self.rng = np.random.Generator(np.random.PCG64(seed))
-        self.net = QNet(cell, observations, actions, args.hidden)
-        self.target = copy.deepcopy(self.net)
-        self.opt = torch.optim.Adam(self.net.parameters(), lr=args.lr)
-        self.actions, self.obs_size = actions, observations
-        self.args, self.gamma = args, gamma
-        self.fast = FastCell(self.net.rnn, self.net.out)
-        self.memory: list[tuple[np.ndarray, np.ndarray, np.ndarray, bool]] = []
-        self.episodes = 0
-
-    def row(self, obs, prev_action):
-        x = np.zeros(self.obs_size + self.actions, dtype=np.float32)
-        x[: self.obs_size] = obs
-        if prev_action is not None:
-            x[self.obs_size + prev_action] = 1.0
-        return x
-
-    def run(self, env, explore: bool, seed: int, start: int, cap: int):
-        """One episode; returns (reward sum, steps, rows, actions, rewards, terminated)."""
-        obs, _ = env.reset(seed=seed, options={"start": start})
-        state = self.fast.initial()
-        rows, actions, rewards = [self.row(obs, None)], [], []
-        terminated = False
-        for _ in range(cap):
-            q, state = self.fast.step(rows[-1].astype(np.float64), state)
-            if explore and self.rng.random() < self.args.epsilon:
-                a = int(self.rng.integers(self.actions))
-            else:
-                a = int(q.argmax())
-            obs, r, terminated, truncated, _ = env.step(a)
-            actions.append(a)
-            rewards.append(float(r))
-            rows.append(self.row(obs, a))
-            if terminated or truncated:
-                break
-        return sum(rewards), len(actions), np.stack(rows), np.array(actions), np.array(rewards, dtype=np.float32), terminated
-
-    def remember_and_learn(self, rows, actions, rewards, terminated):
-        self.memory.append((rows, actions, rewards, terminated))
-        if len(self.memory) > self.args.capacity:
-            self.memory.pop(0)
-        self.episodes += 1
-        picks = self.rng.integers(len(self.memory), size=min(self.args.batch, len(self.memory)))
-        batch = [self.memory[int(i)] for i in picks]
-        longest = max(len(b[1]) for b in batch)
-        x = torch.zeros(len(batch), longest + 1, self.obs_size + self.actions)
-        a = torch.zeros(len(batch), longest, dtype=torch.long)
-        r = torch.zeros(len(batch), longest)
-        mask = torch.zeros(len(batch), longest)
-        cont = torch.zeros(len(batch), longest)
-        for i, (rw, ac, rew, term) in enumerate(batch):
-            n = len(ac)
-            x[i, : n + 1] = torch.from_numpy(rw)
-            a[i, :n] = torch.from_numpy(ac)
-            r[i, :n] = torch.from_numpy(rew)
-            mask[i, :n] = 1.0
-            cont[i, :n] = 1.0
-            if term:
-                cont[i, n - 1] = 0.0
-        q, _ = self.net(x)
-        with torch.no_grad():
-            q_next, _ = self.target(x)
-            y = r + self.gamma * cont * q_next[:, 1:].max(dim=2).values
-        chosen = q[:, :-1].gather(2, a.unsqueeze(2)).squeeze(2)
-        loss = (nn.functional.smooth_l1_loss(chosen, y, reduction="none") * mask).sum() / mask.sum()
-        self.opt.zero_grad()
-        loss.backward()
-        self.opt.step()
-        if not torch.isfinite(loss):
-            raise FloatingPointError("the recurrent Q-network diverged (loss not finite)")
-        self.fast = FastCell(self.net.rnn, self.net.out)
-        if self.episodes % self.args.target_every == 0:
-            self.target.load_state_dict(self.net.state_dict())
-
-
 def greedy_solves(learner: Drqn, env, task: str, args, check: int) -> bool:
     cap = episode_cap(env, args.max_decisions)
     if task == "tmaze":
+        # Optimal is N moves east and the right turn: every reward 0 until the turn's 4. A
+        # check is cut at its first non-zero reward or its N + 1st step, where its verdict is
+        # known (it learns nothing, and a greedy T-maze episode is deterministic).
         for start in (0, 1):
-            ret, steps, *_ = learner.run(env, False, check, start, cap)
+            ret, steps, *_ = learner.run(env, False, check, start, args.length + 1, stop_on_reward=True)
             if not (ret == 4.0 and steps == args.length + 1):
                 return False
         return True

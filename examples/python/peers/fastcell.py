@@ -21,6 +21,8 @@ class FastCell:
         self.lstm = isinstance(rnn, nn.LSTM)
         self.w_ih, self.w_hh = g(rnn.weight_ih_l0), g(rnn.weight_hh_l0)
         self.b_ih, self.b_hh = g(rnn.bias_ih_l0), g(rnn.bias_hh_l0)
+        # The LSTM adds both biases to every gate: added once here rather than at every step.
+        self.bias = self.b_ih + self.b_hh
         self.w_out, self.b_out = g(out.weight), g(out.bias)
         self.hidden = rnn.hidden_size
 
@@ -33,11 +35,14 @@ class FastCell:
         n = self.hidden
         if self.lstm:
             h, c = state
-            z = self.w_ih @ x + self.b_ih + self.w_hh @ h + self.b_hh
-            i, f = _sigmoid(z[:n]), _sigmoid(z[n : 2 * n])
-            cand, o = np.tanh(z[2 * n : 3 * n]), _sigmoid(z[3 * n :])
-            c = f * c + i * cand
-            h = o * np.tanh(c)
+            z = self.w_ih @ x
+            z += self.w_hh @ h
+            z += self.bias
+            # One sigmoid over all four gates (the candidate's quarter unused): at this size a
+            # numpy call costs more than its arithmetic.
+            s = _sigmoid(z)
+            c = s[n : 2 * n] * c + s[:n] * np.tanh(z[2 * n : 3 * n])
+            h = s[3 * n :] * np.tanh(c)
             return self.w_out @ h + self.b_out, (h, c)
         h = state
         gi = self.w_ih @ x + self.b_ih
