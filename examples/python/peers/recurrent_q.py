@@ -46,6 +46,23 @@ class Episode:
         self.length = len(actions)
 
 
+def padded(batch: list[Episode]):
+    """A replayed batch as tensors padded with zeros past each episode's end: inputs (one row
+    more than the steps), actions, rewards, the mask of real steps, and where to bootstrap
+    (every real step but a terminal episode's last; a truncated one's last keeps it)."""
+    lengths = torch.tensor([e.length for e in batch])
+    longest = int(lengths.max())
+    x = pad_sequence([e.rows for e in batch], batch_first=True)
+    a = pad_sequence([e.actions for e in batch], batch_first=True)
+    r = pad_sequence([e.rewards for e in batch], batch_first=True)
+    mask = (torch.arange(longest).unsqueeze(0) < lengths.unsqueeze(1)).to(torch.float32)
+    cont = mask.clone()
+    ends = [i for i, e in enumerate(batch) if e.terminated]
+    if ends:
+        cont[ends, lengths[ends] - 1] = 0.0
+    return x, a, r, mask, cont
+
+
 class Drqn:
     """The recurrent Q-network learner with whole-episode replay."""
 
@@ -101,19 +118,7 @@ class Drqn:
         if len(self.memory) > self.args.capacity:
             self.memory.pop(0)
         self.episodes += 1
-        batch = self.batch()
-        lengths = torch.tensor([e.length for e in batch])
-        longest = int(lengths.max())
-        # Padded with zeros past each episode's end, as the mask below leaves them out.
-        x = pad_sequence([e.rows for e in batch], batch_first=True)
-        a = pad_sequence([e.actions for e in batch], batch_first=True)
-        r = pad_sequence([e.rewards for e in batch], batch_first=True)
-        mask = (torch.arange(longest).unsqueeze(0) < lengths.unsqueeze(1)).to(torch.float32)
-        cont = mask.clone()
-        ends = [i for i, e in enumerate(batch) if e.terminated]
-        if ends:
-            # No bootstrap after a terminal step (a truncated episode's last step keeps one).
-            cont[ends, lengths[ends] - 1] = 0.0
+        x, a, r, mask, cont = padded(self.batch())
         q, _ = self.net(x)
         with torch.no_grad():
             q_next, _ = self.target(x)

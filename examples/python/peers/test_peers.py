@@ -1,13 +1,15 @@
-"""Checks of the peers' own pieces (run with torch installed, not part of the project's tests):
+"""Checks of the peers' own pieces (skipped without torch; not part of the project's tests):
 `python -m pytest examples/python/peers`."""
 
 import numpy as np
 import pytest
-import torch
-from torch import nn
 
-from fastcell import FastCell
-from sequences import judge, loss_of, targets
+# The peers' own requirements: without torch these checks are skipped, not failed.
+torch = pytest.importorskip("torch")
+from torch import nn  # noqa: E402
+
+from fastcell import FastCell  # noqa: E402
+from sequences import judge, loss_of, targets  # noqa: E402
 
 
 @pytest.mark.parametrize("cell", [nn.GRU, nn.LSTM])
