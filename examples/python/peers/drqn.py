@@ -428,9 +428,10 @@ def print_runs(report: dict, args) -> None:
         each = ", ".join(run_steps(r) for r in runs)
         units = [r["units"] for r in runs if r.get("units") is not None]
         heights = [r["height"] for r in runs if r.get("height") is not None]
-        grown = f"{fmt(median(units), 0)} ({min(units)}-{max(units)})" if units else "-"
-        print(f"| {name} | {len(ok)} of {len(runs)} | {fmt(median([r['trials'] for r in ok]), 0)} | "
-              f"{fmt(median([r['steps'] for r in ok]), 0)} | {each} | {grown} | "
+        # A median halfway between two runs is printed as such, not rounded to a count.
+        grown = f"{count(median(units))} ({min(units)}-{max(units)})" if units else "-"
+        print(f"| {name} | {len(ok)} of {len(runs)} | {count(median([r['trials'] for r in ok]))} | "
+              f"{count(median([r['steps'] for r in ok]))} | {each} | {grown} | "
               f"{max(heights) if heights else '-'} |")
 
 

@@ -262,3 +262,24 @@ def test_a_tied_greedy_path_is_luck_not_a_solution_and_divergence_stops_a_run():
     assert tth_phase(learner, None, False, 10, 1) == (3, 9, None, 1)
     learner = _FakeLearner([(False, 0), (True, 1), (False, 0)], diverge_at=3)
     assert tth_phase(learner, None, False, 10, 1) == (None, 6, 3, 1)
+
+
+def test_the_t_maze_table_prints_a_median_halfway_between_two_runs_unrounded(capsys):
+    import argparse
+
+    from drqn import print_runs
+
+    def run(seed, trials, steps, units):
+        return {"seed": seed, "trials": trials, "steps": steps, "units": units,
+                "height": None if units is None else 4}
+
+    report = {"seeds": [1, 2, 3, 4], "provenance": {"torch": "x"}, "models": {
+        "tth": [run(1, 10, 101, 13), run(2, 11, 200, 14), run(3, 20, 301, 12), run(4, 30, 400, 18)],
+        "LSTM-32 recurrent Q-network": [run(1, 5, 50, None), run(2, None, 500_034, None),
+                                        run(3, 7, 70, None), run(4, 9, 90, None)],
+    }}
+    print_runs(report, argparse.Namespace(task="tmaze", length=40, max_steps=500_000, trial_rule=None))
+    out = capsys.readouterr().out
+    assert "| tth | 4 of 4 | 15.5 | 250.5 | 101, 200, 301, 400 | 13.5 (12-18) | 4 |" in out
+    assert ("| LSTM-32 recurrent Q-network | 3 of 4 | 7 | 70 | 50, 500,034 (not solved), 70, 90 | - | - |"
+            in out)
