@@ -5,7 +5,14 @@
 //!
 //!     cargo run --release --example grid_trials -- --kind corners --events 8 --seed 3 --change wall
 //!
-//! The run's seed is the family's, as in `any_maze`.
+//! The run's seed is the family's, as in `any_maze`, unless `--run-seed` names another (a
+//! sweep's plan gives its own, `seeds = [1]`). `--plan PLAN --learner NAME` takes a plan's
+//! learner's phases (its `max_trials` as the adaptation budget) instead of a preset, so that a
+//! failure of a sweep is seen from inside:
+//!
+//!     cargo run --release --example grid_trials -- --kind corners --events 4 --seed 4 \
+//!         --change wall --run-seed 1 --plan plans/one_default_heldout.toml \
+//!         --learner robust-every-step-tolerance-0.001+retry-on-change
 
 use clap::Parser;
 use tth_khepera::paper::KheperaSetup;
@@ -13,7 +20,8 @@ use tth_khepera::run::grid_timing;
 use tth_maze::TrialRule;
 use tth_maze::family::{Change, Kind, generate_family};
 use tth_path::paper::run_paper_on_grid;
-use tth_rl::Preset;
+use tth_rl::{PhasesConfig, Preset};
+use tth_sweep::plan::load_plan;
 
 #[derive(Debug, Parser)]
 struct Args {
@@ -35,6 +43,32 @@ struct Args {
     /// How a trial ends: `paper` or `no-progress`.
     #[arg(long, default_value = TrialRule::DEFAULT.name(), value_parser = |s: &str| TrialRule::from_name(s).ok_or(format!("no trial rule `{s}`")))]
     trial_rule: TrialRule,
+    /// The run's seed (default: the family's).
+    #[arg(long)]
+    run_seed: Option<u64>,
+    /// A plan whose learner `--learner` gives the phases instead of `--preset`.
+    #[arg(long, requires = "learner")]
+    plan: Option<std::path::PathBuf>,
+    /// The learner of `--plan`.
+    #[arg(long, requires = "plan")]
+    learner: Option<String>,
+}
+
+/// The phases of `--plan`'s `--learner`, or of `--preset`.
+fn phases(args: &Args) -> Result<PhasesConfig, String> {
+    let (Some(plan), Some(name)) = (&args.plan, &args.learner) else {
+        return Ok(args.preset.config());
+    };
+    let plan = load_plan(plan, &Default::default()).map_err(|e| e.to_string())?;
+    let spec = plan
+        .learners
+        .iter()
+        .find(|l| &l.name == name)
+        .ok_or(format!("the plan has no learner `{name}`"))?;
+    Ok(PhasesConfig {
+        adaptation_max_trials: spec.max_trials,
+        ..spec.phases.clone()
+    })
 }
 
 fn main() {
@@ -48,14 +82,14 @@ fn main() {
     let changed = family.get(Some(args.change));
     println!("{}\n{}", family.original.to_text(), changed.to_text());
     let timing = grid_timing(&KheperaSetup::default().sim, family.original.cell_mm);
-    let config = args.preset.config();
+    let config = phases(&args).unwrap_or_else(|e| fail(e));
     let run = run_paper_on_grid(
         &family.original,
         changed,
         args.trial_rule,
         timing,
         &config,
-        args.seed,
+        args.run_seed.unwrap_or(args.seed),
     );
     let (outcome, _) = match run {
         Ok(Some(done)) => done,

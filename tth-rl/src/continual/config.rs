@@ -59,6 +59,14 @@ pub struct ContinualConfig {
     /// on-change statistics let it through. Only there: a replay that converges never
     /// changes them, so a task LTM fits with its units grows no more than before.
     pub retry_statistics: Option<StatisticsMode>,
+    /// Keep an attempt at a replay that stopped contracting when LTM, as the attempt left it,
+    /// takes every kept success's action at each of its decisions, ahead of every other
+    /// action (`false`: every such attempt is taken back, the paper's reading of "until the
+    /// outputs converge"). Its units are then what made the success learnable; taking them
+    /// back leaves LTM as it was, and the search finds the same success again and replays
+    /// it to the same end. The error left changes no decision; a replay that converges is
+    /// kept as before, so a task LTM fits to the tolerance learns nothing else.
+    pub keep_followed: bool,
 }
 
 /// The systematic search's memory.
@@ -109,6 +117,7 @@ impl Default for ContinualConfig {
             search: None,
             erase_loops: true,
             retry_statistics: None,
+            keep_followed: false,
         }
     }
 }

@@ -51,6 +51,9 @@ pub enum ReplayEnd {
     Converged,
     /// The sweeps ran out while the error was still going down.
     SweepLimit,
+    /// The attempt stopped contracting, but LTM takes every kept success's action ahead of
+    /// the others at each of its decisions (`keep_followed`): kept, with its units.
+    Followed,
     /// Every attempt stopped contracting or diverged: LTM was left as it was before the
     /// replay and the new success was not kept. The learner goes on searching.
     Abandoned,
@@ -150,7 +153,13 @@ pub(super) fn replay_successes(
                 report.end = ReplayEnd::SweepLimit;
                 false
             }
-            Ok(Attempt::NotContracting) => true,
+            Ok(Attempt::NotContracting) => {
+                let kept = cfg.keep_followed && follows_every_success(ltm, successes)?;
+                if kept {
+                    report.end = ReplayEnd::Followed;
+                }
+                !kept
+            }
             Err(e) if is_divergence(&e) => {
                 // The sweep that diverged counts, with the error it met.
                 report.sweeps += 1;
@@ -186,6 +195,27 @@ pub(super) fn replay_successes(
     }
     report.high_level_units = ltm.high_level_units();
     Ok(report)
+}
+
+/// Whether `net`'s greedy choice at every decision of every one of `successes` is the
+/// success's action, strictly ahead of every other action (a tie is not a choice): the
+/// greedy path that follows the observations of each success takes its way.
+pub(crate) fn follows_every_success(net: &mut Tth, successes: &[StoredTrial]) -> Result<bool> {
+    for success in successes {
+        net.reset();
+        for e in &success.steps {
+            let outputs = net.step(&e.observation)?;
+            let chosen = outputs[e.action];
+            let ahead = outputs
+                .iter()
+                .enumerate()
+                .all(|(b, &u)| b == e.action || u < chosen);
+            if !(chosen.is_finite() && ahead) {
+                return Ok(false);
+            }
+        }
+    }
+    Ok(true)
 }
 
 /// Sweeps over the kept successes, each from where it parts from every newer one, until
