@@ -84,7 +84,11 @@ fn expected(name: &str) -> Setting {
         take(&mut s, &robust, switch);
         return s;
     }
-    // A switch no preset has, added last.
+    // The switches no preset has, added last.
+    let (name, keep) = match name.strip_suffix("+keep-followed") {
+        Some(base) => (base, true),
+        None => (name, false),
+    };
     let (name, retry) = match name.strip_suffix("+retry-on-change") {
         Some(base) => (base, true),
         None => (name, false),
@@ -94,6 +98,8 @@ fn expected(name: &str) -> Setting {
     if retry {
         retry_on_change(&mut s);
     }
+    // An attempt at a replay that stopped contracting kept when LTM follows every success.
+    s.0.continual.keep_followed = keep;
     // A combination names its switches in turn, the longest name first.
     while !rest.is_empty() {
         let (n, switch) = off
@@ -145,11 +151,13 @@ fn every_learner_is_a_preset_with_the_switches_its_name_says() {
         630,
         "the pairs of plans/default_grid.toml"
     );
-    assert_eq!(check_learners("plans/one_default.toml"), 23);
+    assert_eq!(check_learners("plans/one_default.toml"), 24);
 }
 
 /// The selection, check and held-out plans of the escalated growth criterion: the grid's
-/// kinds, events and changes on family seeds 1-3, 4-5 and 6-10, the same four learners.
+/// kinds, events and changes on family seeds 1-3, 4-5 and 6-10, and the fresh plan of the
+/// second round (seeds 11-15, held out from the choice of `keep_followed`), the same five
+/// learners.
 #[test]
 fn the_selection_and_the_held_out_plans_split_the_family_seeds() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -159,6 +167,7 @@ fn the_selection_and_the_held_out_plans_split_the_family_seeds() {
         ("plans/one_default_select.toml", 1..=3),
         ("plans/one_default_check.toml", 4..=5),
         ("plans/one_default_heldout.toml", 6..=10),
+        ("plans/one_default_fresh.toml", 11..=15),
     ] {
         let plan = load_plan(&root.join(file), &Default::default()).unwrap();
         let mut got: Vec<u64> = plan
@@ -186,11 +195,13 @@ fn the_selection_and_the_held_out_plans_split_the_family_seeds() {
             assert_eq!(of(&plan, seed), of(&grid, 1), "{file}");
         }
         let learners: Vec<String> = plan.learners.iter().map(|l| l.name.clone()).collect();
-        assert!(
-            learners.contains(&"robust-every-step-tolerance-0.001+retry-on-change".to_string()),
-            "{file}"
-        );
+        for candidate in [
+            "robust-every-step-tolerance-0.001+retry-on-change",
+            "robust-every-step-tolerance-0.001+retry-on-change+keep-followed",
+        ] {
+            assert!(learners.contains(&candidate.to_string()), "{file}");
+        }
         assert_eq!(*names.get_or_insert(learners.clone()), learners, "{file}");
-        assert_eq!(check_learners(file), 2, "{file}");
+        assert_eq!(check_learners(file), 3, "{file}");
     }
 }

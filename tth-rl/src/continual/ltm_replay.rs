@@ -334,4 +334,83 @@ mod tests {
         // The restarts' statistics end with the replay.
         assert_eq!(ltm.config().growth, fresh.config().growth);
     }
+
+    /// A success of one-hot sensations, rewarded 1 at its end.
+    fn success_of(decisions: &[(usize, usize)]) -> [StoredTrial; 1] {
+        let one_hot = |i: usize| (0..4).map(|j| f64::from(u8::from(i == j))).collect();
+        let demo = Demonstration {
+            steps: decisions
+                .iter()
+                .map(|&(s, a)| DemoStep {
+                    observation: one_hot(s),
+                    action: a,
+                })
+                .collect(),
+        };
+        [StoredTrial::from_demonstration(&demo, 1.0)]
+    }
+
+    /// LTM with normalised steps and every-step statistics for the utilities (Theta 0.01),
+    /// and the learner replaying at 0.001 with `keep_followed` as given.
+    fn every_step_ltm(keep_followed: bool) -> (Tth, ContinualConfig) {
+        let net = TthConfig {
+            step_size: StepSize::Normalised,
+            growth: GrowthConfig {
+                rule: GrowthRule::Difference { theta: 0.01 },
+                ..GrowthConfig::default()
+            },
+            ..TthConfig::default()
+        }
+        .build()
+        .unwrap();
+        let cfg = ContinualConfig {
+            replay_tolerance: 0.001,
+            keep_followed,
+            ..ContinualConfig::robust()
+        };
+        (net, cfg)
+    }
+
+    #[test]
+    fn a_stalled_replay_that_ltm_follows_is_kept_with_its_units() {
+        // One sensation met three times, the first two with one action and the third with
+        // another: every attempt stalls above the tolerance.
+        let success = success_of(&[(0, 1), (0, 1), (0, 2), (1, 3)]);
+        let (fresh, cfg) = every_step_ltm(false);
+        let mut plain = fresh.clone();
+        let report = replay_successes(&mut plain, &success, cfg, 1, 0).unwrap();
+        assert_eq!((report.end, report.restarts), (ReplayEnd::Abandoned, 3));
+        assert!(report.units_grown > 0);
+        assert!(plain == fresh);
+        // A fresh network's utilities all tie: it follows no success.
+        assert!(!follows_every_success(&mut plain, &success).unwrap());
+        // Kept: the first attempt stalled, but LTM takes every decision of the success.
+        let (_, keep) = every_step_ltm(true);
+        let mut ltm = fresh.clone();
+        let report = replay_successes(&mut ltm, &success, keep, 1, 0).unwrap();
+        assert_eq!((report.end, report.restarts), (ReplayEnd::Followed, 0));
+        assert!(!report.converged && report.largest_error >= keep.replay_tolerance);
+        assert!(ltm.high_level_units() > 0);
+        assert_eq!(report.high_level_units, ltm.high_level_units());
+        assert!(follows_every_success(&mut ltm, &success).unwrap());
+        // Each decision's action strictly ahead, as a greedy path takes it.
+        ltm.reset();
+        for e in &success[0].steps {
+            let out = ltm.step(&e.observation).unwrap().to_vec();
+            assert_eq!(crate::explore::argmax(&out), e.action, "{out:?}");
+        }
+    }
+
+    #[test]
+    fn a_replay_that_converges_is_the_same_with_keep_followed() {
+        let success = success_of(&[(0, 1), (1, 2), (0, 2), (1, 3), (2, 0)]);
+        let (fresh, cfg) = every_step_ltm(false);
+        let (_, keep) = every_step_ltm(true);
+        let (mut a, mut b) = (fresh.clone(), fresh);
+        let ra = replay_successes(&mut a, &success, cfg, 1, 0).unwrap();
+        let rb = replay_successes(&mut b, &success, keep, 1, 0).unwrap();
+        assert_eq!(ra.end, ReplayEnd::Converged);
+        assert_eq!(ra, rb);
+        assert!(a == b);
+    }
 }
