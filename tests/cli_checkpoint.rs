@@ -196,7 +196,7 @@ fn damaged_future_and_foreign_checkpoints_are_refused_and_untouched() {
         ("flipped.ckpt", flipped, "checksum"),
         ("truncated.ckpt", truncated, "truncated"),
         ("future.ckpt", future, "newer than this program reads"),
-        ("older.ckpt", older, "format version 8 is not supported"),
+        ("older.ckpt", older, "format version 9 is not supported"),
         ("foreign.ckpt", foreign, "not a tth checkpoint"),
     ] {
         let path = dir.join(name);

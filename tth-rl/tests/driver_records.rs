@@ -205,8 +205,10 @@ fn the_continual_learner_runs_as_before() {
     // (it follows a way set aside after a failure). Taken again when the settings gained
     // `retry_statistics` (None in both): with `, retry_statistics: None` left out of the
     // learner's text the digests were the ones before, 3152497747580835938 and
-    // 9748659356726348465.
-    assert_eq!([first, second], [1270082373923746890, 14529771595412994725]);
+    // 9748659356726348465. Taken again when they gained `keep_followed` (false in both): with
+    // `, keep_followed: false` left out the digests were the ones before,
+    // 1270082373923746890 and 14529771595412994725.
+    assert_eq!([first, second], [276565359121883861, 15260117987473572674]);
 }
 
 #[test]
