@@ -2,20 +2,17 @@
 //! has its own activations and input history.
 //!
 //! Every per-unit quantity is a row of `streams` contiguous values (a units x streams matrix
-//! stored row by row, its first value on a cache line), so that all the work besides the
-//! matrix product is contiguous:
-//! - the dense part of the pass is one faer product `N = W I`, written in place into the
-//!   activations (no copy in, no copy out);
-//! - the corrections `N_x += I_y L(t-1)` of the high-level units go over the streams a block
-//!   at a time, summing each unit's consecutive corrections in registers, with the machine's
-//!   widest vector instructions the machine has (see `batch_kernels`); the inputs are checked
-//!   finite in the pass that copies them into the history;
+//! stored row by row, its first value on a cache line), so that all the work is contiguous:
+//! - the forward pass, the product `N = W I` and the corrections `N_x += I_y L(t-1)` of the
+//!   high-level units, is one sweep over tiles of units by streams held in registers, with the
+//!   machine's widest vector instructions (see `batch_fused`); the inputs are checked finite
+//!   in the pass that copies them into the history (see `batch_kernels`);
 //! - when the outputs are the first rows and linear (the usual case) they are read in place.
 //!
-//! The correction is a multiplication then an addition, never a fused one, in the modifiers'
-//! order: stream by stream exactly the arithmetic of [`Tth::step`], so a batch agrees with
-//! the streams run one by one to the bit (with the loop kernel every operation is the same;
-//! faer's product sums each stream's column in the order of its matrix-vector product).
+//! Stream by stream the sweep does exactly the arithmetic of [`Tth::step`] (with faer's kernel
+//! the fused multiply-adds of faer's matrix-vector product, in its order; with the loop kernel
+//! a multiplication then an addition; each correction a multiplication then an addition, in
+//! the modifiers' order), so a batch agrees with the streams run one by one to the bit.
 //!
 //! [`Tth::learn_batch_targets`] learns from every stream at once: the mean over the streams of
 //! each stream's change under Ring's rule, all from the same pre-update weights. The changes
@@ -24,7 +21,8 @@
 //! for it.
 
 use crate::aligned::AlignedBuf;
-use crate::batch_kernels::{AllFinite, Backward, CopyFinite, Corrections, Dense};
+use crate::batch_fused::{ForwardPlan, FusedForward};
+use crate::batch_kernels::{AllFinite, Backward, CopyFinite};
 use crate::config::StepSize;
 use crate::error::{Result, TthError};
 use crate::growth::StatisticsMode;
@@ -71,6 +69,8 @@ pub struct BatchState {
     /// j`), and whether unit `i` has an error in some stream: the growth statistics' tests.
     active: Vec<bool>,
     has_error: Vec<bool>,
+    /// The order of the forward pass's sweep, for the network's modifiers.
+    plan: ForwardPlan,
 }
 
 impl BatchState {
@@ -141,7 +141,7 @@ impl Tth {
     pub fn batch_state(&self, streams: usize) -> BatchState {
         let (m, n, o) = (self.node_count(), self.input_width(), self.outputs());
         let slots = self.max_height() + 2;
-        BatchState {
+        let mut state = BatchState {
             streams,
             width: n,
             units: m,
@@ -161,7 +161,10 @@ impl Tth {
             grad: Matrix::zeros(m, n),
             active: vec![false; slots * n],
             has_error: vec![false; m],
-        }
+            plan: ForwardPlan::default(),
+        };
+        state.plan.update(&self.modifiers, m);
+        state
     }
 
     fn check_batch(&self, state: &BatchState) -> Result<()> {
@@ -261,35 +264,19 @@ impl Tth {
         Ok(next)
     }
 
-    /// The units' activations of every stream from the inputs at the head: the dense part
-    /// (faer's product for large networks), then the high-level units' corrections.
+    /// The units' activations of every stream from the inputs at the head: the product and
+    /// the high-level units' corrections in one sweep (see `batch_fused`).
     fn batch_forward(&self, state: &mut BatchState) {
         let (n, b, head) = (self.input_width(), state.streams, state.head);
-        let arch = Arch::new();
-        let x = &state.history[head * n * b..(head + 1) * n * b];
-        if self.use_faer() {
-            faer::linalg::matmul::matmul(
-                MatMut::from_row_major_slice_mut(&mut state.act, self.node_count(), b),
-                Accum::Replace,
-                self.weights.0.as_ref(),
-                MatRef::from_row_major_slice(x, n, b),
-                1.0,
-                Par::Seq,
-            );
-        } else {
-            arch.dispatch(Dense {
-                weights: &self.weights,
-                x,
-                act: &mut state.act,
-                streams: b,
-            });
-        }
-        arch.dispatch(Corrections {
-            modifiers: &self.modifiers,
-            x,
+        state.plan.update(&self.modifiers, state.units);
+        Arch::new().dispatch(FusedForward {
+            weights: &self.weights,
+            x: &state.history[head * n * b..(head + 1) * n * b],
             prev: &state.prev,
             act: &mut state.act,
             streams: b,
+            plan: &state.plan,
+            fused: self.use_faer(),
         });
     }
 
@@ -351,6 +338,7 @@ impl Tth {
         let outcome = self.finish_learn(finite, None)?;
         if outcome.created > 0 {
             state.fit(self);
+            state.plan.update(&self.modifiers, state.units);
         }
         debug_assert_eq!(state.units, m + outcome.created);
         Ok(outcome)

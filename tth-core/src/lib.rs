@@ -50,6 +50,7 @@
 
 mod aligned;
 pub mod batch;
+mod batch_fused;
 mod batch_kernels;
 pub mod checkpoint;
 pub mod clock;

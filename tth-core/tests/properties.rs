@@ -1,6 +1,7 @@
 //! Properties every network must keep, whatever its structure and weights:
 //! - creating a unit (zero incoming weights) changes no output, now or later;
-//! - a batch of independent streams gives exactly the per-stream results;
+//! - a batch of independent streams gives exactly the per-stream results, on grown networks
+//!   and on hierarchies of several heights built at random;
 //! - `reset` gives the same outputs as a freshly built network with the same weights;
 //! - a run on a separate `ForwardState` gives `step`'s outputs to the bit and leaves the
 //!   network as it was.
@@ -119,6 +120,65 @@ proptest! {
                     // of its matrix-vector product.
                     let got = out[(o, k)];
                     prop_assert_eq!(got.to_bits(), e.to_bits(), "{} vs {}", got, e);
+                }
+            }
+        }
+    }
+
+    /// Hierarchies of up to 60 units stacked up to several heights (each unit on a random
+    /// weight of a random unit made before it), random weights, a bias or none, either
+    /// kernel, and stream counts that give tiles of whole and partial vector blocks, lone
+    /// streams and units left out of the tiles: every stream's outputs are `step`'s to the bit.
+    #[test]
+    fn a_batch_of_a_random_hierarchy_gives_exactly_the_per_stream_results(
+        links in prop::collection::vec((0usize..1000, 0u32..5), 1..60),
+        weights in prop::collection::vec(-0.6..0.6f64, 64),
+        b in prop_oneof![1usize..10, 30usize..40, Just(64), 60usize..80],
+        seed in 0u64..1000,
+        faer_kernel in any::<bool>(),
+        bias in any::<bool>(),
+    ) {
+        let (inputs, outputs) = (4, 3);
+        let kernel = if faer_kernel { KernelChoice::Faer } else { KernelChoice::Loop };
+        let config = TthConfig {
+            kernel,
+            bias: bias.then_some(1.0),
+            growth: GrowthConfig { rule: GrowthRule::Never, ..GrowthConfig::default() },
+            ..TthConfig::new(inputs, outputs)
+        };
+        let mut net = config.build().unwrap();
+        let width = net.input_width() as u32;
+        for &(to, from) in &links {
+            let link = Link { to: NodeId((to % net.node_count()) as u32), from: InputId(from % width) };
+            if net.modifier(link).is_none() {
+                net.add_unit(link).unwrap();
+            }
+        }
+        let mut w = weights.iter().cycle();
+        for to in 0..net.node_count() as u32 {
+            for from in 0..width {
+                let link = Link { to: NodeId(to), from: InputId(from) };
+                net.set_weight(link, *w.next().unwrap()).unwrap();
+            }
+        }
+        let mut rng = tth_core::rng::stream(seed, 0);
+        let steps = 6;
+        let streams: Vec<Vec<Vec<f64>>> = (0..b)
+            .map(|_| {
+                (0..steps)
+                    .map(|_| (0..inputs).map(|_| rand::RngExt::random_range(&mut rng, -1.0..1.0)).collect())
+                    .collect()
+            })
+            .collect();
+        let mut alone: Vec<Tth> = (0..b).map(|_| net.clone()).collect();
+        let mut state = net.batch_state(b);
+        for t in 0..steps {
+            let x = Mat::from_fn(inputs, b, |i, k| streams[k][t][i]);
+            let out = net.step_batch(&mut state, x.as_ref()).unwrap();
+            for (k, a) in alone.iter_mut().enumerate() {
+                for (o, &e) in a.step(&streams[k][t]).unwrap().iter().enumerate() {
+                    let got = out[(o, k)];
+                    prop_assert_eq!(got.to_bits(), e.to_bits(), "stream {} of {}, step {}: {} vs {}", k, b, t, got, e);
                 }
             }
         }
