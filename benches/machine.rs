@@ -27,7 +27,9 @@ impl WithSimd for Loads<'_> {
                 }
             }
         }
-        let s = acc.iter().fold(simd.splat_f64s(0.0), |s, &a| simd.add_f64s(s, a));
+        let s = acc
+            .iter()
+            .fold(simd.splat_f64s(0.0), |s, &a| simd.add_f64s(s, a));
         simd.reduce_sum_f64s(s)
     }
 }
@@ -67,7 +69,9 @@ impl WithSimd for Fma {
                 *a = simd.mul_add_f64s(*a, m, c);
             }
         }
-        let s = acc.iter().fold(simd.splat_f64s(0.0), |s, &a| simd.add_f64s(s, a));
+        let s = acc
+            .iter()
+            .fold(simd.splat_f64s(0.0), |s, &a| simd.add_f64s(s, a));
         simd.reduce_sum_f64s(s)
     }
 }

@@ -172,6 +172,8 @@ proptest! {
             .collect();
         let mut alone: Vec<Tth> = (0..b).map(|_| net.clone()).collect();
         let mut state = net.batch_state(b);
+        // `t` is a time step of every stream, not an index into one list.
+        #[allow(clippy::needless_range_loop)]
         for t in 0..steps {
             let x = Mat::from_fn(inputs, b, |i, k| streams[k][t][i]);
             let out = net.step_batch(&mut state, x.as_ref()).unwrap();
