@@ -9,6 +9,8 @@
 //!     cargo run --release --example step_rules -- normalised 0.5 lesson
 //!     cargo run --release --example step_rules -- bounded
 //!     cargo run --release --example step_rules -- normalised 0.75   # another learning rate
+//!     cargo run --release --example step_rules -- stable --no-cut    # detours not cut
+//!     cargo run --release --example step_rules -- stable --seeds 11-60
 
 use tth::khepera_run::{FIG1_MAZE, FIG5_MAZE};
 use tth_core::StepSize;
@@ -37,7 +39,7 @@ fn main() {
         ..KheperaSetup::default()
     };
     let mut config = PhasesConfig::default().with_step_size(step);
-    if let Some(eta) = std::env::args().nth(2).filter(|a| a != "--seeds") {
+    if let Some(eta) = std::env::args().nth(2).filter(|a| !a.starts_with("--")) {
         let Ok(eta) = eta.parse() else {
             eprintln!("learning rate `{eta}`: expected a number");
             std::process::exit(2);
@@ -48,6 +50,11 @@ fn main() {
         // The robust preset's bootstrapping: the imitation lesson replayed once, backwards,
         // after every trial.
         config.bootstrap.replay = PhasesConfig::robust().bootstrap.replay;
+    }
+    // `--no-cut`: successes replayed with their loops erased only, their detours kept (as
+    // until the cut was made the default).
+    if std::env::args().any(|a| a == "--no-cut") {
+        config.continual.cut_detours = false;
     }
     // `--seeds a-b` (last): other run seeds than the paper's 1-10, to see a rule on seeds
     // nobody looked at.
@@ -112,6 +119,18 @@ fn main() {
             deviation(&adapt, 0.91).unwrap_or(0.0),
             o.adaptation.solves_earlier,
         );
+        for rep in o.adaptation.learner.replays() {
+            println!(
+                "   replay of trial {}: {} decisions kept, {} erased as loops, {} cut as detours \
+                 ({} episodes, {} decisions to find the cuts)",
+                rep.trial,
+                rep.decisions,
+                rep.erased,
+                rep.cut,
+                rep.shortcut_trials,
+                rep.shortcut_decisions
+            );
+        }
         if !fig6 {
             // The way learned instead, in the paper's layout.
             print!("{}", o.adaptation.rollout.paper_table());

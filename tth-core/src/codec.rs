@@ -21,8 +21,10 @@ use serde::de::DeserializeOwned;
 /// start its trials are reset to); 6 was never released. Version 8: the continual learner's
 /// configuration has `successes_aside`, and the learner the contradicted successes it set
 /// aside and which of them it has tried. Version 9: the imitation's and the continual
-/// learner's configurations have `retry_statistics` (`tth paper` checkpoints).
-pub(crate) const FORMAT_VERSION: u32 = 9;
+/// learner's configurations have `retry_statistics` (`tth paper` checkpoints). Version 10:
+/// the continual learner's configuration has `cut_detours`, and its replay reports the
+/// decisions cut as detours and the episodes run to find the cuts.
+pub(crate) const FORMAT_VERSION: u32 = 10;
 
 fn config() -> bincode::config::Configuration {
     bincode::config::standard()

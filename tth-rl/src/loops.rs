@@ -26,6 +26,12 @@ use crate::replay::Experience;
 /// reward that did not end the trial are erased (the rewarded last one never is). Returns
 /// how many decisions went.
 pub fn erase_loops(steps: &mut Vec<Experience>, poses: &[Odometry]) -> usize {
+    erase_loops_with_poses(steps, &mut poses.to_vec())
+}
+
+/// [`erase_loops`], erasing the decisions' poses with them (so that `poses[k]` stays the
+/// odometry of the decision `steps[k]` is).
+pub fn erase_loops_with_poses(steps: &mut Vec<Experience>, poses: &mut Vec<Odometry>) -> usize {
     assert_eq!(steps.len(), poses.len(), "one pose per decision");
     let mut kept: Vec<usize> = Vec::with_capacity(steps.len());
     for k in 0..steps.len() {
@@ -49,6 +55,11 @@ pub fn erase_loops(steps: &mut Vec<Experience>, poses: &[Odometry]) -> usize {
         }
         let mut k = 0;
         steps.retain(|_| {
+            k += 1;
+            keep[k - 1]
+        });
+        let mut k = 0;
+        poses.retain(|_| {
             k += 1;
             keep[k - 1]
         });

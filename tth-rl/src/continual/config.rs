@@ -51,6 +51,16 @@ pub struct ContinualConfig {
     /// same way and seeing the same, are not part of the successful action sequence. Only
     /// where the task reports odometry ([`Environment::odometry`](crate::Environment::odometry)).
     pub erase_loops: bool,
+    /// Replay a success with its detours cut ([`shortest_actions`](super::shortest_actions)):
+    /// where the robot, by its own odometry, was at the same place at two decisions (facing
+    /// any way), the decisions between are replaced by the one action that leaves the place
+    /// as the success left it, kept only if the shorter sequence, replayed in the task from
+    /// the trial's episode, still earns the reward. Each replay is an episode of the task,
+    /// counted in the replay's report ([`ReplayReport::shortcut_trials`](super::ReplayReport)).
+    /// A turn on the spot that faced a wall and the turn back that drove on is such a detour
+    /// and no loop (the robot never decided again facing the way it first faced). Only where
+    /// the task reports odometry, after the loops are erased (when they are).
+    pub cut_detours: bool,
     /// The growth statistics of a replay's restarts, once an attempt has stopped contracting
     /// or diverged (`None`: the network's own throughout, the paper's). A replay that cannot
     /// fit the kept successes with the units LTM has is the learner's own evidence that a
@@ -108,6 +118,7 @@ impl Default for ContinualConfig {
             successes_aside: 0,
             search: None,
             erase_loops: true,
+            cut_detours: true,
             retry_statistics: None,
         }
     }

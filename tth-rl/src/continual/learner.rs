@@ -4,11 +4,15 @@
 
 use super::aside::Aside;
 use super::config::ContinualConfig;
-use super::ltm_replay::{ReplayEnd, ReplayReport, replay_successes};
+use super::ltm_replay::{ReplayEnd, ReplayReport, Shortened, replay_successes};
+use super::shortcut::{revisits, shortest_actions};
+use super::trial::Success;
+use crate::env::Environment;
 use crate::error::Result;
 use crate::record::TrialEnd;
 use crate::replay::{Experience, StoredTrial};
 use crate::search::SearchMemory;
+use crate::trial::Trial;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 use tth_core::{Rng, Tth};
@@ -146,6 +150,46 @@ impl ContinualLearner {
         }
     }
 
+    /// Keeps a success (the paper's steps 6 and 7): its loops erased and its detours cut
+    /// where the task reports odometry (the cuts tried in `env` from the trial's episode),
+    /// replayed into LTM, then STM a copy of LTM and the search started again.
+    pub(super) fn keep_success(
+        &mut self,
+        env: &mut dyn Environment,
+        trial: Trial,
+        success: Success,
+    ) -> Result<()> {
+        let Success {
+            mut memory,
+            mut poses,
+        } = success;
+        let mut shortened = Shortened::default();
+        let posed = !memory.is_empty() && poses.len() == memory.len();
+        if posed && self.config.erase_loops {
+            shortened.erased = crate::loops::erase_loops_with_poses(&mut memory, &mut poses);
+        }
+        // Episodes are spent only on a success that was at one place twice.
+        if posed && self.config.cut_detours && revisits(&poses) {
+            let actions: Vec<usize> = memory.iter().map(|e| e.action).collect();
+            let way = shortest_actions(env, trial.episode, &actions)?;
+            shortened.trials = way.trials;
+            shortened.decisions = way.decisions;
+            // Kept as the trial lived it unless a cut earned the reward (a success whose
+            // replay does not earn it, a task not the same from one episode to the next,
+            // is not cut).
+            if let Some(path) = way.path.filter(|p| p.steps.len() < memory.len()) {
+                shortened.cut = memory.len() - path.steps.len();
+                memory = path.steps;
+            }
+        }
+        self.learn_success(memory, trial.number, shortened)?;
+        self.copy_ltm_to_stm()?;
+        if let Some(search) = &mut self.search {
+            search.clear();
+        }
+        Ok(())
+    }
+
     /// Keeps the successful trial in `memory` (a contradicted older success is set aside, and
     /// the oldest beyond `successes_kept` goes) and replays the successes into LTM; if the
     /// replay is abandoned, the successes and the ways aside are as they were.
@@ -153,7 +197,7 @@ impl ContinualLearner {
         &mut self,
         memory: Vec<Experience>,
         trial: usize,
-        erased: usize,
+        shortened: Shortened,
     ) -> Result<()> {
         let success = StoredTrial {
             steps: memory,
@@ -170,7 +214,7 @@ impl ContinualLearner {
             .len()
             .saturating_sub(self.config.successes_kept);
         self.successes.drain(..excess);
-        if self.replay(trial, erased)? == ReplayEnd::Abandoned {
+        if self.replay(trial, shortened)? == ReplayEnd::Abandoned {
             self.successes = kept;
         } else if let Some(new) = self.successes.last() {
             self.aside.succeeded(new);
@@ -181,8 +225,14 @@ impl ContinualLearner {
     }
 
     /// Replays the kept successes into LTM (the latest reports kept, up to [`KEPT_REPLAYS`]).
-    fn replay(&mut self, trial: usize, erased: usize) -> Result<ReplayEnd> {
-        let report = replay_successes(&mut self.ltm, &self.successes, self.config, trial, erased)?;
+    fn replay(&mut self, trial: usize, shortened: Shortened) -> Result<ReplayEnd> {
+        let report = replay_successes(
+            &mut self.ltm,
+            &self.successes,
+            self.config,
+            trial,
+            shortened,
+        )?;
         let end = report.end;
         if self.replays.len() == KEPT_REPLAYS {
             self.replays.pop_front();

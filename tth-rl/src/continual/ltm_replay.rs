@@ -41,6 +41,26 @@ pub struct ReplayReport {
     pub units_grown: usize,
     /// Decisions of the trial erased as loops before the replay ([`crate::loops`]).
     pub erased: usize,
+    /// Decisions of the trial cut as detours after that ([`super::shortest_actions`]).
+    pub cut: usize,
+    /// Episodes of the task run to find those shortcuts (each a trial of the task, as the
+    /// lifelong learner counts its shortcut trials), and the decisions they made.
+    pub shortcut_trials: usize,
+    /// The decisions those episodes made.
+    pub shortcut_decisions: usize,
+}
+
+/// What was taken out of a success before its replay, and what that cost.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub(super) struct Shortened {
+    /// Decisions erased as loops.
+    pub erased: usize,
+    /// Decisions cut as detours.
+    pub cut: usize,
+    /// Episodes of the task run to find the cuts.
+    pub trials: usize,
+    /// Decisions those episodes made.
+    pub decisions: usize,
 }
 
 /// How a replay of successes into LTM ended.
@@ -115,7 +135,7 @@ pub(super) fn replay_successes(
     successes: &[StoredTrial],
     cfg: ContinualConfig,
     trial: usize,
-    erased: usize,
+    shortened: Shortened,
 ) -> Result<ReplayReport> {
     let before = ltm.clone();
     let rate = before.config().learning_rate;
@@ -134,7 +154,10 @@ pub(super) fn replay_successes(
         most_repeats: most_repeats(successes),
         peak_error: 0.0,
         units_grown: 0,
-        erased,
+        erased: shortened.erased,
+        cut: shortened.cut,
+        shortcut_trials: shortened.trials,
+        shortcut_decisions: shortened.decisions,
     };
     loop {
         let attempt = sweep_until_converged(ltm, successes, cfg, &mut report);

@@ -89,5 +89,5 @@ pub use config::{
 };
 pub use learner::{ContinualLearner, KEPT_REPLAYS};
 pub use ltm_replay::{ReplayEnd, ReplayReport};
-pub use shortcut::{Shortcut, shortest_way};
+pub use shortcut::{Shortcut, shortest_actions, shortest_way};
 pub use task_memory::{MAX_TASKS_KEPT, TaskMemory};

@@ -35,6 +35,8 @@ pub struct Shortcut {
     pub path: Option<StoredTrial>,
     /// Episodes of the task run: the replay of the path itself and every shortcut tried.
     pub trials: usize,
+    /// Decisions made in those episodes (the task's steps they took).
+    pub decisions: usize,
 }
 
 /// An action sequence replayed from the task's start: what was met on it, and the robot's
@@ -89,6 +91,15 @@ fn same_position(a: &Odometry, b: &Odometry) -> bool {
     (a.x - b.x).hypot(a.y - b.y) < a.resolution.min(b.resolution)
 }
 
+/// Whether a way with the robot's odometry `poses` at its decisions is at one place at two
+/// of them (facing any way): only then can a shortcut be tried.
+pub(crate) fn revisits(poses: &[Odometry]) -> bool {
+    poses
+        .iter()
+        .enumerate()
+        .any(|(i, a)| poses[i + 1..].iter().any(|b| same_position(a, b)))
+}
+
 /// The turn each action made on `way` (the heading after it less the heading before, by the
 /// odometry), `None` for an action the way never took with a pose after it.
 fn turns_of(way: &Way, actions: usize) -> Vec<Option<f64>> {
@@ -133,6 +144,7 @@ fn first_shortcut(
     env: &mut dyn Environment,
     episode: Episode,
     way: &Way,
+    decisions: &mut usize,
 ) -> Result<(Option<Way>, usize)> {
     let actions = way.actions();
     let turns = turns_of(way, env.action_space().size());
@@ -151,6 +163,7 @@ fn first_shortcut(
                 shorter.extend_from_slice(&actions[j + 1..]);
                 let candidate = replay(env, episode, &shorter)?;
                 tried += 1;
+                *decisions += candidate.steps.len();
                 if candidate.rewarded {
                     return Ok((Some(candidate), tried));
                 }
@@ -169,13 +182,29 @@ pub fn shortest_way(
     path: &Rollout,
 ) -> Result<Shortcut> {
     let actions: Vec<usize> = path.rows.iter().map(|r| r.action).collect();
-    let mut way = replay(env, episode, &actions)?;
+    shortest_actions(env, episode, &actions)
+}
+
+/// The action sequence `actions`, which earned the reward from `episode`, shortened as
+/// [`shortest_way`] shortens a greedy path: every shortcut that still earns the reward
+/// taken, each replay an episode of the task ([`Shortcut::trials`]).
+pub fn shortest_actions(
+    env: &mut dyn Environment,
+    episode: Episode,
+    actions: &[usize],
+) -> Result<Shortcut> {
+    let mut way = replay(env, episode, actions)?;
     let mut trials = 1;
+    let mut decisions = way.steps.len();
     if !way.rewarded || way.steps.is_empty() {
-        return Ok(Shortcut { path: None, trials });
+        return Ok(Shortcut {
+            path: None,
+            trials,
+            decisions,
+        });
     }
     loop {
-        let (shorter, tried) = first_shortcut(env, episode, &way)?;
+        let (shorter, tried) = first_shortcut(env, episode, &way, &mut decisions)?;
         trials += tried;
         match shorter {
             Some(s) => way = s,
@@ -188,5 +217,6 @@ pub fn shortest_way(
             last_observation: None,
         }),
         trials,
+        decisions,
     })
 }

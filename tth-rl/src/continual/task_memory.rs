@@ -21,7 +21,7 @@
 //! [`ContinualConfig::successes_kept`]: super::ContinualConfig::successes_kept
 
 use super::learner::ContinualLearner;
-use super::ltm_replay::{ReplayReport, replay_successes};
+use super::ltm_replay::{ReplayReport, Shortened, replay_successes};
 use crate::error::Result;
 use crate::replay::StoredTrial;
 use serde::{Deserialize, Serialize};
@@ -92,7 +92,7 @@ impl TaskMemory {
         let mut all = paths.clone();
         all.extend(successes.iter().cloned());
         let config = learner.config;
-        let report = replay_successes(&mut learner.ltm, &all, config, trial, 0)?;
+        let report = replay_successes(&mut learner.ltm, &all, config, trial, Shortened::default())?;
         learner.copy_ltm_to_stm()?;
         Ok(Some(report))
     }
@@ -109,7 +109,13 @@ impl TaskMemory {
         let kept = self.paths.clone();
         self.keep(path);
         let config = learner.config;
-        let report = replay_successes(&mut learner.ltm, &self.paths, config, trial, 0)?;
+        let report = replay_successes(
+            &mut learner.ltm,
+            &self.paths,
+            config,
+            trial,
+            Shortened::default(),
+        )?;
         if report.end == super::ReplayEnd::Abandoned {
             self.paths = kept;
         }

@@ -41,14 +41,16 @@ fn utilities(net: &mut Tth, observation: &[f64], name: &'static str) -> Result<V
 }
 
 impl ContinualLearner {
-    /// One trial (the paper's steps 2 to 8), recording into `record`.
+    /// One trial (the paper's steps 2 to 8), recording into `record`; a success is returned
+    /// (its decisions and, where the task reports odometry and loops are erased, the
+    /// robot's poses), to be kept once the trial's record is closed.
     pub(super) fn run(
         &mut self,
         env: &mut dyn Environment,
         trial: Trial,
         hook: &mut dyn FnMut(&StepView<'_>) -> Flow,
         record: &mut TrialRecord,
-    ) -> Result<()> {
+    ) -> Result<Option<Success>> {
         check_fit(&self.ltm, env)?;
         let choose = UtilityProportional {
             min_probability: self.config.min_probability,
@@ -62,7 +64,6 @@ impl ContinualLearner {
         let mut next_observation = observation.clone();
         let mut steps = ContinualSteps {
             learner: self,
-            trial: trial.number,
             choose,
             memory: Vec::new(),
             poses: Vec::new(),
@@ -73,6 +74,7 @@ impl ContinualLearner {
             next: None,
             errors: Vec::new(),
             follow: None,
+            rewarded: false,
         };
         drive(
             &mut steps,
@@ -82,8 +84,19 @@ impl ContinualLearner {
             record,
             &mut observation,
             &mut next_observation,
-        )
+        )?;
+        Ok(steps.rewarded.then(|| Success {
+            memory: steps.memory,
+            poses: steps.poses,
+        }))
     }
+}
+
+/// A successful trial, before it is kept: its decisions, and the robot's odometry at each
+/// where the task reports it and loops are erased or detours cut.
+pub(super) struct Success {
+    pub memory: Vec<Experience>,
+    pub poses: Vec<Odometry>,
 }
 
 impl Learner for ContinualLearner {
@@ -94,11 +107,21 @@ impl Learner for ContinualLearner {
         trial: Trial,
         hook: &mut dyn FnMut(&StepView<'_>) -> Flow,
     ) -> Result<TrialRecord, TrialError> {
-        recorded_trial(trial, env, |env, record| {
+        let mut success = None;
+        let mut record = recorded_trial(trial, env, |env, record| {
             let result = self.run(env, trial, hook, record);
             record.high_level_units = self.ltm.high_level_units();
-            result
-        })
+            result.map(|s| success = s)
+        })?;
+        // After the record is closed: cutting the success's detours runs episodes of the
+        // task, and the record keeps the trial's own ending.
+        if let Some(success) = success {
+            if let Err(error) = self.keep_success(env, trial, success) {
+                return Err(TrialError::new(error, record));
+            }
+            record.high_level_units = self.ltm.high_level_units();
+        }
+        Ok(record)
     }
 
     /// LTM's greedy path.
@@ -116,11 +139,10 @@ impl Learner for ContinualLearner {
 /// succeeds), both memories' utilities, and which of them decides.
 struct ContinualSteps<'a> {
     learner: &'a mut ContinualLearner,
-    trial: usize,
     choose: UtilityProportional,
     memory: Vec<Experience>,
     /// The robot's odometry at each decision, while the task reports it and loops are
-    /// erased.
+    /// erased or detours cut.
     poses: Vec<Odometry>,
     /// The odometry of the decision being made, for the search (where the task reports it).
     pose: Option<Odometry>,
@@ -132,6 +154,8 @@ struct ContinualSteps<'a> {
     errors: Vec<f64>,
     /// A way set aside that this trial follows while the robot sees what it saw on it.
     follow: Option<Follow>,
+    /// The trial earned reward (it ends there): `memory` is a success.
+    rewarded: bool,
 }
 
 impl Steps for ContinualSteps<'_> {
@@ -152,7 +176,7 @@ impl Steps for ContinualSteps<'_> {
 
     fn pose(&mut self, odometry: Odometry) {
         self.pose = Some(odometry);
-        if self.learner.config.erase_loops {
+        if self.learner.config.erase_loops || self.learner.config.cut_detours {
             self.poses.push(odometry);
         }
     }
@@ -244,20 +268,7 @@ impl Steps for ContinualSteps<'_> {
     }
 
     fn recorded(&mut self, outcome: Outcome) -> Result<()> {
-        if outcome.reward > 0.0 {
-            let l = &mut *self.learner;
-            let mut memory = std::mem::take(&mut self.memory);
-            let erased = if self.poses.len() == memory.len() {
-                crate::loops::erase_loops(&mut memory, &self.poses)
-            } else {
-                0
-            };
-            l.learn_success(memory, self.trial, erased)?;
-            l.copy_ltm_to_stm()?;
-            if let Some(search) = &mut l.search {
-                search.clear();
-            }
-        }
+        self.rewarded |= outcome.reward > 0.0;
         Ok(())
     }
 
