@@ -150,6 +150,11 @@ pub struct StageRecord {
     /// trials beside `trials`. Left out of the record when 0.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub shortcut_trials: usize,
+    /// Episodes of the task the continual learner ran during the stage to cut its successes'
+    /// detours before replaying them into LTM ([`tth_rl::continual::ReplayReport`]'s
+    /// `shortcut_trials`, summed): trials beside `trials`. Left out of the record when 0.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub detour_trials: usize,
     /// High-level units at the end of the stage (LTM's for the continual learner).
     pub units: usize,
     /// The utility of the action chosen at each decision of the greedy path at the end (the

@@ -103,9 +103,20 @@ impl PhasesConfig {
     /// bootstrapping, the continual learner's paper defaults, 500 adaptation trials. Imitation
     /// gets a budget that grows with the events and restarts at half the rate
     /// ([`ImitationConfig::default`]), which leaves Fig. 2 as it is.
+    ///
+    /// Every network takes stable steps ([`StepSize::Stable`]): the paper's fixed step
+    /// wherever an update is stable, the step to its target where it is coupled to the next
+    /// decision's utilities or would overshoot. Under the paper's trial rule a success lives
+    /// through wrong turns and the fixed step lets the learners' utilities run away
+    /// (`docs/long-trials.md`); where no update is coupled (Fig. 1's taught path) stable
+    /// steps are the paper's to the bit, so Figs. 2, 3 and 6 are the paper's.
+    /// [`PhasesConfig::with_step_size`] with [`StepSize::Fixed`] gives the paper's own steps.
     pub fn paper() -> Self {
         PhasesConfig {
-            network: TthConfig::default(),
+            network: TthConfig {
+                step_size: StepSize::Stable,
+                ..TthConfig::default()
+            },
             imitation: ImitationConfig::default(),
             utilities_growth: tth_core::Preset::PaperUtilities.config(4, 4).growth,
             bootstrap: BootstrapConfig::default(),
@@ -152,10 +163,11 @@ impl PhasesConfig {
 
 impl PhasesConfig {
     /// These parameters with every network of the phases (imitation, utilities, LTM and
-    /// STM, plain Q-learning) taking `step` steps. [`StepSize::Fixed`] is the paper's rule
-    /// (and the default); [`StepSize::Normalised`] keeps an update's effective step at `eta`
-    /// however many units are active (docs/long-trials.md measures what that does to the
-    /// paper's figures: a variant, not the paper's).
+    /// STM, plain Q-learning) taking `step` steps. [`StepSize::Stable`] is the paper
+    /// preset's default; [`StepSize::Fixed`] is the paper's own rule (a variant here: under
+    /// the paper's trial rule its utilities run away); [`StepSize::Normalised`] keeps an
+    /// update's effective step at `eta` however many units are active (docs/long-trials.md
+    /// measures what each does to the paper's figures).
     pub fn with_step_size(mut self, step: StepSize) -> Self {
         self.network.step_size = step;
         self

@@ -336,6 +336,20 @@ impl LearnerState {
         }
     }
 
+    /// The episodes the latest `replays` replays ran to cut their successes' detours.
+    fn detour_trials(&self, replays: usize) -> usize {
+        match &self.body {
+            Body::Continual(c) => c
+                .replays()
+                .iter()
+                .rev()
+                .take(replays)
+                .map(|r| r.shortcut_trials)
+                .sum(),
+            _ => 0,
+        }
+    }
+
     fn network_mut(&mut self) -> Result<&mut Tth, String> {
         match &mut self.body {
             Body::Net(net) => Ok(&mut **net),
@@ -366,6 +380,7 @@ impl LearnerState {
             tied_decisions: 0,
             lucky_checks: 0,
             shortcut_trials: 0,
+            detour_trials: 0,
             utilities: Vec::new(),
             replays: 0,
             seconds: 0.0,
@@ -400,6 +415,7 @@ impl LearnerState {
         stage.utilities = path.chosen_utilities();
         stage.units = self.units();
         stage.replays = self.replays() - replays_before;
+        stage.detour_trials = self.detour_trials(stage.replays);
         Ok(stage)
     }
 
