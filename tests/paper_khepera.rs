@@ -363,8 +363,11 @@ fn bad_mazes_and_resume_dirs_are_refused_with_exit_code_2() {
 /// and Fig. 6 at 0.01 in every seed. Successes that lived through wrong turns used to be
 /// replayed whole: LTM diverged on them (seeds 1 and 6) or learned the detour as the way
 /// (seeds 1, 3-7 and 10, 12-17 decisions). Replay now abandons an attempt that does not
-/// contract, and replays a success with its loops erased (`tth_rl::loops`). Measured by
-/// `cargo run --release --example long_trials`.
+/// contract, and replays a success with its loops erased (`tth_rl::loops`) and its detours
+/// cut (`tth_rl::continual::shortest_actions`). The default preset's networks take stable
+/// steps; without the cut they lost Fig. 6 in seed 5 (10 decisions: a turn into a wall at the
+/// start and the turn back, which loop erasure does not remove). Measured by
+/// `cargo run --release --example long_trials` and `--example step_rules -- stable`.
 #[test]
 #[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
 fn under_the_papers_trial_rule_figs_2_3_and_6_hold_at_0_01_in_ten_of_ten_seeds() {
@@ -372,7 +375,11 @@ fn under_the_papers_trial_rule_figs_2_3_and_6_hold_at_0_01_in_ten_of_ten_seeds()
         env: tth_khepera::env::EnvConfig::physical(),
         ..KheperaSetup::default()
     };
-    let mut erased = 0;
+    assert_eq!(
+        tth_rl::PhasesConfig::default().network.step_size,
+        tth_core::StepSize::Stable
+    );
+    let (mut erased, mut cut) = (0, 0);
     for seed in 1..=10 {
         let run = run_paper(maze("fig1"), maze("fig5"), &setup, seed)
             .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
@@ -415,8 +422,11 @@ fn under_the_papers_trial_rule_figs_2_3_and_6_hold_at_0_01_in_ten_of_ten_seeds()
         for replay in adaptation.learner.replays() {
             assert!(replay.largest_error.is_finite(), "seed {seed}: {replay:?}");
             erased += replay.erased;
+            cut += replay.cut;
         }
     }
-    // The successes did live through wrong turns: loop erasure is what this measures.
+    // The successes did live through wrong turns: loop erasure and the cut are what this
+    // measures (seed 5's success is cut by 2 decisions).
     assert!(erased > 0);
+    assert!(cut > 0);
 }

@@ -1,8 +1,9 @@
-//! The plan that sets the default continual learner (the paper's fixed steps) against
-//! normalised steps, with and without bootstrapping's lesson replay, bounded and stable steps
-//! (`plans/step_rules.toml`, docs/long-trials.md): the variants differ from the preset in
-//! those fields alone, and a run of the whole plan (3,150 runs on the grid under the paper's
-//! rule, seconds in a release build) gives the figures the chapter states.
+//! The plan that sets the default continual learner (the paper preset's stable steps) against
+//! the paper's own fixed steps, normalised steps, with and without bootstrapping's lesson
+//! replay, and bounded steps (`plans/step_rules.toml`, docs/long-trials.md): the variants
+//! differ from the preset in those fields alone, and a run of the whole plan (3,150 runs on
+//! the grid under the paper's rule, a few minutes in a release build) gives the figures the
+//! chapter states.
 
 #[path = "support/step_plans.rs"]
 mod step_plans;
@@ -20,8 +21,10 @@ fn each_variant_differs_from_the_default_in_its_step_rule_and_replay_alone() {
     let plan = plan("step_rules.toml");
     assert_eq!(plan.trial_rule, TrialRule::Paper);
     let by_name: BTreeMap<&str, _> = plan.learners.iter().map(|l| (l.name.as_str(), l)).collect();
-    let fixed = by_name["continual"];
-    assert_eq!(fixed.phases, PhasesConfig::paper());
+    let default = by_name["continual"];
+    assert_eq!(default.phases, PhasesConfig::paper());
+    assert_eq!(default.phases.network.step_size, StepSize::Stable);
+    let fixed = default;
     let normalised = by_name["continual-normalised"];
     let lesson = by_name["continual-normalised-lesson"];
     let mut expected = fixed.clone();
@@ -36,15 +39,15 @@ fn each_variant_differs_from_the_default_in_its_step_rule_and_replay_alone() {
     expected.phases = PhasesConfig::paper().with_step_size(StepSize::Bounded);
     expected.name = bounded.name.clone();
     assert_eq!(bounded, &expected);
-    let stable = by_name["continual-stable"];
+    let papers = by_name["continual-fixed"];
     expected = fixed.clone();
-    expected.phases = PhasesConfig::paper().with_step_size(StepSize::Stable);
-    expected.name = stable.name.clone();
-    assert_eq!(stable, &expected);
+    expected.phases = PhasesConfig::paper().with_step_size(StepSize::Fixed);
+    expected.name = papers.name.clone();
+    assert_eq!(papers, &expected);
 }
 
 #[test]
-fn normalised_bounded_and_stable_steps_never_run_away_and_complete_more_solvable_pairs() {
+fn the_defaults_stable_steps_normalised_and_bounded_never_run_away_where_fixed_steps_do() {
     let plan = plan("step_rules.toml");
     assert_eq!(expand(&plan).len(), 3150);
     // Per learner and pair verdict (solvable or not): runs, runs stopped by the STM's
@@ -55,16 +58,16 @@ fn normalised_bounded_and_stable_steps_never_run_away_and_complete_more_solvable
         .map(|(k, c)| (k, [c[0], c[1], c[2], c[3]]))
         .collect();
     let expected: BTreeMap<(String, bool), [usize; 4]> = [
-        (("continual", false), [409, 21, 240, 83]),
-        (("continual", true), [221, 14, 142, 132]),
-        (("continual-bounded", false), [409, 0, 357, 100]),
-        (("continual-bounded", true), [221, 0, 205, 185]),
-        (("continual-normalised", false), [409, 0, 369, 104]),
-        (("continual-normalised", true), [221, 0, 209, 187]),
-        (("continual-normalised-lesson", false), [409, 0, 368, 105]),
-        (("continual-normalised-lesson", true), [221, 0, 209, 190]),
-        (("continual-stable", false), [409, 0, 305, 81]),
-        (("continual-stable", true), [221, 0, 176, 155]),
+        (("continual", false), [409, 0, 288, 64]),
+        (("continual", true), [221, 0, 172, 153]),
+        (("continual-bounded", false), [409, 0, 345, 75]),
+        (("continual-bounded", true), [221, 0, 202, 182]),
+        (("continual-fixed", false), [409, 20, 225, 52]),
+        (("continual-fixed", true), [221, 14, 138, 127]),
+        (("continual-normalised", false), [409, 0, 353, 74]),
+        (("continual-normalised", true), [221, 0, 204, 186]),
+        (("continual-normalised-lesson", false), [409, 0, 354, 75]),
+        (("continual-normalised-lesson", true), [221, 0, 205, 188]),
     ]
     .into_iter()
     .map(|((n, s), c)| ((n.to_string(), s), c))
@@ -72,10 +75,12 @@ fn normalised_bounded_and_stable_steps_never_run_away_and_complete_more_solvable
     assert_eq!(counts, expected);
 }
 
-/// `plans/side_by_side_bounded.toml`: the from-scratch side by side's fixed-step learners (Fig.
-/// 1, then Fig. 5 after Fig. 1, seeds 1-20) beside their bounded variants.
+/// `plans/side_by_side_bounded.toml`: the from-scratch side by side's default learners (Fig.
+/// 1, then Fig. 5 after Fig. 1, seeds 1-20) beside their bounded and fixed-step variants:
+/// the default `q` diverged in 17 of the 20 runs with the paper's fixed steps (its default
+/// until stable steps) and in none now.
 #[test]
-fn from_scratch_bounded_q_learns_fig_1_in_20_of_20_where_fixed_q_diverges_in_17() {
+fn from_scratch_the_default_q_learns_fig_1_in_20_of_20_where_fixed_q_diverges_in_17() {
     let plan = plan("side_by_side_bounded.toml");
     assert_eq!(plan.trial_rule, TrialRule::Paper);
     assert_eq!(expand(&plan).len(), 120);
@@ -85,10 +90,10 @@ fn from_scratch_bounded_q_learns_fig_1_in_20_of_20_where_fixed_q_diverges_in_17(
     let expected: BTreeMap<String, [usize; 5]> = [
         ("continual", [20, 0, 20, 20, 20]),
         ("continual-bounded", [20, 0, 20, 20, 20]),
-        ("q", [20, 17, 3, 3, 3]),
+        ("q", [20, 0, 20, 20, 20]),
         ("q-bounded", [20, 0, 20, 19, 19]),
-        ("continual-stable", [20, 0, 20, 20, 20]),
-        ("q-stable", [20, 0, 20, 20, 20]),
+        ("continual-fixed", [20, 0, 20, 20, 20]),
+        ("q-fixed", [20, 17, 3, 3, 3]),
     ]
     .into_iter()
     .map(|(n, c)| (n.to_string(), c))
@@ -114,11 +119,11 @@ fn trials_to_learn_fig1(plan: &Plan, learner: &str) -> Vec<usize> {
     trials
 }
 
-/// The median of the trials `q-stable` took to learn Fig. 1 from scratch in the same plan
-/// (docs/long-trials.md: 615, none of its 20 runs diverging).
+/// The median of the trials the default `q` (stable steps) took to learn Fig. 1 from scratch
+/// in the same plan (docs/long-trials.md: 615, none of its 20 runs diverging).
 #[test]
-fn from_scratch_stable_q_learns_fig_1_with_a_median_of_615_trials() {
-    let trials = trials_to_learn_fig1(&plan("side_by_side_bounded.toml"), "q-stable");
+fn from_scratch_the_default_q_learns_fig_1_with_a_median_of_615_trials() {
+    let trials = trials_to_learn_fig1(&plan("side_by_side_bounded.toml"), "q");
     assert_eq!(trials.len(), 20);
     assert_eq!(trials[9] + trials[10], 2 * 615, "{trials:?}");
 }

@@ -205,8 +205,13 @@ fn the_continual_learner_runs_as_before() {
     // (it follows a way set aside after a failure). Taken again when the settings gained
     // `retry_statistics` (None in both): with `, retry_statistics: None` left out of the
     // learner's text the digests were the ones before, 3152497747580835938 and
-    // 9748659356726348465.
-    assert_eq!([first, second], [1270082373923746890, 14529771595412994725]);
+    // 9748659356726348465. Taken again when the settings gained `cut_detours` and the replay
+    // reports `cut`, `shortcut_trials` and `shortcut_decisions`, and the success began to be
+    // kept after the trial's record is closed (so the hook at the rewarded decision sees
+    // LTM's units before the success's replay): with those fields left out of the text and
+    // the hook's units printed as 0, the code before and after gave the same digests,
+    // 16980566635503878849 and 13605776214699688448 (this chain has no odometry: nothing cut).
+    assert_eq!([first, second], [10682691633436883584, 9627377818793749551]);
 }
 
 #[test]
