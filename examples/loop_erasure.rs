@@ -1,5 +1,6 @@
 //! The continual learner's loop erasure (`tth_rl::loops`) measured on generated mazes on the
-//! grid (`--env abstract`, the paper's trial rule, the default preset), with it and without:
+//! grid (`--env abstract`, the paper's trial rule, the default preset with the paper's fixed
+//! steps), with it and without, and with the detours cut too (`cut_detours`):
 //! every kind, 4-16 events, family seeds 1-5, each change. For each setting: runs that
 //! completed all four stages (imitation, bootstrapping, adaptation, the original still
 //! solved), and of the adapted runs how many learned the changed maze's shortest way (the
@@ -32,9 +33,13 @@ struct Tally {
 
 fn main() {
     let sim = KheperaSetup::default().sim;
-    for erase in [true, false] {
-        let mut config = PhasesConfig::default();
+    // Loops erased and detours cut (the default's replay), loops erased only, the whole trial;
+    // all with the paper's fixed steps, the default when the table of docs/long-trials.md
+    // was measured, so that the replay alone differs.
+    for (erase, cut) in [(true, true), (true, false), (false, false)] {
+        let mut config = PhasesConfig::default().with_step_size(tth_core::StepSize::Fixed);
         config.continual.erase_loops = erase;
+        config.continual.cut_detours = cut;
         let mut t = Tally::default();
         for kind in Kind::ALL {
             for events in [4, 6, 8, 10, 12, 14, 16] {
@@ -80,7 +85,7 @@ fn main() {
             }
         }
         println!(
-            "erase_loops {erase}: {} runs: all four stages {}, adapted {}, adapted to the \
+            "erase_loops {erase}, cut_detours {cut}: {} runs: all four stages {}, adapted {}, adapted to the \
              shortest way {}; pairs one network can solve {}: all four stages {}, shortest way {}",
             t.runs,
             t.complete,

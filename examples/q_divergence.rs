@@ -1,6 +1,7 @@
 //! Why plain Q-learning on the paper's network diverges under the paper's trial rule: the
 //! `scratch` learner of the sweeps (a zero network, the paper's preset, utility-proportional
-//! choice) on generated mazes on the grid, each decision's update measured.
+//! choice) with the paper's fixed steps (its default until stable steps; a flag names another
+//! rule) on generated mazes on the grid, each decision's update measured.
 //!
 //!     cargo run --release --example q_divergence -- --seeds 1-3
 //!
@@ -285,7 +286,9 @@ fn main() {
             eprintln!("q_divergence: --seeds wants `a-b`, got `{}`", args.seeds);
             std::process::exit(2)
         });
-    let mut config = PhasesConfig::paper();
+    // The paper's fixed steps unless a flag names another rule: this example measures why
+    // they diverge (the paper preset's default is stable steps, `--stable`).
+    let mut config = PhasesConfig::paper().with_step_size(tth_core::StepSize::Fixed);
     if args.normalised {
         config.network.step_size = tth_core::StepSize::Normalised;
     }
