@@ -53,7 +53,11 @@ fn retry_on_change(s: &mut Setting) {
 
 /// The setting a learner of the plan must have, from its name.
 fn expected(name: &str) -> Setting {
-    let (paper, robust) = (preset("continual"), preset("continual-robust"));
+    // The plan's tables (docs/one-default.md) were measured when the paper preset took the
+    // paper's fixed steps (its default until 2026-12-25, now stable steps): the plan keeps
+    // that preset, and `robust-fixed-steps` its steps.
+    let (mut paper, robust) = (preset("continual"), preset("continual-robust"));
+    paper.0.network.step_size = tth_core::StepSize::Fixed;
     let on = [
         ("normalised", "steps"),
         ("on-change", "statistics"),
