@@ -119,6 +119,22 @@ mod tests {
     }
 
     #[test]
+    fn the_poses_of_the_erased_decisions_go_with_them() {
+        // A turn into a wall (stays, faces north) and the turn back (east again: a loop).
+        let mut steps = vec![step(0.0, 1, 0.0), step(0.0, 2, 0.0), step(0.0, 0, 0.0)];
+        steps.push(step(3.0, 3, 1.0));
+        let mut poses = vec![
+            pose(0.0, 0.0, 0),
+            pose(0.0, 0.0, 1),
+            pose(0.0, 0.0, 0),
+            pose(2.0, 0.0, 0),
+        ];
+        assert_eq!(erase_loops_with_poses(&mut steps, &mut poses), 2);
+        assert_eq!(poses, [pose(0.0, 0.0, 0), pose(2.0, 0.0, 0)]);
+        assert_eq!(steps.iter().map(|s| s.action).collect::<Vec<_>>(), [0, 3]);
+    }
+
+    #[test]
     fn the_same_place_facing_another_way_or_seeing_another_thing_is_no_loop() {
         let mut steps = vec![step(0.0, 1, 0.0), step(0.0, 1, 0.0), step(5.0, 3, 1.0)];
         // Back at the start, but a quarter turn on: not the same pose.
