@@ -309,7 +309,7 @@ mod tests {
         // Every-step statistics: the units the attempts grow do not resolve the conflict, no
         // attempt contracts, and LTM is left as it was (no unit).
         let mut plain = fresh.clone();
-        let report = replay_successes(&mut plain, &success, cfg, 1, 0).unwrap();
+        let report = replay_successes(&mut plain, &success, cfg, 1, Shortened::default()).unwrap();
         assert_eq!(report.end, ReplayEnd::Abandoned);
         assert_eq!((report.restarts, report.high_level_units), (3, 0));
         assert!(plain == fresh);
@@ -319,7 +319,7 @@ mod tests {
             ..cfg
         };
         let mut ltm = fresh.clone();
-        let report = replay_successes(&mut ltm, &success, retry, 1, 0).unwrap();
+        let report = replay_successes(&mut ltm, &success, retry, 1, Shortened::default()).unwrap();
         assert_eq!(report.end, ReplayEnd::Converged);
         assert_eq!(report.restarts, 1);
         assert!(report.largest_error < cfg.replay_tolerance);
