@@ -85,7 +85,7 @@ impl ContinualLearner {
             &mut observation,
             &mut next_observation,
         )?;
-        Ok(steps.rewarded.then(|| Success {
+        Ok(steps.rewarded.then_some(Success {
             memory: steps.memory,
             poses: steps.poses,
         }))
