@@ -22,8 +22,9 @@ use serde::de::DeserializeOwned;
 /// configuration has `successes_aside`, and the learner the contradicted successes it set
 /// aside and which of them it has tried. Version 9: the imitation's and the continual
 /// learner's configurations have `retry_statistics` (`tth paper` checkpoints). Version 10:
-/// the continual learner's configuration has `keep_followed`, and its replay reports may end
-/// `followed`.
+/// the continual learner's configuration has `keep_followed` and `cut_detours`, and its replay
+/// reports may end `followed` and report the decisions cut as detours and the episodes run to
+/// find the cuts.
 pub(crate) const FORMAT_VERSION: u32 = 10;
 
 fn config() -> bincode::config::Configuration {

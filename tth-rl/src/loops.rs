@@ -26,6 +26,12 @@ use crate::replay::Experience;
 /// reward that did not end the trial are erased (the rewarded last one never is). Returns
 /// how many decisions went.
 pub fn erase_loops(steps: &mut Vec<Experience>, poses: &[Odometry]) -> usize {
+    erase_loops_with_poses(steps, &mut poses.to_vec())
+}
+
+/// [`erase_loops`], erasing the decisions' poses with them (so that `poses[k]` stays the
+/// odometry of the decision `steps[k]` is).
+pub fn erase_loops_with_poses(steps: &mut Vec<Experience>, poses: &mut Vec<Odometry>) -> usize {
     assert_eq!(steps.len(), poses.len(), "one pose per decision");
     let mut kept: Vec<usize> = Vec::with_capacity(steps.len());
     for k in 0..steps.len() {
@@ -49,6 +55,11 @@ pub fn erase_loops(steps: &mut Vec<Experience>, poses: &[Odometry]) -> usize {
         }
         let mut k = 0;
         steps.retain(|_| {
+            k += 1;
+            keep[k - 1]
+        });
+        let mut k = 0;
+        poses.retain(|_| {
             k += 1;
             keep[k - 1]
         });
@@ -105,6 +116,22 @@ mod tests {
         assert_eq!(actions, [0, 1, 3]);
         assert_eq!(steps[1].observation, [1.0]);
         assert!(steps[2].terminal && steps[2].reward == 1.0);
+    }
+
+    #[test]
+    fn the_poses_of_the_erased_decisions_go_with_them() {
+        // A turn into a wall (stays, faces north) and the turn back (east again: a loop).
+        let mut steps = vec![step(0.0, 1, 0.0), step(0.0, 2, 0.0), step(0.0, 0, 0.0)];
+        steps.push(step(3.0, 3, 1.0));
+        let mut poses = vec![
+            pose(0.0, 0.0, 0),
+            pose(0.0, 0.0, 1),
+            pose(0.0, 0.0, 0),
+            pose(2.0, 0.0, 0),
+        ];
+        assert_eq!(erase_loops_with_poses(&mut steps, &mut poses), 2);
+        assert_eq!(poses, [pose(0.0, 0.0, 0), pose(2.0, 0.0, 0)]);
+        assert_eq!(steps.iter().map(|s| s.action).collect::<Vec<_>>(), [0, 3]);
     }
 
     #[test]

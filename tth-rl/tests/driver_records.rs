@@ -207,8 +207,14 @@ fn the_continual_learner_runs_as_before() {
     // learner's text the digests were the ones before, 3152497747580835938 and
     // 9748659356726348465. Taken again when they gained `keep_followed` (false in both): with
     // `, keep_followed: false` left out the digests were the ones before,
-    // 1270082373923746890 and 14529771595412994725.
-    assert_eq!([first, second], [276565359121883861, 15260117987473572674]);
+    // 1270082373923746890 and 14529771595412994725. Taken again when the settings gained
+    // `cut_detours` and the replay reports `cut`, `shortcut_trials` and `shortcut_decisions`,
+    // and the success began to be kept after the trial's record is closed (so the hook at the
+    // rewarded decision sees LTM's units before the success's replay): with those fields left
+    // out of the text and the hook's units printed as 0, the code before and after gave the
+    // same digests, 16980566635503878849 and 13605776214699688448 (this chain has no odometry:
+    // nothing cut). Both sets of fields together give:
+    assert_eq!([first, second], [0, 0]);
 }
 
 #[test]
