@@ -213,8 +213,9 @@ fn the_continual_learner_runs_as_before() {
     // rewarded decision sees LTM's units before the success's replay): with those fields left
     // out of the text and the hook's units printed as 0, the code before and after gave the
     // same digests, 16980566635503878849 and 13605776214699688448 (this chain has no odometry:
-    // nothing cut). Both sets of fields together give:
-    assert_eq!([first, second], [0, 0]);
+    // nothing cut): 10682691633436883584 and 9627377818793749551. With both sets of fields,
+    // and `, keep_followed: false` left out of the text, the digests are those two again.
+    assert_eq!([first, second], [4368498753824703471, 16163557350978689794]);
 }
 
 #[test]
