@@ -152,6 +152,12 @@ pub struct StageRecord {
     pub shortcut_trials: usize,
     /// High-level units at the end of the stage (LTM's for the continual learner).
     pub units: usize,
+    /// Units the network that decides (LTM for the continual learner) was refused by its cap
+    /// (its growth settings' `max_units` or `max_height`) from the run's start to the
+    /// stage's end: the engine's count. Left out of the record when 0 (and 0 in records from
+    /// before it was kept), so records of runs that never met a cap are as they were.
+    #[serde(default, skip_serializing_if = "is_zero_u64")]
+    pub refused_growth: u64,
     /// The utility of the action chosen at each decision of the greedy path at the end (the
     /// numbers of the paper's Figs. 3 and 6; empty for tabular learners).
     pub utilities: Vec<f64>,
@@ -161,6 +167,10 @@ pub struct StageRecord {
 }
 
 fn is_zero(n: &usize) -> bool {
+    *n == 0
+}
+
+fn is_zero_u64(n: &u64) -> bool {
     *n == 0
 }
 

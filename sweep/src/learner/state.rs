@@ -234,6 +234,17 @@ impl LearnerState {
         }
     }
 
+    /// Units the network that decides was refused by its cap so far (the engine's count;
+    /// LTM's for the continual learner, 0 for tables).
+    pub fn refused_growth(&self) -> u64 {
+        match &self.body {
+            Body::Net(net) => net.refused_growth(),
+            Body::Q(q) => q.network().refused_growth(),
+            Body::Continual(c) => c.ltm().refused_growth(),
+            Body::Table(_) | Body::Window(_) => 0,
+        }
+    }
+
     /// Whether the greedy path solves `env` (no tie on the way), has converged, and earned
     /// the reward only through a tie.
     fn judge(&self, env: &mut dyn Environment) -> Result<(bool, bool, bool), String> {
@@ -363,6 +374,7 @@ impl LearnerState {
             trials_to_learn: None,
             learned: false,
             units: 0,
+            refused_growth: 0,
             tied_decisions: 0,
             lucky_checks: 0,
             shortcut_trials: 0,
@@ -399,6 +411,7 @@ impl LearnerState {
         stage.tied_decisions = path.rewarded_ties();
         stage.utilities = path.chosen_utilities();
         stage.units = self.units();
+        stage.refused_growth = self.refused_growth();
         stage.replays = self.replays() - replays_before;
         Ok(stage)
     }

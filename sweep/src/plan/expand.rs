@@ -75,14 +75,29 @@ impl RunEntry {
     /// entries recorded before the field were (so that an old folder's runs keep their ids and
     /// a plan naming `no-progress` resumes them, while a plan without the field, now the
     /// paper's rule, has other ids and is refused there as another plan).
+    ///
+    /// Learner settings added since ids were first made print `null` when off
+    /// ([`ADDED_OFF`]); they are left out of the hash then, so that a run which does not use
+    /// them keeps the id it had before they existed.
     pub fn id(&self) -> String {
         let mut canonical = self.clone();
         if canonical.rule() == TrialRule::NoProgress {
             canonical.trial_rule = None;
         }
-        hex(&serde_json::to_vec(&canonical).expect("a run entry serialises"))
+        let mut text = serde_json::to_string(&canonical).expect("a run entry serialises");
+        for field in ADDED_OFF {
+            // Never a struct's first field, so always after a comma; inside a string a quote
+            // is escaped (`\"`), so the pattern cannot match a name's text.
+            text = text.replace(&format!(",\"{field}\":null"), "");
+        }
+        hex(text.as_bytes())
     }
 }
+
+/// Settings of the learners' configurations (`tth-rl`'s phases) that came after the first
+/// run ids and are `null` when off: `retry_statistics` of imitation and of the continual
+/// learner's replay.
+pub const ADDED_OFF: [&str; 1] = ["retry_statistics"];
 
 /// Every run of the plan, in plan order: each sequence, each seed, each learner (learners
 /// innermost, so the plan's first runs try every learner). A run the plan names twice (the

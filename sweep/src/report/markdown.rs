@@ -77,6 +77,7 @@ impl Report {
             self.runs_markdown(&mut s);
         }
         self.errors_markdown(&mut s);
+        self.refused_markdown(&mut s);
         s
     }
 
@@ -168,6 +169,22 @@ impl Report {
             for (m, n) in &self.errors {
                 let _ = writeln!(s, "- {n} x {m}");
             }
+        }
+    }
+
+    /// The runs whose network a unit cap refused growth, if any (their units are the cap's,
+    /// not what the task asked for).
+    fn refused_markdown(&self, s: &mut String) {
+        if self.refused_growth.is_empty() {
+            return;
+        }
+        let _ = writeln!(
+            s,
+            "\n## Growth refused\n\nRuns whose network that decides was refused units by a \
+             cap (its growth settings' `max_units` or `max_height`), and the refusals in all:\n"
+        );
+        for g in &self.refused_growth {
+            let _ = writeln!(s, "- {}: {} runs, {} refusals", g.learner, g.runs, g.refusals);
         }
     }
 

@@ -185,8 +185,47 @@ pub struct Report {
     /// Errors by kind (the message with its numbers as `#`), most common first: runs stopped
     /// by one, and relearnings (on a copy) that counted as not relearned.
     pub errors: Vec<(String, usize)>,
+    /// Per learner whose runs met a unit cap: the runs that were refused growth and the
+    /// refusals in all (the engine's count at each run's end). Empty, and left out, when no
+    /// run was refused any.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub refused_growth: Vec<RefusedGrowth>,
     /// One line per run, for plans of at most [`RUN_TABLE_LIMIT`] runs.
     pub run_lines: Vec<RunLine>,
+}
+
+/// A learner's runs that a unit cap refused growth.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RefusedGrowth {
+    pub learner: String,
+    /// Runs refused at least one unit.
+    pub runs: usize,
+    /// Refusals over those runs.
+    pub refusals: u64,
+}
+
+/// The runs refused growth by their cap, per learner in the records' order.
+fn refused_growth(records: &[RunRecord]) -> Vec<RefusedGrowth> {
+    let mut out: Vec<RefusedGrowth> = Vec::new();
+    for r in records {
+        let refusals = r.stages.last().map_or(0, |s| s.refused_growth);
+        if refusals == 0 {
+            continue;
+        }
+        let learner = &r.entry.learner.name;
+        match out.iter_mut().find(|g| g.learner == *learner) {
+            Some(g) => {
+                g.runs += 1;
+                g.refusals += refusals;
+            }
+            None => out.push(RefusedGrowth {
+                learner: learner.clone(),
+                runs: 1,
+                refusals,
+            }),
+        }
+    }
+    out
 }
 
 /// Plans of at most this many runs list every run in the report.
@@ -443,6 +482,7 @@ impl Report {
             lifelong: lifelongs,
             later_trials: later,
             errors,
+            refused_growth: refused_growth(records),
             run_lines: if records.len() <= RUN_TABLE_LIMIT {
                 records.iter().map(run_line).collect()
             } else {
