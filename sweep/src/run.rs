@@ -28,6 +28,20 @@ pub struct Context {
     /// The fewest units found per list of maze texts (a sequence's prefix), so each pair or
     /// sequence is fitted once however many learners and seeds run it.
     fewest: Mutex<HashMap<Vec<String>, Option<usize>>>,
+    /// Every learner judges its greedy path after every trial afresh
+    /// ([`LearnerState::judging_always`]).
+    judge_always: bool,
+}
+
+impl Context {
+    /// A context whose runs judge every greedy path afresh: the same records, slower (what
+    /// the test of the kept judgements compares with).
+    pub fn judging_always() -> Self {
+        Context {
+            judge_always: true,
+            ..Context::default()
+        }
+    }
 }
 
 impl Context {
@@ -276,6 +290,9 @@ fn go(spec: &RunSpec, ctx: &Context, record: &mut RunRecord) -> Result<(), Strin
     let (mut actions, mut senses) = (Vec::new(), Vec::new());
     let e = &spec.entry;
     let mut learner = LearnerState::new(&e.learner, e.seed, e.keep_trials)?;
+    if ctx.judge_always {
+        learner = learner.judging_always();
+    }
     for t in tasks.iter_mut() {
         record.initial.push(learner.solves(t.env.as_mut())?);
     }

@@ -116,6 +116,50 @@ impl Rollout {
     }
 }
 
+/// A count of the changes a learner made that may alter its greedy path: while it reads the
+/// same, a greedy path from the same episode in the same deterministic task takes the same
+/// decisions as one computed then (actions, ties, rewards, ending; the utilities along it too
+/// where the learner says so), so a caller that judges the path after every trial can keep
+/// its last judgement. Not part of the learner's state: it is not saved (a learner read back
+/// starts at 0) and two counts are always equal, so learners compare as they did without it.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct GreedyChanges(u64);
+
+impl GreedyChanges {
+    /// One more change.
+    pub fn bump(&mut self) {
+        self.0 = self.0.wrapping_add(1);
+    }
+
+    /// The changes so far.
+    pub fn count(self) -> u64 {
+        self.0
+    }
+}
+
+impl PartialEq for GreedyChanges {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+/// The actions a greedy step on `utilities` may take, as [`rollout_with`] judges them (the
+/// ones equal to the largest) as bits; `None` if that cannot be told from bits (a value not
+/// finite, or more than 64 actions), which a caller must count as a change.
+pub fn best_actions(utilities: &[f64]) -> Option<u64> {
+    if utilities.len() > 64 || utilities.iter().any(|u| !u.is_finite()) {
+        return None;
+    }
+    let top = utilities.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    Some(
+        utilities
+            .iter()
+            .enumerate()
+            .filter(|&(_, &u)| u == top)
+            .fold(0, |bits, (i, _)| bits | 1 << i),
+    )
+}
+
 /// The largest distance of a path's chosen utilities from `gamma^(T-t)`, what Q-learning
 /// converges to on a path of `T` decisions ending in reward 1 (the paper's Figs. 3 and 6);
 /// `None` for an empty path.
@@ -176,6 +220,64 @@ pub fn rollout_with(
     }
     rollout.rewarded = rollout.reward > 0.0;
     Ok(rollout)
+}
+
+/// What a greedy path earned and how many ties it broke, without its rows: what judging it
+/// needs of a learner whose judgement takes no utilities (a table's).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Walk {
+    /// [`Rollout::rewarded`] of the same path.
+    pub rewarded: bool,
+    /// [`Rollout::tied_decisions`] of the same path.
+    pub tied_decisions: usize,
+}
+
+impl Walk {
+    /// [`Rollout::solved`] of the same path.
+    pub fn solved(&self) -> bool {
+        self.rewarded && self.tied_decisions == 0
+    }
+
+    /// [`Rollout::rewarded_ties`] of the same path.
+    pub fn rewarded_ties(&self) -> usize {
+        if self.rewarded {
+            self.tied_decisions
+        } else {
+            0
+        }
+    }
+}
+
+/// [`rollout_with`]'s path, the same decisions and ties from the same stream, keeping only
+/// its [`Walk`]: `utilities` writes the utilities of each decision into the buffer it is
+/// given, so nothing is allocated per decision.
+pub fn walk_with(
+    env: &mut dyn Environment,
+    episode: Episode,
+    max_steps: usize,
+    mut utilities: impl FnMut(&[f64], Option<usize>, &mut Vec<f64>) -> Result<()>,
+) -> Result<Walk> {
+    let mut ties = tth_core::rng::stream(episode.seed, TIE_STREAM);
+    let mut observation = vec![0.0; env.observation_space().size()];
+    env.reset(episode, &mut observation)?;
+    let (mut outputs, mut reward, mut tied_decisions) = (Vec::new(), 0.0, 0);
+    let mut last = None;
+    for _ in 0..max_steps {
+        utilities(&observation, last, &mut outputs)?;
+        let top = outputs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        tied_decisions += usize::from(outputs.iter().filter(|&&u| u == top).count() > 1);
+        let action = argmax_random_ties(&outputs, &mut ties);
+        last = Some(action);
+        let outcome = env.step(action, &mut observation)?;
+        reward += outcome.reward;
+        if outcome.ended() {
+            break;
+        }
+    }
+    Ok(Walk {
+        rewarded: reward > 0.0,
+        tied_decisions,
+    })
 }
 
 /// Runs `net` greedily through `env` from `episode`, for at most `max_steps` decisions. The

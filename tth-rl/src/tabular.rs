@@ -12,7 +12,7 @@ use crate::explore::Exploration;
 use crate::policy::{GreedyPolicy, unique_argmax};
 use crate::qrule::{QConfig, q_target};
 use crate::record::{TrialEnd, TrialRecord};
-use crate::rollout::{Rollout, rollout_with};
+use crate::rollout::{GreedyChanges, Rollout, Walk, best_actions, rollout_with, walk_with};
 use crate::trial::{Flow, Learner, StepView, Trial, TrialError};
 use std::collections::BTreeMap;
 use tth_core::{Rng, Tth};
@@ -28,6 +28,11 @@ pub trait Context: Clone {
     fn act(&mut self, action: usize);
     /// The key of the decision at hand.
     fn key(&self) -> Vec<u64>;
+    /// The key of the decision at hand, into `key` (its buffer reused where the context
+    /// can).
+    fn key_into(&self, key: &mut Vec<u64>) {
+        *key = self.key();
+    }
 }
 
 /// The observation's bit pattern alone (exact match: for one-hot sensations).
@@ -41,11 +46,16 @@ impl Context for Memoryless {
         self.current.clear();
     }
     fn observe(&mut self, observation: &[f64]) {
-        self.current = observation.iter().map(|v| v.to_bits()).collect();
+        self.current.clear();
+        self.current.extend(observation.iter().map(|v| v.to_bits()));
     }
     fn act(&mut self, _action: usize) {}
     fn key(&self) -> Vec<u64> {
         self.current.clone()
+    }
+    fn key_into(&self, key: &mut Vec<u64>) {
+        key.clear();
+        key.extend_from_slice(&self.current);
     }
 }
 
@@ -62,6 +72,9 @@ pub struct TableQ<X, C> {
     /// How actions are chosen while learning.
     pub exploration: X,
     rng: Rng,
+    /// Bumped whenever an entry's best actions change ([`best_actions`]): the greedy path's
+    /// decisions depend on nothing else of the table.
+    changes: GreedyChanges,
 }
 
 /// The memoryless table.
@@ -112,7 +125,14 @@ impl<X: Exploration, C: Context> TableQ<X, C> {
             config,
             exploration,
             rng,
+            changes: GreedyChanges::default(),
         }
+    }
+
+    /// Changes of the greedy path's decisions so far ([`GreedyChanges`]): while it reads the
+    /// same, the greedy path takes the same decisions (its utilities may differ).
+    pub fn greedy_changes(&self) -> u64 {
+        self.changes.count()
     }
 
     /// The context the keys are made of (as at an episode's start).
@@ -131,6 +151,30 @@ impl<X: Exploration, C: Context> TableQ<X, C> {
             .get(key)
             .cloned()
             .unwrap_or_else(|| vec![0.0; self.actions])
+    }
+
+    /// The [`Walk`] of the greedy path [`Learner::greedy`] takes: the same decisions, without
+    /// the rows (nothing allocated per decision).
+    pub fn greedy_walk(
+        &self,
+        env: &mut dyn Environment,
+        episode: Episode,
+        max_steps: usize,
+    ) -> Result<Walk> {
+        let (mut context, mut key) = (self.context.clone(), Vec::new());
+        walk_with(env, episode, max_steps, |observation, last, outputs| {
+            if let Some(a) = last {
+                context.act(a);
+            }
+            context.observe(observation);
+            context.key_into(&mut key);
+            outputs.clear();
+            match self.table.get(&key) {
+                Some(u) => outputs.extend_from_slice(u),
+                None => outputs.resize(self.actions, 0.0),
+            }
+            Ok(())
+        })
     }
 
     /// The greedy policy of the table as it is now, with a context of its own.
@@ -157,6 +201,7 @@ impl<X: Exploration, C: Context> TableQ<X, C> {
             key: Vec::new(),
             next_key: Vec::new(),
             outputs: Vec::new(),
+            zeros: Vec::new(),
             error: 0.0,
         };
         drive(
@@ -179,6 +224,8 @@ struct TableSteps<'a, X, C> {
     key: Vec<u64>,
     next_key: Vec<u64>,
     outputs: Vec<f64>,
+    /// The utilities of a key not yet learned.
+    zeros: Vec<f64>,
     /// The chosen action's error at the decision at hand.
     error: f64,
 }
@@ -190,12 +237,17 @@ impl<X: Exploration, C: Context> Steps for TableSteps<'_, X, C> {
 
     fn start(&mut self, observation: &[f64]) -> Result<()> {
         self.context.observe(observation);
-        self.key = self.context.key();
+        self.context.key_into(&mut self.key);
         Ok(())
     }
 
     fn choose(&mut self, _step: usize, _observation: &[f64]) -> usize {
-        self.outputs = self.q.utilities_of(&self.key);
+        // The utilities under the key (zero until learned), into the buffer kept per trial.
+        self.outputs.clear();
+        match self.q.table.get(&self.key) {
+            Some(u) => self.outputs.extend_from_slice(u),
+            None => self.outputs.resize(self.q.actions, 0.0),
+        }
         self.q.exploration.choose(&self.outputs, &mut self.q.rng)
     }
 
@@ -206,23 +258,34 @@ impl<X: Exploration, C: Context> Steps for TableSteps<'_, X, C> {
     fn error(&mut self, _: &[f64], action: usize, outcome: Outcome, next: &[f64]) -> Result<f64> {
         self.context.act(action);
         self.context.observe(next);
-        self.next_key = self.context.key();
-        let next_utilities = (!outcome.terminated).then(|| self.q.utilities_of(&self.next_key));
-        self.error = q_target(
-            outcome.reward,
-            self.q.config.gamma,
-            next_utilities.as_deref(),
-        ) - self.outputs[action];
+        self.context.key_into(&mut self.next_key);
+        if self.zeros.len() != self.q.actions {
+            self.zeros = vec![0.0; self.q.actions];
+        }
+        let next_utilities = (!outcome.terminated).then(|| {
+            self.q
+                .table
+                .get(&self.next_key)
+                .map_or(self.zeros.as_slice(), Vec::as_slice)
+        });
+        self.error =
+            q_target(outcome.reward, self.q.config.gamma, next_utilities) - self.outputs[action];
         Ok(self.error)
     }
 
     fn learn(&mut self, _: &[f64], action: usize, _: Outcome) -> Result<()> {
         let (actions, rate) = (self.q.actions, self.q.learning_rate);
-        let key = std::mem::take(&mut self.key);
-        self.q
-            .table
-            .entry(key)
-            .or_insert_with(|| vec![0.0; actions])[action] += rate * self.error;
+        let table = &mut self.q.table;
+        if !table.contains_key(&self.key) {
+            table.insert(self.key.clone(), vec![0.0; actions]);
+        }
+        let entry = table.get_mut(&self.key).expect("inserted above");
+        // A new entry's zeros are what the greedy path saw before it existed.
+        let before = best_actions(entry);
+        entry[action] += rate * self.error;
+        if before.is_none() || best_actions(entry) != before {
+            self.q.changes.bump();
+        }
         Ok(())
     }
 
@@ -235,7 +298,7 @@ impl<X: Exploration, C: Context> Steps for TableSteps<'_, X, C> {
     }
 
     fn advance(&mut self) {
-        self.key = std::mem::take(&mut self.next_key);
+        std::mem::swap(&mut self.key, &mut self.next_key);
     }
 
     fn end(&mut self, _end: TrialEnd, _rewarded: bool, _last: &[f64]) {}

@@ -186,6 +186,18 @@ impl GridEnv {
     }
 }
 
+/// The unit step after `quarters` quarter turns to the left of the start's heading: what
+/// `cos` and `sin` of `quarters` times a right angle round to (without computing them; a
+/// rounded `-0.0` is `0.0` here, which the sums it is added to cannot tell apart).
+fn quarter_turn_unit(quarters: i32) -> (f64, f64) {
+    match quarters.rem_euclid(4) {
+        0 => (1.0, 0.0),
+        1 => (0.0, 1.0),
+        2 => (-1.0, 0.0),
+        _ => (0.0, -1.0),
+    }
+}
+
 impl Environment for GridEnv {
     fn observation_space(&self) -> Space {
         Space::unit_box(self.senses.observation_width())
@@ -258,9 +270,9 @@ impl Environment for GridEnv {
         let (q, h2, cells) = self.drive(p, h2);
         let turns = quarter.unsigned_abs() as usize;
         self.odo.2 += quarter;
-        let facing = f64::from(self.odo.2) * std::f64::consts::FRAC_PI_2;
-        self.odo.0 += cells as f64 * facing.cos().round();
-        self.odo.1 += cells as f64 * facing.sin().round();
+        let (dx, dy) = quarter_turn_unit(self.odo.2);
+        self.odo.0 += cells as f64 * dx;
+        self.odo.1 += cells as f64 * dy;
         self.steps +=
             cells as f64 * self.timing.steps_per_cell + turns as f64 * self.timing.steps_per_turn;
         self.observe(q, h2, cells, observation);
@@ -311,6 +323,23 @@ mod tests {
     use crate::parse_maze;
     use crate::sense::LONG_CORRIDOR_CELLS as LONG;
     use tth_rl::env_suite::check_environment;
+
+    /// The table is what the odometry computed before it: `cos` and `sin` of the quarter
+    /// turns, rounded (equal as numbers: a rounded `-0.0` is `0.0`), over far more turns
+    /// than any trial makes.
+    #[test]
+    fn a_quarter_turns_unit_step_is_its_rounded_cosine_and_sine() {
+        for k in -100_000..=100_000 {
+            let facing = f64::from(k) * std::f64::consts::FRAC_PI_2;
+            let (dx, dy) = quarter_turn_unit(k);
+            assert_eq!(
+                (dx, dy),
+                (facing.cos().round(), facing.sin().round()),
+                "{k}"
+            );
+            assert!(dx.to_bits() != (-0.0f64).to_bits() && dy.to_bits() != (-0.0f64).to_bits());
+        }
+    }
 
     const TIMING: Timing = Timing {
         steps_per_cell: 30.0,

@@ -55,6 +55,9 @@ pub struct LearnerState {
     lesson: Option<StoredTrial>,
     /// Each task's solved greedy path, when the spec keeps them (`tasks_kept`).
     tasks: Option<TaskMemory>,
+    /// Judge the greedy path after every trial even when the learner's greedy changes say
+    /// it is the last one judged (the check that keeping the judgement changes no record).
+    judge_always: bool,
 }
 
 /// What learning one task did, before the runner adds the task's place and time.
@@ -115,7 +118,15 @@ impl LearnerState {
             taught: None,
             lesson: None,
             tasks: (spec.tasks_kept > 0).then(|| TaskMemory::new(spec.tasks_kept)),
+            judge_always: false,
         })
+    }
+
+    /// The same learner judging its greedy path after every trial afresh, never keeping the
+    /// last judgement: slower, and every record the same (what a test compares).
+    pub fn judging_always(mut self) -> Self {
+        self.judge_always = true;
+        self
     }
 
     /// The greedy path in `env` from the default episode, the learner untouched.
@@ -245,9 +256,32 @@ impl LearnerState {
         }
     }
 
+    /// The learner's greedy changes ([`tth_rl::rollout::GreedyChanges`]) where it counts
+    /// them: a table's changes of its best actions (its judgement needs no utilities), the
+    /// continual learner's changes of LTM; `None` (judge every time) for the others.
+    fn greedy_changes(&self) -> Option<u64> {
+        match &self.body {
+            Body::Table(t) => Some(t.greedy_changes()),
+            Body::Window(w) => Some(w.greedy_changes()),
+            Body::Continual(c) => Some(c.greedy_changes()),
+            Body::Net(_) | Body::Q(_) => None,
+        }
+    }
+
     /// Whether the greedy path solves `env` (no tie on the way), has converged, and earned
     /// the reward only through a tie.
     fn judge(&self, env: &mut dyn Environment) -> Result<(bool, bool, bool), String> {
+        // A table's judgement takes no utilities: its walk, without the rows.
+        let (start, max_steps) = (Episode::default(), self.spec.phases.bootstrap.q.max_steps);
+        let walk = match &self.body {
+            Body::Table(t) if !self.judge_always => Some(t.greedy_walk(env, start, max_steps)),
+            Body::Window(w) if !self.judge_always => Some(w.greedy_walk(env, start, max_steps)),
+            _ => None,
+        };
+        if let Some(walk) = walk {
+            let walk = walk.map_err(text)?;
+            return Ok((walk.solved(), walk.solved(), walk.rewarded_ties() > 0));
+        }
         let path = self.greedy(env)?;
         let tolerance = self.spec.phases.bootstrap.tolerance;
         let gamma = self.spec.phases.bootstrap.q.gamma;
@@ -315,13 +349,26 @@ impl LearnerState {
     fn train(&mut self, env: &mut dyn Environment) -> Result<Trained, String> {
         let mut rows = Trials::new(self.keep_trials);
         let (mut solved_at, mut converged_at, mut lucky) = (None, None, 0);
+        // The last judgement and the learner's greedy changes when it was made: a trial that
+        // left them as they were leaves the greedy path's judgement as it was.
+        let mut judged: Option<(u64, (bool, bool, bool))> = None;
         for trial in 0..=self.spec.max_trials {
             if trial > 0 {
                 let t = self.trial(env, trial)?;
                 rows.push(row(&t), &TrialSummary::of(&t).end);
                 self.protect_tasks(trial)?;
             }
-            let (solved, converged, tied) = self.judge(env)?;
+            let changes = self.greedy_changes();
+            let (solved, converged, tied) = match (changes, judged) {
+                (Some(now), Some((then, judgement))) if now == then && !self.judge_always => {
+                    judgement
+                }
+                _ => {
+                    let judgement = self.judge(env)?;
+                    judged = changes.map(|c| (c, judgement));
+                    judgement
+                }
+            };
             lucky += usize::from(tied);
             if solved && solved_at.is_none() {
                 solved_at = Some(trial);

@@ -184,7 +184,11 @@ impl Report {
              cap (its growth settings' `max_units` or `max_height`), and the refusals in all:\n"
         );
         for g in &self.refused_growth {
-            let _ = writeln!(s, "- {}: {} runs, {} refusals", g.learner, g.runs, g.refusals);
+            let _ = writeln!(
+                s,
+                "- {}: {} runs, {} refusals",
+                g.learner, g.runs, g.refusals
+            );
         }
     }
 

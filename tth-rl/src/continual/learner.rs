@@ -8,6 +8,7 @@ use super::ltm_replay::{ReplayEnd, ReplayReport, replay_successes};
 use crate::error::Result;
 use crate::record::TrialEnd;
 use crate::replay::{Experience, StoredTrial};
+use crate::rollout::GreedyChanges;
 use crate::search::SearchMemory;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
@@ -32,6 +33,10 @@ pub struct ContinualLearner {
     pub(super) search: Option<SearchMemory>,
     /// Contradicted successes set aside, to follow after a failure.
     pub(super) aside: Aside,
+    /// Bumped at every change of LTM's weights or structure: the greedy path (LTM's) is a
+    /// function of nothing else of the learner.
+    #[serde(skip)]
+    ltm_changes: GreedyChanges,
 }
 
 impl ContinualLearner {
@@ -50,6 +55,7 @@ impl ContinualLearner {
             replays: VecDeque::new(),
             successes: Vec::new(),
             aside: Aside::default(),
+            ltm_changes: GreedyChanges::default(),
         };
         learner.copy_ltm_to_stm()?;
         Ok(learner)
@@ -99,7 +105,7 @@ impl ContinualLearner {
         &mut self,
         change: impl Fn(&mut Tth) -> Result<()>,
     ) -> Result<()> {
-        change(&mut self.ltm)?;
+        change(self.ltm_mut())?;
         change(&mut self.stm)?;
         self.search = self
             .config
@@ -111,6 +117,18 @@ impl ContinualLearner {
     /// The long-term memory: the network that has learned from successes only.
     pub fn ltm(&self) -> &Tth {
         &self.ltm
+    }
+
+    /// Changes of LTM so far ([`GreedyChanges`]): while it reads the same, the greedy path
+    /// (LTM's) is the same, utilities and all.
+    pub fn greedy_changes(&self) -> u64 {
+        self.ltm_changes.count()
+    }
+
+    /// LTM to change (counted as a change of the greedy path).
+    pub(super) fn ltm_mut(&mut self) -> &mut Tth {
+        self.ltm_changes.bump();
+        &mut self.ltm
     }
 
     /// The short-term memory: the copy of LTM that takes the search's updates.
@@ -182,7 +200,9 @@ impl ContinualLearner {
 
     /// Replays the kept successes into LTM (the latest reports kept, up to [`KEPT_REPLAYS`]).
     fn replay(&mut self, trial: usize, erased: usize) -> Result<ReplayEnd> {
-        let report = replay_successes(&mut self.ltm, &self.successes, self.config, trial, erased)?;
+        let successes = &self.successes;
+        self.ltm_changes.bump();
+        let report = replay_successes(&mut self.ltm, successes, self.config, trial, erased)?;
         let end = report.end;
         if self.replays.len() == KEPT_REPLAYS {
             self.replays.pop_front();

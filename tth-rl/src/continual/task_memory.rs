@@ -92,7 +92,7 @@ impl TaskMemory {
         let mut all = paths.clone();
         all.extend(successes.iter().cloned());
         let config = learner.config;
-        let report = replay_successes(&mut learner.ltm, &all, config, trial, 0)?;
+        let report = replay_successes(learner.ltm_mut(), &all, config, trial, 0)?;
         learner.copy_ltm_to_stm()?;
         Ok(Some(report))
     }
@@ -109,7 +109,7 @@ impl TaskMemory {
         let kept = self.paths.clone();
         self.keep(path);
         let config = learner.config;
-        let report = replay_successes(&mut learner.ltm, &self.paths, config, trial, 0)?;
+        let report = replay_successes(learner.ltm_mut(), &self.paths, config, trial, 0)?;
         if report.end == super::ReplayEnd::Abandoned {
             self.paths = kept;
         }
