@@ -121,9 +121,18 @@ impl Rollout {
 /// decisions as one computed then (actions, ties, rewards, ending; the utilities along it too
 /// where the learner says so), so a caller that judges the path after every trial can keep
 /// its last judgement. Not part of the learner's state: it is not saved (a learner read back
-/// starts at 0) and two counts are always equal, so learners compare as they did without it.
-#[derive(Debug, Clone, Copy, Default)]
+/// starts at 0), two counts are always equal and it prints without its count, so learners
+/// compare and print as they did without it.
+#[derive(Clone, Copy, Default)]
 pub struct GreedyChanges(u64);
+
+/// Printed without its count, which is not the learner's state: a learner's text is what it
+/// was before it had one, but for this field's name.
+impl std::fmt::Debug for GreedyChanges {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("GreedyChanges")
+    }
+}
 
 impl GreedyChanges {
     /// One more change.

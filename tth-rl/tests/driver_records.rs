@@ -147,7 +147,12 @@ fn digest<L: Learner + std::fmt::Debug>(learner: &mut L) -> u64 {
         });
     }
     eprintln!("ends met: {ends:?}");
-    text.push_str(&format!("{learner:?}"));
+    // The learner's count of its greedy changes is not its state (`GreedyChanges` prints
+    // without it): its field's name left out, the text is the one before it was counted.
+    let learner = format!("{learner:?}")
+        .replace(", changes: GreedyChanges", "")
+        .replace(", ltm_changes: GreedyChanges", "");
+    text.push_str(&learner);
     fnv(&text)
 }
 

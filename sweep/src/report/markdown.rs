@@ -186,7 +186,7 @@ impl Report {
         for g in &self.refused_growth {
             let _ = writeln!(
                 s,
-                "- {}: {} runs, {} refusals",
+                "- {}: runs refused {}, refusals {}",
                 g.learner, g.runs, g.refusals
             );
         }
