@@ -10,6 +10,10 @@
 // `Report::markdown` and its helpers (`markdown::rate_text`, ..): they build on this module,
 // never the other way.
 pub mod markdown;
+mod refused;
+
+pub use refused::RefusedGrowth;
+use refused::refused_growth;
 
 use crate::record::RunRecord;
 use crate::stats::{Mean, Quartiles, Transfer, quantile, transfer, wilson};
@@ -192,40 +196,6 @@ pub struct Report {
     pub refused_growth: Vec<RefusedGrowth>,
     /// One line per run, for plans of at most [`RUN_TABLE_LIMIT`] runs.
     pub run_lines: Vec<RunLine>,
-}
-
-/// A learner's runs that a unit cap refused growth.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-pub struct RefusedGrowth {
-    pub learner: String,
-    /// Runs refused at least one unit.
-    pub runs: usize,
-    /// Refusals over those runs.
-    pub refusals: u64,
-}
-
-/// The runs refused growth by their cap, per learner in the records' order.
-fn refused_growth(records: &[RunRecord]) -> Vec<RefusedGrowth> {
-    let mut out: Vec<RefusedGrowth> = Vec::new();
-    for r in records {
-        let refusals = r.stages.last().map_or(0, |s| s.refused_growth);
-        if refusals == 0 {
-            continue;
-        }
-        let learner = &r.entry.learner.name;
-        match out.iter_mut().find(|g| g.learner == *learner) {
-            Some(g) => {
-                g.runs += 1;
-                g.refusals += refusals;
-            }
-            None => out.push(RefusedGrowth {
-                learner: learner.clone(),
-                runs: 1,
-                refusals,
-            }),
-        }
-    }
-    out
 }
 
 /// Plans of at most this many runs list every run in the report.
