@@ -285,14 +285,22 @@ fn add_sense(
     })
 }
 
+/// The run's learner before anything is learned, judging afresh if the context says so.
+fn new_learner(spec: &RunSpec, ctx: &Context) -> Result<LearnerState, String> {
+    let e = &spec.entry;
+    let learner = LearnerState::new(&e.learner, e.seed, e.keep_trials)?;
+    Ok(if ctx.judge_always {
+        learner.judging_always()
+    } else {
+        learner
+    })
+}
+
 fn go(spec: &RunSpec, ctx: &Context, record: &mut RunRecord) -> Result<(), String> {
     let mut tasks = tasks(spec, ctx, &[], &[])?;
     let (mut actions, mut senses) = (Vec::new(), Vec::new());
     let e = &spec.entry;
-    let mut learner = LearnerState::new(&e.learner, e.seed, e.keep_trials)?;
-    if ctx.judge_always {
-        learner = learner.judging_always();
-    }
+    let mut learner = new_learner(spec, ctx)?;
     for t in tasks.iter_mut() {
         record.initial.push(learner.solves(t.env.as_mut())?);
     }
