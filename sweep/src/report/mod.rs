@@ -10,6 +10,10 @@
 // `Report::markdown` and its helpers (`markdown::rate_text`, ..): they build on this module,
 // never the other way.
 pub mod markdown;
+mod refused;
+
+pub use refused::RefusedGrowth;
+use refused::refused_growth;
 
 use crate::record::RunRecord;
 use crate::stats::{Mean, Quartiles, Transfer, quantile, transfer, wilson};
@@ -185,6 +189,11 @@ pub struct Report {
     /// Errors by kind (the message with its numbers as `#`), most common first: runs stopped
     /// by one, and relearnings (on a copy) that counted as not relearned.
     pub errors: Vec<(String, usize)>,
+    /// Per learner whose runs met a unit cap: the runs that were refused growth and the
+    /// refusals in all (the engine's count at each run's end). Empty, and left out, when no
+    /// run was refused any.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub refused_growth: Vec<RefusedGrowth>,
     /// One line per run, for plans of at most [`RUN_TABLE_LIMIT`] runs.
     pub run_lines: Vec<RunLine>,
 }
@@ -443,6 +452,7 @@ impl Report {
             lifelong: lifelongs,
             later_trials: later,
             errors,
+            refused_growth: refused_growth(records),
             run_lines: if records.len() <= RUN_TABLE_LIMIT {
                 records.iter().map(run_line).collect()
             } else {

@@ -11,6 +11,7 @@ use crate::env::Environment;
 use crate::error::Result;
 use crate::record::TrialEnd;
 use crate::replay::{Experience, StoredTrial};
+use crate::rollout::GreedyChanges;
 use crate::search::SearchMemory;
 use crate::trial::Trial;
 use serde::{Deserialize, Serialize};
@@ -36,6 +37,10 @@ pub struct ContinualLearner {
     pub(super) search: Option<SearchMemory>,
     /// Contradicted successes set aside, to follow after a failure.
     pub(super) aside: Aside,
+    /// Bumped at every change of LTM's weights or structure: the greedy path (LTM's) is a
+    /// function of nothing else of the learner.
+    #[serde(skip)]
+    ltm_changes: GreedyChanges,
 }
 
 impl ContinualLearner {
@@ -54,6 +59,7 @@ impl ContinualLearner {
             replays: VecDeque::new(),
             successes: Vec::new(),
             aside: Aside::default(),
+            ltm_changes: GreedyChanges::default(),
         };
         learner.copy_ltm_to_stm()?;
         Ok(learner)
@@ -103,7 +109,7 @@ impl ContinualLearner {
         &mut self,
         change: impl Fn(&mut Tth) -> Result<()>,
     ) -> Result<()> {
-        change(&mut self.ltm)?;
+        change(self.ltm_mut())?;
         change(&mut self.stm)?;
         self.search = self
             .config
@@ -115,6 +121,18 @@ impl ContinualLearner {
     /// The long-term memory: the network that has learned from successes only.
     pub fn ltm(&self) -> &Tth {
         &self.ltm
+    }
+
+    /// Changes of LTM so far ([`GreedyChanges`]): while it reads the same, the greedy path
+    /// (LTM's) is the same, utilities and all.
+    pub fn greedy_changes(&self) -> u64 {
+        self.ltm_changes.count()
+    }
+
+    /// LTM to change (counted as a change of the greedy path).
+    pub(super) fn ltm_mut(&mut self) -> &mut Tth {
+        self.ltm_changes.bump();
+        &mut self.ltm
     }
 
     /// The short-term memory: the copy of LTM that takes the search's updates.
@@ -226,13 +244,9 @@ impl ContinualLearner {
 
     /// Replays the kept successes into LTM (the latest reports kept, up to [`KEPT_REPLAYS`]).
     fn replay(&mut self, trial: usize, shortened: Shortened) -> Result<ReplayEnd> {
-        let report = replay_successes(
-            &mut self.ltm,
-            &self.successes,
-            self.config,
-            trial,
-            shortened,
-        )?;
+        let successes = &self.successes;
+        self.ltm_changes.bump();
+        let report = replay_successes(&mut self.ltm, successes, self.config, trial, shortened)?;
         let end = report.end;
         if self.replays.len() == KEPT_REPLAYS {
             self.replays.pop_front();

@@ -92,7 +92,8 @@ impl TaskMemory {
         let mut all = paths.clone();
         all.extend(successes.iter().cloned());
         let config = learner.config;
-        let report = replay_successes(&mut learner.ltm, &all, config, trial, Shortened::default())?;
+        let report =
+            replay_successes(learner.ltm_mut(), &all, config, trial, Shortened::default())?;
         learner.copy_ltm_to_stm()?;
         Ok(Some(report))
     }
@@ -110,7 +111,7 @@ impl TaskMemory {
         self.keep(path);
         let config = learner.config;
         let report = replay_successes(
-            &mut learner.ltm,
+            learner.ltm_mut(),
             &self.paths,
             config,
             trial,
