@@ -401,7 +401,7 @@ mod tests {
         let success = success_of(&[(0, 1), (0, 1), (0, 2), (1, 3)]);
         let (fresh, cfg) = every_step_ltm(false);
         let mut plain = fresh.clone();
-        let report = replay_successes(&mut plain, &success, cfg, 1, 0).unwrap();
+        let report = replay_successes(&mut plain, &success, cfg, 1, Shortened::default()).unwrap();
         assert_eq!((report.end, report.restarts), (ReplayEnd::Abandoned, 3));
         assert!(report.units_grown > 0);
         assert!(plain == fresh);
@@ -410,7 +410,7 @@ mod tests {
         // Kept: the first attempt stalled, but LTM takes every decision of the success.
         let (_, keep) = every_step_ltm(true);
         let mut ltm = fresh.clone();
-        let report = replay_successes(&mut ltm, &success, keep, 1, 0).unwrap();
+        let report = replay_successes(&mut ltm, &success, keep, 1, Shortened::default()).unwrap();
         assert_eq!((report.end, report.restarts), (ReplayEnd::Followed, 0));
         assert!(!report.converged && report.largest_error >= keep.replay_tolerance);
         assert!(ltm.high_level_units() > 0);
@@ -430,8 +430,8 @@ mod tests {
         let (fresh, cfg) = every_step_ltm(false);
         let (_, keep) = every_step_ltm(true);
         let (mut a, mut b) = (fresh.clone(), fresh);
-        let ra = replay_successes(&mut a, &success, cfg, 1, 0).unwrap();
-        let rb = replay_successes(&mut b, &success, keep, 1, 0).unwrap();
+        let ra = replay_successes(&mut a, &success, cfg, 1, Shortened::default()).unwrap();
+        let rb = replay_successes(&mut b, &success, keep, 1, Shortened::default()).unwrap();
         assert_eq!(ra.end, ReplayEnd::Converged);
         assert_eq!(ra, rb);
         assert!(a == b);
