@@ -6,6 +6,8 @@
 //! of today's record with its two `,"retry_statistics":null` taken out); its id then was the
 //! FNV-1a of that text, 02579889cb1d8996 (today's text with the fields hashes to
 //! e3bfc49528dd97d2, the id the sweep gave it between the field's arrival and this change).
+//! The continual learner's settings then gained `keep_followed` and `cut_detours` (on by
+//! default), which the text prints, so such old entries have new ids after all.
 
 use tth_core::StatisticsMode;
 use tth_core::envelope::fnv1a64;
@@ -14,23 +16,25 @@ use tth_sweep::plan::RunEntry;
 const BEFORE: &str = include_str!("data/entry_before_retry_statistics.json");
 
 #[test]
-fn an_entry_without_the_new_settings_keeps_the_id_it_had_before_them() {
+fn a_setting_left_off_is_left_out_of_the_id() {
     let text = BEFORE.trim_end();
     let entry: RunEntry = serde_json::from_str(text).unwrap();
     assert_eq!(entry.learner.phases.imitation.retry_statistics, None);
     assert_eq!(entry.learner.phases.continual.retry_statistics, None);
-    // Today's text spells the fields, `null`: the id is not the hash of it.
+    // Today's text spells the fields, `null`: the id is the hash of it without them.
     let now = serde_json::to_string(&entry).unwrap();
     assert_eq!(now.matches(",\"retry_statistics\":null").count(), 2);
-    assert_eq!(
-        format!("{:016x}", fnv1a64(now.as_bytes())),
-        "e3bfc49528dd97d2"
-    );
+    let without = now.replace(",\"retry_statistics\":null", "");
+    assert_eq!(entry.id(), format!("{:016x}", fnv1a64(without.as_bytes())));
     assert_eq!(
         format!("{:016x}", fnv1a64(text.as_bytes())),
         "02579889cb1d8996"
     );
-    assert_eq!(entry.id(), "02579889cb1d8996");
+    // The continual learner's settings have since gained `keep_followed` (off) and
+    // `cut_detours` (on by default, a change of behaviour), both printed: the entry read
+    // from before them is another run now and has another id than 02579889cb1d8996.
+    assert!(now.contains("\"keep_followed\":false") && now.contains("\"cut_detours\":true"));
+    assert_ne!(entry.id(), "02579889cb1d8996");
 }
 
 #[test]

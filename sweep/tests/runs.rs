@@ -165,7 +165,9 @@ fn a_lifelong_runs_matrix_agrees_with_its_stages() {
 }
 
 /// A relearning whose copy runs into numerical trouble counts as not relearned and leaves the
-/// run going: its accuracy row is recorded, the message kept, the run not stopped.
+/// run going: its accuracy row is recorded, the message kept, the run not stopped. The
+/// learner takes the paper's fixed steps, under which these relearnings diverge (the default
+/// stable steps do not).
 #[test]
 fn a_relearning_that_diverges_on_its_copy_does_not_stop_the_run() {
     let dir = std::env::temp_dir().join(format!("tth-sweep-relearn-{}", std::process::id()));
@@ -175,7 +177,8 @@ fn a_relearning_that_diverges_on_its_copy_does_not_stop_the_run() {
         &path,
         "name = \"relearn\"\nseeds = [1]\nrelearn = true\n[[generated]]\n\
          kinds = [\"tjunction\"]\nevents = [12]\nseeds = 20\nchanges = [\"goal\"]\n\
-         [[learners]]\nname = \"imitation-only\"\n",
+         [[learners]]\nname = \"imitation-only-fixed\"\nlearner = \"imitation-only\"\n\
+         phases = { network = { step_size = \"fixed\" } }\n",
     )
     .unwrap();
     let plan = load_plan(&path, &Limits::DEFAULT).unwrap();
@@ -194,7 +197,7 @@ fn a_relearning_that_diverges_on_its_copy_does_not_stop_the_run() {
         assert!(unsolved >= r.relearn_errors.len(), "each failure a `null`");
         let e = &r.relearn_errors[0];
         assert!(
-            e.starts_with("relearning task 0 after task 1 (imitation-only): diverged"),
+            e.starts_with("relearning task 0 after task 1 (imitation-only-fixed): diverged"),
             "{e}"
         );
     }

@@ -6,7 +6,7 @@ use super::aside::Aside;
 use super::config::ContinualConfig;
 use super::ltm_replay::{ReplayEnd, ReplayReport, Shortened, replay_successes};
 use super::shortcut::{revisits, shortest_actions};
-use super::trial::Success;
+use super::success::Success;
 use crate::env::Environment;
 use crate::error::Result;
 use crate::record::TrialEnd;

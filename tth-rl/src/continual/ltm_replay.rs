@@ -143,25 +143,7 @@ pub(super) fn replay_successes(
     let before = ltm.clone();
     let rate = before.config().learning_rate;
     let growth = before.config().growth.clone();
-    let mut report = ReplayReport {
-        trial,
-        successes: successes.len(),
-        sweeps: 0,
-        restarts: 0,
-        learning_rate: rate,
-        converged: false,
-        largest_error: f64::INFINITY,
-        high_level_units: 0,
-        end: ReplayEnd::Abandoned,
-        decisions: successes.iter().map(|s| s.steps.len()).sum(),
-        most_repeats: most_repeats(successes),
-        peak_error: 0.0,
-        units_grown: 0,
-        erased: shortened.erased,
-        cut: shortened.cut,
-        shortcut_trials: shortened.trials,
-        shortcut_decisions: shortened.decisions,
-    };
+    let mut report = opening_report(trial, successes, shortened, rate);
     loop {
         let attempt = sweep_until_converged(ltm, successes, cfg, &mut report);
         report.units_grown += ltm
@@ -218,6 +200,35 @@ pub(super) fn replay_successes(
     }
     report.high_level_units = ltm.high_level_units();
     Ok(report)
+}
+
+/// The report of a replay before its first sweep: what is replayed, and how the successes
+/// were shortened before it.
+fn opening_report(
+    trial: usize,
+    successes: &[StoredTrial],
+    shortened: Shortened,
+    rate: f64,
+) -> ReplayReport {
+    ReplayReport {
+        trial,
+        successes: successes.len(),
+        sweeps: 0,
+        restarts: 0,
+        learning_rate: rate,
+        converged: false,
+        largest_error: f64::INFINITY,
+        high_level_units: 0,
+        end: ReplayEnd::Abandoned,
+        decisions: successes.iter().map(|s| s.steps.len()).sum(),
+        most_repeats: most_repeats(successes),
+        peak_error: 0.0,
+        units_grown: 0,
+        erased: shortened.erased,
+        cut: shortened.cut,
+        shortcut_trials: shortened.trials,
+        shortcut_decisions: shortened.decisions,
+    }
 }
 
 /// Whether `net`'s greedy choice at every decision of every one of `successes` is the

@@ -81,6 +81,7 @@ mod config;
 mod learner;
 mod ltm_replay;
 mod shortcut;
+mod success;
 mod task_memory;
 mod trial;
 

@@ -6,6 +6,7 @@
 use super::aside::Follow;
 use super::config::{Dominance, NetworkChoice};
 use super::learner::ContinualLearner;
+use super::success::Success;
 use crate::driver::{Steps, drive, recorded_trial};
 use crate::env::{Environment, Episode, Odometry, Outcome};
 use crate::error::{Result, check_utilities};
@@ -90,13 +91,6 @@ impl ContinualLearner {
             poses: steps.poses,
         }))
     }
-}
-
-/// A successful trial, before it is kept: its decisions, and the robot's odometry at each
-/// where the task reports it and loops are erased or detours cut.
-pub(super) struct Success {
-    pub memory: Vec<Experience>,
-    pub poses: Vec<Odometry>,
 }
 
 impl Learner for ContinualLearner {
