@@ -2,9 +2,9 @@
 //! six kinds, 6 and 10 events, goal, wall and start changes): where no network on the events
 //! can keep both mazes, the robust continual learner gets the original back on a copy after
 //! the change within 3 trials (median 2) by following the way the change's success set
-//! aside, against a median of 12 trials to learn the same mazes first; the original is still
-//! solved after the change in 54 of the 123 aliased pairs (a path through a tie for the best
-//! utility not counted as solved). The figures are docs/continual.md's.
+//! aside, against a median of 11 trials to learn the same mazes first; the original is still
+//! solved after the change in 37 of the 123 aliased pairs (a path through a tie for the best
+//! utility not counted as solved; 54 before the learner cut a success's detours). The figures are docs/continual.md's.
 
 use std::path::Path;
 use tth_input::Limits;
@@ -62,13 +62,13 @@ fn the_robust_learner_switches_back_within_three_trials_on_the_aliased_pairs() {
         100.0 * saving
     );
     assert_eq!(aliased, 123);
-    assert_eq!(kept, 54, "the original still solved after the change");
+    assert_eq!(kept, 37, "the original still solved after the change");
     assert_eq!(median(back.clone()), 2.0);
     assert!(back.iter().all(|&t| t <= 3), "{back:?}");
-    assert_eq!(median(first), 12.0);
+    assert_eq!(median(first), 11.0);
     assert_eq!(
         (100.0 * saving).round(),
-        88.0,
+        86.0,
         "{back_total} against {first_total}"
     );
 }
