@@ -18,6 +18,7 @@
 //!
 //! [`state`] holds the learner while it runs: the one place that calls `tth-rl`.
 
+mod midlife;
 pub mod spec;
 pub mod state;
 

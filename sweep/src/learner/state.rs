@@ -1,5 +1,6 @@
 //! A learner while it runs through its task sequence: the one place in the sweep that calls
-//! the learners of `tth-rl`, so that a change of their API touches this file only.
+//! the learners of `tth-rl` to learn (`midlife.rs` changes them between tasks), so that a
+//! change of their API touches these two files only.
 //!
 //! Random streams, all from the run's seed, as the paper's runner draws them
 //! ([`tth_rl::phases::streams`]): bootstrapping its own; Q-learning and tabular exploration
@@ -25,7 +26,7 @@ use tth_rl::{
 
 /// What the learner holds (boxed: a network is large, a table small).
 #[derive(Debug, Clone)]
-enum Body {
+pub(super) enum Body {
     /// A network no trial learner holds yet (before the first trial, after imitation).
     Net(Box<Tth>),
     Q(Box<QLearner>),
@@ -41,20 +42,20 @@ type Trained = (Trials, Option<usize>, Option<usize>, usize);
 /// A learner part-way through its sequence.
 #[derive(Debug, Clone)]
 pub struct LearnerState {
-    spec: LearnerSpec,
+    pub(super) spec: LearnerSpec,
     seed: u64,
     /// Keep every trial's row in the records.
     keep_trials: bool,
-    body: Body,
+    pub(super) body: Body,
     env_seeds: Rng,
     /// The first task's demonstration, when the learner imitated it: `q-replay`'s lesson.
     taught: Option<Demonstration>,
     /// The demonstration as bootstrapping's last solved trial earned it: the continual
     /// learner keeps it among its successes (if its setting keeps more than one), as
     /// `tth paper` does.
-    lesson: Option<StoredTrial>,
+    pub(super) lesson: Option<StoredTrial>,
     /// Each task's solved greedy path, when the spec keeps them (`tasks_kept`).
-    tasks: Option<TaskMemory>,
+    pub(super) tasks: Option<TaskMemory>,
     /// Judge the greedy path after every trial even when the learner's greedy changes say
     /// it is the last one judged (the check that keeping the judgement changes no record).
     judge_always: bool,
@@ -69,7 +70,7 @@ fn row(t: &TrialRecord) -> TrialRow {
 }
 
 /// Errors of the learners, as text for the record.
-fn text(e: impl std::fmt::Display) -> String {
+pub(super) fn text(e: impl std::fmt::Display) -> String {
     e.to_string()
 }
 
@@ -147,80 +148,6 @@ impl LearnerState {
         self.greedy(env)
     }
 
-    /// Gives the learner a new action in mid-life and returns its output index: a new output
-    /// unit of every network it decides with ([`tth_rl::midlife::add_output_unit`], both
-    /// memories of the continual learner), whose utility starts below every learned one.
-    /// A table has no network to keep unchanged, so tabular learners are refused.
-    pub fn add_action(&mut self) -> Result<usize, String> {
-        let start = tth_rl::midlife::ADDED_START_UTILITY;
-        let add = tth_rl::midlife::add_output_unit;
-        match &mut self.body {
-            Body::Continual(c) => c.add_action(start),
-            Body::Net(net) => add(net, start),
-            Body::Q(q) => add(q.network_mut(), start),
-            Body::Table(_) | Body::Window(_) => {
-                return Err(format!(
-                    "the {} learner cannot gain an action in mid-life (a table, not a network)",
-                    self.spec.name
-                ));
-            }
-        }
-        .map_err(text)
-    }
-
-    /// Gives the learner `columns` new inputs in mid-life (a sensation) and returns the first:
-    /// new input columns of every network it decides with, their weights zero
-    /// ([`tth_rl::sensation`], both memories of the continual learner). Only the continual
-    /// learner and a network no trial learner holds yet: the others keep trials of the old
-    /// observations (Q-learning's replay) or a table keyed by them.
-    pub fn add_inputs(&mut self, columns: usize) -> Result<usize, String> {
-        match &mut self.body {
-            Body::Continual(c) => {
-                let first = c.add_inputs(columns).map_err(text)?;
-                if let Some(tasks) = &mut self.tasks {
-                    tasks.widen(first + columns);
-                }
-                Ok(first)
-            }
-            Body::Net(net) => {
-                let first = tth_rl::sensation::add_input_columns(net, columns);
-                if let Some(lesson) = &mut self.lesson {
-                    for e in &mut lesson.steps {
-                        e.observation.resize(first + columns, 0.0);
-                    }
-                }
-                Ok(first)
-            }
-            _ => Err(format!(
-                "the {} learner cannot gain a sensation in mid-life (only the continual \
-                 learner's memories and a network before its trials can)",
-                self.spec.name
-            )),
-        }
-    }
-
-    /// Keeps `paths` (the earlier tasks' solved greedy paths as perceived after a new
-    /// sensation, oldest first) as the successes the learner replays; returns how many it
-    /// keeps (the continual learner's `successes_kept` newest; a network before its trials
-    /// keeps the newest as its lesson, which its continual learner will take).
-    pub fn keep_paths(&mut self, paths: Vec<StoredTrial>) -> usize {
-        if paths.is_empty() {
-            return 0;
-        }
-        match &mut self.body {
-            Body::Continual(c) => {
-                let n = paths.len().min(c.config.successes_kept);
-                c.keep_paths(paths);
-                n
-            }
-            Body::Net(_) => {
-                self.lesson = paths.into_iter().last();
-                1
-            }
-            _ => 0,
-        }
-    }
-
     /// Whether the greedy policy solves `env`: earns the reward with no tie for the best
     /// utility on the way ([`Rollout::solved`]; a tie broken at random in the right
     /// direction is luck, as the Python peers judge it too).
@@ -235,25 +162,25 @@ impl LearnerState {
         Ok((path.solved(), path.rewarded_ties()))
     }
 
+    /// The network that decides (LTM for the continual learner); none for tables.
+    fn deciding_network(&self) -> Option<&Tth> {
+        match &self.body {
+            Body::Net(net) => Some(net),
+            Body::Q(q) => Some(q.network()),
+            Body::Continual(c) => Some(c.ltm()),
+            Body::Table(_) | Body::Window(_) => None,
+        }
+    }
+
     /// High-level units of the network that decides (LTM's for the continual learner).
     pub fn units(&self) -> usize {
-        match &self.body {
-            Body::Net(net) => net.high_level_units(),
-            Body::Q(q) => q.network().high_level_units(),
-            Body::Continual(c) => c.ltm().high_level_units(),
-            Body::Table(_) | Body::Window(_) => 0,
-        }
+        self.deciding_network().map_or(0, Tth::high_level_units)
     }
 
     /// Units the network that decides was refused by its cap so far (the engine's count;
     /// LTM's for the continual learner, 0 for tables).
     pub fn refused_growth(&self) -> u64 {
-        match &self.body {
-            Body::Net(net) => net.refused_growth(),
-            Body::Q(q) => q.network().refused_growth(),
-            Body::Continual(c) => c.ltm().refused_growth(),
-            Body::Table(_) | Body::Window(_) => 0,
-        }
+        self.deciding_network().map_or(0, Tth::refused_growth)
     }
 
     /// The learner's greedy changes ([`tth_rl::rollout::GreedyChanges`]) where it counts
