@@ -58,17 +58,21 @@ impl Rollout {
     /// reaches the goal through a tie for the best utility broken at random in the right
     /// direction has not learned the task (the Python peers judge the same).
     pub fn solved(&self) -> bool {
-        self.rewarded && self.tied_decisions == 0
+        self.walk().solved()
     }
 
     /// The tied decisions of a path that earned the reward, 0 for one that did not (a path
     /// that fails is not solved whatever its ties): more than 0 is a path that reached the
     /// goal only through ties.
     pub fn rewarded_ties(&self) -> usize {
-        if self.rewarded {
-            self.tied_decisions
-        } else {
-            0
+        self.walk().rewarded_ties()
+    }
+
+    /// The path without its rows: what its judgement reads.
+    pub fn walk(&self) -> Walk {
+        Walk {
+            rewarded: self.rewarded,
+            tied_decisions: self.tied_decisions,
         }
     }
 
@@ -242,12 +246,13 @@ pub struct Walk {
 }
 
 impl Walk {
-    /// [`Rollout::solved`] of the same path.
+    /// [`Rollout::solved`] of the same path: the reward earned without a tie broken on the
+    /// way.
     pub fn solved(&self) -> bool {
         self.rewarded && self.tied_decisions == 0
     }
 
-    /// [`Rollout::rewarded_ties`] of the same path.
+    /// [`Rollout::rewarded_ties`] of the same path: its ties if it earned the reward, else 0.
     pub fn rewarded_ties(&self) -> usize {
         if self.rewarded {
             self.tied_decisions
