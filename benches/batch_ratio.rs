@@ -5,7 +5,9 @@
 //!
 //! `cargo bench --workspace --bench batch_ratio` (one thread; 256 streams, 16 inputs, 200 units).
 //! `cargo bench --workspace --bench batch_ratio -- forward N` (or `product`, `learn`) runs only
-//! N calls of that one, so that whole processes can be timed against each other from outside.
+//! N calls of that one, so that whole processes can be timed against each other from outside;
+//! `plain N` is the batch's sweep without the corrections (the same 216 rows as outputs of a
+//! network with no high-level unit), for the breakdown of the forward pass.
 
 use std::time::Instant;
 use tth_benches::BatchWork;
@@ -48,11 +50,12 @@ fn main() {
             "forward" => BatchWork::forward,
             "product" => BatchWork::product,
             "learn" => BatchWork::forward_learn,
-            other => panic!("forward, product or learn, not {other}"),
+            "plain" => BatchWork::forward_plain,
+            other => panic!("forward, product, learn or plain, not {other}"),
         };
-        for _ in 0..calls {
-            call(&mut work);
-        }
+        // Each call timed too: its fastest and median call beside the process's own time.
+        let ns = (0..calls).map(|_| time(&mut || call(&mut work))).collect();
+        summary(&format!("{what} alone, {calls} calls"), ns);
         return;
     }
     let (mut forward, mut learn, mut bare, mut bare_rows) = (vec![], vec![], vec![], vec![]);

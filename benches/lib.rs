@@ -34,14 +34,17 @@ pub fn paper_network() -> Tth {
     net
 }
 
-/// A network of `inputs` inputs, as many outputs, and `units` high-level units spread over the
-/// weights row by row (so they stack), with small non-zero weights; growth off so that a
-/// benchmark measures a fixed structure.
+/// A network of `inputs` inputs, as many outputs, and `units` high-level units placed on the
+/// weights row by row (every weight of the first unit, then of the next), with small non-zero
+/// weights; growth off so that a benchmark measures a fixed structure. Units sit on units made
+/// before them only past `inputs * inputs` units (the outputs' weights): the benchmarks' 200
+/// units on 16 inputs are all at height 1, 16 on each of the first 12 outputs and 8 on the 13th.
 pub fn large_network(inputs: usize, units: usize, kernel: KernelChoice) -> Tth {
     let config = TthConfig {
         inputs,
         outputs: inputs,
-        // Small enough that millions of benchmark updates on a 13-high stack stay bounded.
+        // Small enough that millions of benchmark updates of the same input and targets keep
+        // the weights bounded (13 outputs, each corrected by up to 16 units).
         learning_rate: 1e-3,
         growth: GrowthConfig {
             rule: GrowthRule::Never,
@@ -67,6 +70,8 @@ pub fn large_network(inputs: usize, units: usize, kernel: KernelChoice) -> Tth {
         }
         to += 1;
     }
+    // What the doc says of the heights (the batch's figures are quoted for that structure).
+    assert!(units > inputs * inputs || net.max_height() == usize::from(units > 0));
     for to in 0..net.node_count() as u32 {
         for from in 0..inputs as u32 {
             let link = Link {
@@ -96,6 +101,10 @@ pub struct BatchWork {
     columns: Mat<f64>,
     out: Mat<f64>,
     rows: Vec<f64>,
+    /// The same 216 rows as outputs with no high-level unit: the batch's sweep without the
+    /// corrections, for the breakdown of docs/benchmarks.md.
+    plain: Tth,
+    plain_state: BatchState,
 }
 
 impl BatchWork {
@@ -105,7 +114,10 @@ impl BatchWork {
             .map(|v| ((v / streams + v % streams) % 5) as f64 * 0.25)
             .collect();
         let columns = Mat::from_fn(16, streams, |i, k| values[i * streams + k]);
+        let plain = plain_network(&net);
         BatchWork {
+            plain_state: plain.batch_state(streams),
+            plain,
             state: net.batch_state(streams),
             targets: Mat::from_fn(16, streams, |i, k| ((i + k) % 2) as f64),
             weights: net.weights().0.clone(),
@@ -122,6 +134,16 @@ impl BatchWork {
     pub fn forward(&mut self) {
         let inputs = MatRef::from_row_major_slice(&self.values, 16, self.streams);
         black_box(self.net.step_batch(&mut self.state, inputs).unwrap()[(0, 0)]);
+    }
+
+    /// The batched forward pass of the network without corrections (see `plain`).
+    pub fn forward_plain(&mut self) {
+        let inputs = MatRef::from_row_major_slice(&self.values, 16, self.streams);
+        black_box(
+            self.plain
+                .step_batch(&mut self.plain_state, inputs)
+                .unwrap()[(0, 0)],
+        );
     }
 
     /// The batched forward pass and learning step.
@@ -161,4 +183,32 @@ impl BatchWork {
         );
         black_box(self.rows[0]);
     }
+}
+
+/// A network of `net`'s inputs and as many outputs as it has rows, with its weights and no
+/// high-level unit: its batched forward pass is the product alone, in the batch's sweep.
+fn plain_network(net: &Tth) -> Tth {
+    let inputs = net.inputs();
+    let config = TthConfig {
+        inputs,
+        outputs: net.node_count(),
+        growth: GrowthConfig {
+            rule: GrowthRule::Never,
+            ..GrowthConfig::default()
+        },
+        ..net.config().clone()
+    };
+    let mut plain = config.build().expect("valid config");
+    for to in 0..net.node_count() as u32 {
+        for from in 0..net.input_width() as u32 {
+            let link = Link {
+                to: NodeId(to),
+                from: InputId(from),
+            };
+            plain
+                .set_weight(link, net.weight(link))
+                .expect("valid link");
+        }
+    }
+    plain
 }

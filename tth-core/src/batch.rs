@@ -49,9 +49,10 @@ pub struct BatchState {
     history: AlignedBuf,
     slots: usize,
     head: usize,
-    /// Activations at `t` and `t-1`, `units x streams`.
+    /// Activations, `units x streams`: at `t-1` before a step, overwritten with those at `t`
+    /// (one buffer, not two in turn: a step streams through half the memory, which then stays
+    /// in the core's second-level cache from one step to the next).
     act: AlignedBuf,
-    prev: AlignedBuf,
     /// Outputs when they must be gathered (a softmax, or outputs that are not the first rows).
     out: Vec<f64>,
     outputs_in_act: bool,
@@ -92,7 +93,6 @@ impl BatchState {
     /// Starts every stream afresh.
     pub fn reset(&mut self) {
         self.act.fill(0.0);
-        self.prev.fill(0.0);
         self.out.fill(0.0);
         self.history.fill(0.0);
         self.outputs_in_act = false;
@@ -110,7 +110,7 @@ impl BatchState {
     fn fit(&mut self, net: &Tth) {
         let (m, b) = (net.node_count(), self.streams);
         self.units = m;
-        for v in [&mut self.act, &mut self.prev, &mut self.delta] {
+        for v in [&mut self.act, &mut self.delta] {
             v.resize(m * b);
         }
         self.position.resize(m, 0);
@@ -150,7 +150,6 @@ impl Tth {
             slots,
             head: 0,
             act: AlignedBuf::zeros(m * streams),
-            prev: AlignedBuf::zeros(m * streams),
             out: vec![0.0; o * streams],
             outputs_in_act: false,
             scratch_out: vec![0.0; o],
@@ -208,7 +207,6 @@ impl Tth {
         self.check_batch(state)?;
         let next = self.load_batch_inputs(state, inputs)?;
         state.head = next;
-        std::mem::swap(&mut state.act, &mut state.prev);
         self.batch_forward(state);
         self.batch_outputs(state);
         Ok(state.outputs())
@@ -272,7 +270,6 @@ impl Tth {
         Arch::new().dispatch(FusedForward {
             weights: &self.weights,
             x: &state.history[head * n * b..(head + 1) * n * b],
-            prev: &state.prev,
             act: &mut state.act,
             streams: b,
             plan: &state.plan,

@@ -11,6 +11,10 @@
 //! multiplication to about one per tile row group, and the product's own sums never leave the
 //! registers before they are corrected.
 //!
+//! The pass overwrites the activations of `t-1` in place (one buffer of state, not two in
+//! turn): a unit's old value is read by the corrections of the unit it modifies, which the
+//! plan puts in an earlier tile or the same one, before the unit's own tile writes it.
+//!
 //! Each stream still gets the one-stream step's arithmetic: with faer's kernel a chain of fused
 //! multiply-adds from zero over the inputs in order (what faer's matrix-vector product
 //! computes for each row), with the loop kernel a multiplication then an addition per input;
@@ -40,8 +44,9 @@ struct Step {
 }
 
 /// The order of the sweep, found again only when the network's modifiers change: the units in
-/// tiles of [`ROWS`], those with the most corrections together, and each tile's corrections
-/// as steps that share an input between rows (each row's in the network's order).
+/// tiles of [`ROWS`], those with the most corrections together, each unit after the one it
+/// modifies, and each tile's corrections as steps that share an input between rows (each
+/// row's in the network's order).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub(crate) struct ForwardPlan {
     /// The network's modifiers as last seen, and the number of units.
@@ -59,11 +64,13 @@ pub(crate) struct ForwardPlan {
     step_starts: Vec<u32>,
     /// Scratch: how many of each row's corrections are placed in steps.
     done: [usize; ROWS],
+    /// Scratch: whether a unit modifies a weight (it is read by another unit's corrections).
+    has_parent: Vec<bool>,
 }
 
 impl ForwardPlan {
     /// Makes the plan for these modifiers over `units` units, unless it is made already.
-    /// Allocates only for more units or modifiers than ever before.
+    /// Allocates only when it is made (when the modifiers change: growth, which allocates).
     pub(crate) fn update(&mut self, modifiers: &[Modifier], units: usize) {
         if self.units == units && self.seen == modifiers && self.order.len() == units {
             return;
@@ -72,13 +79,24 @@ impl ForwardPlan {
         self.seen.extend_from_slice(modifiers);
         self.units = units;
         self.sort_by_unit();
-        let starts = &self.starts;
-        let count = |u: u32| starts[u as usize + 1] - starts[u as usize];
-        self.order.clear();
-        self.order.extend(0..units as u32);
-        // Most corrections first (ties in row order): tiles of units that share inputs.
-        self.order
-            .sort_unstable_by_key(|&u| (std::cmp::Reverse(count(u)), u));
+        // The activations are overwritten in place, so a unit's old value must be read (by
+        // the unit it modifies) before its own tile writes it: a unit comes after the unit it
+        // modifies, or in its tile. Tile after tile, the units a tile's corrections read
+        // come at once after it, so that their old values' lines are read shortly before
+        // their tiles overwrite them (a percent or two, docs/benchmarks.md).
+        self.has_parent.clear();
+        self.has_parent.resize(units, false);
+        for md in &self.seen {
+            self.has_parent[md.row as usize] = true;
+        }
+        let mut roots: Vec<u32> = (0..units as u32)
+            .filter(|&u| !self.has_parent[u as usize])
+            .collect();
+        self.by_corrections(&mut roots);
+        let mut order = Vec::with_capacity(units);
+        self.place(&roots, &mut order);
+        debug_assert_eq!(order.len(), units);
+        self.order = order;
         self.steps.clear();
         self.step_starts.clear();
         self.step_starts.push(0);
@@ -122,6 +140,27 @@ impl ForwardPlan {
         }
     }
 
+    /// Appends `units` to the sweep's order [`ROWS`] at a time, each group followed at once
+    /// by the units its corrections read, placed the same way (depth first: as deep as the
+    /// network is high).
+    fn place(&self, units: &[u32], order: &mut Vec<u32>) {
+        for group in units.chunks(ROWS) {
+            order.extend_from_slice(group);
+            let mut read: Vec<u32> = group
+                .iter()
+                .flat_map(|&u| self.of(u as usize).iter().map(|md| md.row))
+                .collect();
+            self.by_corrections(&mut read);
+            self.place(&read, order);
+        }
+    }
+
+    /// Most corrections first, ties in row order: units that share inputs share tiles.
+    fn by_corrections(&self, units: &mut [u32]) {
+        let count = |u: u32| self.starts[u as usize + 1] - self.starts[u as usize];
+        units.sort_unstable_by_key(|&u| (std::cmp::Reverse(count(u)), u));
+    }
+
     /// The modifiers of `unit`, in the network's order.
     fn of(&self, unit: usize) -> &[Modifier] {
         &self.by_unit[self.starts[unit] as usize..self.starts[unit + 1] as usize]
@@ -158,16 +197,17 @@ impl ForwardPlan {
     }
 }
 
-/// `act = W x`, then `act[to] += x[from] * prev[row]` for every modifier, over all streams.
+/// `act = W x`, then `act[to] += x[from] * prev[row]` for every modifier, over all streams,
+/// in place: `prev` is what `act` holds before the pass (see [`ForwardPlan`]'s order).
 pub(crate) struct FusedForward<'a> {
     /// Units x inputs, column-major.
     pub weights: &'a Matrix,
     /// Inputs x streams, row-major.
     pub x: &'a [f64],
-    /// Units x streams, row-major: the activations at `t-1`, and those written at `t`.
-    pub prev: &'a [f64],
+    /// Units x streams, row-major: the activations at `t-1`, overwritten by those at `t`.
     pub act: &'a mut [f64],
     pub streams: usize,
+
     pub plan: &'a ForwardPlan,
     /// Fused multiply-adds (faer's kernel) or a multiplication then an addition (the loop's).
     pub fused: bool,
@@ -238,7 +278,7 @@ impl FusedForward<'_> {
         xs: &[S::f64s; V],
         at: usize,
     ) {
-        let (ls, _) = S::as_simd_f64s(&self.prev[at..at + V * S::F64_LANES]);
+        let (ls, _) = S::as_simd_f64s(&self.act[at..at + V * S::F64_LANES]);
         for ((a, &x), &l) in acc.iter_mut().zip(xs).zip(ls) {
             *a = simd.add_f64s(*a, simd.mul_f64s(x, l));
         }
@@ -257,17 +297,18 @@ impl FusedForward<'_> {
         }
     }
 
-    /// Stream `k` alone (the last ones, fewer than a vector).
+    /// Stream `k` alone (the last ones, fewer than a vector), in the plan's order.
     fn stream<const FMA: bool>(&mut self, k: usize) {
         let b = self.streams;
-        for unit in 0..self.weights.nrows() {
+        for &unit in &self.plan.order {
+            let unit = unit as usize;
             let mut a = 0.0f64;
             for j in 0..self.weights.ncols() {
                 let (w, x) = (self.weights.get(unit, j), self.x[j * b + k]);
                 a = if FMA { w.mul_add(x, a) } else { a + x * w };
             }
             for md in self.plan.of(unit) {
-                a += self.x[md.from as usize * b + k] * self.prev[md.row as usize * b + k];
+                a += self.x[md.from as usize * b + k] * self.act[md.row as usize * b + k];
             }
             self.act[unit * b + k] = a;
         }
