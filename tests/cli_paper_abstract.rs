@@ -5,11 +5,49 @@ mod common;
 
 use common::{abstract_paper, scratch, tth};
 
+/// The default (standard) preset on the task files under `no-progress`, seed 1: Fig. 2 in 15
+/// epochs with 3 units, Fig. 3's first utility 0.56 (0.91^6 = 0.568), as
+/// `tth paper --env abstract --trial-rule no-progress --seed 1` prints them.
 #[test]
 fn abstract_run_prints_the_tables_and_writes_the_report() {
     let (text, report) = abstract_paper("report", &["--trial-rule", "no-progress", "--seed", "1"]);
+    check_report(&text, &report, 15, "0.56");
+    assert_eq!(report["preset"], "standard");
     assert!(
-        text.contains("t=1:\tIn\t 1.00  0.00  0.00  0.00\nr=0\tOut\t 0.57"),
+        text.contains("\n\nParameters: the standard preset (the default;"),
+        "{text}"
+    );
+}
+
+/// The paper's preset, labelled as such: Fig. 2 in 13 epochs, Fig. 3's first utility 0.57.
+#[test]
+fn the_papers_preset_prints_its_own_tables_labelled() {
+    let (text, report) = abstract_paper(
+        "report-paper",
+        &[
+            "--trial-rule",
+            "no-progress",
+            "--seed",
+            "1",
+            "--preset",
+            "paper",
+        ],
+    );
+    check_report(&text, &report, 13, "0.57");
+    assert_eq!(report["preset"], "paper");
+    assert!(
+        text.contains("\n\nParameters: the paper's (--preset paper)\n\n"),
+        "{text}"
+    );
+}
+
+/// What both presets' runs share: the tables, the report's fields and every trial's end;
+/// imitation in `epochs`, Fig. 3's first utility printed `first`.
+fn check_report(text: &str, report: &serde_json::Value, epochs: u64, first: &str) {
+    assert!(
+        text.contains(&format!(
+            "t=1:\tIn\t 1.00  0.00  0.00  0.00\nr=0\tOut\t {first}"
+        )),
         "{text}"
     );
     assert!(
@@ -18,7 +56,7 @@ fn abstract_run_prints_the_tables_and_writes_the_report() {
     );
     assert_eq!(report["seed"], 1);
     assert_eq!(report["env"], "abstract");
-    assert_eq!(report["imitation"]["epochs"], 13);
+    assert_eq!(report["imitation"]["epochs"], epochs);
     assert_eq!(report["imitation"]["high_level_units"], 3);
     assert_eq!(report["imitation"]["events"][1]["sensation"], "light_left");
     assert_eq!(report["imitation"]["events"][1]["action"], "turn_right");

@@ -105,7 +105,7 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
     assert!(String::from_utf8_lossy(&wrong.stderr).contains("holds shard 0/3, not shard 1/3"));
     let report = ok(&tth(&["sweep", "report", merged.to_str().unwrap()]));
     let mut classes_seen = std::collections::BTreeSet::new();
-    for learner in ["continual", "q", "scratch", "tabular"] {
+    for learner in ["continual-paper", "q", "scratch", "tabular"] {
         // Pairs and the lifelong sequence of five tasks, solvable and aliased: never pooled.
         for (tasks, class) in [2, 5]
             .into_iter()
@@ -148,7 +148,7 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
     let pairs: Vec<&RunRecord> = reference
         .values()
         .filter(|r| {
-            r.entry.learner.name == "continual"
+            r.entry.learner.name == "continual-paper"
                 && r.entry.tasks.len() == 2
                 && r.solvability() == "solvable"
                 && r.units_excess().is_some()
@@ -283,7 +283,13 @@ fn limit_runs_the_plans_first_runs_and_merge_refuses_other_plans() {
     learners.sort_unstable();
     assert_eq!(
         learners,
-        ["continual", "continual", "q", "scratch", "tabular"]
+        [
+            "continual-paper",
+            "continual-paper",
+            "q",
+            "scratch",
+            "tabular"
+        ]
     );
     let other = scratch("other");
     ok(&sweep(&plan("slow"), &other, &["--limit", "1"]));

@@ -1,4 +1,4 @@
-//! `plans/one_default.toml` is an ablation of the two presets: every learner must be what its
+//! `plans/one_default.toml` is an ablation of the paper's and the robust presets: every learner must be what its
 //! name says, the paper's preset with one of the robust preset's switches turned on
 //! (`paper+...`) or the robust preset with one turned off (`robust-...`). A plan's `phases`
 //! replaces the preset's whole, so each learner writes every setting out; this checks them
@@ -56,7 +56,7 @@ fn expected(name: &str) -> Setting {
     // The plan's tables (docs/one-default.md) were measured when the paper preset took the
     // paper's fixed steps (its default until 2026-12-25, now stable steps): the plan keeps
     // that preset, and `robust-fixed-steps` its steps.
-    let (mut paper, robust) = (preset("continual"), preset("continual-robust"));
+    let (mut paper, robust) = (preset("continual-paper"), preset("continual-robust"));
     paper.0.network.step_size = tth_core::StepSize::Fixed;
     let on = [
         ("normalised", "steps"),
@@ -130,12 +130,12 @@ fn check_learners(file: &str) -> usize {
         );
         let got = (spec.phases.clone(), spec.max_trials);
         let want = match spec.name.as_str() {
-            "continual" | "continual-robust" => preset(&spec.name),
+            "continual-paper" | "continual-robust" => preset(&spec.name),
             name => {
                 variants += 1;
                 // A variant differs from both presets: every switch it names does something.
                 assert!(
-                    got != preset("continual") && got != preset("continual-robust"),
+                    got != preset("continual-paper") && got != preset("continual-robust"),
                     "{name} is a preset"
                 );
                 expected(name)
@@ -208,4 +208,43 @@ fn the_selection_and_the_held_out_plans_split_the_family_seeds() {
         assert_eq!(*names.get_or_insert(learners.clone()), learners, "{file}");
         assert_eq!(check_learners(file), 3, "{file}");
     }
+}
+
+/// The standard preset (the default: the sweeps' `continual`, `tth paper`'s, and
+/// `PhasesConfig::default()`) is the candidate the one-default plans chose and judged, exactly
+/// as `plans/one_default_fresh.toml` resolves it: every setting of the three phases and the
+/// trials a task. The one field apart is `exploration`, how Q-learning trials choose actions:
+/// the continual method never reads it (its choice is `phases.continual`'s), and each preset
+/// sets it from its own minimum probability.
+#[test]
+fn the_standard_preset_is_the_judged_candidate_field_by_field() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("plans/one_default_fresh.toml");
+    let plan = load_plan(&path, &Default::default()).unwrap();
+    let name = "robust-every-step-tolerance-0.001+retry-on-change+keep-followed";
+    let mut candidate = plan
+        .learners
+        .iter()
+        .find(|l| l.name == name)
+        .expect(name)
+        .clone();
+    let standard = LearnerSpec::preset("continual", "continual").unwrap();
+    assert_eq!(standard.phases, PhasesConfig::standard());
+    assert_eq!(PhasesConfig::default(), PhasesConfig::standard());
+    assert_eq!(standard.phases, candidate.phases);
+    assert_eq!(standard.max_trials, 100);
+    assert_eq!(
+        standard.exploration,
+        tth_rl::ExplorationConfig::UtilityProportional {
+            min_probability: standard.phases.continual.min_probability
+        }
+    );
+    candidate.name = standard.name.clone();
+    candidate.exploration = standard.exploration;
+    assert_eq!(candidate, standard);
+    // And the paper's preset is what `continual` was: the paper's phases, 500 trials.
+    let paper = LearnerSpec::preset("continual-paper", "continual-paper").unwrap();
+    assert_eq!(
+        (paper.phases, paper.max_trials),
+        (PhasesConfig::paper(), 500)
+    );
 }

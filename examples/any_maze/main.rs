@@ -76,7 +76,7 @@ fn parse_rule(name: &str) -> Result<TrialRule, String> {
 }
 
 fn parse_preset(name: &str) -> Result<Preset, String> {
-    Preset::from_name(name).ok_or_else(|| format!("no preset `{name}` (paper or robust)"))
+    Preset::from_name(name).ok_or_else(|| format!("no preset `{name}` (standard, paper or robust)"))
 }
 
 fn main() {

@@ -74,8 +74,8 @@ fn the_default_continual_learner_and_its_normalised_variant_have_no_runaway_stm(
         .map(|(k, c)| (k, [c[0], c[1]]))
         .collect();
     let expected: BTreeMap<(String, bool), [usize; 2]> = [
-        (("continual", false), [409, 0]),
-        (("continual", true), [221, 0]),
+        (("continual-paper", false), [409, 0]),
+        (("continual-paper", true), [221, 0]),
         (("continual-normalised", false), [409, 0]),
         (("continual-normalised", true), [221, 0]),
     ]

@@ -68,10 +68,12 @@ fn the_continual_learner_on_the_papers_mazes_is_tth_papers_run() {
     let ctx = Context::default();
     let continual = expand(&plan)
         .into_iter()
-        .filter(|r| r.entry.source.kind == "file" && r.entry.learner.name == "continual");
-    // With either preset: `continual-robust` is `tth paper --preset robust`.
+        .filter(|r| r.entry.source.kind == "file" && r.entry.learner.name == "continual-paper");
+    // With every preset: `continual` is `tth paper`'s default (standard), `continual-paper`
+    // is `--preset paper`, `continual-robust` is `--preset robust`.
     let presets = [
-        ("continual", PhasesConfig::paper()),
+        ("continual", PhasesConfig::standard()),
+        ("continual-paper", PhasesConfig::paper()),
         ("continual-robust", PhasesConfig::robust()),
     ];
     for (mut spec, (preset, config)) in
@@ -226,7 +228,7 @@ fn under_the_papers_rule_a_continual_run_is_tth_papers_grid_run_and_records_its_
     let timing = grid_timing(&SimConfig::default(), fig1.cell_mm);
     let mut spec = after
         .into_iter()
-        .find(|r| r.entry.source.kind == "file" && r.entry.learner.name == "continual")
+        .find(|r| r.entry.source.kind == "file" && r.entry.learner.name == "continual-paper")
         .unwrap();
     // The robust preset (the paper preset under this rule is docs/long-trials.md's matter;
     // this test is the rule's).

@@ -21,7 +21,7 @@ fn each_variant_differs_from_the_default_in_its_step_rule_and_replay_alone() {
     let plan = plan("step_rules.toml");
     assert_eq!(plan.trial_rule, TrialRule::Paper);
     let by_name: BTreeMap<&str, _> = plan.learners.iter().map(|l| (l.name.as_str(), l)).collect();
-    let default = by_name["continual"];
+    let default = by_name["continual-paper"];
     assert_eq!(default.phases, PhasesConfig::paper());
     assert_eq!(default.phases.network.step_size, StepSize::Stable);
     let fixed = default;
@@ -58,8 +58,8 @@ fn the_defaults_stable_steps_normalised_and_bounded_never_run_away_where_fixed_s
         .map(|(k, c)| (k, [c[0], c[1], c[2], c[3]]))
         .collect();
     let expected: BTreeMap<(String, bool), [usize; 4]> = [
-        (("continual", false), [409, 0, 288, 64]),
-        (("continual", true), [221, 0, 172, 153]),
+        (("continual-paper", false), [409, 0, 288, 64]),
+        (("continual-paper", true), [221, 0, 172, 153]),
         (("continual-bounded", false), [409, 0, 345, 75]),
         (("continual-bounded", true), [221, 0, 202, 182]),
         (("continual-fixed", false), [409, 20, 225, 52]),

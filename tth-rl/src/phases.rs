@@ -14,11 +14,15 @@
 //! network as it was before it) and bootstrapping goes on at half the rate, at most
 //! `rate_restarts` times, each reported.
 //!
-//! Two presets ([`Preset`]): the paper's parameters ([`PhasesConfig::paper`], the default,
-//! which reproduces Figs. 2, 3 and 6), and a robust setting for long paths and changed mazes
-//! ([`PhasesConfig::robust`]), chosen on generated maze families (generator seeds 101-200):
-//! normalised steps and on-change growth statistics in the network, lesson replay while
-//! bootstrapping, and the continual learner's systematic search and kept successes.
+//! Three presets ([`Preset`], `phases/preset.rs`): the standard one ([`PhasesConfig::standard`],
+//! the default), which prints the paper's Figs. 2, 3 and 6 with its units and learns nearly
+//! every solvable changed maze; the paper's own parameters ([`PhasesConfig::paper`]); and a
+//! robust setting for long paths and changed mazes that grows more units
+//! ([`PhasesConfig::robust`]).
+
+mod preset;
+
+pub use preset::{Preset, robust_network};
 
 use crate::continual::{ContinualConfig, ContinualLearner};
 use crate::env::{Environment, Episode};
@@ -28,17 +32,19 @@ use crate::imitation::{Demonstration, ImitationAttempt, ImitationConfig, imitate
 use crate::qlearn::QLearner;
 use crate::qrule::QConfig;
 use crate::record::TrialLog;
-use crate::replay::{ReplayConfig, ReplayOrder, StoredTrial, is_divergence};
+use crate::replay::{ReplayConfig, StoredTrial, is_divergence};
 use crate::rollout::{Rollout, greedy_rollout};
 use crate::trial::{Learner, Trial};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 use tth_core::rng::stream;
-use tth_core::{GrowthConfig, StatisticsMode, StepSize, TrainReport, Tth, TthConfig};
+use tth_core::{GrowthConfig, TrainReport, Tth, TthConfig};
 
 /// Everything the three phases need.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+// A file that leaves a setting out means the paper's, as before the standard preset became
+// the default ([`PhasesConfig::paper`] says why).
+#[serde(default = "PhasesConfig::paper", deny_unknown_fields)]
 pub struct PhasesConfig {
     /// The network before imitation (the paper's: eta 0.5, sigma 0.3, Theta 0.05).
     pub network: TthConfig,
@@ -52,126 +58,6 @@ pub struct PhasesConfig {
     pub continual: ContinualConfig,
     /// The most trials of the adaptation phase.
     pub adaptation_max_trials: usize,
-}
-
-impl Default for PhasesConfig {
-    /// The paper's parameters ([`PhasesConfig::paper`]).
-    fn default() -> Self {
-        PhasesConfig::paper()
-    }
-}
-
-/// A named set of parameters for the three phases.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Preset {
-    /// The paper's ([`PhasesConfig::paper`]).
-    Paper,
-    /// For long paths and changed mazes ([`PhasesConfig::robust`]).
-    Robust,
-}
-
-impl Preset {
-    /// Both, in order.
-    pub const ALL: [Preset; 2] = [Preset::Paper, Preset::Robust];
-
-    /// The name on the command line and in reports.
-    pub fn name(self) -> &'static str {
-        match self {
-            Preset::Paper => "paper",
-            Preset::Robust => "robust",
-        }
-    }
-
-    /// The preset called `name`.
-    pub fn from_name(name: &str) -> Option<Preset> {
-        Self::ALL.into_iter().find(|p| p.name() == name)
-    }
-
-    /// Its parameters.
-    pub fn config(self) -> PhasesConfig {
-        match self {
-            Preset::Paper => PhasesConfig::paper(),
-            Preset::Robust => PhasesConfig::robust(),
-        }
-    }
-}
-
-impl PhasesConfig {
-    /// The paper's parameters: the imitation network of Fig. 2 (eta 0.5, sigma 0.3, the
-    /// difference test with Theta 0.05), utilities grown with Theta 0.01, greedy
-    /// bootstrapping, the continual learner's paper defaults, 500 adaptation trials. Imitation
-    /// gets a budget that grows with the events and restarts at half the rate
-    /// ([`ImitationConfig::default`]), which leaves Fig. 2 as it is.
-    ///
-    /// Every network takes stable steps ([`StepSize::Stable`]): the paper's fixed step
-    /// wherever an update is stable, the step to its target where it is coupled to the next
-    /// decision's utilities or would overshoot. Under the paper's trial rule a success lives
-    /// through wrong turns and the fixed step lets the learners' utilities run away
-    /// (`docs/long-trials.md`); where no update is coupled (Fig. 1's taught path) stable
-    /// steps are the paper's to the bit, so Figs. 2, 3 and 6 are the paper's.
-    /// [`PhasesConfig::with_step_size`] with [`StepSize::Fixed`] gives the paper's own steps.
-    pub fn paper() -> Self {
-        PhasesConfig {
-            network: TthConfig {
-                step_size: StepSize::Stable,
-                ..TthConfig::default()
-            },
-            imitation: ImitationConfig::default(),
-            utilities_growth: tth_core::Preset::PaperUtilities.config(4, 4).growth,
-            bootstrap: BootstrapConfig::default(),
-            continual: ContinualConfig::default(),
-            adaptation_max_trials: 500,
-        }
-    }
-
-    /// The robust setting, chosen on generated maze families of every kind with 4 to 16
-    /// events (generator seeds 101-200):
-    /// - normalised steps ([`StepSize::Normalised`]) and on-change growth statistics
-    ///   ([`StatisticsMode::OnChange`]) for imitation and utilities alike: with fixed steps
-    ///   the deep chains long event sequences need overshoot and diverge, and with every-step
-    ///   statistics a conflict met once per sequence never reaches the growth test;
-    /// - bootstrapping replays the imitation lesson once, backwards, after every trial
-    ///   (Lin's teaching), so the utilities along the taught path converge in under 3 trials
-    ///   per event, and ties are no trap;
-    /// - the continual learner's robust setting ([`ContinualConfig::robust`]) with the
-    ///   lesson kept among its successes;
-    /// - at most 100 adaptation trials.
-    pub fn robust() -> Self {
-        let paper = PhasesConfig::paper();
-        PhasesConfig {
-            network: robust_network(paper.network.clone()),
-            utilities_growth: robust_network(TthConfig {
-                growth: paper.utilities_growth.clone(),
-                ..paper.network.clone()
-            })
-            .growth,
-            bootstrap: BootstrapConfig {
-                replay: ReplayConfig {
-                    lesson_passes: 1,
-                    order: ReplayOrder::Backward,
-                    ..ReplayConfig::default()
-                },
-                ..BootstrapConfig::default()
-            },
-            continual: ContinualConfig::robust(),
-            adaptation_max_trials: 100,
-            ..paper
-        }
-    }
-}
-
-impl PhasesConfig {
-    /// These parameters with every network of the phases (imitation, utilities, LTM and
-    /// STM, plain Q-learning) taking `step` steps. [`StepSize::Stable`] is the paper
-    /// preset's default; [`StepSize::Fixed`] is the paper's own rule (a variant here: under
-    /// the paper's trial rule its utilities run away); [`StepSize::Normalised`] keeps an
-    /// update's effective step at `eta` however many units are active (docs/long-trials.md
-    /// measures what each does to the paper's figures).
-    pub fn with_step_size(mut self, step: StepSize) -> Self {
-        self.network.step_size = step;
-        self
-    }
 }
 
 pub use crate::limits::{MAX_RESTARTS, MAX_TRIALS};
@@ -301,19 +187,6 @@ impl BootstrapConfig {
         self.replay
             .validate()
             .map_err(|e| invalid("bootstrap.replay", e))
-    }
-}
-
-/// `config` with the robust preset's learning rule: normalised steps and on-change growth
-/// statistics ([`PhasesConfig::robust`] says why).
-pub fn robust_network(config: TthConfig) -> TthConfig {
-    TthConfig {
-        step_size: StepSize::Normalised,
-        growth: GrowthConfig {
-            statistics: StatisticsMode::OnChange,
-            ..config.growth.clone()
-        },
-        ..config
     }
 }
 

@@ -1,5 +1,6 @@
-//! The paper's figures on the decision-level tasks: Fig. 2 (imitation), Fig. 3 (bootstrapping),
-//! Fig. 6 (adaptation), and what the high-level units are needed for.
+//! The paper's figures on the decision-level tasks with the paper's preset (`--preset paper`):
+//! Fig. 2 (imitation), Fig. 3 (bootstrapping), Fig. 6 (adaptation), and what the high-level
+//! units are needed for.
 
 use super::*;
 use tth_rl::phases::{adaptation_phase, bootstrap_phase, imitation_phase};
@@ -24,7 +25,7 @@ fn assert_close(measured: &[f64], published: &[f64], what: &str) {
 
 #[test]
 fn imitation_reproduces_fig2_in_13_epochs_with_3_units() {
-    let config = PhasesConfig::default();
+    let config = PhasesConfig::paper();
     let mut env = PathEnv::new(PathTask::fig1());
     let (net, imitation) =
         imitation_phase(&mut env, &PathTask::fig1().demonstration(), &config).unwrap();
@@ -41,7 +42,7 @@ fn imitation_reproduces_fig2_in_13_epochs_with_3_units() {
 fn bootstrapping_reproduces_fig3() {
     // The paper's default replays nothing: no experience, no lessons, no kept successes and no
     // search in the continual learner (Figs. 3 and 6 are reproduced without them).
-    let config = PhasesConfig::default();
+    let config = PhasesConfig::paper();
     assert!(config.bootstrap.replay.is_off());
     assert!(config.continual.search.is_none() && config.continual.successes_kept <= 1);
     let (outcome, report) = run_paper(&PathTask::fig1(), &PathTask::fig5(), &config, 1).unwrap();
@@ -72,7 +73,7 @@ fn continual_learner_reproduces_fig6_over_20_seeds() {
         let (outcome, report) = run_paper(
             &PathTask::fig1(),
             &PathTask::fig5(),
-            &PhasesConfig::default(),
+            &PhasesConfig::paper(),
             seed,
         )
         .unwrap();
@@ -153,7 +154,7 @@ fn memoryless_tabular_q_fails_fig1() {
 #[test]
 fn the_phases_run_on_any_learner_state() {
     // The generic pieces compose by hand the same way the runner does.
-    let config = PhasesConfig::default();
+    let config = PhasesConfig::paper();
     let mut fig1 = PathEnv::new(PathTask::fig1());
     let mut fig5 = PathEnv::new(PathTask::fig5());
     let demo = PathTask::fig1().demonstration();
@@ -178,15 +179,16 @@ fn the_phases_run_on_any_learner_state() {
     assert_eq!(adapt.learner, again.learner);
 }
 
-/// Golden: seed 1's whole run, as `tth paper --env abstract --seed 1` prints it. If a change
-/// of the learners moves these on purpose, regenerate with that command and update the numbers
-/// (the published figures above must still hold).
+/// Golden: seed 1's whole run with the paper's preset, as `tth paper --env abstract
+/// --trial-rule no-progress --preset paper --seed 1` prints it. If a change of the learners
+/// moves these on purpose, regenerate with that command and update the numbers (the published
+/// figures above must still hold).
 #[test]
 fn golden_seed_1() {
     let (_, report) = run_paper(
         &PathTask::fig1(),
         &PathTask::fig5(),
-        &PhasesConfig::default(),
+        &PhasesConfig::paper(),
         1,
     )
     .unwrap();

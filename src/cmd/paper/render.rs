@@ -31,13 +31,16 @@ pub fn paper_json(run: &Finished) -> Result<String, CliError> {
     }
 }
 
-/// A line before the tables naming a preset other than the paper's (whose output stays the
-/// paper's tables alone).
+/// A line before the tables naming the preset that printed them. Every preset gets one: the
+/// default is not the paper's parameters, so tables without the line could be taken for the
+/// paper's own, and the paper's own could be taken for the default's.
 fn preset_header(preset: Preset) -> String {
-    match preset {
-        Preset::Paper => String::new(),
-        Preset::Robust => "Parameters: the robust preset (not the paper's)\n\n".into(),
-    }
+    let what = match preset {
+        Preset::Standard => "the standard preset (the default; --preset paper for the paper's own)",
+        Preset::Paper => "the paper's (--preset paper)",
+        Preset::Robust => "the robust preset (not the paper's)",
+    };
+    format!("Parameters: {what}\n\n")
 }
 
 /// A line before the tables naming a rule other than the paper's.

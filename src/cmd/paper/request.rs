@@ -35,15 +35,19 @@ impl EnvArg {
 /// The named parameter sets of the three phases.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum PresetArg {
-    /// The paper's parameters (reproduces Figs. 2, 3 and 6).
+    /// The default: the paper's figures with its units, and nearly every solvable changed
+    /// maze learned (PhasesConfig::standard).
+    Standard,
+    /// The paper's own parameters (its Figs. 2, 3 and 6; few changed mazes learned).
     Paper,
-    /// The robust setting.
+    /// For long paths and changed mazes, growing more units.
     Robust,
 }
 
 impl PresetArg {
     fn preset(self) -> Preset {
         match self {
+            PresetArg::Standard => Preset::Standard,
             PresetArg::Paper => Preset::Paper,
             PresetArg::Robust => Preset::Robust,
         }
@@ -104,10 +108,16 @@ pub struct PaperArgs {
     /// The simulator or the decision-level abstraction.
     #[arg(long, value_enum, default_value = "khepera")]
     env: EnvArg,
-    /// The learners' parameters: the paper's, or the robust setting for long paths and
-    /// changed mazes (normalised steps, lesson replay, the continual learner's systematic
-    /// search). Not with --resume, which goes on with the run's own.
-    #[arg(long, value_enum, default_value = "paper", conflicts_with = "resume")]
+    /// The learners' parameters: `standard` (the default: the paper's figures and units, and
+    /// nearly every solvable changed maze), `paper` (the paper's own parameters), or `robust`
+    /// (long paths and changed mazes, more units). The tables' first line names the preset.
+    /// Not with --resume, which goes on with the run's own.
+    #[arg(
+        long,
+        value_enum,
+        default_value = "standard",
+        conflicts_with = "resume"
+    )]
     preset: PresetArg,
     /// How a trial ends: `paper` (at `stop`, a collision or a budget, as the paper's Fig. 4;
     /// with --env abstract it needs maze grids, not task files) or `no-progress` (not the

@@ -52,14 +52,14 @@ pub struct PaperRequest {
 }
 
 impl PaperRequest {
-    /// The paper's run in `env` on its own mazes, with the paper's parameters and trial rule,
-    /// seed 1, nothing written.
+    /// The paper's run in `env` on its own mazes, with the default (standard) preset and the
+    /// paper's trial rule, seed 1, nothing written.
     pub fn new(env: EnvKind) -> Self {
         PaperRequest {
             maze: None,
             changed: None,
             env,
-            preset: Preset::Paper,
+            preset: Preset::Standard,
             rule: TrialRule::DEFAULT,
             seed: None,
             out: None,

@@ -95,8 +95,9 @@ const OBSERVATIONS: usize = tth_maze::vocab::Sensation::ALL.len();
 const ACTIONS: usize = tth_maze::vocab::Action::ALL.len();
 
 /// The names of the presets.
-pub const PRESETS: [&str; 9] = [
+pub const PRESETS: [&str; 10] = [
     "continual",
+    "continual-paper",
     "continual-robust",
     "continual-lifelong",
     "q",
@@ -111,17 +112,29 @@ impl LearnerSpec {
     /// The preset called `preset`, labelled `name`; `None` for an unknown preset.
     pub fn preset(preset: &str, name: &str) -> Option<LearnerSpec> {
         let phases = match preset {
+            "continual" => PhasesConfig::standard(),
             // Replay multiplies the updates of fixed steps, which diverge on the paper's
             // network (measured: `q-replay` on it stopped at non-finite utilities in every
             // run of plans/rl_comparison.toml); the robust preset's normalised steps do not.
             "continual-robust" | "continual-lifelong" | "q-replay" => PhasesConfig::robust(),
+            // The paper's network: `continual-paper` is the paper's learner; `q` and
+            // `scratch` are the plain Q-learning baselines on the network the paper used.
             _ => PhasesConfig::paper(),
         };
         let exploration = ExplorationConfig::UtilityProportional {
             min_probability: phases.continual.min_probability,
         };
         let (start, bootstrap, method, max_trials) = match preset {
-            "continual" => (Start::Imitation, true, Method::Continual, 500),
+            // The standard preset's own budget, as it was chosen and judged (100 trials).
+            "continual" => (
+                Start::Imitation,
+                true,
+                Method::Continual,
+                phases.adaptation_max_trials,
+            ),
+            // The paper's preset as `continual` was until the standard one became the
+            // default: every figure measured so is reproduced under this name.
+            "continual-paper" => (Start::Imitation, true, Method::Continual, 500),
             "continual-robust" => (
                 Start::Imitation,
                 true,
