@@ -117,7 +117,7 @@ fn paper_as_a_library_gives_the_commands_json() {
     assert_eq!(run.outcome.seed, 2);
     let (_, command) = abstract_paper("library-paper", &["--seed", "2"]);
     assert_eq!(serde_json::to_value(outcome.run.report()).unwrap(), command);
-    assert_eq!(command["preset"], "paper");
+    assert_eq!(command["preset"], "standard");
     // `abstract_paper` leaves its scratch folder; emptied and removed here.
     let _ = std::fs::remove_dir_all(scratch("library-paper"));
 }

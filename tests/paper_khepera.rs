@@ -1,6 +1,7 @@
-//! The paper end to end in the simulator (issue: `tth paper`): the default run through the
-//! binary, ten run seeds, the variant mazes, and a run killed after its first phase and
-//! resumed, all with the built-in senses (the paper with senses trained for each seed is
+//! The paper end to end in the simulator (issue: `tth paper`): the default run (the standard
+//! preset) and the paper's preset (`--preset paper`) through the binary, ten run seeds with
+//! each, the variant mazes, and a run killed after its first phase and resumed, all with the
+//! built-in senses (the paper with senses trained for each seed is
 //! `cargo run --release --example paper_seeds`).
 //!
 //! Heavy: each run drives the robot through every trial, so these run in release builds only
@@ -39,16 +40,26 @@ fn maze(name: &str) -> MazeText {
 }
 
 /// The paper with the built-in senses (trained on generated mazes with seed 1), run seed
-/// `seed`.
+/// `seed`, the default preset (the standard one).
 fn run_paper(
     maze: MazeText,
     changed: MazeText,
     setup: &KheperaSetup,
     seed: u64,
 ) -> Result<PaperRun, PaperError> {
+    run_preset(maze, changed, setup, tth_rl::PhasesConfig::default(), seed)
+}
+
+/// [`run_paper`] with the parameters `config`.
+fn run_preset(
+    maze: MazeText,
+    changed: MazeText,
+    setup: &KheperaSetup,
+    config: tth_rl::PhasesConfig,
+    seed: u64,
+) -> Result<PaperRun, PaperError> {
     let text = include_str!("../data/perception/ksim-seed1.json");
     let saved = SavedSenses::from_json(text).unwrap();
-    let config = tth_rl::PhasesConfig::default();
     PaperRun::with_senses(maze, changed, setup, config, saved, seed)?.finish(setup)
 }
 
@@ -115,16 +126,74 @@ fn no_progress_setup() -> KheperaSetup {
 #[test]
 #[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
 fn the_default_run_reproduces_the_papers_tables_through_the_binary() {
-    // The default run: the paper's trial rule (the default), seed 1, the default preset.
+    // The default run: the paper's trial rule (the default), seed 1, the default preset (the
+    // standard one), named above the tables.
     let dir = scratch("default");
-    let json = dir.join("report.json");
+    let (text, r) = binary_report(&dir, &[]);
+    assert!(
+        text.starts_with("The learner followed")
+            && text.contains(
+                "\n\nParameters: the standard preset (the default; --preset paper for the \
+                 paper's own)\n\nImitation (Fig. 2)"
+            ),
+        "{text}"
+    );
+    assert_eq!(r["preset"], "standard");
+    // The standard preset's search finds the moved goal's way without a detour:
+    // `tth paper --json FILE`, 2026-12-25: 2 trials of 8 decisions each.
+    let adaptation = r["adaptation"]["trial_list"].as_array().unwrap();
+    assert!(
+        adaptation
+            .iter()
+            .all(|t| t["decisions"].as_u64().unwrap() == 8),
+        "{adaptation:?}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The paper's own parameters through the binary, labelled: the same figures, and an
+/// adaptation trial rewarded after living through wrong turns, drawn.
+#[test]
+#[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
+fn the_papers_preset_reproduces_the_papers_tables_through_the_binary() {
+    let dir = scratch("paper-preset");
+    let (text, r) = binary_report(&dir, &["--preset", "paper", "--out", dir.to_str().unwrap()]);
+    assert!(
+        text.contains("\n\nParameters: the paper's (--preset paper)\n\nImitation (Fig. 2)"),
+        "{text}"
+    );
+    assert_eq!(r["preset"], "paper");
+    let adaptation = r["adaptation"]["trial_list"].as_array().unwrap();
+    assert!(
+        adaptation
+            .iter()
+            .any(|t| t["end"] == "stop_rewarded" && t["decisions"].as_u64().unwrap() > 8),
+        "no rewarded adaptation trial with a detour: {adaptation:?}"
+    );
+    let detour = std::fs::read_to_string(dir.join("maze-3-adaptation-detour.svg"))
+        .expect("the paper's preset draws an adaptation trial with a detour");
+    assert!(
+        detour.starts_with("<svg") && detour.contains("a rewarded adaptation trial with a detour"),
+        "{detour}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `tth paper ARGS --json DIR/run.json` (seed 1, the paper's rule): its text and report,
+/// checked against the paper's figures whatever the preset: the seven events, 3 units after
+/// imitation, 5 after bootstrapping in under 15 trials, none added in adaptation, the
+/// utilities within 0.01 of 0.91^(T-t) and of Fig. 6, Fig. 1 still solved.
+fn binary_report(dir: &Path, args: &[&str]) -> (String, serde_json::Value) {
+    let json = dir.join("run.json");
     let out = Command::new(env!("CARGO_BIN_EXE_tth"))
-        .args(["paper", "--json"])
+        .arg("paper")
+        .args(args)
+        .arg("--json")
         .arg(&json)
         .output()
         .unwrap();
     common::succeeded(&out);
-    let text = String::from_utf8_lossy(&out.stdout);
+    let text = String::from_utf8_lossy(&out.stdout).into_owned();
     assert!(
         text.contains("Imitation (Fig. 2)") && text.contains("t=7:"),
         "{text}"
@@ -193,18 +262,12 @@ fn the_default_run_reproduces_the_papers_tables_through_the_binary() {
         );
         assert_eq!(trials.last().unwrap()["end"], "stop_rewarded", "{phase}");
     }
-    let adaptation = r["adaptation"]["trial_list"].as_array().unwrap();
-    assert!(
-        adaptation
-            .iter()
-            .any(|t| t["end"] == "stop_rewarded" && t["decisions"].as_u64().unwrap() > 8),
-        "no rewarded adaptation trial with a detour: {adaptation:?}"
-    );
     assert_eq!(r["adaptation"]["solves_original"], true);
+    assert_eq!(r["adaptation"]["high_level_units"], 5);
     assert_eq!(r["adaptation"]["events"].as_array().unwrap().len(), 8);
     assert_eq!(r["adaptation"]["events"][6]["sensation"], "no_light");
     assert_eq!(r["adaptation"]["events"][6]["action"], "turn_left");
-    let _ = std::fs::remove_dir_all(&dir);
+    (text, r)
 }
 
 #[test]
@@ -284,14 +347,6 @@ fn a_run_killed_after_its_first_phase_resumes_to_the_same_report() {
     let out = paper(&["--out", whole.to_str().unwrap()]);
     common::succeeded(&out);
     let expected = std::fs::read_to_string(whole.join("report.json")).unwrap();
-    // Under the default (the paper's) rule the run draws a rewarded adaptation trial that
-    // lived through a wrong turn.
-    let detour = std::fs::read_to_string(whole.join("maze-3-adaptation-detour.svg"))
-        .expect("the default run draws an adaptation trial with a detour");
-    assert!(
-        detour.starts_with("<svg") && detour.contains("a rewarded adaptation trial with a detour"),
-        "{detour}"
-    );
 
     let cut = scratch("cut");
     let mut child = Command::new(env!("CARGO_BIN_EXE_tth"))
@@ -359,29 +414,52 @@ fn bad_mazes_and_resume_dirs_are_refused_with_exit_code_2() {
 }
 
 /// The paper's own trial rule (a trial ends at `stop`, a collision or its budget; wrong turns
-/// are lived through) on the default mazes, run seeds 1-10, the default preset: Fig. 2, Fig. 3
-/// and Fig. 6 at 0.01 in every seed. Successes that lived through wrong turns used to be
-/// replayed whole: LTM diverged on them (seeds 1 and 6) or learned the detour as the way
-/// (seeds 1, 3-7 and 10, 12-17 decisions). Replay now abandons an attempt that does not
-/// contract, and replays a success with its loops erased (`tth_rl::loops`) and its detours
-/// cut (`tth_rl::continual::shortest_actions`). The default preset's networks take stable
-/// steps; without the cut they lost Fig. 6 in seed 5 (10 decisions: a turn into a wall at the
-/// start and the turn back, which loop erasure does not remove). Measured by
+/// are lived through) on the default mazes, run seeds 1-10, the default preset (the standard
+/// one): Fig. 2, Fig. 3 and Fig. 6 at 0.01 in every seed, 3 units after imitation, 5 after
+/// bootstrapping, none added in adaptation, Fig. 1 still solved. Measured by
+/// `cargo run --release --example one_default -- plans/one_default_fresh.toml
+/// robust-every-step-tolerance-0.001+retry-on-change+keep-followed` (the preset's candidate):
+/// 15 epochs, 12 bootstrapping trials, Fig. 3 within 0.0069 and Fig. 6 within 0.0051.
+#[test]
+#[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
+fn under_the_papers_trial_rule_the_default_holds_figs_2_3_and_6_at_0_01_in_ten_of_ten_seeds() {
+    assert_eq!(
+        tth_rl::PhasesConfig::default(),
+        tth_rl::PhasesConfig::standard()
+    );
+    ten_seeds_under_the_papers_rule(tth_rl::PhasesConfig::default());
+}
+
+/// The same with the paper's preset (`--preset paper`). Successes that lived through wrong
+/// turns used to be replayed whole: LTM diverged on them (seeds 1 and 6) or learned the detour
+/// as the way (seeds 1, 3-7 and 10, 12-17 decisions). Replay now abandons an attempt that does
+/// not contract, and replays a success with its loops erased (`tth_rl::loops`) and its
+/// detours cut (`tth_rl::continual::shortest_actions`). The paper preset's networks take
+/// stable steps; without the cut they lost Fig. 6 in seed 5 (10 decisions: a turn into a wall
+/// at the start and the turn back, which loop erasure does not remove). Measured by
 /// `cargo run --release --example long_trials` and `--example step_rules -- stable`.
 #[test]
 #[cfg_attr(debug_assertions, ignore = "slow in debug builds; CI runs release")]
-fn under_the_papers_trial_rule_figs_2_3_and_6_hold_at_0_01_in_ten_of_ten_seeds() {
+fn under_the_papers_trial_rule_the_papers_preset_holds_figs_2_3_and_6_in_ten_of_ten_seeds() {
+    let paper = tth_rl::PhasesConfig::paper();
+    assert_eq!(paper.network.step_size, tth_core::StepSize::Stable);
+    let (erased, cut) = ten_seeds_under_the_papers_rule(paper);
+    // The successes did live through wrong turns: loop erasure and the cut are what this
+    // measures (seed 5's success is cut by 2 decisions).
+    assert!(erased > 0);
+    assert!(cut > 0);
+}
+
+/// Figs. 2, 3 and 6 at 0.01 with `config` in run seeds 1-10 under the paper's rule; the
+/// decisions the replays erased and cut.
+fn ten_seeds_under_the_papers_rule(config: tth_rl::PhasesConfig) -> (usize, usize) {
     let setup = KheperaSetup {
         env: tth_khepera::env::EnvConfig::physical(),
         ..KheperaSetup::default()
     };
-    assert_eq!(
-        tth_rl::PhasesConfig::default().network.step_size,
-        tth_core::StepSize::Stable
-    );
     let (mut erased, mut cut) = (0, 0);
     for seed in 1..=10 {
-        let run = run_paper(maze("fig1"), maze("fig5"), &setup, seed)
+        let run = run_preset(maze("fig1"), maze("fig5"), &setup, config.clone(), seed)
             .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
         let outcome = run.run.outcome().expect("all phases ran");
         // Fig. 2: the seven events, imitated with three units.
@@ -425,8 +503,5 @@ fn under_the_papers_trial_rule_figs_2_3_and_6_hold_at_0_01_in_ten_of_ten_seeds()
             cut += replay.cut;
         }
     }
-    // The successes did live through wrong turns: loop erasure and the cut are what this
-    // measures (seed 5's success is cut by 2 decisions).
-    assert!(erased > 0);
-    assert!(cut > 0);
+    (erased, cut)
 }

@@ -93,9 +93,21 @@ fn the_paper_runs_pictures_can_be_read() {
     let dir = scratch("pictures-paper");
     let out = dir.join("run");
     succeeded(&tth(&["paper", "--out", out.to_str().unwrap()]));
+    // Every phase's maze and network and the learning curves: the default (standard) preset's
+    // search adapts without a rewarded detour to draw.
+    assert_eq!(svgs(&out).len(), 8, "{:?}", svgs(&out));
+    assert_legible(&svgs(&out));
+    let out = dir.join("paper");
+    succeeded(&tth(&[
+        "paper",
+        "--preset",
+        "paper",
+        "--out",
+        out.to_str().unwrap(),
+    ]));
     let pictures = svgs(&out);
-    // Every phase's maze and network, the learning curves, and (the default trial rule being
-    // the paper's) the rewarded adaptation trial that lived through wrong decisions.
+    // And with the paper's preset (the default trial rule being the paper's) the rewarded
+    // adaptation trial that lived through wrong decisions.
     assert_eq!(pictures.len(), 9, "{pictures:?}");
     assert!(
         pictures

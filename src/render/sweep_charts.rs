@@ -250,9 +250,12 @@ fn trials_by_learner(report: &Report) -> String {
             );
         }
         let below = TOP + h + 30.0 * (k % rows) as f64;
+        // A label longer than its slot, at either end, is moved in to stay on the picture.
+        let half = text_width(learner.chars().count(), 12.0) / 2.0 + 2.0;
+        let lx = cx.clamp(half, (WIDTH - half).max(half));
         let _ = writeln!(
             svg,
-            r##"<text x="{cx:.1}" y="{:.1}" text-anchor="middle" fill="{colour}">{}</text><text x="{cx:.1}" y="{:.1}" text-anchor="middle" fill="#555">{never} never</text>"##,
+            r##"<text x="{lx:.1}" y="{:.1}" text-anchor="middle" fill="{colour}">{}</text><text x="{cx:.1}" y="{:.1}" text-anchor="middle" fill="#555">{never} never</text>"##,
             below + 16.0,
             escape(learner),
             below + 30.0
