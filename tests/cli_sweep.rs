@@ -169,7 +169,7 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
             .map(|r| r.units_excess().unwrap() as f64)
             .collect(),
     );
-    let row = format!("| continual | 2 | solvable | {} | {first:+} [", pairs.len());
+    let row = format!("| continual-paper | 2 | solvable | {} | {first:+} [", pairs.len());
     let line = report.lines().find(|l| l.starts_with(&row));
     let line = line.unwrap_or_else(|| panic!("{row} in\n{report}"));
     let cells: Vec<&str> = line.split(" | ").collect();
@@ -180,7 +180,7 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
     assert_eq!(classes_seen.len(), 2, "{classes_seen:?}");
     // The paper's two mazes: the continual learner adapts and keeps Fig. 1 in every seed.
     assert!(
-        report.contains("| continual | 2 | solvable | file | 3 | 3/3 = 100 % (44-100 %)"),
+        report.contains("| continual-paper | 2 | solvable | file | 3 | 3/3 = 100 % (44-100 %)"),
         "{report}"
     );
     for file in [
@@ -195,7 +195,7 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
     }
     assert!(
         merged
-            .join("transfer-continual-5-tasks-solvable.svg")
+            .join("transfer-continual-paper-5-tasks-solvable.svg")
             .exists()
     );
 }

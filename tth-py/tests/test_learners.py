@@ -1,6 +1,7 @@
 """The learners through Python: the paper's three phases on the decision-level path task (the
 `no-progress` rule's, named), driven from Python with the bindings, give the numbers
-`tth paper --env abstract --trial-rule no-progress` prints."""
+`tth paper --env abstract --trial-rule no-progress --preset paper` prints (the paper's preset;
+the default is the standard one)."""
 
 import numpy as np
 import gymnasium
@@ -54,7 +55,9 @@ def phases_in_python(seed, changed_task):
 def test_three_phases_equal_tth_paper_abstract(root, run_tth, tmp_path):
     for seed in (1, 2):
         paper = run_tth(
-            ["paper", "--env", "abstract", "--trial-rule", "no-progress", "--seed", seed], tmp_path
+            ["paper", "--env", "abstract", "--trial-rule", "no-progress", "--preset", "paper"]
+            + ["--seed", seed],
+            tmp_path,
         )
         imitation, boot, boot_path, adapt, adapt_path, original = phases_in_python(seed, root / "data" / "tasks" / "fig5.json")
         assert imitation["epochs"] == paper["imitation"]["epochs"]
