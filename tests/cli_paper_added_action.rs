@@ -7,15 +7,23 @@ mod common;
 
 use common::{abstract_paper, refused, scratch, tth};
 
+/// With the robust preset and with the default (standard) one: `tth paper --env abstract
+/// --trial-rule no-progress --preset standard --add-action turn-back`, 2026-12-25.
 #[test]
 fn turn_back_is_added_after_adaptation_and_the_maze_behind_is_learned_with_it() {
+    for preset in ["robust", "standard"] {
+        turn_back_learned(preset);
+    }
+}
+
+fn turn_back_learned(preset: &str) {
     let (text, report) = abstract_paper(
-        "added-action",
+        &format!("added-action-{preset}"),
         &[
             "--trial-rule",
             "no-progress",
             "--preset",
-            "robust",
+            preset,
             "--add-action",
             "turn-back",
         ],

@@ -2,8 +2,8 @@
 //! the simulator (`--env khepera`, the sense read from the wheel odometry): on an aliased pair
 //! of generated mazes (corners, 6 events, family seed 24, the start moved: the same events up
 //! to the second decision, turned otherwise) the sense joins before adaptation, the original's
-//! learned greedy path checked unchanged to the bit, and the changed maze solved at the end (both, on the robust preset),
-//! where without it the paper's preset loses the original; on the paper's Fig. 1 and Fig. 5,
+//! learned greedy path checked unchanged to the bit, and the changed maze solved at the end (both,
+//! on the standard and robust presets), where without it the default loses the original; on the paper's Fig. 1 and Fig. 5,
 //! which do not conflict, nothing is added (in the simulator the run is the paper's, report
 //! for report); the JSON's `added_sense` object; the errors for bad values.
 
@@ -33,11 +33,12 @@ fn aliased_pair(name: &str) -> (String, String) {
 /// What `tth paper --add-sense corridor_length` prints and reports on the aliased pair, on
 /// the grid and in the simulator alike: the sense joins at the conflict (decision 2) as
 /// input 5, the one learned path is unchanged to the bit, and the changed maze is solved
-/// after. The original is asserted solved after on the robust preset only: the paper's
-/// preset kept it with the paper's fixed steps and no detour cut, and loses it here since
-/// stable steps and the detour cut became its default (measured 2026-12-25 with a one-pair
-/// sweep of the four combinations: only fixed steps without the cut keep it). That is an
-/// open finding of the new default, not a property of the sense.
+/// after. The original is asserted solved after on the standard (the default) and robust
+/// presets: the paper's preset kept it with the paper's fixed steps and no detour cut, and
+/// loses it here since stable steps and the detour cut became its own (measured 2026-12-25
+/// with a one-pair sweep of the four combinations: only fixed steps without the cut keep it).
+/// The standard preset keeps both, on the grid and in the simulator (`tth paper --preset
+/// standard --add-sense corridor_length` on the pair, 2026-12-25: changed maze in 1 trial).
 fn joined_at_the_conflict_and_both_kept(text: &str, report: &serde_json::Value, preset: &str) {
     assert!(
         text.contains(
@@ -51,7 +52,7 @@ fn joined_at_the_conflict_and_both_kept(text: &str, report: &serde_json::Value, 
     assert_eq!(added["first_column"], 4, "{preset}");
     assert_eq!(added["solvable_with_sense"], true, "{preset}");
     assert_eq!(added["changed_solved"], true, "{preset}");
-    if preset == "robust" {
+    if preset != "paper" {
         assert_eq!(added["original_solved"], true, "{preset}");
     }
 }
@@ -61,7 +62,7 @@ fn the_sense_joins_at_the_conflict_and_both_mazes_are_kept() {
     let (a, b) = aliased_pair("added-sense-mazes");
     // The changed maze's way as each preset adapts to it (its events), since the continual
     // learner cuts a success's detours before replaying it (before that, 9 for both).
-    for (preset, way) in [("paper", 8), ("robust", 5)] {
+    for (preset, way) in [("standard", 5), ("paper", 8), ("robust", 5)] {
         let args = ["--maze", &a, "--changed", &b, "--preset", preset];
         let (text, report) = abstract_paper(
             &format!("added-sense-{preset}"),
@@ -83,13 +84,14 @@ fn the_sense_joins_at_the_conflict_and_both_mazes_are_kept() {
             ),
             (1.into(), 6.into())
         );
-        if preset == "robust" {
+        if preset != "paper" {
             assert_eq!(report["adaptation"]["solves_original"], true);
         }
         let events = report["adaptation"]["events"].as_array().unwrap();
         assert_eq!(events.len(), way, "{preset}: the changed maze's way");
     }
-    // Without the sense the paper's preset learns the changed maze and loses the original.
+    // Without the sense the default (standard) preset learns the changed maze and loses the
+    // original, as the paper's does: no network on the events keeps both.
     let (_, report) = abstract_paper("no-sense", &["--maze", &a, "--changed", &b]);
     assert_eq!(report["adaptation"]["solved"], true);
     assert_eq!(report["adaptation"]["solves_original"], false);
@@ -181,11 +183,12 @@ fn simulated_paper(name: &str, args: &[&str]) -> (String, serde_json::Value) {
 /// path driven in the simulator is unchanged to the bit, and the changed maze is learned, in
 /// 38 trials by the paper's preset (7 before its default became stable steps with detours
 /// cut; it now loses the original, see `joined_at_the_conflict_and_both_kept`) and 1 by the
-/// robust preset, which keeps both; without the sense the paper's preset loses the original.
+/// robust preset and 1 by the standard one (the default), which keep both; without the sense
+/// the default loses the original.
 #[test]
 fn in_the_simulator_the_sense_joins_at_the_conflict_and_both_mazes_are_kept() {
     let (a, b) = aliased_pair("sim-added-sense-mazes");
-    for (preset, trials) in [("paper", 38), ("robust", 1)] {
+    for (preset, trials) in [("standard", 1), ("paper", 38), ("robust", 1)] {
         let args = ["--maze", &a, "--changed", &b, "--preset", preset];
         let (text, report) = simulated_paper(
             &format!("sim-added-sense-{preset}"),

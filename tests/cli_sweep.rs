@@ -169,7 +169,10 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
             .map(|r| r.units_excess().unwrap() as f64)
             .collect(),
     );
-    let row = format!("| continual-paper | 2 | solvable | {} | {first:+} [", pairs.len());
+    let row = format!(
+        "| continual-paper | 2 | solvable | {} | {first:+} [",
+        pairs.len()
+    );
     let line = report.lines().find(|l| l.starts_with(&row));
     let line = line.unwrap_or_else(|| panic!("{row} in\n{report}"));
     let cells: Vec<&str> = line.split(" | ").collect();
