@@ -105,7 +105,7 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
     assert!(String::from_utf8_lossy(&wrong.stderr).contains("holds shard 0/3, not shard 1/3"));
     let report = ok(&tth(&["sweep", "report", merged.to_str().unwrap()]));
     let mut classes_seen = std::collections::BTreeSet::new();
-    for learner in ["continual", "q", "scratch", "tabular"] {
+    for learner in ["continual-paper", "q", "scratch", "tabular"] {
         // Pairs and the lifelong sequence of five tasks, solvable and aliased: never pooled.
         for (tasks, class) in [2, 5]
             .into_iter()
@@ -148,7 +148,7 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
     let pairs: Vec<&RunRecord> = reference
         .values()
         .filter(|r| {
-            r.entry.learner.name == "continual"
+            r.entry.learner.name == "continual-paper"
                 && r.entry.tasks.len() == 2
                 && r.solvability() == "solvable"
                 && r.units_excess().is_some()
@@ -169,7 +169,10 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
             .map(|r| r.units_excess().unwrap() as f64)
             .collect(),
     );
-    let row = format!("| continual | 2 | solvable | {} | {first:+} [", pairs.len());
+    let row = format!(
+        "| continual-paper | 2 | solvable | {} | {first:+} [",
+        pairs.len()
+    );
     let line = report.lines().find(|l| l.starts_with(&row));
     let line = line.unwrap_or_else(|| panic!("{row} in\n{report}"));
     let cells: Vec<&str> = line.split(" | ").collect();
@@ -180,7 +183,7 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
     assert_eq!(classes_seen.len(), 2, "{classes_seen:?}");
     // The paper's two mazes: the continual learner adapts and keeps Fig. 1 in every seed.
     assert!(
-        report.contains("| continual | 2 | solvable | file | 3 | 3/3 = 100 % (44-100 %)"),
+        report.contains("| continual-paper | 2 | solvable | file | 3 | 3/3 = 100 % (44-100 %)"),
         "{report}"
     );
     for file in [
@@ -195,7 +198,7 @@ fn three_shards_merged_equal_one_unsharded_sweep_and_the_report_counts_the_recor
     }
     assert!(
         merged
-            .join("transfer-continual-5-tasks-solvable.svg")
+            .join("transfer-continual-paper-5-tasks-solvable.svg")
             .exists()
     );
 }
@@ -283,7 +286,13 @@ fn limit_runs_the_plans_first_runs_and_merge_refuses_other_plans() {
     learners.sort_unstable();
     assert_eq!(
         learners,
-        ["continual", "continual", "q", "scratch", "tabular"]
+        [
+            "continual-paper",
+            "continual-paper",
+            "q",
+            "scratch",
+            "tabular"
+        ]
     );
     let other = scratch("other");
     ok(&sweep(&plan("slow"), &other, &["--limit", "1"]));
