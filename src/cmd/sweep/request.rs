@@ -1,7 +1,7 @@
 //! The flags of `tth sweep` (a plan, `merge`, `report`) and the request they make.
 
 use crate::cmd::CliError;
-use crate::limits::LimitArgs;
+use crate::limits::FileLimitArgs;
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
 use tth::fsio::Files;
@@ -30,7 +30,11 @@ pub struct SweepArgs {
     #[arg(long, value_name = "N")]
     limit: Option<usize>,
     #[command(flatten)]
-    limits: LimitArgs,
+    limits: FileLimitArgs,
+    /// Not taken here (refused with the reason): a run's unit cap is part of the run, so a
+    /// plan sets it in its learners' growth tables.
+    #[arg(long, value_name = "N", hide = true)]
+    max_units: Option<String>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -53,6 +57,16 @@ enum SweepCommand {
         out: Option<PathBuf>,
     },
 }
+
+/// Why `tth sweep` does not take `--max-units`: a cap from the command line would change the
+/// runs without changing their ids (a run id hashes the plan's learner, growth settings and
+/// all), so a folder resumed or merged under another cap would mix runs as if they were one,
+/// and a report could not tell them apart. The plan's own cap is in the id, and each stage's
+/// record says how many units it refused (`refused_growth`).
+const MAX_UNITS_REFUSED: &str = "tth sweep takes no --max-units: a run's unit cap is part of \
+     the run (its id), so set it in the plan, in a learner's `[learners.phases.network.growth]` \
+     and `[learners.phases.utilities_growth]` tables (`max_units = N`); the records say what \
+     a cap refused (`refused_growth`)";
 
 fn parse_shard(text: &str) -> Result<(usize, usize), String> {
     let bad = || format!("`{text}` is not I/N with 0 <= I < N (e.g. 0/3)");
@@ -83,6 +97,9 @@ impl Request {
                 dir,
             }),
             None => {
+                if args.max_units.is_some() {
+                    return Err(CliError::BadInput(MAX_UNITS_REFUSED.into()));
+                }
                 let request = SweepRequest {
                     plan: args.plan.expect("clap requires it"),
                     out: args.out.expect("clap requires it"),

@@ -76,9 +76,31 @@ impl Report {
         if !self.run_lines.is_empty() {
             self.runs_markdown(&mut s);
         }
+        self.detours_markdown(&mut s);
         self.errors_markdown(&mut s);
         self.refused_markdown(&mut s);
         s
+    }
+
+    /// The episodes the continual learners ran to cut their successes' detours, if any: a
+    /// cost in trials beside the trials to learn the tables count.
+    fn detours_markdown(&self, s: &mut String) {
+        if self.detour_trials.is_empty() {
+            return;
+        }
+        let _ = writeln!(
+            s,
+            "\n## Detour trials\n\nEpisodes of the task run to cut a success's detours before \
+             LTM replayed it (each a trial of the task, beside the trials to learn counted \
+             above), per learner over all its runs' stages:\n"
+        );
+        for d in &self.detour_trials {
+            let _ = writeln!(
+                s,
+                "- {}: {} detour trials over {} stages of {} runs ({} runs cut any)",
+                d.learner, d.trials, d.stages, d.runs, d.cut_in
+            );
+        }
     }
 
     /// Success by learner and maze kind: one row a group.
@@ -273,8 +295,9 @@ impl Report {
     fn runs_markdown(&self, s: &mut String) {
         let _ = writeln!(
             s,
-            "\n## Every run\n\nPer task: imitation epochs, trials to learn it, high-level units \
-             after it, decisions on the greedy path, and \"dev\", the largest distance of their \
+            "\n## Every run\n\nPer task: imitation epochs, trials to learn it (and beside them \
+             the detour trials, episodes run to cut successes' detours before LTM replayed \
+             them), high-level units after it, decisions on the greedy path, and \"dev\", the largest distance of their \
              utilities from gamma^(T-t).\n"
         );
         let _ = writeln!(
@@ -290,10 +313,14 @@ impl Report {
                     let trials = st
                         .trials
                         .map_or("not learned".into(), |t| format!("{t} trials"));
+                    let detours = match st.detour_trials {
+                        0 => String::new(),
+                        d => format!(" + {d} detour trials"),
+                    };
                     let dev = st.deviation.map_or(String::new(), |d| {
                         format!(", {} steps, dev {d:.3}", st.steps)
                     });
-                    format!("{epochs}{trials}, {} units{dev}", st.units)
+                    format!("{epochs}{trials}{detours}, {} units{dev}", st.units)
                 })
                 .collect();
             let kept = match &l.error {

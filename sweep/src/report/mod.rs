@@ -9,9 +9,12 @@
 
 // `Report::markdown` and its helpers (`markdown::rate_text`, ..): they build on this module,
 // never the other way.
+mod detours;
 pub mod markdown;
 mod refused;
 
+pub use detours::DetourTrials;
+use detours::detour_trials;
 pub use refused::RefusedGrowth;
 use refused::refused_growth;
 
@@ -194,6 +197,10 @@ pub struct Report {
     /// run was refused any.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub refused_growth: Vec<RefusedGrowth>,
+    /// Per learner that cut detours: the episodes the cuts ran beside the trials to learn
+    /// ([`DetourTrials`]). Empty, and left out, when no run ran any.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub detour_trials: Vec<DetourTrials>,
     /// One line per run, for plans of at most [`RUN_TABLE_LIMIT`] runs.
     pub run_lines: Vec<RunLine>,
 }
@@ -217,12 +224,16 @@ pub struct RunLine {
 }
 
 /// One task of a run: imitation epochs (if it imitated), trials to learn it (`None`: not
-/// learned), units after it, decisions on the greedy path and their utilities' largest
-/// distance from `gamma^(T-t)`.
+/// learned) and the episodes spent beside them cutting successes' detours, units after it,
+/// decisions on the greedy path and their utilities' largest distance from `gamma^(T-t)`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StageLine {
     pub epochs: Option<u64>,
     pub trials: Option<usize>,
+    /// The stage's `detour_trials` (episodes of the task run to cut the successes' detours
+    /// before LTM replayed them): trials beside `trials`, which a stage's cost counts too.
+    #[serde(default)]
+    pub detour_trials: usize,
     pub units: usize,
     pub steps: usize,
     pub deviation: Option<f64>,
@@ -245,6 +256,7 @@ fn run_line(r: &RunRecord) -> RunLine {
             .map(|s| StageLine {
                 epochs: s.imitation.map(|i| i.epochs),
                 trials: s.trials_to_learn,
+                detour_trials: s.detour_trials,
                 units: s.units,
                 steps: s.utilities.len(),
                 deviation: deviation(&s.utilities, gamma),
@@ -453,6 +465,7 @@ impl Report {
             later_trials: later,
             errors,
             refused_growth: refused_growth(records),
+            detour_trials: detour_trials(records),
             run_lines: if records.len() <= RUN_TABLE_LIMIT {
                 records.iter().map(run_line).collect()
             } else {
