@@ -142,6 +142,16 @@ fn record(
     }
 }
 
+/// A finished (or stopped) run of `stage` judged and recorded: the grid's and the
+/// simulator's runs alike.
+fn judged(
+    stage: &'static str,
+    base: &Run,
+    (run, error): (PhasedRun, Option<(&'static str, String)>),
+) -> Run {
+    record(stage, base, Some(&run), judge(&run, error))
+}
+
 /// The paper as `tth paper --env abstract` runs it under `rule`: on the grids themselves
 /// under the paper's rule, each behaviour timed as the simulated robot's; on the
 /// decision-level tasks of the grids under `no-progress`.
@@ -281,38 +291,22 @@ pub fn family_runs(
     }
     for change in Change::ALL {
         let changed = fam.get(Some(change));
-        let base = |maze: &Maze, change| Run {
-            both_solvable: both_solvable(maze),
-            ..base(maze, change)
+        let base = Run {
+            both_solvable: both_solvable(changed),
+            ..base(changed, Some(change))
         };
         if on("abstract") {
-            let (run, error) = abstract_run(&fam.original, changed, seed, preset, rule, &setup.sim);
-            runs.push(record(
-                "abstract",
-                &base(changed, Some(change)),
-                Some(&run),
-                judge(&run, error),
-            ));
+            let run = abstract_run(&fam.original, changed, seed, preset, rule, &setup.sim);
+            runs.push(judged("abstract", &base, run));
         }
         if on("khepera") {
-            let r = match apprenticeship.as_ref().expect("followed before") {
-                Err(e) => record(
-                    "khepera",
-                    &base(changed, Some(change)),
-                    None,
-                    (Some("following"), e.to_string()),
-                ),
+            runs.push(match apprenticeship.as_ref().expect("followed before") {
+                Err(e) => record("khepera", &base, None, (Some("following"), e.to_string())),
                 Ok(a) => {
-                    let (run, error) = khepera_run(&fam.original, changed, a, setup, seed, preset);
-                    record(
-                        "khepera",
-                        &base(changed, Some(change)),
-                        Some(&run),
-                        judge(&run, error),
-                    )
+                    let run = khepera_run(&fam.original, changed, a, setup, seed, preset);
+                    judged("khepera", &base, run)
                 }
-            };
-            runs.push(r);
+            });
         }
     }
     runs

@@ -317,14 +317,11 @@ mod tests {
     use crate::imitation::{DemoStep, Demonstration};
     use tth_core::{GrowthRule, StatisticsMode, StepSize, TthConfig};
 
-    #[test]
-    fn a_replay_that_does_not_contract_restarts_with_on_change_statistics() {
-        // One sensation met four times in one success, with three different actions after
-        // it: a conflict of the history. LTM with the robust preset's steps and the paper's
-        // every-step statistics for the utilities.
+    /// A success of one-hot sensations, rewarded 1 at its end.
+    fn success_of(decisions: &[(usize, usize)]) -> [StoredTrial; 1] {
         let one_hot = |i: usize| (0..4).map(|j| f64::from(u8::from(i == j))).collect();
         let demo = Demonstration {
-            steps: [(0, 2), (0, 3), (0, 1), (1, 3), (0, 3)]
+            steps: decisions
                 .iter()
                 .map(|&(s, a)| DemoStep {
                     observation: one_hot(s),
@@ -332,8 +329,14 @@ mod tests {
                 })
                 .collect(),
         };
-        let success = [StoredTrial::from_demonstration(&demo, 1.0)];
-        let fresh = TthConfig {
+        [StoredTrial::from_demonstration(&demo, 1.0)]
+    }
+
+    /// LTM with normalised steps (the robust preset's) and every-step statistics for the
+    /// utilities (Theta 0.01), and the robust learner replaying at 0.001 with
+    /// `keep_followed` as given: the setting of every test here.
+    fn every_step_ltm(keep_followed: bool) -> (Tth, ContinualConfig) {
+        let net = TthConfig {
             step_size: StepSize::Normalised,
             growth: GrowthConfig {
                 rule: GrowthRule::Difference { theta: 0.01 },
@@ -345,8 +348,19 @@ mod tests {
         .unwrap();
         let cfg = ContinualConfig {
             replay_tolerance: 0.001,
+            keep_followed,
             ..ContinualConfig::robust()
         };
+        (net, cfg)
+    }
+
+    #[test]
+    fn a_replay_that_does_not_contract_restarts_with_on_change_statistics() {
+        // One sensation met four times in one success, with three different actions after
+        // it: a conflict of the history. LTM with the robust preset's steps and the paper's
+        // every-step statistics for the utilities.
+        let success = success_of(&[(0, 2), (0, 3), (0, 1), (1, 3), (0, 3)]);
+        let (fresh, cfg) = every_step_ltm(false);
         // Every-step statistics: the units the attempts grow do not resolve the conflict, no
         // attempt contracts, and LTM is left as it was (no unit).
         let mut plain = fresh.clone();
@@ -367,42 +381,6 @@ mod tests {
         assert!(ltm.high_level_units() > 0);
         // The restarts' statistics end with the replay.
         assert_eq!(ltm.config().growth, fresh.config().growth);
-    }
-
-    /// A success of one-hot sensations, rewarded 1 at its end.
-    fn success_of(decisions: &[(usize, usize)]) -> [StoredTrial; 1] {
-        let one_hot = |i: usize| (0..4).map(|j| f64::from(u8::from(i == j))).collect();
-        let demo = Demonstration {
-            steps: decisions
-                .iter()
-                .map(|&(s, a)| DemoStep {
-                    observation: one_hot(s),
-                    action: a,
-                })
-                .collect(),
-        };
-        [StoredTrial::from_demonstration(&demo, 1.0)]
-    }
-
-    /// LTM with normalised steps and every-step statistics for the utilities (Theta 0.01),
-    /// and the learner replaying at 0.001 with `keep_followed` as given.
-    fn every_step_ltm(keep_followed: bool) -> (Tth, ContinualConfig) {
-        let net = TthConfig {
-            step_size: StepSize::Normalised,
-            growth: GrowthConfig {
-                rule: GrowthRule::Difference { theta: 0.01 },
-                ..GrowthConfig::default()
-            },
-            ..TthConfig::default()
-        }
-        .build()
-        .unwrap();
-        let cfg = ContinualConfig {
-            replay_tolerance: 0.001,
-            keep_followed,
-            ..ContinualConfig::robust()
-        };
-        (net, cfg)
     }
 
     #[test]
