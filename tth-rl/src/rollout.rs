@@ -196,34 +196,100 @@ pub fn rollout_with(
     max_steps: usize,
     mut utilities: impl FnMut(&[f64], Option<usize>) -> Result<Vec<f64>>,
 ) -> Result<Rollout> {
+    let mut rows = Table(Vec::new());
+    let path = greedy_path(
+        env,
+        episode,
+        max_steps,
+        |observation, last, outputs| {
+            *outputs = utilities(observation, last)?;
+            Ok(())
+        },
+        &mut rows,
+    )?;
+    Ok(Rollout {
+        rows: rows.0,
+        rewarded: path.reward > 0.0,
+        reward: path.reward,
+        end: path.end,
+        tied_decisions: path.tied_decisions,
+    })
+}
+
+/// What a greedy path's decisions are told to, one by one: a [`Rollout`]'s rows
+/// ([`Table`]), or nothing (`()`, a [`Walk`]'s: nothing is copied per decision).
+trait Rows {
+    /// Decision taken: the observation decided on, the utilities (which the rows may take:
+    /// the buffer is refilled at the next decision) and the action.
+    fn decided(&mut self, observation: &[f64], outputs: &mut Vec<f64>, action: usize);
+    /// The reward of the decision just taken.
+    fn rewarded(&mut self, reward: f64);
+}
+
+impl Rows for () {
+    fn decided(&mut self, _: &[f64], _: &mut Vec<f64>, _: usize) {}
+    fn rewarded(&mut self, _: f64) {}
+}
+
+/// A rollout's rows, as the path makes them.
+struct Table(Vec<TableRow>);
+
+impl Rows for Table {
+    fn decided(&mut self, observation: &[f64], outputs: &mut Vec<f64>, action: usize) {
+        self.0.push(TableRow {
+            input: observation.to_vec(),
+            outputs: std::mem::take(outputs),
+            action,
+            reward: 0.0,
+        });
+    }
+
+    fn rewarded(&mut self, reward: f64) {
+        if let Some(row) = self.0.last_mut() {
+            row.reward = reward;
+        }
+    }
+}
+
+/// A greedy path without its rows: its rewards' sum, ties and ending.
+struct Path {
+    reward: f64,
+    tied_decisions: usize,
+    end: TrialEnd,
+}
+
+/// The one decision loop of a greedy path ([`rollout_with`], [`walk_with`]): from the
+/// episode's start, at most `max_steps` decisions, each the best of the utilities
+/// `utilities` writes into its buffer, ties broken from the episode's [`TIE_STREAM`];
+/// `rows` hears of every decision.
+fn greedy_path<R: Rows>(
+    env: &mut dyn Environment,
+    episode: Episode,
+    max_steps: usize,
+    mut utilities: impl FnMut(&[f64], Option<usize>, &mut Vec<f64>) -> Result<()>,
+    rows: &mut R,
+) -> Result<Path> {
     let mut ties = tth_core::rng::stream(episode.seed, TIE_STREAM);
     let mut observation = vec![0.0; env.observation_space().size()];
     env.reset(episode, &mut observation)?;
-    let mut rollout = Rollout {
-        rows: Vec::new(),
-        rewarded: false,
+    let mut path = Path {
         reward: 0.0,
-        end: TrialEnd::StepLimit,
         tied_decisions: 0,
+        end: TrialEnd::StepLimit,
     };
-    let mut last = None;
+    let (mut outputs, mut last) = (Vec::new(), None);
     for _ in 0..max_steps {
-        let outputs = utilities(&observation, last)?;
+        utilities(&observation, last, &mut outputs)?;
         let top = outputs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        rollout.tied_decisions += usize::from(outputs.iter().filter(|&&u| u == top).count() > 1);
+        path.tied_decisions += usize::from(outputs.iter().filter(|&&u| u == top).count() > 1);
         let action = argmax_random_ties(&outputs, &mut ties);
         last = Some(action);
-        let input = observation.clone();
+        rows.decided(&observation, &mut outputs, action);
         let outcome = env.step(action, &mut observation)?;
-        rollout.reward += outcome.reward;
-        rollout.rows.push(TableRow {
-            input,
-            outputs,
-            action,
-            reward: outcome.reward,
-        });
+        path.reward += outcome.reward;
+        rows.rewarded(outcome.reward);
         if outcome.ended() {
-            rollout.end = if outcome.terminated {
+            path.end = if outcome.terminated {
                 TrialEnd::Terminated
             } else {
                 TrialEnd::Truncated
@@ -231,8 +297,7 @@ pub fn rollout_with(
             break;
         }
     }
-    rollout.rewarded = rollout.reward > 0.0;
-    Ok(rollout)
+    Ok(path)
 }
 
 /// What a greedy path earned and how many ties it broke, without its rows: what judging it
@@ -262,35 +327,19 @@ impl Walk {
     }
 }
 
-/// [`rollout_with`]'s path, the same decisions and ties from the same stream, keeping only
-/// its [`Walk`]: `utilities` writes the utilities of each decision into the buffer it is
-/// given, so nothing is allocated per decision.
+/// [`rollout_with`]'s path, the same decisions and ties from the same stream (the same
+/// loop), keeping only its [`Walk`]: `utilities` writes the utilities of each decision into
+/// the buffer it is given, so nothing is allocated per decision.
 pub fn walk_with(
     env: &mut dyn Environment,
     episode: Episode,
     max_steps: usize,
-    mut utilities: impl FnMut(&[f64], Option<usize>, &mut Vec<f64>) -> Result<()>,
+    utilities: impl FnMut(&[f64], Option<usize>, &mut Vec<f64>) -> Result<()>,
 ) -> Result<Walk> {
-    let mut ties = tth_core::rng::stream(episode.seed, TIE_STREAM);
-    let mut observation = vec![0.0; env.observation_space().size()];
-    env.reset(episode, &mut observation)?;
-    let (mut outputs, mut reward, mut tied_decisions) = (Vec::new(), 0.0, 0);
-    let mut last = None;
-    for _ in 0..max_steps {
-        utilities(&observation, last, &mut outputs)?;
-        let top = outputs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        tied_decisions += usize::from(outputs.iter().filter(|&&u| u == top).count() > 1);
-        let action = argmax_random_ties(&outputs, &mut ties);
-        last = Some(action);
-        let outcome = env.step(action, &mut observation)?;
-        reward += outcome.reward;
-        if outcome.ended() {
-            break;
-        }
-    }
+    let path = greedy_path(env, episode, max_steps, utilities, &mut ())?;
     Ok(Walk {
-        rewarded: reward > 0.0,
-        tied_decisions,
+        rewarded: path.reward > 0.0,
+        tied_decisions: path.tied_decisions,
     })
 }
 
