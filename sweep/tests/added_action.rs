@@ -20,7 +20,7 @@ fn turn_back_joins_before_fig1_back_every_earlier_path_kept_and_the_continual_le
     let path = format!("{}/midlife.toml", plans());
     let plan = load_plan(Path::new(&path), &Limits::DEFAULT).unwrap();
     let runs = expand(&plan);
-    assert_eq!(runs.len(), 30);
+    assert_eq!(runs.len(), 40);
     let ctx = Context::default();
     let mut report = Vec::new();
     for spec in &runs {
@@ -40,7 +40,9 @@ fn turn_back_joins_before_fig1_back_every_earlier_path_kept_and_the_continual_le
             assert!(learned, "{name}: fig1-back learned");
             assert!(added.uses[2] >= 1, "{name}: its way takes turn_back");
         }
-        if spec.entry.learner.name == "continual-robust" {
+        // The robust learner and the default (the standard preset, whose search is the
+        // robust one's): docs/continual.md, all three solved at the end in 10 of 10.
+        if ["continual", "continual-robust"].contains(&spec.entry.learner.name.as_str()) {
             assert_eq!(r.solved[2], [true, true, true], "{name}: all three kept");
             // Fig. 1 and Fig. 5 have no dead end to turn round in on their way: the kept
             // paths do without it.

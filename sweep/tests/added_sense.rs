@@ -18,23 +18,32 @@ fn plans() -> String {
     format!("{}/../plans", env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The plan's start changes (every kind, 6 and 10 events, family seeds 21-25), the robust
-/// learner: the sense joins on every aliased pair, and every pair it makes solvable (the
-/// checker's 13) is learned and both kept.
+/// The plan's start changes (every kind, 6 and 10 events, family seeds 21-25), the default
+/// (`continual`, the standard preset) and the robust learner: the sense joins on every
+/// aliased pair, and every pair it makes solvable (the checker's 13) is learned and both kept.
 #[test]
 fn the_sense_joins_at_the_conflict_keeps_the_original_path_and_both_tasks_are_learned() {
     let path = format!("{}/switch_back_sense.toml", plans());
     let plan = load_plan(Path::new(&path), &Limits::DEFAULT).unwrap();
     assert_eq!(plan.add_sense, Some(AddedSense::CorridorLength));
     let runs = expand(&plan);
-    assert_eq!(runs.len(), 180);
+    assert_eq!(runs.len(), 360);
+    for learner in ["continual", "continual-robust"] {
+        start_changes_the_sense_parts_are_kept(&runs, learner);
+    }
+}
+
+/// `learner`'s runs of the plan's start changes: the sense joins on all 28 aliased pairs, and
+/// the 13 it parts are learned and both kept.
+fn start_changes_the_sense_parts_are_kept(runs: &[tth_sweep::plan::RunSpec], learner: &str) {
     let ctx = Context::default();
     let (mut joined, mut parted, mut kept) = (0, 0, 0);
-    // Every run of the robust learner on a start change: quick, and where the sense parts
-    // most pairs (13 of 28 on these seeds, `examples/sense_aliasing`).
-    for spec in runs.iter().filter(|s| {
-        s.entry.learner.name == "continual-robust" && s.entry.source.sequence == "start"
-    }) {
+    // Every run of the learner on a start change: quick, and where the sense parts most
+    // pairs (13 of 28 on these seeds, `examples/sense_aliasing`).
+    for spec in runs
+        .iter()
+        .filter(|s| s.entry.learner.name == learner && s.entry.source.sequence == "start")
+    {
         let r = run(spec, "test", &ctx);
         let name = &spec.id;
         assert_eq!(r.error, None, "{name}");
@@ -57,12 +66,17 @@ fn the_sense_joins_at_the_conflict_keeps_the_original_path_and_both_tasks_are_le
             kept += usize::from(r.solved[1] == [true, true]);
         }
     }
-    println!("start changes: the sense joined {joined}, parted {parted}, both kept {kept}");
-    assert_eq!(joined, 28, "the sense joins on every aliased start change");
-    assert_eq!(parted, 13, "the checker's count (examples/sense_aliasing)");
+    println!(
+        "{learner}, start changes: the sense joined {joined}, parted {parted}, both kept {kept}"
+    );
+    assert_eq!(joined, 28, "{learner}: the sense joins on every aliased start change");
+    assert_eq!(
+        parted, 13,
+        "{learner}: the checker's count (examples/sense_aliasing)"
+    );
     // docs/continual.md: all 19 pairs the sense parts are learned and both kept (13 start
-    // changes, 6 wall changes).
-    assert_eq!(kept, parted, "both kept on {kept} of {parted}");
+    // changes, 6 wall changes), by either learner.
+    assert_eq!(kept, parted, "{learner}: both kept on {kept} of {parted}");
 }
 
 /// The simulated plan's start changes, as the grid's above: the sense joins on every aliased

@@ -75,25 +75,27 @@ fn the_defaults_stable_steps_normalised_and_bounded_never_run_away_where_fixed_s
     assert_eq!(counts, expected);
 }
 
-/// `plans/side_by_side_bounded.toml`: the from-scratch side by side's default learners (Fig.
-/// 1, then Fig. 5 after Fig. 1, seeds 1-20) beside their bounded and fixed-step variants:
-/// the default `q` diverged in 17 of the 20 runs with the paper's fixed steps (its default
-/// until stable steps) and in none now.
+/// `plans/side_by_side_bounded.toml`: the from-scratch side by side's learners with stable
+/// steps (`continual-paper`, `q`; Fig. 1, then Fig. 5 after Fig. 1, seeds 1-20) beside their
+/// bounded and fixed-step variants, and the default `continual` (the standard preset): the
+/// default `q` diverged in 17 of the 20 runs with the paper's fixed steps (its default until
+/// stable steps) and in none now.
 #[test]
 fn from_scratch_the_default_q_learns_fig_1_in_20_of_20_where_fixed_q_diverges_in_17() {
     let plan = plan("side_by_side_bounded.toml");
     assert_eq!(plan.trial_rule, TrialRule::Paper);
-    assert_eq!(expand(&plan).len(), 120);
+    assert_eq!(expand(&plan).len(), 140);
     // Per learner: runs, runs stopped by diverging utilities, runs that learned both tasks in
     // their turn, successes, runs whose greedy policy solves both at the end.
     let counts = by_learner(&tally(&plan, "diverged"));
     let expected: BTreeMap<String, [usize; 5]> = [
-        ("continual", [20, 0, 20, 20, 20]),
+        ("continual-paper", [20, 0, 20, 20, 20]),
         ("continual-bounded", [20, 0, 20, 20, 20]),
         ("q", [20, 0, 20, 20, 20]),
         ("q-bounded", [20, 0, 20, 19, 19]),
         ("continual-fixed", [20, 0, 20, 20, 20]),
         ("q-fixed", [20, 17, 3, 3, 3]),
+        ("continual", [20, 0, 20, 20, 20]),
     ]
     .into_iter()
     .map(|(n, c)| (n.to_string(), c))
