@@ -69,7 +69,10 @@ fn start_changes_the_sense_parts_are_kept(runs: &[tth_sweep::plan::RunSpec], lea
     println!(
         "{learner}, start changes: the sense joined {joined}, parted {parted}, both kept {kept}"
     );
-    assert_eq!(joined, 28, "{learner}: the sense joins on every aliased start change");
+    assert_eq!(
+        joined, 28,
+        "{learner}: the sense joins on every aliased start change"
+    );
     assert_eq!(
         parted, 13,
         "{learner}: the checker's count (examples/sense_aliasing)"

@@ -73,7 +73,10 @@ fn the_robust_learner_and_the_default_switch_back_within_three_trials_on_the_ali
             100.0 * saving
         );
         assert_eq!(aliased, 123, "{learner}");
-        assert_eq!(kept, want_kept, "{learner}: the original still solved after the change");
+        assert_eq!(
+            kept, want_kept,
+            "{learner}: the original still solved after the change"
+        );
         assert_eq!(median(back.clone()), 2.0, "{learner}");
         assert!(back.iter().all(|&t| t <= most), "{learner}: {back:?}");
         assert_eq!(median(first), want_first, "{learner}");
