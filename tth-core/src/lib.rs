@@ -76,6 +76,7 @@ mod snapshot;
 mod structure;
 pub mod trainer;
 pub mod unit;
+mod window;
 
 /// The linear-algebra crate behind [`Matrix`] and the batched path ([`Tth::step_batch`]
 /// takes and returns faer matrices), re-exported so that its users get the same version.

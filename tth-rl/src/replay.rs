@@ -8,9 +8,12 @@
 //! ([`ReplayOrder::Backward`], Lin's order) the last decision is learned first, so the reward
 //! reaches the first decision within one pass instead of one decision per pass; a TTH's
 //! utilities depend on the trial's past through its high-level units, so each decision is
-//! learned after running the network forward over the trial up to it (a pass over `T`
-//! decisions takes `T (T + 1) / 2` forward steps, and each learn is an online learn of that
-//! decision in its context).
+//! learned after running the network forward over the trial up to it, and each learn is an
+//! online learn of that decision in its context. Only the last `H + 1` decisions up to it
+//! matter (`H` the greatest unit height, [`Tth::memory_steps`]): the run up to decision `k`
+//! starts at `k - H` after a reset and reaches it in the state of the run from the start, to
+//! the bit, so a pass over `T` decisions takes about `T (H + 2)` forward steps, not
+//! `T (T + 1) / 2`.
 
 use crate::error::{Result, RlError, check_utilities};
 use crate::imitation::{Demonstration, first_conflict};
@@ -149,10 +152,41 @@ fn decision_errors(
     errors.iter().fold(0.0, |m, x| m.max(x.abs()))
 }
 
-/// The utilities of the step just taken, refused if not finite.
-fn checked(outputs: &[f64], what: &'static str) -> Result<Vec<f64>> {
+/// Copies the utilities of the step just taken into `into`, refused if not finite (into
+/// buffers kept for the pass, so that a step allocates nothing).
+fn checked(into: &mut [f64], outputs: &[f64], what: &'static str) -> Result<()> {
     check_utilities(outputs, what)?;
-    Ok(outputs.to_vec())
+    into.copy_from_slice(outputs);
+    Ok(())
+}
+
+/// The largest input size of `trial` if every observation of it (the one after the last
+/// included) is one `net` takes, of its width and finite; `None` if one is not, and a step on
+/// it would be refused.
+fn input_bound(net: &Tth, trial: &StoredTrial) -> Option<f64> {
+    let observations = trial.steps.iter().map(|e| &e.observation);
+    let mut bound: f64 = 0.0;
+    for o in observations.chain(trial.last_observation.as_ref()) {
+        if o.len() != net.inputs() || o.iter().any(|x| !x.is_finite()) {
+            return None;
+        }
+        bound = o.iter().fold(bound, |b, x| b.max(x.abs()));
+    }
+    Some(bound)
+}
+
+/// Where the run up to decision `k` may start after a reset and reach it in the state of the
+/// run from the start, to the bit: `k - H`, `H` the network's memory in steps
+/// ([`Tth::memory_steps`], which says why). And it must miss nothing the run from the start
+/// would have refused: its earlier steps' inputs are checked by [`input_bound`], and their
+/// outputs cannot be other than finite when [`Tth::activations_bounded`] holds for the trial's
+/// inputs. Otherwise (the clock held on repeated inputs, a wrong observation, weights so large
+/// that an output might overflow) from the start, as before.
+fn window_start(net: &Tth, k: usize, bound: Option<f64>) -> usize {
+    match (net.memory_steps(), bound) {
+        (Some(memory), Some(b)) if memory < k && net.activations_bounded(b) => k - memory,
+        _ => 0,
+    }
 }
 
 /// The largest error a pass may meet before it counts as diverging: utilities are sums of
@@ -185,57 +219,98 @@ pub fn replay_pass(
     from: usize,
     what: &'static str,
 ) -> Result<f64> {
-    let n = trial.steps.len();
-    let mut errors = vec![0.0; net.outputs()];
-    let mut largest: f64 = 0.0;
-    if from >= n {
+    if from >= trial.steps.len() {
         return Ok(0.0);
     }
-    match order {
-        ReplayOrder::Forward => {
-            net.reset();
-            let mut outputs = checked(net.step(&trial.steps[0].observation)?, what)?;
-            for k in 0..n {
-                let next = match trial.next_observation(k) {
-                    Some(o) => Some(checked(net.step(o)?, what)?),
-                    None => None,
-                };
-                if k >= from {
-                    let e = &trial.steps[k];
-                    let size = decision_errors(rule, e, &outputs, next.as_deref(), &mut errors);
-                    largest = largest.max(size);
-                    net.learn_errors(&errors, usize::from(next.is_some()))?;
-                }
-                match next {
-                    Some(o) if k + 1 < n => outputs = o,
-                    _ => break,
-                }
-            }
-        }
-        ReplayOrder::Backward => {
-            for k in (from..n).rev() {
-                net.reset();
-                let mut outputs = Vec::new();
-                for e in &trial.steps[..=k] {
-                    outputs = checked(net.step(&e.observation)?, what)?;
-                }
-                let next = match trial.next_observation(k) {
-                    Some(o) => Some(checked(net.step(o)?, what)?),
-                    None => None,
-                };
-                let e = &trial.steps[k];
-                let size = decision_errors(rule, e, &outputs, next.as_deref(), &mut errors);
-                largest = largest.max(size);
-                net.learn_errors(&errors, usize::from(next.is_some()))?;
-            }
-        }
-    }
+    let largest = match order {
+        ReplayOrder::Forward => forward_pass(net, trial, rule, from, what)?,
+        ReplayOrder::Backward => backward_pass(net, trial, rule, from, what)?,
+    };
     if largest > DIVERGED_ERROR {
         return Err(RlError::NonFinite {
             network: what,
             output: 0,
             value: largest,
         });
+    }
+    Ok(largest)
+}
+
+/// The decisions in time order, each learned after the next step (the online updates).
+fn forward_pass(
+    net: &mut Tth,
+    trial: &StoredTrial,
+    rule: &PassRule,
+    from: usize,
+    what: &'static str,
+) -> Result<f64> {
+    let n = trial.steps.len();
+    let m = net.outputs();
+    let (mut outputs, mut next, mut errors) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
+    let mut largest: f64 = 0.0;
+    net.reset();
+    checked(&mut outputs, net.step(&trial.steps[0].observation)?, what)?;
+    for k in 0..n {
+        let has_next = match trial.next_observation(k) {
+            Some(o) => {
+                checked(&mut next, net.step(o)?, what)?;
+                true
+            }
+            None => false,
+        };
+        if k >= from {
+            let e = &trial.steps[k];
+            let after = has_next.then_some(next.as_slice());
+            let size = decision_errors(rule, e, &outputs, after, &mut errors);
+            largest = largest.max(size);
+            net.learn_errors(&errors, usize::from(has_next))?;
+        }
+        if !has_next || k + 1 == n {
+            break;
+        }
+        std::mem::swap(&mut outputs, &mut next);
+    }
+    Ok(largest)
+}
+
+/// The decisions last first, each after running the network up to it again from a reset:
+/// from [`window_start`] on, except for the last one learned (decision `from`), run from the
+/// trial's start so that the network is left as the full runs leave it (its activations and
+/// input history those of the trial's start; only its count of forward steps is smaller).
+fn backward_pass(
+    net: &mut Tth,
+    trial: &StoredTrial,
+    rule: &PassRule,
+    from: usize,
+    what: &'static str,
+) -> Result<f64> {
+    let m = net.outputs();
+    let (mut outputs, mut next, mut errors) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
+    let mut largest: f64 = 0.0;
+    let bound = input_bound(net, trial);
+    for k in (from..trial.steps.len()).rev() {
+        // The memory is read again for every decision: a learn may have grown a unit higher.
+        let start = if k == from {
+            0
+        } else {
+            window_start(net, k, bound)
+        };
+        net.reset();
+        for e in &trial.steps[start..=k] {
+            checked(&mut outputs, net.step(&e.observation)?, what)?;
+        }
+        let has_next = match trial.next_observation(k) {
+            Some(o) => {
+                checked(&mut next, net.step(o)?, what)?;
+                true
+            }
+            None => false,
+        };
+        let e = &trial.steps[k];
+        let after = has_next.then_some(next.as_slice());
+        let size = decision_errors(rule, e, &outputs, after, &mut errors);
+        largest = largest.max(size);
+        net.learn_errors(&errors, usize::from(has_next))?;
     }
     Ok(largest)
 }
