@@ -58,14 +58,13 @@ impl Tth {
             return false;
         }
         let x = input_bound.max(self.config.bias.map_or(0.0, f64::abs));
-        let mut bound: Vec<f64> = (0..self.nodes.len())
-            .map(|r| {
-                let row: f64 = (0..self.weights.ncols())
-                    .map(|j| self.weights.get(r, j).abs())
-                    .sum();
-                x * row
-            })
-            .collect();
+        // Column by column: a column is contiguous.
+        let mut bound = vec![0.0; self.nodes.len()];
+        for j in 0..self.weights.ncols() {
+            for (b, w) in bound.iter_mut().zip(self.weights.col(j)) {
+                *b += x * w.abs();
+            }
+        }
         for md in self.modifiers.iter().rev() {
             bound[md.to as usize] += x * bound[md.row as usize];
         }
