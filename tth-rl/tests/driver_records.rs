@@ -152,8 +152,27 @@ fn digest<L: Learner + std::fmt::Debug>(learner: &mut L) -> u64 {
     let learner = format!("{learner:?}")
         .replace(", changes: GreedyChanges", "")
         .replace(", ltm_changes: GreedyChanges", "");
-    text.push_str(&learner);
+    text.push_str(&without_step_counts(&learner));
     fnv(&text)
+}
+
+/// The text without the networks' counts of forward steps (`, steps: N`), which are not
+/// their state: a backward replay runs each decision from the window the network's memory
+/// needs and takes fewer steps for the same learning.
+fn without_step_counts(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(at) = rest.find(", steps: ") {
+        let after = &rest[at + ", steps: ".len()..];
+        let digits = after.bytes().take_while(u8::is_ascii_digit).count();
+        out.push_str(&rest[..at]);
+        if digits == 0 {
+            out.push_str(", steps: ");
+        }
+        rest = &after[digits..];
+    }
+    out.push_str(rest);
+    out
 }
 
 fn config() -> QConfig {
@@ -174,7 +193,10 @@ fn epsilon() -> ExplorationConfig {
 #[test]
 fn q_learning_runs_as_before() {
     let mut learner = QLearner::new(net(), config(), epsilon(), stream(3, 1)).unwrap();
-    assert_eq!(digest(&mut learner), 4867248161021749007);
+    // Taken again when the networks' counts of forward steps were left out of the text: the
+    // code before the backward replay's window and after it gave this digest without them;
+    // with them the digest was 4867248161021749007 before.
+    assert_eq!(digest(&mut learner), 4280872997378223202);
 }
 
 #[test]
@@ -188,7 +210,11 @@ fn q_learning_with_replay_runs_as_before() {
     let mut learner = QLearner::new(net(), config(), epsilon(), stream(3, 2))
         .unwrap()
         .with_replay(replay, Vec::new());
-    assert_eq!(digest(&mut learner), 3642890308521101813);
+    // Taken again when the networks' counts of forward steps were left out of the text (the
+    // backward replay from the window takes fewer steps for the same learning): the code
+    // before the window and after it gave this digest without them; with them the code
+    // before gave 3642890308521101813.
+    assert_eq!(digest(&mut learner), 8929774770222016262);
 }
 
 #[test]
@@ -220,7 +246,10 @@ fn the_continual_learner_runs_as_before() {
     // same digests, 16980566635503878849 and 13605776214699688448 (this chain has no odometry:
     // nothing cut): 10682691633436883584 and 9627377818793749551. With both sets of fields,
     // and `, keep_followed: false` left out of the text, the digests are those two again.
-    assert_eq!([first, second], [4368498753824703471, 16163557350978689794]);
+    // Taken again when the networks' counts of forward steps were left out of the text: the
+    // code before the backward replay's window and after it gave these digests without them,
+    // and 4368498753824703471 and 16163557350978689794 with them before.
+    assert_eq!([first, second], [11135495228822466715, 4371452031636442774]);
 }
 
 #[test]
