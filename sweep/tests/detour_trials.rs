@@ -22,7 +22,7 @@ fn records(name: &str, seed: u64) -> Vec<RunRecord> {
         format!(
             "name = \"detours\"\nseeds = [1]\n\
              [[generated]]\nkinds = [\"corners\"]\nevents = [6]\nseeds = [{seed}]\n\
-             changes = [\"start\"]\n[[learners]]\nname = \"continual\"\n"
+             changes = [\"start\"]\n[[learners]]\nname = \"continual-paper\"\n"
         ),
     )
     .unwrap();
@@ -51,7 +51,7 @@ fn the_report_lists_each_stages_detour_trials_beside_its_trials() {
         .collect();
     assert_eq!(lines, per_stage);
     let learner = &json["detour_trials"][0];
-    assert_eq!(learner["learner"], "continual");
+    assert_eq!(learner["learner"], "continual-paper");
     assert_eq!(learner["trials"].as_u64(), Some(total as u64));
     assert_eq!(
         (learner["runs"].as_u64(), learner["cut_in"].as_u64()),
@@ -67,7 +67,7 @@ fn the_report_lists_each_stages_detour_trials_beside_its_trials() {
     }
     assert!(
         text.contains(&format!(
-            "- continual: {total} detour trials over {} stages of 1 runs (1 runs cut any)",
+            "- continual-paper: {total} detour trials over {} stages of 1 runs (1 runs cut any)",
             r.stages.len()
         )),
         "{text}"

@@ -30,7 +30,7 @@
 //! are reported as not fitted without training.
 
 use crate::imitation::{Demonstration, first_conflict};
-use crate::phases::robust_network;
+use crate::preset::robust_network;
 use serde::{Deserialize, Serialize};
 use tth_core::rand::RngExt;
 use tth_core::{InitialWeights, Preset, Tth, TthConfig};

@@ -99,6 +99,7 @@ pub mod phases;
 pub mod policy;
 pub mod pomdp;
 pub mod pomdp_env;
+pub mod preset;
 pub mod progress;
 pub mod qlearn;
 pub mod qrule;
@@ -131,11 +132,12 @@ pub use imitation::{
 };
 pub use phases::{
     AdaptationOutcome, BootstrapConfig, BootstrapOutcome, ImitationOutcome, PhasesConfig,
-    PhasesOutcome, Preset, run_phases,
+    PhasesOutcome, run_phases,
 };
 pub use policy::{GreedyPolicy, TthPolicy};
 pub use pomdp::{DeterministicPomdp, PomdpStep};
 pub use pomdp_env::PomdpEnv;
+pub use preset::Preset;
 pub use progress::{Phase, PhasedRun};
 pub use qlearn::QLearner;
 pub use qrule::QConfig;

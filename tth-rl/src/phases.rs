@@ -14,15 +14,11 @@
 //! network as it was before it) and bootstrapping goes on at half the rate, at most
 //! `rate_restarts` times, each reported.
 //!
-//! Three presets ([`Preset`], `phases/preset.rs`): the standard one ([`PhasesConfig::standard`],
+//! Three presets ([`Preset`](crate::preset::Preset), `preset.rs`): the standard one ([`PhasesConfig::standard`],
 //! the default), which prints the paper's Figs. 2, 3 and 6 with its units and learns nearly
 //! every solvable changed maze; the paper's own parameters ([`PhasesConfig::paper`]); and a
 //! robust setting for long paths and changed mazes that grows more units
 //! ([`PhasesConfig::robust`]).
-
-mod preset;
-
-pub use preset::{Preset, robust_network};
 
 use crate::continual::{ContinualConfig, ContinualLearner};
 use crate::env::{Environment, Episode};

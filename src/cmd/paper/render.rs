@@ -7,7 +7,7 @@ use crate::render::paper_pictures::paper_pictures;
 use serde::Serialize;
 use tth::run::paper::{AbstractOutcome, AddedOutcome, Finished, KheperaOutcome, SensedOutcome};
 use tth_maze::TrialRule;
-use tth_rl::phases::Preset;
+use tth_rl::preset::Preset;
 use tth_rl::report::{NamedEvent, PaperReport};
 
 /// The run's text: the variant's headers and the paper's tables (with what perception and

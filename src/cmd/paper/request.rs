@@ -9,7 +9,7 @@ use tth::fsio::Files;
 use tth::khepera_run::checkpoint_names;
 use tth::run::paper::{EnvKind, PaperRequest};
 use tth_maze::{AddedAction, AddedSense, TrialRule};
-use tth_rl::phases::Preset;
+use tth_rl::preset::Preset;
 
 /// The report and the tables a run writes into its directory.
 pub const REPORTS: [&str; 2] = ["report.json", "tables.txt"];

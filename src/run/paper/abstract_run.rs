@@ -13,7 +13,8 @@ use tth_maze::path_events;
 use tth_maze::{Maze, TrialRule};
 use tth_path::PathTask;
 use tth_path::paper::{run_paper, run_paper_on_grid};
-use tth_rl::phases::{PhasesOutcome, Preset};
+use tth_rl::phases::PhasesOutcome;
+use tth_rl::preset::Preset;
 use tth_rl::report::{PaperFewest, PaperReport};
 
 /// A finished abstract run: its outcome and report, the rule and preset it ran under, and the

@@ -9,7 +9,7 @@ use tth_khepera::paper::KheperaSetup;
 use tth_khepera::run::grid_timing;
 use tth_maze::{AddedAction, TrialRule};
 use tth_path::added::PaperThenAdded;
-use tth_rl::phases::Preset;
+use tth_rl::preset::Preset;
 
 /// The built-in maze learned after `--add-action`: Fig. 1 started facing its dead end.
 const FIG1_BACK_MAZE: &str = include_str!("../../../mazes/fig1-back.maze");

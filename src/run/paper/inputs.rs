@@ -11,7 +11,8 @@ use tth_khepera::paper::MazeText;
 use tth_maze::Maze;
 use tth_maze::vocab::{Action, Sensation};
 use tth_path::PathTask;
-use tth_rl::phases::{PhasesConfig, Preset};
+use tth_rl::phases::PhasesConfig;
+use tth_rl::preset::Preset;
 
 /// Reads a decision-level task: a task file (JSON, as data/tasks/fig1.json), or a maze grid
 /// whose optimal path's significant events make the task.

@@ -15,7 +15,8 @@ use tth_maze::fewest::demonstration;
 use tth_maze::path_events;
 use tth_path::paper::vocabulary;
 use tth_rl::Phase;
-use tth_rl::phases::{PhasesOutcome, Preset};
+use tth_rl::phases::PhasesOutcome;
+use tth_rl::preset::Preset;
 use tth_rl::report::{PaperFewest, PaperReport};
 
 /// A finished simulated run: the run with everything it saw, its outcome and report, the

@@ -6,7 +6,7 @@ use crate::error::RunError;
 use std::path::PathBuf;
 use tth_input::Limits;
 use tth_maze::{AddedAction, AddedSense, TrialRule};
-use tth_rl::phases::Preset;
+use tth_rl::preset::Preset;
 
 /// The seed of a new run when none is given.
 pub const DEFAULT_SEED: u64 = 1;

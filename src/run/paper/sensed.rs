@@ -13,7 +13,7 @@ use tth_khepera::paper::KheperaSetup;
 use tth_khepera::run::grid_timing;
 use tth_maze::{AddedSense, TrialRule};
 use tth_path::sensed::PaperWithSense;
-use tth_rl::phases::Preset;
+use tth_rl::preset::Preset;
 
 /// A finished run with a sensation added: the paper's outcome with the sense's part, the rule
 /// and preset it ran under, and the output directory it holds until its files are written.

@@ -1,9 +1,9 @@
 //! The named parameter sets of the three phases ([`Preset`]): the standard one (the
 //! default), the paper's own, and the robust one.
 
-use super::{BootstrapConfig, PhasesConfig};
 use crate::continual::ContinualConfig;
 use crate::imitation::ImitationConfig;
+use crate::phases::{BootstrapConfig, PhasesConfig};
 use crate::replay::{ReplayConfig, ReplayOrder};
 use serde::{Deserialize, Serialize};
 use tth_core::{GrowthConfig, StatisticsMode, StepSize, TthConfig};
