@@ -12,7 +12,9 @@
 //! the greedy path solves the task with every chosen utility within `tolerance` of its
 //! Q-learning target (judged without learning, so no trial is run only to check). A trial that diverges is taken back (the
 //! network as it was before it) and bootstrapping goes on at half the rate, at most
-//! `rate_restarts` times, each reported.
+//! `rate_restarts` times, each reported. A budget run out without converging may be followed
+//! by a second one with other growth statistics (`BootstrapConfig::retry_statistics`),
+//! reported too.
 //!
 //! Three presets ([`Preset`], `phases/preset.rs`): the standard one ([`PhasesConfig::standard`],
 //! the default), which prints the paper's Figs. 2, 3 and 6 with its units and learns nearly
@@ -38,7 +40,7 @@ use crate::trial::{Learner, Trial};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 use tth_core::rng::stream;
-use tth_core::{GrowthConfig, TrainReport, Tth, TthConfig};
+use tth_core::{GrowthConfig, StatisticsMode, TrainReport, Tth, TthConfig};
 
 /// Everything the three phases need.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -208,6 +210,14 @@ pub struct BootstrapConfig {
     pub replay: ReplayConfig,
     /// Times a diverging trial may be taken back and bootstrapping go on at half the rate.
     pub rate_restarts: usize,
+    /// The growth statistics of a second budget of trials after a first that did not
+    /// converge (`None`: no second budget, the paper's). Running the budget out is the
+    /// learner's own evidence that its units do not fit the utilities it must learn; with
+    /// every-step statistics a conflict met once per trial is diluted by the trial's other
+    /// steps until the growth test never sees it, and on-change statistics let it through,
+    /// as for imitation's restarts ([`ImitationConfig::retry_statistics`]). Bootstrapping
+    /// that converges in its first budget never meets them.
+    pub retry_statistics: Option<StatisticsMode>,
 }
 
 impl Default for BootstrapConfig {
@@ -220,6 +230,7 @@ impl Default for BootstrapConfig {
             tolerance: 0.01,
             replay: ReplayConfig::default(),
             rate_restarts: 3,
+            retry_statistics: None,
         }
     }
 }
@@ -264,6 +275,8 @@ pub struct BootstrapOutcome {
     pub converged_at: Option<usize>,
     /// Diverging trials taken back (each halved the rate).
     pub rate_restarts: usize,
+    /// Second budgets run with [`BootstrapConfig::retry_statistics`] (0 or 1).
+    pub statistics_retries: usize,
     /// The learning rate at the end.
     pub learning_rate: f64,
     /// The greedy path after bootstrapping.
@@ -363,43 +376,80 @@ pub fn bootstrap_phase(
         stream(seed, streams::BOOTSTRAP),
     )?
     .with_replay(config.replay, vec![demo.clone()]);
-    let mut env_seeds = stream(seed, streams::BOOTSTRAP_ENV);
-    let mut log = TrialLog::default();
-    let mut converged_at = None;
-    let mut rate_restarts = 0;
-    let mut trial = 1;
-    while trial <= config.max_trials {
-        let before = learner.clone();
-        let record = match learner.trial(env, Trial::new(trial).seeded(env_seeds.random())) {
-            Ok(record) => record,
-            Err(e) if is_divergence(&e.error) && rate_restarts < config.rate_restarts => {
-                rate_restarts += 1;
-                let rate = before.network().config().learning_rate * 0.5;
-                learner = before;
-                learner.network_mut().set_learning_rate(rate)?;
-                continue;
-            }
-            Err(e) => return Err(e.into()),
-        };
-        log.push(record);
-        // Judged on the greedy path after the trial, without learning: running one more trial
-        // to see its errors small would count a trial that only checks.
-        let path = learner.greedy(env, Episode::default(), config.q.max_steps)?;
-        if config.converged(&path) {
-            converged_at = Some(trial);
-            break;
-        }
-        trial += 1;
+    let mut run = BudgetRun {
+        env_seeds: stream(seed, streams::BOOTSTRAP_ENV),
+        log: TrialLog::default(),
+        rate_restarts: 0,
+    };
+    let mut converged_at = run.budget(&mut learner, env, config, 1)?;
+    let mut statistics_retries = 0;
+    if let Some(statistics) = config.retry_statistics.filter(|_| converged_at.is_none()) {
+        statistics_retries = 1;
+        let growth = learner.network().config().growth.clone();
+        learner.network_mut().set_growth(GrowthConfig {
+            statistics,
+            ..growth.clone()
+        })?;
+        converged_at = run.budget(&mut learner, env, config, config.max_trials + 1)?;
+        // The retry's statistics end with bootstrapping: adaptation learns as configured.
+        learner.network_mut().set_growth(growth)?;
     }
     let rollout = learner.greedy(env, Episode::default(), config.q.max_steps)?;
     let outcome = BootstrapOutcome {
-        log,
+        log: run.log,
         converged_at,
-        rate_restarts,
+        rate_restarts: run.rate_restarts,
+        statistics_retries,
         learning_rate: learner.network().config().learning_rate,
         rollout,
     };
     Ok((learner.into_network(), outcome))
+}
+
+/// What bootstrapping's budgets share: the environment seeds, the trials run and the
+/// diverging trials taken back.
+struct BudgetRun {
+    env_seeds: tth_core::rng::Rng,
+    log: TrialLog,
+    rate_restarts: usize,
+}
+
+impl BudgetRun {
+    /// One budget of `config.max_trials` trials numbered from `first`, until the utilities
+    /// converge; returns the trial after which they did.
+    fn budget(
+        &mut self,
+        learner: &mut QLearner,
+        env: &mut dyn Environment,
+        config: &BootstrapConfig,
+        first: usize,
+    ) -> Result<Option<usize>> {
+        let mut trial = first;
+        while trial < first + config.max_trials {
+            let before = learner.clone();
+            let seeded = Trial::new(trial).seeded(self.env_seeds.random());
+            let record = match learner.trial(env, seeded) {
+                Ok(record) => record,
+                Err(e) if is_divergence(&e.error) && self.rate_restarts < config.rate_restarts => {
+                    self.rate_restarts += 1;
+                    let rate = before.network().config().learning_rate * 0.5;
+                    *learner = before;
+                    learner.network_mut().set_learning_rate(rate)?;
+                    continue;
+                }
+                Err(e) => return Err(e.into()),
+            };
+            self.log.push(record);
+            // Judged on the greedy path after the trial, without learning: running one more
+            // trial to see its errors small would count a trial that only checks.
+            let path = learner.greedy(env, Episode::default(), config.q.max_steps)?;
+            if config.converged(&path) {
+                return Ok(Some(trial));
+            }
+            trial += 1;
+        }
+        Ok(None)
+    }
 }
 
 /// Phase 3: the continual learner on the changed task, then a greedy check of every earlier

@@ -92,6 +92,10 @@ pub struct BootstrapReport {
     pub units: Vec<usize>,
     /// Diverging trials taken back, each halving the learning rate.
     pub rate_restarts: usize,
+    /// Second budgets of trials run with on-change growth statistics after a first that did
+    /// not converge (0 or 1).
+    #[serde(default)]
+    pub statistics_retries: usize,
     /// Every trial: decisions, reward, how it ended.
     #[serde(default)]
     pub trial_list: Vec<TrialSummary>,
@@ -269,6 +273,7 @@ impl PaperReport {
                 rewards: boot.log.rewards(),
                 units: boot.log.units(),
                 rate_restarts: boot.rate_restarts,
+                statistics_retries: boot.statistics_retries,
                 trial_list: TrialSummary::list(&boot.log),
             },
             adaptation: AdaptationReport {
@@ -303,6 +308,12 @@ impl PaperReport {
             "\nBootstrapping by Q-learning (Fig. 3): {} trials, converged {}, {} high-level units\n",
             boot.trials, boot.converged, boot.high_level_units
         ));
+        if boot.statistics_retries > 0 {
+            s.push_str(
+                "(the first budget of trials did not converge: a second one ran with the \
+                 retry's growth statistics)\n",
+            );
+        }
         s.push_str(&outcome.bootstrap.rollout.paper_table());
         s.push_str(&format!(
             "\nAdaptation, continual learner (Fig. 6): {} trials, solved {}, {} high-level units, \

@@ -135,7 +135,8 @@ impl PhasesConfig {
     ///   Fig. 6's utilities miss the paper's table by more than 0.01;
     /// - on-change statistics only where the learner has its own evidence that its units do
     ///   not fit what it must learn: the restarts of an imitation or of an LTM replay that
-    ///   did not converge (`retry_statistics`), and a replay that stops contracting kept when
+    ///   did not converge and a second budget after bootstrapping that did not
+    ///   (`retry_statistics`), and a replay that stops contracting kept when
     ///   LTM, as it left it, takes every kept success's action ahead of the others
     ///   (`keep_followed`): the conflicts every-step statistics dilute are met there.
     ///
@@ -162,6 +163,10 @@ impl PhasesConfig {
                 ..robust.imitation.clone()
             },
             utilities_growth: every_step(robust.utilities_growth.clone()),
+            bootstrap: BootstrapConfig {
+                retry_statistics: Some(StatisticsMode::OnChange),
+                ..robust.bootstrap
+            },
             continual: ContinualConfig {
                 replay_tolerance: 0.001,
                 retry_statistics: Some(StatisticsMode::OnChange),
