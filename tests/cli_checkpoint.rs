@@ -183,9 +183,8 @@ fn damaged_future_and_foreign_checkpoints_are_refused_and_untouched() {
     let end = future.len() - 8;
     let sum = tth_core::envelope::fnv1a64(&future[..end]);
     future[end..].copy_from_slice(&sum.to_le_bytes());
-    // A checkpoint of an older format (before the continual learner's configuration carried
-    // `keep_followed` and `cut_detours`, its replay reports the detours cut) is refused by its
-    // version.
+    // A checkpoint of an older format (before bootstrapping's configuration carried
+    // `retry_statistics` and its outcome the second budgets run) is refused by its version.
     let mut older = bytes.clone();
     older[8..12].copy_from_slice(&(Checkpoint::FORMAT_VERSION - 1).to_le_bytes());
     let end = older.len() - 8;
@@ -197,7 +196,7 @@ fn damaged_future_and_foreign_checkpoints_are_refused_and_untouched() {
         ("flipped.ckpt", flipped, "checksum"),
         ("truncated.ckpt", truncated, "truncated"),
         ("future.ckpt", future, "newer than this program reads"),
-        ("older.ckpt", older, "format version 9 is not supported"),
+        ("older.ckpt", older, "format version 10 is not supported"),
         ("foreign.ckpt", foreign, "not a tth checkpoint"),
     ] {
         let path = dir.join(name);

@@ -24,8 +24,9 @@ use serde::de::DeserializeOwned;
 /// learner's configurations have `retry_statistics` (`tth paper` checkpoints). Version 10:
 /// the continual learner's configuration has `keep_followed` and `cut_detours`, and its replay
 /// reports may end `followed` and report the decisions cut as detours and the episodes run to
-/// find the cuts.
-pub(crate) const FORMAT_VERSION: u32 = 10;
+/// find the cuts. Version 11: bootstrapping's configuration has `retry_statistics`, and its
+/// outcome counts the second budgets run with them (`tth paper` checkpoints).
+pub(crate) const FORMAT_VERSION: u32 = 11;
 
 fn config() -> bincode::config::Configuration {
     bincode::config::standard()
