@@ -213,9 +213,9 @@ fn the_selection_and_the_held_out_plans_split_the_family_seeds() {
 /// The standard preset (the default: the sweeps' `continual`, `tth paper`'s, and
 /// `PhasesConfig::default()`) is the candidate the one-default plans chose and judged, exactly
 /// as `plans/one_default_fresh.toml` resolves it: every setting of the three phases and the
-/// trials a task. The one field apart is `exploration`, how Q-learning trials choose actions:
-/// the continual method never reads it (its choice is `phases.continual`'s), and each preset
-/// sets it from its own minimum probability.
+/// trials a task. The fields apart are `exploration`, how Q-learning trials choose actions
+/// (the continual method never reads it: its choice is `phases.continual`'s, and each preset
+/// sets it from its own minimum probability), and bootstrapping's second budget, added after.
 #[test]
 fn the_standard_preset_is_the_judged_candidate_field_by_field() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("plans/one_default_fresh.toml");
@@ -228,6 +228,10 @@ fn the_standard_preset_is_the_judged_candidate_field_by_field() {
         .expect(name)
         .clone();
     let standard = LearnerSpec::preset("continual", "continual").unwrap();
+    // Judged without a second bootstrapping budget, which came after, judged on the any-maze
+    // sets of `tth paper` (docs/one-default.md): nothing else differs.
+    assert_eq!(candidate.phases.bootstrap.retry_statistics, None);
+    candidate.phases.bootstrap.retry_statistics = Some(StatisticsMode::OnChange);
     assert_eq!(standard.phases, PhasesConfig::standard());
     assert_eq!(PhasesConfig::default(), PhasesConfig::standard());
     assert_eq!(standard.phases, candidate.phases);

@@ -95,8 +95,8 @@ impl RunEntry {
 }
 
 /// Settings of the learners' configurations (`tth-rl`'s phases) that came after the first
-/// run ids and are `null` when off: `retry_statistics` of imitation and of the continual
-/// learner's replay.
+/// run ids and are `null` when off: `retry_statistics` of imitation, of bootstrapping and of
+/// the continual learner's replay.
 pub const ADDED_OFF: [&str; 1] = ["retry_statistics"];
 
 /// Every run of the plan, in plan order: each sequence, each seed, each learner (learners
