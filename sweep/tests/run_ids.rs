@@ -7,7 +7,8 @@
 //! FNV-1a of that text, 02579889cb1d8996 (today's text with the fields hashes to
 //! e3bfc49528dd97d2, the id the sweep gave it between the field's arrival and this change).
 //! The continual learner's settings then gained `keep_followed` and `cut_detours` (on by
-//! default), which the text prints, so such old entries have new ids after all.
+//! default), which the text prints, so such old entries have new ids after all. Bootstrapping
+//! gained `retry_statistics` too, left out of the id the same way when off.
 
 use tth_core::StatisticsMode;
 use tth_core::envelope::fnv1a64;
@@ -21,9 +22,10 @@ fn a_setting_left_off_is_left_out_of_the_id() {
     let entry: RunEntry = serde_json::from_str(text).unwrap();
     assert_eq!(entry.learner.phases.imitation.retry_statistics, None);
     assert_eq!(entry.learner.phases.continual.retry_statistics, None);
+    assert_eq!(entry.learner.phases.bootstrap.retry_statistics, None);
     // Today's text spells the fields, `null`: the id is the hash of it without them.
     let now = serde_json::to_string(&entry).unwrap();
-    assert_eq!(now.matches(",\"retry_statistics\":null").count(), 2);
+    assert_eq!(now.matches(",\"retry_statistics\":null").count(), 3);
     let without = now.replace(",\"retry_statistics\":null", "");
     assert_eq!(entry.id(), format!("{:016x}", fnv1a64(without.as_bytes())));
     assert_eq!(
@@ -44,10 +46,14 @@ fn a_setting_that_uses_them_has_an_id_of_its_own() {
     imitation.learner.phases.imitation.retry_statistics = Some(StatisticsMode::OnChange);
     let mut continual = entry.clone();
     continual.learner.phases.continual.retry_statistics = Some(StatisticsMode::OnChange);
-    let ids = [entry.id(), imitation.id(), continual.id()];
-    assert_ne!(ids[0], ids[1]);
-    assert_ne!(ids[0], ids[2]);
-    assert_ne!(ids[1], ids[2]);
+    let mut bootstrap = entry.clone();
+    bootstrap.learner.phases.bootstrap.retry_statistics = Some(StatisticsMode::OnChange);
+    let ids = [entry.id(), imitation.id(), continual.id(), bootstrap.id()];
+    for (i, a) in ids.iter().enumerate() {
+        for b in &ids[i + 1..] {
+            assert_ne!(a, b);
+        }
+    }
     // A setting on is hashed as printed.
     let text = serde_json::to_string(&imitation).unwrap();
     assert_eq!(
