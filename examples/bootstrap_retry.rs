@@ -48,8 +48,14 @@ fn trace(kind: Kind, events: usize, seed: u64, retry: bool) -> Vec<(f64, usize)>
         }
         let seeded = Trial::new(number).seeded(env_seeds.random());
         learner.trial(&mut env, seeded).unwrap();
-        let path = learner.greedy(&mut env, Episode::default(), boot.q.max_steps).unwrap();
-        let error = if path.solved() { path.td_error(boot.q.gamma) } else { f64::INFINITY };
+        let path = learner
+            .greedy(&mut env, Episode::default(), boot.q.max_steps)
+            .unwrap();
+        let error = if path.solved() {
+            path.td_error(boot.q.gamma)
+        } else {
+            f64::INFINITY
+        };
         out.push((error, learner.network().high_level_units()));
     }
     out
@@ -57,7 +63,9 @@ fn trace(kind: Kind, events: usize, seed: u64, retry: bool) -> Vec<(f64, usize)>
 
 fn main() {
     let tolerance = PhasesConfig::standard().bootstrap.tolerance;
-    println!("maze  statistics from trial 101  TD error; units after trials 25, 50, 75, 100, 125, 150, 200  converged after");
+    println!(
+        "maze  statistics from trial 101  TD error; units after trials 25, 50, 75, 100, 125, 150, 200  converged after"
+    );
     for (kind, events, seed) in [
         (Kind::Corners, 16, 3),
         (Kind::Crossing, 16, 3),

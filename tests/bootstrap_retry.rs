@@ -102,7 +102,10 @@ fn the_report_counts_the_retry_and_the_text_says_so() {
     let json = serde_json::to_value(&report).unwrap();
     assert_eq!(json["bootstrap"]["statistics_retries"], 1);
     let text = PaperReport::text(&outcome, &report);
-    assert!(text.contains("a second one ran with the retry's growth statistics"), "{text}");
+    assert!(
+        text.contains("a second one ran with the retry's growth statistics"),
+        "{text}"
+    );
 
     config.bootstrap.max_trials = 100;
     let outcome = run_phases(&mut env(FIG1), &demo, &mut env(FIG5), &config, 1).unwrap();
