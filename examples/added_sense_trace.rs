@@ -63,6 +63,19 @@ fn fmt(v: &[f64]) -> String {
         .join(" ")
 }
 
+/// Every decision of `path`, one line each, behind `prefix`: its input, action and outputs.
+fn print_rows(prefix: &str, path: &Rollout) {
+    for (k, r) in path.rows.iter().enumerate() {
+        println!(
+            "  {prefix}d{} in [{}] a{} out [{}]",
+            k + 1,
+            fmt(&r.input),
+            r.action,
+            fmt(&r.outputs)
+        );
+    }
+}
+
 /// Where `success` meets the original's path at the same observation with another action.
 fn overlaps(success: &StoredTrial, path: &Rollout) -> Vec<(usize, usize, usize, usize)> {
     let mut out = Vec::new();
@@ -110,29 +123,13 @@ fn run(original: &Maze, changed: &Maze, config: &PhasesConfig, seed: u64, quiet:
     let was = actions(&path);
     if !quiet {
         println!("original's path with the sense (input {first} added):");
-        for (k, r) in path.rows.iter().enumerate() {
-            println!(
-                "  d{} in [{}] a{} out [{}]",
-                k + 1,
-                fmt(&r.input),
-                r.action,
-                fmt(&r.outputs)
-            );
-        }
+        print_rows("", &path);
         let cpath = greedy_rollout(&net, &mut b, start, max_steps).unwrap();
         println!(
             "changed maze's greedy path before adaptation (solved {}):",
             cpath.solved()
         );
-        for (k, r) in cpath.rows.iter().enumerate() {
-            println!(
-                "  d{} in [{}] a{} out [{}]",
-                k + 1,
-                fmt(&r.input),
-                r.action,
-                fmt(&r.outputs)
-            );
-        }
+        print_rows("", &cpath);
     }
     let mut learner = ContinualLearner::new(
         net,
@@ -234,24 +231,8 @@ fn run(original: &Maze, changed: &Maze, config: &PhasesConfig, seed: u64, quiet:
             actions(&cend),
             cend.solved()
         );
-        for (k, r) in cend.rows.iter().enumerate() {
-            println!(
-                "  c d{} in [{}] a{} out [{}]",
-                k + 1,
-                fmt(&r.input),
-                r.action,
-                fmt(&r.outputs)
-            );
-        }
-        for (k, r) in end.rows.iter().enumerate() {
-            println!(
-                "  o d{} in [{}] a{} out [{}]",
-                k + 1,
-                fmt(&r.input),
-                r.action,
-                fmt(&r.outputs)
-            );
-        }
+        print_rows("c ", &cend);
+        print_rows("o ", &end);
     }
     out
 }

@@ -236,6 +236,24 @@ pub fn replay_pass(
     Ok(largest)
 }
 
+/// Steps `net` on the observation after decision `k` (its utilities into `next`, refused if
+/// not finite), if the trial goes on after it: whether it does.
+fn step_next(
+    net: &mut Tth,
+    trial: &StoredTrial,
+    k: usize,
+    next: &mut [f64],
+    what: &'static str,
+) -> Result<bool> {
+    match trial.next_observation(k) {
+        Some(o) => {
+            checked(next, net.step(o)?, what)?;
+            Ok(true)
+        }
+        None => Ok(false),
+    }
+}
+
 /// The decisions in time order, each learned after the next step (the online updates).
 fn forward_pass(
     net: &mut Tth,
@@ -251,13 +269,7 @@ fn forward_pass(
     net.reset();
     checked(&mut outputs, net.step(&trial.steps[0].observation)?, what)?;
     for k in 0..n {
-        let has_next = match trial.next_observation(k) {
-            Some(o) => {
-                checked(&mut next, net.step(o)?, what)?;
-                true
-            }
-            None => false,
-        };
+        let has_next = step_next(net, trial, k, &mut next, what)?;
         if k >= from {
             let e = &trial.steps[k];
             let after = has_next.then_some(next.as_slice());
@@ -299,13 +311,7 @@ fn backward_pass(
         for e in &trial.steps[start..=k] {
             checked(&mut outputs, net.step(&e.observation)?, what)?;
         }
-        let has_next = match trial.next_observation(k) {
-            Some(o) => {
-                checked(&mut next, net.step(o)?, what)?;
-                true
-            }
-            None => false,
-        };
+        let has_next = step_next(net, trial, k, &mut next, what)?;
         let e = &trial.steps[k];
         let after = has_next.then_some(next.as_slice());
         let size = decision_errors(rule, e, &outputs, after, &mut errors);
